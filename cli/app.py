@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from cli import bench, db, eval as eval_cmd, solve
+from tripsmt.cli import bench, db, eval as eval_cmd, solve
 
 app = typer.Typer(
     name="tripsmt",
@@ -21,7 +21,7 @@ app.command("solve")(solve.solve_command)
 @app.command("version")
 def version() -> None:
     """Print tripsmt's version."""
-    from planner import __version__
+    from tripsmt.planner import __version__
 
     typer.echo(__version__)
 

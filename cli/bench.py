@@ -8,7 +8,7 @@ from typing import Optional
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -25,9 +25,9 @@ def travelplanner(
     json_out: bool = JsonOption,
 ) -> None:
     """Solve every query, score the plans like TravelPlanner, and print metrics with timing."""
-    from planner.bench import travelplanner as bench
-    from planner.errors import SpecError
-    from planner.spec import load_specs
+    from tripsmt.planner.bench import travelplanner as bench
+    from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.spec import load_specs
 
     with reported_errors():
         if input_kind != "spec":

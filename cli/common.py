@@ -13,7 +13,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from planner.errors import TripsmtError
+from tripsmt.planner.errors import TripsmtError
 
 console = Console()
 err_console = Console(stderr=True)
@@ -23,7 +23,7 @@ JsonOption = typer.Option(False, "--json", help="print one JSON object instead o
 
 
 def db_path(db: Optional[Path]) -> Path:
-    from planner.paths import default_db
+    from tripsmt.planner.paths import default_db
 
     return db if db is not None else default_db()
 

@@ -1,6 +1,6 @@
 """``tripsmt db …``: import, generate, inspect and search databases.
 
-Thin on purpose: each command parses its flags, calls one function of ``planner.db`` and
+Thin on purpose: each command parses its flags, calls one function of ``tripsmt.planner.db`` and
 renders the result with rich (or prints JSON with ``--json``). Sections:
 
 * importers - ``db import`` (TravelPlanner), ``db import-unsatchristmas``;
@@ -22,8 +22,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
-from cli import db_demo
-from cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli import db_demo
+from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
 search_app = typer.Typer(no_args_is_help=True)
@@ -84,7 +84,7 @@ def import_command(
     out: Path = typer.Option(..., "--out", "-o", help="database file to write (replaced if it exists)"),
 ) -> None:
     """Import a TravelPlanner database/ folder (accommodations, attractions, restaurants, flights, distances)."""
-    from planner.db.travelplanner import import_travelplanner
+    from tripsmt.planner.db.travelplanner import import_travelplanner
 
     with reported_errors():
         with _progress() as progress:
@@ -98,7 +98,7 @@ def import_unsatchristmas_command(
     out: Path = typer.Option(..., "--out", "-o", help="database file to write (replaced if it exists)"),
 ) -> None:
     """Import the paper's UnsatChristmas folder (weekly flights, attractions; fixed meal and night prices)."""
-    from planner.db.unsatchristmas import import_unsatchristmas
+    from tripsmt.planner.db.unsatchristmas import import_unsatchristmas
 
     with reported_errors():
         with _progress() as progress:
@@ -118,7 +118,7 @@ def build_stress_command(
     factor: int = typer.Option(10, "--factor", min=2, help="options per original flight and place"),
 ) -> None:
     """A densified copy for scaling benchmarks: every flight, restaurant, attraction, stay ×FACTOR."""
-    from planner.db.stress import densify
+    from tripsmt.planner.db.stress import densify
 
     with reported_errors():
         with console.status(f"densifying {src} ×{factor}"):
@@ -155,7 +155,7 @@ def _short(value: Any, width: int = 110) -> str:
 @app.command("info")
 def info_command(db: Optional[Path] = DbOption, as_json: bool = JsonOption) -> None:
     """Per-table records, rows, rejected and flagged counts, and the database's metadata."""
-    from planner.db import info, schema
+    from tripsmt.planner.db import info, schema
 
     with reported_errors():
         path = db_path(db)
@@ -207,8 +207,8 @@ _HEADINGS = {
 
 
 def _search(db: Optional[Path], as_json: bool, run: Callable[[Any], Any]) -> None:
-    """Open the database, run one ``planner.db.info.search_*`` and render its result."""
-    from planner.db import schema
+    """Open the database, run one ``tripsmt.planner.db.info.search_*`` and render its result."""
+    from tripsmt.planner.db import schema
 
     with reported_errors():
         conn = schema.connect(db_path(db))
@@ -241,7 +241,7 @@ def search_cities(
     as_json: bool = JsonOption,
 ) -> None:
     """Cities (and their states)."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(db, as_json, lambda conn: info.search_cities(conn, state=state, name=name, limit=limit))
 
@@ -256,7 +256,7 @@ def search_flights(
     as_json: bool = JsonOption,
 ) -> None:
     """Flights on a route (dated, or weekly-scheduled)."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(
         db, as_json,
@@ -273,7 +273,7 @@ def search_driving(
     as_json: bool = JsonOption,
 ) -> None:
     """The drive between two cities: duration, distance, self-driving and taxi cost."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(db, as_json, lambda conn: info.search_driving(conn, origin=origin, destination=destination, limit=limit))
 
@@ -287,7 +287,7 @@ def search_restaurants(
     as_json: bool = JsonOption,
 ) -> None:
     """Restaurants in a city, cheapest first."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(db, as_json, lambda conn: info.search_restaurants(conn, city=city, cuisine=cuisine, limit=limit))
 
@@ -301,7 +301,7 @@ def search_attractions(
     as_json: bool = JsonOption,
 ) -> None:
     """Attractions in a city."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(db, as_json, lambda conn: info.search_attractions(conn, city=city, category=category, limit=limit))
 
@@ -321,7 +321,7 @@ def search_accommodations(
     as_json: bool = JsonOption,
 ) -> None:
     """Accommodations in a city, cheapest first."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(
         db, as_json,
@@ -339,6 +339,6 @@ def search_rejects(
     as_json: bool = JsonOption,
 ) -> None:
     """Source records an import rejected, with the reason and the raw record."""
-    from planner.db import info
+    from tripsmt.planner.db import info
 
     _search(db, as_json, lambda conn: info.search_rejects(conn, table=table, limit=limit))

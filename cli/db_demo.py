@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from cli.common import console, err_console, reported_errors
+from tripsmt.cli.common import console, err_console, reported_errors
 
 
 def build_demo_command(
@@ -23,7 +23,7 @@ def build_demo_command(
     from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
-    from planner.db import demo
+    from tripsmt.planner.db import demo
 
     with reported_errors():
         target = out if out is not None else demo.default_output()

@@ -8,7 +8,7 @@ from typing import List, Optional
 
 import typer
 
-from cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
 
 
 def eval_command(
@@ -32,11 +32,11 @@ def eval_command(
     rate with their counts; rates in --json are fractions between 0 and 1.
     """
     with reported_errors():
-        from planner.errors import SpecError
-        from planner.evaluate import BREAKDOWNS, evaluate
-        from planner.plan import load_plans
-        from planner.spec import load_specs
-        from planner.verify import Sandbox, is_unsatchristmas
+        from tripsmt.planner.errors import SpecError
+        from tripsmt.planner.evaluate import BREAKDOWNS, evaluate
+        from tripsmt.planner.plan import load_plans
+        from tripsmt.planner.spec import load_specs
+        from tripsmt.planner.verify import Sandbox, is_unsatchristmas
 
         groups = [b.strip() for b in (by or "").split(",") if b.strip()]
         bad = [b for b in groups if b not in BREAKDOWNS]

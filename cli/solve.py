@@ -8,7 +8,7 @@ from typing import Optional
 
 import typer
 
-from cli.common import DbOption, JsonOption, console, db_path, print_json, reported_errors
+from tripsmt.cli.common import DbOption, JsonOption, console, db_path, print_json, reported_errors
 
 #: exit codes (documented in the command's help)
 EXIT_PLAN, EXIT_UNSAT, EXIT_UNKNOWN, EXIT_UNVERIFIED = 0, 1, 4, 6
@@ -26,12 +26,12 @@ def solve_command(
     Exit codes: 0 verified plan, 1 no plan exists (unsat, reasons shown), 2 bad spec,
     3 database problem, 4 solver undecided (timeout/unknown), 6 plan failed verification.
     """
-    from planner.solve import solve_and_verify
-    from planner.specio import read_spec
+    from tripsmt.planner.solve import solve_and_verify
+    from tripsmt.planner.specio import read_spec
 
     with reported_errors():
         if optimize not in (None, "cost"):
-            from planner.errors import SpecError
+            from tripsmt.planner.errors import SpecError
 
             raise SpecError(f"unknown --optimize value {optimize!r}", hint="use --optimize cost")
         path = db_path(db)

@@ -1,4 +1,4 @@
-"""TravelPlanner's metrics over a query set, from :func:`planner.verify.verify` verdicts.
+"""TravelPlanner's metrics over a query set, from :func:`tripsmt.planner.verify.verify` verdicts.
 
 * **Delivery rate**: plans delivered (a non-empty list of day records) / queries.
 * **Commonsense micro**: passed commonsense checks / (applicable commonsense checks per query,
@@ -25,8 +25,8 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
-from planner.verify import Sandbox, Verdict, applicable_commonsense, applicable_hard, verify
-from planner.verify.sandbox import as_sandbox
+from tripsmt.planner.verify import Sandbox, Verdict, applicable_commonsense, applicable_hard, verify
+from tripsmt.planner.verify.sandbox import as_sandbox
 
 METRIC_KEYS = (
     "delivery_rate",
@@ -182,7 +182,7 @@ def evaluate(
 ) -> Metrics:
     """Score ``plans`` against ``specs`` (TripSpecs with ``idx``) on the database ``db``.
 
-    ``plans`` maps idx -> plan (a list of day records, a :class:`~planner.plan.Plan`, None, or
+    ``plans`` maps idx -> plan (a list of day records, a :class:`~tripsmt.planner.plan.Plan`, None, or
     anything); an iterable of Plans with ``idx`` works too. A query with no plan is undelivered.
     ``by`` names breakdowns: ``"level"`` and/or ``"days"``.
     """

@@ -3,7 +3,7 @@
 A plan is a list of day records, one per day, each with the keys of :data:`DAY_KEYS`; ``"-"``
 means "nothing" (:data:`NOTHING`). The text of every field follows TravelPlanner's annotated
 plans, so that a plan written with these helpers is read the same way by TravelPlanner's own
-evaluator and by :mod:`planner.verify` (which parses text with its own code, never with this
+evaluator and by :mod:`tripsmt.planner.verify` (which parses text with its own code, never with this
 module's formatters)::
 
     current_city    "from St. Petersburg to Rockford"  (travel day)   |  "Rockford"
@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from planner.errors import PlanFormatError
+from tripsmt.planner.errors import PlanFormatError
 
 #: The keys of one day record, in TravelPlanner's order.
 DAY_KEYS = ("days", "current_city", "transportation", "breakfast", "attraction", "lunch", "dinner", "accommodation")

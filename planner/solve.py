@@ -2,7 +2,7 @@
 
 ``solve`` never guesses: ``sat`` comes with a plan, ``unsat`` with the (minimised) labelled core,
 and a timeout or ``unknown`` is reported as ``unknown`` with Z3's reason - never as either.
-Whether a plan is *verified* is decided by :mod:`planner.verify`, not here
+Whether a plan is *verified* is decided by :mod:`tripsmt.planner.verify`, not here
 (:func:`solve_and_verify` runs both).
 """
 
@@ -15,12 +15,12 @@ from typing import Any
 
 import z3
 
-from planner import plan as planfmt
-from planner.db.queries import TravelDB
-from planner.encode import encode
-from planner.encode.legs import legs
-from planner.encode.problem import Problem
-from planner.spec import TripSpec
+from tripsmt.planner import plan as planfmt
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.encode import encode
+from tripsmt.planner.encode.legs import legs
+from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.spec import TripSpec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
@@ -39,7 +39,7 @@ class SolveResult:
     optimal: bool | None = None  # with optimize="cost": proven cheapest?
     core_minimal: bool | None = None  # unsat: no label of the core can be dropped
     stats: dict[str, Any] = field(default_factory=dict)
-    verdict: Any = None  # planner.verify.Verdict when verified
+    verdict: Any = None  # tripsmt.planner.verify.Verdict when verified
     warnings: list[str] = field(default_factory=list)  # what a traveller should know about the plan
 
     @property
@@ -68,7 +68,7 @@ class SolveResult:
         return out
 
     def __rich__(self):
-        from planner.render import render_result
+        from tripsmt.planner.render import render_result
 
         return render_result(self)
 
@@ -132,7 +132,7 @@ def solve(
 
 def solve_and_verify(spec: TripSpec, db_path: str | Path, **kwargs) -> SolveResult:
     """:func:`solve`, then the independent verifier on the plan; ``result.verified`` tells."""
-    from planner.verify import verify
+    from tripsmt.planner.verify import verify
 
     result = solve(spec, TravelDB(db_path), **kwargs)
     if result.status == SAT:

@@ -13,7 +13,7 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
-from planner.errors import SpecError
+from tripsmt.planner.errors import SpecError
 
 HOUSE_RULES = ("parties", "smoking", "children under 10", "pets", "visitors")
 ROOM_TYPES = ("entire room", "private room", "shared room", "not shared room")

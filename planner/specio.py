@@ -5,9 +5,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from planner.db import schema
-from planner.errors import SpecError
-from planner.spec import TripSpec
+from tripsmt.planner.db import schema
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.spec import TripSpec
 
 
 def read_spec(path: Path, db_path: Path | None = None) -> TripSpec:

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from planner.db.writer import Writer
-from planner.paths import shared_dir
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.paths import shared_dir
 
 
 def build_tiny_db(path: Path) -> Path:
@@ -103,7 +103,7 @@ def read_jsonl(path: Path) -> list[dict]:
 @pytest.fixture(scope="session")
 def shared_tp_db(shared, tmp_path_factory) -> Path:
     """The shared TravelPlanner folder imported once per session."""
-    from planner.db.travelplanner import import_travelplanner
+    from tripsmt.planner.db.travelplanner import import_travelplanner
 
     out = tmp_path_factory.mktemp("shared_tp") / "travelplanner.sqlite"
     import_travelplanner(shared / "travelplanner" / "database", out)
@@ -113,7 +113,7 @@ def shared_tp_db(shared, tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def shared_uc_db(shared, tmp_path_factory) -> Path:
     """The shared UnsatChristmas folder imported once per session."""
-    from planner.db.unsatchristmas import import_unsatchristmas
+    from tripsmt.planner.db.unsatchristmas import import_unsatchristmas
 
     out = tmp_path_factory.mktemp("shared_uc") / "unsatchristmas.sqlite"
     import_unsatchristmas(shared / "unsatchristmas" / "database", out)

@@ -1,4 +1,4 @@
-"""planner.plan: the plan container, plan files, and the text helpers the solver writes with."""
+"""tripsmt.planner.plan: the plan container, plan files, and the text helpers the solver writes with."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ import json
 
 import pytest
 
-from planner import plan as pf
-from planner.errors import PlanFormatError
-from planner.verify.parse import from_to, name_city, read_leg
+from tripsmt.planner import plan as pf
+from tripsmt.planner.errors import PlanFormatError
+from tripsmt.planner.verify.parse import from_to, name_city, read_leg
 
 
 def test_format_place_and_attractions():

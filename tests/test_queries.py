@@ -1,4 +1,4 @@
-from planner.db.queries import TravelDB
+from tripsmt.planner.db.queries import TravelDB
 
 
 def test_flights_by_date_and_cheapest_first(tiny_db):
@@ -29,7 +29,7 @@ def test_places(tiny_db):
 
 
 def test_unambiguous_names():
-    from planner.db.queries import unambiguous
+    from tripsmt.planner.db.queries import unambiguous
 
     rows = [{"name": "Subway Express"}, {"name": "Subway"}, {"name": "Cafe"}, {"name": "Cafe"}, {"name": "Pier"}]
     assert [r["name"] for r in unambiguous(rows)] == ["Subway Express", "Cafe", "Pier"]

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
-from planner.paths import shared_dir
+from tripsmt.cli.app import app
+from tripsmt.planner.paths import shared_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_MARKERS = ("../shared", "tp.sqlite", "uc.sqlite", "plans.jsonl", "tp_x10.sqlite")

@@ -2,8 +2,8 @@ import sqlite3
 
 import pytest
 
-from planner.db import schema
-from planner.errors import DatabaseError
+from tripsmt.planner.db import schema
+from tripsmt.planner.errors import DatabaseError
 
 
 def test_tiny_db_opens_and_accounts(tiny_db):

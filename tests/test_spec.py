@@ -1,4 +1,4 @@
-"""planner.spec: parsing, validation messages, warnings, JSON round-trip, spec files."""
+"""tripsmt.planner.spec: parsing, validation messages, warnings, JSON round-trip, spec files."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import sqlite3
 
 import pytest
 
-from planner.errors import SpecError
-from planner.spec import TripSpec, load_specs
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.spec import TripSpec, load_specs
 
 
 def base(**over) -> dict:
@@ -137,8 +137,8 @@ def test_docs_spec_example_is_a_valid_spec_on_the_demo():
     import re
     from pathlib import Path
 
-    from planner.db import schema
-    from planner.paths import default_db
+    from tripsmt.planner.db import schema
+    from tripsmt.planner.paths import default_db
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "spec.md").read_text(encoding="utf-8")
     example = re.search(r"```json\n(.*?)```", text, flags=re.S).group(1)

@@ -11,8 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from planner.bench.timing import peak_rss_mb, percentile
-from planner.spec import TripSpec
+from tripsmt.planner.bench.timing import peak_rss_mb, percentile
+from tripsmt.planner.spec import TripSpec
 
 #: a query whose solve raised (a bug or a broken database row): counted, never a plan
 ERROR = "error"
@@ -30,8 +30,8 @@ class Solved:
 
 
 def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
-    from planner.db.queries import TravelDB
-    from planner.solve import solve
+    from tripsmt.planner.db.queries import TravelDB
+    from tripsmt.planner.solve import solve
 
     spec_dict, db_path, timeout, optimize = args
     spec = TripSpec.from_dict(spec_dict)
@@ -48,7 +48,7 @@ _DBS: dict[str, Any] = {}
 
 def _db(path: str):
     """One cached TravelDB per worker process."""
-    from planner.db.queries import TravelDB
+    from tripsmt.planner.db.queries import TravelDB
 
     if path not in _DBS:
         _DBS[path] = TravelDB(path)
@@ -58,7 +58,7 @@ def _db(path: str):
 @dataclass
 class BenchResult:
     solved: list[Solved]
-    metrics: Any  # planner.evaluate.Metrics
+    metrics: Any  # tripsmt.planner.evaluate.Metrics
     db: str
     partial_flights: bool
     jobs: int
@@ -126,8 +126,8 @@ def run(
     progress: Callable[[Solved], None] | None = None,
 ) -> BenchResult:
     """Solve ``specs`` (in ``jobs`` processes), then evaluate the plans with the verifier."""
-    from planner.db import schema
-    from planner.evaluate import evaluate
+    from tripsmt.planner.db import schema
+    from tripsmt.planner.evaluate import evaluate
 
     db_path = str(db_path)
     conn = schema.connect(db_path)

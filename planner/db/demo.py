@@ -35,10 +35,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from planner.db import schema
-from planner.db.writer import Writer
-from planner.errors import DatabaseError, ImportFailure
-from planner.paths import DEMO_DB_NAME, resource_dir
+from tripsmt.planner.db import schema
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.errors import DatabaseError, ImportFailure
+from tripsmt.planner.paths import DEMO_DB_NAME, resource_dir
 
 GENERATOR = "tripsmt demo generator v1"
 CONFIG_NAME = "demo_config.toml"

@@ -1,13 +1,13 @@
 """What a database holds, and look-ups for a human: the queries behind ``tripsmt db info`` and
 ``tripsmt db search``.
 
-Every function takes an open connection (from :func:`planner.db.schema.connect`) and returns
+Every function takes an open connection (from :func:`tripsmt.planner.db.schema.connect`) and returns
 plain data (dicts, :class:`SearchResult`); rendering is the CLI's job. Names a user types are
 resolved leniently (case-insensitively, ``"pets"`` for the house rule ``"No pets"``); a name the
-database does not know raises :class:`~planner.errors.SpecError` with close matches as the hint.
+database does not know raises :class:`~tripsmt.planner.errors.SpecError` with close matches as the hint.
 
 This module is for people looking at the data; the planner reads through
-:mod:`planner.db.queries` and the verifier through its own SQL.
+:mod:`tripsmt.planner.db.queries` and the verifier through its own SQL.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from planner.db import schema
-from planner.errors import SpecError
+from tripsmt.planner.db import schema
+from tripsmt.planner.errors import SpecError
 
 WEEKDAY_NAMES = ("Monday", "Tuesday", "Wednesday", "Thursday", "Friday", "Saturday", "Sunday")
 DEFAULT_LIMIT = 20

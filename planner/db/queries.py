@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from planner.db import schema
+from tripsmt.planner.db import schema
 
 #: flag prefixes that make a row unusable for planning (``missing_*``, ``multi_day_drive``)
 UNUSABLE_FLAG_PREFIXES = ("missing_", "multi_day")

@@ -12,7 +12,7 @@ import shutil
 import sqlite3
 from pathlib import Path
 
-from planner.db import schema
+from tripsmt.planner.db import schema
 
 
 def densify(src: str | Path, out: str | Path, factor: int = 10) -> Path:

@@ -13,7 +13,7 @@ The folder layout is the one of the official download (OSU-NLP-Group/TravelPlann
                                                    3.8 M rows) or a subset such as
                                                    flights_reference_subset.csv
 
-Decisions (see also :mod:`planner.db.schema` for the conventions):
+Decisions (see also :mod:`tripsmt.planner.db.schema` for the conventions):
 
 * Every CSV record is either a row or a reject: ``import_stats`` holds ``rows + rejected ==
   records`` per table, where records are the CSV records (header excluded, blank lines skipped,
@@ -58,9 +58,9 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from planner.db import schema
-from planner.db.writer import Writer, minute_of_day, parse_duration_minutes, parse_km
-from planner.errors import ImportFailure
+from tripsmt.planner.db import schema
+from tripsmt.planner.db.writer import Writer, minute_of_day, parse_duration_minutes, parse_km
+from tripsmt.planner.errors import ImportFailure
 
 #: ``progress(step, done, total)``: ``step`` names the file being read, ``done`` counts the
 #: records read so far and ``total`` is an estimate of all of them (None when unknown).
@@ -453,7 +453,7 @@ def import_travelplanner(
                 flights_distance_unit="source in miles, stored in km",
                 unlisted_cities=json.dumps(unlisted, ensure_ascii=False),
                 driving_duplicate_pairs=duplicates,
-                importer="planner.db.travelplanner",
+                importer="tripsmt.planner.db.travelplanner",
             )
             seconds = round(time.monotonic() - started, 2)
             schema.set_meta(w.conn, import_seconds=seconds)

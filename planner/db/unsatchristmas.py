@@ -42,8 +42,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-from planner.db import schema
-from planner.db.travelplanner import (
+from tripsmt.planner.db import schema
+from tripsmt.planner.db.travelplanner import (
     ImportResult,
     Problem,
     ProgressFn,
@@ -64,8 +64,8 @@ from planner.db.travelplanner import (
     unlisted_cities,
     write_atomically,
 )
-from planner.db.writer import Writer, parse_duration_minutes
-from planner.errors import ImportFailure
+from tripsmt.planner.db.writer import Writer, parse_duration_minutes
+from tripsmt.planner.errors import ImportFailure
 
 FLIGHTS_FILE = "flights/flights.csv"
 ATTRACTIONS_FILE = "attractions/attractions.csv"
@@ -153,7 +153,7 @@ def import_unsatchristmas(
                 meal_price_per_person=MEAL_PRICE_PER_PERSON,
                 night_price_per_person=NIGHT_PRICE_PER_PERSON,
                 states_are="countries (territories for Hong Kong and Macau)",
-                importer="planner.db.unsatchristmas",
+                importer="tripsmt.planner.db.unsatchristmas",
             )
             seconds = round(time.monotonic() - started, 2)
             schema.set_meta(w.conn, import_seconds=seconds)

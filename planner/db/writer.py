@@ -18,7 +18,7 @@ from typing import Any
 
 import sqlite_utils
 
-from planner.db import schema
+from tripsmt.planner.db import schema
 
 SELF_DRIVING_RATE = 0.05  # dollars per km per car (TravelPlanner)
 TAXI_RATE = 1.0  # dollars per km per taxi

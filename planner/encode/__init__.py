@@ -9,7 +9,7 @@ categories in ``attractions``; its fixed meal and lodging prices in ``restaurant
 
 from __future__ import annotations
 
-from planner.encode import (
+from tripsmt.planner.encode import (
     accommodations,
     attractions,
     budget,
@@ -20,7 +20,7 @@ from planner.encode import (
     restaurants,
     transport,
 )
-from planner.encode.problem import Problem
+from tripsmt.planner.encode.problem import Problem
 
 #: (name, module) in encoding order; names are the paper's section names
 SECTIONS = (

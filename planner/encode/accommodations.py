@@ -15,10 +15,10 @@ import math
 
 import z3
 
-from planner.encode import dates
-from planner.encode.problem import Problem
-from planner.spec import ROOM_TYPE_ADMITS
-from planner.tools.choose import Options, exactly
+from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.spec import ROOM_TYPE_ADMITS
+from tripsmt.planner.tools.choose import Options, exactly
 
 
 def encode(p: Problem) -> None:

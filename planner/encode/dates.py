@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import z3
 
-from planner.encode.problem import Problem
+from tripsmt.planner.encode.problem import Problem
 
 
 def encode(p: Problem) -> None:

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import z3
 
-from planner.encode.problem import Problem
-from planner.tools.choose import at_most, exactly
+from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.tools.choose import at_most, exactly
 
 
 def encode(p: Problem) -> None:

@@ -7,8 +7,8 @@ a taxi int(km) per car of 4.
 
 from __future__ import annotations
 
-from planner.encode.legs import TransportOption, add_option, city_pairs
-from planner.encode.problem import DRIVE_DEPARTURE_MINUTE, Problem
+from tripsmt.planner.encode.legs import TransportOption, add_option, city_pairs
+from tripsmt.planner.encode.problem import DRIVE_DEPARTURE_MINUTE, Problem
 
 
 def encode(p: Problem) -> None:

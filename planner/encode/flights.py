@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import z3
 
-from planner.encode import dates
-from planner.encode.legs import TransportOption, add_option, arrival_bucket, city_pairs
-from planner.encode.problem import Problem
+from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.legs import TransportOption, add_option, arrival_bucket, city_pairs
+from tripsmt.planner.encode.problem import Problem
 
 
 def encode(p: Problem) -> None:

@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import z3
 
-from planner.db.queries import Drive, Flight
-from planner.encode.problem import ATTRACTION_NEW_CITY_BY, MEALS, Problem
+from tripsmt.planner.db.queries import Drive, Flight
+from tripsmt.planner.encode.problem import ATTRACTION_NEW_CITY_BY, MEALS, Problem
 
 
 @dataclass
@@ -46,7 +46,7 @@ def legs(p: Problem) -> list[list[TransportOption]]:
 
 def add_option(p: Problem, opt: TransportOption) -> TransportOption:
     """Register an option with its Bool and the structural facts it implies."""
-    from planner.encode.destinations import slot_is
+    from tripsmt.planner.encode.destinations import slot_is
 
     opt.var = z3.Bool(f"leg[{opt.leg}]:{opt.mode}:{opt.origin}->{opt.destination}"
                       + (f"@{opt.day}:{opt.flight.flight_number}" if opt.flight else ""))

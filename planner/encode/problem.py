@@ -1,6 +1,6 @@
 """The shared state of one encoding: the spec, the data, the solver and the variables.
 
-Sections (one module each in :mod:`planner.encode`) read what earlier sections built from a
+Sections (one module each in :mod:`tripsmt.planner.encode`) read what earlier sections built from a
 :class:`Problem` and add their own constraints through :meth:`Problem.require`, which tracks
 each group under a stable label so that an unsat core reads as a list of reasons.
 """
@@ -13,8 +13,8 @@ from typing import Any
 
 import z3
 
-from planner.db.queries import TravelDB
-from planner.spec import TripSpec
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.spec import TripSpec
 
 #: drives are assumed to leave at 08:00: a drive's arrival is 08:00 + its duration
 DRIVE_DEPARTURE_MINUTE = 8 * 60
@@ -58,7 +58,7 @@ class Problem:
     notes: list[str] = field(default_factory=list)
     stats: dict[str, int] = field(default_factory=dict)
     #: relaxations tried only when no plan exists without them: name -> guard Bool
-    #: (:func:`planner.solve.solve` first assumes every guard false)
+    #: (:func:`tripsmt.planner.solve.solve` first assumes every guard false)
     fallbacks: dict[str, z3.BoolRef] = field(default_factory=dict)
     #: one Bool per item a fallback can give up (a meal, an attraction): the solver keeps as
     #: few of them true as it can

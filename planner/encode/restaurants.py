@@ -23,10 +23,10 @@ from __future__ import annotations
 
 import z3
 
-from planner.encode import dates
-from planner.encode.legs import arrives
-from planner.encode.problem import MEALS, Problem
-from planner.tools.choose import Options, count
+from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.legs import arrives
+from tripsmt.planner.encode.problem import MEALS, Problem
+from tripsmt.planner.tools.choose import Options, count
 
 
 def encode(p: Problem) -> None:

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import z3
 
-from planner.encode.legs import legs
-from planner.encode.problem import Problem
-from planner.tools.choose import exactly
+from tripsmt.planner.encode.legs import legs
+from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.tools.choose import exactly
 
 RULES = {
     "no flight": (("flight",), "no leg may be a flight (\"no flight\")"),

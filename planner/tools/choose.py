@@ -9,7 +9,7 @@ and pseudo-Boolean reasoning like it:
   pseudo-Boolean constraints and integer ``cost`` terms;
 * :func:`cost_sum` - an integer cost term from (Bool, int) pairs.
 
-The reference encoder (``planner.encode``) and model-written code use these same calls, so a
+The reference encoder (``tripsmt.planner.encode``) and model-written code use these same calls, so a
 model-written section and its fallback are interchangeable.
 """
 

@@ -2,7 +2,7 @@
 
 When a query is unsatisfiable the LLM may, ReAct-style, call a tool such as
 ``FlightSearch[Rockford, 2022-03-16]`` before it suggests a change. :func:`call_info_tool` parses
-that text and runs the tool over a :class:`~planner.db.queries.TravelDB`; every tool returns an
+that text and runs the tool over a :class:`~tripsmt.planner.db.queries.TravelDB`; every tool returns an
 :class:`InfoResult` holding a short plain-text answer for the LLM (``text``) and the same facts
 as plain data for code (``data``). Nothing here raises on what an LLM writes: an unknown tool, a
 wrong number of arguments, an unknown city or date gives ``ok=False`` and an error text that says
@@ -23,9 +23,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
-from planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
-from planner.tools.paper import ToolError
+from tripsmt.planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
+from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
+from tripsmt.planner.tools.paper import ToolError
 
 __all__ = ["InfoResult", "InfoTool", "INFO_TOOLS", "call_info_tool", "tools_for_kind", "describe_tools"]
 
@@ -621,7 +621,7 @@ def call_info_tool(db: TravelDB, text: str, tools: dict[str, InfoTool] | None = 
 def reference_markdown() -> str:
     """The info tools as Markdown (docs/tools.md is generated from it)."""
     lines = [
-        "## Repair-loop information tools (`planner.tools.info`)",
+        "## Repair-loop information tools (`tripsmt.planner.tools.info`)",
         "",
         "Call `call_info_tool(db, \"Name[arg, ...]\")`; it returns an `InfoResult` (`text` for the LLM, "
         "`data` for code, `ok`). `tools_for_kind(db.kind)` gives the set for a database.",

@@ -2,7 +2,7 @@
 
 Generated code sees the names returned by :func:`toolbox`: ``CitySearch``, ``FlightSearch``,
 ``DistanceSearch``, ``AttractionSearch``, ``RestaurantSearch``, ``AccommodationSearch`` (objects bound
-to one :class:`~planner.db.queries.TravelDB`) and the helpers ``get_arrivals_list``,
+to one :class:`~tripsmt.planner.db.queries.TravelDB`) and the helpers ``get_arrivals_list``,
 ``get_city_list`` and ``convert_to_int``. Names and call shapes follow the paper, so code written
 in its style runs unchanged; the internals are ours.
 
@@ -54,8 +54,8 @@ from typing import Any
 
 import z3
 
-from planner.db.queries import Drive, Flight, TravelDB
-from planner.errors import TripsmtError
+from tripsmt.planner.db.queries import Drive, Flight, TravelDB
+from tripsmt.planner.errors import TripsmtError
 
 #: index meaning "no city" / "no option" (the paper's convention)
 NONE = -1
@@ -172,7 +172,7 @@ class _Key:
 def _flight_duration_minutes(f: Flight) -> int:
     if f.duration:
         try:
-            from planner.db.writer import parse_duration_minutes
+            from tripsmt.planner.db.writer import parse_duration_minutes
 
             return parse_duration_minutes(f.duration)
         except ValueError:
@@ -417,7 +417,7 @@ class FlightInfo:
     """Flights for every leg among the origin and the selected cities on every date.
 
     Built by ``FlightSearch.run_for_all_cities_and_dates``; ``options(from, to, date)`` gives the
-    :class:`~planner.db.queries.Flight` rows in option-index order (for turning a model into a plan).
+    :class:`~tripsmt.planner.db.queries.Flight` rows in option-index order (for turning a model into a plan).
     """
 
     def __init__(self, origin: str, cities: Sequence[str], selected: Sequence[str], dates: Sequence[str],
@@ -1257,7 +1257,7 @@ def call_shape(fn: Callable) -> str:
 def reference_markdown() -> str:
     """The API reference of this module as Markdown (docs/tools.md is generated from it)."""
     lines = [
-        "## Step->code API (`planner.tools.paper`)",
+        "## Step->code API (`tripsmt.planner.tools.paper`)",
         "",
         "Generated code runs with the names of `toolbox(db)`: "
         + ", ".join(f"`{n}`" for n in TOOLBOX_NAMES) + ".",

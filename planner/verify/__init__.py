@@ -3,9 +3,9 @@
 ``verify(spec, plan, db)`` returns a :class:`Verdict` with every commonsense check (8) and every
 hard check (5, plus 3 for UnsatChristmas) as pass / fail / n/a with a reason. A plan is
 *verified* when ``verdict.passed``. The verifier reads the database with its own SQL
-(:mod:`planner.verify.sandbox`) and the plan text with its own parser
-(:mod:`planner.verify.parse`); it imports nothing from the solver (``planner.tools``,
-``planner.encode``, ``planner.db.queries``). It never raises on a malformed plan: the checks
+(:mod:`tripsmt.planner.verify.sandbox`) and the plan text with its own parser
+(:mod:`tripsmt.planner.verify.parse`); it imports nothing from the solver (``tripsmt.planner.tools``,
+``tripsmt.planner.encode``, ``tripsmt.planner.db.queries``). It never raises on a malformed plan: the checks
 that cannot read a field fail with the reason. docs/verifier.md gives every rule.
 """
 
@@ -15,11 +15,11 @@ from pathlib import Path
 import sqlite3
 from typing import Any
 
-from planner.verify import commonsense as _cs
-from planner.verify import hard as _hard
-from planner.verify import unsatchristmas as _uc
-from planner.verify.sandbox import Sandbox, as_sandbox
-from planner.verify.verdict import (
+from tripsmt.planner.verify import commonsense as _cs
+from tripsmt.planner.verify import hard as _hard
+from tripsmt.planner.verify import unsatchristmas as _uc
+from tripsmt.planner.verify.sandbox import Sandbox, as_sandbox
+from tripsmt.planner.verify.verdict import (
     COMMONSENSE,
     HARD,
     NA,
@@ -66,8 +66,8 @@ def applicable_hard(spec: Any, sb: Sandbox | None = None) -> list[str]:
 
 
 def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | Sandbox, *, idx: int | None = None) -> Verdict:
-    """Check ``plan`` (a :class:`planner.plan.Plan`, a list of day records, or anything) for
-    the query ``spec`` (a :class:`planner.spec.TripSpec`) against the database ``db``."""
+    """Check ``plan`` (a :class:`tripsmt.planner.plan.Plan`, a list of day records, or anything) for
+    the query ``spec`` (a :class:`tripsmt.planner.spec.TripSpec`) against the database ``db``."""
     sb = as_sandbox(db)
     records = getattr(plan, "days", plan)
     if idx is None:

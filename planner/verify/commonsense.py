@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from planner.verify.parse import (
+from tripsmt.planner.verify.parse import (
     UNUSED_DAY,
     Unreadable,
     attraction_items,
@@ -27,8 +27,8 @@ from planner.verify.parse import (
     strip_state,
     text_of,
 )
-from planner.verify.sandbox import Sandbox
-from planner.verify.verdict import CheckResult, fail, ok
+from tripsmt.planner.verify.sandbox import Sandbox
+from tripsmt.planner.verify.verdict import CheckResult, fail, ok
 
 MEALS = ("breakfast", "lunch", "dinner")
 REQUIRED_KEYS = ("transportation", "breakfast", "lunch", "dinner", "attraction", "accommodation")

@@ -2,16 +2,16 @@
 
 A hard check whose constraint is absent from the query is not applicable (``n/a``). The
 official scorer evaluates the hard checks only for plans that pass "complete information"
-and "within sandbox"; :func:`planner.verify.verify` applies that gate.
+and "within sandbox"; :func:`tripsmt.planner.verify.verify` applies that gate.
 """
 
 from __future__ import annotations
 
 import math
 
-from planner.verify.commonsense import MEALS, Context
-from planner.verify.parse import is_set, leg_cities, name_city, sandbox_mode, flight_number, strip_state, text_of
-from planner.verify.verdict import CheckResult, CostLine, fail, na, ok
+from tripsmt.planner.verify.commonsense import MEALS, Context
+from tripsmt.planner.verify.parse import is_set, leg_cities, name_city, sandbox_mode, flight_number, strip_state, text_of
+from tripsmt.planner.verify.verdict import CheckResult, CostLine, fail, na, ok
 
 #: house rule constraint -> the text of ``house_rules`` that breaks it
 RULE_TEXT = {

@@ -1,6 +1,6 @@
 """Reading plan text, the way TravelPlanner's evaluator reads it (its quirks included).
 
-Nothing here is shared with the code that writes plans (:mod:`planner.plan`): the verifier
+Nothing here is shared with the code that writes plans (:mod:`tripsmt.planner.plan`): the verifier
 has its own reading of every field, written from the evaluator's documented behaviour.
 
 The official readings reproduced here (see docs/verifier.md for the full list):

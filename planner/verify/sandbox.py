@@ -3,7 +3,7 @@
 The official evaluator loads each CSV with pandas and ``.dropna()`` (every column, not only
 the ones it uses), then matches plan entries against the remaining rows in file order. This
 module reproduces that view with plain SQL on the database file; it shares no code with the
-solver's query layer (``planner.db.queries``, ``planner.tools``):
+solver's query layer (``tripsmt.planner.db.queries``, ``tripsmt.planner.tools``):
 
 * **Accommodations** with an empty field are invisible. In a tripsmt database those are either
   in ``rejects`` (no name, price, minimum nights, ...) or kept with a ``flags`` entry starting
@@ -36,7 +36,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from planner.db import schema
+from tripsmt.planner.db import schema
 
 #: flags whose rows the official evaluator cannot see (their CSV record has an empty field)
 INVISIBLE_FLAG_PREFIX = "missing_"

@@ -29,10 +29,10 @@ from __future__ import annotations
 import calendar
 import datetime as _dt
 
-from planner.verify import commonsense as cs
-from planner.verify.commonsense import MEALS, Context
-from planner.verify.hard import valid_transportation
-from planner.verify.parse import (
+from tripsmt.planner.verify import commonsense as cs
+from tripsmt.planner.verify.commonsense import MEALS, Context
+from tripsmt.planner.verify.hard import valid_transportation
+from tripsmt.planner.verify.parse import (
     Unreadable,
     attraction_items,
     from_to,
@@ -43,8 +43,8 @@ from planner.verify.parse import (
     strip_state,
     text_of,
 )
-from planner.verify.sandbox import Flight
-from planner.verify.verdict import CheckResult, CostLine, fail, na, ok
+from tripsmt.planner.verify.sandbox import Flight
+from tripsmt.planner.verify.verdict import CheckResult, CostLine, fail, na, ok
 
 MEAL_PRICE = 30.0
 NIGHT_PRICE = 100.0

@@ -98,7 +98,7 @@ class CostLine:
 
 @dataclass
 class Verdict:
-    """The result of :func:`planner.verify.verify` for one plan."""
+    """The result of :func:`tripsmt.planner.verify.verify` for one plan."""
 
     spec: Any
     records: Any

@@ -7,7 +7,7 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
+from tripsmt.cli.app import app
 from tests.db.test_travelplanner_import import write_tp_folder
 from tests.db.test_unsatchristmas_import import write_uc_folder
 

@@ -7,7 +7,7 @@ import json
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
+from tripsmt.cli.app import app
 from tests.verify.conftest import tiny_plan, tiny_spec, tp_db  # noqa: F401  (tp_db is a fixture)
 
 runner = CliRunner()

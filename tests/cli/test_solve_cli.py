@@ -7,7 +7,7 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from cli.app import app
+from tripsmt.cli.app import app
 
 runner = CliRunner()
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -139,16 +139,16 @@ def test_labels_and_names_with_brackets_print_literally(tiny_db, tmp_path):
 
 
 def test_bench_survives_a_query_that_raises(tiny_db, tmp_path, monkeypatch):
-    import planner.solve
+    import tripsmt.planner.solve
 
-    real = planner.solve.solve
+    real = tripsmt.planner.solve.solve
 
     def flaky(spec, *args, **kwargs):
         if spec.idx == 2:
             raise RuntimeError("boom")
         return real(spec, *args, **kwargs)
 
-    monkeypatch.setattr(planner.solve, "solve", flaky)
+    monkeypatch.setattr(tripsmt.planner.solve, "solve", flaky)
     queries = tmp_path / "q.jsonl"
     queries.write_text("\n".join(json.dumps(tiny_spec(idx=i)) for i in (1, 2, 3)) + "\n")
     res = run("bench", "travelplanner", "--queries", queries, "--db", tiny_db, "--json")

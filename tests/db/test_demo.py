@@ -9,10 +9,10 @@ import sqlite3
 
 import pytest
 
-from planner.db import demo, schema
-from planner.db.writer import drive_costs, parse_duration_minutes
-from planner.paths import DEMO_DB_NAME, PROJECT_ROOT, resource_dir
-from planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS, TripSpec
+from tripsmt.planner.db import demo, schema
+from tripsmt.planner.db.writer import drive_costs, parse_duration_minutes
+from tripsmt.planner.paths import DEMO_DB_NAME, resource_dir
+from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS, TripSpec
 
 #: sha256 of the canonical dump (every table's rows by primary key, as JSON lines) of the demo
 #: generated from data/demo_config.toml. Changing the generator or its config changes it: rebuild
@@ -23,7 +23,7 @@ CUISINES = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranea
             "Seafood", "Cafe", "Desserts", "Pizza", "Fast Food", "Bakery")
 ROOM_TYPES = ("Entire home/apt", "Private room", "Shared room")
 RULES = ("No parties", "No smoking", "No children under 10", "No pets", "No visitors")
-EXAMPLES = PROJECT_ROOT / "examples"
+EXAMPLES = resource_dir("examples")
 
 
 @pytest.fixture(scope="module")
@@ -386,7 +386,7 @@ def test_build_demo_command(tmp_path, generated):
     import typer
     from typer.testing import CliRunner
 
-    from cli.db_demo import build_demo_command
+    from tripsmt.cli.db_demo import build_demo_command
 
     app = typer.Typer()
     app.command("build-demo")(build_demo_command)

@@ -1,13 +1,13 @@
-"""``planner.db.info``: the info summary and the human look-ups, on the tiny fixture database."""
+"""``tripsmt.planner.db.info``: the info summary and the human look-ups, on the tiny fixture database."""
 
 from __future__ import annotations
 
 import pytest
 
-from planner.db import info, schema
-from planner.db.travelplanner import import_travelplanner
-from planner.db.writer import Writer
-from planner.errors import SpecError
+from tripsmt.planner.db import info, schema
+from tripsmt.planner.db.travelplanner import import_travelplanner
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.errors import SpecError
 from tests.db.test_travelplanner_import import write_tp_folder
 
 

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from planner.db import schema
-from planner.db.travelplanner import import_travelplanner, parse_number, parse_whole
-from planner.errors import ImportFailure
+from tripsmt.planner.db import schema
+from tripsmt.planner.db.travelplanner import import_travelplanner, parse_number, parse_whole
+from tripsmt.planner.errors import ImportFailure
 
 # ------------------------------------------------------------------ a small dirty folder
 

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from planner.db import info, schema
-from planner.db.unsatchristmas import WEEKDAY_COLUMNS, flight_number, import_unsatchristmas, parse_time_range
-from planner.errors import ImportFailure
+from tripsmt.planner.db import info, schema
+from tripsmt.planner.db.unsatchristmas import WEEKDAY_COLUMNS, flight_number, import_unsatchristmas, parse_time_range
+from tripsmt.planner.errors import ImportFailure
 
 FLIGHTS = (
     "\ufeffOrigin,Destination,Sun,Mon,Tu,Wed,Thu,Fri,Sat,Airline,Time,Duration,non-stop,new day\n"
@@ -155,7 +155,7 @@ def test_shared_weekday_price(shared_uc):
 
 
 def test_wrong_importer_is_named(tmp_path):
-    from planner.db.travelplanner import import_travelplanner
+    from tripsmt.planner.db.travelplanner import import_travelplanner
     from tests.db.test_travelplanner_import import write_tp_folder
 
     uc = write_uc_folder(tmp_path / "uc")

@@ -1,4 +1,4 @@
-"""planner.db.writer: derived columns, link tables, accounting and the bulk insert's rules."""
+"""tripsmt.planner.db.writer: derived columns, link tables, accounting and the bulk insert's rules."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import sqlite3
 
 import pytest
 
-from planner.db.writer import Writer, drive_costs, minute_of_day, parse_duration_minutes, parse_km
+from tripsmt.planner.db.writer import Writer, drive_costs, minute_of_day, parse_duration_minutes, parse_km
 
 
 def test_parsers():

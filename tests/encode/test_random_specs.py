@@ -9,11 +9,11 @@ import random
 
 import pytest
 
-from planner.db.queries import TravelDB
-from planner.paths import default_db
-from planner.solve import solve
-from planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
-from planner.verify import verify
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.paths import default_db
+from tripsmt.planner.solve import solve
+from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
+from tripsmt.planner.verify import verify
 
 
 def random_spec(rng: random.Random, db: TravelDB) -> TripSpec:

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from planner.solve import solve
-from planner.spec import TripSpec
+from tripsmt.planner.solve import solve
+from tripsmt.planner.spec import TripSpec
 
 DATES3 = ["2022-03-01", "2022-03-02", "2022-03-03"]
 DATES5 = ["2022-03-01", "2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05"]
@@ -158,7 +158,7 @@ def test_travel_day_meals_are_skipped_only_when_nothing_else_fits(tiny_db):
     tight_spec = spec(date=dates, lc={"transportation": "no self-driving"}, budget=2000)
     tight = solve(tight_spec, tiny_db)
     assert tight.status == "sat" and tight.cost <= 2000
-    from planner.verify import verify
+    from tripsmt.planner.verify import verify
 
     assert verify(tight_spec, tight.plan, tiny_db).passed
     assert tight.warnings and all("is not planned" in w for w in tight.warnings)
@@ -170,8 +170,8 @@ def test_travel_day_meals_are_skipped_only_when_nothing_else_fits(tiny_db):
 
 
 def test_travel_day_attractions_are_skipped_only_when_needed(tmp_path):
-    from planner.db.writer import Writer
-    from planner.verify import verify
+    from tripsmt.planner.db.writer import Writer
+    from tripsmt.planner.verify import verify
 
     path = tmp_path / "one_sight.sqlite"
     with Writer(path, kind="fixture", source="test") as w:

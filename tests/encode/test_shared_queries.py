@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import pytest
 
-from planner.db.queries import TravelDB
-from planner.solve import solve
-from planner.spec import load_specs
-from planner.verify import verify
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.solve import solve
+from tripsmt.planner.spec import load_specs
+from tripsmt.planner.verify import verify
 
 #: idx -> a label prefix the core must contain (the modification that made the query unsat)
 UNSAT_DEV_REASONS = {

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from planner.db.writer import Writer
+from tripsmt.planner.db.writer import Writer
 
 
 def build_multi_db(path: Path) -> Path:

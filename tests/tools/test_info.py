@@ -1,4 +1,4 @@
-"""The repair loop's information tools (planner.tools.info) and their call parser."""
+"""The repair loop's information tools (tripsmt.planner.tools.info) and their call parser."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from planner.db.queries import TravelDB
-from planner.tools import INFO_TOOLS, call_info_tool, docs_markdown, tools_for_kind
-from planner.tools.info import describe_tools
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.tools import INFO_TOOLS, call_info_tool, docs_markdown, tools_for_kind
+from tripsmt.planner.tools.info import describe_tools
 
 
 @pytest.fixture(scope="module")
@@ -193,6 +193,6 @@ def test_tools_are_callable_from_code(db):
 def test_docs_tools_md_is_current():
     path = Path(__file__).resolve().parents[2] / "docs" / "tools.md"
     assert path.read_text() == docs_markdown(), (
-        "docs/tools.md is stale; regenerate it: .venv/bin/python -c \"import planner.tools as t; "
+        "docs/tools.md is stale; regenerate it: .venv/bin/python -c \"import tripsmt.planner.tools as t; "
         "open('docs/tools.md','w').write(t.docs_markdown())\""
     )

@@ -1,4 +1,4 @@
-"""The step->code API (planner.tools.paper) on the tiny fixture databases.
+"""The step->code API (tripsmt.planner.tools.paper) on the tiny fixture databases.
 
 The end-to-end tests execute a program written in the shape of the paper's per-section code
 (destination, dates, transportation, flights, driving, restaurants, attractions, accommodations,
@@ -13,9 +13,9 @@ from fractions import Fraction
 import pytest
 import z3
 
-from planner.db.queries import TravelDB
-from planner.errors import TripsmtError
-from planner.tools import (
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.tools import (
     TOOLBOX_NAMES,
     ToolError,
     api_docs,
@@ -581,7 +581,7 @@ def test_paper_style_multi_city(multi_db):
 
 
 def test_city_search_prefers_flights_among_drivable_cities(tmp_path):
-    from planner.db.writer import Writer
+    from tripsmt.planner.db.writer import Writer
 
     with Writer(tmp_path / "c.sqlite", kind="fixture", source="test") as w:
         w.states(["S", "T"])

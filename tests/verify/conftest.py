@@ -9,9 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from planner.db.writer import Writer
-from planner.spec import TripSpec
-from planner.verify import Sandbox
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.verify import Sandbox
 
 
 def tiny_spec(**changes) -> TripSpec:
@@ -167,7 +167,7 @@ def uc_plan() -> list[dict]:
 def tp_db(shared, tmp_path_factory) -> Path:
     """The shared TravelPlanner database, imported once per session."""
     try:
-        from planner.db.travelplanner import import_travelplanner
+        from tripsmt.planner.db.travelplanner import import_travelplanner
     except ImportError as exc:  # pragma: no cover - until the importer lands
         pytest.skip(f"the TravelPlanner importer is not available ({exc})")
     out = tmp_path_factory.mktemp("tpdb") / "travelplanner.sqlite"

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from planner.verify import COMMONSENSE, HARD, verify
+from tripsmt.planner.verify import COMMONSENSE, HARD, verify
 from tests.verify.conftest import tiny_spec
 
 FLIGHT_OUT = "Flight Number: F001, from Alpha to Beta, Departure Time: 08:00, Arrival Time: 09:30"
@@ -268,7 +268,7 @@ def test_drive_without_row_not_in_sandbox(tiny_sb, plan):
 def test_flagged_accommodation_is_invisible(tmp_path, plan):
     """A row kept with a missing_* flag (empty house rules / rating in the CSV) does not exist
     for the official evaluator: not in the sandbox, and not priced."""
-    from planner.db.writer import Writer
+    from tripsmt.planner.db.writer import Writer
 
     path = tmp_path / "flagged.sqlite"
     with Writer(path, kind="fixture", source="test") as w:

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from planner.db.writer import Writer
-from planner.spec import TripSpec
-from planner.verify import verify
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.verify import verify
 
 
 @pytest.fixture(scope="module")

@@ -1,10 +1,10 @@
-"""planner.evaluate: TravelPlanner's metrics, denominators and gating."""
+"""tripsmt.planner.evaluate: TravelPlanner's metrics, denominators and gating."""
 
 from __future__ import annotations
 
 import pytest
 
-from planner.evaluate import evaluate
+from tripsmt.planner.evaluate import evaluate
 from tests.verify.conftest import tiny_plan, tiny_spec
 
 

@@ -9,15 +9,15 @@ from pathlib import Path
 
 from tests.verify.conftest import tiny_plan, tiny_spec
 
-SOLVER_SIDE = ("planner.encode", "planner.tools", "planner.db.queries", "planner.solve", "z3")
+SOLVER_SIDE = ("tripsmt.planner.encode", "tripsmt.planner.tools", "tripsmt.planner.db.queries", "tripsmt.planner.solve", "z3")
 
 
 def test_verifying_loads_nothing_of_the_solver(tiny_db, tmp_path):
     script = f"""
 import json, sys
-from planner.spec import TripSpec
-from planner.verify import verify
-from planner.evaluate import evaluate
+from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.verify import verify
+from tripsmt.planner.evaluate import evaluate
 spec = TripSpec.from_dict(json.loads({json.dumps(json.dumps(tiny_spec().to_dict()))}))
 plan = json.loads({json.dumps(json.dumps(tiny_plan()))})
 assert verify(spec, plan, {str(tiny_db)!r}).passed

@@ -6,8 +6,8 @@ import copy
 
 import pytest
 
-from planner.evaluate import evaluate
-from planner.verify import COMMONSENSE, verify
+from tripsmt.planner.evaluate import evaluate
+from tripsmt.planner.verify import COMMONSENSE, verify
 from tests.verify.conftest import tiny_plan, tiny_spec, uc_plan, uc_spec
 
 GARBAGE = [

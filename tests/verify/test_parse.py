@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from planner.verify.parse import (
+from tripsmt.planner.verify.parse import (
     attraction_items,
     day_places,
     flight_number,

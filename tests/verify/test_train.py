@@ -7,8 +7,8 @@ import csv
 
 import pytest
 
-from planner.spec import TripSpec
-from planner.verify import COMMONSENSE, verify
+from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.verify import COMMONSENSE, verify
 
 pytestmark = pytest.mark.shared
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from planner.verify import UNSATCHRISTMAS_HARD, verify
+from tripsmt.planner.verify import UNSATCHRISTMAS_HARD, verify
 from tests.verify.conftest import uc_plan, uc_spec
 
 
@@ -108,13 +108,13 @@ def test_odd_flight_rule_is_not_applicable(uc_db):
     spec = uc_spec(local_constraint={"flight rule": "red-eye"})
     v = verify(spec, uc_plan(), uc_db)
     assert v.hard["valid_flight_rule"].status == "n/a" and v.passed
-    from planner.verify import applicable_hard
+    from tripsmt.planner.verify import applicable_hard
 
     assert applicable_hard(spec) == ["valid_cost"]
 
 
 def test_plan_written_with_plan_helpers_passes(uc_db):
-    from planner import plan as pf
+    from tripsmt.planner import plan as pf
 
     plan = [
         {"days": 1, "current_city": pf.current_city("Paris", "London"),

@@ -1,0 +1,1 @@
+"""Example trip specs for the bundled demo database (installed with tripsmt)."""
