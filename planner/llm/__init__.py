@@ -1,0 +1,1 @@
+"""Language-model backends behind one small protocol (:mod:`tripsmt.planner.llm.base`)."""
