@@ -17,10 +17,10 @@ import z3
 
 from tripsmt.planner import plan as planfmt
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.encode import encode
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.problem import Problem
 from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.travel.program import encode_spec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
@@ -89,10 +89,12 @@ def solve(
     start = time.perf_counter()
     if not isinstance(db, TravelDB):
         db = TravelDB(db)
+    if spec.budget is None:  # no budget given: the cheapest trip
+        optimize = "cost"
     solver = z3.Optimize() if optimize == "cost" else z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
-    problem = encode(Problem(spec=spec, db=db, solver=solver))
+    problem = encode_spec(spec, db, solver)
     handle = solver.minimize(problem.total_cost()) if optimize == "cost" else None
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())

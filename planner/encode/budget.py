@@ -8,6 +8,8 @@ from tripsmt.planner.encode.problem import Problem
 
 
 def encode(p: Problem) -> None:
+    if p.spec.budget is None:  # no budget given: the cheapest trip is asked for (solve optimises cost)
+        return
     limit = int(round(p.spec.budget * 100))
     if not p.costs:
         # every cost is a sum of (Bool, cents): a pseudo-Boolean constraint propagates far

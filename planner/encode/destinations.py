@@ -15,7 +15,9 @@ from tripsmt.planner.tools.choose import at_most, exactly
 
 def encode(p: Problem) -> None:
     fixed = p.spec.destination_cities
-    if fixed is not None:
+    if p.candidates is not None:
+        candidates = list(p.candidates)  # the program's list, in its order (CitySearch sorts as below)
+    elif fixed is not None:
         candidates = list(dict.fromkeys(fixed))
     else:
         candidates = [c for c in p.db.cities_in_state(p.spec.dest) if c != p.spec.org]

@@ -63,6 +63,8 @@ class Problem:
     #: one Bool per item a fallback can give up (a meal, an attraction): the solver keeps as
     #: few of them true as it can
     given_up: list[z3.BoolRef] = field(default_factory=list)
+    #: the destination candidates the program chose (its ``plan.visit(cities, …)``); None: from the spec
+    candidates: list[str] | None = None
 
     def fallback(self, name: str, items: list[z3.BoolRef]) -> None:
         """Let ``items`` (each "this one is given up") be true only under the guard of ``name``."""

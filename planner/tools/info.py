@@ -25,7 +25,7 @@ from typing import Any
 
 from tripsmt.planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
-from tripsmt.planner.tools.paper import ToolError
+from tripsmt.planner.tools import ToolError
 
 __all__ = ["InfoResult", "InfoTool", "INFO_TOOLS", "call_info_tool", "tools_for_kind", "describe_tools"]
 

@@ -1,0 +1,112 @@
+"""A travel spec as the nine sections of a program: per section its steps, its reference code and
+the grammar the model writes that section's code under - all rendered from templates in
+``prompts/travel/sections/`` (the section list is ``prompts/travel/sections.toml``).
+
+The templates read a :class:`SpecView`: the spec's values in the words the steps and the code
+use (``state`` for a multi-city trip, ``cities`` for fixed destinations, ``forbid`` for the
+transport rule, ``house_rules`` as a list, …) plus the database's vocabularies for the grammars
+(``cities_all``, ``airlines_all``, …).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.llm.base import Grammar
+from tripsmt.planner.prompting import load_toml, render
+from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
+
+#: the transport rule of a spec as the modes ``plan.forbid`` is called with
+FORBID = {"no flight": ["flight"], "no self-driving": ["self-driving"], "flight": ["self-driving", "taxi"]}
+
+
+@dataclass(frozen=True)
+class Section:
+    """One section of a program (see :mod:`tripsmt.planner.domains.base`)."""
+
+    name: str
+    slug: str
+    steps: list[str]
+    reference_code: str
+    grammar: Grammar
+
+
+def section_list() -> list[dict[str, str]]:
+    """``[{"name": …, "slug": …}, …]`` in running order."""
+    return list(load_toml("travel/sections.toml")["section"])
+
+
+def house_rules_of(spec: TripSpec) -> list[str]:
+    rule = spec.local_constraint.house_rule
+    if rule is None:
+        return []
+    return [rule] if isinstance(rule, str) else list(rule)
+
+
+def spec_view(spec: TripSpec, db: TravelDB) -> dict[str, Any]:
+    """The values the section templates read."""
+    lc = spec.local_constraint
+    fixed = spec.destination_cities
+    budget = spec.budget if spec.budget and not spec.extra.get("cheapest") else None
+    if budget is not None and float(budget).is_integer():
+        budget = int(budget)
+    view = {
+        "org": spec.org,
+        "state": None if fixed is not None else spec.dest,
+        "cities": fixed or [],
+        "k": spec.visiting_city_number,
+        "days": spec.days,
+        "dates": list(spec.date),
+        "people": spec.people_number,
+        "budget": budget,
+        "forbid": FORBID.get(lc.transportation or "", []),
+        "nonstop": lc.flight_rule == "non-stop",
+        "airlines": list(lc.airlines or []),
+        "cuisines": list(lc.cuisine or []),
+        "categories": list(lc.attraction_category or []),
+        "room_type": lc.room_type,
+        "house_rules": house_rules_of(spec),
+    }
+    view.update(vocabularies(db))
+    return view
+
+
+def vocabularies(db: TravelDB) -> dict[str, list[str]]:
+    """The database's names the grammars admit (cached per database file)."""
+    return dict(_vocabularies(str(db.path)))
+
+
+@lru_cache(maxsize=8)
+def _vocabularies(path: str) -> tuple:
+    db = TravelDB(path)
+    return tuple({
+        "cities_all": db.city_names(),
+        "states_all": db.state_names(),
+        "airlines_all": db.airlines() or ["none"],
+        "categories_all": db.categories(),
+        "cuisines_all": list(CUISINES),
+        "room_types_all": list(ROOM_TYPES),
+        "house_rules_all": list(HOUSE_RULES),
+    }.items())
+
+
+def render_section(slug: str, name: str, view: dict[str, Any]) -> Section:
+    steps = render(f"travel/sections/{slug}.steps.j2", **view)
+    code = render(f"travel/sections/{slug}.code.j2", **view)
+    gbnf = render(f"travel/sections/{slug}.gbnf.j2", **view)
+    return Section(
+        name=name,
+        slug=slug,
+        steps=[line for line in steps.splitlines() if line.strip()],
+        reference_code=code,
+        grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf),
+    )
+
+
+def travel_sections(spec: TripSpec, db: TravelDB) -> list[Section]:
+    """The nine sections of ``spec``'s program, in running order."""
+    view = spec_view(spec, db)
+    return [render_section(s["slug"], s["name"], view) for s in section_list()]

@@ -1,0 +1,115 @@
+"""The travel section API and the reference program: the spec a program describes is the spec it
+was rendered from, the API refuses malformed calls with a reason, and sections must make their
+required calls."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.conftest import read_jsonl
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.travel.api import ApiError, Program, namespace
+from tripsmt.planner.travel.program import reference_program, run_section
+from tripsmt.planner.travel.sections import travel_sections
+
+ENCODED_FIELDS = ("org", "dest", "days", "visiting_city_number", "date", "people_number", "budget")
+
+
+def _same_trip(a: TripSpec, b: TripSpec) -> None:
+    for f in ENCODED_FIELDS:
+        assert getattr(a, f) == getattr(b, f), f
+    la, lb = a.local_constraint, b.local_constraint
+    for f in ("house_rule", "room_type", "transportation", "flight_rule"):
+        assert getattr(la, f) == getattr(lb, f), f
+    for f in ("cuisine", "airlines", "attraction_category"):
+        assert sorted(getattr(la, f) or []) == sorted(getattr(lb, f) or []), f
+
+
+def tiny_spec(**over) -> TripSpec:
+    base = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+            "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 2, "budget": 1500,
+            "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
+    base.update(over)
+    return TripSpec.from_dict(base)
+
+
+def test_reference_program_describes_its_spec(tiny_db):
+    db = TravelDB(tiny_db)
+    for spec in (
+        tiny_spec(),
+        tiny_spec(local_constraint={"house rule": "pets", "cuisine": ["Chinese", "Indian"],
+                                    "room type": "not shared room", "transportation": "no flight"}),
+        tiny_spec(dest="Eastland", visiting_city_number=2, days=5,
+                  date=[f"2022-03-0{d}" for d in range(1, 6)],
+                  local_constraint={"transportation": "flight"}),
+    ):
+        _same_trip(reference_program(spec, db).spec(), spec)
+
+
+@pytest.mark.shared
+def test_reference_program_round_trips_every_shared_query(shared, shared_tp_db, shared_uc_db):
+    tp, uc = TravelDB(shared_tp_db), TravelDB(shared_uc_db)
+    rows = read_jsonl(shared / "travelplanner/queries/validation_dev.jsonl")
+    rows += read_jsonl(shared / "travelplanner/queries/train.jsonl")
+    rows += read_jsonl(shared / "travelplanner/queries/unsat_dev.jsonl")
+    for row in rows:
+        spec = TripSpec.from_dict(row)
+        _same_trip(reference_program(spec, tp).spec(), spec)
+    for row in read_jsonl(shared / "unsatchristmas/queries_dev.jsonl"):
+        spec = TripSpec.from_dict(row)
+        _same_trip(reference_program(spec, uc).spec(), spec)
+
+
+def test_every_section_has_steps_code_and_grammar(tiny_db):
+    sections = travel_sections(tiny_spec(), TravelDB(tiny_db))
+    assert [s.name for s in sections] == [
+        "destination cities", "departure dates", "flights", "driving", "transportation methods",
+        "restaurants", "attractions", "accommodations", "budget"]
+    for s in sections:
+        assert s.steps and all(line.startswith("# ") for line in s.steps)
+        assert s.reference_code.strip() and s.grammar.gbnf.startswith("root ::=")
+
+
+@pytest.mark.parametrize("code, message", [
+    ('plan.start_from("Nowhere")', "takes a city of the database"),
+    ('plan.travellers(0)', "at least 1"),
+    ('plan.travellers("2")', "whole number"),
+    ('plan.visit(["Beta"], count=1)\nplan.visit(["Gamma"], count=1)', "already called"),
+])
+def test_api_refuses_malformed_calls(tiny_db, code, message):
+    program = Program(TravelDB(tiny_db))
+    with pytest.raises(ApiError, match=message):
+        run_section(program, namespace(program), "destination cities", code)
+
+
+def test_a_section_must_make_its_required_calls(tiny_db):
+    program = Program(TravelDB(tiny_db))
+    names = namespace(program)
+    run_section(program, names, "destination cities",
+                'plan.travellers(2)\nplan.start_from("Alpha")\nplan.visit(["Beta"], count=1)')
+    with pytest.raises(ApiError, match="must call plan.one_way_per_transport"):
+        run_section(program, names, "transportation methods", 'plan.forbid("flight")')
+    run_section(program, names, "flights", "flights = FlightSearch.run(['Beta'])")
+    run_section(program, names, "driving", "drives = DistanceSearch.run(['Beta'])")
+    with pytest.raises(ApiError, match="must call plan.no_self_driving_with_other_modes"):
+        run_section(program, names, "transportation methods", "plan.one_way_per_transport(flights, drives)")
+    with pytest.raises(ApiError, match="takes the result of DistanceSearch.run"):
+        run_section(program, names, "transportation methods", "plan.one_way_per_transport(flights, flights)")
+
+
+def test_a_call_in_the_wrong_section_is_refused(tiny_db):
+    program = Program(TravelDB(tiny_db))
+    with pytest.raises(ApiError, match="belongs in the budget section"):
+        run_section(program, namespace(program), "destination cities", "plan.budget(100)")
+
+
+def test_transport_bans_must_be_a_known_rule(tiny_db):
+    program = Program(TravelDB(tiny_db))
+    names = namespace(program)
+    with pytest.raises(ApiError, match="not a transport rule"):
+        program.begin_section("transportation methods")
+        program.record("one_way_per_transport", True)
+        program.record("no_self_driving_with_other_modes", True)
+        exec('plan.forbid("flight")\nplan.forbid("taxi")', {"__builtins__": {}}, names)
+        program.end_section()
