@@ -5,12 +5,16 @@ the caller did not pass fails loudly, in tests, not at a user's prompt), blocks 
 blank lines, and two filters help write grammars and code as data:
 
 * ``tojson`` (Jinja's own) writes a Python-safe literal for a string or a list of strings;
-* ``gbnf_choice`` writes a GBNF alternation of quoted strings: ``"\\"a\\"" | "\\"b\\""``.
+* ``gbnf_choice`` writes a GBNF alternation of quoted strings: ``"\\"a\\"" | "\\"b\\""``;
+* ``gbnf_int_choice`` an alternation of numbers written as code literals (``7900 | 3``);
+* ``mentioned(text)`` keeps the names of a vocabulary that ``text`` mentions (all of them when
+  it mentions none), so that a grammar admits the literals a section's steps speak of.
 """
 
 from __future__ import annotations
 
 import json
+import re
 import tomllib
 from functools import lru_cache
 from typing import Any
@@ -33,6 +37,30 @@ def gbnf_choice(options) -> str:
     return " | ".join(gbnf_literal(json.dumps(o)) for o in options)
 
 
+def gbnf_int_choice(numbers) -> str:
+    """A GBNF alternation of numbers as code literals (any number when there are none)."""
+    numbers = list(dict.fromkeys(numbers))
+    return " | ".join(gbnf_literal(str(n)) for n in numbers) if numbers else "[0-9]+"
+
+
+def mentioned(vocabulary, text: str) -> list[str]:
+    """The names of ``vocabulary`` that ``text`` mentions as whole words (all when none is)."""
+    vocabulary = list(vocabulary)
+    hits = [v for v in vocabulary if re.search(r"(?<![\w])" + re.escape(v) + r"(?![\w])", text)]
+    return hits or vocabulary
+
+
+def numbers_in(text: str) -> list[int | float]:
+    """The numbers ``text`` writes (``$6,200`` -> 6200, ``2.5`` -> 2.5), in order, without dates."""
+    text = re.sub(r"\d{4}-\d{2}-\d{2}", " ", text)
+    out: list[int | float] = []
+    for m in re.finditer(r"\d[\d,]*(?:\.\d+)?", text):
+        raw = m.group().replace(",", "")
+        value = float(raw)
+        out.append(int(value) if value.is_integer() else value)
+    return out
+
+
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(
@@ -44,6 +72,9 @@ def environment() -> jinja2.Environment:
         autoescape=False,
     )
     env.filters["gbnf_choice"] = gbnf_choice
+    env.filters["gbnf_int_choice"] = gbnf_int_choice
+    env.filters["mentioned"] = mentioned
+    env.filters["zip"] = lambda a, b: list(zip(a, b))
     env.policies["json.dumps_kwargs"] = {"ensure_ascii": False}
     return env
 

@@ -20,7 +20,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.problem import Problem
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.program import encode_spec
+from tripsmt.planner.travel.program import encode_program, encode_spec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
@@ -79,8 +79,12 @@ def solve(
     *,
     timeout: float | None = 60.0,
     optimize: str | None = None,
+    program=None,
 ) -> SolveResult:
     """Encode ``spec`` over ``db`` and solve it.
+
+    ``program`` (a :class:`tripsmt.planner.travel.api.Program` whose sections have run) is encoded
+    instead of ``spec``'s reference program: that is how model-written section code is solved.
 
     ``timeout`` is in seconds (None: no limit). ``optimize="cost"`` asks for the cheapest plan
     within the timeout; the best plan found is returned with ``optimal`` saying whether it was
@@ -94,7 +98,7 @@ def solve(
     solver = z3.Optimize() if optimize == "cost" else z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
-    problem = encode_spec(spec, db, solver)
+    problem = encode_spec(spec, db, solver) if program is None else encode_program(program, solver)
     handle = solver.minimize(problem.total_cost()) if optimize == "cost" else None
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())

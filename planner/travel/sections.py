@@ -16,7 +16,7 @@ from typing import Any
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.llm.base import Grammar
-from tripsmt.planner.prompting import load_toml, render
+from tripsmt.planner.prompting import gbnf_literal, load_toml, numbers_in, render
 from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
 
 #: the transport rule of a spec as the modes ``plan.forbid`` is called with
@@ -25,13 +25,17 @@ FORBID = {"no flight": ["flight"], "no self-driving": ["self-driving"], "flight"
 
 @dataclass(frozen=True)
 class Section:
-    """One section of a program (see :mod:`tripsmt.planner.domains.base`)."""
+    """One section of a program: its steps, the reference code line of each, the grammar of a line."""
 
     name: str
     slug: str
     steps: list[str]
-    reference_code: str
+    code: list[str]  # the reference code: one line per step
     grammar: Grammar
+
+    @property
+    def reference_code(self) -> str:
+        return "".join(line + "\n" for line in self.code)
 
 
 def section_list() -> list[dict[str, str]]:
@@ -46,8 +50,8 @@ def house_rules_of(spec: TripSpec) -> list[str]:
     return [rule] if isinstance(rule, str) else list(rule)
 
 
-def spec_view(spec: TripSpec, db: TravelDB) -> dict[str, Any]:
-    """The values the section templates read."""
+def spec_view(spec: TripSpec, db: TravelDB | None = None) -> dict[str, Any]:
+    """The values the section templates read (with ``db``, also the vocabularies grammars need)."""
     lc = spec.local_constraint
     fixed = spec.destination_cities
     budget = spec.budget if spec.budget and not spec.extra.get("cheapest") else None
@@ -70,7 +74,8 @@ def spec_view(spec: TripSpec, db: TravelDB) -> dict[str, Any]:
         "room_type": lc.room_type,
         "house_rules": house_rules_of(spec),
     }
-    view.update(vocabularies(db))
+    if db is not None:
+        view.update(vocabularies(db))
     return view
 
 
@@ -85,7 +90,7 @@ def _vocabularies(path: str) -> tuple:
     return tuple({
         "cities_all": db.city_names(),
         "states_all": db.state_names(),
-        "airlines_all": db.airlines() or ["none"],
+        "airlines_all": db.airlines(),
         "categories_all": db.categories(),
         "cuisines_all": list(CUISINES),
         "room_types_all": list(ROOM_TYPES),
@@ -93,17 +98,23 @@ def _vocabularies(path: str) -> tuple:
     }.items())
 
 
-def render_section(slug: str, name: str, view: dict[str, Any]) -> Section:
-    steps = render(f"travel/sections/{slug}.steps.j2", **view)
-    code = render(f"travel/sections/{slug}.code.j2", **view)
-    gbnf = render(f"travel/sections/{slug}.gbnf.j2", **view)
-    return Section(
-        name=name,
-        slug=slug,
-        steps=[line for line in steps.splitlines() if line.strip()],
-        reference_code=code,
-        grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf),
-    )
+def render_section(slug: str, name: str, view: dict[str, Any], grammar: bool = True) -> Section:
+    """One section from its templates: ``<slug>.j2`` writes each step (a ``# `` line) followed by
+    its line of reference code; ``<slug>.gbnf.j2`` the grammar of one line of the section's code,
+    admitting the literals its steps mention (``grammar=False``: none, for the examples)."""
+    lines = [ln for ln in render(f"travel/sections/{slug}.j2", **view).splitlines() if ln.strip()]
+    steps, code = lines[0::2], lines[1::2]
+    if len(steps) != len(code) or not all(s.startswith("# ") for s in steps) or any(c.startswith("#") for c in code):
+        raise ValueError(f"prompts/travel/sections/{slug}.j2 must alternate '# step' lines and code lines")
+    gbnf = ""
+    if grammar:
+        text = "\n".join(steps)
+        rules = render(f"travel/sections/{slug}.gbnf.j2", **view, text=text, numbers=numbers_in(text),
+                       dates_mentioned=[d for d in view["dates"] if d in text] or view["dates"])
+        # the model writes the code line of every step; the later steps are fixed text between them
+        root = " ".join(["line"] + [f"{gbnf_literal(step + chr(10))} line" for step in steps[1:]])
+        gbnf = f"root ::= {root}\n{rules}"
+    return Section(name=name, slug=slug, steps=steps, code=code, grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf))
 
 
 def travel_sections(spec: TripSpec, db: TravelDB) -> list[Section]:

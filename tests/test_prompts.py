@@ -1,0 +1,45 @@
+"""Every template under prompts/ renders; the travel codegen prompt keeps its fixed part first."""
+
+from __future__ import annotations
+
+import pytest
+
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.paths import demo_db, resource_dir
+from tripsmt.planner.specio import read_spec
+from tripsmt.planner.travel.codegen import examples, more_steps, section_prompt
+from tripsmt.planner.travel.sections import section_list, travel_sections
+
+
+@pytest.fixture(scope="module")
+def demo_sections():
+    spec = read_spec(resource_dir("examples") / "demo_trip_multi.json", demo_db())
+    return travel_sections(spec, TravelDB(demo_db()))
+
+
+def test_every_travel_section_template_exists_and_renders(demo_sections):
+    slugs = [s["slug"] for s in section_list()]
+    folder = resource_dir("prompts") / "travel" / "sections"
+    assert sorted(p.name for p in folder.iterdir()) == sorted([f"{s}.j2" for s in slugs] + [f"{s}.gbnf.j2" for s in slugs])
+    assert [s.slug for s in demo_sections] == slugs
+
+
+def test_examples_render_and_teach_every_call(demo_sections):
+    taught = {c.split("(")[0] for ex in examples() for s in ex for c in s.code}
+    from tripsmt.planner.travel.api import SECTION_RULES, _call_name
+
+    for rules in SECTION_RULES.values():
+        for call in rules["allowed"]:
+            name = _call_name(call).split(".")[-1]
+            assert any(t.endswith(name) for t in taught), f"no example shows {_call_name(call)}"
+    assert more_steps(), "the later examples add steps the first lacks"
+
+
+def test_codegen_prompt_starts_with_the_same_fixed_part(demo_sections):
+    first = section_prompt(demo_sections[0], []).text
+    later = section_prompt(demo_sections[5], [(s, s.code) for s in demo_sections[:5]]).text
+    fixed = first[: first.index("=== The trip to plan ===")]
+    assert later.startswith(fixed)
+    assert later.endswith(demo_sections[5].steps[0] + "\n")
+    retry = section_prompt(demo_sections[5], [(s, s.code) for s in demo_sections[:5]], retry="NameError: x").text
+    assert "failed: NameError: x" in retry
