@@ -36,7 +36,7 @@ def eval_command(
         from tripsmt.planner.evaluate import BREAKDOWNS, evaluate
         from tripsmt.planner.plan import load_plans
         from tripsmt.planner.spec import load_specs
-        from tripsmt.planner.verify import Sandbox, is_unsatchristmas
+        from tripsmt.planner.verify import DataView, is_unsatchristmas
 
         groups = [b.strip() for b in (by or "").split(",") if b.strip()]
         bad = [b for b in groups if b not in BREAKDOWNS]
@@ -50,7 +50,7 @@ def eval_command(
                 raise SpecError(f"{queries}: two queries have idx {idx}", hint="every query needs its own idx")
             seen[idx] = position
         plan_map = load_plans(plans)
-        sb = Sandbox(db_path(db))
+        sb = DataView(db_path(db))
         kinds = {is_unsatchristmas(s) for s in specs}
         if sb.kind and (True in kinds) != sb.is_unsatchristmas and sb.kind in ("travelplanner", "unsatchristmas"):
             err_console.print(

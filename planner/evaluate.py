@@ -25,8 +25,8 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
-from tripsmt.planner.verify import Sandbox, Verdict, applicable_commonsense, applicable_hard, verify
-from tripsmt.planner.verify.sandbox import as_sandbox
+from tripsmt.planner.verify import DataView, Verdict, applicable_commonsense, applicable_hard, verify
+from tripsmt.planner.verify.dataview import as_dataview
 
 METRIC_KEYS = (
     "delivery_rate",
@@ -69,11 +69,11 @@ class Counts:
     hard_plans: int = 0
     final: int = 0
 
-    def add(self, v: Verdict, sb: Sandbox | None = None) -> None:
+    def add(self, v: Verdict, view: DataView | None = None) -> None:
         spec = v.spec
         self.n += 1
-        self.commonsense_total += len(applicable_commonsense(spec, sb))
-        self.hard_total += len(applicable_hard(spec, sb))
+        self.commonsense_total += len(applicable_commonsense(spec, view))
+        self.hard_total += len(applicable_hard(spec, view))
         if not v.delivered:
             return
         self.delivered += 1
@@ -186,7 +186,7 @@ def evaluate(
     anything); an iterable of Plans with ``idx`` works too. A query with no plan is undelivered.
     ``by`` names breakdowns: ``"level"`` and/or ``"days"``.
     """
-    sb = as_sandbox(db)
+    view = as_dataview(db)
     if not isinstance(plans, Mapping):
         plans = {p.idx: p for p in plans}
     by = [b for b in by]
@@ -200,11 +200,11 @@ def evaluate(
     for position, spec in enumerate(specs, 1):
         idx = spec.idx if spec.idx is not None else position
         seen.add(idx)
-        verdict = verify(spec, plans.get(idx), sb, idx=idx)
+        verdict = verify(spec, plans.get(idx), view, idx=idx)
         verdicts.append(verdict)
-        overall.add(verdict, sb)
+        overall.add(verdict, view)
         for b in by:
-            groups[b].setdefault(_group_value(spec, b), Counts()).add(verdict, sb)
+            groups[b].setdefault(_group_value(spec, b), Counts()).add(verdict, view)
     groups = {b: {g: groups[b][g] for g in _order(b, groups[b])} for b in by}
     unmatched = sorted((i for i in plans if i not in seen), key=lambda x: (str(type(x)), x))
     return Metrics(overall, verdicts, groups, unmatched)

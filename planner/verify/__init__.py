@@ -3,7 +3,7 @@
 ``verify(spec, plan, db)`` returns a :class:`Verdict` with every commonsense check (8) and every
 hard check (5, plus 3 for UnsatChristmas) as pass / fail / n/a with a reason. A plan is
 *verified* when ``verdict.passed``. The verifier reads the database with its own SQL
-(:mod:`tripsmt.planner.verify.sandbox`) and the plan text with its own parser
+(:mod:`tripsmt.planner.verify.dataview`) and the plan text with its own parser
 (:mod:`tripsmt.planner.verify.parse`); it imports nothing from the solver (``tripsmt.planner.tools``,
 ``tripsmt.planner.encode``, ``tripsmt.planner.db.queries``). It never raises on a malformed plan: the checks
 that cannot read a field fail with the reason. docs/verifier.md gives every rule.
@@ -18,7 +18,7 @@ from typing import Any
 from tripsmt.planner.verify import commonsense as _cs
 from tripsmt.planner.verify import hard as _hard
 from tripsmt.planner.verify import unsatchristmas as _uc
-from tripsmt.planner.verify.sandbox import Sandbox, as_sandbox
+from tripsmt.planner.verify.dataview import DataView, as_dataview
 from tripsmt.planner.verify.verdict import (
     COMMONSENSE,
     HARD,
@@ -38,7 +38,7 @@ __all__ = [
     "PAPER_NAMES",
     "CheckResult",
     "CostLine",
-    "Sandbox",
+    "DataView",
     "Verdict",
     "applicable_commonsense",
     "applicable_hard",
@@ -50,31 +50,31 @@ __all__ = [
 GATES = ("is_not_absent", "is_valid_information_in_sandbox")
 
 
-def is_unsatchristmas(spec: Any, sb: Sandbox | None = None) -> bool:
+def is_unsatchristmas(spec: Any, view: DataView | None = None) -> bool:
     """UnsatChristmas rules apply to an UnsatChristmas spec or database."""
-    return bool(getattr(spec, "is_unsatchristmas", False)) or (sb is not None and sb.is_unsatchristmas)
+    return bool(getattr(spec, "is_unsatchristmas", False)) or (view is not None and view.is_unsatchristmas)
 
 
-def applicable_commonsense(spec: Any, sb: Sandbox | None = None) -> list[str]:
+def applicable_commonsense(spec: Any, view: DataView | None = None) -> list[str]:
     """The commonsense checks that count for this query (all 8 for TravelPlanner)."""
-    return _uc.applicable_commonsense() if is_unsatchristmas(spec, sb) else list(COMMONSENSE)
+    return _uc.applicable_commonsense() if is_unsatchristmas(spec, view) else list(COMMONSENSE)
 
 
-def applicable_hard(spec: Any, sb: Sandbox | None = None) -> list[str]:
+def applicable_hard(spec: Any, view: DataView | None = None) -> list[str]:
     """The hard checks that count for this query: the budget + one per constraint present."""
-    return _uc.applicable_hard(spec) if is_unsatchristmas(spec, sb) else _hard.applicable_hard(spec)
+    return _uc.applicable_hard(spec) if is_unsatchristmas(spec, view) else _hard.applicable_hard(spec)
 
 
-def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | Sandbox, *, idx: int | None = None) -> Verdict:
+def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | DataView, *, idx: int | None = None) -> Verdict:
     """Check ``plan`` (a :class:`tripsmt.planner.plan.Plan`, a list of day records, or anything) for
     the query ``spec`` (a :class:`tripsmt.planner.spec.TripSpec`) against the database ``db``."""
-    sb = as_sandbox(db)
+    view = as_dataview(db)
     records = getattr(plan, "days", plan)
     if idx is None:
         idx = getattr(plan, "idx", None)
         if idx is None:
             idx = getattr(spec, "idx", None)
-    uc = is_unsatchristmas(spec, sb)
+    uc = is_unsatchristmas(spec, view)
     dataset = "unsatchristmas" if uc else "travelplanner"
     hard_names = HARD + UNSATCHRISTMAS_HARD if uc else HARD
 
@@ -85,14 +85,14 @@ def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | Sandbox, 
         if uc:
             for k in ("is_valid_restaurants", "is_valid_accommodation"):
                 commonsense[k] = _uc.CHECKS[k](None)  # type: ignore[arg-type]
-        applicable = set(applicable_hard(spec, sb))
+        applicable = set(applicable_hard(spec, view))
         hard = {
             k: (fail(why) if k in applicable else CheckResult(NA, "not in the query"))
             for k in hard_names
         }
         return Verdict(spec, records, dataset, False, commonsense, hard, False, [], idx)
 
-    ctx = _cs.Context(spec, records, sb)
+    ctx = _cs.Context(spec, records, view)
     checks = _uc.CHECKS if uc else _cs.CHECKS
     commonsense = {k: _cs.run(checks[k], ctx) for k in COMMONSENSE}
     costs = _safe_costs(_uc.plan_costs if uc else _hard.plan_costs, ctx)

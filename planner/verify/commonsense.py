@@ -27,7 +27,7 @@ from tripsmt.planner.verify.parse import (
     strip_state,
     text_of,
 )
-from tripsmt.planner.verify.sandbox import Sandbox
+from tripsmt.planner.verify.dataview import DataView
 from tripsmt.planner.verify.verdict import CheckResult, fail, ok
 
 MEALS = ("breakfast", "lunch", "dinner")
@@ -40,7 +40,7 @@ class Context:
 
     spec: Any
     days: list
-    sb: Sandbox
+    view: DataView
 
     @property
     def n(self) -> int:
@@ -149,12 +149,12 @@ def reasonable_visiting_city(ctx: Context) -> CheckResult:
     # length (tripsmt allows 4 or 6 days, with a warning) names a city: it is not checked as a
     # state. (Names can be both: "New York", "Washington".)
     named = isinstance(dest, str)
-    one_city = named and int(ctx.spec.visiting_city_number) == 1 and dest in ctx.sb.cities
+    one_city = named and int(ctx.spec.visiting_city_number) == 1 and dest in ctx.view.cities
     dest_is_state = named and int(ctx.spec.days) > 3 and not one_city
     for k, (city, day) in enumerate(seq):
-        if city not in ctx.sb.cities:
+        if city not in ctx.view.cities:
             return fail(f"{city!r} (day {day}) is not a city of the database")
-        state = ctx.sb.cities[city]
+        state = ctx.view.cities[city]
         if k not in (0, last) and dest_is_state and state != dest:
             return fail(f"{city} (day {day}) is in {state}, not in {dest}")
     notes = []
@@ -290,7 +290,7 @@ def _strict_city(entry: str, city: str, what: str) -> list[str]:
 # ---------------------------------------------------------------- 6. sandbox
 def within_sandbox(ctx: Context) -> CheckResult:
     notes: list[str] = []
-    sb = ctx.sb
+    view = ctx.view
     for i in range(ctx.n):
         u = ctx.unit(i)
         day = i + 1
@@ -306,7 +306,7 @@ def within_sandbox(ctx: Context) -> CheckResult:
                 number = flight_number(t)
                 if number is None:
                     raise Unreadable(f"day {day} transportation {t!r} has no 'Flight Number: ' to read")
-                rows = sb.flights(number, a, b)
+                rows = view.flights(number, a, b)
                 if not rows:
                     return fail(f"day {day} flight {number} from {a} to {b} is not in the database")
                 date = _date(ctx, i)
@@ -317,7 +317,7 @@ def within_sandbox(ctx: Context) -> CheckResult:
             elif mode in ("Self-driving", "Taxi"):
                 leg = leg_cities(t, ctx.get(u, i, "current_city") if from_to(t) is None else None)
                 a, b = ("-", "-") if leg is None else (strip_state(leg[0]), strip_state(leg[1]))
-                drive = sb.drive(a, b)
+                drive = view.drive(a, b)
                 what = "self-driving" if mode == "Self-driving" else "taxi"
                 if drive is None:
                     return fail(f"day {day} {what} from {a} to {b}: no such route in the distance table")
@@ -326,20 +326,20 @@ def within_sandbox(ctx: Context) -> CheckResult:
         for meal in MEALS:
             if meal in u and is_set(u[meal]):
                 v = text_of(u[meal], f"day {day} {meal}")
-                problem = _find(v, sb.restaurants, "restaurant")
+                problem = _find(v, view.restaurants, "restaurant")
                 if problem:
                     return fail(f"day {day} {meal} {v!r}: {problem}")
         if "attraction" in u and is_set(u["attraction"]):
             text = text_of(u["attraction"], f"day {day} attraction")
             for item in attraction_items(text):
-                problem = _find(item, sb.attractions, "attraction")
+                problem = _find(item, view.attractions, "attraction")
                 if problem:
                     return fail(f"day {day} attraction {item!r}: {problem}")
         if "accommodation" in u and is_set(u["accommodation"]):
             v = text_of(u["accommodation"], f"day {day} accommodation")
-            problem = _find(v, sb.accommodations, "accommodation")
+            problem = _find(v, view.accommodations, "accommodation")
             if problem:
-                hidden = _hidden_accommodation(sb, v)
+                hidden = _hidden_accommodation(view, v)
                 return fail(f"day {day} accommodation {v!r}: {problem}{hidden}")
     return ok(*notes[:5])
 
@@ -354,12 +354,12 @@ def _find(entry: str, lookup, what: str) -> str | None:
     return None
 
 
-def _hidden_accommodation(sb: Sandbox, entry: str) -> str:
+def _hidden_accommodation(view: DataView, entry: str) -> str:
     parsed = name_city(entry)
     if parsed is None:
         return ""
     name, city = parsed
-    row = sb.conn.execute(
+    row = view.conn.execute(
         "SELECT flags FROM accommodations WHERE city = ? AND instr(name, ?) > 0 AND flags != '' LIMIT 1",
         (city, name),
     ).fetchone()
@@ -404,7 +404,7 @@ def minimum_nights(ctx: Context) -> CheckResult:
         parsed = name_city(text)
         if parsed is None:
             continue  # the official lookup of "-" in "-" finds nothing, so nothing is checked
-        rows = ctx.sb.accommodations(*parsed)
+        rows = ctx.view.accommodations(*parsed)
         if len(rows) == 1 and nights < rows[0].minimum_nights:
             return fail(
                 f"{text!r} is booked for {nights} night{'s' if nights != 1 else ''} from day {first_day}, "

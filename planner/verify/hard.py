@@ -36,7 +36,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
     """
     people = int(ctx.spec.people_number)
     lines: list[CostLine] = []
-    sb = ctx.sb
+    view = ctx.view
     for i in range(ctx.n):
         u = ctx.days[i]
         if not isinstance(u, dict):
@@ -49,7 +49,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
             v = u.get(meal)
             if is_set(v) and isinstance(v, str):
                 parsed = name_city(v)
-                rows = sb.restaurants(*parsed) if parsed else []
+                rows = view.restaurants(*parsed) if parsed else []
                 if rows:
                     r = rows[0]
                     lines.append(CostLine(day, meal, v, r.average_cost * people, _per(r.average_cost, people, "person")))
@@ -58,7 +58,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
         v = u.get("accommodation")
         if is_set(v) and isinstance(v, str):
             parsed = name_city(v)
-            rows = sb.accommodations(*parsed) if parsed else []
+            rows = view.accommodations(*parsed) if parsed else []
             if rows:
                 a = rows[0]
                 rooms = math.ceil(people / max(1, a.maximum_occupancy))
@@ -75,13 +75,13 @@ def _transport_cost(ctx: Context, day: int, t: str, current_city, people: int) -
     mode = sandbox_mode(t)
     if mode == "Flight":
         number = flight_number(t)
-        flight = ctx.sb.flight_by_number(number) if number is not None else None
+        flight = ctx.view.flight_by_number(number) if number is not None else None
         if flight is None:
             return CostLine(day, "transportation", t, 0, "flight not found: counted as 0")
         return CostLine(day, "transportation", t, flight.price * people, _per(flight.price, people, "person"))
     if mode in ("Self-driving", "Taxi"):
         a, b = strip_state(leg[0]), strip_state(leg[1])
-        drive = ctx.sb.drive(a, b)
+        drive = ctx.view.drive(a, b)
         cost = drive.cost(mode) if drive is not None else None
         if cost is None:
             return CostLine(day, "transportation", t, None, f"no {mode.lower()} cost from {a} to {b}: unknown")
@@ -127,14 +127,14 @@ def valid_room_rule(ctx: Context) -> CheckResult:
 
 
 def _stays(ctx: Context):
-    """``(day index, text, first sandbox row)`` for each accommodation line the sandbox knows
+    """``(day index, text, first matching row)`` for each accommodation line the data view knows
     (the official room checks skip lines they cannot look up)."""
     for i in range(ctx.n):
         v = ctx.unit(i).get("accommodation")
         if is_set(v):
             v = text_of(v, f"day {i + 1} accommodation")
             parsed = name_city(v)
-            rows = ctx.sb.accommodations(*parsed) if parsed else []
+            rows = ctx.view.accommodations(*parsed) if parsed else []
             if rows:
                 yield i, v, rows[0]
 
@@ -158,7 +158,7 @@ def valid_cuisine(ctx: Context) -> CheckResult:
                 # The official loop `continue`s the day here: a meal in the origin city makes
                 # it skip the rest of that day's meals too.
                 break
-            rows = ctx.sb.restaurants(*parsed) if parsed else []
+            rows = ctx.view.restaurants(*parsed) if parsed else []
             if rows:
                 for c in wanted:
                     if c in rows[0].cuisines:

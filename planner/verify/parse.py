@@ -15,7 +15,7 @@ The official readings reproduced here (see docs/verifier.md for the full list):
 * ``attraction_items``: split on ``";"`` with the last piece dropped (so an attraction list
   that does not end with ``";"`` loses its last attraction).
 * ``mode_of``: ``"taxi"``, then ``"self-driving"``, then ``"flight"``, case-insensitively -
-  the order the commonsense transport check uses; the sandbox and the budget look for
+  the order the commonsense transport check uses; the within-sandbox check and the budget look for
   ``"flight number"`` first (:func:`sandbox_mode`).
 * ``flight_number``: the text after the first ``"Flight Number: "`` (exact case) up to the next
   comma.
@@ -97,7 +97,7 @@ def mode_of(text: str) -> str | None:
 
 
 def sandbox_mode(text: str) -> str | None:
-    """"Flight", "Self-driving", "Taxi" or None, by the sandbox and budget order."""
+    """"Flight", "Self-driving", "Taxi" or None, by the within-sandbox and budget order."""
     low = text.lower()
     if "flight number" in low:
         return "Flight"
@@ -122,7 +122,7 @@ def flight_number(text: str) -> str | None:
 
 def leg_cities(transport: str, current_city: object) -> tuple[str, str] | None:
     """The raw (origin, destination) of a transportation entry: from its own text, else from
-    the day's ``current_city`` (as the official sandbox and budget do)."""
+    the day's ``current_city`` (as the official within-sandbox check and budget do)."""
     leg = from_to(transport)
     if leg is None and isinstance(current_city, str):
         leg = from_to(current_city)

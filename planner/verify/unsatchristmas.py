@@ -43,7 +43,7 @@ from tripsmt.planner.verify.parse import (
     strip_state,
     text_of,
 )
-from tripsmt.planner.verify.sandbox import Flight
+from tripsmt.planner.verify.dataview import Flight
 from tripsmt.planner.verify.verdict import CheckResult, CostLine, fail, na, ok
 
 MEAL_PRICE = 30.0
@@ -83,7 +83,7 @@ def flight_row(ctx: Context, i: int, text: str) -> tuple[Flight | None, str]:
     if not leg.number or not leg.origin or not leg.destination:
         return None, f"day {i + 1} flight {text!r}: cannot read 'Flight Number: …, from A to B'"
     weekday = _weekday(ctx, i)
-    rows = [r for r in ctx.sb.flights(leg.number, leg.origin, leg.destination) if r.weekday == weekday]
+    rows = [r for r in ctx.view.flights(leg.number, leg.origin, leg.destination) if r.weekday == weekday]
     if not rows:
         day_name = calendar.day_name[weekday]
         return None, (
@@ -125,7 +125,7 @@ def reasonable_visiting_city(ctx: Context) -> CheckResult:
     dests = _dests(ctx)
     last = len(seq) - 1
     for k, (city, day) in enumerate(seq):
-        if city not in ctx.sb.cities:
+        if city not in ctx.view.cities:
             return fail(f"{city!r} (day {day}) is not a city of the database")
         if k not in (0, last) and city not in dests:
             return fail(f"{city} (day {day}) is not one of the destinations ({', '.join(dests)})")
@@ -202,7 +202,7 @@ def within_sandbox(ctx: Context) -> CheckResult:
                 parsed = name_city(v)
                 if parsed is None or not parsed[0]:
                     return fail(f"day {day} {key} {v!r}: cannot read 'Name, City'")
-                if parsed[1] not in ctx.sb.cities:
+                if parsed[1] not in ctx.view.cities:
                     return fail(f"day {day} {key} {v!r}: {parsed[1]!r} is not a city of the database")
         a = u.get("attraction")
         if is_set(a):
@@ -210,7 +210,7 @@ def within_sandbox(ctx: Context) -> CheckResult:
                 parsed = name_city(item)
                 if parsed is None:
                     return fail(f"day {day} attraction {item!r}: cannot read 'Name, City'")
-                if not ctx.sb.attractions_exact(*parsed):
+                if not ctx.view.attractions_exact(*parsed):
                     return fail(f"day {day} attraction {item!r}: no attraction of that name in {parsed[1]!r}")
     return ok()
 
@@ -230,8 +230,8 @@ CHECKS = {
 # ----------------------------------------------------------------------- hard
 def plan_costs(ctx: Context) -> list[CostLine]:
     people = int(ctx.spec.people_number)
-    meal = ctx.sb.meta_number("meal_price_per_person", MEAL_PRICE)
-    night = ctx.sb.meta_number("night_price_per_person", NIGHT_PRICE)
+    meal = ctx.view.meta_number("meal_price_per_person", MEAL_PRICE)
+    night = ctx.view.meta_number("night_price_per_person", NIGHT_PRICE)
     lines: list[CostLine] = []
     for i in range(ctx.n):
         u = ctx.days[i]
@@ -310,7 +310,7 @@ def valid_attraction_category(ctx: Context) -> CheckResult:
             for item in attraction_items(text_of(a, f"day {i + 1} attraction")):
                 parsed = name_city(item)
                 if parsed:
-                    for row in ctx.sb.attractions_exact(*parsed):
+                    for row in ctx.view.attractions_exact(*parsed):
                         seen.update(c.casefold() for c in row.categories)
     missing = [c for c in wanted if str(c).strip().casefold() not in seen]
     if missing:

@@ -11,7 +11,7 @@ import pytest
 
 from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.verify import Sandbox
+from tripsmt.planner.verify import DataView
 
 
 def tiny_spec(**changes) -> TripSpec:
@@ -77,8 +77,8 @@ def plan() -> list[dict]:
 
 
 @pytest.fixture(scope="session")
-def tiny_sb(tiny_db) -> Sandbox:
-    return Sandbox(tiny_db)
+def tiny_view(tiny_db) -> DataView:
+    return DataView(tiny_db)
 
 
 # ------------------------------------------------------------ UnsatChristmas
@@ -176,8 +176,8 @@ def tp_db(shared, tmp_path_factory) -> Path:
 
 
 @pytest.fixture(scope="session")
-def tp_sb(tp_db) -> Sandbox:
-    return Sandbox(tp_db)
+def tp_view(tp_db) -> DataView:
+    return DataView(tp_db)
 
 
 @pytest.fixture(scope="session")

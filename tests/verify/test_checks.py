@@ -15,8 +15,8 @@ def status(v, check):
     return {**v.commonsense, **v.hard}[check].status
 
 
-def test_valid_plan_passes_everything(tiny_sb, plan):
-    v = verify(tiny_spec(), plan, tiny_sb)
+def test_valid_plan_passes_everything(tiny_view, plan):
+    v = verify(tiny_spec(), plan, tiny_view)
     assert v.delivered and v.hard_evaluated
     assert {k: r.status for k, r in v.commonsense.items()} == {k: "pass" for k in COMMONSENSE}
     assert v.hard["valid_cost"].passed
@@ -34,51 +34,51 @@ def test_path_and_connection_work_too(tiny_db, plan):
 
 
 # ------------------------------------------------------------------ route
-def test_route_not_closed(tiny_sb, plan):
+def test_route_not_closed(tiny_view, plan):
     plan[2]["current_city"] = "from Beta to Gamma"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_reasonable_visiting_city") == "fail"
     assert "closed circle" in v.commonsense["is_reasonable_visiting_city"].reason
 
 
-def test_route_day1_not_from_org(tiny_sb, plan):
+def test_route_day1_not_from_org(tiny_view, plan):
     plan[0]["current_city"] = "from Gamma to Beta"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_reasonable_visiting_city") == "fail"
     assert "origin" in v.commonsense["is_reasonable_visiting_city"].reason
 
 
-def test_route_unknown_city(tiny_sb, plan):
+def test_route_unknown_city(tiny_view, plan):
     plan[1]["current_city"] = "Atlantis"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_reasonable_visiting_city") == "fail"
 
 
-def test_route_state_checked_only_after_3_days(tiny_sb):
+def test_route_state_checked_only_after_3_days(tiny_view):
     # 5 days Alpha -> Beta -> Gamma -> Alpha; dest must be the state (Eastland) for > 3 days
     spec = tiny_spec(days=5, visiting_city_number=2, dest="Eastland",
                      date=[f"2022-03-0{d}" for d in range(1, 6)])
     plan = _five_day_plan()
-    assert verify(spec, plan, tiny_sb).commonsense["is_reasonable_visiting_city"].passed
+    assert verify(spec, plan, tiny_view).commonsense["is_reasonable_visiting_city"].passed
     wrong = tiny_spec(days=5, visiting_city_number=2, dest="Westland",
                       date=[f"2022-03-0{d}" for d in range(1, 6)])
-    v = verify(wrong, plan, tiny_sb)
+    v = verify(wrong, plan, tiny_view)
     assert "not in Westland" in v.commonsense["is_reasonable_visiting_city"].reason
 
 
-def test_route_three_day_destination_not_checked_quirk(tiny_sb, plan):
+def test_route_three_day_destination_not_checked_quirk(tiny_view, plan):
     # the official route check does not look at dest for 3-day trips: Gamma instead of Beta passes
     spec = tiny_spec(dest="Gamma")
-    v = verify(spec, plan, tiny_sb)
+    v = verify(spec, plan, tiny_view)
     r = v.commonsense["is_reasonable_visiting_city"]
     assert r.passed and r.notes
 
 
-def test_route_revisit_fails(tiny_sb):
+def test_route_revisit_fails(tiny_view):
     spec = tiny_spec(days=5, visiting_city_number=2, dest="Eastland", date=[f"2022-03-0{d}" for d in range(1, 6)])
     plan = _five_day_plan()
     plan[3]["current_city"] = "from Gamma to Beta"  # back to Beta after leaving it
-    v = verify(spec, plan, tiny_sb)
+    v = verify(spec, plan, tiny_view)
     assert status(v, "is_reasonable_visiting_city") == "fail"
 
 
@@ -104,111 +104,111 @@ def _five_day_plan():
     ]
 
 
-def test_five_day_plan_fails_only_where_expected(tiny_sb):
+def test_five_day_plan_fails_only_where_expected(tiny_view):
     # Gamma -> Alpha takes more than a day: only "within sandbox" fails
     spec = tiny_spec(days=5, visiting_city_number=2, dest="Eastland", date=[f"2022-03-0{d}" for d in range(1, 6)])
-    v = verify(spec, _five_day_plan(), tiny_sb)
+    v = verify(spec, _five_day_plan(), tiny_view)
     failing = [k for k, r in v.commonsense.items() if r.status == "fail"]
     assert failing == ["is_valid_information_in_sandbox"]
     assert not v.hard_evaluated
 
 
 # ------------------------------------------------------------ restaurants
-def test_repeated_restaurant(tiny_sb, plan):
+def test_repeated_restaurant(tiny_view, plan):
     plan[1]["dinner"] = plan[0]["lunch"]
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     r = v.commonsense["is_valid_restaurants"]
     assert r.status == "fail"
     assert r.reason == "day 2 dinner 'Beta Diner 0, Beta' is repeated from day 1 lunch"
 
 
 # ------------------------------------------------------------ attractions
-def test_repeated_attraction(tiny_sb, plan):
+def test_repeated_attraction(tiny_view, plan):
     plan[2]["attraction"] = "Beta Museum 1, Beta;"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_attractions") == "fail"
     assert "Beta Museum 1, Beta" in v.commonsense["is_valid_attractions"].reason
 
 
-def test_last_attraction_without_semicolon_is_ignored_quirk(tiny_sb, plan):
+def test_last_attraction_without_semicolon_is_ignored_quirk(tiny_view, plan):
     # "A;B" is read as ["A"]: a repeat in the unterminated last piece is not seen
     plan[1]["attraction"] = "Beta Museum 1, Beta;Beta Museum 0, Beta"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     r = v.commonsense["is_valid_attractions"]
     assert r.passed and r.notes
 
 
 # -------------------------------------------------------- transportation
-def test_day1_without_transportation(tiny_sb, plan):
+def test_day1_without_transportation(tiny_view, plan):
     plan[0]["transportation"] = "-"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_transportation") == "fail"
 
 
-def test_self_driving_with_flight_conflicts(tiny_sb, plan):
+def test_self_driving_with_flight_conflicts(tiny_view, plan):
     plan[2]["transportation"] = "Self-driving, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 45"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_transportation") == "fail"
     assert v.commonsense["is_valid_information_in_sandbox"].passed
 
 
-def test_taxi_with_flight_is_fine(tiny_sb, plan):
+def test_taxi_with_flight_is_fine(tiny_view, plan):
     plan[2]["transportation"] = "Taxi, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 905"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert v.commonsense["is_valid_transportation"].passed
     assert v.passed
     assert v.total_cost == 430 - 80 + 905
 
 
-def test_keyword_order_taxi_first(tiny_sb, plan):
+def test_keyword_order_taxi_first(tiny_view, plan):
     # "taxi" wins over "flight" in the commonsense reading: a flight that mentions a taxi is a taxi
     plan[0]["transportation"] = FLIGHT_OUT + " (then taxi)"
     plan[2]["transportation"] = "Self-driving, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 45"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_transportation") == "fail"  # taxi + self-driving
 
 
 # ----------------------------------------------------------- current city
-def test_meal_in_other_city_on_travel_day(tiny_sb, plan):
+def test_meal_in_other_city_on_travel_day(tiny_view, plan):
     plan[0]["lunch"] = "Gamma Diner 0, Gamma"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     r = v.commonsense["is_valid_information_in_current_city"]
     assert r.status == "fail" and "Gamma Diner 0, Gamma" in r.reason
 
 
-def test_accommodation_must_be_in_city_reached(tiny_sb, plan):
+def test_accommodation_must_be_in_city_reached(tiny_view, plan):
     plan[0]["accommodation"] = "Alpha Inn, Alpha"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_information_in_current_city") == "fail"
 
 
-def test_transport_must_name_both_cities(tiny_sb, plan):
+def test_transport_must_name_both_cities(tiny_view, plan):
     plan[0]["transportation"] = "Flight Number: F001, Departure Time: 08:00, Arrival Time: 09:30"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_information_in_current_city") == "fail"
     # the sandbox falls back to current_city for the route, so the flight is found
     assert v.commonsense["is_valid_information_in_sandbox"].passed
 
 
-def test_non_travel_day_letter_quirk(tiny_sb, plan):
+def test_non_travel_day_letter_quirk(tiny_view, plan):
     # On a non-travel day the official test iterates over the letters of the city name: a meal
     # in Gamma "is in Beta" because it contains an "a". The plan passes, with a note.
     plan[1]["lunch"] = "Gamma Diner 0, Gamma"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     r = v.commonsense["is_valid_information_in_current_city"]
     assert r.passed
     assert any("Gamma" in n for n in r.notes)
     # ...but an entry sharing no letter with "Beta" fails
     plan[1]["lunch"] = "Xyz, Qqq"
-    assert status(verify(tiny_spec(), plan, tiny_sb), "is_valid_information_in_current_city") == "fail"
+    assert status(verify(tiny_spec(), plan, tiny_view), "is_valid_information_in_current_city") == "fail"
 
 
-def test_state_in_brackets_is_ignored(tiny_sb, plan):
+def test_state_in_brackets_is_ignored(tiny_view, plan):
     plan[0]["current_city"] = "from Alpha to Beta(Eastland)"
     plan[1]["current_city"] = "Beta(Eastland)"
     plan[2]["current_city"] = "from Beta(Eastland) to Alpha"
     plan[1]["lunch"] = "Beta Diner 3, Beta(Eastland)"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert v.passed, v.failed
 
 
@@ -226,42 +226,42 @@ def test_state_in_brackets_is_ignored(tiny_sb, plan):
         (1, "dinner", "no comma here"),
     ],
 )
-def test_not_in_sandbox(tiny_sb, plan, day, key, value):
+def test_not_in_sandbox(tiny_view, plan, day, key, value):
     plan[day][key] = value
     if key == "accommodation":
         plan[0][key] = value
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_information_in_sandbox") == "fail", v.commonsense
     assert not v.hard_evaluated
     assert v.hard["valid_cost"].status == "fail" and "not evaluated" in v.hard["valid_cost"].reason
     assert v.hard["valid_room_rule"].status == "n/a"
 
 
-def test_flight_date_is_not_checked_quirk(tiny_sb, plan):
+def test_flight_date_is_not_checked_quirk(tiny_view, plan):
     # F002 flies on 2022-03-01 from Alpha; used on day 3 (2022-03-03) on its own route it would pass.
     # Here: F001 (2022-03-01) taken on a plan dated a week later passes the official sandbox.
     spec = tiny_spec(date=["2022-03-08", "2022-03-09", "2022-03-10"])
-    v = verify(spec, plan, tiny_sb)
+    v = verify(spec, plan, tiny_view)
     r = v.commonsense["is_valid_information_in_sandbox"]
     assert r.passed and any("ignores dates" in n for n in r.notes)
 
 
-def test_substring_name_match(tiny_sb, plan):
+def test_substring_name_match(tiny_view, plan):
     # "Diner 3" is contained in "Beta Diner 3": it is in the sandbox
     plan[1]["lunch"] = "Diner 3, Beta"
-    assert verify(tiny_spec(), plan, tiny_sb).commonsense["is_valid_information_in_sandbox"].passed
+    assert verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_information_in_sandbox"].passed
 
 
-def test_multi_day_drive_not_in_sandbox(tiny_sb):
+def test_multi_day_drive_not_in_sandbox(tiny_view):
     spec = tiny_spec(days=5, visiting_city_number=2, dest="Eastland", date=[f"2022-03-0{d}" for d in range(1, 6)])
-    v = verify(spec, _five_day_plan(), tiny_sb)
+    v = verify(spec, _five_day_plan(), tiny_view)
     r = v.commonsense["is_valid_information_in_sandbox"]
     assert r.status == "fail" and "1 day 2 hours" in r.reason
 
 
-def test_drive_without_row_not_in_sandbox(tiny_sb, plan):
+def test_drive_without_row_not_in_sandbox(tiny_view, plan):
     plan[2]["transportation"] = "Taxi, from Beta to Delta, duration: 1 hour, distance: 50 km, cost: 50"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_information_in_sandbox") == "fail"
 
 
@@ -316,67 +316,67 @@ def test_dropna_view_of_travelplanner_databases(tmp_path, plan):
 
 
 # ---------------------------------------------------------- minimum nights
-def test_minimum_nights(tiny_sb, plan):
+def test_minimum_nights(tiny_view, plan):
     # Beta Room needs 2 nights; one night only
     plan[1]["accommodation"] = "Beta Loft, Beta"
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     r = v.commonsense["is_valid_accommodation"]
     assert r.status == "fail" and "minimum stay is 2" in r.reason
 
 
-def test_minimum_nights_skipped_when_name_is_ambiguous_quirk(tiny_sb, plan):
+def test_minimum_nights_skipped_when_name_is_ambiguous_quirk(tiny_view, plan):
     # "Beta" matches Beta Loft, Beta Room and Beta Bunk: the official check needs exactly one row
     plan[0]["accommodation"] = plan[1]["accommodation"] = "Beta, Beta"
     spec = tiny_spec(days=3)
-    v = verify(spec, plan, tiny_sb)
+    v = verify(spec, plan, tiny_view)
     assert v.commonsense["is_valid_accommodation"].passed
     plan[1]["accommodation"] = "Beta Loft, Beta"
     plan[0]["accommodation"] = "Beta, Beta"  # first matching row is Beta Loft (min 1)
-    assert verify(spec, plan, tiny_sb).commonsense["is_valid_accommodation"].passed
+    assert verify(spec, plan, tiny_view).commonsense["is_valid_accommodation"].passed
 
 
 # ----------------------------------------------------- complete information
-def test_missing_key(tiny_sb, plan):
+def test_missing_key(tiny_view, plan):
     del plan[1]["lunch"]
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_not_absent") == "fail"
     assert "lunch" in v.commonsense["is_not_absent"].reason
     assert not v.hard_evaluated
 
 
-def test_wrong_number_of_days(tiny_sb, plan):
-    v = verify(tiny_spec(), plan[:2], tiny_sb)
+def test_wrong_number_of_days(tiny_view, plan):
+    v = verify(tiny_spec(), plan[:2], tiny_view)
     assert status(v, "is_not_absent") == "fail"
 
 
-def test_extra_days_are_ignored(tiny_sb, plan):
+def test_extra_days_are_ignored(tiny_view, plan):
     extra = dict(plan[1], days=4)
-    v = verify(tiny_spec(), plan + [extra], tiny_sb)
+    v = verify(tiny_spec(), plan + [extra], tiny_view)
     assert v.passed
 
 
-def test_visiting_city_number(tiny_sb, plan):
-    v = verify(tiny_spec(visiting_city_number=2), plan, tiny_sb)
+def test_visiting_city_number(tiny_view, plan):
+    v = verify(tiny_spec(visiting_city_number=2), plan, tiny_view)
     assert status(v, "is_not_absent") == "fail"
     assert "asks for 2" in v.commonsense["is_not_absent"].reason
 
 
-def test_non_travel_day_needs_attraction_and_meals(tiny_sb, plan):
+def test_non_travel_day_needs_attraction_and_meals(tiny_view, plan):
     plan[1]["attraction"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_sb), "is_not_absent") == "fail"
+    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
     plan = _fresh(plan)
     plan[1]["breakfast"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_sb), "is_not_absent") == "fail"
+    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
 
 
-def test_travel_day_needs_transportation(tiny_sb, plan):
+def test_travel_day_needs_transportation(tiny_view, plan):
     plan[2]["transportation"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_sb), "is_not_absent") == "fail"
+    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
 
 
-def test_night_needs_accommodation(tiny_sb, plan):
+def test_night_needs_accommodation(tiny_view, plan):
     plan[1]["accommodation"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_sb), "is_not_absent") == "fail"
+    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
 
 
 def _fresh(_):
@@ -386,58 +386,58 @@ def _fresh(_):
 
 
 # ----------------------------------------------------------------- budget
-def test_budget_exact_and_one_below(tiny_sb, plan):
-    assert verify(tiny_spec(budget=430), plan, tiny_sb).hard["valid_cost"].passed
-    v = verify(tiny_spec(budget=429), plan, tiny_sb)
+def test_budget_exact_and_one_below(tiny_view, plan):
+    assert verify(tiny_spec(budget=430), plan, tiny_view).hard["valid_cost"].passed
+    v = verify(tiny_spec(budget=429), plan, tiny_view)
     r = v.hard["valid_cost"]
     assert r.status == "fail" and "430" in r.reason
     assert v.commonsense_passed and not v.passed
 
 
-def test_budget_scales_with_people(tiny_sb, plan):
+def test_budget_scales_with_people(tiny_view, plan):
     # 3 people: flights and meals x 3; Beta Room holds 1 -> 3 rooms per night
-    v = verify(tiny_spec(people_number=3), plan, tiny_sb)
+    v = verify(tiny_spec(people_number=3), plan, tiny_view)
     assert v.total_cost == 3 * 180 + 3 * 150 + 2 * 50 * 3
 
 
-def test_drive_cost_per_car(tiny_sb, plan):
+def test_drive_cost_per_car(tiny_view, plan):
     plan[2]["transportation"] = "Taxi, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 905"
     # 5 people: 2 taxis of 4
-    v = verify(tiny_spec(people_number=5), plan, tiny_sb)
+    v = verify(tiny_spec(people_number=5), plan, tiny_view)
     taxi = [c for c in v.costs if c.day == 3 and c.item == "transportation"][0]
     assert taxi.amount == 905 * 2
 
 
 # ------------------------------------------------------------- room rule
-def test_room_rule(tiny_sb, plan):
-    assert verify(tiny_spec(local_constraint={"house rule": "smoking"}), plan, tiny_sb).hard["valid_room_rule"].passed
-    v = verify(tiny_spec(local_constraint={"house rule": "parties"}), plan, tiny_sb)
+def test_room_rule(tiny_view, plan):
+    assert verify(tiny_spec(local_constraint={"house rule": "smoking"}), plan, tiny_view).hard["valid_room_rule"].passed
+    v = verify(tiny_spec(local_constraint={"house rule": "parties"}), plan, tiny_view)
     assert v.hard["valid_room_rule"].status == "fail"
     assert "No parties" in v.hard["valid_room_rule"].reason
 
 
 # ---------------------------------------------------------------- cuisine
-def test_cuisine(tiny_sb, plan):
+def test_cuisine(tiny_view, plan):
     # Beta Diner 1 (Chinese) is a day-1 dinner in Beta
-    assert verify(tiny_spec(local_constraint={"cuisine": ["Chinese"]}), plan, tiny_sb).hard["valid_cuisine"].passed
+    assert verify(tiny_spec(local_constraint={"cuisine": ["Chinese"]}), plan, tiny_view).hard["valid_cuisine"].passed
     plan[0]["dinner"] = "Beta Diner 0, Beta"
     plan[0]["lunch"] = "Beta Diner 2, Beta"
     plan[1]["breakfast"] = "Beta Diner 1, Beta"
-    v = verify(tiny_spec(local_constraint={"cuisine": ["Chinese", "Mexican"]}), plan, tiny_sb)
+    v = verify(tiny_spec(local_constraint={"cuisine": ["Chinese", "Mexican"]}), plan, tiny_view)
     assert v.hard["valid_cuisine"].passed  # Beta Diner 1 Chinese (day 2), Beta Diner 4 Mexican
 
 
-def test_cuisine_in_org_does_not_count(tiny_sb, plan):
+def test_cuisine_in_org_does_not_count(tiny_view, plan):
     # Alpha Diner 0 (American) is in the origin: it does not count
     plan[0]["lunch"] = "-"  # the only American meal in Beta
-    v = verify(tiny_spec(local_constraint={"cuisine": ["American"]}), plan, tiny_sb)
+    v = verify(tiny_spec(local_constraint={"cuisine": ["American"]}), plan, tiny_view)
     assert v.hard["valid_cuisine"].status == "fail"
     assert "American" in v.hard["valid_cuisine"].reason
     plan[2]["lunch"] = "Beta Diner 0, Beta"  # American, in Beta
-    assert verify(tiny_spec(local_constraint={"cuisine": ["American"]}), plan, tiny_sb).hard["valid_cuisine"].passed
+    assert verify(tiny_spec(local_constraint={"cuisine": ["American"]}), plan, tiny_view).hard["valid_cuisine"].passed
 
 
-def test_cuisine_org_meal_skips_rest_of_day_quirk(tiny_sb, plan):
+def test_cuisine_org_meal_skips_rest_of_day_quirk(tiny_view, plan):
     # The official loop `continue`s the day at a meal in org: the Chinese dinner after an
     # origin-city breakfast on the same day is not counted.
     plan[0]["dinner"] = "Beta Diner 3, Beta"  # remove the day-1 Chinese dinner
@@ -445,7 +445,7 @@ def test_cuisine_org_meal_skips_rest_of_day_quirk(tiny_sb, plan):
     plan[2]["lunch"] = "Beta Diner 1, Beta"  # Chinese, in Beta, after the org breakfast
     plan[2]["dinner"] = "-"
     plan[1]["lunch"] = "Beta Diner 5, Beta"
-    v = verify(tiny_spec(local_constraint={"cuisine": ["Chinese"]}), plan, tiny_sb)
+    v = verify(tiny_spec(local_constraint={"cuisine": ["Chinese"]}), plan, tiny_view)
     assert v.hard["valid_cuisine"].status == "fail"
 
 
@@ -453,27 +453,27 @@ def test_cuisine_org_meal_skips_rest_of_day_quirk(tiny_sb, plan):
 @pytest.mark.parametrize(
     "want,ok", [("private room", True), ("not shared room", True), ("entire room", False), ("shared room", False)]
 )
-def test_room_type(tiny_sb, plan, want, ok):
-    v = verify(tiny_spec(local_constraint={"room type": want}), plan, tiny_sb)
+def test_room_type(tiny_view, plan, want, ok):
+    v = verify(tiny_spec(local_constraint={"room type": want}), plan, tiny_view)
     assert v.hard["valid_room_type"].passed is ok
 
 
 # ---------------------------------------------------------- transportation
-def test_transportation_rule(tiny_sb, plan):
-    assert verify(tiny_spec(local_constraint={"transportation": "no self-driving"}), plan, tiny_sb).passed
-    v = verify(tiny_spec(local_constraint={"transportation": "no flight"}), plan, tiny_sb)
+def test_transportation_rule(tiny_view, plan):
+    assert verify(tiny_spec(local_constraint={"transportation": "no self-driving"}), plan, tiny_view).passed
+    v = verify(tiny_spec(local_constraint={"transportation": "no flight"}), plan, tiny_view)
     assert v.hard["valid_transportation"].status == "fail"
     plan[2]["transportation"] = "Taxi, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 905"
-    v = verify(tiny_spec(local_constraint={"transportation": "flight"}), plan, tiny_sb)
+    v = verify(tiny_spec(local_constraint={"transportation": "flight"}), plan, tiny_view)
     assert v.hard["valid_transportation"].status == "fail"
 
 
 # ------------------------------------------------------------------ rich
-def test_rich_rendering(tiny_sb, plan):
+def test_rich_rendering(tiny_view, plan):
     from rich.console import Console
 
     plan[1]["dinner"] = plan[0]["lunch"]
-    v = verify(tiny_spec(budget=400), plan, tiny_sb)
+    v = verify(tiny_spec(budget=400), plan, tiny_view)
     console = Console(record=True, width=160, force_terminal=True, color_system="standard")
     console.print(v)
     text = console.export_text(clear=False)

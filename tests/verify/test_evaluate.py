@@ -18,11 +18,11 @@ def specs():
     ]
 
 
-def test_metrics_counts(tiny_sb):
+def test_metrics_counts(tiny_view):
     broken = tiny_plan()
     broken[1]["lunch"] = "Nowhere, Beta"  # not in sandbox -> hard checks not evaluated
     plans = {1: tiny_plan(), 2: tiny_plan(), 3: tiny_plan(), 4: broken, 99: tiny_plan()}
-    m = evaluate(specs(), plans, tiny_sb, by=["level", "days"])
+    m = evaluate(specs(), plans, tiny_view, by=["level", "days"])
     d = m.to_dict()
     assert d["n"] == 4 and d["delivered"] == 4
     # commonsense: 8 x 4 = 32; plan 4 fails one check
@@ -40,8 +40,8 @@ def test_metrics_counts(tiny_sb):
     assert d["by"]["days"]["3"]["n"] == 4
 
 
-def test_undelivered_counts_in_denominators(tiny_sb):
-    m = evaluate(specs(), {1: tiny_plan()}, tiny_sb)
+def test_undelivered_counts_in_denominators(tiny_view):
+    m = evaluate(specs(), {1: tiny_plan()}, tiny_view)
     d = m.to_dict()
     assert d["delivered"] == 1 and d["delivery_rate"] == 0.25
     assert d["counts"]["commonsense_micro"] == {"passed": 8, "total": 32}
@@ -52,8 +52,8 @@ def test_undelivered_counts_in_denominators(tiny_sb):
                               "valid_room_type": False, "valid_transportation": None}
 
 
-def test_per_plan_shape(tiny_sb):
-    m = evaluate(specs()[:1], {1: tiny_plan()}, tiny_sb)
+def test_per_plan_shape(tiny_view):
+    m = evaluate(specs()[:1], {1: tiny_plan()}, tiny_view)
     (rec,) = m.per_plan()
     assert {"idx", "commonsense", "hard", "reasons"} <= set(rec)
     assert rec["idx"] == 1 and rec["passed"] is True and rec["reasons"] == {}
@@ -61,11 +61,11 @@ def test_per_plan_shape(tiny_sb):
     assert rec["hard"]["valid_cost"] is True and rec["hard"]["valid_cuisine"] is None
 
 
-def test_empty_query_set(tiny_sb):
-    d = evaluate([], {}, tiny_sb).to_dict()
+def test_empty_query_set(tiny_view):
+    d = evaluate([], {}, tiny_view).to_dict()
     assert d["n"] == 0 and d["final_pass_rate"] is None
 
 
-def test_unknown_breakdown(tiny_sb):
+def test_unknown_breakdown(tiny_view):
     with pytest.raises(ValueError):
-        evaluate(specs(), {}, tiny_sb, by=["colour"])
+        evaluate(specs(), {}, tiny_view, by=["colour"])

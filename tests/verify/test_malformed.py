@@ -47,8 +47,8 @@ def mutants():
 
 
 @pytest.mark.parametrize("plan", GARBAGE, ids=range(len(GARBAGE)))
-def test_garbage_never_raises(tiny_sb, plan):
-    v = verify(tiny_spec(), plan, tiny_sb)
+def test_garbage_never_raises(tiny_view, plan):
+    v = verify(tiny_spec(), plan, tiny_view)
     assert not v.passed
     assert set(v.commonsense) == set(COMMONSENSE)
     assert all(r.status in ("pass", "fail", "n/a") for r in {**v.commonsense, **v.hard}.values())
@@ -58,19 +58,19 @@ def test_garbage_never_raises(tiny_sb, plan):
     Console(file=open("/dev/null", "w"), width=100).print(v)
 
 
-def test_undelivered(tiny_sb):
+def test_undelivered(tiny_view):
     for plan in (None, []):
-        v = verify(tiny_spec(local_constraint={"room type": "private room"}), plan, tiny_sb)
+        v = verify(tiny_spec(local_constraint={"room type": "private room"}), plan, tiny_view)
         assert not v.delivered
         assert all(r.status == "fail" for r in v.commonsense.values())
         assert v.hard["valid_cost"].status == "fail" and v.hard["valid_room_type"].status == "fail"
         assert v.hard["valid_cuisine"].status == "n/a"
 
 
-def test_every_single_field_mutation_never_raises(tiny_sb):
+def test_every_single_field_mutation_never_raises(tiny_view):
     n = 0
     for plan in mutants():
-        v = verify(tiny_spec(), plan, tiny_sb)
+        v = verify(tiny_spec(), plan, tiny_view)
         v.to_dict()
         n += 1
     assert n > 200
@@ -88,24 +88,24 @@ def test_unsatchristmas_garbage_never_raises(uc_db):
                 verify(uc_spec(), plan, uc_db).to_dict()
 
 
-def test_evaluate_with_garbage(tiny_sb):
+def test_evaluate_with_garbage(tiny_view):
     specs = [tiny_spec(idx=i) for i in range(1, len(GARBAGE) + 2)]
     plans = {i + 1: p for i, p in enumerate(GARBAGE)}
     plans[len(GARBAGE) + 1] = tiny_plan()
-    m = evaluate(specs, plans, tiny_sb)
+    m = evaluate(specs, plans, tiny_view)
     d = m.to_dict()
     assert d["n"] == len(specs) and d["final_pass_rate"] == pytest.approx(1 / len(specs))
 
 
-def test_a_null_night_is_not_verified(tiny_sb):
+def test_a_null_night_is_not_verified(tiny_view):
     # the official check crashes on this; a night without lodging must not pass as verified
     plan = tiny_plan()
     plan[0]["accommodation"] = None
-    v = verify(tiny_spec(), plan, tiny_sb)
+    v = verify(tiny_spec(), plan, tiny_view)
     assert not v.passed
     result = v.commonsense["is_valid_accommodation"]
     assert result.status == "fail" and "day 1 accommodation is null" in result.reason
     # on the last day a null means "no lodging needed", like "-"
     plan = tiny_plan()
     plan[-1]["accommodation"] = None
-    assert verify(tiny_spec(), plan, tiny_sb).commonsense["is_valid_accommodation"].status == "pass"
+    assert verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_accommodation"].status == "pass"

@@ -112,7 +112,7 @@ def _visible(flags: str | None) -> bool:
     return not any(f.strip().startswith(INVISIBLE_FLAG_PREFIX) for f in (flags or "").split(","))
 
 
-class Sandbox:
+class DataView:
     """Cached read-only lookups on one database file (or an open connection)."""
 
     def __init__(self, db: str | Path | sqlite3.Connection):
@@ -254,6 +254,6 @@ class Sandbox:
             self.conn.close()
 
 
-def as_sandbox(db: Any) -> Sandbox:
-    """A :class:`Sandbox` from a path, a connection, or a Sandbox (returned as is)."""
-    return db if isinstance(db, Sandbox) else Sandbox(db)
+def as_dataview(db: Any) -> DataView:
+    """A :class:`DataView` from a path, a connection, or a DataView (returned as is)."""
+    return db if isinstance(db, DataView) else DataView(db)
