@@ -131,17 +131,26 @@ def sequence_problem(seq: list[tuple[str, int]]) -> str | None:
     return None
 
 
-def reasonable_visiting_city(ctx: Context) -> CheckResult:
+def closed_route(ctx: Context) -> tuple[list[tuple[str, int]], CheckResult | None]:
+    """The city sequence, and a failure when it does not leave from ``org``, is not a closed
+    circle or breaks :func:`sequence_problem` (the part of the route check every dataset shares)."""
     seq, problem = route_cities(ctx)
     if problem:
-        return problem
+        return seq, problem
     if not seq:
-        return fail("the plan has no day records")
+        return seq, fail("the plan has no day records")
     if seq[0][0] != seq[-1][0]:
-        return fail(f"the trip is not a closed circle: it starts in {seq[0][0]} and ends in {seq[-1][0]}")
+        return seq, fail(f"the trip is not a closed circle: it starts in {seq[0][0]} and ends in {seq[-1][0]}")
     bad = sequence_problem(seq)
     if bad:
-        return fail(f"the city sequence is invalid: {bad}")
+        return seq, fail(f"the city sequence is invalid: {bad}")
+    return seq, None
+
+
+def reasonable_visiting_city(ctx: Context) -> CheckResult:
+    seq, problem = closed_route(ctx)
+    if problem:
+        return problem
     last = len(seq) - 1
     dest = ctx.spec.dest
     # The official scorer checks the state for trips longer than 3 days, because in TravelPlanner
@@ -355,20 +364,15 @@ def _find(entry: str, lookup, what: str) -> str | None:
 
 
 def _hidden_accommodation(view: DataView, entry: str) -> str:
+    """Why a name the data has is not in the official view: the row's empty fields."""
     parsed = name_city(entry)
-    if parsed is None:
+    hidden = view.hidden_accommodations(*parsed) if parsed else []
+    if not hidden:
         return ""
-    name, city = parsed
-    row = view.conn.execute(
-        "SELECT flags FROM accommodations WHERE city = ? AND instr(name, ?) > 0 AND flags != '' LIMIT 1",
-        (city, name),
-    ).fetchone()
-    if row:
-        return (
-            f" (a row exists but is flagged {row[0]}: TravelPlanner's tools drop records with an empty "
-            "field, so its evaluator cannot see it)"
-        )
-    return ""
+    return (
+        f" (a row exists but its {' and '.join(hidden[0].empty)} field{' is' if len(hidden[0].empty) == 1 else 's are'} "
+        "empty: TravelPlanner's tools drop records with an empty field, so its evaluator cannot see it)"
+    )
 
 
 def _date(ctx: Context, i: int) -> str | None:

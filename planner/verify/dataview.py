@@ -3,33 +3,38 @@
 The official evaluator loads each CSV with pandas and ``.dropna()`` (every column, not only
 the ones it uses), then matches plan entries against the remaining rows in file order. This
 module reproduces that view with plain SQL on the database file; it shares no code with the
-solver's query layer (``tripsmt.planner.db.queries``, ``tripsmt.planner.tools``):
+solver's query layer (``tripsmt.planner.db.queries``, ``tripsmt.planner.tools``).
 
-* **Accommodations** with an empty field are invisible. In a tripsmt database those are either
-  in ``rejects`` (no name, price, minimum nights, ...) or kept with a ``flags`` entry starting
-  with ``missing_`` (``missing_house_rules``: 710 rows, ``missing_rating``: 18 rows); every
-  accommodation lookup here - within sandbox, minimum nights, budget, room rule, room type -
-  skips the flagged rows, as each of those official checks reads the same dropna'd table.
-* **Restaurants, attractions and flights** have no empty fields in TravelPlanner's data; rows
-  the importer rejected are absent here as they are from the official tables. In a
-  ``travelplanner`` database the rows the importer keeps with an empty optional field are left
-  out too, as ``dropna`` would: restaurants without cuisines or rating, attractions without
-  coordinates, address, phone or website, flights without duration or distance. (Other kinds
-  of database - the demo, fixtures - have no such official view and keep them.)
-* **Drives**: the official distance table is *not* dropna'd; a pair whose first row has no
-  duration / distance, or whose duration contains ``"day"``, has no cost and so "is not in the
-  sandbox". Rows without distance are in ``rejects`` in a tripsmt database (so the pair is not
-  found, with the same effect); multi-day drives are found and their duration tested for
-  ``"day"`` here (the ``multi_day_drive`` flag is not needed). The first row of a pair in file
-  order (lowest id) is the one used, as pandas' ``.values[0]`` does.
+**Independent in data too.** It reads only the values as imported from the source files
+(distances, duration texts, prices, the house-rules and cuisine texts, NULL ratings, …) and
+applies its own rules to them. It never reads what the importer derived from them, so a bug
+there cannot agree with itself: not the drive costs (``driving.self_driving_cost`` /
+``taxi_cost``), not ``duration_minutes``, not the row ``flags`` (``missing_house_rules``,
+``missing_rating``, ``multi_day_drive``), not the link tables (``accommodation_rules``,
+``restaurant_cuisines``, ``attraction_categories``), not the minute-of-day columns and not the
+weekday of a dated flight. tests/verify/test_data_independence.py plants a wrong value in each
+and shows the verdict follows the raw data.
+
+* **dropna** (databases of kind ``travelplanner`` only): a row with an empty value in any
+  column of its CSV (:data:`SOURCE_COLUMNS`) does not exist. Accommodations without house rules
+  (710 in TravelPlanner's CSV) or review rate (18) are kept by the importer and are invisible
+  here; restaurants without cuisines or rating, attractions without coordinates, address, phone
+  or website, flights without duration or distance likewise. Records the importer rejected (no
+  name, price, …) are absent anyway. Other kinds (the demo, fixtures) have no pandas view:
+  every row is visible.
+* **Drives**: the official distance table is *not* dropna'd; the first row of a pair in file
+  order (lowest id, as pandas' ``.values[0]``) is the one used. It has no cost - "not in the
+  sandbox" - when its duration text contains ``"day"``; otherwise self-driving costs
+  ``int(km × 0.05)`` per car and a taxi ``int(km)`` per taxi, from the distance as imported.
+  Rows without distance or duration are in ``rejects`` (the pair is not found: same effect).
 * **Name matching**: a row matches ``"Name, City"`` when its city equals ``City`` exactly and
   its name *contains* ``Name`` (case-sensitive substring; the empty name matches every row of
-  the city). Costs, room types and house rules are read from the first matching row (lowest
-  id = CSV order).
+  the city). Costs, room types and house rules are read from the first matching row.
 """
 
 from __future__ import annotations
 
+import datetime as _dt
 import sqlite3
 from dataclasses import dataclass
 from functools import lru_cache
@@ -38,8 +43,29 @@ from typing import Any
 
 from tripsmt.planner.db import schema
 
-#: flags whose rows the official evaluator cannot see (their CSV record has an empty field)
-INVISIBLE_FLAG_PREFIX = "missing_"
+#: TravelPlanner's drive prices per km and vehicle (tools/googleDistanceMatrix)
+SELF_DRIVING_PER_KM = 0.05
+TAXI_PER_KM = 1.0
+
+#: The columns each CSV of TravelPlanner has, as the database stores them: pandas' dropna
+#: removes a record with an empty value in any of them.
+SOURCE_COLUMNS = {
+    "accommodations": (
+        "source_id", "name", "room_type", "price", "minimum_nights", "rating", "house_rules",
+        "maximum_occupancy", "city",
+    ),
+    "restaurants": ("source_id", "name", "city", "cuisines", "average_cost", "rating"),
+    "attractions": ("name", "latitude", "longitude", "address", "phone", "website", "city"),
+    "flights": (
+        "flight_number", "price", "dep_time", "arr_time", "duration", "date", "origin", "destination",
+        "distance_km",
+    ),
+}
+
+#: column -> how a reason names it
+_COLUMN_WORDS = {"source_id": "index", "room_type": "room type", "minimum_nights": "minimum nights",
+                 "rating": "review rate", "house_rules": "house rules", "maximum_occupancy": "maximum occupancy",
+                 "average_cost": "average cost", "distance_km": "distance"}
 
 
 @dataclass(frozen=True)
@@ -56,7 +82,12 @@ class Attraction:
     id: int
     name: str
     city: str
-    categories: frozenset[str]
+    category: str | None  # as imported: "Park, Garden"
+
+    @property
+    def categories(self) -> frozenset[str]:
+        """The comma-separated categories of the raw text."""
+        return frozenset(c.strip() for c in (self.category or "").split(",") if c.strip())
 
 
 @dataclass(frozen=True)
@@ -69,6 +100,8 @@ class Accommodation:
     minimum_nights: int
     maximum_occupancy: int
     house_rules: str
+    #: the source columns that are empty (a row with any is invisible to the official tools)
+    empty: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -78,12 +111,22 @@ class Flight:
     origin: str
     destination: str
     date: str | None
-    weekday: int | None
+    weekday: int | None  # as imported for a weekly schedule; derived for a dated flight
     dep_time: str
     arr_time: str
     price: float
     airline: str | None
     nonstop: int | None
+
+    @property
+    def day_of_week(self) -> int | None:
+        """0 = Monday: from the date when the flight has one, else the weekly schedule's day."""
+        if self.date:
+            try:
+                return _dt.date.fromisoformat(self.date).weekday()
+            except ValueError:
+                return None
+        return self.weekday
 
 
 @dataclass(frozen=True)
@@ -93,8 +136,6 @@ class Drive:
     destination: str
     duration: str
     distance_km: float
-    self_driving_cost: int
-    taxi_cost: int
 
     @property
     def drivable(self) -> bool:
@@ -102,14 +143,12 @@ class Drive:
         return "day" not in self.duration
 
     def cost(self, mode: str) -> int | None:
-        """The per-vehicle cost the official evaluator computes, None when it has none."""
+        """The per-vehicle cost the official evaluator computes from the distance, None when it
+        has none."""
         if not self.drivable:
             return None
-        return self.self_driving_cost if mode == "Self-driving" else self.taxi_cost
-
-
-def _visible(flags: str | None) -> bool:
-    return not any(f.strip().startswith(INVISIBLE_FLAG_PREFIX) for f in (flags or "").split(","))
+        rate = SELF_DRIVING_PER_KM if mode == "Self-driving" else TAXI_PER_KM
+        return int(float(self.distance_km) * rate)
 
 
 class DataView:
@@ -128,7 +167,7 @@ class DataView:
             str(k): (None if v is None else str(v)) for k, v in self.conn.execute("SELECT key, value FROM meta")
         }
         self.kind = self.meta.get("kind", "")
-        #: apply pandas' dropna to the optional columns (TravelPlanner data only)
+        #: apply pandas' dropna (TravelPlanner data only)
         self.dropna = self.kind == "travelplanner"
         self.cities: dict[str, str] = {
             name: state for name, state in self.conn.execute("SELECT name, state FROM cities")
@@ -152,6 +191,12 @@ class DataView:
         except ValueError:
             return default
 
+    def _complete(self, table: str) -> str:
+        """The SQL condition for "no empty source column" (empty when not dropna'ing)."""
+        if not self.dropna:
+            return ""
+        return "".join(f"AND {c} IS NOT NULL AND {c} != '' " for c in SOURCE_COLUMNS[table])
+
     # --------------------------------------------------------------- entities
     def restaurants(self, name: str, city: str) -> list[Restaurant]:
         """Rows of ``city`` whose name contains ``name``, in file order."""
@@ -162,7 +207,11 @@ class DataView:
 
     def accommodations(self, name: str, city: str) -> list[Accommodation]:
         """Visible (official) accommodations of ``city`` whose name contains ``name``."""
-        return [a for a in self._accommodations(city) if name in a.name]
+        return [a for a in self._accommodations(city) if name in a.name and not a.empty]
+
+    def hidden_accommodations(self, name: str, city: str) -> list[Accommodation]:
+        """Accommodations of ``city`` matching ``name`` that dropna removes (an empty field)."""
+        return [a for a in self._accommodations(city) if name in a.name and a.empty]
 
     def attractions_exact(self, name: str, city: str) -> list[Attraction]:
         return [a for a in self._attractions(city) if a.name == name]
@@ -170,38 +219,31 @@ class DataView:
     def _restaurants_in(self, city: str) -> tuple[Restaurant, ...]:
         rows = self.conn.execute(
             "SELECT id, name, city, cuisines, average_cost FROM restaurants WHERE city = ? "
-            + ("AND cuisines != '' AND rating IS NOT NULL " if self.dropna else "")
-            + "ORDER BY id",
+            + self._complete("restaurants") + "ORDER BY id",
             (city,),
         )
         return tuple(Restaurant(*r) for r in rows)
 
     def _attractions_in(self, city: str) -> tuple[Attraction, ...]:
-        complete = (
-            "AND latitude IS NOT NULL AND longitude IS NOT NULL AND coalesce(address, '') != '' "
-            "AND coalesce(phone, '') != '' AND coalesce(website, '') != '' "
-        )
         rows = self.conn.execute(
-            "SELECT id, name, city FROM attractions WHERE city = ? " + (complete if self.dropna else "") + "ORDER BY id",
+            "SELECT id, name, city, category FROM attractions WHERE city = ? "
+            + self._complete("attractions") + "ORDER BY id",
             (city,),
-        ).fetchall()
-        cats: dict[int, set[str]] = {}
-        if rows:
-            for aid, cat in self.conn.execute(
-                "SELECT ac.attraction_id, ac.category FROM attraction_categories ac "
-                "JOIN attractions a ON a.id = ac.attraction_id WHERE a.city = ?",
-                (city,),
-            ):
-                cats.setdefault(aid, set()).add(cat)
-        return tuple(Attraction(i, n, c, frozenset(cats.get(i, ()))) for i, n, c in rows)
+        )
+        return tuple(Attraction(*r) for r in rows)
 
     def _accommodations_in(self, city: str) -> tuple[Accommodation, ...]:
+        columns = SOURCE_COLUMNS["accommodations"]
         rows = self.conn.execute(
-            "SELECT id, name, city, room_type, price, minimum_nights, maximum_occupancy, house_rules, flags "
-            "FROM accommodations WHERE city = ? ORDER BY id",
+            "SELECT id, name, city, room_type, price, minimum_nights, maximum_occupancy, house_rules, "
+            + ", ".join(columns) + " FROM accommodations WHERE city = ? ORDER BY id",
             (city,),
         )
-        return tuple(Accommodation(*r[:8]) for r in rows if _visible(r[8]))
+        out = []
+        for r in rows:
+            empty = tuple(_COLUMN_WORDS.get(c, c) for c, v in zip(columns, r[8:]) if v is None or v == "")
+            out.append(Accommodation(*r[:8], empty=empty if self.dropna else ()))
+        return tuple(out)
 
     # --------------------------------------------------------------- travel
     def drive(self, origin: str, destination: str) -> Drive | None:
@@ -210,8 +252,8 @@ class DataView:
 
     def _first_drive(self, origin: str, destination: str) -> Drive | None:
         row = self.conn.execute(
-            "SELECT id, origin, destination, duration, distance_km, self_driving_cost, taxi_cost "
-            "FROM driving WHERE origin = ? AND destination = ? ORDER BY id LIMIT 1",
+            "SELECT id, origin, destination, duration, distance_km FROM driving "
+            "WHERE origin = ? AND destination = ? ORDER BY id LIMIT 1",
             (origin, destination),
         ).fetchone()
         return Drive(*row) if row else None
@@ -228,22 +270,17 @@ class DataView:
         "id, flight_number, origin, destination, date, weekday, dep_time, arr_time, price, airline, nonstop"
     )
 
-    @property
-    def _flight_complete(self) -> str:
-        return "AND duration IS NOT NULL AND distance_km IS NOT NULL " if self.dropna else ""
-
     def _flights_on_route(self, number: str, origin: str, destination: str) -> tuple[Flight, ...]:
         rows = self.conn.execute(
             f"SELECT {self._FLIGHT_COLS} FROM flights WHERE flight_number = ? AND origin = ? AND destination = ? "
-            + self._flight_complete
-            + "ORDER BY id",
+            + self._complete("flights") + "ORDER BY id",
             (number, origin, destination),
         )
         return tuple(Flight(*r) for r in rows)
 
     def _first_flight(self, number: str) -> Flight | None:
         row = self.conn.execute(
-            f"SELECT {self._FLIGHT_COLS} FROM flights WHERE flight_number = ? " + self._flight_complete
+            f"SELECT {self._FLIGHT_COLS} FROM flights WHERE flight_number = ? " + self._complete("flights")
             + "ORDER BY id LIMIT 1",
             (number,),
         ).fetchone()

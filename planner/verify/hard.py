@@ -11,7 +11,7 @@ import math
 
 from tripsmt.planner.verify.commonsense import MEALS, Context
 from tripsmt.planner.verify.parse import is_set, leg_cities, name_city, sandbox_mode, flight_number, strip_state, text_of
-from tripsmt.planner.verify.verdict import CheckResult, CostLine, fail, na, ok
+from tripsmt.planner.verify.verdict import CheckResult, CostLine, amount, fail, na, ok
 
 #: house rule constraint -> the text of ``house_rules`` that breaks it
 RULE_TEXT = {
@@ -52,7 +52,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
                 rows = view.restaurants(*parsed) if parsed else []
                 if rows:
                     r = rows[0]
-                    lines.append(CostLine(day, meal, v, r.average_cost * people, _per(r.average_cost, people, "person")))
+                    lines.append(CostLine(day, meal, v, r.average_cost * people, per_unit(r.average_cost, people, "person")))
                 else:
                     lines.append(CostLine(day, meal, v, 0, "not found: counted as 0"))
         v = u.get("accommodation")
@@ -62,7 +62,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
             if rows:
                 a = rows[0]
                 rooms = math.ceil(people / max(1, a.maximum_occupancy))
-                lines.append(CostLine(day, "accommodation", v, a.price * rooms, _per(a.price, rooms, "room")))
+                lines.append(CostLine(day, "accommodation", v, a.price * rooms, per_unit(a.price, rooms, "room")))
             else:
                 lines.append(CostLine(day, "accommodation", v, 0, "not found: counted as 0"))
     return lines
@@ -78,7 +78,7 @@ def _transport_cost(ctx: Context, day: int, t: str, current_city, people: int) -
         flight = ctx.view.flight_by_number(number) if number is not None else None
         if flight is None:
             return CostLine(day, "transportation", t, 0, "flight not found: counted as 0")
-        return CostLine(day, "transportation", t, flight.price * people, _per(flight.price, people, "person"))
+        return CostLine(day, "transportation", t, flight.price * people, per_unit(flight.price, people, "person"))
     if mode in ("Self-driving", "Taxi"):
         a, b = strip_state(leg[0]), strip_state(leg[1])
         drive = ctx.view.drive(a, b)
@@ -87,19 +87,15 @@ def _transport_cost(ctx: Context, day: int, t: str, current_city, people: int) -
             return CostLine(day, "transportation", t, None, f"no {mode.lower()} cost from {a} to {b}: unknown")
         per_car = 5 if mode == "Self-driving" else 4
         cars = math.ceil(people / per_car)
-        return CostLine(day, "transportation", t, cost * cars, _per(cost, cars, "car" if per_car == 5 else "taxi"))
+        return CostLine(day, "transportation", t, cost * cars, per_unit(cost, cars, "car" if per_car == 5 else "taxi"))
     return CostLine(day, "transportation", t, 0, "not a flight, self-driving or taxi: not priced")
 
 
-def _per(unit_price: float, n: int, what: str) -> str:
+def per_unit(unit_price: float, n: int, unit: str) -> str:
+    """How a cost line was counted: ``"50 × 3 rooms"``, ``"30 × 2 people"``; ``""`` for one."""
     if n == 1:
         return ""
-    return f"{_num(unit_price)} × {n} {what}s"
-
-
-def _num(x: float) -> str:
-    x = float(x)
-    return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
+    return f"{amount(unit_price)} × {n} {'people' if unit == 'person' else unit + 's'}"
 
 
 # --------------------------------------------------------------------- checks
@@ -112,7 +108,7 @@ def valid_cost(ctx: Context, costs: list[CostLine]) -> CheckResult:
     budget = float(ctx.spec.budget)
     if total <= budget:
         return ok()
-    return fail(f"the plan costs {_num(total)}, over the budget of {_num(budget)} by {_num(total - budget)}")
+    return fail(f"the plan costs {amount(total)}, over the budget of {amount(budget)} by {amount(total - budget)}")
 
 
 def valid_room_rule(ctx: Context) -> CheckResult:

@@ -31,7 +31,7 @@ import datetime as _dt
 
 from tripsmt.planner.verify import commonsense as cs
 from tripsmt.planner.verify.commonsense import MEALS, Context
-from tripsmt.planner.verify.hard import valid_transportation
+from tripsmt.planner.verify.hard import per_unit, valid_transportation
 from tripsmt.planner.verify.parse import (
     Unreadable,
     attraction_items,
@@ -83,7 +83,7 @@ def flight_row(ctx: Context, i: int, text: str) -> tuple[Flight | None, str]:
     if not leg.number or not leg.origin or not leg.destination:
         return None, f"day {i + 1} flight {text!r}: cannot read 'Flight Number: …, from A to B'"
     weekday = _weekday(ctx, i)
-    rows = [r for r in ctx.view.flights(leg.number, leg.origin, leg.destination) if r.weekday == weekday]
+    rows = [r for r in ctx.view.flights(leg.number, leg.origin, leg.destination) if r.day_of_week == weekday]
     if not rows:
         day_name = calendar.day_name[weekday]
         return None, (
@@ -112,16 +112,9 @@ def _flights(ctx: Context) -> list[tuple[int, str]]:
 
 # ---------------------------------------------------------------- commonsense
 def reasonable_visiting_city(ctx: Context) -> CheckResult:
-    seq, problem = cs.route_cities(ctx)
+    seq, problem = cs.closed_route(ctx)
     if problem:
         return problem
-    if not seq:
-        return fail("the plan has no day records")
-    if seq[0][0] != seq[-1][0]:
-        return fail(f"the trip is not a closed circle: it starts in {seq[0][0]} and ends in {seq[-1][0]}")
-    bad = cs.sequence_problem(seq)
-    if bad:
-        return fail(f"the city sequence is invalid: {bad}")
     dests = _dests(ctx)
     last = len(seq) - 1
     for k, (city, day) in enumerate(seq):
@@ -247,20 +240,15 @@ def plan_costs(ctx: Context) -> list[CostLine]:
             if row is None:
                 lines.append(CostLine(day, "transportation", t, None, why))
             else:
-                lines.append(CostLine(day, "transportation", t, row.price * people, _each(row.price, people)))
+                lines.append(CostLine(day, "transportation", t, row.price * people, per_unit(row.price, people, 'person')))
         for key in MEALS:
             v = u.get(key)
             if is_set(v):
-                lines.append(CostLine(day, key, str(v), meal * people, _each(meal, people)))
+                lines.append(CostLine(day, key, str(v), meal * people, per_unit(meal, people, 'person')))
         v = u.get("accommodation")
         if is_set(v):
-            lines.append(CostLine(day, "accommodation", str(v), night * people, _each(night, people)))
+            lines.append(CostLine(day, "accommodation", str(v), night * people, per_unit(night, people, 'person')))
     return lines
-
-
-def _each(price: float, people: int) -> str:
-    p = f"{price:,.0f}" if float(price).is_integer() else f"{price:,.2f}"
-    return f"{p} × {people} people" if people != 1 else ""
 
 
 def _flight_rows(ctx: Context) -> list[tuple[int, Flight]]:

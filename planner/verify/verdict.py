@@ -259,6 +259,11 @@ class Verdict:
         return table
 
 
-def _money(x: float) -> str:
+def amount(x: float) -> str:
+    """``1234.0`` -> ``"1,234"``, ``12.5`` -> ``"12.50"``."""
     x = float(x)
-    return f"${x:,.0f}" if x.is_integer() else f"${x:,.2f}"
+    return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
+
+
+def _money(x: float) -> str:
+    return "$" + amount(x)

@@ -265,54 +265,66 @@ def test_drive_without_row_not_in_sandbox(tiny_view, plan):
     assert status(v, "is_valid_information_in_sandbox") == "fail"
 
 
-def test_flagged_accommodation_is_invisible(tmp_path, plan):
-    """A row kept with a missing_* flag (empty house rules / rating in the CSV) does not exist
-    for the official evaluator: not in the sandbox, and not priced."""
-    from tripsmt.planner.db.writer import Writer
+def _as_travelplanner(path, sql: str = "", *args) -> None:
+    """Mark a tiny database as TravelPlanner's (pandas' dropna view applies), every source column
+    filled (an index, an address, ...); then run ``sql`` on it."""
+    import sqlite3
 
-    path = tmp_path / "flagged.sqlite"
-    with Writer(path, kind="fixture", source="test") as w:
-        w.states(["Westland", "Eastland"])
-        w.cities([{"name": "Alpha", "state": "Westland"}, {"name": "Beta", "state": "Eastland"}])
-        w.flights([
-            {"flight_number": "F001", "origin": "Alpha", "destination": "Beta", "date": "2022-03-01",
-             "dep_time": "08:00", "arr_time": "09:30", "price": 100},
-            {"flight_number": "F003", "origin": "Beta", "destination": "Alpha", "date": "2022-03-03",
-             "dep_time": "12:00", "arr_time": "13:30", "price": 80},
-        ])
-        w.restaurants([{"name": f"Beta Diner {i}", "city": "Beta", "cuisines": "American", "average_cost": 10,
-                        "rating": 4} for i in range(6)] +
-                      [{"name": "Alpha Diner 0", "city": "Alpha", "cuisines": "American", "average_cost": 10,
-                        "rating": 4}])
-        w.attractions([{"name": f"Beta Museum {i}", "city": "Beta"} for i in range(4)])
-        w.accommodations([
-            {"name": "Beta Room", "city": "Beta", "room_type": "Private room", "price": 50, "minimum_nights": 1,
-             "maximum_occupancy": 2, "rating": None, "house_rules": "No parties", "flags": "missing_rating"},
-        ])
-        w.finish()
+    conn = sqlite3.connect(path)
+    conn.execute("UPDATE meta SET value = 'travelplanner' WHERE key = 'kind'")
+    conn.execute("UPDATE accommodations SET source_id = id, house_rules = coalesce(nullif(house_rules, ''), 'No pets')")
+    conn.execute("UPDATE restaurants SET source_id = id")
+    conn.execute("UPDATE attractions SET address = 'a', phone = 'p', website = 'w'")
+    if sql:
+        conn.execute(sql, args)
+    conn.commit()
+    conn.close()
+
+
+@pytest.mark.parametrize("field,sql", [
+    ("review rate", "UPDATE accommodations SET rating = NULL WHERE name = 'Beta Room'"),
+    ("house rules", "UPDATE accommodations SET house_rules = '' WHERE name = 'Beta Room'"),
+])
+def test_accommodation_with_an_empty_field_is_invisible(tmp_path, plan, field, sql):
+    """A TravelPlanner row with an empty field (kept by the importer) does not exist for the
+    official evaluator: not in the sandbox, and not priced. The reason names the empty field."""
+    from tests.conftest import build_tiny_db
+
+    path = build_tiny_db(tmp_path / "tp.sqlite")
+    _as_travelplanner(path)
+    assert verify(tiny_spec(), plan, path).passed  # every field filled: visible
+    _as_travelplanner(path, sql)
     v = verify(tiny_spec(), plan, path)
     r = v.commonsense["is_valid_information_in_sandbox"]
-    assert r.status == "fail" and "missing_rating" in r.reason
+    assert r.status == "fail" and f"its {field} field is empty" in r.reason
     assert [c.detail for c in v.costs if c.item == "accommodation"] == ["not found: counted as 0"] * 2
 
 
-def test_dropna_view_of_travelplanner_databases(tmp_path, plan):
+def test_empty_house_rules_are_visible_outside_travelplanner_data(tiny_view, plan):
+    # the demo and fixtures have no pandas view: "" means "no house rules", and the row exists
+    plan[0]["accommodation"] = plan[1]["accommodation"] = "Beta Bunk, Beta"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_information_in_sandbox"]
+    assert r.passed, r.reason
+
+
+@pytest.mark.parametrize("kind,visible", [("travelplanner", False), ("fixture", True)])
+def test_dropna_view_of_travelplanner_databases(tmp_path, plan, kind, visible):
     """In a travelplanner database an attraction without a website (kept by the importer)
     does not exist for pandas' dropna'd table; in other kinds of database it does."""
     import sqlite3
 
     from tests.conftest import build_tiny_db
 
-    for kind, visible in (("travelplanner", False), ("fixture", True)):
-        path = build_tiny_db(tmp_path / f"{kind}.sqlite")
-        conn = sqlite3.connect(path)
-        conn.execute("UPDATE meta SET value = ? WHERE key = 'kind'", (kind,))
-        conn.execute("UPDATE attractions SET address = 'a', phone = 'p', website = 'w'")
-        conn.execute("UPDATE attractions SET website = NULL WHERE name = 'Beta Museum 2'")
-        conn.commit()
-        conn.close()
-        v = verify(tiny_spec(), plan, path)
-        assert v.commonsense["is_valid_information_in_sandbox"].passed is visible, kind
+    path = build_tiny_db(tmp_path / f"{kind}.sqlite")
+    _as_travelplanner(path, "UPDATE attractions SET website = NULL WHERE name = 'Beta Museum 2'")
+    conn = sqlite3.connect(path)
+    conn.execute("UPDATE meta SET value = ? WHERE key = 'kind'", (kind,))
+    conn.commit()
+    conn.close()
+    r = verify(tiny_spec(), plan, path).commonsense["is_valid_information_in_sandbox"]
+    assert r.passed is visible, r.reason
+    if not visible:
+        assert "Beta Museum 2" in r.reason
 
 
 # ---------------------------------------------------------- minimum nights

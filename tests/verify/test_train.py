@@ -98,7 +98,7 @@ def test_mutation_minimum_nights(twin, tp_view):
     spec, plan = twin(1)
     # an accommodation of Rockford whose name matches one row only, needing 3+ nights
     rows = tp_view.conn.execute(
-        "SELECT name FROM accommodations WHERE city = 'Rockford' AND minimum_nights >= 3 AND flags = '' "
+        "SELECT name FROM accommodations WHERE city = 'Rockford' AND minimum_nights >= 3 AND house_rules != '' AND rating IS NOT NULL "
         "ORDER BY id"
     ).fetchall()
     name = next(n for (n,) in rows if len(tp_view.accommodations(n, "Rockford")) == 1)
@@ -130,15 +130,15 @@ def test_mutation_sandbox_flight(twin, tp_view):
 
 def test_mutation_sandbox_flagged_accommodation(twin, tp_view):
     """An accommodation with empty house rules in the CSV is invisible to the official
-    evaluator: a plan using it fails "within sandbox"."""
+    evaluator: a plan using it fails "within sandbox", and the reason names the empty field."""
     spec, plan = twin(1)
     (name,) = tp_view.conn.execute(
-        "SELECT name FROM accommodations WHERE city = 'Rockford' AND flags LIKE '%missing_house_rules%' "
+        "SELECT name FROM accommodations WHERE city = 'Rockford' AND house_rules = '' AND rating IS NOT NULL "
         "AND minimum_nights <= 2 ORDER BY id"
     ).fetchone()
     plan[0]["accommodation"] = plan[1]["accommodation"] = f"{name}, Rockford"
     r = _only_failure(verify(spec, plan, tp_view), "is_valid_information_in_sandbox")
-    assert "missing_house_rules" in r.reason
+    assert "its house rules field is empty" in r.reason
 
 
 def test_mutation_complete_information(twin, tp_view):
@@ -164,7 +164,7 @@ def test_mutation_room_rule(twin, tp_view):
     city = plan[0]["accommodation"].rsplit(",", 1)[1].strip()
     nights = sum(1 for d in plan if d["accommodation"] == plan[0]["accommodation"])
     rows = tp_view.conn.execute(
-        "SELECT name FROM accommodations WHERE city = ? AND house_rules LIKE '%No parties%' AND flags = '' "
+        "SELECT name FROM accommodations WHERE city = ? AND house_rules LIKE '%No parties%' AND rating IS NOT NULL "
         "AND minimum_nights <= ? ORDER BY id",
         (city, nights),
     ).fetchall()
@@ -223,7 +223,7 @@ def _csv(shared, rel):
 def test_visible_accommodations_are_the_dropna_rows(shared, tp_view):
     rows = _csv(shared, "accommodations/clean_accommodations_2022.csv")
     complete = [r for r in rows if all((v or "").strip() for v in r.values())]
-    visible = sum(len(tp_view._accommodations(c)) for c in {r["city"] for r in rows})
+    visible = sum(len(tp_view.accommodations("", c)) for c in {r["city"] for r in rows})
     assert visible == len(complete)
 
 
@@ -239,8 +239,11 @@ def test_drive_uses_first_row_of_a_pair(shared, tp_view):
             assert drive is None
             continue
         km = float(r["distance"].replace("km", "").replace(",", ""))
-        assert drive is not None and drive.self_driving_cost == int(km * 0.05) and drive.taxi_cost == int(km)
-        assert drive.drivable == ("day" not in r["duration"])
+        assert drive is not None and drive.drivable == ("day" not in r["duration"])
+        if drive.drivable:  # the costs from the CSV's own distance text
+            assert (drive.cost("Self-driving"), drive.cost("Taxi")) == (int(km * 0.05), int(km))
+        else:
+            assert drive.cost("Self-driving") is None and drive.cost("Taxi") is None
         checked += 1
     assert checked > 14000 and len(first) < len(rows)  # there are duplicate pairs
 
