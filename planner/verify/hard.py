@@ -111,14 +111,26 @@ def valid_cost(ctx: Context, costs: list[CostLine]) -> CheckResult:
     return fail(f"the plan costs {amount(total)}, over the budget of {amount(budget)} by {amount(total - budget)}")
 
 
-def valid_room_rule(ctx: Context) -> CheckResult:
-    rule = ctx.spec.local_constraint.house_rule
+def house_rules(lc) -> list[str]:
+    """The house rules a query's local constraint asks for: TravelPlanner writes one rule as a
+    string, a tripsmt spec may give a list of them; None (or an empty list) is no rule."""
+    rule = getattr(lc, "house_rule", None)
     if rule is None:
+        return []
+    return [rule] if isinstance(rule, str) else list(rule)
+
+
+def valid_room_rule(ctx: Context) -> CheckResult:
+    rules = house_rules(ctx.spec.local_constraint)
+    if not rules:
         return na("no house rule in the query")
-    banned = RULE_TEXT.get(rule)
+    unknown = [r for r in rules if r not in RULE_TEXT]
+    if unknown:
+        return fail(f"unknown house rule {unknown[0]!r}: cannot be checked (known: {', '.join(RULE_TEXT)})")
     for i, v, row in _stays(ctx):
-        if banned and banned in row.house_rules:
-            return fail(f"day {i + 1} accommodation {v!r} says {banned!r}; the query needs {rule} allowed")
+        for rule in rules:
+            if RULE_TEXT[rule] in row.house_rules:
+                return fail(f"day {i + 1} accommodation {v!r} says {RULE_TEXT[rule]!r}; the query needs {rule} allowed")
     return ok()
 
 
@@ -217,7 +229,7 @@ def applicable_hard(spec) -> list[str]:
     lc = spec.local_constraint
     names = ["valid_cost"]
     for name, value in (
-        ("valid_room_rule", lc.house_rule),
+        ("valid_room_rule", lc.house_rule if house_rules(lc) else None),
         ("valid_cuisine", lc.cuisine),
         ("valid_room_type", lc.room_type),
         ("valid_transportation", lc.transportation),

@@ -428,6 +428,39 @@ def test_room_rule(tiny_view, plan):
     assert "No parties" in v.hard["valid_room_rule"].reason
 
 
+@pytest.mark.parametrize("rules,failing", [
+    (["smoking"], None),
+    (["smoking", "visitors"], None),
+    (["smoking", "pets"], "No pets"),  # Beta Room: "No parties & No pets"
+    (["pets", "smoking"], "No pets"),
+    (["parties", "pets"], "No parties"),
+])
+def test_several_house_rules_are_each_checked(tiny_view, plan, rules, failing):
+    r = verify(tiny_spec(local_constraint={"house rule": rules}), plan, tiny_view).hard["valid_room_rule"]
+    if failing is None:
+        assert r.passed, r.reason
+    else:
+        assert r.status == "fail" and f"says {failing!r}" in r.reason
+
+
+def test_house_rule_forms_and_the_denominator(tiny_view, plan):
+    from tripsmt.planner.verify import applicable_hard
+    from tripsmt.planner.verify.hard import house_rules
+
+    one, several, empty = (tiny_spec(local_constraint={"house rule": v}) for v in ("pets", ["pets", "smoking"], []))
+    assert [house_rules(s.local_constraint) for s in (one, several, empty, tiny_spec())] == [
+        ["pets"], ["pets", "smoking"], [], []]
+    # a list is one room-rule check, as TravelPlanner's single rule is; no rule is none
+    assert applicable_hard(several).count("valid_room_rule") == applicable_hard(one).count("valid_room_rule") == 1
+    assert "valid_room_rule" not in applicable_hard(empty)
+    assert verify(empty, plan, tiny_view).hard["valid_room_rule"].status == "n/a"
+
+
+def test_unknown_house_rule_fails_rather_than_passing_unchecked(tiny_view, plan):
+    r = verify(tiny_spec(local_constraint={"house rule": ["smoking", "dogs"]}), plan, tiny_view).hard["valid_room_rule"]
+    assert r.status == "fail" and "unknown house rule 'dogs'" in r.reason
+
+
 # ---------------------------------------------------------------- cuisine
 def test_cuisine(tiny_view, plan):
     # Beta Diner 1 (Chinese) is a day-1 dinner in Beta
