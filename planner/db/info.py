@@ -26,10 +26,6 @@ from tripsmt.planner.errors import SpecError
 WEEKDAY_NAMES = ("Monday", "Tuesday", "Wednesday", "Thursday", "Friday", "Saturday", "Sunday")
 DEFAULT_LIMIT = 20
 
-#: the kinds ``tripsmt db search`` knows
-SEARCH_KINDS = ("cities", "flights", "driving", "restaurants", "attractions", "accommodations", "rejects")
-
-
 # ===================================================================================== info
 
 

@@ -1,7 +1,8 @@
 """Read access to a tripsmt database for the planner side (tools API, encoder, repair).
 
-The verifier does **not** use this module: it has its own queries, so a bug here cannot hide
-itself by agreeing with its own output.
+The verifier does **not** use this module: it has its own queries, and it does not read the
+derived columns this module relies on (drive costs, ``flags``, the link tables), so a bug here
+or in the importer cannot hide itself by agreeing with its own output.
 
 Everything returns small frozen dataclasses. Rows a careful planner must not pick are left
 out by default (``usable_only=True``): accommodations flagged ``missing_house_rules`` or
@@ -156,28 +157,18 @@ class TravelDB:
 
     def flights_from(self, origin: str, date: str | None = None) -> list[Flight]:
         """Every flight leaving ``origin`` (on ``date`` when given)."""
-        if date is None:
-            rows = self.conn.execute("SELECT * FROM flights WHERE origin = ? ORDER BY destination, price", (origin,))
-        else:
-            weekday = _dt.date.fromisoformat(date).weekday()
-            rows = self.conn.execute(
-                "SELECT * FROM flights WHERE origin = ? AND (date = ? OR (date IS NULL AND weekday = ?)) "
-                "ORDER BY destination, price",
-                (origin, date, weekday),
-            )
-        return [_flight(r) for r in rows]
+        return self._flights_at("origin", origin, date, order="destination")
 
     def flights_to(self, destination: str, date: str | None = None) -> list[Flight]:
-        if date is None:
-            rows = self.conn.execute("SELECT * FROM flights WHERE destination = ? ORDER BY origin, price", (destination,))
-        else:
-            weekday = _dt.date.fromisoformat(date).weekday()
-            rows = self.conn.execute(
-                "SELECT * FROM flights WHERE destination = ? AND (date = ? OR (date IS NULL AND weekday = ?)) "
-                "ORDER BY origin, price",
-                (destination, date, weekday),
-            )
-        return [_flight(r) for r in rows]
+        """Every flight reaching ``destination`` (on ``date`` when given)."""
+        return self._flights_at("destination", destination, date, order="origin")
+
+    def _flights_at(self, column: str, city: str, date: str | None, order: str) -> list[Flight]:
+        sql, args = f"SELECT * FROM flights WHERE {column} = ?", [city]
+        if date is not None:
+            sql += " AND (date = ? OR (date IS NULL AND weekday = ?))"
+            args += [date, _dt.date.fromisoformat(date).weekday()]
+        return [_flight(r) for r in self.conn.execute(f"{sql} ORDER BY {order}, price", args)]
 
     # ----------------------------------------------------------- driving
     def _drive(self, origin: str, destination: str) -> Drive | None:

@@ -20,6 +20,11 @@ Conventions (the contract between importers, the tools API and the verifier):
   ``missing_house_rules``, ``missing_rating`` (TravelPlanner's own tools drop any accommodation
   with an empty field, so its evaluator cannot see these), ``multi_day_drive`` (a drive whose
   duration contains "day": not drivable in TravelPlanner).
+* Derived columns (minute of day, a dated flight's weekday, ``duration_minutes``, drive costs,
+  ``flags``, the link tables) are computed by :mod:`tripsmt.planner.db.writer` and the importers
+  for the planner side. The verifier never reads them: it applies its own rules to the raw
+  values beside them (:mod:`tripsmt.planner.verify.dataview`), so a bug in a derived column
+  shows up as a disagreement instead of agreeing with itself.
 * Records that cannot be used at all are not in the main tables: they are in ``rejects`` with
   the reason and the raw record, and ``import_stats`` counts rows + rejected = source records.
 """
@@ -183,10 +188,6 @@ CREATE TABLE IF NOT EXISTS accommodation_rules (
 );
 CREATE INDEX IF NOT EXISTS idx_accommodation_rules_rule ON accommodation_rules(rule);
 """
-
-#: Keys every database's ``meta`` table holds.
-REQUIRED_META = ("schema_version", "kind", "source", "created_at", "partial_flights")
-
 
 def create(path: str | Path) -> sqlite3.Connection:
     """Create a new, empty database at ``path`` (replacing any file there) and return it."""

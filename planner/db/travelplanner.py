@@ -434,11 +434,11 @@ def import_travelplanner(
         with Writer(tmp, kind="travelplanner", source=str(folder)) as w:
             fast_writes(w)
             _states_and_cities(w, files, rel, progress)
-            flight_records = _flights(w, files["flights"], rel["flights"], progress)
-            _driving(w, files["driving"], rel["driving"], progress)
-            _restaurants(w, files["restaurants"], rel["restaurants"], progress)
-            _attractions(w, files["attractions"], rel["attractions"], progress)
-            _accommodations(w, files["accommodations"], rel["accommodations"], progress)
+            records = {
+                table: import_csv(w, table, files[table], rel[table], columns, to_row, progress, every=every)
+                for table, columns, to_row, every in CSV_TABLES
+            }
+            flight_records = records["flights"]
 
             flights_name = files["flights"].name
             w.partial_flights = flight_records < FULL_FLIGHTS_MIN_RECORDS or "subset" in flights_name.lower()
@@ -502,9 +502,6 @@ def _states_and_cities(w: Writer, files: dict[str, Path], rel: dict[str, str], p
     w.cities(cities)
 
 
-def _flights(w: Writer, path: Path, rel: str, progress: ProgressFn) -> int:
-    return import_csv(w, "flights", path, rel, FLIGHT_COLUMNS, _flight_row, progress, every=5000)
-
 def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
     reasons = []
     number, origin, dest = rec["Flight Number"], rec["OriginCityName"], rec["DestCityName"]
@@ -549,9 +546,6 @@ def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
     return row
 
 
-def _driving(w: Writer, path: Path, rel: str, progress: ProgressFn) -> None:
-    import_csv(w, "driving", path, rel, DISTANCE_COLUMNS, _drive_row, progress)
-
 def _drive_row(rec: dict[str, str]) -> dict[str, Any]:
     origin, dest, duration, distance = rec["origin"], rec["destination"], rec["duration"], rec["distance"]
     if not origin or not dest:
@@ -576,9 +570,6 @@ def _drive_row(rec: dict[str, str]) -> dict[str, Any]:
     }
 
 
-def _restaurants(w: Writer, path: Path, rel: str, progress: ProgressFn) -> None:
-    import_csv(w, "restaurants", path, rel, RESTAURANT_COLUMNS, _restaurant_row, progress)
-
 
 def _restaurant_row(rec: dict[str, str]) -> dict[str, Any]:
     reasons = named_in_city(rec, "Name", "City")
@@ -596,9 +587,6 @@ def _restaurant_row(rec: dict[str, str]) -> dict[str, Any]:
         reasons.append(str(exc))
     return checked(row, reasons)
 
-def _attractions(w: Writer, path: Path, rel: str, progress: ProgressFn) -> None:
-    import_csv(w, "attractions", path, rel, ATTRACTION_COLUMNS, _attraction_row, progress)
-
 
 def _attraction_row(rec: dict[str, str]) -> dict[str, Any]:
     reasons = named_in_city(rec, "Name", "City")
@@ -615,9 +603,6 @@ def _attraction_row(rec: dict[str, str]) -> dict[str, Any]:
         except Problem as exc:
             reasons.append(str(exc))
     return checked(row, reasons)
-
-def _accommodations(w: Writer, path: Path, rel: str, progress: ProgressFn) -> None:
-    import_csv(w, "accommodations", path, rel, ACCOMMODATION_COLUMNS, _accommodation_row, progress)
 
 def _accommodation_row(rec: dict[str, str]) -> dict[str, Any]:
     reasons = []
@@ -658,3 +643,11 @@ def _accommodation_row(rec: dict[str, str]) -> dict[str, Any]:
     return row
 
 
+#: (table, the CSV columns it needs, record -> row, progress every N records), in import order
+CSV_TABLES = (
+    ("flights", FLIGHT_COLUMNS, _flight_row, 5000),
+    ("driving", DISTANCE_COLUMNS, _drive_row, 1000),
+    ("restaurants", RESTAURANT_COLUMNS, _restaurant_row, 1000),
+    ("attractions", ATTRACTION_COLUMNS, _attraction_row, 1000),
+    ("accommodations", ACCOMMODATION_COLUMNS, _accommodation_row, 1000),
+)

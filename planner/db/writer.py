@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
-import math
 import re
 import sqlite3
 from collections.abc import Iterable
@@ -268,6 +267,3 @@ def split_list(text: str | None, sep: str) -> list[str]:
             out.append(part)
     return out
 
-
-def ceil_div(a: int, b: int) -> int:
-    return math.ceil(a / b)
