@@ -1,14 +1,55 @@
-"""Shared fixtures: a tiny hand-made database, and the ../shared folder when present."""
+"""Shared fixtures: every test isolated from the user's environment, a tiny hand-made database,
+and the ../shared folder with its two databases imported once per session.
+
+Isolation (autouse, every test): the ``TRIPSMT_*`` variables (``TRIPSMT_DB``, ``TRIPSMT_SHARED``,
+``TRIPSMT_MODEL``, …) are removed, ``HOME`` is a fresh temporary folder per test and the XDG
+folders point into it - except ``XDG_CACHE_HOME``, one temporary folder per session, so that an
+expensive cache (a model's hash) is computed once per run, never in the real home. pip keeps
+the user's configuration file (its package index), which is the machine's, not a test input.
+The shared folder is resolved once, here at session start (before any isolation), and reaches
+tests only through the ``shared`` fixture. Under ``CI=true`` a missing shared folder fails the
+tests that need it instead of skipping them.
+"""
 
 from __future__ import annotations
 
-import json
+import os
 from pathlib import Path
 
 import pytest
 
 from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.paths import shared_dir
+
+#: the shared data folder as the session found it (``TRIPSMT_SHARED`` or ``../shared``)
+SHARED_DIR = shared_dir()
+#: the user's pip configuration, kept for tests that run pip (its index is the machine's)
+_PIP_CONFIG = Path.home() / ".config" / "pip" / "pip.conf"
+
+
+def in_ci() -> bool:
+    return os.environ.get("CI", "").strip().lower() in ("true", "1", "yes")
+
+
+@pytest.fixture(scope="session")
+def _session_cache(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("xdg-cache")
+
+
+@pytest.fixture(autouse=True)
+def isolated_environment(monkeypatch, tmp_path_factory, _session_cache) -> Path:
+    """Every test runs without the user's TRIPSMT_* variables and with a home of its own."""
+    for name in list(os.environ):
+        if name.startswith("TRIPSMT_"):
+            monkeypatch.delenv(name)
+    if "PIP_CONFIG_FILE" not in os.environ and _PIP_CONFIG.is_file():
+        monkeypatch.setenv("PIP_CONFIG_FILE", str(_PIP_CONFIG))
+    home = tmp_path_factory.mktemp("home")
+    monkeypatch.setenv("HOME", str(home))
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(home / ".config"))
+    monkeypatch.setenv("XDG_DATA_HOME", str(home / ".local" / "share"))
+    monkeypatch.setenv("XDG_CACHE_HOME", str(_session_cache))
+    return home
 
 
 def build_tiny_db(path: Path) -> Path:
@@ -87,22 +128,27 @@ def tiny_db(tmp_path_factory) -> Path:
     return build_tiny_db(tmp_path_factory.mktemp("tiny") / "tiny.sqlite")
 
 
+def _shared_folder(sub: str) -> Path:
+    """``SHARED_DIR / sub``; skipped when absent, a failure under CI=true."""
+    folder = SHARED_DIR / sub
+    if not folder.is_dir():
+        why = f"shared data folder {folder} not found (set TRIPSMT_SHARED to the folder holding {sub}/)"
+        if in_ci():
+            pytest.fail(f"{why}; CI=true requires it", pytrace=False)
+        pytest.skip(why)
+    return folder
+
+
 @pytest.fixture(scope="session")
 def shared() -> Path:
-    """The ../shared folder; tests needing it are skipped with the reason when it is absent."""
-    path = shared_dir()
-    if not (path / "travelplanner").is_dir():
-        pytest.skip(f"shared data folder not found at {path} (set TRIPSMT_SHARED)")
-    return path
-
-
-def read_jsonl(path: Path) -> list[dict]:
-    return [json.loads(line) for line in Path(path).read_text().splitlines() if line.strip()]
+    """The ../shared folder (resolved at session start) with its TravelPlanner data."""
+    _shared_folder("travelplanner")
+    return SHARED_DIR
 
 
 @pytest.fixture(scope="session")
 def shared_tp_db(shared, tmp_path_factory) -> Path:
-    """The shared TravelPlanner folder imported once per session."""
+    """The shared TravelPlanner folder, imported once per session (every test uses this one)."""
     from tripsmt.planner.db.travelplanner import import_travelplanner
 
     out = tmp_path_factory.mktemp("shared_tp") / "travelplanner.sqlite"
@@ -112,9 +158,10 @@ def shared_tp_db(shared, tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def shared_uc_db(shared, tmp_path_factory) -> Path:
-    """The shared UnsatChristmas folder imported once per session."""
+    """The shared UnsatChristmas folder, imported once per session."""
     from tripsmt.planner.db.unsatchristmas import import_unsatchristmas
 
+    folder = _shared_folder("unsatchristmas")
     out = tmp_path_factory.mktemp("shared_uc") / "unsatchristmas.sqlite"
-    import_unsatchristmas(shared / "unsatchristmas" / "database", out)
+    import_unsatchristmas(folder / "database", out)
     return out

@@ -164,15 +164,9 @@ def uc_plan() -> list[dict]:
 
 # -------------------------------------------------------------- shared data
 @pytest.fixture(scope="session")
-def tp_db(shared, tmp_path_factory) -> Path:
-    """The shared TravelPlanner database, imported once per session."""
-    try:
-        from tripsmt.planner.db.travelplanner import import_travelplanner
-    except ImportError as exc:  # pragma: no cover - until the importer lands
-        pytest.skip(f"the TravelPlanner importer is not available ({exc})")
-    out = tmp_path_factory.mktemp("tpdb") / "travelplanner.sqlite"
-    import_travelplanner(shared / "travelplanner" / "database", out)
-    return out
+def tp_db(shared_tp_db) -> Path:
+    """The shared TravelPlanner database (tests/conftest.py imports it once per session)."""
+    return shared_tp_db
 
 
 @pytest.fixture(scope="session")

@@ -1,0 +1,80 @@
+"""tests/conftest.py isolates every test from the user's environment, and CI=true turns a
+missing shared folder into a failure. Each case runs pytest on a throw-away test file beside a
+copy of tests/conftest.py, in a child process with the environment the case sets up."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+CONFTEST = Path(__file__).with_name("conftest.py")
+
+INSIDE = '''
+import os
+from pathlib import Path
+
+from tripsmt.planner.paths import default_db, demo_db
+
+
+def test_environment_is_isolated():
+    assert [k for k in os.environ if k.startswith("TRIPSMT_")] == []
+    assert default_db() == demo_db()  # not the user's TRIPSMT_DB
+    home = Path.home()
+    assert str(home) == os.environ["HOME"] != os.environ["OUTER_HOME"]
+    assert home.is_dir() and list(home.iterdir()) == []
+    assert os.environ["XDG_CONFIG_HOME"].startswith(str(home))
+    assert not os.environ["XDG_CACHE_HOME"].startswith(os.environ["OUTER_HOME"])
+
+
+def test_each_test_has_its_own_home():
+    (Path.home() / "left-behind").write_text("x")
+
+
+def test_homes_are_not_shared():
+    assert not (Path.home() / "left-behind").exists()
+
+
+def test_needs_shared(shared):
+    assert shared.is_dir() and str(shared) == os.environ.get("EXPECTED_SHARED", str(shared))
+'''
+
+
+def run_inner(tmp_path: Path, **env: str) -> subprocess.CompletedProcess:
+    folder = tmp_path / "inner"
+    folder.mkdir(parents=True)
+    shutil.copy(CONFTEST, folder / "conftest.py")
+    (folder / "test_inner.py").write_text(INSIDE)
+    base = {k: v for k, v in os.environ.items() if k != "CI" and not k.startswith(("TRIPSMT_", "PYTEST_"))}
+    base["OUTER_HOME"] = base["HOME"] = str(tmp_path / "outer-home")
+    (tmp_path / "outer-home").mkdir()
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider", "--rootdir", str(folder), str(folder)],
+        capture_output=True, text=True, cwd=folder, env={**base, **env}, timeout=300,
+    )
+
+
+def test_user_variables_and_home_do_not_reach_tests(tmp_path):
+    res = run_inner(tmp_path, TRIPSMT_DB=str(tmp_path / "nope.sqlite"), TRIPSMT_MODEL="nope.gguf",
+                    TRIPSMT_SHARED=str(tmp_path / "no-shared"), TRIPSMT_ANYTHING="x")
+    assert "3 passed, 1 skipped" in res.stdout, res.stdout + res.stderr
+    assert res.returncode == 0
+
+
+def test_missing_shared_is_a_skip_locally_and_a_failure_under_ci(tmp_path):
+    missing = str(tmp_path / "no-shared")
+    local = run_inner(tmp_path / "local", TRIPSMT_SHARED=missing)
+    assert local.returncode == 0 and "1 skipped" in local.stdout and "no-shared" in local.stdout, local.stdout
+    ci = run_inner(tmp_path / "ci", TRIPSMT_SHARED=missing, CI="true")
+    assert ci.returncode == 1, ci.stdout
+    assert "1 error" in ci.stdout and "CI=true requires it" in ci.stdout and "skipped" not in ci.stdout
+
+
+def test_shared_folder_is_resolved_at_session_start(tmp_path):
+    # TRIPSMT_SHARED is read once, before the isolation removes it: the fixture still finds it
+    fake = tmp_path / "my-shared"
+    (fake / "travelplanner").mkdir(parents=True)
+    res = run_inner(tmp_path / "run", TRIPSMT_SHARED=str(fake), EXPECTED_SHARED=str(fake))
+    assert "4 passed" in res.stdout, res.stdout + res.stderr
