@@ -49,9 +49,11 @@ def test_route_day1_not_from_org(tiny_view, plan):
 
 
 def test_route_unknown_city(tiny_view, plan):
-    plan[1]["current_city"] = "Atlantis"
-    v = verify(tiny_spec(), plan, tiny_view)
-    assert status(v, "is_reasonable_visiting_city") == "fail"
+    # a well-formed route (Alpha, Atlantis x3, Alpha) whose only fault is the unknown city
+    for day in plan:
+        day["current_city"] = day["current_city"].replace("Beta", "Atlantis")
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_reasonable_visiting_city"]
+    assert r.status == "fail" and r.reason == "'Atlantis' (day 1) is not a city of the database"
 
 
 def test_route_state_checked_only_after_3_days(tiny_view):
@@ -78,8 +80,8 @@ def test_route_revisit_fails(tiny_view):
     spec = tiny_spec(days=5, visiting_city_number=2, dest="Eastland", date=[f"2022-03-0{d}" for d in range(1, 6)])
     plan = _five_day_plan()
     plan[3]["current_city"] = "from Gamma to Beta"  # back to Beta after leaving it
-    v = verify(spec, plan, tiny_view)
-    assert status(v, "is_reasonable_visiting_city") == "fail"
+    r = verify(spec, plan, tiny_view).commonsense["is_reasonable_visiting_city"]
+    assert r.status == "fail" and "Beta is visited again on day 4 after the route left it" in r.reason
 
 
 def _five_day_plan():
@@ -141,14 +143,15 @@ def test_last_attraction_without_semicolon_is_ignored_quirk(tiny_view, plan):
 # -------------------------------------------------------- transportation
 def test_day1_without_transportation(tiny_view, plan):
     plan[0]["transportation"] = "-"
-    v = verify(tiny_spec(), plan, tiny_view)
-    assert status(v, "is_valid_transportation") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_transportation"]
+    assert r.status == "fail" and "day 1 has no transportation" in r.reason
 
 
 def test_self_driving_with_flight_conflicts(tiny_view, plan):
     plan[2]["transportation"] = "Self-driving, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 45"
     v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_transportation") == "fail"
+    assert "self-driving (day 3) and a flight (day 1)" in v.commonsense["is_valid_transportation"].reason
     assert v.commonsense["is_valid_information_in_sandbox"].passed
 
 
@@ -166,6 +169,14 @@ def test_keyword_order_taxi_first(tiny_view, plan):
     plan[2]["transportation"] = "Self-driving, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 45"
     v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_transportation") == "fail"  # taxi + self-driving
+    assert "a taxi (day 1)" in v.commonsense["is_valid_transportation"].reason
+    # ...and "taxi" wins over "self-driving": a drive that mentions a taxi is a taxi, so it may
+    # be combined with a flight (read as self-driving it would conflict with it)
+    from tests.verify.conftest import tiny_plan
+
+    plan = tiny_plan()
+    plan[0]["transportation"] = "Self-driving, from Alpha to Beta, duration: 9 hours 10 mins, distance: 900 km (taxi to the car)"
+    assert verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_transportation"].passed
 
 
 # ----------------------------------------------------------- current city
@@ -178,8 +189,8 @@ def test_meal_in_other_city_on_travel_day(tiny_view, plan):
 
 def test_accommodation_must_be_in_city_reached(tiny_view, plan):
     plan[0]["accommodation"] = "Alpha Inn, Alpha"
-    v = verify(tiny_spec(), plan, tiny_view)
-    assert status(v, "is_valid_information_in_current_city") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_information_in_current_city"]
+    assert r.status == "fail" and "is not in Beta, the city reached that day" in r.reason
 
 
 def test_transport_must_name_both_cities(tiny_view, plan):
@@ -214,24 +225,27 @@ def test_state_in_brackets_is_ignored(tiny_view, plan):
 
 # ----------------------------------------------------------------- sandbox
 @pytest.mark.parametrize(
-    "day,key,value",
+    "day,key,value,why",
     [
-        (0, "transportation", "Flight Number: F999, from Alpha to Beta, Departure Time: 08:00, Arrival Time: 09:30"),
+        (0, "transportation", "Flight Number: F999, from Alpha to Beta, Departure Time: 08:00, Arrival Time: 09:30",
+         "flight F999 from Alpha to Beta is not in the database"),
         # a real number on the wrong route
-        (0, "transportation", "Flight Number: F003, from Alpha to Beta, Departure Time: 08:00, Arrival Time: 09:30"),
-        (1, "breakfast", "Nowhere Cafe, Beta"),
-        (1, "lunch", "Beta Diner 3, Gamma"),  # right name, wrong city
-        (1, "attraction", "Beta Museum 1, Beta;Beta Opera, Beta;"),
-        (1, "accommodation", "Beta Palace, Beta"),
-        (1, "dinner", "no comma here"),
+        (0, "transportation", "Flight Number: F003, from Alpha to Beta, Departure Time: 08:00, Arrival Time: 09:30",
+         "flight F003 from Alpha to Beta is not in the database"),
+        (1, "breakfast", "Nowhere Cafe, Beta", "no restaurant named like 'Nowhere Cafe' in 'Beta'"),
+        (1, "lunch", "Beta Diner 3, Gamma", "no restaurant named like 'Beta Diner 3' in 'Gamma'"),  # wrong city
+        (1, "attraction", "Beta Museum 1, Beta;Beta Opera, Beta;", "no attraction named like 'Beta Opera' in 'Beta'"),
+        (1, "accommodation", "Beta Palace, Beta", "no accommodation named like 'Beta Palace' in 'Beta'"),
+        (1, "dinner", "no comma here", "cannot read 'Name, City' (no comma)"),
     ],
 )
-def test_not_in_sandbox(tiny_view, plan, day, key, value):
+def test_not_in_sandbox(tiny_view, plan, day, key, value, why):
     plan[day][key] = value
     if key == "accommodation":
         plan[0][key] = value
     v = verify(tiny_spec(), plan, tiny_view)
     assert status(v, "is_valid_information_in_sandbox") == "fail", v.commonsense
+    assert why in v.commonsense["is_valid_information_in_sandbox"].reason
     assert not v.hard_evaluated
     assert v.hard["valid_cost"].status == "fail" and "not evaluated" in v.hard["valid_cost"].reason
     assert v.hard["valid_room_rule"].status == "n/a"
@@ -261,8 +275,8 @@ def test_multi_day_drive_not_in_sandbox(tiny_view):
 
 def test_drive_without_row_not_in_sandbox(tiny_view, plan):
     plan[2]["transportation"] = "Taxi, from Beta to Delta, duration: 1 hour, distance: 50 km, cost: 50"
-    v = verify(tiny_spec(), plan, tiny_view)
-    assert status(v, "is_valid_information_in_sandbox") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_information_in_sandbox"]
+    assert r.status == "fail" and r.reason == "day 3 taxi from Beta to Delta: no such route in the distance table"
 
 
 def _as_travelplanner(path, sql: str = "", *args) -> None:
@@ -336,15 +350,24 @@ def test_minimum_nights(tiny_view, plan):
     assert r.status == "fail" and "minimum stay is 2" in r.reason
 
 
-def test_minimum_nights_skipped_when_name_is_ambiguous_quirk(tiny_view, plan):
-    # "Beta" matches Beta Loft, Beta Room and Beta Bunk: the official check needs exactly one row
-    plan[0]["accommodation"] = plan[1]["accommodation"] = "Beta, Beta"
-    spec = tiny_spec(days=3)
-    v = verify(spec, plan, tiny_view)
-    assert v.commonsense["is_valid_accommodation"].passed
-    plan[1]["accommodation"] = "Beta Loft, Beta"
-    plan[0]["accommodation"] = "Beta, Beta"  # first matching row is Beta Loft (min 1)
-    assert verify(spec, plan, tiny_view).commonsense["is_valid_accommodation"].passed
+def test_minimum_nights_skipped_when_name_is_ambiguous_quirk(tmp_path, plan):
+    # "Beta Bunk" (5 nights at least) is booked for 2 nights: a failure while the name matches
+    # one row; once "Beta Bunk Annex" also matches, the official check skips the stay (a note)
+    import sqlite3
+
+    from tests.conftest import build_tiny_db
+
+    path = build_tiny_db(tmp_path / "annex.sqlite")
+    plan[0]["accommodation"] = plan[1]["accommodation"] = "Beta Bunk, Beta"
+    r = verify(tiny_spec(), plan, path).commonsense["is_valid_accommodation"]
+    assert r.status == "fail" and "minimum stay is 5 nights" in r.reason
+    conn = sqlite3.connect(path)
+    conn.execute("INSERT INTO accommodations (name, city, room_type, price, minimum_nights, maximum_occupancy, "
+                 "rating, house_rules) VALUES ('Beta Bunk Annex', 'Beta', 'Shared room', 25, 1, 2, 3.0, '')")
+    conn.commit()
+    conn.close()
+    r = verify(tiny_spec(), plan, path).commonsense["is_valid_accommodation"]
+    assert r.passed and any("matches 2 rows" in n for n in r.notes)
 
 
 # ----------------------------------------------------- complete information
@@ -357,8 +380,8 @@ def test_missing_key(tiny_view, plan):
 
 
 def test_wrong_number_of_days(tiny_view, plan):
-    v = verify(tiny_spec(), plan[:2], tiny_view)
-    assert status(v, "is_not_absent") == "fail"
+    r = verify(tiny_spec(), plan[:2], tiny_view).commonsense["is_not_absent"]
+    assert r.status == "fail" and r.reason == "the plan fills 2 days; the trip has 3"
 
 
 def test_extra_days_are_ignored(tiny_view, plan):
@@ -375,20 +398,24 @@ def test_visiting_city_number(tiny_view, plan):
 
 def test_non_travel_day_needs_attraction_and_meals(tiny_view, plan):
     plan[1]["attraction"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_not_absent"]
+    assert r.status == "fail" and r.reason == "day 2 (Beta) has no attraction"
     plan = _fresh(plan)
     plan[1]["breakfast"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_not_absent"]
+    assert r.status == "fail" and r.reason == "day 2 (Beta) has no breakfast"
 
 
 def test_travel_day_needs_transportation(tiny_view, plan):
     plan[2]["transportation"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_not_absent"]
+    assert r.status == "fail" and "day 3 is a travel day" in r.reason
 
 
 def test_night_needs_accommodation(tiny_view, plan):
     plan[1]["accommodation"] = "-"
-    assert status(verify(tiny_spec(), plan, tiny_view), "is_not_absent") == "fail"
+    r = verify(tiny_spec(), plan, tiny_view).commonsense["is_not_absent"]
+    assert r.status == "fail" and r.reason == "day 2 has no accommodation (only the last day may have none)"
 
 
 def _fresh(_):

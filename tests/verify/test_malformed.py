@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 
 import pytest
 
@@ -68,12 +69,20 @@ def test_undelivered(tiny_view):
 
 
 def test_every_single_field_mutation_never_raises(tiny_view):
-    n = 0
+    base = tiny_plan()
+    n = must_fail = 0
     for plan in mutants():
         v = verify(tiny_spec(), plan, tiny_view)
-        v.to_dict()
+        assert all(r.status in ("pass", "fail", "n/a") for r in {**v.commonsense, **v.hard}.values())
+        json.dumps(v.to_dict())  # the per-plan record stays writable
         n += 1
-    assert n > 200
+        # a missing field (other than the unchecked "days") or a broken current_city is never
+        # verified; other mutants may pass as officially (an empty travel-day meal, "days": 0, ...)
+        changed = [(d, k) for d in range(3) for k in base[d] if plan[d].get(k, "<del>") != base[d][k]]
+        if any(k == "current_city" or (k != "days" and k not in plan[d]) for d, k in changed):
+            must_fail += 1
+            assert not v.passed, changed
+    assert n > 200 and must_fail >= 50
 
 
 def test_unsatchristmas_garbage_never_raises(uc_db):
@@ -85,7 +94,7 @@ def test_unsatchristmas_garbage_never_raises(uc_db):
             for value in (None, 5, "", "x", "from A to B"):
                 plan = copy.deepcopy(base)
                 plan[d][key] = value
-                verify(uc_spec(), plan, uc_db).to_dict()
+                json.dumps(verify(uc_spec(), plan, uc_db).to_dict())
 
 
 def test_evaluate_with_garbage(tiny_view):
