@@ -10,7 +10,7 @@ import sqlite3
 import pytest
 
 from tripsmt.planner.db import demo, schema
-from tripsmt.planner.db.writer import drive_costs, parse_duration_minutes
+from tripsmt.planner.db.writer import parse_duration_minutes
 from tripsmt.planner.paths import DEMO_DB_NAME, resource_dir
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS, TripSpec
 
@@ -254,7 +254,8 @@ def test_driving_consistent(conn, cfg):
     lo = c["road_factor"][0] * (1 - c["direction_jitter"])
     hi = c["road_factor"][1] * (1 + c["direction_jitter"])
     for r in roads:
-        assert (r["self_driving_cost"], r["taxi_cost"]) == drive_costs(r["distance_km"])
+        # TravelPlanner's rule written out (not writer.drive_costs, which computed the column)
+        assert (r["self_driving_cost"], r["taxi_cost"]) == (int(r["distance_km"] * 0.05), int(r["distance_km"]))
         gc = demo.haversine_km(cities[r["origin"]], cities[r["destination"]])
         assert gc * lo - 0.5 <= r["distance_km"] <= gc * hi + 0.5  # rounded to whole km
         assert r["distance_km"] == int(r["distance_km"])
