@@ -1,5 +1,5 @@
 """On the shared TravelPlanner database: the 45 annotated train plans, mutation twins of them
-for each check, and the sandbox's view of the data against the CSVs (what pandas would see)."""
+for each check, and the data view against the CSVs (what pandas would see)."""
 
 from __future__ import annotations
 
