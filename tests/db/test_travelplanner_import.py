@@ -271,9 +271,9 @@ def test_shared_counts_match_csvs(shared_tp):
         assert stats[table]["records"] == n, table
         assert stats[table]["rows"] + stats[table]["rejected"] == n, table
         assert conn.execute(f"SELECT count(*) FROM {table}").fetchone()[0] == stats[table]["rows"]
-    city_lines = [l for l in (folder / "background/citySet_with_states.txt").read_text().splitlines() if l.strip()]
+    city_lines = [line for line in (folder / "background/citySet_with_states.txt").read_text().splitlines() if line.strip()]
     assert stats["cities"]["rows"] == len(city_lines) == 312
-    state_lines = [l for l in (folder / "background/stateSet.txt").read_text().splitlines() if l.strip()]
+    state_lines = [line for line in (folder / "background/stateSet.txt").read_text().splitlines() if line.strip()]
     assert stats["states"]["rows"] == len(state_lines) == 65
     meta = schema.read_meta(conn)
     assert meta["kind"] == "travelplanner" and meta["partial_flights"] == "1"
