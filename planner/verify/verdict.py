@@ -34,7 +34,7 @@ PAPER_NAMES = {
     "is_valid_accommodation": "Minimum Nights Stay",
     "is_valid_transportation": "Non-conf. Transportation",
     "is_valid_information_in_current_city": "Within Current City",
-    "is_valid_information_in_sandbox": "Within Sandbox",
+    "is_valid_information_in_sandbox": "Within DataView",
     "is_not_absent": "Complete Information",
     "valid_cost": "Budget",
     "valid_room_rule": "Room Rule",
@@ -259,6 +259,11 @@ class Verdict:
         return table
 
 
-def _money(x: float) -> str:
+def amount(x: float) -> str:
+    """``1234.0`` -> ``"1,234"``, ``12.5`` -> ``"12.50"``."""
     x = float(x)
-    return f"${x:,.0f}" if x.is_integer() else f"${x:,.2f}"
+    return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
+
+
+def _money(x: float) -> str:
+    return "$" + amount(x)
