@@ -1,0 +1,67 @@
+"""Fixtures for the sandbox tests: the toy factory, and checks that nothing is left behind."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from tripsmt.planner.sandbox import SandboxLimits, SandboxSession
+
+TOY = "tests.sandbox.toy:make_namespace"
+#: every hostile program that tries to write a file aims here
+CANARY = Path("/tmp/tripsmt-sandbox-canary")
+
+
+def group_members(pgid: int) -> list[int]:
+    """Live processes whose process group is ``pgid`` (read from /proc, no psutil)."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+        except OSError:
+            continue
+        fields = stat.rsplit(")", 1)[1].split()  # after "pid (comm)": state ppid pgrp ...
+        if int(fields[2]) == pgid:
+            out.append(int(entry))
+    return out
+
+
+def assert_nothing_left(box: SandboxSession) -> None:
+    """The child is reaped, its process group is empty, its directory is gone, no canary file."""
+    pid = box.pid
+    assert pid is not None
+    with pytest.raises(ChildProcessError):
+        os.waitpid(pid, os.WNOHANG)  # already reaped by the session
+    assert not Path(f"/proc/{pid}").exists()
+    assert group_members(pid) == []
+    assert box.workdir is not None and not Path(box.workdir).exists()
+    assert not CANARY.exists()
+
+
+@pytest.fixture
+def toy_session():
+    """A fresh toy session per test, checked for leftovers afterwards."""
+    box = SandboxSession(TOY, {}, limits=SandboxLimits(cpu_seconds=10, wall_seconds=20))
+    with box:
+        yield box
+    assert_nothing_left(box)
+
+
+@pytest.fixture(scope="module")
+def shared_toy_session():
+    """One toy session for a module's tests that must not kill it."""
+    box = SandboxSession(TOY, {}, limits=SandboxLimits(cpu_seconds=10, wall_seconds=20))
+    with box:
+        yield box
+    assert_nothing_left(box)
+
+
+@pytest.fixture(autouse=True)
+def no_canary():
+    if CANARY.exists():
+        CANARY.unlink()
+    yield
+    assert not CANARY.exists(), "a sandboxed program wrote the canary file"
