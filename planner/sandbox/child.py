@@ -26,11 +26,18 @@ from typing import Any
 
 from tripsmt.planner.sandbox.policy import CodeRejected, check_code
 
-#: the program the parent runs with ``python -s -c``; reads the hello line, fixes sys.path, starts
+#: the program the parent runs with ``python -s -c``: reads the hello line, takes the parent's
+#: sys.path (and the .pth files of site directories the child's own start-up did not process,
+#: such as an editable install's finder), then starts
 BOOT = (
-    "import sys, json\n"
+    "import json, site, sys\n"
     "hello = json.loads(sys.stdin.buffer.readline())\n"
+    "own = set(sys.path)\n"
     "sys.path[:] = [p for p in hello['sys_path'] if p] + [p for p in sys.path if p and p not in hello['sys_path']]\n"
+    "for d in hello['site_dirs']:\n"
+    "    if d not in own:\n"
+    "        site.addsitedir(d)\n"
+    "sys.path_importer_cache.clear()\n"  # entries cached before a .pth added its path hook
     "from tripsmt.planner.sandbox.child import main\n"
     "main(hello)\n"
 )

@@ -22,11 +22,12 @@ import ctypes
 import io
 import os
 import sqlite3
+import string
 import types
 from typing import Any
 
 import z3
-from tripsmt.planner.sandbox.policy import FORBIDDEN_ATTRS, SAFE_BUILTINS, Z3_NAMES
+from tripsmt.planner.sandbox.policy import FORBIDDEN_ATTRS, SAFE_BUILTINS, SAFE_MODULES, Z3_NAMES
 
 ATTR_GUARD = "_sb_attr"
 Z3_FACADE = "_sb_z3"
@@ -88,13 +89,39 @@ def _is_z3(obj: Any) -> bool:
     return type(obj).__module__.split(".", 1)[0] == "z3"
 
 
+def _safe_module(obj: Any) -> bool:
+    return isinstance(obj, types.ModuleType) and obj.__name__ in SAFE_MODULES
+
+
 def _refuse_value(value: Any) -> str | None:
+    if _safe_module(value):
+        return None
     if isinstance(value, (*_NEVER_HANDED_OUT, os.PathLike)):
         return _kind(value)
-    if isinstance(value, types.BuiltinFunctionType) and isinstance(getattr(value, "__self__", None),
-                                                                    types.ModuleType):
-        return f"a function of the module {value.__self__.__name__}"
+    owner = getattr(value, "__self__", None) if isinstance(value, types.BuiltinFunctionType) else None
+    if isinstance(owner, types.ModuleType) and not _safe_module(owner):
+        return f"a function of the module {owner.__name__}"
     return None
+
+
+_FORMATTER = string.Formatter()
+
+
+def _check_template(template: str, depth: int = 0) -> None:
+    for _, field, spec, _ in _FORMATTER.parse(template):
+        if field is not None and ("." in field or "[" in field):
+            raise AccessDenied(f"str.format fields may not reach attributes or items ({{{field}}})")
+        if spec and depth < 2:
+            _check_template(spec, depth + 1)
+
+
+def _safe_format(template: str):
+    def format(*args: Any, **kwargs: Any) -> str:
+        """str.format without attribute or item fields ({0.x}, {0[k]})."""
+        _check_template(template)
+        return template.format(*args, **kwargs)
+
+    return format
 
 
 class Z3Facade:
@@ -140,6 +167,13 @@ def guarded_attr(obj: Any, name: str) -> Any:
         raise AccessDenied(f"'.{name}' is not available: {FORBIDDEN_ATTRS[name]}")
     if obj is FACADE:
         return FACADE.get(name)
+    if _safe_module(obj):
+        value = getattr(obj, name)
+        if isinstance(value, types.ModuleType):
+            raise AccessDenied(f"'.{name}' would hand out a module")
+        return value
+    if name == "format" and isinstance(obj, str):
+        return _safe_format(obj)
     if isinstance(obj, (*_NO_ATTRIBUTES, os.PathLike)):
         raise AccessDenied(f"attributes of {_kind(obj)} are not available ('.{name}')")
     if _is_z3(obj) and name in Z3_DENIED_ATTRS:

@@ -113,8 +113,8 @@ FORBIDDEN_ATTRS: dict[str, str] = {
     **{a: "reaches an interpreter frame" for a in (
         "f_globals", "f_locals", "f_builtins", "f_back", "f_code", "f_trace", "f_lasti", "f_lineno",
         "tb_frame", "tb_next", "tb_lasti", "tb_lineno", "with_traceback", "func_globals", "func_code")},
-    "format": "str.format can walk attributes by name (use + or an f-string)",
-    "format_map": "str.format_map can walk attributes by name (use + or an f-string)",
+    # str.format is allowed, through a guard that refuses fields like {0.x} or {0[k]}
+    "format_map": "str.format_map can walk attributes by name (use str.format or an f-string)",
     "mro": "class internals are not available",
 }
 
@@ -129,6 +129,9 @@ Z3_NAMES: frozenset[str] = frozenset(
         "Function", "Const", "Consts", "ForAll", "Exists",
     }
 )
+
+#: pure modules a factory may inject whose attributes sections may read (``math.ceil``)
+SAFE_MODULES: frozenset[str] = frozenset({"math"})
 
 MAX_DEPTH = 100
 

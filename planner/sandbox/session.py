@@ -155,7 +155,8 @@ class SandboxSession:
             raise RuntimeError("a SandboxSession starts once")
         # the child imports what the parent can: its sys.path, with "" made the parent's cwd
         sys_path = [p or os.getcwd() for p in sys.path]
-        hello = json.dumps({"sys_path": sys_path, "factory": self.factory,
+        site_dirs = [p for p in sys_path if os.path.basename(p) in ("site-packages", "dist-packages")]
+        hello = json.dumps({"sys_path": sys_path, "site_dirs": site_dirs, "factory": self.factory,
                             "args": self.args, "limits": asdict(self.limits)}).encode() + b"\n"
         self.workdir = tempfile.mkdtemp(prefix="tripsmt-sandbox-")
         env = {"PATH": os.defpath, "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "HOME": self.workdir,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 from pathlib import Path
 
 import pytest
@@ -14,7 +15,10 @@ CANARY = Path("/tmp/tripsmt-sandbox-canary")
 
 
 def group_members(pgid: int) -> list[int]:
-    """Live processes whose process group is ``pgid`` (read from /proc, no psutil)."""
+    """Live processes whose process group is ``pgid`` (read from /proc, no psutil).
+
+    Zombies do not count: a killed grandchild is reparented to init, which reaps it in its time.
+    """
     out = []
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -24,7 +28,7 @@ def group_members(pgid: int) -> list[int]:
         except OSError:
             continue
         fields = stat.rsplit(")", 1)[1].split()  # after "pid (comm)": state ppid pgrp ...
-        if int(fields[2]) == pgid:
+        if int(fields[2]) == pgid and fields[0] != "Z":
             out.append(int(entry))
     return out
 
@@ -36,6 +40,10 @@ def assert_nothing_left(box: SandboxSession) -> None:
     with pytest.raises(ChildProcessError):
         os.waitpid(pid, os.WNOHANG)  # already reaped by the session
     assert not Path(f"/proc/{pid}").exists()
+    for _ in range(100):  # SIGKILL is sent; a killed grandchild may take a moment to die
+        if not group_members(pid):
+            break
+        time.sleep(0.02)
     assert group_members(pid) == []
     assert box.workdir is not None and not Path(box.workdir).exists()
     assert not CANARY.exists()

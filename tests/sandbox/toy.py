@@ -107,6 +107,22 @@ def try_socket(ns: dict) -> str:
         return f"{type(exc).__name__}: {exc.strerror}"
 
 
+def fork_many(ns: dict, n: int) -> dict:
+    """Fork ``n`` sleeping children (trusted code standing in for an escape that reached fork)."""
+    pids, error = [], None
+    for _ in range(n):
+        try:
+            pid = os.fork()
+        except OSError as exc:
+            error = f"{type(exc).__name__}: {exc.strerror}"
+            break
+        if pid == 0:
+            time.sleep(120)
+            os._exit(0)
+        pids.append(pid)
+    return {"forked": pids, "error": error}
+
+
 def sleep(ns: dict, seconds: float) -> float:
     time.sleep(seconds)
     return seconds
@@ -124,5 +140,5 @@ def boom(ns: dict):
     raise ValueError("boom")
 
 
-FINISHERS = {f.__name__: f for f in (solve, value, names, probe, try_open, try_socket, sleep, crash,
-                                     not_json, boom)}
+FINISHERS = {f.__name__: f for f in (solve, value, names, probe, try_open, try_socket, fork_many, sleep,
+                                     crash, not_json, boom)}

@@ -1,0 +1,251 @@
+"""SandboxSession: one persistent namespace in a limited child, finishers, start-up and clean-up."""
+
+from __future__ import annotations
+
+import gc
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+from rich.console import Console
+from tripsmt.planner.sandbox import (
+    CodeRejected,
+    FinishError,
+    RunResult,
+    SandboxError,
+    SandboxLimits,
+    SandboxSession,
+)
+
+from tests.sandbox.conftest import TOY, assert_nothing_left, group_members
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_sections_share_one_namespace(toy_session):
+    box = toy_session
+    first = box.run("picked = [c for c in cities if c != 'Beta']\ns = Solver()", label="destinations")
+    assert first.ok and set(first.defined) == {"picked", "s"} and first.error is None
+    second = box.run("x = Int('x')\ns.add(x == len(picked) + 41)", label="budget")
+    assert second.ok and second.defined == ("x",)
+    assert box.finish("solve") == {"status": "sat", "model": {"x": "42"}}
+    assert box.finish("value", {"name": "picked"}) == ["Alpha"]
+
+
+def test_names_from_earlier_sections_are_known_to_the_static_check(toy_session):
+    with pytest.raises(CodeRejected, match="name 'later' is not defined"):
+        toy_session.run("y = later + 1", label="early")
+    toy_session.run("later = 1", label="define")
+    assert toy_session.run("y = later + 1", label="use").ok
+
+
+def test_a_failed_section_leaves_no_new_or_rebound_names(toy_session):
+    box = toy_session
+    assert box.run("a = 1\nvariables['kept'] = 1").ok
+    result = box.run("a = 2\nb = 3\nvariables['mutated'] = True\nc = cities[10]", label="broken")
+    assert not result.ok and result.line == 4
+    assert result.error == "IndexError: list index out of range at line 4"
+    assert "b" not in box.names and box.finish("value", {"name": "a"}) == 1
+    # documented limit: mutations of objects that existed before the section are not undone
+    assert box.finish("value", {"name": "variables"}) == {"kept": 1, "mutated": True}
+
+
+def test_output_of_a_section_comes_back(toy_session):
+    r = toy_session.run("print('cheapest', min(Hotels.prices('Alpha')))\nprint(Hotels)", label="p")
+    assert r.stdout == "cheapest 70\n<Hotels: 3 rows>\n" and r.dropped_chars == 0
+
+
+def test_finisher_failures_are_one_line_and_keep_the_session(toy_session):
+    box = toy_session
+    with pytest.raises(FinishError, match="finisher 'boom' failed: ValueError: boom"):
+        box.finish("boom")
+    with pytest.raises(FinishError, match="not JSON serializable"):
+        box.finish("not_json")
+    with pytest.raises(FinishError, match="no finisher named 'nope' .there are: boom, crash"):
+        box.finish("nope")
+    with pytest.raises(FinishError, match="KeyError: 's'"):
+        box.finish("solve")  # no solver defined yet
+    assert box.alive and box.run("ok = True").ok
+
+
+def test_sections_cannot_call_finishers(toy_session):
+    with pytest.raises(CodeRejected, match="name 'probe' is not defined"):
+        toy_session.run("probe({})")
+    assert "probe" not in toy_session.names and "probe" in toy_session.finishers
+
+
+def test_the_child_is_isolated_and_limited(toy_session):
+    box = toy_session
+    info = box.finish("probe")
+    assert info["pid"] == box.pid == info["pgid"] == info["sid"]  # its own session and group
+    assert info["cwd"] == box.workdir and os.listdir(box.workdir) == []
+    assert set(info["env"]) == {"PATH", "LANG", "LC_ALL", "HOME", "TMPDIR", "PYTHONHASHSEED",
+                                "PYTHONDONTWRITEBYTECODE"}
+    limits = info["limits"]
+    assert limits["RLIMIT_FSIZE"] == [0, 0] and limits["RLIMIT_CORE"] == [0, 0]
+    assert limits["RLIMIT_AS"] == [box.limits.memory_mb << 20] * 2
+    assert limits["RLIMIT_NOFILE"][0] <= 16
+    assert limits["RLIMIT_CPU"][0] > 0
+    assert box.applied_limits["RLIMIT_NOFILE"] == limits["RLIMIT_NOFILE"][0]
+    # even trusted code in the child can open nothing: no file, no socket
+    assert box.finish("try_open", {"path": "/etc/hostname"}) == "OSError: Too many open files"
+    assert box.finish("try_open", {"path": "written.txt", "mode": "w"}) == "OSError: Too many open files"
+    assert box.finish("try_socket") == "OSError: Too many open files"
+    assert os.listdir(box.workdir) == []
+
+
+def test_forked_processes_die_with_the_session():
+    """Nothing in a section can reach fork; if trusted code forks, closing kills the whole group."""
+    box = SandboxSession(TOY, {})
+    with box:
+        out = box.finish("fork_many", {"n": 3})
+        if os.geteuid() == 0:  # root ignores RLIMIT_NPROC
+            assert len(out["forked"]) == 3
+        assert set(out["forked"]) <= set(group_members(box.pid))
+    assert_nothing_left(box)
+    assert all(not alive(pid) for pid in out["forked"])
+
+
+def alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _python_for_nobody() -> str | None:
+    """An interpreter of this version that the user nobody can run and start again (the venv's may
+    resolve into root's home)."""
+    probe = ("import subprocess, sys\n"
+             f"assert sys.version_info[:2] == {tuple(sys.version_info[:2])}\n"
+             "subprocess.run([sys.executable, '-c', 'pass'], check=True)\n")
+    for exe in (sys.executable, "/usr/bin/python3", "/usr/local/bin/python3"):
+        if Path(exe).exists() and subprocess.run(NOBODY + [exe, "-c", probe], capture_output=True, check=False).returncode == 0:
+            return exe
+    return None
+
+
+NOBODY = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+
+
+@pytest.mark.skipif(os.geteuid() != 0 or not shutil.which("setpriv"), reason="needs root and setpriv")
+def test_rlimit_nproc_stops_forks_for_an_ordinary_user():
+    """Run as nobody (root ignores RLIMIT_NPROC): the child gets max_processes more tasks, no more."""
+    exe = _python_for_nobody()
+    if exe is None:
+        pytest.skip("no Python of this version that the user nobody can run")
+    site_dirs = [p for p in sys.path if p.endswith("site-packages")]
+    where = Path(tempfile.mkdtemp(prefix="tripsmt-nproc-"))  # pytest's tmp_path is root's alone
+    os.chmod(where, 0o755)
+    script = where / "nproc.py"
+    script.write_text(
+        "import json, site, sys\n"
+        f"for d in {site_dirs!r}:\n"
+        "    site.addsitedir(d)\n"
+        f"sys.path.insert(0, {str(ROOT)!r})\n"
+        "from tripsmt.planner.sandbox import SandboxLimits, SandboxSession\n"
+        f"with SandboxSession({TOY!r}, {{}}, limits=SandboxLimits(max_processes=2)) as box:\n"
+        "    out = box.finish('fork_many', {'n': 10})\n"
+        "print(json.dumps(out))\n"
+    )
+    try:
+        done = subprocess.run(NOBODY + [exe, str(script)], capture_output=True, text=True, timeout=120, cwd="/", check=False)
+    finally:
+        shutil.rmtree(where, ignore_errors=True)
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert len(out["forked"]) <= 2 and out["error"] == "BlockingIOError: Resource temporarily unavailable"
+    assert all(not alive(pid) for pid in out["forked"])
+
+
+def test_start_reports_its_time_and_a_round_trip_is_quick():
+    began = time.perf_counter()
+    with SandboxSession(TOY, {}) as box:
+        assert box.start_seconds is not None and box.start_seconds > 0
+        assert set(box.child_seconds) == {"imports", "factory"}
+        t = time.perf_counter()
+        assert box.run("n = len(cities)").ok and box.finish("value", {"name": "n"}) == 2
+        round_trip = time.perf_counter() - t
+    # not a benchmark (the machine is shared): only that nothing waits on a timeout
+    assert round_trip < box.limits.wall_seconds and time.perf_counter() - began < 30
+
+
+@pytest.mark.parametrize("factory, message", [
+    ("no_such_module_xyz:make", "could not start: ModuleNotFoundError: No module named 'no_such_module_xyz'"),
+    ("tests.sandbox.toy:missing", "could not start: AttributeError"),
+    ("tests.sandbox.toy", "could not start: ValueError: factory 'tests.sandbox.toy' is not 'module:function'"),
+    ("tests.sandbox.toy:boom", "could not start: ValueError: boom"),
+])
+def test_a_bad_factory_is_one_clear_error(factory, message):
+    box = SandboxSession(factory, {})
+    with pytest.raises(SandboxError) as err:
+        box.start()
+    assert message in str(err.value) and "\n" not in str(err.value)
+    box.close()
+    assert_nothing_left(box)
+
+
+def test_exceptions_in_the_with_block_still_clean_up():
+    box = SandboxSession(TOY, {})
+    with pytest.raises(RuntimeError), box:
+        box.run("x = 1")
+        raise RuntimeError("caller failed")
+    assert_nothing_left(box)
+    box.close()  # closing twice is harmless
+    with pytest.raises(SandboxError, match="has ended"):
+        box.run("x = 2")
+
+
+def test_a_forgotten_session_is_cleaned_up_by_the_garbage_collector():
+    box = SandboxSession(TOY, {}).start()
+    pid, workdir = box.pid, box.workdir
+    del box
+    gc.collect()
+    for _ in range(100):
+        if not Path(f"/proc/{pid}").exists():
+            break
+        time.sleep(0.05)
+    assert not Path(f"/proc/{pid}").exists() and not Path(workdir).exists()
+
+
+def test_limits_are_validated():
+    with pytest.raises(ValueError, match="cpu_seconds must be a positive number"):
+        SandboxLimits(cpu_seconds=0)
+    with pytest.raises(ValueError, match="memory_mb"):
+        SandboxLimits(memory_mb=-1)
+    assert SandboxLimits(max_processes=0).max_processes == 0
+    d = SandboxLimits()
+    assert (d.cpu_seconds, d.wall_seconds, d.memory_mb, d.output_chars) == (30, 60, 2048, 20_000)
+
+
+def test_run_results_render_for_rich():
+    console = Console(record=True, width=100)
+    console.print(RunResult(ok=False, label="flights", error="NameError: name 'x' is not defined at line 3"))
+    console.print(RunResult(ok=True, label="budget", seconds=0.012))
+    text = console.export_text()
+    assert "failed flights: NameError: name 'x' is not defined at line 3" in text
+    assert "ok budget (0.012 s)" in text
+
+
+def test_paper_style_program_runs_section_by_section_on_the_tool_api(tiny_db):
+    """The paper-style program of tests/tools, split at its '# ' headings, in one session."""
+    from tests.tools.test_paper import DATES3, PAPER_STYLE
+
+    args = {"db": str(tiny_db), "origin": "Alpha", "cities": ["Beta"], "selected": ["Beta"],
+            "query_json": {"date": DATES3, "people_number": 1, "budget": 350, "local_constraint": {}},
+            "only_flights": True, "room_type": None, "house_rule": None}
+    sections = ["# " + part for part in PAPER_STYLE.split("\n# ")]
+    sections[0] = sections[0][2:]
+    assert len(sections) >= 8
+    with SandboxSession("tests.sandbox.paper_factory:make_namespace", args) as box:
+        for i, code in enumerate(sections):
+            result = box.run(code, label=f"section {i}")
+            assert result.ok, (i, result.error)
+        assert box.finish("check") == {"status": "sat", "flights": ["F002", "F003"]}
+    assert_nothing_left(box)
