@@ -8,22 +8,26 @@
   :class:`SandboxError` (:class:`FinishError`).
 
 The guard and the child (:mod:`.guard`, :mod:`.child`) run only in the child process; importing
-this package does not import z3. See docs/sandbox.md for what is guaranteed and what is not.
+this package does not import z3. The names are loaded on first use, so the child, which imports
+``.child`` through this package, does not pay for the parent's side. See docs/sandbox.md.
 """
 
-from tripsmt.planner.sandbox.policy import (
-    SAFE_BUILTINS,
-    Z3_NAMES,
-    CodeRejected,
-    check_code,
-)
-from tripsmt.planner.sandbox.session import (
-    FinishError,
-    RunResult,
-    SandboxError,
-    SandboxLimits,
-    SandboxSession,
-)
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
+_WHERE = {
+    "SAFE_BUILTINS": "policy",
+    "Z3_NAMES": "policy",
+    "CodeRejected": "policy",
+    "check_code": "policy",
+    "FinishError": "session",
+    "RunResult": "session",
+    "SandboxError": "session",
+    "SandboxLimits": "session",
+    "SandboxSession": "session",
+}
 
 __all__ = [
     "SAFE_BUILTINS",
@@ -36,3 +40,25 @@ __all__ = [
     "SandboxSession",
     "check_code",
 ]
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
+    from tripsmt.planner.sandbox.policy import SAFE_BUILTINS, Z3_NAMES, CodeRejected, check_code
+    from tripsmt.planner.sandbox.session import (
+        FinishError,
+        RunResult,
+        SandboxError,
+        SandboxLimits,
+        SandboxSession,
+    )
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_WHERE})

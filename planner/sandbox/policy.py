@@ -163,10 +163,11 @@ def check_code(
 
     >>> check_code("x = len(cities)", names=["cities"]).body[0].lineno
     1
-    >>> check_code("import os", names=[])
-    Traceback (most recent call last):
-    ...
-    tripsmt.planner.sandbox.policy.CodeRejected: generated code rejected: imports other than z3 are not allowed ('import os') at line 1
+    >>> try:
+    ...     check_code("import os", names=[])
+    ... except CodeRejected as exc:
+    ...     print(exc.reason, exc.line)
+    imports other than z3 are not allowed ('import os') 1
     """
     if not isinstance(source, str):
         raise CodeRejected("the code is not text", None, label)

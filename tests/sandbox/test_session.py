@@ -126,7 +126,9 @@ def _python_for_nobody() -> str | None:
              f"assert sys.version_info[:2] == {tuple(sys.version_info[:2])}\n"
              "subprocess.run([sys.executable, '-c', 'pass'], check=True)\n")
     for exe in (sys.executable, "/usr/bin/python3", "/usr/local/bin/python3"):
-        if Path(exe).exists() and subprocess.run(NOBODY + [exe, "-c", probe], capture_output=True, check=False).returncode == 0:
+        ok = Path(exe).exists() and subprocess.run(NOBODY + [exe, "-c", probe], capture_output=True,
+                                                   check=False).returncode == 0
+        if ok:
             return exe
     return None
 
@@ -155,7 +157,8 @@ def test_rlimit_nproc_stops_forks_for_an_ordinary_user():
         "print(json.dumps(out))\n"
     )
     try:
-        done = subprocess.run(NOBODY + [exe, str(script)], capture_output=True, text=True, timeout=120, cwd="/", check=False)
+        done = subprocess.run(NOBODY + [exe, str(script)], capture_output=True, text=True, timeout=120,
+                              cwd="/", check=False)
     finally:
         shutil.rmtree(where, ignore_errors=True)
     assert done.returncode == 0, done.stderr
@@ -249,3 +252,12 @@ def test_paper_style_program_runs_section_by_section_on_the_tool_api(tiny_db):
             assert result.ok, (i, result.error)
         assert box.finish("check") == {"status": "sat", "flights": ["F002", "F003"]}
     assert_nothing_left(box)
+
+
+def test_the_parent_side_does_not_import_z3():
+    code = ("import sys, tripsmt.planner.sandbox as s\n"
+            "s.SandboxSession, s.check_code, s.CodeRejected\n"
+            "assert set(s.__all__) == set(s._WHERE)\n"
+            "assert 'z3' not in sys.modules, 'z3 imported'\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
