@@ -169,3 +169,39 @@ def test_rewrite_guards_every_attribute_read_and_binds_imports_to_the_facade():
 
 def ast_text(tree) -> str:
     return ast.unparse(tree)
+
+
+def test_audit_the_paper_tool_api_exposes_no_database_handle(tiny_db):
+    """Walk the public attributes of the tool objects, and of what their run_* methods return, through
+    the guard: no database object, connection, path or module is reachable; private state is not."""
+    from tripsmt.planner.db.queries import TravelDB
+    from tripsmt.planner.tools.paper import toolbox
+
+    box = toolbox(TravelDB(tiny_db))
+    roots = list(box.values())
+    roots.append(box["FlightSearch"].run_for_all_cities_and_dates("Alpha", ["Beta"], ["Beta"],
+                                                                   ["2022-03-01", "2022-03-02", "2022-03-03"]))
+    roots.append(box["DistanceSearch"].run_for_all_cities("Alpha", ["Beta"], ["Beta"]))
+    roots.extend(box["RestaurantSearch"].run_for_all_cities(["Beta"], ["Beta"]))
+    roots.extend(box["AccommodationSearch"].run_for_all_cities(["Beta"], ["Beta"]))
+    seen, frontier, walked = set(), [(r, 0) for r in roots], 0
+    while frontier:
+        obj, depth = frontier.pop()
+        if id(obj) in seen or depth > 3:
+            continue
+        seen.add(id(obj))
+        for name in dir(obj):
+            if name.startswith("_"):
+                with pytest.raises(AccessDenied):
+                    guarded_attr(obj, name)
+                continue
+            try:
+                value = guarded_attr(obj, name)
+            except AccessDenied:
+                continue
+            walked += 1
+            assert not dangerous(value) and not isinstance(value, TravelDB), f"{type(obj).__name__}.{name}"
+            if not callable(value):
+                items = value if isinstance(value, (list, tuple)) else [value]
+                frontier.extend((v, depth + 1) for v in items[:5])
+    assert walked > 50
