@@ -151,7 +151,8 @@ class SandboxSession:
         return self._proc is not None and self._ended is None
 
     def start(self) -> SandboxSession:
-        if self._proc is not None:
+        """Spawn the child and wait until its factory ran and its limits apply."""
+        if self._proc is not None or self._ended is not None:
             raise RuntimeError("a SandboxSession starts once")
         # the child imports what the parent can: its sys.path, with "" made the parent's cwd
         sys_path = [p or os.getcwd() for p in sys.path]
@@ -162,19 +163,29 @@ class SandboxSession:
         env = {"PATH": os.defpath, "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "HOME": self.workdir,
                "TMPDIR": self.workdir, "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1"}
         began = time.perf_counter()
-        self._proc = subprocess.Popen(
-            [sys.executable, "-s", "-c", BOOT], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE, cwd=self.workdir, env=env, start_new_session=True, close_fds=True,
-        )
-        self._finalizer = weakref.finalize(self, _cleanup, self._proc, self.workdir)
-        for fd in (self._proc.stdout.fileno(), self._proc.stderr.fileno()):
-            os.set_blocking(fd, False)
-        reply = self._exchange(hello, self.limits.start_seconds, "starting")
-        if "fatal" in reply:
-            self._end()
+        try:
+            self._proc = subprocess.Popen(
+                [sys.executable, "-s", "-c", BOOT], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE, cwd=self.workdir, env=env, start_new_session=True, close_fds=True,
+            )
+        except OSError as exc:
+            shutil.rmtree(self.workdir, ignore_errors=True)
             self._ended = "could not start"
-            raise SandboxError(f"sandbox: {reply['fatal']}",
-                               f"check the factory {self.factory!r} and its arguments")
+            raise SandboxError(f"sandbox: could not start the sandbox process: {type(exc).__name__}: "
+                               f"{exc.strerror or exc}", f"check that {sys.executable} can be run") from None
+        self._finalizer = weakref.finalize(self, _cleanup, self._proc, self.workdir)
+        try:
+            for fd in (self._proc.stdout.fileno(), self._proc.stderr.fileno()):
+                os.set_blocking(fd, False)
+            reply = self._exchange(hello, self.limits.start_seconds, "starting")
+            if "fatal" in reply:
+                self._end()
+                raise SandboxError(f"sandbox: {reply['fatal']}",
+                                   f"check the factory {self.factory!r} and its arguments")
+        except BaseException:
+            self._ended = self._ended or "could not start"
+            self._finalizer()  # no process, no directory left behind
+            raise
         self.names = tuple(reply["names"])
         self.finishers = tuple(reply["finishers"])
         self.child_seconds = reply["seconds"]

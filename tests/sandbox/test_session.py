@@ -190,8 +190,21 @@ def test_a_bad_factory_is_one_clear_error(factory, message):
     with pytest.raises(SandboxError) as err:
         box.start()
     assert message in str(err.value) and "\n" not in str(err.value)
+    assert_nothing_left(box)  # already, without close()
     box.close()
-    assert_nothing_left(box)
+    with pytest.raises(RuntimeError, match="starts once"):
+        box.start()
+
+
+def test_an_interpreter_that_cannot_start_is_one_clear_error(monkeypatch):
+    before = set(Path(tempfile.gettempdir()).glob("tripsmt-sandbox-*"))
+    monkeypatch.setattr(sys, "executable", "/nonexistent/python3")
+    box = SandboxSession(TOY, {})
+    with pytest.raises(SandboxError, match="could not start the sandbox process: FileNotFoundError"):
+        box.start()
+    assert set(Path(tempfile.gettempdir()).glob("tripsmt-sandbox-*")) == before
+    assert not box.alive
+    box.close()
 
 
 def test_exceptions_in_the_with_block_still_clean_up():
