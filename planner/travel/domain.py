@@ -30,19 +30,20 @@ def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, A
     from tripsmt.planner.travel.api import ApiError, Program, namespace
 
     program = Program(TravelDB(args["db"]))
+    program.db.conn.execute("PRAGMA temp_store = MEMORY")  # the child may not create files
 
-    def begin(section: str) -> dict:
+    def begin(names: dict, section: str) -> dict:
         program.begin_section(section)
         return {"ok": True}
 
-    def end(section: str) -> dict:
+    def end(names: dict, section: str) -> dict:
         try:
             program.end_section()
         except ApiError as exc:
             return {"ok": False, "error": str(exc)}
         return {"ok": True}
 
-    def solve_program(timeout: float = 60.0, optimize: str | None = None) -> dict:
+    def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None) -> dict:
         spec = program.spec()
         result = solve(spec, program.db, timeout=timeout, optimize=optimize, program=program)
         out = result.to_dict()

@@ -6,12 +6,16 @@ from __future__ import annotations
 
 import pytest
 
-from tests.conftest import read_jsonl
+import json
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.api import ApiError, Program, namespace
 from tripsmt.planner.travel.program import reference_program, run_section
 from tripsmt.planner.travel.sections import travel_sections
+
+def read_jsonl(path) -> list[dict]:
+    return [json.loads(line) for line in open(path, encoding="utf-8") if line.strip()]
+
 
 ENCODED_FIELDS = ("org", "dest", "days", "visiting_city_number", "date", "people_number", "budget")
 
