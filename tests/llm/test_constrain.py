@@ -1,0 +1,72 @@
+"""Fast constrained decoding over a made-up vocabulary: exactly the grammar's tokens, greedy."""
+
+from __future__ import annotations
+
+import numpy as np
+from tripsmt.planner.llm.constrain import Vocabulary, pick
+from tripsmt.planner.llm.grammar import (
+    DEAD,
+    build,
+    choice,
+    compile_grammar,
+    digits,
+    literal_choice,
+    seq,
+)
+
+PIECES = [b"", b"<eos>", b"a", b"b", b"ab", b"abc", b"c", b"1", b"12", b"123", b"x", b"(", b'"', b"\xe2\x82", b"\xac",
+          b"\xe2\x82\xac", b"ab", b" ", b"cab"]
+EOS = 1
+
+
+def vocab() -> Vocabulary:
+    pieces = list(PIECES)
+    pieces[EOS] = b""  # control tokens have no text
+    return Vocabulary(pieces, eog=[EOS])
+
+
+def brute_allowed(v: Vocabulary, m, state) -> set[int]:
+    return {i for i, p in enumerate(v.pieces) if p and i not in v.eog and m.walk(state, p) != DEAD}
+
+
+def test_allowed_tokens_equal_a_brute_force_check():
+    v = vocab()
+    grammars = [
+        build("g1", seq(choice(["ab", "abc"]), digits(1, 3))),
+        build("g2", seq("€", choice(["a", "cab"]))),
+        literal_choice("g3", ["a b", "ab c", "x"]),
+    ]
+    for g in grammars:
+        m = compile_grammar(g)
+        todo, seen = [m.start], set()
+        while todo:  # every reachable state of the automaton
+            state = todo.pop()
+            if state in seen:
+                continue
+            seen.add(state)
+            assert set(v.allowed(m, state).tolist()) == brute_allowed(v, m, state), (g.name, state)
+            todo.extend(s for s in m.table(state) if s != DEAD)
+
+
+def test_pick_is_the_best_admitted_token_and_eos_only_when_complete():
+    v = vocab()
+    m = compile_grammar(build("g", seq(choice(["ab", "abc"]), digits(1, 3))))
+    logits = np.full(len(v), -10.0, dtype=np.float32)
+    logits[[10, 2, 4, 5]] = [9.0, 5.0, 6.0, 7.0]  # "x" is best but refused; then "abc"
+    first = pick(v, m, m.start, logits)
+    assert first.token == 5 and not first.eog
+    logits = np.full(len(v), -10.0, dtype=np.float32)
+    logits[EOS] = 10.0
+    logits[9] = 1.0
+    second = pick(v, m, first.state, logits)
+    assert second.token == 9  # eos refused: the grammar needs a digit
+    third = pick(v, m, second.state, logits)
+    assert third.eog  # "abc123" is complete and the model prefers ending
+
+
+def test_pick_falls_back_to_the_vocabulary_walk_when_top_k_all_fail():
+    v = vocab()
+    m = compile_grammar(build("digit", digits(1, 1)))
+    logits = np.arange(len(v), dtype=np.float32)  # "cab" is best, digits are far down
+    choice_ = pick(v, m, m.start, logits, top_k=2)
+    assert choice_.scanned and choice_.token == 7  # "1" is the only one-digit token
