@@ -1,0 +1,1 @@
+"""Bundled model files: ``registry.toml`` (the known models) and ``stub/`` (recorded transcripts)."""
