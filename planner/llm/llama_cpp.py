@@ -1,0 +1,520 @@
+"""The ``llama-cpp`` backend: a local GGUF model through llama-cpp-python.
+
+What makes it fast enough for ~10-20 questions per request on two cores:
+
+* **one context per process**: the loaded model and its KV cache are kept (one engine per
+  model file and settings), and a prompt that starts with the previous prompt's tokens
+  evaluates only the new tokens (few-shot prefix first, the varying part last);
+* **fast constrained decoding** (:mod:`tripsmt.planner.llm.constrain`): grammars without
+  recursion are matched byte by byte against the vocabulary (top-k by logit first), and text the
+  grammar forces is evaluated in one batch without sampling. Recursive grammars, and JSON
+  schemas outside the regular subset, fall back to llama.cpp's own grammar sampler;
+* **score**: the prompt once, then each option's tokens in one batch (options sharing a token
+  prefix share its evaluation), summing log-softmax over the option's tokens.
+
+Deterministic: greedy argmax (temperature 0), seed 0. The model is loaded on first use
+(``load()`` to do it early), reporting through ``progress(message, seconds)``.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.constrain import TOP_K, Vocabulary, pick
+from tripsmt.planner.llm.errors import BackendUnavailable, GenerationError, GrammarError
+from tripsmt.planner.llm.grammar import (
+    DEAD,
+    Matcher,
+    NotRegular,
+    compile_grammar,
+    from_json_schema,
+    validate,
+)
+from tripsmt.planner.llm.kvcache import MIN_GAIN, MIN_PREFIX, PrefixCache
+from tripsmt.planner.llm.models import ResolvedModel, read_gguf, resolve_model
+
+Progress = Callable[[str, "float | None"], None]
+
+#: context sizes grow in steps of this many tokens (a bigger context costs KV memory: ~18 KB a
+#: token for Gemma 3 270M)
+CTX_STEP = 1024
+MIN_CTX = 2048
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def auto_threads() -> int:
+    """Threads = the cores not already busy (at least one).
+
+    Measured on a 2-core machine: idle, 2 threads beat 1 (255 vs 179 prompt tok/s); with the
+    load average at 5-6, 1 thread evaluated prompts twice as fast as 2 (109 vs 57 tok/s), since
+    llama.cpp's threads wait for each other at every layer.
+    """
+    cores = _cores()
+    try:
+        load = os.getloadavg()[0]
+    except OSError:  # pragma: no cover
+        return cores
+    return max(1, min(cores, cores - int(load + 0.5) + 1))
+
+
+def _import_llama():
+    try:
+        import llama_cpp
+    except ImportError:
+        raise BackendUnavailable(
+            "the llama-cpp backend needs llama-cpp-python, which is not installed",
+            hint="pip install 'tripsmt[llm]' (or use --backend stub / openai-local)",
+        ) from None
+    return llama_cpp
+
+
+class _Engine:
+    """A loaded model with one context; the KV cache holds ``llm.input_ids[:llm.n_tokens]``."""
+
+    def __init__(self, model: ResolvedModel, *, n_ctx: int, n_batch: int, threads: int, threads_batch: int,
+                 seed: int, progress: Progress | None, prefix_cache: bool):
+        self.model = model
+        self.n_batch = n_batch
+        self.threads, self.threads_batch, self.seed = threads, threads_batch, seed
+        self.n_ctx_train = read_gguf(model.path).context_length or 4096
+        self.load_seconds = 0.0
+        self.llm: Any = None
+        self.vocab: Vocabulary | None = None
+        self.stats = {"prompt_tokens": 0, "cached_tokens": 0, "evaluated_tokens": 0, "forced_tokens": 0,
+                      "sampled_tokens": 0, "vocabulary_scans": 0, "fallback_grammar_calls": 0, "context_resizes": 0,
+                      "prefix_cache_loads": 0, "prefix_cache_saves": 0}
+        self.prefix_cache = PrefixCache(model.path) if prefix_cache else None
+        self._load(n_ctx, progress)
+
+    def _load(self, n_ctx: int, progress: Progress | None) -> None:
+        llama_cpp = _import_llama()
+        label = f"loading model {self.model.name}"
+        if progress:
+            progress(label, None)
+        start = time.perf_counter()
+        old = self.llm
+        self.llm = None
+        if old is not None:
+            old.close()
+        try:
+            self.llm = llama_cpp.Llama(
+                model_path=str(self.model.path), n_ctx=n_ctx, n_batch=self.n_batch, n_ubatch=self.n_batch,
+                n_threads=self.threads, n_threads_batch=self.threads_batch, seed=self.seed, logits_all=False,
+                verbose=False,
+            )
+        except (ValueError, RuntimeError, OSError) as exc:
+            raise BackendUnavailable(f"llama.cpp could not load {self.model.path}: {exc}",
+                                     hint="check that the file is a complete GGUF model") from None
+        self.n_ctx = self.llm.n_ctx()
+        self.n_vocab = self.llm.n_vocab()
+        if self.vocab is None:
+            self.vocab = self._vocabulary(llama_cpp)
+        self.load_seconds = time.perf_counter() - start
+        if progress:
+            progress(label, self.load_seconds)
+
+    def _vocabulary(self, llama_cpp) -> Vocabulary:
+        vocab = llama_cpp.llama_model_get_vocab(self.llm.model)
+        buf = ctypes.create_string_buffer(512)
+        pieces: list[bytes] = []
+        eog: list[int] = []
+        control = llama_cpp.LLAMA_TOKEN_ATTR_CONTROL
+        for token in range(self.n_vocab):
+            if llama_cpp.llama_vocab_is_eog(vocab, token):
+                eog.append(token)
+            if llama_cpp.llama_vocab_get_attr(vocab, token) & control:
+                pieces.append(b"")
+                continue
+            n = llama_cpp.llama_token_to_piece(vocab, token, buf, len(buf), 0, False)
+            pieces.append(buf.raw[:n] if n > 0 else b"")
+        return Vocabulary(pieces, eog)
+
+    # -- tokens
+    def tokenize(self, text: str, bos: bool) -> list[int]:
+        return self.llm.tokenize(text.encode("utf-8"), add_bos=bos, special=bos)
+
+    def ensure_room(self, n_needed: int, progress: Progress | None) -> None:
+        if n_needed <= self.n_ctx:
+            return
+        if n_needed > self.n_ctx_train:
+            raise GenerationError(
+                f"the prompt and answer need {n_needed} tokens; {self.model.name} has a context of {self.n_ctx_train}",
+                hint="shorten the prompt (fewer few-shot examples) or lower max_tokens",
+            )
+        size = min(self.n_ctx_train, -(-n_needed // CTX_STEP) * CTX_STEP)
+        self.stats["context_resizes"] += 1
+        self._load(size, progress)
+
+    # -- evaluation
+    def evaluated(self) -> np.ndarray:
+        return self.llm.input_ids[: self.llm.n_tokens]
+
+    def rewind(self, n: int) -> int:
+        """Cut the KV cache back to its first ``n`` tokens; returns how many are kept (0 when the
+        cache cannot remove a tail, and was cleared instead)."""
+        if n < self.llm.n_tokens:
+            if not self.llm._ctx.kv_cache_seq_rm(-1, n, -1):
+                self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
+                n = 0
+        self.llm.n_tokens = min(n, self.llm.n_tokens)
+        return self.llm.n_tokens
+
+    def set_prompt(self, tokens: list[int], template: str | None = None) -> int:
+        """Make the KV cache hold ``tokens`` with the last one's logits ready; returns how many
+        tokens were reused (from this process's cache or the prefix cache on disk).
+
+        A disk entry is the prefix the template's prompts share (the first prompt saves all but
+        its last token; the next one replaces that with the prefix both share), and it is loaded
+        only when it is a prefix of the prompt, so a loaded state is never cut back.
+
+        Numerics: llama.cpp's CPU kernels give logits that depend on how positions were batched
+        and where they sit in the KV cache (measured on Gemma 3 270M, 1,153 tokens: up to 0.85 in
+        a logit between a cold prompt and the same prompt split 1141+12, or loaded from disk).
+        Greedy choices can therefore differ between a cold and a warm cache in near-ties; the
+        answers stay grammatical either way.
+        """
+        n = len(tokens)
+        common = _common_prefix(self.evaluated(), tokens)
+        cache = self.prefix_cache if template else None
+        save_at: int | None = None
+        if cache is not None:
+            saved = cache.saved_tokens(template)
+            on_disk = 0 if saved is None else _common_prefix(saved, tokens)
+            if saved is not None and on_disk == len(saved) and on_disk <= n - 1:
+                if on_disk >= common + MIN_GAIN and self._load_prefix(cache, template):
+                    common = _common_prefix(self.evaluated(), tokens)
+            elif saved is None or on_disk >= MIN_PREFIX or 2 * on_disk < len(saved):
+                save_at = min(on_disk, n - 1) if on_disk >= MIN_PREFIX else n - 1
+        reuse = self.rewind(min(common, n - 1))  # the last token is evaluated again for its logits
+        if save_at is not None and save_at >= MIN_PREFIX:
+            if save_at < reuse:
+                self.rewind(save_at)
+            self.eval(tokens[self.llm.n_tokens : save_at])
+            cache.save(self.llm._ctx.ctx, template, tokens[:save_at])
+            self.stats["prefix_cache_saves"] += 1
+        self.eval(tokens[self.llm.n_tokens :])
+        self.stats["prompt_tokens"] += n
+        self.stats["cached_tokens"] += reuse
+        return reuse
+
+    def _load_prefix(self, cache: PrefixCache, template: str) -> bool:
+        loaded = cache.load(self.llm._ctx.ctx, template, self.n_ctx)
+        if loaded is None:  # the KV cache may be half-written: start from nothing
+            self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
+            self.llm.n_tokens = 0
+            return False
+        self.llm.input_ids[: len(loaded)] = loaded
+        self.llm.n_tokens = len(loaded)
+        self.stats["prefix_cache_loads"] += 1
+        return True
+
+    def eval(self, tokens: Sequence[int]) -> None:
+        if tokens:
+            self.llm.eval(list(tokens))
+            self.stats["evaluated_tokens"] += len(tokens)
+
+    def eval_all_logits(self, tokens: Sequence[int]) -> list[np.ndarray]:
+        """Evaluate ``tokens`` after the cache; the log-softmax row after each of them."""
+        import llama_cpp
+
+        llm, rows = self.llm, []
+        llm._ctx.kv_cache_seq_rm(-1, llm.n_tokens, -1)
+        for i in range(0, len(tokens), self.n_batch):
+            chunk = list(tokens[i : i + self.n_batch])
+            llm._batch.set_batch(batch=chunk, n_past=llm.n_tokens, logits_all=True)
+            llm._ctx.decode(llm._batch)
+            llm.input_ids[llm.n_tokens : llm.n_tokens + len(chunk)] = chunk
+            llm.n_tokens += len(chunk)
+            for j in range(len(chunk)):
+                ptr = llama_cpp.llama_get_logits_ith(llm._ctx.ctx, j)
+                rows.append(_log_softmax(np.ctypeslib.as_array(ptr, shape=(self.n_vocab,))))
+        self.stats["evaluated_tokens"] += len(tokens)
+        return rows
+
+    def logits(self) -> np.ndarray:
+        import llama_cpp
+
+        ptr = llama_cpp.llama_get_logits_ith(self.llm._ctx.ctx, -1)
+        return np.ctypeslib.as_array(ptr, shape=(self.n_vocab,))
+
+
+def _common_prefix(have: np.ndarray, tokens: Sequence[int]) -> int:
+    n = min(len(have), len(tokens))
+    if n == 0:
+        return 0
+    same = have[:n] == np.asarray(tokens[:n], dtype=have.dtype)
+    return n if bool(same.all()) else int(np.argmin(same))
+
+
+def _log_softmax(row: np.ndarray) -> np.ndarray:
+    row = row.astype(np.float64)
+    top = row.max()
+    return row - (top + np.log(np.exp(row - top).sum()))
+
+
+_ENGINES: dict[tuple, _Engine] = {}
+
+
+class LlamaCppBackend:
+    """See the module docstring. ``model``: a GGUF path or a registry name (resolved as
+    :func:`~tripsmt.planner.llm.models.resolve_model` says)."""
+
+    name = "llama-cpp"
+
+    def __init__(
+        self,
+        model: str | os.PathLike | None = None,
+        *,
+        threads: int | None = None,
+        threads_batch: int | None = None,
+        n_ctx: int | None = None,
+        n_batch: int = 256,
+        seed: int = 0,
+        progress: Progress | None = None,
+        fast_grammar: bool = True,
+        top_k: int = TOP_K,
+        prefix_cache: bool | None = None,
+    ):
+        self._model_arg = model
+        env_threads = os.environ.get("TRIPSMT_THREADS")
+        self.threads = threads or (int(env_threads) if env_threads else auto_threads())
+        self.threads_batch = threads_batch or self.threads
+        self.n_ctx = n_ctx
+        self.n_batch = n_batch
+        self.seed = seed
+        self.progress = progress
+        self.fast_grammar = fast_grammar
+        self.top_k = top_k
+        if prefix_cache is None:
+            prefix_cache = os.environ.get("TRIPSMT_PREFIX_CACHE", "1") not in ("0", "no", "false", "")
+        self.prefix_cache = prefix_cache
+        self._resolved: ResolvedModel | None = None
+        self._engine: _Engine | None = None
+
+    # -- loading
+    @property
+    def resolved(self) -> ResolvedModel:
+        if self._resolved is None:
+            self._resolved = resolve_model(self._model_arg)
+        return self._resolved
+
+    def load(self) -> float:
+        """Load the model now (it loads on first use otherwise); returns the seconds it took
+        (0 when this process had it loaded already)."""
+        fresh = self._engine is None and self._key() not in _ENGINES
+        engine = self._get_engine(MIN_CTX)
+        return engine.load_seconds if fresh else 0.0
+
+    def _key(self) -> tuple:
+        return (str(self.resolved.path), self.n_batch, self.threads, self.threads_batch, self.seed, self.prefix_cache)
+
+    def _get_engine(self, n_needed: int) -> _Engine:
+        """The process's engine for this model and settings, with room for ``n_needed`` tokens."""
+        if self._engine is None:
+            engine = _ENGINES.get(self._key())
+            if engine is None:
+                size = self.n_ctx or max(MIN_CTX, -(-n_needed // CTX_STEP) * CTX_STEP)
+                engine = _ENGINES[self._key()] = _Engine(
+                    self.resolved, n_ctx=size, n_batch=self.n_batch, threads=self.threads,
+                    threads_batch=self.threads_batch, seed=self.seed, progress=self.progress,
+                    prefix_cache=self.prefix_cache)
+            self._engine = engine
+        self._engine.ensure_room(n_needed, self.progress)
+        return self._engine
+
+    @property
+    def stats(self) -> dict[str, int]:
+        return dict(self._engine.stats) if self._engine else {}
+
+    # -- the protocol
+    def complete(
+        self,
+        prompt: Prompt,
+        *,
+        grammar: Grammar | None = None,
+        json_schema: dict[str, Any] | None = None,
+        max_tokens: int = 256,
+        stop: Sequence[str] = (),
+    ) -> Completion:
+        start = time.perf_counter()
+        if grammar is not None and json_schema is not None:
+            raise GrammarError("pass a grammar or a JSON schema, not both")
+        matcher: Matcher | None = None
+        fallback_gbnf: str | None = None
+        if json_schema is not None:
+            try:
+                grammar = from_json_schema(json_schema, name=f"{prompt.template}:schema")
+            except GrammarError:
+                fallback_gbnf = self._llama_schema_grammar(json_schema)
+        if grammar is not None:
+            validate(grammar)
+            try:
+                matcher = compile_grammar(grammar) if self.fast_grammar else None
+            except NotRegular:
+                matcher = None
+            if matcher is None:
+                fallback_gbnf = grammar.gbnf
+        tokens = self._engine_for(prompt, max_tokens).tokenize(prompt.text, bos=True)
+        engine = self._get_engine(len(tokens) + max_tokens + 1)
+        cached = engine.set_prompt(tokens, prompt.template)
+        if fallback_gbnf is not None:
+            result = self._complete_llama_grammar(engine, tokens, fallback_gbnf, max_tokens, stop)
+        else:
+            result = self._generate(engine, tokens, matcher, max_tokens, stop)
+        result.cached_tokens = cached
+        result.seconds = time.perf_counter() - start
+        return result
+
+    def _engine_for(self, prompt: Prompt, max_tokens: int) -> _Engine:
+        # tokenizing needs a loaded model: the first context is sized from a character estimate
+        # (about 3 characters a token); the exact count then grows it when needed
+        return self._get_engine(len(prompt.text) // 3 + max_tokens + 1)
+
+    def _llama_schema_grammar(self, schema: dict[str, Any]) -> str:
+        _import_llama()
+        from llama_cpp.llama_grammar import json_schema_to_gbnf
+
+        try:
+            return json_schema_to_gbnf(json.dumps(schema))
+        except Exception as exc:  # the converter raises bare exceptions on schemas it cannot read
+            raise GrammarError(f"JSON schema cannot be turned into a grammar: {exc}") from None
+
+    def _generate(self, engine: _Engine, tokens: list[int], matcher: Matcher | None, max_tokens: int,
+                  stop: Sequence[str]) -> Completion:
+        vocab = engine.vocab
+        assert vocab is not None
+        out = bytearray()
+        state = matcher.start if matcher is not None else DEAD
+        produced, finish = 0, "length"
+        while produced < max_tokens:
+            if matcher is not None:
+                if matcher.is_final(state):
+                    finish = "stop"
+                    break
+                forced = matcher.forced(state)
+                if forced:
+                    run = engine.tokenize(forced.decode("utf-8"), bos=False)
+                    if run and b"".join(vocab.pieces[t] for t in run) == forced:
+                        run = run[: max_tokens - produced]
+                        engine.eval(run)
+                        engine.stats["forced_tokens"] += len(run)
+                        produced += len(run)
+                        piece = b"".join(vocab.pieces[t] for t in run)
+                        out += piece
+                        state = matcher.walk(state, piece)
+                        if self._stopped(out, stop):
+                            finish = "stop"
+                            break
+                        continue
+                choice = pick(vocab, matcher, state, engine.logits(), self.top_k)
+                if choice is None:  # cannot happen from a live state; never return text the grammar refuses
+                    raise GenerationError(f"constrained decoding reached a dead end under {matcher.grammar.name!r}")
+                if choice.scanned:
+                    engine.stats["vocabulary_scans"] += 1
+                if choice.eog:
+                    finish = "stop"
+                    break
+                token, state = choice.token, choice.state
+            else:
+                token = int(np.argmax(engine.logits()))
+                if token in vocab.eog:
+                    finish = "stop"
+                    break
+            engine.eval([token])
+            engine.stats["sampled_tokens"] += 1
+            produced += 1
+            out += vocab.pieces[token] or engine.llm.detokenize([token])
+            if self._stopped(out, stop):
+                finish = "stop"
+                break
+        text = out.decode("utf-8", errors="replace")
+        for s in stop:
+            if s and s in text:
+                text = text[: text.index(s)]
+        if matcher is not None and finish == "stop" and not stop and not matcher.matches(text):
+            raise GenerationError(f"constrained output {text!r} is not a sentence of {matcher.grammar.name!r}")
+        return Completion(text=text, prompt_tokens=len(tokens), completion_tokens=produced,
+                          finish=finish)
+
+    @staticmethod
+    def _stopped(out: bytearray, stop: Sequence[str]) -> bool:
+        if not stop:
+            return False
+        text = out.decode("utf-8", errors="ignore")
+        return any(s and s in text for s in stop)
+
+    def _complete_llama_grammar(self, engine: _Engine, tokens: list[int], gbnf: str, max_tokens: int,
+                                stop: Sequence[str]) -> Completion:
+        from llama_cpp import LlamaGrammar
+
+        engine.stats["fallback_grammar_calls"] += 1
+        result = engine.llm.create_completion(
+            tokens, grammar=LlamaGrammar.from_string(gbnf, verbose=False), temperature=0.0, top_k=1, seed=self.seed,
+            max_tokens=max_tokens, stop=list(stop) or None,
+        )
+        choice = result["choices"][0]
+        usage = result.get("usage", {})
+        return Completion(text=choice["text"], prompt_tokens=len(tokens),
+                          completion_tokens=usage.get("completion_tokens", 0),
+                          finish="stop" if choice.get("finish_reason") == "stop" else "length")
+
+    def score(self, prompt: Prompt, options: Sequence[str]) -> Scores:
+        start = time.perf_counter()
+        options = list(options)
+        if not options:
+            raise GenerationError("score() needs at least one option")
+        engine = self._engine_for(prompt, 16)
+        tokens = engine.tokenize(prompt.text, bos=True)
+        option_tokens = [engine.tokenize(o, bos=False) for o in options]
+        for option, toks in zip(options, option_tokens):
+            if not toks:
+                raise GenerationError(f"option {option!r} has no tokens: options must be non-empty text")
+        longest = max(len(t) for t in option_tokens)
+        engine = self._get_engine(len(tokens) + longest + 1)
+        engine.set_prompt(tokens, prompt.template)
+        base = len(tokens)
+        rows: dict[tuple[int, ...], np.ndarray] = {(): _log_softmax(engine.logits())}
+        # options in token order, so that a shared prefix stays in the cache for the next one
+        for idx in sorted(range(len(options)), key=lambda i: option_tokens[i]):
+            need = option_tokens[idx][:-1]
+            have = engine.evaluated()[base:].tolist()
+            common = 0
+            while common < min(len(have), len(need)) and have[common] == need[common]:
+                common += 1
+            todo = [k for k in range(common, len(need)) if tuple(need[: k + 1]) not in rows]
+            if todo:
+                kept = engine.rewind(base + common)
+                if kept < base + common:  # the cache could not cut its tail: evaluate the prompt again
+                    engine.set_prompt(tokens)
+                    common = 0
+                for k, row in zip(range(common, len(need)), engine.eval_all_logits(need[common:])):
+                    rows[tuple(need[: k + 1])] = row
+        logprobs = []
+        for toks in option_tokens:
+            logprobs.append(float(sum(rows[tuple(toks[:i])][t] for i, t in enumerate(toks))))
+        return Scores(options=options, logprobs=logprobs, seconds=time.perf_counter() - start)
+
+    def info(self) -> ModelInfo:
+        resolved = self.resolved
+        meta = read_gguf(resolved.path)
+        extra: dict[str, Any] = {"threads": self.threads, "threads_batch": self.threads_batch, "n_batch": self.n_batch,
+                                 "architecture": meta.architecture, "vocab_size": meta.vocab_size,
+                                 "gguf_name": meta.name}
+        if self._engine is not None:
+            extra.update(n_ctx=self._engine.n_ctx, load_seconds=round(self._engine.load_seconds, 3))
+        return ModelInfo(name=resolved.name, backend=self.name, path=str(resolved.path), size_bytes=meta.size_bytes,
+                         context_length=meta.context_length, chat_template=meta.chat_template, source=resolved.source,
+                         extra=extra)
