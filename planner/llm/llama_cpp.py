@@ -165,10 +165,9 @@ class _Engine:
     def rewind(self, n: int) -> int:
         """Cut the KV cache back to its first ``n`` tokens; returns how many are kept (0 when the
         cache cannot remove a tail, and was cleared instead)."""
-        if n < self.llm.n_tokens:
-            if not self.llm._ctx.kv_cache_seq_rm(-1, n, -1):
-                self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
-                n = 0
+        if n < self.llm.n_tokens and not self.llm._ctx.kv_cache_seq_rm(-1, n, -1):
+            self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
+            n = 0
         self.llm.n_tokens = min(n, self.llm.n_tokens)
         return self.llm.n_tokens
 
@@ -388,9 +387,11 @@ class LlamaCppBackend:
         from llama_cpp.llama_grammar import json_schema_to_gbnf
 
         try:
-            return json_schema_to_gbnf(json.dumps(schema))
-        except Exception as exc:  # the converter raises bare exceptions on schemas it cannot read
+            gbnf = json_schema_to_gbnf(json.dumps(schema))
+        except (ValueError, KeyError, TypeError, AttributeError, NotImplementedError, RecursionError) as exc:
             raise GrammarError(f"JSON schema cannot be turned into a grammar: {exc}") from None
+        validate(gbnf)  # the converter's output, too, is checked before llama.cpp sees it
+        return gbnf
 
     def _generate(self, engine: _Engine, tokens: list[int], matcher: Matcher | None, max_tokens: int,
                   stop: Sequence[str]) -> Completion:
