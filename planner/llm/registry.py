@@ -17,6 +17,8 @@ class BackendEntry:
     name: str
     target: str  # "module:Class", imported only when the backend is used
     summary: str
+    #: the command-line options (``open_backend``'s keywords) this backend's constructor takes
+    options: tuple[str, ...] = ()
 
 
 BACKENDS: dict[str, BackendEntry] = {
@@ -25,9 +27,9 @@ BACKENDS: dict[str, BackendEntry] = {
         BackendEntry("stub", "tripsmt.planner.llm.stub:StubBackend",
                      "replays transcripts recorded from a real model (CI, tests)"),
         BackendEntry("llama-cpp", "tripsmt.planner.llm.llama_cpp:LlamaCppBackend",
-                     "a local GGUF model through llama-cpp-python (the default)"),
+                     "a local GGUF model through llama-cpp-python (the default)", ("model", "progress")),
         BackendEntry("openai-local", "tripsmt.planner.llm.openai_local:OpenAILocalBackend",
-                     "a llama.cpp llama-server or Ollama on this machine"),
+                     "a llama.cpp llama-server or Ollama on this machine", ("model", "url", "allow_remote")),
     )
 }
 
@@ -57,3 +59,13 @@ def get_backend(name: str, *, record: bool = False, record_dir: str | Path | Non
 
         backend = RecordingBackend(backend, record_dir)
     return backend
+
+
+def open_backend(name: str = DEFAULT_BACKEND, *, record: bool = False, **cli_options: Any) -> Backend:
+    """A backend from command-line options (``model``, ``url``, ``allow_remote``, ``progress``):
+    each backend gets the ones it takes (the stub ignores ``--model``); None means unset."""
+    entry = BACKENDS.get(name)
+    if entry is None:
+        backend_class(name)  # raises UnknownBackend with the list
+    given = {k: v for k, v in cli_options.items() if v is not None and v is not False}
+    return get_backend(name, record=record, **{k: v for k, v in given.items() if k in entry.options})

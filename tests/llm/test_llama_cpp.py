@@ -5,9 +5,17 @@ from __future__ import annotations
 import json
 
 import pytest
-
 from tripsmt.planner.llm.base import Prompt
-from tripsmt.planner.llm.grammar import build, choice, compile_grammar, digits, from_json_schema, lit, parse, seq
+from tripsmt.planner.llm.grammar import (
+    build,
+    choice,
+    compile_grammar,
+    digits,
+    from_json_schema,
+    lit,
+    parse,
+    seq,
+)
 
 pytestmark = pytest.mark.model
 

@@ -6,7 +6,6 @@ import struct
 from pathlib import Path
 
 import pytest
-
 from tripsmt.planner.llm import models
 from tripsmt.planner.llm.errors import ModelNotFound
 from tripsmt.planner.llm.models import known_models, read_gguf, resolve_model
