@@ -104,11 +104,30 @@ class BenchResult:
         return table
 
 
+def _peak_rss_mb() -> float:
+    """The process's peak resident memory so far (VmHWM), in MB."""
+    try:
+        for line in open("/proc/self/status"):
+            if line.startswith("VmHWM:"):
+                return round(int(line.split()[1]) / 1024, 1)
+    except OSError:  # pragma: no cover - not Linux
+        pass
+    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+
+
+def _drop_engines() -> None:
+    from tripsmt.planner.llm.llama_cpp import _ENGINES
+
+    for engine in _ENGINES.values():
+        engine.llm.close()
+    _ENGINES.clear()
+
+
 def bench(model: str | None = None, threads: int | None = None, repeat: int = 8) -> BenchResult:
     """The figures described in the module docstring (a fresh engine; takes a minute or two)."""
-    from tripsmt.planner.llm.llama_cpp import _ENGINES, LlamaCppBackend
+    from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
 
-    _ENGINES.clear()
+    _drop_engines()
     fig: dict[str, Any] = {}
     fast = LlamaCppBackend(model, threads=threads, prefix_cache=False)
     fig["model_load_seconds"] = round(fast.load(), 3)
@@ -150,6 +169,8 @@ def bench(model: str | None = None, threads: int | None = None, repeat: int = 8)
     fig["score_5_options_seconds"] = round(scores.seconds, 3)
     fig["score_best"] = scores.best
 
+    fig["peak_rss_mb"] = _peak_rss_mb()  # one engine: everything above
+
     # the prefix cache: a fresh engine (as in a new process), cold against loaded from disk
     import os
     import tempfile
@@ -158,12 +179,12 @@ def bench(model: str | None = None, threads: int | None = None, repeat: int = 8)
         old = os.environ.get("TRIPSMT_CACHE")
         os.environ["TRIPSMT_CACHE"] = tmp
         try:
-            _ENGINES.clear()
+            _drop_engines()
             cached = LlamaCppBackend(model, threads=threads, prefix_cache=True)
             cached.load()
             first = cached.complete(ask(3, "bench/disk"), max_tokens=1)
             second = cached.complete(ask(4, "bench/disk"), max_tokens=1)  # saves the shared prefix
-            _ENGINES.clear()
+            _drop_engines()
             again = LlamaCppBackend(model, threads=threads, prefix_cache=True)
             again.load()
             loaded = again.complete(ask(5, "bench/disk"), max_tokens=1)
@@ -176,8 +197,7 @@ def bench(model: str | None = None, threads: int | None = None, repeat: int = 8)
                 os.environ.pop("TRIPSMT_CACHE", None)
             else:
                 os.environ["TRIPSMT_CACHE"] = old
-            _ENGINES.clear()
-    fig["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+            _drop_engines()
     try:
         fig["load_average_1min"] = round(os.getloadavg()[0], 2)
     except OSError:  # pragma: no cover

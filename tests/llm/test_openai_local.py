@@ -7,6 +7,7 @@ import json
 import math
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import ClassVar
 
 import pytest
 from tripsmt.planner.llm.base import Prompt
@@ -33,7 +34,7 @@ def fake_logprobs(context: str) -> list[tuple[int, float]]:
 class Handler(BaseHTTPRequestHandler):
     dialect = "llama-server"
     honour_grammar = True
-    seen: list[dict] = []
+    seen: ClassVar[list[dict]] = []
 
     def log_message(self, *args):  # keep test output quiet
         pass
