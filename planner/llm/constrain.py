@@ -32,12 +32,29 @@ class Vocabulary:
     """The token strings of a model: ``pieces[id]`` is the token's bytes (empty for control
     tokens, which the grammar can never produce); ``eog`` are the end-of-generation ids."""
 
-    def __init__(self, pieces: Sequence[bytes], eog: Iterable[int]):
+    def __init__(self, pieces: Sequence[bytes], eog: Iterable[int], order: np.ndarray | None = None):
         self.pieces = list(pieces)
         self.eog = frozenset(eog)
-        order = sorted((p, i) for i, p in enumerate(self.pieces) if p and i not in self.eog)
-        self.keys = [p for p, _ in order]
-        self.ids = np.fromiter((i for _, i in order), dtype=np.int64, count=len(order))
+        if order is None:
+            order = np.array(sorted((i for i, p in enumerate(self.pieces) if p and i not in self.eog),
+                                    key=self.pieces.__getitem__), dtype=np.int64)
+        self.ids = np.asarray(order, dtype=np.int64)
+        self.keys = [self.pieces[i] for i in self.ids.tolist()]
+
+    def save(self, path) -> None:
+        """Write the vocabulary (one blob + offsets + sort order) for a fast :meth:`load`."""
+        lengths = np.fromiter((len(p) for p in self.pieces), dtype=np.int64, count=len(self.pieces))
+        np.savez(path, blob=np.frombuffer(b"".join(self.pieces), dtype=np.uint8), lengths=lengths,
+                 eog=np.array(sorted(self.eog), dtype=np.int64), order=self.ids)
+
+    @classmethod
+    def load(cls, path) -> Vocabulary:
+        with np.load(path) as data:
+            blob = data["blob"].tobytes()
+            ends = np.cumsum(data["lengths"]).tolist()
+            starts = [0, *ends[:-1]]
+            pieces = [blob[a:b] for a, b in zip(starts, ends)]
+            return cls(pieces, data["eog"].tolist(), data["order"])
 
     def __len__(self) -> int:
         return len(self.pieces)

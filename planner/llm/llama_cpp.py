@@ -37,8 +37,13 @@ from tripsmt.planner.llm.grammar import (
     from_json_schema,
     validate,
 )
-from tripsmt.planner.llm.kvcache import MIN_GAIN, MIN_PREFIX, PrefixCache
-from tripsmt.planner.llm.models import ResolvedModel, read_gguf, resolve_model
+from tripsmt.planner.llm.kvcache import MIN_GAIN, MIN_PREFIX, PrefixCache, model_key
+from tripsmt.planner.llm.models import (
+    ResolvedModel,
+    cache_dir,
+    read_gguf,
+    resolve_model,
+)
 
 Progress = Callable[[str, "float | None"], None]
 
@@ -89,7 +94,6 @@ class _Engine:
         self.model = model
         self.n_batch = n_batch
         self.threads, self.threads_batch, self.seed = threads, threads_batch, seed
-        self.n_ctx_train = read_gguf(model.path).context_length or 4096
         self.load_seconds = 0.0
         self.llm: Any = None
         self.vocab: Vocabulary | None = None
@@ -120,11 +124,33 @@ class _Engine:
                                      hint="check that the file is a complete GGUF model") from None
         self.n_ctx = self.llm.n_ctx()
         self.n_vocab = self.llm.n_vocab()
+        self.n_ctx_train = self.llm._model.n_ctx_train() or 4096
         if self.vocab is None:
-            self.vocab = self._vocabulary(llama_cpp)
+            self.vocab = self._cached_vocabulary(llama_cpp)
         self.load_seconds = time.perf_counter() - start
         if progress:
             progress(label, self.load_seconds)
+
+    def _cached_vocabulary(self, llama_cpp) -> Vocabulary:
+        """The token strings, read from llama.cpp once per model file and kept under
+        ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s)."""
+        path = cache_dir() / "vocab" / f"{model_key(self.model.path)}.npz"
+        if path.is_file():
+            try:
+                vocab = Vocabulary.load(path)
+                if len(vocab) == self.n_vocab:
+                    return vocab
+            except (OSError, ValueError, KeyError):
+                pass
+        vocab = self._vocabulary(llama_cpp)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_name(f"{os.getpid()}.tmp.npz")
+            vocab.save(tmp)
+            tmp.replace(path)
+        except OSError:
+            pass
+        return vocab
 
     def _vocabulary(self, llama_cpp) -> Vocabulary:
         vocab = llama_cpp.llama_model_get_vocab(self.llm.model)

@@ -70,3 +70,13 @@ def test_pick_falls_back_to_the_vocabulary_walk_when_top_k_all_fail():
     logits = np.arange(len(v), dtype=np.float32)  # "cab" is best, digits are far down
     choice_ = pick(v, m, m.start, logits, top_k=2)
     assert choice_.scanned and choice_.token == 7  # "1" is the only one-digit token
+
+
+def test_vocabulary_round_trips_through_its_cache_file(tmp_path):
+    v = vocab()
+    v.save(tmp_path / "v.npz")
+    back = Vocabulary.load(tmp_path / "v.npz")
+    assert back.pieces == v.pieces and back.eog == v.eog and back.keys == v.keys
+    assert back.ids.tolist() == v.ids.tolist()
+    m = compile_grammar(build("g", seq(choice(["ab", "abc"]), digits(1, 3))))
+    assert back.allowed(m, m.start).tolist() == v.allowed(m, m.start).tolist()
