@@ -61,6 +61,9 @@ def test_forced_runs_stop_at_the_first_choice():
     after = m.walk(m.start, b'stays.room_type("pr')
     assert m.forced(after) == b'ivate room")\n'
     assert m.is_final(m.walk(after, m.forced(after)))
+    # a complete sentence may end: an optional tail is never forced
+    opt_tail = compile_grammar(build("optional", seq("ab", opt("c"))))
+    assert opt_tail.forced(opt_tail.start) == b"ab"
 
 
 def test_forced_run_never_ends_inside_a_utf8_character():

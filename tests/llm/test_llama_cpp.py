@@ -167,3 +167,23 @@ def test_info_reads_the_gguf(backend):
     info = backend.info()
     assert info.backend == "llama-cpp" and info.context_length and info.size_bytes > 10_000_000
     assert info.source
+
+
+def test_score_is_the_sum_over_the_option_tokens(backend):
+    """Against an independent step-by-step computation: a multi-token option whose later tokens
+    are unlikely (the wrong city) scores the sum of every token's log-probability."""
+    import numpy as np
+
+    prompt = ask("Denver", "Seattle", 3)
+    option = ' trip(origin="Boston", dest="Miami"'
+    scores = backend.score(prompt, [option, " trip("])
+    engine = backend._get_engine(64)
+    toks, opt = engine.tokenize(prompt.text, bos=True), engine.tokenize(option, bos=False)
+    steps = []
+    for i, token in enumerate(opt):
+        engine.set_prompt(toks + opt[:i])
+        row = engine.logits().astype(np.float64)
+        steps.append(float(row[token] - (row.max() + np.log(np.exp(row - row.max()).sum()))))
+    assert len(opt) >= 4 and min(steps[1:]) < -2  # later tokens carry real weight
+    assert scores.logprobs[0] == pytest.approx(sum(steps), abs=0.5 + 0.2 * len(opt))
+    assert abs(scores.logprobs[0] - steps[0]) > 2
