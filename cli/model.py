@@ -47,7 +47,8 @@ def progress_line(quiet: bool = False):
             return
         if seconds is None:
             state[message] = time.perf_counter()
-            err_console.print(f"[dim]{message} …[/]", end="\r", highlight=False)
+            if err_console.is_terminal:  # overwritten by the line with the time
+                err_console.print(f"[dim]{message} …[/]", end="\r", highlight=False)
         else:
             err_console.print(f"[dim]{message} … {seconds:.1f} s[/]", highlight=False)
 
@@ -242,7 +243,7 @@ def check_command(
 def bench_command(
     model: str | None = ModelOption,
     threads: int | None = typer.Option(None, "--threads", min=1, help="llama.cpp threads (default: idle cores)"),
-    repeat: int = typer.Option(8, "--repeat", min=1, help="few-shot prefix size in blocks of ~130 tokens"),
+    repeat: int = typer.Option(7, "--repeat", min=1, help="few-shot prefix size in blocks of ~150 tokens"),
     json_out: bool = JsonOption,
 ) -> None:
     """Speed figures of the llama-cpp backend: load, prompt eval, warm prompt, constrained decoding

@@ -39,6 +39,25 @@ def few_shot(repeat: int = 1) -> str:
 
 TRIP = build("model-check-trip", seq('trip(origin="', choice(CITIES), '", dest="', choice(CITIES), '", people=',
                                      digits(1, 2), ", days=", digits(1, 2), ")"))
+ROOMS = ["entire room", "private room", "shared room"]
+#: the bench's program: three lines, about 30 tokens, most of them forced by the grammar
+PROGRAM = build("bench-program", seq(
+    'trip(origin="', choice(CITIES), '", dest="', choice(CITIES), '", people=', digits(1, 2), ", days=",
+    digits(1, 2), ")\n", 'stays.room_type("', choice(ROOMS), '")\n', "budget(", digits(3, 5), ")"))
+
+
+def program_few_shot(repeat: int) -> str:
+    """The bench's few-shot prefix (about 150 tokens per repeat)."""
+    out = []
+    for r in range(repeat):
+        for i, (a, b, n, d) in enumerate(EXAMPLES):
+            room, budget = ROOMS[(i + r) % 3], 1000 + 350 * (i + r)
+            out.append(f"Request: {d + r} days from {a} to {b} for {n} people, {room}, budget ${budget}.\n"
+                       f'Code:\ntrip(origin="{a}", dest="{b}", people={n}, days={d + r})\n'
+                       f'stays.room_type("{room}")\nbudget({budget})\n\n')
+    return "".join(out)
+
+
 CHECK_PROMPT = Prompt("model-check/trip", few_shot() + "Request: 3 days from Denver to Seattle for 2 people.\nCode:")
 SCORE_PROMPT = Prompt("model-check/score", few_shot() + 'Request: 3 days from Denver to Seattle for 2 people.\n'
                                                         'Code: trip(origin="')
@@ -124,7 +143,7 @@ def _drop_engines() -> None:
     _ENGINES.clear()
 
 
-def bench(model: str | None = None, threads: int | None = None, repeat: int = 8) -> BenchResult:
+def bench(model: str | None = None, threads: int | None = None, repeat: int = 7) -> BenchResult:
     """The figures described in the module docstring (a fresh engine; takes a minute or two)."""
     from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
 
@@ -132,14 +151,15 @@ def bench(model: str | None = None, threads: int | None = None, repeat: int = 8)
     fig: dict[str, Any] = {}
     fast = LlamaCppBackend(model, threads=threads, prefix_cache=False)
     fig["model_load_seconds"] = round(fast.load(), 3)
-    prefix = few_shot(repeat)
+    prefix = program_few_shot(repeat)
     engine = fast._get_engine(4096)
     n_prefix = len(engine.tokenize(prefix, bos=True))
     fig["prefix_tokens"] = n_prefix
 
     def ask(i: int, template: str = "bench/trip") -> Prompt:
         a, b = CITIES[i % len(CITIES)], CITIES[(i + 3) % len(CITIES)]
-        return Prompt(template, prefix + f"Request: {i % 5 + 2} days from {a} to {b} for {i % 4 + 1} people.\nCode:")
+        return Prompt(template, prefix + f"Request: {i % 5 + 2} days from {a} to {b} for {i % 4 + 1} people, "
+                                         f"{ROOMS[i % 3]}, budget ${1200 + 100 * i}.\nCode:\n")
 
     t = time.perf_counter()
     cold = fast.complete(ask(0), max_tokens=1)
@@ -151,20 +171,23 @@ def bench(model: str | None = None, threads: int | None = None, repeat: int = 8)
     fig["warm_prompt_cached_tokens"] = warm.cached_tokens
 
     before = dict(fast.stats)
-    out = fast.complete(ask(2), grammar=TRIP, max_tokens=40)
+    out = fast.complete(ask(2), grammar=PROGRAM, max_tokens=60)
     after = fast.stats
     fig["constrained_fast_seconds"] = round(out.seconds, 3)
     fig["constrained_tokens"] = out.completion_tokens
     fig["constrained_forced_tokens"] = after["forced_tokens"] - before["forced_tokens"]
     fig["constrained_fast_text"] = out.text
+    fig["constrained_fast_sampled_tokens"] = after["sampled_tokens"] - before["sampled_tokens"]
+    fig["constrained_vocabulary_walks"] = after["vocabulary_scans"] - before["vocabulary_scans"]
     slow = LlamaCppBackend(model, threads=threads, prefix_cache=False, fast_grammar=False)
     fast.complete(ask(2), max_tokens=1)  # same cache state for the comparison
-    ref = slow.complete(ask(2), grammar=TRIP, max_tokens=40)
+    ref = slow.complete(ask(2), grammar=PROGRAM, max_tokens=60)
     fig["constrained_llama_sampler_seconds"] = round(ref.seconds, 3)
     fig["constrained_llama_sampler_text"] = ref.text
     fig["constrained_outputs_equal"] = ref.text == out.text
 
-    score_prompt = Prompt("bench/score", prefix + 'Request: 3 days from Denver to Seattle for 2 people.\nCode: trip(origin="')
+    score_prompt = Prompt("bench/score", prefix + "Request: 3 days from Denver to Seattle for 2 people, private room, "
+                                                  'budget $900.\nCode:\ntrip(origin="')
     fast.complete(score_prompt, max_tokens=1)
     scores = fast.score(score_prompt, SCORE_OPTIONS)
     fig["score_5_options_seconds"] = round(scores.seconds, 3)

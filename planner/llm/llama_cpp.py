@@ -21,6 +21,7 @@ from __future__ import annotations
 import ctypes
 import json
 import os
+import sys
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -60,19 +61,25 @@ def _cores() -> int:
         return os.cpu_count() or 1
 
 
+_AUTO_THREADS: list[int] = []
+
+
 def auto_threads() -> int:
-    """Threads = the cores not already busy (at least one).
+    """Threads = the cores not already busy (at least one), decided once per process (before
+    this process adds load of its own), so that every backend of the process shares one engine.
 
     Measured on a 2-core machine: idle, 2 threads beat 1 (255 vs 179 prompt tok/s); with the
     load average at 5-6, 1 thread evaluated prompts twice as fast as 2 (109 vs 57 tok/s), since
     llama.cpp's threads wait for each other at every layer.
     """
-    cores = _cores()
-    try:
-        load = os.getloadavg()[0]
-    except OSError:  # pragma: no cover
-        return cores
-    return max(1, min(cores, cores - int(load + 0.5) + 1))
+    if not _AUTO_THREADS:
+        cores = _cores()
+        try:
+            load = os.getloadavg()[0]
+        except OSError:  # pragma: no cover
+            load = 0.0
+        _AUTO_THREADS.append(max(1, min(cores, cores - int(load + 0.5) + 1)))
+    return _AUTO_THREADS[0]
 
 
 def _import_llama():
@@ -83,7 +90,20 @@ def _import_llama():
             "the llama-cpp backend needs llama-cpp-python, which is not installed",
             hint="pip install 'tripsmt[llm]' (or use --backend stub / openai-local)",
         ) from None
+    if not _QUIET_LOG:
+        # llama.cpp's log lines would land in tripsmt's output: keep errors, except the note about
+        # the sliding-window cache that llama.cpp logs as an error at every Gemma 3 load
+        @llama_cpp.llama_log_callback
+        def errors_only(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
+            if (level == 3 and b"full-size SWA cache" not in text) or os.environ.get("TRIPSMT_LLAMA_LOG"):
+                sys.stderr.write(text.decode("utf-8", errors="replace"))
+
+        _QUIET_LOG.append(errors_only)  # the callback must outlive every call into llama.cpp
+        llama_cpp.llama_log_set(errors_only, ctypes.c_void_p(0))
     return llama_cpp
+
+
+_QUIET_LOG: list[Any] = []
 
 
 class _Engine:
@@ -91,6 +111,7 @@ class _Engine:
 
     def __init__(self, model: ResolvedModel, *, n_ctx: int, n_batch: int, threads: int, threads_batch: int,
                  seed: int, progress: Progress | None, prefix_cache: bool):
+        _import_llama()  # a clear error before anything else needs the library
         self.model = model
         self.n_batch = n_batch
         self.threads, self.threads_batch, self.seed = threads, threads_batch, seed

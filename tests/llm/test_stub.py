@@ -136,3 +136,30 @@ def test_scripted_backend_checks_the_grammar():
     with pytest.raises(StubMiss):
         fake.complete(Prompt("unknown", "q"))
     assert [c["kind"] for c in fake.calls] == ["complete", "complete", "complete", "score", "complete"]
+
+
+def test_open_backend_passes_each_backend_only_its_options(tmp_path, monkeypatch):
+    from tripsmt.planner.llm.registry import open_backend
+
+    monkeypatch.setenv("TRIPSMT_STUB_DIR", str(tmp_path))
+    stub = open_backend("stub", model="gemma3-270m", url=None, allow_remote=False, progress=print)
+    assert isinstance(stub, StubBackend) and stub.folder == tmp_path
+    llama = open_backend("llama-cpp", model="/nowhere/m.gguf", url="http://127.0.0.1:1")
+    assert llama._model_arg == "/nowhere/m.gguf"  # built lazily: nothing loaded yet
+    with pytest.raises(UnknownBackend):
+        open_backend("nope")
+
+
+def test_llama_cpp_backend_errors_without_model_or_library(monkeypatch):
+    import sys
+
+    from tripsmt.planner.llm.errors import BackendUnavailable, ModelNotFound
+    from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
+
+    with pytest.raises(ModelNotFound, match="does not exist"):
+        LlamaCppBackend("/nowhere/m.gguf").complete(Prompt("t", "x"))
+    monkeypatch.setitem(sys.modules, "llama_cpp", None)  # as if llama-cpp-python were not installed
+    monkeypatch.setattr("tripsmt.planner.llm.llama_cpp._ENGINES", {})
+    with pytest.raises(BackendUnavailable) as info:
+        LlamaCppBackend().load()
+    assert "pip install 'tripsmt[llm]'" in info.value.hint
