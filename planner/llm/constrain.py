@@ -109,22 +109,42 @@ class Choice:
         self.token, self.eog, self.state, self.scanned = token, eog, state, scanned
 
 
+#: rounds of the top-k search in permissive states: best 64 tokens, then 2,048, then 32,768
+TOP_K_ROUNDS = (64, 2048, 32768)
+#: a state whose next byte can take at most this many values is searched by the vocabulary walk
+NARROW_STATE_BYTES = 16
+
+
 def pick(vocab: Vocabulary, matcher: Matcher, state: int, logits: np.ndarray, top_k: int = TOP_K) -> Choice | None:
     """The greedy choice under the grammar: the highest-logit token the grammar admits from
     ``state``, or an end-of-generation token when the text so far is complete and the model
-    prefers ending. None when nothing is admitted (cannot happen from a live state)."""
+    prefers ending. None when nothing is admitted (cannot happen from a live state).
+
+    Narrow states (few possible next bytes: a choice among names, digits) are answered by the
+    vocabulary walk, which is cheap there and cached. Wide states (free text) would make the walk
+    visit most of the vocabulary (30 s for ``.*`` over Gemma's 262k tokens on a busy machine), so
+    the best tokens by logit are tried first, in rounds of ``top_k``, 2,048 and 32,768.
+    """
     accepting = matcher.accepting(state)
-    k = min(top_k, len(logits))
-    top = np.argpartition(logits, -k)[-k:]
-    top = top[np.argsort(-logits[top], kind="stable")]
-    for token in top.tolist():
-        if token in vocab.eog:
-            if accepting:
-                return Choice(token, True, state, False)
-            continue
-        nxt = vocab.admits(matcher, state, token)
-        if nxt != DEAD:
-            return Choice(token, False, nxt, False)
+    key = ("allowed", id(vocab), state)
+    narrow = key in matcher.token_cache or sum(hi - lo + 1 for lo, hi in matcher.byte_ranges(state)) <= NARROW_STATE_BYTES
+    if not narrow:
+        tried = 0
+        for k in (top_k, *(r for r in TOP_K_ROUNDS if r > top_k)):
+            k = min(k, len(logits))
+            top = np.argpartition(logits, -k)[-k:]
+            top = top[np.argsort(-logits[top], kind="stable")]
+            for token in top[tried:].tolist():
+                if token in vocab.eog:
+                    if accepting:
+                        return Choice(token, True, state, False)
+                    continue
+                nxt = vocab.admits(matcher, state, token)
+                if nxt != DEAD:
+                    return Choice(token, False, nxt, False)
+            tried = k
+            if k == len(logits):
+                break
     allowed = vocab.allowed(matcher, state)
     best_eog = max(vocab.eog, key=lambda t: logits[t]) if (accepting and vocab.eog) else None
     if len(allowed) == 0:

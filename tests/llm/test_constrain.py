@@ -80,3 +80,41 @@ def test_vocabulary_round_trips_through_its_cache_file(tmp_path):
     assert back.ids.tolist() == v.ids.tolist()
     m = compile_grammar(build("g", seq(choice(["ab", "abc"]), digits(1, 3))))
     assert back.allowed(m, m.start).tolist() == v.allowed(m, m.start).tolist()
+
+
+def test_pick_equals_brute_force_greedy_on_random_logits():
+    """Narrow and wide states alike: the pick is the best admitted token (eos only when complete)."""
+    from tripsmt.planner.llm.grammar import chars, star
+
+    v = vocab()
+    rng = np.random.default_rng(0)
+    grammars = [build("g1", seq(choice(["ab", "abc"]), digits(1, 3))), build("wide", star(chars("^x"))),
+                build("g2", seq("€", choice(["a", "cab"])))]
+    for g in grammars:
+        m = compile_grammar(g)
+        states = [m.start] + [s for s in m.table(m.start) if s != DEAD][:5]
+        for state in states:
+            for _ in range(30):
+                logits = rng.normal(size=len(v)).astype(np.float32)
+                got = pick(v, m, state, logits, top_k=2)
+                admitted = brute_allowed(v, m, state)
+                if m.accepting(state):
+                    admitted |= v.eog
+                if not admitted:  # e.g. inside a UTF-8 character no token starts there
+                    assert got is None
+                    continue
+                best = max(admitted, key=lambda t: logits[t])
+                assert got.token == best, (g.name, state)
+                assert got.eog == (best in v.eog)
+
+
+def test_wide_states_use_top_k_rounds_not_the_walk():
+    from tripsmt.planner.llm.grammar import chars, star
+
+    v = vocab()
+    m = compile_grammar(build("wide", star(chars("^x"))))
+    logits = np.zeros(len(v), dtype=np.float32)
+    logits[10] = 9.0  # "x": refused
+    logits[2] = 5.0  # "a"
+    got = pick(v, m, m.start, logits, top_k=1)
+    assert got.token == 2 and not got.scanned

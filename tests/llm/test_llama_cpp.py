@@ -187,3 +187,15 @@ def test_score_is_the_sum_over_the_option_tokens(backend):
     assert len(opt) >= 4 and min(steps[1:]) < -2  # later tokens carry real weight
     assert scores.logprobs[0] == pytest.approx(sum(steps), abs=0.5 + 0.2 * len(opt))
     assert abs(scores.logprobs[0] - steps[0]) > 2
+
+
+def test_free_text_inside_a_grammar(backend):
+    """Wide states (any character but a quote) go through the top-k rounds, not the vocabulary
+    walk; the answer is still exactly a sentence of the grammar."""
+    from tripsmt.planner.llm.grammar import chars, rep
+
+    g = build("quoted", seq('name="', rep(chars('^"\\n'), 1, 40), '"'))
+    out = backend.complete(Prompt("test/quoted", 'The city of Paris: name="Paris"\nThe city of Rome: '), grammar=g,
+                           max_tokens=30)
+    assert compile_grammar(g).matches(out.text) or out.finish == "length", out.text
+    assert out.text.startswith('name="')
