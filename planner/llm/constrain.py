@@ -20,12 +20,14 @@ from __future__ import annotations
 
 from bisect import bisect_left
 from collections.abc import Iterable, Sequence
+from itertools import count
 
 import numpy as np
 from tripsmt.planner.llm.grammar import DEAD, Matcher
 
 #: how many of the best tokens by logit are tried before the full vocabulary walk
 TOP_K = 64
+_SERIAL = count()
 
 
 class Vocabulary:
@@ -35,6 +37,8 @@ class Vocabulary:
     def __init__(self, pieces: Sequence[bytes], eog: Iterable[int], order: np.ndarray | None = None):
         self.pieces = list(pieces)
         self.eog = frozenset(eog)
+        #: names this vocabulary in the matchers' caches (an id() could be reused by another one)
+        self.serial = next(_SERIAL)
         if order is None:
             order = np.array(sorted((i for i, p in enumerate(self.pieces) if p and i not in self.eog),
                                     key=self.pieces.__getitem__), dtype=np.int64)
@@ -62,7 +66,7 @@ class Vocabulary:
     def allowed(self, matcher: Matcher, state: int) -> np.ndarray:
         """Ids of the tokens whose whole text the grammar admits from ``state`` (sorted by
         token string; end-of-generation ids not included). Cached in the matcher."""
-        key = ("allowed", id(self), state)
+        key = ("allowed", self.serial, state)
         found = matcher.token_cache.get(key)
         if found is None:
             out: list[int] = []
@@ -126,7 +130,7 @@ def pick(vocab: Vocabulary, matcher: Matcher, state: int, logits: np.ndarray, to
     the best tokens by logit are tried first, in rounds of ``top_k``, 2,048 and 32,768.
     """
     accepting = matcher.accepting(state)
-    key = ("allowed", id(vocab), state)
+    key = ("allowed", vocab.serial, state)
     narrow = key in matcher.token_cache or sum(hi - lo + 1 for lo, hi in matcher.byte_ranges(state)) <= NARROW_STATE_BYTES
     if not narrow:
         tried = 0
