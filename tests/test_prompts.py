@@ -43,3 +43,29 @@ def test_codegen_prompt_starts_with_the_same_fixed_part(demo_sections):
     assert later.endswith(demo_sections[5].steps[0] + "\n")
     retry = section_prompt(demo_sections[5], [(s, s.code) for s in demo_sections[:5]], retry="NameError: x").text
     assert "failed: NameError: x" in retry
+
+
+def _completion(section) -> str:
+    """What a model writes for ``section`` when it writes the reference code: line 1, then each
+    later step (fixed text in the grammar) and its line."""
+    out = [section.code[0]]
+    for step, line in zip(section.steps[1:], section.code[1:]):
+        out += [step, line]
+    return "".join(x + "\n" for x in out)
+
+
+def test_every_section_grammar_is_valid_and_admits_the_reference_code(demo_sections, tiny_db):
+    from tripsmt.planner.llm.grammar import matches, validate
+    from tripsmt.planner.spec import TripSpec
+
+    tiny = TripSpec.from_dict({"org": "Alpha", "dest": "Eastland", "days": 5, "visiting_city_number": 2,
+                               "date": [f"2022-03-0{d}" for d in range(1, 6)], "people_number": 3,
+                               "budget": 2450.5, "local_constraint": {"house rule": ["pets", "smoking"],
+                                                                      "cuisine": ["Indian"], "transportation": "flight",
+                                                                      "room type": "private room"}})
+    tiny_sections = travel_sections(tiny, TravelDB(tiny_db))
+    for section in [*demo_sections, *tiny_sections]:
+        validate(section.grammar)
+        assert matches(section.grammar, _completion(section)), section.name
+        # and refuses a line the section cannot hold
+        assert not matches(section.grammar, "import os\n" + _completion(section)[len(section.code[0]) + 1:])
