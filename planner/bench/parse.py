@@ -1,0 +1,245 @@
+"""``tripsmt bench parse``: how well a parse mode reads requests, field by field.
+
+A queries file holds one JSON object a line with TravelPlanner's fields as the gold answer and
+``query`` as the text (TravelPlanner's own files, or tripsmt's corpus in ``tests/data/requests``).
+A gold ``null`` for a required field means "the request does not state it": right only when the
+field is reported missing. For a wish, ``null`` means no wish. A line may name its database
+(``"db": "demo"`` for the bundled demo, ``"travelplanner"`` for the one given with ``--db``) and
+the date it was written (``"today"``, for requests without a year).
+
+Besides accuracy the bench counts **silent errors**: fields that are wrong *and* not marked
+uncertain or missing, i.e. wrong values a person would not be asked to check.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from rich.console import Group
+from rich.table import Table
+from rich.text import Text
+from tripsmt.planner.bench.timing import peak_rss_mb, percentile
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.extract.request import FIELDS, REQUIRED, SPEC_KEYS
+
+#: the bundled demo database is named "demo" in a queries file
+DEMO = "demo"
+
+
+def load_queries(path: Path) -> list[dict[str, Any]]:
+    path = Path(path)
+    if not path.is_file():
+        raise SpecError(f"queries file {path} does not exist")
+    out = []
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            q = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise SpecError(f"{path}:{n}: not valid JSON ({exc.msg})") from None
+        if not isinstance(q, dict) or not isinstance(q.get("query"), str):
+            raise SpecError(f"{path}:{n}: each line needs a 'query' text and the gold fields",
+                            hint="TravelPlanner's query files and tests/data/requests/*.jsonl have this shape")
+        missing = [k for k in ("org", "dest", "days", "date", "people_number", "budget") if k not in q]
+        if missing:
+            raise SpecError(f"{path}:{n}: the gold lacks {', '.join(missing)}", hint="use null for a field the request leaves out")
+        q.setdefault("_line", n)
+        out.append(q)
+    if not out:
+        raise SpecError(f"queries file {path} holds no queries")
+    return out
+
+
+def gold_fields(q: dict[str, Any]) -> dict[str, Any]:
+    lc = q.get("local_constraint") or {}
+    gold = {n: q.get(n) for n in REQUIRED}
+    for name, key in SPEC_KEYS.items():
+        gold[name] = lc.get(key)
+    return gold
+
+
+def _norm(name: str, value: Any) -> Any:
+    if name in ("house_rule", "cuisine"):
+        if value in (None, "", []):
+            return frozenset()
+        return frozenset([value] if isinstance(value, str) else value)
+    if name == "budget" and value is not None:
+        return round(float(value), 2)
+    if name in ("days", "visiting_city_number", "people_number") and value is not None:
+        return int(value)
+    if name == "dest" and isinstance(value, list):
+        return tuple(value)
+    if name == "date" and value is not None:
+        return tuple(value)
+    return value
+
+
+def right(name: str, got: Any, gold: Any) -> bool:
+    return _norm(name, got) == _norm(name, gold)
+
+
+@dataclass
+class QueryResult:
+    id: Any
+    right: dict[str, bool]
+    got: dict[str, Any]
+    gold: dict[str, Any]
+    flagged: dict[str, bool]  # uncertain or missing
+    seconds: float
+    questions: list[dict] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def all_right(self) -> bool:
+        return all(self.right.values())
+
+    @property
+    def silent_errors(self) -> list[str]:
+        return [n for n in FIELDS if not self.right[n] and not self.flagged[n]]
+
+
+@dataclass
+class ParseBench:
+    input: str
+    mode: str
+    backend: str | None
+    model: str | None
+    results: list[QueryResult]
+    wall_seconds: float
+    peak_rss_mb: float = 0.0
+
+    @property
+    def n(self) -> int:
+        return len(self.results)
+
+    def field_accuracy(self) -> dict[str, float]:
+        return {f: round(sum(r.right[f] for r in self.results) / self.n, 4) for f in FIELDS}
+
+    def all_fields_right(self) -> float:
+        return round(sum(r.all_right for r in self.results) / self.n, 4)
+
+    def timing(self) -> dict[str, float | None]:
+        secs = [r.seconds for r in self.results]
+        return {
+            "mean": round(sum(secs) / len(secs), 5), "p50": round(percentile(secs, 50), 5),
+            "p95": round(percentile(secs, 95), 5), "max": round(max(secs), 5),
+        }
+
+    def question_stats(self) -> dict[str, Any]:
+        asked = [q for r in self.results for q in r.questions]
+        by_field: dict[str, dict[str, int]] = {}
+        for r in self.results:
+            for q in r.questions:
+                s = by_field.setdefault(q["field"], {"asked": 0, "accepted": 0, "accepted_right": 0, "answer_right": 0})
+                s["asked"] += 1
+                ok = right(q["field"], None if q["answer"] == "none" else q["answer"], r.gold[q["field"]])
+                s["answer_right"] += ok
+                if q["accepted"]:
+                    s["accepted"] += 1
+                    s["accepted_right"] += ok
+        return {"asked": len(asked), "accepted": sum(q["accepted"] for q in asked), "by_field": by_field}
+
+    def misses(self) -> list[dict[str, Any]]:
+        out = []
+        for r in self.results:
+            for f in FIELDS:
+                if not r.right[f]:
+                    out.append({"id": r.id, "field": f, "gold": r.gold[f], "got": r.got[f], "flagged": r.flagged[f]})
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        silent = [(r.id, n) for r in self.results for n in r.silent_errors]
+        return {
+            "input": self.input,
+            "mode": self.mode,
+            "backend": self.backend,
+            "model": self.model,
+            "queries": self.n,
+            "field_accuracy": self.field_accuracy(),
+            "all_fields_right": self.all_fields_right(),
+            "seconds_per_query": self.timing(),
+            "wall_seconds": round(self.wall_seconds, 3),
+            "peak_rss_mb": round(self.peak_rss_mb, 1),
+            "flagged_share": round(sum(any(r.flagged.values()) for r in self.results) / self.n, 4),
+            "silent_errors": len(silent),
+            "errors": sum(1 for r in self.results if r.error),
+            "model_questions": self.question_stats(),
+            "misses": self.misses(),
+        }
+
+    def __rich__(self) -> Group:
+        acc = self.field_accuracy()
+        table = Table(title=f"bench parse: {self.input} ({self.n} queries, {self.mode} mode)", title_justify="left")
+        table.add_column("field")
+        table.add_column("right", justify="right")
+        for f, a in acc.items():
+            table.add_row(f, f"{a:.3f}", style="red" if a < 0.95 else "")
+        table.add_row("all fields right", f"{self.all_fields_right():.3f}", style="bold")
+        t = self.timing()
+        parts: list[Any] = [table, Text(
+            f"seconds per query: mean {t['mean']:.4f}, p50 {t['p50']:.4f}, p95 {t['p95']:.4f}, max {t['max']:.4f}; "
+            f"silent errors {self.to_dict()['silent_errors']}", style="dim")]
+        qs = self.question_stats()
+        if qs["asked"]:
+            parts.append(Text(f"model questions: {qs['asked']} asked, {qs['accepted']} accepted", style="dim"))
+        misses = self.misses()
+        if misses:
+            mt = Table(title="misses", title_justify="left")
+            for c in ("id", "field", "gold", "got", "flagged"):
+                mt.add_column(c, overflow="fold")
+            for m in misses[:40]:
+                mt.add_row(str(m["id"]), m["field"], str(m["gold"]), str(m["got"]), "yes" if m["flagged"] else "no")
+            parts.append(mt)
+            if len(misses) > 40:
+                parts.append(Text(f"… and {len(misses) - 40} more (see --json)", style="dim"))
+        return Group(*parts)
+
+
+def run(
+    queries: list[dict[str, Any]],
+    db_for: Callable[[dict[str, Any]], Any],
+    *,
+    mode: str = "extractor",
+    backend=None,
+    today: _dt.date | None = None,
+    input_name: str = "",
+    progress: Callable[[QueryResult], None] | None = None,
+) -> ParseBench:
+    """Parse every query and score it against its gold fields."""
+    from tripsmt.planner.extract import parse_request
+
+    start = time.perf_counter()
+    results = []
+    for q in queries:
+        gold = gold_fields(q)
+        day = _dt.date.fromisoformat(q["today"]) if q.get("today") else today
+        qid = q.get("id", q.get("idx", q.get("_line")))
+        t0 = time.perf_counter()
+        try:
+            req = parse_request(q["query"], db_for(q), backend=backend, mode=mode, today=day)
+            err = None
+        except SpecError as exc:
+            req, err = None, exc.message
+        secs = time.perf_counter() - t0
+        if req is None:
+            got = {n: None for n in FIELDS}
+            flagged = {n: True for n in FIELDS}
+            qs = []
+        else:
+            got = {n: req.fields[n].value for n in FIELDS}
+            flagged = {n: req.fields[n].uncertain or req.fields[n].missing for n in FIELDS}
+            qs = [x.to_dict() for x in req.questions]
+        res = QueryResult(qid, {n: right(n, got[n], gold[n]) for n in FIELDS}, got, gold, flagged, secs, qs, err)
+        results.append(res)
+        if progress is not None:
+            progress(res)
+    name = getattr(backend, "name", None) if backend is not None else None
+    model = backend.info().name if backend is not None and hasattr(backend, "info") else None
+    return ParseBench(input_name, mode, name, model, results, time.perf_counter() - start, peak_rss_mb())

@@ -1,0 +1,204 @@
+"""The grounded extractor: every field from the request's own words and the database.
+
+No language model: regular expressions over the text (``dates``, ``money``, ``people``,
+``wishes``), the database's names (``gazetteer``, ``places``) and the derivations in ``derive``.
+It runs in milliseconds, says where each value came from, and leaves out what the request does
+not state.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import time
+
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.extract.dates import DateContext, find_dates, find_length
+from tripsmt.planner.extract.derive import Context, derive
+from tripsmt.planner.extract.gazetteer import Gazetteer, Mention
+from tripsmt.planner.extract.money import find_budget
+from tripsmt.planner.extract.people import find_people
+from tripsmt.planner.extract.places import (
+    CityCount,
+    assign_roles,
+    drop_qualifiers,
+    find_city_count,
+    force_kinds,
+    unknown_places,
+)
+from tripsmt.planner.extract.request import FIELDS, Field, ParsedRequest, Problem
+from tripsmt.planner.extract.text import Text
+from tripsmt.planner.extract.wishes import (
+    Wish,
+    cuisines,
+    house_rules,
+    room_type,
+    transportation,
+)
+
+EXAMPLE = 'e.g. "3 days from Chicago to Denver, March 3-5 2022, 2 people, budget $1,500"'
+_ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities"}
+
+
+def _date_context(db, today: _dt.date | None) -> DateContext:
+    cached = getattr(db, "_extract_dates", None)
+    if cached is None:
+        cached = DateContext.from_db(db, today)
+        db._extract_dates = cached
+    return DateContext(today or _dt.date.today(), cached.coverage)
+
+
+def _evidence(t: Text, m: Mention) -> str:
+    """The place with the cue words before it ("leaving from Reno")."""
+    if m.cue and m.cue not in _ROLE_WORDS:
+        lo = max(0, m.start - 60)
+        idx = t.norm[lo:m.start].rfind(m.cue)
+        if idx >= 0:
+            return t.quote(lo + idx, m.end)
+    return t.quote(m.start, m.end)
+
+
+def _place_note(m: Mention) -> str | None:
+    notes = []
+    if m.fuzzy:
+        notes.append(f"read {m.surface!r} as {m.name}")
+    city = m.of_kind("city")
+    if m.qualifier and city is not None and city.state and city.state != m.qualifier:
+        notes.append(f"this database's {city.name} is in {city.state}, not {m.qualifier}")
+    return "; ".join(notes) or None
+
+
+def _decide_kind(t: Text, m: Mention, count: CityCount | None, days: int | None) -> tuple[str, str | None]:
+    """City or state for a destination, with a note when the wording does not settle it."""
+    if m.kind:
+        return m.kind, None
+    kinds = m.kinds
+    if len(kinds) == 1:
+        return next(iter(kinds)), None
+    if m.cue in ("cities in", "cities of", "city in", "state of", "… cities", "cities across", "cities around",
+                 "cities within"):
+        return "state", None
+    if count is not None and count.value:
+        return ("state", None) if count.value > 1 else ("city", None)
+    if days is not None and days >= 5:
+        return "state", f"{m.name} is a city and a state: read as the state (a {days}-day trip)"
+    return "city", f"{m.name} is a city and a state: read as the city" if days is None else None
+
+
+def _wish_field(name: str, t: Text, w: Wish) -> Field:
+    return Field(name, w.value, "extractor", t.quote_span(w.span) if (w.value and w.span) else None, w.uncertain,
+                 "; ".join(dict.fromkeys(w.notes)) or None)
+
+
+def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
+    """Parse a request with the extractor alone."""
+    t0 = time.perf_counter()
+    if not isinstance(text, str) or not text.strip():
+        raise SpecError("the request is empty", hint=EXAMPLE)
+    t = Text(text)
+    gaz = Gazetteer.from_db(db)
+    ctx = Context(gazetteer=gaz, dates=_date_context(db, today))
+    fields: dict[str, Field] = {n: Field(n) for n in FIELDS}
+    problems: list[Problem] = []
+
+    # ---------------------------------------------------------------- length, dates
+    length, length_notes = find_length(t)
+    if length is not None:
+        fields["days"] = Field("days", length.days, "extractor", t.quote_span(length.span), length.uncertain, length.note)
+    elif length_notes:
+        fields["days"] = Field("days", None, None, None, False, "; ".join(length_notes))
+    dates = find_dates(t, ctx.dates)
+    if dates is not None:
+        ctx.start, ctx.end = dates.start, dates.end
+        ctx.date_source = "default" if dates.year_default else "extractor"
+        ctx.date_evidence = t.quote_span(dates.span)
+        ctx.date_note = "; ".join(dates.notes) or None
+        ctx.date_uncertain = dates.uncertain
+
+    # ---------------------------------------------------------------- places
+    mentions = gaz.find(t)
+    mentions = drop_qualifiers(t, mentions)
+    force_kinds(t, mentions)
+    assign_roles(t, mentions)
+    ctx.places = list(dict.fromkeys(m.name for m in mentions))
+    count = find_city_count(t, gaz)
+    days = fields["days"].value or (dates.days if dates is not None else None)
+    orgs = [m for m in mentions if m.role == "org"]
+    org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
+    if org is not None:
+        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy, _place_note(org))
+    elif orgs:
+        m = orgs[0]
+        problems.append(Problem("org", f"{m.surface!r} is a state; a trip starts from a city",
+                                hint=f"which city in {m.name}? e.g. " + ", ".join(gaz.cities_in(m.name)[:3])))
+        fields["org"] = Field("org", None, None, _evidence(t, m), False, f"{m.surface!r} is a state, not a city")
+    dests = [m for m in mentions if m.role == "dest" and (org is None or m.name != org.name or m.kinds != {"city"})]
+    dests = [m for m in dests if org is None or m.start != org.start]
+    if org is not None:
+        dests = [m for m in dests if not (m.name == org.name and "state" not in m.kinds)]
+    if dests:
+        by_name: dict[str, Mention] = {}
+        for m in dests:
+            by_name.setdefault(m.name, m)
+        distinct = list(by_name.values())
+        states = [m for m in distinct if "state" in m.kinds and m.kind != "city"]
+        chosen = states[0] if states and (len(distinct) > 1 or "city" not in states[0].kinds) else distinct[0]
+        kind, note = _decide_kind(t, chosen, count, days)
+        ctx.dest_kind = kind
+        place = chosen.of_kind(kind) or chosen.places[0]
+        notes = [x for x in (_place_note(chosen), note) if x]
+        uncertain = chosen.fuzzy or bool(note and days is None)
+        others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
+        if kind == "city" and others and all("city" in m.kinds for m in others):
+            names = [place.name] + [m.of_kind("city").name for m in others]
+            fields["dest"] = Field("dest", names, "extractor", "; ".join(_evidence(t, m) for m in [chosen, *others]),
+                                   True, "several destination cities: planned as a fixed list")
+            ctx.dest_kind = "list"
+        else:
+            if others:
+                notes.append("also names " + ", ".join(m.surface for m in others))
+            if kind == "state" and count is not None and count.value == 1:
+                notes.append(f"a one-city trip needs a city: which city in {place.name}?")
+                uncertain = True
+            fields["dest"] = Field("dest", place.name, "extractor", _evidence(t, chosen), uncertain,
+                                   "; ".join(notes) or None)
+    for role in ("org", "dest"):
+        if fields[role].value is None and not any(p.field == role for p in problems):
+            unknown = unknown_places(t, mentions, gaz, {role})
+            if unknown:
+                u = unknown[0]
+                hint = ("did you mean " + " or ".join(repr(s) for s in u.suggestions) + "?") if u.suggestions \
+                    else "list the database's cities with `tripsmt db search cities`"
+                what = "city" if role == "org" else "city or state"
+                problems.append(Problem(role, f"{u.surface!r} is not a {what} in this database ({role})", hint))
+                fields[role] = Field(role, None, None, t.quote(u.start, u.end), False, f"{u.surface!r} is not in this database")
+    if count is not None and count.value is not None:
+        conflict = ctx.dest_kind == "city" and count.value > 1
+        note = f"{count.value} cities, but the destination {fields['dest'].value} is one city" if conflict else count.note
+        fields["visiting_city_number"] = Field("visiting_city_number", count.value, "extractor",
+                                               t.quote(count.start, count.end), count.uncertain or conflict, note)
+
+    # ---------------------------------------------------------------- people, budget
+    people = find_people(t)
+    fields["people_number"] = Field("people_number", people.value, "extractor" if people.value else None,
+                                    t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
+    budget = find_budget(t)
+    if budget.per is not None and budget.amount is not None:
+        ctx.budget_per = (budget.per, budget.amount)
+        ctx.budget_evidence = t.quote_span(budget.span)
+    else:
+        fields["budget"] = Field("budget", budget.value, "extractor" if budget.value else None,
+                                 t.quote_span(budget.span) if budget.span else None, budget.uncertain, budget.note)
+
+    # ---------------------------------------------------------------- wishes
+    for name, fn in (("house_rule", house_rules), ("cuisine", cuisines), ("room_type", room_type),
+                     ("transportation", transportation)):
+        w = fn(t)
+        fields[name] = _wish_field(name, t, w)
+        ctx.topics[name] = w.topic
+
+    fields = derive(fields, ctx)
+    if count is not None and count.value is None:
+        f = fields["visiting_city_number"]
+        fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,
+                                               "; ".join(x for x in (count.note, f.note) if x))
+    return ParsedRequest(text, fields, "extractor", problems, [], time.perf_counter() - t0, context=ctx)

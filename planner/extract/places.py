@@ -1,0 +1,220 @@
+"""Which named place is the origin and which the destination, from the words around them.
+
+The cue tables are data: the longest cue that ends just before a mention (within its sentence)
+gives its role ("leaving from" -> org, "back to" -> org, "cities in" -> dest). Mentions without a
+cue take the remaining role in reading order ("Tulsa -> Nashville", "Dallas to Austin"). A state
+right after a city of that state qualifies it ("Charlotte in North Carolina", "Austin, Texas").
+Places a cue introduces that the database does not know are reported, not dropped.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass
+
+from tripsmt.planner.extract.gazetteer import NOT_PLACES, Gazetteer, Mention
+from tripsmt.planner.extract.numbers import NUMBER, parse_int
+from tripsmt.planner.extract.text import Text
+
+ORG_CUES = (
+    "from", "departing from", "departing", "depart from", "depart", "departs from", "leaving from", "leaving",
+    "leave from", "leave", "leaves from", "out of", "starting from", "starting in", "starting at", "starting out in",
+    "starting out from", "start in", "start from", "start at", "start", "starts in", "starts from", "beginning in",
+    "beginning from", "beginning at", "begin in", "begin from", "begins in", "originating from", "originating in",
+    "originating", "origin", "setting off from", "set off from", "taking off from", "based in", "live in",
+    "living in", "home in", "flying out of", "fly out of", "back to", "back home to", "return to",
+    "returning to", "return home to", "home to", "commencing in", "commences in", "commence in",
+)
+DEST_CUES = (
+    "to", "towards", "toward", "heading to", "heading", "head to", "going to", "go to", "visit", "visiting",
+    "visits", "see", "seeing", "explore", "exploring", "tour", "touring", "tour of", "in", "into", "through",
+    "across", "around", "within", "throughout", "covering", "cover", "destination", "ending in", "end in", "end",
+    "ends in", "arriving in", "arrive in", "arriving at", "for", "trip to", "stay in", "staying in", "of",
+    "state of", "cities in", "city in", "cities of", "cities across", "cities around", "cities within",
+    "city", "cities", "end up in", "over to", "down to", "onward to", "on to", "ending up in", "discover",
+)
+_CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES],
+               key=lambda c: -len(c[0]))
+#: words that may stand between a cue and a place ("to beautiful Savannah", "to the city of Boston")
+_FILLERS = frozenset({"the", "beautiful", "sunny", "lovely", "downtown", "city", "of", "just", "only", "a", "an"})
+
+
+
+@dataclass
+class UnknownPlace:
+    """A place a cue introduces that is not in the database."""
+
+    role: str  # "org" | "dest"
+    surface: str
+    start: int
+    end: int
+    suggestions: list[str]
+
+
+def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
+    """The role and cue words just before a mention (within its sentence)."""
+    s0, _ = text.sentence_of(mention.start)
+    head = text.norm[s0:mention.start]
+    if re.search(r"(?:->|=>|>)\s*$", head):
+        return "dest", "->"
+    # "starting our journey in Washington": the trip's own name is no part of the cue
+    head = re.sub(r"\b(?:our|my|the|this)\s+(?:journey|trip|travels?|adventure|vacation|holiday|tour|itinerary)\b", " ", head)
+    words = re.findall(r"[a-z0-9']+", head)
+    # fillers may sit between the cue and the name ("to the city of Boston")
+    for skip in range(4):
+        if skip and not all(w in _FILLERS for w in words[len(words) - skip:]):
+            break
+        tail = words[: len(words) - skip] if skip else words
+        for cue, role in _CUES:
+            if tail[-len(cue):] == cue:
+                return role, " ".join(cue)
+    return None, None
+
+
+def drop_qualifiers(text: Text, mentions: list[Mention]) -> list[Mention]:
+    """Remove states that only say where a city is ("Charlotte in North Carolina", "Austin, TX")."""
+    out: list[Mention] = []
+    for m in mentions:
+        prev = out[-1] if out else None
+        if prev is not None and "state" in m.kinds and m.kind != "city" and prev.of_kind("city") is not None:
+            gap = text.norm[prev.end:m.start]
+            if re.fullmatch(r"\s*(?:,|in|in the state of|,\s*in)?\s*", gap) and prev.kind != "state":
+                state = m.of_kind("state").name
+                city = prev.of_kind("city")
+                # a state name that is followed by "cities"/"state" is a destination, not a qualifier
+                after = text.norm[m.end:m.end + 12]
+                if not re.match(r"\s*(?:cities|city|state)\b", after) and not re.search(r"\bcities in\s*$", text.norm[:m.start]):
+                    prev.qualifier = state
+                    if city.state == state:
+                        prev.kind = "city"
+                    continue
+        out.append(m)
+    return out
+
+
+def force_kinds(text: Text, mentions: list[Mention]) -> None:
+    """ "Washington state", "the state of New York", "New York City" fix the kind of a name."""
+    for m in mentions:
+        if m.kind is not None:
+            continue
+        after = text.norm[m.end:m.end + 8]
+        before = text.norm[max(0, m.start - 14):m.start]
+        if "state" in m.kinds and (re.match(r"\s+state\b", after) or re.search(r"\bstate of\s*$", before)):
+            m.kind = "state"
+        elif "city" in m.kinds and re.match(r"\s+city\b", after):
+            m.kind = "city"
+
+
+def assign_roles(text: Text, mentions: list[Mention]) -> None:
+    """Set ``role`` and ``cue`` on each mention."""
+    for m in mentions:
+        m.role, m.cue = _cue(text, m)
+        # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
+        if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
+            m.role, m.cue = "dest", "… cities"
+    # "Tulsa -> Nashville", "Dallas to Austin": an uncued place followed by "to <place>" is the origin
+    for a, b in itertools.pairwise(mentions):
+        if a.role is None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", text.norm[a.end:b.start]):
+            a.role, a.cue = "org", "… to"
+    has_org = any(m.role == "org" for m in mentions)
+    has_dest = any(m.role == "dest" for m in mentions)
+    for m in mentions:
+        if m.role is not None:
+            continue
+        if not has_org and "city" in m.kinds and m.kind != "state" and any(
+            d.role == "dest" and d.start > m.start for d in mentions
+        ):
+            m.role, m.cue, has_org = "org", "first place named", True
+        elif not has_dest:
+            m.role, m.cue, has_dest = "dest", "place named", True
+        elif not has_org and "city" in m.kinds:
+            m.role, m.cue, has_org = "org", "first place named", True
+
+
+_NAME_WORD = r"(?:[A-Z][a-zA-Z'.-]+|St\.?|Ft\.?|Mt\.?)"
+_STOP = NOT_PLACES | frozenset(
+    ["the", "a", "an", "my", "our", "me", "us", "you", "your", "here", "there", "home", "it", "this", "that", "them", "him", "her", "his", "their", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "next", "mid", "early", "late", "around", "about", "approx", "budget"]
+)
+
+
+def unknown_places(text: Text, mentions: list[Mention], gazetteer: Gazetteer, roles: set[str]) -> list[UnknownPlace]:
+    """Names after an org/dest cue that are not in the database ("from Boston" on the demo database)."""
+    taken = [(m.start, m.end) for m in mentions]
+    out: list[UnknownPlace] = []
+    cue_words = {"org": ("from", "leaving", "departing from", "departing", "starting in", "starting from", "out of",
+                         "origin", "start"),
+                 "dest": ("to", "visit", "visiting", "in", "destination", "heading to", "explore", "end", "for")}
+    for role in roles:
+        alts = "|".join(sorted((re.escape(c) for c in cue_words[role]), key=len, reverse=True))
+        for m in re.finditer(rf"\b(?:{alts})\s+", text.norm):
+            pos = m.end()
+            if any(a <= pos < b for a, b in taken):
+                continue
+            if text.all_lower:
+                w = re.match(r"([a-z][a-z'.-]+(?:\s+[a-z][a-z'.-]+)?)", text.norm[pos:])
+                if not w or w.group(1).split()[0] in _STOP or len(w.group(1)) < 3:
+                    continue
+                # in lower-case text take one word unless two make a known-looking name
+                surface = text.raw[pos:pos + len(w.group(1).split()[0])]
+            else:
+                w = re.match(rf"{_NAME_WORD}(?:\s+{_NAME_WORD}){{0,2}}", text.raw[pos:])
+                if not w:
+                    continue
+                surface = w.group(0).rstrip(".'")
+                first = surface.split()[0].lower().strip(".")
+                if first in _STOP or re.fullmatch(r"[A-Z]", surface):
+                    continue
+            end = pos + len(surface)
+            if any(u.start == pos for u in out):
+                continue
+            kind = "city" if role == "org" else None
+            out.append(UnknownPlace(role, surface, pos, end, gazetteer.suggest(surface, kind)))
+    out.sort(key=lambda u: u.start)
+    return out
+
+
+# ---------------------------------------------------------------- number of cities
+_COUNT = re.compile(
+    rf"\b(?P<n>{NUMBER}|a single|a solitary|just one|only one)\s+(?:(?:different|distinct|unique|separate|other|more|"
+    rf"major|big|new)\s+)?(?:cities|city|destinations|stops)\b"
+)
+#: "three Texas cities", "two Colorado cities": a number, a state (one or two words), "cities"
+_COUNT_STATE = re.compile(rf"\b(?P<n>{NUMBER})\s+(?P<s>[a-z]+(?:\s+[a-z]+)?)\s+cities\b")
+_VAGUE = re.compile(r"\b(?:multiple|several|a few|some|many|various)\s+(?:different\s+)?cities\b")
+
+
+@dataclass
+class CityCount:
+    value: int | None
+    start: int
+    end: int
+    uncertain: bool = False
+    note: str | None = None
+
+
+def find_city_count(text: Text, gazetteer: Gazetteer) -> CityCount | None:
+    found: list[CityCount] = []
+    for m in _COUNT.finditer(text.norm):
+        word = m.group("n")
+        n = 1 if word in ("a single", "a solitary", "just one", "only one") else parse_int(word)
+        if n and 0 < n <= 10:
+            found.append(CityCount(n, m.start(), m.end()))
+    for m in _COUNT_STATE.finditer(text.norm):
+        if any(c.start <= m.start() < c.end for c in found):
+            continue
+        if any(p.kind == "state" for p in gazetteer.lookup(m.group("s"))):
+            n = parse_int(m.group("n"))
+            if n and 0 < n <= 10:
+                found.append(CityCount(n, m.start(), m.end()))
+    if not found:
+        m = _VAGUE.search(text.norm)
+        if m:
+            return CityCount(None, m.start(), m.end(), True, f"{text.quote(m.start(), m.end())!r} does not say how many")
+        return None
+    values = {c.value for c in found}
+    first = min(found, key=lambda c: c.start)
+    if len(values) > 1:
+        shown = ", ".join(repr(text.quote(c.start, c.end)) for c in found)
+        return CityCount(first.value, first.start, first.end, True, f"the request gives different counts: {shown}")
+    return first

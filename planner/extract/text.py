@@ -1,0 +1,111 @@
+"""The request text as the extractors see it.
+
+:class:`Text` keeps the original request and a normalised copy of the same length (lower case,
+typographic quotes and dashes made ASCII, arrows made ``>``), so that a match in the normalised
+copy quotes the user's own words as evidence. It also knows the clauses (for negation scope) and
+the sentences of the request.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cached_property
+
+_FOLD = str.maketrans({
+    "\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-", "\u2014": "-",
+    "\u2012": "-", "\u2212": "-", "\u00a0": " ", "\u2192": ">", "\u27f6": ">", "\u21d2": ">",
+    "\u00e9": "e", "\u00e8": "e", "\u00e1": "a", "\u00f1": "n", "\u00fc": "u", "\u00f3": "o",
+})
+
+#: words that end a clause for negation scope ("we don't want shared rooms but we'd like to fly")
+CLAUSE_BREAK = re.compile(r"[.;!?:()]|,\s*(?:but|and|so|although|though|while)\b|\b(?:but|although|though|because|so)\b")
+
+
+#: words a dot follows without ending a sentence ("St. Louis", "Mar. 3", "D.C.")
+ABBREVIATIONS = frozenset(
+    ["st", "ste", "mt", "ft", "dr", "mr", "mrs", "ms", "jan", "feb", "mar", "apr", "jun", "jul", "aug", "sep", "sept", "oct", "nov", "dec", "approx", "vs", "etc"]
+)
+
+
+@dataclass(frozen=True)
+class Span:
+    """A stretch of the request: ``start``/``end`` index both the original and the normalised text."""
+
+    start: int
+    end: int
+
+    def overlaps(self, other: Span) -> bool:
+        return self.start < other.end and other.start < self.end
+
+
+class Text:
+    def __init__(self, raw: str):
+        self.raw = raw
+        norm = raw.translate(_FOLD)
+        # lower() keeps the length for everything the fold above leaves (ASCII and most Latin letters)
+        lowered = norm.lower()
+        self.norm = lowered if len(lowered) == len(raw) else norm
+        self.all_lower = raw == raw.lower()
+
+    def quote(self, start: int, end: int) -> str:
+        """The user's own words for a span (whitespace squeezed)."""
+        return re.sub(r"\s+", " ", self.raw[start:end].strip(" ,;"))
+
+    def quote_span(self, span: Span) -> str:
+        return self.quote(span.start, span.end)
+
+    @cached_property
+    def clause_bounds(self) -> list[tuple[int, int]]:
+        bounds, last = [], 0
+        for m in CLAUSE_BREAK.finditer(self.norm):
+            if m.start() > last:
+                bounds.append((last, m.start()))
+            last = m.end()
+        if last < len(self.norm):
+            bounds.append((last, len(self.norm)))
+        return bounds
+
+    def clause_of(self, pos: int) -> tuple[int, int]:
+        for a, b in self.clause_bounds:
+            if a <= pos < b:
+                return a, b
+        return pos, pos
+
+    @cached_property
+    def sentence_bounds(self) -> list[tuple[int, int]]:
+        out, last = [], 0
+        for m in re.finditer(r"[.!?]+(?=\s|$)|\n+", self.norm):
+            # "St. Louis", "Mar. 3", "D.C.": a one- or two-letter word before the dot is no sentence end
+            word = re.search(r"(\w+)$", self.norm[last:m.start()])
+            if word and m.group(0) == "." and (word.group(1) in ABBREVIATIONS or len(word.group(1)) == 1):
+                continue
+            out.append((last, m.end()))
+            last = m.end()
+        if last < len(self.norm):
+            out.append((last, len(self.norm)))
+        return out
+
+    def sentence_of(self, pos: int) -> tuple[int, int]:
+        for a, b in self.sentence_bounds:
+            if a <= pos < b:
+                return a, b
+        return 0, len(self.norm)
+
+    def before(self, pos: int, words: int, *, clause: bool = True, comma: bool = False) -> str:
+        """Up to ``words`` words before ``pos`` (within its clause unless ``clause=False``; with
+        ``comma=True`` also not past a comma: "no self-drive, private rooms")."""
+        start = self.clause_of(pos)[0] if clause else 0
+        if comma:
+            start = max(start, self.norm.rfind(",", 0, pos) + 1)
+        head = self.norm[start:pos]
+        toks = re.findall(r"[a-z0-9'$+-]+", head)
+        return " ".join(toks[-words:])
+
+    def after(self, pos: int, words: int, *, clause: bool = True) -> str:
+        end = self.clause_of(pos)[1] if clause else len(self.norm)
+        if end <= pos:
+            end = len(self.norm)
+        tail = self.norm[pos:end]
+        toks = re.findall(r"[a-z0-9'$+-]+", tail)
+        return " ".join(toks[:words])

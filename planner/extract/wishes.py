@@ -1,0 +1,305 @@
+"""The optional wishes: house rules, cuisines, room type, transportation.
+
+Each wish is found from a table of trigger phrases (data, below) and read with its clause:
+a negation just before a trigger ("we'd rather not fly", "no shared rooms", "none of us has a
+license") turns it around or cancels it, a neutral word ("flights are fine", "we don't mind
+flying", "open to flying or driving") cancels it, and a hedge ("maybe", "not sure") leaves it
+uncertain. TravelPlanner reads preferences as constraints ("we'd prefer not to fly" is "no
+flight"), and so does tripsmt. A wish tripsmt's spec cannot hold ("non-smoking", "seafood") is
+noted, never stored as something else.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from tripsmt.planner.extract.text import Span, Text
+
+NEGATORS = (
+    "no", "not", "don't", "dont", "do not", "does not", "doesn't", "won't", "wont", "will not", "can't", "cant",
+    "cannot", "never", "without", "avoid", "avoiding", "neither", "nor", "none", "nobody", "no one", "non",
+    "rather not", "prefer not", "aren't", "isn't", "mustn't", "shouldn't", "wouldn't", "afraid of", "terrified of",
+    "scared of", "fear of", "hate", "instead of", "other than", "unable to", "nothing", "free of", "didn't",
+)
+NEUTRAL = ("don't mind", "do not mind", "dont mind", "open to", "happy to", "fine with", "ok with", "okay with",
+           "no problem with", "don't care", "either way")
+NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
+HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
+_AFTER_NEGATION = re.compile(r"^[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
+                             r"not possible|banned|out of the question))\b")
+
+# ------------------------------------------------------------------ tables (data)
+HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {
+    "pets": (r"\bpets?\b", r"\bpet[- ]?friendly\b", r"\b(?:dogs?|cats?|pup|puppy|puppies|kittens?|pooch)\b",
+             r"\bdog[- ]friendly\b"),
+    "smoking": (r"\bsmok(?:e|es|ing|er|ers)\b",),
+    "parties": (r"\bparties\b", r"\bpart(?:y|ies)[- ]friendly\b",
+                (r"\b(?:host|throw|have|hold|hosting|throwing|having|holding)\s+(?:a\s+|some\s+|the\s+|our\s+)?"
+                r"(?:small\s+|little\s+|big\s+|birthday\s+)?part(?:y|ies)\b"),
+                r"\bparty\s+(?:allowed|permitted|ok|okay)\b"),
+    "visitors": (r"\bvisitors?\b", r"\bvisitor[- ]friendly\b",
+                 (r"\b(?:have|host|hosting|having|invite|inviting|receive|receiving)\s+(?:some\s+)?(?:friends|people|guests|family)"
+                 r"(?:\s+(?:over|round|around))?\b"),
+                 r"\bguests\s+(?:over|allowed|permitted|welcome)\b", r"\ballows?\s+guests\b"),
+}
+CHILD_WORDS = re.compile(r"\b(?:kids?|children|child|toddlers?|infants?|bab(?:y|ies)|little ones|young ones|sons?|daughters?|girls|boys)\b")
+_YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|little ones|young (?:children|kids|ones)|little kids|small children)\b")
+CHILD_RULE = re.compile(
+    r"\b(?:children|kids?|child)\s+(?:are\s+|must be\s+|need to be\s+|should be\s+|to be\s+)?(?:allowed|welcome|permitted)\b|"
+    r"\b(?:kid|child|children|family)[- ]friendly\b|\bsuitable for (?:young )?(?:children|kids)\b|"
+    r"\b(?:children|kids?|child) under (?:the age of )?(?:10|ten)\b|\bunder (?:the age of )?(?:10|ten)\b|"
+    r"\b(?:allows?|allowing|permits?|accept(?:s)?|accommodates?|welcomes?) (?:young )?(?:children|kids)\b"
+)
+_AGES = (
+    re.compile(r"\b(?:ages?|aged)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)"),
+    re.compile(r"\b(?:is|are)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b(?!\s*(?:people|of us|days|adults))"),
+    re.compile(r"\(\s*(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\s*\)"),
+    re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
+)
+ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
+    ("entire room", (r"\bentire\s+(?:rooms?|homes?|houses?|apartments?|apts?|places?|flats?|units?|condos?|villas?|"
+                    r"propert(?:y|ies)|home/apt)\b")),
+    ("entire room", r"\bwhole\s+(?:place|house|home|apartment|flat|unit|property)\b"),
+    ("entire room", r"\b(?:place|flat|apartment|home|house|rooms?|unit)\s+(?:all\s+)?to\s+ourselves\b"),
+    ("entire room", r"\b(?:our|my)\s+own\s+(?:place|apartment|house|home|flat)\b"),
+    ("private room", r"\bprivate\s+rooms?\b"),
+    ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
+    ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b)|"
+                    r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare a room\b|"
+                    r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
+)
+FLIGHT = r"\b(?:fly|flying|flies|flight|flights|flight-based|plane|planes|airplanes?|aeroplanes?|air travel|by air|airlines?)\b"
+DRIVE = (r"\b(?:drive|drives|driving|self[- ]?driv(?:e|ing|en)|non-self-driving|car|cars|rental car|car rental|"
+         r"rent a car|licen[cs]e)\b")
+NO_FLIGHT_PHRASES = re.compile(r"\b(?:keep (?:me|us) on the ground|stay on the ground|ground (?:transportation|transport|travel) only|"
+                               r"only (?:by )?(?:ground|road|land))\b")
+FLIGHT_ONLY = re.compile(r"\b(?:only (?:by )?(?:fly|flying|flights?|planes?|air)|flights? only|fly everywhere)\b")
+CUISINES_ALLOWED = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranean", "French")
+UNSUPPORTED_FOOD = re.compile(
+    r"\b(?:seafood|bbq|barbecue|pizza|sushi|thai|japanese|korean|vietnamese|greek|spanish|vegetarian|vegan|halal|"
+    r"kosher|desserts|bakery|bakeries|fast food|tea|cafes?|steak(?:house)?s?)\b"
+)
+_NOT_FOOD_AFTER = re.compile(r"^[\s-]*(?:friends?|tourists?|people|family|citizens?|airlines?|express|couple|"
+                             r"travell?ers?|passports?|dollars|football|style\s+(?:house|home))\b")
+
+
+@dataclass
+class Wish:
+    value: str | list[str] | None
+    span: Span | None = None
+    uncertain: bool = False
+    notes: list[str] = field(default_factory=list)
+    topic: bool = False  # the request talks about this subject (for the model questions)
+    spans: list[Span] = field(default_factory=list)
+
+
+def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
+    before = " " + text.before(start, window, comma=True) + " "
+    for phrase in NEUTRAL:
+        if f" {phrase} " in before or before.endswith(f" {phrase} "):
+            return False
+    if any(f" {n} " in before or before.rstrip().endswith(f" {n}") for n in NEGATORS):
+        return True
+    if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
+        return True
+    after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
+    return _AFTER_NEGATION.match(after) is not None
+
+
+def _neutral(text: Text, start: int, end: int) -> bool:
+    before = " " + text.before(start, 6) + " "
+    if any(f" {p} " in before for p in NEUTRAL):
+        return True
+    clause_end = max(text.clause_of(start)[1], end)
+    return NEUTRAL_AFTER.match(text.norm[end:min(end + 40, clause_end)]) is not None
+
+
+def _hedged(text: Text, pos: int) -> bool:
+    a, b = text.clause_of(pos)
+    return HEDGES.search(text.norm[a:b]) is not None
+
+
+# ------------------------------------------------------------------ house rules
+def _child_ages(text: Text, pos: int) -> list[int]:
+    a, b = text.sentence_of(pos)
+    # the ages may follow in the next sentence ("… my two daughters and me? … The girls are 7 and 11.")
+    bounds = text.sentence_bounds
+    idx = next((i for i, (x, y) in enumerate(bounds) if x == a), None)
+    if idx is not None and idx + 1 < len(bounds):
+        b = max(b, bounds[idx + 1][1])
+    chunk = text.norm[a:b]
+    ages: list[int] = []
+    for rx in _AGES:
+        for m in rx.finditer(chunk):
+            ages += [int(x) for x in re.findall(r"\d{1,2}", m.group(1))]
+    return [x for x in ages if x <= 17]
+
+
+def _children(text: Text) -> Wish:
+    s = text.norm
+    for m in CHILD_RULE.finditer(s):
+        if not _negated(text, m.start(), m.end(), 4):
+            return Wish("children under 10", Span(m.start(), m.end()), topic=True)
+    hits = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
+    # sons, daughters, girls and boys count only with their ages given
+    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys", m.group(0))]
+    family = [m for m in hits if m not in kids]
+    if not hits:
+        if re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
+            return Wish(None, topic=True)
+        return Wish(None)
+    ages = sorted({a for m in hits for a in _child_ages(text, m.start())})
+    first = (kids or family)[0]
+    span = Span(first.start(), first.end())
+    if ages:
+        if any(a < 10 for a in ages):
+            return Wish("children under 10", span, topic=True)
+        return Wish(None, span, topic=True, notes=[f"children aged {', '.join(map(str, ages))}: no children-under-10 rule needed"])
+    if not kids:
+        return Wish(None, topic=True)
+    if _YOUNG.search(s):
+        return Wish("children under 10", span, topic=True)
+    return Wish("children under 10", span, True, ["travelling with children whose ages are not given"], topic=True)
+
+
+def house_rules(text: Text) -> Wish:
+    """Every house rule the request asks for (a list when several)."""
+    s = text.norm
+    found: list[tuple[int, str, Span, bool]] = []
+    notes: list[str] = []
+    topic = False
+    for rule, patterns in HOUSE_RULE_TRIGGERS.items():
+        for pat in patterns:
+            for m in re.finditer(pat, s):
+                topic = True
+                if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
+                    continue  # "a party of five" is a count
+                neg = _negated(text, m.start(), m.end(), 4)
+                restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
+                if restriction:
+                    neg = not neg  # "not subject to visitor restrictions": visitors welcome
+                if neg:
+                    if rule == "smoking":
+                        notes.append("non-smoking is not a house rule tripsmt can require (listings say which allow smoking)")
+                    continue
+                found.append((m.start(), rule, Span(m.start(), m.end()), _hedged(text, m.start())))
+                break
+    kids = _children(text)
+    topic = topic or kids.topic
+    notes += kids.notes
+    if kids.value:
+        found.append((kids.span.start if kids.span else 0, kids.value, kids.span, kids.uncertain))
+    rules: list[str] = []
+    spans: list[Span] = []
+    uncertain = False
+    for _, rule, span, unc in sorted(found, key=lambda f: f[0]):
+        if rule not in rules:
+            rules.append(rule)
+            spans.append(span)
+            uncertain = uncertain or unc
+    if not rules:
+        return Wish(None, notes=notes, topic=topic)
+    value: str | list[str] = rules[0] if len(rules) == 1 else rules
+    return Wish(value, _cover(spans), uncertain, notes, topic, spans)
+
+
+def _cover(spans: list[Span]) -> Span:
+    return Span(min(s.start for s in spans), max(s.end for s in spans))
+
+
+# ------------------------------------------------------------------ room type
+def room_type(text: Text) -> Wish:
+    s = text.norm
+    positive: list[tuple[str, Span]] = []
+    not_shared: list[Span] = []
+    topic = bool(re.search(r"\b(?:rooms?|accommodations?|lodging|stay)\b", s))
+    hedged = False
+    for value, pat in ROOM_TRIGGERS:
+        for m in re.finditer(pat, s):
+            span = Span(m.start(), m.end())
+            if any(span.overlaps(p[1]) for p in positive) or any(span.overlaps(x) for x in not_shared):
+                continue
+            hedged = hedged or _hedged(text, m.start())
+            at = m.start()
+            if value == "shared room" and "shar" in m.group(0):
+                # "rooms that aren't shared", "non-shared rooms": read the negation where "shared" is
+                at = m.start() + m.group(0).rfind("shar")
+            neg = _negated(text, at, m.end(), 5)
+            if value == "shared room":
+                (not_shared.append(span) if neg else positive.append((value, span)))
+            elif not neg:
+                positive.append((value, span))
+    kinds = list(dict.fromkeys(v for v, _ in positive))
+    if not_shared:
+        spans = not_shared + [sp for _, sp in positive]
+        note = []
+        unc = hedged
+        if kinds:
+            note.append(f"also says {', '.join(repr(text.quote_span(sp)) for _, sp in positive)}: "
+                        "kept the wider 'not shared room'; confirm")
+            unc = True
+        return Wish("not shared room", _cover(spans), unc, note, True, spans)
+    if not kinds:
+        return Wish(None, topic=topic)
+    if len(kinds) > 1:
+        shown = ", ".join(repr(text.quote_span(sp)) for _, sp in positive)
+        return Wish(kinds[0], _cover([sp for _, sp in positive]), True, [f"the request names several room types: {shown}"], True)
+    return Wish(kinds[0], positive[0][1], hedged, [], True, [sp for _, sp in positive])
+
+
+# ------------------------------------------------------------------ transportation
+def transportation(text: Text) -> Wish:
+    s = text.norm
+    banned: dict[str, list[Span]] = {"no flight": [], "no self-driving": []}
+    topic = False
+    hedged = False
+    for value, pat in (("no flight", FLIGHT), ("no self-driving", DRIVE)):
+        for m in re.finditer(pat, s):
+            topic = True
+            if _neutral(text, m.start(), m.end()):
+                continue
+            if _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
+                banned[value].append(Span(m.start(), m.end()))
+                hedged = hedged or _hedged(text, m.start())
+    for m in NO_FLIGHT_PHRASES.finditer(s):
+        topic = True
+        banned["no flight"].append(Span(m.start(), m.end()))
+    hits = [k for k, v in banned.items() if v]
+    if not hits:
+        m = FLIGHT_ONLY.search(s)
+        if m:
+            return Wish("flight", Span(m.start(), m.end()), _hedged(text, m.start()), [], True)
+        return Wish(None, topic=topic)
+    if len(hits) == 2:
+        spans = banned["no flight"] + banned["no self-driving"]
+        return Wish("no flight", _cover(spans), True,
+                    ["the request rules out both flights and self-driving; tripsmt's spec holds one: kept 'no flight'"],
+                    True, spans)
+    spans = banned[hits[0]]
+    return Wish(hits[0], _cover(spans), hedged, [], True, spans)
+
+
+# ------------------------------------------------------------------ cuisines
+def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
+    s = text.norm
+    found: list[str] = []
+    spans: list[Span] = []
+    notes: list[str] = []
+    for m in re.finditer(r"\b(" + "|".join(c.lower() for c in known) + r")\b", s):
+        name = next(c for c in known if c.lower() == m.group(1))
+        if _NOT_FOOD_AFTER.match(s[m.end():]):
+            continue
+        if _negated(text, m.start(), m.end(), 4):
+            notes.append(f"not {name}: tripsmt can require cuisines, not rule them out")
+            continue
+        if name not in found:
+            found.append(name)
+            spans.append(Span(m.start(), m.end()))
+    for m in UNSUPPORTED_FOOD.finditer(s):
+        notes.append(f"{text.quote(m.start(), m.end())!r} is not one of the cuisines a spec can require "
+                     f"({', '.join(known)})")
+    topic = bool(found or notes or re.search(r"\b(?:food|cuisines?|restaurants?|eat|dining|dine|meals?)\b", s))
+    if not found:
+        return Wish(None, notes=notes, topic=topic)
+    return Wish(found, _cover(spans), False, notes, True, spans)
