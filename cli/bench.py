@@ -11,6 +11,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
+app.command("parse")(__import__("tripsmt.cli.parse", fromlist=["bench_parse_command"]).bench_parse_command)
 
 
 @app.command("travelplanner")

@@ -54,6 +54,7 @@ _SLASH = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})(?:/(?P<y>\d{4}|\d{2}))?\b"
 _DOT = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?P<y>\d{4}|\d{2})\b")
 _DAY_ONLY = r"(?:\d{1,2}(?:st|nd|rd|th)|(?:(?:twenty|thirty)[\s-])?(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|eleventh|twelfth|thirteenth|fourteenth|fifteenth|sixteenth|seventeenth|eighteenth|nineteenth|twentieth|thirtieth))"
 _DAY_SPAN = re.compile(rf"\b(?:the\s+)?(?P<d1>{_DAY_ONLY}){_CONN}(?:the\s+)?(?P<d2>{_DAY_ONLY})\b{_Y.format('y2')}?")
+_START_DAY = re.compile(rf"\b(?:from|starting(?: on)?|beginning(?: on)?|on|leaving(?: on)?|departing(?: on)?)\s+the\s+(?P<d>{_DAY_ONLY})\b")
 _END_DAY = re.compile(rf"\b(?:back|return(?:ing)?|home|until|till|ending|end|conclud(?:e|ing))\s+(?:on\s+)?(?:the\s+)?(?P<d>{_DAY_ONLY})\b")
 _RELATIVE = re.compile(r"\b(?P<w>next|this|coming)\s+(?P<d>monday|tuesday|wednesday|thursday|friday|saturday|sunday)\b|\b(?P<t>tomorrow)\b")
 _YEAR = re.compile(r"\b(20\d{2})\b")
@@ -201,6 +202,10 @@ def _candidates(text: Text) -> list[_Candidate]:
             if not d or d > 31:
                 continue
             add(_Candidate("single", m.start(), m.end(), [[_Part(MONTHS[m.group("m")], d, _year(m.group("y")))]]))
+    for m in _START_DAY.finditer(s):
+        month = _month_near(text, m.start())
+        if month is not None and free(m.start(), m.end()):
+            add(_Candidate("single", m.start("d"), m.end("d"), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
     for m in _END_DAY.finditer(s):
         if free(m.start(), m.end()):
             add(_Candidate("end", m.start("d"), m.end("d"), [[_Part(None, parse_ordinal(m.group("d")), None)]]))

@@ -35,6 +35,13 @@ ALIASES: dict[str, tuple[str, str]] = {
     "the twin cities": ("Minneapolis", "city"),
 }
 
+#: short names written in capitals ("LA", "SF"): matched only as written, never in lower case
+UPPER_ALIASES: dict[str, tuple[str, str]] = {
+    "LA": ("Los Angeles", "city"), "SF": ("San Francisco", "city"), "DC": ("Washington", "city"),
+    "NYC": ("New York", "city"), "NOLA": ("New Orleans", "city"), "SLC": ("Salt Lake City", "city"),
+    "KC": ("Kansas City", "city"), "OKC": ("Oklahoma City", "city"), "STL": ("St. Louis", "city"),
+}
+
 #: city names that are also everyday words: matched only when capitalised (or after "from"/"to")
 COMMON_WORDS = frozenset({"bend", "mission", "concord", "nome", "midland", "deadhorse", "moab", "florence", "victoria"})
 
@@ -193,6 +200,10 @@ class Gazetteer:
         while i < len(toks):
             hit = self._match_at(toks, i, text)
             if hit is None:
+                upper = UPPER_ALIASES.get(toks[i].raw)
+                if upper is not None and upper[0] in self.cities:
+                    place = Place(upper[0], "city", self.cities[upper[0]])
+                    out.append(Mention((place,), toks[i].start, toks[i].end, toks[i].raw, kind="city"))
                 i += 1
                 continue
             mention, n = hit

@@ -18,7 +18,9 @@ _AMOUNT = rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>k\b|grand\b|thousand\b))?"
 _CUR_BEFORE = re.compile(rf"(?P<cur>\$|\busd\s?|\bus\$|£|€)\s?{_AMOUNT}")
 _CUR_AFTER = re.compile(rf"{_AMOUNT}\s?(?P<cur>dollars?\b|bucks\b|usd\b|\$|pounds\b|euros?\b)")
 _GRAND = re.compile(rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)\s(?P<k>grand)\b")
-_CUE = r"(?:budget(?:ed)?|spend(?:ing)?|limit|max(?:imum)?|up to|at most|no more than|less than|under|cap|afford|total|allowance)"
+_CUE = r"(?:budget(?:ed)?|spend(?:ing)?|limit|max(?:imum)?|up to|at most|no more than|cap|afford|total|allowance)"
+#: an amount with no currency sign or word must look like a trip's budget (not "under 10", "total 3")
+MIN_UNMARKED = 100
 _CUE_AMOUNT = re.compile(rf"\b{_CUE}\b(?:\s+(?:is|of|at|was|will be|would be|set at|about|around|roughly|approximately|approx|"
                          rf"now|just|only|is now|has been|updated to|to|:))*[\s:]*(?P<n>{DIGITS})(?:\s?(?P<k>k)\b)?")
 _AMOUNT_CUE = re.compile(rf"(?P<n>{DIGITS})(?:\s?(?P<k>k)\b)?\s+(?:budget|total|max(?:imum)?)\b")
@@ -81,9 +83,13 @@ def find_amounts(text: Text) -> list[Amount]:
     for m in _CUR_AFTER.finditer(s):
         cur = m.group("cur")
         add(m, True, "£" if cur.startswith("pound") else "€" if cur.startswith("euro") else None)
-    for rx in (_GRAND, _CUE_AMOUNT, _AMOUNT_CUE):
+    for m in _GRAND.finditer(s):
+        add(m, True)
+    for rx in (_CUE_AMOUNT, _AMOUNT_CUE):
         for m in rx.finditer(s):
-            add(m, True)
+            v = _value(m)
+            if v is not None and v >= MIN_UNMARKED:
+                add(m, True)
     out.sort(key=lambda a: a.span.start)
     return out
 

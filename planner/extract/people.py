@@ -28,7 +28,7 @@ COUNT_PATTERNS: list[tuple[str, re.Pattern]] = [
                           rf"(?!\s*(?:days?|nights?|cities|weeks?|hours?|minutes?|miles?|km)\b)(?!\s+of\s+(?!us))")),
     ("n of us", re.compile(rf"\b{_N}\s+of\s+us\b")),
     ("us n", re.compile(rf"\bus\s+{_N}\b{_NOT_PEOPLE_AFTER}")),
-    ("n people", re.compile(rf"\b{_N}\s+(?:(?:\w+)\s+)?{_PEOPLE_UNIT}\b")),
+    ("n people", re.compile(rf"\b{_N}\s+(?:(?:[a-z]+)\s+)?{_PEOPLE_UNIT}\b")),
     ("for n", re.compile(rf"\bfor\s+(?:the\s+)?{_N}\b{_NOT_PEOPLE_AFTER}(?!\s*(?:-|to)\s*\d)(?!\s*(?:\w+\s+)?(?:of|more))")),
     ("(n adults)", re.compile(rf"\(\s*{_N}\s*(?:people|adults|persons|of us|travell?ers)?\s*\)")),
 ]
@@ -106,7 +106,26 @@ def _companions(text: Text, m: re.Match) -> tuple[int | None, bool]:
     return (total + 1 if speaker or chunk.startswith("with") else total), unknown
 
 
+_CHILDREN = re.compile(rf"\b{_KIDS}\b")
+
+
 def find_people(text: Text) -> PeopleReading:
+    """The traveller count (see the module docstring)."""
+    reading, total = _find_people(text)
+    if reading.value is not None and not total and reading.span is not None:
+        # "my wife and I … kids under 10 with us": children travel too, uncounted
+        s = text.norm
+        for m in _CHILDREN.finditer(s):
+            if reading.span.start <= m.start() < reading.span.end:
+                continue
+            if re.search(r"\b(?:no|without|not)\s+(?:\w+\s+)?$", s[max(0, m.start() - 20):m.start()]):
+                continue
+            note = f"{text.quote(m.start(), m.end())!r} travel too but are not counted in {text.quote_span(reading.span)!r}"
+            return PeopleReading(reading.value, reading.span, True, note)
+    return reading
+
+
+def _find_people(text: Text) -> tuple[PeopleReading, bool]:
     s = text.norm.replace("(", ",").replace(")", ",")  # same length: parentheses join companion chains
     counts: list[tuple[int, Span, str]] = []
     for name, rx in COUNT_PATTERNS:
@@ -135,11 +154,13 @@ def find_people(text: Text) -> PeopleReading:
             # "a family of 4 … 2 adults and 2 kids" agree; "group of 8 … 2 people" do not
             best = max(counts, key=lambda c: (c[2] in ("group of", "adults and kids", "we are"), c[0]))
             shown = ", ".join(repr(text.quote_span(c[1])) for c in counts)
-            return PeopleReading(best[0], best[1], True, f"the request gives different counts: {shown}")
-        return PeopleReading(n, span)
+            return PeopleReading(best[0], best[1], True, f"the request gives different counts: {shown}"), True
+        partial = re.search(r"\b(?:adults?|grown-ups|friends|colleagues|coworkers|co-workers|members)\b",
+                            s[span.start:span.end])
+        return PeopleReading(n, span), not partial
     m = _PAIR_OF.search(s) or _COUPLE.search(s)
     if m:
-        return PeopleReading(2, Span(m.start(), m.end()))
+        return PeopleReading(2, Span(m.start(), m.end())), False
     chains = [c for c in _CHAIN.finditer(s) if re.search(rf"\b{_ME}\b", c.group(0))]
     if not chains:
         chains = [c for c in _WITH.finditer(s) if re.search(r"\b(?:my|our)\b", s[c.start():c.end()])]
@@ -149,15 +170,15 @@ def find_people(text: Text) -> PeopleReading:
         if n:
             span = Span(best.start(), best.end())
             if unknown:
-                return PeopleReading(None, span, True, f"{text.quote_span(span)!r} does not say how many people")
-            return PeopleReading(n, span)
+                return PeopleReading(None, span, True, f"{text.quote_span(span)!r} does not say how many people"), True
+            return PeopleReading(n, span), False
     m = _SOLO.search(s)
     if m:
-        return PeopleReading(1, Span(m.start(), m.end()))
+        return PeopleReading(1, Span(m.start(), m.end())), False
     sing, plur = _SINGULAR.search(s), _PLURAL.search(s)
     if sing and not plur:
         return PeopleReading(1, Span(sing.start(), sing.end()), True,
-                             f"no traveller count; read as 1 from {text.quote(sing.start(), sing.end())!r}")
+                             f"no traveller count; read as 1 from {text.quote(sing.start(), sing.end())!r}"), True
     if plur:
-        return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
-    return PeopleReading(None, None)
+        return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many"), True
+    return PeopleReading(None, None), True

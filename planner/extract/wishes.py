@@ -107,6 +107,21 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
     return _AFTER_NEGATION.match(after) is not None
 
 
+_NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
+
+
+def _with_negator(text: Text, start: int, end: int) -> Span:
+    """The span from the negation to the trigger, for evidence ("we'd rather not fly")."""
+    lo = max(text.clause_of(start)[0], text.norm.rfind(",", 0, start) + 1, start - 60)
+    found = [m.start() for m in _NEGATOR_RX.finditer(text.norm, lo, start)]
+    if not found:
+        return Span(start, end)
+    # back to the start of the words leading to the negation ("we'd rather not", "none of us")
+    head = text.norm[lo:found[0]]
+    lead = re.search(r"(?:\b(?:we|i|we'd|i'd|we'll|i'll|we're|i'm|please|would|rather)\b\s*)+$", head)
+    return Span(lo + lead.start() if lead else found[0], end)
+
+
 def _neutral(text: Text, start: int, end: int) -> bool:
     before = " " + text.before(start, 6) + " "
     if any(f" {p} " in before for p in NEUTRAL):
@@ -227,7 +242,7 @@ def room_type(text: Text) -> Wish:
                 at = m.start() + m.group(0).rfind("shar")
             neg = _negated(text, at, m.end(), 5)
             if value == "shared room":
-                (not_shared.append(span) if neg else positive.append((value, span)))
+                (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))
             elif not neg:
                 positive.append((value, span))
     kinds = list(dict.fromkeys(v for v, _ in positive))
@@ -260,7 +275,7 @@ def transportation(text: Text) -> Wish:
             if _neutral(text, m.start(), m.end()):
                 continue
             if _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
-                banned[value].append(Span(m.start(), m.end()))
+                banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
