@@ -133,17 +133,26 @@ class ParseBench:
         }
 
     def question_stats(self) -> dict[str, Any]:
+        """What the model was asked (fused mode), how often its answer and the extractor's were
+        right, and the calibration the thresholds are chosen from."""
         asked = [q for r in self.results for q in r.questions]
-        by_field: dict[str, dict[str, int]] = {}
+        by_field: dict[str, dict[str, Any]] = {}
+        answers: dict[str, list[tuple[float, bool]]] = {}
         for r in self.results:
             for q in r.questions:
-                s = by_field.setdefault(q["field"], {"asked": 0, "accepted": 0, "accepted_right": 0, "answer_right": 0})
+                s = by_field.setdefault(q["field"], {"asked": 0, "model_right": 0, "extractor_right": 0,
+                                                     "accepted": 0, "accepted_right": 0})
                 s["asked"] += 1
                 ok = right(q["field"], None if q["answer"] == "none" else q["answer"], r.gold[q["field"]])
-                s["answer_right"] += ok
+                s["model_right"] += ok
+                s["extractor_right"] += right(q["field"], q.get("before"), r.gold[q["field"]])
                 if q["accepted"]:
                     s["accepted"] += 1
                     s["accepted_right"] += ok
+                answers.setdefault(q["field"], []).append((q["confidence"], ok))
+        for name, pairs in answers.items():
+            by_field[name]["calibration"] = calibration(pairs)
+            by_field[name]["recommended_threshold"] = recommend(pairs)
         return {"asked": len(asked), "accepted": sum(q["accepted"] for q in asked), "by_field": by_field}
 
     def misses(self) -> list[dict[str, Any]]:
@@ -202,6 +211,29 @@ class ParseBench:
         return Group(*parts)
 
 
+CALIBRATION_POINTS = (0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98, 0.99)
+#: a threshold is recommended only where the model's kept answers were right this often, on this many
+TARGET_PRECISION, MIN_ANSWERS = 0.99, 10
+
+
+def calibration(pairs: list[tuple[float, bool]]) -> list[dict[str, Any]]:
+    out = []
+    for t in CALIBRATION_POINTS:
+        kept = [ok for conf, ok in pairs if conf >= t]
+        out.append({"threshold": t, "kept": len(kept), "right": sum(kept),
+                    "precision": round(sum(kept) / len(kept), 4) if kept else None})
+    return out
+
+
+def recommend(pairs: list[tuple[float, bool]]) -> float | None:
+    """The lowest confidence at which the model's answers were right ≥ 99 % on ≥ 10 answers (None: never)."""
+    for conf in sorted({c for c, _ in pairs}):
+        kept = [ok for c, ok in pairs if c >= conf]
+        if len(kept) >= MIN_ANSWERS and sum(kept) / len(kept) >= TARGET_PRECISION:
+            return round(conf, 4)
+    return None
+
+
 def run(
     queries: list[dict[str, Any]],
     db_for: Callable[[dict[str, Any]], Any],
@@ -217,10 +249,10 @@ def run(
 
     start = time.perf_counter()
     results = []
-    for q in queries:
+    for n, q in enumerate(queries, 1):
         gold = gold_fields(q)
         day = _dt.date.fromisoformat(q["today"]) if q.get("today") else today
-        qid = q.get("id", q.get("idx", q.get("_line")))
+        qid = q.get("id", q.get("idx", q.get("_line", n)))
         t0 = time.perf_counter()
         try:
             req = parse_request(q["query"], db_for(q), backend=backend, mode=mode, today=day)

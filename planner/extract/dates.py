@@ -205,7 +205,7 @@ def _candidates(text: Text) -> list[_Candidate]:
     for m in _START_DAY.finditer(s):
         month = _month_near(text, m.start())
         if month is not None and free(m.start(), m.end()):
-            add(_Candidate("single", m.start("d"), m.end("d"), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
+            add(_Candidate("single", m.start(), m.end(), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
     for m in _END_DAY.finditer(s):
         if free(m.start(), m.end()):
             add(_Candidate("end", m.start("d"), m.end("d"), [[_Part(None, parse_ordinal(m.group("d")), None)]]))

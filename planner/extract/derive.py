@@ -136,7 +136,7 @@ def rederive(req: ParsedRequest, changed: str) -> ParsedRequest:
         ctx.start, ctx.end = d[0], (d[-1] if len(d) > 1 else None)
         if len(d) == 1:
             # a start date alone: the dates follow from the length
-            fields["date"] = Field("date", None, "user", None)
+            fields["date"] = Field("date", None)
         ctx.date_source, ctx.date_evidence, ctx.date_note, ctx.date_uncertain = "user", None, None, False
         if len(d) > 1 and fields["days"].source != "user":
             fields["days"] = Field("days", None)

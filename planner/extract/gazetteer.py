@@ -261,7 +261,7 @@ class Gazetteer:
                 words = " ".join(t.key for t in window)
                 for key in self._keys_by_len.get(n, []):
                     cand = " ".join(key)
-                    if cand[0] != words[0] or cand.startswith(words) or words.startswith(cand):
+                    if cand[0] != words[0]:
                         continue
                     ratio = difflib.SequenceMatcher(None, words, cand).ratio()
                     if ratio >= 0.85 and (best is None or ratio > best[0]):

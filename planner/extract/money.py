@@ -107,9 +107,18 @@ def find_budget(text: Text) -> BudgetReading:
     uncertain = False
     if len(values) > 1:
         # the amount nearest a budget word; a later "now"/"new"/"updated" amount replaces an earlier one
-        cues = [m.start() for m in re.finditer(r"\bbudget|\bspend", text.norm)]
+        cues = [(m.start(), m.end()) for m in re.finditer(r"\bbudget\w*|\bspend\w*", text.norm)]
+
+        def distance(a: Amount) -> tuple[bool, int]:
+            best = (True, 10**6)
+            for c0, c1 in cues:
+                same = text.sentence_of(a.span.start) == text.sentence_of(c0)
+                d = a.span.start - c1 if a.span.start >= c1 else c0 - a.span.end + 1  # "budget of $X" wins a tie
+                best = min(best, (not same, d))
+            return best
+
         if cues:
-            chosen = min(amounts, key=lambda a: min(abs(a.span.start - c) for c in cues))
+            chosen = min(amounts, key=distance)
         shown = ", ".join(repr(text.quote_span(a.span)) for a in amounts)
         note, uncertain = f"several amounts ({shown}); took {text.quote_span(chosen.span)!r}", True
     if chosen.foreign:

@@ -139,37 +139,56 @@ _STOP = NOT_PLACES | frozenset(
 
 
 def unknown_places(text: Text, mentions: list[Mention], gazetteer: Gazetteer, roles: set[str]) -> list[UnknownPlace]:
-    """Names after an org/dest cue that are not in the database ("from Boston" on the demo database)."""
+    """Names in a place's slot that are not in the database ("from Boston" on the demo database).
+
+    A slot is "from X to <known place>" / "<known place> to X" in any text, and in text that is
+    not all lower case also a capitalised name after an org or dest cue ("leaving Boston").
+    """
     taken = [(m.start, m.end) for m in mentions]
     out: list[UnknownPlace] = []
-    cue_words = {"org": ("from", "leaving", "departing from", "departing", "starting in", "starting from", "out of",
-                         "origin", "start"),
-                 "dest": ("to", "visit", "visiting", "in", "destination", "heading to", "explore", "end", "for")}
-    for role in roles:
-        alts = "|".join(sorted((re.escape(c) for c in cue_words[role]), key=len, reverse=True))
-        for m in re.finditer(rf"\b(?:{alts})\s+", text.norm):
-            pos = m.end()
-            if any(a <= pos < b for a, b in taken):
-                continue
-            if text.all_lower:
-                w = re.match(r"([a-z][a-z'.-]+(?:\s+[a-z][a-z'.-]+)?)", text.norm[pos:])
-                if not w or w.group(1).split()[0] in _STOP or len(w.group(1)) < 3:
-                    continue
-                # in lower-case text take one word unless two make a known-looking name
-                surface = text.raw[pos:pos + len(w.group(1).split()[0])]
-            else:
-                w = re.match(rf"{_NAME_WORD}(?:\s+{_NAME_WORD}){{0,2}}", text.raw[pos:])
-                if not w:
-                    continue
-                surface = w.group(0).rstrip(".'")
-                first = surface.split()[0].lower().strip(".")
-                if first in _STOP or re.fullmatch(r"[A-Z]", surface):
-                    continue
-            end = pos + len(surface)
-            if any(u.start == pos for u in out):
-                continue
-            kind = "city" if role == "org" else None
-            out.append(UnknownPlace(role, surface, pos, end, gazetteer.suggest(surface, kind)))
+    word = r"[a-z][a-z'.-]+" if text.all_lower else _NAME_WORD
+    name = rf"{word}(?:\s+{word}){{0,2}}" if not text.all_lower else rf"{word}(?:\s+{word})?"
+    src = text.norm if text.all_lower else text.raw
+
+    def add(role: str, start: int, surface: str) -> None:
+        surface = surface.rstrip(".'")
+        words = surface.lower().split()
+        while words and words[-1] in _STOP:
+            words.pop()
+        if not words or words[0].strip(".") in _STOP or len(words[0]) < 3:
+            return
+        surface = " ".join(surface.split()[: len(words)])
+        end = start + len(surface)
+        if any(a <= start < b for a, b in taken) or any(u.start == start for u in out):
+            return
+        out.append(UnknownPlace(role, surface, start, end, gazetteer.suggest(surface, "city" if role == "org" else None)))
+
+    for m in mentions:
+        if "org" in roles:  # "from X to Denver"
+            head = text.norm[max(0, m.start - 60):m.start]
+            hit = re.search(rf"\bfrom\s+(?P<x>{name if text.all_lower else '.+?'})\s*(?:,\s*)?(?:to|->|>)\s*$", head)
+            if hit:
+                pos = max(0, m.start - 60) + hit.start("x")
+                cand = re.match(name, src[pos:])
+                if cand:
+                    add("org", pos, cand.group(0))
+        if "dest" in roles and m.role == "org":  # "Chicago to X", "from Chicago to X"
+            tail = re.match(r"\s*(?:,\s*)?(?:to|->|>)\s+", text.norm[m.end:])
+            if tail:
+                pos = m.end + tail.end()
+                cand = re.match(name, src[pos:])
+                if cand:
+                    add("dest", pos, cand.group(0))
+    if not text.all_lower:
+        cue_words = {"org": ("from", "leaving", "departing from", "departing", "starting in", "starting from", "out of",
+                             "origin", "start"),
+                     "dest": ("to", "visit", "visiting", "destination", "heading to", "explore", "end in")}
+        for role in roles:
+            alts = "|".join(sorted((re.escape(c) for c in cue_words[role]), key=len, reverse=True))
+            for m in re.finditer(rf"\b(?:{alts})\s+", text.norm):
+                cand = re.match(rf"{_NAME_WORD}(?:\s+{_NAME_WORD}){{0,2}}", text.raw[m.end():])
+                if cand and not re.fullmatch(r"[A-Z]", cand.group(0)):
+                    add(role, m.end(), cand.group(0))
     out.sort(key=lambda u: u.start)
     return out
 

@@ -103,12 +103,15 @@ class Question:
     accepted: bool
     seconds: float
     template: str
+    before: Any = None  # the extractor's value when the question was asked
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "field": self.field, "options": self.options,
+            "field": self.field, "options": self.options, "before": self.before,
             "probabilities": [round(p, 4) for p in self.probabilities], "answer": self.answer,
-            "confidence": round(self.confidence, 4), "threshold": self.threshold, "accepted": self.accepted,
+            "confidence": round(self.confidence, 4),
+            "threshold": self.threshold if self.threshold != float("inf") else None,  # null: never accepted
+            "accepted": self.accepted,
             "seconds": round(self.seconds, 4), "template": self.template,
         }
 
@@ -267,7 +270,8 @@ def _budget(value: Any) -> float:
         from tripsmt.planner.extract.text import Text
 
         s = str(value).strip()
-        reading = find_budget(Text(s if re.search(r"[$a-z]", s.lower()) else f"${s}"))
+        marked = re.search(r"\$|dollar|usd|bucks|grand", s.lower())
+        reading = find_budget(Text(s if marked else f"${s}"))
         if reading.value is None:
             raise SpecError(f"budget must be an amount, got {value!r}", hint="e.g. 1500, $1,500 or 1.5k")
         n = reading.value

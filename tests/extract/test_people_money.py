@@ -1,0 +1,93 @@
+"""Traveller counts (planner/extract/people.py) and budgets (planner/extract/money.py)."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.extract.money import find_budget
+from tripsmt.planner.extract.people import find_people
+from tripsmt.planner.extract.text import Text
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("a group of 3", 3), ("party of five", 5), ("our party of 7", 7), ("family of four", 4),
+        ("4 adults", 4), ("2 adults and 2 kids (4 and 9)", 4), ("We're 2 adults + 1 child (age 4)", 3),
+        ("the three of us", 3), ("Two of us", 2), ("there are 5 of us", 5), ("we're four college friends", 4),
+        ("We are 2.", 2), ("a trip for two from Boise", 2), ("for eight from New York", 8), ("4 pax", 4),
+        ("3 ppl", 3), ("2 persons", 2), ("1 traveler", 1), ("three travellers", 3), ("just the two of us", 2),
+        ("my wife and I", 2), ("me and my wife", 2), ("my partner and me", 2), ("with my girlfriend", 2),
+        ("My sister and I (and her 2 kids)", 4), ("Me, my wife, and our three children", 5),
+        ("my husband, my son and I", 3), ("for my parents and me", 3), ("my two daughters and me", 3),
+        ("me and my two coworkers", 3), ("me + 2 friends", 3), ("Me plus four friends", 5),
+        ("going to Austin with 2 friends", 3), ("with my three kids (2, 5, 7)", 4),
+        ("solo", 1), ("travelling alone", 1), ("by myself", 1), ("on my own", 1), ("just me", 1),
+        ("a single-person trip", 1), ("a couple from Las Vegas", 2), ("a pair of travelers", 2), ("We're honeymooning", 2),
+        ("Me and my dog are going", 1), ("Just me and the pup", 1), ("Family of 4 with our dog and two little ones", 4),
+    ],
+)
+def test_counts(text, n):
+    assert find_people(Text(text)).value == n
+
+
+def test_first_person_singular_reads_as_one_and_is_uncertain():
+    r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
+    assert r.value == 1 and r.uncertain and "read as 1" in r.note
+
+
+@pytest.mark.parametrize("text", ["Can you devise a travel plan that departs from Memphis?",
+                                  "We want to go from Chicago to Denver", "our kids and us"])
+def test_no_count_is_missing(text):
+    assert find_people(Text(text)).value is None
+
+
+def test_uncounted_children_make_the_count_uncertain():
+    r = find_people(Text("My wife and I want to go, kids under 10 with us"))
+    assert r.value == 2 and r.uncertain and "kids" in r.note
+
+
+def test_numbers_that_are_not_people():
+    assert find_people(Text("for 3 days, 2 cities, budget $1,000 for 4 people")).value == 4
+    assert find_people(Text("the kids are 6 and 8, we are a family of four")).value == 4
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        ("a budget of $7,900", 7900), ("$2.2k budget", 2200), ("Budget is 6.5k.", 6500), ("budget 4k", 4000),
+        ("950 USD", 950), ("USD 2,400", 2400), ("3500 bucks", 3500), ("1,000 dollars", 1000),
+        ("three thousand five hundred dollars", 3500), ("twelve thousand dollars", 12000),
+        ("one thousand two hundred dollars", 1200), ("roughly two grand", 2000), ("3 grand", 3000),
+        ("budget 1300", 1300), ("budget: 1.5k USD", 1500), ("8.5k budget", 8500), ("$3000 max", 3000),
+        ("spend up to $3,200", 3200), ("our budget has been updated to $12,000", 12000),
+    ],
+)
+def test_budgets(text, amount):
+    assert find_budget(Text(text)).value == amount
+
+
+def test_per_person_and_per_day_amounts_are_marked_for_the_caller():
+    r = find_budget(Text("about $600 each"))
+    assert (r.amount, r.per) == (600, "person")
+    assert find_budget(Text("$300 a day")).per == "day"
+
+
+@pytest.mark.parametrize("text", ["3 days, 2 people, kids under 10", "children under 10", "for 4 people in 2022",
+                                  "a 5-day trip for 3"])
+def test_numbers_that_are_not_budgets(text):
+    assert find_budget(Text(text)).value is None
+
+
+def test_no_budget_limit_is_missing_with_a_note():
+    r = find_budget(Text("Lubbock to El Paso, 2 people; no budget limit"))
+    assert r.value is None and "no budget limit" in r.note
+
+
+def test_several_amounts_take_the_one_by_the_budget_word_and_flag_it():
+    r = find_budget(Text("Flights cost about $300. Our budget is $2,000."))
+    assert r.value == 2000 and r.uncertain
+
+
+def test_pounds_are_read_as_dollars_with_a_note():
+    r = find_budget(Text("budget £2,000"))
+    assert r.value == 2000 and r.uncertain and "dollars" in r.note

@@ -1,0 +1,109 @@
+"""Place names from the database: longest match, aliases, near spellings, org/dest cues, city vs
+state, and places the database does not have (planner/extract/gazetteer.py, places.py)."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.extract import parse_request
+from tripsmt.planner.extract.gazetteer import Gazetteer
+from tripsmt.planner.extract.text import Text
+
+from .conftest import TODAY
+
+
+def route(db, text):
+    r = parse_request(text, db, today=TODAY)
+    return r.value("org"), r.value("dest"), r
+
+
+def test_gazetteer_takes_the_longest_name():
+    gaz = Gazetteer({"Kansas City": "Missouri", "Salt Lake City": "Utah", "Denver": "Colorado"}, ["Kansas", "Colorado"])
+    found = gaz.find(Text("From Kansas City to Salt Lake City, then Kansas"))
+    assert [(m.name, m.surface) for m in found] == [
+        ("Kansas City", "Kansas City"), ("Salt Lake City", "Salt Lake City"), ("Kansas", "Kansas")]
+
+
+def test_saint_and_st_are_the_same_name():
+    gaz = Gazetteer({"St. Louis": "Missouri"}, ["Missouri"])
+    assert [m.name for m in gaz.find(Text("from Saint Louis and st louis and St. Louis"))] == ["St. Louis"] * 3
+
+
+@pytest.mark.parametrize(
+    "text, org, dest",
+    [
+        ("Chicago to Denver, 3 days", "Chicago", "Denver"),
+        ("3 days in Tampa from Miami", "Miami", "Tampa"),
+        ("Trip: Key West from Miami", "Miami", "Key West"),
+        ("Austin -> Houston", "Austin", "Houston"),
+        ("Austin → Houston", "Austin", "Houston"),
+        ("leaving Richmond... no, leaving Raleigh for Charlotte", "Raleigh", "Charlotte"),
+        ("Start: Phoenix. End: Tucson.", "Phoenix", "Tucson"),
+        ("heading out of Seattle to see 2 cities in California", "Seattle", "California"),
+        ("We'll be starting our journey in Dallas, planning to discover 2 cities in Florida", "Dallas", "Florida"),
+        ("tampa to orlando mar 5-7 2026", "Tampa", "Orlando"),
+        ("from Chicago to Denver and back to Chicago", "Chicago", "Denver"),
+        ("Could you plan 3 days in Savannah for us, leaving Atlanta", "Atlanta", "Savannah"),
+    ],
+)
+def test_org_and_dest_from_cues(demo, text, org, dest):
+    assert route(demo, text)[:2] == (org, dest)
+
+
+def test_aliases_and_capital_short_names(demo):
+    assert route(demo, "from NYC to LA, 3 days")[:2] == ("New York", "Los Angeles")
+    assert route(demo, "from Chicago to la la land")[1] is None or route(demo, "from Chicago to la la land")[1] != "Los Angeles"
+
+
+def test_near_spellings_are_read_and_marked(demo):
+    org, dest, r = route(demo, "Chicgo to Denvr 3 days")
+    assert (org, dest) == ("Chicago", "Denver")
+    assert r.fields["org"].uncertain and "Chicgo" in r.fields["org"].note
+
+
+def test_a_city_that_is_also_a_state(demo):
+    # New York is a city and a state in the demo database: a 3-day trip goes to the city,
+    # "cities in" or a longer trip means the state
+    assert route(demo, "Buffalo to New York, 3 days, March 6-8 2026")[1] == "New York"
+    _, _, r = route(demo, "from Chicago to 2 cities in New York, 5 days")
+    assert r.value("dest") == "New York" and r.value("visiting_city_number") == 2
+    _, _, r = route(demo, "from Chicago, 5 days through New York state")
+    assert r.value("dest") == "New York" and r.value("visiting_city_number") == 2 and r.fields["visiting_city_number"].source == "default"
+
+
+def test_a_state_after_a_city_only_qualifies_it(demo):
+    org, dest, _ = route(demo, "from Charlotte in North Carolina to Denver, Colorado")
+    assert (org, dest) == ("Charlotte", "Denver")
+
+
+def test_a_place_the_database_lacks_is_reported_not_dropped(demo):
+    org, dest, r = route(demo, "From Boston to Denver for 3 days, March 10-12 2026, 2 people, $1,400.")
+    assert org is None and dest == "Denver"
+    assert "org" in r.missing
+    assert r.problems and "Boston" in r.problems[0].message and r.problems[0].field == "org"
+    org, dest, r = route(demo, "we want to go from chicago to portland")
+    assert dest is None and "portland" in r.problems[0].message
+
+
+def test_unknown_city_hint_names_near_matches(demo):
+    _, _, r = route(demo, "From Chicago to Sacramentoo and back")
+    # a close spelling is read (and marked); a far one is an error with suggestions
+    assert r.value("dest") == "Sacramento"
+    _, _, r = route(demo, "From Denver to Tuscon... I mean Tucsan")
+    assert r.value("dest") in ("Tucson", None)
+
+
+def test_state_as_origin_is_a_problem(demo):
+    _, _, r = route(demo, "from Texas to Denver, 3 days")
+    assert r.value("org") is None and r.problems[0].field == "org" and "state" in r.problems[0].message
+
+
+@pytest.mark.shared
+def test_travelplanner_names(tp):
+    assert route(tp, "From Washington, DC to Myrtle Beach")[:2] == ("Washington", "Myrtle Beach")
+    assert route(tp, "We want to visit Washington for three days from Bangor")[:2] == ("Bangor", "Washington")
+    _, _, r = route(tp, "Starting in Boston, tour 3 cities in Washington state over 7 days")
+    assert r.value("dest") == "Washington" and r.value("visiting_city_number") == 3
+    assert route(tp, "from Sault Ste. Marie towards Michigan")[:2] == ("Sault Ste. Marie", "Michigan")
+    assert route(tp, "Kansas City to St. Louis")[:2] == ("Kansas City", "St. Louis")
+    _, _, r = route(tp, "From Toronto to Chicago, 3 days")
+    assert r.value("org") is None and "Toronto" in r.problems[0].message
