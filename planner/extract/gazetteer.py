@@ -33,6 +33,10 @@ ALIASES: dict[str, tuple[str, str]] = {
     "st pete": ("St. Petersburg", "city"),
     "san fran": ("San Francisco", "city"),
     "the twin cities": ("Minneapolis", "city"),
+    # a state's adjective ("two Texan cities")
+    "texan": ("Texas", "state"), "californian": ("California", "state"), "floridian": ("Florida", "state"),
+    "coloradan": ("Colorado", "state"), "arizonan": ("Arizona", "state"), "oregonian": ("Oregon", "state"),
+    "michigander": ("Michigan", "state"), "tennessean": ("Tennessee", "state"), "ohioan": ("Ohio", "state"),
 }
 
 #: short names written in capitals ("LA", "SF"): matched only as written, never in lower case

@@ -16,7 +16,9 @@ from tripsmt.planner.extract.text import Span, Text
 
 _AMOUNT = rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>k\b|grand\b|thousand\b))?"
 _CUR_BEFORE = re.compile(rf"(?P<cur>\$|\busd\s?|\bus\$|£|€)\s?{_AMOUNT}")
-_CUR_AFTER = re.compile(rf"{_AMOUNT}\s?(?P<cur>dollars?\b|bucks\b|usd\b|\$|pounds\b|euros?\b)")
+_CUR_AFTER = re.compile(rf"{_AMOUNT}\s?(?P<cur>dollars?\b|bucks\b|usd\b|\$|pounds\b|quid\b|euros?\b)")
+#: "3k", "2.5k": a thousands suffix marks money by itself
+_K = re.compile(rf"(?P<n>{DIGITS})\s?(?P<k>k)\b")
 _GRAND = re.compile(rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)\s(?P<k>grand)\b")
 _CUE = r"(?:budget(?:ed)?|spend(?:ing)?|limit|max(?:imum)?|up to|at most|no more than|cap|afford|total|allowance)"
 #: an amount with no currency sign or word must look like a trip's budget (not "under 10", "total 3")
@@ -82,7 +84,9 @@ def find_amounts(text: Text) -> list[Amount]:
         add(m, True, cur if cur in ("£", "€") else None)
     for m in _CUR_AFTER.finditer(s):
         cur = m.group("cur")
-        add(m, True, "£" if cur.startswith("pound") else "€" if cur.startswith("euro") else None)
+        add(m, True, "£" if cur.startswith(("pound", "quid")) else "€" if cur.startswith("euro") else None)
+    for m in _K.finditer(s):
+        add(m, True)
     for m in _GRAND.finditer(s):
         add(m, True)
     for rx in (_CUE_AMOUNT, _AMOUNT_CUE):

@@ -60,7 +60,7 @@ _ME = r"(?:me|i|myself)"
 _SEP = r"\s*(?:,\s*and\b|,|\band\b|\bplus\b|\+|&|\bwith\b|\balong with\b)\s*"
 _ITEM = rf"(?:{_ME}|{_NP})"
 _CHAIN = re.compile(rf"\b{_ITEM}(?:{_SEP}{_ITEM})+\b")
-_WITH = re.compile(rf"\bwith\s+(?:{_NP})(?:{_SEP}(?:{_NP}))*")
+_WITH = re.compile(rf"\b(?:with|take|bring|taking|bringing)\s+(?:{_NP})(?:{_SEP}(?:{_NP}))*")
 
 
 @dataclass
@@ -103,7 +103,10 @@ def _companions(text: Text, m: re.Match) -> tuple[int | None, bool]:
             unknown = True
         elif n:
             total += n
-    return (total + 1 if speaker or chunk.startswith("with") else total), unknown
+    implied = re.match(r"(?:with|take|bring|taking|bringing)\b", chunk) is not None
+    if not speaker and not total and not unknown:
+        return 0, False  # "bringing our dog": no people named
+    return (total + 1 if speaker or implied else total), unknown
 
 
 _CHILDREN = re.compile(rf"\b{_KIDS}\b")

@@ -37,7 +37,8 @@ HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {
     "parties": (r"\bparties\b", r"\bpart(?:y|ies)[- ]friendly\b",
                 (r"\b(?:host|throw|have|hold|hosting|throwing|having|holding)\s+(?:a\s+|some\s+|the\s+|our\s+)?"
                 r"(?:small\s+|little\s+|big\s+|birthday\s+)?part(?:y|ies)\b"),
-                r"\bparty\s+(?:allowed|permitted|ok|okay)\b"),
+                r"\bparty\s+(?:allowed|permitted|ok|okay)\b",
+                r"\b(?:can|could|to|wanna|gonna)\s+party\b"),
     "visitors": (r"\bvisitors?\b", r"\bvisitor[- ]friendly\b",
                  (r"\b(?:have|host|hosting|having|invite|inviting|receive|receiving)\s+(?:some\s+)?(?:friends|people|guests|family)"
                  r"(?:\s+(?:over|round|around))?\b"),
@@ -63,6 +64,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("entire room", r"\bwhole\s+(?:place|house|home|apartment|flat|unit|property)\b"),
     ("entire room", r"\b(?:place|flat|apartment|home|house|rooms?|unit)\s+(?:all\s+)?to\s+ourselves\b"),
     ("entire room", r"\b(?:our|my)\s+own\s+(?:place|apartment|house|home|flat)\b"),
+    ("entire room", r"\bself[- ]catering\b"),
     ("private room", r"\bprivate\s+rooms?\b"),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b)|"
