@@ -25,6 +25,7 @@ NEGATORS = (
 NEUTRAL = ("don't mind", "do not mind", "dont mind", "open to", "happy to", "fine with", "ok with", "okay with",
            "no problem with", "don't care", "either way")
 NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
+PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
 _AFTER_NEGATION = re.compile(r"^[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
                              r"not possible|banned|out of the question))\b")
@@ -248,6 +249,10 @@ def room_type(text: Text) -> Wish:
             elif not neg:
                 positive.append((value, span))
     kinds = list(dict.fromkeys(v for v, _ in positive))
+    for v, sp in positive:
+        a, b = text.clause_of(sp.start)
+        if v == "shared room" and PERMISSIVE.search(s[a:b]):
+            hedged = True  # "rooms may be shared", "a dorm is fine": allowed, perhaps not required
     if not_shared:
         spans = not_shared + [sp for _, sp in positive]
         note = []
