@@ -251,7 +251,7 @@ class Gazetteer:
             tok = toks[i]
             cued = re.search(r"\b(from|to|in|visit|visiting|leaving|departing)\s*$", text.norm[:tok.start]) is not None
             capital = tok.raw[:1].isupper()
-            if (not free(tok) or len(tok.key) < 4 or not tok.key.isalpha() or tok.key in NOT_PLACES
+            if (not free(tok) or len(tok.key) < 3 or not tok.key.isalpha() or tok.key in NOT_PLACES
                     or not (capital or cued)):
                 i += 1
                 continue
@@ -263,6 +263,8 @@ class Gazetteer:
                 if n > 1 and not re.fullmatch(r"[ \t-]*", window[-1].gap):
                     break
                 words = " ".join(t.key for t in window)
+                if len(words) < 4:
+                    continue  # too short to read as a misspelling
                 for key in self._keys_by_len.get(n, []):
                     cand = " ".join(key)
                     if cand[0] != words[0]:

@@ -30,6 +30,7 @@ COUNT_PATTERNS: list[tuple[str, re.Pattern]] = [
     ("us n", re.compile(rf"\bus\s+{_N}\b{_NOT_PEOPLE_AFTER}")),
     ("n people", re.compile(rf"\b{_N}\s+(?:(?:[a-z]+)\s+)?{_PEOPLE_UNIT}\b")),
     ("for n", re.compile(rf"\bfor\s+(?:the\s+)?{_N}\b{_NOT_PEOPLE_AFTER}(?!\s*(?:-|to)\s*\d)(?!\s*(?:\w+\s+)?(?:of|more))")),
+    ("travellers: n", re.compile(rf"\b(?:travell?ers|people|persons|guests|party size|group size|adults|pax)\s*[:=]\s*{_N}\b")),
     ("(n adults)", re.compile(rf"\(\s*{_N}\s*(?:people|adults|persons|of us|travell?ers)?\s*\)")),
 ]
 _SOLO = re.compile(r"\b(?:solo|alone|by myself|on my own|for myself|just me|only me|just myself|single[- ](?:traveller|traveler|person)|"
