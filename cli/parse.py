@@ -31,10 +31,14 @@ QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text pl
 BenchDbOption = typer.Option(None, "--db", help="database for the queries (default: $TRIPSMT_DB or the demo); "
                              "lines marked \"db\": \"demo\" always use the bundled demo")
 LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
+CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
+                               "no answer, and report how often it is right at each confidence (to choose thresholds)")
 QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text plus the gold fields")
 BenchDbOption = typer.Option(None, "--db", help="database for the queries (default: $TRIPSMT_DB or the demo); "
                              "lines marked \"db\": \"demo\" always use the bundled demo")
 LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
+CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
+                               "no answer, and report how often it is right at each confidence (to choose thresholds)")
 TodayOption = typer.Option(None, "--today", help="the date to read 'next Friday' and dates without a year against (YYYY-MM-DD)")
 
 
@@ -103,6 +107,7 @@ def bench_parse_command(
     model: str | None = ModelOption,
     today: str | None = TodayOption,
     limit: int | None = LimitOption,
+    calibrate: bool = CalibrateOption,
     json_out: bool = JsonOption,
 ) -> None:
     """Parse every query of a file and print per-field accuracy, all-fields-right and seconds per query."""
@@ -138,7 +143,8 @@ def bench_parse_command(
             def step(r) -> None:
                 progress.update(task, advance=1, last=f"{r.id}: {'all right' if r.all_right else 'misses'}")
 
-            result = bench.run(qs, db_for, mode=mode, backend=be, today=day, input_name=str(queries), progress=step)
+            result = bench.run(qs, db_for, mode=mode, backend=be, today=day, input_name=str(queries), progress=step,
+                               calibrate=calibrate)
         if json_out:
             print_json(result.to_dict())
         else:

@@ -243,9 +243,19 @@ def run(
     today: _dt.date | None = None,
     input_name: str = "",
     progress: Callable[[QueryResult], None] | None = None,
+    calibrate: bool = False,
 ) -> ParseBench:
-    """Parse every query and score it against its gold fields."""
+    """Parse every query and score it against its gold fields.
+
+    With ``calibrate`` (fused mode) every question is put to the model on every query and no
+    answer is kept: the figures are the extractor's, and ``model_questions`` measures the model.
+    """
     from tripsmt.planner.extract import parse_request
+    from tripsmt.planner.extract.fuse import fused
+
+    if calibrate and mode != "fused":
+        raise SpecError("--calibrate measures the model's answers: it needs --mode fused")
+    never = {f: float("inf") for f in FIELDS}
 
     start = time.perf_counter()
     results = []
@@ -255,7 +265,10 @@ def run(
         qid = q.get("id", q.get("idx", q.get("_line", n)))
         t0 = time.perf_counter()
         try:
-            req = parse_request(q["query"], db_for(q), backend=backend, mode=mode, today=day)
+            if calibrate:
+                req = fused(q["query"], db_for(q), backend, today=day, thresholds=never, ask_all=True)
+            else:
+                req = parse_request(q["query"], db_for(q), backend=backend, mode=mode, today=day)
             err = None
         except SpecError as exc:
             req, err = None, exc.message
@@ -274,4 +287,5 @@ def run(
             progress(res)
     name = getattr(backend, "name", None) if backend is not None else None
     model = backend.info().name if backend is not None and hasattr(backend, "info") else None
-    return ParseBench(input_name, mode, name, model, results, time.perf_counter() - start, peak_rss_mb())
+    return ParseBench(input_name, mode + (" (calibration)" if calibrate else ""), name, model, results,
+                      time.perf_counter() - start, peak_rss_mb())

@@ -104,19 +104,30 @@ def _should_ask(field: str, req: ParsedRequest) -> bool:
     return False
 
 
+_NAMES: dict[int, tuple[Any, str | None]] = {}
+
+
 def _model_name(backend) -> str | None:
-    info = getattr(backend, "info", None)
-    return info().name if callable(info) else None
+    """The model's name (ModelInfo.name), asked once per backend object (info() may read the file)."""
+    hit = _NAMES.get(id(backend))
+    if hit is None or hit[0] is not backend:
+        info = getattr(backend, "info", None)
+        hit = (backend, info().name if callable(info) else None)
+        _NAMES[id(backend)] = hit
+    return hit[1]
 
 
 def _answer_value(field: str, answer: str) -> Any:
     return None if answer == "none" else answer
 
 
-def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | None = None) -> ParsedRequest:
+def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | None = None,
+          ask_all: bool = False) -> ParsedRequest:
     """Parse with the extractor, then ask the model the open questions (see the module docstring).
 
-    ``thresholds`` overrides the measured table (the bench passes zeros to measure every answer).
+    ``thresholds`` overrides the measured table. ``ask_all`` (calibration: ``bench parse
+    --calibrate``) asks every question on every request, to measure how often the model is right
+    at each confidence; combine it with infinite thresholds so that nothing is changed.
     """
     from tripsmt.planner.extract.extractor import extract
     from tripsmt.planner.llm.base import Prompt
@@ -126,7 +137,7 @@ def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | 
     gates = thresholds if thresholds is not None else thresholds_for(_model_name(backend))
     asked: list[Question] = []
     for field in questions():
-        if field not in req.fields or not _should_ask(field, req):
+        if field not in req.fields or not (ask_all or _should_ask(field, req)):
             continue
         options = _options(field, req)
         if len(options) < 2:

@@ -118,7 +118,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         if a.role is None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", text.norm[a.end:b.start]):
             a.role, a.cue = "org", "… to"
     # "visit Austin and Dallas": a place joined to a destination by "and" is a destination too
-    for a, b in zip(mentions, mentions[1:], strict=False):
+    for a, b in itertools.pairwise(mentions):
         if b.role is None and a.role == "dest" and re.fullmatch(r"\s*(?:,|and|, and|&)\s*", text.norm[a.end:b.start]):
             b.role, b.cue = "dest", "and"
     has_org = any(m.role == "org" for m in mentions)

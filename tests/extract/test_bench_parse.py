@@ -113,3 +113,18 @@ def test_corpus_files_are_well_formed():
     ids = [json.loads(line)["id"] for name in ("dev.jsonl", "heldout.jsonl")
            for line in (REQUESTS / name).read_text().splitlines()]
     assert len(ids) == len(set(ids)) >= 150
+
+
+def test_calibration_asks_everything_and_keeps_nothing(demo):
+    gold = q("Chicago to Denver, we'd rather not fly", org="Chicago", dest="Denver", visiting_city_number=1,
+             lc={"transportation": "no flight"})
+    be = FakeBackend(prefer={"transportation": "none", "house_rule": "pets"})
+    res = bench.run([gold], lambda _q: demo, mode="fused", backend=be, calibrate=True)
+    asked = {c["template"].rsplit("/", 1)[-1] for c in be.calls}
+    assert asked == {"house_rule", "room_type", "transportation", "org", "dest"}
+    r = res.results[0]
+    assert r.all_right  # the model's (wrong, confident) answers were measured, not kept
+    by = res.to_dict()["model_questions"]["by_field"]
+    assert by["transportation"]["model_right"] == 0 and by["transportation"]["extractor_right"] == 1
+    with pytest.raises(SpecError, match="fused"):
+        bench.run([gold], lambda _q: demo, calibrate=True)
