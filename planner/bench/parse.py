@@ -178,6 +178,8 @@ class ParseBench:
             "peak_rss_mb": round(self.peak_rss_mb, 1),
             "flagged_share": round(sum(any(r.flagged.values()) for r in self.results) / self.n, 4),
             "silent_errors": len(silent),
+            # every field right, or every wrong one flagged (missing/uncertain) for the person to settle
+            "right_or_flagged": round(sum(not r.silent_errors for r in self.results) / self.n, 4),
             "errors": sum(1 for r in self.results if r.error),
             "model_questions": self.question_stats(),
             "misses": self.misses(),

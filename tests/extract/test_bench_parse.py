@@ -36,6 +36,7 @@ def test_a_gold_null_is_right_only_when_the_field_is_missing(demo):
     assert b.silent_errors == ["people_number"]
     d = res.to_dict()
     assert d["all_fields_right"] == 0.5 and d["field_accuracy"]["people_number"] == 0.5
+    assert d["right_or_flagged"] == 0.5 and d["silent_errors"] == 1
     assert d["misses"] == [{"id": 2, "field": "people_number", "gold": None, "got": 2, "flagged": False}]
 
 
