@@ -11,7 +11,7 @@ import pytest
 
 from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.verify import Sandbox
+from tripsmt.planner.verify import DataView
 
 
 def tiny_spec(**changes) -> TripSpec:
@@ -77,8 +77,8 @@ def plan() -> list[dict]:
 
 
 @pytest.fixture(scope="session")
-def tiny_sb(tiny_db) -> Sandbox:
-    return Sandbox(tiny_db)
+def tiny_view(tiny_db) -> DataView:
+    return DataView(tiny_db)
 
 
 # ------------------------------------------------------------ UnsatChristmas
@@ -164,20 +164,14 @@ def uc_plan() -> list[dict]:
 
 # -------------------------------------------------------------- shared data
 @pytest.fixture(scope="session")
-def tp_db(shared, tmp_path_factory) -> Path:
-    """The shared TravelPlanner database, imported once per session."""
-    try:
-        from tripsmt.planner.db.travelplanner import import_travelplanner
-    except ImportError as exc:  # pragma: no cover - until the importer lands
-        pytest.skip(f"the TravelPlanner importer is not available ({exc})")
-    out = tmp_path_factory.mktemp("tpdb") / "travelplanner.sqlite"
-    import_travelplanner(shared / "travelplanner" / "database", out)
-    return out
+def tp_db(shared_tp_db) -> Path:
+    """The shared TravelPlanner database (tests/conftest.py imports it once per session)."""
+    return shared_tp_db
 
 
 @pytest.fixture(scope="session")
-def tp_sb(tp_db) -> Sandbox:
-    return Sandbox(tp_db)
+def tp_view(tp_db) -> DataView:
+    return DataView(tp_db)
 
 
 @pytest.fixture(scope="session")
