@@ -39,6 +39,7 @@ BenchDbOption = typer.Option(None, "--db", help="database for the queries (defau
 LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
 CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
                                "no answer, and report how often it is right at each confidence (to choose thresholds)")
+RecordOption = typer.Option(False, "--record", help="fused/llm: write each model call as a stub transcript (models/stub/)")
 TodayOption = typer.Option(None, "--today", help="the date to read 'next Friday' and dates without a year against (YYYY-MM-DD)")
 
 
@@ -53,12 +54,13 @@ def _today(value: str | None) -> _dt.date | None:
         raise SpecError(f"--today {value!r} is not a date", hint="use YYYY-MM-DD") from None
 
 
-def _backend(mode: str, name: str | None, model: str | None):
+def _backend(mode: str, name: str | None, model: str | None, record: bool = False, quiet: bool = False):
     if mode == "extractor":
         return None
-    from tripsmt.planner.extract.backends import open_backend
+    from tripsmt.cli.model import backend_from_options
+    from tripsmt.planner.llm.registry import DEFAULT_BACKEND
 
-    return open_backend(name or "llama-cpp", model)
+    return backend_from_options(name or DEFAULT_BACKEND, model=model, record=record, quiet=quiet)
 
 
 def parse_command(
@@ -68,6 +70,7 @@ def parse_command(
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
     today: str | None = TodayOption,
+    record: bool = RecordOption,
     json_out: bool = JsonOption,
 ) -> None:
     """Read a travel request and print the spec it states, field by field, with where each value came from.
@@ -87,7 +90,8 @@ def parse_command(
 
             raise DatabaseError(f"database {path} does not exist", hint="build one with `tripsmt db import` or omit --db")
         travel_db = TravelDB(path)
-        req = parse_request(text, travel_db, backend=_backend(mode, backend, model), mode=mode, today=day)
+        req = parse_request(text, travel_db, backend=_backend(mode, backend, model, record, json_out), mode=mode,
+                            today=day)
         if json_out:
             print_json(req.to_dict())
         else:
@@ -108,6 +112,7 @@ def bench_parse_command(
     today: str | None = TodayOption,
     limit: int | None = LimitOption,
     calibrate: bool = CalibrateOption,
+    record: bool = RecordOption,
     json_out: bool = JsonOption,
 ) -> None:
     """Parse every query of a file and print per-field accuracy, all-fields-right and seconds per query."""
@@ -133,7 +138,7 @@ def bench_parse_command(
                 dbs[key] = TravelDB(key)
             return dbs[key]
 
-        be = _backend(mode, backend, model)
+        be = _backend(mode, backend, model, record)
         with Progress(
             TextColumn(f"[bold]parsing ({mode})"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
             TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,

@@ -84,13 +84,12 @@ def test_bench_parse_needs_the_travelplanner_database_for_its_queries(tmp_path):
     assert res.exit_code == 3 and "tripsmt db import" in res.output
 
 
-def test_fused_mode_without_backends_is_a_clear_error(monkeypatch):
-    import sys
-
-    monkeypatch.setitem(sys.modules, "tripsmt.planner.llm.registry", None)  # as if no backend were installed
-    res = run("parse", REQUEST, "--mode", "fused")
-    assert res.exit_code == 2 and "Traceback" not in res.output
-    assert "--mode extractor" in res.output
+def test_fused_mode_backend_errors_are_one_line():
+    res = run("parse", REQUEST, "--mode", "fused", "--backend", "nosuch")
+    assert res.exit_code == 2 and "Traceback" not in res.output and "stub" in res.output
+    # the stub backend without a recorded transcript: a miss that names the template
+    res = run("parse", "Chicago to Denver, 3 days, flying is not really for us", "--mode", "fused", "--backend", "stub")
+    assert res.exit_code == 5 and "Traceback" not in res.output and "parse/choose" in res.output
 
 
 @pytest.mark.shared
