@@ -173,11 +173,20 @@ class ParsedRequest:
             house_rule=v["house_rule"], cuisine=list(v["cuisine"]) if v["cuisine"] else None,
             room_type=v["room_type"], transportation=v["transportation"],
         )
-        return TripSpec(
+        spec = TripSpec(
             org=v["org"], dest=v["dest"], days=int(v["days"]), visiting_city_number=int(v["visiting_city_number"]),
             date=list(v["date"]), people_number=int(v["people_number"]), budget=float(v["budget"]),
             local_constraint=lc, query=self.text,
         )
+        if isinstance(v["house_rule"], list):
+            # several house rules: a spec that holds only one says so here, not as "unknown house rule [...]"
+            try:
+                spec._validate_local()
+            except SpecError:
+                rules = ", ".join(v["house_rule"])
+                raise SpecError(f"the request asks for several house rules ({rules}); this tripsmt's spec holds one",
+                                hint=f"keep one, e.g. with_value('house_rule', {v['house_rule'][0]!r})") from None
+        return spec
 
     def spec_dict(self) -> dict[str, Any] | None:
         try:

@@ -130,3 +130,15 @@ def test_unknown_mode(demo):
         parse_request("x", demo, mode="magic")
     with pytest.raises(SpecError, match="backend"):
         parse_request("Chicago to Denver", demo, mode="fused")
+
+
+def test_several_house_rules_go_to_the_spec_or_fail_clearly(demo):
+    r = parse(demo, "Chicago to Denver, March 16-18 2026, 2 people, $1,500, with our dog and our kids (4 and 6)")
+    assert r.value("house_rule") == ["pets", "children under 10"]
+    try:
+        spec = r.to_spec()
+    except SpecError as exc:  # a spec that holds one rule: the message says so
+        assert "several house rules (pets, children under 10)" in exc.message
+    else:  # a spec that holds several keeps them all
+        assert spec.local_constraint.house_rule == ["pets", "children under 10"]
+    assert r.with_value("house_rule", "pets").to_spec().local_constraint.house_rule == "pets"
