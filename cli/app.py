@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from tripsmt.cli import bench, db, eval as eval_cmd, model, solve
+from tripsmt.cli import bench, db, eval as eval_cmd, model, parse, solve
 
 app = typer.Typer(
     name="tripsmt",
@@ -17,6 +17,7 @@ app.add_typer(bench.app, name="bench", help="Benchmarks that print figures (solv
 app.add_typer(model.app, name="model", help="Language models: list, info, check, bench.")
 app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
+app.command("parse")(parse.parse_command)
 
 
 @app.command("version")
