@@ -1,16 +1,46 @@
-"""One exception hierarchy: every error a user can cause carries a one-line hint.
+"""One exception hierarchy, and the exit codes of the command line.
 
-The CLI turns a ``TripsmtError`` into ``error: <message>`` plus ``hint: <hint>`` and
-the exit code of its class, never a traceback.
+Every error a user can cause is a :class:`TripsmtError` carrying a one-line hint. The CLI turns
+it into ``error: <message>`` plus ``hint: <hint>`` and the exit code of its class, never a
+traceback. :data:`EXIT_CODES` is the one table of exit codes: ``tripsmt --help`` and the README
+print it, and the tests check that both agree with it.
 """
 
 from __future__ import annotations
 
+from enum import IntEnum
+
+
+class ExitCode(IntEnum):
+    """What the ``tripsmt`` process's exit status means."""
+
+    OK = 0
+    NO_PLAN = 1
+    BAD_INPUT = 2
+    DATABASE = 3
+    UNDECIDED = 4
+    UNVERIFIED = 6
+    INTERNAL = 70  # EX_SOFTWARE of sysexits.h
+    INTERRUPTED = 130  # 128 + SIGINT, as shells report Ctrl-C
+
+
+#: exit code -> what it means, in the words ``--help`` and the README use
+EXIT_CODES: dict[ExitCode, str] = {
+    ExitCode.OK: "success (solve: a plan that passed independent verification)",
+    ExitCode.NO_PLAN: "no plan exists: the solver proved it (the clashing constraints are shown)",
+    ExitCode.BAD_INPUT: "bad input: a spec, query file, plan file, option or argument",
+    ExitCode.DATABASE: "database problem: missing, corrupt or of another schema; an import failed",
+    ExitCode.UNDECIDED: "solver undecided (timeout or unknown): neither a plan nor a proof that none exists",
+    ExitCode.UNVERIFIED: "the solver's plan failed independent verification",
+    ExitCode.INTERNAL: "internal error (a bug): `tripsmt --debug …` shows the traceback",
+    ExitCode.INTERRUPTED: "interrupted (Ctrl-C or SIGTERM); a bench writes what it solved so far",
+}
+
 
 class TripsmtError(Exception):
-    """Base of every error tripsmt reports to a user."""
+    """Base of every error tripsmt reports to a user (bad input unless a subclass says otherwise)."""
 
-    exit_code = 1
+    exit_code: ExitCode = ExitCode.BAD_INPUT
 
     def __init__(self, message: str, hint: str | None = None):
         super().__init__(message)
@@ -24,28 +54,29 @@ class TripsmtError(Exception):
 class DatabaseError(TripsmtError):
     """The database file is missing, corrupt, or of another schema version."""
 
-    exit_code = 3
+    exit_code = ExitCode.DATABASE
 
 
 class ImportFailure(TripsmtError):
     """A source folder cannot be imported (missing files, unreadable CSV)."""
 
-    exit_code = 3
+    exit_code = ExitCode.DATABASE
 
 
 class SpecError(TripsmtError):
     """A query spec is malformed or names something the database does not know."""
 
-    exit_code = 2
+    exit_code = ExitCode.BAD_INPUT
 
 
 class PlanFormatError(TripsmtError):
     """A plan file cannot be read at all (not JSON lines, wrong shape)."""
 
-    exit_code = 2
+    exit_code = ExitCode.BAD_INPUT
 
 
-class SolverError(TripsmtError):
-    """The solver could not decide (timeout / unknown) or failed."""
+class FileError(TripsmtError):
+    """A file cannot be read as text (missing, a folder, binary, not UTF-8) or written."""
 
-    exit_code = 4
+    exit_code = ExitCode.BAD_INPUT
+

@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tripsmt.planner.clock import hhmm
 from tripsmt.planner.db import schema
 from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.errors import DatabaseError, ImportFailure
@@ -182,10 +183,6 @@ def drive_duration_text(minutes: int) -> str:
 def flight_duration_text(minutes: int) -> str:
     """TravelPlanner's flights style: ``"2 hours 5 minutes"``, ``"0 hours 47 minutes"``."""
     return f"{minutes // 60} hours {minutes % 60} minutes"
-
-
-def hhmm(minute: int) -> str:
-    return f"{minute // 60:02d}:{minute % 60:02d}"
 
 
 def _slug(text: str) -> str:

@@ -13,15 +13,16 @@ This module is for people looking at the data; the planner reads through
 from __future__ import annotations
 
 import datetime as _dt
-import difflib
 import json
 import sqlite3
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from tripsmt.planner.clock import iso_date
 from tripsmt.planner.db import schema
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.names import near_matches, same_ignoring_case
 
 WEEKDAY_NAMES = ("Monday", "Tuesday", "Wednesday", "Thursday", "Friday", "Saturday", "Sunday")
 DEFAULT_LIMIT = 20
@@ -121,19 +122,7 @@ def _values(conn: sqlite3.Connection, sql: str, params: Sequence[Any] = ()) -> l
 
 
 def _suggest(word: str, known: Iterable[str], n: int = 3) -> list[str]:
-    known = list(dict.fromkeys(known))
-    by_lower: dict[str, str] = {}
-    for k in known:
-        by_lower.setdefault(k.lower(), k)
-    close = difflib.get_close_matches(word.lower(), list(by_lower), n=n, cutoff=0.6)
-    out = [by_lower[c] for c in close]
-    # substrings help too ("york" -> "New York")
-    for k in known:
-        if len(out) >= n:
-            break
-        if word.lower() in k.lower() and k not in out:
-            out.append(k)
-    return out
+    return near_matches(word, known, n)
 
 
 def _unknown(what: str, word: str, known: Iterable[str], listing: str) -> SpecError:
@@ -144,11 +133,7 @@ def _unknown(what: str, word: str, known: Iterable[str], listing: str) -> SpecEr
 
 def _match(word: str, known: Iterable[str]) -> str | None:
     """``word`` itself if known, else the one known name equal to it ignoring case."""
-    known = list(dict.fromkeys(known))
-    if word in known:
-        return word
-    lower = [k for k in known if k.lower() == word.strip().lower()]
-    return lower[0] if len(lower) == 1 else None
+    return same_ignoring_case(word, known)
 
 
 _CITY_SOURCES = {
@@ -204,8 +189,8 @@ def _resolve_in(
 
 def parse_date(text: str) -> _dt.date:
     try:
-        return _dt.date.fromisoformat(text.strip())
-    except (ValueError, AttributeError):
+        return iso_date(text)
+    except ValueError:
         raise SpecError(f"not a date: {text!r}", hint="write dates as YYYY-MM-DD, e.g. 2022-03-16") from None
 
 

@@ -18,44 +18,11 @@ from typing import Any
 
 import sqlite_utils
 
+from tripsmt.planner.clock import minute_of_day, parse_duration_minutes
 from tripsmt.planner.db import schema
 
 SELF_DRIVING_RATE = 0.05  # dollars per km per car (TravelPlanner)
 TAXI_RATE = 1.0  # dollars per km per taxi
-
-
-def minute_of_day(hhmm: str) -> int:
-    """``"8:05"`` or ``"08:05"`` -> 485. Raises ValueError on anything else."""
-    m = re.fullmatch(r"\s*(\d{1,2}):(\d{2})\s*", hhmm or "")
-    if not m:
-        raise ValueError(f"not a time of day: {hhmm!r}")
-    h, mi = int(m.group(1)), int(m.group(2))
-    if h > 24 or mi > 59:
-        raise ValueError(f"not a time of day: {hhmm!r}")
-    return h * 60 + mi
-
-
-def parse_duration_minutes(text: str) -> int:
-    """``"10 hours 55 mins"``, ``"1 day 3 hours"``, ``"0 hours 47 minutes"``, ``"6hr45min"`` -> minutes."""
-    if text is None:
-        raise ValueError("no duration")
-    t = text.strip().lower()
-    if not t:
-        raise ValueError("empty duration")
-    total = 0
-    found = False
-    for number, unit in re.findall(r"(\d+)\s*(days?|d\b|hours?|hrs?|h\b|mins?|minutes?|m\b)", t):
-        n = int(number)
-        found = True
-        if unit.startswith("d"):
-            total += n * 1440
-        elif unit.startswith("h"):
-            total += n * 60
-        else:
-            total += n
-    if not found:
-        raise ValueError(f"not a duration: {text!r}")
-    return total
 
 
 def parse_km(text: str) -> float:

@@ -15,15 +15,15 @@ AttractionSearch, CategorySearch. :func:`tools_for_kind` picks the set for a dat
 
 from __future__ import annotations
 
-import datetime as _dt
-import difflib
 import re
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from tripsmt.planner.clock import is_iso_date, iso_date
 from tripsmt.planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
+from tripsmt.planner.names import near_matches
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
 from tripsmt.planner.tools.paper import ToolError
 
@@ -95,9 +95,8 @@ def _error(tool: str, args: tuple[str, ...], text: str) -> InfoResult:
 
 # --------------------------------------------------------------------------- lookups
 def _close(word: str, choices: list[str]) -> str:
-    folded = {c.casefold(): c for c in choices}
-    hit = difflib.get_close_matches(word.casefold(), list(folded), n=1, cutoff=0.6)
-    return f" Did you mean {folded[hit[0]]!r}?" if hit else ""
+    hit = near_matches(word, choices, n=1)
+    return f" Did you mean {hit[0]!r}?" if hit else ""
 
 
 def _city(db: TravelDB, name: str) -> str:
@@ -121,17 +120,13 @@ def _state(db: TravelDB, name: str) -> str:
 
 def _date(text: str) -> str:
     try:
-        return _dt.date.fromisoformat(text.strip()).isoformat()
+        return iso_date(text).isoformat()
     except ValueError:
         raise ToolError(f"{text!r} is not a date; write it as YYYY-MM-DD") from None
 
 
 def _is_date(text: str) -> bool:
-    try:
-        _dt.date.fromisoformat(text.strip())
-        return True
-    except ValueError:
-        return False
+    return is_iso_date(text)
 
 
 def _usable(flags: str) -> bool:
