@@ -7,13 +7,18 @@ problem), and written back (``to_dict``) with TravelPlanner's key names, so spec
 
 from __future__ import annotations
 
-import datetime as _dt
+import dataclasses
 import json
+import math
 import warnings
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+from tripsmt.planner.clock import iso_date
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.files import parse_json, read_text
+from tripsmt.planner.names import did_you_mean
 
 HOUSE_RULES = ("parties", "smoking", "children under 10", "pets", "visitors")
 ROOM_TYPES = ("entire room", "private room", "shared room", "not shared room")
@@ -34,7 +39,8 @@ ROOM_TYPE_ADMITS = {
 class LocalConstraint:
     """The optional constraints (``local_constraint`` in the JSON); ``None`` means absent."""
 
-    house_rule: str | None = None
+    #: one rule (TravelPlanner's form) or a list of rules; read it through :attr:`house_rules`
+    house_rule: str | list[str] | None = None
     cuisine: list[str] | None = None
     room_type: str | None = None
     transportation: str | None = None
@@ -74,6 +80,14 @@ class LocalConstraint:
             if isinstance(v, str):
                 values[key] = [v]
         return cls(**values)
+
+    @property
+    def house_rules(self) -> list[str]:
+        """The house rules every stay must allow, as a list (empty: no constraint)."""
+        rule = self.house_rule
+        if rule is None:
+            return []
+        return [rule] if isinstance(rule, str) else list(rule)
 
     def to_dict(self, unsatchristmas: bool = False) -> dict[str, Any]:
         keys = (
@@ -135,9 +149,9 @@ class TripSpec:
                 people_number=_as_int(data["people_number"], "people_number"),
                 budget=_as_number(data["budget"], "budget"),
                 local_constraint=LocalConstraint.from_dict(data.get("local_constraint")),
-                idx=data.get("idx"),
-                query=data.get("query"),
-                level=data.get("level"),
+                idx=None if data.get("idx") is None else _as_int(data["idx"], "idx"),
+                query=_as_text(data.get("query"), "query"),
+                level=_as_text(data.get("level"), "level"),
                 extra={k: v for k, v in data.items() if k not in known},
             )
         except TypeError as exc:  # pragma: no cover - defensive
@@ -145,13 +159,7 @@ class TripSpec:
 
     @classmethod
     def from_json(cls, text: str) -> TripSpec:
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise SpecError(
-                f"query spec is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
-            ) from exc
-        return cls.from_dict(data)
+        return cls.from_dict(parse_json(text, "query spec", SpecError))
 
     @property
     def is_unsatchristmas(self) -> bool:
@@ -191,6 +199,11 @@ class TripSpec:
         are checked against it too.
         """
         notes: list[str] = []
+        for name in ("days", "visiting_city_number", "people_number"):
+            if not isinstance(getattr(self, name), int) or isinstance(getattr(self, name), bool):
+                raise SpecError(f"{name} must be an integer, got {getattr(self, name)!r}")
+        if not isinstance(self.budget, (int, float)) or isinstance(self.budget, bool):
+            raise SpecError(f"budget must be a number, got {self.budget!r}")
         if not isinstance(self.org, str) or not self.org.strip():
             raise SpecError("org must be a city name", hint='e.g. "org": "Atlanta"')
         if isinstance(self.dest, list):
@@ -218,11 +231,13 @@ class TripSpec:
         self._validate_dates()
         if self.people_number < 1:
             raise SpecError(f"people_number must be at least 1, got {self.people_number}")
+        if not math.isfinite(self.budget):
+            raise SpecError(f"budget must be a finite number of dollars, got {self.budget}")
         if self.budget <= 0:
             raise SpecError(f"budget must be positive, got {self.budget}")
         self._validate_local()
         if db is not None:
-            self._validate_against(db)
+            self.check_places(db)
         return notes
 
     def _validate_dates(self) -> None:
@@ -231,7 +246,7 @@ class TripSpec:
         parsed = []
         for d in self.date:
             try:
-                parsed.append(_dt.date.fromisoformat(str(d)))
+                parsed.append(iso_date(d))
             except ValueError:
                 raise SpecError(f"date {d!r} is not a valid ISO date (YYYY-MM-DD)") from None
         if len(parsed) != self.days:
@@ -242,35 +257,52 @@ class TripSpec:
 
     def _validate_local(self) -> None:
         lc = self.local_constraint
-        if lc.house_rule is not None and lc.house_rule not in HOUSE_RULES:
-            raise SpecError(f"unknown house rule {lc.house_rule!r}", hint="one of: " + ", ".join(HOUSE_RULES))
-        if lc.room_type is not None and lc.room_type not in ROOM_TYPES:
-            raise SpecError(f"unknown room type {lc.room_type!r}", hint="one of: " + ", ".join(ROOM_TYPES))
-        if lc.transportation is not None and lc.transportation not in TRANSPORTATION:
-            raise SpecError(
-                f"unknown transportation rule {lc.transportation!r}", hint="one of: " + ", ".join(TRANSPORTATION)
-            )
-        for c in lc.cuisine or []:
-            if c not in CUISINES:
-                raise SpecError(f"unknown cuisine {c!r}", hint="one of: " + ", ".join(CUISINES))
-        if lc.flight_rule is not None and lc.flight_rule not in FLIGHT_RULES:
-            raise SpecError(f"unknown flight rule {lc.flight_rule!r}", hint="one of: " + ", ".join(FLIGHT_RULES))
+        if not isinstance(lc, LocalConstraint):
+            raise SpecError("local_constraint must be an object", hint='e.g. {"house rule": "pets"}')
+        # (spec key, value, allowed values or None for any text, a list is allowed, a single text is allowed)
+        fields = (
+            ("house rule", lc.house_rule, HOUSE_RULES, True, True),
+            ("cuisine", lc.cuisine, CUISINES, True, False),
+            ("room type", lc.room_type, ROOM_TYPES, False, True),
+            ("transportation", lc.transportation, TRANSPORTATION, False, True),
+            ("flight rule", lc.flight_rule, FLIGHT_RULES, False, True),
+            ("airlines", lc.airlines, None, True, False),
+            ("attraction_category", lc.attraction_category, None, True, False),
+        )
+        for key, value, allowed, many, one in fields:
+            if value is None:
+                continue
+            if isinstance(value, str) and one:
+                values = [value]
+            elif isinstance(value, list) and many:
+                values = value
+            else:
+                shape = " or ".join(w for w, ok in (("a text", one), ("a list of texts", many)) if ok)
+                raise SpecError(f"local_constraint {key!r} must be {shape}, got {_short(value)}")
+            for v in values:
+                if not isinstance(v, str) or not v.strip():
+                    raise SpecError(f"local_constraint {key!r}: {_short(v)} is not a name")
+                if allowed is not None and v not in allowed:
+                    what = "transportation rule" if key == "transportation" else key
+                    raise SpecError(f"unknown {what} {v!r}", hint="one of: " + ", ".join(allowed))
 
-    def _validate_against(self, db) -> None:
+    def check_places(self, db) -> None:
+        """Raise :class:`SpecError` (with near-match hints) when the database ``db`` (a
+        ``sqlite3.Connection``) lacks the spec's origin, destination cities or state."""
         cities = {r[0] for r in db.execute("SELECT name FROM cities")}
         states = {r[0] for r in db.execute("SELECT name FROM states")}
         if self.org not in cities:
-            raise SpecError(f"unknown city {self.org!r} (org)", hint=_closest(self.org, cities))
+            raise SpecError(f"unknown city {self.org!r} (org)", hint=did_you_mean(self.org, cities))
         dests = self.dest if isinstance(self.dest, list) else [self.dest]
         for d in dests:
             if self.visiting_city_number > 1 and not isinstance(self.dest, list):
                 if d not in states:
                     raise SpecError(
                         f"unknown state {d!r} (dest): a {self.visiting_city_number}-city trip names a state",
-                        hint=_closest(d, states),
+                        hint=did_you_mean(d, states),
                     )
             elif d not in cities:
-                raise SpecError(f"unknown city {d!r} (dest)", hint=_closest(d, cities))
+                raise SpecError(f"unknown city {d!r} (dest)", hint=did_you_mean(d, cities))
 
     # ---------------------------------------------------------------- helpers
     @property
@@ -290,58 +322,114 @@ def _as_int(value: Any, name: str) -> int:
         return value
     if isinstance(value, float) and value.is_integer():
         return int(value)
-    if isinstance(value, str) and value.strip().lstrip("-").isdigit():
+    if isinstance(value, str) and value.strip().lstrip("-").isdigit() and len(value) < 100:
         return int(value.strip())
-    raise SpecError(f"{name} must be an integer, got {value!r}")
+    raise SpecError(f"{name} must be an integer, got {_short(value)}")
 
 
 def _as_number(value: Any, name: str) -> float:
-    if isinstance(value, bool):
-        raise SpecError(f"{name} must be a number, got {value!r}")
-    if isinstance(value, (int, float)):
-        return float(value)
-    if isinstance(value, str):
+    """A finite number of dollars: ``1500``, ``1500.5``, ``"$1,500"``; never inf or NaN."""
+    number: float | None = None
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
         try:
-            return float(value.replace(",", "").replace("$", "").strip())
+            number = float(value)
+        except OverflowError:
+            raise SpecError(f"{name} is too large, got {_short(value)}") from None
+    elif isinstance(value, str) and len(value) < 100:
+        try:
+            number = float(value.replace(",", "").replace("$", "").strip())
         except ValueError:
             pass
-    raise SpecError(f"{name} must be a number, got {value!r}")
+    if number is None:
+        raise SpecError(f"{name} must be a number, got {_short(value)}")
+    if not math.isfinite(number):
+        raise SpecError(f"{name} must be a finite number, got {_short(value)}")
+    return number
 
 
-def _closest(name: str, known: set[str]) -> str | None:
-    import difflib
+def _as_text(value: Any, name: str) -> str | None:
+    if value is None or isinstance(value, str):
+        return value
+    raise SpecError(f"{name} must be a text, got {_short(value)}")
 
-    match = difflib.get_close_matches(name, sorted(known), n=3, cutoff=0.6)
-    return ("did you mean " + " or ".join(repr(m) for m in match) + "?") if match else None
+
+def _short(value: Any, width: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= width else text[: width - 1] + "…"
 
 
-def load_specs(path) -> list[TripSpec]:
-    """Read specs: JSON lines (one object a line), or one JSON object or array; errors name the file and line."""
-    from pathlib import Path
+# ------------------------------------------------------------------ many specs
+def missing_places(specs: list[TripSpec], db) -> list[str]:
+    """The cities and states the specs name (org, dest) that the database ``db`` (a
+    ``sqlite3.Connection``) does not have, sorted."""
+    cities = {r[0] for r in db.execute("SELECT name FROM cities")}
+    states = {r[0] for r in db.execute("SELECT name FROM states")}
+    missing: set[str] = set()
+    for spec in specs:
+        names = [spec.org, *(spec.dest if isinstance(spec.dest, list) else [spec.dest])]
+        missing.update(n for n in names if isinstance(n, str) and n not in cities and n not in states)
+    return sorted(missing)
 
+
+def numbered(specs: list[TripSpec], source: str | Path) -> list[TripSpec]:
+    """The specs with every ``idx`` set (a spec without one takes its 1-based position, as
+    TravelPlanner's scorer matches plans by line); two specs with one idx raise :class:`SpecError`."""
+    out: list[TripSpec] = []
+    seen: dict[int, int] = {}
+    for position, spec in enumerate(specs, 1):
+        idx = spec.idx if spec.idx is not None else position
+        if idx in seen:
+            raise SpecError(
+                f"{source}: queries {seen[idx]} and {position} both have idx {idx}",
+                hint="every query needs its own idx",
+            )
+        seen[idx] = position
+        out.append(spec if spec.idx == idx else dataclasses.replace(spec, idx=idx))
+    return out
+
+
+@dataclass
+class SpecFile:
+    """What :func:`load_spec_file` read: the specs, and the lines it skipped with the reason."""
+
+    path: Path
+    specs: list[TripSpec]
+    skipped: list[tuple[str, str]] = field(default_factory=list)  # (where, why)
+
+
+def load_spec_file(path: str | Path, *, skip_bad_lines: bool = False) -> SpecFile:
+    """Read specs: JSON lines (one object a line), or one JSON object or array.
+
+    A line (or array item) that is not a spec raises :class:`SpecError` naming the file and the
+    line, or with ``skip_bad_lines`` is left out and listed in ``skipped``.
+    """
     path = Path(path)
-    if not path.exists():
-        raise SpecError(f"query file {path} does not exist")
-    text = path.read_text(encoding="utf-8")
+    text = read_text(path, "query file", SpecError)
     try:
         whole = json.loads(text)
-    except ValueError:
+    except (ValueError, RecursionError):
         whole = None  # JSON lines (or broken: the line loop below says where)
+    result = SpecFile(path, [])
     if isinstance(whole, (dict, list)):
         items = whole if isinstance(whole, list) else [whole]
-        specs = []
         for n, item in enumerate(items, 1):
-            try:
-                specs.append(TripSpec.from_dict(item))
-            except SpecError as exc:
-                raise SpecError(f"{path}: spec {n}: {exc.message}", hint=exc.hint) from exc
-        return specs
-    specs = []
+            _add(result, f"{path}: spec {n}", lambda item=item: TripSpec.from_dict(item), skip_bad_lines)
+        return result
     for n, line in enumerate(text.splitlines(), 1):
-        if not line.strip():
-            continue
-        try:
-            specs.append(TripSpec.from_json(line))
-        except SpecError as exc:
-            raise SpecError(f"{path}:{n}: {exc.message}", hint=exc.hint) from exc
-    return specs
+        if line.strip():
+            _add(result, f"{path}:{n}", lambda line=line: TripSpec.from_json(line), skip_bad_lines)
+    return result
+
+
+def _add(result: SpecFile, where: str, read, skip: bool) -> None:
+    try:
+        result.specs.append(read())
+    except SpecError as exc:
+        if not skip:
+            raise SpecError(f"{where}: {exc.message}", hint=exc.hint) from None
+        result.skipped.append((where, exc.message))
+
+
+def load_specs(path: str | Path) -> list[TripSpec]:
+    """The specs of a query file (see :func:`load_spec_file`); errors name the file and line."""
+    return load_spec_file(path).specs
