@@ -34,10 +34,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tripsmt.planner.clock import hhmm
 from tripsmt.planner.errors import PlanFormatError
+from tripsmt.planner.files import atomic_write, read_text
 
-#: The keys of one day record, in TravelPlanner's order.
+#: The keys of one day record, in TravelPlanner's order (the one copy of it on the planner side).
 DAY_KEYS = ("days", "current_city", "transportation", "breakfast", "attraction", "lunch", "dinner", "accommodation")
+#: The meals of a day, in order.
+MEALS = ("breakfast", "lunch", "dinner")
 #: The value of an empty field.
 NOTHING = "-"
 #: The generic labels of UnsatChristmas meals and stays.
@@ -114,14 +118,7 @@ def load_plans(path: str | Path) -> dict[int, Any]:
     when a line is not a JSON object or two lines give the same idx.
     """
     path = Path(path)
-    if not path.exists():
-        raise PlanFormatError(f"plan file {path} does not exist")
-    if path.is_dir():
-        raise PlanFormatError(f"{path} is a folder, not a plan file")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise PlanFormatError(f"{path} is not UTF-8 text ({exc.reason})") from exc
+    text = read_text(path, "plan file", PlanFormatError)
     plans: dict[int, Any] = {}
     lines: dict[int, int] = {}
     position = 0
@@ -136,16 +133,18 @@ def load_plans(path: str | Path) -> dict[int, Any]:
                 f"{path}:{n}: not valid JSON ({exc.msg} at column {exc.colno})",
                 hint='each line must be {"idx": N, "plan": [day records] | null}',
             ) from None
+        except (ValueError, RecursionError) as exc:
+            raise PlanFormatError(f"{path}:{n}: cannot be read ({type(exc).__name__}: {exc})") from None
         if not isinstance(obj, dict):
             raise PlanFormatError(
                 f"{path}:{n}: a line must be a JSON object, got {type(obj).__name__}",
                 hint='each line must be {"idx": N, "plan": [day records] | null}',
             )
         idx = obj.get("idx", position)
-        if isinstance(idx, str) and idx.strip().isdigit():
+        if isinstance(idx, str) and idx.strip().isdigit() and len(idx) < 100:
             idx = int(idx)
         if not isinstance(idx, int) or isinstance(idx, bool):
-            raise PlanFormatError(f"{path}:{n}: idx must be an integer, got {idx!r}")
+            raise PlanFormatError(f"{path}:{n}: idx must be an integer, got {_short(idx)}")
         if idx in plans:
             raise PlanFormatError(f"{path}:{n}: a second plan for idx {idx} (the first is on line {lines[idx]})")
         plans[idx] = obj.get("plan")
@@ -153,22 +152,40 @@ def load_plans(path: str | Path) -> dict[int, Any]:
     return plans
 
 
-def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any]]) -> int:
-    """Write plans as leaderboard JSON lines; items are :class:`Plan` (with ``idx``) or
-    ``(idx, plan-or-None)`` pairs. Returns the number of lines written."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any] | dict[str, Any]]) -> int:
+    """Write plans as leaderboard JSON lines, atomically (all lines or the file as it was).
+
+    Items are :class:`Plan` (with ``idx``), ``(idx, plan-or-None)`` pairs, or ready line dicts
+    (``{"idx": …, "plan": …}`` plus any extra keys). Returns the number of lines written.
+    """
     n = 0
-    with open(path, "w", encoding="utf-8") as fh:
+    with atomic_write(path, "plan file") as fh:
         for item in plans:
             if isinstance(item, Plan):
                 line = item.to_dict()
+            elif isinstance(item, dict):
+                line = item
             else:
                 idx, plan = item
                 line = {"idx": idx, "plan": plan.to_records() if isinstance(plan, Plan) else plan}
             fh.write(json.dumps(line, ensure_ascii=False) + "\n")
             n += 1
     return n
+
+
+def write_json_lines(path: str | Path, records: Iterable[Any], what: str = "output file") -> int:
+    """Any JSON values, one a line, written atomically; returns the number of lines."""
+    n = 0
+    with atomic_write(path, what) as fh:
+        for record in records:
+            fh.write(json.dumps(record, ensure_ascii=False, default=str) + "\n")
+            n += 1
+    return n
+
+
+def _short(value: Any, width: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= width else text[: width - 1] + "…"
 
 
 # ---------------------------------------------------------- writing plan text
@@ -191,8 +208,7 @@ def format_attractions(items: Iterable[tuple[str, str]]) -> str:
 def format_time(value: str | int) -> str:
     """``"8:05"``, ``"08:05"`` or a minute of the day -> ``"08:05"``."""
     if isinstance(value, int):
-        value %= 1440
-        return f"{value // 60:02d}:{value % 60:02d}"
+        return hhmm(value)
     text = str(value).strip()
     if ":" in text:
         h, m = text.split(":", 1)

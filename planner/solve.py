@@ -308,10 +308,7 @@ def extract_plan(p: Problem, model: z3.ModelRef) -> list[dict]:
                 rec[name] = meal(city)
             rec["attraction"] = sight(city)
             rec["accommodation"] = stay(city)
-        plan.append(
-            {k: rec[k] for k in ("days", "current_city", "transportation", "breakfast", "attraction", "lunch",
-                                 "dinner", "accommodation")}
-        )
+        plan.append({k: rec[k] for k in planfmt.DAY_KEYS})
     return plan
 
 
