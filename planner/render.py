@@ -1,47 +1,182 @@
-"""Rich renderings of solver results (plans render through their verdict)."""
+"""Rich renderings of solver results, and the wording helpers the renderings share.
+
+A solved trip renders in one of two views:
+
+* **compact** (the default): one short block per day (where, how, meals, sights, stay, the
+  day's cost), the total against the budget, and the verifier's checks in a line (each failing
+  check with its reason): a 5-day plan fits a 40-line terminal;
+* **full** (``tripsmt solve --full``): the verifier's own view, every entry of every day with
+  its cost and every check with its reason.
+"""
 
 from __future__ import annotations
 
+import re
+from typing import Any
+
+from rich import box
 from rich.console import Group
-from rich.panel import Panel
 from rich.table import Table
 from rich.text import Text
 
-PLAN_KEYS = ("current_city", "transportation", "breakfast", "attraction", "lunch", "dinner", "accommodation")
+from tripsmt.planner.plan import DAY_KEYS, MEALS, NOTHING
+
+#: irregular plurals of the nouns tripsmt counts
+_PLURALS = {"person": "people", "city": "cities", "query": "queries", "entry": "entries", "driving": "drives"}
 
 
+def plural(n: int, noun: str, many: str | None = None) -> str:
+    """``plural(1, "restaurant")`` -> ``"1 restaurant"``, ``plural(2, "city")`` -> ``"2 cities"``."""
+    if n == 1:
+        return f"{n:,} {noun}"
+    return f"{n:,} {many or _PLURALS.get(noun) or noun + 's'}"
+
+
+def money(x: float) -> str:
+    x = float(x)
+    return f"${x:,.0f}" if x.is_integer() else f"${x:,.2f}"
+
+
+# ------------------------------------------------------------------ plan tables
 def plan_table(plan: list[dict], title: str | None = None) -> Table:
     """A day-by-day table of a plan in TravelPlanner's format, without costs."""
     table = Table(title=title, show_lines=True, expand=True)
     table.add_column("day", justify="right", no_wrap=True)
-    for key in PLAN_KEYS:
+    keys = [k for k in DAY_KEYS if k != "days"]
+    for key in keys:
         table.add_column(key.replace("_", " "), overflow="fold")
     for rec in plan:
-        table.add_row(str(rec.get("days", "?")), *[str(rec.get(k, "")) for k in PLAN_KEYS])
+        table.add_row(str(rec.get("days", "?")), *[str(rec.get(k, "")) for k in keys])
     return table
 
 
-def render_result(result) -> Group:
+#: how the compact view shortens a transportation entry: (pattern, template)
+_TRAVEL = (
+    (re.compile(r"Flight Number: (?P<n>[^,]+),.*?Departure Time: (?P<d>[\d:]+), Arrival Time: (?P<a>[\d:]+)"
+                r"(?:, Airline: (?P<al>.+))?"), "flight {n} {d}–{a}"),
+    (re.compile(r"(?P<mode>Self-driving|Taxi), .*?duration: (?P<t>[^,]+),.*?cost: (?P<c>[\d.]+)"), "{mode}, {t}"),
+)
+
+
+def _travel(text: str) -> str:
+    for pattern, template in _TRAVEL:
+        m = pattern.search(text)
+        if m:
+            return template.format(**{k: v or "" for k, v in m.groupdict().items()})
+    return text
+
+
+def _places(current_city: str) -> tuple[str, list[str]]:
+    """``"from A to B"`` -> ``("A → B", ["A", "B"])``; ``"A"`` -> ``("A", ["A"])``."""
+    m = re.fullmatch(r"from (.+?) to (.+)", current_city.strip())
+    if m:
+        return f"{m.group(1)} → {m.group(2)}", [m.group(1), m.group(2)]
+    return current_city, [current_city]
+
+
+def _name(entry: str, cities: list[str]) -> str:
+    """``"Coco Bambu, Denver"`` -> ``"Coco Bambu"`` when Denver is one of the day's cities."""
+    head, _, tail = entry.rpartition(", ")
+    return head if head and tail.strip() in cities else entry
+
+
+def compact_plan(verdict: Any) -> Table:
+    """The plan of a verdict, a block per day with the day's cost (the verifier's pricing)."""
+    per_day: dict[int, list[float | None]] = {}
+    for line in verdict.costs:
+        per_day.setdefault(line.day, []).append(line.amount)
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False, expand=False)
+    table.add_column("day", justify="right", no_wrap=True)
+    table.add_column("plan")
+    table.add_column("cost", justify="right", no_wrap=True)
+    for i, day in enumerate(verdict.records, 1):
+        if not isinstance(day, dict):
+            table.add_row(str(i), Text(f"not a day record: {day!r}", style="red"), "")
+            continue
+        where, cities = _places(str(day.get("current_city", "?")))
+        text = Text(where, style="bold")
+        travel = str(day.get("transportation", NOTHING))
+        if travel != NOTHING:
+            text.append(f" · {_travel(travel)}")
+        details = []
+        meals = [_name(str(day.get(m, NOTHING)), cities) for m in MEALS]
+        if any(m != NOTHING for m in meals):
+            details.append("meals: " + ", ".join(meals))
+        sights = [_name(s.strip(), cities) for s in str(day.get("attraction", NOTHING)).split(";") if s.strip()]
+        if sights and sights != [NOTHING]:
+            details.append("see: " + "; ".join(sights))
+        stay = str(day.get("accommodation", NOTHING))
+        if stay != NOTHING:
+            details.append("stay: " + _name(stay, cities))
+        if details:
+            text.append("\n" + " · ".join(details), style="default")
+        amounts = per_day.get(i, [])
+        if any(a is None for a in amounts):
+            cost = Text("?", style="red")
+        else:
+            cost = Text(money(sum(amounts)) if amounts else "")  # type: ignore[arg-type]
+        table.add_row(str(i), text, cost)
+    total = verdict.total_cost
+    if total is None:
+        table.add_row("", Text("total: some costs are unknown", style="red"), Text("?", style="red"))
+    else:
+        style = "bold green" if total <= verdict.budget else "bold red"
+        table.add_row("", Text(f"total (budget {money(verdict.budget)})", style="bold"), Text(money(total), style=style))
+    return table
+
+
+def checks_line(verdict: Any) -> Group:
+    """The verifier's checks in a line, plus a line per failing check with its reason."""
+    from tripsmt.planner.verify import PAPER_NAMES
+
+    results = {**verdict.commonsense, **verdict.hard}
+    counts = {s: sum(1 for r in results.values() if r.status == s) for s in ("pass", "fail", "n/a")}
+    parts = [f"{counts['pass']} pass"]
+    if counts["n/a"]:
+        parts.append(f"{counts['n/a']} not applicable")
+    if counts["fail"]:
+        parts.append(f"{counts['fail']} FAIL")
+    lines: list[Any] = [Text(f"{plural(len(results), 'check')}: " + ", ".join(parts),
+                             style="red" if counts["fail"] else "")]
+    for name, r in results.items():
+        if r.status == "fail":
+            lines.append(Text(f"  FAIL {PAPER_NAMES.get(name, name)} ({name}): {r.reason}", style="red"))
+    if verdict.passed:
+        lines.append(Text("VERIFIED: every commonsense and hard check passes", style="bold green"))
+    else:
+        lines.append(Text(f"NOT VERIFIED: {plural(counts['fail'], 'check')} fail", style="bold red"))
+    return Group(*lines)
+
+
+# ------------------------------------------------------------------ solve results
+def render_result(result: Any, full: bool = False) -> Group:
+    """A :class:`~tripsmt.planner.solve.SolveResult` for people (see the module docstring)."""
     spec = result.spec
     trip = f"{spec.org} → {spec.dest if isinstance(spec.dest, str) else ', '.join(spec.dest)}"
-    head = f"{trip}, {spec.days} days from {spec.date[0]}, {spec.people_number} traveller(s), budget ${spec.budget:,.0f}"
+    head = (f"{trip}, {plural(spec.days, 'day')} from {spec.date[0]}, {plural(spec.people_number, 'traveller')}, "
+            f"budget {money(spec.budget)}")
     parts: list = []
     if result.status == "sat":
         if result.verdict is not None:
             ok = result.verified
             mark = "[bold green]verified plan[/]" if ok else "[bold red]plan FAILED independent verification[/]"
-            parts.append(Text.from_markup(f"{mark}: {head}"))
-            parts.append(result.verdict)
+            parts.append(Text.from_markup(f"{mark}: ") + Text(head))
+            if full:
+                parts.append(result.verdict)
+            else:
+                parts.append(compact_plan(result.verdict))
+                parts.append(checks_line(result.verdict))
         else:
-            parts.append(Text.from_markup(f"[yellow]plan (not verified)[/]: {head}"))
+            parts.append(Text.from_markup("[yellow]plan (not verified)[/]: ") + Text(head))
             parts.append(plan_table(result.plan))
         for warning in result.warnings:
             parts.append(Text(f"warning: {warning}", style="yellow"))
-        cost = f"solver's cost ${result.cost:,.2f}" if result.cost is not None else ""
+        cost = f"solver's cost {money(result.cost)}" if result.cost is not None else ""
         extra = "" if result.optimal is None else (" (proven cheapest)" if result.optimal else " (cheapest found in time)")
-        parts.append(Text(f"{cost}{extra}; solved in {result.seconds:.2f} s", style="dim"))
+        more = "" if full or result.verdict is None else "; --full shows every entry and check"
+        parts.append(Text(f"{cost}{extra}; solved in {result.seconds:.2f} s{more}", style="dim"))
     elif result.status == "unsat":
-        parts.append(Text.from_markup(f"[bold red]no plan exists[/]: {head}"))
+        parts.append(Text.from_markup("[bold red]no plan exists[/]: ") + Text(head))
         title = "unsat core (minimal)" if result.core_minimal else "unsat core (shrunk within the time budget; may not be minimal)"
         table = Table("constraint", "why it cannot hold together with the others", title=title)
         for label in result.core:
@@ -50,13 +185,8 @@ def render_result(result) -> Group:
         parts.append(Text(f"proved in {result.seconds:.2f} s", style="dim"))
     else:
         parts.append(
-            Text.from_markup(
-                f"[bold yellow]undecided[/]: the solver gave up after {result.seconds:.1f} s "
-                f"({result.reason_unknown or 'unknown'}); this is neither a plan nor a proof that none exists"
-            )
+            Text.from_markup("[bold yellow]undecided[/]: ")
+            + Text(f"the solver gave up after {result.seconds:.1f} s ({result.reason_unknown or 'unknown'}); "
+                   "this is neither a plan nor a proof that none exists")
         )
     return Group(*parts)
-
-
-def as_panel(renderable, title: str) -> Panel:
-    return Panel(renderable, title=title, expand=True)
