@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+from typing import Optional
+
 import typer
 
 from tripsmt.cli import bench, db, eval as eval_cmd, solve
+from tripsmt.cli.common import TYPER_SETTINGS, TripsmtGroup, exit_codes_help
 
 app = typer.Typer(
     name="tripsmt",
     help="Offline travel planner whose plans are formally verified (Z3 over a local SQLite database).",
-    no_args_is_help=True,
-    add_completion=False,
+    epilog=exit_codes_help(),
+    cls=TripsmtGroup,
+    **TYPER_SETTINGS,
 )
 app.add_typer(db.app, name="db", help="Build, inspect and search travel databases.")
 app.add_typer(bench.app, name="bench", help="Benchmarks that print figures (solve rate, timing, memory).")
@@ -18,12 +22,32 @@ app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
 
 
+def _version() -> str:
+    from tripsmt.planner import __version__
+
+    return __version__
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"tripsmt {_version()}")
+        raise typer.Exit()
+
+
+@app.callback()
+def root(
+    debug: bool = typer.Option(False, "--debug", help="on an internal error, print the traceback ($TRIPSMT_DEBUG=1 too)"),
+    version: Optional[bool] = typer.Option(
+        None, "--version", callback=_print_version, is_eager=True, help="print tripsmt's version and exit"
+    ),
+) -> None:
+    """Offline travel planner whose plans are formally verified (Z3 over a local SQLite database)."""
+
+
 @app.command("version")
 def version() -> None:
     """Print tripsmt's version."""
-    from tripsmt.planner import __version__
-
-    typer.echo(__version__)
+    typer.echo(_version())
 
 
 def main() -> None:  # console-script entry point

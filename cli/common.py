@@ -1,35 +1,137 @@
-"""Helpers every command shares: the console, JSON output, turning errors into exit codes."""
+"""What every command shares: the consoles, the common options and choices, which database a
+command uses, JSON output, and turning every error into one line and its exit code.
+
+Error handling has two layers. :func:`reported_errors` (around a command's work) prints a
+:class:`TripsmtError` as ``error: …`` plus ``hint: …`` and exits with its class's code, and
+shows library warnings as ``warning: …`` lines. :class:`TripsmtGroup` (the root command's
+class) catches what escapes: Ctrl-C / SIGTERM exit 130, a database error SQLite raised exits 3,
+anything else is an internal error: one line, exit 70, and the traceback only under ``--debug``.
+"""
 
 from __future__ import annotations
 
 import json
+import os
+import signal
+import sqlite3
 import sys
+import traceback
 import warnings
 from contextlib import contextmanager
+from dataclasses import dataclass
+from enum import Enum
 from pathlib import Path
 from typing import Any, Iterator, Optional
 
 import typer
 from rich.console import Console
 from rich.markup import escape
+from typer.core import TyperGroup
 
-from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.errors import EXIT_CODES, ExitCode, TripsmtError
 
 console = Console()
 err_console = Console(stderr=True)
 
-DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB or the bundled demo)")
+#: every Typer app of the CLI is built with these (plain help text: rich markup would eat
+#: ``[day records]``, and flags would show a ``<bool>`` type)
+TYPER_SETTINGS: dict[str, Any] = dict(
+    no_args_is_help=True, add_completion=False, rich_markup_mode=None, pretty_exceptions_enable=False
+)
+
+
+class Optimize(str, Enum):
+    """``--optimize``: what the solver minimises."""
+
+    cost = "cost"
+
+
+class InputKind(str, Enum):
+    """``--input``: what the planner reads."""
+
+    spec = "spec"
+
+
+DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",
+                        dir_okay=False)
 JsonOption = typer.Option(False, "--json", help="print one JSON object instead of tables")
+OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest plan, proven or the cheapest found in time")
+
+
+# ------------------------------------------------------------------------- databases
+@dataclass(frozen=True)
+class DbChoice:
+    """The database a command uses and where that choice came from."""
+
+    path: Path
+    source: str  # "--db" | "$TRIPSMT_DB" | "bundled demo"
+
+    @property
+    def is_bundled_demo(self) -> bool:
+        return self.source == "bundled demo"
+
+
+def choose_db(db: Optional[Path]) -> DbChoice:
+    from tripsmt.planner.paths import demo_db
+
+    if db is not None:
+        return DbChoice(db, "--db")
+    env = os.environ.get("TRIPSMT_DB")
+    if env:
+        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
+    return DbChoice(demo_db(), "bundled demo")
 
 
 def db_path(db: Optional[Path]) -> Path:
-    from tripsmt.planner.paths import default_db
-
-    return db if db is not None else default_db()
+    return choose_db(db).path
 
 
+def announce_db(choice: DbChoice) -> None:
+    """Say on stderr which database a long command uses: loudly when nothing chose it."""
+    if choice.is_bundled_demo:
+        err_console.print(
+            "[bold yellow]database: no --db and no $TRIPSMT_DB, so this runs on the bundled DEMO database[/] "
+            f"(made-up travel data): {escape(str(choice.path))}",
+            highlight=False,
+        )
+    else:
+        err_console.print(f"[dim]database ({choice.source}): {escape(str(choice.path))}[/]", highlight=False)
+
+
+def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
+    """On the bundled demo (chosen by default), refuse queries naming places it does not have:
+    they are meant for another database, and every one would fail."""
+    if not choice.is_bundled_demo:
+        return
+    from tripsmt.planner.db import schema
+    from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.render import plural
+    from tripsmt.planner.spec import missing_places
+
+    conn = schema.connect(choice.path)
+    try:
+        missing = missing_places(specs, conn)
+    finally:
+        conn.close()
+    if missing:
+        shown = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
+        raise SpecError(
+            f"the queries name {plural(len(missing), 'city or state', 'cities or states')} the bundled demo database "
+            f"does not have ({shown}): they are not demo queries",
+            hint="import the TravelPlanner database with `tripsmt db import ../shared/travelplanner/database "
+                 "--out out/tp.sqlite` and pass --db out/tp.sqlite (or set $TRIPSMT_DB)",
+        )
+
+
+# ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+
+
+def print_error(exc: TripsmtError) -> None:
+    err_console.print(f"[bold red]error:[/] {escape(exc.message)}", highlight=False)
+    if exc.hint:
+        err_console.print(f"[yellow]hint:[/] {escape(exc.hint)}", highlight=False)
 
 
 @contextmanager
@@ -48,7 +150,76 @@ def reported_errors() -> Iterator[None]:
             warnings.showwarning = show
             yield
     except TripsmtError as exc:
-        err_console.print(f"[bold red]error:[/] {escape(exc.message)}", highlight=False)
-        if exc.hint:
-            err_console.print(f"[yellow]hint:[/] {escape(exc.hint)}", highlight=False)
-        raise typer.Exit(exc.exit_code) from None
+        print_error(exc)
+        raise typer.Exit(int(exc.exit_code)) from None
+
+
+# ------------------------------------------------------------------ the root command
+def exit_codes_help() -> str:
+    lines = [f"  {int(code):>3}  {text}" for code, text in EXIT_CODES.items()]
+    return "\b\nExit codes:\n" + "\n".join(lines)
+
+
+class TripsmtGroup(TyperGroup):
+    """The root command: whatever a command lets escape becomes one line and a documented code."""
+
+    def invoke(self, ctx) -> Any:
+        previous = _sigterm_as_interrupt()
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            err_console.print("[yellow]interrupted[/]", highlight=False)
+            raise typer.Exit(int(ExitCode.INTERRUPTED)) from None
+        except TripsmtError as exc:
+            print_error(exc)
+            raise typer.Exit(int(exc.exit_code)) from None
+        except sqlite3.DatabaseError as exc:
+            _debug_traceback(ctx)
+            err_console.print(f"[bold red]error:[/] database error: {escape(str(exc))}", highlight=False)
+            err_console.print("[yellow]hint:[/] the database file may be damaged or of another version; "
+                              "re-create it with `tripsmt db import …` or `tripsmt db build-demo`", highlight=False)
+            raise typer.Exit(int(ExitCode.DATABASE)) from None
+        except Exception as exc:
+            if _is_cli_signal(exc):  # typer.Exit, a usage error: the command line's own exits
+                raise
+            _debug_traceback(ctx)
+            err_console.print(
+                f"[bold red]internal error:[/] {escape(type(exc).__name__)}: {escape(str(exc))}", highlight=False
+            )
+            if not _debugging(ctx):
+                err_console.print("[yellow]hint:[/] this is a bug in tripsmt; `tripsmt --debug …` shows the "
+                                  "traceback to report", highlight=False)
+            raise typer.Exit(int(ExitCode.INTERNAL)) from None
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+
+
+def _is_cli_signal(exc: BaseException) -> bool:
+    """typer's and click's own exceptions (exits, aborts, usage errors), whichever click typer uses."""
+    return type(exc).__module__.split(".")[0] in ("typer", "click")
+
+
+def _debugging(ctx) -> bool:
+    return bool(ctx.params.get("debug")) or os.environ.get("TRIPSMT_DEBUG", "") not in ("", "0")
+
+
+def _debug_traceback(ctx) -> None:
+    if _debugging(ctx):
+        err_console.print(traceback.format_exc(), highlight=False, markup=False)
+
+
+def _sigterm_as_interrupt():
+    """While a command runs, SIGTERM stops it like Ctrl-C (exit 130, temporary files removed)."""
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # pragma: no cover - not the main thread of the main interpreter
+        return None

@@ -12,21 +12,33 @@ renders the result with rich (or prints JSON with ``--json``). Sections:
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Optional
 
 import typer
+from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 from rich.text import Text
 
 from tripsmt.cli import db_demo
-from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.common import (
+    TYPER_SETTINGS,
+    DbOption,
+    JsonOption,
+    console,
+    db_path,
+    err_console,
+    print_json,
+    reported_errors,
+)
+from tripsmt.planner.render import plural
 
-app = typer.Typer(no_args_is_help=True)
-search_app = typer.Typer(no_args_is_help=True)
+app = typer.Typer(**TYPER_SETTINGS)
+search_app = typer.Typer(**TYPER_SETTINGS)
 app.add_typer(
     search_app,
     name="search",
@@ -61,7 +73,7 @@ def _progress() -> Iterator[Callable[[str, int, Optional[int]], None]]:
 
 
 def _print_import(result, label: str) -> None:
-    console.print(_stats_table(result.tables, title=f"{label} → {result.out}"))
+    console.print(_stats_table(result.tables, title=escape(f"{label} → {result.out}")))
     console.print(f"imported in {result.seconds:.1f} s", highlight=False)
     if result.meta.get("partial_flights") == "1":
         console.print(
@@ -72,16 +84,26 @@ def _print_import(result, label: str) -> None:
     if result.unlisted_cities:
         shown = ", ".join(result.unlisted_cities[:8]) + (" …" if len(result.unlisted_cities) > 8 else "")
         console.print(
-            f"[yellow]note:[/] {len(result.unlisted_cities)} cities used by the data are not in the city list "
-            f"(rows kept, no state): {shown}",
+            f"[yellow]note:[/] {plural(len(result.unlisted_cities), 'city', 'cities')} used by the data "
+            f"{'is' if len(result.unlisted_cities) == 1 else 'are'} not in the city list (rows kept, no state): "
+            f"{escape(shown)}",
             highlight=False,
         )
+
+
+def _import_json(result) -> dict[str, Any]:
+    return {"out": str(result.out), "seconds": round(result.seconds, 2), "tables": result.tables,
+            "meta": result.meta, "unlisted_cities": result.unlisted_cities}
+
+
+OutDbOption = typer.Option(..., "--out", "-o", help="database file to write (replaced if it exists)", dir_okay=False)
 
 
 @app.command("import")
 def import_command(
     path: Path = typer.Argument(..., help="TravelPlanner's database/ folder (or the folder holding it)"),
-    out: Path = typer.Option(..., "--out", "-o", help="database file to write (replaced if it exists)"),
+    out: Path = OutDbOption,
+    as_json: bool = JsonOption,
 ) -> None:
     """Import a TravelPlanner database/ folder (accommodations, attractions, restaurants, flights, distances)."""
     from tripsmt.planner.db.travelplanner import import_travelplanner
@@ -89,13 +111,17 @@ def import_command(
     with reported_errors():
         with _progress() as progress:
             result = import_travelplanner(path, out, progress=progress)
-        _print_import(result, "TravelPlanner")
+        if as_json:
+            print_json(_import_json(result))
+        else:
+            _print_import(result, "TravelPlanner")
 
 
 @app.command("import-unsatchristmas")
 def import_unsatchristmas_command(
     path: Path = typer.Argument(..., help="the UnsatChristmas database/ folder (or the folder holding it)"),
-    out: Path = typer.Option(..., "--out", "-o", help="database file to write (replaced if it exists)"),
+    out: Path = OutDbOption,
+    as_json: bool = JsonOption,
 ) -> None:
     """Import the paper's UnsatChristmas folder (weekly flights, attractions; fixed meal and night prices)."""
     from tripsmt.planner.db.unsatchristmas import import_unsatchristmas
@@ -103,7 +129,10 @@ def import_unsatchristmas_command(
     with reported_errors():
         with _progress() as progress:
             result = import_unsatchristmas(path, out, progress=progress)
-        _print_import(result, "UnsatChristmas")
+        if as_json:
+            print_json(_import_json(result))
+        else:
+            _print_import(result, "UnsatChristmas")
 
 
 # ============================================================================ generators
@@ -116,14 +145,28 @@ def build_stress_command(
     src: Path = typer.Argument(..., help="database to densify (e.g. an imported TravelPlanner database)"),
     out: Path = typer.Option(..., "--out", help="database file to write", dir_okay=False),
     factor: int = typer.Option(10, "--factor", min=2, help="options per original flight and place"),
+    as_json: bool = JsonOption,
 ) -> None:
     """A densified copy for scaling benchmarks: every flight, restaurant, attraction, stay ×FACTOR."""
     from tripsmt.planner.db.stress import densify
+    from tripsmt.planner.errors import FileError
 
     with reported_errors():
-        with console.status(f"densifying {src} ×{factor}"):
-            densify(src, out, factor=factor)
-        console.print(f"wrote {out}: every flight route and place ×{factor} (meta kind stress-…)", highlight=False)
+        if out.resolve() == src.resolve():
+            raise FileError(f"--out {out} is the source database", hint="write the copy to another file")
+        # densify writes in place: build in a temporary file beside --out, renamed when complete
+        tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        try:
+            with err_console.status(escape(f"densifying {src} ×{factor}")):
+                densify(src, tmp, factor=factor)
+            os.replace(tmp, out)
+        finally:
+            tmp.unlink(missing_ok=True)
+        if as_json:
+            print_json({"out": str(out), "source": str(src), "factor": factor})
+        else:
+            console.print(f"wrote {escape(str(out))}: every flight route and place ×{factor} (meta kind stress-…)",
+                          highlight=False)
 
 
 # ============================================================================ inspection
@@ -164,7 +207,7 @@ def info_command(db: Optional[Path] = DbOption, as_json: bool = JsonOption) -> N
         if as_json:
             print_json(data)
             return
-        console.print(_stats_table(data["tables"], title=f"{path} ({data['meta'].get('kind', '?')})"))
+        console.print(_stats_table(data["tables"], title=escape(f"{path} ({data['meta'].get('kind', '?')})")))
         reasons = info.reject_reasons(conn)
         if reasons:
             t = Table(title="rejected records", title_justify="left")
@@ -206,6 +249,14 @@ _HEADINGS = {
 }
 
 
+#: search kind -> (one, many) as the result line counts them
+_NOUNS = {
+    "cities": ("city", "cities"), "flights": ("flight", "flights"), "driving": ("drive", "drives"),
+    "restaurants": ("restaurant", "restaurants"), "attractions": ("attraction", "attractions"),
+    "accommodations": ("accommodation", "accommodations"), "rejects": ("reject", "rejects"),
+}
+
+
 def _search(db: Optional[Path], as_json: bool, run: Callable[[Any], Any]) -> None:
     """Open the database, run one ``tripsmt.planner.db.info.search_*`` and render its result."""
     from tripsmt.planner.db import schema
@@ -217,7 +268,7 @@ def _search(db: Optional[Path], as_json: bool, run: Callable[[Any], Any]) -> Non
             print_json(result.rows)
             return
         if not result.rows:
-            console.print(f"no {result.kind} found", highlight=False)
+            console.print(f"no {_NOUNS.get(result.kind, (result.kind, result.kind))[1]} found", highlight=False)
             return
         columns = [("weekday_name" if c == "weekday" else c) for c in result.columns]
         # a column empty in every row (no airline in TravelPlanner, no flags) says nothing
@@ -228,8 +279,12 @@ def _search(db: Optional[Path], as_json: bool, run: Callable[[Any], Any]) -> Non
         for r in result.rows:
             t.add_row(*(Text(_cell(r.get(c))) for c in columns))
         console.print(t)
-        more = f" of {result.total:,} (use --limit)" if result.truncated else ""
-        console.print(f"[dim]{len(result.rows):,}{more} {result.kind}[/]", highlight=False)
+        one, many = _NOUNS.get(result.kind, (result.kind, result.kind))
+        if result.truncated:
+            shown = f"{len(result.rows):,} of {plural(result.total, one, many)} (use --limit)"
+        else:
+            shown = plural(len(result.rows), one, many)
+        console.print(f"[dim]{escape(shown)}[/]", highlight=False)
 
 
 @search_app.command("cities")

@@ -6,8 +6,9 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+from rich.markup import escape
 
-from tripsmt.cli.common import console, err_console, reported_errors
+from tripsmt.cli.common import JsonOption, console, err_console, print_json, reported_errors
 
 
 def build_demo_command(
@@ -18,8 +19,13 @@ def build_demo_command(
     config: Optional[Path] = typer.Option(
         None, "--config", help="generator config (default: the bundled data/demo_config.toml)", dir_okay=False
     ),
+    as_json: bool = JsonOption,
 ) -> None:
-    """Generate the demo database: real US cities, made-up travel data, the same bytes every time."""
+    """Generate the demo database: real US cities, made-up travel data.
+
+    The same config and seed give the same content everywhere (the canonical sha256 printed,
+    which the tests check against the bundled file) and the same bytes on one SQLite version.
+    """
     from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
@@ -44,7 +50,12 @@ def build_demo_command(
 
             summary = demo.generate(target, seed=seed, config=cfg, progress=report)
 
-    table = Table(title=f"demo database {summary.path}", show_header=True, header_style="bold")
+    if as_json:
+        print_json({"out": str(summary.path), "seed": summary.seed, "rows": summary.rows,
+                    "size_bytes": summary.size_bytes, "seconds": round(summary.seconds, 2),
+                    "canonical_sha256": summary.canonical_sha256})
+        return
+    table = Table(title=escape(f"demo database {summary.path}"), show_header=True, header_style="bold")
     table.add_column("table")
     table.add_column("rows", justify="right")
     for name, count in summary.rows.items():

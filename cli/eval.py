@@ -2,13 +2,23 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import List, Optional
 
 import typer
+from rich.markup import escape
 
-from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.common import (
+    DbOption,
+    JsonOption,
+    announce_db,
+    choose_db,
+    console,
+    err_console,
+    print_json,
+    refuse_foreign_queries,
+    reported_errors,
+)
 
 
 def eval_command(
@@ -34,41 +44,43 @@ def eval_command(
     with reported_errors():
         from tripsmt.planner.errors import SpecError
         from tripsmt.planner.evaluate import BREAKDOWNS, evaluate
-        from tripsmt.planner.plan import load_plans
-        from tripsmt.planner.spec import load_specs
+        from tripsmt.planner.plan import load_plans, write_json_lines
+        from tripsmt.planner.spec import load_specs, numbered
         from tripsmt.planner.verify import Sandbox, is_unsatchristmas
 
         groups = [b.strip() for b in (by or "").split(",") if b.strip()]
         bad = [b for b in groups if b not in BREAKDOWNS]
         if bad:
             raise SpecError(f"--by {', '.join(bad)}: unknown breakdown", hint="use --by level,days")
-        specs = load_specs(queries)
-        seen: dict[object, int] = {}
-        for position, spec in enumerate(specs, 1):
-            idx = spec.idx if spec.idx is not None else position
-            if idx in seen:
-                raise SpecError(f"{queries}: two queries have idx {idx}", hint="every query needs its own idx")
-            seen[idx] = position
+        specs = numbered(load_specs(queries), queries)
+        for spec in specs:
+            try:
+                spec.validate()
+            except SpecError as exc:
+                raise SpecError(f"{queries}: query idx {spec.idx}: {exc.message}", hint=exc.hint) from None
+        missing = [i for i in show or [] if i not in {s.idx for s in specs}]
+        if missing:
+            raise SpecError(f"--show {missing[0]}: no query in {queries} has that idx")
         plan_map = load_plans(plans)
-        sb = Sandbox(db_path(db))
+        choice = choose_db(db)
+        announce_db(choice)
+        refuse_foreign_queries(specs, choice)
+        sb = Sandbox(choice.path)
         kinds = {is_unsatchristmas(s) for s in specs}
         if sb.kind and (True in kinds) != sb.is_unsatchristmas and sb.kind in ("travelplanner", "unsatchristmas"):
             err_console.print(
                 f"[yellow]warning:[/] the queries are {'UnsatChristmas' if True in kinds else 'TravelPlanner'} "
-                f"queries but {db_path(db)} is a {sb.kind} database",
+                f"queries but {choice.path} is a {sb.kind} database",
                 highlight=False,
             )
         metrics = evaluate(specs, plan_map, sb, by=groups)
 
         if per_plan is not None:
-            per_plan.parent.mkdir(parents=True, exist_ok=True)
-            with open(per_plan, "w", encoding="utf-8") as fh:
-                for record in metrics.per_plan():
-                    fh.write(json.dumps(record, ensure_ascii=False, default=str) + "\n")
+            write_json_lines(per_plan, metrics.per_plan(), "per-plan file")
 
         if json_out:
             out = metrics.to_dict()
-            out["db"] = str(db_path(db))
+            out["db"] = str(choice.path)
             if sb.meta.get("partial_flights") == "1":
                 out["sandbox"] = "partial-flights"
             print_json(out)
@@ -77,11 +89,7 @@ def eval_command(
             if sb.meta.get("partial_flights") == "1":
                 console.print("[dim]ran on the partial-flights sandbox (flights_reference_subset)[/]")
             if per_plan is not None:
-                console.print(f"[dim]per-plan results: {per_plan}[/]")
+                console.print(f"[dim]per-plan results: {escape(str(per_plan))}[/]", highlight=False)
+        target = err_console if json_out else console
         for idx in show or []:
-            verdict = next((v for v in metrics.verdicts if v.idx == idx), None)
-            target = err_console if json_out else console
-            if verdict is None:
-                target.print(f"[yellow]--show {idx}: no query has that idx[/]")
-            else:
-                target.print(verdict)
+            target.print(next(v for v in metrics.verdicts if v.idx == idx))

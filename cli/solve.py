@@ -8,10 +8,21 @@ from typing import Optional
 
 import typer
 
-from tripsmt.cli.common import DbOption, JsonOption, console, db_path, print_json, reported_errors
+from tripsmt.cli.common import (
+    DbOption,
+    JsonOption,
+    Optimize,
+    OptimizeOption,
+    console,
+    db_path,
+    err_console,
+    print_json,
+    reported_errors,
+)
+from tripsmt.planner.errors import ExitCode
 
-#: exit codes (documented in the command's help)
-EXIT_PLAN, EXIT_UNSAT, EXIT_UNKNOWN, EXIT_UNVERIFIED = 0, 1, 4, 6
+#: Z3's reason when Ctrl-C cancelled its check (it catches SIGINT itself while it runs)
+Z3_INTERRUPTED = "interrupted from keyboard"
 
 
 def solve_command(
@@ -19,33 +30,35 @@ def solve_command(
     db: Optional[Path] = DbOption,
     json_out: bool = JsonOption,
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
-    optimize: Optional[str] = typer.Option(None, "--optimize", help="'cost': cheapest plan found within the timeout"),
+    optimize: Optional[Optimize] = OptimizeOption,
+    full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
 ) -> None:
     """Solve a query spec with Z3 and verify the plan independently.
 
+    \b
     Exit codes: 0 verified plan, 1 no plan exists (unsat, reasons shown), 2 bad spec,
-    3 database problem, 4 solver undecided (timeout/unknown), 6 plan failed verification.
+    3 database problem, 4 solver undecided (timeout/unknown), 6 plan failed verification,
+    70 internal error, 130 interrupted.
     """
+    from tripsmt.planner.render import render_result
     from tripsmt.planner.solve import solve_and_verify
     from tripsmt.planner.specio import read_spec
 
     with reported_errors():
-        if optimize not in (None, "cost"):
-            from tripsmt.planner.errors import SpecError
-
-            raise SpecError(f"unknown --optimize value {optimize!r}", hint="use --optimize cost")
         path = db_path(db)
         spec = read_spec(spec_file, path)
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
-            result = solve_and_verify(spec, path, timeout=timeout, optimize=optimize)
+            result = solve_and_verify(spec, path, timeout=timeout, optimize=optimize.value if optimize else None)
+        if result.status == "unknown" and Z3_INTERRUPTED in (result.reason_unknown or ""):
+            err_console.print("[yellow]interrupted[/]", highlight=False)
+            raise typer.Exit(int(ExitCode.INTERRUPTED))
         if json_out:
             print_json(result.to_dict())
         else:
-            console.print(result)
+            console.print(render_result(result, full=full))
     if result.status == "unsat":
-        raise typer.Exit(EXIT_UNSAT)
+        raise typer.Exit(int(ExitCode.NO_PLAN))
     if result.status != "sat":
-        raise typer.Exit(EXIT_UNKNOWN)
+        raise typer.Exit(int(ExitCode.UNDECIDED))
     if not result.verified:
-        raise typer.Exit(EXIT_UNVERIFIED)
-
+        raise typer.Exit(int(ExitCode.UNVERIFIED))
