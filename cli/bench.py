@@ -6,34 +6,67 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.common import (
+    TYPER_SETTINGS,
+    DbOption,
+    InputKind,
+    JsonOption,
+    Optimize,
+    OptimizeOption,
+    announce_db,
+    choose_db,
+    console,
+    err_console,
+    print_json,
+    refuse_foreign_queries,
+    reported_errors,
+)
+from tripsmt.planner.errors import ExitCode
 
-app = typer.Typer(no_args_is_help=True)
+app = typer.Typer(**TYPER_SETTINGS)
 
 
 @app.command("travelplanner")
 def travelplanner(
     queries: Path = typer.Option(..., "--queries", help="query specs, one JSON object per line"),
-    input_kind: str = typer.Option("spec", "--input", help="what the planner reads: 'spec' (structured fields)"),
+    input_kind: InputKind = typer.Option(InputKind.spec, "--input", help="what the planner reads: 'spec' (the "
+                                         "structured fields given: an oracle spec)"),
     db: Optional[Path] = DbOption,
     jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
-    out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)"),
+    out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)",
+                                       dir_okay=False),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
-    optimize: Optional[str] = typer.Option(None, "--optimize", help="'cost': cheapest plans within the timeout"),
+    optimize: Optional[Optimize] = OptimizeOption,
+    skip_bad_lines: bool = typer.Option(False, "--skip-bad-lines", help="leave out (and list) query lines that are "
+                                        "not specs, instead of refusing the file"),
     json_out: bool = JsonOption,
 ) -> None:
-    """Solve every query, score the plans like TravelPlanner, and print metrics with timing."""
+    """Solve every query, score the plans like TravelPlanner, and print metrics with timing.
+
+    A spec that fails validation (an unknown city, bad dates) is counted as invalid, with its
+    reason, and not solved. Ctrl-C or SIGTERM stops the run: the plans solved so far are
+    written to --out (the rest marked "not_run"), the metrics so far are printed, and the exit
+    code is 130.
+    """
     from tripsmt.planner.bench import travelplanner as bench
     from tripsmt.planner.errors import SpecError
-    from tripsmt.planner.spec import load_specs
+    from tripsmt.planner.spec import load_spec_file, numbered
 
     with reported_errors():
-        if input_kind != "spec":
-            raise SpecError(f"--input {input_kind!r} is not supported", hint="use --input spec")
-        specs = load_specs(queries)
-        path = db_path(db)
+        choice = choose_db(db)
+        announce_db(choice)
+        spec_file = load_spec_file(queries, skip_bad_lines=skip_bad_lines)
+        for where, why in spec_file.skipped:
+            err_console.print(f"[yellow]skipped[/] {escape(where)}: {escape(why)}", highlight=False)
+        specs = numbered(spec_file.specs, queries)
+        if not specs:
+            raise SpecError(f"{queries} holds no query", hint="one JSON spec a line (see docs/spec.md)")
+        refuse_foreign_queries(specs, choice)
+        if out is not None and out.is_dir():
+            raise SpecError(f"--out {out} is a folder", hint="give the plan file's name")
         with Progress(
             TextColumn("[bold]solving"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
             TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
@@ -41,12 +74,18 @@ def travelplanner(
             task = progress.add_task("solve", total=len(specs), last="")
 
             def step(s) -> None:
-                progress.update(task, advance=1, last=f"idx {s.idx}: {s.status} in {s.seconds:.2f}s")
+                progress.update(task, advance=1, last=escape(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s"))
 
-            result = bench.run(specs, path, jobs=jobs, timeout=timeout, optimize=optimize, progress=step)
+            result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
+                               optimize=optimize.value if optimize else None, progress=step,
+                               input=input_kind.value, skipped_lines=spec_file.skipped)
         if out is not None:
             bench.write_plans(result, out)
         if json_out:
             print_json(result.to_dict())
         else:
             console.print(result)
+        if result.partial:
+            where = f"; the plans so far are in {out}" if out is not None else ""
+            err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)
+            raise typer.Exit(int(ExitCode.INTERRUPTED))

@@ -1,21 +1,36 @@
 """``tripsmt bench travelplanner``: solve every spec of a query file, score the plans with the
-independent verifier, and report TravelPlanner's metrics with solver timing and memory."""
+independent verifier, and report TravelPlanner's metrics with solver timing and memory.
+
+Every query ends in exactly one status: ``sat`` (a plan), ``unsat`` (proven: no plan, with the
+labelled core and its reasons), ``unknown`` (the solver gave up in time), ``invalid`` (the spec
+fails validation against the database: an unknown city, bad dates; never solved, never counted
+as unsat) or ``error`` (the solve raised or its process died: a bug, counted, never a plan).
+Queries are solved in worker processes (:mod:`tripsmt.planner.bench.workers`); SIGINT or SIGTERM
+stops the run, and the result holds what was solved so far, marked partial.
+"""
 
 from __future__ import annotations
 
-import json
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor
+import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from tripsmt.planner.bench.timing import peak_rss_mb, percentile
+from tripsmt.planner.bench.workers import run_tasks, stop_on_signals
+from tripsmt.planner.errors import SpecError
 from tripsmt.planner.spec import TripSpec
 
 #: a query whose solve raised (a bug or a broken database row): counted, never a plan
 ERROR = "error"
+#: a query whose spec fails validation: counted, never solved
+INVALID = "invalid"
+#: what the planner read: the structured fields given ("oracle spec")
+INPUT_SPEC = "spec"
+#: how each input is named for people
+INPUT_LABELS = {INPUT_SPEC: "oracle spec (structured fields given)", "nl": "natural language"}
 
 
 @dataclass
@@ -26,11 +41,11 @@ class Solved:
     seconds: float
     solve_seconds: float
     core: list[str] = field(default_factory=list)
-    reason_unknown: str | None = None
+    reason_unknown: str | None = None  # unknown: Z3's reason; error / invalid: what went wrong
+    reasons: dict[str, str] = field(default_factory=dict)  # unsat: core label -> sentence
 
 
 def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
-    from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.solve import solve
 
     spec_dict, db_path, timeout, optimize = args
@@ -40,7 +55,19 @@ def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
         r = solve(spec, _db(db_path), timeout=timeout, optimize=optimize)
     except Exception as exc:  # one query's failure is its own result, not the whole run's
         return Solved(spec.idx, ERROR, None, time.perf_counter() - start, 0.0, [], f"{type(exc).__name__}: {exc}")
-    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown)
+    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown, dict(r.reasons))
+
+
+def _init_worker() -> None:
+    import z3
+
+    # the parent handles Ctrl-C; Z3 would otherwise catch SIGINT itself and answer "unknown"
+    z3.set_param("ctrl_c", False)
+
+
+def _crashed(task: tuple, exitcode: int | None) -> Solved:
+    idx = task[0].get("idx")
+    return Solved(idx, ERROR, None, 0.0, 0.0, [], f"the solver process died (exit code {exitcode})")
 
 
 _DBS: dict[str, Any] = {}
@@ -57,13 +84,24 @@ def _db(path: str):
 
 @dataclass
 class BenchResult:
-    solved: list[Solved]
-    metrics: Any  # tripsmt.planner.evaluate.Metrics
+    solved: list[Solved]  # the queries finished (every query unless interrupted), in file order
+    metrics: Any  # tripsmt.planner.evaluate.Metrics over the finished queries
     db: str
     partial_flights: bool
     jobs: int
     wall_seconds: float
     peak_rss_mb: float
+    input: str = INPUT_SPEC
+    not_run: list[Any] = field(default_factory=list)  # idx of queries an interrupt left unsolved
+    interrupted: str | None = None  # the signal that stopped the run
+    skipped_lines: list[tuple[str, str]] = field(default_factory=list)  # (where, why) left out of the file
+
+    @property
+    def partial(self) -> bool:
+        return self.interrupted is not None
+
+    def _with(self, status: str) -> list[Solved]:
+        return [s for s in self.solved if s.status == status]
 
     def timing(self) -> dict[str, Any]:
         secs = [s.seconds for s in self.solved if s.status in ("sat", "unsat")]
@@ -72,24 +110,35 @@ class BenchResult:
             "solve_p95_s": _round(percentile(secs, 95)),
             "solve_max_s": _round(max(secs) if secs else None),
             "solve_mean_s": _round(sum(secs) / len(secs) if secs else None),
-            "timeouts": sum(1 for s in self.solved if s.status == "unknown"),
-            "unsat": sum(1 for s in self.solved if s.status == "unsat"),
-            "sat": sum(1 for s in self.solved if s.status == "sat"),
-            "errors": sum(1 for s in self.solved if s.status == ERROR),
+            "timeouts": len(self._with("unknown")),
+            "unsat": len(self._with("unsat")),
+            "sat": len(self._with("sat")),
+            "errors": len(self._with(ERROR)),
+            "invalid": len(self._with(INVALID)),
         }
 
     def to_dict(self) -> dict[str, Any]:
         out = dict(self.metrics.to_dict())
         out.update(self.timing())
         out.update(
+            input=self.input,
+            partial=self.partial,
+            interrupted_by=self.interrupted,
+            queries_done=len(self.solved),
+            queries_not_run=len(self.not_run),
             peak_rss_mb=round(self.peak_rss_mb, 1),
             wall_s=round(self.wall_seconds, 2),
             jobs=self.jobs,
             db=self.db,
             sandbox="partial-flights sandbox" if self.partial_flights else "full database",
-            unsat_idx=[s.idx for s in self.solved if s.status == "unsat"],
-            unknown_idx=[s.idx for s in self.solved if s.status == "unknown"],
-            error_idx={str(s.idx): s.reason_unknown for s in self.solved if s.status == ERROR},
+            unsat_idx=[s.idx for s in self._with("unsat")],
+            unsat_reasons={
+                str(s.idx): [{"label": c, "reason": s.reasons.get(c, c)} for c in s.core] for s in self._with("unsat")
+            },
+            unknown_idx=[s.idx for s in self._with("unknown")],
+            error_idx={str(s.idx): s.reason_unknown for s in self._with(ERROR)},
+            invalid_idx={str(s.idx): s.reason_unknown for s in self._with(INVALID)},
+            skipped_lines=[{"where": w, "why": y} for w, y in self.skipped_lines],
         )
         return out
 
@@ -98,18 +147,32 @@ class BenchResult:
         from rich.table import Table
         from rich.text import Text
 
+        from tripsmt.planner.render import plural
+
         t = self.timing()
         table = Table("solver", "value", title="timing")
         for key in ("solve_p50_s", "solve_p95_s", "solve_max_s", "solve_mean_s"):
             table.add_row(key.replace("_s", " (s)").replace("_", " "), f"{t[key]}")
         table.add_row("sat / unsat / undecided", f"{t['sat']} / {t['unsat']} / {t['timeouts']}")
-        if t["errors"]:
-            first = next(s for s in self.solved if s.status == ERROR)
-            table.add_row(Text("errors", style="red"), Text(f"{t['errors']} (idx {first.idx}: {first.reason_unknown})"))
+        for status, label in ((INVALID, "invalid specs"), (ERROR, "errors")):
+            bad = self._with(status)
+            if bad:
+                more = f" (idx {bad[0].idx}: {bad[0].reason_unknown}" + (" …)" if len(bad) > 1 else ")")
+                table.add_row(Text(label, style="red"), Text(f"{len(bad)}{more}"))
         table.add_row("peak RSS (MB)", f"{self.peak_rss_mb:.0f}")
-        table.add_row("wall time (s)", f"{self.wall_seconds:.1f} with {self.jobs} job(s)")
+        table.add_row("wall time (s)", f"{self.wall_seconds:.1f} with {plural(self.jobs, 'job')}")
         note = "partial-flights sandbox" if self.partial_flights else "full database"
-        return Group(self.metrics, table, Text(f"database: {self.db} ({note})", style="dim"))
+        parts: list[Any] = [self.metrics, table]
+        if self.skipped_lines:
+            parts.append(Text(f"{plural(len(self.skipped_lines), 'line')} of the query file skipped "
+                              f"(first: {self.skipped_lines[0][0]}: {self.skipped_lines[0][1]})", style="yellow"))
+        if self.partial:
+            parts.append(Text(
+                f"PARTIAL: interrupted by {self.interrupted} after {plural(len(self.solved), 'query')}; "
+                f"the metrics cover those, {plural(len(self.not_run), 'query')} not run", style="bold yellow"))
+        parts.append(Text(f"input: {INPUT_LABELS.get(self.input, self.input)}; database: {self.db} ({note})",
+                          style="dim"))
+        return Group(*parts)
 
 
 def _round(x: float | None) -> float | None:
@@ -124,41 +187,71 @@ def run(
     timeout: float | None = 60.0,
     optimize: str | None = None,
     progress: Callable[[Solved], None] | None = None,
+    input: str = INPUT_SPEC,
+    skipped_lines: list[tuple[str, str]] | None = None,
 ) -> BenchResult:
-    """Solve ``specs`` (in ``jobs`` processes), then evaluate the plans with the verifier."""
+    """Validate ``specs`` (with ``idx`` set: see :func:`tripsmt.planner.spec.numbered`) against
+    the database, solve the valid ones in ``jobs`` processes, then score every plan with the
+    verifier. SIGINT / SIGTERM stop the solving: the result is then partial (``interrupted``)."""
+    from tripsmt.planner import solve as _preload  # noqa: F401  (loaded once, before the workers fork)
     from tripsmt.planner.db import schema
     from tripsmt.planner.evaluate import evaluate
 
     db_path = str(db_path)
     conn = schema.connect(db_path)
-    partial = schema.read_meta(conn).get("partial_flights") == "1"
-    conn.close()
+    try:
+        partial_flights = schema.read_meta(conn).get("partial_flights") == "1"
+        invalid = {i: reason for i, s in enumerate(specs) if (reason := _invalid(s, conn)) is not None}
+    finally:
+        conn.close()
     start = time.perf_counter()
-    tasks = [(s.to_dict(), db_path, timeout, optimize) for s in specs]
-    solved: list[Solved] = []
-    if jobs <= 1:
-        for task in tasks:
-            solved.append(_solve_one(task))
-            if progress:
-                progress(solved[-1])
-    else:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for res in pool.map(_solve_one, tasks):
-                solved.append(res)
-                if progress:
-                    progress(res)
-    wall = time.perf_counter() - start
-    plans = {s.idx: s.plan for s in solved}
-    metrics = evaluate(specs, plans, db_path)
-    return BenchResult(solved, metrics, db_path, partial, jobs, wall, peak_rss_mb())
+    done: dict[int, Solved] = {}
+    for i, reason in invalid.items():
+        done[i] = Solved(specs[i].idx, INVALID, None, 0.0, 0.0, [], reason)
+        if progress:
+            progress(done[i])
+    todo = [i for i in range(len(specs)) if i not in invalid]
+    tasks = [(specs[i].to_dict(), db_path, timeout, optimize) for i in todo]
+
+    def arrived(k: int, solved: Solved) -> None:
+        if progress:
+            progress(solved)
+
+    with stop_on_signals() as stop:
+        results = run_tasks(_solve_one, tasks, jobs=jobs, on_result=arrived, on_crash=_crashed,
+                            should_stop=stop, init=_init_worker)
+        for k, solved in results.items():
+            done[todo[k]] = solved
+        wall = time.perf_counter() - start
+        finished = sorted(done)
+        solved_list = [done[i] for i in finished]
+        metrics = evaluate([specs[i] for i in finished], {s.idx: s.plan for s in solved_list}, db_path)
+    not_run = [specs[i].idx for i in range(len(specs)) if i not in done]
+    return BenchResult(solved_list, metrics, db_path, partial_flights, jobs, wall, peak_rss_mb(), input,
+                       not_run, stop.signal, list(skipped_lines or []))
 
 
-def write_plans(result: BenchResult, path: str | Path) -> None:
-    """Plans in TravelPlanner's leaderboard format: one ``{"idx", "plan"}`` per line."""
-    with open(path, "w", encoding="utf-8") as fh:
-        for s in result.solved:
-            fh.write(json.dumps({"idx": s.idx, "plan": s.plan}, ensure_ascii=False) + "\n")
+def _invalid(spec: TripSpec, conn) -> str | None:
+    """Why the spec cannot be planned on this database, or None."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # odd trip lengths are planned anyway
+            spec.validate(conn)
+    except SpecError as exc:
+        return exc.message
+    return None
 
 
-def default_jobs() -> int:
-    return max(1, (os.cpu_count() or 1))
+def plan_lines(result: BenchResult) -> list[dict[str, Any]]:
+    """The leaderboard lines of a run: ``{"idx", "plan"}`` per finished query, then (when the run
+    was interrupted) ``{"idx", "plan": null, "not_run": "interrupted by SIGINT"}`` per query left."""
+    lines: list[dict[str, Any]] = [{"idx": s.idx, "plan": s.plan} for s in result.solved]
+    lines += [{"idx": i, "plan": None, "not_run": f"interrupted by {result.interrupted}"} for i in result.not_run]
+    return lines
+
+
+def write_plans(result: BenchResult, path: str | Path) -> int:
+    """Plans in TravelPlanner's leaderboard format, written atomically; returns the lines written."""
+    from tripsmt.planner.plan import save_plans
+
+    return save_plans(path, plan_lines(result))
