@@ -53,6 +53,7 @@ def travelplanner(
     """
     from tripsmt.planner.bench import travelplanner as bench
     from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.files import check_output
     from tripsmt.planner.spec import load_spec_file, numbered
 
     with reported_errors():
@@ -65,8 +66,8 @@ def travelplanner(
         if not specs:
             raise SpecError(f"{queries} holds no query", hint="one JSON spec a line (see docs/spec.md)")
         refuse_foreign_queries(specs, choice)
-        if out is not None and out.is_dir():
-            raise SpecError(f"--out {out} is a folder", hint="give the plan file's name")
+        if out is not None:
+            check_output(out, "--out")
         with Progress(
             TextColumn("[bold]solving"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
             TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,

@@ -31,7 +31,7 @@ from typer.core import TyperGroup
 from tripsmt.planner.errors import EXIT_CODES, ExitCode, TripsmtError
 
 console = Console()
-err_console = Console(stderr=True)
+err_console = Console(stderr=True, soft_wrap=True)  # one message, one line: never wrapped
 
 #: every Typer app of the CLI is built with these (plain help text: rich markup would eat
 #: ``[day records]``, and flags would show a ``<bool>`` type)
@@ -173,6 +173,12 @@ class TripsmtGroup(TyperGroup):
         except TripsmtError as exc:
             print_error(exc)
             raise typer.Exit(int(exc.exit_code)) from None
+        except OSError as exc:  # a path that cannot be read or written: the environment, not a bug
+            _debug_traceback(ctx)
+            name = f" {exc.filename}" if exc.filename else ""
+            err_console.print(f"[bold red]error:[/] cannot use{escape(name)}: {escape(exc.strerror or str(exc))}",
+                              highlight=False)
+            raise typer.Exit(int(ExitCode.BAD_INPUT)) from None
         except sqlite3.DatabaseError as exc:
             _debug_traceback(ctx)
             err_console.print(f"[bold red]error:[/] database error: {escape(str(exc))}", highlight=False)

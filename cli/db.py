@@ -150,8 +150,10 @@ def build_stress_command(
     """A densified copy for scaling benchmarks: every flight, restaurant, attraction, stay ×FACTOR."""
     from tripsmt.planner.db.stress import densify
     from tripsmt.planner.errors import FileError
+    from tripsmt.planner.files import check_output
 
     with reported_errors():
+        check_output(out, "--out")
         if out.resolve() == src.resolve():
             raise FileError(f"--out {out} is the source database", hint="write the copy to another file")
         # densify writes in place: build in a temporary file beside --out, renamed when complete

@@ -30,9 +30,10 @@ def build_demo_command(
     from rich.table import Table
 
     from tripsmt.planner.db import demo
+    from tripsmt.planner.files import check_output
 
     with reported_errors():
-        target = out if out is not None else demo.default_output()
+        target = check_output(out if out is not None else demo.default_output(), "--out")
         cfg = demo.load_config(config)
         with Progress(
             SpinnerColumn(),

@@ -44,6 +44,7 @@ def eval_command(
     with reported_errors():
         from tripsmt.planner.errors import SpecError
         from tripsmt.planner.evaluate import BREAKDOWNS, evaluate
+        from tripsmt.planner.files import check_output
         from tripsmt.planner.plan import load_plans, write_json_lines
         from tripsmt.planner.spec import load_specs, numbered
         from tripsmt.planner.verify import Sandbox, is_unsatchristmas
@@ -62,6 +63,8 @@ def eval_command(
         if missing:
             raise SpecError(f"--show {missing[0]}: no query in {queries} has that idx")
         plan_map = load_plans(plans)
+        if per_plan is not None:
+            check_output(per_plan, "--per-plan")
         choice = choose_db(db)
         announce_db(choice)
         refuse_foreign_queries(specs, choice)

@@ -69,6 +69,21 @@ def parse_json(text: str, what: str, error: type[TripsmtError]) -> Any:
         raise error(f"{what} cannot be read: {exc}") from None
 
 
+def check_output(path: str | Path, what: str = "output file") -> Path:
+    """Refuse, before any work, an output path that is a folder or whose folder cannot be made."""
+    path = Path(path)
+    if path.is_dir():
+        raise FileError(f"{what} {path} is a folder", hint="give a file name")
+    parent = path.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise FileError(f"cannot write {what} {path}: {parent} is not a folder")
+    if not os.access(parent, os.W_OK):
+        raise FileError(f"cannot write {what} {path}: {parent} is not writable")
+    return path
+
+
 @contextmanager
 def atomic_write(path: str | Path, what: str = "output file") -> Iterator[IO[str]]:
     """A text handle whose content replaces ``path`` when the block ends without an error.
@@ -76,9 +91,7 @@ def atomic_write(path: str | Path, what: str = "output file") -> Iterator[IO[str
     The folder is created when missing. A folder at ``path``, or a folder that cannot be
     written, raises :class:`FileError`.
     """
-    path = Path(path)
-    if path.is_dir():
-        raise FileError(f"{what} {path} is a folder", hint="give a file name")
+    path = check_output(path, what)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
