@@ -26,6 +26,9 @@ CUISINES = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranea
 TRANSPORTATION = ("no flight", "no self-driving", "flight")
 FLIGHT_RULES = ("non-stop",)
 
+#: the database kind (meta ``kind``) whose rules UnsatChristmas specs follow
+UNSATCHRISTMAS_KIND = "unsatchristmas"
+
 #: room type constraint -> the accommodations.room_type values it admits
 ROOM_TYPE_ADMITS = {
     "entire room": ("Entire home/apt",),
@@ -289,6 +292,21 @@ class TripSpec:
     def check_places(self, db) -> None:
         """Raise :class:`SpecError` (with near-match hints) when the database ``db`` (a
         ``sqlite3.Connection``) lacks the spec's origin, destination cities or state."""
+        kind = (db.execute("SELECT value FROM meta WHERE key = 'kind'").fetchone() or [None])[0]
+        if self.is_unsatchristmas != (kind == UNSATCHRISTMAS_KIND):
+            lc = self.local_constraint
+            if self.is_unsatchristmas:
+                marks = ["a list of cities as dest"] if isinstance(self.dest, list) else []
+                marks += [k for k, v in (("flight rule", lc.flight_rule), ("airlines", lc.airlines),
+                                         ("attraction_category", lc.attraction_category)) if v is not None]
+                raise SpecError(
+                    f"the spec has UnsatChristmas fields ({', '.join(marks)}) but the database is a {kind} database",
+                    hint="leave them out, or plan on a database from `tripsmt db import-unsatchristmas`",
+                )
+            raise SpecError(
+                "the database is an UnsatChristmas database but the spec is a TravelPlanner spec (dest is not a list)",
+                hint='give dest as the list of cities to visit, e.g. "dest": ["Paris", "Rome"]',
+            )
         cities = {r[0] for r in db.execute("SELECT name FROM cities")}
         states = {r[0] for r in db.execute("SELECT name FROM states")}
         if self.org not in cities:
