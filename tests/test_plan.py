@@ -92,3 +92,36 @@ def test_load_plans_by_position_and_errors(tmp_path):
         pf.load_plans(path)
     with pytest.raises(PlanFormatError, match="does not exist"):
         pf.load_plans(tmp_path / "missing.jsonl")
+
+
+def test_save_plans_is_atomic(tmp_path):
+    path = tmp_path / "plans.jsonl"
+    pf.save_plans(path, [(1, None)])
+
+    def lines():
+        yield (1, [{"days": 1}])
+        raise KeyboardInterrupt  # Ctrl-C half way through
+
+    with pytest.raises(KeyboardInterrupt):
+        pf.save_plans(path, lines())
+    assert pf.load_plans(path) == {1: None}  # the old file, whole
+    assert [p.name for p in tmp_path.iterdir()] == ["plans.jsonl"]  # no temporary file left
+    new = tmp_path / "new" / "plans.jsonl"
+    with pytest.raises(TypeError):
+        pf.save_plans(new, [(1, object())])  # not JSON: nothing is written at all
+    assert not new.exists() and list(new.parent.iterdir()) == []
+
+
+@pytest.mark.parametrize("content, needle", [
+    (None, "is a folder"), (b"{\x00}", "binary file"), (b"\xff\xfe", "not UTF-8"),
+    (b'{"idx": 1, "plan": ' + b"[" * 100_000 + b"]" * 100_000 + b"}", "RecursionError"),
+    (b'{"idx": "' + b"9" * 500 + b'", "plan": null}', "idx must be an integer"),
+])
+def test_plan_files_that_cannot_be_read(tmp_path, content, needle):
+    path = tmp_path / "p.jsonl"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_bytes(content)
+    with pytest.raises(PlanFormatError, match=needle):
+        pf.load_plans(path)

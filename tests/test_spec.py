@@ -8,7 +8,7 @@ import sqlite3
 import pytest
 
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.spec import TripSpec, load_specs
+from tripsmt.planner.spec import TripSpec, load_spec_file, load_specs, missing_places, numbered
 
 
 def base(**over) -> dict:
@@ -149,3 +149,118 @@ def test_docs_spec_example_is_a_valid_spec_on_the_demo():
     finally:
         conn.close()
     assert spec.local_constraint.cuisine == ["Mexican"] and spec.local_constraint.room_type == "not shared room"
+
+
+# ------------------------------------------------------------------ house rules
+def test_house_rule_one_or_many_round_trips():
+    one = TripSpec.from_dict(base())
+    assert one.local_constraint.house_rules == ["pets"] and one.to_dict()["local_constraint"]["house rule"] == "pets"
+    many = base(local_constraint={"house rule": ["pets", "children under 10"], "cuisine": None, "room type": None,
+                                  "transportation": None})
+    spec = TripSpec.from_dict(many)
+    spec.validate()
+    assert spec.local_constraint.house_rules == ["pets", "children under 10"]
+    assert spec.to_dict() == many and TripSpec.from_json(spec.to_json()) == spec
+    assert TripSpec.from_dict(base(local_constraint={})).local_constraint.house_rules == []
+
+
+@pytest.mark.parametrize("rule, needle", [
+    (["pets", "juggling"], "unknown house rule 'juggling'"),
+    (["pets", 3], "'house rule': 3 is not a name"),
+    ({"pets": True}, "'house rule' must be a text or a list of texts"),
+    (7, "'house rule' must be a text or a list of texts"),
+])
+def test_each_house_rule_is_checked(rule, needle):
+    with pytest.raises(SpecError) as err:
+        TripSpec.from_dict(base(local_constraint={"house rule": rule})).validate()
+    assert needle in err.value.message
+
+
+# ------------------------------------------------------------------ numbers and types
+@pytest.mark.parametrize("budget", [float("inf"), float("-inf"), float("nan"), "inf", "NaN", "1e999", 10**400])
+def test_budget_must_be_finite(budget):
+    with pytest.raises(SpecError, match="budget"):
+        TripSpec.from_dict(base(budget=budget)).validate()
+
+
+def test_infinity_and_nan_in_json_text_are_refused():
+    text = json.dumps(base()).replace('"budget": 1500', '"budget": Infinity')
+    with pytest.raises(SpecError, match="budget must be a finite number"):
+        TripSpec.from_json(text)
+    with pytest.raises(SpecError, match="budget must be a finite number"):
+        TripSpec.from_json(text.replace("Infinity", "NaN"))
+
+
+@pytest.mark.filterwarnings("ignore:days = 30")
+def test_absurd_but_valid_values_are_accepted():
+    dates = [f"2022-03-{d:02d}" for d in range(1, 31)]
+    spec = TripSpec.from_dict(base(budget=1e9, people_number=100, days=30, date=dates))
+    spec.validate()
+    assert spec.budget == 1e9 and spec.people_number == 100 and spec.days == 30
+
+
+@pytest.mark.parametrize("over, needle", [
+    ({"local_constraint": {"cuisine": 5}}, "'cuisine' must be a list of texts"),
+    ({"local_constraint": {"room type": ["entire room"]}}, "'room type' must be a text"),
+    ({"local_constraint": {"airlines": "Emirates", "attraction_category": [1]}}, "1 is not a name"),
+    ({"idx": [1]}, "idx must be an integer"),
+    ({"idx": "seven"}, "idx must be an integer"),
+    ({"query": 3}, "query must be a text"),
+    ({"level": ["hard"]}, "level must be a text"),
+    ({"days": "9" * 5000}, "days must be an integer"),
+    ({"date": ["20220301", "20220302", "20220303"]}, "'20220301' is not a valid ISO date"),
+    ({"date": ["2022-W09-2", "2022-03-02", "2022-03-03"]}, "is not a valid ISO date"),
+    ({"date": [1, 2, 3]}, "1 is not a valid ISO date"),
+    ({"local_constraint": "pets"}, "local_constraint must be an object"),
+])
+def test_wrong_types_are_spec_errors(over, needle):
+    with pytest.raises(SpecError) as err:
+        TripSpec.from_dict(base(**over)).validate()
+    assert needle in err.value.message
+
+
+def test_unsatchristmas_fields_need_an_unsatchristmas_database(tiny_db):
+    conn = sqlite3.connect(tiny_db)
+    with pytest.raises(SpecError, match=r"UnsatChristmas fields \(airlines\) but the database is a fixture"):
+        TripSpec.from_dict(base(local_constraint={"airlines": ["Emirates"]})).validate(conn)
+
+
+# ------------------------------------------------------------------ many specs
+def test_numbered_fills_positions_and_refuses_duplicates():
+    specs = [TripSpec.from_dict(base(idx=None)), TripSpec.from_dict(base(idx=5)), TripSpec.from_dict(base(idx=None))]
+    assert [s.idx for s in numbered(specs, "q.jsonl")] == [1, 5, 3]
+    assert specs[0].idx is None  # the originals are left alone
+    with pytest.raises(SpecError, match="q.jsonl: queries 1 and 2 both have idx 1"):
+        numbered([TripSpec.from_dict(base(idx=None)), TripSpec.from_dict(base(idx=1))], "q.jsonl")
+
+
+def test_skip_bad_lines(tmp_path):
+    path = tmp_path / "q.jsonl"
+    path.write_text(json.dumps(base(idx=1)) + "\n[1]\n{oops\n" + json.dumps(base(idx=4)) + "\n")
+    result = load_spec_file(path, skip_bad_lines=True)
+    assert [s.idx for s in result.specs] == [1, 4]
+    assert [w for w, _ in result.skipped] == [f"{path}:2", f"{path}:3"]
+    assert "must be a JSON object" in result.skipped[0][1] and "not valid JSON" in result.skipped[1][1]
+    with pytest.raises(SpecError, match=r"q\.jsonl:2"):
+        load_spec_file(path)
+
+
+@pytest.mark.parametrize("content, needle", [
+    (None, "is a folder"), (b"\x00\x01\x02", "binary file"), (b"\xff\xfe{}", "not UTF-8"),
+    (b"[" * 100_000 + b"]" * 100_000, "nested too deeply"),
+])
+def test_query_files_that_are_not_text(tmp_path, content, needle):
+    path = tmp_path / "q.jsonl"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_bytes(content)
+    with pytest.raises(SpecError, match=needle):
+        load_specs(path)
+
+
+def test_missing_places(tiny_db):
+    conn = sqlite3.connect(tiny_db)
+    specs = [TripSpec.from_dict(base()), TripSpec.from_dict(base(org="Kona", dest="Atlantis")),
+             TripSpec.from_dict(base(dest="Eastland", visiting_city_number=2))]
+    assert missing_places(specs, conn) == ["Atlantis", "Kona"]

@@ -89,6 +89,29 @@ def test_by_table_and_show(tiny_db, files):
     assert "Diverse Restaurants" in res.stdout and "FAIL" in res.stdout and "NOT VERIFIED" in res.stdout
 
 
+def test_show_of_no_such_idx_is_an_error(tiny_db, files):
+    q, p = files
+    res = run("-q", q, "-p", p, "--db", tiny_db, "--show", 99)
+    assert res.exit_code == 2 and "--show 99: no query" in res.stderr
+    assert "Delivery rate" not in res.stdout  # refused before any work
+
+
+def test_invalid_query_specs_are_refused(tiny_db, files, tmp_path):
+    _, p = files
+    q = tmp_path / "bad.jsonl"
+    q.write_text(tiny_spec(idx=1).to_json().replace('"budget": ', '"budget": -') + "\n")
+    res = run("-q", q, "-p", p, "--db", tiny_db)
+    assert res.exit_code == 2 and "query idx 1: budget must be positive" in res.stderr
+
+
+def test_per_plan_is_written_whole_or_not_at_all(tiny_db, files, tmp_path):
+    q, p = files
+    folder = tmp_path / "taken"
+    folder.mkdir()
+    res = run("-q", q, "-p", p, "--db", tiny_db, "--per-plan", folder)
+    assert res.exit_code == 2 and "is a folder" in res.stderr and list(folder.iterdir()) == []
+
+
 def test_default_db_from_env(tiny_db, files, monkeypatch):
     q, p = files
     monkeypatch.setenv("TRIPSMT_DB", str(tiny_db))
@@ -111,7 +134,7 @@ def test_errors(tiny_db, files, tmp_path):
 
 
 @pytest.mark.shared
-def test_train_plans_on_shared_db(tp_db, shared, tmp_path):
+def test_train_plans_on_shared_db(tp_db, shared, tmp_path):  # noqa: F811  (tp_db is the imported fixture)
     plans = tmp_path / "train_plans.jsonl"
     with open(plans, "w") as fh:
         for line in (shared / "travelplanner" / "queries" / "train.jsonl").read_text().splitlines():

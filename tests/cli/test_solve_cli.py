@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
+import pytest
 from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
@@ -46,7 +50,120 @@ def test_solve_demo_example_is_verified():
 def test_solve_rich_output_says_verified():
     res = run("solve", EXAMPLES / "demo_trip.json")
     assert res.exit_code == 0, res.output
-    assert "VERIFIED" in res.stdout and "Denver" in res.stdout
+    lines = res.stdout.splitlines()
+    assert "VERIFIED: every commonsense and hard check passes" in lines and "Denver" in res.stdout
+    assert "NOT VERIFIED" not in res.stdout and "FAIL" not in res.stdout
+
+
+def _terminal(*args) -> subprocess.CompletedProcess:
+    """``tripsmt`` in a real process whose terminal is 100 columns by 40 lines."""
+    env = {**os.environ, "COLUMNS": "100", "LINES": "40"}
+    return subprocess.run([sys.executable, "-m", "tripsmt.cli.app", *map(str, args)], capture_output=True,
+                          text=True, env=env, timeout=120)
+
+
+def test_five_day_plan_fits_a_40_line_terminal():
+    res = _terminal("solve", EXAMPLES / "demo_trip_multi.json")
+    assert res.returncode == 0, res.stderr
+    lines = res.stdout.splitlines()
+    assert len(lines) <= 40 and max(len(line) for line in lines) <= 100, res.stdout
+    for day in range(1, 6):
+        assert any(line.lstrip().startswith(f"{day} ") for line in lines), res.stdout
+    assert "VERIFIED: every commonsense and hard check passes" in lines
+    full = _terminal("solve", EXAMPLES / "demo_trip_multi.json", "--full")
+    assert full.returncode == 0 and len(full.stdout.splitlines()) > 40
+    for item in ("breakfast", "accommodation", "Within Sandbox (is_valid_information_in_sandbox)"):
+        assert item in full.stdout and item not in res.stdout
+
+
+def test_undecided_exits_4(tmp_path, monkeypatch):
+    import tripsmt.planner.solve as solve_mod
+
+    def gives_up(spec, db_path, **kwargs):
+        return solve_mod.SolveResult(status="unknown", spec=spec, reason_unknown="timeout", seconds=0.5)
+
+    monkeypatch.setattr(solve_mod, "solve_and_verify", gives_up)
+    res = run("solve", EXAMPLES / "demo_trip.json")
+    assert res.exit_code == 4, res.output
+    assert "undecided" in res.stdout and "neither a plan nor a proof" in " ".join(res.stdout.split())
+    res = run("solve", EXAMPLES / "demo_trip.json", "--json")
+    assert res.exit_code == 4 and json.loads(res.stdout)["status"] == "unknown"
+
+
+def test_ctrl_c_during_the_check_exits_130(monkeypatch):
+    import tripsmt.planner.solve as solve_mod
+
+    def cancelled(spec, db_path, **kwargs):  # what Z3 answers when Ctrl-C reaches its check
+        return solve_mod.SolveResult(status="unknown", spec=spec, reason_unknown="interrupted from keyboard")
+
+    monkeypatch.setattr(solve_mod, "solve_and_verify", cancelled)
+    res = run("solve", EXAMPLES / "demo_trip.json")
+    assert res.exit_code == 130 and "undecided" not in res.stdout
+
+
+def test_a_plan_the_verifier_rejects_exits_6(monkeypatch):
+    """A solver bug (here: the plan loses its first stay) is caught by the independent verifier."""
+    import tripsmt.planner.solve as solve_mod
+
+    real = solve_mod.extract_plan
+
+    def broken(problem, model):
+        plan = real(problem, model)
+        plan[0]["accommodation"] = "-"
+        return plan
+
+    monkeypatch.setattr(solve_mod, "extract_plan", broken)
+    res = run("solve", EXAMPLES / "demo_trip.json")
+    assert res.exit_code == 6, res.output
+    assert "plan FAILED independent verification" in res.stdout and "NOT VERIFIED" in res.stdout
+    assert "FAIL" in res.stdout and "Complete Information" in res.stdout
+    res = run("solve", EXAMPLES / "demo_trip.json", "--json")
+    out = json.loads(res.stdout)
+    assert res.exit_code == 6 and out["status"] == "sat" and out["verified"] is False
+
+
+def _absurd(tmp_path: Path, name: str, **over) -> Path:
+    spec = json.loads((EXAMPLES / "demo_trip.json").read_text())
+    spec.update(over)
+    return write(tmp_path, name, spec)
+
+
+def test_bad_numbers_are_bad_input(tmp_path):
+    for name, text in [("inf", "Infinity"), ("nan", "NaN"), ("neg", "-Infinity"), ("text", '"1e999"')]:
+        path = tmp_path / f"{name}.json"
+        spec = json.loads((EXAMPLES / "demo_trip.json").read_text())
+        path.write_text(json.dumps(spec).replace('"budget": 2200', f'"budget": {text}'))
+        res = run("solve", path)
+        assert res.exit_code == 2, res.output
+        assert "budget must be a finite number" in res.stderr and "Traceback" not in res.output
+
+
+#: absurd but valid: the spec accepts them; the encoder's arithmetic must too (the optimize
+#: engineer's change: until it lands the $1e9 budgets raise Z3's "k is too large")
+ABSURD = [
+    pytest.param({"budget": 1e9}, id="budget-1e9"),
+    pytest.param({"budget": 21_474_837}, id="budget-past-the-pseudo-boolean-limit"),
+    pytest.param({"people_number": 100, "budget": 1e9}, id="100-people"),
+    pytest.param({"days": 30, "budget": 1e9, "date": [f"2022-03-{d:02d}" for d in range(1, 31)]}, id="30-days"),
+]
+
+
+@pytest.mark.filterwarnings("ignore:days = 30")
+@pytest.mark.parametrize("over", ABSURD)
+def test_absurd_values_pass_the_spec(over):
+    from tripsmt.planner.spec import TripSpec
+
+    spec = TripSpec.from_dict({**json.loads((EXAMPLES / "demo_trip.json").read_text()), **over})
+    spec.validate()  # no SpecError: only the solver may say no
+
+
+@pytest.mark.xfail(strict=True, reason="the encoder's pseudo-Boolean budget cannot take a budget >= 21,474,837 "
+                   "(Z3Exception: k is too large) until the optimize branch lands")
+@pytest.mark.parametrize("over", ABSURD)
+def test_absurd_but_valid_values_are_planned(tmp_path, over):
+    res = run("solve", _absurd(tmp_path, "absurd.json", **over), "--json", "--timeout", "60")
+    assert res.exit_code in (0, 1, 4), res.output  # planned, proven infeasible, or undecided in time
+    assert json.loads(res.stdout)["status"] in ("sat", "unsat", "unknown")
 
 
 def test_solve_unsat_shows_the_budget(tiny_db, tmp_path):
