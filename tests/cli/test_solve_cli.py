@@ -70,6 +70,12 @@ def test_five_day_plan_fits_a_40_line_terminal():
     for day in range(1, 6):
         assert any(line.lstrip().startswith(f"{day} ") for line in lines), res.stdout
     assert "VERIFIED: every commonsense and hard check passes" in lines
+    # every meal, sight and stay of a day in the city is there (names without the city)
+    plan = json.loads(run("solve", EXAMPLES / "demo_trip_multi.json", "--json").stdout)["plan"]
+    flat = " ".join(res.stdout.split())
+    for key in ("breakfast", "lunch", "dinner", "attraction", "accommodation"):
+        name = plan[2][key].rstrip(";").rsplit(", ", 1)[0]
+        assert " ".join(name.split()) in flat, (key, name)
     full = _terminal("solve", EXAMPLES / "demo_trip_multi.json", "--full")
     assert full.returncode == 0 and len(full.stdout.splitlines()) > 40
     for item in ("breakfast", "accommodation", "Within Sandbox (is_valid_information_in_sandbox)"):
