@@ -17,7 +17,9 @@ from tripsmt.cli.app import app
 from tripsmt.planner.paths import shared_dir
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED_MARKERS = ("../shared", "tp.sqlite", "uc.sqlite", "plans.jsonl", "tp_x10.sqlite")
+SHARED_MARKERS = ("../shared", "out/tp.sqlite", "out/uc.sqlite", "out/plans.jsonl", "out/tp_x10.sqlite")
+#: the options that name a file a command writes
+OUTPUT_OPTIONS = ("--out", "-o", "--per-plan")
 
 
 def readme_commands() -> list[str]:
@@ -55,4 +57,24 @@ def test_readme_demo_examples_run(tmp_path, monkeypatch):
 def test_readme_shared_examples_run(tmp_path, monkeypatch, shared):
     commands = [c for c in readme_commands() if any(m in c for m in SHARED_MARKERS)]
     run_commands(commands, tmp_path, monkeypatch)
-    assert (tmp_path / "plans.jsonl").exists() and (tmp_path / "tp_x10.sqlite").exists()
+    assert (tmp_path / "out" / "plans.jsonl").exists() and (tmp_path / "out" / "tp_x10.sqlite").exists()
+
+
+def test_readme_commands_write_into_the_ignored_out_folder():
+    """Run from the checkout, the README's commands must not litter it: outputs go to out/."""
+    ignored = (ROOT / ".gitignore").read_text().split()
+    assert "/out/" in ignored
+    outputs = []
+    for command in readme_commands():
+        args = shlex.split(command)
+        outputs += [args[i + 1] for i, a in enumerate(args[:-1]) if a in OUTPUT_OPTIONS]
+    assert len(outputs) >= 5
+    assert all(o.startswith("out/") for o in outputs), outputs
+
+
+def test_readme_exit_codes_are_the_table():
+    from tripsmt.planner.errors import EXIT_CODES
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    rows = dict(re.findall(r"^\| (\d+) \| (.+?) \|$", text, flags=re.M))
+    assert {int(k): v for k, v in rows.items()} == {int(k): v for k, v in EXIT_CODES.items()}

@@ -71,7 +71,8 @@ def test_five_day_plan_fits_a_40_line_terminal():
         assert any(line.lstrip().startswith(f"{day} ") for line in lines), res.stdout
     assert "VERIFIED: every commonsense and hard check passes" in lines
     # every meal, sight and stay of a day in the city is there (names without the city)
-    plan = json.loads(run("solve", EXAMPLES / "demo_trip_multi.json", "--json").stdout)["plan"]
+    # (a fresh process: Z3's model, so the plan, may differ in a process that solved other things)
+    plan = json.loads(_terminal("solve", EXAMPLES / "demo_trip_multi.json", "--json").stdout)["plan"]
     flat = " ".join(res.stdout.split())
     for key in ("breakfast", "lunch", "dinner", "attraction", "accommodation"):
         name = plan[2][key].rstrip(";").rsplit(", ", 1)[0]
