@@ -13,13 +13,13 @@ from tripsmt.cli.common import (
     JsonOption,
     Optimize,
     OptimizeOption,
+    choose_db,
     console,
-    db_path,
     err_console,
     print_json,
     reported_errors,
 )
-from tripsmt.planner.errors import ExitCode
+from tripsmt.planner.errors import ExitCode, SpecError
 
 #: Z3's reason when Ctrl-C cancelled its check (it catches SIGINT itself while it runs)
 Z3_INTERRUPTED = "interrupted from keyboard"
@@ -45,8 +45,14 @@ def solve_command(
     from tripsmt.planner.specio import read_spec
 
     with reported_errors():
-        path = db_path(db)
-        spec = read_spec(spec_file, path)
+        choice = choose_db(db)
+        path = choice.path
+        try:
+            spec = read_spec(spec_file, path)
+        except SpecError as exc:
+            if choice.is_bundled_demo and exc.message.split(": ")[-1].startswith(("unknown city", "unknown state")):
+                exc.hint = (f"{exc.hint}; " if exc.hint else "") + "this ran on the bundled demo database: pass --db"
+            raise
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
             result = solve_and_verify(spec, path, timeout=timeout, optimize=optimize.value if optimize else None)
         if result.status == "unknown" and Z3_INTERRUPTED in (result.reason_unknown or ""):

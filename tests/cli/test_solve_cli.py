@@ -280,3 +280,13 @@ def test_bench_survives_a_query_that_raises(tiny_db, tmp_path, monkeypatch):
     out = json.loads(res.stdout)
     assert out["errors"] == 1 and out["error_idx"] == {"2": "RuntimeError: boom"}
     assert out["delivered"] == 2 and out["timeouts"] == 0 and out["unsat"] == 0
+
+
+def test_unknown_city_on_the_default_demo_says_so(tmp_path, monkeypatch, tiny_db):
+    monkeypatch.delenv("TRIPSMT_DB", raising=False)
+    spec = write(tmp_path, "kona.json", dict(json.loads((EXAMPLES / "demo_trip.json").read_text()), dest="Kona"))
+    res = run("solve", spec)
+    assert res.exit_code == 2 and "unknown city 'Kona' (dest)" in res.stderr
+    assert "bundled demo database: pass --db" in res.stderr
+    res = run("solve", write(tmp_path, "nowhere.json", tiny_spec(dest="Kona")), "--db", tiny_db)
+    assert res.exit_code == 2 and "bundled demo" not in res.stderr
