@@ -28,7 +28,7 @@ def encode(p: Problem) -> None:
         return
     lc = p.spec.local_constraint
     admits = ROOM_TYPE_ADMITS.get(lc.room_type) if lc.room_type else None
-    banned_rule = f"No {lc.house_rule}" if lc.house_rule else None
+    banned = [f"No {rule}" for rule in lc.house_rules]
     max_nights = p.days - p.k
     stays: dict[str, Options] = {}
     cost_terms = []
@@ -36,7 +36,7 @@ def encode(p: Problem) -> None:
         kept, classes = [], set()
         for a in p.db.accommodations(c):  # cheapest first
             rooms = math.ceil(p.people / a.maximum_occupancy)
-            cls = (a.room_type, banned_rule in a.rules, min(a.minimum_nights, max_nights + 1), rooms)
+            cls = (a.room_type, frozenset(b for b in banned if b in a.rules), min(a.minimum_nights, max_nights + 1), rooms)
             if cls not in classes:
                 classes.add(cls)
                 kept.append(a)
@@ -61,11 +61,11 @@ def encode(p: Problem) -> None:
                 [z3.Not(v) for a, v in opts if a.room_type not in admits],
                 f"the accommodation in {c} must be a {lc.room_type}",
             )
-        if banned_rule:
+        if banned:
             p.require(
                 f"house_rule[{c}]",
-                [z3.Not(v) for a, v in opts if banned_rule in a.rules],
-                f"the accommodation in {c} must allow {lc.house_rule}",
+                [z3.Not(v) for a, v in opts if any(b in a.rules for b in banned)],
+                f"the accommodation in {c} must allow {' and '.join(lc.house_rules)}",
             )
         for a, v in opts:
             night_cost = round(a.price * 100) * math.ceil(p.people / a.maximum_occupancy)

@@ -43,13 +43,6 @@ def section_list() -> list[dict[str, str]]:
     return list(load_toml("travel/sections.toml")["section"])
 
 
-def house_rules_of(spec: TripSpec) -> list[str]:
-    rule = spec.local_constraint.house_rule
-    if rule is None:
-        return []
-    return [rule] if isinstance(rule, str) else list(rule)
-
-
 def spec_view(spec: TripSpec, db: TravelDB | None = None) -> dict[str, Any]:
     """The values the section templates read (with ``db``, also the vocabularies grammars need)."""
     lc = spec.local_constraint
@@ -72,7 +65,7 @@ def spec_view(spec: TripSpec, db: TravelDB | None = None) -> dict[str, Any]:
         "cuisines": list(lc.cuisine or []),
         "categories": list(lc.attraction_category or []),
         "room_type": lc.room_type,
-        "house_rules": house_rules_of(spec),
+        "house_rules": lc.house_rules,
     }
     if db is not None:
         view.update(vocabularies(db))

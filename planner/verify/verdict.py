@@ -34,7 +34,7 @@ PAPER_NAMES = {
     "is_valid_accommodation": "Minimum Nights Stay",
     "is_valid_transportation": "Non-conf. Transportation",
     "is_valid_information_in_current_city": "Within Current City",
-    "is_valid_information_in_sandbox": "Within DataView",
+    "is_valid_information_in_sandbox": "Within Sandbox",
     "is_not_absent": "Complete Information",
     "valid_cost": "Budget",
     "valid_room_rule": "Room Rule",

@@ -171,19 +171,23 @@ def ast_text(tree) -> str:
     return ast.unparse(tree)
 
 
-def test_audit_the_paper_tool_api_exposes_no_database_handle(tiny_db):
-    """Walk the public attributes of the tool objects, and of what their run_* methods return, through
-    the guard: no database object, connection, path or module is reachable; private state is not."""
+def test_audit_the_section_api_exposes_no_database_handle(tiny_db):
+    """Walk the public attributes of the section API's objects, and of what their searches return,
+    through the guard: no database object, connection, path or module is reachable; private state
+    is not."""
     from tripsmt.planner.db.queries import TravelDB
-    from tripsmt.planner.tools.paper import toolbox
+    from tripsmt.planner.travel.api import Program, namespace
 
-    box = toolbox(TravelDB(tiny_db))
-    roots = list(box.values())
-    roots.append(box["FlightSearch"].run_for_all_cities_and_dates("Alpha", ["Beta"], ["Beta"],
-                                                                   ["2022-03-01", "2022-03-02", "2022-03-03"]))
-    roots.append(box["DistanceSearch"].run_for_all_cities("Alpha", ["Beta"], ["Beta"]))
-    roots.extend(box["RestaurantSearch"].run_for_all_cities(["Beta"], ["Beta"]))
-    roots.extend(box["AccommodationSearch"].run_for_all_cities(["Beta"], ["Beta"]))
+    program = Program(TravelDB(tiny_db))
+    box = namespace(program)
+    box["plan"].start_from("Alpha")
+    box["plan"].travellers(2)
+    cities = box["CitySearch"].run("Eastland")
+    box["plan"].visit(cities, count=1)
+    roots = [*box.values(), cities]
+    for tool in ("FlightSearch", "DistanceSearch", "RestaurantSearch", "AttractionSearch", "AccommodationSearch"):
+        program.current = None  # each search in its own section
+        roots.append(box[tool].run(cities))
     seen, frontier, walked = set(), [(r, 0) for r in roots], 0
     while frontier:
         obj, depth = frontier.pop()
@@ -204,4 +208,4 @@ def test_audit_the_paper_tool_api_exposes_no_database_handle(tiny_db):
             if not callable(value):
                 items = value if isinstance(value, (list, tuple)) else [value]
                 frontier.extend((v, depth + 1) for v in items[:5])
-    assert walked > 50
+    assert walked > 30

@@ -249,21 +249,26 @@ def test_run_results_render_for_rich():
     assert "ok budget (0.012 s)" in text
 
 
-def test_paper_style_program_runs_section_by_section_on_the_tool_api(tiny_db):
-    """The paper-style program of tests/tools, split at its '# ' headings, in one session."""
-    from tests.tools.test_paper import DATES3, PAPER_STYLE
+def test_travel_program_runs_section_by_section_on_the_section_api(tiny_db):
+    """The reference program of a tiny trip, one section a run, in one session of the travel
+    domain's own factory; the trusted ``solve`` finisher finds the plan."""
+    from tripsmt.planner.spec import TripSpec
+    from tripsmt.planner.travel.domain import TravelDomain
 
-    args = {"db": str(tiny_db), "origin": "Alpha", "cities": ["Beta"], "selected": ["Beta"],
-            "query_json": {"date": DATES3, "people_number": 1, "budget": 350, "local_constraint": {}},
-            "only_flights": True, "room_type": None, "house_rule": None}
-    sections = ["# " + part for part in PAPER_STYLE.split("\n# ")]
-    sections[0] = sections[0][2:]
-    assert len(sections) >= 8
-    with SandboxSession("tests.sandbox.paper_factory:make_namespace", args) as box:
-        for i, code in enumerate(sections):
-            result = box.run(code, label=f"section {i}")
-            assert result.ok, (i, result.error)
-        assert box.finish("check") == {"status": "sat", "flights": ["F002", "F003"]}
+    domain = TravelDomain(tiny_db)
+    spec = TripSpec.from_dict({"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+                               "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1,
+                               "budget": 350, "local_constraint": {"transportation": "flight"}})
+    with SandboxSession(domain.namespace, domain.namespace_args(spec)) as box:
+        for section in domain.sections(spec):
+            assert box.finish("begin", {"section": section.name}) == {"ok": True}
+            result = box.run(section.reference_code, label=section.name)
+            assert result.ok, (section.name, result.error)
+            assert box.finish("end", {"section": section.name}) == {"ok": True}
+        out = box.finish("solve", {"timeout": 30})
+    assert out["status"] == "sat"
+    assert [d["transportation"].split(",")[0] for d in out["plan"] if d["transportation"] != "-"] == [
+        "Flight Number: F002", "Flight Number: F003"]
     assert_nothing_left(box)
 
 

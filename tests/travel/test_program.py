@@ -117,3 +117,15 @@ def test_transport_bans_must_be_a_known_rule(tiny_db):
         program.record("no_self_driving_with_other_modes", True)
         exec('plan.forbid("flight")\nplan.forbid("taxi")', {"__builtins__": {}}, names)
         program.end_section()
+
+
+def test_several_house_rules_are_all_encoded(tiny_db):
+    """A stay must allow every rule: Beta's only pet-and-party-friendly place is the Loft... none
+    allows smoking, so asking for smoking as well leaves no stay (the core names the rule)."""
+    from tripsmt.planner.solve import solve_and_verify
+
+    ok = solve_and_verify(tiny_spec(local_constraint={"house rule": ["pets", "parties"]}), tiny_db)
+    assert ok.verified
+    assert "Beta Loft" in " ".join(d["accommodation"] for d in ok.plan)
+    no = solve_and_verify(tiny_spec(local_constraint={"house rule": ["pets", "smoking"]}), tiny_db)
+    assert no.status == "unsat" and "house_rule[Beta]" in no.core
