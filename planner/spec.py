@@ -93,12 +93,17 @@ class LocalConstraint:
         return [rule] if isinstance(rule, str) else list(rule)
 
     def to_dict(self, unsatchristmas: bool = False) -> dict[str, Any]:
+        """The dataset's own keys (TravelPlanner's, or UnsatChristmas's), plus any other key that
+        holds a wish, so that no wish is lost in a round trip."""
         keys = (
             ("flight rule", "airlines", "attraction_category")
             if unsatchristmas
             else ("house rule", "cuisine", "room type", "transportation")
         )
-        return {k: getattr(self, self._KEYS[k]) for k in keys}
+        out = {k: getattr(self, self._KEYS[k]) for k in keys}
+        out.update({k: getattr(self, a) for k, a in self._KEYS.items()
+                    if k not in out and getattr(self, a) is not None})
+        return out
 
 
 @dataclass
