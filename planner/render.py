@@ -32,7 +32,9 @@ def plural(n: int, noun: str, many: str | None = None) -> str:
     return f"{n:,} {many or _PLURALS.get(noun) or noun + 's'}"
 
 
-def money(x: float) -> str:
+def money(x: float | None) -> str:
+    if x is None:
+        return "none (the cheapest trip)"
     x = float(x)
     return f"${x:,.0f}" if x.is_integer() else f"${x:,.2f}"
 
@@ -120,7 +122,7 @@ def compact_plan(verdict: Any) -> Table:
     if total is None:
         table.add_row("", Text("total: some costs are unknown", style="red"), Text("?", style="red"))
     else:
-        style = "bold green" if total <= verdict.budget else "bold red"
+        style = "bold green" if verdict.budget is None or total <= verdict.budget else "bold red"
         table.add_row("", Text(f"total (budget {money(verdict.budget)})", style="bold"), Text(money(total), style=style))
     return table
 

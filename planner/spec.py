@@ -120,7 +120,7 @@ class TripSpec:
     visiting_city_number: int
     date: list[str]
     people_number: int
-    budget: float
+    budget: float | None  # None: no budget was given, the cheapest trip is wanted
     local_constraint: LocalConstraint = field(default_factory=LocalConstraint)
     idx: int | None = None
     query: str | None = None
@@ -155,7 +155,7 @@ class TripSpec:
                 visiting_city_number=_as_int(vcn, "visiting_city_number"),
                 date=list(date) if isinstance(date, (list, tuple)) else date,
                 people_number=_as_int(data["people_number"], "people_number"),
-                budget=_as_number(data["budget"], "budget"),
+                budget=None if data["budget"] is None else _as_number(data["budget"], "budget"),
                 local_constraint=LocalConstraint.from_dict(data.get("local_constraint")),
                 idx=None if data.get("idx") is None else _as_int(data["idx"], "idx"),
                 query=_as_text(data.get("query"), "query"),
@@ -188,7 +188,7 @@ class TripSpec:
             date=list(self.date),
             people_number=self.people_number,
             local_constraint=self.local_constraint.to_dict(self.is_unsatchristmas),
-            budget=int(self.budget) if float(self.budget).is_integer() else self.budget,
+            budget=None if self.budget is None else (int(self.budget) if float(self.budget).is_integer() else self.budget),
         )
         for key in ("query", "level"):
             if getattr(self, key) is not None:
@@ -210,7 +210,7 @@ class TripSpec:
         for name in ("days", "visiting_city_number", "people_number"):
             if not isinstance(getattr(self, name), int) or isinstance(getattr(self, name), bool):
                 raise SpecError(f"{name} must be an integer, got {getattr(self, name)!r}")
-        if not isinstance(self.budget, (int, float)) or isinstance(self.budget, bool):
+        if self.budget is not None and (not isinstance(self.budget, (int, float)) or isinstance(self.budget, bool)):
             raise SpecError(f"budget must be a number, got {self.budget!r}")
         if not isinstance(self.org, str) or not self.org.strip():
             raise SpecError("org must be a city name", hint='e.g. "org": "Atlanta"')
@@ -239,9 +239,9 @@ class TripSpec:
         self._validate_dates()
         if self.people_number < 1:
             raise SpecError(f"people_number must be at least 1, got {self.people_number}")
-        if not math.isfinite(self.budget):
+        if self.budget is not None and not math.isfinite(self.budget):
             raise SpecError(f"budget must be a finite number of dollars, got {self.budget}")
-        if self.budget <= 0:
+        if self.budget is not None and self.budget <= 0:
             raise SpecError(f"budget must be positive, got {self.budget}")
         self._validate_local()
         if db is not None:

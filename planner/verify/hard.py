@@ -105,6 +105,8 @@ def valid_cost(ctx: Context, costs: list[CostLine]) -> CheckResult:
         c = unknown[0]
         return fail(f"the cost of day {c.day} {c.item} is unknown ({c.detail}), so the budget cannot be met")
     total = float(sum(c.amount for c in costs))  # type: ignore[misc]
+    if ctx.spec.budget is None:
+        return na(f"no budget was given (the plan costs {amount(total)})")
     budget = float(ctx.spec.budget)
     if total <= budget:
         return ok()
@@ -227,7 +229,7 @@ def applicable_hard(spec) -> list[str]:
     """The hard checks a query counts in the micro denominator: the budget, plus one per local
     constraint present (``is not None``, as the official counting does)."""
     lc = spec.local_constraint
-    names = ["valid_cost"]
+    names = ["valid_cost"] if spec.budget is not None else []
     for name, value in (
         ("valid_room_rule", lc.house_rule if house_rules(lc) else None),
         ("valid_cuisine", lc.cuisine),

@@ -119,8 +119,8 @@ class Verdict:
         return float(sum(c.amount for c in self.costs))  # type: ignore[misc]
 
     @property
-    def budget(self) -> float:
-        return float(self.spec.budget)
+    def budget(self) -> float | None:
+        return None if self.spec.budget is None else float(self.spec.budget)
 
     @property
     def commonsense_passed(self) -> bool:
@@ -227,7 +227,7 @@ class Verdict:
         if total is None:
             table.add_row("", "", "total", Text("some costs are unknown", style="red"), Text("?", style="red"))
         else:
-            style = "green" if total <= self.budget else "red"
+            style = "green" if self.budget is None or total <= self.budget else "red"
             table.add_row(
                 "", "", Text("total", style="bold"), Text(f"budget {_money(self.budget)}"),
                 Text(_money(total), style=f"bold {style}"),
@@ -265,5 +265,5 @@ def amount(x: float) -> str:
     return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
 
 
-def _money(x: float) -> str:
-    return "$" + amount(x)
+def _money(x: float | None) -> str:
+    return "none (the cheapest trip)" if x is None else "$" + amount(x)
