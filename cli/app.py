@@ -6,7 +6,7 @@ from typing import Optional
 
 import typer
 
-from tripsmt.cli import bench, db, eval as eval_cmd, model, parse, solve
+from tripsmt.cli import bench, db, eval as eval_cmd, model, parse, plan, solve
 from tripsmt.cli.common import TYPER_SETTINGS, TripsmtGroup, exit_codes_help
 
 app = typer.Typer(
@@ -22,6 +22,7 @@ app.add_typer(model.app, name="model", help="Language models: list, info, check,
 app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
 app.command("parse")(parse.parse_command)
+app.command("plan")(plan.plan_command)
 
 
 def _version() -> str:

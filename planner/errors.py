@@ -19,6 +19,7 @@ class ExitCode(IntEnum):
     BAD_INPUT = 2
     DATABASE = 3
     UNDECIDED = 4
+    MODEL = 5
     UNVERIFIED = 6
     INTERNAL = 70  # EX_SOFTWARE of sysexits.h
     INTERRUPTED = 130  # 128 + SIGINT, as shells report Ctrl-C
@@ -31,6 +32,7 @@ EXIT_CODES: dict[ExitCode, str] = {
     ExitCode.BAD_INPUT: "bad input: a spec, query file, plan file, option or argument",
     ExitCode.DATABASE: "database problem: missing, corrupt or of another schema; an import failed",
     ExitCode.UNDECIDED: "solver undecided (timeout or unknown): neither a plan nor a proof that none exists",
+    ExitCode.MODEL: "language model or code sandbox problem: no model file, a backend or server that fails, a sandbox that died",
     ExitCode.UNVERIFIED: "the solver's plan failed independent verification",
     ExitCode.INTERNAL: "internal error (a bug): `tripsmt --debug …` shows the traceback",
     ExitCode.INTERRUPTED: "interrupted (Ctrl-C or SIGTERM); a bench writes what it solved so far",

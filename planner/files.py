@@ -116,3 +116,9 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def write_json(path: str | Path, obj: Any, what: str = "output file") -> None:
+    """Write ``obj`` as indented JSON to ``path``, atomically."""
+    with atomic_write(path, what) as fh:
+        fh.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")

@@ -192,3 +192,76 @@ def render_result(result: Any, full: bool = False) -> Group:
                    "this is neither a plan nor a proof that none exists")
         )
     return Group(*parts)
+
+
+# ------------------------------------------------------------------ plan outcomes
+SOURCE_WORDS = {"extractor": "from the text", "model": "from the model", "default": "defaults", "user": "from you"}
+
+
+def provenance_lines(outcome: Any) -> list[Text]:
+    """Who produced what: the request's fields by source, the program's sections by writer."""
+    lines: list[Text] = []
+    request = outcome.request
+    if request is not None:
+        counts: dict[str, list[str]] = {}
+        from tripsmt.planner.extract.request import LABELS
+
+        for name, f in request.fields.items():
+            if f.value is not None and f.source:
+                counts.setdefault(f.source, []).append(LABELS.get(name, name))
+        parts = []
+        for source in ("extractor", "model", "user", "default"):
+            if source in counts:
+                names = counts[source]
+                shown = "" if source == "extractor" else f" ({', '.join(names)})"
+                parts.append(f"{len(names)} {SOURCE_WORDS[source]}{shown}")
+        lines.append(Text("request: " + "; ".join(parts), style="dim"))
+        for name, f in request.fields.items():
+            if f.source == "default" and f.note:
+                lines.append(Text(f"note: {f.note}", style="yellow"))
+    program = outcome.program
+    if program is not None:
+        by_model = [s.name for s in program.sections if s.source == "model"]
+        by_ref = [s for s in program.sections if s.source == "reference"]
+        if outcome.backend == "none" or program.input == "reference":
+            lines.append(Text(f"code: all {plural(len(program.sections), 'section')} by the reference (no model)", style="dim"))
+        else:
+            failed = [s.name for s in by_ref if s.attempts]
+            text = f"code: {len(by_model)} of {plural(len(program.sections), 'section')} written by the model ({outcome.backend})"
+            if by_ref:
+                text += f", {len(by_ref)} by the reference"
+                if failed:
+                    text += f" (the model's code failed in: {', '.join(failed)})"
+            lines.append(Text(text, style="dim"))
+        if program.model_failure:
+            lines.append(Text(f"model failure: {program.model_failure}; the reference program's answer is shown", style="yellow"))
+    if outcome.stages:
+        lines.append(Text("seconds: " + " · ".join(f"{k} {v:.2f}" for k, v in outcome.stages.items()), style="dim"))
+    return lines
+
+
+def explain_program(program: Any) -> Group:
+    """Every section: its steps and code, who wrote it, and the model's failed attempts."""
+    from rich.syntax import Syntax
+
+    parts: list = []
+    for s in program.sections:
+        parts.append(Text.from_markup(f"[bold]## {s.name}[/] [dim]({s.source}, {s.seconds:.2f} s)[/]"))
+        for code, error in s.attempts:
+            parts.append(Text(f"  the model wrote (refused: {error}):", style="yellow"))
+            parts.append(Syntax(code.rstrip(), "python", theme="ansi_dark", background_color="default"))
+        parts.append(Syntax(s.code.rstrip(), "python", theme="ansi_dark", background_color="default"))
+    return Group(*parts)
+
+
+def render_outcome(outcome: Any, full: bool = False, explain: bool = False) -> Group:
+    """A :class:`~tripsmt.planner.pipeline.Outcome`: the plan (or why none), then who produced what."""
+    parts: list = []
+    if explain and outcome.request is not None:
+        parts.append(outcome.request)
+    if explain and outcome.program is not None:
+        parts.append(explain_program(outcome.program))
+    if outcome.result is not None:
+        parts.append(render_result(outcome.result, full=full))
+    parts.extend(provenance_lines(outcome))
+    return Group(*parts)

@@ -53,6 +53,11 @@ ASK = {
     "people_number": "how many travel, e.g. 'for 2 people'",
     "budget": "a budget, e.g. 'budget $1,500'",
 }
+#: the budget field's value when the person wants no budget: the cheapest trip is planned
+CHEAPEST = "cheapest"
+#: answers that mean "no budget"
+NO_BUDGET_WORDS = ("", "none", "no", "no budget", "cheapest", "the cheapest", "any", "whatever", "-")
+
 #: TravelPlanner's key for each wish
 SPEC_KEYS = {"house_rule": "house rule", "cuisine": "cuisine", "room_type": "room type", "transportation": "transportation"}
 
@@ -175,7 +180,8 @@ class ParsedRequest:
         )
         spec = TripSpec(
             org=v["org"], dest=v["dest"], days=int(v["days"]), visiting_city_number=int(v["visiting_city_number"]),
-            date=list(v["date"]), people_number=int(v["people_number"]), budget=float(v["budget"]),
+            date=list(v["date"]), people_number=int(v["people_number"]),
+            budget=None if v["budget"] == CHEAPEST else float(v["budget"]),
             local_constraint=lc, query=self.text,
         )
         if isinstance(v["house_rule"], list):
@@ -252,6 +258,8 @@ def show_value(f: Field) -> str:
     if f.name == "date" and isinstance(v, list):
         return v[0] if len(v) == 1 else f"{v[0]} … {v[-1]} ({len(v)} days)"
     if f.name == "budget":
+        if v == CHEAPEST:
+            return "none: the cheapest trip"
         return f"${v:,.0f}" if float(v).is_integer() else f"${v:,.2f}"
     if isinstance(v, list):
         return ", ".join(str(x) for x in v)
@@ -271,7 +279,9 @@ def _positive_int(name: str, value: Any) -> int:
     return n
 
 
-def _budget(value: Any) -> float:
+def _budget(value: Any) -> float | str:
+    if isinstance(value, str) and value.strip().lower() in NO_BUDGET_WORDS:
+        return CHEAPEST
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         n = float(value)
     else:

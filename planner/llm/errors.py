@@ -6,13 +6,13 @@ tripsmt uses, so a script can tell a missing model from a trip without a plan.
 
 from __future__ import annotations
 
-from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.errors import ExitCode, TripsmtError
 
 
 class LLMError(TripsmtError):
     """Base of the language-model errors."""
 
-    exit_code = 5
+    exit_code = ExitCode.MODEL
 
 
 class GrammarError(LLMError):

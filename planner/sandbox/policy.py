@@ -12,10 +12,10 @@ from __future__ import annotations
 import ast
 from collections.abc import Iterable
 
-from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.errors import ExitCode, TripsmtError
 
 #: exit code of sandbox failures (generated code refused, killed or crashed)
-SANDBOX_EXIT_CODE = 5
+SANDBOX_EXIT_CODE = ExitCode.MODEL  # shared with the model backends: "model or code sandbox problem"
 
 HINT = "generated code may use only the injected planner API, z3 and plain Python (see docs/sandbox.md)"
 

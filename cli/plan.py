@@ -1,0 +1,158 @@
+"""``tripsmt plan``: a request in plain English to a verified plan (the whole pipeline)."""
+
+from __future__ import annotations
+
+import sys
+import time
+from enum import Enum
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from tripsmt.cli.common import (
+    DbOption,
+    JsonOption,
+    Optimize,
+    OptimizeOption,
+    choose_db,
+    console,
+    err_console,
+    print_json,
+    reported_errors,
+)
+from tripsmt.planner.errors import ExitCode
+
+
+class ParseMode(str, Enum):
+    fused = "fused"
+    extractor = "extractor"
+    llm = "llm"
+
+
+BackendOption = typer.Option(
+    "llama-cpp", "--backend",
+    help="language-model backend: llama-cpp (a local GGUF), openai-local (llama-server or Ollama on this "
+         "machine), stub (recorded transcripts), or none (no model: extractor and reference code only)")
+ModelOption = typer.Option(None, "--model", help="GGUF file or registry name (default: $TRIPSMT_MODEL, else the bundled model)")
+
+
+def plan_command(
+    query: str = typer.Argument(..., help="the trip request in plain English, or - to read it from stdin"),
+    db: Optional[Path] = DbOption,
+    backend: str = BackendOption,
+    model: Optional[str] = ModelOption,
+    url: Optional[str] = typer.Option(None, "--url", help="openai-local: the server's URL (default: llama-server's)"),
+    allow_remote: bool = typer.Option(False, "--allow-remote", help="openai-local: allow a server that is not on this machine"),
+    parse_mode: ParseMode = typer.Option(ParseMode.fused, "--parse", help="how the request is read"),
+    model_code: bool = typer.Option(True, "--model-code/--reference-code",
+                                    help="let the model write each section's code (else: the reference code)"),
+    yes: bool = typer.Option(False, "--yes", "-y", help="ask nothing: take the defaults (no budget: the cheapest trip; "
+                                                       "no traveller count: one) and skip the confirmation"),
+    json_out: bool = JsonOption,
+    explain: bool = typer.Option(False, "--explain", help="also print each section's steps, code and who wrote it"),
+    full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
+    out: Optional[Path] = typer.Option(None, "--out", help="write the outcome (plan, spec, provenance) as JSON to this file"),
+    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    optimize: Optional[Optimize] = OptimizeOption,
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of the repair dialogue when no plan exists"),
+    record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
+) -> None:
+    """Plan a trip from a request in plain English, offline, and verify the plan.
+
+    The request is read by a grounded extractor (the model is asked only what it cannot settle);
+    missing details are asked for (or taken from defaults with --yes); the model writes each
+    section's code under a grammar, in a sandbox, with the reference code as fallback; Z3 solves;
+    the independent verifier checks the plan. When no plan exists, a repair dialogue proposes
+    changes (in a terminal).
+
+    \b
+    Exit codes: 0 verified plan, 1 no plan exists, 2 bad input (or a detail missing without a
+    terminal), 3 database problem, 4 solver undecided, 5 model problem, 6 plan failed
+    verification, 70 internal error, 130 interrupted.
+    """
+    from tripsmt.planner.files import write_json
+    from tripsmt.planner.pipeline import plan_request
+    from tripsmt.planner.settle import Conversation, settle
+
+    with reported_errors():
+        text = (sys.stdin.read() if query == "-" else query).strip()
+        if not text:
+            from tripsmt.planner.errors import SpecError
+
+            raise SpecError("the request is empty", hint='e.g. tripsmt plan "3 days from Chicago to Denver, March 3-5 2022, 2 people, $1,500"')
+        if out is not None:
+            from tripsmt.planner.files import check_output
+
+            check_output(out, "--out")
+        choice = choose_db(db)
+        interactive = query != "-" and sys.stdin.isatty() and not json_out
+        talk = Conversation(ask=lambda q: console.input(f"[bold cyan]?[/] {q} "), say=console.print) if interactive else None
+        show = _Progress(quiet=json_out)
+        be = None
+        if backend != "none":
+            from tripsmt.cli.model import backend_from_options
+
+            be = backend_from_options(backend, model=model, record=record, url=url, allow_remote=allow_remote,
+                                      quiet=json_out)
+        outcome = plan_request(
+            text, choice.path, backend=be, parse_mode=parse_mode.value, settle=lambda r: settle(r, talk, yes=yes),
+            progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
+        )
+        show.done()
+        result = outcome.result
+        if result.status in ("unsat", "unknown") and interactive:
+            from tripsmt.planner.repair import repair_interactively
+
+            console.print(outcome)
+            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds)
+            if getattr(session, "result", None) is not None:
+                outcome.program.answer = session.result
+                outcome.spec = session.result.spec
+        if out is not None:
+            write_json(out, outcome.to_dict())
+        if json_out:
+            print_json(outcome.to_dict())
+        else:
+            from tripsmt.planner.render import render_outcome
+
+            console.print(render_outcome(outcome, full=full, explain=explain))
+    raise typer.Exit(int(_exit_code(outcome)))
+
+
+def _exit_code(outcome) -> ExitCode:
+    status = outcome.status
+    if status == "verified":
+        return ExitCode.OK
+    if status == "unsat":
+        return ExitCode.NO_PLAN
+    if status == "not verified":
+        return ExitCode.UNVERIFIED
+    return ExitCode.UNDECIDED
+
+
+class _Progress:
+    """One line per finished stage on stderr ("✓ parse 0.01 s"), a spinner for the running one."""
+
+    def __init__(self, quiet: bool):
+        self.quiet = quiet
+        self.status = None
+        self.started = time.perf_counter()
+
+    def __call__(self, stage: str, detail: str, seconds: float | None) -> None:
+        if self.quiet:
+            return
+        if seconds is None:
+            if self.status is None:
+                self.status = err_console.status("", spinner="dots")
+                self.status.start()
+            self.status.update(f"{stage}: {detail}")
+            return
+        err_console.print(f"[green]✓[/] {stage:<11} {seconds:6.2f} s  [dim]{detail}[/]", highlight=False)
+
+    def done(self) -> None:
+        if self.status is not None:
+            self.status.stop()
+            self.status = None
+        if not self.quiet:
+            err_console.print(f"[dim]total {time.perf_counter() - self.started:.2f} s[/]", highlight=False)
