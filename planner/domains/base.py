@@ -1,0 +1,302 @@
+"""The domain interface the program engine runs, and the pieces every domain shares.
+
+A *domain* is one kind of planning problem (travel, block picking, TSP, …). It brings:
+
+* its query schema: :meth:`Domain.load` turns a scenario (JSON) into a validated, typed spec,
+  refusing bad input with a :class:`~tripsmt.planner.errors.SpecError`;
+* its data tools and sandbox namespace: ``namespace`` names a trusted factory
+  (``"module:function"``) that the sandbox calls in its child process with
+  :meth:`Domain.namespace_args`; it returns the names injected into generated code (the tools,
+  ``minimize``/``maximize``) and the trusted *finishers* the engine may call (``"solve"``);
+* its program: :meth:`Domain.sections` lists :class:`Section` objects - the steps in words, the
+  reference code and a grammar for what a model may write instead;
+* its prompts (:meth:`Domain.prompt`), rendered from ``prompts/domains/`` (Jinja);
+* an answer reader (:meth:`Domain.answer`), an **independent** checker (:meth:`Domain.check`)
+  that confirms an answer's optimum without the encoder's code, and :meth:`Domain.agree`.
+
+:class:`ProgramDomain` implements the parts that are the same for every domain from data: a
+domain module declares its sections as a table and writes steps and descriptions in its prompt
+folder. This module imports neither z3 nor the sandbox; the CLI can list domains cheaply.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from functools import cache, lru_cache
+from typing import Any, Protocol, runtime_checkable
+
+import tomllib
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.base import Grammar, Prompt
+
+#: answer statuses; "optimal" and "infeasible" are proofs, "feasible" a plan without one
+OPTIMAL, FEASIBLE, INFEASIBLE, UNKNOWN, ERROR = "optimal", "feasible", "infeasible", "unknown", "error"
+#: statuses that count as a delivered answer (a plan, or a proof that none exists)
+DELIVERED = (OPTIMAL, FEASIBLE, INFEASIBLE)
+
+
+@dataclass
+class Section:
+    """One part of a domain's program; the model writes its code, or the reference does."""
+
+    name: str  # "objective", "route", …
+    steps: list[str]  # the natural-language steps this section implements (from templates)
+    reference_code: str  # the reference code (the same API the model's code calls)
+    grammar: Grammar  # what the model may write here (GBNF)
+
+
+@dataclass
+class Answer:
+    """What a program's run produced, read from the ``solve`` finisher's JSON."""
+
+    status: str  # OPTIMAL | FEASIBLE | INFEASIBLE | UNKNOWN | ERROR
+    objective: float | None = None  # the objective value the solver reports
+    solution: dict[str, Any] = field(default_factory=dict)  # the domain's plan (block ids, route, …)
+    reasons: list[str] = field(default_factory=list)  # infeasible: why, in words; error: what went wrong
+    core: list[str] = field(default_factory=list)  # infeasible: the labels of the unsat core
+    stats: dict[str, Any] = field(default_factory=dict)  # solver figures (nodes, cuts, seconds)
+
+    @property
+    def delivered(self) -> bool:
+        return self.status in DELIVERED
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"status": self.status, "objective": self.objective, "solution": self.solution,
+                "reasons": self.reasons, "core": self.core, "stats": self.stats}
+
+
+@dataclass
+class Check:
+    """The independent checker's verdict on an answer."""
+
+    passed: bool  # the answer is a valid plan with the optimum, or a correct proof of infeasibility
+    reason: str  # one line: what was confirmed, or what is wrong
+    feasible: bool | None = None  # does the scenario have any solution (computed by the checker)
+    optimum: float | None = None  # the checker's own optimum (None when infeasible)
+    value: float | None = None  # the answer's objective recomputed by the checker from its plan
+    method: str = ""  # how the optimum was established ("Held-Karp dynamic programming", …)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"passed": self.passed, "reason": self.reason, "feasible": self.feasible,
+                "optimum": self.optimum, "value": self.value, "method": self.method}
+
+
+@runtime_checkable
+class Domain(Protocol):
+    """What the engine needs from a domain (see the module docstring)."""
+
+    name: str
+    title: str
+    namespace: str  # "module:function": the sandbox factory
+    names: tuple[str, ...]  # the names the factory injects into generated code
+
+    def load(self, query: Any) -> Any: ...
+
+    def namespace_args(self, spec: Any) -> dict: ...
+
+    def sections(self, spec: Any) -> list[Section]: ...
+
+    def prompt(self, spec: Any, section: Section, done: list[tuple[Section, str]], retry: str | None) -> Prompt: ...
+
+    def answer(self, spec: Any, finished: dict) -> Answer: ...
+
+    def check(self, spec: Any, answer: Answer) -> Check: ...
+
+    def agree(self, reference_answer: Answer, answer: Answer) -> bool: ...
+
+
+# --------------------------------------------------------------------------------------------
+# prompts: Jinja templates under prompts/ (package data tripsmt.prompts)
+
+
+@lru_cache(maxsize=1)
+def _jinja():
+    import jinja2
+    from tripsmt.planner.paths import resource_dir
+
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(resource_dir("prompts"))),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
+
+
+def render(template: str, **context: Any) -> str:
+    """Render ``prompts/<template>`` with ``context`` (undefined names are errors)."""
+    return _jinja().get_template(template).render(**context)
+
+
+def render_string(source: str, **context: Any) -> str:
+    """Render a template given as text (a step line from ``steps.toml``)."""
+    return _jinja().from_string(source).render(**context)
+
+
+@cache
+def _steps_table(domain: str) -> dict[str, list[str]]:
+    from tripsmt.planner.paths import resource_dir
+
+    path = resource_dir("prompts") / "domains" / domain / "steps.toml"
+    data = tomllib.loads(path.read_text())
+    return {name: list(entry["steps"]) for name, entry in data.items()}
+
+
+# --------------------------------------------------------------------------------------------
+# a domain's program as data
+
+
+@dataclass(frozen=True)
+class SectionSpec:
+    """A row of a domain's section table: the reference code and the grammar, built from the
+    spec; the steps come from ``prompts/domains/<domain>/steps.toml`` under the same name."""
+
+    name: str
+    code: Callable[[Any], str]
+    grammar: Callable[[Any], Grammar]
+
+
+class ProgramDomain:
+    """Everything of :class:`Domain` that is the same for every domain, driven by data.
+
+    A subclass sets ``name``, ``title``, ``namespace``, ``names``, ``table`` (a list of
+    :class:`SectionSpec`) and implements ``load``, ``namespace_args``, ``context`` (the values
+    the steps and prompts mention), ``answer`` and ``check``.
+    """
+
+    name: str = ""
+    title: str = ""
+    namespace: str = ""
+    names: tuple[str, ...] = ()
+    table: Sequence[SectionSpec] = ()
+    #: objective values closer than this (relative) are equal (real distances)
+    tolerance: float = 1e-9
+
+    # -- to implement ------------------------------------------------------------------------
+    def load(self, query: Any) -> Any:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def namespace_args(self, spec: Any) -> dict:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def context(self, spec: Any) -> dict[str, Any]:  # pragma: no cover - abstract
+        """The values that steps, descriptions and the scenario summary mention."""
+        raise NotImplementedError
+
+    def answer(self, spec: Any, finished: dict) -> Answer:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def check(self, spec: Any, answer: Answer) -> Check:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # -- shared ------------------------------------------------------------------------------
+    def sections(self, spec: Any) -> list[Section]:
+        steps = _steps_table(self.name)
+        ctx = self.context(spec)
+        out = []
+        for row in self.table:
+            if row.name not in steps:
+                raise KeyError(f"prompts/domains/{self.name}/steps.toml has no section {row.name!r}")
+            out.append(Section(
+                name=row.name,
+                steps=[render_string(s, **ctx).strip() for s in steps[row.name]],
+                reference_code=row.code(spec),
+                grammar=row.grammar(spec),
+            ))
+        return out
+
+    def prompt(self, spec: Any, section: Section, done: list[tuple[Section, str]], retry: str | None) -> Prompt:
+        ctx = self.context(spec)
+        text = render(
+            "domains/code.j2",
+            domain=self.name,
+            description=render(f"domains/{self.name}/description.md", **ctx),
+            scenario=ctx.get("summary", ""),
+            done=[(s.name, code) for s, code in done],
+            section=section,
+            retry=retry,
+        )
+        return Prompt(template="domains/code", text=text)
+
+    def agree(self, reference_answer: Answer, answer: Answer) -> bool:
+        """Same decision (a plan / no plan) and, for optimal plans, the same objective."""
+        if reference_answer.status != answer.status:
+            return False
+        if answer.status == OPTIMAL:
+            return close(reference_answer.objective, answer.objective, self.tolerance)
+        return True
+
+    def describe(self) -> dict[str, Any]:
+        """What ``tripsmt domain list`` shows."""
+        return {"name": self.name, "title": self.title, "tools": list(self.names),
+                "sections": [row.name for row in self.table]}
+
+    def __repr__(self) -> str:
+        return f"<domain {self.name}>"
+
+
+def close(a: float | None, b: float | None, tolerance: float = 1e-9) -> bool:
+    """Two objective values equal up to ``tolerance`` (relative, and absolute near zero)."""
+    if a is None or b is None:
+        return False
+    return math.isclose(a, b, rel_tol=tolerance, abs_tol=tolerance)
+
+
+def answer_from_finished(finished: dict, read_solution: Callable[[dict], dict]) -> Answer:
+    """The common part of :meth:`Domain.answer`: status, objective, reasons and stats from the
+    ``solve`` finisher's JSON; ``read_solution`` turns its ``solution`` into the domain's plan.
+    A plan the program did not produce (a missing output) makes an ``error`` answer."""
+    status = finished.get("status")
+    stats = {k: finished[k] for k in ("nodes", "cuts", "seconds", "proven", "reason_unknown") if k in finished}
+    if status in (OPTIMAL, FEASIBLE):
+        try:
+            solution = read_solution(finished.get("solution") or {})
+        except (KeyError, TypeError, ValueError) as exc:
+            return Answer(ERROR, reasons=[f"the program's result has no usable plan: {exc}"], stats=stats)
+        return Answer(status, objective=finished.get("objective"), solution=solution, stats=stats)
+    if status == INFEASIBLE:
+        return Answer(INFEASIBLE, reasons=list(finished.get("reasons") or []), core=list(finished.get("core") or []),
+                      stats=stats)
+    if status == "unbounded":
+        return Answer(ERROR, reasons=["the program's objective is unbounded (maximising what should be minimised?)"],
+                      stats=stats)
+    return Answer(UNKNOWN, reasons=[str(finished.get("reason_unknown") or "the solver could not decide")], stats=stats)
+
+
+# --------------------------------------------------------------------------------------------
+# validation helpers for ``load``
+
+
+def need(query: Any, key: str, domain: str) -> Any:
+    if not isinstance(query, dict):
+        raise SpecError(f"{domain} scenario must be a JSON object, not {type(query).__name__}")
+    if key not in query:
+        raise SpecError(f"{domain} scenario has no {key!r}", hint="see `tripsmt domain list` and docs/domains.md")
+    return query[key]
+
+
+def int_list(value: Any, what: str, *, lo: int | None = None, hi: int | None = None, min_len: int = 0) -> list[int]:
+    if not isinstance(value, list) or len(value) < min_len:
+        raise SpecError(f"{what} must be a list of at least {min_len} integers")
+    out = []
+    for i, v in enumerate(value):
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise SpecError(f"{what}[{i}] is {json.dumps(v)}, not an integer")
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            raise SpecError(f"{what}[{i}] is {v}, outside {lo}..{hi}")
+        out.append(v)
+    return out
+
+
+def points(value: Any, what: str, *, min_len: int = 1) -> list[tuple[float, float]]:
+    if not isinstance(value, list) or len(value) < min_len:
+        raise SpecError(f"{what} must be a list of at least {min_len} [x, y] coordinates")
+    out = []
+    for i, p in enumerate(value):
+        if (not isinstance(p, list | tuple) or len(p) != 2
+                or not all(isinstance(c, int | float) and not isinstance(c, bool) and math.isfinite(c) for c in p)):
+            raise SpecError(f"{what}[{i}] is {json.dumps(p)}, not a pair of finite numbers")
+        out.append((float(p[0]), float(p[1])))
+    return out
