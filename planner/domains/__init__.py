@@ -32,7 +32,7 @@ def _registry() -> dict[str, Domain]:
         if domain.name in found:
             raise RuntimeError(f"two domains are named {domain.name!r}")
         found[domain.name] = domain
-    return found
+    return dict(sorted(found.items()))
 
 
 def domain_names() -> list[str]:

@@ -210,8 +210,8 @@ def independent_check(spec: AllocationSpec, answer: Answer) -> Check:
     loads = [sum(x[r][k] * spec.times[r][k] for k in range(3)) for r in range(3)]
     value = max(loads)
     if fits_within(spec, value - 1):
-        return verdict(False, f"makespan {value}, but {value - 1} is possible", float(value),
-                       float(least_makespan(spec)))
+        least = least_makespan(spec)
+        return verdict(False, f"makespan {value}, the least is {least}", float(value), float(least))
     return verdict(True, f"every task allocated, makespan {value}, and no allocation finishes by {value - 1}",
                    float(value), float(value))
 
