@@ -1,0 +1,131 @@
+"""In-process test doubles of :mod:`tripsmt.planner.sandbox` (same names and interface, no
+isolation) and a scripted language-model backend, for testing the engine and the domains
+without a child process or a model. Pass ``sandbox=doubles`` to ``run_program``."""
+
+from __future__ import annotations
+
+import ast
+import builtins
+import importlib
+import json
+import time
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.llm.base import Completion, ModelInfo
+
+SAFE_BUILTINS = {name: getattr(builtins, name) for name in (
+    "len", "range", "min", "max", "sum", "abs", "enumerate", "zip", "list", "dict", "set", "tuple",
+    "int", "float", "str", "bool", "sorted", "any", "all", "round", "print", "True", "False", "None")}
+
+
+class CodeRejected(TripsmtError):
+    exit_code = 2
+
+    def __init__(self, reason: str, line: int | None = None):
+        super().__init__(reason)
+        self.reason, self.line = reason, line
+
+
+class SandboxError(TripsmtError):
+    exit_code = 5
+
+
+@dataclass
+class SandboxLimits:
+    cpu_seconds: float = 30
+    wall_seconds: float = 60
+
+
+@dataclass
+class RunResult:
+    ok: bool
+    error: str | None = None
+    stdout: str = ""
+    seconds: float = 0.0
+
+
+def check_code(source: str, *, names, max_chars: int = 20_000) -> ast.Module:
+    if len(source) > max_chars:
+        raise CodeRejected(f"the code is {len(source)} characters, more than {max_chars}")
+    try:
+        tree = ast.parse(source)
+    except SyntaxError as exc:
+        raise CodeRejected(f"syntax error: {exc.msg}", exc.lineno) from None
+    allowed = set(names) | set(SAFE_BUILTINS)
+    assigned = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import | ast.ImportFrom):
+            raise CodeRejected("imports are not allowed", node.lineno)
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+            raise CodeRejected(f"attribute {node.attr!r} is not allowed", node.lineno)
+        if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load) and node.id not in allowed | assigned:
+            raise CodeRejected(f"unknown name {node.id!r}", node.lineno)
+    return tree
+
+
+class SandboxSession:
+    """Runs code in this process in one namespace built by the factory (JSON across the
+    'boundary', as the real one does). Records every session and run for the tests."""
+
+    sessions: ClassVar[list[SandboxSession]] = []
+
+    def __init__(self, factory: str, args: dict, limits: SandboxLimits | None = None):
+        module, func = factory.split(":")
+        names, finishers = getattr(importlib.import_module(module), func)(json.loads(json.dumps(args)))
+        self.namespace = {"__builtins__": SAFE_BUILTINS, **names}
+        self.finishers = finishers
+        self.runs: list[str] = []
+        self.closed = False
+        SandboxSession.sessions.append(self)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.closed = True
+        return False
+
+    def run(self, source: str, label: str = "code") -> RunResult:
+        start = time.perf_counter()
+        self.runs.append(label)
+        try:
+            check_code(source, names=set(self.namespace) - {"__builtins__"})
+        except CodeRejected as exc:
+            return RunResult(False, f"CodeRejected: {exc.reason}", seconds=time.perf_counter() - start)
+        try:
+            exec(compile(source, f"<{label}>", "exec"), self.namespace)  # noqa: S102 - a double of the sandbox
+        except Exception as exc:  # noqa: BLE001 - reported like the real sandbox: one line
+            line = exc.__traceback__.tb_next.tb_lineno if exc.__traceback__ and exc.__traceback__.tb_next else None
+            where = f" at line {line}" if line else ""
+            return RunResult(False, f"{type(exc).__name__}: {exc}{where}", seconds=time.perf_counter() - start)
+        return RunResult(True, seconds=time.perf_counter() - start)
+
+    def finish(self, name: str, **kwargs):
+        return json.loads(json.dumps(self.finishers[name](**kwargs)))
+
+
+@dataclass
+class ScriptedBackend:
+    """A backend that answers each section from a script: ``{section: [code, code, …]}`` - the
+    n-th call for a section gets the n-th code (the last one repeats). Records the prompts."""
+
+    script: dict[str, list[str]]
+    name: str = "scripted"
+    prompts: list = field(default_factory=list)
+    grammars: list = field(default_factory=list)
+
+    def complete(self, prompt, *, grammar=None, json_schema=None, max_tokens=256, stop=()):
+        self.prompts.append(prompt)
+        self.grammars.append(grammar)
+        section = grammar.name.split("/", 1)[1]
+        codes = self.script[section]
+        n = sum(1 for g in self.grammars if g.name == grammar.name) - 1
+        return Completion(text=codes[min(n, len(codes) - 1)])
+
+    def score(self, prompt, options):  # pragma: no cover - not used by the engine
+        raise NotImplementedError
+
+    def info(self):
+        return ModelInfo(name="scripted", backend="scripted")

@@ -1,0 +1,175 @@
+"""The program engine with a scripted backend and the in-process sandbox double: the reference
+path, the model's sections, every fallback path, replay after a failed run, and model failures
+found by the checker or the cross-check."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import pytest
+
+from tests.domains import doubles
+from tests.domains.doubles import ScriptedBackend
+from tripsmt.planner.domains import get_domain
+from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
+from tripsmt.planner.domains.block import BlockDomain
+from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
+
+BLOCK = {"block_number": 6, "score": [5, 9, 1, 7, 8, 3], "colors": [0, 1, 0, 2, 0, 1], "color": ["red", "yellow"],
+         "pick": 3}  # optimum 22 (blocks 1, 4, 0)
+GOOD = {
+    "blocks": ['blocks = BlockSearch.run(["red", "yellow"])\n'],
+    "pick": ["picked = blocks.pick(3)\n"],
+    "objective": ["maximize(blocks.total_score(picked))\n"],
+}
+
+
+def run(query=BLOCK, script=None, domain="block", **kwargs):
+    d = get_domain(domain) if isinstance(domain, str) else domain
+    backend = ScriptedBackend(script) if script is not None else None
+    result = run_program(d, d.load(query), backend, sandbox=doubles, **kwargs)
+    return result, backend
+
+
+def with_section(name, *codes):
+    return {**GOOD, name: list(codes)}
+
+
+def test_reference_path_runs_every_reference_section():
+    r, _ = run()
+    assert r.input == "reference"
+    assert [s.source for s in r.sections] == [REFERENCE] * 3
+    assert r.answer.status == OPTIMAL and r.answer.objective == 22 and r.verified
+    assert r.reference_answer is None and r.model_failure is None
+    assert r.stages["generate"] == 0 and r.stages["solve"] > 0
+
+
+def test_model_sections_are_used_and_cross_checked():
+    r, backend = run(script=GOOD)
+    assert r.input == "llm" and [s.source for s in r.sections] == [MODEL] * 3
+    assert r.all_model and r.model_sections == 3 and r.reference_sections == 0
+    assert r.verified and r.model_failure is None
+    assert r.reference_answer is not None and r.reference_answer.objective == 22
+    # each section was generated under its own grammar, with its steps in the prompt
+    assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick", "block/objective"]
+    assert "# Pick 3 blocks among the candidates" in backend.prompts[1].text
+    assert r.stages["generate"] > 0 and r.stages["check"] > 0 and r.stages["cross_check"] > 0
+
+
+def test_code_that_does_not_parse_is_regenerated_once_then_replaced_by_the_reference():
+    r, backend = run(script=with_section("pick", "picked = blocks.pick(3\n"))
+    pick = r.sections[1]
+    assert pick.source == REFERENCE and pick.code == "picked = blocks.pick(3)\n"
+    assert len(pick.attempts) == 2 and all("refused: syntax error" in e for _, e in pick.attempts)
+    pick_prompts = [p for p, g in zip(backend.prompts, backend.grammars) if g.name == "block/pick"]
+    assert len(pick_prompts) == 2 and "did not work: refused: syntax error" in pick_prompts[1].text
+    assert r.verified and r.model_sections == 2
+
+
+def test_code_the_checker_rejects_gets_the_reason_back():
+    r, backend = run(script=with_section("objective", "maximize(score_of(picked))\n",
+                                         "maximize(blocks.total_score(picked))\n"))
+    objective = r.sections[2]
+    assert objective.source == MODEL and len(objective.attempts) == 1
+    assert "unknown name 'score_of'" in objective.attempts[0][1]
+    assert "unknown name 'score_of'" in backend.prompts[-1].text
+
+
+def test_regenerate_zero_falls_back_at_once():
+    r, backend = run(script=with_section("pick", "picked = blocks.pick(3\n"), regenerate=0)
+    assert len(r.sections[1].attempts) == 1 and r.sections[1].source == REFERENCE
+
+
+def test_a_failed_run_is_retried_in_a_fresh_session_with_the_accepted_sections_replayed():
+    # the first attempt creates the pick variables, then fails: without a fresh session the retry
+    # would meet "already has a variable"
+    broken = "picked = blocks.pick(3)\nmore = picked.count\n"
+    doubles.SandboxSession.sessions.clear()
+    r, backend = run(script=with_section("pick", broken, "picked = blocks.pick(3)\n"), cross_check=False)
+    pick = r.sections[1]
+    assert "AttributeError" in pick.attempts[0][1]
+    assert pick.source == MODEL and r.verified
+    assert r.replays == 1 and r.stages["replay"] > 0
+    sessions = doubles.SandboxSession.sessions
+    assert len(sessions) == 2 and all(s.closed for s in sessions)
+    assert sessions[1].runs == ["blocks", "pick", "objective"]  # replayed, then the retry, then on
+
+
+def test_run_errors_reach_the_retry_prompt():
+    r, backend = run(script=with_section("pick", "picked = blocks.pick(0)\n", "picked = blocks.pick(3)\n"))
+    assert "ValueError: pick needs a positive whole number of blocks, not 0" in r.sections[1].attempts[0][1]
+    assert "pick needs a positive whole number of blocks" in backend.prompts[2].text
+
+
+def test_a_model_program_with_another_optimum_is_a_model_failure():
+    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"))
+    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
+    assert r.model_answer.objective == 9
+    assert r.answer.objective == 22 and r.verified  # the reference answer is the one returned
+
+
+def test_a_model_program_that_repeats_blocks_fails_the_check():
+    # the paper's failure: the same high-scoring block picked again and again
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3, distinct=False)\n"))
+    assert r.model_answer.solution["blocks"] == [1, 1, 1]
+    assert "differs from the reference's 22" in r.model_failure and r.verified
+
+
+def test_infeasible_where_the_reference_finds_a_plan():
+    r, _ = run(script=with_section("blocks", 'blocks = BlockSearch.run(["pink"])\n'))
+    assert r.model_answer.status == INFEASIBLE
+    assert r.model_failure == "the model's program is infeasible where the reference finds a plan"
+    assert r.answer.status == OPTIMAL and r.verified
+
+
+def test_a_plan_where_the_reference_proves_none_exists():
+    query = {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]}
+    script = {"stations": ["stations = StationSearch.run_task([1])\n"],
+              "distances": ["dist = StationSearch.run_distance()\n"],
+              "route": ["route = stations.route(start=0, end=0)\n"],
+              "objective": ["minimize(dist.length(route))\n"]}
+    r, _ = run(query, script, domain="warehouse")
+    assert r.model_failure == "the model's program finds a plan where the reference proves none exists"
+    assert r.answer.status == INFEASIBLE and r.verified
+    assert "no station offers task 7" in r.answer.reasons[0]
+
+
+def test_without_cross_check_a_failed_check_is_still_a_model_failure():
+    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"), cross_check=False)
+    assert r.reference_answer is None
+    assert r.model_failure.startswith("the model's answer fails the independent check: total score 9")
+    assert not r.verified  # nothing to fall back on: reported as not verified
+
+
+def test_progress_reports_each_stage_start_and_end():
+    seen = []
+    run(script=GOOD, progress=lambda stage, detail, seconds: seen.append((stage, detail, seconds)))
+    starts = [(s, d) for s, d, t in seen if t is None]
+    ends = [(s, d) for s, d, t in seen if t is not None]
+    assert starts == ends
+    assert ("generate", "section pick") in starts and ("solve", "block program") in starts
+    assert ("cross_check", "the all-reference program") in starts
+
+
+def test_result_serialises_and_renders():
+    from rich.console import Console
+
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3\n"))
+    data = json.loads(json.dumps(r.to_dict()))
+    assert data["verified"] is True and data["model_sections"] == 2 and data["reference_sections"] == 1
+    assert data["sections"][1]["attempts"][0]["error"].startswith("refused")
+    console = Console(record=True, width=120)
+    console.print(r)
+    text = console.export_text()
+    assert "VERIFIED optimal" in text and "reference" in text
+
+
+def test_a_broken_reference_is_a_bug_not_a_model_failure():
+    broken = BlockDomain()
+    broken.table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
+                    for row in broken.table]
+    assert isinstance(broken.table[1], SectionSpec)
+    with pytest.raises(EngineError) as err:
+        run(domain=broken)
+    assert "reference code of block section 'pick' failed" in err.value.message
