@@ -8,13 +8,13 @@ import json
 from dataclasses import replace
 
 import pytest
-
-from tests.domains import doubles
-from tests.domains.doubles import ScriptedBackend
 from tripsmt.planner.domains import get_domain
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
 from tripsmt.planner.domains.block import BlockDomain
 from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
+
+from tests.domains import doubles
+from tests.domains.doubles import ScriptedBackend
 
 BLOCK = {"block_number": 6, "score": [5, 9, 1, 7, 8, 3], "colors": [0, 1, 0, 2, 0, 1], "color": ["red", "yellow"],
          "pick": 3}  # optimum 22 (blocks 1, 4, 0)
@@ -77,7 +77,7 @@ def test_code_the_checker_rejects_gets_the_reason_back():
 
 
 def test_regenerate_zero_falls_back_at_once():
-    r, backend = run(script=with_section("pick", "picked = blocks.pick(3\n"), regenerate=0)
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3\n"), regenerate=0)
     assert len(r.sections[1].attempts) == 1 and r.sections[1].source == REFERENCE
 
 
@@ -86,7 +86,7 @@ def test_a_failed_run_is_retried_in_a_fresh_session_with_the_accepted_sections_r
     # would meet "already has a variable"
     broken = "picked = blocks.pick(3)\nmore = picked.count\n"
     doubles.SandboxSession.sessions.clear()
-    r, backend = run(script=with_section("pick", broken, "picked = blocks.pick(3)\n"), cross_check=False)
+    r, _ = run(script=with_section("pick", broken, "picked = blocks.pick(3)\n"), cross_check=False)
     pick = r.sections[1]
     assert "AttributeError" in pick.attempts[0][1]
     assert pick.source == MODEL and r.verified

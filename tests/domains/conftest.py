@@ -6,10 +6,10 @@ from __future__ import annotations
 import json
 
 import pytest
-
-from tests.domains import doubles
 from tripsmt.planner.domains import get_domain
 from tripsmt.planner.engine import run_program
+
+from tests.domains import doubles
 
 
 @pytest.fixture(scope="session")

@@ -5,11 +5,17 @@ from __future__ import annotations
 import itertools
 
 import pytest
-
-from tests.domains.conftest import solve
-from tripsmt.planner.domains.allocation import AllocationSpec, fits_within, independent_check, least_makespan, load
+from tripsmt.planner.domains.allocation import (
+    AllocationSpec,
+    fits_within,
+    independent_check,
+    least_makespan,
+    load,
+)
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, Answer
 from tripsmt.planner.errors import SpecError
+
+from tests.domains.conftest import solve
 
 
 def brute_force(spec: AllocationSpec) -> int:

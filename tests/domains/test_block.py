@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import pytest
-
-from tests.domains.conftest import solve
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, Answer
 from tripsmt.planner.domains.block import COLORS, DOMAIN, independent_check, load
 from tripsmt.planner.errors import SpecError
+
+from tests.domains.conftest import solve
 
 RED, YELLOW, BLACK = 0, 1, 2
 

@@ -11,7 +11,6 @@ import subprocess
 import sys
 
 import pytest
-
 from tripsmt.planner.domains import domain_names, get_domain
 
 #: what both sides may use: the validated scenario and constant tables (data, not logic)
@@ -79,7 +78,7 @@ for name, (query, solution) in json.loads({json.dumps(json.dumps(cases))}).items
 out["solver_loaded"] = "tripsmt.planner.domains.problem" in sys.modules
 print(json.dumps(out))
 """
-    res = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path)
+    res = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path, check=False)
     assert res.returncode == 0, res.stderr
     out = json.loads(res.stdout)
     assert out == {**{n: True for n in domain_names()}, "solver_loaded": False}

@@ -10,7 +10,6 @@ from fractions import Fraction
 
 import pytest
 import z3
-
 from tripsmt.planner.domains.problem import Problem, linear_sum
 
 

@@ -8,13 +8,13 @@ import importlib
 import pkgutil
 
 import pytest
-
 import tripsmt.planner.domains as pkg
-from tests.domains.gbnf_regex import admits, to_regex
 from tripsmt.planner.domains import domain_names, get_domain
 from tripsmt.planner.domains.base import Domain
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.paths import resource_dir
+
+from tests.domains.gbnf_regex import admits, to_regex
 
 SMALL = {
     "block": {"block_number": 4, "score": [3, 1, 4, 1], "colors": [0, 1, 0, 4], "color": ["red", "blue"], "pick": 2},

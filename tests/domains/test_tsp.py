@@ -6,11 +6,11 @@ import itertools
 import math
 
 import pytest
-
-from tests.domains.conftest import solve
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, Answer
 from tripsmt.planner.domains.tsp import independent_check, load, shortest_open_path
 from tripsmt.planner.errors import SpecError
+
+from tests.domains.conftest import solve
 
 # five cities on a line, listed out of order: the shortest open path walks the line, length 4
 LINE = [[2, 0], [0, 0], [4, 0], [1, 0], [3, 0]]

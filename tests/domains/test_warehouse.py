@@ -6,11 +6,11 @@ from __future__ import annotations
 import math
 
 import pytest
-
-from tests.domains.conftest import solve
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, Answer
 from tripsmt.planner.domains.warehouse import independent_check, load, unoffered
 from tripsmt.planner.errors import SpecError
+
+from tests.domains.conftest import solve
 
 # stations: 0 home at the origin; task 1 at station 1 (near) or 2 (far); task 2 at station 3
 HAND = {
