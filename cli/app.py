@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from tripsmt.cli import bench, db, eval as eval_cmd, solve
+from tripsmt.cli import bench, db, domain, eval as eval_cmd, solve
 
 app = typer.Typer(
     name="tripsmt",
@@ -14,6 +14,7 @@ app = typer.Typer(
 )
 app.add_typer(db.app, name="db", help="Build, inspect and search travel databases.")
 app.add_typer(bench.app, name="bench", help="Benchmarks that print figures (solve rate, timing, memory).")
+app.add_typer(domain.app, name="domain", help="Other planning domains: block picking, task allocation, TSP, warehouse.")
 app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
 

@@ -50,3 +50,12 @@ def travelplanner(
             print_json(result.to_dict())
         else:
             console.print(result)
+
+
+def _register_domains() -> None:
+    from tripsmt.cli.domain import bench_domains_command
+
+    app.command("domains")(bench_domains_command)
+
+
+_register_domains()

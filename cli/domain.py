@@ -1,0 +1,154 @@
+"""``tripsmt domain …`` (list, solve) and the ``bench domains`` command: programs of the paper's
+combinatorial domains, written by a model or the reference, solved and checked independently."""
+
+from __future__ import annotations
+
+from contextlib import nullcontext
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from tripsmt.cli.common import JsonOption, console, err_console, print_json, reported_errors
+
+app = typer.Typer(no_args_is_help=True)
+
+#: exit codes of ``domain solve`` (documented in its help)
+EXIT_OPTIMAL, EXIT_INFEASIBLE, EXIT_UNKNOWN, EXIT_UNVERIFIED = 0, 1, 4, 6
+
+BackendOption = typer.Option(None, "--backend", help="language-model backend that writes the sections "
+                                                     "(stub, llama-cpp, openai-local); default: the reference code")
+ModelOption = typer.Option(None, "--model", help="model for the backend (a GGUF path or a registry name)")
+
+
+def _backend(name: Optional[str], model: Optional[str]):
+    if name is None:
+        if model is not None:
+            from tripsmt.planner.errors import SpecError
+
+            raise SpecError("--model needs --backend", hint="e.g. --backend llama-cpp --model PATH")
+        return None
+    try:
+        from tripsmt.planner.llm.registry import get_backend
+    except ImportError:
+        from tripsmt.planner.errors import TripsmtError
+
+        raise TripsmtError("this build has no language-model backends yet",
+                           hint="run without --backend (the reference code)") from None
+    return get_backend(name, **({"model": model} if model else {}))
+
+
+@app.command("list")
+def list_command(json_out: bool = JsonOption) -> None:
+    """The domains tripsmt can plan in: their tools, program sections and the paper's figures."""
+    from rich.table import Table
+
+    from tripsmt.planner.bench.domains import PAPER
+    from tripsmt.planner.domains import domain_names, get_domain
+
+    with reported_errors():
+        rows = [get_domain(n).describe() for n in domain_names()]
+        if json_out:
+            print_json({"domains": rows})
+            return
+        table = Table("domain", "what", "tools", "sections", "paper (delivery/optimal)")
+        for row in rows:
+            paper = PAPER.get(row["name"])
+            table.add_row(row["name"], row["title"], ", ".join(row["tools"]), " → ".join(row["sections"]),
+                          f"{paper[0]}% / {paper[1]}%" if paper else "-")
+        console.print(table)
+
+
+def solve_command(
+    domain: str = typer.Argument(..., help="domain name (see `tripsmt domain list`)"),
+    scenario_file: Path = typer.Argument(..., help="scenario JSON: one object (with or without a \"domain\" key), "
+                                                   "or a file of several with --index"),
+    index: Optional[int] = typer.Option(None, "--index", min=0, help="the N-th scenario of DOMAIN in the file "
+                                                                     "(e.g. the paper's scenarios.json)"),
+    backend: Optional[str] = BackendOption,
+    model: Optional[str] = ModelOption,
+    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    json_out: bool = JsonOption,
+) -> None:
+    """Write the domain's program (the reference, or a model with --backend), solve it with Z3 and
+    confirm the answer with the domain's independent checker.
+
+    Exit codes: 0 verified optimal plan, 1 proven infeasible (the reason is shown), 2 bad input,
+    4 solver undecided (timeout), 6 the answer failed the independent check.
+    """
+    from tripsmt.planner.domains import get_domain
+    from tripsmt.planner.domains.scenarios import pick_scenario
+    from tripsmt.planner.engine import run_program
+
+    with reported_errors():
+        d = get_domain(domain)
+        spec = d.load(pick_scenario(scenario_file, domain, index))
+        llm = _backend(backend, model)
+
+        def progress(stage: str, detail: str, seconds: float | None) -> None:
+            if seconds is not None and not json_out:
+                err_console.print(f"[dim]{stage:>11}[/] {detail} [dim]{seconds:.2f} s[/]", highlight=False)
+
+        with console.status("solving…", spinner="dots") if not json_out else nullcontext():
+            result = run_program(d, spec, llm, timeout=timeout, progress=progress)
+        if json_out:
+            print_json(result.to_dict())
+        else:
+            console.print(result)
+    status = result.answer.status
+    if not result.verified:
+        raise typer.Exit(EXIT_UNKNOWN if status == "unknown" else EXIT_UNVERIFIED)
+    if status == "infeasible":
+        raise typer.Exit(EXIT_INFEASIBLE)
+
+
+app.command("solve")(solve_command)
+
+
+def bench_domains_command(
+    scenarios: Path = typer.Option(..., "--scenarios", help="scenario file, e.g. ../shared/generalization/scenarios.json"),
+    input_kind: str = typer.Option("reference", "--input", help="'reference' (every section's reference code) or "
+                                                                "'llm' (a model writes them; needs --backend)"),
+    backend: Optional[str] = BackendOption,
+    model: Optional[str] = ModelOption,
+    domain: Optional[list[str]] = typer.Option(None, "--domain", help="only this domain (repeatable)"),
+    limit: Optional[int] = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
+    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per scenario, seconds"),
+    json_out: bool = JsonOption,
+) -> None:
+    """The paper's Table 3 on tripsmt: delivery and optimal rates per domain beside the paper's,
+    seconds per scenario and, for --input llm, how often the model's code ran versus the reference."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from tripsmt.planner.bench import domains as bench
+    from tripsmt.planner.domains.scenarios import read_scenarios
+    from tripsmt.planner.errors import SpecError
+
+    with reported_errors():
+        if input_kind not in bench.INPUTS:
+            raise SpecError(f"--input {input_kind!r} is not one of {', '.join(bench.INPUTS)}")
+        if input_kind == "llm" and backend is None:
+            raise SpecError("--input llm needs --backend", hint="e.g. --backend stub or --backend llama-cpp")
+        if input_kind == "reference" and backend is not None:
+            raise SpecError("--backend is for --input llm", hint="drop --backend, or add --input llm")
+        data = read_scenarios(scenarios)
+        if domain:
+            unknown = [d for d in domain if d not in data]
+            if unknown:
+                raise SpecError(f"{scenarios} has no {unknown[0]!r} scenarios", hint=f"it has: {', '.join(data)}")
+        llm = _backend(backend, model)
+        total = sum(len(data.get(d, [])[:limit]) for d in (domain or data))
+        with Progress(TextColumn("[bold]domains"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
+            task = progress.add_task("bench", total=total, last="")
+
+            def step(r) -> None:
+                mark = "ok" if r.passed else "FAILED"
+                progress.update(task, advance=1, last=f"{r.domain}[{r.index}] {r.status} {mark} {r.seconds:.2f}s")
+
+            result = bench.run(data, input=input_kind, backend=llm, backend_name=backend, domains=domain or None,
+                               limit=limit, timeout=timeout, progress=step)
+        if json_out:
+            print_json(result.to_dict())
+        else:
+            console.print(result)
