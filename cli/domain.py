@@ -5,11 +5,15 @@ from __future__ import annotations
 
 from contextlib import nullcontext
 from pathlib import Path
-from typing import Optional
 
 import typer
-
-from tripsmt.cli.common import JsonOption, console, err_console, print_json, reported_errors
+from tripsmt.cli.common import (
+    JsonOption,
+    console,
+    err_console,
+    print_json,
+    reported_errors,
+)
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -21,28 +25,23 @@ BackendOption = typer.Option(None, "--backend", help="language-model backend tha
 ModelOption = typer.Option(None, "--model", help="model for the backend (a GGUF path or a registry name)")
 
 
-def _backend(name: Optional[str], model: Optional[str]):
+def _backend(name: str | None, model: str | None, quiet: bool = False):
+    """The backend that writes the sections (None: the reference code everywhere)."""
     if name is None:
         if model is not None:
             from tripsmt.planner.errors import SpecError
 
             raise SpecError("--model needs --backend", hint="e.g. --backend llama-cpp --model PATH")
         return None
-    try:
-        from tripsmt.planner.llm.registry import get_backend
-    except ImportError:
-        from tripsmt.planner.errors import TripsmtError
+    from tripsmt.cli.model import backend_from_options
 
-        raise TripsmtError("this build has no language-model backends yet",
-                           hint="run without --backend (the reference code)") from None
-    return get_backend(name, **({"model": model} if model else {}))
+    return backend_from_options(name, model=model, quiet=quiet)
 
 
 @app.command("list")
 def list_command(json_out: bool = JsonOption) -> None:
     """The domains tripsmt can plan in: their tools, program sections and the paper's figures."""
     from rich.table import Table
-
     from tripsmt.planner.bench.domains import PAPER
     from tripsmt.planner.domains import domain_names, get_domain
 
@@ -51,11 +50,11 @@ def list_command(json_out: bool = JsonOption) -> None:
         if json_out:
             print_json({"domains": rows})
             return
-        table = Table("domain", "what", "tools", "sections", "paper (delivery/optimal)")
+        table = Table("domain", "what", "data tools", "paper: delivery / optimal")
         for row in rows:
             paper = PAPER.get(row["name"])
-            table.add_row(row["name"], row["title"], ", ".join(row["tools"]), " → ".join(row["sections"]),
-                          f"{paper[0]}% / {paper[1]}%" if paper else "-")
+            tools = [t for t in row["tools"] if t not in ("minimize", "maximize")]
+            table.add_row(row["name"], row["title"], ", ".join(tools), f"{paper[0]}% / {paper[1]}%" if paper else "-")
         console.print(table)
 
 
@@ -63,15 +62,14 @@ def solve_command(
     domain: str = typer.Argument(..., help="domain name (see `tripsmt domain list`)"),
     scenario_file: Path = typer.Argument(..., help="scenario JSON: one object (with or without a \"domain\" key), "
                                                    "or a file of several with --index"),
-    index: Optional[int] = typer.Option(None, "--index", min=0, help="the N-th scenario of DOMAIN in the file "
+    index: int | None = typer.Option(None, "--index", min=0, help="the N-th scenario of DOMAIN in the file "
                                                                      "(e.g. the paper's scenarios.json)"),
-    backend: Optional[str] = BackendOption,
-    model: Optional[str] = ModelOption,
+    backend: str | None = BackendOption,
+    model: str | None = ModelOption,
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
     json_out: bool = JsonOption,
 ) -> None:
-    """Write the domain's program (the reference, or a model with --backend), solve it with Z3 and
-    confirm the answer with the domain's independent checker.
+    """Solve one scenario: the program (reference code, or a model's with --backend), Z3, the independent checker.
 
     Exit codes: 0 verified optimal plan, 1 proven infeasible (the reason is shown), 2 bad input,
     4 solver undecided (timeout), 6 the answer failed the independent check.
@@ -83,7 +81,7 @@ def solve_command(
     with reported_errors():
         d = get_domain(domain)
         spec = d.load(pick_scenario(scenario_file, domain, index))
-        llm = _backend(backend, model)
+        llm = _backend(backend, model, quiet=json_out)
 
         def progress(stage: str, detail: str, seconds: float | None) -> None:
             if seconds is not None and not json_out:
@@ -109,17 +107,24 @@ def bench_domains_command(
     scenarios: Path = typer.Option(..., "--scenarios", help="scenario file, e.g. ../shared/generalization/scenarios.json"),
     input_kind: str = typer.Option("reference", "--input", help="'reference' (every section's reference code) or "
                                                                 "'llm' (a model writes them; needs --backend)"),
-    backend: Optional[str] = BackendOption,
-    model: Optional[str] = ModelOption,
-    domain: Optional[list[str]] = typer.Option(None, "--domain", help="only this domain (repeatable)"),
-    limit: Optional[int] = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
+    backend: str | None = BackendOption,
+    model: str | None = ModelOption,
+    domain: list[str] | None = typer.Option(None, "--domain", help="only this domain (repeatable)"),
+    limit: int | None = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per scenario, seconds"),
     json_out: bool = JsonOption,
 ) -> None:
-    """The paper's Table 3 on tripsmt: delivery and optimal rates per domain beside the paper's,
-    seconds per scenario and, for --input llm, how often the model's code ran versus the reference."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    """The paper's Table 3 on tripsmt: delivery and optimal rates per domain beside the paper's.
 
+    Also seconds per scenario and, for --input llm, how often the model's code ran versus the reference.
+    """
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+    )
     from tripsmt.planner.bench import domains as bench
     from tripsmt.planner.domains.scenarios import read_scenarios
     from tripsmt.planner.errors import SpecError
@@ -136,7 +141,7 @@ def bench_domains_command(
             unknown = [d for d in domain if d not in data]
             if unknown:
                 raise SpecError(f"{scenarios} has no {unknown[0]!r} scenarios", hint=f"it has: {', '.join(data)}")
-        llm = _backend(backend, model)
+        llm = _backend(backend, model, quiet=json_out)
         total = sum(len(data.get(d, [])[:limit]) for d in (domain or data))
         with Progress(TextColumn("[bold]domains"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:

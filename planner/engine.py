@@ -11,9 +11,11 @@ For each section of ``domain.sections(spec)``:
    then replaced by the section's reference code - the same API, so the fallback *is* the
    reference.
 
-A failed run may have left partial state in the session (a tool call that succeeded before the
-line that failed); the next run therefore happens in a fresh session into which the accepted
-sections are replayed (``ProgramResult.replays`` counts them, the ``replay`` stage times them).
+A failed run may have left partial state in the session's tools (a call that succeeded before the
+line that failed; the sandbox drops the failed run's *names*, not what trusted tools recorded), so
+the next run happens in a fresh session into which the accepted sections are replayed
+(``ProgramResult.replays``; the ``replay`` stage times the new session and the replayed runs). A domain whose ``begin`` finisher forgets a
+failed attempt itself sets ``restarts_sections = True`` and is not replayed.
 
 Then ``box.finish("solve")`` → ``domain.answer`` → ``domain.check`` (independent of the
 encoder). When a section is the model's and ``cross_check`` is on, the all-reference program is
@@ -21,32 +23,32 @@ solved too: a model answer that fails the check or disagrees with the reference 
 is a **model failure**, reported as such, and the reference answer is the one returned.
 
 ``backend=None`` runs every section's reference code (the "reference" input).
+
+Optional domain hooks (the engine uses them when present): ``code_of(section, completion)`` (the
+code a completion wrote), ``finish_args(spec)`` (the ``solve`` finisher's arguments; default
+``{"timeout": timeout}``), ``solve_reference(spec)`` (the all-reference answer computed without
+the sandbox), ``restarts_sections``; finishers ``begin`` / ``end`` (called around every section
+run with ``{"section": name}``; ``end`` answering ``{"ok": False, "error": …}`` fails the attempt).
 """
 
 from __future__ import annotations
 
-import ast
 import importlib
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from tripsmt.planner.domains.base import (
-    ERROR,
-    INFEASIBLE,
-    OPTIMAL,
-    UNKNOWN,
-    Answer,
-    Check,
-    Domain,
-    Section,
-)
+from tripsmt.planner.domains.base import ERROR, UNKNOWN, Answer, Section
 from tripsmt.planner.errors import TripsmtError
 
 MODEL, REFERENCE = "model", "reference"
 #: the stages whose seconds a result reports, in order
-STAGES = ("prompt", "generate", "check", "run", "replay", "solve", "verify", "cross_check")
+STAGES = ("start", "prompt", "generate", "check", "run", "replay", "solve", "verify", "cross_check")
+#: answer statuses that are a plan, and that prove there is none (the combinatorial domains' and travel's)
+PLAN, NO_PLAN = ("optimal", "feasible", "sat"), ("infeasible", "unsat")
+#: seconds the sandbox may take beyond the solver's own time limit before it is killed
+FINISH_GRACE = 30.0
 
 Progress = Callable[[str, str, "float | None"], None]
 
@@ -76,10 +78,10 @@ class ProgramResult:
     domain: str
     input: str  # "llm" when a backend wrote sections, else "reference"
     sections: list[SectionRun]
-    answer: Answer
-    check: Check
-    reference_answer: Answer | None = None  # the all-reference program's answer (cross-check)
-    model_answer: Answer | None = None  # the model's program's answer when it was replaced
+    answer: Any  # the domain's answer (an Answer; travel: a SolveResult)
+    check: Any  # the independent checker's verdict (.passed, .reason) or None: nothing to check
+    reference_answer: Any = None  # the all-reference program's answer (cross-check)
+    model_answer: Any = None  # the model's program's answer when it was replaced
     model_failure: str | None = None
     stages: dict[str, float] = field(default_factory=dict)
     replays: int = 0
@@ -88,7 +90,7 @@ class ProgramResult:
     @property
     def verified(self) -> bool:
         """The returned answer passed the independent checker."""
-        return self.check.passed
+        return self.check is not None and bool(self.check.passed)
 
     @property
     def model_sections(self) -> int:
@@ -109,12 +111,12 @@ class ProgramResult:
             "input": self.input,
             "verified": self.verified,
             "status": self.answer.status,
-            "objective": self.answer.objective,
-            "answer": self.answer.to_dict(),
-            "check": self.check.to_dict(),
+            "objective": getattr(self.answer, "objective", None),
+            "answer": _as_dict(self.answer),
+            "check": _as_dict(self.check),
             "model_failure": self.model_failure,
-            "model_answer": self.model_answer.to_dict() if self.model_answer else None,
-            "reference_answer": self.reference_answer.to_dict() if self.reference_answer else None,
+            "model_answer": _as_dict(self.model_answer),
+            "reference_answer": _as_dict(self.reference_answer),
             "sections": [s.to_dict() for s in self.sections],
             "model_sections": self.model_sections,
             "reference_sections": self.reference_sections,
@@ -128,22 +130,7 @@ class ProgramResult:
         from rich.table import Table
         from rich.text import Text
 
-        a, c = self.answer, self.check
-        parts: list = []
-        if c.passed and a.status == INFEASIBLE:
-            head = Text.from_markup("[bold green]proven infeasible[/] (confirmed by the independent checker)")
-        elif c.passed:
-            head = Text.from_markup(f"[bold green]VERIFIED optimal[/]: objective {a.objective:.10g}")
-        else:
-            head = Text.from_markup(f"[bold red]not verified[/]: {a.status}")
-        parts.append(head)
-        if a.status == INFEASIBLE:
-            for reason in a.reasons:
-                parts.append(Text(f"  why: {reason}"))
-        elif a.solution:
-            for key, value in a.solution.items():
-                parts.append(Text(f"  {key}: {_short(value)}"))
-        parts.append(Text(f"checker: {c.reason} [{c.method}]", style="dim"))
+        parts: list = [self._answer_view()]
         if self.model_failure:
             parts.append(Text(f"model failure: {self.model_failure} (the reference answer is shown)", style="yellow"))
         table = Table("section", "written by", "failed attempts", "seconds", title=f"{self.domain} program")
@@ -153,6 +140,35 @@ class ProgramResult:
         stages = ", ".join(f"{k} {v:.2f}s" for k, v in self.stages.items() if v)
         parts.append(Text(f"{stages}; total {self.seconds:.2f}s", style="dim"))
         return Group(*parts)
+
+    def _answer_view(self):
+        from rich.console import Group
+        from rich.text import Text
+
+        a, c = self.answer, self.check
+        if not isinstance(a, Answer):
+            return a  # the domain's own answer renders itself
+        if c is not None and c.passed and a.status in NO_PLAN:
+            head = Text.from_markup("[bold green]proven infeasible[/] (confirmed by the independent checker)")
+        elif c is not None and c.passed:
+            head = Text.from_markup(f"[bold green]VERIFIED optimal[/]: objective {a.objective:.10g}")
+        else:
+            head = Text.from_markup(f"[bold red]not verified[/]: {a.status}")
+        lines: list = [head]
+        if a.status in NO_PLAN or a.status in (UNKNOWN, ERROR):
+            lines += [Text(f"  why: {reason}") for reason in a.reasons]
+        for key, value in (a.solution or {}).items():
+            lines.append(Text(f"  {key}: {_short(value)}"))
+        if c is not None:
+            lines.append(Text(f"checker: {c.reason} [{c.method}]", style="dim"))
+        return Group(*lines)
+
+
+def _as_dict(value: Any) -> Any:
+    if value is None:
+        return None
+    to_dict = getattr(value, "to_dict", None)
+    return to_dict() if callable(to_dict) else str(value)
 
 
 def _short(value: Any, limit: int = 160) -> str:
@@ -179,25 +195,40 @@ class _Clock:
                 self.progress(stage, detail, seconds)
 
 
+@dataclass
+class _Failed:
+    """A run that did not succeed, in the shape of the sandbox's RunResult."""
+
+    error: str
+    ok: bool = False
+    stdout: str = ""
+    seconds: float = 0.0
+
+
 class _Program:
     """The sandbox session of one program; restarted (accepted sections replayed) after a
-    failed run so that nothing a failed attempt did stays behind."""
+    failed run unless the domain restarts sections itself."""
 
-    def __init__(self, sandbox, domain: Domain, args: dict, limits, clock: _Clock, stage: str = "run"):
+    def __init__(self, sandbox, domain, args: dict, limits, clock: _Clock):
         self.sandbox, self.domain, self.args, self.limits, self.clock = sandbox, domain, args, limits, clock
-        self.stage = stage
         self.box = None
         self.accepted: list[tuple[str, str]] = []
         self.dirty = False
         self.replays = 0
+        self.replay = not getattr(domain, "restarts_sections", False)
+
+    def open(self) -> None:
+        """Start the session (the ``start`` stage: spawn, imports, the factory)."""
+        self._ensure()
 
     def _ensure(self) -> None:
-        if self.box is not None and not self.dirty:
+        if self.box is not None and not (self.dirty and self.replay):
             return
         restart = self.box is not None
         self.close()
-        self.box = self.sandbox.SandboxSession(self.domain.namespace, self.args, limits=self.limits)
-        self.box.__enter__()
+        box = self.sandbox.SandboxSession(self.domain.namespace, self.args, limits=self.limits)
+        box.__enter__()
+        self.box = box
         self.dirty = False
         if restart:
             self.replays += 1
@@ -205,16 +236,38 @@ class _Program:
 
     def _replay(self) -> None:
         for label, code in self.accepted:
-            r = self.box.run(code, label=label)
+            r = self._run_once(code, label)
             if not r.ok:
                 raise EngineError(f"replaying section {label} failed: {r.error}")
+
+    def names(self) -> list[str]:
+        """The names a section may use: what the session holds (the injected API and what
+        accepted sections defined)."""
+        self._ensure()
+        return sorted(self.box.names)
+
+    def _hook(self, name: str, section: str) -> dict | None:
+        if name not in getattr(self.box, "finishers", ()):
+            return None
+        return self.box.finish(name, {"section": section})
+
+    def _run_once(self, code: str, label: str):
+        self._hook("begin", label)
+        r = self.box.run(code, label=label)
+        if r.ok:
+            ended = self._hook("end", label)
+            if ended is not None and not ended.get("ok", False):
+                return _Failed(str(ended.get("error") or "the section is incomplete"))
+        return r
 
     def run(self, code: str, label: str):
         self._ensure()
         try:
-            r = self.box.run(code, label=label)
+            r = self._run_once(code, label)
+        except self.sandbox.CodeRejected as exc:  # refused before anything ran
+            return _Failed(_refusal(exc))
         except self.sandbox.SandboxError as exc:  # the child died or timed out: start afresh next time
-            self.dirty = True
+            self.dirty, self.replay = True, True
             return _Failed(f"{type(exc).__name__}: {exc}")
         if r.ok:
             self.accepted.append((label, code))
@@ -222,12 +275,12 @@ class _Program:
             self.dirty = True
         return r
 
-    def finish(self, timeout: float) -> dict:
+    def finish(self, args: dict, timeout: float) -> dict:
         self._ensure()
         try:
-            return self.box.finish("solve", timeout=timeout)
+            return self.box.finish("solve", args, timeout=timeout + FINISH_GRACE)
         except self.sandbox.SandboxError as exc:
-            self.dirty = True
+            self.dirty, self.replay = True, True
             return {"status": UNKNOWN, "reason_unknown": f"the solver's process failed: {exc}"}
 
     def close(self) -> None:
@@ -238,29 +291,8 @@ class _Program:
                 self.box = None
 
 
-@dataclass
-class _Failed:
-    error: str
-    ok: bool = False
-    stdout: str = ""
-    seconds: float = 0.0
-
-
-def defined_names(code: str) -> set[str]:
-    """The names a section's code assigns (later sections may use them)."""
-    try:
-        tree = ast.parse(code)
-    except SyntaxError:
-        return set()
-    out = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
-            out.add(node.id)
-    return out
-
-
 def run_program(
-    domain: Domain,
+    domain,
     spec: Any,
     backend=None,
     *,
@@ -275,24 +307,25 @@ def run_program(
     """Run ``domain``'s program for ``spec`` (see the module docstring).
 
     ``sandbox`` is the module providing ``SandboxSession``, ``SandboxLimits``, ``check_code``,
-    ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests pass a
-    double). ``timeout`` bounds the solver's search in seconds.
+    ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests may pass
+    a double). ``timeout`` bounds the solver's search in seconds.
     """
     sb = sandbox if sandbox is not None else importlib.import_module("tripsmt.planner.sandbox")
     limits = limits if limits is not None else sb.SandboxLimits()
     start = time.perf_counter()
     clock = _Clock(progress)
-    args = domain.namespace_args(spec)
     sections = domain.sections(spec)
-    program = _Program(sb, domain, args, limits, clock)
+    finish_args = domain.finish_args(spec) if hasattr(domain, "finish_args") else {"timeout": timeout}
+    program = _Program(sb, domain, domain.namespace_args(spec), limits, clock)
     runs: list[SectionRun] = []
     try:
+        clock.run("start", "sandbox session", program.open)
         done: list[tuple[Section, str]] = []
         for section in sections:
             run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens)
             runs.append(run)
             done.append((section, run.code))
-        finished = clock.run("solve", f"{domain.name} program", program.finish, timeout)
+        finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout)
     finally:
         program.close()
     answer = domain.answer(spec, finished)
@@ -302,8 +335,8 @@ def run_program(
     if any(r.source == MODEL for r in runs):
         reference = None
         if cross_check:
-            reference = clock.run("cross_check", "the all-reference program",
-                                  _reference_answer, domain, spec, sections, sb, limits, timeout)
+            reference = clock.run("cross_check", "the all-reference program", _reference_answer,
+                                  domain, spec, sections, sb, limits, finish_args, timeout)
             result.reference_answer = reference
         failure = _model_failure(domain, answer, check, reference)
         if failure:
@@ -322,16 +355,17 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
     start = time.perf_counter()
     run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
     if backend is not None:
-        names = set(domain.names).union(*(defined_names(code) for _, code in done))
+        code_of = getattr(domain, "code_of", None)
         retry: str | None = None
         for attempt in range(1 + max(0, regenerate)):
             label = f"section {section.name}" + (f" (retry {attempt})" if attempt else "")
             prompt = clock.run("prompt", label, domain.prompt, spec, section, done, retry)
             completion = clock.run("generate", label, backend.complete, prompt, grammar=section.grammar,
                                    max_tokens=max_tokens)
-            code = completion.text if completion.text.endswith("\n") else completion.text + "\n"
+            code = code_of(section, completion.text) if code_of else completion.text
+            code = code if code.endswith("\n") else code + "\n"
             try:
-                clock.run("check", label, sb.check_code, code, names=sorted(names))
+                clock.run("check", label, sb.check_code, code, names=program.names())
             except sb.CodeRejected as exc:
                 retry = _refusal(exc)
                 run.attempts.append((code, retry))
@@ -357,38 +391,40 @@ def _refusal(exc) -> str:
     return f"refused: {reason}" + (f" (line {line})" if line else "")
 
 
-def _reference_answer(domain, spec, sections: list[Section], sb, limits, timeout: float) -> Answer:
-    quiet = _Clock(None)
-    program = _Program(sb, domain, domain.namespace_args(spec), limits, quiet)
+def _reference_answer(domain, spec, sections: list[Section], sb, limits, finish_args: dict, timeout: float):
+    if hasattr(domain, "solve_reference"):
+        return domain.solve_reference(spec)
+    program = _Program(sb, domain, domain.namespace_args(spec), limits, _Clock(None))
     try:
         for section in sections:
             r = program.run(section.reference_code, section.name)
             if not r.ok:
                 raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
                                   hint="this is a bug in tripsmt's domain, not in the input")
-        finished = program.finish(timeout)
+        finished = program.finish(finish_args, timeout)
     finally:
         program.close()
     return domain.answer(spec, finished)
 
 
-def _model_failure(domain, answer: Answer, check: Check, reference: Answer | None) -> str | None:
+def _model_failure(domain, answer, check, reference) -> str | None:
     """Why the model's program cannot be trusted, or None."""
     if reference is not None and not domain.agree(reference, answer):
         return _disagreement(answer, reference)
-    if not check.passed:
+    if check is not None and not check.passed:
         return f"the model's answer fails the independent check: {check.reason}"
     return None
 
 
-def _disagreement(model: Answer, ref: Answer) -> str:
-    if model.status == INFEASIBLE and ref.status in (OPTIMAL, "feasible"):
+def _disagreement(model, ref) -> str:
+    if model.status in NO_PLAN and ref.status in PLAN:
         return "the model's program is infeasible where the reference finds a plan"
-    if model.status in (OPTIMAL, "feasible") and ref.status == INFEASIBLE:
+    if model.status in PLAN and ref.status in NO_PLAN:
         return "the model's program finds a plan where the reference proves none exists"
-    if model.status == OPTIMAL and ref.status == OPTIMAL:
-        return f"the model's program's optimum {model.objective:.10g} differs from the reference's {ref.objective:.10g}"
-    if model.status in (UNKNOWN, ERROR):
-        why = "; ".join(model.reasons) or model.status
+    m_obj, r_obj = getattr(model, "objective", None), getattr(ref, "objective", None)
+    if model.status in PLAN and ref.status in PLAN and m_obj is not None and r_obj is not None:
+        return f"the model's program's optimum {m_obj:.10g} differs from the reference's {r_obj:.10g}"
+    if model.status not in PLAN + NO_PLAN:
+        why = "; ".join(getattr(model, "reasons", []) or []) or getattr(model, "reason_unknown", None) or model.status
         return f"the model's program gave no answer ({why})"
     return f"the model's program answers {model.status}, the reference {ref.status}"

@@ -173,3 +173,53 @@ def test_a_broken_reference_is_a_bug_not_a_model_failure():
     with pytest.raises(EngineError) as err:
         run(domain=broken)
     assert "reference code of block section 'pick' failed" in err.value.message
+
+
+# --------------------------------------------------------------------------------------------
+# the same flow through the real sandbox (a child process per session)
+
+SMALL = {
+    "block": BLOCK,
+    "task_allocation": [2, 3, 1, 4, 2, 9, 3, 5, 2, 6, 6, 1],
+    "tsp": [[2, 0], [0, 0], [4, 0], [1, 0], [3, 0]],
+    "warehouse": {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]},
+}
+
+
+def real(query, script=None, domain="block", **kwargs):
+    d = get_domain(domain)
+    backend = ScriptedBackend(script) if script is not None else None
+    return run_program(d, d.load(query), backend, **kwargs)
+
+
+@pytest.mark.parametrize(("domain", "status", "objective"), [
+    ("block", OPTIMAL, 22), ("task_allocation", OPTIMAL, 6), ("tsp", OPTIMAL, 4), ("warehouse", INFEASIBLE, None)])
+def test_reference_programs_run_in_the_real_sandbox(domain, status, objective):
+    r = real(SMALL[domain], domain=domain)
+    assert r.answer.status == status and r.verified
+    if objective is not None:
+        assert abs(r.answer.objective - objective) < 1e-9
+    assert r.stages["start"] > 0 and r.stages["solve"] > 0
+
+
+def test_real_sandbox_refusal_reaches_the_retry_and_the_fallback():
+    r = real(BLOCK, with_section("pick", "import os\npicked = blocks.pick(3)\n", "picked = blocks.pick(3) ; x = open\n"))
+    pick = r.sections[1]
+    assert pick.source == REFERENCE and len(pick.attempts) == 2
+    assert "imports other than z3 are not allowed" in pick.attempts[0][1]
+    assert "open" in pick.attempts[1][1]
+    assert r.verified
+
+
+def test_real_sandbox_failed_run_is_replayed_in_a_fresh_session():
+    broken = "picked = blocks.pick(3)\nmore = picked.count\n"
+    r = real(BLOCK, with_section("pick", broken, "picked = blocks.pick(3)\n"))
+    assert r.sections[1].source == MODEL and r.replays == 1 and r.verified
+    assert "picked.count" not in r.sections[1].code and r.model_failure is None
+    assert r.stages["replay"] > 0
+
+
+def test_real_sandbox_model_disagreement_uses_the_reference():
+    r = real(BLOCK, with_section("objective", "minimize(blocks.total_score(picked))\n"))
+    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
+    assert r.answer.objective == 22 and r.verified

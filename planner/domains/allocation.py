@@ -17,7 +17,6 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
-from tripsmt.planner.domains import gbnf
 from tripsmt.planner.domains.base import (
     INFEASIBLE,
     OPTIMAL,
@@ -27,8 +26,12 @@ from tripsmt.planner.domains.base import (
     SectionSpec,
     answer_from_finished,
     int_list,
+    numbers_of,
+    sep_list,
+    words_of,
 )
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.grammar import build, choice, lit, seq
 
 ROBOTS = ("robotA", "robotB", "robotC")
 TASKS = ("taskA", "taskB", "taskC")
@@ -120,9 +123,8 @@ def namespace(args: dict):
             problem.output("allocation", read)
             return Work(x)
 
-    class TimeSearch:
-        @staticmethod
-        def run():
+    class TimeSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
+        def run(self):
             """The robots' work times."""
             return Times()
 
@@ -133,12 +135,12 @@ def namespace(args: dict):
         return problem.max_of(list(items), f"max[{len(problem.vars)}]")
 
     names = {
-        "TimeSearch": TimeSearch,
+        "TimeSearch": TimeSearchTool(),
         "Max": Max,
         "minimize": lambda expr: problem.set_objective("minimize", expr),
         "maximize": lambda expr: problem.set_objective("maximize", expr),
     }
-    return names, {"solve": lambda timeout=60.0: problem.finish(timeout)}
+    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -224,35 +226,37 @@ def _tasks_code(spec: AllocationSpec) -> str:
     return "{" + ", ".join(f'"{t}": {n}' for t, n in zip(TASKS, spec.counts)) + "}"
 
 
-_ROBOT_TIME = gbnf.seq(gbnf.lit('work.time("'), gbnf.choice(ROBOTS), gbnf.lit('")'))
+def _robot_time(steps):
+    return seq(lit("work.time("), words_of(ROBOTS, steps), lit(")"))
+
 
 TABLE = [
     SectionSpec(
         "times",
         code=lambda s: "times = TimeSearch.run()\n",
-        grammar=lambda s: gbnf.grammar("task_allocation/times", gbnf.lit("times = TimeSearch.run()\n")),
+        grammar=lambda s, steps: build("task_allocation/times", lit("times = TimeSearch.run()\n")),
     ),
     SectionSpec(
         "assign",
         code=lambda s: f"work = times.assign({_tasks_code(s)})\n",
-        grammar=lambda s: gbnf.grammar("task_allocation/assign", gbnf.seq(
-            gbnf.lit("work = times.assign({"),
-            gbnf.sep_list(gbnf.seq(gbnf.lit('"'), gbnf.choice(TASKS), gbnf.lit('": '), gbnf.NATURAL)),
-            gbnf.lit("})\n"))),
+        grammar=lambda s, steps: build("task_allocation/assign", seq(
+            lit("work = times.assign({"),
+            sep_list(seq(lit('"'), choice(TASKS), lit('": '), numbers_of(steps))),
+            lit("})\n"))),
     ),
     SectionSpec(
         "objective",
         code=lambda s: "finish = Max([" + ", ".join(f'work.time("{r}")' for r in ROBOTS) + "])\nminimize(finish)\n",
-        grammar=lambda s: gbnf.grammar("task_allocation/objective", gbnf.seq(
-            gbnf.lit("finish = Max(["), gbnf.sep_list(_ROBOT_TIME), gbnf.lit("])\n"),
-            gbnf.choice(["minimize", "maximize"]), gbnf.lit("(finish)\n"))),
+        grammar=lambda s, steps: build("task_allocation/objective", seq(
+            lit("finish = Max(["), sep_list(_robot_time(steps)), lit("])\n"),
+            choice(["minimize", "maximize"]), lit("(finish)\n"))),
     ),
 ]
 
 
 class AllocationDomain(ProgramDomain):
     name = "task_allocation"
-    title = "Task allocation: three robots share tasks A, B, C; minimise the makespan"
+    title = "Task allocation"
     namespace = "tripsmt.planner.domains.allocation:namespace"
     names = ("TimeSearch", "Max", "minimize", "maximize")
     table = TABLE

@@ -25,12 +25,19 @@ import json
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from functools import cache, lru_cache
+from functools import cache
 from typing import Any, Protocol, runtime_checkable
 
-import tomllib
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.base import Grammar, Prompt
+from tripsmt.planner.llm.grammar import choice, integer, lit, seq, star
+from tripsmt.planner.prompting import (
+    environment,
+    load_toml,
+    mentioned,
+    numbers_in,
+    render,
+)
 
 #: answer statuses; "optimal" and "infeasible" are proofs, "feasible" a plan without one
 OPTIMAL, FEASIBLE, INFEASIBLE, UNKNOWN, ERROR = "optimal", "feasible", "infeasible", "unknown", "error"
@@ -109,39 +116,40 @@ class Domain(Protocol):
 
 
 # --------------------------------------------------------------------------------------------
-# prompts: Jinja templates under prompts/ (package data tripsmt.prompts)
-
-
-@lru_cache(maxsize=1)
-def _jinja():
-    import jinja2
-    from tripsmt.planner.paths import resource_dir
-
-    return jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(resource_dir("prompts"))),
-        undefined=jinja2.StrictUndefined,
-        keep_trailing_newline=True,
-        autoescape=False,
-    )
-
-
-def render(template: str, **context: Any) -> str:
-    """Render ``prompts/<template>`` with ``context`` (undefined names are errors)."""
-    return _jinja().get_template(template).render(**context)
+# prompts (Jinja, rendered by tripsmt.planner.prompting) and grammar pieces
 
 
 def render_string(source: str, **context: Any) -> str:
     """Render a template given as text (a step line from ``steps.toml``)."""
-    return _jinja().from_string(source).render(**context)
+    return environment().from_string(source).render(**context)
 
 
 @cache
 def _steps_table(domain: str) -> dict[str, list[str]]:
-    from tripsmt.planner.paths import resource_dir
-
-    path = resource_dir("prompts") / "domains" / domain / "steps.toml"
-    data = tomllib.loads(path.read_text())
+    data = load_toml(f"domains/{domain}/steps.toml")
     return {name: list(entry["steps"]) for name, entry in data.items()}
+
+
+#: a whole number written as a code literal (no sign, no leading zeros)
+NATURAL = integer(negative=False, max_digits=6)
+
+
+def sep_list(item, sep: str = ", "):
+    """One or more ``item`` separated by ``sep``."""
+    return seq(item, star(seq(sep, item)))
+
+
+def numbers_of(steps: Sequence[str]):
+    """A whole number the steps mention, written as a code literal (any number when they
+    mention none): a section's grammar admits the literals its steps speak of."""
+    found = [n for n in numbers_in(" ".join(steps)) if isinstance(n, int)]
+    return choice([lit(str(n)) for n in dict.fromkeys(found)]) if found else NATURAL
+
+
+def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True):
+    """One of ``vocabulary`` that the steps mention (all of them when they mention none)."""
+    names = mentioned(vocabulary, " ".join(steps))
+    return choice([lit(f'"{n}"' if quote else n) for n in names])
 
 
 # --------------------------------------------------------------------------------------------
@@ -150,12 +158,13 @@ def _steps_table(domain: str) -> dict[str, list[str]]:
 
 @dataclass(frozen=True)
 class SectionSpec:
-    """A row of a domain's section table: the reference code and the grammar, built from the
-    spec; the steps come from ``prompts/domains/<domain>/steps.toml`` under the same name."""
+    """A row of a domain's section table: the reference code (from the spec) and the grammar
+    (from the spec and the section's rendered steps, whose literals it admits); the steps come
+    from ``prompts/domains/<domain>/steps.toml`` under the same name."""
 
     name: str
     code: Callable[[Any], str]
-    grammar: Callable[[Any], Grammar]
+    grammar: Callable[[Any, list[str]], Grammar]
 
 
 class ProgramDomain:
@@ -199,12 +208,9 @@ class ProgramDomain:
         for row in self.table:
             if row.name not in steps:
                 raise KeyError(f"prompts/domains/{self.name}/steps.toml has no section {row.name!r}")
-            out.append(Section(
-                name=row.name,
-                steps=[render_string(s, **ctx).strip() for s in steps[row.name]],
-                reference_code=row.code(spec),
-                grammar=row.grammar(spec),
-            ))
+            lines = [render_string(s, **ctx).strip() for s in steps[row.name]]
+            out.append(Section(name=row.name, steps=lines, reference_code=row.code(spec),
+                               grammar=row.grammar(spec, lines)))
         return out
 
     def prompt(self, spec: Any, section: Section, done: list[tuple[Section, str]], retry: str | None) -> Prompt:

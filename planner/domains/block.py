@@ -16,7 +16,6 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
-from tripsmt.planner.domains import gbnf
 from tripsmt.planner.domains.base import (
     INFEASIBLE,
     OPTIMAL,
@@ -27,8 +26,12 @@ from tripsmt.planner.domains.base import (
     answer_from_finished,
     int_list,
     need,
+    numbers_of,
+    sep_list,
+    words_of,
 )
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.grammar import build, choice, lit, opt, seq
 
 COLORS = ("red", "yellow", "black", "pink", "blue")
 DEFAULT_PICK = 10
@@ -116,9 +119,8 @@ def namespace(args: dict):
                 raise ValueError("total_score needs the result of this candidate list's pick(...)")
             return linear_sum(s * x for s, x in zip(self.scores, picked.xs))
 
-    class BlockSearch:
-        @staticmethod
-        def run(colors):
+    class BlockSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
+        def run(self, colors):
             """The blocks whose colour is one of ``colors``, with their scores."""
             if not isinstance(colors, list) or not colors or not all(isinstance(c, str) for c in colors):
                 raise ValueError("BlockSearch.run needs a list of colour names, e.g. [\"red\", \"blue\"]")
@@ -128,11 +130,11 @@ def namespace(args: dict):
             return Blocks(list(dict.fromkeys(colors)))
 
     names = {
-        "BlockSearch": BlockSearch,
+        "BlockSearch": BlockSearchTool(),
         "maximize": lambda expr: problem.set_objective("maximize", expr),
         "minimize": lambda expr: problem.set_objective("minimize", expr),
     }
-    return names, {"solve": lambda timeout=60.0: problem.finish(timeout)}
+    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -182,29 +184,29 @@ TABLE = [
     SectionSpec(
         "blocks",
         code=lambda s: f"blocks = BlockSearch.run({_colors_code(s)})\n",
-        grammar=lambda s: gbnf.grammar("block/blocks", gbnf.seq(
-            gbnf.lit("blocks = BlockSearch.run(["), gbnf.sep_list(gbnf.choice(f'"{c}"' for c in COLORS)),
-            gbnf.lit("])\n"))),
+        grammar=lambda s, steps: build("block/blocks", seq(
+            lit("blocks = BlockSearch.run(["), sep_list(words_of(COLORS, steps)),
+            lit("])\n"))),
     ),
     SectionSpec(
         "pick",
         code=lambda s: f"picked = blocks.pick({s.pick})\n",
-        grammar=lambda s: gbnf.grammar("block/pick", gbnf.seq(
-            gbnf.lit("picked = blocks.pick("), gbnf.NATURAL,
-            gbnf.opt(gbnf.seq(gbnf.lit(", distinct="), gbnf.choice(["True", "False"]))), gbnf.lit(")\n"))),
+        grammar=lambda s, steps: build("block/pick", seq(
+            lit("picked = blocks.pick("), numbers_of(steps),
+            opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")\n"))),
     ),
     SectionSpec(
         "objective",
         code=lambda s: "maximize(blocks.total_score(picked))\n",
-        grammar=lambda s: gbnf.grammar("block/objective", gbnf.seq(
-            gbnf.choice(["maximize", "minimize"]), gbnf.lit("(blocks.total_score(picked))\n"))),
+        grammar=lambda s, steps: build("block/objective", seq(
+            choice(["maximize", "minimize"]), lit("(blocks.total_score(picked))\n"))),
     ),
 ]
 
 
 class BlockDomain(ProgramDomain):
     name = "block"
-    title = "Block picking: the best-scoring different blocks of the required colours"
+    title = "Block picking"
     namespace = "tripsmt.planner.domains.block:namespace"
     names = ("BlockSearch", "maximize", "minimize")
     table = TABLE

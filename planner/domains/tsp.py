@@ -19,7 +19,6 @@ import json
 import math
 from dataclasses import dataclass
 
-from tripsmt.planner.domains import gbnf
 from tripsmt.planner.domains.base import (
     INFEASIBLE,
     OPTIMAL,
@@ -29,9 +28,11 @@ from tripsmt.planner.domains.base import (
     SectionSpec,
     answer_from_finished,
     close,
+    numbers_of,
     points,
 )
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.grammar import build, choice, lit, seq
 
 #: Held-Karp's table has 2^n · n entries: keep the checker (and the search) within reach
 MAX_CITIES = 16
@@ -148,18 +149,17 @@ def namespace(args: dict):
             return linear_sum(z3.RealVal(repr(_distance(spec.cities[i], spec.cities[j]))) * v
                               for (i, j), v in route.edges.items() if HOME not in (i, j))
 
-    class DistanceSearch:
-        @staticmethod
-        def run():
+    class DistanceSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
+        def run(self):
             """The distances between the cities."""
             return Distances()
 
     names = {
-        "DistanceSearch": DistanceSearch,
+        "DistanceSearch": DistanceSearchTool(),
         "minimize": lambda expr: problem.set_objective("minimize", expr),
         "maximize": lambda expr: problem.set_objective("maximize", expr),
     }
-    return names, {"solve": lambda timeout=60.0: problem.finish(timeout)}
+    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -217,26 +217,26 @@ TABLE = [
     SectionSpec(
         "distances",
         code=lambda s: "dist = DistanceSearch.run()\n",
-        grammar=lambda s: gbnf.grammar("tsp/distances", gbnf.lit("dist = DistanceSearch.run()\n")),
+        grammar=lambda s, steps: build("tsp/distances", lit("dist = DistanceSearch.run()\n")),
     ),
     SectionSpec(
         "route",
         code=lambda s: f"route = dist.path(legs={len(s.cities) - 1})\n",
-        grammar=lambda s: gbnf.grammar("tsp/route", gbnf.seq(
-            gbnf.lit("route = dist.path(legs="), gbnf.NATURAL, gbnf.lit(")\n"))),
+        grammar=lambda s, steps: build("tsp/route", seq(
+            lit("route = dist.path(legs="), numbers_of(steps), lit(")\n"))),
     ),
     SectionSpec(
         "objective",
         code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s: gbnf.grammar("tsp/objective", gbnf.seq(
-            gbnf.choice(["minimize", "maximize"]), gbnf.lit("(dist.length(route))\n"))),
+        grammar=lambda s, steps: build("tsp/objective", seq(
+            choice(["minimize", "maximize"]), lit("(dist.length(route))\n"))),
     ),
 ]
 
 
 class TSPDomain(ProgramDomain):
     name = "tsp"
-    title = "Travelling salesman: every city once, shortest open path"
+    title = "Travelling salesman (open path)"
     namespace = "tripsmt.planner.domains.tsp:namespace"
     names = ("DistanceSearch", "minimize", "maximize")
     table = TABLE

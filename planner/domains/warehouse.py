@@ -24,7 +24,6 @@ import math
 import re
 from dataclasses import dataclass
 
-from tripsmt.planner.domains import gbnf
 from tripsmt.planner.domains.base import (
     INFEASIBLE,
     OPTIMAL,
@@ -36,9 +35,12 @@ from tripsmt.planner.domains.base import (
     close,
     int_list,
     need,
+    numbers_of,
     points,
+    sep_list,
 )
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.grammar import build, choice, lit, seq
 
 HOME = 0  # the robot starts and ends at station 0
 
@@ -148,9 +150,8 @@ def namespace(args: dict):
             return linear_sum(z3.RealVal(repr(_distance(spec.stations[p], spec.stations[q]))) * v
                               for (k, p, q), v in route.legs.items() if p != q)
 
-    class StationSearch:
-        @staticmethod
-        def run_task(tasks):
+    class StationSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
+        def run_task(self, tasks):
             """For each task of ``tasks``, the stations that offer it."""
             if not isinstance(tasks, list) or not tasks:
                 raise ValueError("run_task needs the task list, e.g. [3, 17, 8]")
@@ -159,17 +160,16 @@ def namespace(args: dict):
                     raise TypeError(f"tasks are numbers, not {t!r}")
             return Stations(list(tasks))
 
-        @staticmethod
-        def run_distance():
+        def run_distance(self):
             """The distances between the stations."""
             return Distances()
 
     names = {
-        "StationSearch": StationSearch,
+        "StationSearch": StationSearchTool(),
         "minimize": lambda expr: problem.set_objective("minimize", expr),
         "maximize": lambda expr: problem.set_objective("maximize", expr),
     }
-    return names, {"solve": lambda timeout=60.0: problem.finish(timeout)}
+    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -242,26 +242,26 @@ TABLE = [
     SectionSpec(
         "stations",
         code=lambda s: f"stations = StationSearch.run_task({list(s.tasks)})\n",
-        grammar=lambda s: gbnf.grammar("warehouse/stations", gbnf.seq(
-            gbnf.lit("stations = StationSearch.run_task(["), gbnf.sep_list(gbnf.NATURAL), gbnf.lit("])\n"))),
+        grammar=lambda s, steps: build("warehouse/stations", seq(
+            lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps)), lit("])\n"))),
     ),
     SectionSpec(
         "distances",
         code=lambda s: "dist = StationSearch.run_distance()\n",
-        grammar=lambda s: gbnf.grammar("warehouse/distances", gbnf.lit("dist = StationSearch.run_distance()\n")),
+        grammar=lambda s, steps: build("warehouse/distances", lit("dist = StationSearch.run_distance()\n")),
     ),
     SectionSpec(
         "route",
         code=lambda s: f"route = stations.route(start={HOME}, end={HOME})\n",
-        grammar=lambda s: gbnf.grammar("warehouse/route", gbnf.seq(
-            gbnf.lit("route = stations.route(start="), gbnf.NATURAL, gbnf.lit(", end="), gbnf.NATURAL,
-            gbnf.lit(")\n"))),
+        grammar=lambda s, steps: build("warehouse/route", seq(
+            lit("route = stations.route(start="), numbers_of(steps), lit(", end="), numbers_of(steps),
+            lit(")\n"))),
     ),
     SectionSpec(
         "objective",
         code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s: gbnf.grammar("warehouse/objective", gbnf.seq(
-            gbnf.choice(["minimize", "maximize"]), gbnf.lit("(dist.length(route))\n"))),
+        grammar=lambda s, steps: build("warehouse/objective", seq(
+            choice(["minimize", "maximize"]), lit("(dist.length(route))\n"))),
     ),
 ]
 
@@ -270,7 +270,7 @@ _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
 
 class WarehouseDomain(ProgramDomain):
     name = "warehouse"
-    title = "Warehouse routing: station 0, a station per task in order, back; shortest"
+    title = "Warehouse routing"
     namespace = "tripsmt.planner.domains.warehouse:namespace"
     names = ("StationSearch", "minimize", "maximize")
     table = TABLE

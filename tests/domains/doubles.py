@@ -23,9 +23,9 @@ SAFE_BUILTINS = {name: getattr(builtins, name) for name in (
 class CodeRejected(TripsmtError):
     exit_code = 2
 
-    def __init__(self, reason: str, line: int | None = None):
+    def __init__(self, reason: str, line: int | None = None, label: str | None = None):
         super().__init__(reason)
-        self.reason, self.line = reason, line
+        self.reason, self.line, self.label = reason, line, label
 
 
 class SandboxError(TripsmtError):
@@ -41,42 +41,48 @@ class SandboxLimits:
 @dataclass
 class RunResult:
     ok: bool
+    label: str = "section"
     error: str | None = None
+    line: int | None = None
     stdout: str = ""
     seconds: float = 0.0
 
 
-def check_code(source: str, *, names, max_chars: int = 20_000) -> ast.Module:
+def check_code(source: str, *, names, max_chars: int = 20_000, label: str | None = None) -> ast.Module:
     if len(source) > max_chars:
-        raise CodeRejected(f"the code is {len(source)} characters, more than {max_chars}")
+        raise CodeRejected(f"the code is {len(source)} characters, more than {max_chars}", None, label)
     try:
         tree = ast.parse(source)
     except SyntaxError as exc:
-        raise CodeRejected(f"syntax error: {exc.msg}", exc.lineno) from None
+        raise CodeRejected(f"syntax error: {exc.msg}", exc.lineno, label) from None
     allowed = set(names) | set(SAFE_BUILTINS)
     assigned = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Store)}
     for node in ast.walk(tree):
         if isinstance(node, ast.Import | ast.ImportFrom):
-            raise CodeRejected("imports are not allowed", node.lineno)
+            raise CodeRejected("imports are not allowed", node.lineno, label)
         if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
-            raise CodeRejected(f"attribute {node.attr!r} is not allowed", node.lineno)
+            raise CodeRejected(f"attribute {node.attr!r} is not allowed", node.lineno, label)
         if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load) and node.id not in allowed | assigned:
-            raise CodeRejected(f"unknown name {node.id!r}", node.lineno)
+            raise CodeRejected(f"unknown name {node.id!r}", node.lineno, label)
     return tree
 
 
 class SandboxSession:
-    """Runs code in this process in one namespace built by the factory (JSON across the
-    'boundary', as the real one does). Records every session and run for the tests."""
+    """The real session's interface in this process: ``names`` / ``finishers`` after start,
+    ``run`` (static check first, a failed run leaves no new names), ``finish(name, args)``
+    calling ``fn(namespace, **args)``, JSON across the 'boundary'. Records sessions and runs."""
 
     sessions: ClassVar[list[SandboxSession]] = []
 
-    def __init__(self, factory: str, args: dict, limits: SandboxLimits | None = None):
+    def __init__(self, factory: str, args: dict | None = None, *, limits: SandboxLimits | None = None):
         module, func = factory.split(":")
-        names, finishers = getattr(importlib.import_module(module), func)(json.loads(json.dumps(args)))
+        names, finishers = getattr(importlib.import_module(module), func)(json.loads(json.dumps(args or {})))
         self.namespace = {"__builtins__": SAFE_BUILTINS, **names}
-        self.finishers = finishers
+        self._finishers = finishers
+        self.names = tuple(names)
+        self.finishers = tuple(finishers)
         self.runs: list[str] = []
+        self.finished: list[str] = []
         self.closed = False
         SandboxSession.sessions.append(self)
 
@@ -87,23 +93,30 @@ class SandboxSession:
         self.closed = True
         return False
 
-    def run(self, source: str, label: str = "code") -> RunResult:
+    def run(self, source: str, label: str | None = None, *, timeout: float | None = None) -> RunResult:
+        label = label or "section"
+        check_code(source, names=self.names, label=label)
         start = time.perf_counter()
         self.runs.append(label)
-        try:
-            check_code(source, names=set(self.namespace) - {"__builtins__"})
-        except CodeRejected as exc:
-            return RunResult(False, f"CodeRejected: {exc.reason}", seconds=time.perf_counter() - start)
+        before = dict(self.namespace)
         try:
             exec(compile(source, f"<{label}>", "exec"), self.namespace)  # noqa: S102 - a double of the sandbox
         except Exception as exc:  # noqa: BLE001 - reported like the real sandbox: one line
-            line = exc.__traceback__.tb_next.tb_lineno if exc.__traceback__ and exc.__traceback__.tb_next else None
+            self.namespace.clear()
+            self.namespace.update(before)
+            tb = exc.__traceback__
+            while tb is not None and tb.tb_frame.f_code.co_filename != f"<{label}>":
+                tb = tb.tb_next
+            line = tb.tb_lineno if tb is not None else None
             where = f" at line {line}" if line else ""
-            return RunResult(False, f"{type(exc).__name__}: {exc}{where}", seconds=time.perf_counter() - start)
-        return RunResult(True, seconds=time.perf_counter() - start)
+            return RunResult(False, label, f"{type(exc).__name__}: {exc}{where}", line,
+                             seconds=time.perf_counter() - start)
+        self.names = tuple(n for n in self.namespace if n != "__builtins__")
+        return RunResult(True, label, seconds=time.perf_counter() - start)
 
-    def finish(self, name: str, **kwargs):
-        return json.loads(json.dumps(self.finishers[name](**kwargs)))
+    def finish(self, name: str, args: dict | None = None, *, timeout: float | None = None):
+        self.finished.append(name)
+        return json.loads(json.dumps(self._finishers[name](self.namespace, **(args or {}))))
 
 
 @dataclass

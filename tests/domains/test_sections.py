@@ -12,9 +12,8 @@ import tripsmt.planner.domains as pkg
 from tripsmt.planner.domains import domain_names, get_domain
 from tripsmt.planner.domains.base import Domain
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.llm.grammar import is_regular, matches, validate
 from tripsmt.planner.paths import resource_dir
-
-from tests.domains.gbnf_regex import admits, to_regex
 
 SMALL = {
     "block": {"block_number": 4, "score": [3, 1, 4, 1], "colors": [0, 1, 0, 4], "color": ["red", "blue"], "pick": 2},
@@ -72,9 +71,10 @@ def test_reference_code_is_admitted_by_each_grammar(name):
     domain = get_domain(name)
     spec = domain.load(SMALL[name])
     for section in domain.sections(spec):
-        to_regex(section.grammar.gbnf)  # well formed, no recursion
+        validate(section.grammar)  # well formed for llama.cpp
+        assert is_regular(section.grammar)  # the fast constrained decoder can walk it
         assert section.grammar.name == f"{name}/{section.name}"
-        assert admits(section.grammar.gbnf, section.reference_code), (section.name, section.reference_code)
+        assert matches(section.grammar, section.reference_code), (section.name, section.reference_code)
         assert section.steps and all(isinstance(s, str) and s for s in section.steps)
 
 
@@ -84,16 +84,34 @@ def test_grammars_refuse_code_outside_the_section(key, codes):
     domain = get_domain(name)
     section = next(s for s in domain.sections(domain.load(SMALL[name])) if s.name == section_name)
     for code in codes:
-        assert not admits(section.grammar.gbnf, code), code
+        assert not matches(section.grammar, code), code
+
+
+def test_grammars_admit_only_the_literals_the_steps_mention():
+    domain = get_domain("block")
+    blocks, pick, _ = domain.sections(domain.load(SMALL["block"]))  # red or blue, pick 2
+    assert not matches(blocks.grammar, 'blocks = BlockSearch.run(["yellow"])\n')
+    assert not matches(pick.grammar, "picked = blocks.pick(5)\n")
+    domain = get_domain("warehouse")
+    stations, _, route, _ = domain.sections(domain.load(SMALL["warehouse"]))
+    assert not matches(stations.grammar, "stations = StationSearch.run_task([1, 3])\n")
+    assert matches(route.grammar, "route = stations.route(start=2, end=0)\n")  # "the 2 tasks" is mentioned
 
 
 def test_grammars_admit_plausible_mistakes_the_checker_must_catch():
-    # the grammar is not the reference: a wrong colour list or minimising is writable
+    # the grammar is not the reference: a subset of the colours, repeats, minimising, a round
+    # trip, a shorter task list are all writable - the checker and the cross-check catch them
     domain = get_domain("block")
     blocks, pick, objective = domain.sections(domain.load(SMALL["block"]))
-    assert admits(blocks.grammar.gbnf, 'blocks = BlockSearch.run(["yellow", "black"])\n')
-    assert admits(pick.grammar.gbnf, "picked = blocks.pick(2, distinct=False)\n")
-    assert admits(objective.grammar.gbnf, "minimize(blocks.total_score(picked))\n")
+    assert matches(blocks.grammar, 'blocks = BlockSearch.run(["blue"])\n')
+    assert matches(pick.grammar, "picked = blocks.pick(2, distinct=False)\n")
+    assert matches(objective.grammar, "minimize(blocks.total_score(picked))\n")
+    domain = get_domain("tsp")
+    _, route, _ = domain.sections(domain.load(SMALL["tsp"]))
+    assert matches(route.grammar, "route = dist.path(legs=3)\n")
+    domain = get_domain("warehouse")
+    stations, *_ = domain.sections(domain.load(SMALL["warehouse"]))
+    assert matches(stations.grammar, "stations = StationSearch.run_task([2])\n")
 
 
 @pytest.mark.parametrize("name", ["block", "task_allocation", "tsp", "warehouse"])
