@@ -18,6 +18,7 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
+    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -249,7 +250,7 @@ TABLE = [
         code=lambda s: "finish = Max([" + ", ".join(f'work.time("{r}")' for r in ROBOTS) + "])\nminimize(finish)\n",
         grammar=lambda s, steps: build("task_allocation/objective", seq(
             lit("finish = Max(["), sep_list(_robot_time(steps)), lit("])\n"),
-            choice(["minimize", "maximize"]), lit("(finish)\n"))),
+            words_of(GOALS, steps, quote=False), lit("(finish)\n"))),
     ),
 ]
 

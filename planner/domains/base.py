@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
@@ -31,13 +32,7 @@ from typing import Any, Protocol, runtime_checkable
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.base import Grammar, Prompt
 from tripsmt.planner.llm.grammar import choice, integer, lit, seq, star
-from tripsmt.planner.prompting import (
-    environment,
-    load_toml,
-    mentioned,
-    numbers_in,
-    render,
-)
+from tripsmt.planner.prompting import environment, load_toml, numbers_in, render
 
 #: answer statuses; "optimal" and "infeasible" are proofs, "feasible" a plan without one
 OPTIMAL, FEASIBLE, INFEASIBLE, UNKNOWN, ERROR = "optimal", "feasible", "infeasible", "unknown", "error"
@@ -146,9 +141,16 @@ def numbers_of(steps: Sequence[str]):
     return choice([lit(str(n)) for n in dict.fromkeys(found)]) if found else NATURAL
 
 
+#: the goal functions every domain injects; a section's grammar admits the one its steps name
+GOALS = ("minimize", "maximize")
+
+
 def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True):
-    """One of ``vocabulary`` that the steps mention (all of them when they mention none)."""
-    names = mentioned(vocabulary, " ".join(steps))
+    """One of ``vocabulary`` that the steps mention, in any case ("Minimize the distance" names
+    ``minimize``); all of them when the steps mention none."""
+    text = " ".join(steps)
+    names = [v for v in vocabulary if re.search(r"(?<!\w)" + re.escape(v) + r"(?!\w)", text, re.IGNORECASE)]
+    names = names or list(vocabulary)
     return choice([lit(f'"{n}"' if quote else n) for n in names])
 
 

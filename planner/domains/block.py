@@ -17,6 +17,7 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
+    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -199,7 +200,7 @@ TABLE = [
         "objective",
         code=lambda s: "maximize(blocks.total_score(picked))\n",
         grammar=lambda s, steps: build("block/objective", seq(
-            choice(["maximize", "minimize"]), lit("(blocks.total_score(picked))\n"))),
+            words_of(GOALS, steps, quote=False), lit("(blocks.total_score(picked))\n"))),
     ),
 ]
 

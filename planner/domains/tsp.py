@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
+    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -30,9 +31,10 @@ from tripsmt.planner.domains.base import (
     close,
     numbers_of,
     points,
+    words_of,
 )
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.llm.grammar import build, choice, lit, seq
+from tripsmt.planner.llm.grammar import build, lit, seq
 
 #: Held-Karp's table has 2^n · n entries: keep the checker (and the search) within reach
 MAX_CITIES = 16
@@ -229,7 +231,7 @@ TABLE = [
         "objective",
         code=lambda s: "minimize(dist.length(route))\n",
         grammar=lambda s, steps: build("tsp/objective", seq(
-            choice(["minimize", "maximize"]), lit("(dist.length(route))\n"))),
+            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
     ),
 ]
 

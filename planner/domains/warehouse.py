@@ -25,6 +25,7 @@ import re
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
+    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -38,9 +39,10 @@ from tripsmt.planner.domains.base import (
     numbers_of,
     points,
     sep_list,
+    words_of,
 )
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.llm.grammar import build, choice, lit, seq
+from tripsmt.planner.llm.grammar import build, lit, seq
 
 HOME = 0  # the robot starts and ends at station 0
 
@@ -261,7 +263,7 @@ TABLE = [
         "objective",
         code=lambda s: "minimize(dist.length(route))\n",
         grammar=lambda s, steps: build("warehouse/objective", seq(
-            choice(["minimize", "maximize"]), lit("(dist.length(route))\n"))),
+            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
     ),
 ]
 

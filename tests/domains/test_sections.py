@@ -96,16 +96,19 @@ def test_grammars_admit_only_the_literals_the_steps_mention():
     stations, _, route, _ = domain.sections(domain.load(SMALL["warehouse"]))
     assert not matches(stations.grammar, "stations = StationSearch.run_task([1, 3])\n")
     assert matches(route.grammar, "route = stations.route(start=2, end=0)\n")  # "the 2 tasks" is mentioned
+    # the goal is the one the steps name ("Maximize that score")
+    objective = get_domain("block").sections(get_domain("block").load(SMALL["block"]))[-1]
+    assert not matches(objective.grammar, "minimize(blocks.total_score(picked))\n")
 
 
 def test_grammars_admit_plausible_mistakes_the_checker_must_catch():
-    # the grammar is not the reference: a subset of the colours, repeats, minimising, a round
-    # trip, a shorter task list are all writable - the checker and the cross-check catch them
+    # the grammar is not the reference: a subset of the colours, repeats, a round trip, a
+    # shorter task list are all writable - the checker and the cross-check catch them
     domain = get_domain("block")
     blocks, pick, objective = domain.sections(domain.load(SMALL["block"]))
     assert matches(blocks.grammar, 'blocks = BlockSearch.run(["blue"])\n')
     assert matches(pick.grammar, "picked = blocks.pick(2, distinct=False)\n")
-    assert matches(objective.grammar, "minimize(blocks.total_score(picked))\n")
+    assert matches(objective.grammar, "maximize(blocks.total_score(picked))\n")
     domain = get_domain("tsp")
     _, route, _ = domain.sections(domain.load(SMALL["tsp"]))
     assert matches(route.grammar, "route = dist.path(legs=3)\n")

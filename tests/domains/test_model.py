@@ -1,0 +1,51 @@
+"""The bundled local model writing domain programs (needs llama-cpp-python and the model: run
+with ``-m model``). Whatever the model writes, the engine's answer must be the verified one,
+the model's code must be what the section's grammar admits, and a wrong program must show up as
+a model failure, never as a verified answer of its own."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.domains import get_domain
+from tripsmt.planner.engine import MODEL, run_program
+from tripsmt.planner.llm.grammar import matches
+
+pytestmark = pytest.mark.model
+
+SMALL = {
+    "block": {"block_number": 6, "score": [5, 9, 1, 7, 8, 3], "colors": [0, 1, 0, 2, 0, 1],
+              "color": ["red", "yellow"], "pick": 3},
+    "task_allocation": [2, 3, 1, 4, 2, 9, 3, 5, 2, 6, 6, 1],
+    "tsp": [[2, 0], [0, 0], [4, 0], [1, 0], [3, 0]],
+    "warehouse": {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]},
+}
+
+
+@pytest.fixture(scope="module")
+def backend():
+    pytest.importorskip("llama_cpp")
+    from tripsmt.planner.llm.errors import ModelNotFound
+    from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
+    from tripsmt.planner.llm.models import resolve_model
+
+    try:
+        resolve_model(None)
+    except ModelNotFound as exc:
+        pytest.skip(f"no model: {exc}")
+    return LlamaCppBackend()
+
+
+@pytest.mark.parametrize("name", list(SMALL))
+def test_the_model_writes_sections_and_the_answer_is_verified(backend, name):
+    domain = get_domain(name)
+    spec = domain.load(SMALL[name])
+    result = run_program(domain, spec, backend)
+    assert result.input == "llm" and result.verified  # the returned answer is always a checked one
+    grammars = {s.name: s.grammar for s in domain.sections(spec)}
+    for section in result.sections:
+        if section.source == MODEL:
+            assert matches(grammars[section.name], section.code)
+    if result.model_failure is None:
+        assert result.reference_answer is None or domain.agree(result.reference_answer, result.answer)
+    else:
+        assert result.model_answer is not None and result.answer is result.reference_answer
