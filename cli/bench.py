@@ -91,3 +91,12 @@ def travelplanner(
             where = f"; the plans so far are in {out}" if out is not None else ""
             err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)
             raise typer.Exit(int(ExitCode.INTERRUPTED))
+
+
+def _register_domains() -> None:
+    from tripsmt.cli.domain import bench_domains_command
+
+    app.command("domains")(bench_domains_command)
+
+
+_register_domains()
