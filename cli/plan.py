@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+from rich.markup import escape
 
 from tripsmt.cli.common import (
     DbOption,
@@ -132,12 +133,18 @@ def _exit_code(outcome) -> ExitCode:
 
 
 class _Progress:
-    """One line per finished stage on stderr ("✓ parse 0.01 s"), a spinner for the running one."""
+    """One line per finished stage on stderr ("✓ parse 0.01 s"), the code stages summed into one
+    line per section ("✓ code 0.95 s accommodations: the model's"), a spinner for what runs."""
+
+    SECTION_STAGES = ("prompt", "generate", "check", "run")
 
     def __init__(self, quiet: bool):
         self.quiet = quiet
         self.status = None
         self.started = time.perf_counter()
+        self.section: str | None = None
+        self.section_seconds = 0.0
+        self.tries = 0
 
     def __call__(self, stage: str, detail: str, seconds: float | None) -> None:
         if self.quiet:
@@ -148,7 +155,22 @@ class _Progress:
                 self.status.start()
             self.status.update(f"{stage}: {detail}")
             return
-        err_console.print(f"[green]✓[/] {stage:<11} {seconds:6.2f} s  [dim]{detail}[/]", highlight=False)
+        if stage in self.SECTION_STAGES and detail.startswith("section "):
+            name = detail[len("section "):].split(" (")[0]
+            if name != self.section:
+                self.section, self.section_seconds, self.tries = name, 0.0, 0
+            self.section_seconds += seconds
+            self.tries += stage == "generate"
+            if stage == "run":
+                who = "reference code" if detail.endswith("(reference)") else "the model's code"
+                if who == "reference code" and self.tries:
+                    who += f" (the model's failed {self.tries}×)"
+                self._line("code", self.section_seconds, f"{name}: {who}")
+            return
+        self._line(stage, seconds, detail)
+
+    def _line(self, stage: str, seconds: float, detail: str) -> None:
+        err_console.print(f"[green]✓[/] {stage:<11} {seconds:6.2f} s  [dim]{escape(detail)}[/]", highlight=False)
 
     def done(self) -> None:
         if self.status is not None:

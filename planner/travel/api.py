@@ -8,7 +8,7 @@ Code runs section by section in one namespace (see :func:`namespace`)::
     plan.start_from("Atlanta")
     cities = CitySearch.run("Minnesota")
     plan.visit(cities, count=2)
-    plan.travel_dates(["2022-03-03", …, "2022-03-07"])    # departure dates
+    plan.travel_dates("2022-03-03", days=5)              # departure dates
     flights = FlightSearch.run(cities)                   # flights
     drives = DistanceSearch.run(cities)                  # driving
     plan.one_way_per_transport(flights, drives)          # transportation methods
@@ -378,18 +378,18 @@ class Plan:
         self._program.record("visit", {"cities": list(dict.fromkeys(names)), "count": count, "state": state})
 
     # departure dates
-    def travel_dates(self, dates: list[str]) -> None:
-        """The days of the trip, first to last (ISO dates, consecutive)."""
-        dates = _strings(dates, "plan.travel_dates(dates)")
-        parsed = []
-        for d in dates:
-            try:
-                parsed.append(_dt.date.fromisoformat(d))
-            except ValueError:
-                raise ApiError(f"{d!r} is not a date (YYYY-MM-DD)") from None
-        if any((b - a).days != 1 for a, b in zip(parsed, parsed[1:])):
-            raise ApiError("the trip's dates must be consecutive days")
-        self._program.record("travel_dates", dates)
+    def travel_dates(self, first: str, days: int) -> None:
+        """The trip lasts ``days`` days from ``first`` (an ISO date): it leaves that day and comes back on the last."""
+        if not isinstance(first, str):
+            raise ApiError(f"plan.travel_dates takes the first day as a date string, got {_describe(first)}")
+        try:
+            start = _dt.date.fromisoformat(first)
+        except ValueError:
+            raise ApiError(f"{first!r} is not a date (YYYY-MM-DD)") from None
+        days = _int(days, "plan.travel_dates(first, days)")
+        if days > 366:
+            raise ApiError(f"a trip of {days} days is longer than this planner plans (at most 366)")
+        self._program.record("travel_dates", [(start + _dt.timedelta(d)).isoformat() for d in range(days)])
 
     # transportation methods
     def one_way_per_transport(self, flights: Any, drives: Any) -> None:

@@ -139,6 +139,13 @@ class Verdict:
     def failed(self) -> dict[str, CheckResult]:
         return {k: r for k, r in {**self.commonsense, **self.hard}.items() if r.status == FAIL}
 
+    @property
+    def reason(self) -> str:
+        """Why the plan is not verified, in one line (the failed checks); "" when it is."""
+        if not self.delivered:
+            return "no plan was delivered"
+        return "; ".join(f"{PAPER_NAMES.get(k, k)}: {r.reason}" for k, r in self.failed.items())
+
     def reasons(self) -> dict[str, str]:
         """Why each failing check fails."""
         return {k: r.reason for k, r in {**self.commonsense, **self.hard}.items() if r.status == FAIL}
