@@ -24,10 +24,16 @@ from typing import Any, Protocol, runtime_checkable
 
 @dataclass(frozen=True)
 class Prompt:
-    """A rendered prompt: the template's name (``"codegen/accommodations"``) and the text."""
+    """A rendered prompt: the template's name (``"codegen/accommodations"``) and the text.
+
+    ``fixed`` (optional) is the length in characters of the text's fixed part - the same for every
+    prompt of the template (instructions, few-shot examples): a backend may keep that part's
+    evaluated state across processes. 0: unknown, the backend finds shared prefixes itself.
+    """
 
     template: str
     text: str
+    fixed: int = 0
 
 
 @dataclass(frozen=True)

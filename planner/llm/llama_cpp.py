@@ -51,7 +51,7 @@ Progress = Callable[[str, "float | None"], None]
 #: context sizes grow in steps of this many tokens (a bigger context costs KV memory: ~18 KB a
 #: token for Gemma 3 270M)
 CTX_STEP = 1024
-MIN_CTX = 2048
+MIN_CTX = 4096  # a planning request grows its prompt section by section: a resize re-evaluates all of it
 
 
 def _cores() -> int:
@@ -218,7 +218,7 @@ class _Engine:
         self.llm.n_tokens = min(n, self.llm.n_tokens)
         return self.llm.n_tokens
 
-    def set_prompt(self, tokens: list[int], template: str | None = None) -> int:
+    def set_prompt(self, tokens: list[int], template: str | None = None, fixed: int = 0) -> int:
         """Make the KV cache hold ``tokens`` with the last one's logits ready; returns how many
         tokens were reused (from this process's cache or the prefix cache on disk).
 
@@ -236,7 +236,15 @@ class _Engine:
         common = _common_prefix(self.evaluated(), tokens)
         cache = self.prefix_cache if template else None
         save_at: int | None = None
-        if cache is not None:
+        if cache is not None and MIN_PREFIX <= fixed < n:
+            # the caller says where the template's fixed part ends: keep exactly that part on disk
+            saved = cache.saved_tokens(template)
+            if saved is not None and len(saved) == fixed and _common_prefix(saved, tokens) == fixed:
+                if fixed >= common + MIN_GAIN and self._load_prefix(cache, template):
+                    common = _common_prefix(self.evaluated(), tokens)
+            else:
+                save_at = fixed
+        elif cache is not None:
             saved = cache.saved_tokens(template)
             on_disk = 0 if saved is None else _common_prefix(saved, tokens)
             if saved is not None and on_disk == len(saved) and on_disk <= n - 1:
@@ -349,6 +357,9 @@ class LlamaCppBackend:
         self.prefix_cache = prefix_cache
         self._resolved: ResolvedModel | None = None
         self._engine: _Engine | None = None
+        #: (text, tokens) of the last prompt and its completion, as they sit in the context
+        self._context: tuple[str, list[int]] | None = None
+        self._fixed_cache: dict[tuple[str, str], int] = {}
 
     # -- loading
     @property
@@ -413,16 +424,47 @@ class LlamaCppBackend:
                 matcher = None
             if matcher is None:
                 fallback_gbnf = grammar.gbnf
-        tokens = self._engine_for(prompt, max_tokens).tokenize(prompt.text, bos=True)
+        tokens = self._continuation(prompt.text)
+        if tokens is None:
+            tokens = self._engine_for(prompt, max_tokens).tokenize(prompt.text, bos=True)
         engine = self._get_engine(len(tokens) + max_tokens + 1)
-        cached = engine.set_prompt(tokens, prompt.template)
+        cached = engine.set_prompt(tokens, prompt.template, self._fixed_tokens(engine, prompt))
+        self._context = None
         if fallback_gbnf is not None:
             result = self._complete_llama_grammar(engine, tokens, fallback_gbnf, max_tokens, stop)
         else:
             result = self._generate(engine, tokens, matcher, max_tokens, stop)
+            if result.text.encode("utf-8") == getattr(result, "raw", None):
+                self._context = (prompt.text + result.text, engine.evaluated().tolist())
         result.cached_tokens = cached
         result.seconds = time.perf_counter() - start
         return result
+
+    def _fixed_tokens(self, engine: _Engine, prompt: Prompt) -> int:
+        """How many tokens the prompt's fixed part is (0 when it has none, or when tokenizing it
+        alone does not give the prompt's own first tokens: then the cache finds the prefix itself)."""
+        if not prompt.fixed:
+            return 0
+        key = (prompt.template, prompt.text[: prompt.fixed])
+        if self._fixed_cache.get(key) is None:
+            self._fixed_cache[key] = len(engine.tokenize(prompt.text[: prompt.fixed], bos=True))
+        return self._fixed_cache[key]
+
+    def _continuation(self, text: str) -> list[int] | None:
+        """The tokens of ``text`` when it continues the text of the last prompt and its completion:
+        those tokens as evaluated (the completion's own tokens, not a new tokenization of its text)
+        followed by the new part's. A prompt built by appending to the last one (the next section of
+        a program) then reuses the whole context instead of re-evaluating from where a fresh
+        tokenization would first differ."""
+        if self._context is None or self._engine is None:
+            return None
+        before, toks = self._context
+        if not text.startswith(before) or len(text) == len(before):
+            return None
+        evaluated = self._engine.evaluated()
+        if len(evaluated) != len(toks) or evaluated.tolist() != toks:
+            return None
+        return toks + self._engine.tokenize(text[len(before):], bos=False)
 
     def _engine_for(self, prompt: Prompt, max_tokens: int) -> _Engine:
         # tokenizing needs a loaded model: the first context is sized from a character estimate
@@ -494,8 +536,9 @@ class LlamaCppBackend:
                 text = text[: text.index(s)]
         if matcher is not None and finish == "stop" and not stop and not matcher.matches(text):
             raise GenerationError(f"constrained output {text!r} is not a sentence of {matcher.grammar.name!r}")
-        return Completion(text=text, prompt_tokens=len(tokens), completion_tokens=produced,
-                          finish=finish)
+        completion = Completion(text=text, prompt_tokens=len(tokens), completion_tokens=produced, finish=finish)
+        completion.raw = bytes(out)  # type: ignore[attr-defined]
+        return completion
 
     @staticmethod
     def _stopped(out: bytearray, stop: Sequence[str]) -> bool:

@@ -266,7 +266,12 @@ def _read_value(buf: Any, pos: int, vtype: int) -> tuple[Any, int]:
         pos += 12
         if item_type in _SCALARS:
             return ArrayInfo(item_type, n), pos + n * struct.calcsize(_SCALARS[item_type])
-        for _ in range(n):  # strings (the vocabulary) and nested arrays: skip item by item
+        if item_type == 8:  # strings (the vocabulary): skip by their lengths, without decoding them
+            unpack = struct.Struct("<Q").unpack_from
+            for _ in range(n):
+                pos += 8 + unpack(buf, pos)[0]
+            return ArrayInfo(item_type, n), pos
+        for _ in range(n):  # nested arrays: skip item by item
             _, pos = _read_value(buf, pos, item_type)
         return ArrayInfo(item_type, n), pos
     raise ValueError(f"unknown GGUF value type {vtype}")

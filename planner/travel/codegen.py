@@ -1,7 +1,7 @@
 """The prompt a model writes travel section code from (``prompts/travel/codegen.j2``).
 
 The fixed part comes first and is the same for every request, so a backend with prefix reuse
-evaluates it once per process: the instructions, one whole example trip, and "more steps and
+evaluates it once per process: the instructions, two whole example trips, and "more steps and
 their code" - every other kind of step the remaining examples show. The examples are our own
 made-up trips in ``prompts/travel/examples.toml``; their steps and code are rendered by the same
 section templates as a real request's, so they show exactly the calls the reference code makes.
@@ -21,6 +21,10 @@ from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.sections import Section, render_section, section_list, spec_view
 
 TEMPLATE = "travel/codegen.j2"
+#: where the request's own part of the prompt begins (everything before it is the same every time)
+TRIP_HEADING = "=== The trip to plan ==="
+#: how many examples are shown whole; the others contribute only the steps these lack
+WHOLE_EXAMPLES = 2
 
 
 @lru_cache(maxsize=1)
@@ -43,9 +47,9 @@ def _shape(code: str) -> str:
 
 @lru_cache(maxsize=1)
 def more_steps() -> tuple[tuple[str, str], ...]:
-    """(step, code) pairs of the other examples whose code has a shape the first example lacks."""
-    first, *rest = examples()
-    seen = {_shape(c) for s in first for c in s.code}
+    """(step, code) pairs of the other examples whose code has a shape the whole ones lack."""
+    whole, rest = examples()[:WHOLE_EXAMPLES], examples()[WHOLE_EXAMPLES:]
+    seen = {_shape(c) for example in whole for s in example for c in s.code}
     out = []
     for example in rest:
         for s in example:
@@ -58,8 +62,9 @@ def more_steps() -> tuple[tuple[str, str], ...]:
 
 def section_prompt(section: Section, done: list[tuple[Section, list[str]]], retry: str | None = None) -> Prompt:
     """The prompt for ``section``'s code after the sections in ``done`` (section, code lines used)."""
-    text = render(TEMPLATE, example=examples()[0], more=more_steps(), done=done, section=section, retry=retry)
-    return Prompt(template=TEMPLATE, text=text)
+    text = render(TEMPLATE, examples=examples()[:WHOLE_EXAMPLES], more=more_steps(), done=done, section=section,
+                  retry=retry)
+    return Prompt(template=TEMPLATE, text=text, fixed=text.index(TRIP_HEADING))
 
 
 def code_lines(text: str) -> list[str]:

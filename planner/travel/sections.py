@@ -10,6 +10,7 @@ transport rule, ``house_rules`` as a list, …) plus the database's vocabularies
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -104,10 +105,39 @@ def render_section(slug: str, name: str, view: dict[str, Any], grammar: bool = T
         text = "\n".join(steps)
         rules = render(f"travel/sections/{slug}.gbnf.j2", **view, text=text, numbers=numbers_in(text),
                        dates_mentioned=[d for d in view["dates"] if d in text] or view["dates"])
-        # the model writes the code line of every step; the later steps are fixed text between them
-        root = " ".join(["line"] + [f"{gbnf_literal(step + chr(10))} line" for step in steps[1:]])
-        gbnf = f"root ::= {root}\n{rules}"
+        gbnf = compose(steps, rules)
     return Section(name=name, slug=slug, steps=steps, code=code, grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf))
+
+
+_KINDS = re.compile(r"^(free|bind|needs) ::=", re.M)
+
+
+def compose(steps: list[str], rules: str) -> str:
+    """The grammar of a section's code: one line per step, the later steps fixed text between them.
+
+    A section template's grammar defines up to three kinds of line: ``free`` (needs no name of this
+    section), ``bind`` (assigns the section's name: ``stays = AccommodationSearch.run(cities)``)
+    and ``needs`` (uses that name). A name is used only after a line assigned it: the rules
+    ``u<i>`` (line ``i``, the name not yet assigned) and ``b<i>`` (assigned) carry that state.
+    """
+    kinds = set(_KINDS.findall(rules))
+    if not kinds:
+        raise ValueError("a section grammar defines free, bind and/or needs lines")
+    n = len(steps)
+
+    def after(i: int, state: str) -> str:
+        return "" if i == n else f" {gbnf_literal(steps[i] + chr(10))} {state}{i + 1}"
+
+    out = []
+    for i in range(1, n + 1):
+        unbound = [f"free{after(i, 'u')}"] if "free" in kinds else []
+        if "bind" in kinds:
+            unbound.append(f"bind{after(i, 'b')}")
+        out.append(f"u{i} ::= " + " | ".join(unbound))
+        if "bind" in kinds:
+            bound = [k for k in ("free", "bind", "needs") if k in kinds]
+            out.append(f"b{i} ::= ( {' | '.join(bound)} ){after(i, 'b')}")
+    return "root ::= u1\n" + "\n".join(out) + "\n" + rules
 
 
 def travel_sections(spec: TripSpec, db: TravelDB) -> list[Section]:
