@@ -224,17 +224,21 @@ class _Program:
     def _ensure(self) -> None:
         if self.box is not None and not (self.dirty and self.replay):
             return
-        restart = self.box is not None
+        if self.box is None:
+            self._start()
+            return
+        self.replays += 1
+        self.clock.run("replay", f"a fresh session, {len(self.accepted)} accepted sections replayed", self._restart)
+
+    def _start(self) -> None:
         self.close()
         box = self.sandbox.SandboxSession(self.domain.namespace, self.args, limits=self.limits)
         box.__enter__()
         self.box = box
         self.dirty = False
-        if restart:
-            self.replays += 1
-            self.clock.run("replay", f"{len(self.accepted)} accepted sections", self._replay)
 
-    def _replay(self) -> None:
+    def _restart(self) -> None:
+        self._start()
         for label, code in self.accepted:
             r = self._run_once(code, label)
             if not r.ok:

@@ -223,3 +223,59 @@ def test_real_sandbox_model_disagreement_uses_the_reference():
     r = real(BLOCK, with_section("objective", "minimize(blocks.total_score(picked))\n"))
     assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
     assert r.answer.objective == 22 and r.verified
+
+
+# --------------------------------------------------------------------------------------------
+# travel is one more domain behind the same interface (the engine has no travel special case)
+
+TRIP = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1, "budget": 2000,
+        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
+
+
+class TravelScript:
+    """Writes each travel section as its reference would, in the completion format its grammar
+    has (the first code line, then each later step and its line), except where told otherwise."""
+
+    name = "scripted"
+
+    def __init__(self, sections, replace=None):
+        self.by_grammar = {s.grammar.name: s for s in sections}
+        self.replace = replace or {}
+
+    def complete(self, prompt, *, grammar=None, **kwargs):
+        from tripsmt.planner.llm.base import Completion
+
+        s = self.by_grammar[grammar.name]
+        lines = list(self.replace.get(s.name, s.code))
+        text = lines[0] + "\n" + "".join(f"{step}\n{line}\n" for step, line in zip(s.steps[1:], lines[1:]))
+        return Completion(text=text)
+
+
+def test_travel_runs_through_the_engine_with_its_hooks(tiny_db):
+    from tripsmt.planner.domains.base import Domain
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    assert isinstance(travel, Domain)
+    spec = travel.load(TRIP)
+    ref = run_program(travel, spec)
+    assert ref.answer.status == "sat" and ref.verified and ref.reference_sections == 9
+    model = run_program(travel, spec, TravelScript(travel.sections(spec)))
+    assert model.all_model and model.verified and model.model_failure is None
+    assert model.reference_answer is not None  # cross-checked (in process: solve_reference)
+
+
+def test_travel_model_section_that_drops_a_wish_is_a_model_failure(tiny_db):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load({**TRIP, "budget": 100})  # no plan within $100
+    sections = travel.sections(spec)
+    budget = next(s for s in sections if s.name == "budget")
+    script = TravelScript(sections, {"budget": [line.replace("100", "9999") if "budget(" in line else line
+                                                for line in budget.code]})
+    result = run_program(travel, spec, script)
+    assert result.reference_answer.status == "unsat"
+    assert result.model_failure == "the model's program finds a plan where the reference proves none exists"
+    assert result.answer.status == "unsat"

@@ -47,6 +47,7 @@ class ScenarioRun:
     all_model: bool = False
     model_failure: str | None = None
     reason: str = ""  # the checker's line, or the error
+    stages: dict[str, float] = field(default_factory=dict)  # the engine's seconds per stage
 
     @property
     def delivered(self) -> bool:
@@ -88,6 +89,9 @@ class DomainRow:
             "model_sections": sum(r.model_sections for r in self.runs),
             "reference_sections": sum(r.reference_sections for r in self.runs),
             "errors": self.count(lambda r: r.status == "error"),
+            "stage_seconds_per_scenario": {
+                stage: round(sum(r.stages.get(stage, 0.0) for r in self.runs) / self.n, 4)
+                for stage in dict.fromkeys(s for r in self.runs for s in r.stages)} if self.n else {},
             "input": input_kind,
         }
         if input_kind == "llm":
@@ -203,7 +207,8 @@ def run(
                     name, index, result.answer.status, passed=result.check.passed, feasible=result.check.feasible,
                     objective=result.answer.objective, seconds=result.seconds,
                     model_sections=result.model_sections, reference_sections=result.reference_sections,
-                    all_model=result.all_model, model_failure=result.model_failure, reason=result.check.reason)
+                    all_model=result.all_model, model_failure=result.model_failure, reason=result.check.reason,
+                    stages=dict(result.stages))
             row.runs.append(run_)
             if progress:
                 progress(run_)

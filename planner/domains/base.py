@@ -88,12 +88,16 @@ class Check:
 
 @runtime_checkable
 class Domain(Protocol):
-    """What the engine needs from a domain (see the module docstring)."""
+    """What the engine needs from a domain (see the module docstring).
+
+    Optional, used when present (:mod:`tripsmt.planner.engine`): ``code_of(section, completion)``,
+    ``finish_args(spec)``, ``solve_reference(spec)``, ``restarts_sections``, and the finishers
+    ``begin`` / ``end`` around each section run. ``check`` may return None (nothing to check).
+    """
 
     name: str
     title: str
     namespace: str  # "module:function": the sandbox factory
-    names: tuple[str, ...]  # the names the factory injects into generated code
 
     def load(self, query: Any) -> Any: ...
 
@@ -172,7 +176,8 @@ class SectionSpec:
 class ProgramDomain:
     """Everything of :class:`Domain` that is the same for every domain, driven by data.
 
-    A subclass sets ``name``, ``title``, ``namespace``, ``names``, ``table`` (a list of
+    A subclass sets ``name``, ``title``, ``namespace``, ``names`` (what the factory injects, for
+    ``tripsmt domain list``), ``table`` (a list of
     :class:`SectionSpec`) and implements ``load``, ``namespace_args``, ``context`` (the values
     the steps and prompts mention), ``answer`` and ``check``.
     """
