@@ -279,3 +279,43 @@ def test_travel_model_section_that_drops_a_wish_is_a_model_failure(tiny_db):
     assert result.reference_answer.status == "unsat"
     assert result.model_failure == "the model's program finds a plan where the reference proves none exists"
     assert result.answer.status == "unsat"
+
+
+def test_an_end_finisher_that_finds_a_section_incomplete_fails_the_attempt(tiny_db):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    # runs, but leaves out a call the transportation section must make
+    script = TravelScript(travel.sections(spec), {"transportation methods": ["plan.one_way_per_transport(flights, drives)",
+                                                                              "pass"]})
+    result = run_program(travel, spec, script)
+    transport = next(s for s in result.sections if s.name == "transportation methods")
+    assert transport.source == REFERENCE and len(transport.attempts) == 2
+    assert "must call plan.no_self_driving_with_other_modes" in transport.attempts[0][1]
+    assert result.verified
+
+
+def test_domain_hooks_finish_args_and_solve_reference_are_used(tiny_db, monkeypatch):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db, optimize="cost")
+    spec = travel.load(TRIP)
+    calls = []
+    original = travel.solve_reference
+    monkeypatch.setattr(travel, "solve_reference", lambda s: calls.append(s) or original(s))
+    result = run_program(travel, spec, TravelScript(travel.sections(spec)))
+    assert result.answer.optimal is True  # the solve finisher got optimize="cost" from finish_args
+    assert calls == [spec]  # the cross-check used the domain's own in-process reference
+
+
+def test_a_refusal_raised_by_the_session_itself_is_a_failed_attempt():
+    import types
+
+    lenient = types.SimpleNamespace(**{k: getattr(doubles, k) for k in (
+        "SandboxSession", "SandboxLimits", "CodeRejected", "SandboxError")}, check_code=lambda code, names: None)
+    d = get_domain("block")
+    r = run_program(d, d.load(BLOCK), ScriptedBackend(with_section("pick", "import os\npicked = blocks.pick(3)\n")),
+                    sandbox=lenient)
+    assert r.sections[1].source == REFERENCE
+    assert all("imports are not allowed" in e for _, e in r.sections[1].attempts)
