@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from tests.domains import doubles
 from tripsmt.planner.bench.domains import DomainRow, ScenarioRun, run
+
+from tests.domains import doubles
 
 
 def test_counts_follow_the_checker_not_the_status():
