@@ -34,7 +34,7 @@ PAPER_NAMES = {
     "is_valid_accommodation": "Minimum Nights Stay",
     "is_valid_transportation": "Non-conf. Transportation",
     "is_valid_information_in_current_city": "Within Current City",
-    "is_valid_information_in_sandbox": "Within DataView",
+    "is_valid_information_in_sandbox": "Within Sandbox",
     "is_not_absent": "Complete Information",
     "valid_cost": "Budget",
     "valid_room_rule": "Room Rule",
@@ -119,8 +119,8 @@ class Verdict:
         return float(sum(c.amount for c in self.costs))  # type: ignore[misc]
 
     @property
-    def budget(self) -> float:
-        return float(self.spec.budget)
+    def budget(self) -> float | None:
+        return None if self.spec.budget is None else float(self.spec.budget)
 
     @property
     def commonsense_passed(self) -> bool:
@@ -138,6 +138,13 @@ class Verdict:
     @property
     def failed(self) -> dict[str, CheckResult]:
         return {k: r for k, r in {**self.commonsense, **self.hard}.items() if r.status == FAIL}
+
+    @property
+    def reason(self) -> str:
+        """Why the plan is not verified, in one line (the failed checks); "" when it is."""
+        if not self.delivered:
+            return "no plan was delivered"
+        return "; ".join(f"{PAPER_NAMES.get(k, k)}: {r.reason}" for k, r in self.failed.items())
 
     def reasons(self) -> dict[str, str]:
         """Why each failing check fails."""
@@ -227,7 +234,7 @@ class Verdict:
         if total is None:
             table.add_row("", "", "total", Text("some costs are unknown", style="red"), Text("?", style="red"))
         else:
-            style = "green" if total <= self.budget else "red"
+            style = "green" if self.budget is None or total <= self.budget else "red"
             table.add_row(
                 "", "", Text("total", style="bold"), Text(f"budget {_money(self.budget)}"),
                 Text(_money(total), style=f"bold {style}"),
@@ -265,5 +272,5 @@ def amount(x: float) -> str:
     return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
 
 
-def _money(x: float) -> str:
-    return "$" + amount(x)
+def _money(x: float | None) -> str:
+    return "none (the cheapest trip)" if x is None else "$" + amount(x)
