@@ -215,8 +215,11 @@ def independent_check(spec: WarehouseSpec, answer: Answer) -> Check:
         if wrong:
             return verdict(False, f"the reason names task {wrong[0].get('task')} at position "
                                   f"{wrong[0].get('position')}, which a station offers")
-        tasks = ", ".join(str(t) for _, t in missing)
-        return verdict(True, f"infeasible indeed: no station offers task {tasks}")
+        where: dict[int, list[int]] = {}
+        for k, t in missing:
+            where.setdefault(t, []).append(k)
+        tasks = "; ".join(f"task {t} (number {', '.join(map(str, ks))} of the list)" for t, ks in where.items())
+        return verdict(True, f"infeasible indeed: no station offers {tasks}")
     if answer.status != OPTIMAL:
         return verdict(False, f"no optimal plan ({answer.status})")
     if missing:

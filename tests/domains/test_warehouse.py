@@ -49,6 +49,7 @@ def test_every_unoffered_task_is_named():
     r = solve("warehouse", q)
     assert [u["task"] for u in r.answer.solution["unoffered"]] == [7, 8, 7]
     assert r.check.passed
+    assert r.check.reason == "infeasible indeed: no station offers task 7 (number 1, 5 of the list); task 8 (number 3 of the list)"
 
 
 def test_checker_refuses_a_made_up_route_and_a_wrong_reason():
