@@ -1,0 +1,190 @@
+"""Suggestions: verified, minimal (checked by brute force over the wish groups and every
+destination with plain ``solve``), complete on small cases, and they respect locks and refusals."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.repair import groups as G
+from tripsmt.planner.repair.suggest import FixSearch, set_key, suggest
+from tripsmt.planner.solve import solve, solve_and_verify
+from tripsmt.planner.spec import TripSpec
+
+from tests.repair.conftest import _spec, xmas_spec
+
+RICH = 10_000_000
+
+
+def _items(spec: TripSpec) -> list[str]:
+    lc = spec.local_constraint
+    out = [G.BUDGET]
+    for g in (G.HOUSE_RULE, G.ROOM_TYPE, G.TRANSPORTATION, G.FLIGHT_RULE, G.AIRLINES):
+        if G.present(spec, g):
+            out.append(g)
+    out += [f"attraction_category[{c}]" for c in lc.attraction_category or []]
+    return out
+
+
+def _relaxed(spec: TripSpec, items) -> TripSpec:
+    out = spec
+    for it in items:
+        cat = G.category_of(it)
+        if cat:
+            out = G.with_value(out, G.ATTRACTION_CATEGORY,
+                               [c for c in G.value(out, G.ATTRACTION_CATEGORY) or [] if c != cat])
+        elif it == G.BUDGET:
+            out = G.with_value(out, G.BUDGET, RICH)
+        else:
+            out = G.with_value(out, it, None)
+    return out
+
+
+class Brute:
+    """Feasibility of a set of changes by plain solves (no shared encoding, no pruning)."""
+
+    def __init__(self, spec: TripSpec, db: TravelDB):
+        self.spec, self.db = spec, db
+        self.items = _items(spec)
+        if isinstance(spec.dest, list):
+            pool = [c for c in db.city_names() if c != spec.org]
+            self.dests = [list(c) for c in itertools.combinations(pool, len(spec.dest))
+                          if sorted(c) != sorted(spec.dest)]
+        else:
+            self.dests = [c for c in db.city_names() if c not in (spec.org, spec.dest)]
+        self._memo: dict = {}
+
+    def sat(self, spec: TripSpec) -> bool:
+        key = spec.to_json()
+        if key not in self._memo:
+            self._memo[key] = solve(spec, self.db).status == "sat"
+        return self._memo[key]
+
+    def feasible(self, changes: frozenset[str]) -> bool:
+        base = _relaxed(self.spec, changes - {G.DESTINATION})
+        if G.DESTINATION not in changes:
+            return self.sat(base)
+        return any(self.sat(G.with_value(base, G.DESTINATION, d)) for d in self.dests)
+
+    def minimal_sets(self) -> list[frozenset[str]]:
+        universe = self.items + [G.DESTINATION]
+        found: list[frozenset[str]] = []
+        for n in range(len(universe) + 1):
+            for c in map(frozenset, itertools.combinations(universe, n)):
+                if not any(f <= c for f in found) and self.feasible(c):
+                    found.append(c)
+        return found
+
+
+CASES = [
+    ("repair", _spec(dest="Beta", room_type="entire room", house_rule="pets")),
+    ("repair", _spec(dest="Beta", room_type="shared room", budget=300)),
+    ("repair", _spec(dest="Delta", transportation="no flight", room_type="shared room")),
+    ("repair", _spec(dest="Gamma", transportation="flight", cuisine=["French"])),
+    ("repair", _spec(dest="Beta", budget=120, people=2)),
+    ("xmas", xmas_spec(dest=("London",), airlines=["Emirates"], attraction_category=["Botanical garden"], budget=700)),
+    ("xmas", xmas_spec(dest=("Dubai",), flight_rule="non-stop", budget=600)),
+    ("xmas", xmas_spec(dest=("London", "Dubai"), flight_rule="non-stop", airlines=["Air France"])),
+]
+
+
+@pytest.fixture(scope="module")
+def dbs(repair_db, xmas_db):
+    return {"repair": repair_db, "xmas": xmas_db}
+
+
+@pytest.mark.parametrize("which,raw", CASES, ids=[f"case{i}" for i in range(len(CASES))])
+def test_suggestions_are_verified_minimal_and_complete(dbs, which, raw):
+    path = dbs[which]
+    db = TravelDB(path)
+    spec = TripSpec.from_dict(raw)
+    assert solve(spec, db).status == "unsat"
+    found = suggest(spec, path, db=db, max_options=20, per_set=50)
+    brute = Brute(spec, db)
+    truth = brute.minimal_sets()
+    assert found.complete
+    assert found.options, "a fix exists in every case here"
+    for s in found.options:
+        # verified: by the result carried along and by an independent solve-and-verify
+        assert s.result is not None and s.result.verified
+        assert solve_and_verify(s.spec, path).verified
+        # minimal: no smaller set of changes works, whatever destination it picks
+        for n in range(len(s.items)):
+            for sub in map(frozenset, itertools.combinations(sorted(s.items), n)):
+                assert not brute.feasible(sub), f"{s.text}: {sorted(sub)} alone would do"
+        assert s.items in truth
+    # complete: every minimal set the brute force finds is among the search's sets
+    searched = {frozenset(S | ({G.DESTINATION} if d is not None else set())) for S, d in found.minimal_sets}
+    assert set(truth) == searched
+
+
+def test_budget_suggestion_is_the_least_budget(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", budget=120, people=2))
+    found = suggest(spec, repair_db)
+    (s,) = [o for o in found.options if o.groups == {G.BUDGET}]
+    least = s.spec.budget
+    assert least > spec.budget and s.result.cost <= least
+    below = solve(G.with_value(spec, G.BUDGET, least - 1), TravelDB(repair_db))
+    assert below.status == "unsat" or below.warnings  # no whole plan for a dollar less
+    assert s.changes[0].text == f"raise the budget from $120 to ${least:,.0f} (+${least - 120:,.0f})"
+
+
+def test_locked_wishes_are_never_changed(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    found = suggest(spec, repair_db, locked={G.DESTINATION, G.ROOM_TYPE})
+    assert [o.groups for o in found.options] == [{G.HOUSE_RULE}]
+    nothing = suggest(spec, repair_db, locked={G.DESTINATION, G.ROOM_TYPE, G.HOUSE_RULE})
+    assert nothing.options == [] and nothing.complete
+    assert nothing.note.startswith("no change of the other wishes admits a plan that keeps")
+
+
+def test_a_refused_suggestion_is_replaced_by_the_next_destination(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Delta", transportation="no flight"))
+    first = suggest(spec, repair_db, per_set=1)
+    dest = [o for o in first.options if o.groups == {G.DESTINATION}]
+    assert len(dest) == 1
+    again = suggest(spec, repair_db, per_set=1, rejected={dest[0].key})
+    other = [o for o in again.options if o.groups == {G.DESTINATION}]
+    assert other and other[0].spec.dest != dest[0].spec.dest
+    assert dest[0].key == set_key(frozenset(), dest[0].dest)
+
+
+def test_penalties_move_suggestions_down(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    plain = suggest(spec, repair_db)
+    assert plain.options[0].groups == {G.HOUSE_RULE}
+    moved = suggest(spec, repair_db, penalties={G.HOUSE_RULE: 1})
+    assert moved.options[0].groups != {G.HOUSE_RULE} and {G.HOUSE_RULE} in [o.groups for o in moved.options]
+
+
+def test_airlines_are_added_not_dropped(xmas_db):
+    spec = TripSpec.from_dict(xmas_spec(dest=("London",), airlines=["Emirates"]))
+    (s,) = suggest(spec, xmas_db).options
+    assert s.spec.local_constraint.airlines == ["Emirates", "Budget Air"]
+    assert s.text == "Also accept Budget Air"
+
+
+def test_fixable_is_exact(repair_db, xmas_db):
+    db = TravelDB(repair_db)
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    assert FixSearch(spec, db, locked={G.ROOM_TYPE, G.HOUSE_RULE}).fixable() is True  # another city
+    assert FixSearch(spec, db, locked={G.ROOM_TYPE, G.HOUSE_RULE, G.DESTINATION}).fixable() is False
+    x = TripSpec.from_dict(xmas_spec(dest=("London", "Dubai"), flight_rule="non-stop"))
+    assert FixSearch(x, TravelDB(xmas_db), locked={G.FLIGHT_RULE}).fixable() is False  # no other city pair
+    assert FixSearch(x, TravelDB(xmas_db), locked={G.DESTINATION}).fixable() is True
+
+
+def test_no_core_pruning_finds_the_same_sets(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Delta", transportation="no flight", room_type="shared room"))
+    db = TravelDB(repair_db)
+    with_core = FixSearch(spec, db, use_core=True)
+    without = FixSearch(spec, db, use_core=False)
+    a = with_core.minimal_sets(per_set=50)
+    b = without.minimal_sets(per_set=50)
+    assert sorted(map(repr, a)) == sorted(map(repr, b))
+
+    def checks(s):
+        return s.base.checks + sum(r.checks for r in s._rel.values() if r is not None)
+
+    assert checks(with_core) < checks(without)  # the cores spare solver calls
