@@ -1,0 +1,1 @@
+"""Jinja prompt templates and their few-shot example data (package data)."""

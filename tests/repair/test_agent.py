@@ -1,0 +1,124 @@
+"""The model's bounded part with a scripted fake backend: tool calls fed back, a choice only among
+the solver's options (by grammar and by check), a step limit, and the reply reader's fallback."""
+
+from __future__ import annotations
+
+import math
+
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.llm.base import Backend
+from tripsmt.planner.repair.agent import RepairAgent, action_grammar
+from tripsmt.planner.repair.dialogue import Menu, RepairSession
+from tripsmt.planner.repair.reply import (
+    ACCEPT,
+    REJECT,
+    UNKNOWN,
+    model_readings,
+    read_with_model,
+)
+from tripsmt.planner.repair.suggest import suggest
+from tripsmt.planner.repair.terminal import ScriptedIO
+
+from tests.repair.fakes import ScriptedBackend
+
+
+def options(repair_db, spec):
+    return suggest(spec, repair_db).options
+
+
+def test_fake_backend_speaks_the_protocol():
+    assert isinstance(ScriptedBackend(), Backend)
+
+
+def test_tool_results_are_fed_back_and_the_choice_ranks_first(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    opts = options(repair_db, spec)
+    backend = ScriptedBackend(["AccommodationSearch[Beta]", "Analyze[Beta allows pets only in a private room]",
+                               "Suggest[2]"])
+    res = RepairAgent(backend, TravelDB(repair_db), kind="fixture").run(spec, ["Beta has no entire room …"], opts)
+    assert res.chose == 1 and res.order[0] == 1 and sorted(res.order) == list(range(len(opts)))
+    assert res.stopped == "suggest" and res.analysis == "Beta allows pets only in a private room"
+    assert res.steps[0].observation.startswith("Beta has 2 accommodations")
+    # the observation is in the next prompt; the reasons and the options are in every prompt
+    assert "Observation: Beta has 2 accommodations" in backend.prompts[1].text
+    assert "Beta has no entire room" in backend.prompts[0].text
+    assert all(f"{i}. {o.text}" in backend.prompts[0].text for i, o in enumerate(opts, 1))
+    assert backend.prompts[0].template == "repair/agent"
+
+
+def test_grammar_admits_only_the_menu_numbers(repair_db, spec_of):
+    g = action_grammar(["FlightCheck", "DrivingCheck"], 3)
+    assert '"Suggest[" ("1" | "2" | "3") "]"' in g.gbnf
+    assert '"4"' not in g.gbnf and "root ::=" in g.gbnf
+    assert '"FlightCheck["' in g.gbnf and '"AirlineSearch["' not in g.gbnf
+    free = action_grammar(["FlightSearch"], None)
+    assert '"Suggest[" text "]"' in free.gbnf
+
+
+def test_the_model_cannot_invent_a_suggestion(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    opts = options(repair_db, spec)
+    backend = ScriptedBackend(["Suggest[99]", "Suggest[raise the budget to 1 million]", "Suggest[0]"])
+    res = RepairAgent(backend, TravelDB(repair_db), kind="fixture", max_steps=3).run(spec, None, opts)
+    assert res.chose is None and res.order == list(range(len(opts))) and res.stopped == "steps"
+    assert all(s.observation.startswith("Error: write one action") for s in res.steps)
+
+
+def test_step_limit_and_bad_tool_calls(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    opts = options(repair_db, spec)
+    backend = ScriptedBackend(["FlightCheck[Atlantis, Beta, 2022-03-01]"] * 10)
+    res = RepairAgent(backend, TravelDB(repair_db), kind="fixture", max_steps=4).run(spec, None, opts)
+    assert len(backend.prompts) == 4 and len(res.steps) == 4 and res.chose is None
+    assert "unknown city 'Atlantis'" in res.steps[0].observation
+    assert "Why there is no plan" not in backend.prompts[0].text.split("### Now")[1]  # no reasons given
+
+
+def test_unsatchristmas_tools(xmas_db, xspec_of):
+    spec = xspec_of(dest=("London",), attraction_category=["Botanical garden"])
+    opts = suggest(spec, xmas_db).options
+    backend = ScriptedBackend(["CategorySearch[Botanical garden]", "Suggest[2]"])
+    res = RepairAgent(backend, TravelDB(xmas_db), kind="unsatchristmas").run(spec, ["…"], opts)
+    assert "Dubai (1)" in res.steps[0].observation
+    assert res.order[0] == 1
+    assert '"CategorySearch["' in backend.grammars[0].gbnf and '"DrivingCheck["' not in backend.grammars[0].gbnf
+
+
+def test_session_with_a_model_ranks_the_menu(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    plain = ScriptedIO([])
+    RepairSession(spec, repair_db, io=plain).run()
+    rules_order = [o.text for o in plain.events(Menu)[0].options]
+    io = ScriptedIO(["yes"])
+    backend = ScriptedBackend(["Analyze[going elsewhere keeps both wishes]", "Suggest[3]"])
+    out = RepairSession(spec, repair_db, io=io, backend=backend).run()
+    menu = io.events(Menu)[0]
+    assert menu.options[0].text == rules_order[2]
+    assert menu.model_note == "going elsewhere keeps both wishes"
+    assert out.solved and out.spec.to_dict() == menu.options[0].spec.to_dict()  # still a checked option
+    assert out.rounds[0].agent["chose"] == 2
+
+
+def test_reply_reader_falls_back_to_the_model(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    phrases = [p for p, _ in model_readings(spec, 3)]
+    want = phrases.index("no, keep the destination")
+    backend = ScriptedBackend(scores=[[0.0 if i == want else math.log(0.05) for i in range(len(phrases))]])
+    r = read_with_model("Beta or bust, mate", spec=spec, options=3, backend=backend)
+    assert [o.strip() for o in backend.options[0]] == phrases
+    assert r.kind == REJECT and r.locks == {"destination"}
+    assert '"Beta or bust, mate"' in backend.prompts[0].text and backend.prompts[0].template == "repair/reply"
+    assert r.source == "model"
+    # an unsure model reads nothing
+    unsure = ScriptedBackend(scores=[[0.0] * 10])
+    assert read_with_model("hmm", spec=spec, options=3, backend=unsure).kind == UNKNOWN
+
+
+def test_session_uses_the_model_only_for_replies_the_rules_cannot_read(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    backend = ScriptedBackend(["Suggest[1]"], scores=[[0.0] + [-9.0] * 20])
+    io = ScriptedIO(["splendid, mate, go for it"])
+    out = RepairSession(spec, repair_db, io=io, backend=backend).run()
+    assert out.solved
+    assert len(backend.options) == 1  # one reply read by the model
+    assert out.rounds[0].reply["source"] == "model" and out.rounds[0].reply["kind"] == ACCEPT
