@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from tripsmt.cli import bench, db, eval as eval_cmd, solve
+from tripsmt.cli import repair as repair_cmd
 
 app = typer.Typer(
     name="tripsmt",
@@ -16,6 +17,7 @@ app.add_typer(db.app, name="db", help="Build, inspect and search travel database
 app.add_typer(bench.app, name="bench", help="Benchmarks that print figures (solve rate, timing, memory).")
 app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
+app.command("repair")(repair_cmd.repair_command)
 
 
 @app.command("version")

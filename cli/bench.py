@@ -9,8 +9,10 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from tripsmt.cli.common import DbOption, JsonOption, console, db_path, err_console, print_json, reported_errors
+from tripsmt.cli.repair import bench_repair_command
 
 app = typer.Typer(no_args_is_help=True)
+app.command("repair")(bench_repair_command)
 
 
 @app.command("travelplanner")
