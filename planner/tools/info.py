@@ -24,14 +24,24 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from tripsmt.planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
+from tripsmt.planner.errors import TripsmtError
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
-from tripsmt.planner.tools.paper import ToolError
 
-__all__ = ["InfoResult", "InfoTool", "INFO_TOOLS", "call_info_tool", "tools_for_kind", "describe_tools"]
+__all__ = ["InfoError", "InfoResult", "InfoTool", "INFO_TOOLS", "call_info_tool", "tools_for_kind", "describe_tools"]
 
 WEEKDAYS = ("Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun")  # 0 = Monday, as in the schema
 #: longest list a text answer spells out; ``data`` always holds everything
 MAX_LISTED = 25
+
+
+class InfoError(TripsmtError, ValueError):
+    """What a tool cannot use (an unknown city, a malformed date); it becomes an ``ok=False``
+    result, never an exception out of :func:`call_info_tool`."""
+
+    exit_code = 2
+
+
+ToolError = InfoError  # the name the helpers below raise
 
 
 @dataclass(frozen=True)

@@ -196,3 +196,18 @@ def test_docs_tools_md_is_current():
         "docs/tools.md is stale; regenerate it: .venv/bin/python -c \"import tripsmt.planner.tools as t; "
         "open('docs/tools.md','w').write(t.docs_markdown())\""
     )
+
+
+
+def test_info_tools_stand_alone_from_the_paper_api(db):
+    """The repair loop's tools do not lean on tools/paper.py (slated to go): they raise their own
+    error type, which still comes back as an ok=False result."""
+    import ast
+
+    from tripsmt.planner.tools import info
+
+    tree = ast.parse(Path(info.__file__).read_text())
+    imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert "tripsmt.planner.tools.paper" not in imported
+    r = call_info_tool(db, "DrivingCheck[Nowhere, Beta]")
+    assert not r.ok and "unknown city 'Nowhere'" in r.text
