@@ -53,6 +53,21 @@ def action_grammar(tool_names: list[str], options: int | None) -> Grammar:
     return Grammar(name, gbnf + "\n")
 
 
+def grounded(text: str, seen: str, names: list[str]) -> bool:
+    """Is every number and every place named in ``text`` in what the model was shown (``seen``)?
+    A small model copies its examples; a note that names what it never saw is not shown."""
+    if not text.strip():
+        return False
+    flat = seen.replace(",", "")
+    for num in re.findall(r"\d[\d,]*(?:\.\d+)?", text):
+        if num.replace(",", "") not in flat:
+            return False
+    for name in names:
+        if re.search(r"(?<!\w)" + re.escape(name) + r"(?!\w)", text) and name not in seen:
+            return False
+    return True
+
+
 @dataclass
 class Step:
     action: str
@@ -67,12 +82,13 @@ class AgentResult:
     order: list[int]  # indices into the options, best first
     chose: int | None  # 0-based index the model picked, None if it did not
     analysis: str = ""
+    grounded: bool = False  # every number and place in the analysis was in what the model saw
     steps: list[Step] = field(default_factory=list)
     seconds: float = 0.0
     stopped: str = ""  # why the model's turn ended: "suggest", "steps", "error: …"
 
     def to_dict(self) -> dict[str, Any]:
-        return {"order": self.order, "chose": self.chose, "analysis": self.analysis,
+        return {"order": self.order, "chose": self.chose, "analysis": self.analysis, "grounded": self.grounded,
                 "steps": [s.to_dict() for s in self.steps], "seconds": round(self.seconds, 3), "stopped": self.stopped}
 
 
@@ -133,7 +149,10 @@ class RepairAgent:
         if chose is not None:
             order.remove(chose)
             order.insert(0, chose)
-        return AgentResult(order, chose, analysis, steps, time.perf_counter() - start, stopped)
+        seen = "\n".join([context["request"], *context["reasons"], *context["options"]]
+                         + [st.observation for st in steps])
+        ok = grounded(analysis, seen, self.db.city_names() + self.db.state_names())
+        return AgentResult(order, chose, analysis, ok, steps, time.perf_counter() - start, stopped)
 
     def propose(self, spec: TripSpec) -> tuple[list[Change], dict[str, Any]]:
         """The no-solver mode: the model's own changes, read like a user's words."""

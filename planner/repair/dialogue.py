@@ -346,7 +346,7 @@ class RepairSession:
                 res = RepairAgent(self.backend, self.db, kind=self.kind, max_steps=self.agent_steps).run(
                     spec, [x.text for x in reasons] if use_core else None, options)
             options = [options[i] for i in res.order]
-            model_note = res.analysis
+            model_note = res.analysis if res.grounded else ""  # a note naming what it never saw stays out
             agent_info = res.to_dict()
         if self.ablation == "no-feedback":
             options = options[:1]

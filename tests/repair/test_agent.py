@@ -7,7 +7,7 @@ import math
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.llm.base import Backend
-from tripsmt.planner.repair.agent import RepairAgent, action_grammar
+from tripsmt.planner.repair.agent import RepairAgent, action_grammar, grounded
 from tripsmt.planner.repair.dialogue import Menu, RepairSession
 from tripsmt.planner.repair.reply import (
     ACCEPT,
@@ -122,3 +122,20 @@ def test_session_uses_the_model_only_for_replies_the_rules_cannot_read(repair_db
     assert out.solved
     assert len(backend.options) == 1  # one reply read by the model
     assert out.rounds[0].reply["source"] == "model" and out.rounds[0].reply["kind"] == ACCEPT
+
+
+def test_a_note_about_what_the_model_never_saw_is_not_shown(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    backend = ScriptedBackend(["Analyze[a 2,100 km drive is long; Orlando is near Tampa]", "Suggest[1]"])
+    io = ScriptedIO(["yes"])
+    out = RepairSession(spec, repair_db, io=io, backend=backend).run()
+    assert io.events(Menu)[0].model_note == ""
+    assert out.rounds[0].agent["analysis"].startswith("a 2,100 km") and out.rounds[0].agent["grounded"] is False
+
+
+def test_grounding_check():
+    seen = "Go to Gamma instead of Beta (the trip then costs $490 of $2,000)"
+    assert grounded("Gamma costs $490", seen, ["Gamma", "Beta", "Delta"])
+    assert not grounded("Delta costs $490", seen, ["Gamma", "Beta", "Delta"])
+    assert not grounded("Gamma costs $480", seen, ["Gamma"])
+    assert not grounded("", seen, [])
