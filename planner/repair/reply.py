@@ -165,8 +165,8 @@ def read_reply(text: str, *, spec: TripSpec, options: int, db: TravelDB | None =
     num = _number(t, options)
     if num is not None:
         if not 1 <= num <= options:
-            reply.kind, reply.problem = UNKNOWN, f"there is no suggestion {num}" + (
-                f" (choose 1-{options})" if options else " (there is no suggestion to take)")
+            reply.kind, reply.problem = UNKNOWN, (f"there is no suggestion {num} (choose 1-{options})" if options
+                                                  else "there is no suggestion to take")
             return reply
         reply.kind, reply.choice = CHOOSE, num
         return reply
@@ -187,7 +187,7 @@ def read_reply(text: str, *, spec: TripSpec, options: int, db: TravelDB | None =
         reply.kind, reply.problem = UNKNOWN, "answer yes, no, a number or quit"
         return reply
     names = _names(db, spec)
-    _read_locks(t, reply)
+    _read_locks(t, reply, spec)
     _read_changes(t, reply, spec, names)
     if no_head:
         reply.kind = REJECT
@@ -219,11 +219,10 @@ def _number(t: str, options: int) -> int | None:
     return None
 
 
-def _read_locks(t: str, reply: Reply) -> None:
+def _read_locks(t: str, reply: Reply, spec: TripSpec | None = None) -> None:
     """Preferences: wishes the user will not have changed, or says may change."""
     for pos, group in _mentions(t):
         before = t[max(0, pos - 60):pos]
-        after = t[pos:pos + 60]
         word_end = pos + len(next(w for w in sorted(G.WISHES[group].words, key=len, reverse=True)
                                   if t.startswith(w, pos)))
         tail = t[word_end:word_end + 40]
@@ -237,10 +236,17 @@ def _read_locks(t: str, reply: Reply) -> None:
                 re.search(r"\b(can|could|may|happy to|willing to|open to|ok to|fine to)\s+(change|raise|move|relax|"
                           r"increase|switch|drop)\s+(?:\w+\s+){0,2}$", before):
             reply.unlocks.add(group)
-        del after
-    if re.search(r"\b(no|not?) more money\b|\bcan'?t (afford|pay|spend) (more|any more)\b|\bmy (max|maximum|limit|cap)\b|"
-                 r"\b(tops|at most|maximum|max)\b", t):
+    if re.search(r"\b(no|not?) more money\b|\bmy (max|maximum|limit|cap)\b|\b(tops|at most|maximum|max)\b", t) or \
+            re.search(rf"{_NEG}\s+(?:\w+\s+){{0,2}}(pay|spend|afford)\b\s*(more|any ?more|extra|a (cent|penny|dollar) more|over)?",
+                      t):
         reply.locks.add(G.BUDGET)
+    if spec is not None:  # "keep Paris", "Rockford is a must": the destination by its name
+        here = spec.dest if isinstance(spec.dest, list) else [spec.dest]
+        for name in here:
+            n = re.escape(name.lower())
+            if re.search(rf"\b(keep|keeping|stick (with|to)|stay (with|in)|must (go to|see|visit)|only)\s+(?:\w+\s+){{0,1}}{n}\b", t) \
+                    or re.search(rf"\b{n}\s+{_FIXED}\b", t) or re.search(rf"\b{n} or (nothing|bust)\b", t):
+                reply.locks.add(G.DESTINATION)
     if re.search(r"\b(stay|go|travel)\b.*\b(there|that city|those cities|the same (place|city|cities))\b", t) and \
             re.search(_NEG, t) is None:
         reply.locks.add(G.DESTINATION)

@@ -446,7 +446,10 @@ def suggest(
             unverified.append(f"{s.text}: {why}")
     checks = search.base.checks + sum(r.checks for r in search._rel.values() if r is not None)
     note = ""
-    if not options:
+    if not options and sets and not unverified:
+        note = ("every change that is proven to work was turned down; say which wish matters most "
+                "('keep the budget') or what you would change yourself")
+    elif not options:
         kept = [G.WISHES[g].title for g in sorted(search.locked) if g in G.WISHES]
         note = ("no change of the other wishes admits a plan" + (f" that keeps {_listing(kept)}" if kept else "")
                 + ("" if search.complete else " (the search ran out of time: not a proof)"))

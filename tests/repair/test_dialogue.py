@@ -59,9 +59,10 @@ def test_refusal_with_a_reason_locks_the_wish(repair_db, spec_of):
 
 def test_bare_no_turns_down_every_shown_suggestion(repair_db, spec_of):
     spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
-    out, io = run(spec, repair_db, ["no", "q"])
-    first, second = io.events(Menu)
+    out, io = run(spec, repair_db, ["no", "no", "q"])
+    first, second, third = io.events(Menu)
     assert not {o.key for o in first.options} & {o.key for o in second.options}
+    assert third.options == [] and third.note.startswith("every change that is proven to work was turned down")
     assert out.status == "quit" and not out.solved
 
 

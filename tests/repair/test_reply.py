@@ -65,6 +65,10 @@ def test_a_number_beyond_the_menu_is_not_a_choice(tp):
     ("No, I will not change the transportation methods.", {G.TRANSPORTATION}),
     ("No, I will not change the house type.", {G.ROOM_TYPE}),
     ("the room type matters", {G.ROOM_TYPE}),
+    ("no, keep Delta", {G.DESTINATION}),
+    ("Delta is a must", {G.DESTINATION}),
+    ("I will not pay more", {G.BUDGET}),
+    ("we can't spend a cent more", {G.BUDGET}),
 ])
 def test_preferences(tp, text, locks):
     spec, db = tp
