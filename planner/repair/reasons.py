@@ -400,22 +400,27 @@ def _too_few(ctx: _Context, labels: list[str]) -> list[Reason]:
 
 # ---------------------------------------------------------------------------------- budget
 def _budget(ctx: _Context, core: list[str], relaxable: Relaxable | None) -> Reason:
+    """The budget against the cheapest trip the solver finds: keeping every other wish if that is
+    possible at any price, else keeping the wishes of this core (the others set aside)."""
     spec = ctx.spec
     rel = relaxable if relaxable is not None else Relaxable(spec, ctx.db)
-    least, proven = rel.least_cost((), seconds=20.0)
     budget = money(spec.budget)
+    facts: dict[str, Any] = {"budget": spec.budget}
+    least, proven = rel.least_cost((), seconds=20.0)
+    how = "" if proven else " (the cheapest found in the time allowed)"
     if least is not None:
-        how = "" if proven else " (the cheapest found in the time allowed)"
         text = f"The cheapest trip that keeps every other wish costs {money(least)}{how}; the budget is {budget}"
-        return Reason("budget", ("budget",), text, {"least": least, "proven": proven, "budget": spec.budget})
-    others = [it for c in core if (it := G.item_of(c)) and it != G.BUDGET and G.WISHES[G.group_of_item(it)].suggestible]
-    if others:
-        least, proven = rel.least_cost(others, seconds=20.0)
-        if least is not None:
-            names = listing(sorted({G.WISHES[G.group_of_item(i)].title for i in others}))
-            text = (f"The budget of {budget} is too small as well: even giving up {names}, the cheapest trip costs "
-                    f"{money(least)}")
-            return Reason("budget", ("budget",), text, {"least": least, "proven": proven, "budget": spec.budget,
-                                                        "without": sorted(others)})
-    return Reason("budget", ("budget",), f"The budget of {budget} is too small for what the other wishes leave",
-                  {"budget": spec.budget})
+        return Reason("budget", ("budget",), text, facts | {"least": least, "proven": proven})
+    in_core = {it for c in core if (it := G.item_of(c))}
+    aside = [it for it in rel.items if it not in in_core and it != G.BUDGET and G.WISHES[G.group_of_item(it)].suggestible]
+    kept = sorted({G.WISHES[G.group_of_item(i)].title for i in in_core if i != G.BUDGET})
+    if aside:
+        least, proven = rel.least_cost(aside, seconds=20.0)
+        how = "" if proven else " (the cheapest found in the time allowed)"
+        if least is not None and least > spec.budget:
+            names = listing(sorted({G.WISHES[G.group_of_item(i)].title for i in aside}))
+            keep = f"keeps {listing(kept)}" if kept else "keeps the wishes above"
+            text = (f"Even with {names} set aside, the cheapest trip that {keep} costs {money(least)}{how}; "
+                    f"the budget is {budget}")
+            return Reason("budget", ("budget",), text, facts | {"least": least, "proven": proven, "aside": aside})
+    return Reason("budget", ("budget",), f"Within the budget of {budget} the other wishes leave no plan", facts)
