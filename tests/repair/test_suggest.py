@@ -188,3 +188,19 @@ def test_no_core_pruning_finds_the_same_sets(repair_db):
         return s.base.checks + sum(r.checks for r in s._rel.values() if r is not None)
 
     assert checks(with_core) < checks(without)  # the cores spare solver calls
+
+
+def test_nothing_unverified_is_ever_offered(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+
+    class Refused:
+        status, verified = "sat", False
+
+        class verdict:  # noqa: N801 - a stand-in for a Verdict
+            @staticmethod
+            def reasons():
+                return {"valid_cost": "over budget"}
+
+    found = suggest(spec, repair_db, verify=lambda s: Refused())
+    assert found.options == []
+    assert found.unverified and all(u.endswith("valid_cost: over budget") for u in found.unverified)
