@@ -27,24 +27,25 @@ BackendOption = typer.Option(
 AblationOption = typer.Option("none", "--ablation", help="none | no-reason | no-feedback | no-solver")
 
 
-def get_backend(name: str | None):
-    """The backend called ``name``, or None for no model."""
-    from tripsmt.planner.errors import SpecError
+ModelOption = typer.Option(None, "--model", help="GGUF file or known model name for --backend")
+RecordOption = typer.Option(False, "--record", help="write each model call as a stub transcript (models/stub/)")
 
+
+def get_backend(name: str | None, model: str | None = None, record: bool = False):
+    """The backend called ``name`` (the registry's), or None for no model."""
     if name is None or name.lower() in ("", "none"):
         return None
-    try:
-        from tripsmt.planner.llm.registry import get_backend as lookup
-    except ImportError:
-        raise SpecError(f"--backend {name}: this build has no model backends yet",
-                        hint="leave out --backend: repair works without a model (rules + solver)") from None
-    return lookup(name)
+    from tripsmt.cli.model import backend_from_options
+
+    return backend_from_options(name, model=model, record=record)
 
 
 def repair_command(
     spec_file: Optional[Path] = typer.Argument(None, help="query spec JSON file (TravelPlanner or UnsatChristmas fields)"),
     db: Optional[Path] = DbOption,
     backend: Optional[str] = BackendOption,
+    model_name: Optional[str] = ModelOption,
+    record: bool = RecordOption,
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of suggestions before giving up"),
     save: Optional[Path] = typer.Option(None, "--save", help="keep the session (spec, history, plan) in this JSON file"),
     resume: Optional[Path] = typer.Option(None, "--resume", help="continue a session saved with --save"),
@@ -72,7 +73,7 @@ def repair_command(
             raise SpecError("the dialogue reads your answers from stdin, so the spec cannot come from there",
                             hint="save the spec to a file: tripsmt repair SPEC.json")
         io = ConsoleIO(Console(stderr=True)) if json_out else ConsoleIO(console)
-        model = get_backend(backend)
+        model = get_backend(backend, model_name, record)
         if resume is not None:
             session = resume_session(resume, io=io, db_path=db, backend=model, max_rounds=max_rounds, timeout=timeout)
             if save is not None:
@@ -105,6 +106,8 @@ def bench_repair_command(
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds a session may take"),
     ablation: str = AblationOption,
     backend: Optional[str] = BackendOption,
+    model_name: Optional[str] = ModelOption,
+    record: bool = RecordOption,
     json_out: bool = JsonOption,
 ) -> None:
     """Run the paper's mimic users on unsatisfiable queries: success rate, the solver-computed
@@ -135,7 +138,7 @@ def bench_repair_command(
             raise SpecError(f"--dataset {dataset} but {path} is a {kind or 'unknown'} database",
                             hint="import the matching one: tripsmt db import … / tripsmt db import-unsatchristmas …")
         specs = load_specs(queries)
-        model = get_backend(backend)
+        model = get_backend(backend, model_name, record)
         with Progress(TextColumn("[bold]repairing"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
             task = progress.add_task("repair", total=len(specs) * len(types), last="")

@@ -21,6 +21,7 @@ from typing import Any
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.llm.base import Grammar, Prompt
+from tripsmt.planner.llm.grammar import build, chars, choice, opt, rep, seq
 from tripsmt.planner.repair.prompts import examples, render
 from tripsmt.planner.repair.suggest import Change, Suggestion
 from tripsmt.planner.spec import TripSpec
@@ -29,28 +30,24 @@ from tripsmt.planner.tools.info import call_info_tool, describe_tools, tools_for
 _ACTION = re.compile(r"^\s*([A-Za-z]+)\[(.*)\]\s*$", re.DOTALL)
 
 
-def _gbnf_literal(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+#: longest argument and longest free text an action may hold (bounded: the decoder stops there)
+ARG_CHARS, TEXT_CHARS = 60, 160
 
 
 def action_grammar(tool_names: list[str], options: int | None) -> Grammar:
     """One action: a tool call, ``Analyze[…]``, or ``Suggest[n]`` with n in 1..options
-    (``options=None``: free text inside ``Suggest[…]``, the no-solver mode)."""
-    tools = " | ".join(_gbnf_literal(n + "[") for n in tool_names)
+    (``options=None``: free text inside ``Suggest[…]``, the no-solver mode). Built with the
+    project's grammar builders, so it is validated and regular."""
+    arg = rep(chars("^\\[\\],\\n"), 1, ARG_CHARS)
+    text = rep(chars("^\\[\\]\\n"), 1, TEXT_CHARS)
+    args = seq(arg, rep(seq(",", opt(" "), arg), 0, 3))
+    actions = [seq(f"{n}[", args, "]") for n in tool_names]
+    actions.append(seq("Analyze[", text, "]"))
     if options is None:
-        suggest = '"Suggest[" text "]"'
+        actions.append(seq("Suggest[", text, "]"))
     else:
-        suggest = '"Suggest[" (' + " | ".join(_gbnf_literal(str(i)) for i in range(1, options + 1)) + ') "]"'
-    gbnf = "\n".join([
-        "root ::= tool | analyze | suggest",
-        f"tool ::= ({tools}) arg (\",\" \" \"? arg)* \"]\"" if tool_names else "tool ::= analyze",
-        'analyze ::= "Analyze[" text "]"',
-        f"suggest ::= {suggest}",
-        "arg ::= [^\\[\\],\\n]+",
-        "text ::= [^\\[\\]\\n]+",
-    ])
-    name = f"repair/action[{options if options is not None else 'free'}]"
-    return Grammar(name, gbnf + "\n")
+        actions.append(seq("Suggest[", choice([str(i) for i in range(1, options + 1)]), "]"))
+    return build(f"repair-action-{options if options is not None else 'free'}", choice(actions))
 
 
 def grounded(text: str, seen: str, names: list[str]) -> bool:

@@ -342,12 +342,18 @@ class RepairSession:
         if self.backend is not None and options and self.ablation != "no-solver":
             from tripsmt.planner.repair.agent import RepairAgent
 
-            with busy(self.io, "asking the model"):
-                res = RepairAgent(self.backend, self.db, kind=self.kind, max_steps=self.agent_steps).run(
-                    spec, [x.text for x in reasons] if use_core else None, options)
-            options = [options[i] for i in res.order]
-            model_note = res.analysis if res.grounded else ""  # a note naming what it never saw stays out
-            agent_info = res.to_dict()
+            try:
+                with busy(self.io, "asking the model"):
+                    res = RepairAgent(self.backend, self.db, kind=self.kind, max_steps=self.agent_steps).run(
+                        spec, [x.text for x in reasons] if use_core else None, options)
+            except TripsmtError as exc:  # the model failing leaves the solver's menu as it is
+                self.io.show(Notice(f"the model could not rank the suggestions ({exc.message}); rules order kept",
+                                    "yellow"))
+                agent_info = {"error": exc.message}
+            else:
+                options = [options[i] for i in res.order]
+                model_note = res.analysis if res.grounded else ""  # a note naming what it never saw stays out
+                agent_info = res.to_dict()
         if self.ablation == "no-feedback":
             options = options[:1]
         menu = Menu(number, options, found.note, found.complete, single=self.ablation == "no-feedback",

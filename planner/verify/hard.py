@@ -11,7 +11,7 @@ import math
 
 from tripsmt.planner.verify.commonsense import MEALS, Context
 from tripsmt.planner.verify.parse import is_set, leg_cities, name_city, sandbox_mode, flight_number, strip_state, text_of
-from tripsmt.planner.verify.verdict import CheckResult, CostLine, fail, na, ok
+from tripsmt.planner.verify.verdict import CheckResult, CostLine, amount, fail, na, ok
 
 #: house rule constraint -> the text of ``house_rules`` that breaks it
 RULE_TEXT = {
@@ -36,7 +36,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
     """
     people = int(ctx.spec.people_number)
     lines: list[CostLine] = []
-    sb = ctx.sb
+    view = ctx.view
     for i in range(ctx.n):
         u = ctx.days[i]
         if not isinstance(u, dict):
@@ -49,20 +49,20 @@ def plan_costs(ctx: Context) -> list[CostLine]:
             v = u.get(meal)
             if is_set(v) and isinstance(v, str):
                 parsed = name_city(v)
-                rows = sb.restaurants(*parsed) if parsed else []
+                rows = view.restaurants(*parsed) if parsed else []
                 if rows:
                     r = rows[0]
-                    lines.append(CostLine(day, meal, v, r.average_cost * people, _per(r.average_cost, people, "person")))
+                    lines.append(CostLine(day, meal, v, r.average_cost * people, per_unit(r.average_cost, people, "person")))
                 else:
                     lines.append(CostLine(day, meal, v, 0, "not found: counted as 0"))
         v = u.get("accommodation")
         if is_set(v) and isinstance(v, str):
             parsed = name_city(v)
-            rows = sb.accommodations(*parsed) if parsed else []
+            rows = view.accommodations(*parsed) if parsed else []
             if rows:
                 a = rows[0]
                 rooms = math.ceil(people / max(1, a.maximum_occupancy))
-                lines.append(CostLine(day, "accommodation", v, a.price * rooms, _per(a.price, rooms, "room")))
+                lines.append(CostLine(day, "accommodation", v, a.price * rooms, per_unit(a.price, rooms, "room")))
             else:
                 lines.append(CostLine(day, "accommodation", v, 0, "not found: counted as 0"))
     return lines
@@ -75,31 +75,27 @@ def _transport_cost(ctx: Context, day: int, t: str, current_city, people: int) -
     mode = sandbox_mode(t)
     if mode == "Flight":
         number = flight_number(t)
-        flight = ctx.sb.flight_by_number(number) if number is not None else None
+        flight = ctx.view.flight_by_number(number) if number is not None else None
         if flight is None:
             return CostLine(day, "transportation", t, 0, "flight not found: counted as 0")
-        return CostLine(day, "transportation", t, flight.price * people, _per(flight.price, people, "person"))
+        return CostLine(day, "transportation", t, flight.price * people, per_unit(flight.price, people, "person"))
     if mode in ("Self-driving", "Taxi"):
         a, b = strip_state(leg[0]), strip_state(leg[1])
-        drive = ctx.sb.drive(a, b)
+        drive = ctx.view.drive(a, b)
         cost = drive.cost(mode) if drive is not None else None
         if cost is None:
             return CostLine(day, "transportation", t, None, f"no {mode.lower()} cost from {a} to {b}: unknown")
         per_car = 5 if mode == "Self-driving" else 4
         cars = math.ceil(people / per_car)
-        return CostLine(day, "transportation", t, cost * cars, _per(cost, cars, "car" if per_car == 5 else "taxi"))
+        return CostLine(day, "transportation", t, cost * cars, per_unit(cost, cars, "car" if per_car == 5 else "taxi"))
     return CostLine(day, "transportation", t, 0, "not a flight, self-driving or taxi: not priced")
 
 
-def _per(unit_price: float, n: int, what: str) -> str:
+def per_unit(unit_price: float, n: int, unit: str) -> str:
+    """How a cost line was counted: ``"50 × 3 rooms"``, ``"30 × 2 people"``; ``""`` for one."""
     if n == 1:
         return ""
-    return f"{_num(unit_price)} × {n} {what}s"
-
-
-def _num(x: float) -> str:
-    x = float(x)
-    return f"{x:,.0f}" if x.is_integer() else f"{x:,.2f}"
+    return f"{amount(unit_price)} × {n} {'people' if unit == 'person' else unit + 's'}"
 
 
 # --------------------------------------------------------------------- checks
@@ -112,29 +108,41 @@ def valid_cost(ctx: Context, costs: list[CostLine]) -> CheckResult:
     budget = float(ctx.spec.budget)
     if total <= budget:
         return ok()
-    return fail(f"the plan costs {_num(total)}, over the budget of {_num(budget)} by {_num(total - budget)}")
+    return fail(f"the plan costs {amount(total)}, over the budget of {amount(budget)} by {amount(total - budget)}")
+
+
+def house_rules(lc) -> list[str]:
+    """The house rules a query's local constraint asks for: TravelPlanner writes one rule as a
+    string, a tripsmt spec may give a list of them; None (or an empty list) is no rule."""
+    rule = getattr(lc, "house_rule", None)
+    if rule is None:
+        return []
+    return [rule] if isinstance(rule, str) else list(rule)
 
 
 def valid_room_rule(ctx: Context) -> CheckResult:
-    rule = ctx.spec.local_constraint.house_rule
-    if rule is None:
+    rules = house_rules(ctx.spec.local_constraint)
+    if not rules:
         return na("no house rule in the query")
-    banned = RULE_TEXT.get(rule)
+    unknown = [r for r in rules if r not in RULE_TEXT]
+    if unknown:
+        return fail(f"unknown house rule {unknown[0]!r}: cannot be checked (known: {', '.join(RULE_TEXT)})")
     for i, v, row in _stays(ctx):
-        if banned and banned in row.house_rules:
-            return fail(f"day {i + 1} accommodation {v!r} says {banned!r}; the query needs {rule} allowed")
+        for rule in rules:
+            if RULE_TEXT[rule] in row.house_rules:
+                return fail(f"day {i + 1} accommodation {v!r} says {RULE_TEXT[rule]!r}; the query needs {rule} allowed")
     return ok()
 
 
 def _stays(ctx: Context):
-    """``(day index, text, first sandbox row)`` for each accommodation line the sandbox knows
+    """``(day index, text, first matching row)`` for each accommodation line the data view knows
     (the official room checks skip lines they cannot look up)."""
     for i in range(ctx.n):
         v = ctx.unit(i).get("accommodation")
         if is_set(v):
             v = text_of(v, f"day {i + 1} accommodation")
             parsed = name_city(v)
-            rows = ctx.sb.accommodations(*parsed) if parsed else []
+            rows = ctx.view.accommodations(*parsed) if parsed else []
             if rows:
                 yield i, v, rows[0]
 
@@ -158,7 +166,7 @@ def valid_cuisine(ctx: Context) -> CheckResult:
                 # The official loop `continue`s the day here: a meal in the origin city makes
                 # it skip the rest of that day's meals too.
                 break
-            rows = ctx.sb.restaurants(*parsed) if parsed else []
+            rows = ctx.view.restaurants(*parsed) if parsed else []
             if rows:
                 for c in wanted:
                     if c in rows[0].cuisines:
@@ -221,7 +229,7 @@ def applicable_hard(spec) -> list[str]:
     lc = spec.local_constraint
     names = ["valid_cost"]
     for name, value in (
-        ("valid_room_rule", lc.house_rule),
+        ("valid_room_rule", lc.house_rule if house_rules(lc) else None),
         ("valid_cuisine", lc.cuisine),
         ("valid_room_type", lc.room_type),
         ("valid_transportation", lc.transportation),

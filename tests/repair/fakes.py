@@ -1,5 +1,7 @@
 """A scripted fake of the :class:`~tripsmt.planner.llm.base.Backend` protocol: it answers from a
-list and records every prompt, grammar and option list it was given."""
+list, in order, and records every prompt, grammar and option list it was given. Like a real
+backend it refuses to return text the call's grammar does not admit, unless ``lax`` (a backend
+that ignores grammars, to test what the agent does with such output)."""
 
 from __future__ import annotations
 
@@ -7,12 +9,14 @@ from collections.abc import Sequence
 from typing import Any
 
 from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.grammar import matches
 
 
 class ScriptedBackend:
     name = "scripted"
 
-    def __init__(self, completions: Sequence[str] = (), scores: Sequence[Sequence[float]] = ()):
+    def __init__(self, completions: Sequence[str] = (), scores: Sequence[Sequence[float]] = (), *, lax: bool = False):
+        self.lax = lax
         self.completions = list(completions)
         self.scores = [list(s) for s in scores]
         self.prompts: list[Prompt] = []
@@ -24,6 +28,8 @@ class ScriptedBackend:
         self.prompts.append(prompt)
         self.grammars.append(grammar)
         text = self.completions.pop(0) if self.completions else ""
+        if grammar is not None and not self.lax and not matches(grammar, text):
+            raise AssertionError(f"the grammar {grammar.name} does not admit {text!r}")
         return Completion(text)
 
     def score(self, prompt: Prompt, options: Sequence[str]) -> Scores:

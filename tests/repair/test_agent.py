@@ -7,6 +7,7 @@ import math
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.llm.base import Backend
+from tripsmt.planner.llm.grammar import matches
 from tripsmt.planner.repair.agent import RepairAgent, action_grammar, grounded
 from tripsmt.planner.repair.dialogue import Menu, RepairSession
 from tripsmt.planner.repair.reply import (
@@ -46,19 +47,23 @@ def test_tool_results_are_fed_back_and_the_choice_ranks_first(repair_db, spec_of
     assert backend.prompts[0].template == "repair/agent"
 
 
-def test_grammar_admits_only_the_menu_numbers(repair_db, spec_of):
+def test_grammar_admits_only_the_menu_numbers_and_the_tools():
     g = action_grammar(["FlightCheck", "DrivingCheck"], 3)
-    assert '"Suggest[" ("1" | "2" | "3") "]"' in g.gbnf
-    assert '"4"' not in g.gbnf and "root ::=" in g.gbnf
-    assert '"FlightCheck["' in g.gbnf and '"AirlineSearch["' not in g.gbnf
+    for ok in ("Suggest[1]", "Suggest[3]", "FlightCheck[Alpha, Beta, 2022-03-01]", "DrivingCheck[Alpha,Beta]",
+               "Analyze[Beta has no entire home that allows pets]"):
+        assert matches(g, ok), ok
+    for bad in ("Suggest[4]", "Suggest[0]", "Suggest[raise the budget]", "AirlineSearch[United]",
+                "Analyze[]", "Analyze[nested [brackets]]", "FlightCheck[" + "x" * 61 + "]", "Suggest[1] and more"):
+        assert not matches(g, bad), bad
     free = action_grammar(["FlightSearch"], None)
-    assert '"Suggest[" text "]"' in free.gbnf
+    assert matches(free, "Suggest[raise the budget to 5000; accept flights with stops]")
 
 
 def test_the_model_cannot_invent_a_suggestion(repair_db, spec_of):
     spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
     opts = options(repair_db, spec)
-    backend = ScriptedBackend(["Suggest[99]", "Suggest[raise the budget to 1 million]", "Suggest[0]"])
+    # a backend that ignores the grammar: the agent still takes only a menu number
+    backend = ScriptedBackend(["Suggest[99]", "Suggest[raise the budget to 1 million]", "Suggest[0]"], lax=True)
     res = RepairAgent(backend, TravelDB(repair_db), kind="fixture", max_steps=3).run(spec, None, opts)
     assert res.chose is None and res.order == list(range(len(opts))) and res.stopped == "steps"
     assert all(s.observation.startswith("Error: write one action") for s in res.steps)

@@ -229,3 +229,12 @@ def test_ctrl_c_while_the_solver_works(repair_db, tmp_path):
     assert proc.returncode == 130, text  # interrupted in the search or at the prompt: the same clean end
     assert "interrupted" in text
 
+
+
+def test_repair_with_the_stub_backend_and_no_transcript_keeps_the_solver_menu(repair_db, spec_file, tmp_path,
+                                                                               monkeypatch):
+    monkeypatch.setenv("TRIPSMT_STUB_DIR", str(tmp_path / "empty-stub"))
+    res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db), "--backend", "stub"], input="1\n")
+    assert res.exit_code == 0, res.output
+    assert "the model could not rank the suggestions" in flat(res) and "rules order kept" in flat(res)
+    assert "done: a verified plan after 1 round" in flat(res)
