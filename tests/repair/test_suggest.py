@@ -196,7 +196,7 @@ def test_nothing_unverified_is_ever_offered(repair_db):
     class Refused:
         status, verified = "sat", False
 
-        class verdict:  # noqa: N801 - a stand-in for a Verdict
+        class verdict:  # a stand-in for a Verdict
             @staticmethod
             def reasons():
                 return {"valid_cost": "over budget"}
