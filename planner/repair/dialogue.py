@@ -45,6 +45,7 @@ from tripsmt.planner.repair.reply import (
     QUIT,
     REJECT,
     UNKNOWN,
+    UNREAD,
     Reply,
     read_reply,
 )
@@ -390,7 +391,7 @@ class RepairSession:
         while True:
             text = self.io.ask("your answer> ")
             reply = read_reply(text, spec=self.spec, options=n, db=self.db, feedback=feedback)
-            if reply.kind == UNKNOWN and self.backend is not None and feedback and text.strip():
+            if reply.kind == UNKNOWN and reply.problem == UNREAD and self.backend is not None and feedback:
                 from tripsmt.planner.repair.reply import read_with_model
 
                 try:
@@ -398,6 +399,9 @@ class RepairSession:
                                             menu_text="\n".join(f"{i}. {o.text}" for i, o in enumerate(menu.options, 1)))
                 except TripsmtError as exc:
                     self.io.show(Notice(f"the model could not help read that ({exc.message})", "yellow"))
+            if reply.kind in (CHOOSE, ACCEPT) and not 1 <= (reply.choice or 0) <= n:
+                reply.kind, reply.problem = UNKNOWN, (f"there is no suggestion {reply.choice}" if n
+                                                      else "there is no suggestion to take")
             if reply.kind == HELP:
                 self.io.show(Notice(HELP_TEXT))
                 continue

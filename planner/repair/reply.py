@@ -23,6 +23,8 @@ from tripsmt.planner.spec import CUISINES, ROOM_TYPES, TripSpec
 
 CHOOSE, ACCEPT, REJECT, QUIT, PREFER, CHANGE, HELP, UNKNOWN = (
     "choose", "accept", "reject", "quit", "prefer", "change", "help", "unknown")
+#: the problem of a reply the rules could not read at all (only such a reply goes to the model)
+UNREAD = "I could not read that"
 
 
 @dataclass
@@ -198,7 +200,7 @@ def read_reply(text: str, *, spec: TripSpec, options: int, db: TravelDB | None =
     elif head:  # "yes, and …" with nothing readable after
         reply.kind, reply.choice = ACCEPT, 1
     else:
-        reply.kind, reply.problem = UNKNOWN, "I could not read that"
+        reply.kind, reply.problem = UNKNOWN, UNREAD
     return reply
 
 
@@ -408,9 +410,8 @@ def _drops(target: str, spec: TripSpec, names: dict[str, list[str]], reply: Repl
 def model_readings(spec: TripSpec, options: int) -> list[tuple[str, Reply]]:
     """The readings a model may choose among for a reply the rules could not read: each is a
     short phrase and the :class:`Reply` it stands for."""
-    out = [("yes, take the first suggestion", Reply("", ACCEPT, 1)),
-           ("no, none of these", Reply("", REJECT)),
-           ("stop, quit the session", Reply("", QUIT))]
+    out = [("yes, take the first suggestion", Reply("", ACCEPT, 1))] if options else []
+    out += [("no, none of these", Reply("", REJECT)), ("stop, quit the session", Reply("", QUIT))]
     out += [(f"take suggestion {i}", Reply("", CHOOSE, i)) for i in range(2, options + 1)]
     for g in (G.BUDGET, G.DESTINATION, G.HOUSE_RULE, G.ROOM_TYPE, G.TRANSPORTATION, G.FLIGHT_RULE, G.AIRLINES,
               G.ATTRACTION_CATEGORY):
@@ -436,5 +437,5 @@ def read_with_model(text: str, *, spec: TripSpec, options: int, backend, menu_te
     chosen = readings[best][1]
     out = Reply(text, chosen.kind, chosen.choice, set(chosen.locks), source="model")
     if probs[best] < threshold or chosen.kind == UNKNOWN:
-        out.kind, out.problem = UNKNOWN, "I could not read that"
+        out.kind, out.problem = UNKNOWN, UNREAD
     return out

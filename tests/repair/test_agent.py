@@ -9,7 +9,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.llm.base import Backend
 from tripsmt.planner.llm.grammar import matches
 from tripsmt.planner.repair.agent import RepairAgent, action_grammar, grounded
-from tripsmt.planner.repair.dialogue import Menu, RepairSession
+from tripsmt.planner.repair.dialogue import Menu, Notice, RepairSession
 from tripsmt.planner.repair.reply import (
     ACCEPT,
     REJECT,
@@ -144,3 +144,17 @@ def test_grounding_check():
     assert not grounded("Delta costs $490", seen, ["Gamma", "Beta", "Delta"])
     assert not grounded("Gamma costs $480", seen, ["Gamma"])
     assert not grounded("", seen, [])
+
+
+def test_the_model_never_takes_a_suggestion_from_an_empty_menu(repair_db, spec_of):
+    """Found by hand: with no suggestion left, '1' went to the model, which read 'take the first'."""
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    likes_first = ScriptedBackend(["Suggest[1]"] * 5, scores=[[0.0] + [-9.0] * 20] * 5)
+    answers = ["No, I will not change the house rule.", "No, I will not change the room type.",
+               "No, I will not change the destination.", "1", "gibberish, mate", "q"]
+    io = ScriptedIO(answers)
+    out = RepairSession(spec, repair_db, io=io, backend=likes_first).run()
+    assert out.status == "stuck" and not out.solved  # the model read the gibberish as "no": nothing left
+    notes = [e.text for e in io.events(Notice)]
+    assert any(n.startswith("there is no suggestion to take") for n in notes)
+    assert [o.strip() for o in likes_first.options[-1]][0] == "no, none of these"  # no 'take the first' to pick
