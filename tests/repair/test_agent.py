@@ -157,4 +157,4 @@ def test_the_model_never_takes_a_suggestion_from_an_empty_menu(repair_db, spec_o
     assert out.status == "stuck" and not out.solved  # the model read the gibberish as "no": nothing left
     notes = [e.text for e in io.events(Notice)]
     assert any(n.startswith("there is no suggestion to take") for n in notes)
-    assert [o.strip() for o in likes_first.options[-1]][0] == "no, none of these"  # no 'take the first' to pick
+    assert likes_first.options[-1][0].strip() == "no, none of these"  # no "take the first" to pick
