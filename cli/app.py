@@ -8,6 +8,7 @@ import typer
 
 from tripsmt.cli import bench, db, domain, eval as eval_cmd, model, parse, plan, solve
 from tripsmt.cli.common import TYPER_SETTINGS, TripsmtGroup, exit_codes_help
+from tripsmt.cli import repair as repair_cmd
 
 app = typer.Typer(
     name="tripsmt",
@@ -46,6 +47,7 @@ def root(
     ),
 ) -> None:
     """Offline travel planner whose plans are formally verified (Z3 over a local SQLite database)."""
+app.command("repair")(repair_cmd.repair_command)
 
 
 @app.command("version")

@@ -28,6 +28,7 @@ from tripsmt.planner.errors import ExitCode
 
 app = typer.Typer(**TYPER_SETTINGS)
 app.command("parse")(__import__("tripsmt.cli.parse", fromlist=["bench_parse_command"]).bench_parse_command)
+app.command("repair")(__import__("tripsmt.cli.repair", fromlist=["bench_repair_command"]).bench_repair_command)
 
 
 @app.command("travelplanner")
