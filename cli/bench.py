@@ -35,7 +35,12 @@ app.command("repair")(__import__("tripsmt.cli.repair", fromlist=["bench_repair_c
 def travelplanner(
     queries: Path = typer.Option(..., "--queries", help="query specs, one JSON object per line"),
     input_kind: InputKind = typer.Option(InputKind.spec, "--input", help="what the planner reads: 'spec' (the "
-                                         "structured fields given: an oracle spec)"),
+                                         "structured fields given: an oracle spec) or 'nl' (each query's own "
+                                         "words, through the whole pipeline; plans scored against the fields)"),
+    backend: str = typer.Option("llama-cpp", "--backend", help="--input nl: the language-model backend, or none"),
+    model: Optional[str] = typer.Option(None, "--model", help="--input nl: GGUF file or registry name"),
+    parse_mode: str = typer.Option("fused", "--parse", help="--input nl: fused, extractor or llm"),
+    model_code: bool = typer.Option(True, "--model-code/--reference-code", help="--input nl: the model writes section code"),
     db: Optional[Path] = DbOption,
     jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
     out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)",
@@ -79,9 +84,24 @@ def travelplanner(
             def step(s) -> None:
                 progress.update(task, advance=1, last=escape(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s"))
 
-            result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
-                               optimize=optimize.value if optimize else None, progress=step,
-                               input=input_kind.value, skipped_lines=spec_file.skipped)
+            if input_kind == InputKind.nl:
+                from tripsmt.planner.bench.natural import run_natural
+                from tripsmt.planner.bench.workers import stop_on_signals
+
+                be = None
+                if backend != "none":
+                    from tripsmt.cli.model import backend_from_options
+
+                    be = backend_from_options(backend, model=model, quiet=json_out)
+                with stop_on_signals() as stop:
+                    result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode, model_code=model_code,
+                                         timeout=timeout, optimize=optimize.value if optimize else None,
+                                         progress=step, should_stop=stop)
+                    result.interrupted = stop.signal
+            else:
+                result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
+                                   optimize=optimize.value if optimize else None, progress=step,
+                                   input=input_kind.value, skipped_lines=spec_file.skipped)
         if out is not None:
             bench.write_plans(result, out)
         if json_out:

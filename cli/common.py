@@ -50,6 +50,7 @@ class InputKind(str, Enum):
     """``--input``: what the planner reads."""
 
     spec = "spec"
+    nl = "nl"
 
 
 DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",

@@ -95,6 +95,7 @@ class BenchResult:
     not_run: list[Any] = field(default_factory=list)  # idx of queries an interrupt left unsolved
     interrupted: str | None = None  # the signal that stopped the run
     skipped_lines: list[tuple[str, str]] = field(default_factory=list)  # (where, why) left out of the file
+    extras: Any = None  # input "nl": tripsmt.planner.bench.natural.NaturalExtras
 
     @property
     def partial(self) -> bool:
@@ -140,6 +141,8 @@ class BenchResult:
             invalid_idx={str(s.idx): s.reason_unknown for s in self._with(INVALID)},
             skipped_lines=[{"where": w, "why": y} for w, y in self.skipped_lines],
         )
+        if self.extras is not None:
+            out.update(self.extras.to_dict())
         return out
 
     def __rich__(self):
@@ -163,6 +166,8 @@ class BenchResult:
         table.add_row("wall time (s)", f"{self.wall_seconds:.1f} with {plural(self.jobs, 'job')}")
         note = "partial-flights sandbox" if self.partial_flights else "full database"
         parts: list[Any] = [self.metrics, table]
+        if self.extras is not None:
+            parts.append(_natural_table(self.extras.to_dict()))
         if self.skipped_lines:
             parts.append(Text(f"{plural(len(self.skipped_lines), 'line')} of the query file skipped "
                               f"(first: {self.skipped_lines[0][0]}: {self.skipped_lines[0][1]})", style="yellow"))
@@ -173,6 +178,21 @@ class BenchResult:
         parts.append(Text(f"input: {INPUT_LABELS.get(self.input, self.input)}; database: {self.db} ({note})",
                           style="dim"))
         return Group(*parts)
+
+
+def _natural_table(x: dict[str, Any]):
+    """The natural-language run's own figures: reading, time per request and stage, model share."""
+    from rich.table import Table
+
+    table = Table("natural language", "value", title=f"from the request's words ({x['backend']}, {x['parse_mode']} parse)")
+    table.add_row("all fields read right", f"{x['parse_all_fields_right']}")
+    table.add_row("per field", ", ".join(f"{k} {v:.2f}" for k, v in x["parse_field_accuracy"].items()))
+    table.add_row("request p50 / p95 / mean (s)", f"{x['request_p50_s']} / {x['request_p95_s']} / {x['request_mean_s']}")
+    table.add_row("stage means (s)", ", ".join(f"{k} {v}" for k, v in x["stage_mean_s"].items()))
+    share = x["model_section_share"]
+    table.add_row("sections by the model", f"{x['model_sections']} of {x['model_sections'] + x['reference_sections']}"
+                  + (f" ({share:.0%})" if share is not None else "") + f"; model failures {x['model_failures']}")
+    return table
 
 
 def _round(x: float | None) -> float | None:
