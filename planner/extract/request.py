@@ -267,6 +267,12 @@ def show_value(f: Field) -> str:
 
 
 # ---------------------------------------------------------------------- coercion
+def parse_int(text: str) -> int | None:
+    from tripsmt.planner.extract.numbers import parse_int as _parse
+
+    return _parse(text)
+
+
 def _positive_int(name: str, value: Any) -> int:
     if isinstance(value, bool):
         raise SpecError(f"{name} must be a whole number, got {value!r}")
@@ -362,6 +368,14 @@ def coerce(name: str, value: Any, context: Any = None) -> Any:
                 else "list them with `tripsmt db search cities`",
             )
         return hit.name
+    if name == "people_number" and isinstance(value, str) and parse_int(value.strip()) is None:
+        # words, as a request would put them: "two of us", "me and my wife", "a family of four"
+        from tripsmt.planner.extract.people import find_people
+        from tripsmt.planner.extract.text import Text
+
+        reading = find_people(Text(value))
+        if reading.value is not None:
+            return reading.value
     if name in ("days", "visiting_city_number", "people_number"):
         return None if value is None else _positive_int(name, value)
     if name == "budget":

@@ -1,0 +1,71 @@
+"""``tripsmt plan`` through CliRunner with no model (``--backend none``): the request's words to a
+verified plan, missing details refused without a terminal, provenance in the JSON."""
+
+from __future__ import annotations
+
+import json
+
+from typer.testing import CliRunner
+
+from tripsmt.cli.app import app
+
+runner = CliRunner()
+REQUEST = "Plan 3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000, no flights, Italian food"
+
+
+def run(*args, input=None):
+    return runner.invoke(app, ["plan", *map(str, args)], input=input)
+
+
+def test_a_request_becomes_a_verified_plan_with_provenance():
+    res = run(REQUEST, "--backend", "none", "--json")
+    assert res.exit_code == 0, res.output
+    out = json.loads(res.stdout)
+    assert out["verified"] is True and out["status"] == "verified" and out["input"] == "natural language"
+    assert out["verification"]["passed"] is True
+    assert out["spec"]["org"] == "Chicago" and out["spec"]["local_constraint"]["transportation"] == "no flight"
+    assert {f["source"] for f in out["parsed"]["fields"].values() if f["value"] is not None} == {"extractor"}
+    assert [s["source"] for s in out["sections"]] == ["reference"] * 9
+    assert not any("Flight Number" in d["transportation"] for d in out["plan"])
+    assert set(out["stages_s"]) >= {"parse", "run", "solve", "verify"}
+
+
+def test_the_table_view_says_verified_and_who_wrote_what():
+    res = run(REQUEST, "--backend", "none")
+    assert res.exit_code == 0, res.output
+    assert "VERIFIED: every commonsense and hard check passes" in res.stdout
+    assert "request: 9 from the text" in res.stdout and "by the reference (no model)" in res.stdout
+    assert "NOT VERIFIED" not in res.stdout
+
+
+def test_a_missing_detail_without_a_terminal_names_the_field():
+    res = run("3 days from Chicago to Denver starting 2022-03-10, budget $2,000", "--backend", "none")
+    assert res.exit_code == 2
+    assert "travellers (people_number)" in res.stderr and "Traceback" not in res.output
+
+
+def test_yes_takes_the_defaults_and_the_output_says_so(tmp_path):
+    out_file = tmp_path / "trip.json"
+    res = run("3 days from Chicago to Denver starting 2022-03-10", "--backend", "none", "--yes", "--out", out_file)
+    assert res.exit_code == 0, res.output
+    assert "one traveller" in res.stdout and "cheapest" in res.stdout
+    saved = json.loads(out_file.read_text())
+    assert saved["spec"]["budget"] is None and saved["spec"]["people_number"] == 1 and saved["verified"] is True
+
+
+def test_an_unknown_city_is_a_clear_error():
+    res = run("3 days from Chicago to Atlantis starting 2022-03-10 for 2, budget 2000", "--backend", "none", "--yes")
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert "Atlantis" in res.stderr
+
+
+def test_an_empty_request_and_stdin():
+    assert run("   ", "--backend", "none").exit_code == 2
+    res = run("-", "--backend", "none", "--json", input=REQUEST)
+    assert res.exit_code == 0 and json.loads(res.stdout)["verified"] is True
+
+
+def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():
+    res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100", "--backend", "none")
+    assert res.exit_code == 1, res.output
+    assert "no plan exists" in res.stdout and "budget" in res.stdout

@@ -1,0 +1,103 @@
+"""Settling a parsed request: missing fields are asked for (or defaulted under --yes, and only
+the two that have a safe default), uncertain ones confirmed or edited, nothing invented."""
+
+from __future__ import annotations
+
+import pytest
+
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.errors import SpecError
+from tripsmt.planner.extract import parse_request
+from tripsmt.planner.extract.request import CHEAPEST
+from tripsmt.planner.paths import demo_db
+from tripsmt.planner.settle import Conversation, parse_edit, settle
+
+
+@pytest.fixture(scope="module")
+def db():
+    return TravelDB(demo_db())
+
+
+class Script:
+    """A person who answers from a list and remembers what was said to them."""
+
+    def __init__(self, *answers: str):
+        self.answers = list(answers)
+        self.questions: list[str] = []
+        self.said: list[object] = []
+
+    def talk(self) -> Conversation:
+        def ask(q: str) -> str:
+            self.questions.append(q)
+            if not self.answers:
+                raise EOFError
+            return self.answers.pop(0)
+
+        return Conversation(ask=ask, say=self.said.append)
+
+
+NO_BUDGET = "3 days from Chicago to Denver, March 16-18 2022, for 2 people"
+NO_PEOPLE = "3 days from Chicago to Denver, March 16-18 2022, budget $1,500"
+
+
+def test_missing_budget_is_asked_and_empty_means_the_cheapest(db):
+    person = Script("")
+    req = settle(parse_request(NO_BUDGET, db), person.talk())
+    assert "budget" in person.questions[0].lower()
+    assert req.fields["budget"].value == CHEAPEST and req.fields["budget"].source == "user"
+    assert req.to_spec().budget is None
+
+
+def test_missing_people_is_asked_in_words(db):
+    person = Script("two of us")
+    req = settle(parse_request(NO_PEOPLE, db), person.talk())
+    assert req.fields["people_number"].value == 2 and req.fields["people_number"].source == "user"
+
+
+def test_a_bad_answer_is_explained_and_asked_again(db):
+    person = Script("lots", "3")
+    req = settle(parse_request(NO_PEOPLE, db), person.talk())
+    assert len(person.questions) == 2 and req.fields["people_number"].value == 3
+    assert any("whole number" in str(s) for s in person.said)
+
+
+def test_yes_takes_the_safe_defaults_and_says_so(db):
+    req = settle(parse_request(NO_BUDGET, db), None, yes=True)
+    f = req.fields["budget"]
+    assert (f.value, f.source) == (CHEAPEST, "default") and "cheapest" in f.note
+    req = settle(parse_request(NO_PEOPLE, db), None, yes=True)
+    f = req.fields["people_number"]
+    assert (f.value, f.source) == (1, "default") and "one traveller" in f.note
+
+
+def test_without_a_person_a_missing_field_is_an_error_naming_it(db):
+    with pytest.raises(SpecError, match=r"budget \(budget\)"):
+        settle(parse_request(NO_BUDGET, db), None)
+    with pytest.raises(SpecError, match="from"):
+        settle(parse_request("a week in Denver for 2, budget 3000, from 2022-03-10", db), None, yes=True)
+
+
+def test_uncertain_fields_are_confirmed_or_edited(db):
+    text = "5 days from Chicago to Colorado, March 10-14 2022, 2 people, budget $4,000"  # city count: a default
+    req = parse_request(text, db)
+    assert "visiting_city_number" in req.uncertain
+    person = Script("budget 4500", "yes")
+    done = settle(req, person.talk())
+    assert done.fields["budget"].value == 4500 and done.fields["budget"].source == "user"
+    with pytest.raises(SpecError, match="cancelled"):
+        settle(req, Script("no").talk())
+    assert settle(req, None, yes=True).fields["budget"].value == 4000  # --yes: no confirmation
+
+
+def test_an_absent_person_ends_the_questions(db):
+    with pytest.raises(EOFError):
+        settle(parse_request(NO_PEOPLE, db), Script().talk())
+
+
+@pytest.mark.parametrize("text, want", [
+    ("budget 2500", ("budget", "2500")), ("travellers = 3", ("people_number", "3")),
+    ("room type: private room", ("room_type", "private room")), ("from Denver", ("org", "Denver")),
+    ("hello", (None, "hello")),
+])
+def test_parse_edit(text, want):
+    assert parse_edit(text) == want
