@@ -106,7 +106,18 @@ def plan_command(
             from tripsmt.planner.repair import repair_interactively
 
             console.print(outcome)
-            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds)
+            from tripsmt.planner.engine import run_program
+            from tripsmt.planner.travel.domain import TravelDomain
+
+            domain = TravelDomain(choice.path, timeout=timeout, optimize=optimize.value if optimize else None)
+
+            def resolve(spec):
+                # the paper's code-modify step: only the sections whose steps the change touched are
+                # written again (by the model), the others keep their code
+                outcome.program = run_program(domain, spec, be if model_code else None, previous=outcome.program)
+                return outcome.program.answer
+
+            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
             if getattr(session, "result", None) is not None:
                 outcome.program.answer = session.result
                 outcome.spec = session.result.spec
@@ -162,7 +173,9 @@ class _Progress:
             self.section_seconds += seconds
             self.tries += stage == "generate"
             if stage == "run":
-                who = "reference code" if detail.endswith("(reference)") else "the model's code"
+                who = "reference code" if detail.endswith("reference)") else "the model's code"
+                if "(kept" in detail:
+                    who += ", kept (its steps did not change)"
                 if who == "reference code" and self.tries:
                     who += f" (the model's failed {self.tries}×)"
                 self._line("code", self.section_seconds, f"{name}: {who}")

@@ -67,10 +67,12 @@ class SectionRun:
     steps: list[str]
     attempts: list[tuple[str, str]] = field(default_factory=list)  # the model's failed (code, error)
     seconds: float = 0.0
+    kept: bool = False  # the code of an earlier run, kept because the section's steps did not change
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "code": self.code, "steps": self.steps,
-                "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4)}
+                "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4),
+                "kept": self.kept}
 
 
 @dataclass
@@ -307,8 +309,13 @@ def run_program(
     timeout: float = 60.0,
     max_tokens: int = 256,
     sandbox=None,
+    previous: ProgramResult | None = None,
 ) -> ProgramResult:
     """Run ``domain``'s program for ``spec`` (see the module docstring).
+
+    ``previous`` (the result of an earlier run of the same program on a changed spec: a repair
+    round) lets a section whose steps did not change keep the code it had: only the sections the
+    change touches are written again - the paper's code-modify step.
 
     ``sandbox`` is the module providing ``SandboxSession``, ``SandboxLimits``, ``check_code``,
     ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests may pass
@@ -325,8 +332,14 @@ def run_program(
     try:
         clock.run("start", "sandbox session", program.open)
         done: list[tuple[Section, str]] = []
+        kept = {r.name: r for r in previous.sections} if previous is not None else {}
         for section in sections:
-            run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens)
+            old = kept.get(section.name)
+            run = None
+            if old is not None and old.steps == list(section.steps):
+                run = _keep_section(old, program, clock)
+            if run is None:
+                run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens)
             runs.append(run)
             done.append((section, run.code))
         finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout)
@@ -352,6 +365,17 @@ def run_program(
     result.stages = clock.stages
     result.seconds = time.perf_counter() - start
     return result
+
+
+def _keep_section(old: SectionRun, program: _Program, clock: _Clock) -> SectionRun | None:
+    """Run a section's earlier code again (its steps did not change); None when it fails now."""
+    start = time.perf_counter()
+    r = clock.run("run", f"section {old.name} (kept{', reference' if old.source == REFERENCE else ''})",
+                  program.run, old.code, old.name)
+    if not r.ok:
+        return None
+    return SectionRun(name=old.name, source=old.source, code=old.code, steps=list(old.steps), attempts=[],
+                      seconds=time.perf_counter() - start, kept=True)
 
 
 def _write_section(domain, spec, section: Section, done, backend, program: _Program, sb, clock: _Clock,

@@ -40,6 +40,7 @@ class Outcome:
     stages: dict[str, float] = field(default_factory=dict)
     backend: str = "none"
     error: str | None = None
+    explanation: list = field(default_factory=list)  # unsat: tripsmt.planner.repair.reasons.Reason
 
     @property
     def result(self):
@@ -76,6 +77,8 @@ class Outcome:
             r = self.result
             out.update(plan=r.plan, cost=r.cost, core=r.core, reasons=[r.reasons.get(c, c) for c in r.core],
                        warnings=r.warnings)
+            if self.explanation:
+                out["why"] = [x.to_dict() for x in self.explanation]
             if r.verdict is not None:
                 out["verification"] = r.verdict.to_dict()
         if self.error:
@@ -134,5 +137,14 @@ def plan_request(
         report(stage, detail, seconds)
 
     outcome.program = run_program(domain, outcome.spec, backend if write_code else None, progress=engine_progress)
+    result = outcome.program.answer
+    if result.status == "unsat" and result.core:
+        from tripsmt.planner.repair.reasons import explain
+
+        t0 = time.perf_counter()
+        report("reasons", "why no plan exists", None)
+        outcome.explanation = explain(result.spec, result.core, domain.db, encoder_reasons=result.reasons)
+        stages["reasons"] = time.perf_counter() - t0
+        report("reasons", f"{len(outcome.explanation)} found", stages["reasons"])
     outcome.stages = stages
     return outcome

@@ -263,5 +263,8 @@ def render_outcome(outcome: Any, full: bool = False, explain: bool = False) -> G
         parts.append(explain_program(outcome.program))
     if outcome.result is not None:
         parts.append(render_result(outcome.result, full=full))
+    if outcome.explanation:
+        parts.append(Text("why:", style="bold"))
+        parts.extend(Text(f"  • {x.text}") for x in outcome.explanation)
     parts.extend(provenance_lines(outcome))
     return Group(*parts)

@@ -319,3 +319,15 @@ def test_a_refusal_raised_by_the_session_itself_is_a_failed_attempt():
                     sandbox=lenient)
     assert r.sections[1].source == REFERENCE
     assert all("imports are not allowed" in e for _, e in r.sections[1].attempts)
+
+
+def test_a_later_run_keeps_the_sections_whose_steps_did_not_change():
+    """The code-modify step: a changed spec rewrites only the sections whose steps changed."""
+    first, _ = run(script=GOOD)
+    changed = {**BLOCK, "pick": 2}  # only the pick section's steps change
+    d = get_domain("block")
+    backend = ScriptedBackend({**GOOD, "pick": ["picked = blocks.pick(2)\n"]})
+    r = run_program(d, d.load(changed), backend, sandbox=doubles, previous=first)
+    assert [s.kept for s in r.sections] == [True, False, True]
+    assert [g.name for g in backend.grammars] == ["block/pick"]  # the unchanged sections were not asked again
+    assert r.sections[0].source == MODEL and r.verified and r.answer.objective == 17  # 9 + 8
