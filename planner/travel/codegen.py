@@ -70,3 +70,12 @@ def section_prompt(section: Section, done: list[tuple[Section, list[str]]], retr
 def code_lines(text: str) -> list[str]:
     """The code lines of a completion (the step lines the grammar wrote are dropped)."""
     return [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+
+
+def example_text() -> str:
+    """The first example trip as the other domains' prompts show it: each section's steps, then
+    its code (``prompts/travel/example.md`` includes it; the zero-shot travel example of the paper)."""
+    out = ["# Example: a travel plan, written section by section", ""]
+    for s in examples()[0]:
+        out += [f'## Section "{s.name}"', "Steps:", *s.steps, "Code:", "```python", *s.code, "```", ""]
+    return "\n".join(out)

@@ -134,9 +134,14 @@ def test_prompts_render_with_steps_program_so_far_and_retry(name):
     assert first.text.split("## This scenario")[0] == later.text.split("## This scenario")[0]
 
 
-def test_placeholder_travel_example_is_marked_and_not_shown_to_the_model():
-    raw = (resource_dir("prompts") / "domains" / "travel_example.md").read_text()
-    assert "PLACEHOLDER" in raw
+def test_the_travel_example_opens_every_domain_prompt():
+    """The paper's zero-shot setting: a domain's prompt starts with the one travel example - the
+    real travel section code, rendered from prompts/travel/examples.toml."""
+    from tripsmt.planner.travel.codegen import examples
+
     domain = get_domain("tsp")
     spec = domain.load(SMALL["tsp"])
-    assert "PLACEHOLDER" not in domain.prompt(spec, domain.sections(spec)[0], [], None).text
+    text = domain.prompt(spec, domain.sections(spec)[0], [], None).text
+    assert text.startswith("# Example: a travel plan, written section by section")
+    for line in examples()[0][-2].code:  # the accommodations section's code, line by line
+        assert line in text
