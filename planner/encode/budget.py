@@ -1,21 +1,26 @@
-"""Section 9, budget: transportation + meals + accommodation within the budget (in cents)."""
+"""Section 9, budget: transportation + meals + accommodation within the budget (in cents).
+
+Every section's cost is a sum of (Bool, cents) pairs, so the budget is one pseudo-Boolean
+constraint (it propagates far better than linear arithmetic over If-terms);
+:meth:`Problem.cost_at_most` picks the form, so an absurd but valid budget ($10⁹) is no
+constraint at all rather than a number too large for Z3's pseudo-Boolean solver.
+"""
 
 from __future__ import annotations
 
-import z3
+import math
 
 from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.errors import SpecError
 
 
 def encode(p: Problem) -> None:
-    if p.spec.budget is None:  # no budget given: the cheapest trip is asked for (solve optimises cost)
+    budget = p.spec.budget
+    if budget is None:  # no budget given: the cheapest trip is asked for (solve optimises cost)
         return
-    limit = int(round(p.spec.budget * 100))
-    if not p.costs:
-        # every cost is a sum of (Bool, cents): a pseudo-Boolean constraint propagates far
-        # better than linear arithmetic over If-terms
-        pairs = [pair for pairs in p.pb_costs.values() for pair in pairs]
-        constraint = z3.PbLe(pairs, limit) if pairs else z3.BoolVal(0 <= limit)
-    else:
-        constraint = p.total_cost() <= limit
-    p.require("budget", constraint, f"the whole trip must cost at most ${p.spec.budget:,.0f}")
+    if math.isnan(budget):
+        raise SpecError("budget is not a number (NaN)", hint="give the budget in dollars, e.g. 2500")
+    if math.isinf(budget):
+        return  # every plan costs less than an infinite budget
+    limit = math.floor(round(budget * 100, 6))  # cents; a plan within $12.345 costs at most 1234 cents
+    p.require("budget", p.cost_at_most(limit), f"the whole trip must cost at most ${budget:,.0f}")

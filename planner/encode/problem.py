@@ -29,6 +29,8 @@ MEALS = (
 )
 #: the day's attraction is in the city reached when the arrival is at or before 18:00
 ATTRACTION_NEW_CITY_BY = 18 * 60
+#: the largest coefficient or bound Z3 takes in a pseudo-Boolean constraint (a C int)
+PB_MAX = 2**31 - 1
 
 
 @dataclass
@@ -55,7 +57,6 @@ class Problem:
     costs: dict[str, z3.ArithRef] = field(default_factory=dict)
     #: the costs of the other sections as pseudo-Boolean (Bool, cents) pairs
     pb_costs: dict[str, list[tuple[z3.BoolRef, int]]] = field(default_factory=dict)
-    notes: list[str] = field(default_factory=list)
     stats: dict[str, int] = field(default_factory=dict)
     #: relaxations tried only when no plan exists without them: name -> guard Bool
     #: (:func:`tripsmt.planner.solve.solve` first assumes every guard false)
@@ -112,6 +113,34 @@ class Problem:
         chosen = sum(c for pairs in self.pb_costs.values() for b, c in pairs
                      if z3.is_true(model.eval(b, model_completion=True)))
         return chosen + sum(model.eval(t, model_completion=True).as_long() for t in self.costs.values())
+
+    def cost_pairs(self) -> list[tuple[z3.BoolRef, int]]:
+        """Every section's (Bool, cents) pairs in one list."""
+        return [pair for pairs in self.pb_costs.values() for pair in pairs]
+
+    def cost_at_most(self, limit: int) -> z3.BoolRef:
+        """"The trip costs at most ``limit`` cents", in the form Z3 handles best, with no arithmetic
+        limit on the numbers.
+
+        Z3's pseudo-Boolean constraints take 32-bit coefficients and bounds (a budget of
+        $21,474,837 or more is "k is too large"). A limit no plan can reach (at least the sum of
+        every cost pair: each is paid at most once) is no constraint at all; a limit or a cost
+        beyond 32 bits, or a section with an Int cost term, falls back to linear arithmetic.
+        """
+        limit = int(limit)
+        pairs = self.cost_pairs()
+        if not self.costs:
+            if limit >= sum(c for _, c in pairs if c > 0):
+                return z3.BoolVal(True)
+            if abs(limit) <= PB_MAX and all(abs(c) <= PB_MAX for _, c in pairs):
+                return z3.PbLe(pairs, limit)
+        return self.total_cost() <= limit
+
+    def cost_step(self) -> int:
+        """The largest number of cents every plan's cost is a multiple of (1 with an Int cost term)."""
+        if self.costs:
+            return 1
+        return math.gcd(*(c for _, c in self.cost_pairs())) or 1
 
     # -------------------------------------------------------------- facts
     @property
