@@ -27,6 +27,7 @@ class Solved:
     solve_seconds: float
     core: list[str] = field(default_factory=list)
     reason_unknown: str | None = None
+    optimal: bool | None = None  # --optimize cost: proven cheapest
 
 
 def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
@@ -40,7 +41,7 @@ def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
         r = solve(spec, _db(db_path), timeout=timeout, optimize=optimize)
     except Exception as exc:  # one query's failure is its own result, not the whole run's
         return Solved(spec.idx, ERROR, None, time.perf_counter() - start, 0.0, [], f"{type(exc).__name__}: {exc}")
-    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown)
+    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown, r.optimal)
 
 
 _DBS: dict[str, Any] = {}
@@ -76,6 +77,7 @@ class BenchResult:
             "unsat": sum(1 for s in self.solved if s.status == "unsat"),
             "sat": sum(1 for s in self.solved if s.status == "sat"),
             "errors": sum(1 for s in self.solved if s.status == ERROR),
+            "proven_optimal": sum(1 for s in self.solved if s.optimal),  # with --optimize cost
         }
 
     def to_dict(self) -> dict[str, Any]:
@@ -103,6 +105,8 @@ class BenchResult:
         for key in ("solve_p50_s", "solve_p95_s", "solve_max_s", "solve_mean_s"):
             table.add_row(key.replace("_s", " (s)").replace("_", " "), f"{t[key]}")
         table.add_row("sat / unsat / undecided", f"{t['sat']} / {t['unsat']} / {t['timeouts']}")
+        if any(s.optimal is not None for s in self.solved):
+            table.add_row("proven cheapest", f"{t['proven_optimal']} of {t['sat']}")
         if t["errors"]:
             first = next(s for s in self.solved if s.status == ERROR)
             table.add_row(Text("errors", style="red"), Text(f"{t['errors']} (idx {first.idx}: {first.reason_unknown})"))
