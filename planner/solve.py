@@ -17,6 +17,8 @@ import z3
 
 from tripsmt.planner import plan as planfmt
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.bounds import CostBounds
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.problem import Problem
 from tripsmt.planner.spec import TripSpec
@@ -87,19 +89,19 @@ def solve(
     instead of ``spec``'s reference program: that is how model-written section code is solved.
 
     ``timeout`` is in seconds (None: no limit). ``optimize="cost"`` asks for the cheapest plan
-    within the timeout; the best plan found is returned with ``optimal`` saying whether it was
-    proven cheapest.
+    within the timeout (:func:`cheapest`); the best plan found is returned with ``optimal``
+    saying whether it was proven cheapest.
     """
     start = time.perf_counter()
+    deadline = None if timeout is None else start + timeout
     if not isinstance(db, TravelDB):
         db = TravelDB(db)
     if spec.budget is None:  # no budget given: the cheapest trip
         optimize = "cost"
-    solver = z3.Optimize() if optimize == "cost" else z3.Solver()
+    solver = z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
     problem = encode_spec(spec, db, solver) if program is None else encode_program(program, solver)
-    handle = solver.minimize(problem.total_cost()) if optimize == "cost" else None
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())
     answer = solver.check(*[z3.Not(g) for g in guards])
@@ -109,20 +111,19 @@ def solve(
         # no plan without the fallbacks (e.g. skipping a travel day's meal): allow them
         _time_left(solver, start, timeout)
         answer = solver.check()
-    solve_seconds = time.perf_counter() - check_start
-    result = SolveResult(status=UNKNOWN, spec=spec, solve_seconds=solve_seconds, stats=dict(problem.stats))
-    if answer == z3.sat or (optimize == "cost" and answer == z3.unknown and _has_model(solver)):
+    result = SolveResult(status=UNKNOWN, spec=spec, stats=dict(problem.stats))
+    if answer == z3.sat:
         model = solver.model()
-        if fell_back and answer == z3.sat:
+        if fell_back:
             model = _fewest_given_up(solver, problem, model, start, timeout)
+        if optimize == "cost":
+            found = cheapest(problem, model, fell_back=fell_back, deadline=deadline)
+            model, result.optimal, result.reason_unknown = found.model, found.proven, found.reason
+            result.stats.update(found.stats)
         result.status = SAT
         result.plan = extract_plan(problem, model)
         result.cost = problem.cost_in(model) / 100
         result.warnings = _fallback_warnings(problem, model)
-        if optimize == "cost":
-            result.optimal = answer == z3.sat
-            if handle is not None and answer != z3.sat:
-                result.reason_unknown = solver.reason_unknown()
     elif answer == z3.unsat:
         result.status = UNSAT
         core = [str(c) for c in solver.unsat_core()]
@@ -132,8 +133,177 @@ def solve(
         result.reasons = {c: problem.labels.get(c, c) for c in result.core}
     else:
         result.reason_unknown = solver.reason_unknown()
+    result.solve_seconds = time.perf_counter() - check_start
     result.seconds = time.perf_counter() - start
     return result
+
+
+# --------------------------------------------------------------------- the cheapest plan
+@dataclass
+class Cheapest:
+    model: z3.ModelRef
+    proven: bool  # no plan of lower cost exists (among those giving up no more items)
+    reason: str | None = None  # why not proven (timeout, ...)
+    stats: dict[str, Any] = field(default_factory=dict)
+
+
+def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadline: float | None = None) -> Cheapest:
+    """The cheapest plan of ``p``, starting from the plan ``model``, proven so when time allows.
+
+    The plans compared are those of the encoding with every labelled constraint and, as in the
+    first solve, no fallback (or, when one was needed, no more items given up than ``model``
+    gives up). A plan is *proven* cheapest when Z3 shows that no plan costs less: skeleton by
+    skeleton (route + leg days, :mod:`tripsmt.planner.encode.bounds`), cheapest lower bound
+    first, each skeleton's cheapest plan found by bisection on a pseudo-Boolean cost bound (in
+    steps of the costs' common divisor), until the next skeleton's bound reaches the best cost.
+    Without bounds (an encoding they cannot read) the whole problem is one skeleton of bound 0.
+    ``deadline`` (a ``time.perf_counter()`` value) stops the search with the best plan so far and
+    ``proven`` False.
+    """
+    facts = [z3.Bool(label) for label in p.labels]
+    if fell_back:
+        given_up = sum(z3.is_true(model.eval(x, model_completion=True)) for x in p.given_up)
+        facts.append(z3.AtMost(*p.given_up, given_up) if p.given_up else z3.BoolVal(True))
+    else:
+        facts += [z3.Not(g) for g in p.fallbacks.values()]
+    s = _search_solver(p, facts)
+    best, best_cost = model, p.cost_in(model)
+    stats = {"optimize_skeletons": 0, "optimize_checks": 0}
+
+    def check(*assumptions) -> z3.CheckSatResult:
+        if deadline is not None:
+            left = deadline - time.perf_counter()
+            if left <= 0:
+                return z3.unknown
+            s.set("timeout", max(1, int(left * 1000)))
+        stats["optimize_checks"] += 1
+        return s.check(*assumptions)
+
+    def stop(reason: str) -> Cheapest:
+        return Cheapest(best, False, reason, stats)
+
+    bounds = None
+    if _skeletons_cover(p, s, check):
+        bounds = CostBounds.build(p, _excluded(p, facts), travel_meals=not fell_back,
+                                  classes=_never_mixed(p, s, check))
+    if deadline is not None and time.perf_counter() >= deadline:
+        return stop("timeout")
+    step = p.cost_step()
+    limits: dict[int, z3.BoolRef] = {}
+
+    def at_most(cents: int) -> z3.BoolRef:
+        if cents not in limits:
+            limits[cents] = z3.Bool(f"cost_at_most[{cents}]")
+            s.add(z3.Implies(limits[cents], p.cost_at_most(cents)))
+        return limits[cents]
+
+    if bounds is not None:
+        low = bounds.bound_of(*bounds.skeleton_of(best))
+        if best_cost < low:
+            return stop(f"internal: a plan costs less than its lower bound ({best_cost} < {low})")
+        day_is = _day_literals(p, s)
+        skeletons = bounds.skeletons(lambda: best_cost)
+    else:
+        skeletons = iter([None])
+    for sk in skeletons:
+        stats["optimize_skeletons"] += 1
+        if sk is None:
+            assume, lo = [], 0
+        else:
+            assume = [p.v["route"][i][bounds.cities.index(c)] for i, c in enumerate(sk.route)]
+            assume += [day_is[j, d] for j, d in enumerate(sk.days)]
+            lo = -(-sk.bound // step) * step
+            stats["optimize_lower_bound"] = sk.bound / 100
+        hi = best_cost - step
+        probes = [lo, hi] if sk is not None else [hi]
+        while lo <= hi:
+            # the bound (often met exactly), then whether the skeleton beats the best at all (often
+            # not: a bound counts neither attractions nor cuisines), then bisection on the step
+            mid = probes.pop(0) if probes else lo + (hi - lo) // step // 2 * step
+            if not lo <= mid <= hi:
+                continue
+            answer = check(*assume, at_most(mid))
+            if answer == z3.sat:
+                found = s.model()
+                cost = p.cost_in(found)
+                if sk is not None and cost < sk.bound:
+                    return stop(f"internal: a plan costs less than its lower bound ({cost} < {sk.bound})")
+                best, best_cost = found, cost
+                hi = cost - step
+            elif answer == z3.unsat:
+                lo = mid + step
+            else:
+                timed_out = deadline is not None and time.perf_counter() >= deadline
+                return stop("timeout" if timed_out else s.reason_unknown())
+    stats.pop("optimize_lower_bound", None)
+    return Cheapest(best, True, None, stats)
+
+
+def _search_solver(p: Problem, facts: list):
+    """A fresh solver holding ``p``'s constraints with ``facts`` (the labels, the fallback choice)
+    asserted outright rather than assumed, so every check starts from them."""
+    s = z3.Solver()
+    s.add(p.solver.assertions())
+    s.add(facts)
+    return s
+
+
+def _excluded(p: Problem, facts: list) -> set[int]:
+    """Ids of the Bools false in every plan, as propagating the facts shows (options a rule
+    forbids, stays of the wrong room type): the bounds take their minima over the others."""
+    goal = z3.Goal()
+    goal.add(p.solver.assertions())
+    goal.add(facts)
+    out = set()
+    for sub in z3.Then("simplify", "propagate-values")(goal):
+        out |= {f.arg(0).get_id() for f in sub if z3.is_not(f) and z3.is_const(f.arg(0))}
+    return out
+
+
+def _skeletons_cover(p: Problem, s, check) -> bool:
+    """Whether every plan has a skeleton the bounds enumerate: each slot one candidate, no city
+    twice, every leg on one of its days in increasing order (the destination and date sections'
+    rules, confirmed by Z3 rather than assumed; one small check each is far quicker than one
+    check of their disjunction)."""
+    if any(key not in p.v for key in ("route", "leg_day", "candidates")):
+        return False
+    route, t = p.v["route"], p.v["leg_day"]
+    bad = [z3.Not(z3.Or(row)) for row in route] + [z3.AtLeast(*row, 2) for row in route if len(row) > 1]
+    bad += [z3.AtLeast(*col, 2) for col in zip(*route) if len(col) > 1]
+    for j in range(p.k + 1):
+        days = dates.day_range(p, j)
+        bad.append(z3.Or(t[j] < days.start, t[j] >= days.stop))
+        if j < p.k:
+            bad.append(t[j] >= t[j + 1])
+    for n, case in enumerate(bad):
+        probe = z3.Bool(f"skeleton_outside_enumeration[{n}]")
+        s.add(z3.Implies(probe, case))
+        if check(probe) != z3.unsat:
+            return False
+    return True
+
+
+def _never_mixed(p: Problem, s, check) -> bool:
+    """Whether no plan both self-drives and flies or takes a taxi (the transportation section's
+    conflict rule, confirmed by Z3)."""
+    opts = [o for leg in legs(p) for o in leg]
+    driving = [o.var for o in opts if o.mode == "self-driving"]
+    others = [o.var for o in opts if o.mode != "self-driving"]
+    if not driving or not others:
+        return True
+    probe = z3.Bool("modes_mixed")
+    s.add(z3.Implies(probe, z3.And(z3.Or(driving), z3.Or(others))))
+    return check(probe) == z3.unsat
+
+
+def _day_literals(p: Problem, s) -> dict[tuple[int, int], z3.BoolRef]:
+    """A Bool per (leg, day) equal to "leg j leaves on day d": assumptions must be literals."""
+    out = {}
+    for j, t in enumerate(p.v["leg_day"]):
+        for d in dates.day_range(p, j):
+            out[j, d] = z3.Bool(f"leg_day[{j}]={d}")
+            s.add(out[j, d] == (t == d))
+    return out
 
 
 def solve_and_verify(spec: TripSpec, db_path: str | Path, **kwargs) -> SolveResult:
@@ -226,14 +396,6 @@ def _fallback_warnings(p: Problem, model) -> list[str]:
             out.append(f"day {t[j] + 1} has no attraction: no plan exists with one on every travel day "
                        "(too few attractions in the cities on the way)")
     return out
-
-
-def _has_model(solver) -> bool:
-    try:
-        solver.model()
-        return True
-    except z3.Z3Exception:
-        return False
 
 
 _ORDER = ("destination", "departure", "transport", "flight", "airline", "restaurant", "cuisine", "attraction",

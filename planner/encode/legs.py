@@ -26,11 +26,6 @@ class TransportOption:
     var: z3.BoolRef | None = field(default=None, repr=False)
 
 
-def endpoints(p: Problem, leg: int) -> list[tuple[int, int]]:
-    """(from slot, to slot) index pairs of ``leg``: slot -1 stands for the origin."""
-    return [(leg - 1, leg)]
-
-
 def city_pairs(p: Problem, leg: int) -> list[tuple[str, str]]:
     """Every (from city, to city) a leg can connect, given the candidate destinations."""
     cands = p.v["candidates"]
