@@ -4,9 +4,13 @@ that must be unsat with the section's label in the (minimised) core."""
 from __future__ import annotations
 
 import pytest
+import z3
 
+from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
+from tripsmt.planner.travel.program import encode_spec
 
 DATES3 = ["2022-03-01", "2022-03-02", "2022-03-03"]
 DATES5 = ["2022-03-01", "2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05"]
@@ -51,12 +55,30 @@ def test_departure_dates_unsat_when_too_many_cities(tiny_db):
     assert r.status == "unsat" and "departure_dates" in r.core
 
 
-def test_flights_and_transport_rule(tiny_db):
-    # Beta -> Alpha on day 3 has flight F003; "no flight" forces driving both ways
-    r = solve(spec(lc={"transportation": "no flight"}), tiny_db)
-    assert r.status == "sat" and not any("Flight" in t for t in _legs(r.plan))
-    r = solve(spec(lc={"transportation": "no self-driving"}), tiny_db)
-    assert r.status == "sat" and not any("Self-driving" in t for t in _legs(r.plan))
+def _encoded(s: TripSpec, db_path):
+    p = encode_spec(s, TravelDB(db_path), z3.Solver())
+    return p, [z3.Not(g) for g in p.fallbacks.values()]
+
+
+@pytest.mark.parametrize("rule, banned", [("no flight", {"flight"}), ("no self-driving", {"self-driving"}),
+                                          ("flight", {"self-driving", "taxi"})])
+def test_transportation_rule_excludes_exactly_its_modes(tiny_db, rule, banned):
+    # every option of a banned mode is impossible, with the rule in the core; the others are not
+    p, assume = _encoded(spec(budget=100000, lc={"transportation": rule}), tiny_db)
+    for o in (o for leg in legs(p) for o in leg):
+        answer = p.solver.check(*assume, o.var)
+        if o.mode in banned:
+            assert answer == z3.unsat and "transportation_rule" in map(str, p.solver.unsat_core()), o
+        elif rule != "flight" and o.leg == 0:  # a return leg can be ruled out by the dates alone
+            assert answer == z3.sat, o
+
+
+def test_transport_rules_change_the_cheapest_plan(tiny_db):
+    # self-driving is cheapest both ways; without it the cheapest plan flies
+    cheapest = solve(spec(budget=100000), tiny_db, optimize="cost")
+    assert all(t.startswith("Self-driving") for t in _legs(cheapest.plan))
+    r = solve(spec(budget=100000, lc={"transportation": "no self-driving"}), tiny_db, optimize="cost")
+    assert r.status == "sat" and all(t.startswith("Flight Number") for t in _legs(r.plan))
 
 
 def test_flight_only_unsat_without_return_flight(tiny_db):
@@ -74,19 +96,29 @@ def test_driving_unavailable(tiny_db):
 
 
 def test_transport_conflict(tiny_db):
-    # a cheap budget wants to fly out (F002 $60) and drive back ($45): not allowed together
-    s = spec(budget=100000)
-    r = solve(s, tiny_db)
-    modes = {t.split(",")[0].split(":")[0] for t in _legs(r.plan)}
-    assert not ("Self-driving" in modes and ("Flight Number" in modes or "Taxi" in modes))
+    # flying out and self-driving back are each possible, together not: the rule says why
+    p, assume = _encoded(spec(budget=100000), tiny_db)
+    out = next(o for o in legs(p)[0] if o.mode == "flight")
+    back = next(o for o in legs(p)[1] if o.mode == "self-driving")
+    assert p.solver.check(*assume, out.var) == z3.sat
+    assert p.solver.check(*assume, back.var) == z3.sat
+    assert p.solver.check(*assume, out.var, back.var) == z3.unsat
+    assert "transport_conflict" in map(str, p.solver.unsat_core())
 
 
 def test_restaurants_and_cuisine(tiny_db):
-    r = solve(spec(lc={"cuisine": ["French", "Indian"]}), tiny_db)
+    # the cheapest meals leave out the dearest restaurant, Diner 5, the only French one: the
+    # cuisine rule brings it in (Diner 3 is the only Indian one)
+    def meals(r):
+        return [d[m] for d in r.plan for m in ("breakfast", "lunch", "dinner") if d[m] != "-"]
+
+    plain = solve(spec(), tiny_db, optimize="cost")
+    assert "Beta Diner 5, Beta" not in meals(plain)
+    r = solve(spec(lc={"cuisine": ["French", "Indian"]}), tiny_db, optimize="cost")
     assert r.status == "sat"
-    meals = [d[m] for d in r.plan for m in ("breakfast", "lunch", "dinner") if d[m] != "-"]
-    assert len(meals) == len(set(meals))
-    assert all(m.endswith(", Beta") for m in meals)
+    assert len(meals(r)) == len(set(meals(r))) == len(meals(plain))
+    assert all(m.endswith(", Beta") for m in meals(r))
+    assert {"Beta Diner 5, Beta", "Beta Diner 3, Beta"} <= set(meals(r))
 
 
 def test_restaurants_unsat_when_too_few(tiny_db):
@@ -109,7 +141,9 @@ def test_attractions_distinct(tiny_db):
 
 
 def test_room_type_and_house_rule(tiny_db):
-    r = solve(spec(lc={"room type": "entire room"}), tiny_db)
+    # the cheapest stay is Beta Room (private, $50); only the rule makes it the Loft ($200)
+    assert solve(spec(), tiny_db, optimize="cost").plan[0]["accommodation"] == "Beta Room, Beta"
+    r = solve(spec(lc={"room type": "entire room"}), tiny_db, optimize="cost")
     assert r.status == "sat" and r.plan[0]["accommodation"] == "Beta Loft, Beta"
     r = solve(spec(lc={"room type": "shared room"}), tiny_db)  # Beta Bunk needs 5 nights
     assert r.status == "unsat" and {"room_type[Beta]", "minimum_nights[Beta]"} <= set(r.core)
@@ -141,11 +175,23 @@ def test_multi_city_route(tiny_db):
     assert any(c.startswith("transport[leg") for c in r.core)
 
 
-def test_timeout_is_not_unsat(tiny_db):
-    r = solve(spec(), tiny_db, timeout=0.000001)
-    assert r.status in ("sat", "unknown")
-    if r.status == "unknown":
-        assert r.plan is None and r.core == []
+def test_timeout_is_not_unsat(tiny_db, monkeypatch):
+    # Z3 giving up (as on a timeout) is reported as unknown, with its reason: no plan, no core
+    monkeypatch.setattr(z3.Solver, "check", lambda self, *a: z3.unknown)
+    monkeypatch.setattr(z3.Solver, "reason_unknown", lambda self: "timeout")
+    for s in (spec(), spec(budget=200)):  # a feasible spec and an infeasible one
+        r = solve(s, tiny_db, timeout=0.5)
+        assert r.status == "unknown" and r.plan is None and r.core == [] and r.reason_unknown == "timeout"
+
+
+def test_a_real_timeout_is_not_unsat(tiny_db):
+    # whatever Z3 manages in a microsecond, it never turns into "no plan exists"
+    for s in (spec(), spec(budget=200)):
+        r = solve(s, tiny_db, timeout=0.000001)
+        truth = solve(s, tiny_db).status
+        assert r.status in (truth, "unknown")
+        if r.status == "unknown":
+            assert r.plan is None and r.core == []
 
 
 def test_travel_day_meals_are_skipped_only_when_nothing_else_fits(tiny_db):
