@@ -55,3 +55,28 @@ def test_random_spec_answers_are_honest(seed):
         assert r.cost <= spec.budget
     else:
         assert r.core and all(label in r.reasons for label in r.core)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(12))
+def test_random_cheapest_plan_is_the_minimum_over_every_skeleton(seed):
+    """--optimize cost against an oracle that shares nothing with its bounds: every route and
+    day split, each one's cheapest plan by plain descent."""
+    from tests.encode.test_cheapest import encoded, skeleton_minima
+
+    db_path = default_db()
+    db = TravelDB(db_path)
+    spec = random_spec(random.Random(1000 + seed), db)
+    changes = {"budget": 10_000 * spec.people_number} if seed % 2 else {}  # half with a budget that binds less
+    if spec.visiting_city_number > 2:
+        changes.update(days=5, visiting_city_number=2, date=spec.date[:5])
+    spec = TripSpec.from_dict({**spec.to_dict(), **changes})
+    spec.validate(db.conn)
+    r = solve(spec, db, timeout=120, optimize="cost")
+    assert r.status in ("sat", "unsat"), r.reason_unknown
+    p, facts = encoded(spec, db)
+    if r.status == "unsat" or r.warnings:  # the oracle knows no fallbacks
+        return
+    minima = [c for c in skeleton_minima(p, facts).values() if c is not None]
+    assert r.optimal is True, r.reason_unknown
+    assert round(r.cost * 100) == min(minima), spec.to_dict()
