@@ -185,7 +185,7 @@ def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadlin
     bounds = None
     if _skeletons_cover(p, s, check):
         bounds = CostBounds.build(p, _excluded(p, facts), travel_meals=not fell_back,
-                                  classes=_never_mixed(p, s, check))
+                                  classes=_never_mixed(p, s, check), cuisines=_served_cuisines(p, s, check))
     if deadline is not None and time.perf_counter() >= deadline:
         return stop("timeout")
     step = p.cost_step()
@@ -294,6 +294,19 @@ def _never_mixed(p: Problem, s, check) -> bool:
     probe = z3.Bool("modes_mixed")
     s.add(z3.Implies(probe, z3.And(z3.Or(driving), z3.Or(others))))
     return check(probe) == z3.unsat
+
+
+def _served_cuisines(p: Problem, s, check) -> list[str]:
+    """The requested cuisines some meal of every plan serves (the restaurant section's rule,
+    confirmed by Z3 for each)."""
+    out = []
+    for cuisine in p.spec.local_constraint.cuisine or []:
+        serving = [v for opts in p.v.get("restaurants", {}).values() for r, v in opts if cuisine in r.cuisines]
+        probe = z3.Bool(f"no_meal_serves[{cuisine}]")
+        s.add(z3.Implies(probe, z3.And([z3.Not(v) for v in serving])))
+        if check(probe) == z3.unsat:
+            out.append(cuisine)
+    return out
 
 
 def _day_literals(p: Problem, s) -> dict[tuple[int, int], z3.BoolRef]:

@@ -78,8 +78,10 @@ class Skeleton:
 class CostBounds:
     """Per-skeleton lower bounds for one encoded problem (see the module docstring)."""
 
-    def __init__(self, p: Problem, excluded: set[int], travel_meals: bool, classes: bool):
+    def __init__(self, p: Problem, excluded: set[int], travel_meals: bool, classes: bool,
+                 cuisines: list[str]):
         self.p = p
+        self.travel_meals = travel_meals
         self.k, self.d = p.k, p.days
         self.cities = list(p.v["candidates"])
         index = {c: i for i, c in enumerate(self.cities)}
@@ -109,37 +111,50 @@ class CostBounds:
         # city tables: S[c][n][x_in][x_out] = stay for n nights + the cheapest meals there
         stays = _stay_costs(p, excluded)
         max_nights = self.d - self.k
+        self.stay = [[INF] + [stays(c, n) for n in range(1, max_nights + 1)] for c in self.cities]
+        #: cuisines some meal of every plan serves; restaurants as (cents, mask of those served)
+        self.cuisines = list(cuisines)
+        self.restaurants = [
+            sorted((coef.get(v.get_id(), 0), sum(1 << b for b, x in enumerate(self.cuisines) if x in r.cuisines))
+                   for r, v in p.v["restaurants"][c])
+            for c in self.cities
+        ]
+        self._covering: dict[int, list[list[float]]] = {}
         self.S = []
-        for c in self.cities:
-            meal_costs = sorted(coef.get(v.get_id(), 0) for _, v in p.v["restaurants"][c])
-            prefix = list(itertools.accumulate(meal_costs, initial=0))
+        for ci in range(len(self.cities)):
+            prefix = list(itertools.accumulate((cents for cents, _ in self.restaurants[ci]), initial=0))
             by_nights: list = [None]
             for n in range(1, max_nights + 1):
-                stay = stays(c, n)
                 table = [[INF] * (PER_DAY + 1) for _ in range(PER_DAY + 1)]
                 for x_in, x_out in itertools.product(range(PER_DAY + 1), repeat=2):
-                    meals = PER_DAY * (n - 1) + ((x_in + PER_DAY - x_out) if travel_meals else 0)
-                    if stay < INF and meals < len(prefix):
-                        table[x_in][x_out] = stay + prefix[meals]
+                    meals = self.meals(n, x_in, x_out)
+                    if self.stay[ci][n] < INF and meals < len(prefix):
+                        table[x_in][x_out] = self.stay[ci][n] + prefix[meals]
                 by_nights.append(table)
             self.S.append(by_nights)
         self._completions()
 
+    def meals(self, nights: int, x_in: int, x_out: int) -> int:
+        """Meals in a city stayed in for ``nights``, reached with ``x_in`` of the arrival day's
+        meals there and left with ``x_out`` of the departure day's in the next place."""
+        return PER_DAY * (nights - 1) + ((x_in + PER_DAY - x_out) if self.travel_meals else 0)
+
     # ------------------------------------------------------------------ building
     @classmethod
     def build(cls, p: Problem, excluded: set[int] = frozenset(), *, travel_meals: bool = True,
-              classes: bool = True) -> CostBounds | None:
+              classes: bool = True, cuisines: list[str] = ()) -> CostBounds | None:
         """Bounds for ``p``, or None when its encoding is not one these bounds can read.
 
         ``excluded``: ids of option / stay Bools false in every plan (root-level consequences);
         ``travel_meals``: whether travel-day meals are always eaten (no fallback may skip them);
-        ``classes``: whether a self-driving trip is known to never fly or take a taxi.
+        ``classes``: whether a self-driving trip is known to never fly or take a taxi;
+        ``cuisines``: cuisines some meal of every plan is known to serve.
         """
         if p.costs or any(key not in p.v for key in ("candidates", "route", "leg_day", "stays", "restaurants")):
             return None
         if p.k < 1 or any(c < 0 for _, c in p.cost_pairs()):
             return None
-        return cls(p, set(excluded), travel_meals, classes)
+        return cls(p, set(excluded), travel_meals, classes, list(cuisines))
 
     def leg_days(self, j: int) -> range:
         """Days on which leg j can happen (the first on day 0, the last on the last day)."""
@@ -193,17 +208,28 @@ class CostBounds:
                 for x in range(width):
                     if g[x] + rest[x] < INF:
                         heapq.heappush(heap, (g[x] + rest[x], next(tie), g[x], cls, (b,), (day,), x))
-        seen = set()
+        seen: set = set()
+        refined: set = set()
         while heap:
             f, _, spent, cls, route, days, x = heapq.heappop(heap)
             if f >= below():
                 return
             i = len(route)
-            if i > k:  # complete: route has the origin appended as a marker
+            if i > k:  # complete (route has the origin appended as a marker): x is None once refined
                 key = (route[:k], days)
-                if key not in seen:
-                    seen.add(key)
-                    yield Skeleton(tuple(self.cities[c] for c in route[:k]), days, int(f))
+                if key in seen:
+                    continue
+                if x is not None and self.cuisines:
+                    # the bound with the cuisines is dearer to compute: only for skeletons that get
+                    # this far, then back into the queue at that (higher, still valid) bound
+                    if key not in refined:
+                        refined.add(key)
+                        exact = self._bound(route[:k], days)
+                        if exact < INF:
+                            heapq.heappush(heap, (exact, next(tie), exact, cls, route, days, None))
+                    continue
+                seen.add(key)
+                yield Skeleton(tuple(self.cities[c] for c in route[:k]), days, int(f))
                 continue
             a, t = route[-1], days[-1]
             for b, day, g in self.out[i][cls].get(a, ()):
@@ -224,23 +250,67 @@ class CostBounds:
     def bound_of(self, route: tuple[str, ...], days: tuple[int, ...]) -> float:
         """The bound of one skeleton (INF: no plan has it)."""
         index = {c: i for i, c in enumerate(self.cities)}
-        cs = [index[c] for c in route]
+        return self._bound(tuple(index[c] for c in route), tuple(days))
+
+    def _bound(self, cs: tuple[int, ...], days: tuple[int, ...]) -> float:
+        """A skeleton's bound with the cuisines: each must be served in some city of the route.
+        A DP over the slots with state (meals in the next city that day, cuisines covered)."""
+        width, full = PER_DAY + 1, (1 << len(self.cuisines)) - 1
         places = [-1, *cs, -1]
-        width, best = PER_DAY + 1, INF
+        best = INF
         for cls in self.classes:
             g0 = self.G[0][cls].get((-1, places[1], days[0]))
             if g0 is None:
                 continue
-            f = list(g0)
+            f = {(x, 0): g0[x] for x in range(width) if g0[x] < INF}
             for i in range(self.k):
-                table = self._slot(cs[i], days[i + 1] - days[i])
+                c, nights = cs[i], days[i + 1] - days[i]
                 g = self.G[i + 1][cls].get((places[i + 1], places[i + 2], days[i + 1]))
-                if table is None or g is None:
-                    f = [INF] * width
+                if g is None or not 1 <= nights < len(self.stay[c]) or self.stay[c][nights] == INF:
+                    f = {}
                     break
-                f = [min(f[x] + table[x][y] for x in range(width)) + g[y] for y in range(width)]
-            best = min(best, min(f))
+                covering, nxt = self._cover(c), {}
+                for (x, done), spent in f.items():
+                    for y in range(width):
+                        q = self.meals(nights, x, y)
+                        if g[y] == INF or q >= len(covering):
+                            continue
+                        row, rest = covering[q], full & ~done
+                        part = rest
+                        while True:  # every subset of the cuisines not yet covered
+                            if row[part] < INF:
+                                key = (y, done | part)
+                                value = spent + self.stay[c][nights] + row[part] + g[y]
+                                if value < nxt.get(key, INF):
+                                    nxt[key] = value
+                            if part == 0:
+                                break
+                            part = (part - 1) & rest
+                f = nxt
+            best = min(best, min((v for (_, done), v in f.items() if done == full), default=INF))
         return best
+
+    def _cover(self, c: int) -> list[list[float]]:
+        """table[q][T]: the cheapest q different restaurants of city c serving every cuisine of
+        the bit mask T (a 0/1 knapsack over its restaurants, then the minimum over supersets)."""
+        if c not in self._covering:
+            full = 1 << len(self.cuisines)
+            items = self.restaurants[c]
+            most = min(len(items), PER_DAY * self.d)
+            dp = [[INF] * full for _ in range(most + 1)]
+            dp[0][0] = 0
+            for cents, mask in items:
+                for q in range(most - 1, -1, -1):
+                    row, up = dp[q], dp[q + 1]
+                    for m in range(full):
+                        up[m | mask] = min(up[m | mask], row[m] + cents)
+            for row in dp:  # served T: the cheapest choice serving T or more
+                for bit in range(len(self.cuisines)):
+                    for m in range(full):
+                        if not m & (1 << bit):
+                            row[m] = min(row[m], row[m | (1 << bit)])
+            self._covering[c] = dp
+        return self._covering[c]
 
     def skeleton_of(self, model: z3.ModelRef) -> tuple[tuple[str, ...], tuple[int, ...]]:
         """The route and leg days of the plan ``model`` describes."""

@@ -7,8 +7,10 @@ and takes the minimum.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import json
+import operator
 import time
 
 import pytest
@@ -143,6 +145,45 @@ def test_bounds_never_exceed_a_skeletons_cheapest_plan(demo_minima):
     assert min(listed.values()) >= 0.9 * best
 
 
+def test_cuisine_bounds_never_exceed_a_skeletons_cheapest_plan(demo_db):
+    # three cuisines to serve between two cities: the bounds rise, and stay below every plan
+    s = TripSpec.from_dict({**demo_multi().to_dict(),
+                            "local_constraint": {"cuisine": ["Mexican", "Italian", "Chinese"]}})
+    p, facts = encoded(s, demo_db)
+    plain = CostBounds.build(p, _excluded(p, facts))
+    bounds = CostBounds.build(p, _excluded(p, facts), cuisines=["Mexican", "Italian", "Chinese"])
+    solver = z3.Solver()
+    solver.add(p.solver.assertions())
+    solver.add(facts)
+    cities = p.v["candidates"]
+    raised = checked = 0
+    for sk in itertools.islice(bounds.skeletons(), 8):
+        assert sk.bound >= plain.bound_of(sk.route, sk.days)
+        raised += sk.bound > plain.bound_of(sk.route, sk.days)
+        assume = [p.v["route"][i][cities.index(c)] for i, c in enumerate(sk.route)]
+        assume += [t == d for t, d in zip(p.v["leg_day"], sk.days)]
+        cheapest_plan = descend(solver, p, assume)
+        if cheapest_plan is not None:
+            checked += 1
+            assert sk.bound <= cheapest_plan, (sk, cheapest_plan)
+    assert raised and checked >= 3
+
+
+def test_covering_table_is_the_cheapest_choice(demo_db):
+    # the knapsack against every choice of q restaurants, for a city with many cuisines
+    s = TripSpec.from_dict({**demo_multi().to_dict(), "local_constraint": {"cuisine": ["French", "Mexican"]}})
+    p, facts = encoded(s, demo_db)
+    bounds = CostBounds.build(p, cuisines=["French", "Mexican"])
+    c = bounds.cities.index("Tallahassee")
+    items = bounds.restaurants[c]
+    table = bounds._cover(c)
+    for q in range(4):
+        for wanted in range(4):
+            choices = [sum(cost for cost, _ in pick) for pick in itertools.combinations(items, q)
+                       if wanted & ~functools.reduce(operator.or_, (m for _, m in pick), 0) == 0]
+            assert table[q][wanted] == min(choices, default=float("inf")), (q, wanted)
+
+
 def test_skeletons_come_cheapest_bound_first(demo_db):
     p, facts = encoded(demo_multi(), demo_db)
     bounds = CostBounds.build(p, _excluded(p, facts))
@@ -243,6 +284,26 @@ def test_a_mixed_trip_is_bounded_as_one_class(tmp_path, monkeypatch):
     oracle = min(c for c in skeleton_minima(q, facts).values() if c is not None)
     assert mixed.optimal is True and round(mixed.cost * 100) == oracle < round(with_rule.cost * 100)
     assert {"Flight" in d["transportation"] for d in mixed.plan if d["transportation"] != "-"} == {True, False}
+
+
+@pytest.mark.parametrize("dropped", [None, "departure_dates", "destination_cities", "cuisine[French]"])
+def test_what_the_bounds_assume_is_asked_of_z3(demo_db, monkeypatch, dropped):
+    # with a section's rule gone, the guard that relies on it must say so
+    from tripsmt.planner.encode import problem as problem_module
+    from tripsmt.planner.solve import _search_solver, _served_cuisines, _skeletons_cover
+
+    original = problem_module.Problem.require
+
+    def require(self, label, constraint, why):
+        if label != dropped:
+            original(self, label, constraint, why)
+
+    monkeypatch.setattr(problem_module.Problem, "require", require)
+    trip = TripSpec.from_dict({**demo_multi().to_dict(), "local_constraint": {"cuisine": ["French"]}})
+    p, facts = encoded(trip, demo_db)
+    s = _search_solver(p, facts)
+    assert _skeletons_cover(p, s, s.check) is (dropped not in ("departure_dates", "destination_cities"))
+    assert _served_cuisines(p, s, s.check) == ([] if dropped == "cuisine[French]" else ["French"])
 
 
 # ------------------------------------------------------------------ honesty
