@@ -36,7 +36,7 @@ class SolveResult:
     reasons: dict[str, str] = field(default_factory=dict)  # label -> sentence
     cost: float | None = None  # dollars, as the encoder counts it
     seconds: float = 0.0  # encoding + solving
-    solve_seconds: float = 0.0  # the solver's check() alone
+    solve_seconds: float = 0.0  # the solver's checks (with optimize="cost", the whole search)
     reason_unknown: str | None = None
     optimal: bool | None = None  # with optimize="cost": proven cheapest?
     core_minimal: bool | None = None  # unsat: no label of the core can be dropped
@@ -218,7 +218,7 @@ def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadlin
         probes = [lo, hi] if sk is not None else [hi]
         while lo <= hi:
             # the bound (often met exactly), then whether the skeleton beats the best at all (often
-            # not: a bound counts neither attractions nor cuisines), then bisection on the step
+            # not: a bound counts no attractions), then bisection in steps of the common divisor
             mid = probes.pop(0) if probes else lo + (hi - lo) // step // 2 * step
             if not lo <= mid <= hi:
                 continue
@@ -226,9 +226,10 @@ def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadlin
             if answer == z3.sat:
                 found = s.model()
                 cost = p.cost_in(found)
-                if sk is not None and cost < sk.bound:
-                    return stop(f"internal: a plan costs less than its lower bound ({cost} < {sk.bound})")
+                bad = sk is not None and cost < sk.bound
                 best, best_cost = found, cost
+                if bad:  # a real plan, and cheaper: kept, but the bounds are wrong and prove nothing
+                    return stop(f"internal: a plan costs less than its lower bound ({cost} < {sk.bound})")
                 hi = cost - step
             elif answer == z3.unsat:
                 lo = mid + step

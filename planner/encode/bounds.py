@@ -12,11 +12,14 @@ minimum:
   day's meals are eaten), per transport class (a self-driving trip never flies or takes a taxi);
 * **a city for n nights**: its cheapest usable stay for n nights (not excluded by a rule, minimum
   nights at most n) plus its cheapest ``3(n-1) + meals on the two travel days`` restaurants
-  (each meal a different restaurant).
+  (each meal a different restaurant);
+* **the cuisines** every plan serves: between them, the route's cities must serve each (a
+  per-city knapsack gives the cheapest q restaurants serving a set of cuisines).
 
 Minimising over the meal splits is a tiny dynamic programme per skeleton; a backward pass gives,
-for every partial route, the cheapest way to finish it, so :meth:`CostBounds.skeletons` lists
-the skeletons in increasing bound (best first, without visiting the others) until the bound
+for every partial route, the cheapest way to finish it (without the cuisines), so
+:meth:`CostBounds.skeletons` lists the skeletons in increasing bound (best first, without
+visiting the others, the cuisines added when a skeleton reaches the front) until the bound
 reaches the best plan found. Each bound is a true lower bound of every plan with that skeleton
 under the encoding; the solver (``tripsmt.planner.solve``) proves each listed skeleton's cheapest
 plan with Z3, and every plan it meets is checked against its skeleton's bound.
@@ -39,6 +42,7 @@ from dataclasses import dataclass
 
 import z3
 
+from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.problem import MEALS, Problem
 
@@ -158,11 +162,7 @@ class CostBounds:
 
     def leg_days(self, j: int) -> range:
         """Days on which leg j can happen (the first on day 0, the last on the last day)."""
-        if j == 0:
-            return range(1)
-        if j == self.k:
-            return range(self.d - 1, self.d)
-        return range(j, self.d - 1 - (self.k - j) + 1)
+        return dates.day_range(self.p, j)
 
     def _slot(self, c: int, nights: int):
         return self.S[c][nights] if 1 <= nights < len(self.S[c]) else None
