@@ -36,14 +36,19 @@ def test_huge_budget_is_planned(tiny_db, budget):
 
 
 def test_infinite_budget_is_no_constraint_and_nan_is_refused():
-    # the budget section alone (whether such a spec gets this far is the spec's validation's call)
+    # the spec refuses both; the budget section must not crash on them either
     from tripsmt.planner.encode import budget
 
-    p = _problem([(z3.Bool("a"), 100)], budget=float("inf"))
+    for value in (float("inf"), float("nan")):
+        with pytest.raises(SpecError, match="finite"):
+            spec(budget=value)
+    p = _problem([(z3.Bool("a"), 100)])
+    p.spec.budget = float("inf")
     budget.encode(p)
     assert "budget" not in p.labels
+    p.spec.budget = float("nan")
     with pytest.raises(SpecError, match="NaN"):
-        budget.encode(_problem([], budget=float("nan")))
+        budget.encode(p)
 
 
 def test_the_budget_is_counted_to_the_cent(tiny_db):

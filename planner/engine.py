@@ -1,0 +1,434 @@
+"""The program engine: a domain's program, written section by section by a model (or the
+reference), run in the sandbox, solved, and checked independently.
+
+For each section of ``domain.sections(spec)``:
+
+1. ``domain.prompt(...)`` renders the prompt; ``backend.complete(prompt, grammar=section.grammar)``
+   writes the code (the grammar admits only the calls, names and literals of that section);
+2. ``sandbox.check_code`` checks it statically; ``box.run`` runs it in the one sandbox session
+   of the program (``SandboxSession(domain.namespace, domain.namespace_args(spec))``);
+3. on a refusal or a run error the section is regenerated once with the reason in the prompt,
+   then replaced by the section's reference code - the same API, so the fallback *is* the
+   reference.
+
+A failed run may have left partial state in the session's tools (a call that succeeded before the
+line that failed; the sandbox drops the failed run's *names*, not what trusted tools recorded), so
+the next run happens in a fresh session into which the accepted sections are replayed
+(``ProgramResult.replays``; the ``replay`` stage times the new session and the replayed runs). A domain whose ``begin`` finisher forgets a
+failed attempt itself sets ``restarts_sections = True`` and is not replayed.
+
+Then ``box.finish("solve")`` → ``domain.answer`` → ``domain.check`` (independent of the
+encoder). When a section is the model's and ``cross_check`` is on, the all-reference program is
+solved too: a model answer that fails the check or disagrees with the reference (``domain.agree``)
+is a **model failure**, reported as such, and the reference answer is the one returned.
+
+``backend=None`` runs every section's reference code (the "reference" input).
+
+Optional domain hooks (the engine uses them when present): ``code_of(section, completion)`` (the
+code a completion wrote), ``finish_args(spec)`` (the ``solve`` finisher's arguments; default
+``{"timeout": timeout}``), ``solve_reference(spec)`` (the all-reference answer computed without
+the sandbox), ``restarts_sections``; finishers ``begin`` / ``end`` (called around every section
+run with ``{"section": name}``; ``end`` answering ``{"ok": False, "error": …}`` fails the attempt).
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from tripsmt.planner.domains.base import ERROR, UNKNOWN, Answer, Section
+from tripsmt.planner.errors import TripsmtError
+
+MODEL, REFERENCE = "model", "reference"
+#: the stages whose seconds a result reports, in order
+STAGES = ("start", "prompt", "generate", "check", "run", "replay", "solve", "verify", "cross_check")
+#: answer statuses that are a plan, and that prove there is none (the combinatorial domains' and travel's)
+PLAN, NO_PLAN = ("optimal", "feasible", "sat"), ("infeasible", "unsat")
+#: seconds the sandbox may take beyond the solver's own time limit before it is killed
+FINISH_GRACE = 30.0
+
+Progress = Callable[[str, str, "float | None"], None]
+
+
+class EngineError(TripsmtError):
+    """The reference program itself failed (a bug in a domain, never the model's fault)."""
+
+    exit_code = 70
+
+
+@dataclass
+class SectionRun:
+    name: str
+    source: str  # MODEL | REFERENCE
+    code: str
+    steps: list[str]
+    attempts: list[tuple[str, str]] = field(default_factory=list)  # the model's failed (code, error)
+    seconds: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "source": self.source, "code": self.code, "steps": self.steps,
+                "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4)}
+
+
+@dataclass
+class ProgramResult:
+    domain: str
+    input: str  # "llm" when a backend wrote sections, else "reference"
+    sections: list[SectionRun]
+    answer: Any  # the domain's answer (an Answer; travel: a SolveResult)
+    check: Any  # the independent checker's verdict (.passed, .reason) or None: nothing to check
+    reference_answer: Any = None  # the all-reference program's answer (cross-check)
+    model_answer: Any = None  # the model's program's answer when it was replaced
+    model_failure: str | None = None
+    stages: dict[str, float] = field(default_factory=dict)
+    replays: int = 0
+    seconds: float = 0.0
+
+    @property
+    def verified(self) -> bool:
+        """The returned answer passed the independent checker."""
+        return self.check is not None and bool(self.check.passed)
+
+    @property
+    def model_sections(self) -> int:
+        return sum(s.source == MODEL for s in self.sections)
+
+    @property
+    def reference_sections(self) -> int:
+        return sum(s.source == REFERENCE for s in self.sections)
+
+    @property
+    def all_model(self) -> bool:
+        """Every section is the model's code."""
+        return bool(self.sections) and self.reference_sections == 0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "domain": self.domain,
+            "input": self.input,
+            "verified": self.verified,
+            "status": self.answer.status,
+            "objective": getattr(self.answer, "objective", None),
+            "answer": _as_dict(self.answer),
+            "check": _as_dict(self.check),
+            "model_failure": self.model_failure,
+            "model_answer": _as_dict(self.model_answer),
+            "reference_answer": _as_dict(self.reference_answer),
+            "sections": [s.to_dict() for s in self.sections],
+            "model_sections": self.model_sections,
+            "reference_sections": self.reference_sections,
+            "replays": self.replays,
+            "stages": {k: round(v, 4) for k, v in self.stages.items()},
+            "seconds": round(self.seconds, 4),
+        }
+
+    def __rich__(self):
+        from rich.console import Group
+        from rich.table import Table
+        from rich.text import Text
+
+        parts: list = [self._answer_view()]
+        if self.model_failure:
+            parts.append(Text(f"model failure: {self.model_failure} (the reference answer is shown)", style="yellow"))
+        table = Table("section", "written by", "failed attempts", "seconds", title=f"{self.domain} program")
+        for s in self.sections:
+            table.add_row(s.name, s.source, str(len(s.attempts)), f"{s.seconds:.3f}")
+        parts.append(table)
+        stages = ", ".join(f"{k} {v:.2f}s" for k, v in self.stages.items() if v)
+        parts.append(Text(f"{stages}; total {self.seconds:.2f}s", style="dim"))
+        return Group(*parts)
+
+    def _answer_view(self):
+        from rich.console import Group
+        from rich.text import Text
+
+        a, c = self.answer, self.check
+        if not isinstance(a, Answer):
+            return a  # the domain's own answer renders itself
+        if c is not None and c.passed and a.status in NO_PLAN:
+            head = Text.from_markup("[bold green]proven infeasible[/] (confirmed by the independent checker)")
+        elif c is not None and c.passed:
+            head = Text.from_markup(f"[bold green]VERIFIED optimal[/]: objective {a.objective:.10g}")
+        else:
+            head = Text.from_markup(f"[bold red]not verified[/]: {a.status}")
+        lines: list = [head]
+        if a.status in NO_PLAN or a.status in (UNKNOWN, ERROR):
+            lines += [Text(f"  why: {reason}") for reason in a.reasons]
+        for key, value in (a.solution or {}).items():
+            lines.append(Text(f"  {key}: {_short(value)}"))
+        if c is not None:
+            lines.append(Text(f"checker: {c.reason} [{c.method}]", style="dim"))
+        return Group(*lines)
+
+
+def _as_dict(value: Any) -> Any:
+    if value is None:
+        return None
+    to_dict = getattr(value, "to_dict", None)
+    return to_dict() if callable(to_dict) else str(value)
+
+
+def _short(value: Any, limit: int = 160) -> str:
+    text = str(value)
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+class _Clock:
+    def __init__(self, progress: Progress | None):
+        self.progress = progress
+        self.stages = {name: 0.0 for name in STAGES}
+
+    def run(self, stage: str, detail: str, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+        """``fn(*args, **kwargs)``, timed under ``stage`` and reported to the progress callback."""
+        if self.progress:
+            self.progress(stage, detail, None)
+        start = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            seconds = time.perf_counter() - start
+            self.stages[stage] += seconds
+            if self.progress:
+                self.progress(stage, detail, seconds)
+
+
+@dataclass
+class _Failed:
+    """A run that did not succeed, in the shape of the sandbox's RunResult."""
+
+    error: str
+    ok: bool = False
+    stdout: str = ""
+    seconds: float = 0.0
+
+
+class _Program:
+    """The sandbox session of one program; restarted (accepted sections replayed) after a
+    failed run unless the domain restarts sections itself."""
+
+    def __init__(self, sandbox, domain, args: dict, limits, clock: _Clock):
+        self.sandbox, self.domain, self.args, self.limits, self.clock = sandbox, domain, args, limits, clock
+        self.box = None
+        self.accepted: list[tuple[str, str]] = []
+        self.dirty = False
+        self.replays = 0
+        self.replay = not getattr(domain, "restarts_sections", False)
+
+    def open(self) -> None:
+        """Start the session (the ``start`` stage: spawn, imports, the factory)."""
+        self._ensure()
+
+    def _ensure(self) -> None:
+        if self.box is not None and not (self.dirty and self.replay):
+            return
+        if self.box is None:
+            self._start()
+            return
+        self.replays += 1
+        self.clock.run("replay", f"a fresh session, {len(self.accepted)} accepted sections replayed", self._restart)
+
+    def _start(self) -> None:
+        self.close()
+        box = self.sandbox.SandboxSession(self.domain.namespace, self.args, limits=self.limits)
+        box.__enter__()
+        self.box = box
+        self.dirty = False
+
+    def _restart(self) -> None:
+        self._start()
+        for label, code in self.accepted:
+            r = self._run_once(code, label)
+            if not r.ok:
+                raise EngineError(f"replaying section {label} failed: {r.error}")
+
+    def names(self) -> list[str]:
+        """The names a section may use: what the session holds (the injected API and what
+        accepted sections defined)."""
+        self._ensure()
+        return sorted(self.box.names)
+
+    def _hook(self, name: str, section: str) -> dict | None:
+        if name not in getattr(self.box, "finishers", ()):
+            return None
+        return self.box.finish(name, {"section": section})
+
+    def _run_once(self, code: str, label: str):
+        self._hook("begin", label)
+        r = self.box.run(code, label=label)
+        if r.ok:
+            ended = self._hook("end", label)
+            if ended is not None and not ended.get("ok", False):
+                return _Failed(str(ended.get("error") or "the section is incomplete"))
+        return r
+
+    def run(self, code: str, label: str):
+        self._ensure()
+        try:
+            r = self._run_once(code, label)
+        except self.sandbox.CodeRejected as exc:  # refused before anything ran
+            return _Failed(_refusal(exc))
+        except self.sandbox.SandboxError as exc:  # the child died or timed out: start afresh next time
+            self.dirty, self.replay = True, True
+            return _Failed(f"{type(exc).__name__}: {exc}")
+        if r.ok:
+            self.accepted.append((label, code))
+        else:
+            self.dirty = True
+        return r
+
+    def finish(self, args: dict, timeout: float) -> dict:
+        self._ensure()
+        try:
+            return self.box.finish("solve", args, timeout=timeout + FINISH_GRACE)
+        except self.sandbox.SandboxError as exc:
+            self.dirty, self.replay = True, True
+            return {"status": UNKNOWN, "reason_unknown": f"the solver's process failed: {exc}"}
+
+    def close(self) -> None:
+        if self.box is not None:
+            try:
+                self.box.__exit__(None, None, None)
+            finally:
+                self.box = None
+
+
+def run_program(
+    domain,
+    spec: Any,
+    backend=None,
+    *,
+    limits=None,
+    progress: Progress | None = None,
+    regenerate: int = 1,
+    cross_check: bool = True,
+    timeout: float = 60.0,
+    max_tokens: int = 256,
+    sandbox=None,
+) -> ProgramResult:
+    """Run ``domain``'s program for ``spec`` (see the module docstring).
+
+    ``sandbox`` is the module providing ``SandboxSession``, ``SandboxLimits``, ``check_code``,
+    ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests may pass
+    a double). ``timeout`` bounds the solver's search in seconds.
+    """
+    sb = sandbox if sandbox is not None else importlib.import_module("tripsmt.planner.sandbox")
+    limits = limits if limits is not None else sb.SandboxLimits()
+    start = time.perf_counter()
+    clock = _Clock(progress)
+    sections = domain.sections(spec)
+    finish_args = domain.finish_args(spec) if hasattr(domain, "finish_args") else {"timeout": timeout}
+    program = _Program(sb, domain, domain.namespace_args(spec), limits, clock)
+    runs: list[SectionRun] = []
+    try:
+        clock.run("start", "sandbox session", program.open)
+        done: list[tuple[Section, str]] = []
+        for section in sections:
+            run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens)
+            runs.append(run)
+            done.append((section, run.code))
+        finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout)
+    finally:
+        program.close()
+    answer = domain.answer(spec, finished)
+    check = clock.run("verify", "independent checker", domain.check, spec, answer)
+    result = ProgramResult(domain=domain.name, input="llm" if backend is not None else "reference",
+                           sections=runs, answer=answer, check=check, replays=program.replays)
+    if any(r.source == MODEL for r in runs):
+        reference = None
+        if cross_check:
+            reference = clock.run("cross_check", "the all-reference program", _reference_answer,
+                                  domain, spec, sections, sb, limits, finish_args, timeout)
+            result.reference_answer = reference
+        failure = _model_failure(domain, answer, check, reference)
+        if failure:
+            result.model_failure = failure
+            if reference is not None:
+                result.model_answer = answer
+                result.answer = reference
+                result.check = clock.run("verify", "independent checker (reference)", domain.check, spec, reference)
+    result.stages = clock.stages
+    result.seconds = time.perf_counter() - start
+    return result
+
+
+def _write_section(domain, spec, section: Section, done, backend, program: _Program, sb, clock: _Clock,
+                   regenerate: int, max_tokens: int) -> SectionRun:
+    start = time.perf_counter()
+    run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
+    if backend is not None:
+        code_of = getattr(domain, "code_of", None)
+        retry: str | None = None
+        for attempt in range(1 + max(0, regenerate)):
+            label = f"section {section.name}" + (f" (retry {attempt})" if attempt else "")
+            prompt = clock.run("prompt", label, domain.prompt, spec, section, done, retry)
+            completion = clock.run("generate", label, backend.complete, prompt, grammar=section.grammar,
+                                   max_tokens=max_tokens)
+            code = code_of(section, completion.text) if code_of else completion.text
+            code = code if code.endswith("\n") else code + "\n"
+            try:
+                clock.run("check", label, sb.check_code, code, names=program.names())
+            except sb.CodeRejected as exc:
+                retry = _refusal(exc)
+                run.attempts.append((code, retry))
+                continue
+            r = clock.run("run", label, program.run, code, section.name)
+            if r.ok:
+                run.source, run.code = MODEL, code
+                run.seconds = time.perf_counter() - start
+                return run
+            retry = r.error
+            run.attempts.append((code, retry))
+    r = clock.run("run", f"section {section.name} (reference)", program.run, section.reference_code, section.name)
+    if not r.ok:
+        raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
+                          hint="this is a bug in tripsmt's domain, not in the input")
+    run.seconds = time.perf_counter() - start
+    return run
+
+
+def _refusal(exc) -> str:
+    reason = getattr(exc, "reason", None) or str(exc)
+    line = getattr(exc, "line", None)
+    return f"refused: {reason}" + (f" (line {line})" if line else "")
+
+
+def _reference_answer(domain, spec, sections: list[Section], sb, limits, finish_args: dict, timeout: float):
+    if hasattr(domain, "solve_reference"):
+        return domain.solve_reference(spec)
+    program = _Program(sb, domain, domain.namespace_args(spec), limits, _Clock(None))
+    try:
+        for section in sections:
+            r = program.run(section.reference_code, section.name)
+            if not r.ok:
+                raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
+                                  hint="this is a bug in tripsmt's domain, not in the input")
+        finished = program.finish(finish_args, timeout)
+    finally:
+        program.close()
+    return domain.answer(spec, finished)
+
+
+def _model_failure(domain, answer, check, reference) -> str | None:
+    """Why the model's program cannot be trusted, or None."""
+    if reference is not None and not domain.agree(reference, answer):
+        return _disagreement(answer, reference)
+    if check is not None and not check.passed:
+        return f"the model's answer fails the independent check: {check.reason}"
+    return None
+
+
+def _disagreement(model, ref) -> str:
+    if model.status in NO_PLAN and ref.status in PLAN:
+        return "the model's program is infeasible where the reference finds a plan"
+    if model.status in PLAN and ref.status in NO_PLAN:
+        return "the model's program finds a plan where the reference proves none exists"
+    m_obj, r_obj = getattr(model, "objective", None), getattr(ref, "objective", None)
+    if model.status in PLAN and ref.status in PLAN and m_obj is not None and r_obj is not None:
+        return f"the model's program's optimum {m_obj:.10g} differs from the reference's {r_obj:.10g}"
+    if model.status not in PLAN + NO_PLAN:
+        why = "; ".join(getattr(model, "reasons", []) or []) or getattr(model, "reason_unknown", None) or model.status
+        return f"the model's program gave no answer ({why})"
+    return f"the model's program answers {model.status}, the reference {ref.status}"

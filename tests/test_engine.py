@@ -1,0 +1,321 @@
+"""The program engine with a scripted backend and the in-process sandbox double: the reference
+path, the model's sections, every fallback path, replay after a failed run, and model failures
+found by the checker or the cross-check."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import pytest
+from tripsmt.planner.domains import get_domain
+from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
+from tripsmt.planner.domains.block import BlockDomain
+from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
+
+from tests.domains import doubles
+from tests.domains.doubles import ScriptedBackend
+
+BLOCK = {"block_number": 6, "score": [5, 9, 1, 7, 8, 3], "colors": [0, 1, 0, 2, 0, 1], "color": ["red", "yellow"],
+         "pick": 3}  # optimum 22 (blocks 1, 4, 0)
+GOOD = {
+    "blocks": ['blocks = BlockSearch.run(["red", "yellow"])\n'],
+    "pick": ["picked = blocks.pick(3)\n"],
+    "objective": ["maximize(blocks.total_score(picked))\n"],
+}
+
+
+def run(query=BLOCK, script=None, domain="block", **kwargs):
+    d = get_domain(domain) if isinstance(domain, str) else domain
+    backend = ScriptedBackend(script) if script is not None else None
+    result = run_program(d, d.load(query), backend, sandbox=doubles, **kwargs)
+    return result, backend
+
+
+def with_section(name, *codes):
+    return {**GOOD, name: list(codes)}
+
+
+def test_reference_path_runs_every_reference_section():
+    r, _ = run()
+    assert r.input == "reference"
+    assert [s.source for s in r.sections] == [REFERENCE] * 3
+    assert r.answer.status == OPTIMAL and r.answer.objective == 22 and r.verified
+    assert r.reference_answer is None and r.model_failure is None
+    assert r.stages["generate"] == 0 and r.stages["solve"] > 0
+
+
+def test_model_sections_are_used_and_cross_checked():
+    r, backend = run(script=GOOD)
+    assert r.input == "llm" and [s.source for s in r.sections] == [MODEL] * 3
+    assert r.all_model and r.model_sections == 3 and r.reference_sections == 0
+    assert r.verified and r.model_failure is None
+    assert r.reference_answer is not None and r.reference_answer.objective == 22
+    # each section was generated under its own grammar, with its steps in the prompt
+    assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick", "block/objective"]
+    assert "# Pick 3 blocks among the candidates" in backend.prompts[1].text
+    assert r.stages["generate"] > 0 and r.stages["check"] > 0 and r.stages["cross_check"] > 0
+
+
+def test_code_that_does_not_parse_is_regenerated_once_then_replaced_by_the_reference():
+    r, backend = run(script=with_section("pick", "picked = blocks.pick(3\n"))
+    pick = r.sections[1]
+    assert pick.source == REFERENCE and pick.code == "picked = blocks.pick(3)\n"
+    assert len(pick.attempts) == 2 and all("refused: syntax error" in e for _, e in pick.attempts)
+    pick_prompts = [p for p, g in zip(backend.prompts, backend.grammars) if g.name == "block/pick"]
+    assert len(pick_prompts) == 2 and "did not work: refused: syntax error" in pick_prompts[1].text
+    assert r.verified and r.model_sections == 2
+
+
+def test_code_the_checker_rejects_gets_the_reason_back():
+    r, backend = run(script=with_section("objective", "maximize(score_of(picked))\n",
+                                         "maximize(blocks.total_score(picked))\n"))
+    objective = r.sections[2]
+    assert objective.source == MODEL and len(objective.attempts) == 1
+    assert "unknown name 'score_of'" in objective.attempts[0][1]
+    assert "unknown name 'score_of'" in backend.prompts[-1].text
+
+
+def test_regenerate_zero_falls_back_at_once():
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3\n"), regenerate=0)
+    assert len(r.sections[1].attempts) == 1 and r.sections[1].source == REFERENCE
+
+
+def test_a_failed_run_is_retried_in_a_fresh_session_with_the_accepted_sections_replayed():
+    # the first attempt creates the pick variables, then fails: without a fresh session the retry
+    # would meet "already has a variable"
+    broken = "picked = blocks.pick(3)\nmore = picked.count\n"
+    doubles.SandboxSession.sessions.clear()
+    r, _ = run(script=with_section("pick", broken, "picked = blocks.pick(3)\n"), cross_check=False)
+    pick = r.sections[1]
+    assert "AttributeError" in pick.attempts[0][1]
+    assert pick.source == MODEL and r.verified
+    assert r.replays == 1 and r.stages["replay"] > 0
+    sessions = doubles.SandboxSession.sessions
+    assert len(sessions) == 2 and all(s.closed for s in sessions)
+    assert sessions[1].runs == ["blocks", "pick", "objective"]  # replayed, then the retry, then on
+
+
+def test_run_errors_reach_the_retry_prompt():
+    r, backend = run(script=with_section("pick", "picked = blocks.pick(0)\n", "picked = blocks.pick(3)\n"))
+    assert "ValueError: pick needs a positive whole number of blocks, not 0" in r.sections[1].attempts[0][1]
+    assert "pick needs a positive whole number of blocks" in backend.prompts[2].text
+
+
+def test_a_model_program_with_another_optimum_is_a_model_failure():
+    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"))
+    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
+    assert r.model_answer.objective == 9
+    assert r.answer.objective == 22 and r.verified  # the reference answer is the one returned
+
+
+def test_a_model_program_that_repeats_blocks_fails_the_check():
+    # the paper's failure: the same high-scoring block picked again and again
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3, distinct=False)\n"))
+    assert r.model_answer.solution["blocks"] == [1, 1, 1]
+    assert "differs from the reference's 22" in r.model_failure and r.verified
+
+
+def test_infeasible_where_the_reference_finds_a_plan():
+    r, _ = run(script=with_section("blocks", 'blocks = BlockSearch.run(["pink"])\n'))
+    assert r.model_answer.status == INFEASIBLE
+    assert r.model_failure == "the model's program is infeasible where the reference finds a plan"
+    assert r.answer.status == OPTIMAL and r.verified
+
+
+def test_a_plan_where_the_reference_proves_none_exists():
+    query = {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]}
+    script = {"stations": ["stations = StationSearch.run_task([1])\n"],
+              "distances": ["dist = StationSearch.run_distance()\n"],
+              "route": ["route = stations.route(start=0, end=0)\n"],
+              "objective": ["minimize(dist.length(route))\n"]}
+    r, _ = run(query, script, domain="warehouse")
+    assert r.model_failure == "the model's program finds a plan where the reference proves none exists"
+    assert r.answer.status == INFEASIBLE and r.verified
+    assert "no station offers task 7" in r.answer.reasons[0]
+
+
+def test_without_cross_check_a_failed_check_is_still_a_model_failure():
+    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"), cross_check=False)
+    assert r.reference_answer is None
+    assert r.model_failure.startswith("the model's answer fails the independent check: total score 9")
+    assert not r.verified  # nothing to fall back on: reported as not verified
+
+
+def test_progress_reports_each_stage_start_and_end():
+    seen = []
+    run(script=GOOD, progress=lambda stage, detail, seconds: seen.append((stage, detail, seconds)))
+    starts = [(s, d) for s, d, t in seen if t is None]
+    ends = [(s, d) for s, d, t in seen if t is not None]
+    assert starts == ends
+    assert ("generate", "section pick") in starts and ("solve", "block program") in starts
+    assert ("cross_check", "the all-reference program") in starts
+
+
+def test_result_serialises_and_renders():
+    from rich.console import Console
+
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3\n"))
+    data = json.loads(json.dumps(r.to_dict()))
+    assert data["verified"] is True and data["model_sections"] == 2 and data["reference_sections"] == 1
+    assert data["sections"][1]["attempts"][0]["error"].startswith("refused")
+    console = Console(record=True, width=120)
+    console.print(r)
+    text = console.export_text()
+    assert "VERIFIED optimal" in text and "reference" in text
+
+
+def test_a_broken_reference_is_a_bug_not_a_model_failure():
+    broken = BlockDomain()
+    broken.table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
+                    for row in broken.table]
+    assert isinstance(broken.table[1], SectionSpec)
+    with pytest.raises(EngineError) as err:
+        run(domain=broken)
+    assert "reference code of block section 'pick' failed" in err.value.message
+
+
+# --------------------------------------------------------------------------------------------
+# the same flow through the real sandbox (a child process per session)
+
+SMALL = {
+    "block": BLOCK,
+    "task_allocation": [2, 3, 1, 4, 2, 9, 3, 5, 2, 6, 6, 1],
+    "tsp": [[2, 0], [0, 0], [4, 0], [1, 0], [3, 0]],
+    "warehouse": {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]},
+}
+
+
+def real(query, script=None, domain="block", **kwargs):
+    d = get_domain(domain)
+    backend = ScriptedBackend(script) if script is not None else None
+    return run_program(d, d.load(query), backend, **kwargs)
+
+
+@pytest.mark.parametrize(("domain", "status", "objective"), [
+    ("block", OPTIMAL, 22), ("task_allocation", OPTIMAL, 6), ("tsp", OPTIMAL, 4), ("warehouse", INFEASIBLE, None)])
+def test_reference_programs_run_in_the_real_sandbox(domain, status, objective):
+    r = real(SMALL[domain], domain=domain)
+    assert r.answer.status == status and r.verified
+    if objective is not None:
+        assert abs(r.answer.objective - objective) < 1e-9
+    assert r.stages["start"] > 0 and r.stages["solve"] > 0
+
+
+def test_real_sandbox_refusal_reaches_the_retry_and_the_fallback():
+    r = real(BLOCK, with_section("pick", "import os\npicked = blocks.pick(3)\n", "picked = blocks.pick(3) ; x = open\n"))
+    pick = r.sections[1]
+    assert pick.source == REFERENCE and len(pick.attempts) == 2
+    assert "imports other than z3 are not allowed" in pick.attempts[0][1]
+    assert "open" in pick.attempts[1][1]
+    assert r.verified
+
+
+def test_real_sandbox_failed_run_is_replayed_in_a_fresh_session():
+    broken = "picked = blocks.pick(3)\nmore = picked.count\n"
+    r = real(BLOCK, with_section("pick", broken, "picked = blocks.pick(3)\n"))
+    assert r.sections[1].source == MODEL and r.replays == 1 and r.verified
+    assert "picked.count" not in r.sections[1].code and r.model_failure is None
+    assert r.stages["replay"] > 0
+
+
+def test_real_sandbox_model_disagreement_uses_the_reference():
+    r = real(BLOCK, with_section("objective", "minimize(blocks.total_score(picked))\n"))
+    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
+    assert r.answer.objective == 22 and r.verified
+
+
+# --------------------------------------------------------------------------------------------
+# travel is one more domain behind the same interface (the engine has no travel special case)
+
+TRIP = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1, "budget": 2000,
+        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
+
+
+class TravelScript:
+    """Writes each travel section as its reference would, in the completion format its grammar
+    has (the first code line, then each later step and its line), except where told otherwise."""
+
+    name = "scripted"
+
+    def __init__(self, sections, replace=None):
+        self.by_grammar = {s.grammar.name: s for s in sections}
+        self.replace = replace or {}
+
+    def complete(self, prompt, *, grammar=None, **kwargs):
+        from tripsmt.planner.llm.base import Completion
+
+        s = self.by_grammar[grammar.name]
+        lines = list(self.replace.get(s.name, s.code))
+        text = lines[0] + "\n" + "".join(f"{step}\n{line}\n" for step, line in zip(s.steps[1:], lines[1:]))
+        return Completion(text=text)
+
+
+def test_travel_runs_through_the_engine_with_its_hooks(tiny_db):
+    from tripsmt.planner.domains.base import Domain
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    assert isinstance(travel, Domain)
+    spec = travel.load(TRIP)
+    ref = run_program(travel, spec)
+    assert ref.answer.status == "sat" and ref.verified and ref.reference_sections == 9
+    model = run_program(travel, spec, TravelScript(travel.sections(spec)))
+    assert model.all_model and model.verified and model.model_failure is None
+    assert model.reference_answer is not None  # cross-checked (in process: solve_reference)
+
+
+def test_travel_model_section_that_drops_a_wish_is_a_model_failure(tiny_db):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load({**TRIP, "budget": 100})  # no plan within $100
+    sections = travel.sections(spec)
+    budget = next(s for s in sections if s.name == "budget")
+    script = TravelScript(sections, {"budget": [line.replace("100", "9999") if "budget(" in line else line
+                                                for line in budget.code]})
+    result = run_program(travel, spec, script)
+    assert result.reference_answer.status == "unsat"
+    assert result.model_failure == "the model's program finds a plan where the reference proves none exists"
+    assert result.answer.status == "unsat"
+
+
+def test_an_end_finisher_that_finds_a_section_incomplete_fails_the_attempt(tiny_db):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    # runs, but leaves out a call the transportation section must make
+    script = TravelScript(travel.sections(spec), {"transportation methods": ["plan.one_way_per_transport(flights, drives)",
+                                                                              "pass"]})
+    result = run_program(travel, spec, script)
+    transport = next(s for s in result.sections if s.name == "transportation methods")
+    assert transport.source == REFERENCE and len(transport.attempts) == 2
+    assert "must call plan.no_self_driving_with_other_modes" in transport.attempts[0][1]
+    assert result.verified
+
+
+def test_domain_hooks_finish_args_and_solve_reference_are_used(tiny_db, monkeypatch):
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db, optimize="cost")
+    spec = travel.load(TRIP)
+    calls = []
+    original = travel.solve_reference
+    monkeypatch.setattr(travel, "solve_reference", lambda s: calls.append(s) or original(s))
+    result = run_program(travel, spec, TravelScript(travel.sections(spec)))
+    assert result.answer.optimal is True  # the solve finisher got optimize="cost" from finish_args
+    assert calls == [spec]  # the cross-check used the domain's own in-process reference
+
+
+def test_a_refusal_raised_by_the_session_itself_is_a_failed_attempt():
+    import types
+
+    lenient = types.SimpleNamespace(**{k: getattr(doubles, k) for k in (
+        "SandboxSession", "SandboxLimits", "CodeRejected", "SandboxError")}, check_code=lambda code, names: None)
+    d = get_domain("block")
+    r = run_program(d, d.load(BLOCK), ScriptedBackend(with_section("pick", "import os\npicked = blocks.pick(3)\n")),
+                    sandbox=lenient)
+    assert r.sections[1].source == REFERENCE
+    assert all("imports are not allowed" in e for _, e in r.sections[1].attempts)
