@@ -43,6 +43,7 @@ class Solved:
     core: list[str] = field(default_factory=list)
     reason_unknown: str | None = None  # unknown: Z3's reason; error / invalid: what went wrong
     reasons: dict[str, str] = field(default_factory=dict)  # unsat: core label -> sentence
+    optimal: bool | None = None  # --optimize cost: proven cheapest
 
 
 def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
@@ -55,7 +56,8 @@ def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
         r = solve(spec, _db(db_path), timeout=timeout, optimize=optimize)
     except Exception as exc:  # one query's failure is its own result, not the whole run's
         return Solved(spec.idx, ERROR, None, time.perf_counter() - start, 0.0, [], f"{type(exc).__name__}: {exc}")
-    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown, dict(r.reasons))
+    return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown, dict(r.reasons),
+                  r.optimal)
 
 
 def _init_worker() -> None:
@@ -116,6 +118,7 @@ class BenchResult:
             "sat": len(self._with("sat")),
             "errors": len(self._with(ERROR)),
             "invalid": len(self._with(INVALID)),
+            "proven_optimal": sum(1 for s in self.solved if s.optimal),  # with --optimize cost
         }
 
     def to_dict(self) -> dict[str, Any]:
@@ -157,6 +160,8 @@ class BenchResult:
         for key in ("solve_p50_s", "solve_p95_s", "solve_max_s", "solve_mean_s"):
             table.add_row(key.replace("_s", " (s)").replace("_", " "), f"{t[key]}")
         table.add_row("sat / unsat / undecided", f"{t['sat']} / {t['unsat']} / {t['timeouts']}")
+        if any(s.optimal is not None for s in self.solved):
+            table.add_row("proven cheapest", f"{t['proven_optimal']} of {t['sat']}")
         for status, label in ((INVALID, "invalid specs"), (ERROR, "errors")):
             bad = self._with(status)
             if bad:

@@ -145,8 +145,7 @@ def test_bad_numbers_are_bad_input(tmp_path):
         assert "budget must be a finite number" in res.stderr and "Traceback" not in res.output
 
 
-#: absurd but valid: the spec accepts them; the encoder's arithmetic must too (the optimize
-#: engineer's change: until it lands the $1e9 budgets raise Z3's "k is too large")
+#: absurd but valid: the spec accepts them; the encoder's arithmetic must too
 ABSURD = [
     pytest.param({"budget": 1e9}, id="budget-1e9"),
     pytest.param({"budget": 21_474_837}, id="budget-past-the-pseudo-boolean-limit"),
@@ -164,8 +163,6 @@ def test_absurd_values_pass_the_spec(over):
     spec.validate()  # no SpecError: only the solver may say no
 
 
-@pytest.mark.xfail(strict=True, reason="the encoder's pseudo-Boolean budget cannot take a budget >= 21,474,837 "
-                   "(Z3Exception: k is too large) until the optimize branch lands")
 @pytest.mark.parametrize("over", ABSURD)
 def test_absurd_but_valid_values_are_planned(tmp_path, over):
     res = run("solve", _absurd(tmp_path, "absurd.json", **over), "--json", "--timeout", "60")
