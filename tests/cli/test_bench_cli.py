@@ -103,7 +103,7 @@ def test_unknown_choices_are_refused_as_by_solve(tiny_db, tmp_path):
     solve = runner.invoke(app, ["solve", str(EXAMPLES / "demo_trip.json"), "--optimize", "speed"])
     assert bench.exit_code == solve.exit_code == 2
     assert "'speed' is not one of 'cost'" in bench.output and "'speed' is not one of 'cost'" in solve.output
-    res = run("--queries", queries, "--db", tiny_db, "--input", "nl")
+    res = run("--queries", queries, "--db", tiny_db, "--input", "words")
     assert res.exit_code == 2 and "--input" in res.output
 
 
@@ -199,3 +199,18 @@ def test_interrupt_writes_what_was_solved(tmp_path, sig, to_group, jobs):
     assert not [p for p in out.parent.iterdir() if p.name.endswith(".tmp")]
     # the metrics printed cover exactly the queries solved before the interrupt
     assert f"{len(done)}/{len(done)}" in stdout  # delivery: every one solved was delivered
+
+
+def test_natural_language_input_reads_each_query_and_scores_against_its_fields(tmp_path):
+    demo = json.loads((EXAMPLES / "demo_trip.json").read_text())
+    worded = dict(demo, idx=1, query=f"Plan a 3-day trip from {demo['org']} to {demo['dest']} starting {demo['date'][0]} "
+                                     f"for {demo['people_number']} people with a budget of ${demo['budget']}")
+    silent = {k: v for k, v in demo.items() if k != "query"} | {"idx": 2}  # no text to read
+    queries = write_lines(tmp_path / "nl.jsonl", [worded, silent])
+    res = run("--queries", queries, "--input", "nl", "--backend", "none", "--json")
+    assert res.exit_code == 0, res.output
+    out = json.loads(res.stdout)
+    assert out["input"] == "nl" and out["backend"] == "none"
+    assert out["sat"] == 1 and out["invalid"] == 1 and "no 'query' text" in out["invalid_idx"]["2"]
+    assert out["parse_field_accuracy"]["org"] == 0.5 and out["parse_all_fields_right"] == 0.5
+    assert out["final_pass_rate"] == 0.5 and out["model_section_share"] == 0.0
