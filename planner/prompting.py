@@ -8,7 +8,9 @@ blank lines, and two filters help write grammars and code as data:
 * ``gbnf_choice`` writes a GBNF alternation of quoted strings: ``"\\"a\\"" | "\\"b\\""``;
 * ``gbnf_int_choice`` an alternation of numbers written as code literals (``7900 | 3``);
 * ``mentioned(text)`` keeps the names of a vocabulary that ``text`` mentions (all of them when
-  it mentions none), so that a grammar admits the literals a section's steps speak of.
+  it mentions none), so that a grammar admits the literals a section's steps speak of;
+  ``mentioned_only(text)`` the same but empty when none is mentioned; ``lines_with(word)`` the
+  lines of a text that contain a word (the step a literal belongs to).
 """
 
 from __future__ import annotations
@@ -46,8 +48,17 @@ def gbnf_int_choice(numbers) -> str:
 def mentioned(vocabulary, text: str) -> list[str]:
     """The names of ``vocabulary`` that ``text`` mentions as whole words (all when none is)."""
     vocabulary = list(vocabulary)
-    hits = [v for v in vocabulary if re.search(r"(?<![\w])" + re.escape(v) + r"(?![\w])", text)]
-    return hits or vocabulary
+    return mentioned_only(vocabulary, text) or vocabulary
+
+
+def mentioned_only(vocabulary, text: str) -> list[str]:
+    """The names of ``vocabulary`` that ``text`` mentions as whole words (none: an empty list)."""
+    return [v for v in vocabulary if re.search(r"(?<![\w])" + re.escape(v) + r"(?![\w])", text)]
+
+
+def lines_with(text: str, word: str) -> str:
+    """The lines of ``text`` that contain ``word``."""
+    return "\n".join(line for line in text.splitlines() if word in line)
 
 
 def numbers_in(text: str) -> list[int | float]:
@@ -80,6 +91,8 @@ def environment() -> jinja2.Environment:
     env.filters["gbnf_choice"] = gbnf_choice
     env.filters["gbnf_int_choice"] = gbnf_int_choice
     env.filters["mentioned"] = mentioned
+    env.filters["mentioned_only"] = mentioned_only
+    env.filters["lines_with"] = lines_with
     env.filters["zip"] = lambda a, b: list(zip(a, b))
     env.globals["travel_example"] = _travel_example
     env.policies["json.dumps_kwargs"] = {"ensure_ascii": False}
