@@ -216,7 +216,7 @@ def provenance_lines(outcome: Any) -> list[Text]:
                 shown = "" if source == "extractor" else f" ({', '.join(names)})"
                 parts.append(f"{len(names)} {SOURCE_WORDS[source]}{shown}")
         lines.append(Text("request: " + "; ".join(parts), style="dim"))
-        for name, f in request.fields.items():
+        for f in request.fields.values():
             if f.source == "default" and f.note:
                 lines.append(Text(f"note: {f.note}", style="yellow"))
     program = outcome.program

@@ -69,3 +69,17 @@ def test_every_section_grammar_is_valid_and_admits_the_reference_code(demo_secti
         assert matches(section.grammar, _completion(section)), section.name
         # and refuses a line the section cannot hold
         assert not matches(section.grammar, "import os\n" + _completion(section)[len(section.code[0]) + 1:])
+
+
+def test_section_grammars_refuse_a_name_used_before_it_is_bound_and_a_single_call_twice(demo_sections):
+    from tripsmt.planner.llm.grammar import matches
+
+    stays = next(s for s in demo_sections if s.name == "accommodations")
+    good = _completion(stays)
+    assert matches(stays.grammar, good)
+    lines = good.splitlines(keepends=True)
+    twice = "".join(lines[:-1]) + "plan.one_stay_per_city(stays)\n"  # instead of the wish, the same call again
+    assert not matches(stays.grammar, twice)
+    dest = demo_sections[0]
+    early = _completion(dest).replace('plan.travellers(2)\n', 'plan.visit(cities, count=2)\n', 1)
+    assert not matches(dest.grammar, early)

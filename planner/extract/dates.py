@@ -367,7 +367,7 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
     end = None
     span = Span(c0.start, c0.end)
     # a later single date, or "coming back on the 19th", is the end
-    for c, (dates, defaulted, notes, unc) in picked[1:]:
+    for c, (dates, _defaulted, _notes, unc) in picked[1:]:
         if 0 < (dates[0] - start).days <= 30:
             end = dates[0]
             span = Span(c0.start, c.end)

@@ -191,8 +191,8 @@ def _call_name(call: str) -> str:
         "city_search": "CitySearch.run", "flight_search": "FlightSearch.run",
         "distance_search": "DistanceSearch.run", "restaurant_search": "RestaurantSearch.run",
         "attraction_search": "AttractionSearch.run", "accommodation_search": "AccommodationSearch.run",
-        "non_stop_only": "flights.non_stop_only", "airlines": "flights.airlines",
-        "require_cuisines": "meals.require_cuisines", "require_categories": "sights.require_categories",
+        "non_stop_only": "flights.non_stop_only", "airlines": "flights.allow_airline",
+        "require_cuisines": "meals.require_cuisine", "require_categories": "sights.require_category",
         "room_type": "stays.room_type", "house_rule": "stays.house_rule",
     }.get(call, f"plan.{call}")
 
@@ -252,14 +252,11 @@ class Flights(_Handle):
         """Keep only non-stop flights."""
         self._program.record("non_stop_only", True)
 
-    def airlines(self, names: list[str]) -> None:
-        """Fly only with these airlines."""
-        names = _strings(names, "flights.airlines(...)")
-        known = set(self._program.db.airlines())
-        for n in names:
-            if n not in known:
-                raise ApiError(f"no airline {n!r} in the database")
-        self._program.record("airlines", names)
+    def allow_airline(self, name: str) -> None:
+        """Fly only with the airlines allowed this way (call once per airline)."""
+        if not isinstance(name, str) or name not in set(self._program.db.airlines()):
+            raise ApiError(f"no airline {_describe(name)} in the database")
+        self._program.record("airlines", name)
 
 
 class Drives(_Handle):
@@ -267,20 +264,17 @@ class Drives(_Handle):
 
 
 class Meals(_Handle):
-    def require_cuisines(self, cuisines: list[str]) -> None:
-        """Some meal of the trip must serve each of these cuisines."""
-        for c in _strings(cuisines, "meals.require_cuisines(...)"):
-            self._program.record("require_cuisines", _one_of(c, CUISINES, "a cuisine"))
+    def require_cuisine(self, cuisine: str) -> None:
+        """Some meal of the trip must serve this cuisine (call once per cuisine)."""
+        self._program.record("require_cuisines", _one_of(cuisine, CUISINES, "a cuisine"))
 
 
 class Sights(_Handle):
-    def require_categories(self, categories: list[str]) -> None:
-        """The trip must visit an attraction of each of these categories."""
-        known = set(self._program.db.categories())
-        for c in _strings(categories, "sights.require_categories(...)"):
-            if c not in known:
-                raise ApiError(f"no attraction category {c!r} in the database")
-            self._program.record("require_categories", c)
+    def require_category(self, category: str) -> None:
+        """The trip must visit an attraction of this category (call once per category)."""
+        if not isinstance(category, str) or category not in set(self._program.db.categories()):
+            raise ApiError(f"no attraction category {_describe(category)} in the database")
+        self._program.record("require_categories", category)
 
 
 class Stays(_Handle):

@@ -109,35 +109,75 @@ def render_section(slug: str, name: str, view: dict[str, Any], grammar: bool = T
     return Section(name=name, slug=slug, steps=steps, code=code, grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf))
 
 
-_KINDS = re.compile(r"^(free|bind|needs) ::=", re.M)
+_KINDS = re.compile(r"^(free|bind|needs|once\d*|then\d*) ::=", re.M)
 
 
 def compose(steps: list[str], rules: str) -> str:
     """The grammar of a section's code: one line per step, the later steps fixed text between them.
 
-    A section template's grammar defines up to three kinds of line: ``free`` (needs no name of this
-    section), ``bind`` (assigns the section's name: ``stays = AccommodationSearch.run(cities)``)
-    and ``needs`` (uses that name). A name is used only after a line assigned it: the rules
-    ``u<i>`` (line ``i``, the name not yet assigned) and ``b<i>`` (assigned) carry that state.
+    A section template's grammar defines kinds of line: ``free`` (any time, any number of times),
+    ``once``/``once1``/… (a call that means something only once: ``plan.travellers(2)``), ``bind``
+    (assigns the section's name, ``stays = AccommodationSearch.run(cities)``: once, before the
+    lines that use it), ``needs`` (uses that name, any number of times) and ``then``/``then1``/…
+    (uses it, once: ``plan.one_stay_per_city(stays)``). Rules ``s<i>-<bound>-<used>`` carry that
+    state from line to line, so the grammar admits only programs that bind a name before using
+    it and make no single call twice; a state from which the remaining steps cannot be written is
+    left out.
     """
-    kinds = set(_KINDS.findall(rules))
+    kinds = _KINDS.findall(rules)
     if not kinds:
-        raise ValueError("a section grammar defines free, bind and/or needs lines")
+        raise ValueError("a section grammar defines free, bind, once and/or needs lines")
+    has_bind = "bind" in kinds
+    onces = sorted(k for k in kinds if k.startswith(("once", "then")))
     n = len(steps)
 
-    def after(i: int, state: str) -> str:
-        return "" if i == n else f" {gbnf_literal(steps[i] + chr(10))} {state}{i + 1}"
+    def moves(bound: bool, used: frozenset):
+        if "free" in kinds:
+            yield "free", bound, used
+        if has_bind and not bound:
+            yield "bind", True, used
+        ready = bound or not has_bind
+        for k in onces:
+            if k not in used and (ready or k.startswith("once")):
+                yield k, bound, used | {k}
+        if "needs" in kinds and ready:
+            yield "needs", bound, used
 
-    out = []
-    for i in range(1, n + 1):
-        unbound = [f"free{after(i, 'u')}"] if "free" in kinds else []
-        if "bind" in kinds:
-            unbound.append(f"bind{after(i, 'b')}")
-        out.append(f"u{i} ::= " + " | ".join(unbound))
-        if "bind" in kinds:
-            bound = [k for k in ("free", "bind", "needs") if k in kinds]
-            out.append(f"b{i} ::= ( {' | '.join(bound)} ){after(i, 'b')}")
-    return "root ::= u1\n" + "\n".join(out) + "\n" + rules
+    def name(i: int, bound: bool, used: frozenset) -> str:
+        return f"s{i}-{'b' if bound else 'u'}-{'-'.join(sorted(used)) or 'none'}"
+
+    # which states can still write the remaining lines, from the last line back
+    alive: dict[tuple, list[tuple[str, tuple]]] = {}
+    states = [(bound, frozenset(u)) for bound in (False, True) for u in _subsets(onces)]
+    for i in range(n, 0, -1):
+        for bound, used in states:
+            alts = [(kind, (nb, nu)) for kind, nb, nu in moves(bound, used) if i == n or (i + 1, nb, nu) in alive]
+            if alts:
+                alive[(i, bound, used)] = alts
+    if (1, False, frozenset()) not in alive:
+        raise ValueError("no program of this section's lines fits its steps")
+    out, todo, seen = [], [(1, False, frozenset())], set()
+    while todo:
+        i, bound, used = todo.pop()
+        if (i, bound, used) in seen:
+            continue
+        seen.add((i, bound, used))
+        parts = []
+        for kind, (nb, nu) in alive[(i, bound, used)]:
+            if i == n:
+                parts.append(kind)
+            else:
+                parts.append(f"{kind} {gbnf_literal(steps[i] + chr(10))} {name(i + 1, nb, nu)}")
+                todo.append((i + 1, nb, nu))
+        out.append(f"{name(i, bound, used)} ::= " + " | ".join(parts))
+    return f"root ::= {name(1, False, frozenset())}\n" + "\n".join(out) + "\n" + rules
+
+
+def _subsets(items: list[str]) -> list[tuple[str, ...]]:
+    out: list[tuple[str, ...]] = [()]
+    for x in items:
+        out += [s + (x,) for s in out]
+    return out
 
 
 def travel_sections(spec: TripSpec, db: TravelDB) -> list[Section]:

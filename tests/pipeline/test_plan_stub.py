@@ -1,0 +1,73 @@
+"""End to end with the stub backend: the bundled model's calls, recorded by ``make record-stubs``
+(models/stub/requests.toml), replayed exactly - parse, the model's code for every section,
+sandbox, solver, verifier - fast and without llama.cpp."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+
+import pytest
+from typer.testing import CliRunner
+
+from tripsmt.cli.app import app
+from tripsmt.planner.llm.grammar import matches
+from tripsmt.planner.paths import demo_db, resource_dir
+
+runner = CliRunner()
+REQUESTS = {r["name"]: r["text"] for r in tomllib.loads(
+    (resource_dir("models") / "stub" / "requests.toml").read_text())["request"]}
+
+
+def plan(name: str, *args: str):
+    res = runner.invoke(app, ["plan", REQUESTS[name], "--backend", "stub", "--yes", "--json", *args])
+    return res, (json.loads(res.stdout) if res.stdout.strip().startswith("{") else None)
+
+
+@pytest.mark.parametrize("name", ["multi-city", "one-city"])
+def test_recorded_requests_become_verified_plans_written_by_the_model(name):
+    res, out = plan(name)
+    assert res.exit_code == 0, res.output
+    assert out["verified"] and out["verification"]["passed"] and out["backend"] == "stub"
+    assert out["model_failure"] is None
+    sections = out["sections"]
+    assert len(sections) == 9 and sum(s["source"] == "model" for s in sections) >= 8
+
+
+def test_the_model_code_is_what_the_section_grammar_admits():
+    from tripsmt.planner.db.queries import TravelDB
+    from tripsmt.planner.travel.sections import travel_sections
+
+    res, out = plan("multi-city")
+    from tripsmt.planner.spec import TripSpec
+
+    spec = TripSpec.from_dict(out["spec"])
+    for section, ran in zip(travel_sections(spec, TravelDB(demo_db())), out["sections"]):
+        if ran["source"] != "model":
+            continue
+        lines = [ln for ln in ran["code"].splitlines() if ln.strip()]
+        text = "".join(ln + "\n" for ln in lines[1:])  # the first step is in the prompt
+        assert matches(section.grammar, text), section.name
+
+
+def test_the_wishes_reach_the_code_and_the_plan():
+    res, out = plan("one-city")
+    code = {s["name"]: s["code"] for s in out["sections"]}
+    assert 'plan.forbid("flight")' in code["transportation methods"]
+    assert 'meals.require_cuisines(["Italian"])' in code["restaurants"]
+    assert not any("Flight Number" in d["transportation"] for d in out["plan"])
+    assert out["verification"]["hard"]["valid_cuisine"]["status"] == "pass"
+
+
+def test_no_plan_reports_reasons_in_words():
+    res, out = plan("no-plan")
+    assert res.exit_code == 1, res.output
+    assert out["status"] == "unsat" and "budget" in out["core"]
+    assert any(w["topic"] == "budget" and "$100" in w["text"] for w in out["why"])
+
+
+def test_a_request_nobody_recorded_is_a_stub_miss_naming_the_template():
+    res = runner.invoke(app, ["plan", "3 days from Chicago to Denver starting 2022-03-10 for 2, budget 2222",
+                              "--backend", "stub", "--yes"])
+    assert res.exit_code == 5
+    assert "travel/codegen" in res.stderr and "--record" in res.stderr
