@@ -20,7 +20,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.bounds import CostBounds
 from tripsmt.planner.encode.legs import legs
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.program import encode_program, encode_spec
 
@@ -147,7 +147,7 @@ class Cheapest:
     stats: dict[str, Any] = field(default_factory=dict)
 
 
-def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadline: float | None = None) -> Cheapest:
+def cheapest(p: Encoding, model: z3.ModelRef, *, fell_back: bool = False, deadline: float | None = None) -> Cheapest:
     """The cheapest plan of ``p``, starting from the plan ``model``, proven so when time allows.
 
     The plans compared are those of the encoding with every labelled constraint and, as in the
@@ -240,7 +240,7 @@ def cheapest(p: Problem, model: z3.ModelRef, *, fell_back: bool = False, deadlin
     return Cheapest(best, True, None, stats)
 
 
-def _search_solver(p: Problem, facts: list):
+def _search_solver(p: Encoding, facts: list):
     """A fresh solver holding ``p``'s constraints with ``facts`` (the labels, the fallback choice)
     asserted outright rather than assumed, so every check starts from them."""
     s = z3.Solver()
@@ -249,7 +249,7 @@ def _search_solver(p: Problem, facts: list):
     return s
 
 
-def _excluded(p: Problem, facts: list) -> set[int]:
+def _excluded(p: Encoding, facts: list) -> set[int]:
     """Ids of the Bools false in every plan, as propagating the facts shows (options a rule
     forbids, stays of the wrong room type): the bounds take their minima over the others."""
     goal = z3.Goal()
@@ -261,7 +261,7 @@ def _excluded(p: Problem, facts: list) -> set[int]:
     return out
 
 
-def _skeletons_cover(p: Problem, s, check) -> bool:
+def _skeletons_cover(p: Encoding, s, check) -> bool:
     """Whether every plan has a skeleton the bounds enumerate: each slot one candidate, no city
     twice, every leg on one of its days in increasing order (the destination and date sections'
     rules, confirmed by Z3 rather than assumed; one small check each is far quicker than one
@@ -284,7 +284,7 @@ def _skeletons_cover(p: Problem, s, check) -> bool:
     return True
 
 
-def _never_mixed(p: Problem, s, check) -> bool:
+def _never_mixed(p: Encoding, s, check) -> bool:
     """Whether no plan both self-drives and flies or takes a taxi (the transportation section's
     conflict rule, confirmed by Z3)."""
     opts = [o for leg in legs(p) for o in leg]
@@ -297,7 +297,7 @@ def _never_mixed(p: Problem, s, check) -> bool:
     return check(probe) == z3.unsat
 
 
-def _served_cuisines(p: Problem, s, check) -> list[str]:
+def _served_cuisines(p: Encoding, s, check) -> list[str]:
     """The requested cuisines some meal of every plan serves (the restaurant section's rule,
     confirmed by Z3 for each)."""
     out = []
@@ -310,7 +310,7 @@ def _served_cuisines(p: Problem, s, check) -> list[str]:
     return out
 
 
-def _day_literals(p: Problem, s) -> dict[tuple[int, int], z3.BoolRef]:
+def _day_literals(p: Encoding, s) -> dict[tuple[int, int], z3.BoolRef]:
     """A Bool per (leg, day) equal to "leg j leaves on day d": assumptions must be literals."""
     out = {}
     for j, t in enumerate(p.v["leg_day"]):
@@ -373,7 +373,7 @@ def _time_left(solver, start: float, timeout: float | None) -> None:
         solver.set("timeout", max(1, int((timeout - (time.perf_counter() - start)) * 1000)))
 
 
-def _fewest_given_up(solver, p: Problem, model, start: float, timeout: float | None):
+def _fewest_given_up(solver, p: Encoding, model, start: float, timeout: float | None):
     """A model giving up as few items (meals, attractions) as the time allows: ask for one fewer
     until that is unsat (fewest) or undecided (the best found so far)."""
     def given_up(m) -> int:
@@ -391,7 +391,7 @@ def _fewest_given_up(solver, p: Problem, model, start: float, timeout: float | N
     return model
 
 
-def _fallback_warnings(p: Problem, model) -> list[str]:
+def _fallback_warnings(p: Encoding, model) -> list[str]:
     """A sentence per travel-day meal or attraction a fallback left out (where one could be)."""
     def true(x) -> bool:
         return z3.is_true(model.eval(x, model_completion=True))
@@ -424,7 +424,7 @@ def _label_order(label: str) -> tuple[int, str]:
 
 
 # --------------------------------------------------------------------- model -> plan
-def extract_plan(p: Problem, model: z3.ModelRef) -> list[dict]:
+def extract_plan(p: Encoding, model: z3.ModelRef) -> list[dict]:
     """The model as a plan in TravelPlanner's format (one record per day)."""
 
     def true(b) -> bool:

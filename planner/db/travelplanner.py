@@ -107,7 +107,7 @@ class ImportResult:
 # =====================================================================================
 
 
-class Problem(ValueError):
+class RejectedRecord(ValueError):
     """A record cannot be stored; the message is the reject reason."""
 
 
@@ -216,26 +216,26 @@ def read_lines(path: Path, rel: str) -> list[tuple[int, str]]:
 
 @lru_cache(maxsize=65536)  # prices, distances and times repeat: millions of flights, few values
 def parse_number(text: str | None, what: str) -> float | None:
-    """``"131.0"`` -> 131.0, ``"1,234"`` -> 1234.0, ``"$46"`` -> 46.0, ``""`` -> None; else :class:`Problem`."""
+    """``"131.0"`` -> 131.0, ``"1,234"`` -> 1234.0, ``"$46"`` -> 46.0, ``""`` -> None; else :class:`RejectedRecord`."""
     t = (text or "").strip().replace(",", "").lstrip("$").strip()
     if not t:
         return None
     try:
         value = float(t)
     except ValueError:
-        raise Problem(f"bad {what} {text!r}") from None
+        raise RejectedRecord(f"bad {what} {text!r}") from None
     if value != value or value in (float("inf"), float("-inf")):
-        raise Problem(f"bad {what} {text!r}")
+        raise RejectedRecord(f"bad {what} {text!r}")
     return value
 
 
 def parse_whole(text: str | None, what: str) -> int | None:
-    """``"1.0"`` -> 1, ``"2"`` -> 2, ``""`` -> None; a fraction is a :class:`Problem`."""
+    """``"1.0"`` -> 1, ``"2"`` -> 2, ``""`` -> None; a fraction is a :class:`RejectedRecord`."""
     value = parse_number(text, what)
     if value is None:
         return None
     if value != int(value):
-        raise Problem(f"{what} {text!r} is not a whole number")
+        raise RejectedRecord(f"{what} {text!r} is not a whole number")
     return int(value)
 
 
@@ -245,18 +245,18 @@ def named_in_city(rec: dict[str, str], name: str, city: str) -> list[str]:
 
 
 def checked(row: dict[str, Any], reasons: list[str]) -> dict[str, Any]:
-    """``row``, or :class:`Problem` with every reason found."""
+    """``row``, or :class:`RejectedRecord` with every reason found."""
     if reasons:
-        raise Problem("; ".join(reasons))
+        raise RejectedRecord("; ".join(reasons))
     return row
 
 
 @lru_cache(maxsize=4096)
 def parse_date(text: str) -> str:
-    """An ISO date from ``"2022-03-09"`` or ``"3/9/2022"``; else :class:`Problem`."""
+    """An ISO date from ``"2022-03-09"`` or ``"3/9/2022"``; else :class:`RejectedRecord`."""
     t = (text or "").strip()
     if not t:
-        raise Problem("no date")
+        raise RejectedRecord("no date")
     try:
         return _dt.date.fromisoformat(t).isoformat()  # the usual case, and fast
     except ValueError:
@@ -266,16 +266,16 @@ def parse_date(text: str) -> str:
             return _dt.datetime.strptime(t.split(" ")[0], fmt).date().isoformat()
         except ValueError:
             continue
-    raise Problem(f"bad date {text!r}")
+    raise RejectedRecord(f"bad date {text!r}")
 
 
 @lru_cache(maxsize=4096)
 def hhmm(text: str, what: str) -> tuple[str, int]:
-    """``"8:05"`` -> ``("08:05", 485)``; else :class:`Problem`."""
+    """``"8:05"`` -> ``("08:05", 485)``; else :class:`RejectedRecord`."""
     try:
         m = minute_of_day(text)
     except ValueError:
-        raise Problem(f"bad {what} {text!r}") from None
+        raise RejectedRecord(f"bad {what} {text!r}") from None
     if m >= 1440:  # "24:00" is midnight of the next day
         m -= 1440
     return f"{m // 60:02d}:{m % 60:02d}", m
@@ -304,7 +304,7 @@ def import_csv(
 ) -> int:
     """Read one CSV into ``table``: each record becomes a row (``to_row``) or a reject with its reasons.
 
-    ``to_row`` raises :class:`Problem` for a record a planner cannot use; a record with the wrong
+    ``to_row`` raises :class:`RejectedRecord` for a record a planner cannot use; a record with the wrong
     number of fields is rejected with that reason too. Returns the number of records read.
     """
     step = Ticker(progress, rel, max(count_lines(path) - 1, 0), every=every)
@@ -318,7 +318,7 @@ def import_csv(
             reasons = [problem] if problem else []
             try:
                 row = to_row(rec)
-            except Problem as exc:
+            except RejectedRecord as exc:
                 reasons.append(str(exc))
             if reasons:
                 w.reject(table, rel, n, "; ".join(reasons), rec)
@@ -513,17 +513,17 @@ def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
     for key, col, what in (("dep", "DepTime", "departure time"), ("arr", "ArrTime", "arrival time")):
         try:
             row[f"{key}_time"], row[f"{key}_minute"] = hhmm(rec[col], what)
-        except Problem as exc:
+        except RejectedRecord as exc:
             reasons.append(str(exc))
     try:
         row["date"] = parse_date(rec["FlightDate"])
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
     try:
         row["price"] = parse_number(rec["Price"], "price")
         if row["price"] is None:
             reasons.append("no price")
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
     duration = rec["ActualElapsedTime"]
     row["duration"] = duration or None
@@ -536,10 +536,10 @@ def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
     try:
         miles = parse_number(rec["Distance"], "distance")
         row["distance_km"] = None if miles is None else round(miles * MILE_KM, 1)
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
     if reasons:
-        raise Problem("; ".join(reasons))
+        raise RejectedRecord("; ".join(reasons))
     row["nonstop"] = 1
     row["new_day"] = int(row["arr_minute"] < row["dep_minute"])
     row["airline"] = None
@@ -549,17 +549,17 @@ def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
 def _drive_row(rec: dict[str, str]) -> dict[str, Any]:
     origin, dest, duration, distance = rec["origin"], rec["destination"], rec["duration"], rec["distance"]
     if not origin or not dest:
-        raise Problem("no origin or destination")
+        raise RejectedRecord("no origin or destination")
     if not duration or not distance:
-        raise Problem("no route")
+        raise RejectedRecord("no route")
     try:
         minutes = parse_duration_minutes(duration)
     except ValueError:
-        raise Problem(f"bad duration {duration!r}") from None
+        raise RejectedRecord(f"bad duration {duration!r}") from None
     try:
         km = parse_km(distance)
     except ValueError:
-        raise Problem(f"bad distance {distance!r}") from None
+        raise RejectedRecord(f"bad distance {distance!r}") from None
     return {
         "origin": origin,
         "destination": dest,
@@ -577,13 +577,13 @@ def _restaurant_row(rec: dict[str, str]) -> dict[str, Any]:
     for key, col, what in (("average_cost", "Average Cost", "average cost"), ("rating", "Aggregate Rating", "rating")):
         try:
             row[key] = parse_number(rec[col], what)
-        except Problem as exc:
+        except RejectedRecord as exc:
             reasons.append(str(exc))
     if "average_cost" in row and row["average_cost"] is None:
         reasons.append("no average cost")
     try:
         row["source_id"] = parse_whole(rec.get(""), "index")
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
     return checked(row, reasons)
 
@@ -600,7 +600,7 @@ def _attraction_row(rec: dict[str, str]) -> dict[str, Any]:
     for key, col in (("latitude", "Latitude"), ("longitude", "Longitude")):
         try:
             row[key] = parse_number(rec[col], key)
-        except Problem as exc:
+        except RejectedRecord as exc:
             reasons.append(str(exc))
     return checked(row, reasons)
 
@@ -627,13 +627,13 @@ def _accommodation_row(rec: dict[str, str]) -> dict[str, Any]:
     ):
         try:
             row[key] = parse(rec.get(col), what)
-        except Problem as exc:
+        except RejectedRecord as exc:
             reasons.append(str(exc))
             continue
         if row[key] is None and key not in ("rating", "source_id"):
             reasons.append(f"no {what}")
     if reasons:
-        raise Problem("; ".join(reasons))
+        raise RejectedRecord("; ".join(reasons))
     flags = []
     if not row["house_rules"]:
         flags.append("missing_house_rules")

@@ -45,7 +45,7 @@ from typing import Any
 from tripsmt.planner.db import schema
 from tripsmt.planner.db.travelplanner import (
     ImportResult,
-    Problem,
+    RejectedRecord,
     ProgressFn,
     Ticker,
     checked,
@@ -106,7 +106,7 @@ def parse_time_range(text: str) -> tuple[str, int, str, int, int]:
     """``"8:55-12:40"`` -> ("08:55", 535, "12:40", 760, days later); ``"23:45- 6:05+1"`` -> days later 1."""
     m = _TIME.fullmatch(text or "")
     if not m:
-        raise Problem(f"bad time {text!r} (expected 'h:mm-h:mm')")
+        raise RejectedRecord(f"bad time {text!r} (expected 'h:mm-h:mm')")
     dep, dep_min = hhmm(m.group(1), "departure time")
     arr, arr_min = hhmm(m.group(2), "arrival time")
     return dep, dep_min, arr, arr_min, int(m.group(3) or 0)
@@ -120,7 +120,7 @@ def _yes_no(text: str, what: str) -> int | None:
         return 0
     if not t:
         return None
-    raise Problem(f"bad {what} {text!r} (expected yes/no)")
+    raise RejectedRecord(f"bad {what} {text!r} (expected yes/no)")
 
 
 def import_unsatchristmas(
@@ -182,9 +182,9 @@ def _flights(w: Writer, path: Path, rel: str, progress: ProgressFn) -> int:
                 raise ImportFailure(f"{rel} grew while it was read (record {n})")
             try:
                 if problem:
-                    raise Problem(problem)
+                    raise RejectedRecord(problem)
                 base = _flight_base(rec)
-            except Problem as exc:
+            except RejectedRecord as exc:
                 for col in WEEKDAY_COLUMNS:  # every weekday record of this row is unusable
                     w.reject("flights", rel, n, f"{exc} (weekday {col})", {**rec, "weekday_column": col})
                 continue
@@ -192,8 +192,8 @@ def _flights(w: Writer, path: Path, rel: str, progress: ProgressFn) -> int:
                 try:
                     price = parse_number(rec[col], f"{col} price")
                     if price is None:
-                        raise Problem(f"no {col} price")
-                except Problem as exc:
+                        raise RejectedRecord(f"no {col} price")
+                except RejectedRecord as exc:
                     w.reject("flights", rel, n, str(exc), {**rec, "weekday_column": col})
                     continue
                 yield {**base, "flight_number": flight_number(n, weekday, width), "weekday": weekday, "price": price}
@@ -212,7 +212,7 @@ def _flight_base(rec: dict[str, str]) -> dict[str, Any]:
     row: dict[str, Any] = {"origin": origin, "destination": dest, "airline": rec["Airline"] or None, "date": None}
     try:
         row["dep_time"], row["dep_minute"], row["arr_time"], row["arr_minute"], later = parse_time_range(rec["Time"])
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
         later = 0
     duration = rec["Duration"]
@@ -226,10 +226,10 @@ def _flight_base(rec: dict[str, str]) -> dict[str, Any]:
     try:
         row["nonstop"] = _yes_no(rec["non-stop"], "non-stop")
         row["new_day"] = _yes_no(rec["new day"], "new day")
-    except Problem as exc:
+    except RejectedRecord as exc:
         reasons.append(str(exc))
     if reasons:
-        raise Problem("; ".join(reasons))
+        raise RejectedRecord("; ".join(reasons))
     if later:
         row["new_day"] = 1
     row["distance_km"] = None
@@ -251,7 +251,7 @@ def _attraction_row(rec: dict[str, str]) -> dict[str, Any]:
     ):
         try:
             row[key] = parse(rec[key], key.replace("_", " "))
-        except Problem as exc:
+        except RejectedRecord as exc:
             reasons.append(str(exc))
     return checked(row, reasons)
 

@@ -76,10 +76,10 @@ def load(query) -> AllocationSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``TimeSearch``, ``Max`` and ``minimize``/``maximize``."""
-    from tripsmt.planner.domains.problem import Problem, linear_sum
+    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
-    problem = Problem()
+    problem = IntegerProgram()
 
     class Work:
         def __init__(self, x):

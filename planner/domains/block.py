@@ -77,10 +77,10 @@ def load(query) -> BlockSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``BlockSearch`` and ``maximize``/``minimize`` over one problem."""
-    from tripsmt.planner.domains.problem import Problem, linear_sum
+    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
-    problem = Problem()
+    problem = IntegerProgram()
 
     class Picked:
         def __init__(self, blocks, xs):

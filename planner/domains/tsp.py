@@ -70,11 +70,11 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``DistanceSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.problem import Problem, linear_sum
+    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     n = len(spec.cities)
-    problem = Problem()
+    problem = IntegerProgram()
     HOME = n  # the extra node an open path starts from and ends at
 
     class Route:

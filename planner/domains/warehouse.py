@@ -82,10 +82,10 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``StationSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.problem import Problem, linear_sum
+    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
-    problem = Problem()
+    problem = IntegerProgram()
     n_stations = len(spec.stations)
 
     def station(value, what):

@@ -20,7 +20,7 @@ from tripsmt.planner.encode import (
     restaurants,
     transport,
 )
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 
 #: (name, module) in encoding order; names are the paper's section names
 SECTIONS = (
@@ -36,7 +36,7 @@ SECTIONS = (
 )
 
 
-def encode(problem: Problem) -> Problem:
+def encode(problem: Encoding) -> Encoding:
     """Run every section on ``problem`` (whose solver is empty) and return it."""
     for _, module in SECTIONS:
         module.encode(problem)

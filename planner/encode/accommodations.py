@@ -16,12 +16,12 @@ import math
 import z3
 
 from tripsmt.planner.encode import dates
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.spec import ROOM_TYPE_ADMITS
 from tripsmt.planner.tools.choose import Options, exactly
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     fixed = p.db.meta_number("night_price_per_person")
     if fixed is not None:  # UnsatChristmas: a fixed price per person per night
         p.costs["accommodations"] = z3.IntVal(int(round(fixed * 100)) * p.people * (p.days - 1))

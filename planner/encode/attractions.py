@@ -14,11 +14,11 @@ import z3
 
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import arrives
-from tripsmt.planner.encode.problem import ATTRACTION_NEW_CITY_BY, Problem
+from tripsmt.planner.encode.encoding import ATTRACTION_NEW_CITY_BY, Encoding
 from tripsmt.planner.tools.choose import Options, count
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     new = [arrives(p, j, lambda a: a <= ATTRACTION_NEW_CITY_BY) for j in range(p.k + 1)]
     # a travel day may go without an attraction (TravelPlanner requires one on full days only):
     # the fallback "skip_travel_day_attractions", taken only when no plan exists otherwise

@@ -27,7 +27,7 @@ plan with Z3, and every plan it meets is checked against its skeleton's bound.
 What a bound assumes of the encoding (each a labelled constraint of a section): every leg takes
 exactly one of its options; a visited city has exactly one stay, for all its nights; meals on
 stay days are in that day's city, a travel day's meals in the city left or reached as the arrival
-allows (:data:`~tripsmt.planner.encode.problem.MEALS`), meals at the origin cost nothing;
+allows (:data:`~tripsmt.planner.encode.encoding.MEALS`), meals at the origin cost nothing;
 every meal in a city is a different one of its restaurants. Parts it cannot read (a cost pair of
 an unknown shape) count as zero, so an unfamiliar encoding gets weaker bounds, never wrong
 ones; one it cannot read at all (UnsatChristmas's fixed prices) gets none (:meth:`build` is None).
@@ -44,7 +44,7 @@ import z3
 
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import legs
-from tripsmt.planner.encode.problem import MEALS, Problem
+from tripsmt.planner.encode.encoding import MEALS, Encoding
 
 INF = float("inf")
 #: meals on a travel day
@@ -82,7 +82,7 @@ class Skeleton:
 class CostBounds:
     """Per-skeleton lower bounds for one encoded problem (see the module docstring)."""
 
-    def __init__(self, p: Problem, excluded: set[int], travel_meals: bool, classes: bool,
+    def __init__(self, p: Encoding, excluded: set[int], travel_meals: bool, classes: bool,
                  cuisines: list[str]):
         self.p = p
         self.travel_meals = travel_meals
@@ -145,7 +145,7 @@ class CostBounds:
 
     # ------------------------------------------------------------------ building
     @classmethod
-    def build(cls, p: Problem, excluded: set[int] = frozenset(), *, travel_meals: bool = True,
+    def build(cls, p: Encoding, excluded: set[int] = frozenset(), *, travel_meals: bool = True,
               classes: bool = True, cuisines: list[str] = ()) -> CostBounds | None:
         """Bounds for ``p``, or None when its encoding is not one these bounds can read.
 
@@ -323,7 +323,7 @@ class CostBounds:
         return route, days
 
 
-def _coefficients(p: Problem) -> dict[int, int]:
+def _coefficients(p: Encoding) -> dict[int, int]:
     """Bool id -> cents, for the cost pairs whose Bool is a plain variable (options, restaurants)."""
     out: dict[int, int] = {}
     for b, c in p.cost_pairs():
@@ -332,7 +332,7 @@ def _coefficients(p: Problem) -> dict[int, int]:
     return out
 
 
-def _stay_costs(p: Problem, excluded: set[int]) -> Callable[[str, int], float]:
+def _stay_costs(p: Encoding, excluded: set[int]) -> Callable[[str, int], float]:
     """(city, nights) -> the cheapest usable stay for that many nights, read from the
     accommodation section's pairs ``(And(stay, nights == n), cents)``; 0 for every city when a
     pair has another shape (a weaker bound, never a wrong one)."""

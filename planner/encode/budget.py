@@ -2,7 +2,7 @@
 
 Every section's cost is a sum of (Bool, cents) pairs, so the budget is one pseudo-Boolean
 constraint (it propagates far better than linear arithmetic over If-terms);
-:meth:`Problem.cost_at_most` picks the form, so an absurd but valid budget ($10⁹) is no
+:meth:`Encoding.cost_at_most` picks the form, so an absurd but valid budget ($10⁹) is no
 constraint at all rather than a number too large for Z3's pseudo-Boolean solver.
 """
 
@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import math
 
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.errors import SpecError
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     budget = p.spec.budget
     if budget is None:  # no budget given: the cheapest trip is asked for (solve optimises cost)
         return

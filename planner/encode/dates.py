@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import z3
 
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     last = p.days - 1
     t = [z3.Int(f"leg_day[{j}]") for j in range(p.k + 1)]
     p.v["leg_day"] = t
@@ -23,7 +23,7 @@ def encode(p: Problem) -> None:
     )
 
 
-def day_range(p: Problem, leg: int) -> range:
+def day_range(p: Encoding, leg: int) -> range:
     """Days on which leg ``leg`` can happen at all."""
     if leg == 0:
         return range(0, 1)
@@ -32,6 +32,6 @@ def day_range(p: Problem, leg: int) -> range:
     return range(leg, p.days - 1 - (p.k - leg) + 1)
 
 
-def nights(p: Problem, slot: int) -> z3.ArithRef:
+def nights(p: Encoding, slot: int) -> z3.ArithRef:
     t = p.v["leg_day"]
     return t[slot + 1] - t[slot]

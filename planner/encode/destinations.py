@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import z3
 
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.tools.choose import at_most, exactly
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     fixed = p.spec.destination_cities
     if p.candidates is not None:
         candidates = list(p.candidates)  # the program's list, in its order (CitySearch sorts as below)
@@ -41,7 +41,7 @@ def encode(p: Problem) -> None:
     p.stats["candidate_cities"] = len(candidates)
 
 
-def slot_is(p: Problem, slot: int, city: str) -> z3.BoolRef:
+def slot_is(p: Encoding, slot: int, city: str) -> z3.BoolRef:
     """``route[slot] == city`` as a Bool (the origin is slot -1 and slot k)."""
     if slot < 0 or slot >= p.k:
         return z3.BoolVal(city == p.spec.org)

@@ -8,10 +8,10 @@ a taxi int(km) per car of 4.
 from __future__ import annotations
 
 from tripsmt.planner.encode.legs import TransportOption, add_option, city_pairs
-from tripsmt.planner.encode.problem import DRIVE_DEPARTURE_MINUTE, Problem
+from tripsmt.planner.encode.encoding import DRIVE_DEPARTURE_MINUTE, Encoding
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     n = 0
     for leg in range(p.k + 1):
         for a, b in city_pairs(p, leg):

@@ -13,10 +13,10 @@ import z3
 
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import TransportOption, add_option, arrival_bucket, city_pairs
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     lc = p.spec.local_constraint
     nonstop = lc.flight_rule == "non-stop"
     airlines = set(lc.airlines or [])

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import z3
 
 from tripsmt.planner.db.queries import Drive, Flight
-from tripsmt.planner.encode.problem import ATTRACTION_NEW_CITY_BY, MEALS, Problem
+from tripsmt.planner.encode.encoding import ATTRACTION_NEW_CITY_BY, MEALS, Encoding
 
 
 @dataclass
@@ -26,7 +26,7 @@ class TransportOption:
     var: z3.BoolRef | None = field(default=None, repr=False)
 
 
-def city_pairs(p: Problem, leg: int) -> list[tuple[str, str]]:
+def city_pairs(p: Encoding, leg: int) -> list[tuple[str, str]]:
     """Every (from city, to city) a leg can connect, given the candidate destinations."""
     cands = p.v["candidates"]
     froms = [p.spec.org] if leg == 0 else cands
@@ -34,12 +34,12 @@ def city_pairs(p: Problem, leg: int) -> list[tuple[str, str]]:
     return [(a, b) for a in froms for b in tos if a != b]
 
 
-def legs(p: Problem) -> list[list[TransportOption]]:
+def legs(p: Encoding) -> list[list[TransportOption]]:
     """The per-leg option lists (created on first use)."""
     return p.v.setdefault("legs", [[] for _ in range(p.k + 1)])
 
 
-def add_option(p: Problem, opt: TransportOption) -> TransportOption:
+def add_option(p: Encoding, opt: TransportOption) -> TransportOption:
     """Register an option with its Bool and the structural facts it implies."""
     from tripsmt.planner.encode.destinations import slot_is
 
@@ -62,7 +62,7 @@ def arrival_bucket(minute: int) -> tuple[bool, ...]:
     return tuple(facts)
 
 
-def arrives(p: Problem, leg: int, pred) -> z3.BoolRef:
+def arrives(p: Encoding, leg: int, pred) -> z3.BoolRef:
     """True iff the chosen option of ``leg`` arrives at a minute satisfying ``pred``."""
     vs = [o.var for o in legs(p)[leg] if pred(o.arrival_minute)]
     return z3.Or(vs) if vs else z3.BoolVal(False)

@@ -25,11 +25,11 @@ import z3
 
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import arrives
-from tripsmt.planner.encode.problem import MEALS, Problem
+from tripsmt.planner.encode.encoding import MEALS, Encoding
 from tripsmt.planner.tools.choose import Options, count
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     place_travel_day_meals(p)
     fixed = p.db.meta_number("meal_price_per_person")
     if fixed is not None:  # UnsatChristmas: a fixed price per person per meal, no restaurant table
@@ -68,7 +68,7 @@ def encode(p: Problem) -> None:
     p.add_cost("restaurants", [(v, round(r.average_cost * 100) * p.people) for o in used.values() for r, v in o])
 
 
-def place_travel_day_meals(p: Problem) -> None:
+def place_travel_day_meals(p: Encoding) -> None:
     """``meal_new[j][m]``: meal ``m`` of leg ``j``'s travel day is in the city reached;
     ``meal_skipped[j][m]``: it is not planned at all; and ``meals_in_slot[i]``: how many meals
     are eaten in destination slot ``i``.

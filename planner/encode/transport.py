@@ -9,7 +9,7 @@ from __future__ import annotations
 import z3
 
 from tripsmt.planner.encode.legs import legs
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.tools.choose import exactly
 
 RULES = {
@@ -19,7 +19,7 @@ RULES = {
 }
 
 
-def encode(p: Problem) -> None:
+def encode(p: Encoding) -> None:
     all_opts = [o for leg in legs(p) for o in leg]
     for j, opts in enumerate(legs(p)):
         frm = p.spec.org if j == 0 else (p.v["candidates"][0] if len(p.v["candidates"]) == 1 else f"city {j}")

@@ -20,13 +20,13 @@ from tripsmt.planner.extract.request import (
     WISHES,
     Field,
     ParsedRequest,
-    Problem,
+    RequestIssue,
     Question,
 )
 
 MODES = ("extractor", "llm", "fused")
 
-__all__ = ["FIELDS", "MODES", "REQUIRED", "WISHES", "Field", "ParsedRequest", "Problem", "Question", "parse_request"]
+__all__ = ["FIELDS", "MODES", "REQUIRED", "WISHES", "Field", "ParsedRequest", "RequestIssue", "Question", "parse_request"]
 
 
 def parse_request(text: str, db, backend=None, mode: str = "extractor", today: _dt.date | None = None) -> ParsedRequest:

@@ -25,7 +25,7 @@ from tripsmt.planner.extract.places import (
     force_kinds,
     unknown_places,
 )
-from tripsmt.planner.extract.request import FIELDS, Field, ParsedRequest, Problem
+from tripsmt.planner.extract.request import FIELDS, Field, ParsedRequest, RequestIssue
 from tripsmt.planner.extract.text import Text
 from tripsmt.planner.extract.wishes import (
     Wish,
@@ -98,7 +98,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     gaz = Gazetteer.from_db(db)
     ctx = Context(gazetteer=gaz, dates=_date_context(db, today))
     fields: dict[str, Field] = {n: Field(n) for n in FIELDS}
-    problems: list[Problem] = []
+    problems: list[RequestIssue] = []
 
     # ---------------------------------------------------------------- length, dates
     length, length_notes = find_length(t)
@@ -128,7 +128,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy, _place_note(org))
     elif orgs:
         m = orgs[0]
-        problems.append(Problem("org", f"{m.surface!r} is a state; a trip starts from a city",
+        problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
                                 hint=f"which city in {m.name}? e.g. " + ", ".join(gaz.cities_in(m.name)[:3])))
         fields["org"] = Field("org", None, None, _evidence(t, m), False, f"{m.surface!r} is a state, not a city")
     dests = [m for m in mentions if m.role == "dest" and (org is None or m.name != org.name or m.kinds != {"city"})]
@@ -169,7 +169,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                 hint = ("did you mean " + " or ".join(repr(s) for s in u.suggestions) + "?") if u.suggestions \
                     else "list the database's cities with `tripsmt db search cities`"
                 what = "city" if role == "org" else "city or state"
-                problems.append(Problem(role, f"{u.surface!r} is not a {what} in this database ({role})", hint))
+                problems.append(RequestIssue(role, f"{u.surface!r} is not a {what} in this database ({role})", hint))
                 fields[role] = Field(role, None, None, t.quote(u.start, u.end), False, f"{u.surface!r} is not in this database")
     if count is not None and count.value is not None:
         conflict = ctx.dest_kind == "city" and count.value > 1

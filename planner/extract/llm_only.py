@@ -20,7 +20,7 @@ from tripsmt.planner.extract.request import (
     SPEC_KEYS,
     Field,
     ParsedRequest,
-    Problem,
+    RequestIssue,
     coerce,
 )
 from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TRANSPORTATION
@@ -86,14 +86,14 @@ def llm_only(text: str, db, backend, *, today=None, max_tokens: int = 320) -> Pa
     schema = request_schema(sorted(gaz.cities), [s for s in gaz.states if s and s != "None"])
     prompt = Prompt(template=TEMPLATE.removesuffix(".j2"), text=prompt_text(text))
     completion = backend.complete(prompt, json_schema=schema, max_tokens=max_tokens, stop=["\n"])
-    problems: list[Problem] = []
+    problems: list[RequestIssue] = []
     try:
         data = json.loads(completion.text)
     except ValueError:
         data = None
     if not isinstance(data, dict):
         data = {}
-        problems.append(Problem("request", f"the model's answer is not a JSON object: {completion.text[:80]!r}",
+        problems.append(RequestIssue("request", f"the model's answer is not a JSON object: {completion.text[:80]!r}",
                                 "use --mode extractor or fused"))
     lc = data.get("local_constraint") if isinstance(data.get("local_constraint"), dict) else {}
     raw = {n: data.get(n) for n in FIELDS[:7]}

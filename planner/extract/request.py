@@ -84,7 +84,7 @@ class Field:
 
 
 @dataclass(frozen=True)
-class Problem:
+class RequestIssue:
     """Something in the request the database cannot hold (an unknown city, a state where a city must be)."""
 
     field: str
@@ -126,7 +126,7 @@ class ParsedRequest:
     text: str
     fields: dict[str, Field]
     mode: str = "extractor"
-    problems: list[Problem] = field(default_factory=list)
+    problems: list[RequestIssue] = field(default_factory=list)
     questions: list[Question] = field(default_factory=list)
     seconds: float = 0.0
     context: Any = field(default=None, repr=False, compare=False)  # extract.derive.Context: re-derivation, validation

@@ -71,7 +71,7 @@ HELP_TEXT = ("Answer with a number to take that suggestion, 'yes' for the first,
 
 # ====================================================================================== events
 @dataclass
-class Problem:
+class NoPlanEvent:
     """A round opens: the spec has no plan (or the solver could not decide), and why."""
 
     round: int
@@ -335,7 +335,7 @@ class RepairSession:
             with busy(self.io, "explaining"):
                 reasons = explain(spec, r.core, self.db, relaxable=rel, encoder_reasons=getattr(r, "reasons", {}))
         show_status = r.status if use_core else "unsat-no-reason"
-        self.io.show(Problem(number, spec, show_status, reasons, getattr(r, "reason_unknown", None)))
+        self.io.show(NoPlanEvent(number, spec, show_status, reasons, getattr(r, "reason_unknown", None)))
         found = self._suggestions(rel, use_core)
         options = found.options
         agent_info = None

@@ -3,7 +3,7 @@
 :class:`Relaxable` runs the reference encoder once, then answers every "is there a plan if these
 wish groups are dropped?" with ``solver.check(*assumptions)`` over the encoder's label literals:
 a label not assumed is a constraint switched off. It never edits the encoder; it reads only the
-labels, the fallback guards and the cost term that :class:`~tripsmt.planner.encode.problem.Problem`
+labels, the fallback guards and the cost term that :class:`~tripsmt.planner.encode.encoding.Encoding`
 exposes. Like :func:`tripsmt.planner.solve.solve`, it first forbids the encoder's fallbacks
 (skipping a travel-day meal) and allows them only when their absence is part of the reason.
 
@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import z3
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode
-from tripsmt.planner.encode.problem import Problem
+from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.repair.groups import item_of
 from tripsmt.planner.spec import TripSpec
 
@@ -55,7 +55,7 @@ class Relaxable:
         self.timeout = timeout
         encoding = z3.Solver()
         start = time.perf_counter()
-        self.problem = encode(Problem(spec=spec, db=db, solver=encoding))
+        self.problem = encode(Encoding(spec=spec, db=db, solver=encoding))
         # Z3 assumes every assert_and_track literal in every check; a copy of the assertions
         # (``label => constraint``) leaves the labels free, so a label not assumed is switched off
         self.solver = z3.Solver()

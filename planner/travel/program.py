@@ -45,9 +45,9 @@ def reference_program(spec: TripSpec, db: TravelDB) -> Program:
 def encode_program(program: Program, solver) -> Any:
     """The Z3 encoding of the trip ``program`` describes, on ``solver`` (an empty Solver/Optimize)."""
     from tripsmt.planner.encode import encode
-    from tripsmt.planner.encode.problem import Problem
+    from tripsmt.planner.encode.encoding import Encoding
 
-    problem = Problem(spec=program.spec(), db=program.db, solver=solver, candidates=program.candidates)
+    problem = Encoding(spec=program.spec(), db=program.db, solver=solver, candidates=program.candidates)
     return encode(problem)
 
 

@@ -33,10 +33,10 @@ class Spec:
 
 
 def namespace(args):
-    from tripsmt.planner.domains.problem import Problem, linear_sum
+    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
     spec = Spec(tuple(args["weights"]), tuple(args["values"]), args["limit"])
-    problem = Problem()
+    problem = IntegerProgram()
 
     class Items:
         def choose(self, limit):

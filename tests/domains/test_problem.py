@@ -10,11 +10,11 @@ from fractions import Fraction
 
 import pytest
 import z3
-from tripsmt.planner.domains.problem import Problem, linear_sum
+from tripsmt.planner.domains.program import IntegerProgram, linear_sum
 
 
-def knapsack(weights, values, capacity) -> Problem:
-    p = Problem()
+def knapsack(weights, values, capacity) -> IntegerProgram:
+    p = IntegerProgram()
     xs = [p.binary(f"x{i}") for i in range(len(weights))]
     p.require(linear_sum(w * x for w, x in zip(weights, xs)) <= capacity)
     p.set_objective("maximize", linear_sum(v * x for v, x in zip(values, xs)))
@@ -39,7 +39,7 @@ def test_integral_optimum_below_a_fractional_relaxation():
 
 def test_hand_checked_integer_program():
     # minimise 3a + 2b with a + b >= 3.5, a, b whole numbers in 0..5  ->  a = 0, b = 4: 8
-    p = Problem()
+    p = IntegerProgram()
     a, b = p.var("a", lo=0, hi=5, integral=True), p.var("b", lo=0, hi=5, integral=True)
     p.require(a + b >= Fraction(7, 2))
     p.set_objective("minimize", 3 * a + 2 * b)
@@ -49,7 +49,7 @@ def test_hand_checked_integer_program():
 
 
 def test_infeasible_names_every_independent_labelled_reason():
-    p = Problem()
+    p = IntegerProgram()
     x = p.binary("x")
     p.require(x >= 0, "fine", "x may be anything")
     p.require(z3.BoolVal(False), "first", "the first reason")
@@ -62,7 +62,7 @@ def test_infeasible_names_every_independent_labelled_reason():
 
 
 def test_infeasible_only_in_integers_is_proven_by_exhausting_the_tree():
-    p = Problem()
+    p = IntegerProgram()
     x = p.var("x", lo=0, hi=3, integral=True)
     p.require(2 * x == 3)  # x = 1.5 is the only real solution
     p.set_objective("minimize", x)
@@ -72,7 +72,7 @@ def test_infeasible_only_in_integers_is_proven_by_exhausting_the_tree():
 
 
 def test_lazy_constraints_are_added_when_violated():
-    p = Problem()
+    p = IntegerProgram()
     x, y = p.binary("x"), p.binary("y")
     p.set_objective("maximize", x + y)
     calls = []
@@ -88,7 +88,7 @@ def test_lazy_constraints_are_added_when_violated():
 
 
 def test_maximising_an_epigraph_is_unbounded_not_optimal():
-    p = Problem()
+    p = IntegerProgram()
     a = p.var("a", lo=0, hi=3, integral=True)
     m = p.max_of([2 * a, a + 1], "m")
     p.set_objective("maximize", m)
@@ -96,7 +96,7 @@ def test_maximising_an_epigraph_is_unbounded_not_optimal():
 
 
 def test_max_of_integral_loads_is_integral():
-    p = Problem()
+    p = IntegerProgram()
     a = p.var("a", lo=0, hi=3, integral=True)
     assert p.max_of([2 * a, a + 1], "m") is not None and p.is_integral(p.vars["m"])
     r = p.var("r")
@@ -112,7 +112,7 @@ def test_a_time_limit_is_never_a_proof():
 
 
 def test_one_objective_only():
-    p = Problem()
+    p = IntegerProgram()
     x = p.binary("x")
     p.set_objective("minimize", x)
     try:
@@ -124,7 +124,7 @@ def test_one_objective_only():
 
 
 def test_no_objective_gives_a_feasible_plan_without_an_optimality_claim():
-    p = Problem()
+    p = IntegerProgram()
     x = p.binary("x")
     p.require(x == 1)
     result = p.finish()

@@ -9,7 +9,7 @@ import pytest
 import z3
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.encode.problem import PB_MAX, Problem
+from tripsmt.planner.encode.encoding import PB_MAX, Encoding
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
@@ -72,8 +72,8 @@ def test_a_hundred_people_on_a_short_trip_get_a_cheapest_plan(tiny_db):
     assert verify(spec(people_number=100, budget=1e9), r.plan, tiny_db).passed
 
 
-def _problem(pairs, **kw) -> Problem:
-    p = Problem(spec=spec(**kw), db=None, solver=z3.Solver())  # type: ignore[arg-type]
+def _problem(pairs, **kw) -> Encoding:
+    p = Encoding(spec=spec(**kw), db=None, solver=z3.Solver())  # type: ignore[arg-type]
     p.pb_costs["x"] = pairs
     return p
 

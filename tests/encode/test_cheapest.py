@@ -251,7 +251,7 @@ def test_a_mixed_trip_is_bounded_as_one_class(tmp_path, monkeypatch):
     # fly out for $10, drive 100 km back for $5: the cheapest trip mixes modes, which only the
     # conflict rule forbids; without that rule the bounds must not split trips by transport class
     from tripsmt.planner.db.writer import Writer
-    from tripsmt.planner.encode import problem as problem_module
+    from tripsmt.planner.encode import encoding as problem_module
 
     path = tmp_path / "mixed.sqlite"
     with Writer(path, kind="fixture", source="test") as w:
@@ -271,13 +271,13 @@ def test_a_mixed_trip_is_bounded_as_one_class(tmp_path, monkeypatch):
     with_rule = solve(s, path, optimize="cost")
     assert with_rule.optimal is True and not any("Flight" in d["transportation"] for d in with_rule.plan)
 
-    original = problem_module.Problem.require
+    original = problem_module.Encoding.require
 
     def require(self, label, constraint, why):
         if label != "transport_conflict":
             original(self, label, constraint, why)
 
-    monkeypatch.setattr(problem_module.Problem, "require", require)
+    monkeypatch.setattr(problem_module.Encoding, "require", require)
     mixed = solve(s, path, optimize="cost")
     q, facts = encoded(s, path)
     assert "transport_conflict" not in q.labels
@@ -289,16 +289,16 @@ def test_a_mixed_trip_is_bounded_as_one_class(tmp_path, monkeypatch):
 @pytest.mark.parametrize("dropped", [None, "departure_dates", "destination_cities", "cuisine[French]"])
 def test_what_the_bounds_assume_is_asked_of_z3(demo_db, monkeypatch, dropped):
     # with a section's rule gone, the guard that relies on it must say so
-    from tripsmt.planner.encode import problem as problem_module
+    from tripsmt.planner.encode import encoding as problem_module
     from tripsmt.planner.solve import _search_solver, _served_cuisines, _skeletons_cover
 
-    original = problem_module.Problem.require
+    original = problem_module.Encoding.require
 
     def require(self, label, constraint, why):
         if label != dropped:
             original(self, label, constraint, why)
 
-    monkeypatch.setattr(problem_module.Problem, "require", require)
+    monkeypatch.setattr(problem_module.Encoding, "require", require)
     trip = TripSpec.from_dict({**demo_multi().to_dict(), "local_constraint": {"cuisine": ["French"]}})
     p, facts = encoded(trip, demo_db)
     s = _search_solver(p, facts)

@@ -12,7 +12,7 @@ from tripsmt.planner.repair import repair_interactively
 from tripsmt.planner.repair.dialogue import (
     Menu,
     Notice,
-    Problem,
+    NoPlanEvent,
     Reading,
     RepairSession,
     Solved,
@@ -36,7 +36,7 @@ def test_yes_takes_the_first_suggestion_and_yields_a_verified_plan(repair_db, sp
     (menu,) = io.events(Menu)
     assert G.changed_groups(spec, out.spec) == sorted(menu.options[0].groups)
     assert io.events(Solved)
-    (problem,) = io.events(Problem)
+    (problem,) = io.events(NoPlanEvent)
     assert "no entire room that allows pets" in problem.reasons[0].text
 
 
@@ -181,7 +181,7 @@ def test_no_feedback_shows_one_suggestion_and_reads_only_yes_no(repair_db, spec_
 def test_no_reason_withholds_the_reasons(repair_db, spec_of):
     spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
     out, io = run(spec, repair_db, ["yes"], ablation="no-reason")
-    (p,) = io.events(Problem)
+    (p,) = io.events(NoPlanEvent)
     assert p.reasons == [] and p.status == "unsat-no-reason"
     assert out.solved
 

@@ -1,7 +1,7 @@
 """The shared state of one encoding: the spec, the data, the solver and the variables.
 
 Sections (one module each in :mod:`tripsmt.planner.encode`) read what earlier sections built from a
-:class:`Problem` and add their own constraints through :meth:`Problem.require`, which tracks
+:class:`Encoding` and add their own constraints through :meth:`Encoding.require`, which tracks
 each group under a stable label so that an unsat core reads as a list of reasons.
 """
 
@@ -47,7 +47,7 @@ class Leg:
 
 
 @dataclass
-class Problem:
+class Encoding:
     spec: TripSpec
     db: TravelDB
     solver: z3.Solver | z3.Optimize

@@ -1,12 +1,12 @@
 """The optimisation problem a domain program builds, and its exact solution with Z3.
 
 This module runs inside the sandbox's child process: the domains' tools (``BlockSearch``,
-``DistanceSearch``, …) create variables and constraints on one :class:`Problem`, the program
+``DistanceSearch``, …) create variables and constraints on one :class:`IntegerProgram`, the program
 states the objective with ``minimize`` / ``maximize``, and the trusted ``solve`` finisher calls
-:meth:`Problem.solve`.
+:meth:`IntegerProgram.solve`.
 
 Every problem here is linear: Z3 reals, some of them declared integral, linear constraints and a
-linear objective. :meth:`Problem.solve` is exact:
+linear objective. :meth:`IntegerProgram.solve` is exact:
 
 1. **Infeasibility with reasons.** The constraints are checked with labels
    (``assert_and_track``) over the reals; if even the linear relaxation has no solution, there is
@@ -56,7 +56,7 @@ class Outcome:
     reason_unknown: str | None = None
 
 
-class Problem:
+class IntegerProgram:
     """Variables, labelled constraints, an objective, lazy constraints and named outputs."""
 
     def __init__(self) -> None:
