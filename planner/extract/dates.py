@@ -395,7 +395,11 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
 
 # ---------------------------------------------------------------- lengths
 _LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*(?:days?|d)\b(?![\s-]*(?:ago|before|later|earlier))")
-_LEN_WEEK = re.compile(r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?P<n>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b(?! from)|\bweek[\s-]*long\b|\bweeklong\b")
+#: "a week from Friday" dates a day; "a week from Boston" is a length
+_WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tuesday|wednesday|thursday|friday|"
+                    r"saturday|sunday|the\s+\d|\d))")
+_LEN_WEEK = re.compile(r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?P<n>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
+                       + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
 _LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*nights?\b")
 _WEEKEND = re.compile(r"\b(?:long\s+)?weekend\b")
 

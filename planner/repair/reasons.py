@@ -100,10 +100,12 @@ def explain(spec: TripSpec, core: Iterable[str], db: TravelDB, *, relaxable: Rel
         elif c.startswith("attraction_category["):
             out.append(_category(ctx, c[len("attraction_category["):-1]))
             done.add(c)
-    few = [c for c in core if c.startswith(("restaurants[", "attractions["))]
+    few = [c for c in core if c.startswith(("restaurants[", "attractions[")) and _scarce(ctx, c)]
     if few:
         out += _too_few(ctx, few)
         done |= set(few)
+    if "budget" in labels:  # a city with places enough is in the core for what its meals cost
+        absorbed |= {c for c in core if c.startswith(("restaurants[", "attractions[")) and c not in few}
 
     if "budget" in labels:
         r = _budget(ctx, core, relaxable)
@@ -380,6 +382,15 @@ def _category(ctx: _Context, category: str) -> Reason:
             text += " (no city in the database has one)"
     return Reason("category", (f"attraction_category[{category}]",), text[:1].upper() + text[1:],
                   {"elsewhere": [c for c, _ in rows if c not in ctx.cities]})
+
+
+def _scarce(ctx: _Context, label: str) -> bool:
+    """A city's restaurants (attractions) are too few only when fewer than the trip's days could
+    ever need there: 3 a day (1 a day) for the whole trip."""
+    kind, city = label[:-1].split("[", 1)
+    if kind == "restaurants":
+        return len(ctx.db.restaurants(city)) < 3 * ctx.spec.days
+    return len(ctx.db.attractions(city)) < ctx.spec.days
 
 
 def _too_few(ctx: _Context, labels: list[str]) -> list[Reason]:

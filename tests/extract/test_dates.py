@@ -107,6 +107,7 @@ def test_no_date(text):
         ("a 5-day trip", 5, False), ("five days", 5, False), ("seven-day", 7, False), ("3 day trp", 3, False),
         ("a week-long trip", 7, False), ("for a week", 7, False), ("one-week solo trip", 7, False),
         ("4 nights", 5, True), ("7 days, or a 5-day trip", 7, True),
+        ("a week from Boston to Texas", 7, False), ("two weeks from Denver", 14, False),
     ],
 )
 def test_lengths(text, days, uncertain):
@@ -116,5 +117,7 @@ def test_lengths(text, days, uncertain):
 
 def test_next_week_and_weekend_give_no_length():
     assert find_length(Text("next week"))[0] is None
+    assert find_length(Text("leaving a week from Friday"))[0] is None  # a date, not a length
+    assert find_length(Text("a week from today"))[0] is None
     r, notes = find_length(Text("a long weekend in Denver"))
     assert r is None and "weekend" in notes[0]

@@ -136,3 +136,20 @@ def test_xmas_spec_helper_is_valid(xmas_db):
     from tripsmt.planner.db import schema
 
     spec.validate(schema.connect(xmas_db))
+
+
+def test_a_city_with_restaurants_enough_is_part_of_the_budget_reason_not_too_few():
+    """In a budget conflict the core often names a city's restaurants (its meals cost money): that
+    is no shortage when the city has a different restaurant for every meal a trip could need."""
+    import json
+
+    from tripsmt.planner.db.queries import TravelDB
+    from tripsmt.planner.paths import demo_db, resource_dir
+    from tripsmt.planner.repair.reasons import explain
+    from tripsmt.planner.spec import TripSpec
+
+    spec = TripSpec.from_dict(json.loads((resource_dir("examples") / "demo_trip_tight.json").read_text()))
+    reasons = explain(spec, ["restaurants[Denver]", "budget"], TravelDB(demo_db()))
+    assert not any("too few" in r.text for r in reasons)
+    budget = next(r for r in reasons if r.topic == "budget")
+    assert "restaurants[Denver]" in budget.labels
