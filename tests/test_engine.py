@@ -302,8 +302,11 @@ def test_domain_hooks_finish_args_and_solve_reference_are_used(tiny_db, monkeypa
     travel = TravelDomain(tiny_db, optimize="cost")
     spec = travel.load(TRIP)
     calls = []
-    original = travel.solve_reference
-    monkeypatch.setattr(travel, "solve_reference", lambda s: calls.append(s) or original(s))
+    # travel has no solve_reference of its own (its cross-check runs in a fresh sandbox process, so
+    # that the answer never depends on what this process solved before): give it one here
+    monkeypatch.setattr(travel, "solve_reference", lambda s: calls.append(s) or travel.answer(
+        s, __import__("tripsmt.planner.solve", fromlist=["solve"]).solve(s, travel.db, optimize="cost").to_dict()),
+        raising=False)
     result = run_program(travel, spec, TravelScript(travel.sections(spec)))
     assert result.answer.optimal is True  # the solve finisher got optimize="cost" from finish_args
     assert calls == [spec]  # the cross-check used the domain's own in-process reference

@@ -18,6 +18,10 @@ from tripsmt.planner.paths import shared_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_MARKERS = ("../shared", "out/tp.sqlite", "out/uc.sqlite", "out/plans.jsonl", "out/tp_x10.sqlite")
+#: commands that run the real model: run by the model-marked test (make test-model), not the fast one
+MODEL_COMMANDS = ("tripsmt plan ",)
+#: what a person answers a command that asks (the repair dialogue's menu: take the first change)
+ANSWERS = {"tripsmt repair ": "1\n"}
 #: the options that name a file a command writes
 OUTPUT_OPTIONS = ("--out", "-o", "--per-plan")
 
@@ -35,7 +39,8 @@ def run_commands(commands: list[str], cwd: Path, monkeypatch) -> None:
     runner = CliRunner()
     for command in commands:
         args = shlex.split(command.replace("../shared", str(shared_dir())))[1:]
-        result = runner.invoke(app, args)
+        answer = next((a for prefix, a in ANSWERS.items() if command.startswith(prefix)), None)
+        result = runner.invoke(app, args, input=answer)
         assert result.exit_code == 0, f"{command}\n{result.output}"
         assert result.stdout.strip(), f"{command} printed nothing"
 
@@ -47,8 +52,17 @@ def test_readme_has_examples():
 
 
 def test_readme_demo_examples_run(tmp_path, monkeypatch):
-    commands = [c for c in readme_commands() if not any(m in c for m in SHARED_MARKERS)]
+    commands = [c for c in readme_commands()
+                if not any(m in c for m in SHARED_MARKERS) and not c.startswith(MODEL_COMMANDS)]
     assert len(commands) >= 5
+    run_commands(commands, tmp_path, monkeypatch)
+
+
+@pytest.mark.model
+def test_readme_plan_examples_run_with_the_bundled_model(tmp_path, monkeypatch):
+    pytest.importorskip("llama_cpp")
+    commands = [c for c in readme_commands() if c.startswith(MODEL_COMMANDS)]
+    assert len(commands) >= 2
     run_commands(commands, tmp_path, monkeypatch)
 
 

@@ -129,9 +129,3 @@ class TravelDomain:
     def agree(self, reference: SolveResult, answer: SolveResult) -> bool:
         """The model's program and the reference agree when both find a plan or both prove none."""
         return reference.status == answer.status and reference.status in (SAT, UNSAT)
-
-    def solve_reference(self, spec: TripSpec) -> SolveResult:
-        """The all-reference program, solved in this process (our own code: no sandbox needed)."""
-        from tripsmt.planner.solve import solve
-
-        return solve(spec, self.db, timeout=self.timeout, optimize=self.optimize)

@@ -54,9 +54,9 @@ def test_the_wishes_reach_the_code_and_the_plan():
     res, out = plan("one-city")
     code = {s["name"]: s["code"] for s in out["sections"]}
     assert 'plan.forbid("flight")' in code["transportation methods"]
-    assert 'meals.require_cuisines(["Italian"])' in code["restaurants"]
+    assert 'meals.require_cuisine("Italian")' in code["restaurants"]
     assert not any("Flight Number" in d["transportation"] for d in out["plan"])
-    assert out["verification"]["hard"]["valid_cuisine"]["status"] == "pass"
+    assert out["verification"]["hard"]["valid_cuisine"] is True
 
 
 def test_no_plan_reports_reasons_in_words():
