@@ -28,10 +28,8 @@ TRIP = build("trip", seq('trip(origin="', choice(CITIES), '", dest="', choice(CI
 
 
 @pytest.fixture(scope="module")
-def backend(tmp_path_factory):
+def backend():
     pytest.importorskip("llama_cpp")
-    import os
-
     from tripsmt.planner.llm.errors import ModelNotFound
     from tripsmt.planner.llm.llama_cpp import _ENGINES, LlamaCppBackend
 
@@ -41,15 +39,12 @@ def backend(tmp_path_factory):
         resolve_model(None)
     except ModelNotFound as exc:
         pytest.skip(f"no model: {exc}")
-    old = os.environ.get("TRIPSMT_CACHE")
-    os.environ["TRIPSMT_CACHE"] = str(tmp_path_factory.mktemp("cache"))
+    # the caches (vocabulary, prefix states) go to the test session's own cache folder, which
+    # tests/conftest.py sets for every test (an environment variable set here would be removed by
+    # its isolation before the next test, and the engines made in one test would use another folder)
     _ENGINES.clear()
     yield LlamaCppBackend()
     _ENGINES.clear()
-    if old is None:
-        os.environ.pop("TRIPSMT_CACHE", None)
-    else:
-        os.environ["TRIPSMT_CACHE"] = old
 
 
 def ask(city_from: str, city_to: str, n: int) -> Prompt:
@@ -130,23 +125,26 @@ def test_score_sums_token_logprobs_like_greedy_generation(backend):
 
 
 def test_prefix_cache_across_processes(backend, tmp_path):
-    """A new engine (as in a new process) loads the template's shared prefix from disk."""
-    from tripsmt.planner.llm.llama_cpp import _ENGINES, LlamaCppBackend
+    """A new process loads the template's shared prefix from disk instead of evaluating it."""
+    import json
+    import subprocess
+    import sys
 
     backend.complete(Prompt("test/disk", FEW + "Request: one.\nCode:"), max_tokens=2)
     backend.complete(Prompt("test/disk", FEW + "Request: two.\nCode:"), max_tokens=2)  # saves the shared prefix
-    saved = dict(_ENGINES)
-    _ENGINES.clear()
-    try:
-        fresh = LlamaCppBackend()
-        out = fresh.complete(Prompt("test/disk", FEW + "Request: three.\nCode:"), max_tokens=2)
-        assert fresh.stats["prefix_cache_loads"] == 1
-        assert out.cached_tokens >= len(FEW) // 6
-    finally:
-        for engine in _ENGINES.values():
-            engine.llm.close()
-        _ENGINES.clear()
-        _ENGINES.update(saved)
+    script = (
+        "import json, sys\n"
+        "from tripsmt.planner.llm.base import Prompt\n"
+        "from tripsmt.planner.llm.llama_cpp import LlamaCppBackend\n"
+        "b = LlamaCppBackend()\n"
+        "out = b.complete(Prompt('test/disk', sys.argv[1]), max_tokens=2)\n"
+        "print(json.dumps({'loads': b.stats['prefix_cache_loads'], 'cached': out.cached_tokens}))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script, FEW + "Request: three.\nCode:"], capture_output=True,
+                          text=True, check=True)
+    got = json.loads(done.stdout.strip().splitlines()[-1])
+    assert got["loads"] == 1
+    assert got["cached"] >= len(FEW) // 6
 
 
 def test_our_grammars_are_accepted_by_llama_cpp(backend):
