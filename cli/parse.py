@@ -33,12 +33,6 @@ BenchDbOption = typer.Option(None, "--db", help="database for the queries (defau
 LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
 CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
                                "no answer, and report how often it is right at each confidence (to choose thresholds)")
-QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text plus the gold fields")
-BenchDbOption = typer.Option(None, "--db", help="database for the queries (default: $TRIPSMT_DB or the demo); "
-                             "lines marked \"db\": \"demo\" always use the bundled demo")
-LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
-CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
-                               "no answer, and report how often it is right at each confidence (to choose thresholds)")
 RecordOption = typer.Option(False, "--record", help="fused/llm: write each model call as a stub transcript (models/stub/)")
 TodayOption = typer.Option(None, "--today", help="the date to read 'next Friday' and dates without a year against (YYYY-MM-DD)")
 

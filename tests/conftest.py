@@ -165,3 +165,19 @@ def shared_uc_db(shared, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("shared_uc") / "unsatchristmas.sqlite"
     import_unsatchristmas(folder / "database", out)
     return out
+
+
+@pytest.fixture(scope="session")
+def llama_backend():
+    """The real bundled model through the llama-cpp backend (for tests marked ``model``); skipped
+    with the reason when llama-cpp-python or the model is not installed."""
+    pytest.importorskip("llama_cpp")
+    from tripsmt.planner.llm.errors import ModelNotFound
+    from tripsmt.planner.llm.models import resolve_model
+    from tripsmt.planner.llm.registry import get_backend
+
+    try:
+        resolve_model(None)
+    except ModelNotFound as exc:
+        pytest.skip(f"no model: {exc}")
+    return get_backend("llama-cpp")

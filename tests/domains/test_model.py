@@ -22,17 +22,8 @@ SMALL = {
 
 
 @pytest.fixture(scope="module")
-def backend():
-    pytest.importorskip("llama_cpp")
-    from tripsmt.planner.llm.errors import ModelNotFound
-    from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
-    from tripsmt.planner.llm.models import resolve_model
-
-    try:
-        resolve_model(None)
-    except ModelNotFound as exc:
-        pytest.skip(f"no model: {exc}")
-    return LlamaCppBackend()
+def backend(llama_backend):
+    return llama_backend
 
 
 @pytest.mark.parametrize("name", list(SMALL))

@@ -11,17 +11,8 @@ pytestmark = pytest.mark.model
 
 
 @pytest.fixture(scope="module")
-def backend():
-    pytest.importorskip("llama_cpp")
-    from tripsmt.planner.llm.errors import ModelNotFound
-    from tripsmt.planner.llm.models import resolve_model
-    from tripsmt.planner.llm.registry import get_backend
-
-    try:
-        resolve_model(None)
-    except ModelNotFound as exc:
-        pytest.skip(f"no model: {exc}")
-    return get_backend("llama-cpp")
+def backend(llama_backend):
+    return llama_backend
 
 
 def test_fused_asks_the_real_model_and_keeps_no_unmeasured_answer(demo, backend):

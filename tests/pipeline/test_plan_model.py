@@ -17,15 +17,8 @@ REQUESTS = [
 
 
 @pytest.fixture(scope="module")
-def backend():
-    pytest.importorskip("llama_cpp")
-    from tripsmt.planner.llm.errors import ModelNotFound
-    from tripsmt.planner.llm.registry import get_backend
-
-    try:
-        return get_backend("llama-cpp")
-    except ModelNotFound as exc:  # pragma: no cover - only without the model package
-        pytest.skip(str(exc))
+def backend(llama_backend):
+    return llama_backend
 
 
 def _plan(text, backend):
