@@ -83,3 +83,63 @@ def test_section_grammars_refuse_a_name_used_before_it_is_bound_and_a_single_cal
     dest = demo_sections[0]
     early = _completion(dest).replace('plan.travellers(2)\n', 'plan.visit(cities, count=2)\n', 1)
     assert not matches(dest.grammar, early)
+
+
+def _rendered_by(tmp_path) -> set[str]:
+    """Render every prompt the project has through the code that renders it in use, and collect
+    the template names Jinja loaded on the way."""
+    from tripsmt.planner import prompting
+    from tripsmt.planner.db.queries import TravelDB
+    from tripsmt.planner.domains import domain_names, get_domain
+    from tripsmt.planner.extract.fuse import prompt_text, questions
+    from tripsmt.planner.extract.llm_only import prompt_text as llm_prompt
+    from tripsmt.planner.repair.agent import RepairAgent
+    from tripsmt.planner.repair.prompts import render as repair_render
+
+    env = prompting.environment()
+    loaded: set[str] = set()
+    original = env.get_template
+
+    def spy(name, *a, **k):
+        loaded.add(name)
+        return original(name, *a, **k)
+
+    env.get_template = spy
+    try:
+        db = TravelDB(demo_db())
+        spec = read_spec(resource_dir("examples") / "demo_trip_multi.json", demo_db())
+        sections = travel_sections(spec, db)
+        section_prompt(sections[0], [])
+        for field in questions():
+            prompt_text(field, "3 days from Chicago to Denver for 2, $1,500")
+        llm_prompt("3 days from Chicago to Denver for 2, $1,500")
+        for name in domain_names():
+            d = get_domain(name)
+            s = d.load(SMALL_SCENARIOS[name])
+            d.prompt(s, d.sections(s)[0], [], None)
+        from tripsmt.planner.repair.prompts import examples as repair_examples
+
+        context = RepairAgent(None, db, kind="travelplanner")._context(spec)
+        repair_render("repair/agent.j2", **context, steps=[], with_reasons=True, reasons=["the budget is too small"],
+                      examples=repair_examples("repair/agent_examples.json")["travelplanner"],
+                      options=["Raise the budget to $2,000 (+$500)"])
+        repair_render("repair/propose.j2", **context, steps=[],
+                      examples=repair_examples("repair/propose_examples.json")["travelplanner"])
+        repair_render("repair/reply.j2", menu="1. raise the budget", reply="yes", readings=["take option 1"])
+    finally:
+        env.get_template = original
+    return loaded
+
+
+SMALL_SCENARIOS = {
+    "block": {"block_number": 4, "score": [3, 1, 4, 1], "colors": [0, 1, 0, 1], "color": ["red"], "pick": 2},
+    "task_allocation": [10, 10, 10, 10, 20, 30, 20, 10, 30, 30, 30, 10],
+    "tsp": [[0, 0], [0, 1], [1, 1], [1, 0]],
+    "warehouse": {"task_id": [1], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]},
+}
+
+
+def test_every_template_is_rendered_by_the_code_that_uses_it(tmp_path):
+    folder = resource_dir("prompts")
+    templates = {str(p.relative_to(folder)) for p in folder.rglob("*") if p.suffix in (".j2", ".md")}
+    assert _rendered_by(tmp_path) >= templates - {"travel/example.md"} | set()
