@@ -24,7 +24,8 @@ WITH_HEARTBEAT = start=$$(date +%s); \
 	trap 'kill $$ticker 2>/dev/null' EXIT INT TERM; \
 	$(1); rc=$$?; kill $$ticker 2>/dev/null; exit $$rc
 
-# the request `make demo` plans (on the bundled demo database, with the bundled model)
+# the request `make demo` plans (on the bundled demo database, with the bundled model); it is
+# passed in single quotes: write no single quote in it, and $$ for a dollar sign
 DEMO_REQUEST ?= Plan a 5-day trip for 3 people from Atlanta to 2 cities in Florida, March 16 to 20 2022, with a budget of $$7,900. We need entire homes that allow parties.
 
 .PHONY: venv install install-llm demo lint test test-slow test-model test-all record-stubs clean
@@ -45,7 +46,7 @@ install-llm: venv
 
 demo: install-llm
 	$(BIN)/tripsmt model info
-	$(BIN)/tripsmt plan "$(DEMO_REQUEST)" --yes
+	$(BIN)/tripsmt plan '$(DEMO_REQUEST)' --yes
 	@echo
 	@echo "tripsmt is installed in $(VENV): run $(BIN)/tripsmt, or 'source $(BIN)/activate' to put it on PATH."
 
