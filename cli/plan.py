@@ -88,7 +88,9 @@ def plan_command(
             check_output(out, "--out")
         choice = choose_db(db)
         interactive = query != "-" and sys.stdin.isatty() and not json_out
-        talk = Conversation(ask=lambda q: console.input(f"[bold cyan]?[/] {q} "), say=console.print) if interactive else None
+        # questions go where the person sees them: stdout when it is the terminal, else stderr
+        asker = console if sys.stdout.isatty() else err_console
+        talk = Conversation(ask=lambda q: asker.input(f"[bold cyan]?[/] {q} "), say=asker.print) if interactive else None
         show = _Progress(quiet=json_out)
         be = None
         if backend != "none":
@@ -102,11 +104,10 @@ def plan_command(
         )
         show.done()
         result = outcome.result
+        repaired = False
         if result.status in ("unsat", "unknown") and interactive:
-            from tripsmt.planner.repair import repair_interactively
-
-            console.print(outcome)
             from tripsmt.planner.engine import run_program
+            from tripsmt.planner.repair import repair_interactively
             from tripsmt.planner.travel.domain import TravelDomain
 
             domain = TravelDomain(choice.path, timeout=timeout, optimize=optimize.value if optimize else None)
@@ -117,7 +118,9 @@ def plan_command(
                 outcome.program = run_program(domain, spec, be if model_code else None, previous=outcome.program)
                 return outcome.program.answer
 
+            # the session shows the reasons, the menu and, at the end, the plan it found
             session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
+            repaired = True
             if getattr(session, "result", None) is not None:
                 outcome.program.answer = session.result
                 outcome.spec = session.result.spec
@@ -125,6 +128,11 @@ def plan_command(
             write_json(out, outcome.to_dict())
         if json_out:
             print_json(outcome.to_dict())
+        elif repaired:
+            from tripsmt.planner.render import provenance_lines
+
+            for line in provenance_lines(outcome):
+                console.print(line)
         else:
             from tripsmt.planner.render import render_outcome
 
