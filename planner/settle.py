@@ -5,7 +5,9 @@ The rules (the CLI's ``tripsmt plan`` follows them; a test drives them with scri
 * a **problem** (a place the database does not have) or a **missing** field is asked for when a
   person is there to answer; under ``yes`` the two fields with a safe default take it, shown in
   the table as "default" with a note: no budget → the cheapest trip, no traveller count → one
-  traveller; anything else missing is an error naming the field (never a guess);
+  traveller; anything else missing is an error naming the field (never a guess). The extractor's
+  own default of one traveller (a request that names no traveller at all) is confirmed the same
+  way: by the person, or by ``yes``; with neither it is an error naming the field;
 * **uncertain** fields (a default the extractor applied, hedged or conflicting words) are shown
   with the whole parsed request, and the person confirms or edits (``budget 2500``,
   ``travellers = 3``); ``yes`` skips the confirmation;
@@ -71,6 +73,11 @@ def settle(request: ParsedRequest, talk: Conversation | None, *, yes: bool = Fal
                 hint=f"add {ASK[name]}" + ("" if talk is not None else " (or run in a terminal to be asked)"),
             )
         request = _ask_field(request, name, talk, QUESTIONS[name], hint=ASK[name])
+    for name in DEFAULTS:  # a default the extractor took (one traveller when the request names none)
+        f = request.fields[name]
+        if f.source == "default" and not yes and talk is None:
+            raise SpecError(f"the request does not say {LABELS[name]} ({name}): {f.note or 'a default was assumed'}",
+                            hint=f"add {ASK[name]}, or pass --yes to accept the default")
     if talk is not None and not yes and request.uncertain:
         request = confirm(request, talk)
     return request

@@ -179,7 +179,8 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
 
     # ---------------------------------------------------------------- people, budget
     people = find_people(t)
-    fields["people_number"] = Field("people_number", people.value, "extractor" if people.value else None,
+    fields["people_number"] = Field("people_number", people.value,
+                                    ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
     budget = find_budget(t)
     if budget.per is not None and budget.amount is not None:

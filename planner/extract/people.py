@@ -4,7 +4,9 @@ of us", "we're four", "for two", "my wife and I", "me and my two coworkers", "so
 In order of strength: a stated count; a couple/pair; the speaker plus the companions they name
 ("my sister and I (and her 2 kids)" = 4; pets do not count); a solo word. Failing those, a request
 in the first person singular only ("plan me a trip … my budget") reads as one traveller, marked
-uncertain; "we" with no number stays missing.
+uncertain; "we" with no number stays missing. A request that names no traveller at all, in no
+person ("a 3-day trip from Missoula to Dallas …", as TravelPlanner's solo requests read), is one
+traveller by default: marked a default and uncertain, so a person confirms it.
 """
 
 from __future__ import annotations
@@ -39,7 +41,8 @@ _COUPLE = re.compile(r"\b(?:a couple(?!\s+of\b)|as a couple|the couple|couple's|
                      r"honeymoon(?:ing|ers)?|newlyweds)")
 _PAIR_OF = re.compile(r"\bpair of (?:travell?ers|people|friends|adults)\b")
 _SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|i'd|i'll|i've|mine)\b")
-_PLURAL = re.compile(r"\b(?:we|us|our|ours|ourselves|we're|we'd|we'll|we've|they|their|them)\b")
+_PLURAL = re.compile(r"\b(?:we|us|our|ours|ourselves|we're|we'd|we'll|we've|they|their|them|each|apiece|"
+                     r"per (?:person|head|traveller|traveler)|a head|everyone|everybody|all of us)\b")
 
 #: companions the speaker names, and how many people each is
 RELATIONS = {
@@ -70,6 +73,7 @@ class PeopleReading:
     span: Span | None
     uncertain: bool = False
     note: str | None = None
+    default: bool = False  # not read from the text: the rule for a request that names no traveller
 
 
 def _np_count(np: str) -> tuple[int | None, bool]:
@@ -185,4 +189,4 @@ def _find_people(text: Text) -> tuple[PeopleReading, bool]:
                              f"no traveller count; read as 1 from {text.quote(sing.start(), sing.end())!r}"), True
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many"), True
-    return PeopleReading(None, None), True
+    return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)", default=True), True

@@ -374,7 +374,7 @@ def coerce(name: str, value: Any, context: Any = None) -> Any:
         from tripsmt.planner.extract.text import Text
 
         reading = find_people(Text(value))
-        if reading.value is not None:
+        if reading.value is not None and not reading.default:
             return reading.value
     if name in ("days", "visiting_city_number", "people_number"):
         return None if value is None else _positive_int(name, value)

@@ -27,7 +27,7 @@ def q(text, **gold):
 
 
 def test_a_gold_null_is_right_only_when_the_field_is_missing(demo):
-    good = q("Chicago to Denver, 3 days", org="Chicago", dest="Denver", days=3, visiting_city_number=1)
+    good = q("We go from Chicago to Denver, 3 days", org="Chicago", dest="Denver", days=3, visiting_city_number=1)
     wrong = q("Chicago to Denver, 3 days, 2 people", org="Chicago", dest="Denver", days=3, visiting_city_number=1)
     res = bench.run([good, wrong], lambda _q: demo)
     a, b = res.results

@@ -35,10 +35,15 @@ def test_first_person_singular_reads_as_one_and_is_uncertain():
     assert r.value == 1 and r.uncertain and "read as 1" in r.note
 
 
-@pytest.mark.parametrize("text", ["Can you devise a travel plan that departs from Memphis?",
-                                  "We want to go from Chicago to Denver", "our kids and us"])
+@pytest.mark.parametrize("text", ["We want to go from Chicago to Denver", "our kids and us",
+                                  "about $600 each", "Denver for 3 days, $400 per person"])
 def test_no_count_is_missing(text):
     assert find_people(Text(text)).value is None
+
+
+def test_a_request_naming_no_traveller_is_one_by_default():
+    r = find_people(Text("Can you devise a travel plan that departs from Memphis?"))
+    assert (r.value, r.default, r.uncertain) == (1, True, True) and "one traveller" in r.note
 
 
 def test_uncounted_children_make_the_count_uncertain():

@@ -56,12 +56,13 @@ def test_defaults_are_marked_and_uncertain(demo):
 
 def test_with_value_sets_a_field_and_rederives(demo):
     r = parse(demo, "Chicago to Denver starting March 16 2026, budget $1,500")
-    assert r.missing == ["days", "date", "people_number"]
+    assert r.missing == ["days", "date"]  # the request names no traveller: one, by default, to confirm
+    assert (r.fields["people_number"].value, r.fields["people_number"].source) == (1, "default")
     r2 = r.with_value("days", 3).with_value("people_number", "2")
     assert r2.fields["people_number"].source == "user" and r2.fields["people_number"].value == 2
     assert r2.value("date") == ["2026-03-16", "2026-03-17", "2026-03-18"]
     assert r2.missing == [] and r2.to_spec().days == 3
-    assert r.missing == ["days", "date", "people_number"]  # the original is unchanged
+    assert r.missing == ["days", "date"] and r.fields["people_number"].source == "default"  # the original is unchanged
     r3 = r2.with_value("days", 5)
     assert len(r3.value("date")) == 5
     r4 = r2.with_value("date", "2026-04-01")

@@ -37,7 +37,8 @@ class Script:
 
 
 NO_BUDGET = "3 days from Chicago to Denver, March 16-18 2022, for 2 people"
-NO_PEOPLE = "3 days from Chicago to Denver, March 16-18 2022, budget $1,500"
+NO_PEOPLE = "We want 3 days from Chicago to Denver, March 16-18 2022, budget $1,500"  # "we": how many?
+NOBODY = "3 days from Chicago to Denver, March 16-18 2022, budget $1,500"  # names no traveller at all
 
 
 def test_missing_budget_is_asked_and_empty_means_the_cheapest(db):
@@ -68,6 +69,17 @@ def test_yes_takes_the_safe_defaults_and_says_so(db):
     req = settle(parse_request(NO_PEOPLE, db), None, yes=True)
     f = req.fields["people_number"]
     assert (f.value, f.source) == (1, "default") and "one traveller" in f.note
+
+
+def test_a_request_that_names_no_traveller_is_one_by_default_to_confirm(db):
+    req = parse_request(NOBODY, db)
+    f = req.fields["people_number"]
+    assert (f.value, f.source, f.uncertain) == (1, "default", True) and "people_number" not in req.missing
+    with pytest.raises(SpecError, match=r"travellers \(people_number\)"):
+        settle(req, None)  # no person, no --yes: the default is not taken silently
+    assert settle(req, None, yes=True).fields["people_number"].value == 1
+    person = Script("travellers 3", "yes")
+    assert settle(req, person.talk()).fields["people_number"].value == 3
 
 
 def test_without_a_person_a_missing_field_is_an_error_naming_it(db):
