@@ -59,9 +59,10 @@ test: install lint
 test-slow: install
 	@$(call PYTEST,-m "slow and not model")
 
-# the tests that run the real bundled model (llama-cpp-python and the model package installed)
+# the tests that run the real bundled model, and those that need llama-cpp-python's runtime
+# (both skip without it)
 test-model: install-llm
-	@$(call PYTEST,-m "model")
+	@$(call PYTEST,-m "model or llm")
 
 test-all: install-llm
 	@$(call PYTEST,-m "")

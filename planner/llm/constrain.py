@@ -22,7 +22,10 @@ from bisect import bisect_left
 from collections.abc import Iterable, Sequence
 from itertools import count
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
+    np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
 from tripsmt.planner.llm.grammar import DEAD, Matcher
 
 #: how many of the best tokens by logit are tried before the full vocabulary walk

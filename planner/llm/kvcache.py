@@ -22,7 +22,10 @@ import os
 import re
 from pathlib import Path
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
+    np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
 from tripsmt.planner.llm.models import cache_dir
 
 MAX_FILES = 48

@@ -26,7 +26,10 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
+    np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
 from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
 from tripsmt.planner.llm.constrain import TOP_K, Vocabulary, pick
 from tripsmt.planner.llm.errors import BackendUnavailable, GenerationError, GrammarError
@@ -371,6 +374,7 @@ class LlamaCppBackend:
     def load(self) -> float:
         """Load the model now (it loads on first use otherwise); returns the seconds it took
         (0 when this process had it loaded already)."""
+        _import_llama()  # without the library, say so first (before looking for a model)
         fresh = self._engine is None and self._key() not in _ENGINES
         engine = self._get_engine(MIN_CTX)
         return engine.load_seconds if fresh else 0.0
@@ -381,6 +385,7 @@ class LlamaCppBackend:
     def _get_engine(self, n_needed: int) -> _Engine:
         """The process's engine for this model and settings, with room for ``n_needed`` tokens."""
         if self._engine is None:
+            _import_llama()
             engine = _ENGINES.get(self._key())
             if engine is None:
                 size = self.n_ctx or max(MIN_CTX, -(-n_needed // CTX_STEP) * CTX_STEP)

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-import numpy as np
-from tripsmt.planner.llm.constrain import Vocabulary, pick
-from tripsmt.planner.llm.grammar import (
+import pytest
+
+pytestmark = pytest.mark.llm
+np = pytest.importorskip("numpy", reason="numpy comes with llama-cpp-python (make test-model runs these)")
+
+from tripsmt.planner.llm.constrain import Vocabulary, pick  # noqa: E402 (after the skip)
+from tripsmt.planner.llm.grammar import (  # noqa: E402
     DEAD,
     build,
     choice,

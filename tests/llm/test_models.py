@@ -109,19 +109,26 @@ def test_assembled_model_is_verified_once(monkeypatch, tmp_path):
     target.parent.mkdir()
     calls = []
 
-    def assemble():
-        calls.append(1)
+    folders = []
+
+    def default_output_path(base_dir=None):
+        folders.append(base_dir)
+        return target
+
+    def assemble(output_path=None):
+        calls.append(output_path)
         target.write_bytes(b"GGUF")
         return target
 
-    fake = types.SimpleNamespace(default_output_path=lambda: target, EXPECTED_SHA256="abc", assemble=assemble)
+    fake = types.SimpleNamespace(default_output_path=default_output_path, EXPECTED_SHA256="abc", assemble=assemble)
     monkeypatch.setitem(sys.modules, "fake_model_pkg", fake)
     monkeypatch.setenv("TRIPSMT_CACHE", str(tmp_path / "cache"))
     known = models.KnownModel(name="f", package="fake-model-pkg", module="fake_model_pkg", locate="assemble",
                               file="m.gguf")
     assert models.locate_package_model(known) == target
     assert models.locate_package_model(known) == target
-    assert len(calls) == 1
+    assert calls == [target]
+    assert folders[0] == tmp_path / "cache" / "models"  # tripsmt's cache, not the package's default
     target.write_bytes(b"GGUF changed")  # a changed file is verified again
     models.locate_package_model(known)
     assert len(calls) == 2

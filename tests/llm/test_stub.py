@@ -157,9 +157,12 @@ def test_llama_cpp_backend_errors_without_model_or_library(monkeypatch):
     from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
 
     with pytest.raises(ModelNotFound, match="does not exist"):
-        LlamaCppBackend("/nowhere/m.gguf").complete(Prompt("t", "x"))
+        LlamaCppBackend("/nowhere/m.gguf").resolved
     monkeypatch.setitem(sys.modules, "llama_cpp", None)  # as if llama-cpp-python were not installed
     monkeypatch.setattr("tripsmt.planner.llm.llama_cpp._ENGINES", {})
-    with pytest.raises(BackendUnavailable) as info:
-        LlamaCppBackend().load()
-    assert "pip install 'tripsmt[llm]'" in info.value.hint
+    for backend in (LlamaCppBackend(), LlamaCppBackend("/nowhere/m.gguf")):  # the library is named first
+        with pytest.raises(BackendUnavailable) as info:
+            backend.load()
+        assert "pip install 'tripsmt[llm]'" in info.value.hint
+        with pytest.raises(BackendUnavailable):
+            backend.complete(Prompt("t", "x"))
