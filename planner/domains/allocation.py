@@ -261,12 +261,8 @@ class AllocationDomain(ProgramDomain):
     namespace = "tripsmt.planner.domains.allocation:namespace"
     names = ("TimeSearch", "Max", "minimize", "maximize")
     table = TABLE
+    reader = staticmethod(load)
 
-    def load(self, query) -> AllocationSpec:
-        return load(query)
-
-    def namespace_args(self, spec: AllocationSpec) -> dict:
-        return {"scenario": spec.to_json()}
 
     def context(self, spec: AllocationSpec) -> dict:
         tasks = dict(zip(TASKS, spec.counts))

@@ -178,7 +178,7 @@ class ProgramDomain:
 
     A subclass sets ``name``, ``title``, ``namespace``, ``names`` (what the factory injects, for
     ``tripsmt domain list``), ``table`` (a list of
-    :class:`SectionSpec`) and implements ``load``, ``namespace_args``, ``context`` (the values
+    :class:`SectionSpec`), ``reader`` (its scenario loader) and implements ``context`` (the values
     the steps and prompts mention), ``answer`` and ``check``.
     """
 
@@ -190,12 +190,17 @@ class ProgramDomain:
     #: objective values closer than this (relative) are equal (real distances)
     tolerance: float = 1e-9
 
-    # -- to implement ------------------------------------------------------------------------
-    def load(self, query: Any) -> Any:  # pragma: no cover - abstract
-        raise NotImplementedError
+    #: the scenario reader, query JSON → the domain's spec (``staticmethod(load)``)
+    reader: Callable[[Any], Any]
 
-    def namespace_args(self, spec: Any) -> dict:  # pragma: no cover - abstract
-        raise NotImplementedError
+    def load(self, query: Any) -> Any:
+        return self.reader(query)
+
+    def namespace_args(self, spec: Any) -> dict:
+        """What the sandbox's namespace factory is called with: the scenario as JSON."""
+        return {"scenario": spec.to_json()}
+
+    # -- to implement ------------------------------------------------------------------------
 
     def context(self, spec: Any) -> dict[str, Any]:  # pragma: no cover - abstract
         """The values that steps, descriptions and the scenario summary mention."""

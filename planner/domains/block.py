@@ -211,12 +211,8 @@ class BlockDomain(ProgramDomain):
     namespace = "tripsmt.planner.domains.block:namespace"
     names = ("BlockSearch", "maximize", "minimize")
     table = TABLE
+    reader = staticmethod(load)
 
-    def load(self, query) -> BlockSpec:
-        return load(query)
-
-    def namespace_args(self, spec: BlockSpec) -> dict:
-        return {"scenario": spec.to_json()}
 
     def context(self, spec: BlockSpec) -> dict:
         query = {"block_number": len(spec.scores), "color": list(spec.required), "pick": spec.pick}

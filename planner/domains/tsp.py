@@ -242,12 +242,8 @@ class TSPDomain(ProgramDomain):
     namespace = "tripsmt.planner.domains.tsp:namespace"
     names = ("DistanceSearch", "minimize", "maximize")
     table = TABLE
+    reader = staticmethod(load)
 
-    def load(self, query) -> TSPSpec:
-        return load(query)
-
-    def namespace_args(self, spec: TSPSpec) -> dict:
-        return {"scenario": spec.to_json()}
 
     def context(self, spec: TSPSpec) -> dict:
         n = len(spec.cities)

@@ -279,12 +279,8 @@ class WarehouseDomain(ProgramDomain):
     namespace = "tripsmt.planner.domains.warehouse:namespace"
     names = ("StationSearch", "minimize", "maximize")
     table = TABLE
+    reader = staticmethod(load)
 
-    def load(self, query) -> WarehouseSpec:
-        return load(query)
-
-    def namespace_args(self, spec: WarehouseSpec) -> dict:
-        return {"scenario": spec.to_json()}
 
     def context(self, spec: WarehouseSpec) -> dict:
         return {"tasks": list(spec.tasks), "stations": len(spec.stations), "home": HOME,
