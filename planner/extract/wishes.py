@@ -69,7 +69,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("private room", r"\bprivate\s+rooms?\b"),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b)|"
-                    r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare a room\b|"
+                    r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
 )
 FLIGHT = r"\b(?:fly|flying|flies|flight|flights|flight-based|plane|planes|airplanes?|aeroplanes?|air travel|by air|airlines?)\b"

@@ -67,6 +67,8 @@ def test_non_smoking_is_noted_not_stored():
         ("rooms that aren't shared", "not shared room"), ("rooms can't be shared", "not shared room"),
         ("we dont want shared rooms", "not shared room"), ("rooms must not be shared", "not shared room"),
         ("no self drive, private rooms", "private room"),
+        ("we don't want to share rooms", "not shared room"), ("happy to share a room", "shared room"),
+        ("we split the bill but never share rooms", "not shared room"),
     ],
 )
 def test_room_types(text, room):
