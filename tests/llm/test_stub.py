@@ -157,7 +157,7 @@ def test_llama_cpp_backend_errors_without_model_or_library(monkeypatch):
     from tripsmt.planner.llm.llama_cpp import LlamaCppBackend
 
     with pytest.raises(ModelNotFound, match="does not exist"):
-        LlamaCppBackend("/nowhere/m.gguf").resolved
+        _ = LlamaCppBackend("/nowhere/m.gguf").resolved
     monkeypatch.setitem(sys.modules, "llama_cpp", None)  # as if llama-cpp-python were not installed
     monkeypatch.setattr("tripsmt.planner.llm.llama_cpp._ENGINES", {})
     for backend in (LlamaCppBackend(), LlamaCppBackend("/nowhere/m.gguf")):  # the library is named first
