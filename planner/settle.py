@@ -68,10 +68,12 @@ def settle(request: ParsedRequest, talk: Conversation | None, *, yes: bool = Fal
             request = request.with_value(name, value, source="default", note=note)
             continue
         if talk is None or yes:
-            raise SpecError(
-                f"the request does not say {LABELS[name]} ({name})",
-                hint=f"add {ASK[name]}" + ("" if talk is not None else " (or run in a terminal to be asked)"),
-            )
+            ways = [f"add {ASK[name]}"]
+            if talk is None and name in DEFAULTS:
+                ways.append(f"pass --yes ({DEFAULTS[name][1].split(': ')[-1]})")
+            if talk is None:
+                ways.append("run in a terminal to be asked")
+            raise SpecError(f"the request does not say {LABELS[name]} ({name})", hint="; or ".join(ways))
         request = _ask_field(request, name, talk, QUESTIONS[name], hint=ASK[name])
     for name in DEFAULTS:  # a default the extractor took (one traveller when the request names none)
         f = request.fields[name]

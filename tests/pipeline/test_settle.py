@@ -83,10 +83,12 @@ def test_a_request_that_names_no_traveller_is_one_by_default_to_confirm(db):
 
 
 def test_without_a_person_a_missing_field_is_an_error_naming_it(db):
-    with pytest.raises(SpecError, match=r"budget \(budget\)"):
+    with pytest.raises(SpecError, match=r"budget \(budget\)") as info:
         settle(parse_request(NO_BUDGET, db), None)
-    with pytest.raises(SpecError, match="from"):
+    assert "--yes (planning the cheapest trip)" in info.value.hint and "terminal" in info.value.hint
+    with pytest.raises(SpecError, match="from") as info:
         settle(parse_request("a week in Denver for 2, budget 3000, from 2022-03-10", db), None, yes=True)
+    assert "--yes" not in info.value.hint  # a field without a default: --yes does not help
 
 
 def test_uncertain_fields_are_confirmed_or_edited(db):
