@@ -133,6 +133,20 @@ def _neutral(text: Text, start: int, end: int) -> bool:
     return NEUTRAL_AFTER.match(text.norm[end:min(end + 40, clause_end)]) is not None
 
 
+#: the words before a mode of transport that make it the one a comparison turns down: "rather
+#: drive than fly", "driving instead of flying", "prefer cars over planes" (a preference: kept as a
+#: rule to confirm)
+_DISFAVOURED = re.compile(
+    r"(?:\b(?:rather than|instead of)|\b(?:rather|sooner)\b[^.;!?]{1,40}\bthan|"
+    r"\bprefer\w*\s+(?:to\s+)?\S[^.;!?]{0,30}?\b(?:to|over))\s+(?:(?:by|take|taking|a|an|the)\s+)?$"
+)
+
+
+def _disfavoured(text: Text, start: int) -> bool:
+    lo = max(text.clause_of(start)[0], start - 60)
+    return _DISFAVOURED.search(text.norm[lo:start]) is not None
+
+
 def _hedged(text: Text, pos: int) -> bool:
     a, b = text.clause_of(pos)
     return HEDGES.search(text.norm[a:b]) is not None
@@ -284,6 +298,10 @@ def transportation(text: Text) -> Wish:
             if _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
                 banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
+            elif _disfavoured(text, m.start()):
+                lo = max(text.clause_of(m.start())[0], m.start() - 60)
+                banned[value].append(Span(lo + _DISFAVOURED.search(s[lo:m.start()]).start(), m.end()))
+                hedged = True
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))

@@ -112,6 +112,25 @@ def test_no_transport_ban(text):
     assert transportation(Text(text)).value is None
 
 
+@pytest.mark.parametrize(
+    "text, ban",
+    [
+        ("We'd rather drive than fly", "no flight"), ("we will drive rather than fly", "no flight"),
+        ("we prefer cars over planes", "no flight"), ("I prefer to drive over flying", "no flight"),
+        ("I'd sooner take the bus than a plane", "no flight"), ("we'd rather fly than drive", "no self-driving"),
+        ("we prefer flying to driving", "no self-driving"),
+    ],
+)
+def test_a_comparison_turns_down_the_other_mode_as_a_wish_to_confirm(text, ban):
+    w = transportation(Text(text))
+    assert (w.value, w.uncertain) == (ban, True)  # a preference, kept as a rule: the person confirms it
+
+
+@pytest.mark.parametrize("text", ["we prefer to drive", "we'd rather fly", "I prefer flights in the morning"])
+def test_a_preference_without_a_comparison_bans_nothing(text):
+    assert transportation(Text(text)).value is None
+
+
 def test_evidence_includes_the_negation():
     w = transportation(Text("Chicago to Denver, we'd rather not fly"))
     assert Text("Chicago to Denver, we'd rather not fly").quote_span(w.span) == "we'd rather not fly"
