@@ -219,6 +219,14 @@ def provenance_lines(outcome: Any) -> list[Text]:
         for f in request.fields.values():
             if f.source == "default" and f.note:
                 lines.append(Text(f"note: {f.note}", style="yellow"))
+        unconfirmed = [
+            f"{LABELS.get(name, name)} = {', '.join(map(str, f.value)) if isinstance(f.value, list) else f.value}"
+            + (f' ("{f.evidence}")' if f.evidence else "")
+            for name, f in request.fields.items()
+            if f.uncertain and f.value is not None and f.source not in ("user", "default")
+        ]
+        if unconfirmed:  # --yes, or no person to ask: say what was taken as read
+            lines.append(Text("taken as read, not confirmed: " + "; ".join(unconfirmed), style="yellow"))
     program = outcome.program
     if program is not None:
         by_model = [s.name for s in program.sections if s.source == "model"]

@@ -53,6 +53,14 @@ def test_yes_takes_the_defaults_and_the_output_says_so(tmp_path):
     assert saved["spec"]["budget"] is None and saved["spec"]["people_number"] == 1 and saved["verified"] is True
 
 
+def test_yes_says_which_uncertain_fields_it_took_as_read():
+    res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000. We'd rather drive than fly.",
+              "--backend", "none", "--yes")
+    assert res.exit_code == 0, res.output
+    assert 'taken as read, not confirmed: transport = no flight ("rather drive than fly")' in res.stdout
+    assert "taken as read" not in run(REQUEST, "--backend", "none").stdout  # nothing uncertain: no such line
+
+
 def test_an_unknown_city_is_a_clear_error():
     res = run("3 days from Chicago to Atlantis starting 2022-03-10 for 2, budget 2000", "--backend", "none", "--yes")
     assert res.exit_code == 2 and "Traceback" not in res.output
