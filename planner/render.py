@@ -216,9 +216,11 @@ def provenance_lines(outcome: Any) -> list[Text]:
                 shown = "" if source == "extractor" else f" ({', '.join(names)})"
                 parts.append(f"{len(names)} {SOURCE_WORDS[source]}{shown}")
         lines.append(Text("request: " + "; ".join(parts), style="dim"))
-        for f in request.fields.values():
+        for name, f in request.fields.items():
             if f.source == "default" and f.note:
                 lines.append(Text(f"note: {f.note}", style="yellow"))
+            elif f.note and f.source != "user" and not f.derived:  # what the reading needs you to know
+                lines.append(Text(f"note ({LABELS.get(name, name)}): {f.note}", style="yellow"))
         unconfirmed = [
             f"{LABELS.get(name, name)} = {', '.join(map(str, f.value)) if isinstance(f.value, list) else f.value}"
             + (f' ("{f.evidence}")' if f.evidence else "")

@@ -77,6 +77,8 @@ DRIVE = (r"\b(?:drive|drives|driving|self[- ]?driv(?:e|ing|en)|non-self-driving|
          r"rent a car|licen[cs]e)\b")
 NO_FLIGHT_PHRASES = re.compile(r"\b(?:keep (?:me|us) on the ground|stay on the ground|ground (?:transportation|transport|travel) only|"
                                r"only (?:by )?(?:ground|road|land))\b")
+#: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
+OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_ONLY = re.compile(r"\b(?:only (?:by )?(?:fly|flying|flights?|planes?|air)|flights? only|fly everywhere)\b")
 CUISINES_ALLOWED = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranean", "French")
 UNSUPPORTED_FOOD = re.compile(
@@ -286,6 +288,14 @@ def room_type(text: Text) -> Wish:
 
 # ------------------------------------------------------------------ transportation
 def transportation(text: Text) -> Wish:
+    wish = _transportation(text)
+    for m in OTHER_MODES.finditer(text.norm):
+        wish.notes.append(f"{text.quote(m.start(), m.end())!r}: a spec can rule out flights or self-driving, not "
+                          "other modes; tripsmt picks among flights, self-driving and taxis")
+    return wish
+
+
+def _transportation(text: Text) -> Wish:
     s = text.norm
     banned: dict[str, list[Span]] = {"no flight": [], "no self-driving": []}
     topic = False

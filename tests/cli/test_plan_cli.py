@@ -61,6 +61,14 @@ def test_yes_says_which_uncertain_fields_it_took_as_read():
     assert "taken as read" not in run(REQUEST, "--backend", "none").stdout  # nothing uncertain: no such line
 
 
+def test_a_wish_the_spec_cannot_hold_is_said_in_the_plan_output():
+    res = run(REQUEST + ", seafood too, and no taxis", "--backend", "none")
+    assert res.exit_code == 0, res.output
+    assert "note (cuisine): 'seafood' is not one of the cuisines" in res.stdout
+    assert "note (transport): 'taxis'" in res.stdout
+    assert "the destination is a city" not in res.stdout  # derived fields' notes stay in tripsmt parse
+
+
 def test_an_unknown_city_is_a_clear_error():
     res = run("3 days from Chicago to Atlantis starting 2022-03-10 for 2, budget 2000", "--backend", "none", "--yes")
     assert res.exit_code == 2 and "Traceback" not in res.output

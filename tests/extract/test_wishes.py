@@ -131,6 +131,13 @@ def test_a_preference_without_a_comparison_bans_nothing(text):
     assert transportation(Text(text)).value is None
 
 
+def test_a_mode_a_spec_cannot_hold_is_a_note_not_a_ban():
+    w = transportation(Text("no taxis, and no flights"))
+    assert w.value == "no flight" and any("'taxis'" in n for n in w.notes)
+    assert transportation(Text("we'll take the train")).value is None
+    assert transportation(Text("we'll take the train")).notes
+
+
 def test_evidence_includes_the_negation():
     w = transportation(Text("Chicago to Denver, we'd rather not fly"))
     assert Text("Chicago to Denver, we'd rather not fly").quote_span(w.span) == "we'd rather not fly"
