@@ -90,7 +90,7 @@ def plan_command(
         interactive = query != "-" and sys.stdin.isatty() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
-        talk = Conversation(ask=lambda q: asker.input(f"[bold cyan]?[/] {q} "), say=asker.print) if interactive else None
+        talk = Conversation(ask=lambda q: asker.input(f"[bold cyan]?[/] {escape(q)} "), say=asker.print) if interactive else None
         show = _Progress(quiet=json_out)
         be = None
         if backend != "none":
@@ -98,8 +98,16 @@ def plan_command(
 
             be = backend_from_options(backend, model=model, record=record, url=url, allow_remote=allow_remote,
                                       quiet=json_out)
+
+        def settle_here(request):
+            show.pause()  # no spinner over the questions, and the time spent answering is not tripsmt's
+            try:
+                return settle(request, talk, yes=yes)
+            finally:
+                show.resume()
+
         outcome = plan_request(
-            text, choice.path, backend=be, parse_mode=parse_mode.value, settle=lambda r: settle(r, talk, yes=yes),
+            text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
             progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
         )
         show.done()
@@ -164,6 +172,8 @@ class _Progress:
         self.section: str | None = None
         self.section_seconds = 0.0
         self.tries = 0
+        self.waited = 0.0
+        self.paused_at = self.started
 
     def __call__(self, stage: str, detail: str, seconds: float | None) -> None:
         if self.quiet:
@@ -193,9 +203,18 @@ class _Progress:
     def _line(self, stage: str, seconds: float, detail: str) -> None:
         err_console.print(f"[green]✓[/] {stage:<11} {seconds:6.2f} s  [dim]{escape(detail)}[/]", highlight=False)
 
-    def done(self) -> None:
+    def pause(self) -> None:
         if self.status is not None:
             self.status.stop()
             self.status = None
+        self.paused_at = time.perf_counter()
+
+    def resume(self) -> None:
+        self.waited += time.perf_counter() - self.paused_at
+
+    def done(self) -> None:
+        self.pause()
         if not self.quiet:
-            err_console.print(f"[dim]total {time.perf_counter() - self.started:.2f} s[/]", highlight=False)
+            took = time.perf_counter() - self.started - self.waited
+            err_console.print(f"[dim]total {took:.2f} s" + (" (not counting your answers)" if self.waited > 0.5 else "")
+                              + "[/]", highlight=False)

@@ -204,6 +204,7 @@ def provenance_lines(outcome: Any) -> list[Text]:
     request = outcome.request
     if request is not None:
         counts: dict[str, list[str]] = {}
+        from tripsmt.planner.extract.fuse import MODEL_SUGGESTS
         from tripsmt.planner.extract.request import LABELS
 
         for name, f in request.fields.items():
@@ -220,7 +221,9 @@ def provenance_lines(outcome: Any) -> list[Text]:
             if f.source == "default" and f.note:
                 lines.append(Text(f"note: {f.note}", style="yellow"))
             elif f.note and f.source != "user" and not f.derived:  # what the reading needs you to know
-                lines.append(Text(f"note ({LABELS.get(name, name)}): {f.note}", style="yellow"))
+                said = [x for x in f.note.split("; ") if not x.startswith(MODEL_SUGGESTS)]
+                if said:
+                    lines.append(Text(f"note ({LABELS.get(name, name)}): {'; '.join(said)}", style="yellow"))
         unconfirmed = [
             f"{LABELS.get(name, name)} = {', '.join(map(str, f.value)) if isinstance(f.value, list) else f.value}"
             + (f' ("{f.evidence}")' if f.evidence else "")

@@ -105,7 +105,7 @@ def confirm(request: ParsedRequest, talk: Conversation) -> ParsedRequest:
         answer = talk.ask("Plan this trip? [Y]es / [n]o / edit a field (e.g. 'budget 2500', 'travellers 3')").strip()
         low = answer.lower()
         if low in ("", "y", "yes", "ok", "sure"):
-            return request
+            return request.confirmed()
         if low in ("n", "no", "q", "quit"):
             raise SpecError("planning cancelled", hint="run again with the details you want")
         name, value = parse_edit(answer)

@@ -30,6 +30,9 @@ TEMPLATE = "parse/choose.j2"
 #: the environment variable naming a user's own thresholds file (same layout as thresholds.toml)
 THRESHOLDS_ENV = "TRIPSMT_PARSE_THRESHOLDS"
 
+#: how a note begins that holds the model's answer kept below its threshold (tripsmt parse shows it)
+MODEL_SUGGESTS = "the model suggests"
+
 
 @lru_cache(maxsize=1)
 def questions() -> dict[str, dict[str, Any]]:
@@ -165,7 +168,7 @@ def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | 
             f = req.fields[field]
             req.fields[field] = replace(f, evidence=current.evidence)
         elif value != current.value:
-            suggestion = f"the model suggests {answer!r} ({confidence:.2f}, below its threshold {threshold:g})"
+            suggestion = f"{MODEL_SUGGESTS} {answer!r} ({confidence:.2f}, below its threshold {threshold:g})"
             req.fields[field] = Field(current.name, current.value, current.source, current.evidence, current.uncertain,
                                       "; ".join(x for x in (current.note, suggestion) if x), current.derived)
     return replace(req, mode="fused", questions=asked, seconds=time.perf_counter() - t0)

@@ -161,6 +161,10 @@ class ParsedRequest:
 
         return rederive(out, changed=name)
 
+    def confirmed(self) -> ParsedRequest:
+        """A copy in which the person has confirmed every field as shown (nothing uncertain)."""
+        return replace(self, fields={n: replace(f, uncertain=False) for n, f in self.fields.items()})
+
     # ------------------------------------------------------------------ spec
     def to_spec(self) -> TripSpec:
         """The structured spec; :class:`SpecError` names what is missing or unknown."""

@@ -98,9 +98,12 @@ def test_uncertain_fields_are_confirmed_or_edited(db):
     person = Script("budget 4500", "yes")
     done = settle(req, person.talk())
     assert done.fields["budget"].value == 4500 and done.fields["budget"].source == "user"
+    assert not done.uncertain  # the person saw the table and said yes: nothing is left unconfirmed
+    assert done.fields["visiting_city_number"].source == req.fields["visiting_city_number"].source
     with pytest.raises(SpecError, match="cancelled"):
         settle(req, Script("no").talk())
-    assert settle(req, None, yes=True).fields["budget"].value == 4000  # --yes: no confirmation
+    unconfirmed = settle(req, None, yes=True)
+    assert unconfirmed.fields["budget"].value == 4000 and "visiting_city_number" in unconfirmed.uncertain  # --yes
 
 
 def test_an_absent_person_ends_the_questions(db):
