@@ -337,7 +337,9 @@ def _cuisine(value: Any) -> list[str] | None:
     return out
 
 
-def _dates(value: Any) -> list[str]:
+def _dates(value: Any, context: Any = None) -> list[str]:
+    if isinstance(value, str) and not re.fullmatch(r"\s*\d{4}-\d{2}-\d{2}\s*", value):
+        return _dates_in_words(value, context)
     items = value if isinstance(value, (list, tuple)) else [value]
     out = []
     for d in items:
@@ -348,6 +350,21 @@ def _dates(value: Any) -> list[str]:
     if not out:
         raise SpecError("date must list at least one day")
     return out
+
+
+def _dates_in_words(value: str, context: Any) -> list[str]:
+    """A person's answer in words ("March 10 2022", "March 3-5, 2022"): the start, and the end
+    when it is given, read as the extractor reads a request."""
+    from tripsmt.planner.extract.dates import DateContext, find_dates
+    from tripsmt.planner.extract.text import Text
+
+    ctx = getattr(context, "dates", None) or DateContext(_dt.date.today())
+    reading = find_dates(Text(value), ctx)
+    if reading is None:
+        raise SpecError(f"could not read {value.strip()!r} as a date",
+                        hint="e.g. 'March 10, 2022', 'March 10-12, 2022' or 2022-03-10")
+    end = reading.end or reading.start
+    return [(reading.start + _dt.timedelta(days=i)).isoformat() for i in range((end - reading.start).days + 1)]
 
 
 def coerce(name: str, value: Any, context: Any = None) -> Any:
@@ -385,7 +402,7 @@ def coerce(name: str, value: Any, context: Any = None) -> Any:
     if name == "budget":
         return None if value is None else _budget(value)
     if name == "date":
-        return None if value is None else _dates(value)
+        return None if value is None else _dates(value, context)
     if name == "house_rule":
         return _choice(name, value, HOUSE_RULES)
     if name == "room_type":

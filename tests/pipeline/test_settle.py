@@ -106,6 +106,16 @@ def test_uncertain_fields_are_confirmed_or_edited(db):
     assert unconfirmed.fields["budget"].value == 4000 and "visiting_city_number" in unconfirmed.uncertain  # --yes
 
 
+def test_a_date_answered_in_words_is_read_as_the_question_suggests(db):
+    req = parse_request("4 days from Chicago to Denver for 2 people, budget $2,000", db)
+    person = Script("whenever", "March 10 2022", "yes")
+    done = settle(req, person.talk())
+    assert done.fields["date"].value == ["2022-03-10", "2022-03-11", "2022-03-12", "2022-03-13"]
+    assert any("could not read 'whenever' as a date" in str(x) for x in person.said)
+    span = req.with_value("date", "March 10-12, 2022")
+    assert span.fields["date"].value == ["2022-03-10", "2022-03-11", "2022-03-12"] and span.fields["days"].value == 3
+
+
 def test_an_absent_person_ends_the_questions(db):
     with pytest.raises(EOFError):
         settle(parse_request(NO_PEOPLE, db), Script().talk())
