@@ -127,5 +127,11 @@ class TravelDomain:
         return answer.verdict
 
     def agree(self, reference: SolveResult, answer: SolveResult) -> bool:
-        """The model's program and the reference agree when both find a plan or both prove none."""
-        return reference.status == answer.status and reference.status in (SAT, UNSAT)
+        """The model's program and the reference agree when both find a plan or both prove none,
+        and, where the reference proved its plan the cheapest (no budget, or --optimize cost),
+        the model's plan is proven cheapest at the same cost (not merely within a budget it made up)."""
+        if reference.status != answer.status or reference.status not in (SAT, UNSAT):
+            return False
+        if reference.status == SAT and reference.optimal:
+            return bool(answer.optimal) and answer.cost is not None and abs(answer.cost - reference.cost) < 0.005
+        return True

@@ -75,6 +75,31 @@ def test_every_section_has_steps_code_and_grammar(tiny_db):
         assert s.reference_code.strip() and s.grammar.gbnf.startswith("root ::=")
 
 
+def test_the_budget_grammar_admits_no_amount_the_request_never_gave(tiny_db):
+    from tripsmt.planner.llm.grammar import matches
+
+    db = TravelDB(tiny_db)
+    free = travel_sections(tiny_spec(budget=None), db)[-1].grammar
+    assert matches(free, "plan.cheapest()\n")
+    assert not matches(free, "plan.budget(900)\n")  # the tiny model wrote this for "no budget was given"
+    capped = travel_sections(tiny_spec(), db)[-1].grammar
+    assert matches(capped, "plan.budget(1500)\n")
+    assert not matches(capped, "plan.budget(900)\n") and not matches(capped, "plan.cheapest()\n")
+
+
+def test_a_plan_within_a_made_up_budget_does_not_agree_with_the_proven_cheapest(tiny_db):
+    from tripsmt.planner.solve import SolveResult
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    domain, spec = TravelDomain(tiny_db), tiny_spec(budget=None)
+    cheapest = SolveResult("sat", spec, plan=[], cost=566.0, optimal=True)
+    assert domain.agree(cheapest, SolveResult("sat", spec, plan=[], cost=566.0, optimal=True))
+    assert not domain.agree(cheapest, SolveResult("sat", spec, plan=[], cost=758.0))
+    assert not domain.agree(cheapest, SolveResult("unsat", spec))
+    within = SolveResult("sat", spec, plan=[], cost=900.0)  # no optimisation asked: any plan agrees
+    assert domain.agree(within, SolveResult("sat", spec, plan=[], cost=700.0))
+
+
 @pytest.mark.parametrize("code, message", [
     ('plan.start_from("Nowhere")', "takes a city of the database"),
     ('plan.travellers(0)', "at least 1"),
