@@ -144,9 +144,11 @@ _DISFAVOURED = re.compile(
 )
 
 
-def _disfavoured(text: Text, start: int) -> bool:
+def _disfavoured(text: Text, start: int) -> int | None:
+    """Where the comparison that turns down the mode at ``start`` begins (None: no comparison)."""
     lo = max(text.clause_of(start)[0], start - 60)
-    return _DISFAVOURED.search(text.norm[lo:start]) is not None
+    m = _DISFAVOURED.search(text.norm[lo:start])
+    return None if m is None else lo + m.start()
 
 
 def _hedged(text: Text, pos: int) -> bool:
@@ -308,9 +310,8 @@ def _transportation(text: Text) -> Wish:
             if _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
                 banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
-            elif _disfavoured(text, m.start()):
-                lo = max(text.clause_of(m.start())[0], m.start() - 60)
-                banned[value].append(Span(lo + _DISFAVOURED.search(s[lo:m.start()]).start(), m.end()))
+            elif (turned_down := _disfavoured(text, m.start())) is not None:
+                banned[value].append(Span(turned_down, m.end()))
                 hedged = True
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
