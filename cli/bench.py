@@ -10,6 +10,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from tripsmt.cli.common import (
+    ParseMode,
     TYPER_SETTINGS,
     DbOption,
     InputKind,
@@ -39,7 +40,7 @@ def travelplanner(
                                          "words, through the whole pipeline; plans scored against the fields)"),
     backend: str = typer.Option("llama-cpp", "--backend", help="--input nl: the language-model backend, or none"),
     model: Optional[str] = typer.Option(None, "--model", help="--input nl: GGUF file or registry name"),
-    parse_mode: str = typer.Option("fused", "--parse", help="--input nl: fused, extractor or llm"),
+    parse_mode: ParseMode = typer.Option(ParseMode.fused, "--parse", help="--input nl: how each query is read"),
     model_code: bool = typer.Option(True, "--model-code/--reference-code", help="--input nl: the model writes section code"),
     db: Optional[Path] = DbOption,
     jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
@@ -94,7 +95,7 @@ def travelplanner(
 
                     be = backend_from_options(backend, model=model, quiet=json_out)
                 with stop_on_signals() as stop:
-                    result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode, model_code=model_code,
+                    result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode.value, model_code=model_code,
                                          timeout=timeout, optimize=optimize.value if optimize else None,
                                          progress=step, should_stop=stop)
                     result.interrupted = stop.signal

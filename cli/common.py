@@ -46,6 +46,14 @@ class Optimize(str, Enum):
     cost = "cost"
 
 
+class ParseMode(str, Enum):
+    """``--parse`` / ``--mode``: how a request is read (planner.extract.MODES)."""
+
+    fused = "fused"
+    extractor = "extractor"
+    llm = "llm"
+
+
 class InputKind(str, Enum):
     """``--input``: what the planner reads."""
 

@@ -15,6 +15,7 @@ from rich.progress import (
     TimeElapsedColumn,
 )
 from tripsmt.cli.common import (
+    ParseMode,
     DbOption,
     JsonOption,
     console,
@@ -24,7 +25,7 @@ from tripsmt.cli.common import (
     reported_errors,
 )
 
-ModeOption = typer.Option("extractor", "--mode", help="extractor (no model), fused (extractor + model questions) or llm (model alone)")
+ModeOption = typer.Option(ParseMode.extractor, "--mode", help="extractor (no model), fused (extractor + model questions) or llm (model alone)")
 BackendOption = typer.Option(None, "--backend", help="language-model backend for fused/llm modes (default: llama-cpp)")
 ModelOption = typer.Option(None, "--model", help="model file or name for the backend (default: $TRIPSMT_MODEL or the bundled one)")
 QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text plus the gold fields")
@@ -60,7 +61,7 @@ def _backend(mode: str, name: str | None, model: str | None, record: bool = Fals
 def parse_command(
     query: str = typer.Argument(..., help="the request in plain English, or - to read it from stdin"),
     db: Path | None = DbOption,
-    mode: str = ModeOption,
+    mode: ParseMode = ModeOption,
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
     today: str | None = TodayOption,
@@ -75,6 +76,7 @@ def parse_command(
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.extract import parse_request
 
+    mode = ParseMode(mode).value
     with reported_errors():
         text = (sys.stdin.read() if query == "-" else query).strip()
         day = _today(today)
@@ -100,7 +102,7 @@ def parse_command(
 def bench_parse_command(
     queries: Path = QueriesOption,
     db: Path | None = BenchDbOption,
-    mode: str = ModeOption,
+    mode: ParseMode = ModeOption,
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
     today: str | None = TodayOption,
@@ -114,6 +116,7 @@ def bench_parse_command(
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.paths import demo_db
 
+    mode = ParseMode(mode).value
     with reported_errors():
         qs = bench.load_queries(queries)
         if limit:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 import time
-from enum import Enum
 from pathlib import Path
 from typing import Optional
 
@@ -16,6 +15,7 @@ from tripsmt.cli.common import (
     JsonOption,
     Optimize,
     OptimizeOption,
+    ParseMode,
     choose_db,
     console,
     err_console,
@@ -23,12 +23,6 @@ from tripsmt.cli.common import (
     reported_errors,
 )
 from tripsmt.planner.errors import ExitCode
-
-
-class ParseMode(str, Enum):
-    fused = "fused"
-    extractor = "extractor"
-    llm = "llm"
 
 
 BackendOption = typer.Option(

@@ -105,6 +105,8 @@ def test_unknown_choices_are_refused_as_by_solve(tiny_db, tmp_path):
     assert "'speed' is not one of 'cost'" in bench.output and "'speed' is not one of 'cost'" in solve.output
     res = run("--queries", queries, "--db", tiny_db, "--input", "words")
     assert res.exit_code == 2 and "--input" in res.output
+    res = run("--queries", queries, "--db", tiny_db, "--input", "nl", "--parse", "magic", "--backend", "none")
+    assert res.exit_code == 2 and "'magic' is not one of 'fused', 'extractor', 'llm'" in res.output  # as plan and parse
 
 
 def test_default_database_is_announced_and_foreign_queries_refused(tmp_path, monkeypatch):
