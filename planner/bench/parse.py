@@ -8,7 +8,11 @@ field is reported missing. For a wish, ``null`` means no wish. A line may name i
 the date it was written (``"today"``, for requests without a year).
 
 Besides accuracy the bench counts **silent errors**: fields that are wrong *and* not marked
-uncertain or missing, i.e. wrong values a person would not be asked to check.
+uncertain or missing, i.e. wrong values a person would not be asked to check; and how much the
+flags mean: ``flag_precision`` is the share of flagged fields (uncertain or missing) that were
+wrong or missing, ``flags_on_right_fields`` the number of right values flagged all the same (a
+person asked to confirm what was read right). A line's ``classes`` (the phrasing classes it
+exercises, tests/data/requests/README.md) give the same figures per class.
 """
 
 from __future__ import annotations
@@ -95,6 +99,8 @@ class QueryResult:
     seconds: float
     questions: list[dict] = field(default_factory=list)
     error: str | None = None
+    classes: tuple[str, ...] = ()
+    missing: dict[str, bool] = field(default_factory=dict)  # reported missing (no value)
 
     @property
     def all_right(self) -> bool:
@@ -103,6 +109,31 @@ class QueryResult:
     @property
     def silent_errors(self) -> list[str]:
         return [n for n in FIELDS if not self.right[n] and not self.flagged[n]]
+
+    @property
+    def useful_flags(self) -> list[str]:
+        """Flagged fields a person had to settle: wrong, or missing (the request does not say)."""
+        return [n for n in FIELDS if self.flagged[n] and (not self.right[n] or self.missing.get(n, False))]
+
+    @property
+    def flags_on_right(self) -> list[str]:
+        """Fields read right (with a value) and flagged all the same."""
+        return [n for n in FIELDS if self.flagged[n] and self.right[n] and not self.missing.get(n, False)]
+
+
+def flag_figures(results: list[QueryResult]) -> dict[str, Any]:
+    """All-fields-right, silent errors and what the flags mean, over some results."""
+    n = len(results)
+    flagged = sum(sum(r.flagged.values()) for r in results)
+    useful = sum(len(r.useful_flags) for r in results)
+    return {
+        "queries": n,
+        "all_fields_right": round(sum(r.all_right for r in results) / n, 4) if n else None,
+        "silent_errors": sum(len(r.silent_errors) for r in results),
+        "flagged_fields": flagged,
+        "flag_precision": round(useful / flagged, 4) if flagged else None,
+        "flags_on_right_fields": sum(len(r.flags_on_right) for r in results),
+    }
 
 
 @dataclass
@@ -155,6 +186,11 @@ class ParseBench:
             by_field[name]["recommended_threshold"] = recommend(pairs)
         return {"asked": len(asked), "accepted": sum(q["accepted"] for q in asked), "by_field": by_field}
 
+    def by_class(self) -> dict[str, dict[str, Any]]:
+        """:func:`flag_figures` for each phrasing class the queries are tagged with."""
+        names = sorted({c for r in self.results for c in r.classes})
+        return {c: flag_figures([r for r in self.results if c in r.classes]) for c in names}
+
     def misses(self) -> list[dict[str, Any]]:
         out = []
         for r in self.results:
@@ -165,6 +201,7 @@ class ParseBench:
 
     def to_dict(self) -> dict[str, Any]:
         silent = [(r.id, n) for r in self.results for n in r.silent_errors]
+        figures = flag_figures(self.results)
         return {
             "input": self.input,
             "mode": self.mode,
@@ -178,10 +215,14 @@ class ParseBench:
             "peak_rss_mb": round(self.peak_rss_mb, 1),
             "flagged_share": round(sum(any(r.flagged.values()) for r in self.results) / self.n, 4),
             "silent_errors": len(silent),
+            "flagged_fields": figures["flagged_fields"],
+            "flag_precision": figures["flag_precision"],
+            "flags_on_right_fields": figures["flags_on_right_fields"],
             # every field right, or every wrong one flagged (missing/uncertain) for the person to settle
             "right_or_flagged": round(sum(not r.silent_errors for r in self.results) / self.n, 4),
             "errors": sum(1 for r in self.results if r.error),
             "model_questions": self.question_stats(),
+            "by_class": self.by_class(),
             "misses": self.misses(),
         }
 
@@ -194,9 +235,22 @@ class ParseBench:
             table.add_row(f, f"{a:.3f}", style="red" if a < 0.95 else "")
         table.add_row("all fields right", f"{self.all_fields_right():.3f}", style="bold")
         t = self.timing()
+        fig = flag_figures(self.results)
         parts: list[Any] = [table, Text(
-            f"seconds per query: mean {t['mean']:.4f}, p50 {t['p50']:.4f}, p95 {t['p95']:.4f}, max {t['max']:.4f}; "
-            f"silent errors {self.to_dict()['silent_errors']}", style="dim")]
+            f"silent errors {fig['silent_errors']}; flags {fig['flagged_fields']}, precision "
+            f"{_share(fig['flag_precision'])}, on right fields {fig['flags_on_right_fields']}", style="bold"),
+            Text(f"seconds per query: mean {t['mean']:.4f}, p50 {t['p50']:.4f}, p95 {t['p95']:.4f}, max {t['max']:.4f}",
+                 style="dim")]
+        classes = self.by_class()
+        if classes:
+            ct = Table(title="per class", title_justify="left")
+            for c in ("class", "queries", "all right", "silent errors", "flag precision", "flags on right fields"):
+                ct.add_column(c, justify="left" if c == "class" else "right")
+            for name, f in classes.items():
+                ct.add_row(name, str(f["queries"]), _share(f["all_fields_right"]), str(f["silent_errors"]),
+                           _share(f["flag_precision"]), str(f["flags_on_right_fields"]),
+                           style="red" if f["silent_errors"] else "")
+            parts.append(ct)
         qs = self.question_stats()
         if qs["asked"]:
             parts.append(Text(f"model questions: {qs['asked']} asked, {qs['accepted']} accepted", style="dim"))
@@ -211,6 +265,10 @@ class ParseBench:
             if len(misses) > 40:
                 parts.append(Text(f"… and {len(misses) - 40} more (see --json)", style="dim"))
         return Group(*parts)
+
+
+def _share(x: float | None) -> str:
+    return "—" if x is None else f"{x:.3f}"
 
 
 CALIBRATION_POINTS = (0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98, 0.99)
@@ -278,12 +336,16 @@ def run(
         if req is None:
             got = {n: None for n in FIELDS}
             flagged = {n: True for n in FIELDS}
+            missing = {n: True for n in FIELDS}
             qs = []
         else:
             got = {n: req.fields[n].value for n in FIELDS}
-            flagged = {n: req.fields[n].uncertain or req.fields[n].missing for n in FIELDS}
+            missing = {n: req.fields[n].missing for n in FIELDS}
+            flagged = {n: req.fields[n].uncertain or missing[n] for n in FIELDS}
             qs = [x.to_dict() for x in req.questions]
-        res = QueryResult(qid, {n: right(n, got[n], gold[n]) for n in FIELDS}, got, gold, flagged, secs, qs, err)
+        classes = tuple(q.get("classes") or ())
+        res = QueryResult(qid, {n: right(n, got[n], gold[n]) for n in FIELDS}, got, gold, flagged, secs, qs, err,
+                          classes, missing)
         results.append(res)
         if progress is not None:
             progress(res)

@@ -129,3 +129,26 @@ def test_calibration_asks_everything_and_keeps_nothing(demo):
     assert by["transportation"]["model_right"] == 0 and by["transportation"]["extractor_right"] == 1
     with pytest.raises(SpecError, match="fused"):
         bench.run([gold], lambda _q: demo, calibrate=True)
+
+
+def test_flag_figures_overall_and_per_class(demo):
+    # right and unflagged; right but flagged (a count read from "me" alone); missing and right (gold null)
+    a = q("We go from Chicago to Denver, 3 days, 2 people", org="Chicago", dest="Denver", days=3,
+          visiting_city_number=1, people_number=2)
+    a["classes"] = ["people"]
+    b = q("plan me a trip from Chicago to Denver, 3 days", org="Chicago", dest="Denver", days=3,
+          visiting_city_number=1, people_number=1)
+    b["classes"] = ["people", "terse"]
+    res = bench.run([a, b], lambda _q: demo)
+    d = res.to_dict()
+    ra, rb = res.results
+    assert ra.flags_on_right == [] and "people_number" in rb.flags_on_right
+    assert "date" in ra.useful_flags and "budget" in ra.useful_flags  # missing: the person is asked
+    flagged = sum(sum(r.flagged.values()) for r in res.results)
+    useful = len(ra.useful_flags) + len(rb.useful_flags)
+    assert d["flagged_fields"] == flagged and d["flag_precision"] == round(useful / flagged, 4)
+    assert d["flags_on_right_fields"] == len(rb.flags_on_right) >= 1
+    assert set(d["by_class"]) == {"people", "terse"}
+    assert d["by_class"]["people"]["queries"] == 2 and d["by_class"]["terse"]["queries"] == 1
+    assert d["by_class"]["terse"]["flags_on_right_fields"] == len(rb.flags_on_right)
+    assert d["by_class"]["people"]["silent_errors"] == d["silent_errors"]
