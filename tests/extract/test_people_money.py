@@ -30,6 +30,40 @@ def test_counts(text, n):
     assert find_people(Text(text)).value == n
 
 
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a companion phrase is the sum of its parts, the speaker included
+        ("my two sisters and I", 3), ("me + 2 coworkers", 3), ("2 grown-ups and a toddler", 3),
+        ("we're three adults and a baby", 4), ("a couple + their 6yo daughter", 3), ("two couples from Boise", 4),
+        ("my uncle, his wife, their newborn and me", 4), ("me, my son, and my 7-year-old granddaughter", 3),
+        ("I'm bringing my dad, my aunt and my grandpa", 4), ("going w/ 3 buddies", 4),
+        ("our kids who are 3 and 5, my husband and me", 4), ("me and the wife", 2), ("2 adults + him", 3),
+        # a stated total wins over a bare "I" and over a partial sum
+        ("I'm planning this for the 4 of us", 4), ("I want a trip, 3 people in all", 3),
+        ("my mates and I (there are six of us, counting me)", 6), ("a couple and their grown son, so 3", 3),
+        ("nine colleagues including me", 9), ("a trio of old friends", 3), ("a quartet of cyclists", 4),
+        ("3pax", 3), ("2ppl", 2), ("$2,000 for the both of us", 2),
+        # a slip in the relation word
+        ("me and my bestfreind", 2), ("my sistr and her husbnd and me", 3), ("my 2 roomates and I", 3),
+        # pets and parts of the group do not count
+        ("me, my wife and our lab", 2), ("six of us in total; two of us are vegetarian", 6),
+    ],
+)
+def test_companion_phrases_and_totals(text, n):
+    assert find_people(Text(text)).value == n
+
+
+def test_a_phrase_naming_more_people_than_the_total_is_uncertain():
+    r = find_people(Text("the two of us: me, my wife and my mother"))
+    assert r.value == 2 and r.uncertain and "more people" in r.note
+
+
+def test_an_everyday_word_is_no_misspelt_relation():
+    # "bother" is one letter from "brother", "college" near "colleague": neither is a traveller
+    assert find_people(Text("don't bother with my college stuff, just me")).value == 1
+
+
 def test_first_person_singular_reads_as_one_and_is_uncertain():
     r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
     assert r.value == 1 and r.uncertain and "read as 1" in r.note
