@@ -12,14 +12,13 @@ from typing import Any
 
 from tripsmt.planner.extract.request import Field, ParsedRequest
 
-#: TravelPlanner's convention for the number of cities when a state is the destination
-CITY_CONVENTION = {3: 1, 5: 2, 7: 3}
+#: TravelPlanner's convention for the number of cities when a state is the destination (3, 5, 7 days);
+#: a 2-day trip has room for one city only. Other lengths (4, 6, 8+ days) have no convention: asked.
+CITY_CONVENTION = {2: 1, 3: 1, 5: 2, 7: 3}
 
 
-def convention_cities(days: int) -> int:
-    if days in CITY_CONVENTION:
-        return CITY_CONVENTION[days]
-    return 1 if days <= 4 else 2 if days <= 6 else 3
+def convention_cities(days: int) -> int | None:
+    return CITY_CONVENTION.get(days)
 
 
 @dataclass
@@ -101,12 +100,13 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
         elif isinstance(dest, str) and not is_state:
             f["visiting_city_number"] = Field("visiting_city_number", 1, "extractor", f["dest"].evidence, False,
                                               "the destination is a city", derived=True)
+        elif f["days"].value is not None and (n := convention_cities(int(f["days"].value))) is not None:
+            why = ("a 2-day trip has room for one city" if int(f["days"].value) == 2 else
+                   f"TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}")
+            f["visiting_city_number"] = Field("visiting_city_number", n, "default", None, True, f"not stated; {why}")
         elif f["days"].value is not None:
-            n = convention_cities(int(f["days"].value))
-            f["visiting_city_number"] = Field(
-                "visiting_city_number", n, "default", None, True,
-                f"not stated; TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}",
-            )
+            f["visiting_city_number"] = Field("visiting_city_number", None, None, None, False,
+                                              f"not stated, and a {f['days'].value}-day trip has no usual number of cities")
         else:
             f["visiting_city_number"] = Field("visiting_city_number", None, None, None, False,
                                               "not stated, and the length is missing")

@@ -21,6 +21,7 @@ from tripsmt.planner.extract.places import (
     CityCount,
     assign_roles,
     drop_qualifiers,
+    drop_taken_back,
     find_city_count,
     force_kinds,
     unknown_places,
@@ -36,7 +37,7 @@ from tripsmt.planner.extract.wishes import (
 )
 
 EXAMPLE = 'e.g. "3 days from Chicago to Denver, March 3-5 2022, 2 people, budget $1,500"'
-_ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities"}
+_ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities", "the other place named", "for …"}
 
 
 def _date_context(db, today: _dt.date | None) -> DateContext:
@@ -49,6 +50,9 @@ def _date_context(db, today: _dt.date | None) -> DateContext:
 
 def _evidence(t: Text, m: Mention) -> str:
     """The place with the cue words before it ("leaving from Reno")."""
+    if m.cue and m.cue not in _ROLE_WORDS and t.norm.find(m.cue, m.end, m.end + 60) >= 0 and \
+            t.norm.rfind(m.cue, max(0, m.start - 60), m.start) < 0:
+        return t.quote(m.start, t.norm.find(m.cue, m.end) + len(m.cue))  # "Dothan is where we live"
     if m.cue and m.cue not in _ROLE_WORDS:
         lo = max(0, m.start - 60)
         idx = t.norm[lo:m.start].rfind(m.cue)
@@ -79,9 +83,7 @@ def _decide_kind(t: Text, m: Mention, count: CityCount | None, days: int | None)
         return "state", None
     if count is not None and count.value:
         return ("state", None) if count.value > 1 else ("city", None)
-    if days is not None and days >= 5:
-        return "state", f"{m.name} is a city and a state: read as the state (a {days}-day trip)"
-    return "city", f"{m.name} is a city and a state: read as the city" if days is None else None
+    return "city", f"{m.name} is a city and a state: read as the city"
 
 
 def _wish_field(name: str, t: Text, w: Wish) -> Field:
@@ -119,13 +121,19 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     mentions = drop_qualifiers(t, mentions)
     force_kinds(t, mentions)
     assign_roles(t, mentions)
+    mentions = drop_taken_back(t, mentions)
     ctx.places = list(dict.fromkeys(m.name for m in mentions))
     count = find_city_count(t, gaz)
     days = fields["days"].value or (dates.days if dates is not None else None)
     orgs = [m for m in mentions if m.role == "org"]
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
-        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy, _place_note(org))
+        note = _place_note(org)
+        if org.guess:
+            note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
+                                               "starts") if x)
+        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,
+                              note)
     elif orgs:
         m = orgs[0]
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
@@ -146,7 +154,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note and days is None)
+        uncertain = chosen.fuzzy or bool(note)
         others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
         if kind == "city" and others and all("city" in m.kinds for m in others):
             names = [place.name] + [m.of_kind("city").name for m in others]

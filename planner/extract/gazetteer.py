@@ -10,41 +10,15 @@ The gazetteer is built from a :class:`~tripsmt.planner.db.queries.TravelDB` (the
 
 from __future__ import annotations
 
-import difflib
 import itertools
 import re
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cache, cached_property
 
+from rapidfuzz import fuzz, process
+from rapidfuzz.distance import DamerauLevenshtein
+from tripsmt.planner.extract.lexicon import table
 from tripsmt.planner.extract.text import Text
-
-#: everyday names -> (the database's name, kind); used only when the database has the target
-ALIASES: dict[str, tuple[str, str]] = {
-    "new york city": ("New York", "city"),
-    "nyc": ("New York", "city"),
-    "manhattan new york": ("Manhattan", "city"),
-    "new york state": ("New York", "state"),
-    "upstate new york": ("New York", "state"),
-    "washington dc": ("Washington", "city"),
-    "washington d c": ("Washington", "city"),
-    "washington state": ("Washington", "state"),
-    "vegas": ("Las Vegas", "city"),
-    "philly": ("Philadelphia", "city"),
-    "st pete": ("St. Petersburg", "city"),
-    "san fran": ("San Francisco", "city"),
-    "the twin cities": ("Minneapolis", "city"),
-    # a state's adjective ("two Texan cities")
-    "texan": ("Texas", "state"), "californian": ("California", "state"), "floridian": ("Florida", "state"),
-    "coloradan": ("Colorado", "state"), "arizonan": ("Arizona", "state"), "oregonian": ("Oregon", "state"),
-    "michigander": ("Michigan", "state"), "tennessean": ("Tennessee", "state"), "ohioan": ("Ohio", "state"),
-}
-
-#: short names written in capitals ("LA", "SF"): matched only as written, never in lower case
-UPPER_ALIASES: dict[str, tuple[str, str]] = {
-    "LA": ("Los Angeles", "city"), "SF": ("San Francisco", "city"), "DC": ("Washington", "city"),
-    "NYC": ("New York", "city"), "NOLA": ("New Orleans", "city"), "SLC": ("Salt Lake City", "city"),
-    "KC": ("Kansas City", "city"), "OKC": ("Oklahoma City", "city"), "STL": ("St. Louis", "city"),
-}
 
 #: city names that are also everyday words: matched only when capitalised (or after "from"/"to")
 COMMON_WORDS = frozenset({"bend", "mission", "concord", "nome", "midland", "deadhorse", "moab", "florence", "victoria"})
@@ -63,6 +37,46 @@ def name_key(name: str) -> tuple[str, ...]:
     """The words of a name as matched: lower case, no dots or apostrophes, "saint" -> "st"."""
     words = [w.replace("'", "") for w in _TOKEN.findall(name.lower().replace(".", " "))]
     return tuple("st" if w == "saint" else w for w in words)
+
+
+_T = table("places")
+#: everyday names and nicknames -> (the database's name, kind); used only when the database has the target
+ALIASES: dict[str, tuple[str, str]] = {
+    **{k: (v, "city") for k, v in _T["city_nicknames"].items()},
+    **{k: (v, "state") for k, v in _T["state_nicknames"].items()},
+}
+#: nicknames that are everyday words too: read only when capitalised or in a place's slot
+GUARDED_ALIASES = frozenset(name_key(w) for w in _T["city_nicknames_guarded"]["words"])
+
+#: short names written in capitals ("LA", "SF"): matched only as written, never in lower case
+UPPER_ALIASES: dict[str, tuple[str, str]] = {k: (v, "city") for k, v in _T["upper"].items()}
+#: "Greenville, SC", "Columbus OH": a state's post-office code after a city qualifies it
+STATE_CODES: dict[str, str] = dict(_T["state_codes"])
+NOT_CODES = frozenset(_T["not_codes"]["words"])
+
+
+@cache
+def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
+    """IATA code -> [(city name key, state)] of the world's airports (the airportsdata package), loaded once."""
+    import airportsdata
+
+    out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    for code, a in airportsdata.load("IATA").items():
+        name = a.get("name") or ""
+        if code in NOT_CODES or re.search(r"Air Force|Army|Naval|Heliport|Seaplane|Coast Guard|Air Base", name):
+            continue
+        out.setdefault(code, []).append((name_key(a.get("city") or ""), a.get("subd") or "", "International" in name))
+    return out
+
+
+#: words before a place that put it in a place's slot ("from corpus", "to myrtle")
+_SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of)|->|=>|>)\s*$")
+_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→)")
+
+
+def in_slot(text: Text, start: int, end: int) -> bool:
+    """A word a place's cue stands beside ("from corpus", "jax to …", "-> chi")."""
+    return bool(_SLOT_BEFORE.search(text.norm[max(0, start - 16):start]) or _SLOT_AFTER.match(text.norm[end:end + 6]))
 
 
 @dataclass(frozen=True)
@@ -88,6 +102,7 @@ class Mention:
     qualifier: str | None = None  # "Charlotte in North Carolina": the state that qualified it
     role: str | None = None  # "org" | "dest", set by places.assign_roles
     cue: str | None = None  # the words that gave the role
+    guess: bool = False  # the role is a guess to confirm (the one city left once the destination is found)
 
     @property
     def name(self) -> str:
@@ -120,6 +135,7 @@ class Gazetteer:
     states: list[str]
     _index: dict[tuple[str, ...], list[Place]] = field(default_factory=dict, repr=False)
     _alias: dict[tuple[str, ...], tuple[Place, str]] = field(default_factory=dict, repr=False)
+    _codes: dict[str, tuple[Place, bool]] = field(default_factory=dict, repr=False)  # airport code -> (city, major)
 
     def __post_init__(self) -> None:
         for city, state in self.cities.items():
@@ -134,6 +150,13 @@ class Gazetteer:
             elif kind == "state" and target in self.states:
                 self._alias[key] = (Place(target, "state"), kind)
         self.max_words = max(len(k) for k in [*self._index, *self._alias])
+        by_key = {(name_key(c), s): c for c, s in self.cities.items()}
+        for code, airports in _airports().items():
+            for key, state, major in airports:
+                city = by_key.get((key, state))
+                if city is not None:
+                    major = major or self._codes.get(code, (None, False))[1]
+                    self._codes[code] = (Place(city, "city", state), major)
 
     @classmethod
     def from_db(cls, db) -> Gazetteer:
@@ -166,7 +189,8 @@ class Gazetteer:
         """Near names for a hint ("did you mean …?")."""
         pool = [p.name for ps in self._index.values() for p in ps if kind is None or p.kind == kind]
         by_lower = {p.lower(): p for p in pool}
-        return [by_lower[m] for m in difflib.get_close_matches(name.lower(), list(by_lower), n=n, cutoff=0.6)]
+        hits = process.extract(name.lower(), list(by_lower), scorer=fuzz.ratio, limit=n, score_cutoff=60)
+        return [by_lower[h[0]] for h in hits]
 
     @cached_property
     def _keys_by_len(self) -> dict[int, list[tuple[str, ...]]]:
@@ -194,7 +218,7 @@ class Gazetteer:
             return True
         if re.fullmatch(r"\.?[ \t]*", gap) and prev.key == "d" and tok.key == "c":
             return True
-        return alias and re.fullmatch(r"\.?,?[ \t]*", gap) is not None
+        return alias and re.fullmatch(r"\.?,?[ \t']*", gap) is not None
 
     def find(self, text: Text) -> list[Mention]:
         """Every place named in the request, longest match first, left to right."""
@@ -204,10 +228,25 @@ class Gazetteer:
         while i < len(toks):
             hit = self._match_at(toks, i, text)
             if hit is None:
-                upper = UPPER_ALIASES.get(toks[i].raw)
+                tok = toks[i]
+                prev = out[-1] if out else None
+                state = STATE_CODES.get(tok.raw)
+                if (state and prev is not None and prev.of_kind("city") is not None and prev.qualifier is None
+                        and re.fullmatch(r",?[ \t]*", tok.gap) and prev.end == toks[i - 1].end):
+                    prev.qualifier = state  # "Greenville, SC", "Columbus OH"
+                    if prev.of_kind("city").state == state:
+                        prev.kind = "city"
+                    prev.end = tok.end
+                    prev.surface = text.raw[prev.start:prev.end]
+                    i += 1
+                    continue
+                upper = UPPER_ALIASES.get(tok.raw)
+                code = self._codes.get(tok.raw) if not text.shouting else None
                 if upper is not None and upper[0] in self.cities:
                     place = Place(upper[0], "city", self.cities[upper[0]])
-                    out.append(Mention((place,), toks[i].start, toks[i].end, toks[i].raw, kind="city"))
+                    out.append(Mention((place,), tok.start, tok.end, tok.raw, kind="city"))
+                elif code is not None and len(tok.raw) == 3:
+                    out.append(Mention((code[0],), tok.start, tok.end, tok.raw, kind="city"))
                 i += 1
                 continue
             mention, n = hit
@@ -231,6 +270,8 @@ class Gazetteer:
                 surface = text.raw[start:end]
                 if alias:
                     place, kind = self._alias[key]
+                    if key in GUARDED_ALIASES and not surface[:1].isupper() and not in_slot(text, start, end):
+                        continue
                     return Mention((place,), start, end, surface, kind=kind), n
                 places = tuple(sorted(self._index[key], key=lambda p: p.kind))  # city before state
                 if (n == 1 and key[0] in COMMON_WORDS and not surface[:1].isupper()
@@ -249,10 +290,30 @@ class Gazetteer:
         i = 0
         while i < len(toks):
             tok = toks[i]
-            cued = re.search(r"\b(from|to|in|visit|visiting|leaving|departing)\s*$", text.norm[:tok.start]) is not None
+            cued = in_slot(text, tok.start, tok.end) or (
+                i + 1 < len(toks) and in_slot(text, toks[i + 1].start, toks[i + 1].end)
+                and re.fullmatch(r"[ \t-]*", toks[i + 1].gap) is not None)
             capital = tok.raw[:1].isupper()
-            if (not free(tok) or len(tok.key) < 3 or not tok.key.isalpha() or tok.key in NOT_PLACES
+            if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES
                     or not (capital or cued)):
+                i += 1
+                continue
+            alone = i + 1 == len(toks) or not re.fullmatch(r"[ \t]+", toks[i + 1].gap) or toks[i + 1].key in (
+                "to", "and", "for", "on", "from", "in") or toks[i + 1].key.isdigit()
+            upper = UPPER_ALIASES.get(tok.key.upper())
+            if upper is not None and upper[0] in self.cities and alone and in_slot(text, tok.start, tok.end):
+                # "la to sf": a capitals-only short name in lower case, in a place's slot: to confirm
+                place = Place(upper[0], "city", self.cities[upper[0]])
+                found.append(Mention((place,), tok.start, tok.end, tok.raw, fuzzy=True, kind="city"))
+                taken.append((tok.start, tok.end))
+                i += 1
+                continue
+            code = self._codes.get(tok.key.upper())
+            if (code is not None and code[1] and len(tok.key) == 3 and tok.key.upper() not in NOT_CODES and alone
+                    and in_slot(text, tok.start, tok.end)):
+                # "pdx > seattle", "msp -> chi": an airport code in lower case, to confirm
+                found.append(Mention((code[0],), tok.start, tok.end, tok.raw, fuzzy=True, kind="city"))
+                taken.append((tok.start, tok.end))
                 i += 1
                 continue
             best: tuple[float, int, tuple[str, ...]] | None = None
@@ -269,7 +330,9 @@ class Gazetteer:
                     cand = " ".join(key)
                     if cand[0] != words[0]:
                         continue
-                    ratio = difflib.SequenceMatcher(None, words, cand).ratio()
+                    ratio = fuzz.ratio(words, cand) / 100
+                    if ratio < 0.85 and len(words) >= 5 and DamerauLevenshtein.distance(words, cand, score_cutoff=1) <= 1:
+                        ratio = 0.85  # two letters swapped ("Tuscon", "San Deigo")
                     if ratio >= 0.85 and (best is None or ratio > best[0]):
                         best = (ratio, n, key)
             if best is None:

@@ -14,28 +14,26 @@ import re
 from dataclasses import dataclass
 
 from tripsmt.planner.extract.gazetteer import NOT_PLACES, Gazetteer, Mention
+from tripsmt.planner.extract.lexicon import table
 from tripsmt.planner.extract.numbers import NUMBER, parse_int
 from tripsmt.planner.extract.text import Text
 
-ORG_CUES = (
-    "from", "departing from", "departing", "depart from", "depart", "departs from", "leaving from", "leaving",
-    "leave from", "leave", "leaves from", "out of", "starting from", "starting in", "starting at", "starting out in",
-    "starting out from", "start in", "start from", "start at", "start", "starts in", "starts from", "beginning in",
-    "beginning from", "beginning at", "begin in", "begin from", "begins in", "originating from", "originating in",
-    "originating", "origin", "setting off from", "set off from", "taking off from", "based in", "live in",
-    "living in", "home in", "flying out of", "fly out of", "back to", "back home to", "return to",
-    "returning to", "return home to", "home to", "commencing in", "commences in", "commence in",
-)
-DEST_CUES = (
-    "to", "towards", "toward", "heading to", "heading", "head to", "going to", "go to", "visit", "visiting",
-    "visits", "see", "seeing", "explore", "exploring", "tour", "touring", "tour of", "in", "into", "through",
-    "across", "around", "within", "throughout", "covering", "cover", "destination", "ending in", "end in", "end",
-    "ends in", "arriving in", "arrive in", "arriving at", "for", "trip to", "stay in", "staying in", "of",
-    "state of", "cities in", "city in", "cities of", "cities across", "cities around", "cities within",
-    "city", "cities", "end up in", "over to", "down to", "onward to", "on to", "ending up in", "discover",
-)
-_CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES],
-               key=lambda c: -len(c[0]))
+_T = table("places")
+ORG_CUES = tuple(_T["roles"]["org"])
+DEST_CUES = tuple(_T["roles"]["dest"])
+#: words before a place that give it no part in the trip ("I grew up in Fresno")
+NO_ROLE_CUES = tuple(_T["roles"]["none"])
+_CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
+               + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
+#: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
+_AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]],
+                     key=lambda c: -len(c[0]))
+#: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
+_FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
+                         r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
+                         r"nights?)\b)")
+#: cue words that may stand before a colon ("Origin: Boston", "From: Austin")
+_COLON_CUES = frozenset({"from", "to", "origin", "destination", "start", "dest", "leaving", "departing", "going"})
 #: words that may stand between a cue and a place ("to beautiful Savannah", "to the city of Boston")
 _FILLERS = frozenset({"the", "beautiful", "sunny", "lovely", "downtown", "city", "of", "just", "only", "a", "an"})
 
@@ -53,11 +51,24 @@ class UnknownPlace:
 
 
 def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
-    """The role and cue words just before a mention (within its sentence)."""
-    s0, _ = text.sentence_of(mention.start)
+    """The role and cue words just before a mention (within its sentence), or else just after it."""
+    s0, s1 = text.sentence_of(mention.start)
     head = text.norm[s0:mention.start]
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
+    tail = text.norm[mention.end:s1]
+    for cue, role in _AFTER_CUES:
+        if re.match(r"\s*,?\s*" + re.escape(cue).replace(r"\ ", r"\s+") + r"\b", tail) or (
+                cue.startswith("'") and tail.startswith(cue)):
+            return role, cue
+    # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
+    stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
+    if stop is not None:
+        if stop.group(0).startswith(":"):
+            word = re.search(r"([a-z]+)\s*:\s*$", head)
+            if word and word.group(1) in _COLON_CUES:
+                return ("org" if word.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), word.group(1)
+        return (("dest", "for …") if _FOR_A_TIME.match(tail) else (None, None))
     # "starting our journey in Washington": the trip's own name is no part of the cue
     head = re.sub(r"\b(?:our|my|the|this)\s+(?:journey|trip|travels?|adventure|vacation|holiday|tour|itinerary)\b", " ", head)
     words = re.findall(r"[a-z0-9']+", head)
@@ -69,6 +80,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
         for cue, role in _CUES:
             if tail[-len(cue):] == cue:
                 return role, " ".join(cue)
+    if _FOR_A_TIME.match(text.norm[mention.end:s1]):
+        return "dest", "for …"
     return None, None
 
 
@@ -93,6 +106,19 @@ def drop_qualifiers(text: Text, mentions: list[Mention]) -> list[Mention]:
     return out
 
 
+def drop_taken_back(text: Text, mentions: list[Mention]) -> list[Mention]:
+    """ "Knoxville to Chattanooga? no wait, Knoxville to Nashville": a place a self-correction takes back
+    is dropped when the words after it name a place in the same role."""
+    out = []
+    for m in mentions:
+        c = text.taken_back(m.start)
+        if c is not None and m.role in ("org", "dest") and any(
+                x.role == m.role and c.after[0] <= x.start < c.after[1] for x in mentions):
+            continue
+        out.append(m)
+    return out
+
+
 def force_kinds(text: Text, mentions: list[Mention]) -> None:
     """ "Washington state", "the state of New York", "New York City" fix the kind of a name."""
     for m in mentions:
@@ -110,12 +136,21 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
         m.role, m.cue = _cue(text, m)
+        if m.role == "none":
+            m.role, m.cue = "none", m.cue
         # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
         if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
             m.role, m.cue = "dest", "… cities"
-    # "Tulsa -> Nashville", "Dallas to Austin": an uncued place followed by "to <place>" is the origin
-    for a, b in itertools.pairwise(mentions):
-        if a.role is None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", text.norm[a.end:b.start]):
+    # "Tulsa -> Nashville", "Dallas to Austin": an uncued place followed by "to <place>" is the origin,
+    # and so is one followed by "to" and a name the database lacks ("vegas to salt lake")
+    for k, a in enumerate(mentions):
+        if a.role is not None or "city" not in a.kinds:
+            continue
+        b = mentions[k + 1] if k + 1 < len(mentions) else None
+        gap = text.norm[a.end:b.start] if b is not None else ""
+        if (b is not None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", gap)) or re.match(
+                r"\s*,?\s*(?:->|=>|>|to)\s+[a-z]", text.norm[a.end:a.end + 12]) and not any(
+                    m.role == "org" for m in mentions):
             a.role, a.cue = "org", "… to"
     # "visit Austin and Dallas": a place joined to a destination by "and" is a destination too
     for a, b in itertools.pairwise(mentions):
@@ -125,6 +160,12 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     has_dest = any(m.role == "dest" for m in mentions)
     for m in mentions:
         if m.role is not None:
+            continue
+        if has_dest and not has_org and "city" in m.kinds and m.kind != "state" and sum(
+                1 for x in mentions if x.role is None and x.name not in {d.name for d in mentions if d.role == "dest"}) == 1:
+            # the one city left once the destination is found is where the trip starts (to confirm)
+            m.role, m.cue, has_org = "org", "the other place named", True
+            m.guess = True
             continue
         if not has_org and "city" in m.kinds and m.kind != "state" and any(
             d.role == "dest" and d.start > m.start for d in mentions
@@ -204,7 +245,8 @@ _COUNT = re.compile(
 )
 #: "three Texas cities", "two Colorado cities": a number, a state (one or two words), "cities"
 _COUNT_STATE = re.compile(rf"\b(?P<n>{NUMBER})\s+(?P<s>[a-z]+(?:\s+[a-z]+)?)\s+cities\b")
-_VAGUE = re.compile(r"\b(?:multiple|several|a few|some|many|various)\s+(?:different\s+)?cities\b")
+_VAGUE = re.compile(r"\b(?:multiple|several|a few|some|many|various)\s+(?:different\s+)?cities\b|"
+                    rf"\b(?:more than|at least|over|no fewer than|not just)\s+(?:{NUMBER})\s+(?:cities|city|places|stops)\b")
 
 
 @dataclass
@@ -218,6 +260,9 @@ class CityCount:
 
 def find_city_count(text: Text, gazetteer: Gazetteer) -> CityCount | None:
     found: list[CityCount] = []
+    vague = _VAGUE.search(text.norm)
+    if vague and re.match(r"(?:more than|at least|over|no fewer than|not just)", vague.group(0)):
+        return CityCount(None, vague.start(), vague.end(), True, f"{text.quote(vague.start(), vague.end())!r} does not say how many")
     for m in _COUNT.finditer(text.norm):
         word = m.group("n")
         n = 1 if word in ("a single", "a solitary", "just one", "only one") else parse_int(word)

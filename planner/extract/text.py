@@ -12,6 +12,8 @@ import re
 from dataclasses import dataclass
 from functools import cached_property
 
+from tripsmt.planner.extract.lexicon import alternation, table
+
 _FOLD = str.maketrans({
     "\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"', "\u2013": "-", "\u2014": "-",
     "\u2012": "-", "\u2212": "-", "\u00a0": " ", "\u2192": ">", "\u27f6": ">", "\u21d2": ">",
@@ -20,6 +22,24 @@ _FOLD = str.maketrans({
 
 #: words that end a clause for negation scope ("we don't want shared rooms but we'd like to fly")
 CLAUSE_BREAK = re.compile(r"[.;!?:()]|,\s*(?:but|and|so|although|though|while)\b|\b(?:but|although|though|because|so)\b")
+
+
+_CORRECTION_WORDS = table("text")["corrections"]["words"]
+#: a self-correction: a question mark, a dash or dots, then words that take it back ("Toronto? no, Detroit",
+#: "from Birmingham— sorry, from Huntsville", "bham to... no jk, huntsville"); after a comma only the longer ones
+CORRECTION = re.compile(
+    r"(?:\?+|\s*-+|\.{2,}|\u2026)\s*" + alternation(_CORRECTION_WORDS) + r"[\s,!.]*"
+    r"|,\s*" + alternation([w for w in _CORRECTION_WORDS if " " in w or w in ("sorry", "actually", "correction")])
+    + r"[\s,!.]*")
+
+
+@dataclass(frozen=True)
+class Correction:
+    """What a self-correction takes back (``before``: from its sentence's start to the marker) and
+    what replaces it (``after``: from the marker to the end of that sentence)."""
+
+    before: tuple[int, int]
+    after: tuple[int, int]
 
 
 #: words a dot follows without ending a sentence ("St. Louis", "Mar. 3", "D.C.")
@@ -47,6 +67,9 @@ class Text:
         lowered = norm.lower()
         self.norm = lowered if len(lowered) == len(raw) else norm
         self.all_lower = raw == raw.lower()
+        letters = [c for c in raw if c.isalpha()]
+        #: written in capitals throughout ("PLAN A TRIP FROM ATL"): capitals say nothing about names
+        self.shouting = len(letters) >= 12 and sum(c.isupper() for c in letters) > 0.8 * len(letters)
 
     def quote(self, start: int, end: int) -> str:
         """The user's own words for a span (whitespace squeezed)."""
@@ -85,6 +108,23 @@ class Text:
         if last < len(self.norm):
             out.append((last, len(self.norm)))
         return out
+
+    @cached_property
+    def corrections(self) -> list[Correction]:
+        out = []
+        for m in CORRECTION.finditer(self.norm):
+            if m.start() == 0:
+                continue
+            a = self.sentence_of(m.start() - 1)[0]
+            if out and out[-1].after[0] > a:
+                a = out[-1].after[0]
+            b = self.sentence_of(m.end())[1] if m.end() < len(self.norm) else len(self.norm)
+            out.append(Correction((a, m.start()), (m.end(), max(b, m.end()))))
+        return out
+
+    def taken_back(self, start: int) -> Correction | None:
+        """The correction that takes back what stands at ``start``, if any."""
+        return next((c for c in self.corrections if c.before[0] <= start < c.before[1]), None)
 
     def sentence_of(self, pos: int) -> tuple[int, int]:
         for a, b in self.sentence_bounds:

@@ -107,3 +107,59 @@ def test_travelplanner_names(tp):
     assert route(tp, "Kansas City to St. Louis")[:2] == ("Kansas City", "St. Louis")
     _, _, r = route(tp, "From Toronto to Chicago, 3 days")
     assert r.value("org") is None and "Toronto" in r.problems[0].message
+
+
+@pytest.mark.parametrize(
+    "text, org, dest",
+    [
+        # the role comes from what the words say about the place, not from where it stands
+        ("I live in Tucson and want 3 days in Phoenix", "Tucson", "Phoenix"),
+        ("based out of Austin; 3 days in Dallas please", "Austin", "Dallas"),
+        ("Savannah is where we live; Atlanta is where we want to go", "Savannah", "Atlanta"),
+        ("Fresno's home. Sacramento for 3 days", "Fresno", "Sacramento"),
+        ("I grew up in Fresno but I live in San Jose now; 3 days in San Diego", "San Jose", "San Diego"),
+        ("I'm in Tampa at the moment and would love to pop over to Miami", "Tampa", "Miami"),
+        ("3 days in Chicago, then heading home to Denver", "Denver", "Chicago"),
+        ("Origin: Raleigh. Destination: Charlotte", "Raleigh", "Charlotte"),
+        # punctuation parts a cue from the name ("all in, Dallas": "in" is no destination cue here)
+        ("2 adults, $1,900 all in, Dallas to Austin", "Dallas", "Austin"),
+        # a self-correction takes back the place before it
+        ("Tampa to Miami? no wait, Tampa to Orlando", "Tampa", "Orlando"),
+        ("we want to go to Denver from Chicago— sorry, from Phoenix", "Phoenix", "Denver"),
+        # nicknames and codes are a table (tables/places.toml) and the airportsdata package
+        ("Chi-town to the Big Apple, 3 days", "Chicago", "New York"),
+        ("H-Town to Big D", "Houston", "Dallas"),
+        ("Sactown to San Fran", "Sacramento", "San Francisco"),
+        ("ORD to SFO, March 3-5", "Chicago", "San Francisco"),
+        ("from Rochester, NY to Albany NY", "Rochester", "Albany"),
+    ],
+)
+def test_roles_by_reading_nicknames_and_corrections(demo, text, org, dest):
+    assert route(demo, text)[:2] == (org, dest)
+
+
+def test_one_city_left_is_the_origin_to_confirm(demo):
+    org, dest, r = route(demo, "3 days in Miami. We're Tallahassee folks, 2 of us")
+    assert (org, dest) == ("Tallahassee", "Miami") and r.fields["org"].uncertain
+    assert "only other city" in r.fields["org"].note
+
+
+def test_a_place_before_to_is_the_origin_even_when_the_destination_is_unknown(demo):
+    org, dest, r = route(demo, "spokane to boise, march 3-5")  # the demo database has no Boise
+    assert org == "Spokane" and dest is None and any(p.field == "dest" for p in r.problems)
+
+
+def test_lower_case_codes_and_short_names_are_read_only_in_a_slot_and_confirmed(demo):
+    org, dest, r = route(demo, "ord > sfo 3/3-3/5 solo")
+    assert (org, dest) == ("Chicago", "San Francisco")
+    assert r.fields["org"].uncertain and r.fields["dest"].uncertain
+    org, dest, r = route(demo, "la to sf, march 3-5")
+    assert (org, dest) == ("Los Angeles", "San Francisco") and r.fields["org"].uncertain
+    # "sea" and "den" are words, not Seattle and Denver; "la" inside a phrase is not Los Angeles
+    assert route(demo, "a den by the sea, from Tucson to Phoenix")[:2] == ("Tucson", "Phoenix")
+
+
+def test_a_nickname_that_is_an_everyday_word_needs_a_capital_or_a_slot():
+    gaz = Gazetteer({"Corpus Christi": "Texas", "Austin": "Texas"}, ["Texas"])
+    assert [m.name for m in gaz.find(Text("from corpus to Austin"))] == ["Corpus Christi", "Austin"]
+    assert [m.name for m in gaz.find(Text("a corpus of texts about Austin"))] == ["Austin"]
