@@ -33,11 +33,11 @@ WEEKDAYS = {d: i for i, d in enumerate(["monday", "tuesday", "wednesday", "thurs
 
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
 _CONN = r"\s*(?:-|to|through|thru|till|until|and|&)\s*"
-_Y = r"(?:,?\s*(?P<{0}>\d{{4}}|'\d{{2}}))"
+_Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 _WD = r"(?:(?:mon|tues|wed|thurs|fri|sat|sun)[a-z]*,?\s+)?"
 #: words after a number that make it something other than a day of the month
 _NOT_DAY_AFTER = re.compile(r"\s*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
-                            r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:)")
+                            r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:\d)")
 
 _MDY_SPAN = re.compile(
     rf"\b{_WD}(?P<m1>{_M})\.?\s+(?:the\s+)?(?P<d1>{ORDINAL}){_Y.format('y1')}?{_CONN}"
@@ -45,8 +45,33 @@ _MDY_SPAN = re.compile(
 )
 _DMY_SPAN = re.compile(
     rf"\b(?:the\s+)?(?P<d1>{ORDINAL})(?:\s+(?:of\s+)?(?P<m1>{_M})\b\.?)?{_Y.format('y1')}?{_CONN}"
-    rf"(?:the\s+)?(?P<d2>{ORDINAL})\s+(?:of\s+)?(?P<m2>{_M})\b\.?{_Y.format('y2')}?"
+    rf"{_WD}(?:the\s+)?(?P<d2>{ORDINAL})\s+(?:of\s+)?(?P<m2>{_M})\b\.?{_Y.format('y2')}?"
 )
+#: "the 20th of March until Thursday the 24th": the end takes the start's month
+_DMY_DAY_SPAN = re.compile(
+    rf"\b(?:the\s+)?(?P<d1>{ORDINAL})\s+(?:of\s+)?(?P<m1>{_M})\b\.?{_Y.format('y1')}?{_CONN}"
+    rf"{_WD}(?:the\s+)?(?P<d2>\d{{1,2}}(?:st|nd|rd|th)|{ORDINAL}(?=\s*(?:[,.;:!?)]|$)))(?!\s*(?:of\s+)?(?:{_M})\b)"
+)
+#: lists of days: "the 15th, 16th and 17th of March", "March 16, 17 and 18", "mar 25 26 27 28"
+_LIST_SEP = r"(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*&\s*|\s+)"
+_DMY_LIST = re.compile(
+    rf"\b(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|{ORDINAL}\s*(?:,|and|&)\s*(?:the\s+)?{ORDINAL})"
+    rf"\s+(?:of\s+)?(?P<m>{_M})\b\.?{_Y.format('y')}?"
+)
+_MDY_LIST = re.compile(
+    rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
+    rf"{ORDINAL}\s*(?:,\s*)?(?:and|&)\s*(?:the\s+)?{ORDINAL})\b{_Y.format('y')}?"
+)
+#: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
+_SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
+#: a span of days with no month anywhere ("the 5th-7th"): a length, no dates
+_DAYS_ONLY_SPAN = None  # set below, after _DAY_SPAN
+#: "tomorrow thru saturday", "this friday to sunday"
+_REL_SPAN = re.compile(r"\b(?:(?P<t>tomorrow)|(?P<w>next|this|coming)\s+(?P<d>monday|tuesday|wednesday|thursday|friday|"
+                       r"saturday|sunday))\s*(?:-|to|through|thru|till|until)\s*(?P<e>monday|tuesday|wednesday|thursday|"
+                       r"friday|saturday|sunday)\b")
+#: "this month", "next month": a month named by today's date
+_REL_MONTH = re.compile(r"\b(?P<w>this|next)\s+month\b")
 _MDY = re.compile(rf"\b{_WD}(?P<m>{_M})\.?\s+(?:the\s+)?(?P<d>{ORDINAL})\b{_Y.format('y')}?")
 _DMY = re.compile(rf"\b(?:the\s+)?(?P<d>{ORDINAL})\s+(?:of\s+)?(?P<m>{_M})\b\.?{_Y.format('y')}?")
 _ISO = re.compile(r"\b(?P<y>\d{4})-(?P<a>\d{1,2})-(?P<b>\d{1,2})\b")
@@ -87,6 +112,8 @@ class DateReading:
     year_default: bool = False
     uncertain: bool = False
     notes: list[str] = field(default_factory=list)
+    guess: bool = False  # uncertain for a reason other than the missing year (day/month order, a relative date)
+    outside: int | None = None  # a stated year the database's flights do not cover
 
     @property
     def days(self) -> int | None:
@@ -121,7 +148,11 @@ def _may_ok(month_word: str, m: re.Match, group_d: str) -> bool:
     return bool(re.search(r"(st|nd|rd|th)$", d)) or any(m.groupdict().get(y) for y in ("y", "y1", "y2"))
 
 
-def _candidates(text: Text) -> list[_Candidate]:
+def _list_days(text: str) -> list[int]:
+    return [d for d in (parse_ordinal(x) for x in re.findall(rf"{ORDINAL}", text)) if d]
+
+
+def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
     s = text.norm
     out: list[_Candidate] = []
     used: list[tuple[int, int]] = []
@@ -132,6 +163,29 @@ def _candidates(text: Text) -> list[_Candidate]:
     def add(c: _Candidate) -> None:
         out.append(c)
         used.append((c.start, c.end))
+
+    # lists of days: one span from the first to the last ("the 15th, 16th and 17th of March")
+    for rx in (_DMY_LIST, _MDY_LIST):
+        for m in rx.finditer(s):
+            if not free(m.start(), m.end()) or not _ok_day(text, m.end("days")) or not _may_ok(m.group("m"), m, "days"):
+                continue
+            days = _list_days(m.group("days"))
+            if len(days) < 2 or any(d > 31 for d in days) or days != sorted(days):
+                continue
+            notes = [] if days == list(range(days[0], days[-1] + 1)) else [
+                f"the days listed ({text.quote(m.start('days'), m.end('days'))!r}) are not one after another"]
+            month, y = MONTHS[m.group("m")], _year(m.group("y"))
+            add(_Candidate("span", m.start(), m.end(), [[_Part(month, days[0], y), _Part(month, days[-1], y)]], notes=notes))
+    for m in _SLASH_LIST.finditer(s):
+        pairs = [tuple(int(x) for x in p.split("/")) for p in re.findall(r"\d{1,2}/\d{1,2}", m.group("days"))]
+        if not free(m.start(), m.end()) or len({a for a, _ in pairs}) != 1:
+            continue
+        days = [b for _, b in pairs]
+        if days == list(range(days[0], days[0] + len(days))):
+            add(_Candidate("span", m.start(), m.end(), [[_Part(pairs[0][0], days[0], None), _Part(pairs[0][0], days[-1], None)]]))
+    for m in _REL_SPAN.finditer(s):
+        if free(m.start(), m.end()):
+            add(_Candidate("relspan", m.start(), m.end(), [], notes=[m.group(0)]))
 
     for rx in (_MDY_SPAN, _DMY_SPAN):
         for m in rx.finditer(s):
@@ -151,6 +205,16 @@ def _candidates(text: Text) -> list[_Candidate]:
             mm2 = mm2 or mm1
             add(_Candidate("span", m.start(), m.end(), [[_Part(mm1, d1, y1 or (y2 if mm1 <= mm2 else None)),
                                                            _Part(mm2, d2, y2 or y1)]]))
+    for m in _DMY_DAY_SPAN.finditer(s):
+        if not free(m.start(), m.end()) or not _ok_day(text, m.end("d2")) or not _may_ok(m.group("m1"), m, "d1"):
+            continue
+        d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
+        if not d1 or not d2 or d1 > 31 or d2 > 31:
+            continue
+        mm1 = MONTHS[m.group("m1")]
+        mm2 = mm1 if d2 >= d1 else mm1 % 12 + 1
+        y1 = _year(m.group("y1"))
+        add(_Candidate("span", m.start(), m.end(), [[_Part(mm1, d1, y1), _Part(mm2, d2, y1)]]))
     # numeric dates, then pairs of them joined by "to"/"-"
     nums: list[tuple[int, int, list[_Part]]] = []
     for m in _ISO.finditer(s):
@@ -188,7 +252,7 @@ def _candidates(text: Text) -> list[_Candidate]:
     for m in _DAY_SPAN.finditer(s):
         if not free(m.start(), m.end()):
             continue
-        month = _month_near(text, m.start())
+        month = _month_near(text, m.start(), today)
         if month is None:
             continue
         d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
@@ -203,7 +267,7 @@ def _candidates(text: Text) -> list[_Candidate]:
                 continue
             add(_Candidate("single", m.start(), m.end(), [[_Part(MONTHS[m.group("m")], d, _year(m.group("y")))]]))
     for m in _START_DAY.finditer(s):
-        month = _month_near(text, m.start())
+        month = _month_near(text, m.start(), today)
         if month is not None and free(m.start(), m.end()):
             add(_Candidate("single", m.start(), m.end(), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
     for m in _END_DAY.finditer(s):
@@ -216,8 +280,11 @@ def _candidates(text: Text) -> list[_Candidate]:
     return out
 
 
-def _month_near(text: Text, pos: int) -> int | None:
+def _month_near(text: Text, pos: int, today: _dt.date | None = None) -> int | None:
     a, b = text.sentence_of(pos)
+    rel = _REL_MONTH.search(text.norm[a:b])
+    if rel and today is not None:
+        return today.month if rel.group("w") == "this" else today.month % 12 + 1
     before = list(re.finditer(rf"\b({_M})\b", text.norm[a:pos]))
     if before:
         return MONTHS[before[-1].group(1)]
@@ -239,6 +306,11 @@ class DateContext:
         if row and row[0]:
             cov = (_dt.date.fromisoformat(row[0]), _dt.date.fromisoformat(row[1]))
         return cls(today or _dt.date.today(), cov)
+
+    @property
+    def years(self) -> range | None:
+        """The years this database's flights cover (None: a weekly schedule, any year)."""
+        return None if self.coverage is None else range(self.coverage[0].year, self.coverage[1].year + 1)
 
     def in_coverage(self, d: _dt.date) -> bool:
         return self.coverage is not None and self.coverage[0] <= d <= self.coverage[1]
@@ -298,8 +370,23 @@ def _resolve(parts: list[_Part], ctx: DateContext, global_year: int | None) -> t
 
 
 def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
-    """The trip's start (and end, when given)."""
-    cands = _candidates(text)
+    """The trip's start (and end, when given). A stated year the database does not cover is kept
+    on the reading (``outside``) for the caller to refuse; a missing year is only a note when the
+    database's flights lie in one year (that year is assumed), and uncertain otherwise."""
+    got = _find_dates(text, ctx)
+    if got is None:
+        return None
+    years = ctx.years
+    if years is not None:
+        if not got.year_default and any(d.year not in years for d in (got.start, got.end) if d is not None):
+            got.outside = next(d.year for d in (got.start, got.end) if d is not None and d.year not in years)
+        elif got.year_default and len(years) == 1 and not got.guess:
+            got.uncertain = False  # the one year the database covers: said once, not asked
+    return got
+
+
+def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
+    cands = _candidates(text, ctx.today)
     if not cands:
         return None
     years = [int(y) for y in _YEAR.findall(text.norm)]
@@ -344,7 +431,21 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
         got = pick(c)
         if got:
             dates, defaulted, notes, unc = got
-            return DateReading(dates[0], dates[1], Span(c.start, c.end), defaulted, unc or defaulted, notes)
+            unc = unc or bool(c.notes)
+            return DateReading(dates[0], dates[1], Span(c.start, c.end), defaulted, unc or defaulted, c.notes + notes,
+                               guess=unc)
+    for c in cands:
+        if c.kind == "relspan":
+            # "tomorrow thru saturday": from the day named to the next such weekday
+            m = _REL_SPAN.match(text.norm, c.start)
+            if m.group("t"):
+                d = ctx.today + _dt.timedelta(days=1)
+            else:
+                d = ctx.today + _dt.timedelta(days=(WEEKDAYS[m.group("d")] - ctx.today.weekday()) % 7 or 7)
+            e = d + _dt.timedelta(days=(WEEKDAYS[m.group("e")] - d.weekday()) % 7)
+            return DateReading(d, e, Span(c.start, c.end), False, True,
+                               [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} to {e.isoformat()} "
+                                f"(today is {ctx.today.isoformat()})"], guess=True)
     singles = [c for c in cands if c.kind == "single"]
     picked = [(c, pick(c)) for c in singles]
     picked = [(c, p) for c, p in picked if p]
@@ -359,7 +460,8 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
             ahead = (WEEKDAYS[m.group("d")] - ctx.today.weekday()) % 7 or 7
             d = ctx.today + _dt.timedelta(days=ahead)
         return DateReading(d, None, Span(c.start, c.end), False, True,
-                           [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} (today is {ctx.today.isoformat()})"])
+                           [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} (today is {ctx.today.isoformat()})"],
+                           guess=True)
     if not picked:
         return None
     c0, (dates0, defaulted0, notes0, unc0) = picked[0]
@@ -390,7 +492,7 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
                 if 0 < (cand - start).days <= 30:
                     end, span = cand, Span(c0.start, c.end)
                 break
-    return DateReading(start, end, span, defaulted0, unc0 or defaulted0, notes0)
+    return DateReading(start, end, span, defaulted0, unc0 or defaulted0, notes0, guess=unc0)
 
 
 # ---------------------------------------------------------------- lengths
@@ -398,7 +500,8 @@ _LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*(?:days?|d)\b(?![\s-]*(?:ago|be
 #: "a week from Friday" dates a day; "a week from Boston" is a length
 _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tuesday|wednesday|thursday|friday|"
                     r"saturday|sunday|the\s+\d|\d))")
-_LEN_WEEK = re.compile(r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?P<n>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
+_LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
+                       r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
                        + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
 _LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*nights?\b")
 _WEEKEND = re.compile(r"\b(?:long\s+)?weekend\b")
@@ -413,7 +516,7 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
         if n and 0 < n <= 60:
             found.append(LengthReading(n, Span(m.start(), m.end())))
     for m in _LEN_WEEK.finditer(text.norm):
-        word = m.group("n") if m.groupdict().get("n") else "1"
+        word = m.group("n") or m.group("n2") or "1"
         n = 14 if word in ("two", "2") else 7
         found.append(LengthReading(n, Span(m.start(), m.end())))
     for m in _LEN_NIGHTS.finditer(text.norm):
@@ -421,6 +524,13 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
         if n and 0 < n <= 60:
             found.append(LengthReading(n + 1, Span(m.start(), m.end()), True,
                                        f"{text.quote(m.start(), m.end())!r} read as {n + 1} days"))
+    for m in _DAY_SPAN.finditer(text.norm):
+        # "the 5th-7th" with no month anywhere: the dates are missing, the length is not
+        if _month_near(text, m.start()) is None and not _REL_MONTH.search(text.norm):
+            d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
+            if d1 and d2 and 0 < d2 - d1 < 30:
+                found.append(LengthReading(d2 - d1 + 1, Span(m.start(), m.end()), False,
+                                           f"from {text.quote(m.start(), m.end())!r} ({d2 - d1 + 1} days; no month given)"))
     if not found:
         if _WEEKEND.search(text.norm):
             notes.append("'weekend' does not say how many days")

@@ -33,6 +33,7 @@ class Context:
     date_evidence: str | None = None
     date_note: str | None = None
     date_uncertain: bool = False
+    date_blocked: str | None = None  # the dates the request gives cannot be used (a year the database lacks)
     budget_per: tuple[str, float] | None = None  # ("person", 600.0) for "$600 each"
     budget_evidence: str | None = None
     dest_kind: str | None = None  # "city" | "state": how the extractor read a name that is both
@@ -76,12 +77,16 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
             f["days"] = replace(days, uncertain=True, note=note)
             ctx.date_uncertain = True
             ctx.date_note = "; ".join(x for x in (ctx.date_note, note) if x)
-        if f["date"].source != "user":
+        if f["date"].source != "user" and ctx.date_blocked:
+            f["date"] = Field("date", None, None, ctx.date_evidence, False, ctx.date_blocked)
+        elif f["date"].source != "user":
             f["date"] = Field("date", _expand(ctx.start, span_days), ctx.date_source, ctx.date_evidence,
                               ctx.date_uncertain, ctx.date_note)
     elif ctx.start is not None and f["date"].source != "user":
         n = f["days"].value
-        if n is not None:
+        if ctx.date_blocked:
+            f["date"] = Field("date", None, None, ctx.date_evidence, False, ctx.date_blocked)
+        elif n is not None:
             f["date"] = Field("date", _expand(ctx.start, int(n)), ctx.date_source, ctx.date_evidence,
                               ctx.date_uncertain or f["days"].uncertain,
                               "; ".join(x for x in (ctx.date_note, f"{ctx.start.isoformat()} and {n} days") if x),
@@ -138,6 +143,7 @@ def rederive(req: ParsedRequest, changed: str) -> ParsedRequest:
             # a start date alone: the dates follow from the length
             fields["date"] = Field("date", None)
         ctx.date_source, ctx.date_evidence, ctx.date_note, ctx.date_uncertain = "user", None, None, False
+        ctx.date_blocked = None
         if len(d) > 1 and fields["days"].source != "user":
             fields["days"] = Field("days", None)
     if changed == "days" and fields["date"].source == "user" and ctx.end is not None:

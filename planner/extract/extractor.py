@@ -15,7 +15,7 @@ from tripsmt.planner.errors import SpecError
 from tripsmt.planner.extract.dates import DateContext, find_dates, find_length
 from tripsmt.planner.extract.derive import Context, derive
 from tripsmt.planner.extract.gazetteer import Gazetteer, Mention
-from tripsmt.planner.extract.money import find_budget
+from tripsmt.planner.extract.money import find_amounts, find_budget
 from tripsmt.planner.extract.people import find_people
 from tripsmt.planner.extract.places import (
     CityCount,
@@ -27,7 +27,7 @@ from tripsmt.planner.extract.places import (
     unknown_places,
 )
 from tripsmt.planner.extract.request import FIELDS, Field, ParsedRequest, RequestIssue
-from tripsmt.planner.extract.text import Text
+from tripsmt.planner.extract.text import Span, Text
 from tripsmt.planner.extract.wishes import (
     Wish,
     cuisines,
@@ -108,13 +108,21 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         fields["days"] = Field("days", length.days, "extractor", t.quote_span(length.span), length.uncertain, length.note)
     elif length_notes:
         fields["days"] = Field("days", None, None, None, False, "; ".join(length_notes))
-    dates = find_dates(t, ctx.dates)
+    amounts = find_amounts(t)
+    notes: list[str] = []
+    dates = find_dates(t.masked([a.span for a in amounts]), ctx.dates)  # a number beside a money word is no date
     if dates is not None:
         ctx.start, ctx.end = dates.start, dates.end
         ctx.date_source = "default" if dates.year_default else "extractor"
         ctx.date_evidence = t.quote_span(dates.span)
         ctx.date_note = "; ".join(dates.notes) or None
         ctx.date_uncertain = dates.uncertain
+        if dates.outside is not None:
+            years = ctx.dates.years
+            ctx.date_blocked = (f"{dates.outside} is outside this database's dates "
+                                f"({years[0] if len(years) == 1 else f'{years[0]}-{years[-1]}'}): which dates?")
+        elif dates.year_default and not dates.uncertain:
+            notes.append(dates.notes[-1] if dates.notes else "no year given")
 
     # ---------------------------------------------------------------- places
     mentions = gaz.find(t)
@@ -190,7 +198,9 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
-    budget = find_budget(t)
+    taken = [x for x in (length.span if length else None, dates.span if dates else None) if x is not None]
+    taken += people.spans + ([Span(count.start, count.end)] if count is not None else [])
+    budget = find_budget(t, taken)
     if budget.per is not None and budget.amount is not None:
         ctx.budget_per = (budget.per, budget.amount)
         ctx.budget_evidence = t.quote_span(budget.span)
@@ -210,4 +220,4 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,
                                                "; ".join(x for x in (count.note, f.note) if x))
-    return ParsedRequest(text, fields, "extractor", problems, [], time.perf_counter() - t0, context=ctx)
+    return ParsedRequest(text, fields, "extractor", problems, [], time.perf_counter() - t0, context=ctx, notes=notes)

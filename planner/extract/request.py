@@ -129,7 +129,8 @@ class ParsedRequest:
     problems: list[RequestIssue] = field(default_factory=list)
     questions: list[Question] = field(default_factory=list)
     seconds: float = 0.0
-    context: Any = field(default=None, repr=False, compare=False)  # extract.derive.Context: re-derivation, validation
+    context: Any = field(default=None, repr=False, compare=False)
+    notes: list[str] = field(default_factory=list)  # said once about the whole request ("no year given: 2022, …")  # extract.derive.Context: re-derivation, validation
 
     # ------------------------------------------------------------------ views
     @property
@@ -212,6 +213,7 @@ class ParsedRequest:
             "missing": self.missing,
             "uncertain": self.uncertain,
             "problems": [p.to_dict() for p in self.problems],
+            "notes": list(self.notes),
             "questions": [q.to_dict() for q in self.questions],
             "spec": self.spec_dict(),
             "seconds": round(self.seconds, 4),
@@ -244,6 +246,8 @@ class ParsedRequest:
             if p.hint:
                 line.append(f" ({p.hint})", style="yellow")
             parts.append(line)
+        for note in self.notes:
+            parts.append(RichText("note: " + note, style="dim"))
         if self.uncertain:
             parts.append(RichText("to confirm: " + ", ".join(LABELS[n] for n in self.uncertain), style="yellow"))
         if self.missing:

@@ -71,6 +71,16 @@ class Text:
         #: written in capitals throughout ("PLAN A TRIP FROM ATL"): capitals say nothing about names
         self.shouting = len(letters) >= 12 and sum(c.isupper() for c in letters) > 0.8 * len(letters)
 
+    def masked(self, spans) -> Text:
+        """A copy in which ``spans`` are blank (same length): what one reader explains, another does not
+        read again ("$2000" is no year for the dates)."""
+        out = Text(self.raw)
+        chars = list(self.norm)
+        for sp in spans:
+            chars[sp.start:sp.end] = " " * (sp.end - sp.start)
+        out.norm = "".join(chars)
+        return out
+
     def quote(self, start: int, end: int) -> str:
         """The user's own words for a span (whitespace squeezed)."""
         return re.sub(r"\s+", " ", self.raw[start:end].strip(" ,;"))

@@ -64,10 +64,21 @@ def test_single_dates(text, start):
     assert r.start == start and r.end is None
 
 
-def test_a_missing_year_comes_from_the_databases_flight_dates_and_is_marked():
+def test_a_missing_year_comes_from_the_databases_flight_dates_with_a_note_not_a_flag():
+    # the database's flights lie in one year: that year is assumed and said, not asked on every request
     r = find_dates(Text("Mar 3-7"), DATED)
     assert (r.start, r.end) == (D(2022, 3, 3), D(2022, 3, 7))
-    assert r.year_default and r.uncertain and "year" in r.notes[0]
+    assert r.year_default and not r.uncertain and "2022" in r.notes[0]
+    # over two years of flights the year is a guess to confirm
+    two_years = DateContext(TODAY, (D(2022, 12, 1), D(2023, 1, 31)))
+    assert find_dates(Text("Mar 3-7"), two_years).uncertain
+
+
+def test_a_stated_year_the_database_does_not_cover_is_kept_aside():
+    r = find_dates(Text("March 10-12, 2021"), DATED)
+    assert r.outside == 2021 and not r.year_default
+    assert find_dates(Text("March 10-12, 2022"), DATED).outside is None
+    assert find_dates(Text("March 10-12, 2026"), WEEKLY).outside is None  # a weekly schedule: any year
 
 
 def test_a_missing_year_without_dated_flights_is_the_next_such_date_from_today():
@@ -121,3 +132,40 @@ def test_next_week_and_weekend_give_no_length():
     assert find_length(Text("a week from today"))[0] is None
     r, notes = find_length(Text("a long weekend in Denver"))
     assert r is None and "weekend" in notes[0]
+
+
+@pytest.mark.parametrize(
+    "text, start, end",
+    [
+        # lists of days
+        ("the 15th, 16th and 17th of March", D(2022, 3, 15), D(2022, 3, 17)),
+        ("March 16, 17 and 18", D(2022, 3, 16), D(2022, 3, 18)),
+        ("mar 25 26 27 28", D(2022, 3, 25), D(2022, 3, 28)),
+        ("3/7 3/8", D(2022, 3, 7), D(2022, 3, 8)),
+        # spans with weekdays, and a day that takes the start's month
+        ("Thursday the 24th to Saturday the 26th of March", D(2022, 3, 24), D(2022, 3, 26)),
+        ("Sunday the 20th of March until Thursday the 24th: Newark", D(2022, 3, 20), D(2022, 3, 24)),
+        ("Friday 4 to Monday 7 March", D(2022, 3, 4), D(2022, 3, 7)),
+        ("Arriving Friday March 11, leaving Tuesday March 15: Boston", D(2022, 3, 11), D(2022, 3, 15)),
+        ("3/10 thru 3/12", D(2022, 3, 10), D(2022, 3, 12)),
+    ],
+)
+def test_lists_of_days_and_weekday_spans(text, start, end):
+    r = find_dates(Text(text), DATED)
+    assert (r.start, r.end) == (start, end)
+
+
+def test_a_relative_span_and_this_month():
+    today = DateContext(D(2022, 3, 8), (D(2022, 3, 1), D(2022, 3, 31)))  # a Tuesday
+    r = find_dates(Text("tomorrow thru saturday"), today)
+    assert (r.start, r.end) == (D(2022, 3, 9), D(2022, 3, 12)) and r.uncertain
+    r = find_dates(Text("the 11th to the 13th of this month"), today)
+    assert (r.start, r.end) == (D(2022, 3, 11), D(2022, 3, 13))
+
+
+def test_a_week_from_a_day_and_a_span_without_a_month():
+    r, _ = find_length(Text("for a week from the 13th of March"))
+    assert r.days == 7
+    r, _ = find_length(Text("Pittsburgh to Cleveland, the 5th-7th"))
+    assert r.days == 3 and "no month" in r.note
+    assert find_dates(Text("Pittsburgh to Cleveland, the 5th-7th"), DATED) is None

@@ -130,3 +130,33 @@ def test_several_amounts_take_the_one_by_the_budget_word_and_flag_it():
 def test_pounds_are_read_as_dollars_with_a_note():
     r = find_budget(Text("budget £2,000"))
     assert r.value == 2000 and r.uncertain and "dollars" in r.note
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # money words are a table (tables/money.toml): a number beside one is money
+        ("2,200 all in", 2200), ("600 tops", 600), ("we can do fourteen hundred", 1400),
+        ("Budget: two thousand two hundred.", 2200), ("eight thousand total", 8000), ("1 500 USD", 1500),
+        # a range is its upper end
+        ("we can spend $1,200-$1,500", 1500), ("between $2,500 and $3,000", 3000), ("budget between 1500 and 2000", 2000),
+        # a later amount the writer settles on replaces an earlier one
+        ("she says 2 grand max but let's just say 2.5k", 2500), ("$1,200? no, $1,500", 1500),
+    ],
+)
+def test_money_words_ranges_and_corrections(text, amount):
+    assert find_budget(Text(text)).value == amount
+
+
+@pytest.mark.parametrize("text", ["each of us has $350 to spend", "we can each spend about $400",
+                                  "Budget per person is 700 dollars", "600 each, we're 4"])
+def test_per_person_amounts_before_or_after(text):
+    assert find_budget(Text(text)).per == "person"
+
+
+def test_a_bare_number_nothing_else_explains_is_the_budget_to_confirm():
+    t = Text("boise to salt lake, 3/27-3/29, 900")
+    r = find_budget(t, taken=[])
+    assert r.value == 900 and r.uncertain and "bare number" in r.note
+    assert find_budget(t).value is None  # without the other readers' spans nothing is guessed
+    assert find_budget(Text("Chicago to Denver in 2022"), taken=[]).value is None  # a year is no budget
