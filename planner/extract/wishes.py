@@ -14,39 +14,25 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from tripsmt.planner.extract.lexicon import alternation, table
 from tripsmt.planner.extract.text import Span, Text
 
-NEGATORS = (
-    "no", "not", "don't", "dont", "do not", "does not", "doesn't", "won't", "wont", "will not", "can't", "cant",
-    "cannot", "never", "without", "avoid", "avoiding", "neither", "nor", "none", "nobody", "no one", "non",
-    "rather not", "prefer not", "aren't", "isn't", "mustn't", "shouldn't", "wouldn't", "afraid of", "terrified of",
-    "scared of", "fear of", "hate", "instead of", "other than", "unable to", "nothing", "free of", "didn't",
-)
-NEUTRAL = ("don't mind", "do not mind", "dont mind", "open to", "happy to", "fine with", "ok with", "okay with",
-           "no problem with", "don't care", "either way")
+_T = table("wishes")
+NEGATORS = tuple(_T["negators"])
+NEUTRAL = tuple(_T["neutral"])
+_RESTRICTIVE = re.compile(alternation(_T["restrictive"]))
 NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
 PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
-_AFTER_NEGATION = re.compile(r"^[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
-                             r"not possible|banned|out of the question))\b")
+_AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
+                             r"not possible|banned|out of the question))\b|[\s-]?free\b)")
 
 # ------------------------------------------------------------------ tables (data)
-HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {
-    "pets": (r"\bpets?\b", r"\bpet[- ]?friendly\b", r"\b(?:dogs?|cats?|pup|puppy|puppies|kittens?|pooch)\b",
-             r"\bdog[- ]friendly\b"),
-    "smoking": (r"\bsmok(?:e|es|ing|er|ers)\b",),
-    "parties": (r"\bparties\b", r"\bpart(?:y|ies)[- ]friendly\b",
-                (r"\b(?:host|throw|have|hold|hosting|throwing|having|holding)\s+(?:a\s+|some\s+|the\s+|our\s+)?"
-                r"(?:small\s+|little\s+|big\s+|birthday\s+)?part(?:y|ies)\b"),
-                r"\bparty\s+(?:allowed|permitted|ok|okay)\b",
-                r"\b(?:can|could|to|wanna|gonna)\s+party\b"),
-    "visitors": (r"\bvisitors?\b", r"\bvisitor[- ]friendly\b",
-                 (r"\b(?:have|host|hosting|having|invite|inviting|receive|receiving)\s+(?:some\s+)?(?:friends|people|guests|family)"
-                 r"(?:\s+(?:over|round|around))?\b"),
-                 r"\bguests\s+(?:over|allowed|permitted|welcome)\b", r"\ballows?\s+guests\b"),
-}
-CHILD_WORDS = re.compile(r"\b(?:kids?|children|child|toddlers?|infants?|bab(?:y|ies)|little ones|young ones|sons?|daughters?|girls|boys)\b")
-_YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|little ones|young (?:children|kids|ones)|little kids|small children)\b")
+HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in _T["house_rules"].items()}
+CHILD_WORDS = re.compile(r"\b(?:kids?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|sons?|"
+                         r"daughters?|girls|boys)\b")
+_YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
+                    r"small children)\b")
 CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child)\s+(?:are\s+|must be\s+|need to be\s+|should be\s+|to be\s+)?(?:allowed|welcome|permitted)\b|"
     r"\b(?:kid|child|children|family)[- ]friendly\b|\bsuitable for (?:young )?(?:children|kids)\b|"
@@ -72,14 +58,13 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
 )
-FLIGHT = r"\b(?:fly|flying|flies|flight|flights|flight-based|plane|planes|airplanes?|aeroplanes?|air travel|by air|airlines?)\b"
-DRIVE = (r"\b(?:drive|drives|driving|self[- ]?driv(?:e|ing|en)|non-self-driving|car|cars|rental car|car rental|"
-         r"rent a car|licen[cs]e)\b")
-NO_FLIGHT_PHRASES = re.compile(r"\b(?:keep (?:me|us) on the ground|stay on the ground|ground (?:transportation|transport|travel) only|"
-                               r"only (?:by )?(?:ground|road|land))\b")
+FLIGHT = _T["transport"]["flight"]
+DRIVE = _T["transport"]["drive"]
+NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
-FLIGHT_ONLY = re.compile(r"\b(?:only (?:by )?(?:fly|flying|flights?|planes?|air)|flights? only|fly everywhere)\b")
+FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
+FLIGHT_KINDS = re.compile(_T["transport"]["flight_kinds"])
 CUISINES_ALLOWED = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranean", "French")
 UNSUPPORTED_FOOD = re.compile(
     r"\b(?:seafood|bbq|barbecue|pizza|sushi|thai|japanese|korean|vietnamese|greek|spanish|vegetarian|vegan|halal|"
@@ -99,17 +84,40 @@ class Wish:
     spans: list[Span] = field(default_factory=list)
 
 
+_WORD = re.compile(r"[a-z0-9'$+-]+")
+
+
+def _within(head: str, rx: re.Pattern, words: int) -> re.Match | None:
+    """The last match of ``rx`` in ``head`` that starts within its last ``words`` words."""
+    starts = [m.start() for m in _WORD.finditer(head)]
+    if not starts:
+        return None
+    lo = starts[-words] if len(starts) >= words else 0
+    found = [m for m in rx.finditer(head) if m.start() >= lo]
+    return found[-1] if found else None
+
+
 def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
+    """Whether the wish at ``start`` is turned round: a negation within ``window`` words before it
+    (in its clause, not past a comma), or a word that forbids it ("prohibits dogs"); a second negation
+    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places")."""
     before = " " + text.before(start, window, comma=True) + " "
     for phrase in NEUTRAL:
         if f" {phrase} " in before or before.endswith(f" {phrase} "):
             return False
-    if any(f" {n} " in before or before.rstrip().endswith(f" {n}") for n in NEGATORS):
-        return True
-    if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
-        return True
-    after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
-    return _AFTER_NEGATION.match(after) is not None
+    lo = max(text.clause_of(start)[0], text.norm.rfind(",", 0, start) + 1)
+    head = text.norm[lo:start]
+    first = _within(head, _RESTRICTIVE, 3) or _within(head, _NEGATOR_RX, window)
+    if first is None:
+        if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
+            return True
+        after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
+        return _AFTER_NEGATION.match(after) is not None
+    again = _within(head[:first.start()], _NEGATOR_RX, 8)
+    if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
+                              or (first.group(0) == "nor" and again.group(0) == "neither")):
+        again = None  # "no flights and no self-driving", "neither shared nor …": one negation each
+    return again is None
 
 
 _NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
@@ -211,7 +219,8 @@ def house_rules(text: Text) -> Wish:
                 topic = True
                 if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
                     continue  # "a party of five" is a count
-                neg = _negated(text, m.start(), m.end(), 4)
+                w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
+                neg = _negated(text, w0, m.end(), 4)
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
                     neg = not neg  # "not subject to visitor restrictions": visitors welcome
@@ -318,8 +327,12 @@ def _transportation(text: Text) -> Wish:
         banned["no flight"].append(Span(m.start(), m.end()))
     hits = [k for k, v in banned.items() if v]
     if not hits:
-        m = FLIGHT_ONLY.search(s)
-        if m:
+        m = FLIGHT_WISH.search(s)
+        if m and not _negated(text, m.start(), m.end()):
+            kind = FLIGHT_KINDS.search(s)
+            if kind:
+                return Wish(None, notes=[f"{text.quote(kind.start(), kind.end())!r}: a spec can require flights, not a "
+                                         "kind of flight"], topic=True)
             return Wish("flight", Span(m.start(), m.end()), _hedged(text, m.start()), [], True)
         return Wish(None, topic=topic)
     if len(hits) == 2:

@@ -168,3 +168,35 @@ def test_cuisines_not_read_from_other_words():
     assert w.value is None and "seafood" in w.notes[0]
     w = cuisines(Text("anything but no Mexican food"))
     assert w.value is None
+
+
+@pytest.mark.parametrize(
+    "text, rule",
+    [
+        # a negation before a word that forbids is an allowance (double negation)
+        ("a flat that does not prohibit cats", "pets"), ("somewhere that won't ban a party", "parties"),
+        ("a host who doesn't say no to guests", "visitors"), ("a house with no rule against parties", "parties"),
+        ("the owner must not forbid smoking", "smoking"), ("no 'no pets' listings please", "pets"),
+        ("don't book anything that won't allow our toddler", "children under 10"),
+        ("a cabin that doesn't have a problem with small children", "children under 10"),
+        # a single negation still rules the wish out
+        ("a place that bans smoking is fine by me, no smoking for us", None), ("a smoke-free room", None),
+        ("no pets, we're allergic", None),
+    ],
+)
+def test_negation_scope_and_double_negation(text, rule):
+    assert house_rules(Text(text)).value == rule
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("flying is a must", "flight"), ("book us on planes please", "flight"), ("we want to fly", "flight"),
+        ("getting there by plane", "flight"), ("flights only", "flight"),
+        ("nonstop flights only", None), ("direct flights only please", None),  # a kind of flight: noted, not held
+        ("I'd rather not get behind the wheel", "no self-driving"), ("we'd rather skip the driving", "no self-driving"),
+        ("we don't want to fly", "no flight"),
+    ],
+)
+def test_positive_transport_wishes_and_refusals(text, want):
+    assert transportation(Text(text)).value == want
