@@ -53,14 +53,14 @@ _DMY_DAY_SPAN = re.compile(
     rf"{_WD}(?:the\s+)?(?P<d2>\d{{1,2}}(?:st|nd|rd|th)|{ORDINAL}(?=\s*(?:[,.;:!?)]|$)))(?!\s*(?:of\s+)?(?:{_M})\b)"
 )
 #: lists of days: "the 15th, 16th and 17th of March", "March 16, 17 and 18", "mar 25 26 27 28"
-_LIST_SEP = r"(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*&\s*|\s+)"
+_LIST_SEP = r"(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*[&+]\s*|\s+)"
 _DMY_LIST = re.compile(
     rf"\b(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|{ORDINAL}\s*(?:,|and|&)\s*(?:the\s+)?{ORDINAL})"
     rf"\s+(?:of\s+)?(?P<m>{_M})\b\.?{_Y.format('y')}?"
 )
 _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
-    rf"{ORDINAL}\s*(?:,\s*)?(?:and|&)\s*(?:the\s+)?{ORDINAL})\b{_Y.format('y')}?"
+    rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL})\b{_Y.format('y')}?"
 )
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
@@ -126,6 +126,7 @@ class LengthReading:
     span: Span
     uncertain: bool = False
     note: str | None = None
+    spans: list[Span] = field(default_factory=list)  # every length the request states
 
 
 def _year(text: str | None) -> int | None:
@@ -537,7 +538,9 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
         return None, notes
     values = {f.days for f in found}
     first = found[0]
+    spans = [f.span for f in found]
     if len(values) > 1:
         shown = ", ".join(repr(text.quote_span(f.span)) for f in found)
-        return LengthReading(first.days, first.span, True, f"the request gives different lengths: {shown}"), notes
+        return LengthReading(first.days, first.span, True, f"the request gives different lengths: {shown}", spans), notes
+    first.spans = spans
     return first, notes

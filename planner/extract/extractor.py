@@ -34,7 +34,9 @@ from tripsmt.planner.extract.wishes import (
     house_rules,
     room_type,
     transportation,
+    trigger_spans,
 )
+from tripsmt.planner.extract.audit import audit
 
 EXAMPLE = 'e.g. "3 days from Chicago to Denver, March 3-5 2022, 2 people, budget $1,500"'
 _ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities", "the other place named", "for …"}
@@ -126,6 +128,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
 
     # ---------------------------------------------------------------- places
     mentions = gaz.find(t)
+    names = [Span(m.start, m.end) for m in mentions]
     mentions = drop_qualifiers(t, mentions)
     force_kinds(t, mentions)
     assign_roles(t, mentions)
@@ -209,13 +212,23 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                  t.quote_span(budget.span) if budget.span else None, budget.uncertain, budget.note)
 
     # ---------------------------------------------------------------- wishes
+    wishes: dict[str, Wish] = {}
     for name, fn in (("house_rule", house_rules), ("cuisine", cuisines), ("room_type", room_type),
                      ("transportation", transportation)):
         w = fn(t)
+        wishes[name] = w
         fields[name] = _wish_field(name, t, w)
         ctx.topics[name] = w.topic
 
     fields = derive(fields, ctx)
+
+    # ---------------------------------------------------------------- what no reading used
+    used = taken + [a.span for a in amounts] + ([budget.span] if budget.span else [])
+    used += [sp for w in wishes.values() for sp in (w.spans or ([w.span] if w.span else []))]
+    if length is not None:
+        used += length.spans or [length.span]
+    names += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
+    fields = audit(t, fields, used, names=names, wish_words=trigger_spans(t))
     if count is not None and count.value is None:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,

@@ -236,7 +236,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
             j += 1  # "his brother's girlfriend"
             filler = True
             continue
-        if w in FILLERS and w != "two" and not (w in RELATIONS and not (j + 1 < len(toks) and _relation(toks[j + 1].w, True))):
+        nxt = toks[j + 1].w if j + 1 < len(toks) else ""
+        if w in FILLERS and w != "two" and not ((w in RELATIONS or w in UNITS) and not (_relation(nxt, True) or nxt in UNITS)):
             j += 1
             filler = True
             if j - i > 4:
@@ -465,8 +466,7 @@ def find_people(text: Text) -> PeopleReading:
         if best.total is None:
             reading = PeopleReading(None, sp, True, f"{text.quote_span(sp)!r} does not say how many people")
         else:
-            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total
-                      and len(p.items) > 1}
+            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total}
             note = None
             if others:
                 note = "the request names travellers in more than one way: " + ", ".join(
@@ -478,6 +478,8 @@ def find_people(text: Text) -> PeopleReading:
             return PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
         return _pronouns(text)
     reading.spans = [span(a, b) for a, b in used]
+    if totals:
+        return reading  # a stated total includes whoever else the request mentions ("a family of 4 … the kids")
     return _unaccounted(text, toks, reading, phrases, used)
 
 

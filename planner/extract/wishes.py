@@ -121,6 +121,22 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
 
 
 _NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
+NEGATOR_RX, RESTRICTIVE = _NEGATOR_RX, _RESTRICTIVE  # for the audit of words no reading used
+
+
+def trigger_spans(text: Text) -> dict[str, list[Span]]:
+    """Every word of the request that speaks of a wish, by wish (used or not by its reading)."""
+    s = text.norm
+    out: dict[str, list[Span]] = {"house_rule": [], "room_type": [], "transportation": []}
+    for patterns in HOUSE_RULE_TRIGGERS.values():
+        for pat in patterns:
+            out["house_rule"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    out["house_rule"] += [Span(m.start(), m.end()) for m in CHILD_RULE.finditer(s)]
+    for _, pat in ROOM_TRIGGERS:
+        out["room_type"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    for pat in (FLIGHT, DRIVE):
+        out["transportation"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    return out
 
 
 def _with_negator(text: Text, start: int, end: int) -> Span:

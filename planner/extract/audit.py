@@ -1,0 +1,190 @@
+"""What the readers did not account for: words in the request that look as if they bear on a field
+but that no reading used. Each such word flags its field (uncertain, with a note quoting it), so the
+person is asked rather than the field being read wrong in silence.
+
+The readers say which stretches of the request they used (their evidence spans). Then:
+
+* a **number** no reading used ("… and 2 more", "1200 or so") flags the field its neighbours
+  name (a money word → budget; people words → travellers; days or nights → days; a month → dates;
+  cities → the number of cities); a bare number flags the budget when it is large, else the count;
+* a **month** or a **weekday** outside the dates read flags the dates, and so does a weekday that
+  is not the weekday of the date it names ("Tuesday 16 March" in 2022);
+* a **capitalised or city-like word** in a place's slot ("to Burlington") that is no place read
+  flags that place's role;
+* a **negation, or a word that forbids, near a wish word** that no wish reading used flags that
+  wish ("pets are a no for the landlord");
+* a **relation word** no traveller reading counted flags the count (``people``).
+
+The word lists are the readers' own tables; this module adds only how a stray word maps to a field.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import re
+from dataclasses import replace
+
+from tripsmt.planner.extract.dates import MONTHS
+from tripsmt.planner.extract.request import Field
+from tripsmt.planner.extract.text import Span, Text
+
+_NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?:k\b|(?P<ord>st|nd|rd|th)\b|(?![a-z]))|(?:two|three|four|five|six|"
+                     r"seven|eight|nine|ten|eleven|twelve|twenty|thirty|forty|fifty|hundred|thousand|a dozen)\b)(?![/:]\d)")
+#: ages ("kids are 1 and 4", "I'm 16", "(ages 10 and 12)", "5-year-old") and restatements ("four (4)"): no field
+_AGES = re.compile(r"\b(?:is|are|aged?|ages|turned|turning|she's|he's|they're|who's|who are|who is|i'm|im|i am)\s+"
+                   r"\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\b|\b\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\s*(?:-\s*)?"
+                   r"(?:yo\b|y/o|years?[\s-]+old|year-old)|\(\s*\d{1,2}(?:\s*,\s*\d{1,2})*\s*\)|\bunder\s+(?:the age of\s+)?"
+                   r"(?:10|ten)\b")
+#: a number that is an age, a time, a rating or a street: no field of the spec
+_NO_FIELD_AFTER = re.compile(r"^\s*(?:-\s*)?(?:yo\b|y/o|years?(?:[\s-]+old)?|yrs?\b|year-old|months?[\s-]old|month-old|"
+                             r"am\b|pm\b|o'?clock|stars?\b|-star|%|percent|bedrooms?|beds?|baths?|bathrooms?|mins?\b|minutes?|"
+                             r"hours?|hrs?\b|miles?|mi\b|km|feet|ft\b|floors?|th floor|generations?|times\b|x\b|"
+                             r"of them\b|of those\b|lol|ish\b)")
+_NO_FIELD_BEFORE = re.compile(r"(?:\b(?:aged?|ages|turned|turning|route|highway|interstate|i-|room|flight|no\.|number|"
+                              r"is|are|she's|he's|they're|who's|at|by|under|over|top|around the)\s*|#)$")
+_MONEY_NEAR = re.compile(r"\$|\b(?:dollars?|bucks|usd|budget|spend|grand|k)\b")
+_PEOPLE_NEAR = re.compile(r"\b(?:people|persons?|ppl|pax|adults?|kids?|children|of us|travell?ers?|guests|friends|"
+                          r"others|more)\b")
+_DAYS_NEAR = re.compile(r"\b(?:days?|nights?|weeks?)\b")
+_CITIES_NEAR = re.compile(r"\b(?:cities|city|stops|places)\b")
+_MONTH = re.compile(r"\b(" + "|".join(sorted((m for m in MONTHS if m != "may"), key=len, reverse=True)) + r")\b\.?")
+_WEEKDAY = re.compile(r"\b(mon|tues?|wed|thurs?|fri|sat|sun)(?:day|nesday|rsday|urday)?\b")
+_WEEKDAY_NAMES = {"mon": 0, "tue": 1, "tues": 1, "wed": 2, "thu": 3, "thur": 3, "thurs": 3, "fri": 4, "sat": 5, "sun": 6}
+#: a name in a place's slot: a capitalised word after a cue, or before "to"
+_SLOT_NAME = re.compile(r"\b(?:from|to|visit|visiting|in|leaving|out of|heading to|towards|via|through|then)\s+((?:[A-Z][a-z'.-]+)(?:\s+[A-Z][a-z'.-]+){0,2})")
+_NOT_NAMES = frozenset({"I", "March", "April", "May", "June", "July", "August", "September", "October", "November",
+                        "December", "January", "February", "Monday", "Tuesday", "Wednesday", "Thursday", "Friday",
+                        "Saturday", "Sunday", "The", "A", "My", "Our", "We", "Me", "Us", "It", "This", "That",
+                        "Mar", "Apr", "Jun", "Jul", "Aug", "Sep", "Sept", "Oct", "Nov", "Dec", "Jan", "Feb", "Thanks",
+                        "Please", "Airbnb", "Italian", "Chinese", "Mexican", "Indian", "French", "American",
+                        "Mediterranean", "Easter", "Christmas", "Thanksgiving", "Spring", "Summer", "Total", "Budget",
+                        "Dates", "Route", "Travelers", "Travellers", "People", "Origin", "Destination", "Each", "Both",
+                        "Mom", "Dad", "Just", "Then", "Also", "Any", "All", "No", "Yes", "One", "Two", "Three"})
+
+
+def _free(span: Span, used: list[Span]) -> bool:
+    return not any(span.overlaps(u) for u in used)
+
+
+def _flag(fields: dict[str, Field], name: str, note: str) -> None:
+    f = fields[name]
+    if f.value is None and not f.uncertain and name in ("org", "dest", "days", "visiting_city_number", "date",
+                                                        "people_number", "budget"):
+        # already missing: the person is asked anyway; keep the words as a note
+        fields[name] = replace(f, note="; ".join(x for x in (f.note, note) if x))
+        return
+    fields[name] = replace(f, uncertain=True, note="; ".join(x for x in (f.note, note) if x))
+
+
+def _number_field(t: Text, m: re.Match, fields: dict[str, Field]) -> str | None:
+    s = t.norm
+    before, after = s[max(0, m.start() - 20):m.start()], s[m.end():m.end() + 20]
+    if _NO_FIELD_AFTER.match(after) or _NO_FIELD_BEFORE.search(before):
+        return None
+    if _MONEY_NEAR.search(before[-8:]) or _MONEY_NEAR.match(after.lstrip()[:8]) or m.group(0).endswith("k"):
+        return "budget"
+    if _PEOPLE_NEAR.match(after.lstrip()[:14]) or re.search(r"\b(?:me|us)\s*(?:\+|and|plus)\s*$", before):
+        return "people_number"
+    if _DAYS_NEAR.match(after.lstrip()[:8]):
+        return "days"
+    if _CITIES_NEAR.match(after.lstrip()[:8]):
+        return "visiting_city_number"
+    if _MONTH.search(before[-10:]) or _MONTH.match(after.lstrip()[:10]) or m.group("ord"):
+        return "date"
+    word = m.group(0).replace(",", "")
+    if "." in word:
+        return "budget"  # "2.5 if it's nice": an amount in thousands
+    value = float(word[:-1]) * 1000 if word.endswith("k") else float(word) if re.fullmatch(r"[\d.]+", word) else None
+    if value is not None and value >= 100:
+        return "date" if re.fullmatch(r"(?:19|20)\d\d", word) else "budget"
+    if value is not None and value > 31:
+        return None
+    return "people_number"
+
+
+def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Span], wish_words: dict[str, list[Span]],
+          year: int | None = None) -> dict[str, Field]:
+    """``fields`` with every field flagged that a stray word bears on (see the module docstring).
+
+    ``used``: every span a reading used; ``names``: the places found (matched or reported unknown);
+    ``wish_words``: for each wish, the trigger words the request holds (used or not)."""
+    out = dict(fields)
+    taken_back = [Span(*c.before) for c in t.corrections]
+    ages = [Span(m.start(), m.end()) for m in _AGES.finditer(t.norm)]
+    restated = [Span(m.start(), m.end()) for m in re.finditer(r"\b[a-z]+\s*\(\s*\d+\s*\)", t.norm)]
+    dates = out["date"].value
+    first = _dt.date.fromisoformat(dates[0]) if dates else None
+    last = _dt.date.fromisoformat(dates[-1]) if dates else None
+    # ---- numbers
+    for m in _NUMBER.finditer(t.norm):
+        span = Span(m.start(), m.end())
+        if not all(_free(span, x) for x in (used, taken_back, names, ages, restated)):
+            continue
+        name = _number_field(t, m, out)
+        if name == "date" and first is not None:
+            word = m.group(0)
+            n = int(re.match(r"\d+", word).group(0)) if word[:1].isdigit() else None
+            if n is not None and (n == first.year or (m.group("ord") and first <= first.replace(day=min(n, 28)) <= last)
+                                  or (m.group("ord") and first.day <= n <= last.day)):
+                continue  # "in March 2022, the 14th to the 16th", "back by the 16th": the dates read say so
+        if name is not None:
+            _flag(out, name, f"the request also says {t.quote(m.start(), m.end())!r}")
+    # ---- months and weekdays
+    months = {first.month, last.month} if first else set()
+    for m in _MONTH.finditer(t.norm):
+        span = Span(m.start(), m.end())
+        if _free(span, used) and _free(span, taken_back) and MONTHS[m.group(1)] not in months:
+            _flag(out, "date", f"the request also names {t.quote(m.start(), m.end())!r}")
+            break
+    if first:
+        for m in _WEEKDAY.finditer(t.norm):
+            after = t.norm[m.end():m.end() + 24]
+            day = re.match(r",?\s*(?:the\s+)?(?:(?:[a-z]+)\.?\s+)?(\d{1,2})(?:st|nd|rd|th)?\b", after)
+            want = _WEEKDAY_NAMES.get(m.group(1))
+            if want is None or day is None:
+                continue
+            d = int(day.group(1))
+            for cand in (first, last):
+                if cand.day == d and cand.weekday() != want:
+                    _flag(out, "date", f"{t.quote(m.start(), m.end() + day.end())!r}: {cand:%B} {d} is a {cand:%A}")
+                    break
+    # ---- places: a capitalised name in a place's slot that no place reading took
+    if not t.all_lower and not t.shouting:
+        for m in _SLOT_NAME.finditer(t.raw):
+            span = Span(m.start(1), m.end(1))
+            word = m.group(1).split()[0]
+            if word in _NOT_NAMES or not _free(span, names) or not _free(span, used) or not _free(span, taken_back):
+                continue
+            cue = t.norm[m.start():m.start(1)].strip()
+            role = "org" if cue in ("from", "leaving", "out of") else "dest"
+            _flag(out, role, f"{m.group(1)!r} is not a place this database has")
+        # "to Denver and Burlington": a name joined to a place read, that is no place here
+        for sp in names:
+            m = re.match(r"\s*(?:,|and|&|or|then|,\s*then|,\s*and)\s+([A-Z][a-z'.-]+(?:\s+[A-Z][a-z'.-]+)?)", t.raw[sp.end:])
+            if m and m.group(1).split()[0] not in _NOT_NAMES:
+                span = Span(sp.end + m.start(1), sp.end + m.end(1))
+                if _free(span, names) and _free(span, used):
+                    _flag(out, "dest", f"{m.group(1)!r} is not a place this database has")
+    # ---- wish words with a negation nobody read: after a wish read as wanted ("pets are a no"), or a
+    # forbidding word and a negation around one read as no wish
+    from tripsmt.planner.extract.wishes import NEGATOR_RX, RESTRICTIVE
+
+    for name, spans in wish_words.items():
+        if out[name].uncertain:
+            continue
+        for sp in spans:
+            a, b = t.clause_of(sp.start)
+            if out[name].value is not None:
+                if str(out[name].value).startswith(("no ", "not ")):
+                    continue  # a refusal was read: a negation beside it is its own
+                tail = re.split(r"[,;.!?]|\b(?:and|but|or|so)\b", t.norm[sp.end:min(b, sp.end + 30)])[0]
+                tail = " ".join(tail.split()[:3])
+                odd = NEGATOR_RX.search(tail) and not re.search(r"\b(?:no problem|not a problem|not an issue|no issue|"
+                                                                 r"don't mind|not mind|no exceptions?)\b", tail)
+            else:
+                head = t.norm[max(a, sp.start - 40):sp.start]
+                odd = RESTRICTIVE.search(head) and NEGATOR_RX.search(head)
+            if odd:
+                _flag(out, name, f"{t.quote(max(a, sp.start - 30), min(b, sp.end + 30))!r}: is this a wish or not?")
+                break
+    return out

@@ -1,0 +1,52 @@
+"""Words no reading used flag the field they bear on (planner/extract/audit.py): the person is asked
+instead of the field being read wrong in silence."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.extract import parse_request
+
+from .conftest import TODAY
+
+BASE = "Chicago to Denver, March 3-5 2026, me and my wife, $1,200"
+
+
+def flagged(db, text):
+    r = parse_request(text, db, today=TODAY)
+    return {n for n in r.fields if r.fields[n].uncertain}, r
+
+
+def test_a_plain_request_flags_nothing(demo):
+    assert flagged(demo, BASE)[0] == set()
+
+
+@pytest.mark.parametrize(
+    "extra, field",
+    [
+        (", and 3 more may join", "people_number"),  # a number beside a people word
+        (", or maybe 1500", "budget"),  # a bare number large enough to be money
+        (", though April works too", "date"),  # a month the dates do not use
+        ("@Denver and Burlington", "dest"),  # a name joined to a place read, that is no place here
+        ("@Denver via Burlington", "dest"),  # a capitalised name after a place cue
+        (", pets are a no for the host", "house_rule"),  # a negation after a wish read as wanted
+    ],
+)
+def test_a_stray_word_flags_its_field(demo, extra, field):
+    text = BASE.replace("Denver", extra[1:]) if extra.startswith("@") else BASE + extra
+    got, r = flagged(demo, text)
+    assert field in got, r.fields[field]
+    assert r.fields[field].note  # the note quotes the words
+
+
+def test_a_weekday_that_is_not_the_dates_weekday_flags_the_dates(demo):
+    got, r = flagged(demo, "Chicago to Denver, Friday March 3 to March 5 2026, me and my wife, $1,200")
+    assert "date" in got and "Tuesday" in r.fields["date"].note  # 2026-03-03 is a Tuesday
+    got, _ = flagged(demo, "Chicago to Denver, Tuesday March 3 to March 5 2026, me and my wife, $1,200")
+    assert "date" not in got
+
+
+@pytest.mark.parametrize("extra", [", the kids are 4 and 7", " (2 adults, 2 kids)", ", a 5-star hotel is not needed",
+                                   ", leaving at 9am"])
+def test_ages_times_and_ratings_bear_on_no_field(demo, extra):
+    got, _ = flagged(demo, BASE.replace("me and my wife", "a family of 4") + extra)
+    assert not got & {"people_number", "budget", "date", "days"}
