@@ -40,27 +40,22 @@ ORDINAL = rf"(?:\d{{1,2}}(?:st|nd|rd|th)?|(?:(?:{_ORD_TENS})[\s-])?(?:{_ORD_WORD
 
 
 def words_to_int(text: str) -> int | None:
-    """ "seven thousand nine hundred" -> 7900; "twenty-one" -> 21; None if not a number in words."""
-    text = text.strip().lower()
+    """ "seven thousand nine hundred" -> 7900; "twenty-one" -> 21; None if not a number in words.
+
+    The words are read by text2num (a maintained number-words parser), which also refuses a
+    sequence that is no number ("five two"); "a dozen" and "a single" are this module's own.
+    """
+    from text_to_num import text2num
+
+    text = re.sub(r"\s+", " ", text.strip().lower())
     if text in OTHER:
         return OTHER[text]
-    tokens = [t for t in re.split(r"[\s-]+", text) if t and t != "and"]
-    if not tokens:
+    if not text or not re.fullmatch(r"[a-z -]+", text):
         return None
-    total, current = 0, 0
-    for tok in tokens:
-        if tok in UNITS:
-            current += UNITS[tok]
-        elif tok in TENS:
-            current += TENS[tok]
-        elif tok == "hundred":
-            current = max(current, 1) * 100
-        elif tok == "thousand":
-            total += max(current, 1) * 1000
-            current = 0
-        else:
-            return None
-    return total + current
+    try:
+        return int(text2num(text, "en"))
+    except ValueError:
+        return None
 
 
 def parse_number(text: str) -> float | None:

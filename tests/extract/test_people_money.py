@@ -160,3 +160,11 @@ def test_a_bare_number_nothing_else_explains_is_the_budget_to_confirm():
     assert r.value == 900 and r.uncertain and "bare number" in r.note
     assert find_budget(t).value is None  # without the other readers' spans nothing is guessed
     assert find_budget(Text("Chicago to Denver in 2022"), taken=[]).value is None  # a year is no budget
+
+
+def test_number_words_are_read_by_text2num_and_a_non_number_is_refused():
+    from tripsmt.planner.extract.numbers import words_to_int
+
+    assert words_to_int("fourteen hundred") == 1400 and words_to_int("one hundred and fifty") == 150
+    assert words_to_int("a dozen") == 12
+    assert words_to_int("five two") is None  # two numbers, not seven
