@@ -74,7 +74,8 @@ def settle(request: ParsedRequest, talk: Conversation | None, *, yes: bool = Fal
             if talk is None:
                 ways.append("run in a terminal to be asked")
             raise SpecError(f"the request does not say {LABELS[name]} ({name})", hint="; or ".join(ways))
-        request = _ask_field(request, name, talk, QUESTIONS[name], hint=ASK[name])
+        note = request.fields[name].note  # why it is missing ("2021 is outside this database's dates …")
+        request = _ask_field(request, name, talk, QUESTIONS[name] + (f" ({note})" if note else ""), hint=ASK[name])
     for name in DEFAULTS:  # a default the extractor took (one traveller when the request names none)
         f = request.fields[name]
         if f.source == "default" and not yes and talk is None:

@@ -287,7 +287,11 @@ def _positive_int(name: str, value: Any) -> int:
     try:
         n = int(str(value).strip()) if not isinstance(value, int) else value
     except ValueError:
-        raise SpecError(f"{name} must be a whole number, got {value!r}", hint=ASK.get(name)) from None
+        # "2 cities", "four days", "three": the number a person's answer starts with
+        m = re.fullmatch(r"\s*([\w-]+)(?:\s+(?:cities|city|days?|people|persons|travell?ers))?\s*", str(value).lower())
+        n = parse_int(m.group(1)) if m else None
+        if n is None:
+            raise SpecError(f"{name} must be a whole number, got {value!r}", hint=ASK.get(name)) from None
     if n < 1:
         raise SpecError(f"{name} must be at least 1, got {n}")
     return n

@@ -128,3 +128,21 @@ def test_an_absent_person_ends_the_questions(db):
 ])
 def test_parse_edit(text, want):
     assert parse_edit(text) == want
+
+
+def test_a_four_day_state_trip_asks_how_many_cities_and_says_why(db):
+    # 4 days has no usual number of cities (3 -> 1, 5 -> 2, 7 -> 3): asked, and the answer may be in words
+    req = parse_request("4 days in Texas from Denver, March 10-13 2026, 2 people, $3,000", db)
+    assert req.missing == ["visiting_city_number"]
+    person = Script("2 cities", "yes")
+    out = settle(req, person.talk())
+    assert out.value("visiting_city_number") == 2 and out.fields["visiting_city_number"].source == "user"
+    assert "How many cities?" in person.questions[0] and "4-day trip" in person.questions[0]
+    with pytest.raises(SpecError, match="cities"):
+        settle(req, None)
+
+
+def test_a_two_day_state_trip_has_room_for_one_city(db):
+    req = parse_request("2 days in Texas from Denver, March 10-11 2026, 2 people, $1,000", db)
+    f = req.fields["visiting_city_number"]
+    assert f.value == 1 and f.source == "default" and "one city" in f.note
