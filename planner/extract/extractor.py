@@ -128,7 +128,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
 
     # ---------------------------------------------------------------- places
     mentions = gaz.find(t)
-    names = [Span(m.start, m.end) for m in mentions]
+    name_spans = [Span(m.start, m.end) for m in mentions]
     mentions = drop_qualifiers(t, mentions)
     force_kinds(t, mentions)
     assign_roles(t, mentions)
@@ -227,8 +227,8 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     used += [sp for w in wishes.values() for sp in (w.spans or ([w.span] if w.span else []))]
     if length is not None:
         used += length.spans or [length.span]
-    names += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
-    fields = audit(t, fields, used, names=names, wish_words=trigger_spans(t))
+    name_spans += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
+    fields = audit(t, fields, used, names=name_spans, wish_words=trigger_spans(t))
     if count is not None and count.value is None:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,

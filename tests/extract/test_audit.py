@@ -50,3 +50,9 @@ def test_a_weekday_that_is_not_the_dates_weekday_flags_the_dates(demo):
 def test_ages_times_and_ratings_bear_on_no_field(demo, extra):
     got, _ = flagged(demo, BASE.replace("me and my wife", "a family of 4") + extra)
     assert not got & {"people_number", "budget", "date", "days"}
+
+
+def test_a_request_naming_several_destination_cities_is_audited_too(demo):
+    # (the list of destination names once shadowed the audit's list of name spans: a crash)
+    got, r = flagged(demo, "Chicago to Denver and Phoenix, March 3-5 2026, me and my wife, $1,200")
+    assert r.value("dest") == ["Denver", "Phoenix"] and "dest" in got
