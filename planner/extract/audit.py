@@ -187,4 +187,20 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
             if odd:
                 _flag(out, name, f"{t.quote(max(a, sp.start - 30), min(b, sp.end + 30))!r}: is this a wish or not?")
                 break
+    # ---- a transport word no reading used ("we'll fly up", "we'd drive"): is it a wish?
+    from tripsmt.planner.extract.wishes import _neutral
+
+    if out["transportation"].value is None and not out["transportation"].uncertain:
+        for sp in wish_words.get("transportation", []):
+            if not _neutral(t, sp.start, sp.end) and _free(sp, names) and not re.search(
+                    r"\b(?:flight|flights) (?:dates?|times?|prices?|costs?)\b|\b(?:drive|driving) (?:time|distance)\b",
+                    t.norm[sp.start:sp.end + 12]):
+                _flag(out, "transportation", f"{t.quote(sp.start, sp.end)!r}: is this a wish about how to travel?")
+                break
+    # ---- "party" beside no parties rule ("it's a birthday party"): is it one?
+    if "parties" not in (out["house_rule"].value or []) and not out["house_rule"].uncertain:
+        for m in re.finditer(r"\b(?:part(?:y|ies)|bachelor(?:ette)?|celebrat\w+)\b", t.norm):
+            if not re.match(r"\s+of\b", t.norm[m.end():]) and _free(Span(m.start(), m.end()), used):
+                _flag(out, "house_rule", f"{t.quote(m.start(), m.end())!r}: must the place allow parties?")
+                break
     return out

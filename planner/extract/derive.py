@@ -100,11 +100,13 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
         dest = f["dest"].value
         is_state = isinstance(dest, str) and dest_kind(dest, ctx, f["days"].value) == "state"
         if isinstance(dest, list):
-            f["visiting_city_number"] = Field("visiting_city_number", len(dest), "extractor", f["dest"].evidence, False,
-                                              "one per destination city", derived=True)
+            f["visiting_city_number"] = Field("visiting_city_number", len(dest), "extractor", f["dest"].evidence,
+                                              f["dest"].uncertain, "one per destination city", derived=True)
         elif isinstance(dest, str) and not is_state:
-            f["visiting_city_number"] = Field("visiting_city_number", 1, "extractor", f["dest"].evidence, False,
-                                              "the destination is a city", derived=True)
+            f["visiting_city_number"] = Field("visiting_city_number", 1, "extractor", f["dest"].evidence,
+                                              f["dest"].uncertain and f["dest"].source != "user"
+                                              and "city and a state" in (f["dest"].note or ""), "the destination is a city",
+                                              derived=True)
         elif f["days"].value is not None and (n := convention_cities(int(f["days"].value))) is not None:
             why = ("a 2-day trip has room for one city" if int(f["days"].value) == 2 else
                    f"TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}")

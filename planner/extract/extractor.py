@@ -85,6 +85,8 @@ def _decide_kind(t: Text, m: Mention, count: CityCount | None, days: int | None)
         return "state", None
     if count is not None and count.value:
         return ("state", None) if count.value > 1 else ("city", None)
+    if days is not None and days < 5:
+        return "city", None  # a short trip "to New York" is to the city
     return "city", f"{m.name} is a city and a state: read as the city"
 
 
@@ -140,6 +142,12 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
         note = _place_note(org)
+        rivals = [m for m in orgs if m.name != org.name and "city" in m.kinds and not m.cue.startswith(("back", "return", "home"))
+                  and m.cue not in ("the other place named",)]
+        if rivals:  # two places the words give as the start: which one?
+            org.guess = True
+            note = "; ".join(x for x in (note, "the request also starts from " + ", ".join(repr(m.surface) for m in rivals))
+                             if x)
         if org.guess:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)

@@ -179,6 +179,9 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
             chosen = min(amounts, key=distance)
         shown = ", ".join(repr(text.quote_span(a.span)) for a in amounts)
         note, uncertain = f"several amounts ({shown}); took {text.quote_span(chosen.span)!r}", True
+    if chosen.value < MIN_UNMARKED and not chosen.per:
+        note = "; ".join(x for x in (note, f"{text.quote_span(chosen.span)!r} is very little for a trip: is it in thousands?") if x)
+        uncertain = True
     if chosen.foreign:
         note = f"read {text.quote_span(chosen.span)!r} ({chosen.foreign}) as dollars (tripsmt's prices are in dollars)"
         uncertain = True

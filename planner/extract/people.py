@@ -472,6 +472,11 @@ def find_people(text: Text) -> PeopleReading:
                 note = "the request names travellers in more than one way: " + ", ".join(
                     repr(_quote(text, toks, p.start, p.end)) for p in counted)
             reading = PeopleReading(best.total, sp, bool(others), note)
+            speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
+            if not speaker and not others and _SINGULAR.search(s) and not any(i.kind == "total" for i in best.items):
+                # "booking for my wife and our son": does the writer travel too?
+                reading.uncertain = True
+                reading.note = f"{text.quote_span(sp)!r} does not say whether the writer travels too"
     if reading is None:
         m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
         if m:

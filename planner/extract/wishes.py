@@ -29,8 +29,9 @@ _AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:i
 
 # ------------------------------------------------------------------ tables (data)
 HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in _T["house_rules"].items()}
-CHILD_WORDS = re.compile(r"\b(?:kids?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|sons?|"
-                         r"daughters?|girls|boys)\b")
+CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
+                         r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
+                         r"grandsons?|granddaughters?|girls|boys)\b")
 _YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
                     r"small children)\b")
 CHILD_RULE = re.compile(
@@ -203,7 +204,7 @@ def _children(text: Text) -> Wish:
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     hits = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
     # sons, daughters, girls and boys count only with their ages given
-    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys", m.group(0))]
+    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys|grandsons?|granddaughters?", m.group(0))]
     family = [m for m in hits if m not in kids]
     if not hits:
         if re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
@@ -217,7 +218,13 @@ def _children(text: Text) -> Wish:
             return Wish("children under 10", span, topic=True)
         return Wish(None, span, topic=True, notes=[f"children aged {', '.join(map(str, ages))}: no children-under-10 rule needed"])
     if not kids:
-        return Wish(None, topic=True)
+        grown = [m for m in family if re.search(r"\b(?:adult|grown(?:-up)?|teenage|college|older|married)\s+(?:\w+\s+)?$",
+                                                  s[max(0, m.start() - 20):m.start()])]
+        if len(grown) == len(family):
+            return Wish(None, topic=True)
+        # "my son and I": a son of any age; the rule needs to know whether one is under 10
+        return Wish(None, span, True, [f"{text.quote_span(span)!r}: is anyone under 10 (the place must allow children)?"],
+                    topic=True)
     if _YOUNG.search(s):
         return Wish("children under 10", span, topic=True)
     return Wish("children under 10", span, True, ["travelling with children whose ages are not given"], topic=True)
@@ -260,7 +267,7 @@ def house_rules(text: Text) -> Wish:
             spans.append(span)
             uncertain = uncertain or unc
     if not rules:
-        return Wish(None, notes=notes, topic=topic)
+        return Wish(None, notes=notes, topic=topic, uncertain=kids.uncertain)
     value: str | list[str] = rules[0] if len(rules) == 1 else rules
     return Wish(value, _cover(spans), uncertain, notes, topic, spans)
 

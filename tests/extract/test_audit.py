@@ -56,3 +56,33 @@ def test_a_request_naming_several_destination_cities_is_audited_too(demo):
     # (the list of destination names once shadowed the audit's list of name spans: a crash)
     got, r = flagged(demo, "Chicago to Denver and Phoenix, March 3-5 2026, me and my wife, $1,200")
     assert r.value("dest") == ["Denver", "Phoenix"] and "dest" in got
+
+
+@pytest.mark.parametrize(
+    "text, field",
+    [
+        # a companion phrase without the writer, in a request in the first person: does the writer go?
+        ("I'm booking Chicago to Denver, March 3-5 2026, for my wife and our son, $1,200", "people_number"),
+        # a son or daughter of no stated age: is anyone under 10 (the place must allow children)?
+        ("Chicago to Denver, March 3-5 2026, me and my son, $1,200", "house_rule"),
+        # a word about flying or driving that no reading used
+        ("Chicago to Denver, March 3-5 2026, me and my wife, $1,200, flying up is an option", "transportation"),
+        # "party" beside no parties rule
+        ("Chicago to Denver, March 3-5 2026, me and my wife, $1,200, it's for a birthday party", "house_rule"),
+        # a budget too small for a trip
+        ("Chicago to Denver, March 3-5 2026, me and my wife, budget $1.5", "budget"),
+        # two places given as the start
+        ("from Chicago to Denver, March 3-5 2026, me and my wife, $1,200, leaving from Phoenix", "org"),
+    ],
+)
+def test_guards_for_what_a_careful_agent_would_ask(demo, text, field):
+    got, r = flagged(demo, text)
+    assert field in got, r.fields[field]
+
+
+def test_the_guards_stay_quiet_when_the_words_settle_it(demo):
+    for text in ("Chicago to Denver, March 3-5 2026, me and my two adult sons, $1,200",
+                 "Chicago to Denver, March 3-5 2026, me and my wife, $1,200, flights are fine",
+                 "Chicago to Denver, March 3-5 2026, a party of 2, $1,200"):
+        got, r = flagged(demo, text)
+        assert not got & {"house_rule", "transportation", "people_number"}, (text, got)
