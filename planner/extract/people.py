@@ -473,6 +473,12 @@ def find_people(text: Text) -> PeopleReading:
                     repr(_quote(text, toks, p.start, p.end)) for p in counted)
             reading = PeopleReading(best.total, sp, bool(others), note)
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
+            plural = _WE.search(s)
+            if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):
+                # "we're taking our two kids": the writer's side is "we", of no stated size
+                reading.uncertain = True
+                reading.note = (f"{text.quote_span(sp)!r} with {text.quote(plural.start(), plural.end())!r}: "
+                                "how many are 'we'?")
             if not speaker and not others and _SINGULAR.search(s) and not any(i.kind == "total" for i in best.items):
                 # "booking for my wife and our son": does the writer travel too?
                 reading.uncertain = True
@@ -509,6 +515,7 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
     return reading
 
 
+_WE = re.compile(r"\b(?:we|us|we're|we'd|we'll|we've|ourselves)\b")
 _SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|i'd|i'll|i've|mine)\b")
 _PLURAL = re.compile(r"\b(?:we|us|our|ours|ourselves|we're|we'd|we'll|we've|they|their|them|each|apiece|"
                      r"per (?:person|head|traveller|traveler)|a head|everyone|everybody|all of us)\b")

@@ -168,3 +168,9 @@ def test_number_words_are_read_by_text2num_and_a_non_number_is_refused():
     assert words_to_int("fourteen hundred") == 1400 and words_to_int("one hundred and fifty") == 150
     assert words_to_int("a dozen") == 12
     assert words_to_int("five two") is None  # two numbers, not seven
+
+
+def test_we_with_companions_leaves_the_writers_side_uncertain():
+    r = find_people(Text("we're taking our two kids along"))
+    assert r.value == 3 and r.uncertain and "'we'" in r.note
+    assert not find_people(Text("me and my wife are taking our two kids")).uncertain
