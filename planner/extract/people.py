@@ -334,7 +334,13 @@ def _phrases(toks: list[_Tok]) -> list[_Phrase]:
         if implied and not any(x.kind == "speaker" for x in items):
             ph.implied_speaker = True
             ph.start = i
-        out.append(ph)
+        prev = out[-1] if out else None
+        if (prev is not None and ph.implied_speaker and any(x.kind == "speaker" for x in prev.items)
+                and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
+            # "me and my wife are taking our two kids": the companions join the writer's group
+            out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker)
+        else:
+            out.append(ph)
         i = j
     return out
 

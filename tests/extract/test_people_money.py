@@ -173,4 +173,5 @@ def test_number_words_are_read_by_text2num_and_a_non_number_is_refused():
 def test_we_with_companions_leaves_the_writers_side_uncertain():
     r = find_people(Text("we're taking our two kids along"))
     assert r.value == 3 and r.uncertain and "'we'" in r.note
-    assert not find_people(Text("me and my wife are taking our two kids")).uncertain
+    r = find_people(Text("me and my wife are taking our two kids"))  # the companions join the writer's group
+    assert r.value == 4 and not r.uncertain
