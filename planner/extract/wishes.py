@@ -45,6 +45,8 @@ _AGES = (
     re.compile(r"\b(?:is|are)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b(?!\s*(?:people|of us|days|adults))"),
     re.compile(r"\(\s*(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
+    re.compile(r"\bof (\d{1,2}) years\b"),  # "one child of 11 years"
+    re.compile(r"\b(?:kids|children|sons|daughters|girls|boys),\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})+)\b"),  # "my two kids, 12 and 15"
 )
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("entire room", (r"\bentire\s+(?:rooms?|homes?|houses?|apartments?|apts?|places?|flats?|units?|condos?|villas?|"

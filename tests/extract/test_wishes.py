@@ -200,3 +200,8 @@ def test_negation_scope_and_double_negation(text, rule):
 )
 def test_positive_transport_wishes_and_refusals(text, want):
     assert transportation(Text(text)).value == want
+
+
+@pytest.mark.parametrize("text", ["one child of 11 years", "with my two kids, 12 and 15"])
+def test_ages_in_other_words_settle_the_children_rule(text):
+    assert house_rules(Text(text)).value is None
