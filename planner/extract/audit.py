@@ -102,8 +102,8 @@ def _number_field(t: Text, m: re.Match, fields: dict[str, Field]) -> str | None:
     return "people_number"
 
 
-def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Span], wish_words: dict[str, list[Span]],
-          year: int | None = None) -> dict[str, Field]:
+def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Span],
+          wish_words: dict[str, list[Span]]) -> dict[str, Field]:
     """``fields`` with every field flagged that a stray word bears on (see the module docstring).
 
     ``used``: every span a reading used; ``names``: the places found (matched or reported unknown);

@@ -64,8 +64,6 @@ _MDY_LIST = re.compile(
 )
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
-#: a span of days with no month anywhere ("the 5th-7th"): a length, no dates
-_DAYS_ONLY_SPAN = None  # set below, after _DAY_SPAN
 #: "tomorrow thru saturday", "this friday to sunday"
 _REL_SPAN = re.compile(r"\b(?:(?P<t>tomorrow)|(?P<w>next|this|coming)\s+(?P<d>monday|tuesday|wednesday|thursday|friday|"
                        r"saturday|sunday))\s*(?:-|to|through|thru|till|until)\s*(?P<e>monday|tuesday|wednesday|thursday|"

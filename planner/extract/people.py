@@ -163,7 +163,6 @@ def _relation(word: str, after_filler: bool) -> str | None:
 
 
 _MULTI_REL = {tuple(k.split()): v for k, v in RELATIONS.items() if " " in k}
-_MULTI_GROUP = {tuple(k.split()): v for k, v in GROUPS.items() if " " in k}
 
 
 def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
