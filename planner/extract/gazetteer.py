@@ -135,7 +135,6 @@ class Gazetteer:
     states: list[str]
     _index: dict[tuple[str, ...], list[Place]] = field(default_factory=dict, repr=False)
     _alias: dict[tuple[str, ...], tuple[Place, str]] = field(default_factory=dict, repr=False)
-    _codes: dict[str, tuple[Place, bool]] = field(default_factory=dict, repr=False)  # airport code -> (city, major)
 
     def __post_init__(self) -> None:
         for city, state in self.cities.items():
@@ -150,13 +149,7 @@ class Gazetteer:
             elif kind == "state" and target in self.states:
                 self._alias[key] = (Place(target, "state"), kind)
         self.max_words = max(len(k) for k in [*self._index, *self._alias])
-        by_key = {(name_key(c), s): c for c, s in self.cities.items()}
-        for code, airports in _airports().items():
-            for key, state, major in airports:
-                city = by_key.get((key, state))
-                if city is not None:
-                    major = major or self._codes.get(code, (None, False))[1]
-                    self._codes[code] = (Place(city, "city", state), major)
+
 
     @classmethod
     def from_db(cls, db) -> Gazetteer:
@@ -191,6 +184,18 @@ class Gazetteer:
         by_lower = {p.lower(): p for p in pool}
         hits = process.extract(name.lower(), list(by_lower), scorer=fuzz.ratio, limit=n, score_cutoff=60)
         return [by_lower[h[0]] for h in hits]
+
+    @cached_property
+    def _codes(self) -> dict[str, tuple[Place, bool]]:
+        """Airport code -> (the database's city, a major airport), built the first time a request needs it."""
+        by_key = {(name_key(c), s): c for c, s in self.cities.items()}
+        out: dict[str, tuple[Place, bool]] = {}
+        for code, airports in _airports().items():
+            for key, state, major in airports:
+                city = by_key.get((key, state))
+                if city is not None:
+                    out[code] = (Place(city, "city", state), major or out.get(code, (None, False))[1])
+        return out
 
     @cached_property
     def _keys_by_len(self) -> dict[int, list[tuple[str, ...]]]:
@@ -241,7 +246,7 @@ class Gazetteer:
                     i += 1
                     continue
                 upper = UPPER_ALIASES.get(tok.raw)
-                code = self._codes.get(tok.raw) if not text.shouting else None
+                code = self._codes.get(tok.raw) if len(tok.raw) == 3 and tok.raw.isupper() and not text.shouting else None
                 if upper is not None and upper[0] in self.cities:
                     place = Place(upper[0], "city", self.cities[upper[0]])
                     out.append(Mention((place,), tok.start, tok.end, tok.raw, kind="city"))
@@ -308,7 +313,7 @@ class Gazetteer:
                 taken.append((tok.start, tok.end))
                 i += 1
                 continue
-            code = self._codes.get(tok.key.upper())
+            code = self._codes.get(tok.key.upper()) if len(tok.key) == 3 and in_slot(text, tok.start, tok.end) else None
             if (code is not None and code[1] and len(tok.key) == 3 and tok.key.upper() not in NOT_CODES and alone
                     and in_slot(text, tok.start, tok.end)):
                 # "pdx > seattle", "msp -> chi": an airport code in lower case, to confirm

@@ -148,7 +148,8 @@ def _ranges(text: Text, amounts: list[Amount]) -> list[Amount]:
 
 def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
     """The budget (see the module docstring). ``taken``: spans other readers explain (for a bare number)."""
-    amounts = [a for a in find_amounts(text) if not _taken_back(text, a, find_amounts(text))]
+    found = find_amounts(text)
+    amounts = [a for a in found if not _taken_back(text, a, found)]
     if not amounts:
         m = _NO_BUDGET.search(text.norm)
         if m:

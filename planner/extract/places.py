@@ -28,6 +28,7 @@ _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
 _AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]],
                      key=lambda c: -len(c[0]))
+_AFTER_CUE_RX = [(re.compile(r"\s*,?\s*" + re.escape(c).replace(r"\ ", r"\s+") + r"\b"), c, role) for c, role in _AFTER_CUES]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
@@ -57,9 +58,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
-    for cue, role in _AFTER_CUES:
-        if re.match(r"\s*,?\s*" + re.escape(cue).replace(r"\ ", r"\s+") + r"\b", tail) or (
-                cue.startswith("'") and tail.startswith(cue)):
+    for rx, cue, role in _AFTER_CUE_RX:
+        if rx.match(tail) or (cue.startswith("'") and tail.startswith(cue)):
             return role, cue
     # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
     stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
