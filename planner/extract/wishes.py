@@ -14,39 +14,26 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from tripsmt.planner.extract.lexicon import alternation, table
 from tripsmt.planner.extract.text import Span, Text
 
-NEGATORS = (
-    "no", "not", "don't", "dont", "do not", "does not", "doesn't", "won't", "wont", "will not", "can't", "cant",
-    "cannot", "never", "without", "avoid", "avoiding", "neither", "nor", "none", "nobody", "no one", "non",
-    "rather not", "prefer not", "aren't", "isn't", "mustn't", "shouldn't", "wouldn't", "afraid of", "terrified of",
-    "scared of", "fear of", "hate", "instead of", "other than", "unable to", "nothing", "free of", "didn't",
-)
-NEUTRAL = ("don't mind", "do not mind", "dont mind", "open to", "happy to", "fine with", "ok with", "okay with",
-           "no problem with", "don't care", "either way")
+_T = table("wishes")
+NEGATORS = tuple(_T["negators"])
+NEUTRAL = tuple(_T["neutral"])
+_RESTRICTIVE = re.compile(alternation(_T["restrictive"]))
 NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
 PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
-_AFTER_NEGATION = re.compile(r"^[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
-                             r"not possible|banned|out of the question))\b")
+_AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
+                             r"not possible|banned|out of the question))\b|[\s-]?free\b)")
 
 # ------------------------------------------------------------------ tables (data)
-HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {
-    "pets": (r"\bpets?\b", r"\bpet[- ]?friendly\b", r"\b(?:dogs?|cats?|pup|puppy|puppies|kittens?|pooch)\b",
-             r"\bdog[- ]friendly\b"),
-    "smoking": (r"\bsmok(?:e|es|ing|er|ers)\b",),
-    "parties": (r"\bparties\b", r"\bpart(?:y|ies)[- ]friendly\b",
-                (r"\b(?:host|throw|have|hold|hosting|throwing|having|holding)\s+(?:a\s+|some\s+|the\s+|our\s+)?"
-                r"(?:small\s+|little\s+|big\s+|birthday\s+)?part(?:y|ies)\b"),
-                r"\bparty\s+(?:allowed|permitted|ok|okay)\b",
-                r"\b(?:can|could|to|wanna|gonna)\s+party\b"),
-    "visitors": (r"\bvisitors?\b", r"\bvisitor[- ]friendly\b",
-                 (r"\b(?:have|host|hosting|having|invite|inviting|receive|receiving)\s+(?:some\s+)?(?:friends|people|guests|family)"
-                 r"(?:\s+(?:over|round|around))?\b"),
-                 r"\bguests\s+(?:over|allowed|permitted|welcome)\b", r"\ballows?\s+guests\b"),
-}
-CHILD_WORDS = re.compile(r"\b(?:kids?|children|child|toddlers?|infants?|bab(?:y|ies)|little ones|young ones|sons?|daughters?|girls|boys)\b")
-_YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|little ones|young (?:children|kids|ones)|little kids|small children)\b")
+HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in _T["house_rules"].items()}
+CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
+                         r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
+                         r"grandsons?|granddaughters?|girls|boys)\b")
+_YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
+                    r"small children)\b")
 CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child)\s+(?:are\s+|must be\s+|need to be\s+|should be\s+|to be\s+)?(?:allowed|welcome|permitted)\b|"
     r"\b(?:kid|child|children|family)[- ]friendly\b|\bsuitable for (?:young )?(?:children|kids)\b|"
@@ -58,6 +45,8 @@ _AGES = (
     re.compile(r"\b(?:is|are)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b(?!\s*(?:people|of us|days|adults))"),
     re.compile(r"\(\s*(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
+    re.compile(r"\bof (\d{1,2}) years\b"),  # "one child of 11 years"
+    re.compile(r"\b(?:kids|children|sons|daughters|girls|boys),\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})+)\b"),  # "my two kids, 12 and 15"
 )
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("entire room", (r"\bentire\s+(?:rooms?|homes?|houses?|apartments?|apts?|places?|flats?|units?|condos?|villas?|"
@@ -72,14 +61,13 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
 )
-FLIGHT = r"\b(?:fly|flying|flies|flight|flights|flight-based|plane|planes|airplanes?|aeroplanes?|air travel|by air|airlines?)\b"
-DRIVE = (r"\b(?:drive|drives|driving|self[- ]?driv(?:e|ing|en)|non-self-driving|car|cars|rental car|car rental|"
-         r"rent a car|licen[cs]e)\b")
-NO_FLIGHT_PHRASES = re.compile(r"\b(?:keep (?:me|us) on the ground|stay on the ground|ground (?:transportation|transport|travel) only|"
-                               r"only (?:by )?(?:ground|road|land))\b")
+FLIGHT = _T["transport"]["flight"]
+DRIVE = _T["transport"]["drive"]
+NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
-FLIGHT_ONLY = re.compile(r"\b(?:only (?:by )?(?:fly|flying|flights?|planes?|air)|flights? only|fly everywhere)\b")
+FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
+FLIGHT_KINDS = re.compile(_T["transport"]["flight_kinds"])
 CUISINES_ALLOWED = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranean", "French")
 UNSUPPORTED_FOOD = re.compile(
     r"\b(?:seafood|bbq|barbecue|pizza|sushi|thai|japanese|korean|vietnamese|greek|spanish|vegetarian|vegan|halal|"
@@ -99,20 +87,59 @@ class Wish:
     spans: list[Span] = field(default_factory=list)
 
 
+_WORD = re.compile(r"[a-z0-9'$+-]+")
+
+
+def _within(head: str, rx: re.Pattern, words: int) -> re.Match | None:
+    """The last match of ``rx`` in ``head`` that starts within its last ``words`` words."""
+    starts = [m.start() for m in _WORD.finditer(head)]
+    if not starts:
+        return None
+    lo = starts[-words] if len(starts) >= words else 0
+    found = [m for m in rx.finditer(head) if m.start() >= lo]
+    return found[-1] if found else None
+
+
 def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
+    """Whether the wish at ``start`` is turned round: a negation within ``window`` words before it
+    (in its clause, not past a comma), or a word that forbids it ("prohibits dogs"); a second negation
+    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places")."""
     before = " " + text.before(start, window, comma=True) + " "
     for phrase in NEUTRAL:
         if f" {phrase} " in before or before.endswith(f" {phrase} "):
             return False
-    if any(f" {n} " in before or before.rstrip().endswith(f" {n}") for n in NEGATORS):
-        return True
-    if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
-        return True
-    after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
-    return _AFTER_NEGATION.match(after) is not None
+    lo = max(text.clause_of(start)[0], text.norm.rfind(",", 0, start) + 1)
+    head = text.norm[lo:start]
+    first = _within(head, _RESTRICTIVE, 3) or _within(head, _NEGATOR_RX, window)
+    if first is None:
+        if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
+            return True
+        after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
+        return _AFTER_NEGATION.match(after) is not None
+    again = _within(head[:first.start()], _NEGATOR_RX, 8)
+    if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
+                              or (first.group(0) == "nor" and again.group(0) == "neither")):
+        again = None  # "no flights and no self-driving", "neither shared nor …": one negation each
+    return again is None
 
 
 _NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
+NEGATOR_RX, RESTRICTIVE = _NEGATOR_RX, _RESTRICTIVE  # for the audit of words no reading used
+
+
+def trigger_spans(text: Text) -> dict[str, list[Span]]:
+    """Every word of the request that speaks of a wish, by wish (used or not by its reading)."""
+    s = text.norm
+    out: dict[str, list[Span]] = {"house_rule": [], "room_type": [], "transportation": []}
+    for patterns in HOUSE_RULE_TRIGGERS.values():
+        for pat in patterns:
+            out["house_rule"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    out["house_rule"] += [Span(m.start(), m.end()) for m in CHILD_RULE.finditer(s)]
+    for _, pat in ROOM_TRIGGERS:
+        out["room_type"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    for pat in (FLIGHT, DRIVE):
+        out["transportation"] += [Span(m.start(), m.end()) for m in re.finditer(pat, s)]
+    return out
 
 
 def _with_negator(text: Text, start: int, end: int) -> Span:
@@ -179,7 +206,7 @@ def _children(text: Text) -> Wish:
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     hits = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
     # sons, daughters, girls and boys count only with their ages given
-    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys", m.group(0))]
+    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys|grandsons?|granddaughters?", m.group(0))]
     family = [m for m in hits if m not in kids]
     if not hits:
         if re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
@@ -193,7 +220,13 @@ def _children(text: Text) -> Wish:
             return Wish("children under 10", span, topic=True)
         return Wish(None, span, topic=True, notes=[f"children aged {', '.join(map(str, ages))}: no children-under-10 rule needed"])
     if not kids:
-        return Wish(None, topic=True)
+        grown = [m for m in family if re.search(r"\b(?:adult|grown(?:-up)?|teenage|college|older|married)\s+(?:\w+\s+)?$",
+                                                  s[max(0, m.start() - 20):m.start()])]
+        if len(grown) == len(family):
+            return Wish(None, topic=True)
+        # "my son and I": a son of any age; the rule needs to know whether one is under 10
+        return Wish(None, span, True, [f"{text.quote_span(span)!r}: is anyone under 10 (the place must allow children)?"],
+                    topic=True)
     if _YOUNG.search(s):
         return Wish("children under 10", span, topic=True)
     return Wish("children under 10", span, True, ["travelling with children whose ages are not given"], topic=True)
@@ -211,7 +244,8 @@ def house_rules(text: Text) -> Wish:
                 topic = True
                 if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
                     continue  # "a party of five" is a count
-                neg = _negated(text, m.start(), m.end(), 4)
+                w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
+                neg = _negated(text, w0, m.end(), 4)
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
                     neg = not neg  # "not subject to visitor restrictions": visitors welcome
@@ -235,7 +269,7 @@ def house_rules(text: Text) -> Wish:
             spans.append(span)
             uncertain = uncertain or unc
     if not rules:
-        return Wish(None, notes=notes, topic=topic)
+        return Wish(None, notes=notes, topic=topic, uncertain=kids.uncertain)
     value: str | list[str] = rules[0] if len(rules) == 1 else rules
     return Wish(value, _cover(spans), uncertain, notes, topic, spans)
 
@@ -318,8 +352,12 @@ def _transportation(text: Text) -> Wish:
         banned["no flight"].append(Span(m.start(), m.end()))
     hits = [k for k, v in banned.items() if v]
     if not hits:
-        m = FLIGHT_ONLY.search(s)
-        if m:
+        m = FLIGHT_WISH.search(s)
+        if m and not _negated(text, m.start(), m.end()):
+            kind = FLIGHT_KINDS.search(s)
+            if kind:
+                return Wish(None, notes=[f"{text.quote(kind.start(), kind.end())!r}: a spec can require flights, not a "
+                                         "kind of flight"], topic=True)
             return Wish("flight", Span(m.start(), m.end()), _hedged(text, m.start()), [], True)
         return Wish(None, topic=topic)
     if len(hits) == 2:

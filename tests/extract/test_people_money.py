@@ -30,6 +30,40 @@ def test_counts(text, n):
     assert find_people(Text(text)).value == n
 
 
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a companion phrase is the sum of its parts, the speaker included
+        ("my two sisters and I", 3), ("me + 2 coworkers", 3), ("2 grown-ups and a toddler", 3),
+        ("we're three adults and a baby", 4), ("a couple + their 6yo daughter", 3), ("two couples from Boise", 4),
+        ("my uncle, his wife, their newborn and me", 4), ("me, my son, and my 7-year-old granddaughter", 3),
+        ("I'm bringing my dad, my aunt and my grandpa", 4), ("going w/ 3 buddies", 4),
+        ("our kids who are 3 and 5, my husband and me", 4), ("me and the wife", 2), ("2 adults + him", 3),
+        # a stated total wins over a bare "I" and over a partial sum
+        ("I'm planning this for the 4 of us", 4), ("I want a trip, 3 people in all", 3),
+        ("my mates and I (there are six of us, counting me)", 6), ("a couple and their grown son, so 3", 3),
+        ("nine colleagues including me", 9), ("a trio of old friends", 3), ("a quartet of cyclists", 4),
+        ("3pax", 3), ("2ppl", 2), ("$2,000 for the both of us", 2),
+        # a slip in the relation word
+        ("me and my bestfreind", 2), ("my sistr and her husbnd and me", 3), ("my 2 roomates and I", 3),
+        # pets and parts of the group do not count
+        ("me, my wife and our lab", 2), ("six of us in total; two of us are vegetarian", 6),
+    ],
+)
+def test_companion_phrases_and_totals(text, n):
+    assert find_people(Text(text)).value == n
+
+
+def test_a_phrase_naming_more_people_than_the_total_is_uncertain():
+    r = find_people(Text("the two of us: me, my wife and my mother"))
+    assert r.value == 2 and r.uncertain and "more people" in r.note
+
+
+def test_an_everyday_word_is_no_misspelt_relation():
+    # "bother" is one letter from "brother", "college" near "colleague": neither is a traveller
+    assert find_people(Text("don't bother with my college stuff, just me")).value == 1
+
+
 def test_first_person_singular_reads_as_one_and_is_uncertain():
     r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
     assert r.value == 1 and r.uncertain and "read as 1" in r.note
@@ -96,3 +130,48 @@ def test_several_amounts_take_the_one_by_the_budget_word_and_flag_it():
 def test_pounds_are_read_as_dollars_with_a_note():
     r = find_budget(Text("budget £2,000"))
     assert r.value == 2000 and r.uncertain and "dollars" in r.note
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # money words are a table (tables/money.toml): a number beside one is money
+        ("2,200 all in", 2200), ("600 tops", 600), ("we can do fourteen hundred", 1400),
+        ("Budget: two thousand two hundred.", 2200), ("eight thousand total", 8000), ("1 500 USD", 1500),
+        # a range is its upper end
+        ("we can spend $1,200-$1,500", 1500), ("between $2,500 and $3,000", 3000), ("budget between 1500 and 2000", 2000),
+        # a later amount the writer settles on replaces an earlier one
+        ("she says 2 grand max but let's just say 2.5k", 2500), ("$1,200? no, $1,500", 1500),
+    ],
+)
+def test_money_words_ranges_and_corrections(text, amount):
+    assert find_budget(Text(text)).value == amount
+
+
+@pytest.mark.parametrize("text", ["each of us has $350 to spend", "we can each spend about $400",
+                                  "Budget per person is 700 dollars", "600 each, we're 4"])
+def test_per_person_amounts_before_or_after(text):
+    assert find_budget(Text(text)).per == "person"
+
+
+def test_a_bare_number_nothing_else_explains_is_the_budget_to_confirm():
+    t = Text("boise to salt lake, 3/27-3/29, 900")
+    r = find_budget(t, taken=[])
+    assert r.value == 900 and r.uncertain and "bare number" in r.note
+    assert find_budget(t).value is None  # without the other readers' spans nothing is guessed
+    assert find_budget(Text("Chicago to Denver in 2022"), taken=[]).value is None  # a year is no budget
+
+
+def test_number_words_are_read_by_text2num_and_a_non_number_is_refused():
+    from tripsmt.planner.extract.numbers import words_to_int
+
+    assert words_to_int("fourteen hundred") == 1400 and words_to_int("one hundred and fifty") == 150
+    assert words_to_int("a dozen") == 12
+    assert words_to_int("five two") is None  # two numbers, not seven
+
+
+def test_we_with_companions_leaves_the_writers_side_uncertain():
+    r = find_people(Text("we're taking our two kids along"))
+    assert r.value == 3 and r.uncertain and "'we'" in r.note
+    r = find_people(Text("me and my wife are taking our two kids"))  # the companions join the writer's group
+    assert r.value == 4 and not r.uncertain
