@@ -37,6 +37,7 @@ from fractions import Fraction
 from typing import Any
 
 import z3
+from tripsmt.planner.sandbox.policy import GeneratedCodeError
 
 Values = dict[str, Fraction]
 #: a lazy-constraint generator: (values of every variable, every integral variable integral?) -> cuts
@@ -307,7 +308,7 @@ def _value(model, expr) -> Fraction:
         return Fraction(v.as_long())
     if z3.is_rational_value(v):
         return Fraction(v.numerator_as_long(), v.denominator_as_long())
-    raise ValueError(f"the solver's value {v} is not a rational number (a non-linear program?)")
+    raise GeneratedCodeError(f"the solver's value {v} is not a rational number (a non-linear program?)")
 
 
 def _infinite(handle) -> bool:

@@ -5,7 +5,9 @@
   ``run`` a section in it (checked again, attribute reads guarded at run time), ``finish`` by
   calling a trusted finisher;
 * :class:`SandboxLimits`, :class:`RunResult`, and the errors :class:`CodeRejected`,
-  :class:`SandboxError` (:class:`FinishError`).
+  :class:`SandboxError` (:class:`FinishError`), :class:`FinisherBug` (trusted code in the child
+  raised: an internal error), and :class:`GeneratedCodeError` for finishers to raise when the
+  generated code left something unusable.
 
 The guard and the child (:mod:`.guard`, :mod:`.child`) run only in the child process; importing
 this package does not import z3. The names are loaded on first use, so the child, which imports
@@ -21,8 +23,10 @@ _WHERE = {
     "SAFE_BUILTINS": "policy",
     "Z3_NAMES": "policy",
     "CodeRejected": "policy",
+    "GeneratedCodeError": "policy",
     "check_code": "policy",
     "FinishError": "session",
+    "FinisherBug": "session",
     "RunResult": "session",
     "SandboxError": "session",
     "SandboxLimits": "session",
@@ -34,6 +38,8 @@ __all__ = [
     "Z3_NAMES",
     "CodeRejected",
     "FinishError",
+    "FinisherBug",
+    "GeneratedCodeError",
     "RunResult",
     "SandboxError",
     "SandboxLimits",
@@ -42,9 +48,10 @@ __all__ = [
 ]
 
 if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
-    from tripsmt.planner.sandbox.policy import SAFE_BUILTINS, Z3_NAMES, CodeRejected, check_code
+    from tripsmt.planner.sandbox.policy import SAFE_BUILTINS, Z3_NAMES, CodeRejected, GeneratedCodeError, check_code
     from tripsmt.planner.sandbox.session import (
         FinishError,
+        FinisherBug,
         RunResult,
         SandboxError,
         SandboxLimits,

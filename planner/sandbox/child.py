@@ -1,4 +1,4 @@
-"""The sandbox's child process: trusted imports, then the limits, then a command loop.
+"""The sandbox's child process: trusted imports, then the walls and limits, then a command loop.
 
 The parent (:class:`~tripsmt.planner.sandbox.session.SandboxSession`) starts
 ``python -s -c BOOT`` in a new session with a minimal environment and an empty working directory,
@@ -7,11 +7,14 @@ limits; then one command a line (``run``, ``finish``, ``close``), one reply a li
 duplicate of the original stdout; file descriptor 1 itself is pointed at stderr, so stray output of
 native code cannot corrupt the channel.
 
-Order matters: z3 (and its shared library), the planner and the factory are imported and called
-first, while files can still be opened; only then are the rlimits applied (no new file descriptor,
-no file writes, capped address space and processes, CPU time per command). After that the process
-cannot open a file, a socket or a library, so nothing imported lazily would work either: modules
-the factory needs must be imported by the factory.
+Order matters: first the child arranges to die with its parent (and forks the watcher that removes
+its work folder if the parent dies first); then z3 (and its shared library), the planner and the
+factory are imported and called, while files can still be opened; only then do the operating
+system's walls go up (:mod:`.walls`: network namespace, its own user, no_new_privs, Landlock,
+seccomp) and the rlimits apply (no new file descriptor, no file writes, capped address space and
+processes, CPU time per command). After that the process cannot open a file, a socket or a
+library, so nothing imported lazily would work either: modules the factory needs must be
+imported by the factory.
 """
 
 from __future__ import annotations
@@ -22,9 +25,11 @@ import os
 import resource
 import sys
 import time
+import traceback
 from typing import Any
 
-from tripsmt.planner.sandbox.policy import CodeRejected, check_code
+from tripsmt.planner.sandbox import walls
+from tripsmt.planner.sandbox.policy import CodeRejected, GeneratedCodeError, check_code
 
 #: the program the parent runs with ``python -s -c``: reads the hello line, takes the parent's
 #: sys.path (and the .pth files of site directories the child's own start-up did not process,
@@ -46,6 +51,8 @@ BOOT = (
 EXIT_MEMORY = 3
 #: exit status of a child that could not start (after telling the parent)
 EXIT_START = 2
+#: the one line the Python guard's wall reports
+GUARD = "static allow-list, guarded attribute reads, restricted builtins"
 #: the longest error text a reply carries
 MAX_ERROR_CHARS = 300
 
@@ -120,25 +127,36 @@ def _close_fd_gaps() -> int:
             return top
 
 
+def _set_limit(applied: dict[str, Any], name: str, value: int) -> None:
+    which = getattr(resource, name)
+    _, hard = resource.getrlimit(which)
+    if hard != resource.RLIM_INFINITY:
+        value = min(value, hard)
+    resource.setrlimit(which, (value, value))
+    applied[name] = value
+
+
 def apply_limits(limits: dict[str, Any]) -> dict[str, Any]:
-    """The rlimits that stay for the child's life; returns what was set (for tests and docs)."""
+    """The rlimits that stay for the child's life, but for the one on descriptors (see
+    :func:`close_descriptors`); returns what was set. Set before the walls, whose Landlock
+    confinement stops the count of the user's tasks in /proc."""
     applied: dict[str, Any] = {}
-
-    def set_limit(name: str, value: int) -> None:
-        which = getattr(resource, name)
-        _, hard = resource.getrlimit(which)
-        if hard != resource.RLIM_INFINITY:
-            value = min(value, hard)
-        resource.setrlimit(which, (value, value))
-        applied[name] = value
-
-    set_limit("RLIMIT_CORE", 0)
-    set_limit("RLIMIT_FSIZE", 0)
-    set_limit("RLIMIT_AS", int(limits["memory_mb"]) * 1024 * 1024)
+    _set_limit(applied, "RLIMIT_CORE", 0)
+    _set_limit(applied, "RLIMIT_FSIZE", 0)
+    _set_limit(applied, "RLIMIT_AS", int(limits["memory_mb"]) * 1024 * 1024)
     if hasattr(resource, "RLIMIT_NPROC"):
-        set_limit("RLIMIT_NPROC", _user_tasks(os.getuid()) + int(limits["max_processes"]))
-    set_limit("RLIMIT_NOFILE", _close_fd_gaps() + 1)
+        uid = walls.child_uid()
+        # a child that becomes a user of its own runs alone as that user: its own threads count
+        tasks = len(os.listdir("/proc/self/task")) if uid not in (None, walls.NOBODY) \
+            else _user_tasks(os.getuid() if uid is None else uid)
+        _set_limit(applied, "RLIMIT_NPROC", tasks + int(limits["max_processes"]))
     return applied
+
+
+def close_descriptors(top: int, applied: dict[str, Any]) -> None:
+    """No new descriptor from now on: no file, socket, pipe or library (after Landlock, which
+    needs two for its ruleset)."""
+    _set_limit(applied, "RLIMIT_NOFILE", top + 1)
 
 
 def cpu_budget(seconds: float) -> None:
@@ -160,6 +178,8 @@ class _Child:
         self.guard = guard
         self.limits = limits
         self.buffer = guard.OutputBuffer(int(limits["output_chars"]))
+        #: the factory's names: bound afresh before every run and finisher, never assignable
+        self.api: dict[str, Any] = dict(names)
         self.ns: dict[str, Any] = dict(names)
         self.ns["__builtins__"] = guard.make_builtins(self.buffer)
         self.finishers = finishers
@@ -172,12 +192,13 @@ class _Child:
         before = set(self.visible())
         try:
             tree = check_code(cmd["source"], names=before, max_chars=int(self.limits["max_chars"]),
-                              label=label)
+                              label=label, protected=self.api)
             filename = f"<section {label}>"
             code = compile(self.guard.rewrite(tree), filename, "exec", dont_inherit=True)
         except CodeRejected as exc:
             return {"ok": False, "rejected": True, "error": exc.reason, "line": exc.line,
                     "stdout": "", "dropped": 0, "seconds": 0.0, "names": sorted(before)}
+        self.ns.update(self.api)  # whatever an earlier section did, this one starts from the API itself
         snapshot = dict(self.ns)
         start = time.perf_counter()
         error, line = None, None
@@ -198,9 +219,9 @@ class _Child:
         name = cmd.get("name")
         fn = self.finishers.get(name)
         if fn is None:
-            return {"ok": False, "error": f"no finisher named {name!r} (there are: "
+            return {"ok": False, "bug": True, "error": f"no finisher named {name!r} (there are: "
                                           f"{', '.join(sorted(self.finishers)) or 'none'})"}
-        view = {k: v for k, v in self.ns.items() if not k.startswith("__")}
+        view = {**{k: v for k, v in self.ns.items() if not k.startswith("__")}, **self.api}
         start = time.perf_counter()
         try:
             result = fn(view, **(cmd.get("args") or {}))
@@ -208,8 +229,23 @@ class _Child:
             return json.loads(json.dumps(reply, allow_nan=False))  # fail here, not in send
         except MemoryError:
             raise
-        except BaseException as exc:  # noqa: BLE001 - the finisher is trusted but may fail
+        except GeneratedCodeError as exc:  # the finisher says: what the sections built is unusable
             return {"ok": False, "error": one_line(exc)}
+        except BaseException as exc:  # noqa: BLE001 - a bug in trusted code: the parent makes it one
+            return {"ok": False, "bug": True, "error": one_line(exc), "traceback": _frames(exc)}
+
+
+def _frames(exc: BaseException) -> dict[str, Any]:
+    """What the parent needs to print a finisher's traceback (it reads the source lines itself:
+    this process can open no file)."""
+    return {"type": type(exc).__name__, "message": str(exc)[:2000],
+            "frames": [[f.filename, f.lineno, f.name] for f in traceback.extract_tb(exc.__traceback__,
+                                                                                     limit=50)]}
+
+
+def empty_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A factory with no names and no finishers (``tripsmt doctor`` starts the child with it)."""
+    return {}, {}
 
 
 def main(hello: dict[str, Any]) -> None:
@@ -223,6 +259,9 @@ def main(hello: dict[str, Any]) -> None:
         channel.write(json.dumps(obj).encode() + b"\n")
 
     try:
+        workdir = os.getcwd()
+        walls.die_with_parent(int(hello["parent_pid"]))
+        walls.start_watcher(int(hello["watch_fd"]), workdir)
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
         t0 = time.perf_counter()
         import importlib
@@ -236,12 +275,21 @@ def main(hello: dict[str, Any]) -> None:
         names, finishers = _unpack(_resolve(hello["factory"])(hello.get("args") or {}))
         child = _Child(names, finishers, hello["limits"])
         t2 = time.perf_counter()
+        top = _close_fd_gaps()
         applied = apply_limits(hello["limits"])
+        state = walls.apply_walls(workdir, int(hello["parent_pid"]))
+        close_descriptors(top, applied)
     except BaseException as exc:  # noqa: BLE001 - reported to the parent as one line
         send({"fatal": f"could not start: {one_line(exc)}"})
         os._exit(EXIT_START)
-    send({"ready": True, "names": child.visible(), "finishers": sorted(finishers), "limits": applied,
-          "seconds": {"imports": t1 - t0, "factory": t2 - t1}})
+    report = {"python_guard": walls.stands(GUARD), **state,
+              "resource_limits": walls.stands(", ".join(f"{k.removeprefix('RLIMIT_')} {v}" for k, v in applied.items())
+                                              + "; CPU seconds per command"),
+              "dies_with_parent": walls.stands("SIGKILL when its parent ends (PR_SET_PDEATHSIG); a watcher "
+                                               "removes its work folder")}
+    send({"ready": True, "names": child.visible(), "api": sorted(child.api), "finishers": sorted(finishers),
+          "limits": applied, "walls": {w: report[w] for w in walls.WALLS if w in report},
+          "seconds": {"imports": t1 - t0, "factory": t2 - t1, "walls": time.perf_counter() - t2}})
 
     while True:
         line = commands.readline()

@@ -34,6 +34,12 @@ class CodeRejected(TripsmtError):
         super().__init__(f"{what} rejected: {reason}{where}", HINT)
 
 
+class GeneratedCodeError(Exception):
+    """Raised by a trusted finisher when what the generated sections built cannot be finished (a
+    missing call, a non-linear objective): the generated code's fault, reported like a section
+    that failed. Anything else a finisher raises is a bug in tripsmt (an internal error)."""
+
+
 # --- what a section may contain -------------------------------------------------------------
 
 #: the syntax a planning section needs; everything else is refused with a reason
@@ -154,12 +160,14 @@ def check_code(
     names: Iterable[str],
     max_chars: int = 20_000,
     label: str | None = None,
+    protected: Iterable[str] = (),
 ) -> ast.Module:
     """Parse ``source`` and check it against the sandbox's rules; return the syntax tree.
 
     ``names`` are the names the section may read besides the safe builtins and what it assigns
-    itself (the injected API, and what earlier sections defined). Raises :class:`CodeRejected`
-    with a one-line ``reason`` and the 1-based ``line`` of the first problem.
+    itself (the injected API, and what earlier sections defined); ``protected`` are names it may
+    not bind at all (the injected API: ``plan = None`` would break every later section). Raises
+    :class:`CodeRejected` with a one-line ``reason`` and the 1-based ``line`` of the first problem.
 
     >>> check_code("x = len(cities)", names=["cities"]).body[0].lineno
     1
@@ -184,6 +192,7 @@ def check_code(
         raise CodeRejected("the code is nested too deeply to parse", None, label) from None
 
     known = set(names) | SAFE_BUILTINS
+    fixed = frozenset(protected)
     loads: list[ast.Name] = []
     problems: list[tuple[tuple[int, int], CodeRejected]] = []
     # iterative walk with depth: a deeply nested tree must not exhaust the parent's stack
@@ -199,7 +208,7 @@ def check_code(
             why = _why_not_node(node)
             if why:
                 raise CodeRejected(why, line, label)
-            _check_node(node, known, loads, label)
+            _check_node(node, known, fixed, loads, label)
         except CodeRejected as exc:
             problems.append((here, exc))
         stack.extend((child, depth + 1, here, line) for child in reversed(list(ast.iter_child_nodes(node))))
@@ -229,11 +238,17 @@ def _position(node: ast.AST) -> tuple[int, int]:
     return (getattr(node, "lineno", 0), getattr(node, "col_offset", 0))
 
 
-def _check_node(node: ast.AST, known: set[str], loads: list[ast.Name], label: str | None) -> None:
+def _check_node(node: ast.AST, known: set[str], fixed: frozenset[str], loads: list[ast.Name],
+                label: str | None) -> None:
     line = getattr(node, "lineno", None)
 
     def reject(reason: str):
         raise CodeRejected(reason, line, label)
+
+    def bind(name: str) -> None:
+        if name in fixed:
+            reject(f"{name!r} is a name of the planner's API and cannot be assigned (choose another name)")
+        _bind(name, known, reject)
 
     if isinstance(node, ast.Name):
         if _private(node.id):
@@ -241,7 +256,7 @@ def _check_node(node: ast.AST, known: set[str], loads: list[ast.Name], label: st
         if node.id in FORBIDDEN_NAMES:
             reject(FORBIDDEN_NAMES[node.id])
         if isinstance(node.ctx, ast.Store):
-            known.add(node.id)
+            bind(node.id)
         else:
             loads.append(node)
     elif isinstance(node, ast.Attribute):
@@ -255,7 +270,7 @@ def _check_node(node: ast.AST, known: set[str], loads: list[ast.Name], label: st
         for alias in node.names:
             if alias.name != "z3":
                 reject(f"imports other than z3 are not allowed ('import {alias.name}')")
-            _bind(alias.asname or "z3", known, reject)
+            bind(alias.asname or "z3")
     elif isinstance(node, ast.ImportFrom):
         if node.module != "z3" or node.level:
             reject(f"imports other than z3 are not allowed ('from {'.' * node.level}{node.module or ''} import ...')")
@@ -265,7 +280,7 @@ def _check_node(node: ast.AST, known: set[str], loads: list[ast.Name], label: st
                 continue
             if alias.name not in Z3_NAMES:
                 reject(f"z3.{alias.name} is not available in generated code")
-            _bind(alias.asname or alias.name, known, reject)
+            bind(alias.asname or alias.name)
     elif isinstance(node, ast.Constant):
         if not isinstance(node.value, (str, int, float, bool, type(None))):
             reject(f"{type(node.value).__name__} literals are not allowed")
@@ -274,11 +289,11 @@ def _check_node(node: ast.AST, known: set[str], loads: list[ast.Name], label: st
             reject("decorators are not allowed")
         if node.returns is not None or any(a.annotation is not None for a in _all_args(node.args)):
             reject("annotations are not allowed")
-        _bind(node.name, known, reject)
+        bind(node.name)
     elif isinstance(node, ast.Lambda):
         pass
     elif isinstance(node, ast.arg):
-        _bind(node.arg, known, reject)
+        bind(node.arg)
     elif isinstance(node, ast.FormattedValue):
         if node.format_spec is not None and not all(isinstance(v, ast.Constant)
                                                     for v in node.format_spec.values):

@@ -48,7 +48,31 @@ class SandboxError(TripsmtError):
 
 
 class FinishError(SandboxError):
-    """A trusted finisher raised or returned something that is not JSON; the session lives on."""
+    """A finisher found what the generated code built unusable (it raised
+    :class:`~tripsmt.planner.sandbox.policy.GeneratedCodeError`); the session lives on."""
+
+
+class FinisherBug(RuntimeError):
+    """Trusted code in the child failed: a finisher (the solver, an encoder) raised, returned
+    something that is not JSON, or does not exist. A bug in tripsmt, not in the generated code,
+    so not a :class:`TripsmtError`: the command line reports it as an internal error (exit 70),
+    with the child's traceback (this exception's ``__cause__``) under ``--debug``."""
+
+
+class RemoteTraceback(Exception):
+    """The traceback of an exception raised in the sandbox's child, as text (a ``__cause__``)."""
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
+def _remote_traceback(info: dict[str, Any]) -> RemoteTraceback:
+    import traceback
+
+    frames = traceback.StackSummary.from_list([tuple(f) + (None,) for f in info.get("frames", [])])
+    text = "".join(frames.format())  # the source lines are read here: the child can open no file
+    return RemoteTraceback(f"\n\nTraceback in the sandbox process (most recent call last):\n{text}"
+                           f"{info.get('type', 'Exception')}: {info.get('message', '')}")
 
 
 @dataclass(frozen=True)
@@ -118,6 +142,10 @@ class SandboxSession:
         self.limits = limits or SandboxLimits()
         self.names: tuple[str, ...] = ()
         self.finishers: tuple[str, ...] = ()
+        #: the names the factory injected (no section may bind them; each run starts from them)
+        self.api: tuple[str, ...] = ()
+        #: the walls that stand around the child: name -> {"stands", "how", "reason"} (docs/sandbox.md)
+        self.walls: dict[str, dict[str, Any]] = {}
         #: seconds from spawning the child to its "ready" (imports + factory + limits)
         self.start_seconds: float | None = None
         #: the child's own figures: seconds spent importing and in the factory
@@ -132,6 +160,7 @@ class SandboxSession:
         self._eof = False
         self._err_eof = False
         self._finalizer: weakref.finalize | None = None
+        self._watch: int | None = None
 
     # --- life cycle ----------------------------------------------------------------------
 
@@ -157,8 +186,11 @@ class SandboxSession:
         # the child imports what the parent can: its sys.path, with "" made the parent's cwd
         sys_path = [p or os.getcwd() for p in sys.path]
         site_dirs = [p for p in sys_path if os.path.basename(p) in ("site-packages", "dist-packages")]
+        # the child's watcher holds the read end: end of file on it means this process has ended
+        watch_r, self._watch = os.pipe()
         hello = json.dumps({"sys_path": sys_path, "site_dirs": site_dirs, "factory": self.factory,
-                            "args": self.args, "limits": asdict(self.limits)}).encode() + b"\n"
+                            "args": self.args, "limits": asdict(self.limits), "parent_pid": os.getpid(),
+                            "watch_fd": watch_r}).encode() + b"\n"
         self.workdir = tempfile.mkdtemp(prefix="tripsmt-sandbox-")
         env = {"PATH": os.defpath, "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "HOME": self.workdir,
                "TMPDIR": self.workdir, "PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1"}
@@ -167,13 +199,17 @@ class SandboxSession:
             self._proc = subprocess.Popen(
                 [sys.executable, "-s", "-c", BOOT], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                 stderr=subprocess.PIPE, cwd=self.workdir, env=env, start_new_session=True, close_fds=True,
+                pass_fds=(watch_r,),
             )
         except OSError as exc:
+            os.close(self._watch)
             shutil.rmtree(self.workdir, ignore_errors=True)
             self._ended = "could not start"
             raise SandboxError(f"sandbox: could not start the sandbox process: {type(exc).__name__}: "
                                f"{exc.strerror or exc}", f"check that {sys.executable} can be run") from None
-        self._finalizer = weakref.finalize(self, _cleanup, self._proc, self.workdir)
+        finally:
+            os.close(watch_r)
+        self._finalizer = weakref.finalize(self, _cleanup, self._proc, self.workdir, self._watch)
         try:
             for fd in (self._proc.stdout.fileno(), self._proc.stderr.fileno()):
                 os.set_blocking(fd, False)
@@ -188,6 +224,8 @@ class SandboxSession:
             raise
         self.names = tuple(reply["names"])
         self.finishers = tuple(reply["finishers"])
+        self.api = tuple(reply["api"])
+        self.walls = reply["walls"]
         self.child_seconds = reply["seconds"]
         self.applied_limits = reply["limits"]
         self.start_seconds = time.perf_counter() - began
@@ -218,7 +256,7 @@ class SandboxSession:
         that raised returns ``ok=False`` and leaves no new names behind.
         """
         label = label or "section"
-        check_code(source, names=self.names, max_chars=self.limits.max_chars, label=label)
+        check_code(source, names=self.names, max_chars=self.limits.max_chars, label=label, protected=self.api)
         wall = self.limits.wall_seconds if timeout is None else timeout
         reply = self._command({"op": "run", "label": label, "source": source,
                                "cpu": self.limits.cpu_seconds}, wall, f"section {label!r}")
@@ -233,11 +271,18 @@ class SandboxSession:
 
     def finish(self, name: str, args: dict[str, Any] | None = None, *,
                timeout: float | None = None) -> Any:
-        """Call the trusted finisher ``name`` on the namespace; its JSON result crosses back."""
+        """Call the trusted finisher ``name`` on the namespace; its JSON result crosses back.
+
+        Raises :class:`FinishError` when the finisher found the generated code's work unusable,
+        :class:`FinisherBug` when the finisher itself failed (the session lives on in both cases).
+        """
         wall = self.limits.wall_seconds if timeout is None else timeout
         cpu = max(self.limits.cpu_seconds, math.ceil(wall))
         reply = self._command({"op": "finish", "name": name, "args": dict(args or {}), "cpu": cpu},
                               wall, f"finisher {name!r}")
+        if reply.get("bug"):
+            raise FinisherBug(f"sandbox: finisher {name!r} failed: {reply['error']}") \
+                from _remote_traceback(reply.get("traceback") or {})
         if not reply["ok"]:
             raise FinishError(f"sandbox: finisher {name!r} failed: {reply['error']}",
                               "the namespace may lack what the finisher needs (a failed section?)")
@@ -381,8 +426,9 @@ def _kill_group(proc: subprocess.Popen) -> None:
         pass
 
 
-def _cleanup(proc: subprocess.Popen, workdir: str) -> None:
-    """Last resort and normal end alike: no process left, no directory left."""
+def _cleanup(proc: subprocess.Popen, workdir: str, watch: int) -> None:
+    """Last resort and normal end alike: no process left, no directory left (the group, with the
+    child's watcher, is killed before the pipe the watcher waits on is closed)."""
     _kill_group(proc)
     try:
         proc.wait(timeout=10)
@@ -394,3 +440,7 @@ def _cleanup(proc: subprocess.Popen, workdir: str) -> None:
         except OSError:
             pass
     shutil.rmtree(workdir, ignore_errors=True)
+    try:
+        os.close(watch)
+    except OSError:
+        pass

@@ -26,6 +26,7 @@ from tripsmt.planner.travel.sections import Section, travel_sections
 # ----------------------------------------------------------------- the sandbox side (trusted)
 def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The names generated code runs with, and the finishers only the parent may call."""
+    from tripsmt.planner.sandbox.policy import GeneratedCodeError
     from tripsmt.planner.solve import solve
     from tripsmt.planner.travel.api import ApiError, Program, namespace
 
@@ -44,8 +45,11 @@ def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, A
         return {"ok": True}
 
     def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None) -> dict:
-        spec = program.spec()
-        result = solve(spec, program.db, timeout=timeout, optimize=optimize, program=program)
+        try:
+            spec = program.spec()
+            result = solve(spec, program.db, timeout=timeout, optimize=optimize, program=program)
+        except ApiError as exc:  # the sections' calls do not make a trip: their fault, not the solver's
+            raise GeneratedCodeError(str(exc)) from exc
         out = result.to_dict()
         out["program_spec"] = spec.to_dict()
         return out

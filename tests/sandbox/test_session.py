@@ -17,6 +17,7 @@ from rich.console import Console
 from tripsmt.planner.sandbox import (
     CodeRejected,
     FinishError,
+    FinisherBug,
     RunResult,
     SandboxError,
     SandboxLimits,
@@ -61,15 +62,29 @@ def test_output_of_a_section_comes_back(toy_session):
     assert r.stdout == "cheapest 70\n<Hotels: 3 rows>\n" and r.dropped_chars == 0
 
 
-def test_finisher_failures_are_one_line_and_keep_the_session(toy_session):
+def test_a_finisher_that_finds_the_sections_work_unusable_is_one_line_and_keeps_the_session(toy_session):
     box = toy_session
-    with pytest.raises(FinishError, match="finisher 'boom' failed: ValueError: boom"):
+    with pytest.raises(FinishError, match="finisher 'unusable' failed: GeneratedCodeError: the sections made no solver"):
+        box.finish("unusable")
+    assert box.alive and box.run("s = Solver()").ok and box.finish("unusable") == "usable"
+
+
+def test_a_finisher_that_fails_itself_is_a_bug_with_the_childs_traceback(toy_session):
+    """A finisher is trusted code (the solver, an encoder): its failure is tripsmt's bug, an internal
+    error, never mistaken for a failure of the generated code (a FinishError, exit 5)."""
+    box = toy_session
+    with pytest.raises(FinisherBug, match="finisher 'boom' failed: ValueError: boom") as err:
         box.finish("boom")
-    with pytest.raises(FinishError, match="not JSON serializable"):
+    assert not isinstance(err.value, (FinishError, SandboxError))
+    cause = str(err.value.__cause__)
+    assert "Traceback in the sandbox process" in cause and "toy.py" in cause
+    assert 'raise ValueError("boom")' in cause  # the source line, read by the parent
+    assert cause.rstrip().endswith("ValueError: boom")
+    with pytest.raises(FinisherBug, match="not JSON serializable"):
         box.finish("not_json")
-    with pytest.raises(FinishError, match="no finisher named 'nope' .there are: boom, crash"):
+    with pytest.raises(FinisherBug, match="no finisher named 'nope' .there are: boom, crash"):
         box.finish("nope")
-    with pytest.raises(FinishError, match="KeyError: 's'"):
+    with pytest.raises(FinisherBug, match="KeyError: 's'"):
         box.finish("solve")  # no solver defined yet
     assert box.alive and box.run("ok = True").ok
 
@@ -96,20 +111,26 @@ def test_the_child_is_isolated_and_limited(toy_session):
     # even trusted code in the child can open nothing: no file, no socket
     assert box.finish("try_open", {"path": "/etc/hostname"}) == "OSError: Too many open files"
     assert box.finish("try_open", {"path": "written.txt", "mode": "w"}) == "OSError: Too many open files"
-    assert box.finish("try_socket") == "OSError: Too many open files"
+    # the system-call filter refuses socket() before the descriptor limit is reached
+    refused = "PermissionError: Operation not permitted" if box.walls["syscall_filter"]["stands"] \
+        else "OSError: Too many open files"
+    assert box.finish("try_socket") == refused
     assert os.listdir(box.workdir) == []
 
 
 def test_forked_processes_die_with_the_session():
-    """Nothing in a section can reach fork; if trusted code forks, closing kills the whole group."""
+    """Nothing in a section can reach fork, and the system-call filter refuses it even to trusted
+    code; what the group holds (the child and its watcher, or forks where no filter stands) dies
+    when the session closes."""
     box = SandboxSession(TOY, {})
     with box:
         out = box.finish("fork_many", {"n": 3})
-        if os.geteuid() == 0:  # root ignores RLIMIT_NPROC
-            assert len(out["forked"]) == 3
-        assert set(out["forked"]) <= set(group_members(box.pid))
+        if box.walls["syscall_filter"]["stands"]:
+            assert out == {"forked": [], "error": "PermissionError: Operation not permitted"}
+        members = group_members(box.pid)
+        assert box.pid in members and len(members) == 2 + len(out["forked"])  # the child, its watcher
     assert_nothing_left(box)
-    assert all(not alive(pid) for pid in out["forked"])
+    assert all(not alive(pid) for pid in members)
 
 
 def alive(pid: int) -> bool:
@@ -137,8 +158,9 @@ NOBODY = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
 
 
 @pytest.mark.skipif(os.geteuid() != 0 or not shutil.which("setpriv"), reason="needs root and setpriv")
-def test_rlimit_nproc_stops_forks_for_an_ordinary_user():
-    """Run as nobody (root ignores RLIMIT_NPROC): the child gets max_processes more tasks, no more."""
+def test_an_ordinary_users_child_stands_behind_the_same_walls():
+    """Run as nobody: the network namespace comes in a user namespace of its own, Landlock and the
+    filter need no privilege; RLIMIT_NPROC counts nobody's tasks, and fork is refused anyway."""
     exe = _python_for_nobody()
     if exe is None:
         pytest.skip("no Python of this version that the user nobody can run")
@@ -154,6 +176,7 @@ def test_rlimit_nproc_stops_forks_for_an_ordinary_user():
         "from tripsmt.planner.sandbox import SandboxLimits, SandboxSession\n"
         f"with SandboxSession({TOY!r}, {{}}, limits=SandboxLimits(max_processes=2)) as box:\n"
         "    out = box.finish('fork_many', {'n': 10})\n"
+        "    out.update(walls=box.walls, limits=box.applied_limits, probe=box.finish('probe'))\n"
         "print(json.dumps(out))\n"
     )
     try:
@@ -163,15 +186,19 @@ def test_rlimit_nproc_stops_forks_for_an_ordinary_user():
         shutil.rmtree(where, ignore_errors=True)
     assert done.returncode == 0, done.stderr
     out = json.loads(done.stdout)
-    assert len(out["forked"]) <= 2 and out["error"] == "BlockingIOError: Resource temporarily unavailable"
-    assert all(not alive(pid) for pid in out["forked"])
+    walls = out["walls"]
+    for name in ("network", "unprivileged_user", "no_new_privileges", "filesystem", "syscall_filter"):
+        assert walls[name]["stands"], (name, walls[name])
+    assert "user namespace" in walls["network"]["how"] and "not root: uid 65534" in walls["unprivileged_user"]["how"]
+    assert out["limits"]["RLIMIT_NPROC"] >= 3 and out["probe"]["limits"]["RLIMIT_NPROC"][0] == out["limits"]["RLIMIT_NPROC"]
+    assert out["forked"] == [] and out["error"] == "PermissionError: Operation not permitted"
 
 
 def test_start_reports_its_time_and_a_round_trip_is_quick():
     began = time.perf_counter()
     with SandboxSession(TOY, {}) as box:
         assert box.start_seconds is not None and box.start_seconds > 0
-        assert set(box.child_seconds) == {"imports", "factory"}
+        assert set(box.child_seconds) == {"imports", "factory", "walls"}
         t = time.perf_counter()
         assert box.run("n = len(cities)").ok and box.finish("value", {"name": "n"}) == 2
         round_trip = time.perf_counter() - t

@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 from tripsmt.planner.sandbox.guard import z3_names
+from tripsmt.planner.sandbox.policy import GeneratedCodeError
 
 
 class Hotels:
@@ -140,5 +141,12 @@ def boom(ns: dict):
     raise ValueError("boom")
 
 
+def unusable(ns: dict):
+    """What a finisher does when the sections' work cannot be finished (their fault, not its own)."""
+    if "s" not in ns:
+        raise GeneratedCodeError("the sections made no solver 's'")
+    return "usable"
+
+
 FINISHERS = {f.__name__: f for f in (solve, value, names, probe, try_open, try_socket, fork_many, sleep,
-                                     crash, not_json, boom)}
+                                     crash, not_json, boom, unusable)}
