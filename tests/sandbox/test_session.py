@@ -6,6 +6,7 @@ import gc
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -255,6 +256,42 @@ def test_a_forgotten_session_is_cleaned_up_by_the_garbage_collector():
             break
         time.sleep(0.05)
     assert not Path(f"/proc/{pid}").exists() and not Path(workdir).exists()
+
+
+CALLER = """
+import json, sys
+sys.path.insert(0, {root!r})
+from tripsmt.planner.sandbox import SandboxLimits, SandboxSession
+box = SandboxSession({toy!r}, {{}}, limits=SandboxLimits(cpu_seconds=120, wall_seconds=300)).start()
+print(json.dumps({{"pid": box.pid, "workdir": box.workdir}}), flush=True)
+box.run("for i in range(10 ** 12):\\n    pass\\n", label="spin")
+"""
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_the_child_dies_with_a_library_caller_that_is_killed_and_its_folder_goes(sig):
+    """A caller killed while a section spins runs no finalizer: the child must die by itself
+    (PR_SET_PDEATHSIG) and its watcher remove the work folder, not wait for the CPU limit."""
+    caller = subprocess.Popen([sys.executable, "-c", CALLER.format(root=str(ROOT), toy=TOY)],
+                              stdout=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        started = json.loads(caller.stdout.readline())
+        pid, workdir = started["pid"], started["workdir"]
+        time.sleep(0.5)  # the section is spinning
+        assert alive(pid) and Path(workdir).is_dir()
+        caller.send_signal(sig)
+        caller.wait(timeout=30)
+        for _ in range(200):
+            if not alive(pid) and not group_members(pid) and not Path(workdir).exists():
+                break
+            time.sleep(0.05)
+        assert not alive(pid), "the child outlived its caller"
+        assert group_members(pid) == [], "the child's group outlived its caller"
+        assert not Path(workdir).exists(), "the work folder outlived the caller"
+    finally:
+        if caller.poll() is None:
+            caller.kill()
+            caller.wait()
 
 
 def test_limits_are_validated():
