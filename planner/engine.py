@@ -12,10 +12,16 @@ For each section of ``domain.sections(spec)``:
    reference.
 
 A failed run may have left partial state in the session's tools (a call that succeeded before the
-line that failed; the sandbox drops the failed run's *names*, not what trusted tools recorded), so
-the next run happens in a fresh session into which the accepted sections are replayed
-(``ProgramResult.replays``; the ``replay`` stage times the new session and the replayed runs). A domain whose ``begin`` finisher forgets a
-failed attempt itself sets ``restarts_sections = True`` and is not replayed.
+line that failed; the sandbox drops the failed run's *names*, not what trusted tools recorded) and
+native memory in its process (z3's heap does not shrink), so the next run happens in a fresh
+session - a new child process - into which the accepted sections are replayed
+(``ProgramResult.replays``; the ``replay`` stage times the new session and the replayed runs).
+
+The model's share of a request has one wall-clock **budget** (``budget`` seconds, default
+:data:`BUDGET_SECONDS`, from the start of the request): a model-written run may take no longer
+than what is left of it, and once it is spent the remaining sections are the reference's without
+asking the model (``ProgramResult.budget`` says so). The walls that stood around the sandbox's
+child are ``ProgramResult.walls``.
 
 Then ``box.finish("solve")`` → ``domain.answer`` → ``domain.check`` (independent of the
 encoder). When a section is the model's and ``cross_check`` is on, the all-reference program is
@@ -27,13 +33,14 @@ is a **model failure**, reported as such, and the reference answer is the one re
 Optional domain hooks (the engine uses them when present): ``code_of(section, completion)`` (the
 code a completion wrote), ``finish_args(spec)`` (the ``solve`` finisher's arguments; default
 ``{"timeout": timeout}``), ``solve_reference(spec)`` (the all-reference answer computed without
-the sandbox), ``restarts_sections``; finishers ``begin`` / ``end`` (called around every section
+the sandbox); finishers ``begin`` / ``end`` (called around every section
 run with ``{"section": name}``; ``end`` answering ``{"ok": False, "error": …}`` fails the attempt).
 """
 
 from __future__ import annotations
 
 import importlib
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -49,6 +56,8 @@ STAGES = ("start", "prompt", "generate", "check", "run", "replay", "solve", "ver
 PLAN, NO_PLAN = ("optimal", "feasible", "sat"), ("infeasible", "unsat")
 #: seconds the sandbox may take beyond the solver's own time limit before it is killed
 FINISH_GRACE = 30.0
+#: the default wall-clock budget of the model's share of one request (writing and running its code)
+BUDGET_SECONDS = 120.0
 
 Progress = Callable[[str, str, "float | None"], None]
 
@@ -68,11 +77,37 @@ class SectionRun:
     attempts: list[tuple[str, str]] = field(default_factory=list)  # the model's failed (code, error)
     seconds: float = 0.0
     kept: bool = False  # the code of an earlier run, kept because the section's steps did not change
+    over_budget: bool = False  # the reference's because the request's budget for the model was spent
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "code": self.code, "steps": self.steps,
                 "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4),
-                "kept": self.kept}
+                "kept": self.kept, "over_budget": self.over_budget}
+
+
+class Budget:
+    """The wall-clock budget of the model's share of one request (None: unlimited)."""
+
+    def __init__(self, seconds: float | None):
+        if seconds is not None and not seconds > 0:
+            raise ValueError(f"the budget must be a positive number of seconds, not {seconds!r}")
+        self.seconds = seconds
+        self.started = time.perf_counter()
+        #: seconds into the request when it ran out (None: it did not)
+        self.spent_after: float | None = None
+
+    def left(self) -> float:
+        if self.seconds is None:
+            return math.inf
+        left = self.seconds - (time.perf_counter() - self.started)
+        if left <= 0 and self.spent_after is None:
+            self.spent_after = time.perf_counter() - self.started
+        return left
+
+    def to_dict(self, sections: list[SectionRun]) -> dict[str, Any]:
+        return {"seconds": self.seconds, "exhausted": self.spent_after is not None,
+                "exhausted_after": None if self.spent_after is None else round(self.spent_after, 3),
+                "sections_over_budget": [s.name for s in sections if s.over_budget]}
 
 
 @dataclass
@@ -88,6 +123,10 @@ class ProgramResult:
     stages: dict[str, float] = field(default_factory=dict)
     replays: int = 0
     seconds: float = 0.0
+    #: the model's wall-clock budget: seconds, whether it ran out, the sections it left to the reference
+    budget: dict[str, Any] = field(default_factory=dict)
+    #: the walls around the sandbox's child: name -> {"stands", "how", "reason"} (docs/sandbox.md)
+    walls: dict[str, Any] = field(default_factory=dict)
 
     @property
     def verified(self) -> bool:
@@ -123,6 +162,8 @@ class ProgramResult:
             "model_sections": self.model_sections,
             "reference_sections": self.reference_sections,
             "replays": self.replays,
+            "budget": self.budget,
+            "walls": self.walls,
             "stages": {k: round(v, 4) for k, v in self.stages.items()},
             "seconds": round(self.seconds, 4),
         }
@@ -208,8 +249,8 @@ class _Failed:
 
 
 class _Program:
-    """The sandbox session of one program; restarted (accepted sections replayed) after a
-    failed run unless the domain restarts sections itself."""
+    """The sandbox session of one program; replaced by a new one (accepted sections replayed)
+    after a failed run."""
 
     def __init__(self, sandbox, domain, args: dict, limits, clock: _Clock):
         self.sandbox, self.domain, self.args, self.limits, self.clock = sandbox, domain, args, limits, clock
@@ -217,14 +258,14 @@ class _Program:
         self.accepted: list[tuple[str, str]] = []
         self.dirty = False
         self.replays = 0
-        self.replay = not getattr(domain, "restarts_sections", False)
+        self.walls: dict[str, Any] = {}
 
     def open(self) -> None:
         """Start the session (the ``start`` stage: spawn, imports, the factory)."""
         self._ensure()
 
     def _ensure(self) -> None:
-        if self.box is not None and not (self.dirty and self.replay):
+        if self.box is not None and not self.dirty:
             return
         if self.box is None:
             self._start()
@@ -238,6 +279,7 @@ class _Program:
         box.__enter__()
         self.box = box
         self.dirty = False
+        self.walls = self.walls or dict(getattr(box, "walls", {}))
 
     def _restart(self) -> None:
         self._start()
@@ -252,28 +294,33 @@ class _Program:
         self._ensure()
         return sorted(self.box.names)
 
+    def api(self) -> tuple[str, ...]:
+        """The names the factory injected, which no section may bind."""
+        self._ensure()
+        return tuple(getattr(self.box, "api", ()))
+
     def _hook(self, name: str, section: str) -> dict | None:
         if name not in getattr(self.box, "finishers", ()):
             return None
         return self.box.finish(name, {"section": section})
 
-    def _run_once(self, code: str, label: str):
+    def _run_once(self, code: str, label: str, timeout: float | None = None):
         self._hook("begin", label)
-        r = self.box.run(code, label=label)
+        r = self.box.run(code, label=label, timeout=timeout)
         if r.ok:
             ended = self._hook("end", label)
             if ended is not None and not ended.get("ok", False):
                 return _Failed(str(ended.get("error") or "the section is incomplete"))
         return r
 
-    def run(self, code: str, label: str):
+    def run(self, code: str, label: str, timeout: float | None = None):
         self._ensure()
         try:
-            r = self._run_once(code, label)
+            r = self._run_once(code, label, timeout)
         except self.sandbox.CodeRejected as exc:  # refused before anything ran
             return _Failed(_refusal(exc))
         except self.sandbox.SandboxError as exc:  # the child died or timed out: start afresh next time
-            self.dirty, self.replay = True, True
+            self.dirty = True
             return _Failed(f"{type(exc).__name__}: {exc}")
         if r.ok:
             self.accepted.append((label, code))
@@ -286,7 +333,7 @@ class _Program:
         try:
             return self.box.finish("solve", args, timeout=timeout + FINISH_GRACE)
         except self.sandbox.SandboxError as exc:
-            self.dirty, self.replay = True, True
+            self.dirty = True
             return {"status": UNKNOWN, "reason_unknown": f"the solver's process failed: {exc}"}
 
     def close(self) -> None:
@@ -310,6 +357,7 @@ def run_program(
     max_tokens: int = 256,
     sandbox=None,
     previous: ProgramResult | None = None,
+    budget: float | None = BUDGET_SECONDS,
 ) -> ProgramResult:
     """Run ``domain``'s program for ``spec`` (see the module docstring).
 
@@ -319,10 +367,12 @@ def run_program(
 
     ``sandbox`` is the module providing ``SandboxSession``, ``SandboxLimits``, ``check_code``,
     ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests may pass
-    a double). ``timeout`` bounds the solver's search in seconds.
+    a double). ``timeout`` bounds the solver's search in seconds; ``budget`` the model's share of
+    the request (None: no budget).
     """
     sb = sandbox if sandbox is not None else importlib.import_module("tripsmt.planner.sandbox")
     limits = limits if limits is not None else sb.SandboxLimits()
+    allowance = Budget(budget)
     start = time.perf_counter()
     clock = _Clock(progress)
     sections = domain.sections(spec)
@@ -339,7 +389,8 @@ def run_program(
             if old is not None and old.steps == list(section.steps):
                 run = _keep_section(old, program, clock)
             if run is None:
-                run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens)
+                run = _write_section(domain, spec, section, done, backend, program, sb, clock, regenerate, max_tokens,
+                                     allowance)
             runs.append(run)
             done.append((section, run.code))
         finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout)
@@ -348,7 +399,8 @@ def run_program(
     answer = domain.answer(spec, finished)
     check = clock.run("verify", "independent checker", domain.check, spec, answer)
     result = ProgramResult(domain=domain.name, input="llm" if backend is not None else "reference",
-                           sections=runs, answer=answer, check=check, replays=program.replays)
+                           sections=runs, answer=answer, check=check, replays=program.replays,
+                           budget=allowance.to_dict(runs), walls=program.walls)
     if any(r.source == MODEL for r in runs):
         reference = None
         if cross_check:
@@ -379,13 +431,16 @@ def _keep_section(old: SectionRun, program: _Program, clock: _Clock) -> SectionR
 
 
 def _write_section(domain, spec, section: Section, done, backend, program: _Program, sb, clock: _Clock,
-                   regenerate: int, max_tokens: int) -> SectionRun:
+                   regenerate: int, max_tokens: int, budget: Budget) -> SectionRun:
     start = time.perf_counter()
     run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
     if backend is not None:
         code_of = getattr(domain, "code_of", None)
         retry: str | None = None
         for attempt in range(1 + max(0, regenerate)):
+            if budget.left() <= 0:
+                run.over_budget = True
+                break
             label = f"section {section.name}" + (f" (retry {attempt})" if attempt else "")
             prompt = clock.run("prompt", label, domain.prompt, spec, section, done, retry)
             completion = clock.run("generate", label, backend.complete, prompt, grammar=section.grammar,
@@ -393,12 +448,16 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
             code = code_of(section, completion.text) if code_of else completion.text
             code = code if code.endswith("\n") else code + "\n"
             try:
-                clock.run("check", label, sb.check_code, code, names=program.names())
+                clock.run("check", label, sb.check_code, code, names=program.names(), protected=program.api())
             except sb.CodeRejected as exc:
                 retry = _refusal(exc)
                 run.attempts.append((code, retry))
                 continue
-            r = clock.run("run", label, program.run, code, section.name)
+            left = budget.left()
+            if left <= 0:
+                run.over_budget = True
+                break
+            r = clock.run("run", label, program.run, code, section.name, min(program.limits.wall_seconds, left))
             if r.ok:
                 run.source, run.code = MODEL, code
                 run.seconds = time.perf_counter() - start

@@ -5,7 +5,9 @@ found by the checker or the cross-check."""
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 from tripsmt.planner.domains import get_domain
@@ -316,7 +318,7 @@ def test_a_refusal_raised_by_the_session_itself_is_a_failed_attempt():
     import types
 
     lenient = types.SimpleNamespace(**{k: getattr(doubles, k) for k in (
-        "SandboxSession", "SandboxLimits", "CodeRejected", "SandboxError")}, check_code=lambda code, names: None)
+        "SandboxSession", "SandboxLimits", "CodeRejected", "SandboxError")}, check_code=lambda code, **names: None)
     d = get_domain("block")
     r = run_program(d, d.load(BLOCK), ScriptedBackend(with_section("pick", "import os\npicked = blocks.pick(3)\n")),
                     sandbox=lenient)
@@ -334,3 +336,128 @@ def test_a_later_run_keeps_the_sections_whose_steps_did_not_change():
     assert [s.kept for s in r.sections] == [True, False, True]
     assert [g.name for g in backend.grammars] == ["block/pick"]  # the unchanged sections were not asked again
     assert r.sections[0].source == MODEL and r.verified and r.answer.objective == 17  # 9 + 8
+
+
+# --------------------------------------------------------------------------------------------
+# what the model's code may not do to the program (issue 15's reproducers)
+
+def test_an_accepted_section_cannot_unbind_the_api_for_the_sections_after_it(tiny_db):
+    """`plan = None` at the end of a section that made its calls: accepted, it made the next
+    section's reference code fail, and the whole request with it (exit 70, no plan)."""
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    sections = travel.sections(spec)
+    first = sections[0]
+    result = run_program(travel, spec, TravelScript(sections, {first.name: [*first.code[:-1],
+                                                                           first.code[-1] + "\nplan = None"]}))
+    written = result.sections[0]
+    assert written.source == REFERENCE and len(written.attempts) == 2
+    assert all("'plan' is a name of the planner's API and cannot be assigned" in e for _, e in written.attempts)
+    assert result.model_sections == len(sections) - 1 and result.verified
+
+
+class FailsOnce(TravelScript):
+    """Writes ``code`` for ``section`` the first time it is asked, the reference's after."""
+
+    def __init__(self, sections, section, code):
+        super().__init__(sections)
+        self.section, self.code, self.asked = section, code, 0
+
+    def complete(self, prompt, *, grammar=None, **kwargs):
+        from tripsmt.planner.llm.base import Completion
+
+        if self.by_grammar[grammar.name].name == self.section and not self.asked:
+            self.asked += 1
+            return Completion(text=self.code)
+        return super().complete(prompt, grammar=grammar, **kwargs)
+
+
+def sandbox_children() -> dict[int, int]:
+    """pid -> resident kB of this process's sandbox children (read from /proc)."""
+    out = {}
+    for entry in os.listdir("/proc"):
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+            cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+            status = Path(f"/proc/{entry}/status").read_text()
+        except (OSError, ValueError):
+            continue
+        if int(stat.rsplit(")", 1)[1].split()[1]) == os.getpid() and b"sandbox.child" in cmdline:
+            out[int(entry)] = int(next(line.split()[1] for line in status.splitlines() if line.startswith("VmRSS")))
+    return out
+
+
+def test_after_a_failed_section_the_next_runs_in_a_new_child(tiny_db):
+    """Travel used to go on in the child that ran the failed section (and kept its z3 memory)."""
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    sections = travel.sections(spec)
+    seen: list[tuple[str, set[int]]] = []
+    result = run_program(travel, spec, FailsOnce(sections, "departure dates", 'plan.travel_dates("2022-13-01", days=3)'),
+                         cross_check=False,
+                         progress=lambda stage, detail, t: t is None and stage == "run" and seen.append(
+                             (detail, set(sandbox_children()))))
+    dates = next(s for s in result.sections if s.name == "departure dates")
+    assert "is not a date" in dates.attempts[0][1] and dates.source == MODEL
+    assert result.replays == 1 and result.verified
+    failed = next(pids for detail, pids in seen if detail == "section departure dates")
+    retried = next(pids for detail, pids in seen if detail == "section departure dates (retry 1)")
+    assert len(failed) == len(retried) == 1 and failed != retried
+
+
+@pytest.mark.slow
+def test_the_native_memory_of_a_failed_section_goes_with_its_child(tiny_db):
+    """The issue's figure: a travel section that filled z3's heap and failed left the child at
+    1.6 GB, and the next sections ran in it."""
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    bloat = ("from z3 import Int, Solver\ns = Solver()\nfor i in range(150000):\n    s.add(Int('x' + str(i)) > i)\n"
+             'plan.travel_dates("2022-13-01", days=3)\n')
+    rss: list[tuple[str, float | None, dict[int, int]]] = []
+    r = run_program(travel, spec, FailsOnce(travel.sections(spec), "departure dates", bloat), cross_check=False,
+                    progress=lambda stage, detail, t: stage == "run" and rss.append((detail, t, sandbox_children())))
+    assert r.replays == 1 and r.verified
+    after_failure = next(kids for detail, t, kids in rss if detail == "section departure dates" and t is not None)
+    retry = next(kids for detail, t, kids in rss if detail == "section departure dates (retry 1)" and t is None)
+    (old, old_kb), = after_failure.items()
+    (new, new_kb), = retry.items()
+    print(f"child after the failed section: {old_kb / 1024:.0f} MB; the retry's new child: {new_kb / 1024:.0f} MB")
+    assert new != old and old_kb > 3 * new_kb
+
+
+SPIN = "for i in range(10 ** 12):\n    pass\npicked = blocks.pick(3)\n"
+
+
+def test_one_wall_clock_budget_bounds_the_models_share_of_a_request():
+    """Code that spins used to cost its CPU limit in every section (18 minutes over nine) before
+    the reference answer came; past the budget the remaining sections are the reference's."""
+    import time
+
+    backend = ScriptedBackend(with_section("pick", SPIN))
+    d = get_domain("block")
+    began = time.perf_counter()
+    r = run_program(d, d.load(BLOCK), backend, budget=4.0, cross_check=False)
+    took = time.perf_counter() - began
+    assert took < 30, took
+    pick, objective = r.sections[1], r.sections[2]
+    assert "timed out after" in pick.attempts[0][1] and len(pick.attempts) == 1
+    assert pick.source == REFERENCE and pick.over_budget and objective.source == REFERENCE and objective.over_budget
+    assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick"]  # the model was not asked again
+    assert r.budget["seconds"] == 4.0 and r.budget["exhausted"] and r.budget["exhausted_after"] >= 4.0
+    assert r.budget["sections_over_budget"] == ["pick", "objective"]
+    assert r.verified
+    data = json.loads(json.dumps(r.to_dict()))
+    assert data["budget"]["exhausted"] and data["sections"][2]["over_budget"] is True
+
+
+def test_the_budget_is_stated_when_it_was_not_spent_and_the_walls_too():
+    r = real(BLOCK, GOOD, cross_check=False)
+    assert r.budget == {"seconds": 120.0, "exhausted": False, "exhausted_after": None, "sections_over_budget": []}
+    assert r.walls["python_guard"]["stands"] and set(r.walls) >= {"network", "filesystem", "unprivileged_user"}
+    assert json.loads(json.dumps(r.to_dict()))["walls"] == r.walls

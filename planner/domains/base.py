@@ -91,7 +91,7 @@ class Domain(Protocol):
     """What the engine needs from a domain (see the module docstring).
 
     Optional, used when present (:mod:`tripsmt.planner.engine`): ``code_of(section, completion)``,
-    ``finish_args(spec)``, ``solve_reference(spec)``, ``restarts_sections``, and the finishers
+    ``finish_args(spec)``, ``solve_reference(spec)``, and the finishers
     ``begin`` / ``end`` around each section run. ``check`` may return None (nothing to check).
     """
 

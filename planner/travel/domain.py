@@ -81,9 +81,6 @@ class TravelDomain:
     name = "travel"
     title = "Travel planning"
     namespace = "tripsmt.planner.travel.domain:sandbox_namespace"
-    #: a failed attempt leaves nothing behind: `begin` forgets the calls a section made, and the
-    #: sandbox drops the names it bound, so the engine need not replay the accepted sections
-    restarts_sections = True
 
     def __init__(self, db: str | Path, *, timeout: float = 60.0, optimize: str | None = None):
         self.db_path = str(db)

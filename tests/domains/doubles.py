@@ -48,7 +48,8 @@ class RunResult:
     seconds: float = 0.0
 
 
-def check_code(source: str, *, names, max_chars: int = 20_000, label: str | None = None) -> ast.Module:
+def check_code(source: str, *, names, max_chars: int = 20_000, label: str | None = None,
+               protected=()) -> ast.Module:
     if len(source) > max_chars:
         raise CodeRejected(f"the code is {len(source)} characters, more than {max_chars}", None, label)
     try:
