@@ -82,15 +82,22 @@ def namespace(args: dict):
     problem = IntegerProgram()
 
     class Work:
+        """The tasks shared among the robots by ``assign`` (read-only)."""
+
         def __init__(self, x):
-            self.x = x  # x[robot][task]: the count variable, or 0 for a type not assigned
+            self._x = tuple(tuple(row) for row in x)  # x[robot][task]: the count variable, None if not assigned
+
+        @property
+        def x(self):
+            """x[robot][task]: the count variable, or None for a type not assigned."""
+            return self._x
 
         def time(self, robot):
             """How long ``robot`` works on the tasks it is given."""
             if robot not in ROBOTS:
                 raise ValueError(f"unknown robot {robot!r}; the robots are {', '.join(ROBOTS)}")
             r = ROBOTS.index(robot)
-            return linear_sum(spec.times[r][t] * self.x[r][t] for t in range(3) if self.x[r][t] is not None)
+            return linear_sum(spec.times[r][t] * self._x[r][t] for t in range(3) if self._x[r][t] is not None)
 
     class Times:
         """The robots' work time on each task type."""

@@ -83,42 +83,60 @@ def namespace(args: dict):
     problem = IntegerProgram()
 
     class Picked:
+        """The blocks chosen by ``pick``: one variable per candidate (read-only)."""
+
         def __init__(self, blocks, xs):
-            self.blocks, self.xs = blocks, xs
+            self._blocks, self._xs = blocks, tuple(xs)
+
+        @property
+        def xs(self):
+            return self._xs
 
     class Blocks:
-        """Candidate blocks: ``ids`` and ``scores`` of the blocks of the requested colours."""
+        """Candidate blocks: ``ids`` and ``scores`` of the blocks of the requested colours (read-only)."""
 
         def __init__(self, colors):
-            self.colors = colors
-            self.ids = [i for i, c in enumerate(spec.colors) if c in colors]
-            self.scores = [spec.scores[i] for i in self.ids]
+            self._colors = tuple(colors)
+            self._ids = tuple(i for i, c in enumerate(spec.colors) if c in colors)
+            self._scores = tuple(spec.scores[i] for i in self._ids)
+
+        @property
+        def colors(self):
+            return self._colors
+
+        @property
+        def ids(self):
+            return self._ids
+
+        @property
+        def scores(self):
+            return self._scores
 
         def __len__(self):
-            return len(self.ids)
+            return len(self._ids)
 
         def pick(self, count, distinct=True):
             """Choose ``count`` blocks among the candidates (each at most once unless
             ``distinct=False``)."""
             if isinstance(count, bool) or not isinstance(count, int) or count < 1:
                 raise ValueError(f"pick needs a positive whole number of blocks, not {count!r}")
-            names = [f"pick[{i}]" for i in self.ids]
+            names = [f"pick[{i}]" for i in self._ids]
             if distinct:
                 xs = [problem.binary(n) for n in names]
             else:
                 xs = [problem.var(n, lo=0, hi=count, integral=True) for n in names]
             problem.require(linear_sum(xs) == count, "pick",
-                            f"{count} different blocks are needed but only {len(self.ids)} have the colour "
-                            f"{' or '.join(self.colors)}" if distinct else f"pick {count} blocks")
+                            f"{count} different blocks are needed but only {len(self._ids)} have the colour "
+                            f"{' or '.join(self._colors)}" if distinct else f"pick {count} blocks")
             picked = Picked(self, xs)
-            problem.output("blocks", lambda v: [i for i, n in zip(self.ids, names) for _ in range(int(v[n]))])
+            problem.output("blocks", lambda v: [i for i, n in zip(self._ids, names) for _ in range(int(v[n]))])
             return picked
 
         def total_score(self, picked):
             """The summed score of the picked blocks."""
-            if not isinstance(picked, Picked) or picked.blocks is not self:
+            if not isinstance(picked, Picked) or picked._blocks is not self:
                 raise ValueError("total_score needs the result of this candidate list's pick(...)")
-            return linear_sum(s * x for s, x in zip(self.scores, picked.xs))
+            return linear_sum(s * x for s, x in zip(self._scores, picked._xs))
 
     class BlockSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self, colors):

@@ -18,6 +18,7 @@ import itertools
 import json
 import math
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
     GOALS,
@@ -78,8 +79,19 @@ def namespace(args: dict):
     HOME = n  # the extra node an open path starts from and ends at
 
     class Route:
+        """A route made by ``path``: its legs' 0/1 variables, read-only."""
+
         def __init__(self, edges, closed):
-            self.edges, self.closed = edges, closed  # (i, j) -> variable; HOME is i or j for the ends
+            self._edges, self._closed = edges, closed  # (i, j) -> variable; HOME is i or j for the ends
+
+        @property
+        def edges(self):
+            """(i, j) -> the 0/1 variable of the leg from city i to city j (a read-only view)."""
+            return MappingProxyType(self._edges)
+
+        @property
+        def closed(self):
+            return self._closed
 
     class Distances:
         """Distances between the cities (0 … n-1)."""
@@ -149,7 +161,7 @@ def namespace(args: dict):
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by path(...)")
             return linear_sum(z3.RealVal(repr(_distance(spec.cities[i], spec.cities[j]))) * v
-                              for (i, j), v in route.edges.items() if HOME not in (i, j))
+                              for (i, j), v in route._edges.items() if HOME not in (i, j))
 
     class DistanceSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self):

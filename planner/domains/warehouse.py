@@ -23,6 +23,7 @@ import json
 import math
 import re
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
     GOALS,
@@ -94,24 +95,41 @@ def namespace(args: dict):
         return value
 
     class Route:
+        """A route made by ``stations.route``: its legs' 0/1 variables, read-only."""
+
         def __init__(self, legs):
-            self.legs = legs  # (layer, from station, to station) -> variable
+            self._legs = legs  # (layer, from station, to station) -> variable
+
+        @property
+        def legs(self):
+            """(layer, from station, to station) -> the 0/1 variable of that leg (a read-only view)."""
+            return MappingProxyType(self._legs)
 
     class Stations:
-        """For each task of the list, the stations that offer it."""
+        """For each task of the list, the stations that offer it (read-only)."""
 
         def __init__(self, tasks):
-            self.tasks = tasks
-            self.options = [sorted({s for s, offered in enumerate(spec.offers) if t in offered}) for t in tasks]
+            self._tasks = tuple(tasks)
+            self._options = tuple(tuple(sorted({s for s, offered in enumerate(spec.offers) if t in offered}))
+                                  for t in tasks)
+
+        @property
+        def tasks(self):
+            return self._tasks
+
+        @property
+        def options(self):
+            """For each task, the stations that offer it."""
+            return self._options
 
         def route(self, start, end):
             """Leave ``start``, do the tasks in order (each at one station offering it), end at ``end``."""
-            layers = [[station(start, "start")], *self.options, [station(end, "end")]]
+            layers = [[station(start, "start")], *map(list, self._options), [station(end, "end")]]
             last = len(layers) - 1
             # at[k][p]: station p does task k (the start and the end are fixed)
             at = [{layer[0]: 1} if k in (0, last) else {p: problem.binary(f"at[{k},{p}]") for p in layer}
                   for k, layer in enumerate(layers)]
-            for k, task in enumerate(self.tasks, start=1):
+            for k, task in enumerate(self._tasks, start=1):
                 offered = layers[k]
                 why = (f"task {task} (number {k} of the list) is done at one of the stations {offered}" if offered
                        else f"no station offers task {task} (number {k} of the list), so the robot cannot do it")
@@ -150,7 +168,7 @@ def namespace(args: dict):
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by stations.route(...)")
             return linear_sum(z3.RealVal(repr(_distance(spec.stations[p], spec.stations[q]))) * v
-                              for (k, p, q), v in route.legs.items() if p != q)
+                              for (k, p, q), v in route._legs.items() if p != q)
 
     class StationSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run_task(self, tasks):
