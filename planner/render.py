@@ -256,14 +256,17 @@ def provenance_lines(outcome: Any) -> list[Text]:
 def explain_program(program: Any) -> Group:
     """Every section: its steps and code, who wrote it, and the model's failed attempts."""
     from rich.syntax import Syntax
+    from tripsmt.planner.sandbox.display import visible
+    from tripsmt.planner.sandbox.walls import summary
 
-    parts: list = []
+    # the model's code and errors are shown with every control character escaped (visible)
+    parts: list = [Text(summary(getattr(program, "walls", {})), style="dim")]
     for s in program.sections:
         parts.append(Text.from_markup(f"[bold]## {s.name}[/] [dim]({s.source}, {s.seconds:.2f} s)[/]"))
         for code, error in s.attempts:
-            parts.append(Text(f"  the model wrote (refused: {error}):", style="yellow"))
-            parts.append(Syntax(code.rstrip(), "python", theme="ansi_dark", background_color="default"))
-        parts.append(Syntax(s.code.rstrip(), "python", theme="ansi_dark", background_color="default"))
+            parts.append(Text(f"  the model wrote (refused: {visible(error)}):", style="yellow"))
+            parts.append(Syntax(visible(code.rstrip()), "python", theme="ansi_dark", background_color="default"))
+        parts.append(Syntax(visible(s.code.rstrip()), "python", theme="ansi_dark", background_color="default"))
     return Group(*parts)
 
 

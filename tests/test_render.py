@@ -33,3 +33,32 @@ def test_uncertain_fields_are_named_until_confirmed():
                         TravelDB(demo_db()))
     assert 'taken as read, not confirmed: transport = no flight ("rather drive than fly")' in lines_for(req)
     assert not any("taken as read" in line for line in lines_for(req.confirmed()))
+
+
+HOSTILE_TEXT = 'title = "\x1b]0;owned\x07"\nclear = "\x1b[2J\x9b2J"\nflip = "\u202eevil"\n'
+
+
+def test_explain_escapes_the_models_code_and_errors_before_they_reach_a_terminal():
+    """Rich passes escape sequences through: the model's code must not retitle the window, clear
+    the screen or reorder what a reader sees, whatever the grammar admitted."""
+    import io
+
+    from rich.console import Console
+    from tripsmt.planner.engine import SectionRun
+    from tripsmt.planner.render import explain_program
+
+    section = SectionRun(name="budget", source="reference", code="plan.cheapest()\n", steps=[],
+                         attempts=[(HOSTILE_TEXT, "ApiError: no city '\x1b[31mred' in the database")])
+    walls = {"network": {"stands": True, "how": "a new network namespace", "reason": None},
+             "syscall_filter": {"stands": False, "how": None, "reason": "not x86_64"}}
+    program = SimpleNamespace(sections=[section], walls=walls)
+    out = io.StringIO()
+    Console(file=out, force_terminal=True, color_system="truecolor", width=200).print(explain_program(program))
+    for raw in ("\x1b]0;", "\x1b[2J", "\x9b", "\u202e", "\x1b[31mred"):
+        assert raw not in out.getvalue(), repr(raw)
+    plain = io.StringIO()
+    Console(file=plain, width=200, color_system=None).print(explain_program(program))
+    text = plain.getvalue()
+    for shown in ("\\x1b]0;owned\\x07", "\\x1b[2J\\x9b2J", "\\u202eevil", "\\x1b[31mred"):
+        assert shown in text, shown
+    assert "sandbox walls: network stood; not standing: syscall filter (not x86_64)" in text
