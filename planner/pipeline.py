@@ -72,8 +72,11 @@ class Outcome:
             "stages_s": {k: round(v, 3) for k, v in self.stages.items()},
         }
         if self.program is not None:
-            out["sections"] = self.program.to_dict().get("sections")
+            program = self.program.to_dict()
+            out["sections"] = program.get("sections")
             out["model_failure"] = self.program.model_failure
+            out["budget"] = program.get("budget")  # the model's wall-clock budget and what it left to the reference
+            out["walls"] = program.get("walls")  # the sandbox walls that stood around the code child
             r = self.result
             out.update(plan=r.plan, cost=r.cost, core=r.core, reasons=[r.reasons.get(c, c) for c in r.core],
                        warnings=r.warnings)

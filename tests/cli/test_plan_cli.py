@@ -85,3 +85,12 @@ def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():
     res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100", "--backend", "none")
     assert res.exit_code == 1, res.output
     assert "no plan exists" in res.stdout and "budget" in res.stdout
+
+
+def test_the_outputs_say_which_sandbox_walls_stood_and_what_the_budget_was():
+    out = json.loads(run(REQUEST, "--backend", "none", "--json").stdout)
+    assert out["walls"]["python_guard"]["stands"] is True
+    assert set(out["walls"]) >= {"network", "filesystem", "unprivileged_user", "syscall_filter"}
+    assert out["budget"]["seconds"] > 0 and out["budget"]["exhausted"] is False
+    explained = run(REQUEST, "--backend", "none", "--explain")
+    assert explained.exit_code == 0 and "sandbox walls: python guard" in explained.stdout
