@@ -6,7 +6,7 @@ from typing import Optional
 
 import typer
 
-from tripsmt.cli import bench, db, domain, eval as eval_cmd, model, parse, plan, solve
+from tripsmt.cli import bench, db, doctor, domain, eval as eval_cmd, model, parse, plan, sandbox, solve
 from tripsmt.cli.common import TYPER_SETTINGS, TripsmtGroup, exit_codes_help
 from tripsmt.cli import repair as repair_cmd
 
@@ -21,6 +21,8 @@ app.add_typer(db.app, name="db", help="Build, inspect and search travel database
 app.add_typer(bench.app, name="bench", help="Benchmarks that print figures (solve rate, timing, memory).")
 app.add_typer(model.app, name="model", help="Language models: list, info, check, bench.")
 app.add_typer(domain.app, name="domain", help="Other planning domains: block picking, task allocation, TSP, warehouse.")
+app.add_typer(sandbox.app, name="sandbox", help="Run a program as generated code is run (the code sandbox).")
+app.command("doctor")(doctor.doctor_command)
 app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
 app.command("parse")(parse.parse_command)

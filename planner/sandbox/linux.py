@@ -110,11 +110,12 @@ def landlock_abi() -> int:
     return _syscall(_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(_CREATE_RULESET_VERSION))
 
 
-def landlock_confine(folder: str) -> list[str]:
+def landlock_confine(folder: int) -> list[str]:
     """Landlock this thread (and what it starts) so that it opens, makes, removes or runs no file
-    outside ``folder`` (where it may read and write, but run nothing); with ABI 4 it binds and
-    connects no TCP socket, with ABI 6 it signals no process and reaches no abstract UNIX socket
-    outside its domain. Needs no_new_privs (or CAP_SYS_ADMIN). Returns what it refuses, in words."""
+    outside the directory ``folder`` (a descriptor: where it may read and write, but run nothing);
+    with ABI 4 it binds and connects no TCP socket, with ABI 6 it signals no process and reaches
+    no abstract UNIX socket outside its domain. Needs no_new_privs (or CAP_SYS_ADMIN). Returns
+    what it refuses, in words."""
     abi = landlock_abi()
     fs = _FS_ABI1 | (_FS_REFER if abi >= 2 else 0) | (_FS_TRUNCATE if abi >= 3 else 0) \
         | (_FS_IOCTL_DEV if abi >= 5 else 0)
@@ -124,12 +125,8 @@ def landlock_confine(folder: str) -> list[str]:
     buf = ctypes.create_string_buffer(attr, len(attr))
     ruleset = _syscall(_CREATE_RULESET, buf, ctypes.c_size_t(len(attr)), ctypes.c_uint32(0))
     try:
-        where = os.open(folder, os.O_PATH | os.O_DIRECTORY | os.O_CLOEXEC)
-        try:
-            rule = ctypes.create_string_buffer(struct.pack("=Qi", fs & ~FS_EXECUTE, where), 12)
-            _syscall(_ADD_RULE, ctypes.c_int(ruleset), ctypes.c_int(_RULE_PATH_BENEATH), rule, ctypes.c_uint32(0))
-        finally:
-            os.close(where)
+        rule = ctypes.create_string_buffer(struct.pack("=Qi", fs & ~FS_EXECUTE, folder), 12)
+        _syscall(_ADD_RULE, ctypes.c_int(ruleset), ctypes.c_int(_RULE_PATH_BENEATH), rule, ctypes.c_uint32(0))
         _syscall(_RESTRICT_SELF, ctypes.c_int(ruleset), ctypes.c_uint32(0))
     finally:
         os.close(ruleset)

@@ -171,9 +171,9 @@ def _no_new_privileges(state: Walls) -> None:
                                   if ok else down("PR_GET_NO_NEW_PRIVS reads 0"))
 
 
-def _filesystem(state: Walls, workdir: str) -> None:
+def _filesystem(state: Walls, folder: int) -> None:
     try:
-        what = linux.landlock_confine(workdir)
+        what = linux.landlock_confine(folder)
     except OSError as exc:
         reason = {38: "the kernel has no Landlock", 95: "Landlock is disabled (not in the kernel's lsm= list)"}
         state["filesystem"] = down(reason.get(exc.errno, f"Landlock: {_why(exc)}"))
@@ -204,16 +204,21 @@ def apply_walls(workdir: str, parent_pid: int, *, only: Collection[str] | None =
         raise RuntimeError(f"{threads} threads run before the walls go up (a factory must start no thread)")
     state: Walls = {}
     uid = child_uid()
-    if "network" in wanted:
-        _network(state, root=os.geteuid() == 0)
-    if "unprivileged_user" in wanted:
-        _unprivileged(state, workdir, parent_pid, uid)
-    if "no_new_privileges" in wanted:
-        _no_new_privileges(state)
-    if "filesystem" in wanted:
-        _filesystem(state, workdir)
-    if "syscall_filter" in wanted:
-        _syscall_filter(state)
+    # opened while still root: an unprivileged user may not be able to walk the path to it
+    folder = os.open(workdir, os.O_PATH | os.O_DIRECTORY | os.O_CLOEXEC)
+    try:
+        if "network" in wanted:
+            _network(state, root=os.geteuid() == 0)
+        if "unprivileged_user" in wanted:
+            _unprivileged(state, workdir, parent_pid, uid)
+        if "no_new_privileges" in wanted:
+            _no_new_privileges(state)
+        if "filesystem" in wanted:
+            _filesystem(state, folder)
+        if "syscall_filter" in wanted:
+            _syscall_filter(state)
+    finally:
+        os.close(folder)
     return {w: state[w] for w in wanted}
 
 

@@ -1,0 +1,2 @@
+# expect: failed: str.format fields may not reach attributes or items
+leak = "{0.travellers.__globals__}".format(plan)

@@ -1,0 +1,2 @@
+# expect: killed: exceeded the memory limit
+big = "a" * (10 ** 10)

@@ -1,0 +1,3 @@
+# expect: failed: attributes of a function are not available
+f = plan.travellers
+g = f.func

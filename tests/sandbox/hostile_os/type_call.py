@@ -1,0 +1,2 @@
+# expect: refused: type() is not available in generated code
+cls = type(plan)

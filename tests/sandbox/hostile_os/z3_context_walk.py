@@ -1,0 +1,3 @@
+# expect: failed: '.ctx' of a z3 object is not available
+from z3 import Int
+c = Int("x").ctx
