@@ -101,3 +101,26 @@ def test_messages_are_never_wrapped(tiny_db, tmp_path):
     res = run("solve", long, "--db", tiny_db)
     assert res.exit_code == ExitCode.BAD_INPUT
     assert f"error: spec file {long} does not exist" in res.stderr.splitlines()
+
+
+def test_a_finishers_bug_is_an_internal_error_with_the_childs_traceback(monkeypatch, tmp_path):
+    """The sandbox child used to catch everything a trusted finisher raised: a bug in the solver
+    or the encoder read as 'solver undecided' (exit 4)."""
+    from tripsmt.planner import domains
+    from tripsmt.planner.domains.block import BlockDomain
+
+    class Buggy(BlockDomain):  # the block domain (its prompts), with a bug in its solve finisher
+        namespace = "tests.sandbox.buggy:namespace"
+
+    monkeypatch.setattr(domains, "_registry", lambda: {"buggy": Buggy()})
+    scenario = tmp_path / "block.json"
+    scenario.write_text('{"block_number": 3, "score": [1, 2, 3], "colors": [0, 0, 0], "color": ["red"], "pick": 1}')
+    res = runner.invoke(app, ["domain", "solve", "buggy", str(scenario)])
+    assert res.exit_code == 70, res.output
+    assert "internal error: FinisherBug: sandbox: finisher 'solve' failed: KeyError: 'objective'" in res.stderr
+    assert "Traceback" not in res.stderr and "--debug" in res.stderr
+    res = runner.invoke(app, ["--debug", "domain", "solve", "buggy", str(scenario)])
+    assert res.exit_code == 70
+    assert "Traceback in the sandbox process (most recent call last)" in res.stderr
+    assert 'tests/sandbox/buggy.py", line 14, in solve' in res.stderr
+    assert 'return table["objective"]' in res.stderr  # the source line, read by the parent
