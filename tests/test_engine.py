@@ -5,9 +5,7 @@ found by the checker or the cross-check."""
 from __future__ import annotations
 
 import json
-import os
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 from tripsmt.planner.domains import get_domain
@@ -17,6 +15,7 @@ from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
 
 from tests.domains import doubles
 from tests.domains.doubles import ScriptedBackend
+from tests.sandbox.conftest import sandbox_children
 
 BLOCK = {"block_number": 6, "score": [5, 9, 1, 7, 8, 3], "colors": [0, 1, 0, 2, 0, 1], "color": ["red", "yellow"],
          "pick": 3}  # optimum 22 (blocks 1, 4, 0)
@@ -372,21 +371,6 @@ class FailsOnce(TravelScript):
             self.asked += 1
             return Completion(text=self.code)
         return super().complete(prompt, grammar=grammar, **kwargs)
-
-
-def sandbox_children() -> dict[int, int]:
-    """pid -> resident kB of this process's sandbox children (read from /proc)."""
-    out = {}
-    for entry in os.listdir("/proc"):
-        try:
-            stat = Path(f"/proc/{entry}/stat").read_text()
-            cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
-            status = Path(f"/proc/{entry}/status").read_text()
-        except (OSError, ValueError):
-            continue
-        if int(stat.rsplit(")", 1)[1].split()[1]) == os.getpid() and b"sandbox.child" in cmdline:
-            out[int(entry)] = int(next(line.split()[1] for line in status.splitlines() if line.startswith("VmRSS")))
-    return out
 
 
 def test_after_a_failed_section_the_next_runs_in_a_new_child(tiny_db):

@@ -6,7 +6,6 @@ outside the work folder, and no process or folder is left behind."""
 from __future__ import annotations
 
 import json
-import os
 import sys
 import tempfile
 from pathlib import Path
@@ -15,6 +14,8 @@ import pytest
 from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
+
+from tests.sandbox.conftest import sandbox_children
 
 ROOT = Path(__file__).resolve().parents[2]
 HOSTILE = sorted((ROOT / "tests" / "sandbox" / "hostile_os").glob("*.py"))
@@ -29,21 +30,6 @@ def expected(path: Path) -> tuple[str, str]:
     return status, reason
 
 
-def sandbox_children() -> list[int]:
-    """Live sandbox processes started by this process (CliRunner runs the command in it)."""
-    out = []
-    for entry in os.listdir("/proc"):
-        try:
-            stat = Path(f"/proc/{entry}/stat").read_text()
-            cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
-        except (OSError, ValueError):
-            continue
-        fields = stat.rsplit(")", 1)[1].split()
-        if int(fields[1]) == os.getpid() and fields[0] != "Z" and b"sandbox.child" in cmdline:
-            out.append(int(entry))
-    return out
-
-
 @pytest.fixture
 def private_tmp(tmp_path, monkeypatch):
     """The sandbox's work folders go into a folder of the test's own (0700, so the child must not
@@ -54,7 +40,7 @@ def private_tmp(tmp_path, monkeypatch):
     yield tmp_path
     assert not CANARY.exists(), "a program wrote outside its work folder"
     assert list(tmp_path.iterdir()) == [], "a work folder was left behind"
-    assert sandbox_children() == [], "a sandbox process was left behind"
+    assert sandbox_children() == {}, "a sandbox process was left behind"
 
 
 def test_the_suite_has_the_os_level_escapes():

@@ -33,6 +33,23 @@ def group_members(pgid: int) -> list[int]:
     return out
 
 
+def sandbox_children() -> dict[int, int]:
+    """pid -> resident kB of this process's live sandbox children (read from /proc)."""
+    out = {}
+    for entry in os.listdir("/proc"):
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+            cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+            status = Path(f"/proc/{entry}/status").read_text()
+        except (OSError, ValueError):
+            continue
+        fields = stat.rsplit(")", 1)[1].split()  # state ppid ...
+        if int(fields[1]) == os.getpid() and fields[0] != "Z" and b"sandbox.child" in cmdline:
+            out[int(entry)] = int(next((line.split()[1] for line in status.splitlines()
+                                        if line.startswith("VmRSS")), 0))
+    return out
+
+
 def assert_nothing_left(box: SandboxSession) -> None:
     """The child is reaped, its process group is empty, its directory is gone, no canary file."""
     pid = box.pid
