@@ -285,8 +285,7 @@ def main(hello: dict[str, Any]) -> None:
     report = {"python_guard": walls.stands(GUARD), **state,
               "resource_limits": walls.stands(", ".join(f"{k.removeprefix('RLIMIT_')} {v}" for k, v in applied.items())
                                               + "; CPU seconds per command"),
-              "dies_with_parent": walls.stands("SIGKILL when its parent ends (PR_SET_PDEATHSIG); a watcher "
-                                               "removes its work folder")}
+              "dies_with_parent": walls.parent_death()}
     send({"ready": True, "names": child.visible(), "api": sorted(child.api), "finishers": sorted(finishers),
           "limits": applied, "walls": {w: report[w] for w in walls.WALLS if w in report},
           "seconds": {"imports": t1 - t0, "factory": t2 - t1, "walls": time.perf_counter() - t2}})

@@ -83,7 +83,7 @@ def effective_capabilities() -> int:
 
 # --- Landlock ------------------------------------------------------------------------------
 #: the generic system-call numbers (the same on every architecture listed)
-_LANDLOCK_MACHINES = ("x86_64", "aarch64", "arm64", "riscv64", "ppc64le", "s390x")
+LANDLOCK_MACHINES = ("x86_64", "aarch64", "arm64", "riscv64", "ppc64le", "s390x")
 _CREATE_RULESET, _ADD_RULE, _RESTRICT_SELF = 444, 445, 446
 _CREATE_RULESET_VERSION = 1
 _RULE_PATH_BENEATH = 1
@@ -105,7 +105,7 @@ def _syscall(number: int, *args) -> int:
 
 def landlock_abi() -> int:
     """The kernel's Landlock ABI version (OSError: ENOSYS without Landlock, EOPNOTSUPP when off)."""
-    if MACHINE not in _LANDLOCK_MACHINES:
+    if MACHINE not in LANDLOCK_MACHINES:
         raise OSError(errno.ENOSYS, f"Landlock's system-call numbers are not known for {MACHINE}")
     return _syscall(_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(_CREATE_RULESET_VERSION))
 

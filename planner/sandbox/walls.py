@@ -71,6 +71,12 @@ def die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
+def parent_death() -> dict[str, Any]:
+    """What the ``dies_with_parent`` wall is here (after :func:`die_with_parent` and :func:`start_watcher`)."""
+    how = "a watcher kills its process group and removes its work folder when its parent ends"
+    return stands(f"SIGKILL when its parent ends (PR_SET_PDEATHSIG); {how}" if linux.LINUX else how.capitalize())
+
+
 def start_watcher(watch_fd: int, workdir: str) -> int:
     """Fork a watcher that waits for end of file on ``watch_fd`` (whose write end only the parent
     holds: it closes when the parent ends, however it ends), then kills this process's group and
@@ -101,7 +107,7 @@ def start_watcher(watch_fd: int, workdir: str) -> int:
 def child_uid() -> int | None:
     """The uid (= gid) a child started as root becomes: its own, or nobody when that uid is not
     mapped in this user namespace; None when it is not root (it stays who it is)."""
-    if os.geteuid() != 0:
+    if not linux.LINUX or os.geteuid() != 0:
         return None
     wanted = UID_BASE + os.getpid()
     try:
@@ -176,7 +182,8 @@ def _filesystem(state: Walls, folder: int) -> None:
         what = linux.landlock_confine(folder)
     except OSError as exc:
         reason = {38: "the kernel has no Landlock", 95: "Landlock is disabled (not in the kernel's lsm= list)"}
-        state["filesystem"] = down(reason.get(exc.errno, f"Landlock: {_why(exc)}"))
+        known = linux.MACHINE in linux.LANDLOCK_MACHINES
+        state["filesystem"] = down(reason.get(exc.errno, f"Landlock: {_why(exc)}") if known else _why(exc))
         return
     state["filesystem"] = stands(f"{what[0]}: refuses " + "; ".join(what[1:]))
 

@@ -6,7 +6,8 @@ guard, no allow-list, no rlimits - so whatever the code is stopped by, the OS st
 
 No command, option or environment variable of tripsmt reaches it: it lives under ``tests/`` (not
 installed) and only ``tests/sandbox/test_walls.py`` runs it, as ``python -m tests.sandbox.raw_walls``
-in a fresh work folder. Input: one JSON line ``{"walls": [...], "code": "...", "context": {...}}``;
+in a fresh work folder. Input: one JSON line ``{"walls": [...], "code": "...", "context": {...}}``
+(and ``"machine"``: pretend to be another architecture, to see the walls degrade);
 output: one JSON line ``{"walls": {...}, "result": {...}}`` where ``result`` is what the code put
 in its ``result`` dict (``attempt(fn)`` gives ``"ok"`` or the error's class and text).
 """
@@ -14,6 +15,7 @@ in its ``result`` dict (``attempt(fn)`` gives ``"ok"`` or the error's class and 
 from __future__ import annotations
 
 import ctypes
+import encodings.idna  # noqa: F401 - socket's host names need it, and the child's user may not read the library
 import json
 import os
 import socket  # imported before the walls, for the code (Landlock lets nothing be opened after)
@@ -44,6 +46,8 @@ def c_call(name: str, *args) -> None:
 
 def main() -> None:
     order = json.loads(sys.stdin.readline())
+    if order.get("machine"):
+        walls.linux.MACHINE = order["machine"]
     state = walls.apply_walls(os.getcwd(), os.getppid(), only=order["walls"])
     namespace = {"result": {}, "attempt": attempt, "c_call": c_call, "workdir": os.getcwd(), "os": os,
                  "socket": socket, "subprocess": subprocess, "threading": threading, **order.get("context", {})}

@@ -231,20 +231,33 @@ def test_the_system_call_filter_alone_stops_sockets_processes_and_privileged_cal
 
 def test_every_wall_stands_on_this_kind_of_machine():
     """What CI's machines (Linux 6, root, Landlock, namespaces) must give the child."""
-    state = behind_all()
+    state = behind_all()["walls"]
     for name in ("network", "filesystem", "unprivileged_user", "no_new_privileges", "syscall_filter"):
         if not state[name]["stands"] and os.environ.get("CI") != "true":
             pytest.skip(f"{name}: {state[name]['reason']}")
         assert state[name]["stands"], (name, state[name])
 
 
-def behind_all() -> dict:
+def behind_all(code: str = "", machine: str | None = None) -> dict:
     workdir = tempfile.mkdtemp(prefix="tripsmt-raw-walls-")
     env = {"PATH": os.defpath, "PYTHONPATH": str(ROOT)}
     try:
         done = subprocess.run([sys.executable, "-m", "tests.sandbox.raw_walls"], cwd=workdir, env=env,
-                              input=json.dumps({"walls": None, "code": ""}) + "\n", capture_output=True,
-                              text=True, timeout=120, start_new_session=True, check=True)
+                              input=json.dumps({"walls": None, "code": code, "machine": machine}) + "\n",
+                              capture_output=True, text=True, timeout=120, start_new_session=True, check=True)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
-    return json.loads(done.stdout)["walls"]
+    return json.loads(done.stdout)
+
+
+def test_a_machine_without_some_walls_gets_the_others_and_a_clear_note():
+    """Elsewhere (here: an architecture whose system-call numbers the filter and Landlock do not
+    know) the walls that cannot stand say why, and the rest still go up."""
+    out = behind_all(CONNECT.replace("context_port", "9"), machine="armv7l")
+    walls = out["walls"]
+    assert walls["syscall_filter"] == {"stands": False, "how": None, "reason":
+                                       "the system-call filter knows the system-call numbers of x86_64 only, not of armv7l"}
+    assert walls["filesystem"]["stands"] is False and "armv7l" in walls["filesystem"]["reason"]
+    if os.geteuid() == 0:
+        assert walls["network"]["stands"] and walls["unprivileged_user"]["stands"]
+        assert out["result"] == {"connect to a listener on this machine": "OSError: Network is unreachable"}
