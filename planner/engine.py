@@ -328,11 +328,15 @@ class _Program:
             self.dirty = True
         return r
 
-    def finish(self, args: dict, timeout: float) -> dict:
+    def finish(self, args: dict, timeout: float, reference_only: bool = False) -> dict:
         self._ensure()
         try:
             return self.box.finish("solve", args, timeout=timeout + FINISH_GRACE)
         except self.sandbox.SandboxError as exc:
+            if reference_only and isinstance(exc, getattr(self.sandbox, "FinishError", ())):
+                # the finisher found the sections' work unusable, and every section is the reference's
+                raise EngineError(f"the reference program of {self.domain.name} could not be finished: {exc}",
+                                  hint="this is a bug in tripsmt's domain, not in the input") from exc
             self.dirty = True
             return {"status": UNKNOWN, "reason_unknown": f"the solver's process failed: {exc}"}
 
@@ -393,7 +397,8 @@ def run_program(
                                      allowance)
             runs.append(run)
             done.append((section, run.code))
-        finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout)
+        finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout,
+                             all(r.source == REFERENCE for r in runs))
     finally:
         program.close()
     answer = domain.answer(spec, finished)
@@ -488,7 +493,7 @@ def _reference_answer(domain, spec, sections: list[Section], sb, limits, finish_
             if not r.ok:
                 raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
                                   hint="this is a bug in tripsmt's domain, not in the input")
-        finished = program.finish(finish_args, timeout)
+        finished = program.finish(finish_args, timeout, reference_only=True)
     finally:
         program.close()
     return domain.answer(spec, finished)

@@ -445,3 +445,17 @@ def test_the_budget_is_stated_when_it_was_not_spent_and_the_walls_too():
     assert r.budget == {"seconds": 120.0, "exhausted": False, "exhausted_after": None, "sections_over_budget": []}
     assert r.walls["python_guard"]["stands"] and set(r.walls) >= {"network", "filesystem", "unprivileged_user"}
     assert json.loads(json.dumps(r.to_dict()))["walls"] == r.walls
+
+
+def test_an_all_reference_program_its_finisher_finds_unusable_is_a_bug_not_undecided():
+    """A FinishError means the sections' code left something unusable: when every section is the
+    reference's, that is tripsmt's bug (exit 70), not a solver that could not decide (exit 4)."""
+
+    class Unfinishable(BlockDomain):
+        namespace = "tests.sandbox.buggy:unfinishable"
+
+    d = Unfinishable()
+    with pytest.raises(EngineError, match="the reference program of block could not be finished: .*no objective"):
+        run_program(d, d.load(BLOCK))
+    r = run_program(d, d.load(BLOCK), ScriptedBackend(GOOD), cross_check=False)  # the model's: its failure
+    assert r.answer.status == "unknown" and "no objective" in r.answer.reasons[0]

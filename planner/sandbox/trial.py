@@ -53,7 +53,7 @@ class Trial:
             if self.dropped_chars:
                 parts.append(Text(f"… {self.dropped_chars:,} more characters dropped (the output limit)", style="dim"))
         if self.defined:
-            parts.append(Text("defined: " + ", ".join(self.defined), style="dim"))
+            parts.append(Text("defined: " + visible(", ".join(self.defined)), style="dim"))
         parts.append(Text(summary(self.walls), style="dim"))
         return Group(*parts)
 

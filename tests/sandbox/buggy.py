@@ -14,3 +14,16 @@ def namespace(args: dict):
         return table["objective"]  # the bug: a key the finisher never set
 
     return names, {**finishers, "solve": solve}
+
+
+def unfinishable(args: dict):
+    """The block namespace whose solve finisher calls every program unusable (as if the
+    reference code had left out a call)."""
+    from tripsmt.planner.sandbox.policy import GeneratedCodeError
+
+    names, finishers = block_namespace(args)
+
+    def solve(ns: dict, timeout: float = 60.0):
+        raise GeneratedCodeError("the program states no objective")
+
+    return names, {**finishers, "solve": solve}
