@@ -17,10 +17,10 @@ native memory in its process (z3's heap does not shrink), so the next run happen
 session - a new child process - into which the accepted sections are replayed
 (``ProgramResult.replays``; the ``replay`` stage times the new session and the replayed runs).
 
-The model's share of a request has one wall-clock **budget** (``budget`` seconds, default
+The model's share of a request has one wall-clock **time budget** (``time_budget`` seconds, default
 :data:`BUDGET_SECONDS`, from the start of the request): a model-written run may take no longer
 than what is left of it, and once it is spent the remaining sections are the reference's without
-asking the model (``ProgramResult.budget`` says so). The walls that stood around the sandbox's
+asking the model (``ProgramResult.time_budget`` says so). The walls that stood around the sandbox's
 child are ``ProgramResult.walls``.
 
 Then ``box.finish("solve")`` → ``domain.answer`` → ``domain.check`` (independent of the
@@ -77,15 +77,15 @@ class SectionRun:
     attempts: list[tuple[str, str]] = field(default_factory=list)  # the model's failed (code, error)
     seconds: float = 0.0
     kept: bool = False  # the code of an earlier run, kept because the section's steps did not change
-    over_budget: bool = False  # the reference's because the request's budget for the model was spent
+    past_time_budget: bool = False  # the reference's because the request's budget for the model was spent
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "code": self.code, "steps": self.steps,
                 "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4),
-                "kept": self.kept, "over_budget": self.over_budget}
+                "kept": self.kept, "past_time_budget": self.past_time_budget}
 
 
-class Budget:
+class TimeBudget:
     """The wall-clock budget of the model's share of one request (None: unlimited)."""
 
     def __init__(self, seconds: float | None):
@@ -107,7 +107,7 @@ class Budget:
     def to_dict(self, sections: list[SectionRun]) -> dict[str, Any]:
         return {"seconds": self.seconds, "exhausted": self.spent_after is not None,
                 "exhausted_after": None if self.spent_after is None else round(self.spent_after, 3),
-                "sections_over_budget": [s.name for s in sections if s.over_budget]}
+                "sections_past_it": [s.name for s in sections if s.past_time_budget]}
 
 
 @dataclass
@@ -124,7 +124,7 @@ class ProgramResult:
     replays: int = 0
     seconds: float = 0.0
     #: the model's wall-clock budget: seconds, whether it ran out, the sections it left to the reference
-    budget: dict[str, Any] = field(default_factory=dict)
+    time_budget: dict[str, Any] = field(default_factory=dict)
     #: the walls around the sandbox's child: name -> {"stands", "how", "reason"} (docs/sandbox.md)
     walls: dict[str, Any] = field(default_factory=dict)
 
@@ -162,7 +162,7 @@ class ProgramResult:
             "model_sections": self.model_sections,
             "reference_sections": self.reference_sections,
             "replays": self.replays,
-            "budget": self.budget,
+            "time_budget": self.time_budget,
             "walls": self.walls,
             "stages": {k: round(v, 4) for k, v in self.stages.items()},
             "seconds": round(self.seconds, 4),
@@ -361,7 +361,7 @@ def run_program(
     max_tokens: int = 256,
     sandbox=None,
     previous: ProgramResult | None = None,
-    budget: float | None = BUDGET_SECONDS,
+    time_budget: float | None = BUDGET_SECONDS,
 ) -> ProgramResult:
     """Run ``domain``'s program for ``spec`` (see the module docstring).
 
@@ -371,12 +371,12 @@ def run_program(
 
     ``sandbox`` is the module providing ``SandboxSession``, ``SandboxLimits``, ``check_code``,
     ``CodeRejected`` and ``SandboxError`` (default :mod:`tripsmt.planner.sandbox`; tests may pass
-    a double). ``timeout`` bounds the solver's search in seconds; ``budget`` the model's share of
-    the request (None: no budget).
+    a double). ``timeout`` bounds the solver's search in seconds; ``time_budget`` the model's share
+    of the request in seconds (None: no limit).
     """
     sb = sandbox if sandbox is not None else importlib.import_module("tripsmt.planner.sandbox")
     limits = limits if limits is not None else sb.SandboxLimits()
-    allowance = Budget(budget)
+    allowance = TimeBudget(time_budget)
     start = time.perf_counter()
     clock = _Clock(progress)
     sections = domain.sections(spec)
@@ -405,7 +405,7 @@ def run_program(
     check = clock.run("verify", "independent checker", domain.check, spec, answer)
     result = ProgramResult(domain=domain.name, input="llm" if backend is not None else "reference",
                            sections=runs, answer=answer, check=check, replays=program.replays,
-                           budget=allowance.to_dict(runs), walls=program.walls)
+                           time_budget=allowance.to_dict(runs), walls=program.walls)
     if any(r.source == MODEL for r in runs):
         reference = None
         if cross_check:
@@ -436,7 +436,7 @@ def _keep_section(old: SectionRun, program: _Program, clock: _Clock) -> SectionR
 
 
 def _write_section(domain, spec, section: Section, done, backend, program: _Program, sb, clock: _Clock,
-                   regenerate: int, max_tokens: int, budget: Budget) -> SectionRun:
+                   regenerate: int, max_tokens: int, budget: TimeBudget) -> SectionRun:
     start = time.perf_counter()
     run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
     if backend is not None:
@@ -444,7 +444,7 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
         retry: str | None = None
         for attempt in range(1 + max(0, regenerate)):
             if budget.left() <= 0:
-                run.over_budget = True
+                run.past_time_budget = True
                 break
             label = f"section {section.name}" + (f" (retry {attempt})" if attempt else "")
             prompt = clock.run("prompt", label, domain.prompt, spec, section, done, retry)
@@ -460,7 +460,7 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
                 continue
             left = budget.left()
             if left <= 0:
-                run.over_budget = True
+                run.past_time_budget = True
                 break
             r = clock.run("run", label, program.run, code, section.name, min(program.limits.wall_seconds, left))
             if r.ok:

@@ -75,7 +75,7 @@ class Outcome:
             program = self.program.to_dict()
             out["sections"] = program.get("sections")
             out["model_failure"] = self.program.model_failure
-            out["budget"] = program.get("budget")  # the model's wall-clock budget and what it left to the reference
+            out["time_budget"] = program.get("time_budget")  # the model's wall-clock budget, what it left to the reference
             out["walls"] = program.get("walls")  # the sandbox walls that stood around the code child
             r = self.result
             out.update(plan=r.plan, cost=r.cost, core=r.core, reasons=[r.reasons.get(c, c) for c in r.core],

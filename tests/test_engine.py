@@ -426,23 +426,23 @@ def test_one_wall_clock_budget_bounds_the_models_share_of_a_request():
     backend = ScriptedBackend(with_section("pick", SPIN))
     d = get_domain("block")
     began = time.perf_counter()
-    r = run_program(d, d.load(BLOCK), backend, budget=4.0, cross_check=False)
+    r = run_program(d, d.load(BLOCK), backend, time_budget=4.0, cross_check=False)
     took = time.perf_counter() - began
     assert took < 30, took
     pick, objective = r.sections[1], r.sections[2]
     assert "timed out after" in pick.attempts[0][1] and len(pick.attempts) == 1
-    assert pick.source == REFERENCE and pick.over_budget and objective.source == REFERENCE and objective.over_budget
+    assert pick.source == REFERENCE and pick.past_time_budget and objective.source == REFERENCE and objective.past_time_budget
     assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick"]  # the model was not asked again
-    assert r.budget["seconds"] == 4.0 and r.budget["exhausted"] and r.budget["exhausted_after"] >= 4.0
-    assert r.budget["sections_over_budget"] == ["pick", "objective"]
+    assert r.time_budget["seconds"] == 4.0 and r.time_budget["exhausted"] and r.time_budget["exhausted_after"] >= 4.0
+    assert r.time_budget["sections_past_it"] == ["pick", "objective"]
     assert r.verified
     data = json.loads(json.dumps(r.to_dict()))
-    assert data["budget"]["exhausted"] and data["sections"][2]["over_budget"] is True
+    assert data["time_budget"]["exhausted"] and data["sections"][2]["past_time_budget"] is True
 
 
 def test_the_budget_is_stated_when_it_was_not_spent_and_the_walls_too():
     r = real(BLOCK, GOOD, cross_check=False)
-    assert r.budget == {"seconds": 120.0, "exhausted": False, "exhausted_after": None, "sections_over_budget": []}
+    assert r.time_budget == {"seconds": 120.0, "exhausted": False, "exhausted_after": None, "sections_past_it": []}
     assert r.walls["python_guard"]["stands"] and set(r.walls) >= {"network", "filesystem", "unprivileged_user"}
     assert json.loads(json.dumps(r.to_dict()))["walls"] == r.walls
 

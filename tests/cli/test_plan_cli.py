@@ -91,6 +91,6 @@ def test_the_outputs_say_which_sandbox_walls_stood_and_what_the_budget_was():
     out = json.loads(run(REQUEST, "--backend", "none", "--json").stdout)
     assert out["walls"]["python_guard"]["stands"] is True
     assert set(out["walls"]) >= {"network", "filesystem", "unprivileged_user", "syscall_filter"}
-    assert out["budget"]["seconds"] > 0 and out["budget"]["exhausted"] is False
+    assert out["time_budget"]["seconds"] > 0 and out["time_budget"]["exhausted"] is False
     explained = run(REQUEST, "--backend", "none", "--explain")
     assert explained.exit_code == 0 and "sandbox walls: python guard" in explained.stdout
