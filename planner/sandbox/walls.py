@@ -152,6 +152,10 @@ def _unprivileged(state: Walls, workdir: str, parent_pid: int, uid: int | None) 
         return
     try:
         os.chown(workdir, uid, uid)  # the work folder is the one place it owns
+        owns = "owns only its work folder"
+    except OSError as exc:  # a file system without owners: the child writes nothing anyway
+        owns = f"its work folder stays root's ({_why(exc)})"
+    try:
         os.setgroups([])
         os.setresgid(uid, uid, uid)
         os.setresuid(uid, uid, uid)
@@ -163,7 +167,7 @@ def _unprivileged(state: Walls, workdir: str, parent_pid: int, uid: int | None) 
     if os.getresuid() != (uid, uid, uid) or caps:  # pragma: no cover - the kernel said yes
         state["unprivileged_user"] = down(f"still uid {os.getresuid()} with capabilities {caps:#x}")
         return
-    state["unprivileged_user"] = stands(f"uid and gid {uid}, no groups, no capabilities; owns only its work folder")
+    state["unprivileged_user"] = stands(f"uid and gid {uid}, no groups, no capabilities; {owns}")
 
 
 def _no_new_privileges(state: Walls) -> None:
