@@ -6,9 +6,9 @@ from tripsmt.cli.common import JsonOption, console, print_json, reported_errors
 
 
 def doctor_command(json_out: bool = JsonOption) -> None:
-    """Start a sandbox child and say which walls stand around generated code on this machine.
+    """What this machine gives the code sandbox: which walls stand, and why any do not.
 
-    The walls: the Python guard, no network (a new network namespace), the filesystem (Landlock:
+    It starts a real sandbox child and reports what the child put up. The walls: the Python guard, no network (a new network namespace), the filesystem (Landlock:
     nothing opened outside the child's work folder), an unprivileged user of its own, no new
     privileges, the system-call filter (seccomp), resource limits, and dying with its parent.
     A wall the machine cannot give is named with the reason.
