@@ -156,6 +156,7 @@ _X86_64_REFUSED: dict[str, int] = {
     "open_by_handle_at": 304, "name_to_handle_at": 303,
     "setuid": 105, "setgid": 106, "setreuid": 113, "setregid": 114, "setresuid": 117, "setresgid": 119,
     "setgroups": 116, "setfsuid": 122, "setfsgid": 123, "capset": 126,
+    "setsid": 112, "setpgid": 109,  # leaving the process group the parent kills
     "chown": 92, "fchown": 93, "lchown": 94, "fchownat": 260, "mknod": 133, "mknodat": 259,
     "settimeofday": 164, "clock_settime": 227, "adjtimex": 159, "sethostname": 170, "setdomainname": 171,
     "iopl": 172, "ioperm": 173, "syslog": 103, "vhangup": 153, "uselib": 134,

@@ -95,7 +95,8 @@ def start_watcher(watch_fd: int, workdir: str) -> int:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         while os.read(watch_fd, 1):
             pass
-        os.kill(child, signal.SIGKILL)
+        if os.getppid() == child:  # still alive (and its pid not anyone else's): stop it first
+            os.kill(child, signal.SIGKILL)
         shutil.rmtree(workdir, ignore_errors=True)
         os.killpg(child, signal.SIGKILL)  # stragglers of the group, and this watcher
     finally:

@@ -39,7 +39,7 @@ def behind(walls: list[str], code: str, **context) -> dict:
     try:
         done = subprocess.run([sys.executable, "-m", "tests.sandbox.raw_walls"], cwd=workdir, env=env,
                               input=json.dumps({"walls": walls, "code": code, "context": context}) + "\n",
-                              capture_output=True, text=True, timeout=120, start_new_session=True, check=False)
+                              capture_output=True, text=True, timeout=120, check=False)  # setsid must be possible
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     assert done.returncode == 0, done.stderr
@@ -211,6 +211,7 @@ result["setuid(0)"] = attempt(lambda: os.setuid(0))
 open("mine", "w").close()
 result["chown"] = attempt(lambda: os.chown("mine", os.getuid(), os.getgid()))
 result["new namespace"] = attempt(lambda: c_call("unshare", 0x00020000))
+result["leave the process group"] = attempt(os.setsid)
 import threading
 t = threading.Thread(target=lambda: None)
 t.start()
@@ -224,7 +225,8 @@ def test_the_system_call_filter_alone_stops_sockets_processes_and_privileged_cal
     assert set(control.values()) == {"ok"}, control
     walled = behind(["syscall_filter"], CALLS)
     assert walled == {"socket": DENIED, "unix socket pair": DENIED, "fork": DENIED, "run a program": DENIED,
-                      "setuid(0)": DENIED, "chown": DENIED, "new namespace": DENIED, "a thread": "ok"}
+                      "setuid(0)": DENIED, "chown": DENIED, "new namespace": DENIED,
+                      "leave the process group": DENIED, "a thread": "ok"}
 
 
 # --- all of them, as the child has them ------------------------------------------------------
