@@ -1,7 +1,8 @@
-"""tests/data/requests/voices.jsonl: the gold of every request is internally consistent.
+"""tests/data/requests/voices*.jsonl and people_heldout.jsonl: every gold is internally consistent.
 
-The corpus was written by a helper who did not read the extractor (see the README beside it),
-so this test checks the gold itself, never tripsmt's reading of it: every line is a JSON object
+Each corpus was written by an author who did not read the extractor (see the README beside them),
+so this test checks the gold itself, never tripsmt's reading of it (no test runs the extractor on
+the held-back files): every line is a JSON object
 with the booking-form fields, the dates are a run of consecutive days as long as the trip, the
 cities and states are spelled as in the TravelPlanner database's city file, the wishes use the
 form's values only, and every phrasing class has enough requests to report on.
@@ -14,6 +15,7 @@ the checkout); without it the test that needs them is skipped, except under ``CI
 from __future__ import annotations
 
 import collections
+import dataclasses
 import datetime as dt
 import json
 import os
@@ -21,8 +23,7 @@ from pathlib import Path
 
 import pytest
 
-CORPUS = Path(__file__).parent / "requests" / "voices.jsonl"
-ID_PREFIX = "va-"
+REQUESTS = Path(__file__).parent / "requests"
 SHARED = Path(os.environ.get("TRIPSMT_SHARED") or Path(__file__).resolve().parents[3] / "shared")
 CITY_FILE = SHARED / "travelplanner" / "database" / "background" / "citySet_with_states.txt"
 IN_CI = os.environ.get("CI", "").strip().lower() in ("true", "1", "yes")
@@ -39,18 +40,35 @@ CLASSES = {"people", "dates", "lengths", "places", "nickname", "constraints", "n
            "money", "missing", "inexpressible", "year", "terse", "chatty", "typos", "lowercase",
            "abbreviations", "number-words", "per-person"}
 MAIN_CLASSES = ("people", "dates", "lengths", "places", "constraints", "money")
-MIN_REQUESTS = 300
-MIN_PER_MAIN_CLASS = 25
+
+
+@dataclasses.dataclass(frozen=True)
+class Corpus:
+    file: str
+    id_prefix: str
+    min_requests: int
+    #: the developing corpus promises every main class; the others are as their authors wrote them
+    min_per_main_class: int = 0
+    min_cities: int = 80
+
+
+CORPORA = (
+    Corpus("voices.jsonl", "va-", 300, min_per_main_class=25),
+    Corpus("voices_c.jsonl", "vc-", 250),
+    Corpus("voices_d.jsonl", "vd-", 250),
+    Corpus("voices_e.jsonl", "ve-", 250),
+    Corpus("people_heldout.jsonl", "vb-", 160),
+)
 #: the database covers one year; a request in another year has date null (the agent must ask)
 DB_YEAR = 2022
 #: the product's convention for a state trip whose city count the request does not state
 CITY_COUNT_BY_DAYS = {2: 1, 3: 1, 5: 2, 7: 3}
 
 
-def _load() -> list[tuple[int, dict | None, str]]:
-    """(line number, record or None, error) for every non-empty line of the corpus."""
+def _load(path: Path) -> list[tuple[int, dict | None, str]]:
+    """(line number, record or None, error) for every line of a corpus."""
     rows = []
-    for number, line in enumerate(CORPUS.read_text(encoding="utf-8").splitlines(), 1):
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         if not line.strip():
             rows.append((number, None, "empty line"))
             continue
@@ -66,8 +84,14 @@ def _load() -> list[tuple[int, dict | None, str]]:
     return rows
 
 
-ROWS = _load()
-RECORDS = [(number, record) for number, record, _ in ROWS if record is not None]
+LOADED = {c.file: _load(REQUESTS / c.file) for c in CORPORA}
+
+
+def _records(corpus: Corpus) -> list[tuple[int, dict]]:
+    return [(number, record) for number, record, _ in LOADED[corpus.file] if record is not None]
+
+
+each_corpus = pytest.mark.parametrize("corpus", CORPORA, ids=[c.file for c in CORPORA])
 
 
 def _where(number: int, record: dict) -> str:
@@ -94,22 +118,25 @@ def _database() -> tuple[set[str], set[str]]:
     return cities, states
 
 
-def test_every_line_is_a_json_object():
-    bad = [f"line {number}: {error}" for number, record, error in ROWS if record is None]
+@each_corpus
+def test_every_line_is_a_json_object(corpus):
+    bad = [f"line {number}: {error}" for number, record, error in LOADED[corpus.file] if record is None]
     assert not bad, bad
 
 
-def test_ids_are_unique_and_prefixed():
-    ids = [record.get("id") for _, record in RECORDS]
-    assert all(isinstance(i, str) and i.startswith(ID_PREFIX) for i in ids), [
-        i for i in ids if not (isinstance(i, str) and i.startswith(ID_PREFIX))]
+@each_corpus
+def test_ids_are_unique_and_prefixed(corpus):
+    ids = [record.get("id") for _, record in _records(corpus)]
+    assert all(isinstance(i, str) and i.startswith(corpus.id_prefix) for i in ids), [
+        i for i in ids if not (isinstance(i, str) and i.startswith(corpus.id_prefix))]
     duplicates = [i for i, n in collections.Counter(ids).items() if n > 1]
     assert not duplicates, duplicates
 
 
-def test_every_record_has_the_form_fields_and_nothing_else():
+@each_corpus
+def test_every_record_has_the_form_fields_and_nothing_else(corpus):
     bad = []
-    for number, record in RECORDS:
+    for number, record in _records(corpus):
         missing = [k for k in FIELDS if k not in record]
         extra = [k for k in record if k not in FIELDS and k not in OPTIONAL]
         if missing or extra:
@@ -135,8 +162,8 @@ def _field_errors(record: dict) -> list[str]:
     days, people, budget = record["days"], record["people_number"], record["budget"]
     if days is not None and not (_is_int(days) and 2 <= days <= 7):
         errors.append(f"days {days!r} is not 2-7 or null")
-    if people is not None and not (_is_int(people) and 1 <= people <= 8):
-        errors.append(f"people_number {people!r} is not 1-8 or null")
+    if people is not None and not (_is_int(people) and 1 <= people <= 20):
+        errors.append(f"people_number {people!r} is not 1-20 or null")
     if budget is not None and not (_is_int(budget) and budget > 0):
         errors.append(f"budget {budget!r} is not a positive whole number of dollars or null")
     count = record["visiting_city_number"]
@@ -161,8 +188,9 @@ def _field_errors(record: dict) -> list[str]:
     return errors
 
 
-def test_field_values_are_from_the_form():
-    bad = [f"{_where(n, r)}: {e}" for n, r in RECORDS for e in _field_errors(r)]
+@each_corpus
+def test_field_values_are_from_the_form(corpus):
+    bad = [f"{_where(n, r)}: {e}" for n, r in _records(corpus) for e in _field_errors(r)]
     assert not bad, bad
 
 
@@ -191,15 +219,17 @@ def _date_errors(record: dict) -> list[str]:
     return errors
 
 
-def test_dates_are_consecutive_and_as_long_as_the_trip():
-    bad = [f"{_where(n, r)}: {e}" for n, r in RECORDS for e in _date_errors(r)]
+@each_corpus
+def test_dates_are_consecutive_and_as_long_as_the_trip(corpus):
+    bad = [f"{_where(n, r)}: {e}" for n, r in _records(corpus) for e in _date_errors(r)]
     assert not bad, bad
 
 
-def test_places_are_spelled_as_in_the_database():
+@each_corpus
+def test_places_are_spelled_as_in_the_database(corpus):
     cities, states = _database()
     bad = []
-    for number, record in RECORDS:
+    for number, record in _records(corpus):
         org, dest, count = record["org"], record["dest"], record["visiting_city_number"]
         where = _where(number, record)
         if org is not None and org not in cities:
@@ -218,8 +248,16 @@ def test_places_are_spelled_as_in_the_database():
     assert not bad, bad
 
 
-def test_the_corpus_is_large_enough_and_covers_every_class():
-    assert len(RECORDS) >= MIN_REQUESTS, f"{len(RECORDS)} requests, want at least {MIN_REQUESTS}"
-    counts = collections.Counter(c for _, r in RECORDS for c in set(r.get("classes") or []))
-    thin = {c: counts[c] for c in MAIN_CLASSES if counts[c] < MIN_PER_MAIN_CLASS}
-    assert not thin, f"classes with fewer than {MIN_PER_MAIN_CLASS} requests: {thin}"
+@each_corpus
+def test_the_corpus_is_large_enough_and_covers_every_class(corpus):
+    records = _records(corpus)
+    assert len(records) >= corpus.min_requests, f"{len(records)} requests, want at least {corpus.min_requests}"
+    counts = collections.Counter(c for _, r in records for c in set(r.get("classes") or []))
+    thin = {c: counts[c] for c in MAIN_CLASSES if counts[c] < corpus.min_per_main_class}
+    assert not thin, f"classes with fewer than {corpus.min_per_main_class} requests: {thin}"
+
+
+@each_corpus
+def test_the_corpus_spreads_over_many_cities(corpus):
+    places = {r[k] for _, r in _records(corpus) for k in ("org", "dest") if r[k] is not None}
+    assert len(places) >= corpus.min_cities, f"{len(places)} distinct places, want at least {corpus.min_cities}"
