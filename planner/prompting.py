@@ -72,12 +72,6 @@ def numbers_in(text: str) -> list[int | float]:
     return out
 
 
-def _travel_example() -> str:
-    from tripsmt.planner.travel.codegen import example_text
-
-    return example_text()
-
-
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(
@@ -94,7 +88,6 @@ def environment() -> jinja2.Environment:
     env.filters["mentioned_only"] = mentioned_only
     env.filters["lines_with"] = lines_with
     env.filters["zip"] = lambda a, b: list(zip(a, b))
-    env.globals["travel_example"] = _travel_example
     env.policies["json.dumps_kwargs"] = {"ensure_ascii": False}
     return env
 

@@ -17,12 +17,11 @@ import z3
 
 from tripsmt.planner import plan as planfmt
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.encode import dates
+from tripsmt.planner.encode import dates, encode_spec
 from tripsmt.planner.encode.bounds import CostBounds
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.program import encode_program, encode_spec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
@@ -81,12 +80,13 @@ def solve(
     *,
     timeout: float | None = 60.0,
     optimize: str | None = None,
-    program=None,
+    candidates: list[str] | None = None,
 ) -> SolveResult:
-    """Encode ``spec`` over ``db`` and solve it.
+    """Encode ``spec`` over ``db`` with the reference encoder and solve it.
 
-    ``program`` (a :class:`tripsmt.planner.travel.api.Program` whose sections have run) is encoded
-    instead of ``spec``'s reference program: that is how model-written section code is solved.
+    ``candidates`` are the destination cities a program chose (its ``plan.visit(cities, …)``, in
+    its order); None: the encoder takes them from the spec. Model-written section code is solved
+    as the spec and candidates its calls describe (:mod:`tripsmt.planner.travel.domain`).
 
     ``timeout`` is in seconds (None: no limit). ``optimize="cost"`` asks for the cheapest plan
     within the timeout (:func:`cheapest`); the best plan found is returned with ``optimal``
@@ -101,7 +101,7 @@ def solve(
     solver = z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
-    problem = encode_spec(spec, db, solver) if program is None else encode_program(program, solver)
+    problem = encode_spec(spec, db, solver, candidates=candidates)
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())
     answer = solver.check(*[z3.Not(g) for g in guards])

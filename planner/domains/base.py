@@ -226,9 +226,12 @@ class ProgramDomain:
         return out
 
     def prompt(self, spec: Any, section: Section, done: list[tuple[Section, str]], retry: str | None) -> Prompt:
+        from tripsmt.planner.travel.codegen import example_text  # the paper's zero-shot travel example
+
         ctx = self.context(spec)
         text = render(
             "domains/code.j2",
+            travel_example=example_text(),
             domain=self.name,
             description=render(f"domains/{self.name}/description.md", **ctx),
             scenario=ctx.get("summary", ""),

@@ -20,7 +20,9 @@ from tripsmt.planner.encode import (
     restaurants,
     transport,
 )
+from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.encoding import Encoding
+from tripsmt.planner.spec import TripSpec
 
 #: (name, module) in encoding order; names are the paper's section names
 SECTIONS = (
@@ -41,3 +43,9 @@ def encode(problem: Encoding) -> Encoding:
     for _, module in SECTIONS:
         module.encode(problem)
     return problem
+
+
+def encode_spec(spec: TripSpec, db: TravelDB, solver, candidates: list[str] | None = None) -> Encoding:
+    """The encoding of ``spec`` over ``db`` on ``solver`` (an empty Solver/Optimize); ``candidates``
+    are the destination cities to choose from (None: from the spec, reachable ones first)."""
+    return encode(Encoding(spec=spec, db=db, solver=solver, candidates=candidates))

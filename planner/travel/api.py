@@ -20,9 +20,9 @@ Code runs section by section in one namespace (see :func:`namespace`)::
 
 Every call checks its arguments at once (an :class:`ApiError` names the problem, so a model
 that wrote a bad call can be told why) and records what it asks for; a section is complete when
-its required calls were made (:meth:`Program.end_section`). :meth:`Program.encode` then builds
-the Z3 encoding in section order with the reference encoder (:mod:`tripsmt.planner.encode`), from
-the spec the calls describe (:meth:`Program.spec`). Objects handed to generated code keep their
+its required calls were made (:meth:`TripCalls.end_section`). The reference encoder
+(:mod:`tripsmt.planner.encode`) then builds the Z3 encoding from the spec the calls describe
+(:meth:`TripCalls.spec`) and the destination candidates they chose (:attr:`TripCalls.candidates`). Objects handed to generated code keep their
 state in ``_``-prefixed attributes, which the code sandbox never lets generated code read.
 """
 
@@ -75,8 +75,9 @@ SECTION_NAMES = tuple(SECTION_RULES)
 REPEATABLE = {"forbid", "house_rule", "require_cuisines", "require_categories", "airlines"}
 
 
-class Program:
-    """The trusted side of one planning program: the database, the calls made so far, by section."""
+class TripCalls:
+    """The trusted side of one travel program: the database and the calls its code made so far,
+    by section (:meth:`spec` is the trip they describe)."""
 
     def __init__(self, db: TravelDB):
         self.db = db
@@ -205,8 +206,8 @@ def _section_of(call: str) -> str:
 class _Handle:
     """A value generated code holds (``flights``, ``meals``, …): which search made it, for which cities."""
 
-    def __init__(self, program: Program, kind: str, cities: list[str]):
-        self._program = program
+    def __init__(self, calls: TripCalls, kind: str, cities: list[str]):
+        self._calls = calls
         self._kind = kind
         self._cities = list(cities)
 
@@ -250,13 +251,13 @@ def _one_of(value: Any, allowed, what: str) -> str:
 class Flights(_Handle):
     def non_stop_only(self) -> None:
         """Keep only non-stop flights."""
-        self._program.record("non_stop_only", True)
+        self._calls.record("non_stop_only", True)
 
     def allow_airline(self, name: str) -> None:
         """Fly only with the airlines allowed this way (call once per airline)."""
-        if not isinstance(name, str) or name not in set(self._program.db.airlines()):
+        if not isinstance(name, str) or name not in set(self._calls.db.airlines()):
             raise ApiError(f"no airline {_describe(name)} in the database")
-        self._program.record("airlines", name)
+        self._calls.record("airlines", name)
 
 
 class Drives(_Handle):
@@ -266,32 +267,32 @@ class Drives(_Handle):
 class Meals(_Handle):
     def require_cuisine(self, cuisine: str) -> None:
         """Some meal of the trip must serve this cuisine (call once per cuisine)."""
-        self._program.record("require_cuisines", _one_of(cuisine, CUISINES, "a cuisine"))
+        self._calls.record("require_cuisines", _one_of(cuisine, CUISINES, "a cuisine"))
 
 
 class Sights(_Handle):
     def require_category(self, category: str) -> None:
         """The trip must visit an attraction of this category (call once per category)."""
-        if not isinstance(category, str) or category not in set(self._program.db.categories()):
+        if not isinstance(category, str) or category not in set(self._calls.db.categories()):
             raise ApiError(f"no attraction category {_describe(category)} in the database")
-        self._program.record("require_categories", category)
+        self._calls.record("require_categories", category)
 
 
 class Stays(_Handle):
     def room_type(self, kind: str) -> None:
         """Every accommodation must be of this room type."""
-        self._program.record("room_type", _one_of(kind, ROOM_TYPES, "a room type"))
+        self._calls.record("room_type", _one_of(kind, ROOM_TYPES, "a room type"))
 
     def house_rule(self, rule: str) -> None:
         """Every accommodation must allow this ("parties", "pets", …); call once per rule."""
-        self._program.record("house_rule", _one_of(rule, HOUSE_RULES, "a house rule"))
+        self._calls.record("house_rule", _one_of(rule, HOUSE_RULES, "a house rule"))
 
 
 class _Search:
     """A search tool: ``Tool.run(cities)`` returns the handle later calls take."""
 
-    def __init__(self, program: Program, kind: str, call: str, handle: type[_Handle]):
-        self._program = program
+    def __init__(self, calls: TripCalls, kind: str, call: str, handle: type[_Handle]):
+        self._calls = calls
         self._kind = kind
         self._call = call
         self._handle = handle
@@ -301,31 +302,31 @@ class _Search:
 
     def run(self, cities: Any) -> _Handle:
         cities = cities if isinstance(cities, list) and not cities else _strings(cities, f"{self._kind}.run(cities)")
-        visit = self._program.made("visit")
+        visit = self._calls.made("visit")
         if visit is None or list(dict.fromkeys(cities)) != visit["cities"]:
             raise ApiError(f"{self._kind}.run takes the trip's cities (the list given to plan.visit)")
-        self._program.record(self._call, True)
-        return self._handle(self._program, self._kind, cities)
+        self._calls.record(self._call, True)
+        return self._handle(self._calls, self._kind, cities)
 
 
 class CitySearchTool:
     """``CitySearch.run(state)``: the cities of a state, except the trip's origin, reachable ones first."""
 
-    def __init__(self, program: Program):
-        self._program = program
+    def __init__(self, calls: TripCalls):
+        self._calls = calls
 
     def __repr__(self) -> str:
         return "<CitySearch>"
 
     def run(self, state: str) -> list[str]:
-        db = self._program.db
+        db = self._calls.db
         if not isinstance(state, str) or state not in set(db.state_names()):
             raise ApiError(f"CitySearch.run takes a state name of the database, got {_describe(state)}")
-        origin = self._program.need("start_from", "CitySearch.run")
+        origin = self._calls.need("start_from", "CitySearch.run")
         cities = [c for c in db.cities_in_state(state) if c != origin]
         reachable = {f.destination for f in db.flights_from(origin)} | {d.destination for d in db.drives_from(origin)}
         cities.sort(key=lambda c: (c not in reachable, c))
-        self._program.record("city_search", state)
+        self._calls.record("city_search", state)
         return _CityList(cities, state)
 
 
@@ -340,8 +341,8 @@ class _CityList(list):
 class Plan:
     """``plan``: the trip being planned."""
 
-    def __init__(self, program: Program):
-        self._program = program
+    def __init__(self, calls: TripCalls):
+        self._calls = calls
 
     def __repr__(self) -> str:
         return "<plan>"
@@ -349,27 +350,27 @@ class Plan:
     # destination cities
     def travellers(self, n: int) -> None:
         """How many people travel (rooms, cars and per-person prices follow from it)."""
-        self._program.record("travellers", _int(n, "plan.travellers(n)"))
+        self._calls.record("travellers", _int(n, "plan.travellers(n)"))
 
     def start_from(self, city: str) -> None:
         """The city the trip starts from and returns to."""
-        if not isinstance(city, str) or not self._program.db.has_city(city):
+        if not isinstance(city, str) or not self._calls.db.has_city(city):
             raise ApiError(f"plan.start_from takes a city of the database, got {_describe(city)}")
-        self._program.record("start_from", city)
+        self._calls.record("start_from", city)
 
     def visit(self, cities: Any, count: int) -> None:
         """Visit ``count`` different cities among ``cities`` (a list of names, or CitySearch's result)."""
         names = cities if isinstance(cities, list) and not cities else _strings(cities, "plan.visit(cities, …)")
         count = _int(count, "plan.visit(…, count)")
-        db = self._program.db
+        db = self._calls.db
         for c in names:
             if not db.has_city(c):
                 raise ApiError(f"no city {c!r} in the database")
-        origin = self._program.made("start_from")
+        origin = self._calls.made("start_from")
         if origin in names:
             raise ApiError(f"{origin} is where the trip starts; it cannot be a destination")
         state = getattr(cities, "_state", None)
-        self._program.record("visit", {"cities": list(dict.fromkeys(names)), "count": count, "state": state})
+        self._calls.record("visit", {"cities": list(dict.fromkeys(names)), "count": count, "state": state})
 
     # departure dates
     def travel_dates(self, first: str, days: int) -> None:
@@ -383,38 +384,38 @@ class Plan:
         days = _int(days, "plan.travel_dates(first, days)")
         if days > 366:
             raise ApiError(f"a trip of {days} days is longer than this planner plans (at most 366)")
-        self._program.record("travel_dates", [(start + _dt.timedelta(d)).isoformat() for d in range(days)])
+        self._calls.record("travel_dates", [(start + _dt.timedelta(d)).isoformat() for d in range(days)])
 
     # transportation methods
     def one_way_per_transport(self, flights: Any, drives: Any) -> None:
         """Every transport between cities is exactly one flight, self-drive or taxi."""
         _check_handle(flights, "FlightSearch", "plan.one_way_per_transport(flights, drives)")
         _check_handle(drives, "DistanceSearch", "plan.one_way_per_transport(flights, drives)")
-        self._program.record("one_way_per_transport", True)
+        self._calls.record("one_way_per_transport", True)
 
     def no_self_driving_with_other_modes(self) -> None:
         """A trip that self-drives does not also fly or take a taxi."""
-        self._program.record("no_self_driving_with_other_modes", True)
+        self._calls.record("no_self_driving_with_other_modes", True)
 
     def forbid(self, mode: str) -> None:
         """No transport of the trip may use ``mode`` ("flight", "self-driving" or "taxi")."""
-        self._program.record("forbid", _one_of(mode, MODES, "a transport mode"))
+        self._calls.record("forbid", _one_of(mode, MODES, "a transport mode"))
 
     # restaurants, attractions, accommodations
     def three_meals_a_day(self, meals: Any) -> None:
         """Breakfast, lunch and dinner every day in that meal's city, never the same restaurant twice."""
         _check_handle(meals, "RestaurantSearch", "plan.three_meals_a_day(meals)")
-        self._program.record("three_meals_a_day", True)
+        self._calls.record("three_meals_a_day", True)
 
     def one_attraction_a_day(self, sights: Any) -> None:
         """An attraction every day in that day's city, never the same one twice."""
         _check_handle(sights, "AttractionSearch", "plan.one_attraction_a_day(sights)")
-        self._program.record("one_attraction_a_day", True)
+        self._calls.record("one_attraction_a_day", True)
 
     def one_stay_per_city(self, stays: Any) -> None:
         """One accommodation per destination city for all its nights, meeting its minimum nights."""
         _check_handle(stays, "AccommodationSearch", "plan.one_stay_per_city(stays)")
-        self._program.record("one_stay_per_city", True)
+        self._calls.record("one_stay_per_city", True)
 
     # budget
     def budget(self, dollars: int | float) -> None:
@@ -422,21 +423,21 @@ class Plan:
         if isinstance(dollars, bool) or not isinstance(dollars, (int, float)) or not dollars > 0 \
                 or dollars != dollars or dollars == float("inf"):
             raise ApiError(f"plan.budget takes a positive amount of dollars, got {_describe(dollars)}")
-        self._program.record("budget", dollars)
+        self._calls.record("budget", dollars)
 
     def cheapest(self) -> None:
         """No budget was given: find the cheapest trip."""
-        self._program.record("cheapest", True)
+        self._calls.record("cheapest", True)
 
 
-def namespace(program: Program) -> dict[str, Any]:
+def namespace(calls: TripCalls) -> dict[str, Any]:
     """The names section code runs with."""
     return {
-        "plan": Plan(program),
-        "CitySearch": CitySearchTool(program),
-        "FlightSearch": _Search(program, "FlightSearch", "flight_search", Flights),
-        "DistanceSearch": _Search(program, "DistanceSearch", "distance_search", Drives),
-        "RestaurantSearch": _Search(program, "RestaurantSearch", "restaurant_search", Meals),
-        "AttractionSearch": _Search(program, "AttractionSearch", "attraction_search", Sights),
-        "AccommodationSearch": _Search(program, "AccommodationSearch", "accommodation_search", Stays),
+        "plan": Plan(calls),
+        "CitySearch": CitySearchTool(calls),
+        "FlightSearch": _Search(calls, "FlightSearch", "flight_search", Flights),
+        "DistanceSearch": _Search(calls, "DistanceSearch", "distance_search", Drives),
+        "RestaurantSearch": _Search(calls, "RestaurantSearch", "restaurant_search", Meals),
+        "AttractionSearch": _Search(calls, "AttractionSearch", "attraction_search", Sights),
+        "AccommodationSearch": _Search(calls, "AccommodationSearch", "accommodation_search", Stays),
     }

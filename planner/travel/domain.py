@@ -27,30 +27,30 @@ from tripsmt.planner.travel.sections import Section, travel_sections
 def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The names generated code runs with, and the finishers only the parent may call."""
     from tripsmt.planner.solve import solve
-    from tripsmt.planner.travel.api import ApiError, Program, namespace
+    from tripsmt.planner.travel.api import ApiError, TripCalls, namespace
 
-    program = Program(TravelDB(args["db"]))
-    program.db.conn.execute("PRAGMA temp_store = MEMORY")  # the child may not create files
+    calls = TripCalls(TravelDB(args["db"]))
+    calls.db.conn.execute("PRAGMA temp_store = MEMORY")  # the child may not create files
 
     def begin(names: dict, section: str) -> dict:
-        program.begin_section(section)
+        calls.begin_section(section)
         return {"ok": True}
 
     def end(names: dict, section: str) -> dict:
         try:
-            program.end_section()
+            calls.end_section()
         except ApiError as exc:
             return {"ok": False, "error": str(exc)}
         return {"ok": True}
 
     def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None) -> dict:
-        spec = program.spec()
-        result = solve(spec, program.db, timeout=timeout, optimize=optimize, program=program)
+        spec = calls.spec()
+        result = solve(spec, calls.db, timeout=timeout, optimize=optimize, candidates=calls.candidates)
         out = result.to_dict()
         out["program_spec"] = spec.to_dict()
         return out
 
-    return namespace(program), {"begin": begin, "end": end, "solve": solve_program}
+    return namespace(calls), {"begin": begin, "end": end, "solve": solve_program}
 
 
 def answer_from_json(spec: TripSpec, data: dict[str, Any]) -> SolveResult:

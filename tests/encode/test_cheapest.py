@@ -24,7 +24,7 @@ from tripsmt.planner.paths import demo_db as demo_db_path
 from tripsmt.planner.paths import resource_dir
 from tripsmt.planner.solve import _excluded, cheapest, solve
 from tripsmt.planner.spec import TripSpec, load_specs
-from tripsmt.planner.travel.program import encode_spec
+from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.verify import verify
 
 from .test_sections import spec

@@ -10,7 +10,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.program import encode_spec
+from tripsmt.planner.encode import encode_spec
 
 DATES3 = ["2022-03-01", "2022-03-02", "2022-03-03"]
 DATES5 = ["2022-03-01", "2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05"]

@@ -176,17 +176,17 @@ def test_audit_the_section_api_exposes_no_database_handle(tiny_db):
     through the guard: no database object, connection, path or module is reachable; private state
     is not."""
     from tripsmt.planner.db.queries import TravelDB
-    from tripsmt.planner.travel.api import Program, namespace
+    from tripsmt.planner.travel.api import TripCalls, namespace
 
-    program = Program(TravelDB(tiny_db))
-    box = namespace(program)
+    calls = TripCalls(TravelDB(tiny_db))
+    box = namespace(calls)
     box["plan"].start_from("Alpha")
     box["plan"].travellers(2)
     cities = box["CitySearch"].run("Eastland")
     box["plan"].visit(cities, count=1)
     roots = [*box.values(), cities]
     for tool in ("FlightSearch", "DistanceSearch", "RestaurantSearch", "AttractionSearch", "AccommodationSearch"):
-        program.current = None  # each search in its own section
+        calls.current = None  # each search in its own section
         roots.append(box[tool].run(cities))
     seen, frontier, walked = set(), [(r, 0) for r in roots], 0
     while frontier:

@@ -1,16 +1,19 @@
 """The travel section API and the reference program: the spec a program describes is the spec it
-was rendered from, the API refuses malformed calls with a reason, and sections must make their
-required calls."""
+was rendered from and encodes to the problem ``solve`` builds from the spec directly; the API
+refuses malformed calls with a reason, and sections must make their required calls."""
 
 from __future__ import annotations
 
-import pytest
-
 import json
+
+import pytest
+import z3
+
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.api import ApiError, Program, namespace
-from tripsmt.planner.travel.program import reference_program, run_section
+from tripsmt.planner.travel.api import ApiError, TripCalls, namespace
+from tests.travel.reference import reference_program, run_section
 from tripsmt.planner.travel.sections import travel_sections
 
 def read_jsonl(path) -> list[dict]:
@@ -30,6 +33,19 @@ def _same_trip(a: TripSpec, b: TripSpec) -> None:
         assert sorted(getattr(la, f) or []) == sorted(getattr(lb, f) or []), f
 
 
+def _same_problem(spec: TripSpec, db: TravelDB) -> None:
+    """The reference code's calls describe the trip of ``spec`` and encode to the very problem the
+    encoder builds from ``spec`` itself (what ``solve`` encodes): the same labels, the same
+    constraints in the same order."""
+    calls = reference_program(spec, db)
+    _same_trip(calls.spec(), spec)
+    direct = encode_spec(spec, db, z3.Solver())
+    via_api = encode_spec(calls.spec(), db, z3.Solver(), candidates=calls.candidates)
+    assert via_api.labels == direct.labels
+    ours, theirs = via_api.solver.assertions(), direct.solver.assertions()
+    assert len(ours) == len(theirs) and all(a.eq(b) for a, b in zip(ours, theirs)), spec.to_dict()
+
+
 def tiny_spec(**over) -> TripSpec:
     base = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
             "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 2, "budget": 1500,
@@ -47,22 +63,34 @@ def test_reference_program_describes_its_spec(tiny_db):
         tiny_spec(dest="Eastland", visiting_city_number=2, days=5,
                   date=[f"2022-03-0{d}" for d in range(1, 6)],
                   local_constraint={"transportation": "flight"}),
+        tiny_spec(budget=None),
     ):
-        _same_trip(reference_program(spec, db).spec(), spec)
+        _same_problem(spec, db)
+
+
+def _shared_queries(shared, shared_tp_db, shared_uc_db):
+    tp, uc = TravelDB(shared_tp_db), TravelDB(shared_uc_db)
+    for name in ("validation_dev", "train", "unsat_dev"):
+        for row in read_jsonl(shared / f"travelplanner/queries/{name}.jsonl"):
+            yield TripSpec.from_dict(row), tp
+    for row in read_jsonl(shared / "unsatchristmas/queries_dev.jsonl"):
+        yield TripSpec.from_dict(row), uc
 
 
 @pytest.mark.shared
 def test_reference_program_round_trips_every_shared_query(shared, shared_tp_db, shared_uc_db):
-    tp, uc = TravelDB(shared_tp_db), TravelDB(shared_uc_db)
-    rows = read_jsonl(shared / "travelplanner/queries/validation_dev.jsonl")
-    rows += read_jsonl(shared / "travelplanner/queries/train.jsonl")
-    rows += read_jsonl(shared / "travelplanner/queries/unsat_dev.jsonl")
-    for row in rows:
-        spec = TripSpec.from_dict(row)
-        _same_trip(reference_program(spec, tp).spec(), spec)
-    for row in read_jsonl(shared / "unsatchristmas/queries_dev.jsonl"):
-        spec = TripSpec.from_dict(row)
-        _same_trip(reference_program(spec, uc).spec(), spec)
+    for n, (spec, db) in enumerate(_shared_queries(shared, shared_tp_db, shared_uc_db)):
+        if n % 15:
+            _same_trip(reference_program(spec, db).spec(), spec)
+        else:  # encoding is slower: one query in fifteen here, every one in the slow test below
+            _same_problem(spec, db)
+
+
+@pytest.mark.shared
+@pytest.mark.slow
+def test_every_shared_query_encodes_the_same_through_the_section_api(shared, shared_tp_db, shared_uc_db):
+    for spec, db in _shared_queries(shared, shared_tp_db, shared_uc_db):
+        _same_problem(spec, db)
 
 
 def test_every_section_has_steps_code_and_grammar(tiny_db):
@@ -107,41 +135,41 @@ def test_a_plan_within_a_made_up_budget_does_not_agree_with_the_proven_cheapest(
     ('plan.visit(["Beta"], count=1)\nplan.visit(["Gamma"], count=1)', "already called"),
 ])
 def test_api_refuses_malformed_calls(tiny_db, code, message):
-    program = Program(TravelDB(tiny_db))
+    calls = TripCalls(TravelDB(tiny_db))
     with pytest.raises(ApiError, match=message):
-        run_section(program, namespace(program), "destination cities", code)
+        run_section(calls, namespace(calls), "destination cities", code)
 
 
 def test_a_section_must_make_its_required_calls(tiny_db):
-    program = Program(TravelDB(tiny_db))
-    names = namespace(program)
-    run_section(program, names, "destination cities",
+    calls = TripCalls(TravelDB(tiny_db))
+    names = namespace(calls)
+    run_section(calls, names, "destination cities",
                 'plan.travellers(2)\nplan.start_from("Alpha")\nplan.visit(["Beta"], count=1)')
     with pytest.raises(ApiError, match="must call plan.one_way_per_transport"):
-        run_section(program, names, "transportation methods", 'plan.forbid("flight")')
-    run_section(program, names, "flights", "flights = FlightSearch.run(['Beta'])")
-    run_section(program, names, "driving", "drives = DistanceSearch.run(['Beta'])")
+        run_section(calls, names, "transportation methods", 'plan.forbid("flight")')
+    run_section(calls, names, "flights", "flights = FlightSearch.run(['Beta'])")
+    run_section(calls, names, "driving", "drives = DistanceSearch.run(['Beta'])")
     with pytest.raises(ApiError, match="must call plan.no_self_driving_with_other_modes"):
-        run_section(program, names, "transportation methods", "plan.one_way_per_transport(flights, drives)")
+        run_section(calls, names, "transportation methods", "plan.one_way_per_transport(flights, drives)")
     with pytest.raises(ApiError, match="takes the result of DistanceSearch.run"):
-        run_section(program, names, "transportation methods", "plan.one_way_per_transport(flights, flights)")
+        run_section(calls, names, "transportation methods", "plan.one_way_per_transport(flights, flights)")
 
 
 def test_a_call_in_the_wrong_section_is_refused(tiny_db):
-    program = Program(TravelDB(tiny_db))
+    calls = TripCalls(TravelDB(tiny_db))
     with pytest.raises(ApiError, match="belongs in the budget section"):
-        run_section(program, namespace(program), "destination cities", "plan.budget(100)")
+        run_section(calls, namespace(calls), "destination cities", "plan.budget(100)")
 
 
 def test_transport_bans_must_be_a_known_rule(tiny_db):
-    program = Program(TravelDB(tiny_db))
-    names = namespace(program)
+    calls = TripCalls(TravelDB(tiny_db))
+    names = namespace(calls)
     with pytest.raises(ApiError, match="not a transport rule"):
-        program.begin_section("transportation methods")
-        program.record("one_way_per_transport", True)
-        program.record("no_self_driving_with_other_modes", True)
+        calls.begin_section("transportation methods")
+        calls.record("one_way_per_transport", True)
+        calls.record("no_self_driving_with_other_modes", True)
         exec('plan.forbid("flight")\nplan.forbid("taxi")', {"__builtins__": {}}, names)
-        program.end_section()
+        calls.end_section()
 
 
 def test_several_house_rules_are_all_encoded(tiny_db):
