@@ -18,7 +18,7 @@ import z3
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.spec import ROOM_TYPE_ADMITS
-from tripsmt.planner.tools.choose import Options, exactly
+from tripsmt.planner.encode.choose import Options, exactly
 
 
 def encode(p: Encoding) -> None:

@@ -15,7 +15,7 @@ import z3
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import arrives
 from tripsmt.planner.encode.encoding import ATTRACTION_NEW_CITY_BY, Encoding
-from tripsmt.planner.tools.choose import Options, count
+from tripsmt.planner.encode.choose import Options, count
 
 
 def encode(p: Encoding) -> None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import z3
 
 from tripsmt.planner.encode.encoding import Encoding
-from tripsmt.planner.tools.choose import at_most, exactly
+from tripsmt.planner.encode.choose import at_most, exactly
 
 
 def encode(p: Encoding) -> None:

@@ -26,7 +26,7 @@ import z3
 from tripsmt.planner.encode import dates
 from tripsmt.planner.encode.legs import arrives
 from tripsmt.planner.encode.encoding import MEALS, Encoding
-from tripsmt.planner.tools.choose import Options, count
+from tripsmt.planner.encode.choose import Options, count
 
 
 def encode(p: Encoding) -> None:

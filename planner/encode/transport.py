@@ -10,7 +10,7 @@ import z3
 
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.encoding import Encoding
-from tripsmt.planner.tools.choose import exactly
+from tripsmt.planner.encode.choose import exactly
 
 RULES = {
     "no flight": (("flight",), "no leg may be a flight (\"no flight\")"),

@@ -2,7 +2,7 @@
 
 :class:`RepairAgent` shows the model the request, the reasons (unless the "no reason" ablation)
 and the menu of *solver-checked* changes, and lets it act, one action a line, under a grammar:
-an info-tool call (:mod:`tripsmt.planner.tools.info`: FlightCheck, DrivingCheck, … for
+an info-tool call (:mod:`tripsmt.planner.repair.tools`: FlightCheck, DrivingCheck, … for
 TravelPlanner; FlightSearch, AirlineSearch, AttractionSearch, CategorySearch for UnsatChristmas),
 ``Analyze[text]``, or ``Suggest[n]`` with ``n`` one of the menu's numbers - the grammar admits
 no other number, so the model can rank the solver's options but never invent one. Tool results
@@ -25,7 +25,7 @@ from tripsmt.planner.llm.grammar import build, chars, choice, opt, rep, seq
 from tripsmt.planner.repair.prompts import examples, render
 from tripsmt.planner.repair.suggest import Change, Suggestion
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.tools.info import call_info_tool, describe_tools, tools_for_kind
+from tripsmt.planner.repair.tools import call_info_tool, describe_tools, tools_for_kind
 
 _ACTION = re.compile(r"^\s*([A-Za-z]+)\[(.*)\]\s*$", re.DOTALL)
 

@@ -4,8 +4,8 @@
 hard check (5, plus 3 for UnsatChristmas) as pass / fail / n/a with a reason. A plan is
 *verified* when ``verdict.passed``. The verifier reads the database with its own SQL
 (:mod:`tripsmt.planner.verify.dataview`) and the plan text with its own parser
-(:mod:`tripsmt.planner.verify.parse`); it imports nothing from the solver (``tripsmt.planner.tools``,
-``tripsmt.planner.encode``, ``tripsmt.planner.db.queries``). It never raises on a malformed plan: the checks
+(:mod:`tripsmt.planner.verify.parse`); it imports nothing from the solver or repair
+(``tripsmt.planner.encode``, ``tripsmt.planner.solve``, ``tripsmt.planner.db.queries``, ``tripsmt.planner.repair``). It never raises on a malformed plan: the checks
 that cannot read a field fail with the reason. docs/verifier.md gives every rule.
 """
 

@@ -3,7 +3,7 @@
 The official evaluator loads each CSV with pandas and ``.dropna()`` (every column, not only
 the ones it uses), then matches plan entries against the remaining rows in file order. This
 module reproduces that view with plain SQL on the database file; it shares no code with the
-solver's query layer (``tripsmt.planner.db.queries``, ``tripsmt.planner.tools``).
+solver's query layer (``tripsmt.planner.db.queries``) or repair's tools (``tripsmt.planner.repair.tools``).
 
 **Independent in data too.** It reads only the values as imported from the source files
 (distances, duration texts, prices, the house-rules and cuisine texts, NULL ratings, …) and

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from tests.verify.conftest import tiny_plan, tiny_spec
 
-SOLVER_SIDE = ("tripsmt.planner.encode", "tripsmt.planner.tools", "tripsmt.planner.db.queries", "tripsmt.planner.solve", "z3")
+SOLVER_SIDE = ("tripsmt.planner.encode", "tripsmt.planner.repair", "tripsmt.planner.db.queries", "tripsmt.planner.solve", "z3")
 
 
 def test_verifying_loads_nothing_of_the_solver(tiny_db, tmp_path):

@@ -23,11 +23,19 @@ from typing import Any
 
 from tripsmt.planner.clock import is_iso_date, iso_date
 from tripsmt.planner.db.queries import UNUSABLE_FLAG_PREFIXES, TravelDB
+from tripsmt.planner.errors import TripsmtError
 from tripsmt.planner.names import near_matches
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS
-from tripsmt.planner.tools import ToolError
 
-__all__ = ["InfoResult", "InfoTool", "INFO_TOOLS", "call_info_tool", "tools_for_kind", "describe_tools"]
+__all__ = ["InfoResult", "InfoTool", "INFO_TOOLS", "ToolError", "call_info_tool", "tools_for_kind", "describe_tools",
+           "docs_markdown"]
+
+
+class ToolError(TripsmtError, ValueError):
+    """A tool was called with something it cannot use (unknown city or key, bad argument)."""
+
+    exit_code = 2
+
 
 WEEKDAYS = ("Mon", "Tue", "Wed", "Thu", "Fri", "Sat", "Sun")  # 0 = Monday, as in the schema
 #: longest list a text answer spells out; ``data`` always holds everything
@@ -616,7 +624,7 @@ def call_info_tool(db: TravelDB, text: str, tools: dict[str, InfoTool] | None = 
 def reference_markdown() -> str:
     """The info tools as Markdown (docs/tools.md is generated from it)."""
     lines = [
-        "## Repair-loop information tools (`tripsmt.planner.tools.info`)",
+        "## Repair-loop information tools (`tripsmt.planner.repair.tools`)",
         "",
         "Call `call_info_tool(db, \"Name[arg, ...]\")`; it returns an `InfoResult` (`text` for the LLM, "
         "`data` for code, `ok`). `tools_for_kind(db.kind)` gives the set for a database.",
@@ -632,3 +640,15 @@ def reference_markdown() -> str:
             "",
         ]
     return "\n".join(lines).rstrip() + "\n"
+
+
+def docs_markdown() -> str:
+    """docs/tools.md: the reference of the repair loop's information tools, from their docstrings."""
+    head = (
+        "# Tool API reference\n\n"
+        "Generated from the docstrings of `planner/repair/tools.py` by "
+        "`tripsmt.planner.repair.tools.docs_markdown()`; a test checks it is current. Regenerate with\n"
+        "`.venv/bin/python -c \"import tripsmt.planner.repair.tools as t; open('docs/tools.md','w').write(t.docs_markdown())\"`.\n\n"
+        "The section API that planning code calls is documented in `docs/codegen.md`.\n\n"
+    )
+    return head + reference_markdown()

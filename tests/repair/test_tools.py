@@ -1,4 +1,4 @@
-"""The repair loop's information tools (tripsmt.planner.tools.info) and their call parser."""
+"""The repair loop's information tools (tripsmt.planner.repair.tools) and their call parser."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.tools import INFO_TOOLS, call_info_tool, docs_markdown, tools_for_kind
-from tripsmt.planner.tools.info import describe_tools
+from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.repair.tools import INFO_TOOLS, call_info_tool, describe_tools, docs_markdown, tools_for_kind
 
 
 @pytest.fixture(scope="module")
@@ -17,8 +17,8 @@ def db(tiny_db):
 
 
 @pytest.fixture(scope="module")
-def xdb(xmas_db):
-    return TravelDB(xmas_db)
+def xdb(tmp_path_factory):
+    return TravelDB(build_xmas_db(tmp_path_factory.mktemp("xmas_tools") / "xmas.sqlite"))
 
 
 def ok(db, text):
@@ -193,6 +193,47 @@ def test_tools_are_callable_from_code(db):
 def test_docs_tools_md_is_current():
     path = Path(__file__).resolve().parents[2] / "docs" / "tools.md"
     assert path.read_text() == docs_markdown(), (
-        "docs/tools.md is stale; regenerate it: .venv/bin/python -c \"import tripsmt.planner.tools as t; "
+        "docs/tools.md is stale; regenerate it: .venv/bin/python -c \"import tripsmt.planner.repair.tools as t; "
         "open('docs/tools.md','w').write(t.docs_markdown())\""
     )
+
+
+# UnsatChristmas-shaped: weekly flights with airlines, non-stop and next-day arrivals, attractions
+# with categories, flat-priced restaurants and lodging
+def build_xmas_db(path: Path) -> Path:
+    with Writer(path, kind="unsatchristmas", source="tests/repair/test_tools.py") as w:
+        w.states(["France", "United Kingdom", "United Arab Emirates"])
+        w.cities([
+            {"name": "Paris", "state": "France"},
+            {"name": "London", "state": "United Kingdom"},
+            {"name": "Dubai", "state": "United Arab Emirates"},
+        ])
+        base = [
+            ("AF1", "Paris", "London", "Air France", "08:00", "09:10", 1, 0, 120),
+            ("BA2", "Paris", "London", "British Airways", "14:00", "15:10", 1, 0, 100),
+            ("TK3", "London", "Dubai", "Turkish Airlines", "06:00", "18:00", 0, 0, 300),
+            ("EK4", "London", "Dubai", "Emirates", "20:35", "06:50", 1, 1, 500),
+            ("EK5", "Dubai", "Paris", "Emirates", "09:00", "14:00", 1, 0, 450),
+        ]
+        w.flights([
+            {"flight_number": n, "origin": o, "destination": d, "airline": a, "dep_time": dep, "arr_time": arr,
+             "nonstop": ns, "new_day": nd, "weekday": wd, "price": p + 10 * wd}
+            for n, o, d, a, dep, arr, ns, nd, p in base
+            for wd in range(7)
+        ])
+        w.restaurants([{"name": f"{c} Restaurant", "city": c, "cuisines": "", "average_cost": 30, "rating": None}
+                       for c in ("Paris", "London", "Dubai")])
+        w.attractions([
+            {"name": "Louvre", "city": "Paris", "category": "Art museum"},
+            {"name": "Tuileries", "city": "Paris", "category": "Park, Garden"},
+            {"name": "British Museum", "city": "London", "category": "History museum"},
+            {"name": "Hyde Park", "city": "London", "category": "Park"},
+            {"name": "Dubai Mall", "city": "Dubai", "category": "Shopping mall"},
+        ])
+        w.accommodations([
+            {"name": f"{c} Lodging", "city": c, "room_type": "Private room", "price": 100, "minimum_nights": 1,
+             "maximum_occupancy": 1, "rating": None, "house_rules": ""}
+            for c in ("Paris", "London", "Dubai")
+        ])
+        w.finish(created_at="2023-12-01T00:00:00+00:00")
+    return path

@@ -9,8 +9,7 @@ and pseudo-Boolean reasoning like it:
   pseudo-Boolean constraints and integer ``cost`` terms;
 * :func:`cost_sum` - an integer cost term from (Bool, int) pairs.
 
-The reference encoder (``tripsmt.planner.encode``) and model-written code use these same calls, so a
-model-written section and its fallback are interchangeable.
+The encoder's sections (``tripsmt.planner.encode``) build their choices with these.
 """
 
 from __future__ import annotations
