@@ -18,7 +18,6 @@ import sys
 import traceback
 import warnings
 from contextlib import contextmanager
-from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 from typing import Any, Iterator, Optional
@@ -29,6 +28,7 @@ from rich.markup import escape
 from typer.core import TyperGroup
 
 from tripsmt.planner.errors import EXIT_CODES, ExitCode, TripsmtError
+from tripsmt.planner.paths import DbChoice, choose_db
 
 console = Console()
 err_console = Console(stderr=True, soft_wrap=True)  # one message, one line: never wrapped
@@ -68,29 +68,6 @@ OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest pla
 
 
 # ------------------------------------------------------------------------- databases
-@dataclass(frozen=True)
-class DbChoice:
-    """The database a command uses and where that choice came from."""
-
-    path: Path
-    source: str  # "--db" | "$TRIPSMT_DB" | "bundled demo"
-
-    @property
-    def is_bundled_demo(self) -> bool:
-        return self.source == "bundled demo"
-
-
-def choose_db(db: Optional[Path]) -> DbChoice:
-    from tripsmt.planner.paths import demo_db
-
-    if db is not None:
-        return DbChoice(db, "--db")
-    env = os.environ.get("TRIPSMT_DB")
-    if env:
-        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
-    return DbChoice(demo_db(), "bundled demo")
-
-
 def db_path(db: Optional[Path]) -> Path:
     return choose_db(db).path
 

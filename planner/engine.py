@@ -207,7 +207,7 @@ class _Failed:
     seconds: float = 0.0
 
 
-class _Program:
+class _ProgramSession:
     """The sandbox session of one program; restarted (accepted sections replayed) after a
     failed run unless the domain restarts sections itself."""
 
@@ -327,7 +327,7 @@ def run_program(
     clock = _Clock(progress)
     sections = domain.sections(spec)
     finish_args = domain.finish_args(spec) if hasattr(domain, "finish_args") else {"timeout": timeout}
-    program = _Program(sb, domain, domain.namespace_args(spec), limits, clock)
+    program = _ProgramSession(sb, domain, domain.namespace_args(spec), limits, clock)
     runs: list[SectionRun] = []
     try:
         clock.run("start", "sandbox session", program.open)
@@ -367,7 +367,7 @@ def run_program(
     return result
 
 
-def _keep_section(old: SectionRun, program: _Program, clock: _Clock) -> SectionRun | None:
+def _keep_section(old: SectionRun, program: _ProgramSession, clock: _Clock) -> SectionRun | None:
     """Run a section's earlier code again (its steps did not change); None when it fails now."""
     start = time.perf_counter()
     r = clock.run("run", f"section {old.name} (kept{', reference' if old.source == REFERENCE else ''})",
@@ -378,7 +378,7 @@ def _keep_section(old: SectionRun, program: _Program, clock: _Clock) -> SectionR
                       seconds=time.perf_counter() - start, kept=True)
 
 
-def _write_section(domain, spec, section: Section, done, backend, program: _Program, sb, clock: _Clock,
+def _write_section(domain, spec, section: Section, done, backend, program: _ProgramSession, sb, clock: _Clock,
                    regenerate: int, max_tokens: int) -> SectionRun:
     start = time.perf_counter()
     run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
@@ -422,7 +422,7 @@ def _refusal(exc) -> str:
 def _reference_answer(domain, spec, sections: list[Section], sb, limits, finish_args: dict, timeout: float):
     if hasattr(domain, "solve_reference"):
         return domain.solve_reference(spec)
-    program = _Program(sb, domain, domain.namespace_args(spec), limits, _Clock(None))
+    program = _ProgramSession(sb, domain, domain.namespace_args(spec), limits, _Clock(None))
     try:
         for section in sections:
             r = program.run(section.reference_code, section.name)

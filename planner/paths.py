@@ -1,4 +1,4 @@
-"""Where things live: the shared data folder, the bundled files, the default database.
+"""Where things live: the bundled files and the database a command uses.
 
 Bundled files (the demo database, prompts, the model registry, examples) are package data of
 ``tripsmt.data``, ``tripsmt.prompts``, ``tripsmt.models`` and ``tripsmt.examples``, found with
@@ -8,23 +8,9 @@ Bundled files (the demo database, prompts, the model registry, examples) are pac
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-
-#: the checkout's root when running from one (``planner/`` sits in it), else None
-_ROOT = Path(__file__).resolve().parent.parent
-PROJECT_ROOT: Path | None = _ROOT if (_ROOT / "pyproject.toml").is_file() else None
-
-
-def shared_dir() -> Path:
-    """The third-party data folder: ``TRIPSMT_SHARED``, else ``../shared`` beside the checkout
-    (or beside the current directory for an installed tripsmt)."""
-    env = os.environ.get("TRIPSMT_SHARED")
-    if env:
-        return Path(env).expanduser()
-    base = PROJECT_ROOT if PROJECT_ROOT is not None else Path.cwd()
-    return base.parent / "shared"
-
 
 def resource_dir(name: str) -> Path:
     """A bundled folder (``data``, ``prompts``, ``models``, ``examples``) as a real path."""
@@ -39,9 +25,23 @@ def demo_db() -> Path:
     return resource_dir("data") / DEMO_DB_NAME
 
 
-def default_db() -> Path:
-    """The database used when ``--db`` is not given (``TRIPSMT_DB``, else the bundled demo)."""
+@dataclass(frozen=True)
+class DbChoice:
+    """The database a command uses and where that choice came from."""
+
+    path: Path
+    source: str  # "--db" | "$TRIPSMT_DB" | "bundled demo"
+
+    @property
+    def is_bundled_demo(self) -> bool:
+        return self.source == "bundled demo"
+
+
+def choose_db(db: str | Path | None = None) -> DbChoice:
+    """The database to use: ``db`` when given (``--db``), else ``$TRIPSMT_DB``, else the bundled demo."""
+    if db is not None:
+        return DbChoice(Path(db), "--db")
     env = os.environ.get("TRIPSMT_DB")
     if env:
-        return Path(env).expanduser()
-    return demo_db()
+        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
+    return DbChoice(demo_db(), "bundled demo")

@@ -29,8 +29,7 @@ Plan files are JSON lines in the format TravelPlanner's leaderboard takes:
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -47,64 +46,6 @@ NOTHING = "-"
 #: The generic labels of UnsatChristmas meals and stays.
 GENERIC_MEAL = "Meal"
 GENERIC_STAY = "Accommodation"
-
-
-@dataclass
-class Plan:
-    """A plan: ``days`` is the list of day records (dicts with :data:`DAY_KEYS`)."""
-
-    days: list[dict[str, Any]] = field(default_factory=list)
-    idx: int | None = None
-
-    # ------------------------------------------------------------ building
-    @classmethod
-    def skeleton(cls, n_days: int, idx: int | None = None) -> Plan:
-        """``n_days`` empty day records (every field ``"-"``, ``days`` numbered from 1)."""
-        return cls([empty_day(d) for d in range(1, n_days + 1)], idx=idx)
-
-    @classmethod
-    def from_records(cls, records: Any, idx: int | None = None) -> Plan:
-        """A plan from a list of day dicts; raises :class:`PlanFormatError` for anything else.
-
-        The records are copied as they are (no key is added or checked), so a verifier sees
-        exactly what was written.
-        """
-        if not isinstance(records, list):
-            raise PlanFormatError(
-                f"a plan must be a list of day records, got {type(records).__name__}",
-                hint='e.g. [{"days": 1, "current_city": "from A to B", ...}, ...]',
-            )
-        bad = [i for i, r in enumerate(records, 1) if not isinstance(r, dict)]
-        if bad:
-            raise PlanFormatError(f"plan day {bad[0]} is not an object (a JSON dict)")
-        return cls([dict(r) for r in records], idx=idx)
-
-    # ------------------------------------------------------------- access
-    def __len__(self) -> int:
-        return len(self.days)
-
-    def __iter__(self) -> Iterator[dict[str, Any]]:
-        return iter(self.days)
-
-    def __getitem__(self, i: int) -> dict[str, Any]:
-        return self.days[i]
-
-    def to_records(self) -> list[dict[str, Any]]:
-        return [dict(d) for d in self.days]
-
-    def to_dict(self) -> dict[str, Any]:
-        """The leaderboard line: ``{"idx": …, "plan": [day records]}``."""
-        return {"idx": self.idx, "plan": self.to_records()}
-
-    def to_json(self) -> str:
-        return json.dumps(self.to_dict(), ensure_ascii=False)
-
-
-def empty_day(day: int) -> dict[str, Any]:
-    """A day record with every field ``"-"``."""
-    record: dict[str, Any] = {k: NOTHING for k in DAY_KEYS}
-    record["days"] = day
-    return record
 
 
 # ------------------------------------------------------------------ plan files
@@ -152,22 +93,20 @@ def load_plans(path: str | Path) -> dict[int, Any]:
     return plans
 
 
-def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any] | dict[str, Any]]) -> int:
+def save_plans(path: str | Path, plans: Iterable[tuple[int, Any] | dict[str, Any]]) -> int:
     """Write plans as leaderboard JSON lines, atomically (all lines or the file as it was).
 
-    Items are :class:`Plan` (with ``idx``), ``(idx, plan-or-None)`` pairs, or ready line dicts
-    (``{"idx": …, "plan": …}`` plus any extra keys). Returns the number of lines written.
+    Items are ``(idx, day-records-or-None)`` pairs or ready line dicts (``{"idx": …, "plan": …}``
+    plus any extra keys). Returns the number of lines written.
     """
     n = 0
     with atomic_write(path, "plan file") as fh:
         for item in plans:
-            if isinstance(item, Plan):
-                line = item.to_dict()
-            elif isinstance(item, dict):
+            if isinstance(item, dict):
                 line = item
             else:
                 idx, plan = item
-                line = {"idx": idx, "plan": plan.to_records() if isinstance(plan, Plan) else plan}
+                line = {"idx": idx, "plan": plan}
             fh.write(json.dumps(line, ensure_ascii=False) + "\n")
             n += 1
     return n

@@ -19,7 +19,16 @@ from pathlib import Path
 import pytest
 
 from tripsmt.planner.db.writer import Writer
-from tripsmt.planner.paths import shared_dir
+
+#: the checkout the tests run from
+CHECKOUT = Path(__file__).resolve().parent.parent
+
+
+def shared_dir() -> Path:
+    """The third-party data folder: ``TRIPSMT_SHARED``, else ``../shared`` beside the checkout."""
+    env = os.environ.get("TRIPSMT_SHARED")
+    return Path(env).expanduser() if env else CHECKOUT.parent / "shared"
+
 
 #: the shared data folder as the session found it (``TRIPSMT_SHARED`` or ``../shared``)
 SHARED_DIR = shared_dir()

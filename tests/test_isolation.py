@@ -16,12 +16,12 @@ INSIDE = '''
 import os
 from pathlib import Path
 
-from tripsmt.planner.paths import default_db, demo_db
+from tripsmt.planner.paths import choose_db, demo_db
 
 
 def test_environment_is_isolated():
     assert [k for k in os.environ if k.startswith("TRIPSMT_")] == []
-    assert default_db() == demo_db()  # not the user's TRIPSMT_DB
+    assert choose_db(None).path == demo_db()  # not the user's TRIPSMT_DB
     home = Path.home()
     assert str(home) == os.environ["HOME"] != os.environ["OUTER_HOME"]
     assert home.is_dir() and list(home.iterdir()) == []

@@ -56,25 +56,13 @@ def test_the_verifier_reads_what_plan_writes():
     assert name_city(pf.format_generic_stay("Paris")) == (pf.GENERIC_STAY, "Paris")
 
 
-def test_plan_container():
-    p = pf.Plan.skeleton(3, idx=7)
-    assert len(p) == 3 and p[0]["days"] == 1 and all(p[0][k] == "-" for k in pf.DAY_KEYS if k != "days")
-    assert list(p[2]) == list(pf.DAY_KEYS)
-    assert json.loads(p.to_json())["idx"] == 7
-    q = pf.Plan.from_records(p.to_records(), idx=7)
-    assert q == p
-    with pytest.raises(PlanFormatError):
-        pf.Plan.from_records("nope")
-    with pytest.raises(PlanFormatError):
-        pf.Plan.from_records([{"days": 1}, "x"])
-
-
 def test_save_and_load_plans(tmp_path):
     path = tmp_path / "plans.jsonl"
-    plan = pf.Plan.skeleton(2, idx=1)
-    assert pf.save_plans(path, [plan, (2, None), (3, [{"days": 1}])]) == 3
+    plan = [{k: d if k == "days" else pf.NOTHING for k in pf.DAY_KEYS} for d in (1, 2)]
+    assert pf.save_plans(path, [{"idx": 1, "plan": plan, "note": "kept"}, (2, None), (3, [{"days": 1}])]) == 3
     loaded = pf.load_plans(path)
-    assert loaded == {1: plan.to_records(), 2: None, 3: [{"days": 1}]}
+    assert loaded == {1: plan, 2: None, 3: [{"days": 1}]}
+    assert json.loads(path.read_text().splitlines()[0])["note"] == "kept"
 
 
 def test_load_plans_by_position_and_errors(tmp_path):

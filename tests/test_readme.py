@@ -14,7 +14,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
-from tripsmt.planner.paths import shared_dir
+from tests.conftest import SHARED_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_MARKERS = ("../shared", "out/tp.sqlite", "out/uc.sqlite", "out/plans.jsonl", "out/tp_x10.sqlite")
@@ -38,7 +38,7 @@ def run_commands(commands: list[str], cwd: Path, monkeypatch) -> None:
     monkeypatch.delenv("TRIPSMT_DB", raising=False)
     runner = CliRunner()
     for command in commands:
-        args = shlex.split(command.replace("../shared", str(shared_dir())))[1:]
+        args = shlex.split(command.replace("../shared", str(SHARED_DIR)))[1:]
         answer = next((a for prefix, a in ANSWERS.items() if command.startswith(prefix)), None)
         result = runner.invoke(app, args, input=answer)
         assert result.exit_code == 0, f"{command}\n{result.output}"

@@ -138,12 +138,12 @@ def test_docs_spec_example_is_a_valid_spec_on_the_demo():
     from pathlib import Path
 
     from tripsmt.planner.db import schema
-    from tripsmt.planner.paths import default_db
+    from tripsmt.planner.paths import demo_db
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "spec.md").read_text(encoding="utf-8")
     example = re.search(r"```json\n(.*?)```", text, flags=re.S).group(1)
     spec = TripSpec.from_json(example)
-    conn = schema.connect(default_db())
+    conn = schema.connect(demo_db())
     try:
         assert spec.validate(conn) == []
     finally:

@@ -16,7 +16,7 @@ from tripsmt.planner.domains.base import Domain
 from tripsmt.planner.errors import SpecError
 
 #: modules of this package that are machinery, not domains
-_NOT_DOMAINS = {"base", "program", "scenarios"}
+_NOT_DOMAINS = {"base", "integer_program", "scenarios"}
 
 
 @lru_cache(maxsize=1)

@@ -76,7 +76,7 @@ def load(query) -> AllocationSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``TimeSearch``, ``Max`` and ``minimize``/``maximize``."""
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()

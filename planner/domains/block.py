@@ -77,7 +77,7 @@ def load(query) -> BlockSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``BlockSearch`` and ``maximize``/``minimize`` over one problem."""
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()

@@ -82,7 +82,7 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``StationSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()

@@ -33,7 +33,7 @@ class Spec:
 
 
 def namespace(args):
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = Spec(tuple(args["weights"]), tuple(args["values"]), args["limit"])
     problem = IntegerProgram()

@@ -75,7 +75,7 @@ out = {{}}
 for name, (query, solution) in json.loads({json.dumps(json.dumps(cases))}).items():
     d = get_domain(name)
     out[name] = d.check(d.load(query), Answer("optimal", solution=solution)).passed
-out["solver_loaded"] = "tripsmt.planner.domains.program" in sys.modules
+out["solver_loaded"] = "tripsmt.planner.domains.integer_program" in sys.modules
 print(json.dumps(out))
 """
     res = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path, check=False)

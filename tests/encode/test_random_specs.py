@@ -10,7 +10,7 @@ import random
 import pytest
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.paths import default_db
+from tripsmt.planner.paths import demo_db
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
 from tripsmt.planner.verify import verify
@@ -42,7 +42,7 @@ def random_spec(rng: random.Random, db: TravelDB) -> TripSpec:
 
 @pytest.mark.parametrize("seed", range(12))
 def test_random_spec_answers_are_honest(seed):
-    db_path = default_db()
+    db_path = demo_db()
     db = TravelDB(db_path)
     spec = random_spec(random.Random(seed), db)
     spec.validate(db.conn)
@@ -64,7 +64,7 @@ def test_random_cheapest_plan_is_the_minimum_over_every_skeleton(seed):
     day split, each one's cheapest plan by plain descent."""
     from tests.encode.test_cheapest import encoded, skeleton_minima
 
-    db_path = default_db()
+    db_path = demo_db()
     db = TravelDB(db_path)
     spec = random_spec(random.Random(1000 + seed), db)
     changes = {"budget": 10_000 * spec.people_number} if seed % 2 else {}  # half with a budget that binds less

@@ -10,7 +10,7 @@ from fractions import Fraction
 
 import pytest
 import z3
-from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
 
 def knapsack(weights, values, capacity) -> IntegerProgram:
