@@ -43,14 +43,13 @@ from pathlib import Path
 from typing import Any
 
 from tripsmt.planner.db import schema
-from tripsmt.planner.db.travelplanner import (
+from tripsmt.planner.db.importing import (
     ImportResult,
-    RejectedRecord,
     ProgressFn,
+    RejectedRecord,
     Ticker,
     checked,
     count_lines,
-    fast_writes,
     hhmm,
     import_csv,
     named_in_city,
@@ -62,8 +61,8 @@ from tripsmt.planner.db.travelplanner import (
     resolve_folder,
     stats,
     unlisted_cities,
-    write_atomically,
 )
+from tripsmt.planner.db.travelplanner import fast_writes, write_atomically
 from tripsmt.planner.db.writer import Writer, parse_duration_minutes
 from tripsmt.planner.errors import ImportFailure
 

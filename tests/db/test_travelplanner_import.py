@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 
 from tripsmt.planner.db import schema
-from tripsmt.planner.db.travelplanner import import_travelplanner, parse_number, parse_whole
+from tripsmt.planner.db.importing import parse_number, parse_whole
+from tripsmt.planner.db.travelplanner import import_travelplanner
 from tripsmt.planner.errors import ImportFailure
 
 # ------------------------------------------------------------------ a small dirty folder
