@@ -3,14 +3,15 @@
 * :class:`ConsoleIO` - a person at a terminal (rich output, ``input()``; a spinner while the
   solver works). Ctrl-C and end of input surface as ``KeyboardInterrupt`` / ``EOFError``, which
   the session turns into a clean ending.
-* :class:`ScriptedIO` - answers from a list (tests, demos); records what was shown.
+
+Any object with ``show(event)`` and ``ask(prompt)`` (and optionally ``busy(text)``) can drive a
+session: the bench's mimic users are one, the tests' scripted answers another.
 """
 
 from __future__ import annotations
 
 import signal
 import threading
-from collections.abc import Iterable
 from contextlib import AbstractContextManager
 from typing import Any
 
@@ -129,24 +130,3 @@ class ConsoleIO:
 
     def busy(self, text: str) -> AbstractContextManager:
         return self.console.status(f"{text}…", spinner="dots")
-
-
-class ScriptedIO:
-    """Answers from a list; ``shown`` keeps every event. Runs out -> ``EOFError``."""
-
-    def __init__(self, answers: Iterable[str]):
-        self.answers = list(answers)
-        self.shown: list[Any] = []
-        self.asked: list[str] = []
-
-    def show(self, event: Any) -> None:
-        self.shown.append(event)
-
-    def ask(self, prompt: str) -> str:
-        self.asked.append(prompt)
-        if not self.answers:
-            raise EOFError
-        return self.answers.pop(0)
-
-    def events(self, kind: type) -> list:
-        return [e for e in self.shown if isinstance(e, kind)]

@@ -9,7 +9,7 @@ from tripsmt.planner.llm.base import Backend, Completion, ModelInfo, Prompt, Sco
 from tripsmt.planner.llm.errors import GenerationError, StubMiss, UnknownBackend
 from tripsmt.planner.llm.grammar import build, choice
 from tripsmt.planner.llm.registry import backend_names, get_backend
-from tripsmt.planner.llm.scripted import ScriptedBackend
+from tests.llm.scripted import ScriptedBackend
 from tripsmt.planner.llm.stub import RecordingBackend, StubBackend
 
 CUISINE = build("cuisine", choice(["Chinese", "Italian"]))

@@ -1,11 +1,15 @@
-"""A scripted fake of the :class:`~tripsmt.planner.llm.base.Backend` protocol: it answers from a
-list, in order, and records every prompt, grammar and option list it was given. Like a real
-backend it refuses to return text the call's grammar does not admit, unless ``lax`` (a backend
-that ignores grammars, to test what the agent does with such output)."""
+"""Test doubles of repair's two partners.
+
+* :class:`ScriptedBackend` - a fake of the :class:`~tripsmt.planner.llm.base.Backend` protocol: it
+  answers from a list, in order, and records every prompt, grammar and option list it was given.
+  Like a real backend it refuses to return text the call's grammar does not admit, unless ``lax``
+  (a backend that ignores grammars, to test what the agent does with such output).
+* :class:`ScriptedIO` - a person answering from a list; records what the session showed.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
@@ -40,3 +44,24 @@ class ScriptedBackend:
 
     def info(self) -> ModelInfo:
         return ModelInfo(name="scripted", backend=self.name)
+
+
+class ScriptedIO:
+    """Answers from a list; ``shown`` keeps every event. Runs out -> ``EOFError``."""
+
+    def __init__(self, answers: Iterable[str]):
+        self.answers = list(answers)
+        self.shown: list[Any] = []
+        self.asked: list[str] = []
+
+    def show(self, event: Any) -> None:
+        self.shown.append(event)
+
+    def ask(self, prompt: str) -> str:
+        self.asked.append(prompt)
+        if not self.answers:
+            raise EOFError
+        return self.answers.pop(0)
+
+    def events(self, kind: type) -> list:
+        return [e for e in self.shown if isinstance(e, kind)]

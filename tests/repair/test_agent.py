@@ -18,9 +18,8 @@ from tripsmt.planner.repair.reply import (
     read_with_model,
 )
 from tripsmt.planner.repair.suggest import suggest
-from tripsmt.planner.repair.terminal import ScriptedIO
 
-from tests.repair.fakes import ScriptedBackend
+from tests.repair.fakes import ScriptedBackend, ScriptedIO
 
 
 def options(repair_db, spec):

@@ -18,8 +18,9 @@ from tripsmt.planner.repair.dialogue import (
     Solved,
 )
 from tripsmt.planner.repair.session import load, resume
-from tripsmt.planner.repair.terminal import ScriptedIO
 from tripsmt.planner.solve import solve_and_verify
+
+from tests.repair.fakes import ScriptedIO
 
 
 def run(spec, db, answers, **kw):
