@@ -7,6 +7,8 @@ from contextlib import nullcontext
 from pathlib import Path
 
 import typer
+
+from tripsmt.planner.errors import ExitCode
 from tripsmt.cli.common import (
     JsonOption,
     console,
@@ -18,7 +20,6 @@ from tripsmt.cli.common import (
 app = typer.Typer(no_args_is_help=True)
 
 #: exit codes of ``domain solve`` (documented in its help)
-EXIT_OPTIMAL, EXIT_INFEASIBLE, EXIT_UNKNOWN, EXIT_UNVERIFIED = 0, 1, 4, 6
 
 BackendOption = typer.Option(None, "--backend", help="language-model backend that writes the sections "
                                                      "(stub, llama-cpp, openai-local); default: the reference code")
@@ -95,9 +96,9 @@ def solve_command(
             console.print(result)
     status = result.answer.status
     if not result.verified:
-        raise typer.Exit(EXIT_UNKNOWN if status == "unknown" else EXIT_UNVERIFIED)
+        raise typer.Exit(int(ExitCode.UNDECIDED if status == "unknown" else ExitCode.UNVERIFIED))
     if status == "infeasible":
-        raise typer.Exit(EXIT_INFEASIBLE)
+        raise typer.Exit(int(ExitCode.NO_PLAN))
 
 
 app.command("solve")(solve_command)

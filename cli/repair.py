@@ -7,6 +7,8 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+
+from tripsmt.planner.errors import ExitCode
 from tripsmt.cli.common import (
     DbOption,
     JsonOption,
@@ -18,7 +20,6 @@ from tripsmt.cli.common import (
 )
 
 #: exit codes of ``tripsmt repair``
-EXIT_PLAN, EXIT_NO_PLAN, EXIT_UNVERIFIED, EXIT_INTERRUPTED = 0, 1, 6, 130
 
 BackendOption = typer.Option(
     None, "--backend",
@@ -91,11 +92,11 @@ def repair_command(
         if json_out:
             print_json(outcome.to_dict())
     if outcome.status == "interrupted":
-        raise typer.Exit(EXIT_INTERRUPTED)
+        raise typer.Exit(int(ExitCode.INTERRUPTED))
     if outcome.status == "unverified":
-        raise typer.Exit(EXIT_UNVERIFIED)
+        raise typer.Exit(int(ExitCode.UNVERIFIED))
     if not outcome.solved:
-        raise typer.Exit(EXIT_NO_PLAN)
+        raise typer.Exit(int(ExitCode.NO_PLAN))
 
 
 def bench_repair_command(

@@ -157,18 +157,11 @@ class TravelDB:
 
     def flights_from(self, origin: str, date: str | None = None) -> list[Flight]:
         """Every flight leaving ``origin`` (on ``date`` when given)."""
-        return self._flights_at("origin", origin, date, order="destination")
-
-    def flights_to(self, destination: str, date: str | None = None) -> list[Flight]:
-        """Every flight reaching ``destination`` (on ``date`` when given)."""
-        return self._flights_at("destination", destination, date, order="origin")
-
-    def _flights_at(self, column: str, city: str, date: str | None, order: str) -> list[Flight]:
-        sql, args = f"SELECT * FROM flights WHERE {column} = ?", [city]
+        sql, args = "SELECT * FROM flights WHERE origin = ?", [origin]
         if date is not None:
             sql += " AND (date = ? OR (date IS NULL AND weekday = ?))"
             args += [date, _dt.date.fromisoformat(date).weekday()]
-        return [_flight(r) for r in self.conn.execute(f"{sql} ORDER BY {order}, price", args)]
+        return [_flight(r) for r in self.conn.execute(f"{sql} ORDER BY destination, price", args)]
 
     # ----------------------------------------------------------- driving
     def _drive(self, origin: str, destination: str) -> Drive | None:

@@ -97,10 +97,6 @@ class Mention:
         return next((p for p in self.places if p.kind == kind), None)
 
     @property
-    def is_dual(self) -> bool:
-        return self.kind is None and {p.kind for p in self.places} == {"city", "state"}
-
-    @property
     def kinds(self) -> set[str]:
         return {self.kind} if self.kind else {p.kind for p in self.places}
 

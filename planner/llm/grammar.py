@@ -18,7 +18,7 @@ character classes (``[a-z]``, ``[^"\\\\]``), ``.`` (any character), groups, ``* 
 from __future__ import annotations
 
 import json
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -34,19 +34,7 @@ MAX_NFA_STATES = 200_000
 
 
 class Expr:
-    """A grammar expression; combine with ``+`` (sequence) and ``|`` (choice)."""
-
-    def __add__(self, other: ExprLike) -> Expr:
-        return seq(self, other)
-
-    def __radd__(self, other: ExprLike) -> Expr:
-        return seq(other, self)
-
-    def __or__(self, other: ExprLike) -> Expr:
-        return choice([self, other])
-
-    def __ror__(self, other: ExprLike) -> Expr:
-        return choice([other, self])
+    """A grammar expression; combine with :func:`seq` and :func:`choice`."""
 
     def gbnf(self) -> str:  # pragma: no cover - every subclass overrides
         raise NotImplementedError
@@ -227,10 +215,6 @@ def star(item: ExprLike) -> Rep:
     return rep(item, 0, None)
 
 
-def plus(item: ExprLike) -> Rep:
-    return rep(item, 1, None)
-
-
 def chars(spec: str) -> Chars:
     """A character class from the inside of GBNF brackets: ``chars("a-z0-9_")``, ``chars('^"\\\\')``."""
     parser = _Parser("[" + spec + "]")
@@ -238,10 +222,6 @@ def chars(spec: str) -> Chars:
     if parser.pos != len(parser.text):
         raise GrammarError(f"bad character class [{spec}]")
     return result
-
-
-def any_char() -> AnyChar:
-    return AnyChar()
 
 
 def ref(name: str) -> Ref:
@@ -991,11 +971,6 @@ class Matcher:
         data = text.encode() if isinstance(text, str) else text
         return self.accepting(self.walk(self.start, data))
 
-    def viable(self, text: str | bytes) -> bool:
-        """Whether the text is a prefix of some sentence of the grammar."""
-        data = text.encode() if isinstance(text, str) else text
-        return self.walk(self.start, data) != DEAD
-
 
 @lru_cache(maxsize=128)
 def _compile_cached(gbnf: str, name: str) -> Matcher:
@@ -1007,15 +982,6 @@ def compile_grammar(grammar: Grammar) -> Matcher:
     return _compile_cached(grammar.gbnf, grammar.name)
 
 
-def is_regular(grammar: Grammar) -> bool:
-    return validate(grammar).regular
-
-
 def matches(grammar: Grammar, text: str) -> bool:
     """Whether ``text`` is exactly a sentence of ``grammar`` (regular grammars only)."""
     return compile_grammar(grammar).matches(text)
-
-
-def literal_choice(name: str, options: Sequence[str]) -> Grammar:
-    """Shorthand: a grammar admitting exactly one of ``options``."""
-    return build(name, choice([lit(o) for o in options]))

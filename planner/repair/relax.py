@@ -20,8 +20,7 @@ from dataclasses import dataclass, field
 
 import z3
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.encode import encode
-from tripsmt.planner.encode.encoding import Encoding
+from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.repair.groups import item_of
 from tripsmt.planner.spec import TripSpec
 
@@ -54,13 +53,11 @@ class Relaxable:
         self.db = db
         self.timeout = timeout
         encoding = z3.Solver()
-        start = time.perf_counter()
-        self.problem = encode(Encoding(spec=spec, db=db, solver=encoding))
+        self.problem = encode_spec(spec, db, encoding)
         # Z3 assumes every assert_and_track literal in every check; a copy of the assertions
         # (``label => constraint``) leaves the labels free, so a label not assumed is switched off
         self.solver = z3.Solver()
         self.solver.add(encoding.assertions())
-        self.encode_seconds = time.perf_counter() - start
         self.labels = dict(self.problem.labels)
         self._guards = list(self.problem.fallbacks.values())
         self._not_guards = [z3.Not(g) for g in self._guards]
@@ -68,7 +65,6 @@ class Relaxable:
         self._cost_term = None
         self._caps: dict[int, z3.BoolRef] = {}
         self.checks = 0
-        self.check_seconds = 0.0
 
     # --------------------------------------------------------------------------- items
     @property
@@ -124,9 +120,7 @@ class Relaxable:
     def _run(self, assumptions: list, timeout: float | None):
         t = self.timeout if timeout is None else timeout
         self.solver.set("timeout", max(1, int(t * 1000)))
-        start = time.perf_counter()
         answer = self.solver.check(*assumptions)
-        self.check_seconds += time.perf_counter() - start
         self.checks += 1
         if answer == z3.unknown and self.solver.reason_unknown() in ("canceled", "interrupted from keyboard"):
             raise Interrupted()

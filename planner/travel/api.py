@@ -70,7 +70,6 @@ SECTION_RULES: dict[str, dict[str, tuple]] = {
                        "allowed": ("accommodation_search", "one_stay_per_city", "room_type", "house_rule")},
     "budget": {"required": (("budget", "cheapest"),), "allowed": ("budget", "cheapest")},
 }
-SECTION_NAMES = tuple(SECTION_RULES)
 #: calls that may be made several times in a section (their arguments accumulate)
 REPEATABLE = {"forbid", "house_rule", "require_cuisines", "require_categories", "airlines"}
 

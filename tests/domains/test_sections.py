@@ -12,7 +12,7 @@ import tripsmt.planner.domains as pkg
 from tripsmt.planner.domains import domain_names, get_domain
 from tripsmt.planner.domains.base import Domain
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.llm.grammar import is_regular, matches, validate
+from tripsmt.planner.llm.grammar import matches, validate
 from tripsmt.planner.paths import resource_dir
 
 SMALL = {
@@ -72,7 +72,7 @@ def test_reference_code_is_admitted_by_each_grammar(name):
     spec = domain.load(SMALL[name])
     for section in domain.sections(spec):
         validate(section.grammar)  # well formed for llama.cpp
-        assert is_regular(section.grammar)  # the fast constrained decoder can walk it
+        assert validate(section.grammar).regular  # the fast constrained decoder can walk it
         assert section.grammar.name == f"{name}/{section.name}"
         assert matches(section.grammar, section.reference_code), (section.name, section.reference_code)
         assert section.steps and all(isinstance(s, str) and s for s in section.steps)

@@ -14,7 +14,6 @@ from tripsmt.planner.llm.grammar import (  # noqa: E402
     choice,
     compile_grammar,
     digits,
-    literal_choice,
     seq,
 )
 
@@ -38,7 +37,7 @@ def test_allowed_tokens_equal_a_brute_force_check():
     grammars = [
         build("g1", seq(choice(["ab", "abc"]), digits(1, 3))),
         build("g2", seq("€", choice(["a", "cab"]))),
-        literal_choice("g3", ["a b", "ab c", "x"]),
+        build("g3", choice(["a b", "ab c", "x"])),
     ]
     for g in grammars:
         m = compile_grammar(g)

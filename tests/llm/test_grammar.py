@@ -8,6 +8,7 @@ import pytest
 from tripsmt.planner.llm.base import Grammar
 from tripsmt.planner.llm.errors import GrammarError
 from tripsmt.planner.llm.grammar import (
+    DEAD,
     NotRegular,
     build,
     chars,
@@ -16,15 +17,12 @@ from tripsmt.planner.llm.grammar import (
     digits,
     from_json_schema,
     integer,
-    is_regular,
     json_string,
     lit,
-    literal_choice,
     matches,
     number,
     opt,
     parse,
-    plus,
     ref,
     rep,
     seq,
@@ -80,7 +78,7 @@ def test_repetition_bounds():
     g = build("digits", seq(digits(2, 4), "!"))
     assert matches(g, "12!") and matches(g, "1234!")
     assert not matches(g, "1!") and not matches(g, "12345!") and not matches(g, "12a!")
-    g = build("star", seq(star("ab"), plus("c"), opt("d")))
+    g = build("star", seq(star("ab"), rep("c", 1, None), opt("d")))
     for ok in ["c", "ababcc", "abcd"]:
         assert matches(g, ok), ok
     for bad in ["", "abd", "aabc", "cdd"]:
@@ -114,7 +112,7 @@ def test_special_characters_round_trip_through_gbnf():
     g = build("tricky", lit(tricky))
     assert matches(g, tricky)
     assert not matches(g, tricky[:-1])
-    cls = build("cls", plus(chars('^"\\\\')) + chars("a-c^\\]-"))
+    cls = build("cls", seq(rep(chars('^"\\\\'), 1, None), chars("a-c^\\]-")))
     assert "\\x5E" in cls.gbnf and "\\x2D" in cls.gbnf  # llama.cpp knows no \^ or \- escape
     m = compile_grammar(cls)
     assert m.matches("héllo€😀-") and m.matches("x^") and m.matches("x]") and m.matches("xb")
@@ -156,10 +154,10 @@ def test_validate_names_the_grammar():
 
 def test_recursive_grammars_are_valid_but_not_regular():
     g = Grammar("nested", 'root ::= "(" root ")" | "x"\n')
-    assert not is_regular(g)
+    assert not validate(g).regular
     with pytest.raises(NotRegular):
         compile_grammar(g)
-    assert is_regular(ROOM)
+    assert validate(ROOM).regular
 
 
 def test_parser_reads_llama_cpp_style_grammars():
@@ -240,14 +238,14 @@ def test_unsupported_json_schemas_are_refused(schema):
         from_json_schema(schema)
 
 
-def test_literal_choice():
-    g = literal_choice("cuisine", ["Chinese", "Italian", "Indian"])
+def test_a_choice_of_literals_forces_what_it_can():
+    g = build("cuisine", choice(["Chinese", "Italian", "Indian"]))
     assert matches(g, "Indian") and not matches(g, "Ind") and not matches(g, "Thai")
     m = compile_grammar(g)
     assert m.forced(m.walk(m.start, b"Ita")) == b"lian"
     assert m.forced(m.walk(m.start, b"In")) == b"dian"
     assert m.forced(m.walk(m.start, b"I")) == b""  # Italian or Indian: a choice
-    assert m.viable("In") and not m.viable("Ix")
+    assert m.walk(m.start, b"In") != DEAD and m.walk(m.start, b"Ix") == DEAD
 
 
 def test_utf8_sequences_cover_exactly_the_range():
