@@ -5,8 +5,11 @@ hard check (5, plus 3 for UnsatChristmas) as pass / fail / n/a with a reason. A 
 *verified* when ``verdict.passed``. The verifier reads the database with its own SQL
 (:mod:`tripsmt.planner.verify.dataview`) and the plan text with its own parser
 (:mod:`tripsmt.planner.verify.parse`); it imports nothing from the solver or repair
-(``tripsmt.planner.encode``, ``tripsmt.planner.solve``, ``tripsmt.planner.db.queries``, ``tripsmt.planner.repair``). It never raises on a malformed plan: the checks
-that cannot read a field fail with the reason. docs/verifier.md gives every rule.
+(``tripsmt.planner.encode``, ``tripsmt.planner.solve``, ``tripsmt.planner.db.queries``,
+``tripsmt.planner.repair``). It never raises on a malformed plan: the checks that cannot read a
+field fail with the reason; a check that raises anything else is a bug in the verifier
+(:class:`CheckCrashed`, an internal error), never a silent "fail". docs/verifier.md gives every
+rule.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from typing import Any
 from tripsmt.planner.verify import commonsense as _cs
 from tripsmt.planner.verify import hard as _hard
 from tripsmt.planner.verify import unsatchristmas as _uc
+from tripsmt.planner.verify.commonsense import CheckCrashed
 from tripsmt.planner.verify.dataview import DataView, as_dataview
 from tripsmt.planner.verify.verdict import (
     COMMONSENSE,
@@ -36,6 +40,7 @@ __all__ = [
     "HARD",
     "UNSATCHRISTMAS_HARD",
     "PAPER_NAMES",
+    "CheckCrashed",
     "CheckResult",
     "CostLine",
     "DataView",
@@ -94,15 +99,15 @@ def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | DataView,
 
     ctx = _cs.Context(spec, records, view)
     checks = _uc.CHECKS if uc else _cs.CHECKS
-    commonsense = {k: _cs.run(checks[k], ctx) for k in COMMONSENSE}
-    costs = _safe_costs(_uc.plan_costs if uc else _hard.plan_costs, ctx)
+    commonsense = {k: _cs.run(checks[k], ctx, k) for k in COMMONSENSE}
+    costs = (_uc.plan_costs if uc else _hard.plan_costs)(ctx)
     hard_checks = _uc.HARD_CHECKS if uc else _hard.HARD_CHECKS
     raw: dict[str, CheckResult] = {}
     for k in hard_names:
         if k == "valid_cost":
-            raw[k] = _cs.run(lambda c: _hard.valid_cost(c, costs), ctx)
+            raw[k] = _cs.run(lambda c: _hard.valid_cost(c, costs), ctx, k)
         else:
-            raw[k] = _cs.run(hard_checks[k], ctx)
+            raw[k] = _cs.run(hard_checks[k], ctx, k)
     gated = [k for k in GATES if not commonsense[k].ok]
     if gated:
         hard = {
@@ -116,9 +121,3 @@ def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | DataView,
         hard = raw
     return Verdict(spec, records, dataset, True, commonsense, hard, not gated, costs, idx)
 
-
-def _safe_costs(fn, ctx) -> list[CostLine]:
-    try:
-        return fn(ctx)
-    except Exception as exc:  # never raise on a malformed plan
-        return [CostLine(0, "plan", "", None, f"costs could not be computed ({type(exc).__name__}: {exc})")]

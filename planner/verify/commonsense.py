@@ -8,6 +8,7 @@ a missing key, so does the check. docs/verifier.md lists each rule and each quir
 
 from __future__ import annotations
 
+import sqlite3
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -64,14 +65,24 @@ class Context:
 Check = Callable[[Context], CheckResult]
 
 
-def run(check: Check, ctx: Context) -> CheckResult:
-    """Run one check; a malformed plan fails it instead of raising."""
+class CheckCrashed(Exception):
+    """A check raised something other than :class:`Unreadable`: a bug in the verifier. It is an
+    internal error (the CLI exits 70, with the traceback under ``--debug``), never a "fail"."""
+
+
+def run(check: Check, ctx: Context, name: str | None = None) -> CheckResult:
+    """Run one check: a malformed plan fails it (the check raises :class:`Unreadable` with the
+    reason); any other exception is a bug and raised as :class:`CheckCrashed` naming the check
+    (a database or file error is raised as it is: the environment, not the verifier)."""
     try:
         return check(ctx)
     except Unreadable as exc:
         return fail(str(exc))
-    except Exception as exc:  # a malformed plan must never crash the verifier
-        return fail(f"could not be evaluated ({type(exc).__name__}: {exc})")
+    except (sqlite3.Error, OSError):
+        raise
+    except Exception as exc:
+        what = name or getattr(check, "__name__", repr(check))
+        raise CheckCrashed(f"the verifier's check {what} raised {type(exc).__name__}: {exc}") from exc
 
 
 def _short(value: Any, n: int = 60) -> str:

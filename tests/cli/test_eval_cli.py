@@ -146,3 +146,20 @@ def test_train_plans_on_shared_db(tp_db, shared, tmp_path):  # noqa: F811  (tp_d
     assert data["counts"]["commonsense_micro"] == {"passed": 360, "total": 360}
     assert data["counts"]["hard_micro"] == {"passed": 105, "total": 105}  # TravelPlanner's train denominators
     assert data["final_pass_rate"] == 1.0 and data["sandbox"] == "partial-flights"
+
+
+def test_a_verifier_bug_is_an_internal_error_not_a_failed_plan(tiny_db, files, monkeypatch):
+    from tripsmt.planner.verify import commonsense
+
+    def broken(ctx):
+        raise KeyError("a bug")
+
+    monkeypatch.setitem(commonsense.CHECKS, "is_valid_restaurants", broken)
+    q, p = files
+    res = run("-q", q, "-p", p, "--db", tiny_db, "--json")
+    assert res.exit_code == 70, res.output
+    assert "internal error: CheckCrashed: the verifier's check is_valid_restaurants raised KeyError" in res.stderr
+    assert "Traceback" not in res.stderr
+    debug = runner.invoke(app, ["--debug", "eval", "-q", str(q), "-p", str(p), "--db", str(tiny_db)])
+    assert debug.exit_code == 70 and "Traceback (most recent call last)" in debug.stderr
+    assert "KeyError: 'a bug'" in debug.stderr  # the original exception, chained

@@ -118,3 +118,30 @@ def test_a_null_night_is_not_verified(tiny_view):
     plan = tiny_plan()
     plan[-1]["accommodation"] = None
     assert verify(tiny_spec(), plan, tiny_view).commonsense["is_valid_accommodation"].status == "pass"
+
+
+@pytest.mark.parametrize("table, name", [("commonsense", "is_valid_restaurants"), ("hard", "valid_room_type")])
+def test_a_check_that_raises_is_a_bug_not_a_fail(tiny_view, monkeypatch, table, name):
+    """Malformed input fails a check with its reason; any other exception is the verifier's own
+    bug and must surface (an internal error), never pass for a "fail" of the plan."""
+    from tripsmt.planner.verify import CheckCrashed, commonsense, hard
+
+    def broken(ctx):
+        raise KeyError("a bug")
+
+    monkeypatch.setitem(commonsense.CHECKS if table == "commonsense" else hard.HARD_CHECKS, name, broken)
+    spec = tiny_spec(local_constraint={"room type": "private room"})
+    with pytest.raises(CheckCrashed, match=f"check {name} raised KeyError") as caught:
+        verify(spec, tiny_plan(), tiny_view)
+    assert isinstance(caught.value.__cause__, KeyError)
+
+
+def test_a_cost_computation_that_raises_is_a_bug_not_a_fail(tiny_view, monkeypatch):
+    from tripsmt.planner.verify import hard
+
+    def broken(ctx):
+        raise TypeError("a bug")
+
+    monkeypatch.setattr(hard, "plan_costs", broken)
+    with pytest.raises(TypeError, match="a bug"):
+        verify(tiny_spec(), tiny_plan(), tiny_view)
