@@ -12,8 +12,9 @@ export CMAKE_ARGS ?= -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=
 PIP := $(BIN)/python -m pip --disable-pip-version-check
 # (a variable: a comma written inside $(call …) would split its arguments)
 LLM_EXTRAS := '.[dev,llm,model]'
-# pytest exits 5 when a selection holds no test; that is not a failure
-PYTEST = $(BIN)/python -m pytest $(1); rc=$$?; [ $$rc -eq 5 ] && rc=0; exit $$rc
+# (tests/conftest.py decides what a run must have done: locally an empty selection passes; under
+# CI=true it fails, and so do a missing model or shared folder and model tests that all skipped)
+PYTEST = $(BIN)/python -m pytest $(1)
 # seconds between two "still installing" lines while a long install runs
 HEARTBEAT_SECONDS ?= 30
 # run $(1), printing a line every HEARTBEAT_SECONDS so a long silent compile shows it is alive
@@ -60,7 +61,7 @@ test-slow: install
 	@$(call PYTEST,-m "slow and not model")
 
 # the tests that run the real bundled model, and those that need llama-cpp-python's runtime
-# (both skip without it)
+# (both skip without it locally; under CI=true a missing model, or no model test passing, fails)
 test-model: install-llm
 	@$(call PYTEST,-m "model or llm")
 

@@ -7,14 +7,21 @@ folders point into it - except ``XDG_CACHE_HOME``, one temporary folder per sess
 expensive cache (a model's hash) is computed once per run, never in the real home. pip keeps
 the user's configuration file (its package index), which is the machine's, not a test input.
 The shared folder is resolved once, here at session start (before any isolation), and reaches
-tests only through the ``shared`` fixture. Under ``CI=true`` a missing shared folder fails the
-tests that need it instead of skipping them.
+tests only through the ``shared`` fixture.
+
+Under ``CI=true`` nothing that a test needs may be missing silently: a missing shared folder,
+llama-cpp-python or model fails the tests that need it instead of skipping them
+(:func:`skip_or_fail`), a run that selected model tests of which none passed fails, and so does
+a run that selected no test at all (pytest's exit 5, which is a success locally).
 """
 
 from __future__ import annotations
 
+import importlib
 import os
 from pathlib import Path
+from types import ModuleType
+from typing import NoReturn
 
 import pytest
 
@@ -34,6 +41,10 @@ def shared_dir() -> Path:
 SHARED_DIR = shared_dir()
 #: the user's pip configuration, kept for tests that run pip (its index is the machine's)
 _PIP_CONFIG = Path.home() / ".config" / "pip" / "pip.conf"
+
+
+#: the model tests this run selected, and how many of them passed (the hooks below count)
+_MODEL_TESTS = {"selected": 0, "passed": 0}
 
 
 def in_ci() -> bool:
@@ -137,14 +148,38 @@ def tiny_db(tmp_path_factory) -> Path:
     return build_tiny_db(tmp_path_factory.mktemp("tiny") / "tiny.sqlite")
 
 
+def skip_or_fail(why: str) -> NoReturn:
+    """Skip the test (or the module) for a missing requirement; under CI=true, fail it instead."""
+    if in_ci():
+        pytest.fail(f"{why}; CI=true requires it", pytrace=False)
+    pytest.skip(why, allow_module_level=True)
+
+
+def need_module(name: str, why: str) -> ModuleType:
+    """``import name``, or :func:`skip_or_fail` saying what it is for."""
+    try:
+        return importlib.import_module(name)
+    except ImportError:
+        skip_or_fail(f"{name} is not installed ({why})")
+
+
+def need_model() -> None:
+    """llama-cpp-python and the bundled (or $TRIPSMT_MODEL) model, or :func:`skip_or_fail`."""
+    need_module("llama_cpp", "the model tests run the real model with it: make test-model installs it")
+    from tripsmt.planner.llm.errors import ModelNotFound
+    from tripsmt.planner.llm.models import resolve_model
+
+    try:
+        resolve_model(None)
+    except ModelNotFound as exc:
+        skip_or_fail(f"no model: {exc}")
+
+
 def _shared_folder(sub: str) -> Path:
     """``SHARED_DIR / sub``; skipped when absent, a failure under CI=true."""
     folder = SHARED_DIR / sub
     if not folder.is_dir():
-        why = f"shared data folder {folder} not found (set TRIPSMT_SHARED to the folder holding {sub}/)"
-        if in_ci():
-            pytest.fail(f"{why}; CI=true requires it", pytrace=False)
-        pytest.skip(why)
+        skip_or_fail(f"shared data folder {folder} not found (set TRIPSMT_SHARED to the folder holding {sub}/)")
     return folder
 
 
@@ -179,14 +214,31 @@ def shared_uc_db(shared, tmp_path_factory) -> Path:
 @pytest.fixture(scope="session")
 def llama_backend():
     """The real bundled model through the llama-cpp backend (for tests marked ``model``); skipped
-    with the reason when llama-cpp-python or the model is not installed."""
-    pytest.importorskip("llama_cpp")
-    from tripsmt.planner.llm.errors import ModelNotFound
-    from tripsmt.planner.llm.models import resolve_model
+    with the reason when llama-cpp-python or the model is not installed (failed under CI=true)."""
     from tripsmt.planner.llm.registry import get_backend
 
-    try:
-        resolve_model(None)
-    except ModelNotFound as exc:
-        pytest.skip(f"no model: {exc}")
+    need_model()
     return get_backend("llama-cpp")
+
+
+# ------------------------------------------------------------ what a run must have done
+def pytest_collection_finish(session) -> None:
+    _MODEL_TESTS["selected"] = sum(1 for item in session.items if item.get_closest_marker("model"))
+
+
+def pytest_runtest_logreport(report) -> None:
+    if report.when == "call" and report.passed and "model" in report.keywords:
+        _MODEL_TESTS["passed"] += 1
+
+
+def pytest_sessionfinish(session, exitstatus) -> None:
+    """An empty selection is no failure locally (pytest's exit 5); under CI=true it is, and so is
+    a run that selected model tests of which none passed (all skipped, say): nothing was shown."""
+    selected = _MODEL_TESTS["selected"]
+    if exitstatus == pytest.ExitCode.NO_TESTS_COLLECTED and not in_ci():
+        session.exitstatus = pytest.ExitCode.OK
+    elif in_ci() and selected and not _MODEL_TESTS["passed"] and exitstatus == pytest.ExitCode.OK:
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
+        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+        if reporter is not None:
+            reporter.write_line(f"error: {selected} model test(s) selected and none passed; CI=true requires them")

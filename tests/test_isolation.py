@@ -1,5 +1,5 @@
 """tests/conftest.py isolates every test from the user's environment, and CI=true turns a
-missing shared folder into a failure. Each case runs pytest on a throw-away test file beside a
+missing shared folder or model, a run whose model tests all skipped, and an empty run into failures. Each case runs pytest on a throw-away test file beside a
 copy of tests/conftest.py, in a child process with the environment the case sets up."""
 
 from __future__ import annotations
@@ -42,16 +42,17 @@ def test_needs_shared(shared):
 '''
 
 
-def run_inner(tmp_path: Path, **env: str) -> subprocess.CompletedProcess:
+def run_inner(tmp_path: Path, inside: str = INSIDE, args: tuple[str, ...] = (), **env: str) -> subprocess.CompletedProcess:
     folder = tmp_path / "inner"
     folder.mkdir(parents=True)
     shutil.copy(CONFTEST, folder / "conftest.py")
-    (folder / "test_inner.py").write_text(INSIDE)
+    (folder / "test_inner.py").write_text(inside)
     base = {k: v for k, v in os.environ.items() if k != "CI" and not k.startswith(("TRIPSMT_", "PYTEST_"))}
     base["OUTER_HOME"] = base["HOME"] = str(tmp_path / "outer-home")
     (tmp_path / "outer-home").mkdir()
     return subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider", "--rootdir", str(folder), str(folder)],
+        [sys.executable, "-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider", "--rootdir", str(folder), *args,
+         str(folder)],
         capture_output=True, text=True, cwd=folder, env={**base, **env}, timeout=300,
     )
 
@@ -78,3 +79,61 @@ def test_shared_folder_is_resolved_at_session_start(tmp_path):
     (fake / "travelplanner").mkdir(parents=True)
     res = run_inner(tmp_path / "run", TRIPSMT_SHARED=str(fake), EXPECTED_SHARED=str(fake))
     assert "4 passed" in res.stdout, res.stdout + res.stderr
+
+
+NO_MODEL = '''
+import pytest
+
+import tripsmt.planner.llm.models as models
+from tripsmt.planner.llm.errors import ModelNotFound
+
+
+def _missing(name=None):
+    raise ModelNotFound("no model installed here")
+
+
+models.resolve_model = _missing  # this machine has no model
+
+
+@pytest.mark.model
+def test_with_the_model(llama_backend):
+    assert llama_backend is not None
+'''
+
+SKIPPED_MODEL_TEST = '''
+import pytest
+
+
+@pytest.mark.model
+def test_with_the_model():
+    pytest.skip("skipped for some other reason")
+
+
+def test_other():
+    pass
+'''
+
+
+def test_a_missing_model_is_a_skip_locally_and_a_failure_under_ci(tmp_path):
+    local = run_inner(tmp_path / "local", NO_MODEL)
+    assert local.returncode == 0 and "1 skipped" in local.stdout and "no model installed here" in local.stdout
+    ci = run_inner(tmp_path / "ci", NO_MODEL, CI="true")
+    assert ci.returncode == 1, ci.stdout
+    assert "1 error" in ci.stdout and "CI=true requires it" in ci.stdout and "skipped" not in ci.stdout
+
+
+def test_under_ci_a_run_whose_model_tests_all_skipped_fails(tmp_path):
+    local = run_inner(tmp_path / "local", SKIPPED_MODEL_TEST)
+    assert local.returncode == 0 and "1 passed, 1 skipped" in local.stdout
+    ci = run_inner(tmp_path / "ci", SKIPPED_MODEL_TEST, CI="true")
+    assert ci.returncode == 1, ci.stdout
+    assert "1 model test(s) selected and none passed; CI=true requires them" in ci.stdout
+    others = run_inner(tmp_path / "others", SKIPPED_MODEL_TEST, ("-m", "not model"), CI="true")
+    assert others.returncode == 0, others.stdout  # no model test selected: nothing to require
+
+
+def test_an_empty_selection_passes_locally_and_fails_under_ci(tmp_path):
+    local = run_inner(tmp_path / "local", SKIPPED_MODEL_TEST, ("-m", "no_such_marker"))
+    assert local.returncode == 0 and "deselected" in local.stdout
+    ci = run_inner(tmp_path / "ci", SKIPPED_MODEL_TEST, ("-m", "no_such_marker"), CI="true")
+    assert ci.returncode == 5, ci.stdout

@@ -14,7 +14,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
-from tests.conftest import SHARED_DIR
+from tests.conftest import SHARED_DIR, need_model
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_MARKERS = ("../shared", "out/tp.sqlite", "out/uc.sqlite", "out/plans.jsonl", "out/tp_x10.sqlite")
@@ -60,7 +60,7 @@ def test_readme_demo_examples_run(tmp_path, monkeypatch):
 
 @pytest.mark.model
 def test_readme_plan_examples_run_with_the_bundled_model(tmp_path, monkeypatch):
-    pytest.importorskip("llama_cpp")
+    need_model()
     commands = [c for c in readme_commands() if c.startswith(MODEL_COMMANDS)]
     assert len(commands) >= 2
     run_commands(commands, tmp_path, monkeypatch)

@@ -26,12 +26,21 @@ def backend(llama_backend):
     return llama_backend
 
 
+@pytest.fixture(scope="module")
+def results(backend):
+    out = {}
+    for name, scenario in SMALL.items():
+        domain = get_domain(name)
+        spec = domain.load(scenario)
+        out[name] = (domain, spec, run_program(domain, spec, backend))
+    return out
+
+
 @pytest.mark.parametrize("name", list(SMALL))
-def test_the_model_writes_sections_and_the_answer_is_verified(backend, name):
-    domain = get_domain(name)
-    spec = domain.load(SMALL[name])
-    result = run_program(domain, spec, backend)
+def test_the_model_writes_sections_and_the_answer_is_verified(results, name):
+    domain, spec, result = results[name]
     assert result.input == "llm" and result.verified  # the returned answer is always a checked one
+    assert result.model_sections >= 1, "every section fell back to the reference: the model wrote nothing"
     grammars = {s.name: s.grammar for s in domain.sections(spec)}
     for section in result.sections:
         if section.source == MODEL:
@@ -40,3 +49,11 @@ def test_the_model_writes_sections_and_the_answer_is_verified(backend, name):
         assert result.reference_answer is None or domain.agree(result.reference_answer, result.answer)
     else:
         assert result.model_answer is not None and result.answer is result.reference_answer
+
+
+def test_the_models_own_program_is_right_somewhere(results):
+    """The bundled model's own programs are right for the TSP and warehouse scenarios (README:
+    TSP 25/25, warehouse 17/25): a model that writes nothing usable fails here, even though the
+    reference fallback keeps every answer verified."""
+    own = [name for name, (_, _, r) in results.items() if r.model_sections and r.model_failure is None]
+    assert len(own) >= 2, {name: r.model_failure for name, (_, _, r) in results.items()}

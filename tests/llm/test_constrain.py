@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from tests.conftest import need_module
+
 pytestmark = pytest.mark.llm
-np = pytest.importorskip("numpy", reason="numpy comes with llama-cpp-python (make test-model runs these)")
+np = need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
 
 from tripsmt.planner.llm.constrain import Vocabulary, pick  # noqa: E402 (after the skip)
 from tripsmt.planner.llm.grammar import (  # noqa: E402

@@ -17,6 +17,8 @@ from tripsmt.planner.llm.grammar import (
     seq,
 )
 
+from tests.conftest import need_model
+
 pytestmark = pytest.mark.model
 
 FEW = "".join(
@@ -29,16 +31,9 @@ TRIP = build("trip", seq('trip(origin="', choice(CITIES), '", dest="', choice(CI
 
 @pytest.fixture(scope="module")
 def backend():
-    pytest.importorskip("llama_cpp")
-    from tripsmt.planner.llm.errors import ModelNotFound
+    need_model()
     from tripsmt.planner.llm.llama_cpp import _ENGINES, LlamaCppBackend
 
-    try:
-        from tripsmt.planner.llm.models import resolve_model
-
-        resolve_model(None)
-    except ModelNotFound as exc:
-        pytest.skip(f"no model: {exc}")
     # the caches (vocabulary, prefix states) go to the test session's own cache folder, which
     # tests/conftest.py sets for every test (an environment variable set here would be removed by
     # its isolation before the next test, and the engines made in one test would use another folder)

@@ -1,6 +1,7 @@
 """The whole pipeline on the real bundled model (``-m model``; CI runs these with ``make
 test-model``): what the model writes is always what the section's grammar admits, the plan shown
-is verified whoever wrote the code, and a recorded run replays exactly with the stub backend."""
+is verified, the model (not the reference fallback) wrote it, and a recorded run replays exactly
+with the stub backend."""
 
 from __future__ import annotations
 
@@ -40,6 +41,10 @@ def test_the_model_writes_grammatical_code_and_the_plan_is_verified(text, backen
     assert outcome.status == "verified" and outcome.verified
     program = outcome.program
     assert program.input == "llm" and len(program.sections) == 9
+    # the model, not the reference fallback, wrote the program (it writes 98% of the sections of
+    # the dev queries), and its own plan is the one shown
+    assert program.model_sections >= 8, [(s.name, s.source, s.attempts) for s in program.sections]
+    assert program.model_failure is None, program.model_failure
     for section, ran in zip(travel_sections(outcome.spec, TravelDB(demo_db())), program.sections):
         attempts = [code for code, _ in ran.attempts] + ([ran.code] if ran.source == "model" else [])
         for code in attempts:  # every completion, accepted or not, is a sentence of the grammar
