@@ -163,11 +163,19 @@ def test_absurd_values_pass_the_spec(over):
     spec.validate()  # no SpecError: only the solver may say no
 
 
-@pytest.mark.parametrize("over", ABSURD)
-def test_absurd_but_valid_values_are_planned(tmp_path, over):
+@pytest.mark.parametrize("over, status", [pytest.param(p.values[0], s, id=p.id)
+                                          for p, s in zip(ABSURD, ["sat", "sat", "sat", "unsat"])])
+def test_absurd_but_valid_values_are_planned(tmp_path, over, status):
+    """A huge budget or party is planned and verified; 30 days in Denver cannot be: the demo has
+    too few restaurants and attractions for 30 days without repeats, and the proof says so."""
     res = run("solve", _absurd(tmp_path, "absurd.json", **over), "--json", "--timeout", "60")
-    assert res.exit_code in (0, 1, 4), res.output  # planned, proven infeasible, or undecided in time
-    assert json.loads(res.stdout)["status"] in ("sat", "unsat", "unknown")
+    out = json.loads(res.stdout)
+    assert out["status"] == status, res.output
+    if status == "sat":
+        assert res.exit_code == 0 and out["verified"] and len(out["plan"]) == 3
+    else:
+        assert res.exit_code == 1 and not out["verified"] and out["core_minimal"]
+        assert {"restaurants[Denver]", "attractions[Denver]"} & set(out["core"]), out["core"]
 
 
 def test_solve_unsat_shows_the_budget(tiny_db, tmp_path):

@@ -66,13 +66,24 @@ def test_parse_today_reads_yearless_dates():
 
 def test_bench_parse_json(tmp_path):
     demo_lines = [line for line in (REQUESTS / "dev.jsonl").read_text().splitlines() if '"db": "demo"' in line][:8]
+    # a ninth query whose gold budget the request does not say: the extractor reads $6,000, and
+    # the bench must count that field (and that query) as wrong
+    wrong = json.loads(demo_lines[0])
+    assert wrong["budget"] == 6000 and "$6,000" in wrong["query"]
+    wrong.update(id="wrong-gold", budget=6500)
     qf = tmp_path / "q.jsonl"
-    qf.write_text("\n".join(demo_lines) + "\n")
+    qf.write_text("\n".join(demo_lines + [json.dumps(wrong)]) + "\n")
     res = run("bench", "parse", "--queries", qf, "--json")
     assert res.exit_code == 0, res.output
     d = json.loads(res.stdout)
-    assert d["queries"] == 8 and d["mode"] == "extractor" and set(d["field_accuracy"]) >= {"org", "budget", "date"}
-    assert 0 <= d["all_fields_right"] <= 1 and d["seconds_per_query"]["p50"] >= 0
+    assert d["queries"] == 9 and d["mode"] == "extractor"
+    assert d["all_fields_right"] == pytest.approx(8 / 9, abs=1e-4)
+    assert d["field_accuracy"]["budget"] == pytest.approx(8 / 9, abs=1e-4)
+    assert {f: a for f, a in d["field_accuracy"].items() if f != "budget"} == dict.fromkeys(
+        ["org", "dest", "days", "visiting_city_number", "date", "people_number", "house_rule", "cuisine",
+         "room_type", "transportation"], 1.0)
+    assert d["misses"] == [{"id": "wrong-gold", "field": "budget", "gold": 6500, "got": 6000.0, "flagged": False}]
+    assert d["silent_errors"] == 1 and d["seconds_per_query"]["p50"] >= 0
     res = run("bench", "parse", "--queries", qf)
     assert res.exit_code == 0 and "all fields right" in res.stdout
 

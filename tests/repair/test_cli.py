@@ -49,12 +49,13 @@ def test_repair_refuse_then_accept(repair_db, spec_file):
     assert "Round 2" in flat(res)
 
 
-def test_repair_quit_and_eof_exit_1_without_traceback(repair_db, spec_file):
-    for text in ("q\n", ""):
-        res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db)], input=text)
-        assert res.exit_code == 1, res.output
-        assert "Traceback" not in flat(res) and res.exception is None or isinstance(res.exception, SystemExit)
-        assert "without a plan" in flat(res) or "input ended" in flat(res)
+@pytest.mark.parametrize("text, ending", [("q\n", "your answer> stopped after 1 round without a plan"),
+                                          ("", "your answer> input ended after 0 rounds; no plan")])
+def test_repair_quit_and_eof_exit_1_without_traceback(repair_db, spec_file, text, ending):
+    res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db)], input=text)
+    assert res.exit_code == 1, res.output
+    assert isinstance(res.exception, SystemExit) and "Traceback" not in res.output  # a clean ending
+    assert flat(res).endswith(ending), res.output[-300:]
 
 
 def test_repair_json(repair_db, spec_file):

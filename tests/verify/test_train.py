@@ -57,17 +57,23 @@ def twin(train_by_idx, tp_view):
     return make
 
 
-def _only_failure(v, check):
-    failing = [k for k, r in {**v.commonsense, **v.hard}.items() if r.status == "fail"]
-    assert check in failing, (check, {k: r.reason for k, r in {**v.commonsense, **v.hard}.items()})
-    return {**v.commonsense, **v.hard}[check]
+def _only_failure(v, check, *also):
+    """The result of ``check``, which must fail, with no other check failing but those in ``also``
+    (the checks the mutation must break too)."""
+    results = {**v.commonsense, **v.hard}
+    # a hard check the gates leave unevaluated fails too; it counts when it would fail on its own
+    failing = {k for k, r in results.items() if r.status == "fail" and "this check would pass)" not in r.reason}
+    assert failing == {check, *also}, (check, {k: r.reason for k, r in results.items() if k in failing})
+    return results[check]
 
 
 def test_mutation_route(twin, tp_view):
     spec, plan = twin(1)
     plan[2]["current_city"] = "from Rockford to Chicago"
     plan[2]["transportation"] = plan[2]["transportation"].replace("to St. Petersburg", "to Chicago")
-    _only_failure(verify(spec, plan, tp_view), "is_reasonable_visiting_city")
+    # Chicago on day 3 also has no such flight in the sandbox and no attraction that day
+    _only_failure(verify(spec, plan, tp_view), "is_reasonable_visiting_city", "is_valid_information_in_sandbox",
+                  "is_not_absent")
 
 
 def test_mutation_route_state(twin, tp_view):
@@ -77,7 +83,9 @@ def test_mutation_route_state(twin, tp_view):
         for k, v in day.items():
             if isinstance(v, str):
                 day[k] = v.replace("Billings(Montana)", "Austin(Texas)")
-    r = _only_failure(verify(spec, plan, tp_view), "is_reasonable_visiting_city")
+    # Austin's entries are not Montana's: not in the sandbox, and the drive to it has no cost
+    r = _only_failure(verify(spec, plan, tp_view), "is_reasonable_visiting_city", "is_valid_information_in_sandbox",
+                      "valid_cost")
     assert "not in Montana" in r.reason
 
 
@@ -111,13 +119,14 @@ def test_mutation_transportation(twin, tp_view):
     spec, plan = twin(2)  # drives there and back
     plan[2]["transportation"] = "Flight Number: F0000000, from Pensacola to Kansas City, Departure Time: 10:00, Arrival Time: 12:00"
     v = verify(spec, plan, tp_view)
-    _only_failure(v, "is_valid_transportation")
+    _only_failure(v, "is_valid_transportation", "is_valid_information_in_sandbox")  # F0000000 is made up
 
 
 def test_mutation_current_city(twin, tp_view):
     spec, plan = twin(1)
     plan[0]["dinner"] = "Coco Bambu, Chicago"
-    _only_failure(verify(spec, plan, tp_view), "is_valid_information_in_current_city")
+    # Coco Bambu is a Rockford restaurant: in Chicago it is not in the sandbox either
+    _only_failure(verify(spec, plan, tp_view), "is_valid_information_in_current_city", "is_valid_information_in_sandbox")
 
 
 def test_mutation_sandbox_flight(twin, tp_view):
