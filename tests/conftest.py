@@ -26,6 +26,7 @@ from typing import NoReturn
 import pytest
 
 from tripsmt.planner.db.writer import Writer
+from tripsmt.planner.spec import TripSpec
 
 #: the checkout the tests run from
 CHECKOUT = Path(__file__).resolve().parent.parent
@@ -141,6 +142,22 @@ def build_tiny_db(path: Path) -> Path:
         )
         w.finish(created_at="2022-01-01T00:00:00+00:00")
     return path
+
+
+def tiny_spec(**changes) -> TripSpec:
+    """The trip the tests plan on the tiny database: Alpha -> Beta, 3 days from 2022-03-01, one
+    person, $2,000; ``changes`` replace fields (``local_constraint`` is merged key by key)."""
+    data = {
+        "idx": 1, "org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1, "budget": 2000,
+        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None},
+        "level": "easy",
+    }
+    lc = changes.pop("local_constraint", None)
+    data.update(changes)
+    if lc:
+        data["local_constraint"] = {**data["local_constraint"], **lc}
+    return TripSpec.from_dict(data)
 
 
 @pytest.fixture(scope="session")

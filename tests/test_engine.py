@@ -13,6 +13,7 @@ from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
 from tripsmt.planner.domains.block import BlockDomain
 from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
 
+from tests.conftest import tiny_spec
 from tests.domains import doubles
 from tests.domains.doubles import ScriptedBackend
 
@@ -228,9 +229,7 @@ def test_real_sandbox_model_disagreement_uses_the_reference():
 # --------------------------------------------------------------------------------------------
 # travel is one more domain behind the same interface (the engine has no travel special case)
 
-TRIP = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
-        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1, "budget": 2000,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
+TRIP = tiny_spec().to_dict()
 
 
 class TravelScript:

@@ -13,6 +13,8 @@ from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
 
+from tests import conftest
+
 runner = CliRunner()
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
@@ -22,14 +24,9 @@ def run(*args):
 
 
 def tiny_spec(**over) -> dict:
-    spec = {
-        "org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
-        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None},
-        "budget": 2000,
-    }
-    spec.update(over)
-    return spec
+    """tests/conftest.py's tiny trip as a spec file's JSON (with no idx unless one is given)."""
+    spec = conftest.tiny_spec(**over).to_dict()
+    return spec if "idx" in over else {k: v for k, v in spec.items() if k != "idx"}
 
 
 def write(tmp_path: Path, name: str, obj) -> Path:

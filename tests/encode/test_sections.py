@@ -12,19 +12,15 @@ from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.encode import encode_spec
 
+from tests.conftest import tiny_spec
+
 DATES3 = ["2022-03-01", "2022-03-02", "2022-03-03"]
 DATES5 = ["2022-03-01", "2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05"]
 
 
-def spec(**kw) -> TripSpec:
-    lc = kw.pop("lc", {})
-    base = {
-        "org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1, "date": DATES3,
-        "people_number": 1, "budget": 3000,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None, **lc},
-    }
-    base.update(kw)
-    return TripSpec.from_dict(base)
+def spec(lc: dict | None = None, **kw) -> TripSpec:
+    """The tiny trip with a $3,000 budget (room for every section's options)."""
+    return tiny_spec(**{"budget": 3000, **kw, "local_constraint": lc or {}})
 
 
 def _legs(plan):

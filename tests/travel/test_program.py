@@ -13,6 +13,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.api import ApiError, TripCalls, namespace
+from tests.conftest import tiny_spec
 from tests.travel.reference import reference_program, run_section
 from tripsmt.planner.travel.sections import travel_sections
 
@@ -44,14 +45,6 @@ def _same_problem(spec: TripSpec, db: TravelDB) -> None:
     assert via_api.labels == direct.labels
     ours, theirs = via_api.solver.assertions(), direct.solver.assertions()
     assert len(ours) == len(theirs) and all(a.eq(b) for a, b in zip(ours, theirs)), spec.to_dict()
-
-
-def tiny_spec(**over) -> TripSpec:
-    base = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
-            "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 2, "budget": 1500,
-            "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
-    base.update(over)
-    return TripSpec.from_dict(base)
 
 
 def test_reference_program_describes_its_spec(tiny_db):
@@ -111,7 +104,7 @@ def test_the_budget_grammar_admits_no_amount_the_request_never_gave(tiny_db):
     assert matches(free, "plan.cheapest()\n")
     assert not matches(free, "plan.budget(900)\n")  # the tiny model wrote this for "no budget was given"
     capped = travel_sections(tiny_spec(), db)[-1].grammar
-    assert matches(capped, "plan.budget(1500)\n")
+    assert matches(capped, "plan.budget(2000)\n")
     assert not matches(capped, "plan.budget(900)\n") and not matches(capped, "plan.cheapest()\n")
 
 

@@ -13,26 +13,7 @@ from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.verify import DataView
 
-
-def tiny_spec(**changes) -> TripSpec:
-    """Alpha -> Beta, 3 days from 2022-03-01, 1 person, a big budget."""
-    data = {
-        "idx": 1,
-        "org": "Alpha",
-        "dest": "Beta",
-        "days": 3,
-        "visiting_city_number": 1,
-        "date": ["2022-03-01", "2022-03-02", "2022-03-03"],
-        "people_number": 1,
-        "budget": 5000,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None},
-        "level": "easy",
-    }
-    lc = changes.pop("local_constraint", None)
-    data.update(changes)
-    if lc:
-        data["local_constraint"] = {**data["local_constraint"], **lc}
-    return TripSpec.from_dict(data)
+from tests.conftest import tiny_spec  # noqa: F401  (the verifier tests import it from here too)
 
 
 def tiny_plan() -> list[dict]:
