@@ -21,6 +21,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
+#: ``complete``'s default ``max_tokens`` (a transcript's key holds the value a call used)
+MAX_TOKENS = 256
 
 @dataclass(frozen=True)
 class Prompt:
@@ -108,7 +110,7 @@ class Backend(Protocol):
         *,
         grammar: Grammar | None = None,
         json_schema: dict[str, Any] | None = None,
-        max_tokens: int = 256,
+        max_tokens: int = MAX_TOKENS,
         stop: Sequence[str] = (),
     ) -> Completion: ...
 

@@ -30,7 +30,7 @@ try:
     import numpy as np
 except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
     np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
-from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores
 from tripsmt.planner.llm.constrain import TOP_K, Vocabulary, pick
 from tripsmt.planner.llm.errors import BackendUnavailable, GenerationError, GrammarError
 from tripsmt.planner.llm.grammar import (
@@ -408,7 +408,7 @@ class LlamaCppBackend:
         *,
         grammar: Grammar | None = None,
         json_schema: dict[str, Any] | None = None,
-        max_tokens: int = 256,
+        max_tokens: int = MAX_TOKENS,
         stop: Sequence[str] = (),
     ) -> Completion:
         start = time.perf_counter()

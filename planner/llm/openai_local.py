@@ -32,7 +32,7 @@ import urllib.request
 from collections.abc import Sequence
 from typing import Any
 
-from tripsmt.planner.llm.base import Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores
 from tripsmt.planner.llm.errors import (
     BackendUnavailable,
     GenerationError,
@@ -130,7 +130,7 @@ class OpenAILocalBackend:
 
     # -- the protocol
     def complete(self, prompt: Prompt, *, grammar: Grammar | None = None, json_schema: dict[str, Any] | None = None,
-                 max_tokens: int = 256, stop: Sequence[str] = ()) -> Completion:
+                 max_tokens: int = MAX_TOKENS, stop: Sequence[str] = ()) -> Completion:
         start = time.perf_counter()
         if grammar is not None and json_schema is not None:
             raise GrammarError("pass a grammar or a JSON schema, not both")

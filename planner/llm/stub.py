@@ -22,14 +22,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-from tripsmt.planner.llm.base import (
-    Backend,
-    Completion,
-    Grammar,
-    ModelInfo,
-    Prompt,
-    Scores,
-)
+from tripsmt.planner.llm.base import MAX_TOKENS, Backend, Completion, Grammar, ModelInfo, Prompt, Scores
 from tripsmt.planner.llm.errors import LLMError, StubMiss
 
 FORMAT = 1
@@ -51,11 +44,12 @@ def request_of(
     *,
     grammar: Grammar | None = None,
     json_schema: dict[str, Any] | None = None,
-    max_tokens: int | None = None,
+    max_tokens: int = MAX_TOKENS,
     stop: Sequence[str] = (),
     options: Sequence[str] | None = None,
 ) -> dict[str, Any]:
-    """What determines a call's answer, as a JSON-able dict (the prompt by its hash)."""
+    """What determines a call's answer, as a JSON-able dict (the prompt by its hash); the
+    keywords and defaults are the protocol's (:class:`tripsmt.planner.llm.base.Backend`)."""
     if not isinstance(prompt, Prompt):
         raise LLMError(f"expected a Prompt (template name + text), got {type(prompt).__name__}")
     req: dict[str, Any] = {
@@ -129,17 +123,9 @@ class StubBackend:
             hint=f"record it with the real model: rerun with --backend llama-cpp --record (writes {folder}/)",
         )
 
-    def complete(
-        self,
-        prompt: Prompt,
-        *,
-        grammar: Grammar | None = None,
-        json_schema: dict[str, Any] | None = None,
-        max_tokens: int = 256,
-        stop: Sequence[str] = (),
-    ) -> Completion:
-        req = request_of("complete", prompt, grammar=grammar, json_schema=json_schema, max_tokens=max_tokens, stop=stop)
-        resp = self._lookup(prompt, req)
+    def complete(self, prompt: Prompt, **call: Any) -> Completion:
+        """The recorded answer to this call (``call``: the protocol's keywords)."""
+        resp = self._lookup(prompt, request_of("complete", prompt, **call))
         return Completion(
             text=resp["text"],
             prompt_tokens=resp.get("prompt_tokens", 0),
@@ -198,19 +184,11 @@ class RecordingBackend:
         tmp.replace(path)
         self.written.append(path)
 
-    def complete(
-        self,
-        prompt: Prompt,
-        *,
-        grammar: Grammar | None = None,
-        json_schema: dict[str, Any] | None = None,
-        max_tokens: int = 256,
-        stop: Sequence[str] = (),
-    ) -> Completion:
-        result = self.inner.complete(prompt, grammar=grammar, json_schema=json_schema, max_tokens=max_tokens, stop=stop)
-        req = request_of("complete", prompt, grammar=grammar, json_schema=json_schema, max_tokens=max_tokens, stop=stop)
+    def complete(self, prompt: Prompt, **call: Any) -> Completion:
+        """The wrapped backend's answer to this call (``call``: the protocol's keywords), recorded."""
+        result = self.inner.complete(prompt, **call)
         resp = {k: v for k, v in asdict(result).items() if k in ("text", "prompt_tokens", "completion_tokens", "finish")}
-        self._write(prompt, req, resp)
+        self._write(prompt, request_of("complete", prompt, **call), resp)
         return result
 
     def score(self, prompt: Prompt, options: Sequence[str]) -> Scores:

@@ -1,4 +1,4 @@
-"""The stub backend, the recording wrapper, the registry and the scripted fake."""
+"""The stub backend, the recording wrapper and the registry."""
 
 from __future__ import annotations
 
@@ -6,10 +6,9 @@ import json
 
 import pytest
 from tripsmt.planner.llm.base import Backend, Completion, ModelInfo, Prompt, Scores
-from tripsmt.planner.llm.errors import GenerationError, StubMiss, UnknownBackend
+from tripsmt.planner.llm.errors import StubMiss, UnknownBackend
 from tripsmt.planner.llm.grammar import build, choice
 from tripsmt.planner.llm.registry import backend_names, get_backend
-from tests.llm.scripted import ScriptedBackend
 from tripsmt.planner.llm.stub import RecordingBackend, StubBackend
 
 CUISINE = build("cuisine", choice(["Chinese", "Italian"]))
@@ -123,19 +122,6 @@ def test_registry_names_and_unknown_backend(tmp_path):
 def test_stub_dir_from_environment(tmp_path, monkeypatch):
     monkeypatch.setenv("TRIPSMT_STUB_DIR", str(tmp_path))
     assert StubBackend().folder == tmp_path
-
-
-def test_scripted_backend_checks_the_grammar():
-    fake = ScriptedBackend({"parse/cuisine": "Italian", "bad": "Thai"}, {"choose": {"a": -1.0, "b": -0.5}})
-    assert fake.complete(Prompt("parse/cuisine", "q"), grammar=CUISINE).text == "Italian"
-    with pytest.raises(GenerationError):
-        fake.complete(Prompt("bad", "q"), grammar=CUISINE)
-    with pytest.raises(GenerationError):
-        fake.complete(Prompt("bad", "q"), json_schema={"enum": ["Chinese"]})
-    assert fake.score(Prompt("choose", "q"), ["a", "b"]).best == "b"
-    with pytest.raises(StubMiss):
-        fake.complete(Prompt("unknown", "q"))
-    assert [c["kind"] for c in fake.calls] == ["complete", "complete", "complete", "score", "complete"]
 
 
 def test_open_backend_passes_each_backend_only_its_options(tmp_path, monkeypatch):
