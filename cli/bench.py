@@ -7,7 +7,6 @@ from typing import Optional
 
 import typer
 from rich.markup import escape
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from tripsmt.cli.common import (
     ParseMode,
@@ -19,9 +18,9 @@ from tripsmt.cli.common import (
     OptimizeOption,
     announce_db,
     choose_db,
-    console,
+    counting,
     err_console,
-    print_json,
+    print_result,
     refuse_foreign_queries,
     reported_errors,
 )
@@ -76,14 +75,10 @@ def travelplanner(
         refuse_foreign_queries(specs, choice)
         if out is not None:
             check_output(out, "--out")
-        with Progress(
-            TextColumn("[bold]solving"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-            TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
-        ) as progress:
-            task = progress.add_task("solve", total=len(specs), last="")
+        with counting("solving", len(specs), json_out) as done:
 
             def step(s) -> None:
-                progress.update(task, advance=1, last=escape(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s"))
+                done(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s")
 
             if input_kind == InputKind.nl:
                 from tripsmt.planner.bench.natural import run_natural
@@ -105,10 +100,7 @@ def travelplanner(
                                    input=input_kind.value, skipped_lines=spec_file.skipped)
         if out is not None:
             bench.write_plans(result, out)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)
         if result.partial:
             where = f"; the plans so far are in {out}" if out is not None else ""
             err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)

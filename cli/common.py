@@ -20,7 +20,7 @@ import warnings
 from contextlib import contextmanager
 from enum import Enum
 from pathlib import Path
-from typing import Any, Iterator, Optional
+from typing import Any, Callable, Iterator, Optional
 
 import typer
 from rich.console import Console
@@ -112,6 +112,26 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+
+
+def print_result(result: Any, json_out: bool) -> None:
+    """A result for scripts (``--json``: its ``to_dict()``) or for people (its rich rendering)."""
+    if json_out:
+        print_json(result.to_dict())
+    else:
+        console.print(result)
+
+
+@contextmanager
+def counting(label: str, total: int, json_out: bool) -> Iterator[Callable[[str], None]]:
+    """A progress bar on stderr over ``total`` items; yields ``done(text)``: one more item done,
+    ``text`` shown beside the bar. Under ``--json`` the bar is gone once the work ends."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(TextColumn(f"[bold]{escape(label)}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
+        task = progress.add_task(label, total=total, last="")
+        yield lambda text: progress.update(task, advance=1, last=escape(text))
 
 
 def print_error(exc: TripsmtError) -> None:

@@ -9,13 +9,7 @@ from pathlib import Path
 import typer
 
 from tripsmt.planner.errors import ExitCode
-from tripsmt.cli.common import (
-    JsonOption,
-    console,
-    err_console,
-    print_json,
-    reported_errors,
-)
+from tripsmt.cli.common import JsonOption, console, counting, err_console, print_json, print_result, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -90,10 +84,7 @@ def solve_command(
 
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
             result = run_program(d, spec, llm, timeout=timeout, progress=progress)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)
     status = result.answer.status
     if not result.verified:
         raise typer.Exit(int(ExitCode.UNDECIDED if status == "unknown" else ExitCode.UNVERIFIED))
@@ -119,13 +110,6 @@ def bench_domains_command(
 
     Also seconds per scenario and, for --input llm, how often the model's code ran versus the reference.
     """
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-    )
     from tripsmt.planner.bench import domains as bench
     from tripsmt.planner.domains.scenarios import read_scenarios
     from tripsmt.planner.errors import SpecError
@@ -144,17 +128,11 @@ def bench_domains_command(
                 raise SpecError(f"{scenarios} has no {unknown[0]!r} scenarios", hint=f"it has: {', '.join(data)}")
         llm = _backend(backend, model, quiet=json_out)
         total = sum(len(data.get(d, [])[:limit]) for d in (domain or data))
-        with Progress(TextColumn("[bold]domains"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
-            task = progress.add_task("bench", total=total, last="")
+        with counting("domains", total, json_out) as done:
 
             def step(r) -> None:
-                mark = "ok" if r.passed else "FAILED"
-                progress.update(task, advance=1, last=f"{r.domain}[{r.index}] {r.status} {mark} {r.seconds:.2f}s")
+                done(f"{r.domain}[{r.index}] {r.status} {'ok' if r.passed else 'FAILED'} {r.seconds:.2f}s")
 
             result = bench.run(data, input=input_kind, backend=llm, backend_name=backend, domains=domain or None,
                                limit=limit, timeout=timeout, progress=step)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)

@@ -21,13 +21,7 @@ from typing import Any
 import typer
 from rich.table import Table
 from rich.text import Text
-from tripsmt.cli.common import (
-    JsonOption,
-    console,
-    err_console,
-    print_json,
-    reported_errors,
-)
+from tripsmt.cli.common import JsonOption, console, err_console, print_json, print_result, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -231,10 +225,7 @@ def check_command(
         chosen = backend_from_options(backend, model, record, url, allow_remote, quiet=json_out)
         with _status("asking the model…", json_out):
             result = check(chosen)
-    if json_out:
-        print_json(result.to_dict())
-    else:
-        console.print(result)
+    print_result(result, json_out)
     if not result.ok:
         raise typer.Exit(5)
 
@@ -252,7 +243,4 @@ def bench_command(
 
     with reported_errors(), _status("measuring…", json_out):
         result = bench(model, threads=threads, repeat=repeat)
-    if json_out:
-        print_json(result.to_dict())
-    else:
-        console.print(result)
+    print_result(result, json_out)

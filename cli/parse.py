@@ -7,23 +7,7 @@ import sys
 from pathlib import Path
 
 import typer
-from rich.progress import (
-    BarColumn,
-    MofNCompleteColumn,
-    Progress,
-    TextColumn,
-    TimeElapsedColumn,
-)
-from tripsmt.cli.common import (
-    ParseMode,
-    DbOption,
-    JsonOption,
-    console,
-    db_path,
-    err_console,
-    print_json,
-    reported_errors,
-)
+from tripsmt.cli.common import DbOption, JsonOption, ParseMode, counting, db_path, print_result, reported_errors
 
 ModeOption = typer.Option(ParseMode.extractor, "--mode", help="extractor (no model), fused (extractor + model questions) or llm (model alone)")
 BackendOption = typer.Option(None, "--backend", help="language-model backend for fused/llm modes (default: llama-cpp)")
@@ -88,10 +72,7 @@ def parse_command(
         travel_db = TravelDB(path)
         req = parse_request(text, travel_db, backend=_backend(mode, backend, model, record, json_out), mode=mode,
                             today=day)
-        if json_out:
-            print_json(req.to_dict())
-        else:
-            console.print(req)
+        print_result(req, json_out)
         if req.problems:
             p = req.problems[0]
             from tripsmt.planner.errors import SpecError
@@ -136,18 +117,11 @@ def bench_parse_command(
             return dbs[key]
 
         be = _backend(mode, backend, model, record)
-        with Progress(
-            TextColumn(f"[bold]parsing ({mode})"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-            TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
-        ) as progress:
-            task = progress.add_task("parse", total=len(qs), last="")
+        with counting(f"parsing ({mode})", len(qs), json_out) as done:
 
             def step(r) -> None:
-                progress.update(task, advance=1, last=f"{r.id}: {'all right' if r.all_right else 'misses'}")
+                done(f"{r.id}: {'all right' if r.all_right else 'misses'}")
 
             result = bench.run(qs, db_for, mode=mode, backend=be, today=day, input_name=str(queries), progress=step,
                                calibrate=calibrate)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)

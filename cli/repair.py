@@ -9,15 +9,7 @@ from typing import Optional
 import typer
 
 from tripsmt.planner.errors import ExitCode
-from tripsmt.cli.common import (
-    DbOption,
-    JsonOption,
-    console,
-    db_path,
-    err_console,
-    print_json,
-    reported_errors,
-)
+from tripsmt.cli.common import DbOption, JsonOption, console, counting, db_path, print_json, print_result, reported_errors
 
 #: exit codes of ``tripsmt repair``
 
@@ -113,13 +105,6 @@ def bench_repair_command(
 ) -> None:
     """Run the paper's mimic users on unsatisfiable queries: success rate, the solver-computed
     ceiling (fixable), mean rounds and seconds per round per user, beside the paper's figures."""
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-    )
     from tripsmt.planner.bench import repair as bench
     from tripsmt.planner.db import schema
     from tripsmt.planner.errors import SpecError
@@ -140,17 +125,12 @@ def bench_repair_command(
                             hint="import the matching one: tripsmt db import … / tripsmt db import-unsatchristmas …")
         specs = load_specs(queries)
         model = get_backend(backend, model_name, record)
-        with Progress(TextColumn("[bold]repairing"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
-            task = progress.add_task("repair", total=len(specs) * len(types), last="")
+        with counting("repairing", len(specs) * len(types), json_out) as done:
 
             def step(r) -> None:
                 mark = "ok" if r.success else ("error" if r.error else "no")
-                progress.update(task, advance=1, last=f"idx {r.idx} {r.user}: {mark} in {r.rounds} round(s)")
+                done(f"idx {r.idx} {r.user}: {mark} in {r.rounds} round(s)")
 
             result = bench.run(specs, path, dataset=dataset, users=[u.name for u in types], max_rounds=max_rounds,
                                ablation=ablation, backend=model, backend_name=backend if model else None, progress=step)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)

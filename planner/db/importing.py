@@ -168,6 +168,18 @@ def parse_whole(text: str | None, what: str) -> int | None:
     return int(value)
 
 
+def flight_duration(text: str, reasons: list[str]) -> dict[str, Any]:
+    """A flight row's ``duration`` (the source text, None when empty) and ``duration_minutes``;
+    an unreadable duration adds its reason to ``reasons``."""
+    minutes = None
+    if text:
+        try:
+            minutes = duration_minutes(text)
+        except ValueError:
+            reasons.append(f"bad duration {text!r}")
+    return {"duration": text or None, "duration_minutes": minutes}
+
+
 def named_in_city(rec: dict[str, str], name: str, city: str) -> list[str]:
     """The reasons a place record cannot be used for lack of a name or a city."""
     return [f"no {what}" for what, col in (("name", name), ("city", city)) if not rec[col]]

@@ -61,7 +61,7 @@ from tripsmt.planner.db.importing import (
     RejectedRecord,
     Ticker,
     checked,
-    duration_minutes,
+    flight_duration,
     hhmm,
     import_csv,
     named_in_city,
@@ -273,14 +273,7 @@ def _flight_row(rec: dict[str, str]) -> dict[str, Any]:
             reasons.append("no price")
     except RejectedRecord as exc:
         reasons.append(str(exc))
-    duration = rec["ActualElapsedTime"]
-    row["duration"] = duration or None
-    row["duration_minutes"] = None
-    if duration:
-        try:
-            row["duration_minutes"] = duration_minutes(duration)
-        except ValueError:
-            reasons.append(f"bad duration {duration!r}")
+    row.update(flight_duration(rec["ActualElapsedTime"], reasons))
     try:
         miles = parse_number(rec["Distance"], "distance")
         row["distance_km"] = None if miles is None else round(miles * MILE_KM, 1)

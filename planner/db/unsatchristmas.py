@@ -50,6 +50,7 @@ from tripsmt.planner.db.importing import (
     Ticker,
     checked,
     count_lines,
+    flight_duration,
     hhmm,
     import_csv,
     named_in_city,
@@ -63,7 +64,7 @@ from tripsmt.planner.db.importing import (
     unlisted_cities,
 )
 from tripsmt.planner.db.travelplanner import fast_writes, write_atomically
-from tripsmt.planner.db.writer import Writer, parse_duration_minutes
+from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.errors import ImportFailure
 
 FLIGHTS_FILE = "flights/flights.csv"
@@ -214,14 +215,7 @@ def _flight_base(rec: dict[str, str]) -> dict[str, Any]:
     except RejectedRecord as exc:
         reasons.append(str(exc))
         later = 0
-    duration = rec["Duration"]
-    row["duration"] = duration or None
-    row["duration_minutes"] = None
-    if duration:
-        try:
-            row["duration_minutes"] = parse_duration_minutes(duration)
-        except ValueError:
-            reasons.append(f"bad duration {duration!r}")
+    row.update(flight_duration(rec["Duration"], reasons))
     try:
         row["nonstop"] = _yes_no(rec["non-stop"], "non-stop")
         row["new_day"] = _yes_no(rec["new day"], "new day")
