@@ -25,7 +25,6 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
-    answer_from_finished,
     int_list,
     numbers_of,
     sep_list,
@@ -258,24 +257,17 @@ TABLE = [
 class AllocationDomain(ProgramDomain):
     name = "task_allocation"
     title = "Task allocation"
-    namespace = "tripsmt.planner.domains.allocation:namespace"
     names = ("TimeSearch", "Max", "minimize", "maximize")
     table = TABLE
     reader = staticmethod(load)
-
+    checker = staticmethod(independent_check)
 
     def context(self, spec: AllocationSpec) -> dict:
         tasks = dict(zip(TASKS, spec.counts))
         return {"tasks": tasks, "robots": list(ROBOTS), "summary": json.dumps({"tasks": tasks})}
 
-    def answer(self, spec: AllocationSpec, finished: dict) -> Answer:
-        def read(sol):
-            return {"allocation": {r: {t: int(n) for t, n in sol["allocation"][r].items()} for r in ROBOTS}}
-
-        return answer_from_finished(finished, read)
-
-    def check(self, spec: AllocationSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"allocation": {r: {t: int(n) for t, n in solution["allocation"][r].items()} for r in ROBOTS}}
 
 
 DOMAIN = AllocationDomain()

@@ -176,15 +176,16 @@ class SectionSpec:
 class ProgramDomain:
     """Everything of :class:`Domain` that is the same for every domain, driven by data.
 
-    A subclass sets ``name``, ``title``, ``namespace``, ``names`` (what the factory injects, for
-    ``tripsmt domain list``), ``table`` (a list of
-    :class:`SectionSpec`), ``reader`` (its scenario loader) and implements ``context`` (the values
-    the steps and prompts mention), ``answer`` and ``check``.
+    A subclass sets ``name``, ``title``, ``names`` (what the factory injects, for ``tripsmt domain
+    list``), ``table`` (a list of :class:`SectionSpec`), ``reader`` (its scenario loader) and
+    ``checker`` (its independent checker), and implements ``context`` (the values the steps and
+    prompts mention) and ``read_solution`` (the plan in the ``solve`` finisher's ``solution``).
+    Its sandbox namespace factory is its module's ``namespace`` function unless it sets
+    ``namespace`` ("module:function").
     """
 
     name: str = ""
     title: str = ""
-    namespace: str = ""
     names: tuple[str, ...] = ()
     table: Sequence[SectionSpec] = ()
     #: objective values closer than this (relative) are equal (real distances)
@@ -192,9 +193,21 @@ class ProgramDomain:
 
     #: the scenario reader, query JSON → the domain's spec (``staticmethod(load)``)
     reader: Callable[[Any], Any]
+    #: the independent checker, (spec, answer) → :class:`Check` (``staticmethod(independent_check)``)
+    checker: Callable[[Any, Answer], Check]
+
+    @property
+    def namespace(self) -> str:
+        return f"{type(self).__module__}:namespace"
 
     def load(self, query: Any) -> Any:
         return self.reader(query)
+
+    def answer(self, spec: Any, finished: dict) -> Answer:
+        return answer_from_finished(finished, self.read_solution)
+
+    def check(self, spec: Any, answer: Answer) -> Check:
+        return self.checker(spec, answer)
 
     def namespace_args(self, spec: Any) -> dict:
         """What the sandbox's namespace factory is called with: the scenario as JSON."""
@@ -206,10 +219,9 @@ class ProgramDomain:
         """The values that steps, descriptions and the scenario summary mention."""
         raise NotImplementedError
 
-    def answer(self, spec: Any, finished: dict) -> Answer:  # pragma: no cover - abstract
-        raise NotImplementedError
-
-    def check(self, spec: Any, answer: Answer) -> Check:  # pragma: no cover - abstract
+    def read_solution(self, solution: dict) -> dict:  # pragma: no cover - abstract
+        """The domain's plan from the ``solve`` finisher's ``solution`` (a missing or malformed
+        output raises KeyError, TypeError or ValueError: an ``error`` answer)."""
         raise NotImplementedError
 
     # -- shared ------------------------------------------------------------------------------

@@ -24,7 +24,6 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
-    answer_from_finished,
     int_list,
     need,
     numbers_of,
@@ -208,22 +207,18 @@ TABLE = [
 class BlockDomain(ProgramDomain):
     name = "block"
     title = "Block picking"
-    namespace = "tripsmt.planner.domains.block:namespace"
     names = ("BlockSearch", "maximize", "minimize")
     table = TABLE
     reader = staticmethod(load)
-
+    checker = staticmethod(independent_check)
 
     def context(self, spec: BlockSpec) -> dict:
         query = {"block_number": len(spec.scores), "color": list(spec.required), "pick": spec.pick}
         return {"colors": list(spec.required), "pick": spec.pick, "blocks": len(spec.scores),
                 "summary": json.dumps(query)}
 
-    def answer(self, spec: BlockSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"blocks": [int(b) for b in sol["blocks"]]})
-
-    def check(self, spec: BlockSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"blocks": [int(b) for b in solution["blocks"]]}
 
 
 DOMAIN = BlockDomain()

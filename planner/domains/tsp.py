@@ -27,7 +27,6 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
-    answer_from_finished,
     close,
     numbers_of,
     points,
@@ -239,22 +238,18 @@ TABLE = [
 class TSPDomain(ProgramDomain):
     name = "tsp"
     title = "Travelling salesman (open path)"
-    namespace = "tripsmt.planner.domains.tsp:namespace"
     names = ("DistanceSearch", "minimize", "maximize")
     table = TABLE
     reader = staticmethod(load)
-
+    checker = staticmethod(independent_check)
 
     def context(self, spec: TSPSpec) -> dict:
         n = len(spec.cities)
         return {"cities": n, "legs": n - 1,
                 "summary": json.dumps({"cities": n, "return_to_start": False})}
 
-    def answer(self, spec: TSPSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"order": [int(c) for c in sol["order"]]})
-
-    def check(self, spec: TSPSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"order": [int(c) for c in solution["order"]]}
 
 
 DOMAIN = TSPDomain()

@@ -32,7 +32,6 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
-    answer_from_finished,
     close,
     int_list,
     need,
@@ -276,19 +275,21 @@ _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
 class WarehouseDomain(ProgramDomain):
     name = "warehouse"
     title = "Warehouse routing"
-    namespace = "tripsmt.planner.domains.warehouse:namespace"
     names = ("StationSearch", "minimize", "maximize")
     table = TABLE
     reader = staticmethod(load)
-
+    checker = staticmethod(independent_check)
 
     def context(self, spec: WarehouseSpec) -> dict:
         return {"tasks": list(spec.tasks), "stations": len(spec.stations), "home": HOME,
                 "summary": json.dumps({"task_id": list(spec.tasks), "task_number": len(spec.tasks),
                                        "total_station_number": len(spec.stations)})}
 
+    def read_solution(self, solution: dict) -> dict:
+        return {"route": [int(s) for s in solution["route"]]}
+
     def answer(self, spec: WarehouseSpec, finished: dict) -> Answer:
-        answer = answer_from_finished(finished, lambda sol: {"route": [int(s) for s in sol["route"]]})
+        answer = super().answer(spec, finished)
         if answer.status == INFEASIBLE:
             # which tasks the solver's reasons name (labels task[k] of the route's layers)
             named = []
@@ -298,9 +299,6 @@ class WarehouseDomain(ProgramDomain):
                     named.append({"position": int(m.group(1)), "task": spec.tasks[int(m.group(1)) - 1]})
             answer.solution = {"unoffered": named}
         return answer
-
-    def check(self, spec: WarehouseSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
 
 
 DOMAIN = WarehouseDomain()
