@@ -167,9 +167,11 @@ def test_result_serialises_and_renders():
 
 
 def test_a_broken_reference_is_a_bug_not_a_model_failure():
-    broken = BlockDomain()
-    broken.table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
-                    for row in broken.table]
+    class Broken(BlockDomain):
+        table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
+                 for row in BlockDomain().table]
+
+    broken = Broken()
     assert isinstance(broken.table[1], SectionSpec)
     with pytest.raises(EngineError) as err:
         run(domain=broken)

@@ -258,9 +258,6 @@ class AllocationDomain(ProgramDomain):
     name = "task_allocation"
     title = "Task allocation"
     names = ("TimeSearch", "Max", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-    checker = staticmethod(independent_check)
 
     def context(self, spec: AllocationSpec) -> dict:
         tasks = dict(zip(TASKS, spec.counts))

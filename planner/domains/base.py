@@ -24,6 +24,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import cache
@@ -31,7 +32,7 @@ from typing import Any, Protocol, runtime_checkable
 
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.base import Grammar, Prompt
-from tripsmt.planner.llm.grammar import choice, integer, lit, seq, star
+from tripsmt.planner.llm.grammar import build, choice, integer, lit, seq, star
 from tripsmt.planner.prompting import environment, load_toml, numbers_in, render
 
 #: answer statuses; "optimal" and "infeasible" are proofs, "feasible" a plan without one
@@ -158,6 +159,18 @@ def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True
     return choice([lit(f'"{n}"' if quote else n) for n in names])
 
 
+def objective_section(domain: str, goal: str, expression: str) -> SectionSpec:
+    """The section a domain's program ends with: ``goal(expression)``, ``goal`` being ``minimize``
+    or ``maximize`` in the reference code, and the goal words its steps mention in the grammar
+    (so a model that writes the other one has written a wrong program the grammar admits)."""
+    return SectionSpec(
+        "objective",
+        code=lambda s: f"{goal}({expression})\n",
+        grammar=lambda s, steps: build(f"{domain}/objective", seq(words_of(GOALS, steps, quote=False),
+                                                                  lit(f"({expression})\n"))),
+    )
+
+
 # --------------------------------------------------------------------------------------------
 # a domain's program as data
 
@@ -176,38 +189,50 @@ class SectionSpec:
 class ProgramDomain:
     """Everything of :class:`Domain` that is the same for every domain, driven by data.
 
-    A subclass sets ``name``, ``title``, ``names`` (what the factory injects, for ``tripsmt domain
-    list``), ``table`` (a list of :class:`SectionSpec`), ``reader`` (its scenario loader) and
-    ``checker`` (its independent checker), and implements ``context`` (the values the steps and
-    prompts mention) and ``read_solution`` (the plan in the ``solve`` finisher's ``solution``).
-    Its sandbox namespace factory is its module's ``namespace`` function unless it sets
-    ``namespace`` ("module:function").
+    A domain is one module: ``TABLE`` (its sections, a list of :class:`SectionSpec`), ``load``
+    (query JSON → the domain's spec), ``independent_check`` ((spec, answer) → :class:`Check`) and
+    ``namespace`` (the sandbox factory), and a subclass that sets ``name``, ``title`` and
+    ``names`` (what the factory injects, for ``tripsmt domain list``) and implements ``context``
+    (the values the steps and prompts mention) and ``read_solution`` (the plan in the ``solve``
+    finisher's ``solution``). A subclass may override any of these instead (a ``table``, its own
+    ``load`` or ``check``, a ``namespace`` string "module:function").
     """
 
     name: str = ""
     title: str = ""
     names: tuple[str, ...] = ()
-    table: Sequence[SectionSpec] = ()
     #: objective values closer than this (relative) are equal (real distances)
     tolerance: float = 1e-9
 
-    #: the scenario reader, query JSON → the domain's spec (``staticmethod(load)``)
-    reader: Callable[[Any], Any]
-    #: the independent checker, (spec, answer) → :class:`Check` (``staticmethod(independent_check)``)
-    checker: Callable[[Any, Answer], Check]
+    def _module_of(self, attr: str) -> str:
+        """The name of the domain's module defining ``attr`` (a subclass elsewhere, a test's say,
+        inherits its domain module's)."""
+        for cls in type(self).__mro__:
+            if cls is ProgramDomain:
+                break
+            if hasattr(sys.modules.get(cls.__module__), attr):
+                return cls.__module__
+        raise AttributeError(f"domain {self.name!r}: its module defines no {attr}")
+
+    def _module(self, attr: str) -> Any:
+        return getattr(sys.modules[self._module_of(attr)], attr)
 
     @property
     def namespace(self) -> str:
-        return f"{type(self).__module__}:namespace"
+        return f"{self._module_of('namespace')}:namespace"
+
+    @property
+    def table(self) -> Sequence[SectionSpec]:
+        return self._module("TABLE")
 
     def load(self, query: Any) -> Any:
-        return self.reader(query)
+        return self._module("load")(query)
 
     def answer(self, spec: Any, finished: dict) -> Answer:
         return answer_from_finished(finished, self.read_solution)
 
     def check(self, spec: Any, answer: Answer) -> Check:
-        return self.checker(spec, answer)
+        return self._module("independent_check")(spec, answer)
 
     def namespace_args(self, spec: Any) -> dict:
         """What the sandbox's namespace factory is called with: the scenario as JSON."""

@@ -17,7 +17,6 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -27,6 +26,7 @@ from tripsmt.planner.domains.base import (
     int_list,
     need,
     numbers_of,
+    objective_section,
     sep_list,
     words_of,
 )
@@ -195,12 +195,7 @@ TABLE = [
             lit("picked = blocks.pick("), numbers_of(steps),
             opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "maximize(blocks.total_score(picked))\n",
-        grammar=lambda s, steps: build("block/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(blocks.total_score(picked))\n"))),
-    ),
+    objective_section("block", "maximize", "blocks.total_score(picked)"),
 ]
 
 
@@ -208,9 +203,6 @@ class BlockDomain(ProgramDomain):
     name = "block"
     title = "Block picking"
     names = ("BlockSearch", "maximize", "minimize")
-    table = TABLE
-    reader = staticmethod(load)
-    checker = staticmethod(independent_check)
 
     def context(self, spec: BlockSpec) -> dict:
         query = {"block_number": len(spec.scores), "color": list(spec.required), "pick": spec.pick}

@@ -20,7 +20,6 @@ import math
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -29,8 +28,8 @@ from tripsmt.planner.domains.base import (
     SectionSpec,
     close,
     numbers_of,
+    objective_section,
     points,
-    words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -226,12 +225,7 @@ TABLE = [
         grammar=lambda s, steps: build("tsp/route", seq(
             lit("route = dist.path(legs="), numbers_of(steps), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("tsp/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("tsp", "minimize", "dist.length(route)"),
 ]
 
 
@@ -239,9 +233,6 @@ class TSPDomain(ProgramDomain):
     name = "tsp"
     title = "Travelling salesman (open path)"
     names = ("DistanceSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-    checker = staticmethod(independent_check)
 
     def context(self, spec: TSPSpec) -> dict:
         n = len(spec.cities)

@@ -25,7 +25,6 @@ import re
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
     INFEASIBLE,
     OPTIMAL,
     Answer,
@@ -36,9 +35,9 @@ from tripsmt.planner.domains.base import (
     int_list,
     need,
     numbers_of,
+    objective_section,
     points,
     sep_list,
-    words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -261,12 +260,7 @@ TABLE = [
             lit("route = stations.route(start="), numbers_of(steps), lit(", end="), numbers_of(steps),
             lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("warehouse/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("warehouse", "minimize", "dist.length(route)"),
 ]
 
 _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
@@ -276,9 +270,6 @@ class WarehouseDomain(ProgramDomain):
     name = "warehouse"
     title = "Warehouse routing"
     names = ("StationSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-    checker = staticmethod(independent_check)
 
     def context(self, spec: WarehouseSpec) -> dict:
         return {"tasks": list(spec.tasks), "stations": len(spec.stations), "home": HOME,
