@@ -25,6 +25,7 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
+    fixed_section,
     int_list,
     numbers_of,
     sep_list,
@@ -231,11 +232,7 @@ def _robot_time(steps):
 
 
 TABLE = [
-    SectionSpec(
-        "times",
-        code=lambda s: "times = TimeSearch.run()\n",
-        grammar=lambda s, steps: build("task_allocation/times", lit("times = TimeSearch.run()\n")),
-    ),
+    fixed_section("task_allocation", "times", "times = TimeSearch.run()\n"),
     SectionSpec(
         "assign",
         code=lambda s: f"work = times.assign({_tasks_code(s)})\n",

@@ -159,6 +159,12 @@ def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True
     return choice([lit(f'"{n}"' if quote else n) for n in names])
 
 
+def fixed_section(domain: str, name: str, line: str) -> SectionSpec:
+    """A section whose code is one fixed line (a search the later sections use): the reference
+    is that line and the grammar admits nothing else."""
+    return SectionSpec(name, code=lambda s: line, grammar=lambda s, steps: build(f"{domain}/{name}", lit(line)))
+
+
 def objective_section(domain: str, goal: str, expression: str) -> SectionSpec:
     """The section a domain's program ends with: ``goal(expression)``, ``goal`` being ``minimize``
     or ``maximize`` in the reference code, and the goal words its steps mention in the grammar
@@ -293,6 +299,11 @@ class ProgramDomain:
 
     def __repr__(self) -> str:
         return f"<domain {self.name}>"
+
+
+def path_length(points: Sequence[tuple[float, float]], order: Sequence[int]) -> float:
+    """The length of the straight-line path through ``points`` in ``order`` (for the checkers)."""
+    return sum(math.dist(points[a], points[b]) for a, b in zip(order, order[1:]))
 
 
 def close(a: float | None, b: float | None, tolerance: float = 1e-9) -> bool:

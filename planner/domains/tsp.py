@@ -14,7 +14,6 @@ programming over subsets of cities, in floating point.
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 from dataclasses import dataclass
@@ -26,9 +25,11 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
+    fixed_section,
     close,
     numbers_of,
     objective_section,
+    path_length,
     points,
 )
 from tripsmt.planner.errors import SpecError
@@ -204,7 +205,7 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
     n = len(spec.cities)
     if not isinstance(order, list) or sorted(order) != list(range(n)):
         return verdict(False, f"the order {order} does not visit each of the {n} cities exactly once")
-    value = sum(math.dist(spec.cities[a], spec.cities[b]) for a, b in itertools.pairwise(order))
+    value = path_length(spec.cities, order)
     if not close(value, optimum):
         return verdict(False, f"path length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every city once, length {value:.10g} = the shortest open path", value)
@@ -214,11 +215,7 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
 # the program: its sections as data (steps in prompts/domains/tsp/steps.toml)
 
 TABLE = [
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = DistanceSearch.run()\n",
-        grammar=lambda s, steps: build("tsp/distances", lit("dist = DistanceSearch.run()\n")),
-    ),
+    fixed_section("tsp", "distances", "dist = DistanceSearch.run()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = dist.path(legs={len(s.cities) - 1})\n",

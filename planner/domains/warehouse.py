@@ -18,7 +18,6 @@ programming over the layers (and a scan of the data for unoffered tasks).
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 import re
@@ -31,11 +30,13 @@ from tripsmt.planner.domains.base import (
     Check,
     ProgramDomain,
     SectionSpec,
+    fixed_section,
     close,
     int_list,
     need,
     numbers_of,
     objective_section,
+    path_length,
     points,
     sep_list,
 )
@@ -232,7 +233,7 @@ def independent_check(spec: WarehouseSpec, answer: Answer) -> Check:
     for k, (task, s) in enumerate(zip(spec.tasks, route[1:-1]), start=1):
         if task not in spec.offers[s]:
             return verdict(False, f"task {task} (number {k}) is done at station {s}, which does not offer it")
-    value = sum(math.dist(spec.stations[a], spec.stations[b]) for a, b in itertools.pairwise(route))
+    value = path_length(spec.stations, route)
     if not close(value, optimum):
         return verdict(False, f"route length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every task at a station offering it, length {value:.10g} = the shortest", value)
@@ -248,11 +249,7 @@ TABLE = [
         grammar=lambda s, steps: build("warehouse/stations", seq(
             lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps)), lit("])\n"))),
     ),
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = StationSearch.run_distance()\n",
-        grammar=lambda s, steps: build("warehouse/distances", lit("dist = StationSearch.run_distance()\n")),
-    ),
+    fixed_section("warehouse", "distances", "dist = StationSearch.run_distance()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = stations.route(start={HOME}, end={HOME})\n",
