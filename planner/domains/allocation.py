@@ -18,18 +18,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    fixed_section,
-    int_list,
-    numbers_of,
-    sep_list,
-    words_of,
+    GOALS, INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, int_list, numbers_of,
+    sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, seq

@@ -17,18 +17,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    int_list,
-    need,
-    numbers_of,
-    objective_section,
-    sep_list,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, int_list, need, numbers_of, objective_section,
+    sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, opt, seq

@@ -19,18 +19,8 @@ import math
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    fixed_section,
-    close,
-    numbers_of,
-    objective_section,
-    path_length,
-    points,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, numbers_of,
+    objective_section, path_length, points,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq

@@ -24,21 +24,8 @@ import re
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    fixed_section,
-    close,
-    int_list,
-    need,
-    numbers_of,
-    objective_section,
-    path_length,
-    points,
-    sep_list,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, int_list, need, numbers_of,
+    objective_section, path_length, points, sep_list,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
