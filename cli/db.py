@@ -11,6 +11,7 @@ renders the result with rich (or prints JSON with ``--json``). Sections:
 
 from __future__ import annotations
 
+import inspect
 import json
 import os
 from collections.abc import Callable, Iterator
@@ -289,81 +290,76 @@ def _search(db: Optional[Path], as_json: bool, run: Callable[[Any], Any]) -> Non
         console.print(f"[dim]{escape(shown)}[/]", highlight=False)
 
 
-@search_app.command("cities")
+def _searching(fn: Callable[..., dict[str, Any]]) -> Callable[..., dict[str, Any]]:
+    """Register ``fn`` as ``db search <name>`` (``fn`` is ``search_<name>``): its own options, then
+    --limit, --db and --json. ``fn`` returns the keywords its options give
+    ``tripsmt.planner.db.info.search_<name>``."""
+    name = fn.__name__.removeprefix("search_")
+    keyword = inspect.Parameter.KEYWORD_ONLY
+    own = [p.replace(kind=keyword) for p in inspect.signature(fn, eval_str=True).parameters.values()]
+    common = [inspect.Parameter("limit", keyword, default=LimitOption, annotation=int),
+              inspect.Parameter("db", keyword, default=DbOption, annotation=Optional[Path]),
+              inspect.Parameter("as_json", keyword, default=JsonOption, annotation=bool)]
+
+    def command(*, limit: int, db: Optional[Path], as_json: bool, **options: Any) -> None:
+        from tripsmt.planner.db import info
+
+        search = getattr(info, f"search_{name}")
+        _search(db, as_json, lambda conn: search(conn, **fn(**options), limit=limit))
+
+    command.__name__, command.__doc__ = fn.__name__, fn.__doc__
+    command.__signature__ = inspect.Signature(own + common)  # type: ignore[attr-defined]
+    search_app.command(name)(command)
+    return fn
+
+
+@_searching
 def search_cities(
     state: Optional[str] = typer.Option(None, "--state", help="only cities in this state"),
     name: Optional[str] = typer.Option(None, "--name", help="only cities whose name contains this"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Cities (and their states)."""
-    from tripsmt.planner.db import info
-
-    _search(db, as_json, lambda conn: info.search_cities(conn, state=state, name=name, limit=limit))
+    return {"state": state, "name": name}
 
 
-@search_app.command("flights")
+@_searching
 def search_flights(
     origin: str = typer.Option(..., "--from", help="origin city"),
     destination: str = typer.Option(..., "--to", help="destination city"),
     date: Optional[str] = typer.Option(None, "--date", help="YYYY-MM-DD; weekly flights match by weekday"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Flights on a route (dated, or weekly-scheduled)."""
-    from tripsmt.planner.db import info
-
-    _search(
-        db, as_json,
-        lambda conn: info.search_flights(conn, origin=origin, destination=destination, date=date, limit=limit),
-    )
+    return {"origin": origin, "destination": destination, "date": date}
 
 
-@search_app.command("driving")
+@_searching
 def search_driving(
     origin: str = typer.Option(..., "--from", help="origin city"),
     destination: str = typer.Option(..., "--to", help="destination city"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """The drive between two cities: duration, distance, self-driving and taxi cost."""
-    from tripsmt.planner.db import info
-
-    _search(db, as_json, lambda conn: info.search_driving(conn, origin=origin, destination=destination, limit=limit))
+    return {"origin": origin, "destination": destination}
 
 
-@search_app.command("restaurants")
+@_searching
 def search_restaurants(
     city: str = typer.Option(..., "--city", help="city"),
     cuisine: Optional[str] = typer.Option(None, "--cuisine", help="only restaurants serving this cuisine"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Restaurants in a city, cheapest first."""
-    from tripsmt.planner.db import info
-
-    _search(db, as_json, lambda conn: info.search_restaurants(conn, city=city, cuisine=cuisine, limit=limit))
+    return {"city": city, "cuisine": cuisine}
 
 
-@search_app.command("attractions")
+@_searching
 def search_attractions(
     city: str = typer.Option(..., "--city", help="city"),
     category: Optional[str] = typer.Option(None, "--category", help="only attractions of this category"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Attractions in a city."""
-    from tripsmt.planner.db import info
-
-    _search(db, as_json, lambda conn: info.search_attractions(conn, city=city, category=category, limit=limit))
+    return {"city": city, "category": category}
 
 
-@search_app.command("accommodations")
+@_searching
 def search_accommodations(
     city: str = typer.Option(..., "--city", help="city"),
     room_type: Optional[str] = typer.Option(
@@ -373,29 +369,14 @@ def search_accommodations(
         None, "--allows", help="only places without the house rule 'No <this>' (pets, parties, smoking, …)"
     ),
     max_price: Optional[float] = typer.Option(None, "--max-price", help="at most this price a night"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Accommodations in a city, cheapest first."""
-    from tripsmt.planner.db import info
-
-    _search(
-        db, as_json,
-        lambda conn: info.search_accommodations(
-            conn, city=city, room_type=room_type, allows=allows, max_price=max_price, limit=limit
-        ),
-    )
+    return {"city": city, "room_type": room_type, "allows": allows, "max_price": max_price}
 
 
-@search_app.command("rejects")
+@_searching
 def search_rejects(
     table: Optional[str] = typer.Option(None, "--table", help="only records rejected from this table"),
-    limit: int = LimitOption,
-    db: Optional[Path] = DbOption,
-    as_json: bool = JsonOption,
-) -> None:
+) -> dict[str, Any]:
     """Source records an import rejected, with the reason and the raw record."""
-    from tripsmt.planner.db import info
-
-    _search(db, as_json, lambda conn: info.search_rejects(conn, table=table, limit=limit))
+    return {"table": table}
