@@ -9,7 +9,7 @@ a missing key, so does the check. docs/verifier.md lists each rule and each quir
 from __future__ import annotations
 
 import sqlite3
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,6 +46,10 @@ class Context:
     @property
     def n(self) -> int:
         return min(int(self.spec.days), len(self.days))
+
+    def records(self) -> Iterator[tuple[int, dict]]:
+        """(day number from 1, record) of the days that are records (the cost rules skip the others)."""
+        return ((i + 1, u) for i, u in enumerate(self.days[: self.n]) if isinstance(u, dict))
 
     def unit(self, i: int) -> dict:
         u = self.days[i]

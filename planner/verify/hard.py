@@ -37,11 +37,7 @@ def plan_costs(ctx: Context) -> list[CostLine]:
     people = int(ctx.spec.people_number)
     lines: list[CostLine] = []
     view = ctx.view
-    for i in range(ctx.n):
-        u = ctx.days[i]
-        if not isinstance(u, dict):
-            continue
-        day = i + 1
+    for day, u in ctx.records():
         t = u.get("transportation")
         if is_set(t) and isinstance(t, str):
             lines.append(_transport_cost(ctx, day, t, u.get("current_city"), people))

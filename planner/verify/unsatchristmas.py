@@ -226,15 +226,11 @@ def plan_costs(ctx: Context) -> list[CostLine]:
     meal = ctx.view.meta_number("meal_price_per_person", MEAL_PRICE)
     night = ctx.view.meta_number("night_price_per_person", NIGHT_PRICE)
     lines: list[CostLine] = []
-    for i in range(ctx.n):
-        u = ctx.days[i]
-        if not isinstance(u, dict):
-            continue
-        day = i + 1
+    for day, u in ctx.records():
         t = u.get("transportation")
         if is_set(t) and isinstance(t, str):
             try:
-                row, why = flight_row(ctx, i, t)
+                row, why = flight_row(ctx, day - 1, t)
             except Unreadable as exc:
                 row, why = None, str(exc)
             if row is None:
