@@ -4,6 +4,8 @@
 A *unit* is a top-level folder of planner/ (``encode``, ``travel``, …) or a top-level module
 (``solve``, ``prompting``, …). The rules:
 
+* every import goes to the same or an earlier layer of docs/architecture.md (:data:`LAYERS`, which
+  is that table), and the library never imports the command line;
 * no cycle between units;
 * the solver and the encoder reach no domain, no sandbox, no repair (not even through an import
   inside a function); what they load when imported holds no template and no model code (the
@@ -11,13 +13,15 @@ A *unit* is a top-level folder of planner/ (``encode``, ``travel``, …) or a to
 * ``prompting`` (the template layer) knows no domain and no stage: it imports only ``paths``;
 * loading the encoder loads nothing of repair.
 
-Registries that name a module in a string (a domain's sandbox namespace, a backend class) are
-resolved at run time and are not edges here.
+``importlib.import_module("tripsmt.planner.…")`` with the name written out counts too; registries
+that keep a module's name in data (a domain's sandbox namespace, a backend class) are resolved at
+run time and are not edges here.
 """
 
 from __future__ import annotations
 
 import ast
+import re
 import subprocess
 import sys
 from functools import cache
@@ -27,6 +31,21 @@ import pytest
 
 PLANNER = Path(__file__).resolve().parent.parent / "planner"
 ROOT = "tripsmt.planner"
+
+#: the layers of docs/architecture.md: a unit imports from the layers above it and, without a
+#: cycle, from its own
+LAYERS = [
+    ["errors", "clock", "names", "paths", "files"],
+    ["spec", "specio", "plan", "db"],
+    ["llm", "prompting", "sandbox"],
+    ["verify", "evaluate"],
+    ["extract", "settle", "render"],
+    ["encode", "solve"],
+    ["travel", "repair"],
+    ["domains", "engine"],
+    ["pipeline", "bench"],
+]
+ARCHITECTURE = PLANNER.parent / "docs" / "architecture.md"
 
 #: units the solver and the encoder must never reach
 NOT_FROM_SOLVER = {"travel", "domains", "engine", "sandbox", "repair", "pipeline", "bench", "settle"}
@@ -70,6 +89,8 @@ def imports_of(source: str, module: str, is_package: bool, *, eager_only: bool =
     for node in nodes:
         if isinstance(node, ast.Import):
             names = [a.name for a in node.names]
+        elif _imports_by_name(node):
+            names = [node.args[0].value]
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")[: len(package.split(".")) - node.level + 1]
@@ -84,6 +105,15 @@ def imports_of(source: str, module: str, is_package: bool, *, eager_only: bool =
             parts = name.split(".")
             out |= {".".join(parts[:i]) for i in range(3, len(parts) + 1)}
     return {m for m in out if m in known and m != module}
+
+
+def _imports_by_name(node: ast.AST) -> bool:
+    """``importlib.import_module("tripsmt.planner.…")`` with the name written out: an edge too."""
+    if not isinstance(node, ast.Call) or not node.args or not isinstance(node.args[0], ast.Constant):
+        return False
+    func = node.func
+    called = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", "")
+    return called == "import_module" and isinstance(node.args[0].value, str)
 
 
 @cache
@@ -150,6 +180,28 @@ def test_no_cycle_between_the_folders_and_modules_of_planner():
     g = graph()
     cycles = unit_cycles(g)
     assert not cycles, "\n".join(f"cycle between {c}:\n  " + "\n  ".join(witness(g, c)) for c in cycles)
+
+
+def test_every_import_goes_up_the_layers():
+    layer = {u: n for n, row in enumerate(LAYERS) for u in row}
+    units = {unit(m) for m in modules()} - {"__init__"}
+    assert units <= set(layer), f"place {sorted(units - set(layer))} in a layer of docs/architecture.md and LAYERS"
+    down = sorted(f"{m} -> {t}" for m, ts in graph().items() for t in ts
+                  if unit(m) in layer and unit(t) in layer and layer[unit(t)] > layer[unit(m)])
+    assert not down, "imports from a later layer (a row below in docs/architecture.md):\n  " + "\n  ".join(down)
+
+
+def test_the_layers_are_the_table_of_docs_architecture():
+    rows = [line for line in ARCHITECTURE.read_text(encoding="utf-8").splitlines() if re.match(r"\| \d+ \|", line)]
+    assert [re.findall(r"`(\w+)`", row.split("|")[2]) for row in rows] == LAYERS
+
+
+def test_the_library_never_imports_the_command_line():
+    for path in PLANNER.rglob("*.py"):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        names = [a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names]
+        names += [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
+        assert not [n for n in names if n.startswith("tripsmt.cli")], path
 
 
 @pytest.mark.parametrize("start", [f"{ROOT}.solve", f"{ROOT}.encode"])
