@@ -47,5 +47,13 @@ def encode(problem: Encoding) -> Encoding:
 
 def encode_spec(spec: TripSpec, db: TravelDB, solver, candidates: list[str] | None = None) -> Encoding:
     """The encoding of ``spec`` over ``db`` on ``solver`` (an empty Solver/Optimize); ``candidates``
-    are the destination cities to choose from (None: from the spec, reachable ones first)."""
+    are the destination cities a program chose (None: from the spec, reachable ones first).
+
+    A spec given as it is (no ``candidates``) has its places and rules checked first, as the
+    section API checks a program's calls: a place the database lacks or a rule tripsmt does not
+    know is a :class:`~tripsmt.planner.errors.SpecError`, never an encoding that silently ignores
+    it. (What only the solver can decide - three cities in three days, say - is left to it.)"""
+    if candidates is None:
+        spec.check_places(db.conn)
+        spec._validate_local()  # the local constraints' vocabulary (spec.py's own check)
     return encode(Encoding(spec=spec, db=db, solver=solver, candidates=candidates))

@@ -7,6 +7,7 @@ import pytest
 import z3
 
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.errors import SpecError
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
@@ -239,3 +240,15 @@ def test_travel_day_attractions_are_skipped_only_when_needed(tmp_path):
     assert [d["attraction"] for d in r.plan] == ["-", "The Only Museum, Beta;", "-"]
     assert len(r.warnings) == 2 and all("has no attraction" in w for w in r.warnings)
     assert verify(s, r.plan, path).passed
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"org": "Nowhere"}, "unknown city 'Nowhere'"),
+    ({"dest": "Atlantis"}, "unknown city 'Atlantis'"),
+    ({"lc": {"room type": "bogus"}}, "unknown room type 'bogus'"),
+])
+def test_solve_refuses_a_spec_the_database_cannot_hold(tiny_db, changes, message):
+    """solve() encodes the spec itself, so it checks it as the section API checks a program's calls:
+    an unknown place or rule is a SpecError, never a problem that quietly drops it."""
+    with pytest.raises(SpecError, match=message):
+        solve(spec(**changes), tiny_db)
