@@ -18,7 +18,6 @@ programming over the layers (and a scan of the data for unoffered tasks).
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 import re
@@ -26,21 +25,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    close,
-    int_list,
-    need,
-    numbers_of,
-    points,
-    sep_list,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, int_list, need, numbers_of,
+    objective_section, path_length, points, sep_list,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -83,7 +69,7 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``StationSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
@@ -252,7 +238,7 @@ def independent_check(spec: WarehouseSpec, answer: Answer) -> Check:
     for k, (task, s) in enumerate(zip(spec.tasks, route[1:-1]), start=1):
         if task not in spec.offers[s]:
             return verdict(False, f"task {task} (number {k}) is done at station {s}, which does not offer it")
-    value = sum(math.dist(spec.stations[a], spec.stations[b]) for a, b in itertools.pairwise(route))
+    value = path_length(spec.stations, route)
     if not close(value, optimum):
         return verdict(False, f"route length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every task at a station offering it, length {value:.10g} = the shortest", value)
@@ -268,11 +254,7 @@ TABLE = [
         grammar=lambda s, steps: build("warehouse/stations", seq(
             lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps)), lit("])\n"))),
     ),
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = StationSearch.run_distance()\n",
-        grammar=lambda s, steps: build("warehouse/distances", lit("dist = StationSearch.run_distance()\n")),
-    ),
+    fixed_section("warehouse", "distances", "dist = StationSearch.run_distance()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = stations.route(start={HOME}, end={HOME})\n",
@@ -280,12 +262,7 @@ TABLE = [
             lit("route = stations.route(start="), numbers_of(steps), lit(", end="), numbers_of(steps),
             lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("warehouse/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("warehouse", "minimize", "dist.length(route)"),
 ]
 
 _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
@@ -294,19 +271,18 @@ _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
 class WarehouseDomain(ProgramDomain):
     name = "warehouse"
     title = "Warehouse routing"
-    namespace = "tripsmt.planner.domains.warehouse:namespace"
     names = ("StationSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: WarehouseSpec) -> dict:
         return {"tasks": list(spec.tasks), "stations": len(spec.stations), "home": HOME,
                 "summary": json.dumps({"task_id": list(spec.tasks), "task_number": len(spec.tasks),
                                        "total_station_number": len(spec.stations)})}
 
+    def read_solution(self, solution: dict) -> dict:
+        return {"route": [int(s) for s in solution["route"]]}
+
     def answer(self, spec: WarehouseSpec, finished: dict) -> Answer:
-        answer = answer_from_finished(finished, lambda sol: {"route": [int(s) for s in sol["route"]]})
+        answer = super().answer(spec, finished)
         if answer.status == INFEASIBLE:
             # which tasks the solver's reasons name (labels task[k] of the route's layers)
             named = []
@@ -316,9 +292,6 @@ class WarehouseDomain(ProgramDomain):
                     named.append({"position": int(m.group(1)), "task": spec.tasks[int(m.group(1)) - 1]})
             answer.solution = {"unoffered": named}
         return answer
-
-    def check(self, spec: WarehouseSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
 
 
 DOMAIN = WarehouseDomain()
