@@ -256,11 +256,11 @@ def provenance_lines(outcome: Any) -> list[Text]:
 def explain_program(program: Any) -> Group:
     """Every section: its steps and code, who wrote it, and the model's failed attempts."""
     from rich.syntax import Syntax
-    from tripsmt.planner.sandbox.display import visible
-    from tripsmt.planner.sandbox.walls import summary
+    from tripsmt.planner.display import visible
+    from tripsmt.planner.display import walls_summary
 
     # the model's code and errors are shown with every control character escaped (visible)
-    parts: list = [Text(summary(getattr(program, "walls", {})), style="dim")]
+    parts: list = [Text(walls_summary(getattr(program, "walls", {})), style="dim")]
     for s in program.sections:
         parts.append(Text.from_markup(f"[bold]## {s.name}[/] [dim]({s.source}, {s.seconds:.2f} s)[/]"))
         for code, error in s.attempts:

@@ -40,8 +40,8 @@ class Trial:
     def __rich__(self):
         from rich.console import Group
         from rich.text import Text
-        from tripsmt.planner.sandbox.display import visible
-        from tripsmt.planner.sandbox.walls import summary
+        from tripsmt.planner.display import visible
+        from tripsmt.planner.display import walls_summary
 
         colour = {OK: "green", REFUSED: "yellow"}.get(self.status, "red")
         head = Text(self.status, style=f"bold {colour}")
@@ -54,7 +54,7 @@ class Trial:
                 parts.append(Text(f"… {self.dropped_chars:,} more characters dropped (the output limit)", style="dim"))
         if self.defined:
             parts.append(Text("defined: " + visible(", ".join(self.defined)), style="dim"))
-        parts.append(Text(summary(self.walls), style="dim"))
+        parts.append(Text(walls_summary(self.walls), style="dim"))
         return Group(*parts)
 
 

@@ -234,12 +234,3 @@ def apply_walls(workdir: str, parent_pid: int, *, only: Collection[str] | None =
     return {w: state[w] for w in wanted}
 
 
-def summary(state: Walls) -> str:
-    """One line for people: which walls stood for a run, and why any did not."""
-    if not state:
-        return "sandbox walls: unknown (no sandbox process ran)"
-    up = [name.replace("_", " ") for name, wall in state.items() if wall.get("stands")]
-    out = [name.replace("_", " ") + f" ({wall.get('reason')})" for name, wall in state.items()
-           if not wall.get("stands")]
-    text = "sandbox walls: " + (", ".join(up) + " stood" if up else "none stood")
-    return text + ("; not standing: " + "; ".join(out) if out else "")

@@ -1,4 +1,5 @@
-"""Text that came from generated code (its source, its output, its errors), made safe to print.
+"""Text that came from generated code (its source, its output, its errors), made safe to print,
+and the sandbox's walls said in one line.
 
 Rich passes escape sequences through (``\\x1b[2J`` clears the screen, ``\\x1b]0;…`` retitles the
 window) and bidirectional controls reorder what a reader sees (``\\u202e``), so nothing the
@@ -42,3 +43,13 @@ def visible(text: str) -> str:
 def markup_safe(text: str) -> str:
     """:func:`visible`, with rich markup escaped too (for text printed inside a markup string)."""
     return escape(visible(text))
+
+def walls_summary(state: dict[str, dict]) -> str:
+    """One line for people: which walls stood for a run, and why any did not."""
+    if not state:
+        return "sandbox walls: unknown (no sandbox process ran)"
+    up = [name.replace("_", " ") for name, wall in state.items() if wall.get("stands")]
+    out = [name.replace("_", " ") + f" ({wall.get('reason')})" for name, wall in state.items()
+           if not wall.get("stands")]
+    text = "sandbox walls: " + (", ".join(up) + " stood" if up else "none stood")
+    return text + ("; not standing: " + "; ".join(out) if out else "")
