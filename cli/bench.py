@@ -10,6 +10,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from tripsmt.cli.common import (
+    check_seconds,
     ParseMode,
     TYPER_SETTINGS,
     DbOption,
@@ -43,10 +44,10 @@ def travelplanner(
     parse_mode: ParseMode = typer.Option(ParseMode.fused, "--parse", help="--input nl: how each query is read"),
     model_code: bool = typer.Option(True, "--model-code/--reference-code", help="--input nl: the model writes section code"),
     db: Optional[Path] = DbOption,
-    jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
+    jobs: int = typer.Option(1, "--jobs", min=1, max=64, help="solver processes"),
     out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)",
                                        dir_okay=False),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per query, seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
     skip_bad_lines: bool = typer.Option(False, "--skip-bad-lines", help="leave out (and list) query lines that are "
                                         "not specs, instead of refusing the file"),
@@ -75,7 +76,7 @@ def travelplanner(
             raise SpecError(f"{queries} holds no query", hint="one JSON spec a line (see docs/spec.md)")
         refuse_foreign_queries(specs, choice)
         if out is not None:
-            check_output(out, "--out")
+            check_output(out, "--out", inputs=[queries, choice.path])
         with Progress(
             TextColumn("[bold]solving"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
             TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
@@ -104,7 +105,7 @@ def travelplanner(
                                    optimize=optimize.value if optimize else None, progress=step,
                                    input=input_kind.value, skipped_lines=spec_file.skipped)
         if out is not None:
-            bench.write_plans(result, out)
+            bench.write_plans(result, out, inputs=[queries, choice.path])
         if json_out:
             print_json(result.to_dict())
         else:

@@ -11,6 +11,7 @@ anything else is an internal error: one line, exit 70, and the traceback only un
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import sqlite3
@@ -61,6 +62,29 @@ class InputKind(str, Enum):
     nl = "nl"
 
 
+#: the largest count an option takes (--limit, --index): beyond it SQLite's integers overflow
+MAX_ROWS = 1_000_000
+
+
+def check_seconds(value: Optional[float]) -> Optional[float]:
+    """``--timeout``: a finite number of seconds between 0.001 and a day (not inf, not NaN)."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and limits.MIN_SECONDS <= value <= limits.MAX_SECONDS):
+        raise typer.BadParameter(f"{value} is not a number of seconds between {limits.MIN_SECONDS} and "
+                                 f"{limits.MAX_SECONDS:,.0f}")
+    return value
+
+
+def check_amount(value: Optional[float]) -> Optional[float]:
+    """A price option (``--max-price``): a finite number of dollars, at least 0."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and 0 <= value <= limits.MAX_PRICE):
+        raise typer.BadParameter(f"{value} is not an amount between 0 and {limits.MAX_PRICE:,.0f}")
+    return value
+
+
 DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",
                         dir_okay=False)
 JsonOption = typer.Option(False, "--json", help="print one JSON object instead of tables")
@@ -81,13 +105,17 @@ class DbChoice:
 
 
 def choose_db(db: Optional[Path]) -> DbChoice:
+    """The database: ``--db``, else ``$TRIPSMT_DB``, else the bundled demo. The path is made
+    absolute here, so that a relative ``--db tp.sqlite`` means the same file in the sandbox's
+    child (which runs in a folder of its own) as in the command."""
+    from tripsmt.planner.files import user_path
     from tripsmt.planner.paths import demo_db
 
     if db is not None:
-        return DbChoice(db, "--db")
+        return DbChoice(Path(os.path.abspath(user_path(db, "--db"))), "--db")
     env = os.environ.get("TRIPSMT_DB")
     if env:
-        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
+        return DbChoice(Path(os.path.abspath(user_path(env, "$TRIPSMT_DB"))), "$TRIPSMT_DB")
     return DbChoice(demo_db(), "bundled demo")
 
 

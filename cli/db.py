@@ -12,7 +12,6 @@ renders the result with rich (or prints JSON with ``--json``). Sections:
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -26,6 +25,8 @@ from rich.text import Text
 
 from tripsmt.cli import db_demo
 from tripsmt.cli.common import (
+    check_amount,
+    MAX_ROWS,
     TYPER_SETTINGS,
     DbOption,
     JsonOption,
@@ -45,7 +46,7 @@ app.add_typer(
     help="Look things up in a database: a rich table, or a JSON list of objects with --json.",
 )
 
-LimitOption = typer.Option(20, "--limit", "-n", help="show at most N rows (0: all)")
+LimitOption = typer.Option(20, "--limit", "-n", min=0, max=MAX_ROWS, help="show at most N rows (0: all)")
 
 
 # ============================================================================= importers
@@ -144,26 +145,19 @@ app.command("build-demo")(db_demo.build_demo_command)
 def build_stress_command(
     src: Path = typer.Argument(..., help="database to densify (e.g. an imported TravelPlanner database)"),
     out: Path = typer.Option(..., "--out", help="database file to write", dir_okay=False),
-    factor: int = typer.Option(10, "--factor", min=2, help="options per original flight and place"),
+    factor: int = typer.Option(10, "--factor", min=2, max=100, help="options per original flight and place"),
     as_json: bool = JsonOption,
 ) -> None:
     """A densified copy for scaling benchmarks: every flight, restaurant, attraction, stay ×FACTOR."""
+    from tripsmt.planner.db import schema
     from tripsmt.planner.db.stress import densify
-    from tripsmt.planner.errors import FileError
-    from tripsmt.planner.files import check_output
+    from tripsmt.planner.files import atomic_path
 
     with reported_errors():
-        check_output(out, "--out")
-        if out.resolve() == src.resolve():
-            raise FileError(f"--out {out} is the source database", hint="write the copy to another file")
+        schema.connect(src).close()  # the source is checked before anything is written
         # densify writes in place: build in a temporary file beside --out, renamed when complete
-        tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-        try:
-            with err_console.status(escape(f"densifying {src} ×{factor}")):
-                densify(src, tmp, factor=factor)
-            os.replace(tmp, out)
-        finally:
-            tmp.unlink(missing_ok=True)
+        with atomic_path(out, "--out", inputs=[src]) as tmp, err_console.status(escape(f"densifying {src} ×{factor}")):
+            densify(src, tmp, factor=factor)
         if as_json:
             print_json({"out": str(out), "source": str(src), "factor": factor})
         else:
@@ -372,7 +366,7 @@ def search_accommodations(
     allows: Optional[str] = typer.Option(
         None, "--allows", help="only places without the house rule 'No <this>' (pets, parties, smoking, …)"
     ),
-    max_price: Optional[float] = typer.Option(None, "--max-price", help="at most this price a night"),
+    max_price: Optional[float] = typer.Option(None, "--max-price", callback=check_amount, help="at most this price a night"),
     limit: int = LimitOption,
     db: Optional[Path] = DbOption,
     as_json: bool = JsonOption,

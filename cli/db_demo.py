@@ -15,7 +15,7 @@ def build_demo_command(
     out: Optional[Path] = typer.Option(
         None, "--out", help="database file to write (default: the bundled data/demo.sqlite)", dir_okay=False
     ),
-    seed: Optional[int] = typer.Option(None, "--seed", help="random seed (default: the one in data/demo_config.toml)"),
+    seed: Optional[int] = typer.Option(None, "--seed", min=0, max=2**63 - 1, help="random seed (default: the one in data/demo_config.toml)"),
     config: Optional[Path] = typer.Option(
         None, "--config", help="generator config (default: the bundled data/demo_config.toml)", dir_okay=False
     ),

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import typer
 from tripsmt.cli.common import (
+    check_seconds,
+    MAX_ROWS,
     JsonOption,
     console,
     err_console,
@@ -62,11 +64,11 @@ def solve_command(
     domain: str = typer.Argument(..., help="domain name (see `tripsmt domain list`)"),
     scenario_file: Path = typer.Argument(..., help="scenario JSON: one object (with or without a \"domain\" key), "
                                                    "or a file of several with --index"),
-    index: int | None = typer.Option(None, "--index", min=0, help="the N-th scenario of DOMAIN in the file "
+    index: int | None = typer.Option(None, "--index", min=0, max=MAX_ROWS, help="the N-th scenario of DOMAIN in the file "
                                                                      "(e.g. the paper's scenarios.json)"),
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit in seconds"),
     json_out: bool = JsonOption,
 ) -> None:
     """Solve one scenario: the program (reference code, or a model's with --backend), Z3, the independent checker.
@@ -110,8 +112,8 @@ def bench_domains_command(
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
     domain: list[str] | None = typer.Option(None, "--domain", help="only this domain (repeatable)"),
-    limit: int | None = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per scenario, seconds"),
+    limit: int | None = typer.Option(None, "--limit", min=1, max=MAX_ROWS, help="at most N scenarios per domain"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per scenario, seconds"),
     json_out: bool = JsonOption,
 ) -> None:
     """The paper's Table 3 on tripsmt: delivery and optimal rates per domain beside the paper's.

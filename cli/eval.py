@@ -63,9 +63,10 @@ def eval_command(
         if missing:
             raise SpecError(f"--show {missing[0]}: no query in {queries} has that idx")
         plan_map = load_plans(plans)
-        if per_plan is not None:
-            check_output(per_plan, "--per-plan")
         choice = choose_db(db)
+        inputs = [queries, plans, choice.path]
+        if per_plan is not None:
+            check_output(per_plan, "--per-plan", inputs)
         announce_db(choice)
         refuse_foreign_queries(specs, choice)
         sb = DataView(choice.path)
@@ -79,7 +80,7 @@ def eval_command(
         metrics = evaluate(specs, plan_map, sb, by=groups)
 
         if per_plan is not None:
-            write_json_lines(per_plan, metrics.per_plan(), "per-plan file")
+            write_json_lines(per_plan, metrics.per_plan(), "per-plan file", inputs)
 
         if json_out:
             out = metrics.to_dict()

@@ -242,8 +242,8 @@ def check_command(
 @app.command("bench")
 def bench_command(
     model: str | None = ModelOption,
-    threads: int | None = typer.Option(None, "--threads", min=1, help="llama.cpp threads (default: idle cores)"),
-    repeat: int = typer.Option(7, "--repeat", min=1, help="few-shot prefix size in blocks of ~150 tokens"),
+    threads: int | None = typer.Option(None, "--threads", min=1, max=1024, help="llama.cpp threads (default: idle cores)"),
+    repeat: int = typer.Option(7, "--repeat", min=1, max=1000, help="few-shot prefix size in blocks of ~150 tokens"),
     json_out: bool = JsonOption,
 ) -> None:
     """Speed figures of the llama-cpp backend: load, prompt eval, warm prompt, constrained decoding

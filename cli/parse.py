@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import datetime as _dt
-import sys
 from pathlib import Path
 
 import typer
@@ -15,6 +14,7 @@ from rich.progress import (
     TimeElapsedColumn,
 )
 from tripsmt.cli.common import (
+    MAX_ROWS,
     ParseMode,
     DbOption,
     JsonOption,
@@ -31,7 +31,7 @@ ModelOption = typer.Option(None, "--model", help="model file or name for the bac
 QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text plus the gold fields")
 BenchDbOption = typer.Option(None, "--db", help="database for the queries (default: $TRIPSMT_DB or the demo); "
                              "lines marked \"db\": \"demo\" always use the bundled demo")
-LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
+LimitOption = typer.Option(None, "--limit", min=1, max=MAX_ROWS, help="only the first N queries")
 CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
                                "no answer, and report how often it is right at each confidence (to choose thresholds)")
 RecordOption = typer.Option(False, "--record", help="fused/llm: write each model call as a stub transcript (models/stub/)")
@@ -75,10 +75,11 @@ def parse_command(
     """
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.extract import parse_request
+    from tripsmt.planner.pipeline import read_request
 
     mode = ParseMode(mode).value
     with reported_errors():
-        text = (sys.stdin.read() if query == "-" else query).strip()
+        text = read_request(query).strip()
         day = _today(today)
         path = db_path(db)
         if not path.exists():

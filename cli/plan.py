@@ -11,6 +11,7 @@ import typer
 from rich.markup import escape
 
 from tripsmt.cli.common import (
+    check_seconds,
     DbOption,
     JsonOption,
     Optimize,
@@ -48,9 +49,9 @@ def plan_command(
     explain: bool = typer.Option(False, "--explain", help="also print each section's steps, code and who wrote it"),
     full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
     out: Optional[Path] = typer.Option(None, "--out", help="write the outcome (plan, spec, provenance) as JSON to this file"),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
-    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of the repair dialogue when no plan exists"),
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of the repair dialogue when no plan exists"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
 ) -> None:
     """Plan a trip from a request in plain English, offline, and verify the plan.
@@ -67,20 +68,22 @@ def plan_command(
     verification, 70 internal error, 130 interrupted.
     """
     from tripsmt.planner.files import write_json
+    from tripsmt.planner.pipeline import read_request
     from tripsmt.planner.pipeline import plan_request
     from tripsmt.planner.settle import Conversation, settle
 
     with reported_errors():
-        text = (sys.stdin.read() if query == "-" else query).strip()
+        text = (read_request(query)).strip()
         if not text:
             from tripsmt.planner.errors import SpecError
 
             raise SpecError("the request is empty", hint='e.g. tripsmt plan "3 days from Chicago to Denver, March 3-5 2022, 2 people, $1,500"')
+        choice = choose_db(db)
+        inputs = [choice.path, model]
         if out is not None:
             from tripsmt.planner.files import check_output
 
-            check_output(out, "--out")
-        choice = choose_db(db)
+            check_output(out, "--out", inputs)
         interactive = query != "-" and sys.stdin.isatty() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
@@ -127,7 +130,7 @@ def plan_command(
                 outcome.program.answer = session.result
                 outcome.spec = session.result.spec
         if out is not None:
-            write_json(out, outcome.to_dict())
+            write_json(out, outcome.to_dict(), inputs=inputs)
         if json_out:
             print_json(outcome.to_dict())
         elif repaired:

@@ -8,6 +8,7 @@ from typing import Optional
 
 import typer
 from tripsmt.cli.common import (
+    check_seconds,
     DbOption,
     JsonOption,
     console,
@@ -46,10 +47,10 @@ def repair_command(
     backend: Optional[str] = BackendOption,
     model_name: Optional[str] = ModelOption,
     record: bool = RecordOption,
-    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of suggestions before giving up"),
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of suggestions before giving up"),
     save: Optional[Path] = typer.Option(None, "--save", help="keep the session (spec, history, plan) in this JSON file"),
     resume: Optional[Path] = typer.Option(None, "--resume", help="continue a session saved with --save"),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per solve, seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per solve, seconds"),
     json_out: bool = JsonOption,
 ) -> None:
     """Find out why a request has no plan and change it, in a dialogue, until a verified plan exists.
@@ -103,7 +104,7 @@ def bench_repair_command(
     queries: Path = typer.Option(..., "--queries", help="unsatisfiable query specs, one JSON object per line"),
     db: Optional[Path] = DbOption,
     users: str = typer.Option("all", "--users", help="all, or mimic users by name, comma-separated"),
-    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds a session may take"),
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds a session may take"),
     ablation: str = AblationOption,
     backend: Optional[str] = BackendOption,
     model_name: Optional[str] = ModelOption,

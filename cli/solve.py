@@ -9,6 +9,7 @@ from typing import Optional
 import typer
 
 from tripsmt.cli.common import (
+    check_seconds,
     DbOption,
     JsonOption,
     Optimize,
@@ -29,7 +30,7 @@ def solve_command(
     spec_file: Path = typer.Argument(..., help="query spec JSON file (TravelPlanner fields), or - for stdin"),
     db: Optional[Path] = DbOption,
     json_out: bool = JsonOption,
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
     full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
 ) -> None:

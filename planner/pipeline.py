@@ -91,6 +91,17 @@ class Outcome:
         return render_outcome(self)
 
 
+def read_request(query: str) -> str:
+    """A request given on the command line, or ``-`` for standard input (bounded like every
+    read), checked for length (:func:`tripsmt.planner.limits.request_text`)."""
+    from tripsmt.planner import limits
+    from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.files import STDIN, read_text
+
+    text = read_text(STDIN, "request", SpecError) if query == STDIN else query
+    return limits.request_text(text)
+
+
 def plan_request(
     text: str,
     db: str | Path,

@@ -152,14 +152,15 @@ def load_plans(path: str | Path) -> dict[int, Any]:
     return plans
 
 
-def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any] | dict[str, Any]]) -> int:
+def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any] | dict[str, Any]],
+               inputs: Iterable[Any] = ()) -> int:
     """Write plans as leaderboard JSON lines, atomically (all lines or the file as it was).
 
     Items are :class:`Plan` (with ``idx``), ``(idx, plan-or-None)`` pairs, or ready line dicts
     (``{"idx": …, "plan": …}`` plus any extra keys). Returns the number of lines written.
     """
     n = 0
-    with atomic_write(path, "plan file") as fh:
+    with atomic_write(path, "plan file", inputs) as fh:
         for item in plans:
             if isinstance(item, Plan):
                 line = item.to_dict()
@@ -173,10 +174,12 @@ def save_plans(path: str | Path, plans: Iterable[Plan | tuple[int, Any] | dict[s
     return n
 
 
-def write_json_lines(path: str | Path, records: Iterable[Any], what: str = "output file") -> int:
-    """Any JSON values, one a line, written atomically; returns the number of lines."""
+def write_json_lines(path: str | Path, records: Iterable[Any], what: str = "output file",
+                     inputs: Iterable[Any] = ()) -> int:
+    """Any JSON values, one a line, written atomically (never over one of ``inputs``); returns
+    the number of lines."""
     n = 0
-    with atomic_write(path, what) as fh:
+    with atomic_write(path, what, inputs) as fh:
         for record in records:
             fh.write(json.dumps(record, ensure_ascii=False, default=str) + "\n")
             n += 1

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tripsmt.planner.clock import iso_date
+from tripsmt.planner import limits
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.files import parse_json, read_text
 from tripsmt.planner.names import did_you_mean
@@ -221,6 +221,10 @@ class TripSpec:
             raise SpecError("dest must be a city or state name", hint='e.g. "dest": "Minnesota"')
         if self.days < 1:
             raise SpecError(f"days must be at least 1, got {self.days}")
+        for name, high in (("days", limits.MAX_DAYS), ("visiting_city_number", limits.MAX_CITIES),
+                           ("people_number", limits.MAX_PEOPLE)):
+            if getattr(self, name) > high:
+                raise SpecError(f"{name} must be at most {high}, got {getattr(self, name):,}")
         if self.days not in (3, 5, 7):
             msg = f"days = {self.days}: TravelPlanner trips last 3, 5 or 7 days; planning anyway"
             notes.append(msg)
@@ -243,6 +247,10 @@ class TripSpec:
             raise SpecError(f"budget must be a finite number of dollars, got {self.budget}")
         if self.budget is not None and self.budget <= 0:
             raise SpecError(f"budget must be positive, got {self.budget}")
+        if self.budget is not None and self.budget > limits.MAX_BUDGET:
+            raise SpecError(f"budget must be at most ${limits.MAX_BUDGET:,}, got {self.budget:,.0f}")
+        if self.idx is not None and not 0 <= self.idx <= limits.MAX_INDEX:
+            raise SpecError(f"idx must be between 0 and {limits.MAX_INDEX:,}, got {self.idx}")
         self._validate_local()
         if db is not None:
             self.check_places(db)
@@ -251,12 +259,9 @@ class TripSpec:
     def _validate_dates(self) -> None:
         if not isinstance(self.date, list) or not self.date:
             raise SpecError("date must be a list of ISO dates, one per day")
-        parsed = []
-        for d in self.date:
-            try:
-                parsed.append(iso_date(d))
-            except ValueError:
-                raise SpecError(f"date {d!r} is not a valid ISO date (YYYY-MM-DD)") from None
+        if len(self.date) > limits.MAX_DAYS:
+            raise SpecError(f"date lists {len(self.date)} days; a trip lasts at most {limits.MAX_DAYS}")
+        parsed = [limits.trip_date(d) for d in self.date]
         if len(parsed) != self.days:
             raise SpecError(f"date lists {len(parsed)} days but days is {self.days}")
         for a, b in zip(parsed, parsed[1:]):
@@ -339,35 +344,14 @@ class TripSpec:
 
 
 def _as_int(value: Any, name: str) -> int:
-    if isinstance(value, bool):
-        raise SpecError(f"{name} must be an integer, got {value!r}")
-    if isinstance(value, int):
-        return value
-    if isinstance(value, float) and value.is_integer():
-        return int(value)
-    if isinstance(value, str) and value.strip().lstrip("-").isdigit() and len(value) < 100:
-        return int(value.strip())
-    raise SpecError(f"{name} must be an integer, got {_short(value)}")
+    """An integer field as given (bounds are :meth:`TripSpec.validate`'s): an int, a float with no
+    fraction, or ASCII digits; never ``"3²"`` or a 2000-digit number."""
+    return limits.whole(value, name, -limits.MAX_INDEX, limits.MAX_INDEX)
 
 
 def _as_number(value: Any, name: str) -> float:
-    """A finite number of dollars: ``1500``, ``1500.5``, ``"$1,500"``; never inf or NaN."""
-    number: float | None = None
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        try:
-            number = float(value)
-        except OverflowError:
-            raise SpecError(f"{name} is too large, got {_short(value)}") from None
-    elif isinstance(value, str) and len(value) < 100:
-        try:
-            number = float(value.replace(",", "").replace("$", "").strip())
-        except ValueError:
-            pass
-    if number is None:
-        raise SpecError(f"{name} must be a number, got {_short(value)}")
-    if not math.isfinite(number):
-        raise SpecError(f"{name} must be a finite number, got {_short(value)}")
-    return number
+    """A finite number of dollars: ``1500``, ``1500.5``, ``"$1,500"``; never inf, NaN or 1e308."""
+    return limits.amount(value, name, -limits.MAX_BUDGET, limits.MAX_BUDGET, money=True)
 
 
 def _as_text(value: Any, name: str) -> str | None:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -275,8 +275,9 @@ def plan_lines(result: BenchResult) -> list[dict[str, Any]]:
     return lines
 
 
-def write_plans(result: BenchResult, path: str | Path) -> int:
-    """Plans in TravelPlanner's leaderboard format, written atomically; returns the lines written."""
+def write_plans(result: BenchResult, path: str | Path, inputs: Iterable[Any] = ()) -> int:
+    """Plans in TravelPlanner's leaderboard format, written atomically (never over one of
+    ``inputs``); returns the lines written."""
     from tripsmt.planner.plan import save_plans
 
-    return save_plans(path, plan_lines(result))
+    return save_plans(path, plan_lines(result), inputs=inputs)

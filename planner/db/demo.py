@@ -25,7 +25,6 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import os
 import random
 import re
 import sqlite3
@@ -39,6 +38,7 @@ from tripsmt.planner.clock import hhmm
 from tripsmt.planner.db import schema
 from tripsmt.planner.db.writer import Writer
 from tripsmt.planner.errors import DatabaseError, ImportFailure
+from tripsmt.planner.files import atomic_path, read_text
 from tripsmt.planner.paths import DEMO_DB_NAME, resource_dir
 
 GENERATOR = "tripsmt demo generator v1"
@@ -87,38 +87,134 @@ def default_output() -> Path:
 
 
 def load_config(path: str | Path | None = None) -> dict[str, Any]:
-    """Read and check the generator's config (default: the bundled ``data/demo_config.toml``)."""
-    try:
-        import tomllib
-    except ModuleNotFoundError:  # pragma: no cover - Python 3.10
-        try:
-            import tomli as tomllib  # type: ignore[no-redef]
-        except ModuleNotFoundError:
-            raise ImportFailure(
-                "reading the demo config needs Python 3.11+ (tomllib) or the tomli package",
-                hint="pip install tomli, or use Python 3.11 or newer",
-            ) from None
+    """Read and check the generator's config (default: the bundled ``data/demo_config.toml``)
+    against :data:`CONFIG_SCHEMA`: one :class:`ImportFailure` naming the key and what it must be."""
+    import tomllib
+
     path = Path(path) if path is not None else config_path()
+    if not path.exists() and not path.is_symlink() and path == config_path():
+        raise ImportFailure(f"demo config {path} does not exist", hint="restore data/demo_config.toml from the repository")
+    text = read_text(path, "demo config", ImportFailure)  # bounded; no FIFO, device or folder
     try:
-        with open(path, "rb") as fh:
-            cfg = tomllib.load(fh)
-    except FileNotFoundError:
-        hint = "restore data/demo_config.toml from the repository" if path == config_path() else None
-        raise ImportFailure(f"demo config {path} does not exist", hint=hint) from None
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise ImportFailure(f"cannot read demo config {path}: {exc}") from exc
+        cfg = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ImportFailure(f"cannot read demo config {path}: {exc}") from None
     try:
         _check_config(cfg)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ImportFailure(f"demo config {path} is invalid: {exc}") from exc
+    except ValueError as exc:
+        raise ImportFailure(f"demo config {path} is invalid: {exc}") from None
     return cfg
 
 
+# ------------------------------------------------------------ the config's schema
+def _number(low: float, high: float, whole: bool = False):
+    def check(v: Any, where: str) -> None:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or (whole and not isinstance(v, int)):
+            raise ValueError(f"{where} must be {'an integer' if whole else 'a number'}, got {v!r}")
+        if not (math.isfinite(v) and low <= v <= high):
+            raise ValueError(f"{where} must be between {low:g} and {high:g}, got {v!r}")
+    return check
+
+
+def _text(v: Any, where: str) -> None:
+    if not isinstance(v, str) or not v.strip():
+        raise ValueError(f"{where} must be a non-empty text, got {v!r}")
+
+
+def _list(item, low: int = 1, high: int = 10_000, size: int | None = None):
+    def check(v: Any, where: str) -> None:
+        if not isinstance(v, list):
+            raise ValueError(f"{where} must be a list, got {v!r}")
+        if size is not None and len(v) != size:
+            raise ValueError(f"{where} needs {size} values, got {len(v)}")
+        if not low <= len(v) <= high:
+            raise ValueError(f"{where} needs {low} to {high} values, got {len(v)}")
+        for i, x in enumerate(v):
+            item(x, f"{where}[{i}]")
+    return check
+
+
+def _range(low: float, high: float, whole: bool = False, n: int = 2):
+    """``[low, high]`` (``n`` = 3: a triangular ``[low, high, mode]``) inside the bounds, in order."""
+    def check(v: Any, where: str) -> None:
+        _list(_number(low, high, whole), n, n)(v, where)
+        if v[0] > v[1] or (n == 3 and not v[0] <= v[2] <= v[1]):
+            raise ValueError(f"{where} must be in order (low, high{', mode between them' if n == 3 else ''}), got {v!r}")
+    return check
+
+
+def _weights(v: Any, where: str) -> None:
+    _list(_number(0, 1e6))(v, where)
+    if sum(v) <= 0:
+        raise ValueError(f"{where} must hold a positive weight, got {v!r}")
+
+
+def _table(fields: dict[str, Any], free: bool = False):
+    """A table with exactly ``fields`` (``free``: any key, every value checked by ``fields['*']``)."""
+    def check(v: Any, where: str) -> None:
+        if not isinstance(v, dict):
+            raise ValueError(f"{where} must be a table, got {v!r}")
+        if free:
+            if not v:
+                raise ValueError(f"{where} is empty")
+            for k, x in v.items():
+                fields["*"](x, f"{where}.{k}")
+            return
+        for k, rule in fields.items():
+            if k not in v:
+                raise ValueError(f"{where} lacks {k!r}")
+            rule(v[k], f"{where}.{k}" if where else k)
+    return check
+
+
+_POS = _number(1e-9, 1e6)
+_FACTOR = _range(1e-6, 100)
+_RATING = _range(0, 5, n=3)
+def _tier(v: Any, where: str) -> None:
+    if v not in ("hub", "regional"):
+        raise ValueError(f"{where} must be 'hub' or 'regional', got {v!r}")
+
+
+_CITY = _table({"name": _text, "state": _text, "lat": _number(-90, 90), "lon": _number(-180, 180), "tier": _tier})
+_HOME = _list(lambda x, w: None, 4, 4)
+_ROOMS = _table({"homes": _list(_text), "occupancy": _range(1, 100, whole=True), "price": _range(1, 1e5)})
+#: what every key of the demo config must hold (the generator trusts it)
+CONFIG_SCHEMA = _table({
+    "seed": _number(0, 2**63 - 1, whole=True),
+    "created_at": _text,
+    "cities": _list(_CITY, 2, 1000),
+    "states": _table({"*": _text}, free=True),
+    "driving": _table({"max_great_circle_km": _number(1, 20_000), "road_factor": _FACTOR,
+                       "direction_jitter": _number(0, 0.5), "speed_kmh": _range(1, 300), "multi_day_flag": _text}),
+    "flights": _table({"speed_kmh": _number(50, 3000), "overhead_minutes": _number(0, 600, whole=True),
+                       "min_km": _number(0, 20_000), "regional_hubs": _number(1, 100, whole=True),
+                       "slots_hub_hub": _weights, "slots_hub_regional": _weights,
+                       "windows": _list(_range(0, 1439, whole=True), 1, 24),
+                       "extra_slot_days_off": _list(_number(0, 6, whole=True), 0, 24),
+                       "base_fare": _number(0, 10_000), "per_km": _number(0, 100), "route_factor": _FACTOR,
+                       "noise": _FACTOR, "weekday_factor": _list(_POS, 7, 7), "window_factor": _list(_POS, 1, 24),
+                       "airlines": _list(_text)}),
+    "restaurants": _table({"per_city": _range(1, 1000, whole=True), "extra_cuisines": _range(0, 20, whole=True),
+                           "rating": _RATING, "cuisines": _list(_text), "name_words": _list(_text),
+                           "kinds": _table({"*": _table({"cost": _range(1, 10_000), "venues": _list(_text)})},
+                                           free=True)}),
+    "attractions": _table({"per_city": _range(1, 1000, whole=True), "rating": _RATING,
+                           "review_count": _range(0, 10**7, whole=True), "max_offset_km": _number(0, 100),
+                           "streets": _list(_text), "templates": _table({"*": _text}, free=True)}),
+    "accommodations": _table({"per_city": _range(1, 1000, whole=True), "room_types": _list(_text, 1, 3),
+                              "room_type_weights": _weights, "house_rules": _list(_text, 0),
+                              "rules_per_listing": _range(0, 20, whole=True),
+                              "minimum_nights": _list(_number(1, 365, whole=True)),
+                              "minimum_nights_weights": _weights, "rating": _RATING,
+                              "hub_price_factor": _number(1e-3, 100), "city_price_factor": _FACTOR,
+                              "adjectives": _list(_text), "areas": _list(_text), "homes": _list(_HOME),
+                              "private_room": _ROOMS, "shared_room": _ROOMS}),
+})
+
+
 def _check_config(cfg: dict[str, Any]) -> None:
-    for key in ("seed", "created_at", "cities", "states", "driving", "flights", "restaurants",
-                "attractions", "accommodations"):
-        if key not in cfg:
-            raise KeyError(f"missing {key!r}")
+    """Raise ValueError naming the first key that breaks :data:`CONFIG_SCHEMA` or a rule across keys."""
+    CONFIG_SCHEMA(cfg, "")
     names = [c["name"] for c in cfg["cities"]]
     dupes = sorted({n for n in names if names.count(n) > 1})
     if dupes:
@@ -126,18 +222,33 @@ def _check_config(cfg: dict[str, Any]) -> None:
     for c in cfg["cities"]:
         if c["state"] not in cfg["states"]:
             raise ValueError(f"city {c['name']!r}: state {c['state']!r} is not in [states]")
-        if c["tier"] not in ("hub", "regional"):
-            raise ValueError(f"city {c['name']!r}: tier must be 'hub' or 'regional'")
-        if not (-90 <= c["lat"] <= 90 and -180 <= c["lon"] <= 180):
-            raise ValueError(f"city {c['name']!r}: coordinates out of range")
     kinds = cfg["restaurants"]["kinds"]
     missing = [c for c in cfg["restaurants"]["cuisines"] if c not in kinds]
     if missing:
         raise ValueError(f"[restaurants.kinds] lacks {', '.join(missing)}")
-    if len(cfg["flights"]["weekday_factor"]) != 7:
-        raise ValueError("flights.weekday_factor needs 7 values (Monday first)")
-    if len(cfg["flights"]["window_factor"]) != len(cfg["flights"]["windows"]):
+    flights, acc = cfg["flights"], cfg["accommodations"]
+    if len(flights["window_factor"]) != len(flights["windows"]):
         raise ValueError("flights.window_factor needs one value per window")
+    if any(a >= b for a, b in flights["windows"]):
+        raise ValueError("flights.windows: each window must start before it ends")
+    if len(flights["slots_hub_hub"]) != 3 or len(flights["slots_hub_regional"]) != 3:
+        raise ValueError("flights.slots_hub_hub and slots_hub_regional need 3 weights (1, 2, 3 departures)")
+    if len(acc["room_type_weights"]) != len(acc["room_types"]):
+        raise ValueError("accommodations.room_type_weights needs one weight per room type")
+    unknown = [r for r in acc["room_types"] if r not in ("Entire home/apt", "Private room", "Shared room")]
+    if unknown:
+        raise ValueError(f"accommodations.room_types: unknown {unknown[0]!r}")
+    if len(acc["minimum_nights_weights"]) != len(acc["minimum_nights"]):
+        raise ValueError("accommodations.minimum_nights_weights needs one weight per minimum_nights value")
+    if acc["rules_per_listing"][1] > len(acc["house_rules"]):
+        raise ValueError("accommodations.rules_per_listing cannot exceed the number of house_rules")
+    for i, (word, label, occupancy, price) in enumerate(acc["homes"]):
+        where = f"accommodations.homes[{i}]"
+        _text(word, where + "[0]")
+        if not isinstance(label, str):
+            raise ValueError(f"{where}[1] must be a text")
+        _number(1, 100, whole=True)(occupancy, where + "[2]")
+        _range(1, 1e5)(price, where + "[3]")
 
 
 def cities_of(cfg: dict[str, Any]) -> list[City]:
@@ -439,12 +550,12 @@ def generate(
         _check_config(cfg)
     seed = int(cfg["seed"] if seed is None else seed)
     out = Path(out) if out is not None else default_output()
-    tmp = out.with_name(out.name + ".tmp")
     report = progress or (lambda stage, done, total: None)
     cities = cities_of(cfg)
     total = len(STAGES)
     try:
-        with Writer(tmp, kind=KIND, source=f"{GENERATOR} (seed {seed})", partial_flights=False) as w:
+        with atomic_path(out, "--out", inputs=[config] if isinstance(config, (str, Path)) else ()) as tmp, \
+                Writer(tmp, kind=KIND, source=f"{GENERATOR} (seed {seed})", partial_flights=False) as w:
             report("cities", 0, total)
             w.states(sorted(dict.fromkeys(c.state for c in cities)))
             w.cities([{"name": c.name, "state": c.state, "latitude": c.lat, "longitude": c.lon} for c in cities])
@@ -461,14 +572,10 @@ def generate(
             report("finishing", 6, total)
             w.finish(created_at=cfg["created_at"], seed=seed, generator=GENERATOR)
             rows = {t: w.conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in schema.MAIN_TABLES}
-        os.replace(tmp, out)
     except (OSError, sqlite3.Error) as exc:
         raise DatabaseError(
             f"cannot write the demo database {out}: {exc}", hint="pass --out with a writable file path"
         ) from exc
-    finally:
-        if tmp.exists():
-            tmp.unlink()
     report("done", total, total)
     return DemoSummary(
         path=out,

@@ -50,9 +50,8 @@ from __future__ import annotations
 import csv
 import datetime as _dt
 import json
-import os
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -61,6 +60,7 @@ from typing import Any
 from tripsmt.planner.db import schema
 from tripsmt.planner.db.writer import Writer, minute_of_day, parse_duration_minutes, parse_km
 from tripsmt.planner.errors import ImportFailure
+from tripsmt.planner.files import atomic_path, input_file, user_path
 
 #: ``progress(step, done, total)``: ``step`` names the file being read, ``done`` counts the
 #: records read so far and ``total`` is an estimate of all of them (None when unknown).
@@ -117,7 +117,7 @@ def no_progress(step: str, done: int, total: int | None) -> None:
 
 def resolve_folder(path: str | Path, marker: str, what: str) -> Path:
     """The import folder: ``path`` itself, or ``path/database`` when ``marker`` is only there."""
-    p = Path(path).expanduser()
+    p = user_path(path, "import folder", ImportFailure)
     if not p.exists():
         raise ImportFailure(f"folder {p} does not exist", hint=f"pass the {what} folder")
     if not p.is_dir():
@@ -130,11 +130,12 @@ def resolve_folder(path: str | Path, marker: str, what: str) -> Path:
 def require_file(folder: Path, rel: str, expected: str) -> Path:
     """``folder/rel``, or :class:`ImportFailure` naming the file and what it should hold."""
     f = folder / rel
-    if not f.is_file():
+    if not f.exists() and not f.is_symlink():
         raise ImportFailure(
             f"{folder} has no {rel}",
             hint=f"expected {rel}: {expected}",
         )
+    input_file(f, "source file", ImportFailure, hint=f"expected {rel}: {expected}")  # no device, FIFO or folder
     return f
 
 
@@ -364,21 +365,13 @@ def fast_writes(w: Writer) -> None:
     w.conn.execute("PRAGMA journal_mode = MEMORY")
 
 
-def write_atomically(out: str | Path, build: Callable[[Path], Any]) -> Any:
-    """Run ``build(tmp_path)`` and move the result to ``out`` only when it succeeds, so a failed
-    import neither leaves half a database nor destroys the previous one."""
-    out = Path(out).expanduser()
-    if out.is_dir():
-        raise ImportFailure(f"--out {out} is a folder", hint="pass a file name such as travelplanner.sqlite")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    try:
-        result = build(tmp)
-        os.replace(tmp, out)
-        return result
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+def write_atomically(out: str | Path, build: Callable[[Path], Any], inputs: Iterable[Path] = ()) -> Any:
+    """Run ``build(tmp_path)`` and move the result to ``out`` only when it succeeds
+    (:func:`tripsmt.planner.files.atomic_path`), so a failed import neither leaves half a database
+    nor destroys the previous one; ``out`` must not be a device, a folder or one of ``inputs``."""
+    with atomic_path(out, "--out", inputs) as tmp:
+        tmp.unlink()  # the builder creates its own database file
+        return build(tmp)
 
 
 # =====================================================================================
@@ -397,13 +390,13 @@ def find_flights_file(folder: Path) -> Path:
         )
     official = [f for f in files if f.name == OFFICIAL_FLIGHTS_FILE]
     if official:
-        return official[0]
+        return input_file(official[0], "source file", ImportFailure)
     if len(files) > 1:
         raise ImportFailure(
             f"{folder / 'flights'} holds several CSV files: {', '.join(f.name for f in files)}",
             hint="keep one flights file there (the full table or one subset)",
         )
-    return files[0]
+    return input_file(files[0], "source file", ImportFailure)
 
 
 def import_travelplanner(
@@ -462,7 +455,7 @@ def import_travelplanner(
                 unlisted_cities=unlisted,
             )
 
-    return write_atomically(out, build)
+    return write_atomically(out, build, files.values())
 
 
 def _states_and_cities(w: Writer, files: dict[str, Path], rel: dict[str, str], progress: ProgressFn) -> None:

@@ -162,7 +162,7 @@ def import_unsatchristmas(
                 unlisted_cities=unlisted_cities(w.conn),
             )
 
-    return write_atomically(out, build)
+    return write_atomically(out, build, [flights_csv, attractions_csv])
 
 
 def _flights(w: Writer, path: Path, rel: str, progress: ProgressFn) -> int:
