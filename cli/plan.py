@@ -125,6 +125,8 @@ def plan_command(
 
             # the session shows the reasons, the menu and, at the end, the plan it found
             session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
+            if session.status == "interrupted":  # Ctrl-C in the dialogue ends as it does in `tripsmt repair`
+                raise typer.Exit(int(ExitCode.INTERRUPTED))
             repaired = True
             if getattr(session, "result", None) is not None:
                 outcome.program.answer = session.result

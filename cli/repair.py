@@ -19,7 +19,7 @@ from tripsmt.cli.common import (
 )
 
 #: exit codes of ``tripsmt repair``
-EXIT_PLAN, EXIT_NO_PLAN, EXIT_UNVERIFIED, EXIT_INTERRUPTED = 0, 1, 6, 130
+EXIT_PLAN, EXIT_NO_PLAN, EXIT_UNDECIDED, EXIT_UNVERIFIED, EXIT_INTERRUPTED = 0, 1, 4, 6, 130
 
 BackendOption = typer.Option(
     None, "--backend",
@@ -59,7 +59,7 @@ def repair_command(
     Answer with a number, yes, no, a wish to keep ("I won't change the budget"), your own change
     ("make it $2,500", "try Chicago instead"), or q. Works without a model (rules + solver).
     Exit codes: 0 verified plan, 1 ended without a plan, 2 bad input, 3 database problem,
-    6 plan failed verification, 130 interrupted (Ctrl-C).
+    4 solver undecided (timeout), 6 plan failed verification, 130 interrupted (Ctrl-C).
     """
     from rich.console import Console
     from tripsmt.planner.errors import SpecError
@@ -74,11 +74,15 @@ def repair_command(
             raise SpecError("the dialogue reads your answers from stdin, so the spec cannot come from there",
                             hint="save the spec to a file: tripsmt repair SPEC.json")
         io = ConsoleIO(Console(stderr=True)) if json_out else ConsoleIO(console)
+        if save is not None:
+            from tripsmt.planner.files import check_output
+
+            save = check_output(save, "--save", inputs=[spec_file, resume, db_path(db)])
         model = get_backend(backend, model_name, record)
         if resume is not None:
-            session = resume_session(resume, io=io, db_path=db, backend=model, max_rounds=max_rounds, timeout=timeout)
-            if save is not None:
-                session.save_path = save
+            # the session file is read, never rewritten: --save names where the session goes on
+            session = resume_session(resume, io=io, db_path=db_path(db) if db is not None else None, backend=model,
+                                     max_rounds=max_rounds, timeout=timeout, save_path=save)
         else:
             from tripsmt.planner.specio import read_spec
 
@@ -95,6 +99,8 @@ def repair_command(
         raise typer.Exit(EXIT_INTERRUPTED)
     if outcome.status == "unverified":
         raise typer.Exit(EXIT_UNVERIFIED)
+    if not outcome.solved and getattr(outcome.result, "status", None) == "unknown":
+        raise typer.Exit(EXIT_UNDECIDED)  # the solver ran out of time: neither a plan nor a proof
     if not outcome.solved:
         raise typer.Exit(EXIT_NO_PLAN)
 

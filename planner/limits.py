@@ -38,7 +38,7 @@ MAX_NIGHTS = 10_000
 MAX_REQUEST_CHARS = 2_000
 
 _INT_TEXT = re.compile(r"[+-]?[0-9]{1,18}")
-_NUMBER_TEXT = re.compile(r"[+-]?(?:[0-9]{1,15}(?:\.[0-9]{0,6})?|\.[0-9]{1,6})")
+_NUMBER_TEXT = re.compile(r"[+-]?(?:[0-9]{1,15}(?:\.[0-9]{0,6})?|\.[0-9]{1,6})(?:[eE][+-]?[0-9]{1,4})?")
 
 
 def _short(value: Any, width: int = 60) -> str:

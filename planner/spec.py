@@ -365,6 +365,31 @@ def _short(value: Any, width: int = 60) -> str:
     return text if len(text) <= width else text[: width - 1] + "…"
 
 
+def check_fields(data: dict[str, Any]) -> None:
+    """Check each field of ``data`` that is given and not null as :meth:`TripSpec.validate`
+    would (types and bounds; not the rules across fields): a gold answer, in which null means
+    "the request does not say". Raises :class:`SpecError` naming the field."""
+    for name, high in (("days", limits.MAX_DAYS), ("visiting_city_number", limits.MAX_CITIES),
+                       ("people_number", limits.MAX_PEOPLE), ("idx", limits.MAX_INDEX)):
+        if data.get(name) is not None:
+            limits.whole(data[name], name, 0 if name == "idx" else 1, high)
+    if data.get("budget") is not None:
+        limits.amount(data["budget"], "budget", 0.01, limits.MAX_BUDGET, money=True)
+    for name in ("org", "dest"):
+        value = data.get(name)
+        names = value if name == "dest" and isinstance(value, list) else [value]
+        if value is not None and not all(isinstance(v, str) and v.strip() for v in names):
+            raise SpecError(f"{name} must be a place name, got {_short(value)}")
+    dates = data.get("date")
+    if dates is not None:
+        for d in [dates] if isinstance(dates, str) else dates if isinstance(dates, list) else [dates]:
+            limits.trip_date(d)
+    for name in ("query", "level"):
+        _as_text(data.get(name), name)
+    probe = TripSpec("x", "x", 3, 1, [], 1, None, LocalConstraint.from_dict(data.get("local_constraint")))
+    probe._validate_local()
+
+
 # ------------------------------------------------------------------ many specs
 def missing_places(specs: list[TripSpec], db) -> list[str]:
     """The cities and states the specs name (org, dest) that the database ``db`` (a

@@ -14,7 +14,6 @@ uncertain or missing, i.e. wrong values a person would not be asked to check.
 from __future__ import annotations
 
 import datetime as _dt
-import json
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -33,23 +32,33 @@ DEMO = "demo"
 
 
 def load_queries(path: Path) -> list[dict[str, Any]]:
+    """The queries of a file (read bounded, :func:`tripsmt.planner.files.read_text`); a line that
+    is not a query with gold fields checked like a spec's (:func:`tripsmt.planner.spec.check_fields`)
+    raises :class:`SpecError` naming the line."""
+    from tripsmt.planner import limits
+    from tripsmt.planner.files import parse_json, read_text
+    from tripsmt.planner.spec import check_fields
+
     path = Path(path)
-    if not path.is_file():
-        raise SpecError(f"queries file {path} does not exist")
     out = []
-    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+    for n, line in enumerate(read_text(path, "queries file", SpecError).splitlines(), 1):
         if not line.strip():
             continue
-        try:
-            q = json.loads(line)
-        except json.JSONDecodeError as exc:
-            raise SpecError(f"{path}:{n}: not valid JSON ({exc.msg})") from None
+        q = parse_json(line, f"{path}:{n}", SpecError)
         if not isinstance(q, dict) or not isinstance(q.get("query"), str):
             raise SpecError(f"{path}:{n}: each line needs a 'query' text and the gold fields",
                             hint="TravelPlanner's query files and tests/data/requests/*.jsonl have this shape")
         missing = [k for k in ("org", "dest", "days", "date", "people_number", "budget") if k not in q]
         if missing:
             raise SpecError(f"{path}:{n}: the gold lacks {', '.join(missing)}", hint="use null for a field the request leaves out")
+        try:
+            check_fields(q)
+            if q.get("today") is not None:
+                limits.trip_date(q["today"], "today")
+            if q.get("db") is not None and not isinstance(q["db"], str):
+                raise SpecError(f"db must be a text (\"demo\" or \"travelplanner\"), got {q['db']!r}"[:120])
+        except SpecError as exc:
+            raise SpecError(f"{path}:{n}: {exc.message}", hint=exc.hint) from None
         q.setdefault("_line", n)
         out.append(q)
     if not out:

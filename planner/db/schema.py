@@ -31,6 +31,7 @@ Conventions (the contract between importers, the tools API and the verifier):
 
 from __future__ import annotations
 
+import json
 import sqlite3
 from pathlib import Path
 
@@ -219,14 +220,17 @@ def connect(path: str | Path) -> sqlite3.Connection:
     Raises :class:`DatabaseError` naming the file and the fix when it is missing, not a
     SQLite file, corrupt, or of another schema version.
     """
-    path = Path(path)
-    if not path.exists():
+    from tripsmt.planner.files import input_file, user_path
+
+    path = user_path(path, "database file", DatabaseError)
+    if not path.exists() and not path.is_symlink():
         raise DatabaseError(
             f"database file {path} does not exist",
             hint="build one with `tripsmt db import PATH --out FILE`, or pass --db with an existing file",
         )
     if path.is_dir():
         raise DatabaseError(f"{path} is a folder, not a database file", hint="pass the .sqlite file")
+    input_file(path, "database file", DatabaseError, hint="pass the .sqlite file")  # no FIFO or device
     try:
         with open(path, "rb") as fh:
             magic = fh.read(16)
@@ -265,7 +269,95 @@ def connect(path: str | Path) -> sqlite3.Connection:
             f"{path} lacks the tables {', '.join(missing)}",
             hint="re-import the source folder with this version of tripsmt",
         )
+    problem = _checked(path, conn, meta)
+    if problem:
+        conn.close()
+        raise DatabaseError(f"{path} is not a database tripsmt can use: {problem}",
+                            hint="re-create it with `tripsmt db import …` or `tripsmt db build-demo`")
     return conn
+
+
+#: the rows a planner trusts: each (table, column, SQL condition every row must meet, what it must be)
+VALUE_RULES = (
+    ("flights", "price", "typeof(price) IN ('integer', 'real') AND price BETWEEN 0 AND {MAX_PRICE}",
+     "a price between 0 and {MAX_PRICE:,.0f}"),
+    ("flights", "dep_minute", "typeof(dep_minute) = 'integer' AND dep_minute BETWEEN 0 AND 1440", "a minute of the day"),
+    ("flights", "arr_minute", "typeof(arr_minute) = 'integer' AND arr_minute BETWEEN 0 AND 1440", "a minute of the day"),
+    ("flights", "distance_km", "distance_km IS NULL OR (typeof(distance_km) IN ('integer', 'real') "
+     "AND distance_km BETWEEN 0 AND {MAX_KM})", "a distance between 0 and {MAX_KM:,.0f} km"),
+    ("driving", "distance_km", "typeof(distance_km) IN ('integer', 'real') AND distance_km BETWEEN 0 AND {MAX_KM}",
+     "a distance between 0 and {MAX_KM:,.0f} km"),
+    ("driving", "duration_minutes", "typeof(duration_minutes) = 'integer' AND duration_minutes BETWEEN 0 AND 100000",
+     "a number of minutes"),
+    ("driving", "self_driving_cost", "typeof(self_driving_cost) = 'integer' AND self_driving_cost BETWEEN 0 AND "
+     "{MAX_PRICE}", "a cost between 0 and {MAX_PRICE:,.0f}"),
+    ("driving", "taxi_cost", "typeof(taxi_cost) = 'integer' AND taxi_cost BETWEEN 0 AND {MAX_PRICE}",
+     "a cost between 0 and {MAX_PRICE:,.0f}"),
+    ("restaurants", "average_cost", "typeof(average_cost) IN ('integer', 'real') AND average_cost BETWEEN 0 AND "
+     "{MAX_PRICE}", "a cost between 0 and {MAX_PRICE:,.0f}"),
+    ("accommodations", "price", "typeof(price) IN ('integer', 'real') AND price BETWEEN 0 AND {MAX_PRICE}",
+     "a price between 0 and {MAX_PRICE:,.0f}"),
+    ("accommodations", "minimum_nights", "typeof(minimum_nights) = 'integer' AND minimum_nights BETWEEN 0 AND "
+     "{MAX_NIGHTS}", "a number of nights between 0 and {MAX_NIGHTS:,}"),
+    ("accommodations", "maximum_occupancy", "typeof(maximum_occupancy) = 'integer' AND maximum_occupancy BETWEEN 1 "
+     "AND {MAX_OCCUPANCY}", "a number of people between 1 and {MAX_OCCUPANCY:,}"),
+)
+#: meta keys that hold JSON
+JSON_META = ("files", "unlisted_cities")
+#: databases already checked in this process: (path, size, mtime) -> the problem found, or ""
+_CHECKED: dict[tuple, str] = {}
+
+
+def _checked(path: Path, conn: sqlite3.Connection, meta: dict[str, str]) -> str:
+    """The first problem of the database's columns, values or meta (``""``: none), checked once per
+    process and file version: columns of other types or rows the solver cannot use (a price of
+    text, an occupancy of 0) would crash it far from here."""
+    st = path.stat()
+    key = (str(path.resolve()), st.st_size, st.st_mtime_ns)
+    if key not in _CHECKED:
+        _CHECKED[key] = _problem(conn, meta)
+    return _CHECKED[key]
+
+
+def _problem(conn: sqlite3.Connection, meta: dict[str, str]) -> str:
+    from tripsmt.planner import limits
+
+    expected = _expected_columns()
+    for table in MAIN_TABLES:
+        have = {r[1]: (r[2] or "").upper() for r in conn.execute(f"PRAGMA table_info({table})")}
+        for column, kind in expected[table].items():
+            if column not in have:
+                return f"table {table} lacks the column {column}"
+            if have[column] != kind:
+                return f"{table}.{column} is of type {have[column] or 'none'}, not {kind}"
+    bounds = {"MAX_PRICE": limits.MAX_PRICE, "MAX_KM": limits.MAX_KM, "MAX_NIGHTS": limits.MAX_NIGHTS,
+              "MAX_OCCUPANCY": limits.MAX_OCCUPANCY}
+    for table, column, rule, what in VALUE_RULES:
+        row = conn.execute(f"SELECT id, {column} FROM {table} WHERE NOT ({rule.format(**bounds)}) LIMIT 1").fetchone()
+        if row is not None:
+            return f"{table} row {row[0]} has {column} = {row[1]!r}, not {what.format(**bounds)}"
+    for key in JSON_META:
+        if meta.get(key) is not None:
+            try:
+                json.loads(meta[key])
+            except ValueError:
+                return f"meta {key!r} is not valid JSON ({meta[key][:40]!r})"
+    return ""
+
+
+def _expected_columns() -> dict[str, dict[str, str]]:
+    """Each main table's columns and declared types, as :data:`DDL` makes them."""
+    global _EXPECTED
+    if _EXPECTED is None:
+        mem = sqlite3.connect(":memory:")
+        mem.executescript(DDL)
+        _EXPECTED = {t: {r[1]: (r[2] or "").upper() for r in mem.execute(f"PRAGMA table_info({t})")}
+                     for t in MAIN_TABLES}
+        mem.close()
+    return _EXPECTED
+
+
+_EXPECTED: dict[str, dict[str, str]] | None = None
 
 
 def _has_table(conn: sqlite3.Connection, name: str) -> bool:

@@ -3,7 +3,7 @@ of scenario objects each with a ``domain`` key, or one such object."""
 
 from __future__ import annotations
 
-import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -64,12 +64,27 @@ def _scenario_body(item: dict) -> Any:
 
 
 def _read_json(path: str | Path) -> Any:
-    p = Path(path)
-    if not p.is_file():
-        raise SpecError(f"{p} is not a file", hint="give a scenario JSON file")
-    try:
-        return json.loads(p.read_text(encoding="utf-8"))
-    except UnicodeDecodeError:
-        raise SpecError(f"{p} is not a text file") from None
-    except json.JSONDecodeError as exc:
-        raise SpecError(f"{p} is not valid JSON: {exc.msg} at line {exc.lineno}") from None
+    """The file's JSON (read bounded; no FIFO, device or folder), every number in it bounded: a
+    scenario's counts, scores and coordinates are at most MAX_SCENARIO_NUMBER in size."""
+    from tripsmt.planner.files import parse_json, read_text
+
+    data = parse_json(read_text(path, "scenario file", SpecError), f"scenario file {path}", SpecError)
+    _check_numbers(data, str(path))
+    return data
+
+
+#: the largest number (in size) a scenario may hold: the checkers enumerate counts and scores
+MAX_SCENARIO_NUMBER = 10_000
+
+
+def _check_numbers(value: Any, where: str, depth: int = 0) -> None:
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return
+    if isinstance(value, (int, float)):
+        if not (math.isfinite(value) and abs(value) <= MAX_SCENARIO_NUMBER):
+            raise SpecError(f"{where} holds the number {str(value)[:30]}, outside -{MAX_SCENARIO_NUMBER:,} to "
+                            f"{MAX_SCENARIO_NUMBER:,}", hint="a scenario's counts, scores and coordinates are small numbers")
+        return
+    items = value.values() if isinstance(value, dict) else value if isinstance(value, list) else ()
+    for item in items:
+        _check_numbers(item, where, depth + 1)

@@ -19,7 +19,6 @@ import re
 import time
 from dataclasses import replace
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import tomllib
@@ -54,10 +53,12 @@ def _load_thresholds() -> dict[str, dict[str, float]]:
     table = dict(load_toml("parse/thresholds.toml"))
     extra = os.environ.get(THRESHOLDS_ENV)
     if extra:
-        path = Path(extra).expanduser()
+        from tripsmt.planner.files import read_text
+
+        path = extra
         try:
-            user = tomllib.loads(path.read_text(encoding="utf-8"))
-        except (OSError, tomllib.TOMLDecodeError) as exc:
+            user = tomllib.loads(read_text(path, f"${THRESHOLDS_ENV} file", SpecError))
+        except tomllib.TOMLDecodeError as exc:
             raise SpecError(f"cannot read ${THRESHOLDS_ENV} file {path}: {exc}",
                             hint="same layout as prompts/parse/thresholds.toml") from None
         for model, fields in user.items():

@@ -85,6 +85,14 @@ def auto_threads() -> int:
     return _AUTO_THREADS[0]
 
 
+def _env_threads(value: str) -> int:
+    """``$TRIPSMT_THREADS``: a count of threads, 1 to 1024."""
+    from tripsmt.planner import limits
+    from tripsmt.planner.errors import TripsmtError
+
+    return limits.whole(value, "$TRIPSMT_THREADS", 1, 1024, TripsmtError)
+
+
 def _import_llama():
     try:
         import llama_cpp
@@ -137,6 +145,7 @@ class _Engine:
         self.llm = None
         if old is not None:
             old.close()
+        read_gguf(self.model.path)  # a crafted header is refused here, before llama.cpp parses it
         try:
             self.llm = llama_cpp.Llama(
                 model_path=str(self.model.path), n_ctx=n_ctx, n_batch=self.n_batch, n_ubatch=self.n_batch,
@@ -167,12 +176,13 @@ class _Engine:
             except (OSError, ValueError, KeyError):
                 pass
         vocab = self._vocabulary(llama_cpp)
+        from tripsmt.planner.errors import FileError
+        from tripsmt.planner.files import atomic_path
+
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_name(f"{os.getpid()}.tmp.npz")
-            vocab.save(tmp)
-            tmp.replace(path)
-        except OSError:
+            with atomic_path(path, "vocabulary cache") as tmp, open(tmp, "wb") as fh:
+                vocab.save(fh)
+        except (OSError, FileError):
             pass
         return vocab
 
@@ -347,7 +357,7 @@ class LlamaCppBackend:
     ):
         self._model_arg = model
         env_threads = os.environ.get("TRIPSMT_THREADS")
-        self.threads = threads or (int(env_threads) if env_threads else auto_threads())
+        self.threads = threads or (_env_threads(env_threads) if env_threads else auto_threads())
         self.threads_batch = threads_batch or self.threads
         self.n_ctx = n_ctx
         self.n_batch = n_batch

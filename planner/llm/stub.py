@@ -22,6 +22,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from tripsmt.planner.files import atomic_write, user_path
 from tripsmt.planner.llm.base import (
     Backend,
     Completion,
@@ -39,7 +40,7 @@ _TEMPLATE_NAME = re.compile(r"^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*$")
 def default_folder() -> Path:
     env = os.environ.get("TRIPSMT_STUB_DIR")
     if env:
-        return Path(env).expanduser()
+        return user_path(env, "$TRIPSMT_STUB_DIR")
     from tripsmt.planner.paths import resource_dir
 
     return resource_dir("models") / "stub"
@@ -193,9 +194,8 @@ class RecordingBackend:
             "response": response,
             "recorded_with": self._model(),
         }
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
-        tmp.replace(path)
+        with atomic_write(path, "stub transcript") as fh:
+            fh.write(json.dumps(data, indent=1, sort_keys=True, ensure_ascii=False) + "\n")
         self.written.append(path)
 
     def complete(

@@ -35,7 +35,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.errors import SpecError, TripsmtError
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.reasons import Reason, explain
-from tripsmt.planner.repair.relax import Relaxable
+from tripsmt.planner.repair.relax import Relaxable, was_interrupted
 from tripsmt.planner.repair.reply import (
     ACCEPT,
     CHANGE,
@@ -296,8 +296,9 @@ class RepairSession:
 
     def _resolve(self, spec: TripSpec):
         result = self._resolve_fn(spec)
-        if getattr(result, "status", None) == "unknown" and str(getattr(result, "reason_unknown", "")) in (
-                "canceled", "interrupted from keyboard"):
+        # a check Ctrl-C stopped ends the session; one that ran out of time is undecided, not an interrupt
+        if getattr(result, "status", None) == "unknown" and was_interrupted(
+                str(getattr(result, "reason_unknown", "")), getattr(result, "solve_seconds", None), self.timeout):
             raise KeyboardInterrupt
         return result
 

@@ -141,8 +141,8 @@ def keeps(original: TripSpec, final: TripSpec, group: str) -> bool:
     kept is none given up; the destination kept is the same city, state or set of cities.
     """
     a, b = value(original, group), value(final, group)
-    if group == BUDGET:
-        return float(b) <= float(a)
+    if group == BUDGET:  # None: no budget (the cheapest trip)
+        return a is None if b is None else a is None or float(b) <= float(a)
     if group == DESTINATION:
         if isinstance(a, list) or isinstance(b, list):
             return sorted(a if isinstance(a, list) else [a]) == sorted(b if isinstance(b, list) else [b])

@@ -32,6 +32,17 @@ class Interrupted(KeyboardInterrupt):
     """Z3 was interrupted by Ctrl-C inside a check (it answers ``unknown`` / "canceled")."""
 
 
+def was_interrupted(reason: str | None, seconds: float | None, limit: float | None) -> bool:
+    """Did Ctrl-C stop a Z3 check that answered unknown for ``reason`` after ``seconds`` (of a
+    time limit of ``limit``)? Z3 says "canceled" both for Ctrl-C and for its own time limit: a
+    check cancelled well before its limit was interrupted, one cancelled at the limit timed out."""
+    if reason == "interrupted from keyboard":
+        return True
+    if reason != "canceled":
+        return False
+    return seconds is not None and limit is not None and seconds < 0.9 * limit
+
+
 @dataclass
 class Check:
     """One answer: ``status``; for sat the plan's cost (cents); for unsat the relaxable items of
@@ -128,7 +139,7 @@ class Relaxable:
         answer = self.solver.check(*assumptions)
         self.check_seconds += time.perf_counter() - start
         self.checks += 1
-        if answer == z3.unknown and self.solver.reason_unknown() in ("canceled", "interrupted from keyboard"):
+        if answer == z3.unknown and was_interrupted(self.solver.reason_unknown(), time.perf_counter() - start, t):
             raise Interrupted()
         return answer
 

@@ -55,7 +55,7 @@ def test_load_queries_errors_name_the_line(tmp_path):
     with pytest.raises(SpecError, match=r"q.jsonl:1: the gold lacks dest"):
         bench.load_queries(p)
     p.write_text("not json\n")
-    with pytest.raises(SpecError, match=r":1: not valid JSON"):
+    with pytest.raises(SpecError, match=r":1 is not valid JSON"):
         bench.load_queries(p)
     with pytest.raises(SpecError, match="does not exist"):
         bench.load_queries(tmp_path / "none.jsonl")

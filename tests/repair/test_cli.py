@@ -70,10 +70,41 @@ def test_repair_save_then_resume(repair_db, spec_file, tmp_path):
     res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db), "--save", str(session)],
                         input="I won't change the room type\n")
     assert res.exit_code == 1 and session.is_file()
+    first = session.read_bytes()
     res = runner.invoke(app, ["repair", "--resume", str(session)], input="yes\n")
     assert res.exit_code == 0, res.output
-    saved = json.loads(session.read_text())
+    assert session.read_bytes() == first  # resumed without --save: the file is read, never rewritten
+    later = tmp_path / "later.json"
+    res = runner.invoke(app, ["repair", "--resume", str(session), "--save", str(later)], input="yes\n")
+    assert res.exit_code == 0, res.output
+    saved = json.loads(later.read_text())
     assert saved["status"] == "solved" and len(saved["rounds"]) == 2 and saved["locks"] == ["room_type"]
+    res = runner.invoke(app, ["repair", "--resume", str(session), "--save", str(session)], input="yes\n")
+    assert res.exit_code == 2 and "also an input" in flat(res) and session.read_bytes() == first
+
+
+@pytest.mark.parametrize("change, needle", [
+    (lambda d: d.update(rounds="oops"), "'rounds' must be a list"),
+    (lambda d: d["spec"].update(date=None), "date must be a list"),
+    (lambda d: d["spec"].update(date=["March 1"] * 3), "not a valid ISO date"),
+    (lambda d: d.update(locks=[42]), "'locks' must be a list of texts"),
+    (lambda d: d.pop("db"), "lacks 'db'"),
+    (lambda d: d.update(penalties={"budget": "x"}), "'penalties'"),
+    (lambda d: d["rounds"].append({"number": "one", "spec": {}, "status": "unsat"}), "round 2's 'number'"),
+    (lambda d: d.update(tripsmt_repair_session=2), "a repair session of version 2; this tripsmt reads version 1"),
+])
+def test_resume_refuses_a_damaged_session_and_changes_nothing(repair_db, spec_file, tmp_path, change, needle):
+    session = tmp_path / "session.json"
+    runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db), "--save", str(session)],
+                  input="I won't change the room type\n")
+    data = json.loads(session.read_text())
+    change(data)
+    session.write_text(json.dumps(data))
+    before = session.read_bytes()
+    res = runner.invoke(app, ["repair", "--resume", str(session)], input="yes\n")
+    assert res.exit_code == 2, res.output
+    assert needle in flat(res) and "Traceback" not in flat(res)
+    assert session.read_bytes() == before
 
 
 def test_repair_bad_input(repair_db, spec_file, tmp_path):

@@ -203,10 +203,13 @@ def test_save_and_resume(repair_db, spec_of, tmp_path):
     saved = load(path)
     assert saved["locks"] == [G.HOUSE_RULE] and len(saved["rounds"]) == 1 and saved["result"]["verified"] is False
     io = ScriptedIO(["yes"])
-    again = resume(path, io=io).run()
+    first = path.read_bytes()
+    later = tmp_path / "later.json"
+    again = resume(path, io=io, save_path=later).run()
     assert again.solved and len(again.rounds) == 2
     assert G.keeps(spec, again.spec, G.HOUSE_RULE)
-    final = json.loads(path.read_text())
+    assert path.read_bytes() == first  # the session resumed from is read, never rewritten
+    final = json.loads(later.read_text())
     assert final["status"] == "solved" and final["result"]["plan"] and len(final["rounds"]) == 2
     assert final["original"] == spec.to_dict()
 
