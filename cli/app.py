@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from typing import Optional
 
 import typer
@@ -57,6 +58,13 @@ def version() -> None:
 
 
 def main() -> None:  # console-script entry point
+    # a terminal or pipe that cannot encode a character (PYTHONIOENCODING=ascii, LANG=C) shows it
+    # as '?' instead of failing the command with UnicodeEncodeError
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="replace")
+        except (AttributeError, ValueError):  # not a text stream of io's (a test's capture)
+            pass
     app()
 
 

@@ -162,7 +162,9 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
 
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
-    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+    """``obj`` as indented JSON on stdout; escaped to ASCII when stdout cannot encode UTF-8."""
+    encoding = (getattr(sys.stdout, "encoding", None) or "utf-8").lower().replace("-", "").replace("_", "")
+    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=not encoding.startswith("utf"), default=str) + "\n")
 
 
 def print_error(exc: TripsmtError) -> None:

@@ -43,10 +43,12 @@ def _today(value: str | None) -> _dt.date | None:
 
     if value is None:
         return None
+    from tripsmt.planner import limits
+
     try:
-        return _dt.date.fromisoformat(value)
-    except ValueError:
-        raise SpecError(f"--today {value!r} is not a date", hint="use YYYY-MM-DD") from None
+        return limits.trip_date(value, "--today")
+    except SpecError as exc:
+        raise SpecError(exc.message, hint="use YYYY-MM-DD") from None
 
 
 def _backend(mode: str, name: str | None, model: str | None, record: bool = False, quiet: bool = False):

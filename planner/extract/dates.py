@@ -21,6 +21,7 @@ import datetime as _dt
 import re
 from dataclasses import dataclass, field
 
+from tripsmt.planner import limits
 from tripsmt.planner.extract.numbers import NUMBER, ORDINAL, parse_int, parse_ordinal
 from tripsmt.planner.extract.text import Span, Text
 
@@ -312,6 +313,8 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
             if r is None:
                 continue
             dates, defaulted, notes = r
+            if any(not limits.MIN_YEAR <= d.year <= limits.MAX_YEAR for d in dates):
+                continue  # "9999-12-31": no trip starts there (and its days would overflow the calendar)
             if len(dates) == 2 and not (0 <= (dates[1] - dates[0]).days <= 30):
                 continue
             out.append((dates, defaulted, notes))
@@ -404,11 +407,17 @@ _LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*nights?\b")
 _WEEKEND = re.compile(r"\b(?:long\s+)?weekend\b")
 
 
-def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
-    """The trip's length in days, if stated ("5-day", "a week", "4 nights"); and notes."""
+def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None]:
+    """The trip's length in days, if stated ("5-day", "a week", "4 nights"); notes; and why a
+    stated length is refused ("-3 days": a minus sign before it), or None."""
     found: list[LengthReading] = []
     notes: list[str] = []
+    refused = None
     for m in _LEN_DAYS.finditer(text.norm):
+        before = text.norm[max(0, m.start() - 2):m.start()]
+        if before.endswith("-") and not before[:-1].isalnum():  # "-3 days" ("2-3 days" is a range)
+            refused = refused or f"{'-' + text.quote(m.start(), m.end())!r} is a negative length: it cannot be a trip's"
+            continue
         n = parse_int(m.group("n"))
         if n and 0 < n <= 60:
             found.append(LengthReading(n, Span(m.start(), m.end())))
@@ -424,10 +433,10 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
     if not found:
         if _WEEKEND.search(text.norm):
             notes.append("'weekend' does not say how many days")
-        return None, notes
+        return None, notes, refused
     values = {f.days for f in found}
     first = found[0]
     if len(values) > 1:
         shown = ", ".join(repr(text.quote_span(f.span)) for f in found)
-        return LengthReading(first.days, first.span, True, f"the request gives different lengths: {shown}"), notes
-    return first, notes
+        return LengthReading(first.days, first.span, True, f"the request gives different lengths: {shown}"), notes, refused
+    return first, notes, refused

@@ -101,7 +101,9 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     problems: list[RequestIssue] = []
 
     # ---------------------------------------------------------------- length, dates
-    length, length_notes = find_length(t)
+    length, length_notes, length_refused = find_length(t)
+    if length_refused:  # "-3 days": asked, never read as 3 days
+        problems.append(RequestIssue("days", length_refused, "say how many days, e.g. '3 days'"))
     if length is not None:
         fields["days"] = Field("days", length.days, "extractor", t.quote_span(length.span), length.uncertain, length.note)
     elif length_notes:
@@ -183,6 +185,8 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
     budget = find_budget(t)
+    if budget.refused:  # "-$500", "$1e308": asked, never read as $500 or $1
+        problems.append(RequestIssue("budget", budget.refused, "say the budget as an amount, e.g. $1,500"))
     if budget.per is not None and budget.amount is not None:
         ctx.budget_per = (budget.per, budget.amount)
         ctx.budget_evidence = t.quote_span(budget.span)

@@ -51,6 +51,24 @@ class BudgetReading:
     note: str | None = None
     per: str | None = None  # the amount is per person / per day: the caller multiplies
     amount: float | None = None  # the amount as written
+    refused: str | None = None  # an amount that no budget can be ("-$500", "$1e308"): the caller asks
+
+
+def refused_amount(s: str, m: re.Match, value: float) -> str | None:
+    """Why the amount ``m`` (worth ``value``) is no budget, or None: a minus sign before it
+    ("-$500"; "$400-$500" is a range), an exponent after it ("$1e308" is not $1), or more than any
+    trip's budget (limits.MAX_BUDGET)."""
+    from tripsmt.planner import limits
+
+    before = s[max(0, m.start() - 2):m.start()]
+    if before.endswith("-") and not before[:-1].isalnum():
+        return f"{'-' + s[m.start():m.end()].strip()!r} is a negative amount"
+    if re.match(r"[e][+-]?\d", s[m.end():m.end() + 3]):
+        word = re.match(r"\S*", s[m.start():]).group(0)
+        return f"{word!r} is a number in exponent form, not an amount"
+    if value > limits.MAX_BUDGET:
+        return f"{s[m.start():m.end()].strip()!r} is more than any trip's budget (at most ${limits.MAX_BUDGET:,})"
+    return None
 
 
 def _value(m: re.Match) -> float | None:
@@ -63,13 +81,19 @@ def _value(m: re.Match) -> float | None:
     return n
 
 
-def find_amounts(text: Text) -> list[Amount]:
+def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> list[Amount]:
+    """The amounts of money in the text; those no budget can be go to ``refused`` (span, why)."""
     s = text.norm
     out: list[Amount] = []
 
     def add(m: re.Match, marked: bool, foreign: str | None = None) -> None:
         v = _value(m)
         if v is None or v <= 0:
+            return
+        why = refused_amount(s, m, v)
+        if why is not None:
+            if refused is not None and not any(r.overlaps(Span(m.start(), m.end())) for r, _ in refused):
+                refused.append((Span(m.start(), m.end()), why))
             return
         span = Span(m.start(), m.end())
         if any(a.span.overlaps(span) for a in out):
@@ -99,7 +123,11 @@ def find_amounts(text: Text) -> list[Amount]:
 
 
 def find_budget(text: Text) -> BudgetReading:
-    amounts = find_amounts(text)
+    refused: list[tuple[Span, str]] = []
+    amounts = find_amounts(text, refused)
+    if refused and not amounts:
+        span, why = refused[0]
+        return BudgetReading(None, span, note=why, refused=f"{why}: it cannot be a budget")
     if not amounts:
         m = _NO_BUDGET.search(text.norm)
         if m:

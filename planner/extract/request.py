@@ -277,15 +277,32 @@ def parse_int(text: str) -> int | None:
     return _parse(text)
 
 
+#: the unit words an answer may follow its count with ("3 days", "2 cities", "4 people")
+_COUNT_UNITS = re.compile(r"\s*(?:days?|nights?|cities|city|people|persons?|travell?ers?|adults?|of us)?\s*\.?\s*$")
+#: the largest value of each count field (planner.limits)
+_COUNT_MAX = {"days": "MAX_DAYS", "visiting_city_number": "MAX_CITIES", "people_number": "MAX_PEOPLE"}
+
+
 def _positive_int(name: str, value: Any) -> int:
+    """A count a person (or the model) gives: ``3``, ``"3"``, ``"3 days"``, ``"three"``; between 1
+    and the field's bound (``"99999999999999999999 days"`` is refused, never read)."""
+    from tripsmt.planner import limits
+    from tripsmt.planner.extract.numbers import parse_int
+
     if isinstance(value, bool):
         raise SpecError(f"{name} must be a whole number, got {value!r}")
-    try:
-        n = int(str(value).strip()) if not isinstance(value, int) else value
-    except ValueError:
-        raise SpecError(f"{name} must be a whole number, got {value!r}", hint=ASK.get(name)) from None
+    n = value
+    if not isinstance(value, int):
+        text = str(value).strip().lower()
+        unit = _COUNT_UNITS.search(text)
+        n = parse_int(text[: unit.start()] if unit else text)
+        if n is None or len(text) > 40:
+            raise SpecError(f"{name} must be a whole number, got {str(value)[:40]!r}", hint=ASK.get(name))
     if n < 1:
         raise SpecError(f"{name} must be at least 1, got {n}")
+    high = getattr(limits, _COUNT_MAX.get(name, "MAX_INDEX"))
+    if n > high:
+        raise SpecError(f"{name} must be at most {high}, got {str(n)[:30]}")
     return n
 
 
@@ -301,11 +318,17 @@ def _budget(value: Any) -> float | str:
         s = str(value).strip()
         marked = re.search(r"\$|dollar|usd|bucks|grand", s.lower())
         reading = find_budget(Text(s if marked else f"${s}"))
+        if reading.refused:
+            raise SpecError(reading.refused, hint="e.g. 1500, $1,500 or 1.5k")
         if reading.value is None:
             raise SpecError(f"budget must be an amount, got {value!r}", hint="e.g. 1500, $1,500 or 1.5k")
         n = reading.value
     if n <= 0:
         raise SpecError(f"budget must be positive, got {value!r}")
+    from tripsmt.planner import limits
+
+    if not n <= limits.MAX_BUDGET:  # (also NaN)
+        raise SpecError(f"budget must be at most ${limits.MAX_BUDGET:,}, got {str(value)[:30]}")
     return n
 
 

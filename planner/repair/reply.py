@@ -129,9 +129,17 @@ _AMOUNT = re.compile(
     rf"\s+(?:to\s+)?(?P<cd>\$)?(?P<c>{_NUM})\s*(?P<cm>k|thousand)?", re.IGNORECASE)
 
 
+#: after a number, a unit that makes it no amount of money ("make it 4 days", "make it 3 people")
+_NOT_MONEY = re.compile(r"\s*(?:days?|nights?|weeks?|people|persons?|travell?ers?|adults?|cities|city|stops?|hours?)\b"
+                        r"|[e][+-]?\d", re.IGNORECASE)
+
+
 def _amount(text: str) -> float | None:
     for m in _AMOUNT.finditer(text):
         key = next(k for k in "abc" if m.group(k) is not None)
+        before = text[max(0, m.start(key) - 3):m.start(key)].rstrip("$ ")
+        if _NOT_MONEY.match(text, m.end(key)) or before.endswith("-"):
+            continue  # "4 days", "$1e308", "-$500": no budget
         num, mult = m.group(key), m.group(key + "m")
         try:
             value = float(num.replace(",", ""))
@@ -295,7 +303,7 @@ def _read_changes(t: str, reply: Reply, spec: TripSpec, names: dict[str, list[st
     money_words = r"\$|dollars?|bucks|usd|\bmake it\b|\braise\b|\bincrease\b|\bup to\b|\bspend\b|\d\s*k\b|\bmax\b|\blimit\b"
     if amount is not None and amount != spec.budget and (
             G.BUDGET in {g for _, g in _mentions(t)} or re.search(money_words, t)):
-        word = "raise" if amount > spec.budget else "lower"
+        word = "set" if spec.budget is None else "raise" if amount > spec.budget else "lower"
         changes.append(Change(G.BUDGET, spec.budget, amount, f"{word} the budget to {money(amount)}"))
         if not re.search(r"\b(max|maximum|limit|cap|at most|tops)\b", t):
             reply.locks.discard(G.BUDGET)

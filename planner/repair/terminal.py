@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from collections.abc import Iterable
 from contextlib import AbstractContextManager
@@ -124,8 +125,17 @@ class ConsoleIO:
         self.console.print(event)
 
     def ask(self, prompt: str) -> str:
+        """The person's answer (at most a request's length); a closed stdin is the end of input."""
+        from tripsmt.planner import limits
+
         restore_sigint()
-        return self._input.input(f"[bold]{escape(prompt)}[/]")
+        if sys.stdin is None or sys.stdin.closed:
+            raise EOFError  # stdin closed (`<&-`): nobody can answer
+        try:
+            answer = self._input.input(f"[bold]{escape(prompt)}[/]")
+        except RuntimeError:  # input(): lost sys.stdin
+            raise EOFError from None
+        return answer[: limits.MAX_REQUEST_CHARS]
 
     def busy(self, text: str) -> AbstractContextManager:
         return self.console.status(f"{text}…", spinner="dots")

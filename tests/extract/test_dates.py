@@ -111,7 +111,7 @@ def test_no_date(text):
     ],
 )
 def test_lengths(text, days, uncertain):
-    r, _ = find_length(Text(text))
+    r, _, _ = find_length(Text(text))
     assert r.days == days and r.uncertain is uncertain
 
 
@@ -119,5 +119,5 @@ def test_next_week_and_weekend_give_no_length():
     assert find_length(Text("next week"))[0] is None
     assert find_length(Text("leaving a week from Friday"))[0] is None  # a date, not a length
     assert find_length(Text("a week from today"))[0] is None
-    r, notes = find_length(Text("a long weekend in Denver"))
+    r, notes, _ = find_length(Text("a long weekend in Denver"))
     assert r is None and "weekend" in notes[0]
