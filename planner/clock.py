@@ -68,5 +68,7 @@ def parse_duration_minutes(text: str) -> int:
     parts = _DURATION_PART.findall(t)
     if not parts:
         raise ValueError(f"not a duration: {text!r}")
+    if any(len(number) > 7 for number, _ in parts):
+        raise ValueError(f"not a duration a trip can take: {text!r}")
     per_unit = {"d": MINUTES_PER_DAY, "h": 60, "m": 1}
     return sum(int(number) * per_unit[unit[0]] for number, unit in parts)

@@ -119,7 +119,15 @@ def read_text(path: str | os.PathLike, what: str, error: type[TripsmtError] = Fi
         except OSError as exc:
             raise error(f"cannot read {where}: {exc.strerror}") from None
         try:
-            data = _read_fd(fd, where, error, idle=IDLE_SECONDS if kind else None)
+            if kind:  # a FIFO, opened without waiting for a writer: with none, it is at its end at once
+                try:
+                    first = os.read(fd, 1 << 20)
+                except BlockingIOError:  # a writer, nothing written yet
+                    first = None
+                if first == b"":
+                    raise error(f"{where} is a FIFO with nothing written to it (no writer)",
+                                hint=f"pass the {what} itself, or write to the FIFO first")
+            data = (first or b"" if kind else b"") + _read_fd(fd, where, error, idle=IDLE_SECONDS if kind else None)
         finally:
             os.close(fd)
     if b"\x00" in data:
@@ -244,13 +252,16 @@ def atomic_path(path: str | os.PathLike, what: str = "output file",
     """A temporary file's path beside ``path`` (checked by :func:`check_output`, its folder made
     when missing) that replaces ``path`` when the block ends without an error; removed otherwise."""
     target = check_output(path, what, inputs)
+    made = [p for p in (target.parent, *target.parent.parents) if not p.exists()]  # folders this write makes
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
         fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         os.close(fd)
     except OSError as exc:
+        _remove_folders(made)
         raise FileError(f"cannot write {what} {path}: {exc.strerror}") from None
     tmp = Path(name)
+    done = False
     try:
         yield tmp
         check_output(target, what)  # still a regular file (or nothing) at the last moment
@@ -260,8 +271,19 @@ def atomic_path(path: str | os.PathLike, what: str = "output file",
             mode = 0o666 & ~_umask()
         os.chmod(tmp, mode)
         os.replace(tmp, target)
+        done = True
     finally:
         tmp.unlink(missing_ok=True)
+        if not done:  # a failed write leaves no trace: not even the folders made for it
+            _remove_folders(made)
+
+
+def _remove_folders(folders: list[Path]) -> None:
+    for folder in folders:  # deepest first
+        try:
+            folder.rmdir()
+        except OSError:
+            return
 
 
 @contextmanager

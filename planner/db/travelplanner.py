@@ -227,7 +227,22 @@ def parse_number(text: str | None, what: str) -> float | None:
         raise RejectedRecord(f"bad {what} {text!r}") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise RejectedRecord(f"bad {what} {text!r}")
+    low, high = _value_bounds(what)
+    if not low <= value <= high:  # what the solver could not use: an occupancy of 0, a price of 1e308
+        raise RejectedRecord(f"{what} {text!r} is out of range ({low:g} to {high:g})")
     return value
+
+
+def _value_bounds(what: str) -> tuple[float, float]:
+    """The range a source number must be in to be stored (by what it is: planner.limits)."""
+    from tripsmt.planner import limits
+
+    if what.endswith(("price", "cost")):
+        return 0.0, limits.MAX_PRICE
+    return {"distance": (0.0, limits.MAX_KM), "rating": (0.0, 5.0), "review rate": (0.0, 5.0),
+            "index": (0.0, float(limits.MAX_INDEX)), "review count": (0.0, 1e9), "minimum nights": (0.0, float(limits.MAX_NIGHTS)),
+            "maximum occupancy": (1.0, float(limits.MAX_OCCUPANCY)), "latitude": (-90.0, 90.0),
+            "longitude": (-180.0, 180.0)}.get(what, (-1e12, 1e12))
 
 
 def parse_whole(text: str | None, what: str) -> int | None:
@@ -553,6 +568,12 @@ def _drive_row(rec: dict[str, str]) -> dict[str, Any]:
         km = parse_km(distance)
     except ValueError:
         raise RejectedRecord(f"bad distance {distance!r}") from None
+    from tripsmt.planner import limits
+
+    if not 0 <= km <= limits.MAX_KM:
+        raise RejectedRecord(f"distance {distance!r} is out of range (0 to {limits.MAX_KM:g} km)")
+    if not 0 <= minutes <= 100_000:
+        raise RejectedRecord(f"duration {duration!r} is out of range")
     return {
         "origin": origin,
         "destination": dest,

@@ -138,6 +138,9 @@ def _child(probe: Probe, folder: Path, write_fd: int, zero: Path | None, pipe_fd
 
     from tripsmt.cli.app import app
 
+    import tripsmt.planner.files as files
+
+    files.IDLE_SECONDS = 2.0  # a pipe that never sends is given up in 2 s here, not 30
     given_stream = typer.testing.make_input_stream  # typer's runner takes bytes only: let it take a stream too
     typer.testing.make_input_stream = lambda data, charset: data if hasattr(data, "read") else given_stream(data, charset)
 

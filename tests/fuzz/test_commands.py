@@ -299,7 +299,7 @@ def _source_folder(root: Path, kind: str, how: str) -> None:
         lines = victim.read_text(encoding="utf-8").splitlines()
         if len(lines) > 1:
             cells = lines[1].split(",")
-            lines[1] = ",".join(value if i not in (0,) and c and not c[0].isalpha() else c for i, c in enumerate(cells))
+            lines[1] = ",".join(value if c and not c[0].isalpha() else c for c in cells)
             victim.write_text("\n".join(lines) + "\n", encoding="utf-8")
     elif change == "empty":
         victim.write_bytes(b"")
