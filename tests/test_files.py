@@ -73,3 +73,103 @@ def test_check_output(tmp_path):
         check_output(tmp_path / "folder")
     with pytest.raises(FileError, match="is not a folder"):
         check_output(tmp_path / "file" / "x.jsonl")
+
+
+# ------------------------------------------------------------------ special files
+def _mknod(path, minor):
+    import stat
+
+    try:
+        os.mknod(path, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+    except PermissionError:
+        if os.environ.get("CI", "").lower() == "true":
+            raise
+        pytest.skip("mknod needs root (CI runs as root)")
+    return path
+
+
+@pytest.mark.parametrize("make, needle", [
+    (lambda p: _mknod(p, 3), "is a device"),
+    (lambda p: os.mkfifo(p), "is a FIFO"),
+    (lambda p: p.mkdir(), "is a folder"),
+    (lambda p: p.symlink_to(_mknod(p.with_name("null"), 3)), "is a device"),
+    (lambda p: p.symlink_to("nowhere"), "symlink to nothing"),
+])
+def test_an_output_that_is_not_a_regular_file_is_refused_and_left_alone(tmp_path, make, needle):
+    path = tmp_path / "out.sqlite"
+    make(path)
+    before = os.lstat(path)
+    with pytest.raises(FileError, match=needle):
+        with atomic_write(path) as fh:
+            fh.write("replaced")
+    after = os.lstat(path)
+    assert (after.st_mode, after.st_ino) == (before.st_mode, before.st_ino)
+    assert sorted(os.listdir(tmp_path)) == sorted(p.name for p in tmp_path.iterdir())  # no temporary file
+
+
+def test_a_symlink_to_a_file_is_written_through(tmp_path):
+    (tmp_path / "real.json").write_text("old")
+    (tmp_path / "link.json").symlink_to("real.json")
+    with atomic_write(tmp_path / "link.json") as fh:
+        fh.write("new")
+    assert (tmp_path / "link.json").is_symlink() and (tmp_path / "real.json").read_text() == "new"
+
+
+def test_an_output_that_is_an_input_is_refused(tmp_path):
+    from tripsmt.planner.files import check_output
+
+    db = tmp_path / "tp.sqlite"
+    db.write_text("db")
+    (tmp_path / "alias.sqlite").symlink_to("tp.sqlite")
+    os.link(db, tmp_path / "hard.sqlite")
+    for out in (db, tmp_path / "alias.sqlite", tmp_path / "hard.sqlite", tmp_path / "." / "tp.sqlite"):
+        with pytest.raises(FileError, match="is also an input"):
+            check_output(out, "--out", inputs=[db])
+    assert check_output(tmp_path / "other.sqlite", "--out", inputs=[db, None, "-"])
+
+
+def test_a_failed_write_leaves_no_folder_behind(tmp_path):
+    with pytest.raises(RuntimeError):
+        with atomic_write(tmp_path / "a" / "b" / "out.txt") as fh:
+            fh.write("x")
+            raise RuntimeError("half way")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_reads_are_bounded(tmp_path, monkeypatch):
+    import tripsmt.planner.files as files
+
+    zero = _mknod(tmp_path / "zero", 5)
+    with pytest.raises(SpecError, match="is a device"):
+        read_text(zero, "spec file", SpecError)
+    (tmp_path / "link.csv").symlink_to("zero")
+    with pytest.raises(SpecError, match="is a device"):
+        files.input_file(tmp_path / "link.csv", "source file", SpecError)
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    with pytest.raises(SpecError, match="no writer"):
+        read_text(fifo, "spec file", SpecError)
+    r, w = os.pipe()  # a writer that never writes: given up after IDLE_SECONDS
+    monkeypatch.setattr(files, "IDLE_SECONDS", 0.2)
+    with pytest.raises(SpecError, match="sent nothing"):
+        read_text(f"/dev/fd/{r}", "spec file", SpecError)
+    os.close(w)
+    os.close(r)
+    monkeypatch.setattr(files, "READ_LIMIT", 10)
+    (tmp_path / "big.json").write_text("{" + " " * 20 + "}")
+    with pytest.raises(SpecError, match="reads at most"):
+        read_text(tmp_path / "big.json", "spec file", SpecError)
+    with open(zero, "rb") as endless:
+        monkeypatch.setattr("sys.stdin", io.TextIOWrapper(endless))
+        with pytest.raises(SpecError, match="more than"):
+            read_text("-", "spec file", SpecError)
+    monkeypatch.setattr("sys.stdin", None)
+    with pytest.raises(SpecError, match="standard input is closed"):
+        read_text("-", "spec file", SpecError)
+
+
+def test_user_path_names_a_home_that_cannot_be_found():
+    from tripsmt.planner.files import user_path
+
+    with pytest.raises(FileError, match="cannot expand '~nosuchuser'"):
+        user_path("~nosuchuser/x.sqlite", "--db")

@@ -47,3 +47,32 @@ def test_wrong_version(tiny_db, tmp_path):
     conn.close()
     with pytest.raises(DatabaseError, match="schema version"):
         schema.connect(other)
+
+
+@pytest.mark.parametrize("sql, needle", [
+    ("UPDATE flights SET price = 'free'", "flights row 1 has price = 'free', not a price"),
+    ("UPDATE accommodations SET maximum_occupancy = 0", "has maximum_occupancy = 0, not a number of people"),
+    ("UPDATE accommodations SET price = 1e308", "has price = 1e+308"),
+    ("UPDATE driving SET distance_km = -1", "has distance_km = -1"),
+    ("INSERT OR REPLACE INTO meta VALUES ('unlisted_cities', '{oops')", "meta 'unlisted_cities' is not valid JSON"),
+    ("ALTER TABLE cities RENAME TO c2; CREATE TABLE cities (name INTEGER PRIMARY KEY, state TEXT, latitude REAL, "
+     "longitude REAL)", "cities.name is of type INTEGER, not TEXT"),
+])
+def test_a_database_tripsmt_cannot_use_is_refused_at_open(tiny_db, tmp_path, sql, needle):
+    bad = tmp_path / "bad.sqlite"
+    bad.write_bytes(tiny_db.read_bytes())
+    conn = sqlite3.connect(bad)
+    conn.executescript(sql)
+    conn.commit()
+    conn.close()
+    with pytest.raises(DatabaseError, match="not a database tripsmt can use") as err:
+        schema.connect(bad)
+    assert needle in err.value.message
+
+
+def test_a_fifo_is_no_database(tmp_path):
+    import os
+
+    os.mkfifo(tmp_path / "db.sqlite")
+    with pytest.raises(DatabaseError, match="is a FIFO"):
+        schema.connect(tmp_path / "db.sqlite")

@@ -128,7 +128,8 @@ def _list(item, low: int = 1, high: int = 10_000, size: int | None = None):
         if size is not None and len(v) != size:
             raise ValueError(f"{where} needs {size} values, got {len(v)}")
         if not low <= len(v) <= high:
-            raise ValueError(f"{where} needs {low} to {high} values, got {len(v)}")
+            count = f"{low}" if low == high else f"{low} to {high}"
+            raise ValueError(f"{where} needs {count} values, got {len(v)}")
         for i, x in enumerate(v):
             item(x, f"{where}[{i}]")
     return check

@@ -6,11 +6,13 @@ import datetime as dt
 import math
 import re
 import sqlite3
+from pathlib import Path
 
 import pytest
 
 from tripsmt.planner.db import demo, schema
 from tripsmt.planner.db.writer import parse_duration_minutes
+from tripsmt.planner.errors import ImportFailure
 from tripsmt.planner.paths import DEMO_DB_NAME, resource_dir
 from tripsmt.planner.spec import HOUSE_RULES, ROOM_TYPE_ADMITS, TripSpec
 
@@ -399,3 +401,41 @@ def test_build_demo_command(tmp_path, generated):
     assert out.read_bytes() == generated.path.read_bytes()
     result = CliRunner().invoke(app, ["build-demo", "--out", str(out), "--config", str(tmp_path / "none.toml")])
     assert result.exit_code == 3 and "does not exist" in result.output
+
+
+def _broken_config(tmp_path, change) -> Path:
+    import tomllib
+
+    from tests.fuzz.inputs import to_toml
+
+    cfg = tomllib.loads(demo.config_path().read_text(encoding="utf-8"))
+    change(cfg)
+    path = tmp_path / "cfg.toml"
+    path.write_text(to_toml(cfg))
+    return path
+
+
+@pytest.mark.parametrize("change, needle", [
+    (lambda c: c["driving"].update(speed_kmh=[96.0, 84.0]), "driving.speed_kmh must be in order"),
+    (lambda c: c["driving"].update(speed_kmh=[0.0, 0.0]), "driving.speed_kmh[0] must be between 1 and 300"),
+    (lambda c: c["flights"].update(base_fare="cheap"), "flights.base_fare must be a number, got 'cheap'"),
+    (lambda c: c["flights"].update(base_fare=float("inf")), "flights.base_fare must be between"),
+    (lambda c: c["restaurants"].update(name_words=[]), "restaurants.name_words needs 1 to"),
+    (lambda c: c["flights"].update(weekday_factor=[1.0] * 6), "flights.weekday_factor needs 7 values"),
+    (lambda c: c["accommodations"].update(room_type_weights=[1, 2]), "room_type_weights needs one weight per room"),
+    (lambda c: c["accommodations"].update(minimum_nights=[]), "accommodations.minimum_nights needs 1 to"),
+    (lambda c: c.update(seed="x"), "seed must be an integer"),
+    (lambda c: c.pop("flights"), "lacks 'flights'"),
+    (lambda c: c["cities"][0].update(lat=200), "cities[0].lat must be between -90 and 90"),
+])
+def test_a_malformed_config_is_one_clear_error(tmp_path, change, needle):
+    with pytest.raises(ImportFailure, match="is invalid") as err:
+        demo.load_config(_broken_config(tmp_path, change))
+    assert needle in err.value.message
+
+
+def test_a_config_that_is_not_text_is_refused(tmp_path):
+    bad = tmp_path / "cfg.toml"
+    bad.write_bytes(b"seed = 1\n\xff\xfe")
+    with pytest.raises(ImportFailure, match="not UTF-8"):
+        demo.load_config(bad)

@@ -328,3 +328,26 @@ def test_shared_values(shared_tp):
     unlisted = json.loads(schema.read_meta(conn)["unlisted_cities"])
     assert "Bellingham" in unlisted and conn.execute(
         "SELECT count(*) FROM cities WHERE name IN (%s)" % ",".join("?" * len(unlisted)), unlisted).fetchone()[0] == 0
+
+
+@pytest.mark.parametrize("text, what, needle", [
+    ("0", "maximum occupancy", "out of range"), ("1e308", "price", "out of range"),
+    ("99999999999999999999", "index", "out of range"), ("60000", "distance", "out of range"),
+    ("inf", "price", "bad price"),
+])
+def test_numbers_the_solver_cannot_use_are_rejected(text, what, needle):
+    from tripsmt.planner.db.travelplanner import RejectedRecord
+
+    with pytest.raises(RejectedRecord, match=needle):
+        parse_number(text, what)
+
+
+def test_an_import_never_writes_over_its_own_csv(tmp_path):
+    folder = write_tp_folder(tmp_path / "database")
+    csv_file = folder / "flights" / "my_flights_subset.csv"
+    before = csv_file.read_bytes()
+    from tripsmt.planner.errors import FileError
+
+    with pytest.raises(FileError, match="is also an input"):
+        import_travelplanner(folder, csv_file)
+    assert csv_file.read_bytes() == before

@@ -132,3 +132,45 @@ def test_assembled_model_is_verified_once(monkeypatch, tmp_path):
     target.write_bytes(b"GGUF changed")  # a changed file is verified again
     models.locate_package_model(known)
     assert len(calls) == 2
+
+
+def _crafted(body: bytes, n_kv: int = 1) -> bytes:
+    return b"GGUF" + struct.pack("<IQQ", 3, 0, n_kv) + body
+
+
+def _key(name: bytes = b"k", length: int | None = None) -> bytes:
+    return struct.pack("<Q", len(name) if length is None else length) + name
+
+
+@pytest.mark.parametrize("data, needle", [
+    (_crafted(_key(b"x", 2**64 - 1)), "a string of"),
+    (_crafted(_key() + struct.pack("<I", 8) + _key(b"v", 2**63)), "a string of"),
+    (_crafted(_key() + struct.pack("<I", 8) + _key(b"v", 5000)), "runs past the end"),
+    (_crafted(_key() + struct.pack("<IIQ", 9, 4, 2**62)), "an array of"),
+    (_crafted(_key() + struct.pack("<IIQ", 9, 8, 2**62)), "an array of"),
+    (_crafted(_key() + struct.pack("<I", 9) + struct.pack("<IQ", 9, 1) * 5000 + struct.pack("<IQ", 4, 0)),
+     "nested deeper"),
+    (_crafted(_key() + struct.pack("<I", 99)), "unknown GGUF value type 99"),
+    (_crafted(b"", n_kv=2**63), "metadata keys"),
+    (b"GGUF" + struct.pack("<I", 3), "only 8 bytes"),
+])
+def test_a_crafted_gguf_is_refused_with_the_reason(tmp_path, data, needle):
+    path = tmp_path / "crafted.gguf"
+    path.write_bytes(data)
+    with pytest.raises(ModelNotFound, match=needle):
+        read_gguf(path)
+
+
+def test_model_commands_refuse_a_crafted_gguf_in_one_line(tmp_path):
+    from typer.testing import CliRunner
+
+    from tripsmt.cli.app import app
+
+    path = tmp_path / "crafted.gguf"
+    path.write_bytes(_crafted(_key(b"x", 2**64 - 1)))
+    for args in (["model", "info", str(path)], ["model", "info", str(path), "--json"]):
+        res = CliRunner().invoke(app, args)
+        assert res.exit_code == 5, res.output
+        assert [ln for ln in res.stderr.splitlines() if ln.startswith("error:")] == [
+            f"error: {path} is not a usable GGUF file: a string of 18,446,744,073,709,551,615 bytes at offset 24 (at "
+            "most 16,777,216)"]
