@@ -128,3 +128,28 @@ def test_an_absent_person_ends_the_questions(db):
 ])
 def test_parse_edit(text, want):
     assert parse_edit(text) == want
+
+
+NO_DAYS = "From Chicago to Denver starting March 16 2022, for 2 people, budget $1,500"
+
+
+@pytest.mark.parametrize("answer", ["3 days", "3", "three", "3 days."])
+def test_the_days_question_takes_the_answer_its_example_shows(db, answer):
+    person = Script(answer, "March 16 2022", "yes", "yes")
+    req = settle(parse_request(NO_DAYS, db), person.talk())
+    assert "e.g. '3 days'" in person.questions[0] or "days" in person.questions[0].lower()
+    assert req.fields["days"].value == 3 and req.fields["days"].source == "user"
+
+
+@pytest.mark.parametrize("request_text, field", [
+    ("budget -$500, 3 days from Chicago to Denver, March 16-18 2022, for 2 people", "budget"),
+    ("$1e308 for 3 days from Chicago to Denver, March 16-18 2022, for 2 people", "budget"),
+    ("for -3 days from Chicago to Denver starting March 16 2022, for 2 people, $900", "days"),
+])
+def test_an_impossible_amount_or_length_is_asked_never_read(db, request_text, field):
+    req = parse_request(request_text, db)
+    assert [p.field for p in req.problems] == [field] and req.fields[field].value is None
+    with pytest.raises(SpecError, match="negative|exponent"):
+        settle(req, None, yes=True)  # --yes without a person: refused, not planned as the cheapest trip
+    person = Script("$900" if field == "budget" else "3 days", "yes")
+    assert settle(req, person.talk()).fields[field].value in (900, 3)

@@ -229,3 +229,19 @@ def test_repair_interactively_starts_from_an_unsat_result(repair_db, spec_of):
     assert first.status == "unsat"
     out = repair_interactively(first, repair_db, io=ScriptedIO(["1"]))
     assert out.solved
+
+
+@pytest.mark.parametrize("reason, seconds, interrupted", [
+    ("canceled", 5.0, False),  # cancelled at its time limit: undecided
+    ("timeout", 5.0, False),
+    ("canceled", 0.1, True),  # cancelled long before its limit: Ctrl-C
+    ("interrupted from keyboard", 5.0, True),
+])
+def test_a_solver_timeout_is_undecided_and_only_ctrl_c_interrupts(repair_db, spec_of, reason, seconds, interrupted):
+    from dataclasses import replace
+
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    undecided = replace(solve_and_verify(spec, repair_db), status="unknown", reason_unknown=reason,
+                        solve_seconds=seconds, plan=None)
+    out, _ = run(spec, repair_db, ["q"], resolve=lambda s: undecided, timeout=5.0, max_rounds=1)
+    assert (out.status == "interrupted") == interrupted, out.status

@@ -140,3 +140,19 @@ def test_no_feedback_reads_only_yes_and_no(tp):
     assert read_reply("No, I will not change the budget.", spec=spec, options=1, db=db, feedback=False).locks == set()
     assert read_reply("no", spec=spec, options=1, db=db, feedback=False).kind == REJECT
     assert read_reply("make it $9,000", spec=spec, options=1, db=db, feedback=False).kind == UNKNOWN
+
+
+@pytest.mark.parametrize("text", ["make it 99999999999999999999 days", "make it $1e308", "make it -$500",
+                                  "make it 4 days"])
+def test_no_budget_is_read_from_a_length_an_exponent_or_a_minus(tp, text):
+    spec, db = tp
+    r = read_reply(text, spec=spec, options=3, db=db)
+    assert not any(c.group == G.BUDGET for c in r.changes), r.reading
+
+
+def test_a_budget_may_be_set_on_a_trip_without_one(tp):
+    spec, db = tp
+    from dataclasses import replace
+
+    r = read_reply("make it $2,500", spec=replace(spec, budget=None), options=3, db=db)
+    assert [(c.group, c.after) for c in r.changes] == [(G.BUDGET, 2500.0)]
