@@ -56,8 +56,11 @@ lint: install
 test: install lint
 	@$(call PYTEST,)
 
+# examples per command of the fuzz suite's long budget (tests/fuzz; the fast suite runs a few)
+FUZZ_EXAMPLES ?= 40
+
 test-slow: install
-	@$(call PYTEST,-m "slow and not model")
+	@TRIPSMT_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(call PYTEST,-m "slow and not model")
 
 # the tests that run the real bundled model, and those that need llama-cpp-python's runtime
 # (both skip without it)
