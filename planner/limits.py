@@ -21,7 +21,7 @@ from tripsmt.planner.errors import SpecError, TripsmtError
 MAX_DAYS = 30
 MAX_PEOPLE = 100
 MAX_CITIES = 10
-MAX_BUDGET = 1_000_000_000
+MAX_BUDGET = 1_000_000_000_000_000  # a quadrillion: absurd, yet within the encoder's cents arithmetic
 #: the years a trip may start in (the data covers 2022; a far year is a typo, not a plan)
 MIN_YEAR, MAX_YEAR = 1900, 2200
 #: solver time limits in seconds: at least a millisecond, at most a day

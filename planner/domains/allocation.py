@@ -47,20 +47,25 @@ class AllocationSpec:
         return {"tasks": list(self.counts), "times": [list(row) for row in self.times]}
 
 
+#: the most tasks of one type and the longest work time a scenario may give: the independent
+#: checker enumerates allocations (counts of 10^4 took minutes; the paper's are below 100)
+MAX_TASKS, MAX_TIME = 200, 10_000
+
+
 def load(query) -> AllocationSpec:
     if isinstance(query, list):
-        values = int_list(query, "task_allocation scenario", lo=0)
+        values = int_list(query, "task_allocation scenario", lo=0, hi=MAX_TIME)
         if len(values) != 12:
             raise SpecError(f"a task_allocation scenario has 12 integers, this one {len(values)}",
                             hint="3 task counts, then robot A's, B's and C's times on tasks A, B, C")
-        counts, flat = values[:3], values[3:]
+        counts, flat = int_list(values[:3], "task counts", lo=0, hi=MAX_TASKS), values[3:]
         times = [flat[0:3], flat[3:6], flat[6:9]]
     elif isinstance(query, dict) and "tasks" in query and "times" in query:
-        counts = int_list(query["tasks"], "tasks", lo=0, min_len=3)
+        counts = int_list(query["tasks"], "tasks", lo=0, hi=MAX_TASKS, min_len=3)
         rows = query["times"]
         if not isinstance(rows, list) or len(rows) != 3:
             raise SpecError("times must hold 3 rows (robots A, B, C) of 3 times (tasks A, B, C)")
-        times = [int_list(row, f"times[{r}]", lo=1, min_len=3) for r, row in enumerate(rows)]
+        times = [int_list(row, f"times[{r}]", lo=1, hi=MAX_TIME, min_len=3) for r, row in enumerate(rows)]
     else:
         raise SpecError("a task_allocation scenario is a list of 12 integers or {\"tasks\": […], \"times\": […]}")
     if len(counts) != 3 or any(len(row) != 3 for row in times):
