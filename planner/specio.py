@@ -27,11 +27,16 @@ def read_spec(path: Path, db_path: Path | None = None) -> TripSpec:
     except SpecError as exc:
         raise SpecError(f"{where}: {exc.message}", hint=exc.hint) from None
     if db_path is not None:
-        conn = schema.connect(db_path)
-        try:
-            spec.check_places(conn)
-        except SpecError as exc:
-            raise SpecError(f"{where}: {exc.message}", hint=exc.hint) from None
-        finally:
-            conn.close()
+        check_places_in(spec, db_path, where)
     return spec
+
+
+def check_places_in(spec: TripSpec, db_path: Path, where: str) -> None:
+    """:meth:`TripSpec.check_places` against the database at ``db_path``; errors name ``where``."""
+    conn = schema.connect(db_path)
+    try:
+        spec.check_places(conn)
+    except SpecError as exc:
+        raise SpecError(f"{where}: {exc.message}", hint=exc.hint) from None
+    finally:
+        conn.close()

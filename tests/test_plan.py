@@ -109,7 +109,7 @@ def test_save_plans_is_atomic(tmp_path):
     new = tmp_path / "new" / "plans.jsonl"
     with pytest.raises(TypeError):
         pf.save_plans(new, [(1, object())])  # not JSON: nothing is written at all
-    assert not new.exists() and list(new.parent.iterdir()) == []
+    assert not new.exists() and not new.parent.exists()  # not even the folder made for it
 
 
 @pytest.mark.parametrize("content, needle", [

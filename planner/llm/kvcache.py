@@ -78,19 +78,23 @@ class PrefixCache:
         return list(out[: count.value])
 
     def save(self, ctx, template: str, tokens: list[int]) -> None:
+        """Write the state and its tokens (each atomically: the tokens land first, then the state
+        that names them); a cache that cannot be written is no error."""
         import llama_cpp
 
+        from tripsmt.planner.errors import FileError
+        from tripsmt.planner.files import atomic_path
+
         state, toks = self._paths(template)
-        self.folder.mkdir(parents=True, exist_ok=True)
-        tmp_state = state.with_name(state.name + f".{os.getpid()}.tmp")
         arr = (llama_cpp.llama_token * len(tokens))(*tokens)
-        if not llama_cpp.llama_state_seq_save_file(ctx, str(tmp_state).encode(), 0, arr, len(tokens)):
-            tmp_state.unlink(missing_ok=True)
+        try:
+            with atomic_path(state, "prefix cache") as tmp_state:
+                if not llama_cpp.llama_state_seq_save_file(ctx, str(tmp_state).encode(), 0, arr, len(tokens)):
+                    raise _NotSaved
+                with atomic_path(toks, "prefix cache") as tmp_toks, open(tmp_toks, "wb") as fh:
+                    np.save(fh, np.asarray(tokens, dtype=np.int32))
+        except (_NotSaved, FileError, OSError):
             return
-        tmp_toks = toks.with_name(f"{os.getpid()}.tmp.npy")
-        np.save(tmp_toks, np.asarray(tokens, dtype=np.int32))
-        tmp_toks.replace(toks)
-        tmp_state.replace(state)
         self.saves += 1
         self._prune()
 
@@ -103,3 +107,7 @@ class PrefixCache:
         for old in states[:-MAX_FILES]:
             old.unlink(missing_ok=True)
             old.with_name(old.name[: -len(".state")] + ".tokens.npy").unlink(missing_ok=True)
+
+
+class _NotSaved(Exception):
+    """llama.cpp did not write the state file."""

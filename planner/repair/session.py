@@ -126,8 +126,8 @@ def resume(path: str | Path, *, io, db_path: str | Path | None = None, **options
     """A :class:`~tripsmt.planner.repair.dialogue.RepairSession` continuing the saved one.
     ``db_path`` overrides the saved database. The session file is read, never written: pass
     ``save_path`` in ``options`` to keep saving (to another file)."""
-    from tripsmt.planner.db.schema import connect
     from tripsmt.planner.repair.dialogue import RepairSession, Round
+    from tripsmt.planner.specio import check_places_in
 
     data = load(path)
     db = Path(db_path) if db_path is not None else Path(data["db"])
@@ -135,13 +135,7 @@ def resume(path: str | Path, *, io, db_path: str | Path | None = None, **options
         raise SpecError(f"the session's database {db} does not exist", hint="pass --db")
     original = TripSpec.from_dict(data["original"])
     spec = TripSpec.from_dict(data["spec"])
-    conn = connect(db)
-    try:
-        spec.check_places(conn)
-    except SpecError as exc:
-        raise SpecError(f"{path}: the saved spec does not fit the database {db}: {exc.message}", hint=exc.hint) from None
-    finally:
-        conn.close()
+    check_places_in(spec, db, f"{path}: the saved spec does not fit the database {db}")
     options.setdefault("ablation", data.get("ablation", "none"))
     session = RepairSession(spec, db, io=io, original=original, **options)
     session.locks = set(data.get("locks", []))

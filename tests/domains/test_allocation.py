@@ -78,7 +78,7 @@ def test_object_form_equals_the_list_form():
     ([1, 2, 3], "12 integers, this one 3"),
     ([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, "x"], "not an integer"),
     ([1, 2, 3, 0, 5, 6, 7, 8, 9, 10, 11, 12], "at least 1"),
-    ([-1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12], "outside 0..None"),
+    ([-1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12], "outside 0..10000"),
     ({"tasks": [1, 2, 3]}, "a list of 12 integers or"),
 ])
 def test_bad_scenarios_are_refused_clearly(query, message):
