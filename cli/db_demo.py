@@ -33,7 +33,7 @@ def build_demo_command(
     from tripsmt.planner.files import check_output
 
     with reported_errors():
-        target = check_output(out if out is not None else demo.default_output(), "--out")
+        target = check_output(out if out is not None else demo.default_output(), "--out", inputs=[config])
         cfg = demo.load_config(config)
         with Progress(
             SpinnerColumn(),

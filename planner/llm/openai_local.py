@@ -66,7 +66,11 @@ class OpenAILocalBackend:
     def __init__(self, url: str | None = None, *, model: str | None = None, dialect: str = "auto",
                  allow_remote: bool = False, timeout: float = 120.0, n_probs: int = 20, seed: int = 0):
         self.url = (url or os.environ.get("TRIPSMT_SERVER_URL") or DEFAULT_URL).rstrip("/")
-        parts = urllib.parse.urlsplit(self.url)
+        try:
+            parts = urllib.parse.urlsplit(self.url)
+            parts.port  # noqa: B018 - an out-of-range port raises here, not at the first request
+        except ValueError as exc:  # "http://[::1" (Invalid IPv6 URL), a port of 99999
+            raise BackendUnavailable(f"bad server URL {self.url!r}: {exc}", hint="use e.g. --url http://127.0.0.1:8080") from None
         if parts.scheme not in ("http", "https") or not parts.hostname:
             raise BackendUnavailable(f"bad server URL {self.url!r}", hint="use e.g. --url http://127.0.0.1:8080")
         if not allow_remote and not is_loopback(parts.hostname):

@@ -85,3 +85,18 @@ def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():
     res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100", "--backend", "none")
     assert res.exit_code == 1, res.output
     assert "no plan exists" in res.stdout and "budget" in res.stdout
+
+
+def test_ctrl_c_in_the_repair_dialogue_exits_130_as_repair_does(monkeypatch):
+    import typer.testing
+
+    from tripsmt.planner.repair import terminal
+
+    def interrupted(self, prompt):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(terminal.ConsoleIO, "ask", interrupted)
+    monkeypatch.setattr(typer.testing._NamedTextIOWrapper, "isatty", lambda self: True, raising=False)  # a terminal
+    res = runner.invoke(app, ["plan", "3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100",
+                              "--backend", "none", "--yes"])
+    assert res.exit_code == 130, res.output

@@ -439,3 +439,15 @@ def test_a_config_that_is_not_text_is_refused(tmp_path):
     bad.write_bytes(b"seed = 1\n\xff\xfe")
     with pytest.raises(ImportFailure, match="not UTF-8"):
         demo.load_config(bad)
+
+
+def test_build_demo_never_writes_over_its_config(tmp_path):
+    from typer.testing import CliRunner
+
+    from tripsmt.cli.app import app
+
+    cfg = tmp_path / "cfg.toml"
+    cfg.write_bytes(demo.config_path().read_bytes())
+    res = CliRunner().invoke(app, ["db", "build-demo", "--config", str(cfg), "--out", str(cfg)])
+    assert res.exit_code == 2 and "is also an input" in res.stderr
+    assert cfg.read_bytes() == demo.config_path().read_bytes()

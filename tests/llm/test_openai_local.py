@@ -222,3 +222,12 @@ def test_model_info_cli_for_a_server(server):
                                    "--json"])
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["context_length"] == 8192
+
+
+@pytest.mark.parametrize("url", ["http://[::1", "http://127.0.0.1:99999", "file:///etc/passwd", "not a url"])
+def test_a_malformed_server_url_is_refused_by_name(url):
+    from tripsmt.planner.llm.errors import BackendUnavailable
+    from tripsmt.planner.llm.openai_local import OpenAILocalBackend
+
+    with pytest.raises(BackendUnavailable, match="bad server URL"):
+        OpenAILocalBackend(url)
