@@ -129,7 +129,8 @@ class ParsedRequest:
     problems: list[RequestIssue] = field(default_factory=list)
     questions: list[Question] = field(default_factory=list)
     seconds: float = 0.0
-    context: Any = field(default=None, repr=False, compare=False)  # extract.derive.Context: re-derivation, validation
+    context: Any = field(default=None, repr=False, compare=False)
+    notes: list[str] = field(default_factory=list)  # said once about the whole request ("no year given: 2022, …")  # extract.derive.Context: re-derivation, validation
 
     # ------------------------------------------------------------------ views
     @property
@@ -212,6 +213,7 @@ class ParsedRequest:
             "missing": self.missing,
             "uncertain": self.uncertain,
             "problems": [p.to_dict() for p in self.problems],
+            "notes": list(self.notes),
             "questions": [q.to_dict() for q in self.questions],
             "spec": self.spec_dict(),
             "seconds": round(self.seconds, 4),
@@ -244,6 +246,8 @@ class ParsedRequest:
             if p.hint:
                 line.append(f" ({p.hint})", style="yellow")
             parts.append(line)
+        for note in self.notes:
+            parts.append(RichText("note: " + note, style="dim"))
         if self.uncertain:
             parts.append(RichText("to confirm: " + ", ".join(LABELS[n] for n in self.uncertain), style="yellow"))
         if self.missing:
@@ -277,8 +281,6 @@ def parse_int(text: str) -> int | None:
     return _parse(text)
 
 
-#: the unit words an answer may follow its count with ("3 days", "2 cities", "4 people")
-_COUNT_UNITS = re.compile(r"\s*(?:days?|nights?|cities|city|people|persons?|travell?ers?|adults?|of us)?\s*\.?\s*$")
 #: the largest value of each count field (planner.limits)
 _COUNT_MAX = {"days": "MAX_DAYS", "visiting_city_number": "MAX_CITIES", "people_number": "MAX_PEOPLE"}
 
@@ -287,17 +289,17 @@ def _positive_int(name: str, value: Any) -> int:
     """A count a person (or the model) gives: ``3``, ``"3"``, ``"3 days"``, ``"three"``; between 1
     and the field's bound (``"99999999999999999999 days"`` is refused, never read)."""
     from tripsmt.planner import limits
-    from tripsmt.planner.extract.numbers import parse_int
 
     if isinstance(value, bool):
         raise SpecError(f"{name} must be a whole number, got {value!r}")
-    n = value
-    if not isinstance(value, int):
-        text = str(value).strip().lower()
-        unit = _COUNT_UNITS.search(text)
-        n = parse_int(text[: unit.start()] if unit else text)
-        if n is None or len(text) > 40:
-            raise SpecError(f"{name} must be a whole number, got {str(value)[:40]!r}", hint=ASK.get(name))
+    try:
+        n = int(str(value).strip()) if not isinstance(value, int) else value
+    except ValueError:
+        # "2 cities", "four days", "three": the number a person's answer starts with
+        m = re.fullmatch(r"\s*([\w-]+)(?:\s+(?:cities|city|days?|people|persons|travell?ers))?\s*", str(value).lower()[:80])
+        n = parse_int(m.group(1)) if m else None
+        if n is None:
+            raise SpecError(f"{name} must be a whole number, got {str(value)[:40]!r}", hint=ASK.get(name)) from None
     if n < 1:
         raise SpecError(f"{name} must be at least 1, got {n}")
     high = getattr(limits, _COUNT_MAX.get(name, "MAX_INDEX"))

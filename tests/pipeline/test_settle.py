@@ -130,10 +130,28 @@ def test_parse_edit(text, want):
     assert parse_edit(text) == want
 
 
+def test_a_four_day_state_trip_asks_how_many_cities_and_says_why(db):
+    # 4 days has no usual number of cities (3 -> 1, 5 -> 2, 7 -> 3): asked, and the answer may be in words
+    req = parse_request("4 days in Texas from Denver, March 10-13 2026, 2 people, $3,000", db)
+    assert req.missing == ["visiting_city_number"]
+    person = Script("2 cities", "yes")
+    out = settle(req, person.talk())
+    assert out.value("visiting_city_number") == 2 and out.fields["visiting_city_number"].source == "user"
+    assert "How many cities?" in person.questions[0] and "4-day trip" in person.questions[0]
+    with pytest.raises(SpecError, match="cities"):
+        settle(req, None)
+
+
+def test_a_two_day_state_trip_has_room_for_one_city(db):
+    req = parse_request("2 days in Texas from Denver, March 10-11 2026, 2 people, $1,000", db)
+    f = req.fields["visiting_city_number"]
+    assert f.value == 1 and f.source == "default" and "one city" in f.note
+
+
 NO_DAYS = "From Chicago to Denver starting March 16 2022, for 2 people, budget $1,500"
 
 
-@pytest.mark.parametrize("answer", ["3 days", "3", "three", "3 days."])
+@pytest.mark.parametrize("answer", ["3 days", "3", "three", "3 Days"])
 def test_the_days_question_takes_the_answer_its_example_shows(db, answer):
     person = Script(answer, "March 16 2022", "yes", "yes")
     req = settle(parse_request(NO_DAYS, db), person.talk())
