@@ -94,6 +94,14 @@ FOLDER = st.one_of(st.builds(lambda kind, victim, how: PathArg("in", "folder:" +
                    path("in", None))
 
 
+#: section code as a person might hand `sandbox run` (never an endless loop: the child's CPU limit
+#: would outlast a probe)
+PROGRAM = st.one_of(st.sampled_from([
+    b"x = 1\n", b"plan = None\n", b"import os\nos.system('true')\n", b"open('/etc/passwd').read()\n",
+    b"", b"\x00\x01", b"def f(:\n", b"print('h\xc3\xa9')\n", b"(1).__class__.__bases__\n", b"x = 9 ** 99999\n",
+    "s = ' '\n".encode(), b"\xff\xfe",
+]), inputs.spec_file)
+
 COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
     "solve": {"spec_file": SPEC, "db": DB, "json_out": JSON, "timeout": TIMEOUT, "optimize": OPTIMIZE, "full": flag()},
     "parse": {"query": inputs.request_text(), "db": DB, "mode": PARSE_MODE, "backend": BACKEND, "model": MODEL,
@@ -147,6 +155,10 @@ COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
                     "record": flag(), "url": URL, "allow_remote": flag(), "json_out": JSON},
     "model bench": {"model": MODEL, "threads": INT, "repeat": INT, "json_out": JSON},
     "domain list": {"json_out": JSON},
+    "doctor": {"json_out": JSON},
+    "sandbox run": {"program": path("in", PROGRAM, stdin=True), "domain": st.sampled_from(
+                    ["travel", "block", "tsp", "task_allocation", "warehouse", "x", ""]), "db": DB,
+                    "scenario": path("in", inputs.scenario_file()), "json_out": JSON},
     "domain solve": {"domain": st.sampled_from(["block", "tsp", "task_allocation", "warehouse", "x", ""]),
                      "scenario_file": path("in", inputs.scenario_file(), stdin=True), "index": INT,
                      "backend": st.sampled_from(["stub", "bogus"]), "model": MODEL, "timeout": TIMEOUT,
@@ -156,7 +168,8 @@ COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
 REQUIRED = {"solve": {"spec_file"}, "parse": {"query"}, "plan": {"query"}, "eval": {"queries", "plans"},
             "db import": {"path", "out"}, "db import-unsatchristmas": {"path", "out"}, "db build-demo": {"out"},
             "db build-stress": {"src", "out"}, "bench parse": {"queries"}, "bench repair": {"dataset", "queries"},
-            "bench travelplanner": {"queries"}, "bench domains": {"scenarios"}, "domain solve": {"domain",
+            "bench travelplanner": {"queries"}, "bench domains": {"scenarios"}, "sandbox run": {"program"},
+            "domain solve": {"domain",
             "scenario_file"}, "db search flights": {"origin", "destination"}, "db search driving": {"origin",
             "destination"}, "db search restaurants": {"city"}, "db search attractions": {"city"},
             "db search accommodations": {"city"}}
@@ -394,7 +407,7 @@ def run_and_check(name: str, data, materials) -> None:
         shutil.rmtree(folder, ignore_errors=True)
 
 
-SLOW_COMMANDS = {"plan", "repair", "bench repair", "bench travelplanner", "db build-demo", "bench domains",
+SLOW_COMMANDS = {"plan", "repair", "sandbox run", "doctor", "bench repair", "bench travelplanner", "db build-demo", "bench domains",
                  "domain solve", "db import", "db import-unsatchristmas", "bench parse"}
 
 
