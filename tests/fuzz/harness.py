@@ -239,8 +239,11 @@ def _same(a: str, b: str) -> bool:
         return os.path.abspath(a) == os.path.abspath(b)
 
 
-def check(probe: Probe, ended: Ended, before: dict[str, tuple], after: dict[str, tuple], folder: Path) -> None:
-    """Assert what must hold (the module docstring); the message names the probe and what it printed."""
+def check(probe: Probe, ended: Ended, before: dict[str, tuple], after: dict[str, tuple], folder: Path,
+          results: frozenset[int] = frozenset()) -> None:
+    """Assert what must hold (the module docstring); the message names the probe and what it printed.
+    ``results``: exit codes that are the command's outcome, not a refusal (``sandbox run``'s 5: the
+    program was refused, failed or killed, reported on stdout)."""
     where = f"{probe}\n--- exit {ended.code} after {ended.seconds:.1f} s\n--- stdout\n{ended.stdout[-3000:]}" \
             f"\n--- stderr\n{ended.stderr[-3000:]}"
     if ended.code is None:
@@ -252,7 +255,7 @@ def check(probe: Probe, ended: Ended, before: dict[str, tuple], after: dict[str,
     assert ended.code != ExitCode.INTERNAL, f"INTERNAL ERROR: {where}"
     assert ended.code != ExitCode.INTERRUPTED, f"INTERRUPTED WITHOUT AN INTERRUPT: {where}"
     assert "Traceback (most recent call last)" not in ended.stdout + ended.stderr, f"TRACEBACK: {where}"
-    if ended.code in (ExitCode.BAD_INPUT, ExitCode.DATABASE, ExitCode.MODEL):
+    if ended.code in (ExitCode.BAD_INPUT, ExitCode.DATABASE, ExitCode.MODEL) and ended.code not in results:
         errors = [ln for ln in ended.stderr.splitlines() if ln.lower().startswith("error:")]
         assert len(errors) == 1, f"NOT ONE ERROR LINE: {where}"
     changed = {p for p in set(before) | set(after) if before.get(p) != after.get(p)}

@@ -396,7 +396,7 @@ def run_and_check(name: str, data, materials) -> None:
         ended = harness.run_probe(probe, folder, zero=materials["zero"])
         after = harness.snapshot(folder)
         try:
-            harness.check(probe, ended, before, after, folder)
+            harness.check(probe, ended, before, after, folder, RESULT_CODES.get(name, frozenset()))
         except AssertionError as exc:
             if not TALLY:
                 raise
@@ -406,6 +406,9 @@ def run_and_check(name: str, data, materials) -> None:
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
+
+#: exit codes that are a command's outcome rather than a refusal (see harness.check)
+RESULT_CODES = {"sandbox run": frozenset({5})}
 
 SLOW_COMMANDS = {"plan", "repair", "sandbox run", "doctor", "bench repair", "bench travelplanner", "db build-demo", "bench domains",
                  "domain solve", "db import", "db import-unsatchristmas", "bench parse"}
