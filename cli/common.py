@@ -11,6 +11,7 @@ anything else is an internal error: one line, exit 70, and the traceback only un
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import sqlite3
@@ -59,6 +60,29 @@ class InputKind(str, Enum):
 
     spec = "spec"
     nl = "nl"
+
+
+#: the largest count an option takes (--limit, --index): beyond it SQLite's integers overflow
+MAX_ROWS = 1_000_000
+
+
+def check_seconds(value: Optional[float]) -> Optional[float]:
+    """``--timeout``: a finite number of seconds between 0.001 and a day (not inf, not NaN)."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and limits.MIN_SECONDS <= value <= limits.MAX_SECONDS):
+        raise typer.BadParameter(f"{value} is not a number of seconds between {limits.MIN_SECONDS} and "
+                                 f"{limits.MAX_SECONDS:,.0f}")
+    return value
+
+
+def check_amount(value: Optional[float]) -> Optional[float]:
+    """A price option (``--max-price``): a finite number of dollars, at least 0."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and 0 <= value <= limits.MAX_PRICE):
+        raise typer.BadParameter(f"{value} is not an amount between 0 and {limits.MAX_PRICE:,.0f}")
+    return value
 
 
 DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",
@@ -111,7 +135,9 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
 
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
-    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+    """``obj`` as indented JSON on stdout; escaped to ASCII when stdout cannot encode UTF-8."""
+    encoding = (getattr(sys.stdout, "encoding", None) or "utf-8").lower().replace("-", "").replace("_", "")
+    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=not encoding.startswith("utf"), default=str) + "\n")
 
 
 def print_result(result: Any, json_out: bool) -> None:

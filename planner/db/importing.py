@@ -19,6 +19,7 @@ from typing import Any
 
 from tripsmt.planner.db.writer import Writer, minute_of_day, parse_duration_minutes
 from tripsmt.planner.errors import ImportFailure
+from tripsmt.planner.files import input_file, user_path
 
 #: ``progress(step, done, total)``: ``step`` names the file being read, ``done`` counts the
 #: records read so far and ``total`` is an estimate of all of them (None when unknown).
@@ -46,7 +47,7 @@ def no_progress(step: str, done: int, total: int | None) -> None:
 
 def resolve_folder(path: str | Path, marker: str, what: str) -> Path:
     """The import folder: ``path`` itself, or ``path/database`` when ``marker`` is only there."""
-    p = Path(path).expanduser()
+    p = user_path(path, "import folder", ImportFailure)
     if not p.exists():
         raise ImportFailure(f"folder {p} does not exist", hint=f"pass the {what} folder")
     if not p.is_dir():
@@ -59,11 +60,12 @@ def resolve_folder(path: str | Path, marker: str, what: str) -> Path:
 def require_file(folder: Path, rel: str, expected: str) -> Path:
     """``folder/rel``, or :class:`ImportFailure` naming the file and what it should hold."""
     f = folder / rel
-    if not f.is_file():
+    if not f.exists() and not f.is_symlink():
         raise ImportFailure(
             f"{folder} has no {rel}",
             hint=f"expected {rel}: {expected}",
         )
+    input_file(f, "source file", ImportFailure, hint=f"expected {rel}: {expected}")  # no device, FIFO or folder
     return f
 
 
@@ -155,7 +157,22 @@ def parse_number(text: str | None, what: str) -> float | None:
         raise RejectedRecord(f"bad {what} {text!r}") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise RejectedRecord(f"bad {what} {text!r}")
+    low, high = _value_bounds(what)
+    if not low <= value <= high:  # what the solver could not use: an occupancy of 0, a price of 1e308
+        raise RejectedRecord(f"{what} {text!r} is out of range ({low:g} to {high:g})")
     return value
+
+
+def _value_bounds(what: str) -> tuple[float, float]:
+    """The range a source number must be in to be stored (by what it is: planner.limits)."""
+    from tripsmt.planner import limits
+
+    if what.endswith(("price", "cost")):
+        return 0.0, limits.MAX_PRICE
+    return {"distance": (0.0, limits.MAX_KM), "rating": (0.0, 5.0), "review rate": (0.0, 5.0),
+            "index": (0.0, float(limits.MAX_INDEX)), "review count": (0.0, 1e9), "minimum nights": (0.0, float(limits.MAX_NIGHTS)),
+            "maximum occupancy": (1.0, float(limits.MAX_OCCUPANCY)), "latitude": (-90.0, 90.0),
+            "longitude": (-180.0, 180.0)}.get(what, (-1e12, 1e12))
 
 
 def parse_whole(text: str | None, what: str) -> int | None:

@@ -48,9 +48,8 @@ Decisions (see also :mod:`tripsmt.planner.db.schema` for the conventions):
 from __future__ import annotations
 
 import json
-import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -77,6 +76,7 @@ from tripsmt.planner.db.importing import (
 )
 from tripsmt.planner.db.writer import Writer, parse_duration_minutes, parse_km
 from tripsmt.planner.errors import ImportFailure
+from tripsmt.planner.files import atomic_path, input_file
 
 MILE_KM = 1.609344
 FULL_FLIGHTS_MIN_RECORDS = 1_000_000
@@ -112,21 +112,13 @@ def fast_writes(w: Writer) -> None:
     w.conn.execute("PRAGMA journal_mode = MEMORY")
 
 
-def write_atomically(out: str | Path, build: Callable[[Path], Any]) -> Any:
-    """Run ``build(tmp_path)`` and move the result to ``out`` only when it succeeds, so a failed
-    import neither leaves half a database nor destroys the previous one."""
-    out = Path(out).expanduser()
-    if out.is_dir():
-        raise ImportFailure(f"--out {out} is a folder", hint="pass a file name such as travelplanner.sqlite")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    try:
-        result = build(tmp)
-        os.replace(tmp, out)
-        return result
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+def write_atomically(out: str | Path, build: Callable[[Path], Any], inputs: Iterable[Path] = ()) -> Any:
+    """Run ``build(tmp_path)`` and move the result to ``out`` only when it succeeds
+    (:func:`tripsmt.planner.files.atomic_path`), so a failed import neither leaves half a database
+    nor destroys the previous one; ``out`` must not be a device, a folder or one of ``inputs``."""
+    with atomic_path(out, "--out", inputs) as tmp:
+        tmp.unlink()  # the builder creates its own database file
+        return build(tmp)
 
 
 # =====================================================================================
@@ -145,13 +137,13 @@ def find_flights_file(folder: Path) -> Path:
         )
     official = [f for f in files if f.name == OFFICIAL_FLIGHTS_FILE]
     if official:
-        return official[0]
+        return input_file(official[0], "source file", ImportFailure)
     if len(files) > 1:
         raise ImportFailure(
             f"{folder / 'flights'} holds several CSV files: {', '.join(f.name for f in files)}",
             hint="keep one flights file there (the full table or one subset)",
         )
-    return files[0]
+    return input_file(files[0], "source file", ImportFailure)
 
 
 def import_travelplanner(
@@ -210,7 +202,7 @@ def import_travelplanner(
                 unlisted_cities=unlisted,
             )
 
-    return write_atomically(out, build)
+    return write_atomically(out, build, files.values())
 
 
 def _states_and_cities(w: Writer, files: dict[str, Path], rel: dict[str, str], progress: ProgressFn) -> None:
@@ -301,6 +293,12 @@ def _drive_row(rec: dict[str, str]) -> dict[str, Any]:
         km = parse_km(distance)
     except ValueError:
         raise RejectedRecord(f"bad distance {distance!r}") from None
+    from tripsmt.planner import limits
+
+    if not 0 <= km <= limits.MAX_KM:
+        raise RejectedRecord(f"distance {distance!r} is out of range (0 to {limits.MAX_KM:g} km)")
+    if not 0 <= minutes <= 100_000:
+        raise RejectedRecord(f"duration {duration!r} is out of range")
     return {
         "origin": origin,
         "destination": dest,

@@ -94,3 +94,18 @@ def test_the_outputs_say_which_sandbox_walls_stood_and_what_the_budget_was():
     assert out["time_budget"]["seconds"] > 0 and out["time_budget"]["exhausted"] is False
     explained = run(REQUEST, "--backend", "none", "--explain")
     assert explained.exit_code == 0 and "sandbox walls: python guard" in explained.stdout
+
+
+def test_ctrl_c_in_the_repair_dialogue_exits_130_as_repair_does(monkeypatch):
+    import typer.testing
+
+    from tripsmt.planner.repair import terminal
+
+    def interrupted(self, prompt):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(terminal.ConsoleIO, "ask", interrupted)
+    monkeypatch.setattr(typer.testing._NamedTextIOWrapper, "isatty", lambda self: True, raising=False)  # a terminal
+    res = runner.invoke(app, ["plan", "3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100",
+                              "--backend", "none", "--yes"])
+    assert res.exit_code == 130, res.output
