@@ -1,18 +1,25 @@
 """Dates, spans and trip lengths in a request.
 
 Spans: "March 3rd to 7th, 2022", "Mar 3-7", "March 30 - April 1", "from the 8th to the 10th of
-March", "8-10 March 2022", "3/22/2022-3/24/2022", "2022-03-07 to 2022-03-09", "14.03.2022 -
-16.03.2022", "in March: the 6th to the 8th". Single dates: "starting March 3", "the fifth of
-March 2022", "2 June 2026", "3/11/22", "next Friday". Lengths: "5-day", "five days", "a week",
-"week-long", "4 nights" (read as 5 days, marked uncertain).
+March", "8-10 March 2022", "3/22/2022-3/24/2022", "3/19-20", "2022-03-07 to 2022-03-09",
+"14.03.2022 - 16.03.2022", "14.03. to 17.03.", "3.14-3.16", "fri 3/11 - sun 3/13", "in March:
+the 6th to the 8th", lists of days ("the 15th, 16th and 17th of March", "march 19 20"). Single
+dates: "starting March 3", "the fifth of March 2022", "2 June 2026", "3/11/22", "leaving 3/7",
+with an end given apart ("coming home on Friday the 18th", "back sun"). Relative dates, from the
+day the request is written: "tmrw thru sunday", "this fri-sun", "mon-fri next week", "this
+coming Monday". Lengths: "5-day", "five days", "a week", "week-long", "4 nights" (5 days).
+The words (months, weekdays, "tmrw", start and end cues) are in ``tables/dates.toml``.
 
-**The year rule** (a date without a year): when the database has dated flights, the year that
-puts the date inside (or nearest to) their date range; otherwise the first such date on or after
-``today``. Either way the date is marked as a default and uncertain.
+**A year** is a stated 19xx/20xx near enough to today or to the database's dates to be one (a
+trip is not planned for 2000: "march 7-10, 2 ppl, 2000" is an amount). **The year rule** (a date
+without a year): when the database has dated flights, a year they cover (the nearest such date);
+otherwise the first such date on or after ``today``. Either way the date is marked as a default.
 
 **Day and month order** of "4/2/2026": month first (American) unless that cannot be (a part
 over 12), or only the other order gives a span of a month or less, or only the other order lies
-in the database's flight dates. Dotted dates ("14.03.2022") are day first. A guess is uncertain.
+in the database's flight dates. Dotted dates ("14.03.2022", "14.03.") are day first. A guess is
+uncertain. **A self-correction** ("march 3-4. actually make that march 3-5") replaces the dates
+it takes back.
 """
 
 from __future__ import annotations
@@ -21,27 +28,35 @@ import datetime as _dt
 import re
 from dataclasses import dataclass, field
 
+from tripsmt.planner.extract.lexicon import alternation, near_word, table
 from tripsmt.planner.extract.numbers import NUMBER, ORDINAL, parse_int, parse_ordinal
 from tripsmt.planner.extract.text import Span, Text
 
-MONTHS = {
-    "january": 1, "jan": 1, "february": 2, "feb": 2, "march": 3, "mar": 3, "april": 4, "apr": 4, "may": 5,
-    "june": 6, "jun": 6, "july": 7, "jul": 7, "august": 8, "aug": 8, "september": 9, "sept": 9, "sep": 9,
-    "october": 10, "oct": 10, "november": 11, "nov": 11, "december": 12, "dec": 12,
-}
-WEEKDAYS = {d: i for i, d in enumerate(["monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"])}
+_T = table("dates")
+MONTHS: dict[str, int] = dict(_T["months"])
+WEEKDAYS: dict[str, int] = dict(_T["weekdays"])
+_FULL_MONTHS = [m for m in MONTHS if len(m) >= 5]
+#: everyday words and places one slip from a month name: never read as the month ("augusta" is a city)
+_NOT_MONTHS = frozenset({"augusta", "marche", "marcy", "mayor", "junior", "julie", "julian", "maybe", "marsh",
+                         "aprils", "junes", "mach", "marco", "octet"})
 
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
+_WDN = "|".join(sorted(WEEKDAYS, key=len, reverse=True))
 _CONN = r"\s*(?:-|to|through|thru|till|until|and|&)\s*"
 _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
-_WD = r"(?:(?:mon|tues|wed|thurs|fri|sat|sun)[a-z]*,?\s+)?"
+#: a weekday before a date ("Friday, April 10", "thurs 3/3", "Sat. March 26")
+_WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
+_CONN_WD = rf"{_CONN}{_WD}"
 #: words after a number that make it something other than a day of the month
 _NOT_DAY_AFTER = re.compile(r"\s*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
-                            r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:\d)")
+                            r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:\d|stars?\b|%|year)")
+#: words before "may" that make it a verb ("we may 2 people"), not the month
+_MAY_VERB_BEFORE = re.compile(r"\b(?:i|we|you|they|he|she|it|that|this|which|who|there|one|budget|price|cost|plans?|"
+                              r"kids|children|friends|it's|that's|might)\s+$")
 
 _MDY_SPAN = re.compile(
-    rf"\b{_WD}(?P<m1>{_M})\.?\s+(?:the\s+)?(?P<d1>{ORDINAL}){_Y.format('y1')}?{_CONN}"
-    rf"(?:{_WD}(?P<m2>{_M})\.?\s+)?(?:the\s+)?(?P<d2>{ORDINAL})\b{_Y.format('y2')}?"
+    rf"\b{_WD}(?P<m1>{_M})\.?\s+(?:the\s+)?(?P<d1>{ORDINAL}){_Y.format('y1')}?{_CONN_WD}"
+    rf"(?:(?P<m2>{_M})\.?\s+)?(?:the\s+)?(?P<d2>{ORDINAL})\b{_Y.format('y2')}?"
 )
 _DMY_SPAN = re.compile(
     rf"\b(?:the\s+)?(?P<d1>{ORDINAL})(?:\s+(?:of\s+)?(?P<m1>{_M})\b\.?)?{_Y.format('y1')}?{_CONN}"
@@ -52,7 +67,7 @@ _DMY_DAY_SPAN = re.compile(
     rf"\b(?:the\s+)?(?P<d1>{ORDINAL})\s+(?:of\s+)?(?P<m1>{_M})\b\.?{_Y.format('y1')}?{_CONN}"
     rf"{_WD}(?:the\s+)?(?P<d2>\d{{1,2}}(?:st|nd|rd|th)|{ORDINAL}(?=\s*(?:[,.;:!?)]|$)))(?!\s*(?:of\s+)?(?:{_M})\b)"
 )
-#: lists of days: "the 15th, 16th and 17th of March", "March 16, 17 and 18", "mar 25 26 27 28"
+#: lists of days: "the 15th, 16th and 17th of March", "March 16, 17 and 18", "mar 25 26 27 28", "march 19 20"
 _LIST_SEP = r"(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*[&+]\s*|\s+)"
 _DMY_LIST = re.compile(
     rf"\b(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|{ORDINAL}\s*(?:,|and|&)\s*(?:the\s+)?{ORDINAL})"
@@ -60,27 +75,45 @@ _DMY_LIST = re.compile(
 )
 _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
-    rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL})\b{_Y.format('y')}?"
+    rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL}|{ORDINAL}\s+{ORDINAL})\b{_Y.format('y')}?"
 )
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
-#: "tomorrow thru saturday", "this friday to sunday"
-_REL_SPAN = re.compile(r"\b(?:(?P<t>tomorrow)|(?P<w>next|this|coming)\s+(?P<d>monday|tuesday|wednesday|thursday|friday|"
-                       r"saturday|sunday))\s*(?:-|to|through|thru|till|until)\s*(?P<e>monday|tuesday|wednesday|thursday|"
-                       r"friday|saturday|sunday)\b")
-#: "this month", "next month": a month named by today's date
+#: a month and day, then the last day alone: "3/19-20", "3/26 thru 29"
+_SLASH_DAYS = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})\s*(?:-|to|thru|through|till|until)\s*(?P<c>\d{1,2})\b(?![/.\d])")
+_TMRW = alternation(_T["relative"]["tomorrow"])
+#: "today" is the start only after a start word ("leaving today"): "it's Wednesday today" dates nothing
+_TODAY = r"\b(?:leaving|starting|from|going|departing|heading out|head out)\s+" + alternation(_T["relative"]["today"])
+#: this month / next month
 _REL_MONTH = re.compile(r"\b(?P<w>this|next)\s+month\b")
+#: a weekday span: "fri-sun", "tues thru thurs"
+_WD_SPAN = re.compile(rf"\b(?P<d1>{_WDN})\.?\s*(?:-|to|through|thru|till|until)\s*(?P<d2>{_WDN})\b\.?")
+_TMRW_SPAN = re.compile(rf"(?P<t>{_TMRW})\s*(?:-|to|through|thru|till|until)\s*(?P<d2>{_WDN})\b")
+_REL_DAY = re.compile(rf"\b(?P<q>this\s+coming|this|next|coming|upcoming)\s+(?P<d>{_WDN})\b|"
+                      rf"\b(?P<d0>{_WDN})\s+(?P<nw>next\s+week)\b|(?P<t>{_TMRW})|(?P<td>{_TODAY})")
+_QUALIFIER_BEFORE = re.compile(r"\b(?P<q>this\s+coming|this|next|coming|upcoming)\s+$|\b(?P<nw>next\s+week)[\s,]+(?:from\s+|on\s+)?$")
+_NEXT_WEEK_AFTER = re.compile(r"^\s*,?\s*(?P<nw>next\s+week|this\s+week)\b")
 _MDY = re.compile(rf"\b{_WD}(?P<m>{_M})\.?\s+(?:the\s+)?(?P<d>{ORDINAL})\b{_Y.format('y')}?")
 _DMY = re.compile(rf"\b(?:the\s+)?(?P<d>{ORDINAL})\s+(?:of\s+)?(?P<m>{_M})\b\.?{_Y.format('y')}?")
 _ISO = re.compile(r"\b(?P<y>\d{4})-(?P<a>\d{1,2})-(?P<b>\d{1,2})\b")
 _SLASH = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})(?:/(?P<y>\d{4}|\d{2}))?\b")
 _DOT = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?P<y>\d{4}|\d{2})\b")
+#: "14.03." (day first, no year), and "3.14" (only in a span of two: "3.14-3.16")
+_DOT_DAY = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?![\d])")
+_DOT_BARE = re.compile(r"(?<![\d.$])\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\b(?![.\d]|\s*(?:k\b|%|stars?|hours?|hrs?|miles?))")
 _DAY_ONLY = r"(?:\d{1,2}(?:st|nd|rd|th)|(?:(?:twenty|thirty)[\s-])?(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|eleventh|twelfth|thirteenth|fourteenth|fifteenth|sixteenth|seventeenth|eighteenth|nineteenth|twentieth|thirtieth))"
-_DAY_SPAN = re.compile(rf"\b(?:the\s+)?(?P<d1>{_DAY_ONLY}){_CONN}(?:the\s+)?(?P<d2>{_DAY_ONLY})\b{_Y.format('y2')}?")
-_START_DAY = re.compile(rf"\b(?:from|starting(?: on)?|beginning(?: on)?|on|leaving(?: on)?|departing(?: on)?)\s+the\s+(?P<d>{_DAY_ONLY})\b")
-_END_DAY = re.compile(rf"\b(?:back|return(?:ing)?|home|until|till|ending|end|conclud(?:e|ing))\s+(?:on\s+)?(?:the\s+)?(?P<d>{_DAY_ONLY})\b")
-_RELATIVE = re.compile(r"\b(?P<w>next|this|coming)\s+(?P<d>monday|tuesday|wednesday|thursday|friday|saturday|sunday)\b|\b(?P<t>tomorrow)\b")
-_YEAR = re.compile(r"\b(20\d{2})\b")
+#: a day of the month without a month: an ordinal ("the 8th"), or a number after "the" ("since the 7 until the 10")
+_DAY = rf"(?:{_DAY_ONLY}|(?<=\bthe\s)\d{{1,2}}(?![\d/:]|\.\d))"
+_DAY_SPAN = re.compile(rf"\b(?:the\s+)?(?P<d1>{_DAY}){_CONN}{_WD}(?:the\s+)?(?P<d2>{_DAY})\b{_Y.format('y2')}?")
+_START_CUES = alternation(_T["cues"]["start"])
+_END_CUES = alternation(_T["cues"]["end"])
+_START_DAY = re.compile(rf"{_START_CUES}\s+(?:{_WDN})?\.?,?\s*the\s+(?P<d>{_DAY})\b")
+_END_DAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:(?:{_WDN})\.?,?\s+)?(?:the\s+)?(?P<d>{_DAY})\b(?!\s*(?:of\s+)?(?:{_M})\b)")
+#: "back sun", "back on the Monday", "home Sunday": the end is a weekday
+_END_WEEKDAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:the\s+)?(?P<w>{_WDN})\b(?!,?\s*(?:the\s+)?\d|\s+(?:{_M})\b)")
+#: a numeric date after one of these words is a date even without a year ("leaving 3/7")
+_DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN}))\.?,?\s*$")
+_YEAR = re.compile(r"\b((?:19|20)\d{2})\b")
 
 
 @dataclass
@@ -92,12 +125,12 @@ class _Part:
 
 @dataclass
 class _Candidate:
-    kind: str  # "span" | "single" | "end"
+    kind: str  # "span" | "single" | "end" | "endwd" | "relspan" | "relative"
     start: int
     end: int
     parts: list[list[_Part]]  # readings: each a list of 1 or 2 parts (start, end)
-    relative: _dt.date | None = None
     notes: list[str] = field(default_factory=list)
+    match: re.Match | None = None  # for the relative kinds
 
 
 @dataclass
@@ -139,20 +172,55 @@ def _ok_day(text: Text, end: int) -> bool:
     return _NOT_DAY_AFTER.match(text.norm, end) is None
 
 
-def _may_ok(month_word: str, m: re.Match, group_d: str) -> bool:
-    """ "may" is a month only beside a clear day ("May 4, 2026", "the 3rd of May")."""
+def _may_ok(month_word: str, m: re.Match, group_d: str, group_m: str = "m") -> bool:
+    """ "may" is a month beside a day ("May 4, 2026", "the 3rd of May", "may 6 - 8"), never after a
+    subject that makes it a verb ("we may 2 people")."""
     if month_word != "may":
         return True
     d = m.group(group_d) or ""
-    return bool(re.search(r"(st|nd|rd|th)$", d)) or any(m.groupdict().get(y) for y in ("y", "y1", "y2"))
+    if re.search(r"(st|nd|rd|th)$", d) or any(m.groupdict().get(y) for y in ("y", "y1", "y2")):
+        return True
+    at = m.start(group_m)
+    return _MAY_VERB_BEFORE.search(m.string[max(0, at - 20):at]) is None
 
 
 def _list_days(text: str) -> list[int]:
     return [d for d in (parse_ordinal(x) for x in re.findall(rf"{ORDINAL}", text)) if d]
 
 
-def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
+def _fix_months(text: Text) -> tuple[Text, list[str]]:
+    """A copy of ``text`` in which a month name misspelt by one slip, just before or after a day,
+    reads as the month ("marhc 8-10", "match 9-11", "the 9th of feburary"), and notes saying so."""
     s = text.norm
+    chars: list[str] | None = None
+    notes = []
+    for m in re.finditer(r"\b[a-z]{4,10}\b", s):
+        word = m.group(0)
+        if word in MONTHS or word in _NOT_MONTHS:
+            continue
+        before_day = re.match(r"\.?\s+\d{1,2}(?:st|nd|rd|th)?\b(?![/.:]\d)\s*(?:-|to\b|thru\b|through\b|till\b|until\b|"
+                              r"and\b|&|,|;|\.|\d|$)", s[m.end():m.end() + 16])
+        after_day = re.search(r"\b\d{1,2}(?:st|nd|rd|th)?\s+(?:of\s+)?$", s[max(0, m.start() - 10):m.start()])
+        if not (before_day or after_day):
+            continue
+        month = near_word(word, _FULL_MONTHS)
+        if month is None:
+            continue
+        short = next(k for k, v in MONTHS.items() if v == MONTHS[month] and len(k) == 3)
+        if chars is None:
+            chars = list(s)
+        chars[m.start():m.end()] = list(short.ljust(len(word)))
+        notes.append(f"read {text.quote(m.start(), m.end())!r} as {month.capitalize()}")
+    if chars is None:
+        return text, notes
+    out = Text(text.raw)
+    out.norm = "".join(chars)
+    return out, notes
+
+
+def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
+    s = text.norm
+    today = ctx.today
     out: list[_Candidate] = []
     used: list[tuple[int, int]] = []
 
@@ -163,6 +231,16 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
         out.append(c)
         used.append((c.start, c.end))
 
+    def year(m: re.Match, group: str) -> int | None:
+        y = _year(m.group(group))
+        return y if y is not None and ctx.plausible_year(y) else None
+
+    def end_of(m: re.Match, group: str) -> int:
+        """Where a match ends, leaving out a trailing number that is no plausible year ("march 3-5, 2000")."""
+        if m.group(group) and year(m, group) is None:
+            return len(s[:m.start(group)].rstrip(" ,"))
+        return m.end()
+
     # lists of days: one span from the first to the last ("the 15th, 16th and 17th of March")
     for rx in (_DMY_LIST, _MDY_LIST):
         for m in rx.finditer(s):
@@ -171,10 +249,13 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
             days = _list_days(m.group("days"))
             if len(days) < 2 or any(d > 31 for d in days) or days != sorted(days):
                 continue
+            if len(days) == 2 and re.fullmatch(r"\S+\s+\S+", m.group("days")) and days[1] != days[0] + 1:
+                continue  # "march 19 20" is a list only when the days follow one another
             notes = [] if days == list(range(days[0], days[-1] + 1)) else [
                 f"the days listed ({text.quote(m.start('days'), m.end('days'))!r}) are not one after another"]
-            month, y = MONTHS[m.group("m")], _year(m.group("y"))
-            add(_Candidate("span", m.start(), m.end(), [[_Part(month, days[0], y), _Part(month, days[-1], y)]], notes=notes))
+            month, y = MONTHS[m.group("m")], year(m, "y")
+            add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, days[0], y), _Part(month, days[-1], y)]],
+                           notes=notes))
     for m in _SLASH_LIST.finditer(s):
         pairs = [tuple(int(x) for x in p.split("/")) for p in re.findall(r"\d{1,2}/\d{1,2}", m.group("days"))]
         if not free(m.start(), m.end()) or len({a for a, _ in pairs}) != 1:
@@ -182,9 +263,10 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
         days = [b for _, b in pairs]
         if days == list(range(days[0], days[0] + len(days))):
             add(_Candidate("span", m.start(), m.end(), [[_Part(pairs[0][0], days[0], None), _Part(pairs[0][0], days[-1], None)]]))
-    for m in _REL_SPAN.finditer(s):
-        if free(m.start(), m.end()):
-            add(_Candidate("relspan", m.start(), m.end(), [], notes=[m.group(0)]))
+    for m in _SLASH_DAYS.finditer(s):
+        a, b, c = int(m.group("a")), int(m.group("b")), int(m.group("c"))
+        if free(m.start(), m.end()) and 1 <= a <= 12 and 1 <= b < c <= 31 and _ok_day(text, m.end()):
+            add(_Candidate("span", m.start(), m.end(), [[_Part(a, b, None), _Part(a, c, None)]]))
 
     for rx in (_MDY_SPAN, _DMY_SPAN):
         for m in rx.finditer(s):
@@ -192,38 +274,40 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
                 continue
             m1 = m.group("m1")
             m2 = m.group("m2")
-            if (m1 and not _may_ok(m1, m, "d1")) or (m2 and not _may_ok(m2, m, "d2")):
+            if (m1 and not _may_ok(m1, m, "d1", "m1")) or (m2 and not _may_ok(m2, m, "d2", "m2")):
                 continue
             d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
             if not d1 or not d2 or d1 > 31 or d2 > 31:
                 continue
-            y1, y2 = _year(m.group("y1")), _year(m.group("y2"))
+            y1, y2 = year(m, "y1"), year(m, "y2")
             mm1 = MONTHS[m1] if m1 else None
             mm2 = MONTHS[m2] if m2 else None
             mm1 = mm1 or mm2
             mm2 = mm2 or mm1
-            add(_Candidate("span", m.start(), m.end(), [[_Part(mm1, d1, y1 or (y2 if mm1 <= mm2 else None)),
-                                                           _Part(mm2, d2, y2 or y1)]]))
+            add(_Candidate("span", m.start(), end_of(m, "y2"), [[_Part(mm1, d1, y1 or (y2 if mm1 <= mm2 else None)),
+                                                                  _Part(mm2, d2, y2 or y1)]]))
     for m in _DMY_DAY_SPAN.finditer(s):
-        if not free(m.start(), m.end()) or not _ok_day(text, m.end("d2")) or not _may_ok(m.group("m1"), m, "d1"):
+        if not free(m.start(), m.end()) or not _ok_day(text, m.end("d2")) or not _may_ok(m.group("m1"), m, "d1", "m1"):
             continue
         d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
         if not d1 or not d2 or d1 > 31 or d2 > 31:
             continue
         mm1 = MONTHS[m.group("m1")]
         mm2 = mm1 if d2 >= d1 else mm1 % 12 + 1
-        y1 = _year(m.group("y1"))
+        y1 = year(m, "y1")
         add(_Candidate("span", m.start(), m.end(), [[_Part(mm1, d1, y1), _Part(mm2, d2, y1)]]))
     # numeric dates, then pairs of them joined by "to"/"-"
-    nums: list[tuple[int, int, list[_Part]]] = []
+    nums: list[tuple[int, int, list[_Part], bool]] = []  # (start, end, readings, only in a span of two)
     for m in _ISO.finditer(s):
         if free(m.start(), m.end()):
-            nums.append((m.start(), m.end(), [_Part(int(m.group("a")), int(m.group("b")), int(m.group("y")))]))
-    for rx, day_first in ((_SLASH, False), (_DOT, True)):
+            nums.append((m.start(), m.end(), [_Part(int(m.group("a")), int(m.group("b")), int(m.group("y")))], False))
+    for rx, day_first, weak in ((_SLASH, False, False), (_DOT, True, False), (_DOT_DAY, True, False),
+                                (_DOT_BARE, False, True)):
         for m in rx.finditer(s):
-            if not free(m.start(), m.end()) or any(a <= m.start() < b for a, b, _ in nums):
+            if not free(m.start(), m.end()) or any(a <= m.start() < b for a, b, _, _ in nums) or m.group(0) == "24/7":
                 continue
-            a, b, y = int(m.group("a")), int(m.group("b")), _year(m.group("y"))
+            a, b = int(m.group("a")), int(m.group("b"))
+            y = _year(m.groupdict().get("y"))
             readings = []
             md, dm = _Part(a, b, y), _Part(b, a, y)
             order = [dm, md] if day_first else [md, dm]
@@ -233,18 +317,20 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
                 if 1 <= p.month <= 12 and 1 <= p.day <= 31:
                     readings.append(p)
             if readings:
-                nums.append((m.start(), m.end(), readings))
+                nums.append((m.start(), m.end(), readings, weak))
     nums.sort(key=lambda n: n[0])
     i = 0
     while i < len(nums):
-        a0, a1, ra = nums[i]
-        if i + 1 < len(nums) and re.fullmatch(_CONN, s[a1:nums[i + 1][0]]):
-            _b0, b1, rb = nums[i + 1]
+        a0, a1, ra, weak = nums[i]
+        if i + 1 < len(nums) and re.fullmatch(_CONN_WD, s[a1:nums[i + 1][0]]) and weak == nums[i + 1][3]:
+            _b0, b1, rb, _ = nums[i + 1]
             readings = [[p, q] for p in ra for q in rb if (p is ra[0]) == (q is rb[0]) or len(ra) == 1 or len(rb) == 1]
-            add(_Candidate("span", a0, b1, readings))
-            i += 2
-            continue
-        if ra[0].year is not None or len(ra) == 1:  # "3/3" alone without a year is too weak
+            if _ok_day(text, b1):
+                add(_Candidate("span", a0, b1, readings))
+                i += 2
+                continue
+        # "3/3" alone without a year is too weak, unless a date word stands before it ("leaving 3/7")
+        if not weak and (ra[0].year is not None or len(ra) == 1 or _DATE_CUE_BEFORE.search(s[max(0, a0 - 24):a0])):
             add(_Candidate("single", a0, a1, [[p] for p in ra]))
         i += 1
     # a span of days whose month is named elsewhere in the sentence ("in March: the 6th to the 8th")
@@ -255,8 +341,10 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
         if month is None:
             continue
         d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
-        y2 = _year(m.group("y2"))
-        add(_Candidate("span", m.start(), m.end(), [[_Part(month, d1, y2), _Part(month, d2, y2)]]))
+        if not d1 or not d2:
+            continue
+        y2 = year(m, "y2")
+        add(_Candidate("span", m.start(), end_of(m, "y2"), [[_Part(month, d1, y2), _Part(month, d2, y2)]]))
     for rx in (_MDY, _DMY):
         for m in rx.finditer(s):
             if not free(m.start(), m.end()) or not _ok_day(text, m.end("d")) or not _may_ok(m.group("m"), m, "d"):
@@ -264,18 +352,43 @@ def _candidates(text: Text, today: _dt.date | None = None) -> list[_Candidate]:
             d = parse_ordinal(m.group("d"))
             if not d or d > 31:
                 continue
-            add(_Candidate("single", m.start(), m.end(), [[_Part(MONTHS[m.group("m")], d, _year(m.group("y")))]]))
+            add(_Candidate("single", m.start(), end_of(m, "y"), [[_Part(MONTHS[m.group("m")], d, year(m, "y"))]]))
+    # weekday spans after every dated span ("sun to wed, march 20-23" is dated by its month)
+    for m in _TMRW_SPAN.finditer(s):
+        if free(m.start(), m.end()):
+            add(_Candidate("relspan", m.start(), m.end(), [], match=m))
+    for m in _WD_SPAN.finditer(s):
+        if free(m.start(), m.end()) and not re.match(rf"\s*,?\s*(?:the\s+)?\d|\s+(?:{_M})\b", s[m.end():]):
+            add(_Candidate("relspan", m.start(), m.end(), [], match=m))
+    # the way home first: "going home on the 13th" is an end, not a start "on the 13th"
+    for m in _END_DAY.finditer(s):
+        if free(m.start(), m.end()) and parse_ordinal(m.group("d")):
+            add(_Candidate("end", m.start("d"), m.end("d"), [[_Part(None, parse_ordinal(m.group("d")), None)]]))
+            used[-1] = (m.start(), m.end())
     for m in _START_DAY.finditer(s):
         month = _month_near(text, m.start(), today)
-        if month is not None and free(m.start(), m.end()):
+        if month is not None and free(m.start(), m.end()) and parse_ordinal(m.group("d")):
             add(_Candidate("single", m.start(), m.end(), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
-    for m in _END_DAY.finditer(s):
+    for m in _END_WEEKDAY.finditer(s):
         if free(m.start(), m.end()):
-            add(_Candidate("end", m.start("d"), m.end("d"), [[_Part(None, parse_ordinal(m.group("d")), None)]]))
-    for m in _RELATIVE.finditer(s):
+            add(_Candidate("endwd", m.start("w"), m.end("w"), [], match=m))
+    for m in _REL_DAY.finditer(s):
         if free(m.start(), m.end()):
-            add(_Candidate("relative", m.start(), m.end(), [], notes=[m.group(0)]))
+            add(_Candidate("relative", m.start(), m.end(), [], match=m))
     out.sort(key=lambda c: c.start)
+    return _drop_taken_back(text, out)
+
+
+def _drop_taken_back(text: Text, cands: list[_Candidate]) -> list[_Candidate]:
+    """Dates a self-correction takes back, when the words after it give dates again."""
+    dated = ("span", "single", "relspan", "relative")
+    out = []
+    for c in cands:
+        corr = text.taken_back(c.start)
+        if corr is not None and c.kind in dated and any(
+                x.kind in dated and corr.after[0] <= x.start < corr.after[1] for x in cands):
+            continue
+        out.append(c)
     return out
 
 
@@ -285,10 +398,15 @@ def _month_near(text: Text, pos: int, today: _dt.date | None = None) -> int | No
     if rel and today is not None:
         return today.month if rel.group("w") == "this" else today.month % 12 + 1
     before = list(re.finditer(rf"\b({_M})\b", text.norm[a:pos]))
+    before = [x for x in before if x.group(1) != "may" or re.match(r"\s*(?:\d|the\b)", text.norm[a + x.end():])]
     if before:
         return MONTHS[before[-1].group(1)]
-    after = re.search(rf"\b({_M})\b", text.norm[pos:b])
-    return MONTHS[after.group(1)] if after else None
+    after = [x for x in re.finditer(rf"\b({_M})\b", text.norm[pos:b]) if x.group(1) != "may"]
+    if after:
+        return MONTHS[after[0].group(1)]
+    # the one month the request names, in another sentence ("... 26 March ... on Friday the 25th")
+    named = {MONTHS[x.group(1)] for x in re.finditer(rf"\b({_M})\b", text.norm) if x.group(1) != "may"}
+    return named.pop() if len(named) == 1 else None
 
 
 @dataclass
@@ -311,6 +429,12 @@ class DateContext:
         """The years this database's flights cover (None: a weekly schedule, any year)."""
         return None if self.coverage is None else range(self.coverage[0].year, self.coverage[1].year + 1)
 
+    def plausible_year(self, year: int) -> bool:
+        """A stated year a trip could be in: within three years of today or of the database's flights
+        (2000 beside a date is an amount, not a year)."""
+        near = [self.today.year] + ([self.coverage[0].year, self.coverage[1].year] if self.coverage else [])
+        return min(near) - 3 <= year <= max(near) + 3
+
     def in_coverage(self, d: _dt.date) -> bool:
         return self.coverage is not None and self.coverage[0] <= d <= self.coverage[1]
 
@@ -319,14 +443,16 @@ class DateContext:
         if self.coverage is not None:
             lo, hi = self.coverage
             best = None
-            for y in range(lo.year - 1, hi.year + 2):
+            # a year the flights cover first (December in a database of March 2022 is December 2022)
+            for y in [*range(lo.year, hi.year + 1), lo.year - 1, hi.year + 1]:
                 try:
                     d = _dt.date(y, month, day)
                 except ValueError:
                     continue
                 dist = 0 if lo <= d <= hi else min(abs((d - lo).days), abs((d - hi).days))
-                if best is None or dist < best[0]:
-                    best = (dist, y)
+                outside = not lo.year <= y <= hi.year
+                if best is None or (outside, dist) < best[0]:
+                    best = ((outside, dist), y)
             if best is None:
                 return None
             return best[1], f"no year given: {best[1]}, the year of this database's flights"
@@ -372,9 +498,13 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
     """The trip's start (and end, when given). A stated year the database does not cover is kept
     on the reading (``outside``) for the caller to refuse; a missing year is only a note when the
     database's flights lie in one year (that year is assumed), and uncertain otherwise."""
+    text, fixed = _fix_months(text)
     got = _find_dates(text, ctx)
     if got is None:
         return None
+    if fixed:
+        got.notes = fixed + got.notes
+        got.uncertain = got.guess = True
     years = ctx.years
     if years is not None:
         if not got.year_default and any(d.year not in years for d in (got.start, got.end) if d is not None):
@@ -384,11 +514,38 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
     return got
 
 
+def _weekday_after(day: _dt.date, weekday: int, *, include: bool = False) -> _dt.date:
+    """The first ``weekday`` after ``day`` (or on it, with ``include``)."""
+    ahead = (weekday - day.weekday()) % 7
+    return day + _dt.timedelta(days=ahead if ahead or include else 7)
+
+
+def _relative_start(text: Text, c: _Candidate, today: _dt.date) -> tuple[_dt.date, bool]:
+    """The day a relative date names, and whether that is a guess ("next Friday": this week's or the next?)."""
+    m = c.match
+    g = m.groupdict()
+    if g.get("t"):
+        return today + _dt.timedelta(days=1), False
+    if g.get("td"):
+        return today, False
+    if g.get("d0") or g.get("d1"):  # "mon next week", "fri-sun", "mon-fri next week"
+        day = WEEKDAYS[g.get("d0") or g["d1"]]
+        q = _QUALIFIER_BEFORE.search(text.norm[max(0, c.start - 24):c.start])
+        nxt = _NEXT_WEEK_AFTER.match(text.norm[c.end:])
+        if g.get("nw") or (q and q.group("nw")) or (nxt and nxt.group("nw").startswith("next")):
+            monday = today + _dt.timedelta(days=7 - today.weekday())
+            return monday + _dt.timedelta(days=day), False
+        qualifier = q.group("q") if q else None
+        return _weekday_after(today, day), qualifier in (None, "next")
+    # "this Friday", "this coming Monday", "next Friday" (the first after today; "next" may mean the one after)
+    return _weekday_after(today, WEEKDAYS[g["d"]]), g["q"].strip() == "next"
+
+
 def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
-    cands = _candidates(text, ctx.today)
+    cands = _candidates(text, ctx)
     if not cands:
         return None
-    years = [int(y) for y in _YEAR.findall(text.norm)]
+    years = [int(y) for y in _YEAR.findall(text.norm) if ctx.plausible_year(int(y))]
     global_year = years[0] if len(set(years)) == 1 else None
 
     def readings(c: _Candidate):
@@ -431,67 +588,76 @@ def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
         if got:
             dates, defaulted, notes, unc = got
             unc = unc or bool(c.notes)
-            return DateReading(dates[0], dates[1], Span(c.start, c.end), defaulted, unc or defaulted, c.notes + notes,
+            end, until = dates[1], c.end
+            # "two nights, the 11th and 12th of March, going home on the 13th": the nights listed, then the way home
+            later = next((x for x in cands if x.kind == "end" and x.start >= c.end), None)
+            if later is not None and end.day < later.parts[0][0].day <= end.day + 3:
+                end, until = end.replace(day=later.parts[0][0].day), later.end
+            return DateReading(dates[0], end, Span(c.start, until), defaulted, unc or defaulted, c.notes + notes,
                                guess=unc)
+    today = ctx.today
     for c in cands:
         if c.kind == "relspan":
-            # "tomorrow thru saturday": from the day named to the next such weekday
-            m = _REL_SPAN.match(text.norm, c.start)
-            if m.group("t"):
-                d = ctx.today + _dt.timedelta(days=1)
-            else:
-                d = ctx.today + _dt.timedelta(days=(WEEKDAYS[m.group("d")] - ctx.today.weekday()) % 7 or 7)
-            e = d + _dt.timedelta(days=(WEEKDAYS[m.group("e")] - d.weekday()) % 7)
-            return DateReading(d, e, Span(c.start, c.end), False, True,
+            # "tmrw thru sunday", "this fri-sun", "mon-fri next week": from the day named to the next such weekday
+            d, guess = _relative_start(text, c, today)
+            e = _weekday_after(d, WEEKDAYS[c.match.group("d2")], include=True)
+            return DateReading(d, e, Span(c.start, c.end), False, guess,
                                [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} to {e.isoformat()} "
-                                f"(today is {ctx.today.isoformat()})"], guess=True)
+                                f"(today is {today.isoformat()})"], guess=guess)
     singles = [c for c in cands if c.kind == "single"]
     picked = [(c, pick(c)) for c in singles]
     picked = [(c, p) for c, p in picked if p]
     rel = [c for c in cands if c.kind == "relative"]
-    if not picked and rel:
-        c = rel[0]
-        m = _RELATIVE.match(text.norm, c.start)
-        if m.group("t"):
-            d = ctx.today + _dt.timedelta(days=1)
-        else:
-            # "next Friday", "this Friday": the first Friday after today
-            ahead = (WEEKDAYS[m.group("d")] - ctx.today.weekday()) % 7 or 7
-            d = ctx.today + _dt.timedelta(days=ahead)
-        return DateReading(d, None, Span(c.start, c.end), False, True,
-                           [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} (today is {ctx.today.isoformat()})"],
-                           guess=True)
-    if not picked:
+    if picked:
+        # an event the trip is for lies inside it ("the wedding is on the 19th ... flying March 18, back March 20"):
+        # the trip starts at the earliest date named
+        c0, (dates0, defaulted0, notes0, unc0) = min(picked, key=lambda p: p[1][0][0])
+        start = dates0[0]
+    elif rel:
+        c0 = rel[0]
+        start, unc0 = _relative_start(text, c0, today)
+        defaulted0 = False
+        notes0 = [f"read {text.quote(c0.start, c0.end)!r} as {start.isoformat()} (today is {today.isoformat()})"]
+    else:
         return None
-    c0, (dates0, defaulted0, notes0, unc0) = picked[0]
-    start = dates0[0]
-    end = None
-    span = Span(c0.start, c0.end)
-    # a later single date, or "coming back on the 19th", is the end
-    for c, (dates, _defaulted, _notes, unc) in picked[1:]:
-        if 0 < (dates[0] - start).days <= 30:
-            end = dates[0]
-            span = Span(c0.start, c.end)
-            unc0 = unc0 or unc
+    end, until = None, c0
+    # the way home given apart ("coming back on the 19th", "back sunday") ends the trip; else the latest date
+    for c in cands:
+        if c.kind == "end" and c.start > c0.start:
+            cand = _day_after(start, c.parts[0][0].day)
+            if cand is not None:
+                end, until = cand, c
+                break
+        if c.kind == "endwd" and c.start > c0.start:
+            end, until = _weekday_after(start, WEEKDAYS[c.match.group("w")]), c
             break
     if end is None:
-        for c in cands:
-            if c.kind == "end" and c.start > c0.start:
-                day = c.parts[0][0].day
-                try:
-                    cand = start.replace(day=day)
-                except ValueError:
-                    continue
-                if cand <= start:
-                    month = start.month % 12 + 1
-                    try:
-                        cand = _dt.date(start.year + (start.month == 12), month, day)
-                    except ValueError:
-                        continue
-                if 0 < (cand - start).days <= 30:
-                    end, span = cand, Span(c0.start, c.end)
-                break
+        later = [(p[0][0], c, p[3]) for c, p in picked if 0 < (p[0][0] - start).days <= 30]
+        if later:
+            end, until, unc = max(later, key=lambda x: x[0])
+            unc0 = unc0 or unc
+    used = [c0, until] + [c for c, _ in picked]
+    span = Span(min(c.start for c in used), max(c.end for c in used))
+    last = end or start
+    outside = [c for c, p in picked if not start <= p[0][0] <= last]
+    if outside:
+        unc0 = True
+        notes0 = notes0 + [f"the request also gives {', '.join(repr(text.quote(c.start, c.end)) for c in outside)}: "
+                           "which dates are the trip's?"]
     return DateReading(start, end, span, defaulted0, unc0 or defaulted0, notes0, guess=unc0)
+
+
+def _day_after(start: _dt.date, day: int) -> _dt.date | None:
+    """The first date after ``start`` that is the ``day`` of a month, within 30 days."""
+    for month_ahead in (0, 1):
+        y, m = start.year + (start.month + month_ahead > 12), (start.month + month_ahead - 1) % 12 + 1
+        try:
+            cand = _dt.date(y, m, day)
+        except ValueError:
+            continue
+        if 0 < (cand - start).days <= 30:
+            return cand
+    return None
 
 
 # ---------------------------------------------------------------- lengths
@@ -502,8 +668,12 @@ _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tue
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
                        + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
-_LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*nights?\b")
+_LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER}|a)[\s-]*nights?\b")
+#: "one night" is a length only as a stay ("for one night", "a one-night stay"); else an evening
+#: ("an Italian dinner one night", "friends over one night")
+_STAY_BEFORE = re.compile(r"\b(?:for|stay|staying|spend|spending|book|booking|just|only|need|want)\s+(?:just\s+|only\s+)?$")
 _WEEKEND = re.compile(r"\b(?:long\s+)?weekend\b")
+_MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')})\b|\d{{1,2}}/\d{{1,2}}")
 
 
 def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
@@ -519,17 +689,31 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
         n = 14 if word in ("two", "2") else 7
         found.append(LengthReading(n, Span(m.start(), m.end())))
     for m in _LEN_NIGHTS.finditer(text.norm):
-        n = parse_int(m.group("n"))
+        n = 1 if m.group("n") == "a" else parse_int(m.group("n"))
+        if n == 1 and not (_STAY_BEFORE.search(text.norm[max(0, m.start() - 20):m.start()])
+                           or re.match(r"[\s-]*(?:stay|trip|getaway)\b", text.norm[m.end():])):
+            continue
         if n and 0 < n <= 60:
-            found.append(LengthReading(n + 1, Span(m.start(), m.end()), True,
-                                       f"{text.quote(m.start(), m.end())!r} read as {n + 1} days"))
+            found.append(LengthReading(n + 1, Span(m.start(), m.end()), False,
+                                       f"{text.quote(m.start(), m.end())!r}: {n + 1} days"))
+    month_named = _MONTH_ANYWHERE.search(text.norm) is not None or _REL_MONTH.search(text.norm) is not None
     for m in _DAY_SPAN.finditer(text.norm):
-        # "the 5th-7th" with no month anywhere: the dates are missing, the length is not
+        # "the 5th-7th" with no month in its sentence: the dates are missing, the length is not
         if _month_near(text, m.start()) is None and not _REL_MONTH.search(text.norm):
             d1, d2 = parse_ordinal(m.group("d1")), parse_ordinal(m.group("d2"))
             if d1 and d2 and 0 < d2 - d1 < 30:
                 found.append(LengthReading(d2 - d1 + 1, Span(m.start(), m.end()), False,
                                            f"from {text.quote(m.start(), m.end())!r} ({d2 - d1 + 1} days; no month given)"))
+    if not found and not month_named:
+        # "leaving on the 2nd, back on the 4th" with no month: the length, not the dates
+        first = _START_DAY.search(text.norm)
+        last = _END_DAY.search(text.norm, first.end()) if first else None
+        if first and last:
+            d1, d2 = parse_ordinal(first.group("d")), parse_ordinal(last.group("d"))
+            if d1 and d2 and 0 < d2 - d1 < 30:
+                found.append(LengthReading(d2 - d1 + 1, Span(first.start(), last.end()), False,
+                                           f"from {text.quote(first.start(), last.end())!r} ({d2 - d1 + 1} days; "
+                                           "no month given)"))
     if not found:
         if _WEEKEND.search(text.norm):
             notes.append("'weekend' does not say how many days")

@@ -25,12 +25,17 @@ CLAUSE_BREAK = re.compile(r"[.;!?:()]|,\s*(?:but|and|so|although|though|while)\b
 
 
 _CORRECTION_WORDS = table("text")["corrections"]["words"]
+_STRONG_CORRECTIONS = table("text")["corrections"]["strong"]
+_OPENING_CORRECTIONS = table("text")["corrections"]["openers"]
 #: a self-correction: a question mark, a dash or dots, then words that take it back ("Toronto? no, Detroit",
 #: "from Birmingham— sorry, from Huntsville", "bham to... no jk, huntsville"); after a comma only the longer ones
 CORRECTION = re.compile(
     r"(?:\?+|\s*-+|\.{2,}|\u2026)\s*" + alternation(_CORRECTION_WORDS) + r"[\s,!.]*"
     r"|,\s*" + alternation([w for w in _CORRECTION_WORDS if " " in w or w in ("sorry", "actually", "correction")])
-    + r"[\s,!.]*")
+    + r"[\s,!.]*"
+    # strong words need no punctuation ("austin no wait dallas"); a sentence may open with one ("... actually, ...")
+    r"|\s+" + alternation(_STRONG_CORRECTIONS) + r"[\s,!.:]*"
+    r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*")
 
 
 @dataclass(frozen=True)
