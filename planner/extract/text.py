@@ -21,7 +21,7 @@ _FOLD = str.maketrans({
 })
 
 #: words that end a clause for negation scope ("we don't want shared rooms but we'd like to fly")
-CLAUSE_BREAK = re.compile(r"[.;!?:()]|,\s*(?:but|and|so|although|though|while)\b|\b(?:but|although|though|because|so)\b")
+CLAUSE_BREAK = re.compile(r"[.;!?:()]|,\s*(?:but|and|so|although|though|while)\b|\b(?:(?<!anything )but|although|though|because|so)\b")
 
 
 _CORRECTION_WORDS = table("text")["corrections"]["words"]

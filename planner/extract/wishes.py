@@ -4,9 +4,17 @@ Each wish is found from a table of trigger phrases (data, below) and read with i
 a negation just before a trigger ("we'd rather not fly", "no shared rooms", "none of us has a
 license") turns it around or cancels it, a neutral word ("flights are fine", "we don't mind
 flying", "open to flying or driving") cancels it, and a hedge ("maybe", "not sure") leaves it
-uncertain. TravelPlanner reads preferences as constraints ("we'd prefer not to fly" is "no
-flight"), and so does tripsmt. A wish tripsmt's spec cannot hold ("non-smoking", "seafood") is
-noted, never stored as something else.
+uncertain. TravelPlanner reads a preference not to ("we'd prefer not to fly") as a refusal ("no
+flight"), and so does tripsmt; a comparison ("we'd rather take the train than the car") prefers one
+mode without refusing the other: no rule, asked. Saying how they go ("we'll fly out of Los Angeles")
+is no wish; "flights only", "wanna fly", "flight pls" are. A wish tripsmt's spec cannot hold
+("non-smoking", "seafood") is noted, never stored as something else.
+
+Children: a traveller under 10 named by age ("our 3 yr old", "a 9 month old") or by a word for a
+young child is the rule "children under 10"; a child who does not travel (left at home, the one the
+trip is to see, a visitor's, "since we were kids") or who is grown ("teenagers", "college kids") is
+not. The words (animals, places rented whole, words for a child who stays behind) are in
+``tables/wishes.toml``.
 """
 
 from __future__ import annotations
@@ -14,7 +22,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from tripsmt.planner.extract.lexicon import alternation, table
+from tripsmt.planner.extract.lexicon import alternation, near_word, table
+from tripsmt.planner.extract.numbers import parse_int
 from tripsmt.planner.extract.text import Span, Text
 
 _T = table("wishes")
@@ -28,10 +37,25 @@ _AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:i
                              r"not possible|banned|out of the question))\b|[\s-]?free\b)")
 
 # ------------------------------------------------------------------ tables (data)
-HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in _T["house_rules"].items()}
+#: the animals of the pets rule ("our parrot", "the bunny"; "our 2-year-old dog" is no child)
+ANIMALS = alternation(_T["animals"]["words"])
+HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) + ((ANIMALS,) if k == "pets" else ())
+                                                   for k, v in _T["house_rules"].items()}
+#: someone coming to the place (the last visitors pattern): a child in that clause is a visitor's
+_VISIT = re.compile(HOUSE_RULE_TRIGGERS["visitors"][-1])
 CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
                          r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
-                         r"grandsons?|granddaughters?|girls|boys)\b")
+                         r"grandsons?|granddaughters?|girls|boys|lads?|lass(?:es)?|nieces?|nephews?)\b")
+#: family words that say nothing of age ("my son", "our nieces"): the rule needs their ages
+_FAMILY = re.compile(r"sons?|daughters?|girls|boys|grandsons?|granddaughters?|lads?|lass(?:es)?|nieces?|nephews?")
+_CHILDREN = _T["children"]
+_NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
+_NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]
+_GROWN = [re.compile(p) for p in _CHILDREN["grown"]]
+_AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
+#: a traveller named by age: "our 3 yr old", "a 9 month old", "their four-year-old granddaughter", "my 6yo"
+AGE_NOUN = re.compile(rf"\b(?P<n>{_AGE_WORD})[\s-]*(?:(?P<y>years?|yrs?|yr|y)[\s-]*olds?|(?P<mo>months?|mos?|mo)[\s-]*olds?|"
+                      r"(?P<yo>yo|y/o|y\.o\.?))\b")
 _YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
                     r"small children)\b")
 CHILD_RULE = re.compile(
@@ -40,24 +64,38 @@ CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child) under (?:the age of )?(?:10|ten)\b|\bunder (?:the age of )?(?:10|ten)\b|"
     r"\b(?:allows?|allowing|permits?|accept(?:s)?|accommodates?|welcomes?) (?:young )?(?:children|kids)\b"
 )
+_AGES_LIST = rf"({_AGE_WORD}(?:\s*(?:,|and|&)\s*{_AGE_WORD})*)"
 _AGES = (
-    re.compile(r"\b(?:ages?|aged)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)"),
-    re.compile(r"\b(?:is|are)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b(?!\s*(?:people|of us|days|adults))"),
-    re.compile(r"\(\s*(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\s*\)"),
+    re.compile(rf"\b(?:ages?|aged)\s+{_AGES_LIST}"),
+    re.compile(r"\b(?:is|are|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
+               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|in total|altogether))"),
+    # in words only after the child ("the twins are four"; "we are one family" is no age)
+    re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:is|are)\s+{_AGES_LIST}\b"
+               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons))"),
+    re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
     re.compile(r"\bof (\d{1,2}) years\b"),  # "one child of 11 years"
-    re.compile(r"\b(?:kids|children|sons|daughters|girls|boys),\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})+)\b"),  # "my two kids, 12 and 15"
+    # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
+    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins),?\s+{_AGES_LIST}\b"
+               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
 )
+
+
+def _age(word: str) -> int | None:
+    return int(word) if word.isdigit() else parse_int(word)
+_ROOMS = _T["rooms"]
+_PLACES = alternation(_ROOMS["places"], boundary=False)
+_ROOM_KINDS = tuple(_ROOMS["kinds"])
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
-    ("entire room", (r"\bentire\s+(?:rooms?|homes?|houses?|apartments?|apts?|places?|flats?|units?|condos?|villas?|"
-                    r"propert(?:y|ies)|home/apt)\b")),
-    ("entire room", r"\bwhole\s+(?:place|house|home|apartment|flat|unit|property)\b"),
-    ("entire room", r"\b(?:place|flat|apartment|home|house|rooms?|unit)\s+(?:all\s+)?to\s+ourselves\b"),
-    ("entire room", r"\b(?:our|my)\s+own\s+(?:place|apartment|house|home|flat)\b"),
+    # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
+    ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
+                    r"\bentire\s+rooms?\b"),
+    # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "rooms to ourselves"
+    ("entire room", rf"\b(?:{_PLACES}|rooms?)\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
     ("private room", r"\bprivate\s+rooms?\b"),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
-    ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b)|"
+    ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
 )
@@ -67,6 +105,7 @@ NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
+ROUTE = re.compile(_T["transport"]["route_statement"])
 FLIGHT_KINDS = re.compile(_T["transport"]["flight_kinds"])
 CUISINES_ALLOWED = ("Chinese", "American", "Italian", "Mexican", "Indian", "Mediterranean", "French")
 UNSUPPORTED_FOOD = re.compile(
@@ -158,6 +197,8 @@ def _neutral(text: Text, start: int, end: int) -> bool:
     before = " " + text.before(start, 6) + " "
     if any(f" {p} " in before for p in NEUTRAL):
         return True
+    if ROUTE.match(text.norm, start) and not _negated(text, start, end):
+        return True  # "we'll fly out of Los Angeles": the route, no wish
     clause_end = max(text.clause_of(start)[1], end)
     return NEUTRAL_AFTER.match(text.norm[end:min(end + 40, clause_end)]) is not None
 
@@ -167,8 +208,11 @@ def _neutral(text: Text, start: int, end: int) -> bool:
 #: rule to confirm)
 _DISFAVOURED = re.compile(
     r"(?:\b(?:rather than|instead of)|\b(?:rather|sooner)\b[^.;!?]{1,40}\bthan|"
-    r"\bprefer\w*\s+(?:to\s+)?\S[^.;!?]{0,30}?\b(?:to|over))\s+(?:(?:by|take|taking|a|an|the)\s+)?$"
+    r"\bprefer\w*\s+(?!not\b)(?:to\s+)?\S[^.;!?]{0,30}?\b(?:to|over))\s+(?:(?:by|take|taking|a|an|the)\s+)?$"
 )
+
+
+_COMPARISON = re.compile(r"\b(?:rather than|instead of|over|sooner than)\b")
 
 
 def _disfavoured(text: Text, start: int) -> int | None:
@@ -195,8 +239,29 @@ def _child_ages(text: Text, pos: int) -> list[int]:
     ages: list[int] = []
     for rx in _AGES:
         for m in rx.finditer(chunk):
-            ages += [int(x) for x in re.findall(r"\d{1,2}", m.group(1))]
+            ages += [x for x in (_age(w) for w in re.findall(_AGE_WORD, m.group(1))) if x is not None]
     return [x for x in ages if x <= 17]
+
+
+def _travels(text: Text, m: re.Match) -> bool:
+    """Whether a child word names a traveller: not one left at home ("we'll leave the kids with my mother"),
+    a time ("since we were kids"), the one the trip is to see ("to meet our grandson"), or a visitor's
+    ("they'll come round to us with the baby")."""
+    s = text.norm
+    head, tail = s[max(0, m.start() - 40):m.start()], s[m.end():m.end() + 40]
+    if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER):
+        return False
+    a, b = text.clause_of(m.start())
+    visit = _VISIT.search(s, a, b)
+    # "they'll come round to us with the baby": who comes is the visit's subject, not the travellers
+    return visit is None or re.search(r"\b(?:we|i)\b(?:'ll|'d| will| would| can| could)?\s+$", s[a:visit.start()]) is not None
+
+
+def _grown(text: Text, m: re.Match) -> bool:
+    """ "our teenage kids", "broke college kids", "three children, all teenagers": no child under 10."""
+    s = text.norm
+    return any(rx.search(s[max(0, m.start() - 30):m.start()]) for rx in _GROWN[:1]) or \
+        any(rx.search(s[m.end():m.end() + 30]) for rx in _GROWN[1:])
 
 
 def _children(text: Text) -> Wish:
@@ -204,12 +269,21 @@ def _children(text: Text) -> Wish:
     for m in CHILD_RULE.finditer(s):
         if not _negated(text, m.start(), m.end(), 4):
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
-    hits = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
+    # a traveller named by an age under 10 ("our 3 yr old", "a 9 month old"), unless it is a pet's age
+    for m in AGE_NOUN.finditer(s):
+        age = 0 if m.group("mo") else _age(m.group("n"))
+        if age is not None and age < 10 and _travels(text, m) and not re.match(
+                r"\s+" + ANIMALS, s[m.end():]):
+            return Wish("children under 10", Span(m.start(), m.end()), topic=True)
+    named = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
+    hits = [m for m in named if _travels(text, m)]
+    grown = [m for m in hits if _grown(text, m)]
+    hits = [m for m in hits if m not in grown]
     # sons, daughters, girls and boys count only with their ages given
-    kids = [m for m in hits if not re.fullmatch(r"sons?|daughters?|girls|boys|grandsons?|granddaughters?", m.group(0))]
+    kids = [m for m in hits if not _FAMILY.fullmatch(m.group(0))]
     family = [m for m in hits if m not in kids]
     if not hits:
-        if re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
+        if named or re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
             return Wish(None, topic=True)
         return Wish(None)
     ages = sorted({a for m in hits for a in _child_ages(text, m.start())})
@@ -300,14 +374,34 @@ def room_type(text: Text) -> Wish:
                 (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))
             elif not neg:
                 positive.append((value, span))
+    notes: list[str] = []
+    # "a privte room", "shraed rooms": a slip in the word for the kind, read and confirmed
+    for m in re.finditer(r"\b([a-z]{5,9})\s+(?:rooms?|dorms?|accommodations?)\b", s):
+        kind = near_word(m.group(1), _ROOM_KINDS, not_words=frozenset({"shaped", "sharer", "entree", "priced"}))
+        span = Span(m.start(), m.end())
+        if kind is None or m.group(1) in _ROOM_KINDS or any(span.overlaps(p[1]) for p in positive):
+            continue
+        value = f"{kind} room"
+        hedged = True
+        notes.append(f"read {text.quote(m.start(1), m.end(1))!r} as {kind!r}")
+        if value == "shared room" and _negated(text, m.start(), m.end(), 5):
+            not_shared.append(_with_negator(text, m.start(), m.end()))
+        elif not _negated(text, m.start(), m.end(), 5):
+            positive.append((value, span))
     kinds = list(dict.fromkeys(v for v, _ in positive))
     for v, sp in positive:
         a, b = text.clause_of(sp.start)
         if v == "shared room" and PERMISSIVE.search(s[a:b]):
             hedged = True  # "rooms may be shared", "a dorm is fine": allowed, perhaps not required
+    if not_shared and kinds and "shared room" not in kinds and len(kinds) == 1 and all(
+            _COMPARISON.search(s[max(0, sp.start - 30):sp.start + 12]) for sp in not_shared):
+        # "a private room rather than a shared dorm": in a comparison the kind preferred is the wish (a stated
+        # refusal, "neither shared ... and should be private rooms", is wider and kept, to confirm)
+        spans = [sp for _, sp in positive] + not_shared
+        return Wish(kinds[0], positive[0][1], hedged, notes, True, spans)
     if not_shared:
         spans = not_shared + [sp for _, sp in positive]
-        note = []
+        note = list(notes)
         unc = hedged
         if kinds:
             note.append(f"also says {', '.join(repr(text.quote_span(sp)) for _, sp in positive)}: "
@@ -318,8 +412,9 @@ def room_type(text: Text) -> Wish:
         return Wish(None, topic=topic)
     if len(kinds) > 1:
         shown = ", ".join(repr(text.quote_span(sp)) for _, sp in positive)
-        return Wish(kinds[0], _cover([sp for _, sp in positive]), True, [f"the request names several room types: {shown}"], True)
-    return Wish(kinds[0], positive[0][1], hedged, [], True, [sp for _, sp in positive])
+        return Wish(kinds[0], _cover([sp for _, sp in positive]), True,
+                    notes + [f"the request names several room types: {shown}"], True)
+    return Wish(kinds[0], positive[0][1], hedged, notes, True, [sp for _, sp in positive])
 
 
 # ------------------------------------------------------------------ transportation
@@ -334,6 +429,7 @@ def transportation(text: Text) -> Wish:
 def _transportation(text: Text) -> Wish:
     s = text.norm
     banned: dict[str, list[Span]] = {"no flight": [], "no self-driving": []}
+    preferred: list[tuple[str, Span]] = []  # a mode a comparison turns down ("rather take the train than the car")
     topic = False
     hedged = False
     for value, pat in (("no flight", FLIGHT), ("no self-driving", DRIVE)):
@@ -341,24 +437,32 @@ def _transportation(text: Text) -> Wish:
             topic = True
             if _neutral(text, m.start(), m.end()):
                 continue
-            if _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
+            if (turned_down := _disfavoured(text, m.start())) is not None:
+                preferred.append((value, Span(turned_down, m.end())))
+            elif _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
                 banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
-            elif (turned_down := _disfavoured(text, m.start())) is not None:
-                banned[value].append(Span(turned_down, m.end()))
-                hedged = True
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
     hits = [k for k, v in banned.items() if v]
+    wish = FLIGHT_WISH.search(s)
+    if wish is not None and (_negated(text, wish.start(), wish.end()) or FLIGHT_KINDS.search(s)):
+        kind = FLIGHT_KINDS.search(s)
+        if kind and not hits:
+            return Wish(None, notes=[f"{text.quote(kind.start(), kind.end())!r}: a spec can require flights, not a "
+                                     "kind of flight"], topic=True)
+        wish = None
+    if wish is not None and hits in ([], ["no self-driving"]):
+        # "flights only, she will not drive": flying only already leaves the car out
+        spans = [Span(wish.start(), wish.end())] + banned["no self-driving"]
+        return Wish("flight", _cover(spans), _hedged(text, wish.start()), [], True, spans)
     if not hits:
-        m = FLIGHT_WISH.search(s)
-        if m and not _negated(text, m.start(), m.end()):
-            kind = FLIGHT_KINDS.search(s)
-            if kind:
-                return Wish(None, notes=[f"{text.quote(kind.start(), kind.end())!r}: a spec can require flights, not a "
-                                         "kind of flight"], topic=True)
-            return Wish("flight", Span(m.start(), m.end()), _hedged(text, m.start()), [], True)
+        if preferred:
+            value, span = preferred[0]
+            mode = "flights" if value == "no flight" else "driving"
+            return Wish(None, None, True, [f"{text.quote_span(span)!r} is a preference: are {mode} ruled out?"], True,
+                        [sp for _, sp in preferred])
         return Wish(None, topic=topic)
     if len(hits) == 2:
         spans = banned["no flight"] + banned["no self-driving"]

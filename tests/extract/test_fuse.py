@@ -59,7 +59,7 @@ def test_a_measured_model_above_its_threshold_is_kept_as_model(demo, fake, tmp_p
 def test_uncertain_fields_are_asked_and_stay_uncertain_below_threshold(demo, fake):
     be = fake(prefer={"room_type": "private room"})
     r = fused(demo, be, "Chicago to Denver, 3 days, March 16-18 2026, 2 people, $1,500, "
-                        "rooms neither shared nor noisy, ideally private rooms")
+                        "no shared rooms, but a hostel dorm is fine")
     assert "parse/choose/room_type" in [c["template"] for c in be.calls]
     assert r.value("room_type") == "not shared room" and r.fields["room_type"].uncertain
 

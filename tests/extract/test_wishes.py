@@ -75,8 +75,15 @@ def test_room_types(text, room):
     assert room_type(Text(text)).value == room
 
 
-def test_not_shared_beside_a_positive_type_keeps_the_wider_one_to_confirm():
+def test_not_shared_beside_a_positive_type():
+    # a stated refusal is the wish (TravelPlanner's "neither shared ... and should be private rooms" is "not
+    # shared room"), the narrower kind is to confirm; in a comparison the kind preferred is the wish
     w = room_type(Text("accommodations that are neither shared nor noisy, and should be private rooms"))
+    assert w.value == "not shared room" and w.uncertain
+    w = room_type(Text("a private room rather than a shared dorm"))
+    assert w.value == "private room" and not w.uncertain
+    # a shared room asked for and refused: which is it?
+    w = room_type(Text("no shared rooms, but a hostel dorm is fine"))
     assert w.value == "not shared room" and w.uncertain
 
 
@@ -113,17 +120,19 @@ def test_no_transport_ban(text):
 
 
 @pytest.mark.parametrize(
-    "text, ban",
+    "text, mode",
     [
-        ("We'd rather drive than fly", "no flight"), ("we will drive rather than fly", "no flight"),
-        ("we prefer cars over planes", "no flight"), ("I prefer to drive over flying", "no flight"),
-        ("I'd sooner take the bus than a plane", "no flight"), ("we'd rather fly than drive", "no self-driving"),
-        ("we prefer flying to driving", "no self-driving"),
+        ("We'd rather drive than fly", "flight"), ("we will drive rather than fly", "flight"),
+        ("we prefer cars over planes", "flight"), ("I prefer to drive over flying", "flight"),
+        ("I'd sooner take the bus than a plane", "flight"), ("we'd rather fly than drive", "driving"),
+        ("we prefer flying to driving", "driving"), ("we'd rather take the train than the car", "driving"),
+        ("we would like to go by train rather than by car", "driving"), ("driving instead of flying", "flight"),
     ],
 )
-def test_a_comparison_turns_down_the_other_mode_as_a_wish_to_confirm(text, ban):
+def test_a_comparison_is_a_preference_to_confirm_not_a_refusal(text, mode):
+    # "rather X than Y" prefers X; it does not say Y is out (GOLD.md: a preference is no refusal): asked
     w = transportation(Text(text))
-    assert (w.value, w.uncertain) == (ban, True)  # a preference, kept as a rule: the person confirms it
+    assert (w.value, w.uncertain) == (None, True) and mode in w.notes[0]
 
 
 @pytest.mark.parametrize("text", ["we prefer to drive", "we'd rather fly", "I prefer flights in the morning"])
@@ -166,7 +175,7 @@ def test_cuisines_not_read_from_other_words():
     assert cuisines(Text("three American friends from Indianapolis")).value is None
     w = cuisines(Text("we'd love some seafood"))
     assert w.value is None and "seafood" in w.notes[0]
-    w = cuisines(Text("anything but no Mexican food"))
+    w = cuisines(Text("anything goes but no Mexican food"))
     assert w.value is None
 
 
@@ -205,3 +214,90 @@ def test_positive_transport_wishes_and_refusals(text, want):
 @pytest.mark.parametrize("text", ["one child of 11 years", "with my two kids, 12 and 15"])
 def test_ages_in_other_words_settle_the_children_rule(text):
     assert house_rules(Text(text)).value is None
+
+
+# ---------------------------------------------------------------- classes of phrasing (round 2)
+@pytest.mark.parametrize(
+    "text",
+    ["me and my wife and our 3 yr old", "2 of us + our 9 month old", "with our 18-month-old", "our 2-year-old",
+     "their four-year-old granddaughter", "my 6yo and me", "my son who is 7", "our lad, who is 8",
+     "a 5-year-old and a 2-year-old", "my nieces (8 and 11)", "the twins are four"],
+)
+def test_a_young_traveller_by_age_is_the_children_rule(text):
+    w = house_rules(Text(text))
+    assert w.value == "children under 10" and not w.uncertain
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["our 12-year-old", "family of 4 (kids 11 and 13)", "2 children (12 and 14 year)", "2 adults + 1 kid (hes 12)",
+     "our three children, all teenagers", "3 of us (broke college kids lol)", "my teenage kids", "our grown kids",
+     "we'll leave the kids (4 and 6) with my mother", "friends since we were kids", "no kids this time",
+     "we're desperate to meet our new grandson", "our daughter just had her first baby"],
+)
+def test_no_young_traveller_no_children_rule(text):
+    assert house_rules(Text(text)).value is None
+
+
+@pytest.mark.parametrize(
+    "text, rule",
+    [
+        ("our parrot comes too", "pets"), ("bringing the bunny", "pets"), ("plus our two hamsters", "pets"),
+        ("my service dog", "pets"), ("a place where our friends can visit us", "visitors"),
+        ("relatives will be coming and going", "visitors"), ("my cousin will stop by", "visitors"),
+        ("family may drop in one evening", "visitors"), ("a whole house where we can throw a bit of a party", "parties"),
+        ("we plan to have a little get-together party", "parties"),
+    ],
+)
+def test_more_house_rule_phrasings(text, rule):
+    assert house_rules(Text(text)).value == rule
+
+
+@pytest.mark.parametrize(
+    "text, room",
+    [
+        ("we want a whole apt", "entire room"), ("a whole cabin to ourselves", "entire room"),
+        ("an entire cottage for just us", "entire room"), ("full house with kitchen", "entire room"),
+        ("a flat entirely for us", "entire room"), ("an apartment for us alone", "entire room"),
+        ("a complete apartment only for us", "entire room"), ("an own apartment", "entire room"),
+        ("a house w no roommates", "entire room"), ("one big house for all of us", "entire room"),
+        ("a condo just for the two of us", "entire room"), ("the whole villa", "entire room"),
+        ("a privte room", "private room"), ("shraed rooms are fine", "shared room"),
+        ("no shared stuff pls", "not shared room"), ("anything but a shared room", "not shared room"),
+        ("anything but a shared dorm room", "not shared room"), ("we'd like our own place, not a share", "entire room"),
+        ("a private room rather than a shared dorm", "private room"),
+    ],
+)
+def test_more_room_phrasings(text, room):
+    assert room_type(Text(text)).value == room
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["the shared kitchen is fine", "we'll share the driving", "we share a love of food"],
+)
+def test_sharing_something_else_is_no_room_type(text):
+    assert room_type(Text(text)).value is None
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("flight pls", "flight"), ("flights please", "flight"), ("wanna fly", "flight"), ("Plane only", "flight"),
+        ("air travel both ways, please", "flight"), ("Fly, please.", "flight"), ("we'll go by air", "flight"),
+        ("Flights only please, she will not drive", "flight"), ("we'll take flights only, no driving", "flight"),
+        ("we will only fly", "flight"),
+        ("we'll fly out of Los Angeles on March 12", None), ("I'm flying from Baltimore", None),
+        ("we're flying into Denver", None),
+    ],
+)
+def test_flight_wishes_and_route_statements(text, want):
+    w = transportation(Text(text))
+    assert w.value == want and not w.uncertain
+
+
+def test_a_visitors_child_is_no_traveller():
+    w = house_rules(Text("it must allow visitors, since they'll come round to us with the baby"))
+    assert w.value == "visitors"
+    assert house_rules(Text("my sister will stop by with her toddler")).value == "visitors"
+    assert house_rules(Text("we'll come over with our toddler")).value == ["visitors", "children under 10"]
