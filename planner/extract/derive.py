@@ -107,6 +107,10 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
                                               f["dest"].uncertain and f["dest"].source != "user"
                                               and "city and a state" in (f["dest"].note or ""), "the destination is a city",
                                               derived=True)
+        elif dest is None and f["dest"].source != "user":
+            # no destination yet ("somewhere warm"): one place, to confirm with the destination
+            f["visiting_city_number"] = Field("visiting_city_number", 1, "default", None, True,
+                                              "no destination yet: one place assumed", derived=True)
         elif f["days"].value is not None and (n := convention_cities(int(f["days"].value))) is not None:
             why = ("a 2-day trip has room for one city" if int(f["days"].value) == 2 else
                    f"TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}")

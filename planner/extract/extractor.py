@@ -9,6 +9,7 @@ not state.
 from __future__ import annotations
 
 import datetime as _dt
+import re
 import time
 
 from tripsmt.planner.errors import SpecError
@@ -138,7 +139,12 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     ctx.places = list(dict.fromkeys(m.name for m in mentions))
     count = find_city_count(t, gaz)
     days = fields["days"].value or (dates.days if dates is not None else None)
-    orgs = [m for m in mentions if m.role == "org"]
+    orgs = [m for m in mentions if m.role == "org" and not m.undecided]
+    homes = [m for m in mentions if m.role == "home" and not m.undecided and "city" in m.kinds and m.kind != "state"]
+    if not orgs and homes and not unknown_places(t, mentions, gaz, {"org"}):
+        # where they are from, when nothing else says where the trip starts ("three friends from Boston to Miami")
+        homes[0].role, homes[0].guess = "org", not re.match(r"\s*(?:,\s*)?(?:to|->|>)\s", t.norm[homes[0].end:])
+        orgs = homes[:1]
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
         note = _place_note(org)
@@ -148,7 +154,10 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
             org.guess = True
             note = "; ".join(x for x in (note, "the request also starts from " + ", ".join(repr(m.surface) for m in rivals))
                              if x)
-        if org.guess:
+        if org.guess and org.cue == "… from":
+            note = "; ".join(x for x in (note, f"{_evidence(t, org)!r} says where they are from: read as where the "
+                                               "trip starts") if x)
+        elif org.guess:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)
         fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,
@@ -158,7 +167,8 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
                                 hint=f"which city in {m.name}? e.g. " + ", ".join(gaz.cities_in(m.name)[:3])))
         fields["org"] = Field("org", None, None, _evidence(t, m), False, f"{m.surface!r} is a state, not a city")
-    dests = [m for m in mentions if m.role == "dest" and (org is None or m.name != org.name or m.kinds != {"city"})]
+    dests = [m for m in mentions if m.role == "dest" and not m.undecided
+             and (org is None or m.name != org.name or m.kinds != {"city"})]
     dests = [m for m in dests if org is None or m.start != org.start]
     if org is not None:
         dests = [m for m in dests if not (m.name == org.name and "state" not in m.kinds)]
@@ -188,8 +198,19 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                 uncertain = True
             fields["dest"] = Field("dest", place.name, "extractor", _evidence(t, chosen), uncertain,
                                    "; ".join(notes) or None)
+    undecided = [m for m in mentions if m.undecided]
+    if undecided:
+        # "haven't decided between Los Angeles and San Diego": the field the choice is for is asked
+        role = next((m.role for m in undecided if m.role in ("org", "dest")), None)
+        if role is None or fields[role].value is not None:
+            role = "org" if fields["dest"].value is not None and fields["org"].value is None else "dest"
+        if fields[role].value is None:
+            names = " and ".join(dict.fromkeys(m.name for m in undecided))
+            fields[role] = Field(role, None, None, "; ".join(_evidence(t, m) for m in undecided), False,
+                                 f"not decided yet between {names}")
     for role in ("org", "dest"):
-        if fields[role].value is None and not any(p.field == role for p in problems):
+        if fields[role].value is None and not any(p.field == role for p in problems) and not (
+                undecided and "decided" in (fields[role].note or "")):
             unknown = unknown_places(t, mentions, gaz, {role})
             if unknown:
                 u = unknown[0]

@@ -63,7 +63,7 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
     out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
     for code, a in airportsdata.load("IATA").items():
         name = a.get("name") or ""
-        if code in NOT_CODES or re.search(r"Air Force|Army|Naval|Heliport|Seaplane|Coast Guard|Air Base", name):
+        if re.search(r"Air Force|Army|Naval|Heliport|Seaplane|Coast Guard|Air Base", name):
             continue
         out.setdefault(code, []).append((name_key(a.get("city") or ""), a.get("subd") or "", "International" in name))
     return out
@@ -71,7 +71,14 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
 
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
 _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of)|->|=>|>)\s*$")
-_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→)")
+_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b)")
+#: words after a lower-case short name or code that leave it a name by itself ("from la march 20", "to dc 2 ppl")
+_FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next", "this", "trip", "solo", "me", "us",
+                     "area", "then", "or", "via", "tmrw", "tomorrow", "pls", "please", "asap", "by", "at", "we",
+                     "i", "just", "budget", "around", "under", "max", "thru", "through", "til", "till", "until", "leaving",
+                     "back", "mid", "early", "late", "over", "2ppl", "ppl", "people", "fam", "family"})
+_MONTH_OR_DAY = frozenset(table("dates")["months"]) | frozenset(table("dates")["weekdays"])
+PARTIAL_NOT = frozenset(_T["partial_names"]["not_words"])
 
 
 def in_slot(text: Text, start: int, end: int) -> bool:
@@ -103,6 +110,7 @@ class Mention:
     role: str | None = None  # "org" | "dest", set by places.assign_roles
     cue: str | None = None  # the words that gave the role
     guess: bool = False  # the role is a guess to confirm (the one city left once the destination is found)
+    undecided: bool = False  # one of places the request has not chosen between ("between Austin and Dallas")
 
     @property
     def name(self) -> str:
@@ -149,6 +157,15 @@ class Gazetteer:
             elif kind == "state" and target in self.states:
                 self._alias[key] = (Place(target, "state"), kind)
         self.max_words = max(len(k) for k in [*self._index, *self._alias])
+        # "west palm", "daytona": the first words of one city's name (never an everyday first word alone)
+        starts: dict[tuple[str, ...], set[str]] = {}
+        for city in self.cities:
+            key = name_key(city)
+            for k in range(1, len(key)):
+                starts.setdefault(key[:k], set()).add(city)
+        self._partial = {key: Place(next(iter(c)), "city", self.cities[next(iter(c))]) for key, c in starts.items()
+                         if len(c) == 1 and key not in self._index and key not in self._alias
+                         and len(" ".join(key)) >= 4 and not (len(key) == 1 and key[0] in PARTIAL_NOT)}
 
 
     @classmethod
@@ -246,7 +263,8 @@ class Gazetteer:
                     i += 1
                     continue
                 upper = UPPER_ALIASES.get(tok.raw)
-                code = self._codes.get(tok.raw) if len(tok.raw) == 3 and tok.raw.isupper() and not text.shouting else None
+                code = (self._codes.get(tok.raw) if len(tok.raw) == 3 and tok.raw.isupper() and not text.shouting
+                        and tok.raw not in NOT_CODES else None)
                 if upper is not None and upper[0] in self.cities:
                     place = Place(upper[0], "city", self.cities[upper[0]])
                     out.append(Mention((place,), tok.start, tok.end, tok.raw, kind="city"))
@@ -257,6 +275,7 @@ class Gazetteer:
             mention, n = hit
             out.append(mention)
             i += n
+        self._partials(toks, out, text)
         self._fuzzy(toks, out, text)
         out.sort(key=lambda m: m.start)
         return out
@@ -285,6 +304,34 @@ class Gazetteer:
                 return Mention(places, start, end, surface), n
         return None
 
+    def _partials(self, toks: list[_Tok], found: list[Mention], text: Text) -> None:
+        """A city named by its first words in a place's slot ("daytona to west palm"): read, and confirmed."""
+        taken = [(m.start, m.end) for m in found]
+        i = 0
+        while i < len(toks):
+            for n in (2, 1):
+                window = toks[i:i + n]
+                key = tuple(t.key for t in window)
+                if len(window) < n or key not in self._partial or any(a <= t.start < b for t in window for a, b in taken):
+                    continue
+                if n > 1 and not re.fullmatch(r"[ \t-]*", window[-1].gap):
+                    continue
+                start, end = window[0].start, window[-1].end
+                if in_slot(text, start, end):
+                    found.append(Mention((self._partial[key],), start, end, text.raw[start:end], fuzzy=True, kind="city"))
+                    taken.append((start, end))
+                    i += n - 1
+                    break
+            i += 1
+
+    def _alone(self, toks: list[_Tok], i: int) -> bool:
+        """Whether the word at ``i`` stands by itself, not the first word of a longer name ("la march 20" but
+        not "la jolla")."""
+        if i + 1 == len(toks) or not re.fullmatch(r"[ \t]+", toks[i + 1].gap):
+            return True
+        nxt = toks[i + 1].key
+        return nxt in _FOLLOW or nxt in _MONTH_OR_DAY or not nxt.isalpha()
+
     def _fuzzy(self, toks: list[_Tok], found: list[Mention], text: Text) -> None:
         """Near spellings of names for words no exact match took."""
         taken = [(m.start, m.end) for m in found]
@@ -303,8 +350,7 @@ class Gazetteer:
                     or not (capital or cued)):
                 i += 1
                 continue
-            alone = i + 1 == len(toks) or not re.fullmatch(r"[ \t]+", toks[i + 1].gap) or toks[i + 1].key in (
-                "to", "and", "for", "on", "from", "in") or toks[i + 1].key.isdigit()
+            alone = self._alone(toks, i)
             upper = UPPER_ALIASES.get(tok.key.upper())
             if upper is not None and upper[0] in self.cities and alone and in_slot(text, tok.start, tok.end):
                 # "la to sf": a capitals-only short name in lower case, in a place's slot: to confirm
@@ -314,12 +360,20 @@ class Gazetteer:
                 i += 1
                 continue
             code = self._codes.get(tok.key.upper()) if len(tok.key) == 3 and in_slot(text, tok.start, tok.end) else None
-            if (code is not None and code[1] and len(tok.key) == 3 and tok.key.upper() not in NOT_CODES and alone
-                    and in_slot(text, tok.start, tok.end)):
+            # a code that is also a word ("sea", "den") only between two places: "pdx to sea", "den to slc"
+            between = bool(re.search(r"\b(?:to|->|>)\s*$", text.norm[max(0, tok.start - 5):tok.start]) and any(
+                m.end <= tok.start and re.fullmatch(r"\s*(?:to|->|>)\s*", text.norm[m.end:tok.start]) for m in found)) or any(
+                m.start >= tok.end and re.fullmatch(r"\s*(?:to|->|>)\s*", text.norm[tok.end:m.start]) for m in found)
+            if (code is not None and code[1] and len(tok.key) == 3 and alone and in_slot(text, tok.start, tok.end)
+                    and (tok.key.upper() not in NOT_CODES or (between and self._alone(toks, i) and (
+                        i + 1 == len(toks) or not toks[i + 1].key.isalpha() or toks[i + 1].key in _MONTH_OR_DAY)))):
                 # "pdx > seattle", "msp -> chi": an airport code in lower case, to confirm
                 found.append(Mention((code[0],), tok.start, tok.end, tok.raw, fuzzy=True, kind="city"))
                 taken.append((tok.start, tok.end))
                 i += 1
+                continue
+            if re.search(r"\bthe\s+$", text.norm[max(0, tok.start - 5):tok.start]):
+                i += 1  # "in the North End" is a part of town, not a misspelt North Bend
                 continue
             best: tuple[float, int, tuple[str, ...]] | None = None
             for n in range(1, 4):

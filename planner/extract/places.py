@@ -14,7 +14,7 @@ import re
 from dataclasses import dataclass
 
 from tripsmt.planner.extract.gazetteer import NOT_PLACES, Gazetteer, Mention
-from tripsmt.planner.extract.lexicon import table
+from tripsmt.planner.extract.lexicon import alternation, table
 from tripsmt.planner.extract.numbers import NUMBER, parse_int
 from tripsmt.planner.extract.text import Text
 
@@ -29,10 +29,21 @@ _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for
 _AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]],
                      key=lambda c: -len(c[0]))
 _AFTER_CUE_RX = [(re.compile(r"\s*,?\s*" + re.escape(c).replace(r"\ ", r"\s+") + r"\b"), c, role) for c, role in _AFTER_CUES]
+_ORG_PATTERNS = [re.compile(p) for p in _T["roles"]["org_patterns"]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
                          r"nights?)\b)")
+#: "a couple from Melbourne", "Hello from Melbourne": where people are from (the start only when nothing else is)
+_HOME_BEFORE = re.compile(r"(?:\b(?:" + "|".join(re.escape(w).replace(r"\ ", r"\s+") for w in sorted(
+    _T["home"]["before"], key=len, reverse=True)) + r")|\d|\))[\s,!]*$")
+#: who lives where: "I live in", "we're living in" (the start) against "my sister lives in" (the destination)
+_WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've|we've)\b(?:\s+(?:am|are|have|been|now|currently|"
+                            r"still|both|all|actually|also|already)){0,3}\s*$|"
+                            r"\b(?:i'm|we're|i\s+am|we\s+are)\s+(?:[a-z'-]+\s+){1,3}$")  # "we are two pensioners living in"
+_LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives near", "living near"})
+#: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
+_UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
 #: cue words that may stand before a colon ("Origin: Boston", "From: Austin")
 _COLON_CUES = frozenset({"from", "to", "origin", "destination", "start", "dest", "leaving", "departing", "going"})
 #: words that may stand between a cue and a place ("to beautiful Savannah", "to the city of Boston")
@@ -69,6 +80,10 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
             if word and word.group(1) in _COLON_CUES:
                 return ("org" if word.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), word.group(1)
         return (("dest", "for …") if _FOR_A_TIME.match(tail) else (None, None))
+    for rx in _ORG_PATTERNS:
+        hit = rx.search(head)
+        if hit:
+            return "org", text.norm[s0 + hit.start():s0 + hit.end()].strip()
     # "starting our journey in Washington": the trip's own name is no part of the cue
     head = re.sub(r"\b(?:our|my|the|this)\s+(?:journey|trip|travels?|adventure|vacation|holiday|tour|itinerary)\b", " ", head)
     words = re.findall(r"[a-z0-9']+", head)
@@ -79,10 +94,27 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
         tail = words[: len(words) - skip] if skip else words
         for cue, role in _CUES:
             if tail[-len(cue):] == cue:
-                return role, " ".join(cue)
+                return _who(head, role, " ".join(cue), len(cue) + skip)
     if _FOR_A_TIME.match(text.norm[mention.end:s1]):
         return "dest", "for …"
+    if re.match(r"\s+trip\b", text.norm[mention.end:s1]):
+        return "dest", "… trip"  # "a motown trip from cleveland"
     return None, None
+
+
+def _who(head: str, role: str, cue: str, n: int) -> tuple[str, str]:
+    """The role a cue gives, read with who it is about: "a couple from Melbourne" is where they are from
+    ("home"), "my sister lives in Denver" is where the trip goes, "we live in Tampa" where it starts."""
+    before = re.sub(r"(?:[a-z0-9']+\W*){%d}$" % n, "", head) if n else head
+    if cue == "from" and _HOME_BEFORE.search(before):
+        return "home", "… from"
+    if cue in _LIVE_CUES:
+        if _WRITER_BEFORE.search(before):
+            return "org", cue
+        # someone else's home: where the trip goes ("my sister lives in Denver"), unless it is the travellers'
+        # ("my parents live in Tucson, they want to go to San Diego"): no role, the reading order settles it
+        return (None, cue) if cue.startswith(("lives", "living")) or re.search(r"[a-z]", before[-25:]) else (role, cue)
+    return role, cue
 
 
 def drop_qualifiers(text: Text, mentions: list[Mention]) -> list[Mention]:
@@ -108,12 +140,13 @@ def drop_qualifiers(text: Text, mentions: list[Mention]) -> list[Mention]:
 
 def drop_taken_back(text: Text, mentions: list[Mention]) -> list[Mention]:
     """ "Knoxville to Chattanooga? no wait, Knoxville to Nashville": a place a self-correction takes back
-    is dropped when the words after it name a place in the same role."""
+    is dropped when the words after it name a place in the same role ("a week in Ohio... oh wait, that's
+    where we live. Let's make it Michigan")."""
     out = []
     for m in mentions:
         c = text.taken_back(m.start)
         if c is not None and m.role in ("org", "dest") and any(
-                x.role == m.role and c.after[0] <= x.start < c.after[1] for x in mentions):
+                x.role == m.role and c.after[0] <= x.start for x in mentions):
             continue
         out.append(m)
     return out
@@ -141,6 +174,19 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
         if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
             m.role, m.cue = "dest", "… cities"
+    # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
+    for c in text.corrections:
+        back = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest")]
+        new = next((m for m in mentions if c.after[0] <= m.start < c.after[1]), None)
+        # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver)
+        if back and new is not None and new.role is None and re.fullmatch(r"[\s,?.!-]*", text.norm[back[-1].end:c.before[1]]):
+            new.role, new.cue = back[-1].role, "correction"
+    # "heading lansing to detroit": a place a loose cue leads to, followed by "to <place>", is the origin
+    for a, b in itertools.pairwise(mentions):
+        if a.role == "dest" and a.cue in ("heading", "going", "go", "travelling", "traveling", "headed") and \
+                re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", text.norm[a.end:b.start]) and b.role in (None, "dest"):
+            a.role, a.cue = "org", "… to"
+    mark_undecided(text, mentions)
     # "Tulsa -> Nashville", "Dallas to Austin": an uncued place followed by "to <place>" is the origin,
     # and so is one followed by "to" and a name the database lacks ("vegas to salt lake")
     for k, a in enumerate(mentions):
@@ -156,10 +202,10 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     for a, b in itertools.pairwise(mentions):
         if b.role is None and a.role == "dest" and re.fullmatch(r"\s*(?:,|and|, and|&)\s*", text.norm[a.end:b.start]):
             b.role, b.cue = "dest", "and"
-    has_org = any(m.role == "org" for m in mentions)
-    has_dest = any(m.role == "dest" for m in mentions)
+    has_org = any(m.role == "org" and not m.undecided for m in mentions)
+    has_dest = any(m.role == "dest" and not m.undecided for m in mentions)
     for m in mentions:
-        if m.role is not None:
+        if m.role is not None or m.undecided:
             continue
         if has_dest and not has_org and "city" in m.kinds and m.kind != "state" and sum(
                 1 for x in mentions if x.role is None and x.name not in {d.name for d in mentions if d.role == "dest"}) == 1:
@@ -175,6 +221,19 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_dest = "dest", "place named", True
         elif not has_org and "city" in m.kinds:
             m.role, m.cue, has_org = "org", "first place named", True
+
+
+def mark_undecided(text: Text, mentions: list[Mention]) -> None:
+    """Places the request has not chosen between: "haven't decided between Los Angeles and San Diego",
+    "whether we'll leave from Portland or from Eugene", "Austin or Dallas?" (asked, never picked)."""
+    for a, b in itertools.pairwise(mentions):
+        gap = text.norm[a.end:b.start]
+        s0 = text.sentence_of(a.start)[0]
+        head = text.norm[s0:a.start]
+        between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
+        choice = re.fullmatch(r"\s*,?\s*or\b(?!\s+rather)[^.;!?]{0,40}", gap) and "," not in gap[gap.find("or"):]
+        if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
+            a.undecided = b.undecided = True
 
 
 _NAME_WORD = r"(?:[A-Z][a-zA-Z'.-]+|St\.?|Ft\.?|Mt\.?)"
@@ -241,7 +300,7 @@ def unknown_places(text: Text, mentions: list[Mention], gazetteer: Gazetteer, ro
 # ---------------------------------------------------------------- number of cities
 _COUNT = re.compile(
     rf"\b(?P<n>{NUMBER}|a single|a solitary|just one|only one)\s+(?:(?:different|distinct|unique|separate|other|more|"
-    rf"major|big|new)\s+)?(?:cities|city|destinations|stops)\b"
+    rf"major|big|new)\s+)?(?:cities|city|destinations|stops|stations|towns)\b"
 )
 #: "three Texas cities", "two Colorado cities": a number, a state (one or two words), "cities"
 _COUNT_STATE = re.compile(rf"\b(?P<n>{NUMBER})\s+(?P<s>[a-z]+(?:\s+[a-z]+)?)\s+cities\b")

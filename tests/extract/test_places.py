@@ -163,3 +163,101 @@ def test_a_nickname_that_is_an_everyday_word_needs_a_capital_or_a_slot():
     gaz = Gazetteer({"Corpus Christi": "Texas", "Austin": "Texas"}, ["Texas"])
     assert [m.name for m in gaz.find(Text("from corpus to Austin"))] == ["Corpus Christi", "Austin"]
     assert [m.name for m in gaz.find(Text("a corpus of texts about Austin"))] == ["Austin"]
+
+
+# ---------------------------------------------------------------- classes of phrasing (round 2)
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, org, dest",
+    [
+        # a short name in capitals, typed in lower case in a place's slot, before a date or a count
+        ("trip to honolulu from la march 20-26", "Los Angeles", "Honolulu"),
+        ("vegas to la march 27-29 just me", "Las Vegas", "Los Angeles"),
+        ("raleigh to dc march 10-12", "Raleigh", "Washington"),
+        ("from sf 2 ppl to portland", "San Francisco", "Portland"),
+        # nicknames (tables/places.toml), with or without "the"
+        ("satx to corpus march 5-7", "San Antonio", "Corpus Christi"),
+        ("cbus to dayton 3/2-3/3", "Columbus", "Dayton"),
+        ("From the Derby City to the Circle City", "Louisville", "Indianapolis"),
+        ("motown trip from cleveland", "Cleveland", "Detroit"),
+        ("ac trip from philly march 18-19", "Philadelphia", "Atlantic City"),
+        # a name without its last word, in a place's slot, confirmed
+        ("daytona to west palm thurs 3/3", "Daytona Beach", "West Palm Beach"),
+        ("from traverse to detroit", "Traverse City", "Detroit"),
+        # an airport code that is also a word, between two places
+        ("pdx to sea march 2-4 solo", "Portland", "Seattle"),
+        # a correction without punctuation
+        ("denver to austin no wait dallas. march 8-10", "Denver", "Dallas"),
+        ("from tampa, i mean orlando, to miami", "Orlando", "Miami"),
+    ],
+)
+def test_short_names_nicknames_partial_names_and_corrections(tp, text, org, dest):
+    assert route(tp, text)[:2] == (org, dest)
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, org, dest",
+    [
+        # where people are from is not where the trip starts when they say where they are now
+        ("we're a couple from Melbourne, currently in San Francisco, and want 3 days in Las Vegas",
+         "San Francisco", "Las Vegas"),
+        ("three friends from Montreal, now in Boston, would like to visit New York", "Boston", "New York"),
+        ("we are 3 colleagues from Munich, at the moment in Chicago. After, we go to Milwaukee", "Chicago", "Milwaukee"),
+        ("I am from Germany but I live now in Minneapolis. I want to travel to Chicago", "Minneapolis", "Chicago"),
+        ("two of us from Melbourne, starting in Honolulu, five days around Hawaii", "Honolulu", "Hawaii"),
+        ("my wife and I are from Portsmouth, England, but we'll be starting from our friends' house in Tampa. "
+         "Five nights in Miami", "Tampa", "Miami"),
+        ("Hello from Melbourne! We will be in New York and want to pop over to Boston", "New York", "Boston"),
+        ("we're a retired couple in Tampa and would like five days seeing California", "Tampa", "California"),
+        # where someone else lives is where the trip goes
+        ("My sister lives in Denver and I'm going to see her from Cheyenne", "Cheyenne", "Denver"),
+        ("My husband's family lives in Des Moines and we're coming from Omaha", "Omaha", "Des Moines"),
+        ("Our daughter lives in Raleigh. We're in Pittsburgh.", "Pittsburgh", "Raleigh"),
+        ("my parents live in Boston, we live in Chicago", "Chicago", "Boston"),
+        # a trip that starts and ends in one place
+        ("a loop through Texas starting and ending in Dallas", "Dallas", "Texas"),
+        ("Plan: - start/end Phoenix - tour of Utah, 3 cities", "Phoenix", "Utah"),
+        ("We start and end in Eugene. We want to spend March 26-30 in Medford.", "Eugene", "Medford"),
+        ("The four of us will meet in Denver and go to Albuquerque together", "Denver", "Albuquerque"),
+        ("we are a trio heading lansing to detroit", "Lansing", "Detroit"),
+    ],
+)
+def test_roles_by_what_the_words_say(tp, text, org, dest):
+    assert route(tp, text)[:2] == (org, dest)
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, field",
+    [
+        ("From San Jose, March 11-13. We haven't decided between Los Angeles and San Diego yet.", "dest"),
+        ("a trip to Seattle; not sure whether we'll leave from Portland or from Eugene", "org"),
+        ("to Boston; I will confirm the departure city once he has decided between New York and Washington", "org"),
+        ("from Chicago to either Austin or Dallas, we can't decide", "dest"),
+        ("from Denver, Austin or Dallas?", "dest"),
+    ],
+)
+def test_an_undecided_choice_between_places_is_asked(tp, text, field):
+    _, _, r = route(tp, text)
+    assert r.value(field) is None and "decided" in (r.fields[field].note or "")
+
+
+@pytest.mark.shared
+def test_a_home_abroad_is_not_the_start_when_the_start_is_unknown(tp):
+    _, _, r = route(tp, "we're a couple from Melbourne; starting from Vancouver, which isn't on your list. Seattle, "
+                        "3 days")
+    assert r.value("org") is None and r.value("dest") == "Seattle"
+
+
+@pytest.mark.shared
+def test_no_near_spelling_after_the(tp):
+    # "the North End" is a part of Boston, not North Bend
+    assert route(tp, "Manchester to Boston, and an Italian in the North End")[:2] == ("Manchester", "Boston")
+
+
+@pytest.mark.shared
+def test_no_destination_yet_is_one_place_to_confirm(tp):
+    _, _, r = route(tp, "me and my bf want to go somewhere warm. from chicago. march 12-16. 2k")
+    f = r.fields["visiting_city_number"]
+    assert r.value("dest") is None and f.value == 1 and f.uncertain
