@@ -70,7 +70,8 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
 
 
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
-_SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of)|->|=>|>)\s*$")
+_SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of|(?:trip|go|going|back|heading|fly|get)\s+2)|"
+                          r"->|=>|>)\s*$")
 _SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b)")
 #: words after a lower-case short name or code that leave it a name by itself ("from la march 20", "to dc 2 ppl")
 _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next", "this", "trip", "solo", "me", "us",

@@ -34,7 +34,8 @@ NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+
 PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
 _AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
-                             r"not possible|banned|out of the question))\b|[\s-]?free\b)")
+                             r"not possible|banned|out of the question)|(?:isn't|aren't|is not|are not|won't be|will not be)\s+"
+                             r"(?:an option|possible|allowed|happening|for us|for me))\b|[\s-]?free\b)")
 
 # ------------------------------------------------------------------ tables (data)
 #: the animals of the pets rule ("our parrot", "the bunny"; "our 2-year-old dog" is no child)
@@ -97,6 +98,9 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
+                    # "we don't want to share with anyone", "we don't want to share"
+                    r"\bshar(?:e|ing)\s+with\s+(?:anyone|anybody|strangers|others|other\s+(?:people|guests|travell?ers))\b|"
+                    r"\bto\s+share\b(?=\s*(?:[.,;!?]|$))|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
 )
 FLIGHT = _T["transport"]["flight"]
@@ -272,8 +276,8 @@ def _children(text: Text) -> Wish:
     # a traveller named by an age under 10 ("our 3 yr old", "a 9 month old"), unless it is a pet's age
     for m in AGE_NOUN.finditer(s):
         age = 0 if m.group("mo") else _age(m.group("n"))
-        if age is not None and age < 10 and _travels(text, m) and not re.match(
-                r"\s+" + ANIMALS, s[m.end():]):
+        if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
+                not re.search(ANIMALS + r"\W+(?:\w+\W+){0,2}$", s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old"
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     named = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
     hits = [m for m in named if _travels(text, m)]
@@ -394,9 +398,11 @@ def room_type(text: Text) -> Wish:
         if v == "shared room" and PERMISSIVE.search(s[a:b]):
             hedged = True  # "rooms may be shared", "a dorm is fine": allowed, perhaps not required
     if not_shared and kinds and "shared room" not in kinds and len(kinds) == 1 and all(
-            _COMPARISON.search(s[max(0, sp.start - 30):sp.start + 12]) for sp in not_shared):
-        # "a private room rather than a shared dorm": in a comparison the kind preferred is the wish (a stated
-        # refusal, "neither shared ... and should be private rooms", is wider and kept, to confirm)
+            _COMPARISON.search(s[max(0, sp.start - 30):sp.start + 12]) or sp.start > positive[0][1].start
+            for sp in not_shared):
+        # "a private room rather than a shared dorm", "whole apartment, not share with others": the kind asked
+        # for, then the refusal that explains it, is the wish (a refusal stated first, "neither shared ... and
+        # should be private rooms", is wider and kept, to confirm)
         spans = [sp for _, sp in positive] + not_shared
         return Wish(kinds[0], positive[0][1], hedged, notes, True, spans)
     if not_shared:

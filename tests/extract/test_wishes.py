@@ -301,3 +301,17 @@ def test_a_visitors_child_is_no_traveller():
     assert w.value == "visitors"
     assert house_rules(Text("my sister will stop by with her toddler")).value == "visitors"
     assert house_rules(Text("we'll come over with our toddler")).value == ["visitors", "children under 10"]
+
+
+@pytest.mark.parametrize(
+    "text, room, uncertain",
+    [
+        ("We want whole apartment, not share with others", "entire room", False),
+        ("we don't want to share a room with anyone, ok? Private or whole place both fine", "not shared room", True),
+        ("we don't want to share with anyone", "not shared room", False),
+        ("the house must be ours alone", "entire room", False),
+    ],
+)
+def test_a_refusal_after_the_kind_explains_it(text, room, uncertain):
+    w = room_type(Text(text))
+    assert (w.value, w.uncertain) == (room, uncertain)
