@@ -9,7 +9,6 @@ not state.
 from __future__ import annotations
 
 import datetime as _dt
-import re
 import time
 
 from tripsmt.planner.errors import SpecError
@@ -143,7 +142,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     homes = [m for m in mentions if m.role == "home" and not m.undecided and "city" in m.kinds and m.kind != "state"]
     if not orgs and homes and not unknown_places(t, mentions, gaz, {"org"}):
         # where they are from, when nothing else says where the trip starts ("three friends from Boston to Miami")
-        homes[0].role, homes[0].guess = "org", not re.match(r"\s*(?:,\s*)?(?:to|->|>)\s", t.norm[homes[0].end:])
+        homes[0].role = "org"
         orgs = homes[:1]
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
@@ -154,10 +153,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
             org.guess = True
             note = "; ".join(x for x in (note, "the request also starts from " + ", ".join(repr(m.surface) for m in rivals))
                              if x)
-        if org.guess and org.cue == "… from":
-            note = "; ".join(x for x in (note, f"{_evidence(t, org)!r} says where they are from: read as where the "
-                                               "trip starts") if x)
-        elif org.guess:
+        if org.guess:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)
         fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,

@@ -352,11 +352,14 @@ class Gazetteer:
                 i += 1
                 continue
             alone = self._alone(toks, i)
+            # "from la", "sf to …": a route's own words; elsewhere ("in la", "visit dc") the reading is confirmed
+            route = bool(re.search(r"(?:\b(?:from|to)|->|=>|>)\s*$", text.norm[max(0, tok.start - 8):tok.start])
+                         or re.match(r"\s*(?:to\b|->|=>|>)", text.norm[tok.end:tok.end + 5]))
             upper = UPPER_ALIASES.get(tok.key.upper())
             if upper is not None and upper[0] in self.cities and alone and in_slot(text, tok.start, tok.end):
-                # "la to sf": a capitals-only short name in lower case, in a place's slot: to confirm
+                # "la to sf": a capitals-only short name in lower case, in a place's slot
                 place = Place(upper[0], "city", self.cities[upper[0]])
-                found.append(Mention((place,), tok.start, tok.end, tok.raw, fuzzy=True, kind="city"))
+                found.append(Mention((place,), tok.start, tok.end, tok.raw, fuzzy=not route, kind="city"))
                 taken.append((tok.start, tok.end))
                 i += 1
                 continue
@@ -368,8 +371,9 @@ class Gazetteer:
             if (code is not None and code[1] and len(tok.key) == 3 and alone and in_slot(text, tok.start, tok.end)
                     and (tok.key.upper() not in NOT_CODES or (between and self._alone(toks, i) and (
                         i + 1 == len(toks) or not toks[i + 1].key.isalpha() or toks[i + 1].key in _MONTH_OR_DAY)))):
-                # "pdx > seattle", "msp -> chi": an airport code in lower case, to confirm
-                found.append(Mention((code[0],), tok.start, tok.end, tok.raw, fuzzy=True, kind="city"))
+                # "pdx > seattle", "msp -> chi": an airport code in lower case (a word such as "sea": confirmed)
+                found.append(Mention((code[0],), tok.start, tok.end, tok.raw,
+                                     fuzzy=not route or tok.key.upper() in NOT_CODES, kind="city"))
                 taken.append((tok.start, tok.end))
                 i += 1
                 continue

@@ -149,12 +149,15 @@ def test_a_place_before_to_is_the_origin_even_when_the_destination_is_unknown(de
     assert org == "Spokane" and dest is None and any(p.field == "dest" for p in r.problems)
 
 
-def test_lower_case_codes_and_short_names_are_read_only_in_a_slot_and_confirmed(demo):
+def test_lower_case_codes_and_short_names_are_read_only_in_a_slot(demo):
+    # in a route's own words ("ord > sfo", "la to sf") they are read; in a looser slot ("in la") confirmed
     org, dest, r = route(demo, "ord > sfo 3/3-3/5 solo")
     assert (org, dest) == ("Chicago", "San Francisco")
-    assert r.fields["org"].uncertain and r.fields["dest"].uncertain
+    assert not r.fields["org"].uncertain and not r.fields["dest"].uncertain
     org, dest, r = route(demo, "la to sf, march 3-5")
-    assert (org, dest) == ("Los Angeles", "San Francisco") and r.fields["org"].uncertain
+    assert (org, dest) == ("Los Angeles", "San Francisco") and not r.fields["org"].uncertain
+    org, dest, r = route(demo, "3 days in la, leaving Chicago march 3")
+    assert (org, dest) == ("Chicago", "Los Angeles") and r.fields["dest"].uncertain
     # "sea" and "den" are words, not Seattle and Denver; "la" inside a phrase is not Los Angeles
     assert route(demo, "a den by the sea, from Tucson to Phoenix")[:2] == ("Tucson", "Phoenix")
 
