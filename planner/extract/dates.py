@@ -110,7 +110,9 @@ _END_CUES = alternation(_T["cues"]["end"])
 _START_DAY = re.compile(rf"{_START_CUES}\s+(?:{_WDN})?\.?,?\s*the\s+(?P<d>{_DAY})\b")
 _END_DAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:(?:{_WDN})\.?,?\s+)?(?:the\s+)?(?P<d>{_DAY})\b(?!\s*(?:of\s+)?(?:{_M})\b)")
 #: "back sun", "back on the Monday", "home Sunday": the end is a weekday
-_END_WEEKDAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:the\s+)?(?P<w>{_WDN})\b(?!,?\s*(?:the\s+)?\d|\s+(?:{_M})\b)")
+_END_WEEKDAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:the\s+)?(?P<w>{_WDN})\b(?!,?\s*(?:the\s+)?\d{{1,2}}(?:st|nd|rd|th)?\b"
+                          r"(?!\s*(?:ppl|people|persons?|adults?|of\s+us|pax|guests|travell?ers|kids|children))|\s+(?:"
+                          rf"{_M})\b)")
 #: a numeric date after one of these words is a date even without a year ("leaving 3/7")
 _DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN}))\.?,?\s*$")
 _YEAR = re.compile(r"\b((?:19|20)\d{2})\b")

@@ -156,8 +156,8 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         if org.guess:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)
-        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,
-                              note)
+        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org),
+                              org.fuzzy or org.guess or org.elsewhere, note)
     elif orgs:
         m = orgs[0]
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
@@ -179,7 +179,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note)
+        uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
         others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
         if kind == "city" and others and all("city" in m.kinds for m in others):
             names = [place.name] + [m.of_kind("city").name for m in others]

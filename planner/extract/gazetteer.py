@@ -121,6 +121,12 @@ class Mention:
         return next((p for p in self.places if p.kind == kind), None)
 
     @property
+    def elsewhere(self) -> bool:
+        """ "Birmingham, Alabama" when the database's Birmingham is in England: not the place meant, perhaps."""
+        city = self.of_kind("city")
+        return bool(self.qualifier and city is not None and city.state and city.state != self.qualifier)
+
+    @property
     def is_dual(self) -> bool:
         return self.kind is None and {p.kind for p in self.places} == {"city", "state"}
 

@@ -95,7 +95,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     ("entire room", rf"\b(?:{_PLACES}|rooms?)\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
     ("private room", r"\bprivate\s+rooms?\b"),
-    ("private room", r"\b(?:our|my)\s+own\s+rooms?\b"),
+    ("private room", r"\b(?:our|my)\s+own\s+rooms?\b|\brooms?\s+(?:of|to)\s+(?:our|my)\s*(?:own|selves|self)\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
                     # "we don't want to share with anyone", "we don't want to share"

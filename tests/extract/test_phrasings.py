@@ -2,7 +2,8 @@
 was run on them: 60 requests in many voices, each with the fields it bears on. On the first run the
 extractor read 200 of their 209 fields right with 3 silent errors (after one wrong expectation here was
 corrected); the classes those misses named were then fixed by table entries and small rules, and this
-file keeps them read right. A new class is added here the same way: written first, run after."""
+file keeps them read right. A second probe of 60, written the same way after that, read 196 of its
+199 fields right on its first run (1 silent: "a room of our own"). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -73,6 +74,67 @@ PROBES = [
     {"q": "I'd like a shared dorm to keep it cheap. Seattle to Spokane, 3/15-3/17, solo, $400", "org": "Seattle", "dest": "Spokane", "room_type": "shared room"},
     {"q": "Looking at San Diego or maybe Palm Springs from Phoenix, March 10-12, 2 ppl, 1000", "org": "Phoenix", "dest": None},
     {"q": "We're in Orlando right now and want to go to Tampa March 6-8, 2 adults, $800", "org": "Orlando", "dest": "Tampa"},
+    # a second probe, written after the first was fixed: first run 196 of 199 fields right, 1 silent
+    {"q": "Mar 30 - Apr 2, Portland to Sacramento, two of us, 1300", "org": "Portland", "dest": "Sacramento", "days": 4, "date": ["2022-03-30", "2022-03-31", "2022-04-01", "2022-04-02"]},
+    {"q": "from the 29th of March to the 1st of April, Raleigh to Savannah, me and my husband, $1,200", "org": "Raleigh", "dest": "Savannah", "days": 4, "date": ["2022-03-29", "2022-03-30", "2022-03-31", "2022-04-01"]},
+    {"q": "3/31-4/2 denver to moab solo 600", "org": "Denver", "dest": "Moab", "days": 3, "date": ["2022-03-31", "2022-04-01", "2022-04-02"]},
+    {"q": "We'd like to go on March 28th and stay until April 1st. Leaving from Tampa, going to Key West. 2 adults, $2,000.", "org": "Tampa", "dest": "Key West", "days": 5, "date": ["2022-03-28", "2022-03-29", "2022-03-30", "2022-03-31", "2022-04-01"]},
+    {"q": "Austin to San Antonio the 7th, 8th, 9th and 10th of March, family of 3, $1,100", "org": "Austin", "dest": "San Antonio", "days": 4, "date": ["2022-03-07", "2022-03-08", "2022-03-09", "2022-03-10"]},
+    {"q": "march 2nd, 3rd & 4th, el paso -> tucson, 2 ppl, 800", "org": "El Paso", "dest": "Tucson", "days": 3, "date": ["2022-03-02", "2022-03-03", "2022-03-04"]},
+    {"q": "Could you book us Monday 14 March to Thursday 17 March in Chicago? We're coming from Detroit, 2 adults, budget $1,600.", "org": "Detroit", "dest": "Chicago", "days": 4, "date": ["2022-03-14", "2022-03-15", "2022-03-16", "2022-03-17"]},
+    {"q": "2 nights in Charleston from the 11th of March, coming from Columbia, just me, $500", "org": None, "dest": "Charleston", "days": 3, "date": ["2022-03-11", "2022-03-12", "2022-03-13"]},
+    {"q": "A 6-night stay in Honolulu starting March 20, flying from Seattle, 2 people, $4,000", "org": "Seattle", "dest": "Honolulu", "days": 7, "date": ["2022-03-20", "2022-03-21", "2022-03-22", "2022-03-23", "2022-03-24", "2022-03-25", "2022-03-26"]},
+    {"q": "one week in California starting 03/05, 3 cities, from Las Vegas, 2 of us, $4,500", "org": "Las Vegas", "dest": "California", "days": 7, "visiting_city_number": 3, "date": ["2022-03-05", "2022-03-06", "2022-03-07", "2022-03-08", "2022-03-09", "2022-03-10", "2022-03-11"]},
+    {"q": "Wichita to Denver, March 4 2023, for 3 days, me and my dad, $900", "org": "Wichita", "dest": "Denver", "days": 3, "date": None},
+    {"q": "march 12-14 2022, boston to buffalo, 1 person, $500", "org": "Boston", "dest": "Buffalo", "days": 3, "date": ["2022-03-12", "2022-03-13", "2022-03-14"]},
+    {"q": "We're free this coming Saturday through Monday. Nashville to Atlanta, 2 adults, $900.", "org": "Nashville", "dest": "Atlanta", "days": 3, "today": "2022-03-15", "date": ["2022-03-19", "2022-03-20", "2022-03-21"]},
+    {"q": "can u find something for tmrw, 2 nights, in san diego? coming from phoenix, just me, 500", "org": "Phoenix", "dest": "San Diego", "days": 3, "today": "2022-03-21", "date": ["2022-03-22", "2022-03-23", "2022-03-24"]},
+    {"q": "a long weekend in Miami, from Orlando, 2 people, $1,000", "org": "Orlando", "dest": "Miami", "days": None},
+    {"q": "A few days in Denver sometime in March, from Omaha, solo, $600", "org": "Omaha", "dest": "Denver", "days": None, "date": None},
+    {"q": "Chicago to Minneapolis, March 15-17. Oh wait, I meant March 16-18. Two of us, $900.", "org": "Chicago", "dest": "Minneapolis", "days": 3, "date": ["2022-03-16", "2022-03-17", "2022-03-18"]},
+    {"q": "16-18 mar, newark to boston, 2 ppl, 700", "org": "Newark", "dest": "Boston", "days": 3, "date": ["2022-03-16", "2022-03-17", "2022-03-18"]},
+    {"q": "ATL -> MCO, March 22-25, me and my wife, $1,400", "org": "Atlanta", "dest": "Orlando", "days": 4},
+    {"q": "nyc to philly march 5-6, 2 ppl, 400", "org": "New York", "dest": "Philadelphia", "days": 2},
+    {"q": "From Nawlins to H-Town, March 18-20, 4 friends, $1,600", "org": "New Orleans", "dest": "Houston"},
+    {"q": "going from sacramento to san fransisco march 3-5, 2 ppl, 900", "org": "Sacramento", "dest": "San Francisco"},
+    {"q": "From Mobile to Birmingham Alabama, March 9-11, me and my son (he's 6), $600", "org": None, "house_rule": "children under 10"},
+    {"q": "5 days exploring Colorado from Dallas, 2 cities, March 20-24, 2 adults, $2,500", "org": "Dallas", "dest": "Colorado", "visiting_city_number": 2, "days": 5},
+    {"q": "I'm in Boise. I'd love 3 days somewhere sunny, March 10-12, just me, $700.", "org": "Boise", "dest": None, "visiting_city_number": 1},
+    {"q": "Hello, we live in Richmond and my daughter studies in Charlottesville; we'd visit her March 25-27, 2 of us, $600", "org": "Richmond", "dest": "Charlottesville"},
+    {"q": "Leaving Memphis for Little Rock on 3/19, back 3/21, 3 adults, $800", "org": "Memphis", "dest": "Little Rock", "days": 3, "date": ["2022-03-19", "2022-03-20", "2022-03-21"]},
+    {"q": "Phoenix to Sedona? no, Phoenix to Flagstaff, March 5-7, 2 people, $700", "org": "Phoenix", "dest": "Flagstaff"},
+    {"q": "Trip to Texas, 3 cities, one week, leaving from New Orleans on March 6, 4 people, $5,000", "org": "New Orleans", "dest": "Texas", "days": 7, "visiting_city_number": 3},
+    {"q": "Albany to Buffalo and back, March 11-13, 2 adults, $700", "org": "Albany", "dest": "Buffalo"},
+    {"q": "we're doing a girls trip to nashville from birmingham march 18-20, 5 of us, 1500, we want to party so a party-friendly place pls", "org": "Birmingham", "dest": "Nashville", "house_rule": "parties"},
+    {"q": "Jacksonville to Savannah March 4-6, two adults and a golden retriever, $800", "org": "Jacksonville", "dest": "Savannah", "house_rule": "pets"},
+    {"q": "Need a place in Austin that lets us smoke, from Houston, March 11-13, 2 ppl, $700", "org": "Houston", "dest": "Austin", "house_rule": "smoking"},
+    {"q": "Houston to Dallas March 3-5, 2 ppl, 600. Please no smoking places, my wife has asthma.", "org": "Houston", "dest": "Dallas", "house_rule": None},
+    {"q": "Cleveland to Columbus, March 9-11, 2 ppl, $500. We don't have pets.", "org": "Cleveland", "dest": "Columbus", "house_rule": None},
+    {"q": "Seattle to Spokane March 3-5, 3 people, $900, a hostel is totally fine", "org": "Seattle", "dest": "Spokane", "room_type": "shared room"},
+    {"q": "Baltimore to Pittsburgh, March 14-16, 2 adults, $800, we'd like a room of our own in someone's home", "org": "Baltimore", "dest": "Pittsburgh", "room_type": "private room"},
+    {"q": "Tampa to Miami March 7-9, 2 ppl, $900, entire place please, no sharing", "org": "Tampa", "dest": "Miami", "room_type": "entire room"},
+    {"q": "Miami to Orlando March 10-12, 2 ppl, $900. We'll rent a car and drive ourselves.", "org": "Miami", "dest": "Orlando", "transportation": None},
+    {"q": "Detroit to Chicago, March 17-19, 2 ppl, $800, neither of us drives", "org": "Detroit", "dest": "Chicago", "transportation": "no self-driving"},
+    {"q": "Portland to San Francisco March 20-23, 2 adults, $1,800. My husband is scared of flying.", "org": "Portland", "dest": "San Francisco", "transportation": "no flight"},
+    {"q": "Boston to Washington, March 8-10, 2 ppl, $1,100, we'd love to take the train", "org": "Boston", "dest": "Washington", "transportation": None},
+    {"q": "Denver to Las Vegas March 4-6, 2 ppl, $1,000, nonstop flights only please", "org": "Denver", "dest": "Las Vegas", "transportation": None},
+    {"q": "Chicago to New Orleans, March 24-27, 2 adults, $1,600. We want to eat Italian and maybe some sushi.", "org": "Chicago", "dest": "New Orleans", "cuisine": ["Italian"]},
+    {"q": "LA to San Diego, March 5-7, 2 ppl, $800, anything but Mexican food please", "org": "Los Angeles", "dest": "San Diego", "cuisine": None},
+    {"q": "Orlando to Tampa, March 1-3, 2 adults + our 7-year-old and 11-year-old, $900", "org": "Orlando", "dest": "Tampa", "house_rule": "children under 10"},
+    {"q": "Raleigh to Charlotte, March 5-7, me and my wife, $600, we're leaving the kids with grandma this time", "org": "Raleigh", "dest": "Charlotte", "house_rule": None},
+    {"q": "Knoxville to Nashville March 12-14, 2 ppl, $700, we don't drive so no rental car", "org": "Knoxville", "dest": "Nashville", "transportation": "no self-driving"},
+    {"q": "Louisville to Cincinnati March 8-10, $500, 2 ppl, we'd prefer not to fly", "org": "Louisville", "dest": "Cincinnati", "transportation": "no flight"},
+    {"q": "Albuquerque to Santa Fe, 3/12-3/14, me & my partner, $600, we'll be driving up", "org": "Albuquerque", "dest": "Santa Fe", "transportation": None},
+    {"q": "Las Vegas to Reno, March 20-22, 2 ppl, $900. Flying is fine but we'd rather not drive.", "org": "Las Vegas", "dest": "Reno", "transportation": "no self-driving"},
+    {"q": "from chicgo to st louis march 4-6 2 ppl 600", "org": "Chicago", "dest": "St. Louis"},
+    {"q": "Ft. Lauderdale to Tampa, March 9-11, 2 adults, $800", "org": "Fort Lauderdale", "dest": "Tampa"},
+    {"q": "Heading to the Big Easy from Memphis, March 17-19, 3 of us, $1,200", "org": "Memphis", "dest": "New Orleans"},
+    {"q": "We are 2 people from Spain, staying in Miami now, and want to visit Orlando from the 12 to the 14 of March. Budget 900 dollars.", "org": "Miami", "dest": "Orlando", "date": ["2022-03-12", "2022-03-13", "2022-03-14"]},
+    {"q": "Salt Lake to Boise, leaving Friday March 11 and returning Sunday, 2 ppl, $800", "org": "Salt Lake City", "dest": "Boise", "days": 3, "date": ["2022-03-11", "2022-03-12", "2022-03-13"]},
+    {"q": "Sat 3/26 thru Tue 3/29, kc to stl, 2 ppl, 700", "org": "Kansas City", "dest": "St. Louis", "days": 4, "date": ["2022-03-26", "2022-03-27", "2022-03-28", "2022-03-29"]},
+    {"q": "Omaha to Des Moines for 3 days starting the 5th, 2 ppl, 500", "org": "Omaha", "dest": "Des Moines", "days": 3, "date": None},
+    {"q": "from 28/03 to 31/03, Dallas to Austin, 2 adults, 1.000 USD", "org": "Dallas", "dest": "Austin", "days": 4, "date": ["2022-03-28", "2022-03-29", "2022-03-30", "2022-03-31"]},
+    {"q": "Savannah to Charleston, March the 10th through the 12th, me + my 2 dogs, $700", "org": "Savannah", "dest": "Charleston", "days": 3, "house_rule": "pets", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
 ]
 
 
