@@ -117,7 +117,11 @@ UNSUPPORTED_FOOD = re.compile(
     r"kosher|desserts|bakery|bakeries|fast food|tea|cafes?|steak(?:house)?s?)\b"
 )
 _NOT_FOOD_AFTER = re.compile(r"^[\s-]*(?:friends?|tourists?|people|family|citizens?|airlines?|express|couple|"
-                             r"travell?ers?|passports?|dollars|football|style\s+(?:house|home))\b")
+                             r"travell?ers?|passports?|dollars|football|style\s+(?:house|home)|quarter|market|ocean|sea|"
+                             r"border|lick|history|historical|museum|heritage|culture|cultural|art|music|league|revolution|"
+                             r"civil|consulate|embassy|village|district|neighbou?rhood|girl|boy|guy|man|woman|wife|husband)\b")
+#: "Native American", "Latin American": no cuisine
+_NOT_FOOD_BEFORE = re.compile(r"\b(?:native|latin|african|north|south|central|pan|asian|indo|anglo)[\s-]+$")
 
 
 @dataclass
@@ -323,6 +327,8 @@ def house_rules(text: Text) -> Wish:
                 if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
                     continue  # "a party of five" is a count
                 w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
+                if rule == "pets" and not _travels(text, m):
+                    continue  # "we'll leave the dog with a sitter"
                 neg = _negated(text, w0, m.end(), 4)
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
@@ -487,7 +493,7 @@ def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
     notes: list[str] = []
     for m in re.finditer(r"\b(" + "|".join(c.lower() for c in known) + r")\b", s):
         name = next(c for c in known if c.lower() == m.group(1))
-        if _NOT_FOOD_AFTER.match(s[m.end():]):
+        if _NOT_FOOD_AFTER.match(s[m.end():]) or _NOT_FOOD_BEFORE.search(s[max(0, m.start() - 10):m.start()]):
             continue
         if _negated(text, m.start(), m.end(), 4):
             notes.append(f"not {name}: tripsmt can require cuisines, not rule them out")

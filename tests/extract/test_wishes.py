@@ -300,7 +300,7 @@ def test_a_visitors_child_is_no_traveller():
     w = house_rules(Text("it must allow visitors, since they'll come round to us with the baby"))
     assert w.value == "visitors"
     assert house_rules(Text("my sister will stop by with her toddler")).value == "visitors"
-    assert house_rules(Text("we'll come over with our toddler")).value == ["visitors", "children under 10"]
+    assert house_rules(Text("we'll come over with our toddler")).value == "children under 10"  # they travel
 
 
 @pytest.mark.parametrize(
@@ -315,3 +315,27 @@ def test_a_visitors_child_is_no_traveller():
 def test_a_refusal_after_the_kind_explains_it(text, room, uncertain):
     w = room_type(Text(text))
     assert (w.value, w.uncertain) == (room, uncertain)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["we're allergic to cats", "my wife is allergic to dogs", "our dog is staying with my mom", "we'll leave the dog "
+     "with a sitter", "no pets this time, the cat stays home", "we want to stop by the Art Institute",
+     "we'd love to drop by a jazz club", "we'll pop in to a few museums"],
+)
+def test_no_rule_from_an_animal_or_a_visit_that_is_not_theirs(text):
+    assert house_rules(Text(text)).value is None
+
+
+@pytest.mark.parametrize("text", ["I get airsick", "my husband gets air sick so no planes"])
+def test_airsick_is_no_flight(text):
+    assert transportation(Text(text)).value == "no flight"
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["a walk around the French Quarter", "the Italian Market in Philly", "a museum of American history",
+     "near the Mexican border", "the Native American heritage center", "a view of the Mediterranean Sea"],
+)
+def test_a_cuisine_word_in_a_name_is_no_cuisine(text):
+    assert cuisines(Text(text)).value is None
