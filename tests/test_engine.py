@@ -13,6 +13,7 @@ from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
 from tripsmt.planner.domains.block import BlockDomain
 from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
 
+from tests.conftest import tiny_spec
 from tests.domains import doubles
 from tests.domains.doubles import ScriptedBackend
 from tests.sandbox.conftest import sandbox_children
@@ -167,9 +168,11 @@ def test_result_serialises_and_renders():
 
 
 def test_a_broken_reference_is_a_bug_not_a_model_failure():
-    broken = BlockDomain()
-    broken.table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
-                    for row in broken.table]
+    class Broken(BlockDomain):
+        table = [replace(row, code=lambda s: "picked = blocks.pick(0)\n") if row.name == "pick" else row
+                 for row in BlockDomain().table]
+
+    broken = Broken()
     assert isinstance(broken.table[1], SectionSpec)
     with pytest.raises(EngineError) as err:
         run(domain=broken)
@@ -229,9 +232,7 @@ def test_real_sandbox_model_disagreement_uses_the_reference():
 # --------------------------------------------------------------------------------------------
 # travel is one more domain behind the same interface (the engine has no travel special case)
 
-TRIP = {"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
-        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1, "budget": 2000,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None}}
+TRIP = tiny_spec().to_dict()
 
 
 class TravelScript:

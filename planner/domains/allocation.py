@@ -18,18 +18,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    int_list,
-    numbers_of,
-    sep_list,
-    words_of,
+    GOALS, INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, int_list, numbers_of,
+    sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, seq
@@ -76,7 +66,7 @@ def load(query) -> AllocationSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``TimeSearch``, ``Max`` and ``minimize``/``maximize``."""
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
@@ -239,11 +229,7 @@ def _robot_time(steps):
 
 
 TABLE = [
-    SectionSpec(
-        "times",
-        code=lambda s: "times = TimeSearch.run()\n",
-        grammar=lambda s, steps: build("task_allocation/times", lit("times = TimeSearch.run()\n")),
-    ),
+    fixed_section("task_allocation", "times", "times = TimeSearch.run()\n"),
     SectionSpec(
         "assign",
         code=lambda s: f"work = times.assign({_tasks_code(s)})\n",
@@ -265,24 +251,14 @@ TABLE = [
 class AllocationDomain(ProgramDomain):
     name = "task_allocation"
     title = "Task allocation"
-    namespace = "tripsmt.planner.domains.allocation:namespace"
     names = ("TimeSearch", "Max", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: AllocationSpec) -> dict:
         tasks = dict(zip(TASKS, spec.counts))
         return {"tasks": tasks, "robots": list(ROBOTS), "summary": json.dumps({"tasks": tasks})}
 
-    def answer(self, spec: AllocationSpec, finished: dict) -> Answer:
-        def read(sol):
-            return {"allocation": {r: {t: int(n) for t, n in sol["allocation"][r].items()} for r in ROBOTS}}
-
-        return answer_from_finished(finished, read)
-
-    def check(self, spec: AllocationSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"allocation": {r: {t: int(n) for t, n in solution["allocation"][r].items()} for r in ROBOTS}}
 
 
 DOMAIN = AllocationDomain()

@@ -17,19 +17,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    int_list,
-    need,
-    numbers_of,
-    sep_list,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, int_list, need, numbers_of, objective_section,
+    sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, opt, seq
@@ -77,7 +66,7 @@ def load(query) -> BlockSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``BlockSearch`` and ``maximize``/``minimize`` over one problem."""
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
@@ -214,34 +203,22 @@ TABLE = [
             lit("picked = blocks.pick("), numbers_of(steps),
             opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "maximize(blocks.total_score(picked))\n",
-        grammar=lambda s, steps: build("block/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(blocks.total_score(picked))\n"))),
-    ),
+    objective_section("block", "maximize", "blocks.total_score(picked)"),
 ]
 
 
 class BlockDomain(ProgramDomain):
     name = "block"
     title = "Block picking"
-    namespace = "tripsmt.planner.domains.block:namespace"
     names = ("BlockSearch", "maximize", "minimize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: BlockSpec) -> dict:
         query = {"block_number": len(spec.scores), "color": list(spec.required), "pick": spec.pick}
         return {"colors": list(spec.required), "pick": spec.pick, "blocks": len(spec.scores),
                 "summary": json.dumps(query)}
 
-    def answer(self, spec: BlockSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"blocks": [int(b) for b in sol["blocks"]]})
-
-    def check(self, spec: BlockSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"blocks": [int(b) for b in solution["blocks"]]}
 
 
 DOMAIN = BlockDomain()

@@ -14,25 +14,14 @@ programming over subsets of cities, in floating point.
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 from dataclasses import dataclass
 from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    close,
-    numbers_of,
-    points,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, numbers_of,
+    objective_section, path_length, points,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -71,7 +60,7 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``DistanceSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     n = len(spec.cities)
@@ -218,7 +207,7 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
     n = len(spec.cities)
     if not isinstance(order, list) or sorted(order) != list(range(n)):
         return verdict(False, f"the order {order} does not visit each of the {n} cities exactly once")
-    value = sum(math.dist(spec.cities[a], spec.cities[b]) for a, b in itertools.pairwise(order))
+    value = path_length(spec.cities, order)
     if not close(value, optimum):
         return verdict(False, f"path length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every city once, length {value:.10g} = the shortest open path", value)
@@ -228,45 +217,29 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
 # the program: its sections as data (steps in prompts/domains/tsp/steps.toml)
 
 TABLE = [
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = DistanceSearch.run()\n",
-        grammar=lambda s, steps: build("tsp/distances", lit("dist = DistanceSearch.run()\n")),
-    ),
+    fixed_section("tsp", "distances", "dist = DistanceSearch.run()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = dist.path(legs={len(s.cities) - 1})\n",
         grammar=lambda s, steps: build("tsp/route", seq(
             lit("route = dist.path(legs="), numbers_of(steps), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("tsp/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("tsp", "minimize", "dist.length(route)"),
 ]
 
 
 class TSPDomain(ProgramDomain):
     name = "tsp"
     title = "Travelling salesman (open path)"
-    namespace = "tripsmt.planner.domains.tsp:namespace"
     names = ("DistanceSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: TSPSpec) -> dict:
         n = len(spec.cities)
         return {"cities": n, "legs": n - 1,
                 "summary": json.dumps({"cities": n, "return_to_start": False})}
 
-    def answer(self, spec: TSPSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"order": [int(c) for c in sol["order"]]})
-
-    def check(self, spec: TSPSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"order": [int(c) for c in solution["order"]]}
 
 
 DOMAIN = TSPDomain()

@@ -127,10 +127,6 @@ class Mention:
         return bool(self.qualifier and city is not None and city.state and city.state != self.qualifier)
 
     @property
-    def is_dual(self) -> bool:
-        return self.kind is None and {p.kind for p in self.places} == {"city", "state"}
-
-    @property
     def kinds(self) -> set[str]:
         return {self.kind} if self.kind else {p.kind for p in self.places}
 

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from tests.conftest import need_module
+
 pytestmark = pytest.mark.llm
-np = pytest.importorskip("numpy", reason="numpy comes with llama-cpp-python (make test-model runs these)")
+np = need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
 
 from tripsmt.planner.llm.constrain import Vocabulary, pick  # noqa: E402 (after the skip)
 from tripsmt.planner.llm.grammar import (  # noqa: E402
@@ -14,7 +16,6 @@ from tripsmt.planner.llm.grammar import (  # noqa: E402
     choice,
     compile_grammar,
     digits,
-    literal_choice,
     seq,
 )
 
@@ -38,7 +39,7 @@ def test_allowed_tokens_equal_a_brute_force_check():
     grammars = [
         build("g1", seq(choice(["ab", "abc"]), digits(1, 3))),
         build("g2", seq("€", choice(["a", "cab"]))),
-        literal_choice("g3", ["a b", "ab c", "x"]),
+        build("g3", choice(["a b", "ab c", "x"])),
     ]
     for g in grammars:
         m = compile_grammar(g)
