@@ -35,7 +35,8 @@ PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
 _AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
                              r"not possible|banned|out of the question)|(?:isn't|aren't|is not|are not|won't be|will not be)\s+"
-                             r"(?:an option|possible|allowed|happening|for us|for me))\b|[\s-]?free\b)")
+                             r"(?:an option|possible|allowed|happening|for us|for me|ok|okay|fine|acceptable|wanted))\b|"
+                             r"[\s-]?free\b)")
 
 # ------------------------------------------------------------------ tables (data)
 #: the animals of the pets rule ("our parrot", "the bunny"; "our 2-year-old dog" is no child)
@@ -162,6 +163,8 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
         if re.search(r"\bnon-\s*$", text.norm[max(0, start - 5):start]):
             return True
         after = text.norm[end:text.clause_of(start)[1] if text.clause_of(start)[1] > end else len(text.norm)]
+        # "shared rooms are not ok": past the noun the wish word qualifies
+        after = re.sub(r"^\s*(?:rooms?|accommodations?|dorms?|spaces?|places?|lodging)\b", "", after)
         return _AFTER_NEGATION.match(after) is not None
     again = _within(head[:first.start()], _NEGATOR_RX, 8)
     if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
