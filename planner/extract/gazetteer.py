@@ -72,7 +72,9 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
 _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of|(?:trip|go|going|back|heading|fly|get)\s+2)|"
                           r"->|=>|>)\s*$")
-_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b)")
+_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b|-\s*[a-z])")
+#: a form's cue before a code ("Destination: DEN", "From: SEA")
+_FORM_CUE = re.compile(r"\b(?:from|to|origin|destination|dest|departure|departing|arrival|arriving|return)\s*:?\s*$")
 #: words after a lower-case short name or code that leave it a name by itself ("from la march 20", "to dc 2 ppl")
 _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next", "this", "trip", "solo", "me", "us",
                      "area", "then", "or", "via", "tmrw", "tomorrow", "pls", "please", "asap", "by", "at", "we",
@@ -267,7 +269,8 @@ class Gazetteer:
                     continue
                 upper = UPPER_ALIASES.get(tok.raw)
                 code = (self._codes.get(tok.raw) if len(tok.raw) == 3 and tok.raw.isupper() and not text.shouting
-                        and tok.raw not in NOT_CODES else None)
+                        and (tok.raw not in NOT_CODES or _FORM_CUE.search(text.norm[max(0, tok.start - 14):tok.start]))
+                        else None)
                 if upper is not None and upper[0] in self.cities:
                     place = Place(upper[0], "city", self.cities[upper[0]])
                     out.append(Mention((place,), tok.start, tok.end, tok.raw, kind="city"))

@@ -187,6 +187,11 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
                 re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", text.norm[a.end:b.start]) and b.role in (None, "dest"):
             a.role, a.cue = "org", "… to"
     mark_undecided(text, mentions)
+    # "chi-nyc", "Boston-Denver": two places a dash joins are the route, from the first to the second
+    for a, b in itertools.pairwise(mentions):
+        if a.role is None and b.role in (None, "dest") and "city" in a.kinds and re.fullmatch(r"\s*-+\s*", text.norm[a.end:b.start]):
+            a.role, a.cue = "org", "… -"
+            b.role, b.cue = "dest", "- …"
     # "Tulsa -> Nashville", "Dallas to Austin": an uncued place followed by "to <place>" is the origin,
     # and so is one followed by "to" and a name the database lacks ("vegas to salt lake")
     for k, a in enumerate(mentions):
@@ -231,9 +236,16 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         s0 = text.sentence_of(a.start)[0]
         head = text.norm[s0:a.start]
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
-        choice = re.fullmatch(r"\s*,?\s*or\b(?!\s+rather)[^.;!?]{0,40}", gap) and "," not in gap[gap.find("or"):]
+        choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus)\b(?!\s+rather)[^.;!?]{0,40}", gap) and "," not in gap[
+            gap.find("or"):]
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
             a.undecided = b.undecided = True
+    # "Denver or Boulder" when the database has no Boulder: still a choice not made
+    for m in mentions:
+        other = re.match(r"\s*,?\s*(?:or|vs\.?|versus)\s+([A-Z][a-z'.-]+)", text.raw[m.end:])
+        if other and not m.undecided and text.taken_back(m.start) is None and other.group(1) not in (
+                "So", "Something", "Somewhere", "Anywhere", "Whatever", "Whichever", "Maybe", "Not", "Two", "Three"):
+            m.undecided = True
 
 
 _NAME_WORD = r"(?:[A-Z][a-zA-Z'.-]+|St\.?|Ft\.?|Mt\.?)"

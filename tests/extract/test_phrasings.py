@@ -4,7 +4,8 @@ extractor read 200 of their 209 fields right with 3 silent errors (after one wro
 corrected); the classes those misses named were then fixed by table entries and small rules, and this
 file keeps them read right. A second probe of 60, written the same way after that, read 196 of its
 199 fields right on its first run (1 silent: "a room of our own"), and a third of 40 harder ones 148 of
-154 (1 silent). A new class is added here the same way: written first, run after."""
+154 (1 silent), and a fourth of 40 in the voices the held-back authors are said to use 135 of 141 (2 silent:
+a route written with a dash, "anywhere but Cleveland"). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -179,6 +180,48 @@ PROBES = [
     {"q": "Flying from Dallas to Denver on March 10, back on March 13. 3 colleagues. $2,400.", "org": "Dallas", "dest": "Denver", "days": 4, "transportation": None},
     {"q": "3 days in Nashville from the 4th, coming from Memphis, March, 2 ppl, $800", "org": "Memphis", "dest": "Nashville", "days": 3, "date": ["2022-03-04", "2022-03-05", "2022-03-06"]},
     {"q": "We'd like a trip to Hawaii for 7 days, 3 islands... I mean 3 cities, from Los Angeles, starting March 15, 2 adults, $6,000", "org": "Los Angeles", "dest": "Hawaii", "days": 7, "visiting_city_number": 3},
+    # a fourth probe (40 requests in the voices the held-back authors are said to use: a travel desk's fields,
+    # 'chi-nyc', '15.03.-18.03.2022', dictated run-ons, snowbirds, jokers): first run 135 of 141 right, 2 silent
+    {"q": "chi-nyc 3/4-3/6 2ppl 1500", "org": "Chicago", "dest": "New York", "days": 3},
+    {"q": "Boston-Denver, 12-14 March, 1 pax, USD 1,100", "org": "Boston", "dest": "Denver", "days": 3, "date": ["2022-03-12", "2022-03-13", "2022-03-14"]},
+    {"q": "Dear Sir, PFB the travel details: From Seattle to San Francisco, 15.03.-18.03.2022, 2 pax, budget 2.800 USD. Kindly arrange non-shared rooms.", "org": "Seattle", "dest": "San Francisco", "days": 4, "date": ["2022-03-15", "2022-03-16", "2022-03-17", "2022-03-18"], "room_type": "not shared room"},
+    {"q": "Flying over from London for my mate's hen do! We'll be starting in New York and heading to Boston 25/3 to 27/3, 6 of us, a grand each.", "org": "New York", "dest": "Boston", "days": 3, "date": ["2022-03-25", "2022-03-26", "2022-03-27"]},
+    {"q": "Traveler: J. Smith. Origin: ORD. Destination: DEN. Dates: 03/14/2022 - 03/16/2022. Budget: USD 1,200. Notes: no self-drive.", "org": "Chicago", "dest": "Denver", "days": 3, "transportation": "no self-driving"},
+    {"q": "Departure: 3/14 from Atlanta. Return: 3/16. Destination: Charlotte. 2 travelers, $900.", "org": "Atlanta", "dest": "Charlotte", "days": 3, "date": ["2022-03-14", "2022-03-15", "2022-03-16"]},
+    {"q": "Check-in March 5, check-out March 8, Miami from Orlando, 2 adults, $1,200", "org": "Orlando", "dest": "Miami", "days": 4, "date": ["2022-03-05", "2022-03-06", "2022-03-07", "2022-03-08"]},
+    {"q": "ok so from denver to phoenix march third to march fifth two people fifteen hundred dollars no flights please", "org": "Denver", "dest": "Phoenix", "days": 3, "date": ["2022-03-03", "2022-03-04", "2022-03-05"], "transportation": "no flight"},
+    {"q": "take me anywhere but cleveland lol. from detroit, march 11-13, just me, 500", "org": "Detroit", "dest": None},
+    {"q": "Denver or Boulder, whichever is cheaper, from Omaha, March 4-6, 2 ppl, $800", "org": "Omaha", "dest": None},
+    {"q": "My days off are Tue-Thu next week, so Tuesday to Thursday, from Tulsa to Dallas, just me, $500", "org": "Tulsa", "dest": "Dallas", "days": 3, "today": "2022-03-09", "date": ["2022-03-15", "2022-03-16", "2022-03-17"]},
+    {"q": "We winter in Naples but want a week up in Asheville from March 10, two retirees, $2,500, we don't own a car", "org": None, "dest": "Asheville", "days": 7, "transportation": "no self-driving"},
+    {"q": "Bride-to-be here! Bachelorette in Nashville from Atlanta, March 18-20, 8 girls, $3,200, the house needs to allow parties", "org": "Atlanta", "dest": "Nashville", "house_rule": "parties"},
+    {"q": "Hi, grandma here. I want to take my granddaughter (she is 7) from Sacramento to San Diego, the 21st to the 24th of March, $1,500. I don't fly anymore.", "org": "Sacramento", "dest": "San Diego", "days": 4, "house_rule": "children under 10", "transportation": "no flight", "date": ["2022-03-21", "2022-03-22", "2022-03-23", "2022-03-24"]},
+    {"q": "fro mchicago to detriot march 8-10 2 ppl 600", "dest": "Detroit", "days": 3},
+    {"q": "Grad students on a budget: three of us, Ann Arbor is home but we'll start from Detroit, going to Chicago March 14-16, $600, shared rooms are fine", "org": "Detroit", "dest": "Chicago", "room_type": "shared room"},
+    {"q": "As a food lover I must have Italian and Indian food! Houston to Austin, March 5-7, 2 people, $800.", "org": "Houston", "dest": "Austin", "cuisine": ["Italian", "Indian"]},
+    {"q": "We are 2 and we go from Miami to Tampa from 17.3. to 20.3. Budget 1.000 dollars.", "org": "Miami", "dest": "Tampa", "days": 4, "date": ["2022-03-17", "2022-03-18", "2022-03-19", "2022-03-20"]},
+    {"q": "I'm a nervous flyer but will fly if needed. Dallas to Chicago March 9-11, solo, $900", "org": "Dallas", "dest": "Chicago"},
+    {"q": "new parents + our 3-month-old, going from raleigh to charleston march 12-14, 900", "org": "Raleigh", "dest": "Charleston", "house_rule": "children under 10"},
+    {"q": "LA -> SD -> back to LA, march 5-7, 2 ppl, 800", "org": "Los Angeles", "dest": "San Diego"},
+    {"q": "Thinking Texas for 6 days from Denver, starting March 12, two of us, 3 cities, $3,000", "org": "Denver", "dest": "Texas", "days": 6, "visiting_city_number": 3},
+    {"q": "Thinking Texas for 6 days from Denver, starting March 12, two of us, $3,000", "org": "Denver", "dest": "Texas", "days": 6, "visiting_city_number": None},
+    {"q": "4 days in Oregon (2 cities) from Boise starting March 3, 2 ppl, $1,600", "org": "Boise", "dest": "Oregon", "days": 4, "visiting_city_number": 2},
+    {"q": "From Tampa to Miami, March 3rd 2022 to March 5th 2022, one person, $700", "org": "Tampa", "dest": "Miami", "days": 3, "date": ["2022-03-03", "2022-03-04", "2022-03-05"]},
+    {"q": "From Tampa to Miami, March 3-5, 2025, one person, $700", "org": "Tampa", "dest": "Miami", "days": 3, "date": None},
+    {"q": "plz help!! need to get from houston to san antonio asap, leaving today for 2 days, me + my husband, $500", "org": "Houston", "dest": "San Antonio", "days": 2, "today": "2022-03-10", "date": ["2022-03-10", "2022-03-11"]},
+    {"q": "Two nights in Memphis, the 18th and 19th of March, heading home on the 20th, from Nashville, 2 ppl, $600", "org": "Nashville", "dest": "Memphis", "days": 3, "date": ["2022-03-18", "2022-03-19", "2022-03-20"]},
+    {"q": "New York City to Washington DC, 3/24-3/27, 4 colleagues, $3,000. Corporate policy: no shared rooms, no self-driving.", "org": "New York", "dest": "Washington", "room_type": "not shared room", "transportation": "no self-driving", "days": 4},
+    {"q": "Minneapolis to Duluth, march 11-13, me and the kids (5 and 8), $800", "org": "Minneapolis", "dest": "Duluth", "house_rule": "children under 10"},
+    {"q": "Savannah from Jacksonville, March 2-4, 2 adults, $600, our pup Max comes too", "org": "Jacksonville", "dest": "Savannah", "house_rule": "pets"},
+    {"q": "From Albuquerque to Santa Fe, 2 days, starting March 19, solo, $400, I smoke so smoking must be allowed", "org": "Albuquerque", "dest": "Santa Fe", "house_rule": "smoking", "days": 2},
+    {"q": "From Reno, I want 3 days in Nevada, March 7-9, 2 ppl, $900", "org": "Reno", "dest": "Nevada", "visiting_city_number": 1},
+    {"q": "Burlington to Boston March 10-12, 2 ppl, $800. I won't get on a plane.", "org": None, "dest": "Boston", "transportation": "no flight"},
+    {"q": "Chicago to St. Louis, March 6-8, 3 friends, $900. Can we have the whole place? No roommates please.", "org": "Chicago", "dest": "St. Louis", "room_type": "entire room"},
+    {"q": "From San Jose: 3 days in LA. March 4-6. 2 adults. $1,200.", "org": "San Jose", "dest": "Los Angeles"},
+    {"q": "Going to Phoenix March 11-13 from Las Vegas. Correction: from Tucson. 2 ppl, $700", "org": "Tucson", "dest": "Phoenix"},
+    {"q": "Cleveland to Pittsburgh and back on the same trip, Fri 3/18 - Sun 3/20, 2 adults, $700", "org": "Cleveland", "dest": "Pittsburgh", "days": 3, "date": ["2022-03-18", "2022-03-19", "2022-03-20"]},
+    {"q": "Indianapolis to Louisville, three days beginning March the 5th, two people, $600", "org": "Indianapolis", "dest": "Louisville", "days": 3, "date": ["2022-03-05", "2022-03-06", "2022-03-07"]},
+    {"q": "San Diego to Palm Springs for a long weekend, Friday March 11 to Monday March 14, 2 ppl, $1,000", "org": "San Diego", "dest": "Palm Springs", "days": 4, "date": ["2022-03-11", "2022-03-12", "2022-03-13", "2022-03-14"]},
 ]
 
 

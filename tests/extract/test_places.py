@@ -264,3 +264,33 @@ def test_no_destination_yet_is_one_place_to_confirm(tp):
     _, _, r = route(tp, "me and my bf want to go somewhere warm. from chicago. march 12-16. 2k")
     f = r.fields["visiting_city_number"]
     assert r.value("dest") is None and f.value == 1 and f.uncertain
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, org, dest",
+    [
+        # a route written with a dash between the places
+        ("chi-nyc 3/4-3/6 2ppl 1500", "Chicago", "New York"),
+        ("Boston-Denver, 12-14 March, 1 pax", "Boston", "Denver"),
+        ("PHX – LAX, march 3-5", "Phoenix", "Los Angeles"),
+        ("seattle - portland march 2-4", "Seattle", "Portland"),
+        # a code in capitals after a form's cue, even one that is also a word
+        ("Origin: ORD. Destination: DEN. Dates: 03/14/2022 - 03/16/2022.", "Chicago", "Denver"),
+        ("From: SEA To: BOS", "Seattle", "Boston"),
+        # where snowbirds winter is where they start
+        ("We winter in Sarasota but want a week in Asheville from March 10", "Sarasota", "Asheville"),
+    ],
+)
+def test_dashed_routes_form_codes_and_winter_homes(tp, text, org, dest):
+    assert route(tp, text)[:2] == (org, dest)
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text",
+    ["take me anywhere but cleveland lol. from detroit, march 11-13", "from Detroit, anywhere except Cleveland",
+     "Denver or Boulder, whichever is cheaper, from Omaha", "from Omaha: Denver vs Boulder?"],
+)
+def test_a_place_ruled_out_or_not_chosen_is_no_destination(tp, text):
+    assert route(tp, text)[1] is None
