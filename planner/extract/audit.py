@@ -184,6 +184,17 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
             else:
                 head = t.norm[max(a, sp.start - 40):sp.start]
                 odd = RESTRICTIVE.search(head) and NEGATOR_RX.search(head)
+            if not odd and name != "transportation" and out[name].value is not None and not _free(sp, used) \
+                    and not t.norm.startswith("shar", sp.start):
+                # a negation further back in its clause than the reading looks ("we are not planning on bringing
+                # our dog"), that is no double negation ("doesn't prohibit dogs", "no 'no pets' places"), no
+                # restriction turned round ("not subject to visitor restrictions") and no idiom ("can't wait")
+                lo = max(a, sp.start - 60, *(m.end() for m in re.finditer(r",|\b(?:and|but|or|so|because|since|bc)\b",
+                                                                          t.norm[:sp.start])))
+                head = re.sub(r"\b(?:can't|cannot|cant) wait\b|\bnot only\b|\bno doubt\b|\bno matter\b", " ",
+                              t.norm[lo:sp.start])
+                odd = (len(NEGATOR_RX.findall(head)) == 1 and not RESTRICTIVE.search(t.norm[lo:sp.end + 20])
+                       and not re.search(r"\b(?:don't mind|do not mind|no problem|fine with|ok with|okay with)\b", head))
             if odd:
                 _flag(out, name, f"{t.quote(max(a, sp.start - 30), min(b, sp.end + 30))!r}: is this a wish or not?")
                 break

@@ -180,6 +180,10 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
         uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
+        if chosen.cue == "place named" and org is not None and org.guess:
+            # no word says which place is which: both are read in the order written, and both asked
+            uncertain = True
+            notes.append("no word says which place is the destination: read in the order written")
         others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
         if kind == "city" and others and all("city" in m.kinds for m in others):
             names = [place.name] + [m.of_kind("city").name for m in others]

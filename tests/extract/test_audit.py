@@ -86,3 +86,27 @@ def test_the_guards_stay_quiet_when_the_words_settle_it(demo):
                  "Chicago to Denver, March 3-5 2026, a party of 2, $1,200"):
         got, r = flagged(demo, text)
         assert not got & {"house_rule", "transportation", "people_number"}, (text, got)
+
+
+@pytest.mark.parametrize(
+    "text, field",
+    [
+        # a negation further back than the reading looks: is the wish meant?
+        ("Chicago to Denver, March 3-5 2026, me and my wife, $1,200, we are not planning on bringing our dog", "house_rule"),
+        # no word says which place is the start: both are read in the order written, and asked
+        ("Denver. Chicago. March 3-5 2026, me and my wife, $1,200", "dest"),
+    ],
+)
+def test_more_guards(demo, text, field):
+    got, r = flagged(demo, text)
+    assert field in got, r.fields[field]
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [", we can't wait to bring our dog", ", a flat that doesn't prohibit cats", ", no 'no pets' places please",
+     ", a host who doesn't say no to guests", ", not subject to visitor restrictions"],
+)
+def test_the_negation_guard_knows_double_negation_and_idioms(demo, extra):
+    got, r = flagged(demo, BASE + extra)
+    assert "house_rule" not in got and r.value("house_rule"), (extra, r.fields["house_rule"])
