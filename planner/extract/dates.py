@@ -682,6 +682,9 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str]]:
     """The trip's length in days, if stated ("5-day", "a week", "4 nights"); and notes."""
     found: list[LengthReading] = []
     notes: list[str] = []
+    for m in re.finditer(r"\b(?P<d>\d)\s*d\s*(?P<n>\d)\s*n\b", text.norm):  # "5D4N": days and nights
+        if int(m.group("d")) == int(m.group("n")) + 1:
+            found.append(LengthReading(int(m.group("d")), Span(m.start(), m.end())))
     for m in _LEN_DAYS.finditer(text.norm):
         n = parse_int(m.group("n"))
         if n and 0 < n <= 60:

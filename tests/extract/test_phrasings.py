@@ -5,7 +5,7 @@ corrected); the classes those misses named were then fixed by table entries and 
 file keeps them read right. A second probe of 60, written the same way after that, read 196 of its
 199 fields right on its first run (1 silent: "a room of our own"), and a third of 40 harder ones 148 of
 154 (1 silent), and a fourth of 40 in the voices the held-back authors are said to use 135 of 141 (2 silent:
-a route written with a dash, "anywhere but Cleveland"). A new class is added here the same way: written first, run after."""
+a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -222,6 +222,38 @@ PROBES = [
     {"q": "Cleveland to Pittsburgh and back on the same trip, Fri 3/18 - Sun 3/20, 2 adults, $700", "org": "Cleveland", "dest": "Pittsburgh", "days": 3, "date": ["2022-03-18", "2022-03-19", "2022-03-20"]},
     {"q": "Indianapolis to Louisville, three days beginning March the 5th, two people, $600", "org": "Indianapolis", "dest": "Louisville", "days": 3, "date": ["2022-03-05", "2022-03-06", "2022-03-07"]},
     {"q": "San Diego to Palm Springs for a long weekend, Friday March 11 to Monday March 14, 2 ppl, $1,000", "org": "San Diego", "dest": "Palm Springs", "days": 4, "date": ["2022-03-11", "2022-03-12", "2022-03-13", "2022-03-14"]},
+    # a fifth probe (30 requests: day/month orders, state and city pairs, wishes with two rules): first run 87 of
+    # 91 right (one expectation corrected: the database's Manhattan is in New York), 0 silent
+    {"q": "10/03 - 12/03, London folks here, starting from New York to Boston, 2 of us, $1,000", "org": "New York", "dest": "Boston", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
+    {"q": "03/10-03/12 Houston to Austin 2 ppl $600", "org": "Houston", "dest": "Austin", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
+    {"q": "Trip from Atlanta to Savannah from March 31 for 3 days, 2 adults, $800", "org": "Atlanta", "dest": "Savannah", "date": ["2022-03-31", "2022-04-01", "2022-04-02"]},
+    {"q": "Seattle to Portland, between March 10 and 12, solo, $500", "org": "Seattle", "dest": "Portland", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
+    {"q": "a 4-day, 3-night trip from Chicago to Nashville starting March 17, 2 adults, $1,400", "org": "Chicago", "dest": "Nashville", "days": 4, "date": ["2022-03-17", "2022-03-18", "2022-03-19", "2022-03-20"]},
+    {"q": "From 10 to 12 March, Dallas to San Antonio, 3 ppl, $900", "org": "Dallas", "dest": "San Antonio", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
+    {"q": "March 10th–12th, Orlando to Miami, 2 ppl, $900", "org": "Orlando", "dest": "Miami", "date": ["2022-03-10", "2022-03-11", "2022-03-12"]},
+    {"q": "Philadelphia to Manhattan, March 4-6, 2 adults, $1,200", "org": "Philadelphia", "dest": "Manhattan"},
+    {"q": "a cali trip from vegas, 5 days from march 3, 2 cities, 2 ppl, 2500", "org": "Las Vegas", "dest": "California", "days": 5, "visiting_city_number": 2},
+    {"q": "Boston to upstate NY, 3 cities, a week from March 6, 2 adults, $3,000", "org": "Boston", "dest": "New York", "visiting_city_number": 3, "days": 7},
+    {"q": "Denver to Salt Lake City, 5D4N, from March 9, 2 pax, $1,500", "org": "Denver", "dest": "Salt Lake City", "days": 5},
+    {"q": "We're non-smokers and would like a quiet place. Tampa to Orlando, March 5-7, 2 adults, $700.", "org": "Tampa", "dest": "Orlando", "house_rule": None},
+    {"q": "We need wheelchair access. Miami to Key West, March 12-14, 2 adults, $1,200.", "org": "Miami", "dest": "Key West", "house_rule": None, "room_type": None},
+    {"q": "Austin to Dallas March 18-20, 2 ppl, $700, we're bringing our two cats", "org": "Austin", "dest": "Dallas", "house_rule": "pets"},
+    {"q": "Nashville to Memphis, March 25-27, 2 ppl, $600, somewhere that allows pets and smoking", "org": "Nashville", "dest": "Memphis", "house_rule": ["pets", "smoking"]},
+    {"q": "From Charlotte, NC to Charleston, SC, March 11-13, 2 adults, $900", "org": "Charlotte", "dest": "Charleston"},
+    {"q": "Kansas City MO to St. Louis MO, March 3-5, 2 ppl, $600", "org": "Kansas City", "dest": "St. Louis"},
+    {"q": "Portland, Oregon to Seattle, Washington, March 7-9, 2 adults, $800", "org": "Portland", "dest": "Seattle"},
+    {"q": "From Washington D.C. to Richmond, March 19-21, 2 ppl, $600", "org": "Washington", "dest": "Richmond"},
+    {"q": "Leaving Newark on the 9th of March, going to Pittsburgh, for 4 nights, 2 adults, $1,000", "org": "Newark", "dest": "Pittsburgh", "days": 5, "date": ["2022-03-09", "2022-03-10", "2022-03-11", "2022-03-12", "2022-03-13"]},
+    {"q": "las vegas to los angeles, march 4-6, 2 ppl, 900, we don't want to drive at all", "org": "Las Vegas", "dest": "Los Angeles", "transportation": "no self-driving"},
+    {"q": "Chicago to Minneapolis March 9-11, 2 ppl, $900. Driving is not an option for us.", "org": "Chicago", "dest": "Minneapolis", "transportation": "no self-driving"},
+    {"q": "From Phoenix to Denver March 12-14, 2 ppl, $1,000, we want to fly there", "org": "Phoenix", "dest": "Denver", "transportation": "flight"},
+    {"q": "Atlanta to New Orleans March 17-20 for 2, $1,500, we're happy to drive or fly", "org": "Atlanta", "dest": "New Orleans", "transportation": None},
+    {"q": "From San Diego to Phoenix, March 8-10, me and my husband, $800, please no Airbnb shared spaces", "org": "San Diego", "dest": "Phoenix", "room_type": "not shared room"},
+    {"q": "Tucson to El Paso, March 4-6, 2 ppl, $700, a private room in a shared house is fine", "org": "Tucson", "dest": "El Paso", "room_type": "private room"},
+    {"q": "Jacksonville to Tampa, March 3-5, 4 friends, $1,200, we need the entire house for a party", "org": "Jacksonville", "dest": "Tampa", "room_type": "entire room", "house_rule": "parties"},
+    {"q": "Hartford to Boston, March 26-28, family of 3 (our daughter is 9), $900", "org": "Hartford", "dest": "Boston", "house_rule": "children under 10"},
+    {"q": "Buffalo to Cleveland, March 1-3, me and my 10-year-old, $600", "org": "Buffalo", "dest": "Cleveland", "house_rule": None},
+    {"q": "Fresno to San Francisco, March 11-13, 2 adults, $1,000, Chinese and Mexican food please, no Italian", "org": "Fresno", "dest": "San Francisco", "cuisine": ["Chinese", "Mexican"]},
 ]
 
 
