@@ -54,10 +54,14 @@ def test_yes_takes_the_defaults_and_the_output_says_so(tmp_path):
 
 
 def test_yes_says_which_uncertain_fields_it_took_as_read():
-    res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000. We'd rather drive than fly.",
+    res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000. Maybe we'd rather not fly.",
               "--backend", "none", "--yes")
     assert res.exit_code == 0, res.output
-    assert 'taken as read, not confirmed: transport = no flight ("rather drive than fly")' in res.stdout
+    assert 'taken as read, not confirmed: transport = no flight ("we\'d rather not fly")' in res.stdout
+    # a comparison prefers without refusing: no rule, and the plan says what it did not take as a rule
+    res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000. We'd rather drive than fly.",
+              "--backend", "none", "--yes")
+    assert res.exit_code == 0 and "is a preference: are flights ruled" in res.stdout.replace("\n", " ")
     assert "taken as read" not in run(REQUEST, "--backend", "none").stdout  # nothing uncertain: no such line
 
 
