@@ -29,9 +29,9 @@ def test_notes_say_what_the_reading_could_not_hold_but_not_the_models_rejected_a
 
 
 def test_uncertain_fields_are_named_until_confirmed():
-    req = parse_request("3 days from Chicago to Denver from 2022-03-10 for 2, $2,000, we'd rather drive than fly",
+    req = parse_request("3 days from Chicago to Denver from 2022-03-10 for 2, $2,000, maybe we'd rather not fly",
                         TravelDB(demo_db()))
-    assert 'taken as read, not confirmed: transport = no flight ("rather drive than fly")' in lines_for(req)
+    assert 'taken as read, not confirmed: transport = no flight ("we\'d rather not fly")' in lines_for(req)
     assert not any("taken as read" in line for line in lines_for(req.confirmed()))
 
 

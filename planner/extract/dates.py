@@ -10,8 +10,8 @@ day the request is written: "tmrw thru sunday", "this fri-sun", "mon-fri next we
 coming Monday". Lengths: "5-day", "five days", "a week", "week-long", "4 nights" (5 days).
 The words (months, weekdays, "tmrw", start and end cues) are in ``tables/dates.toml``.
 
-**A year** is a stated 19xx/20xx near enough to today or to the database's dates to be one (a
-trip is not planned for 2000: "march 7-10, 2 ppl, 2000" is an amount). **The year rule** (a date
+**A year** is a stated 19xx/20xx within ten years of today or of the database's dates (a trip
+is not planned for 2000: "march 7-10, 2 ppl, 2000" is an amount). **The year rule** (a date
 without a year): when the database has dated flights, a year they cover (the nearest such date);
 otherwise the first such date on or after ``today``. Either way the date is marked as a default.
 
@@ -432,10 +432,10 @@ class DateContext:
         return None if self.coverage is None else range(self.coverage[0].year, self.coverage[1].year + 1)
 
     def plausible_year(self, year: int) -> bool:
-        """A stated year a trip could be in: within three years of today or of the database's flights
-        (2000 beside a date is an amount, not a year)."""
+        """A stated year a trip could be in: within ten years of today or of the database's flights
+        (2000 beside a date is an amount, not a year; 2022 is a year in 2026)."""
         near = [self.today.year] + ([self.coverage[0].year, self.coverage[1].year] if self.coverage else [])
-        return min(near) - 3 <= year <= max(near) + 3
+        return min(near) - 10 <= year <= max(near) + 10
 
     def in_coverage(self, d: _dt.date) -> bool:
         return self.coverage is not None and self.coverage[0] <= d <= self.coverage[1]

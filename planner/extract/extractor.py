@@ -198,6 +198,16 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                 uncertain = True
             fields["dest"] = Field("dest", place.name, "extractor", _evidence(t, chosen), uncertain,
                                    "; ".join(notes) or None)
+    # a city named that no reading placed in the trip ("thinking San Diego, Palm Springs too"): part of it?
+    placed = {x for x in (fields["org"].value, fields["dest"].value) if isinstance(x, str)} | set(
+        fields["dest"].value if isinstance(fields["dest"].value, list) else [])
+    stray = [m for m in mentions if m.role is None and not m.undecided and m.name not in placed and "city" in m.kinds
+             and m.kind != "state" and not (ctx.dest_kind == "state" and gaz.cities.get(m.name) == fields["dest"].value)]
+    if stray and fields["dest"].value is not None and not fields["dest"].uncertain:
+        f = fields["dest"]
+        fields["dest"] = Field(f.name, f.value, f.source, f.evidence, True, "; ".join(
+            x for x in (f.note, "the request also names " + ", ".join(repr(m.surface) for m in stray) +
+                        ": is it part of the trip?") if x))
     undecided = [m for m in mentions if m.undecided]
     if undecided:
         # "haven't decided between Los Angeles and San Diego": the field the choice is for is asked

@@ -236,8 +236,7 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         s0 = text.sentence_of(a.start)[0]
         head = text.norm[s0:a.start]
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
-        choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus)\b(?!\s+rather)[^.;!?]{0,40}", gap) and "," not in gap[
-            gap.find("or"):]
+        choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus|maybe|perhaps|possibly)\b(?!\s+rather)[^.;!?,]{0,40}", gap)
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
             a.undecided = b.undecided = True
     # "Denver or Boulder" when the database has no Boulder: still a choice not made

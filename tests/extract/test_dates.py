@@ -190,6 +190,8 @@ def test_a_number_that_is_no_plausible_year_is_no_year(text):
 def test_a_plausible_other_year_is_still_a_year():
     assert find_dates(Text("march 3-5, 2023"), DATED).outside == 2023
     assert find_dates(Text("March 3rd 2021 to the 5th"), DATED).outside == 2021
+    # a year four years before today, in a database with a weekly schedule, is the year written
+    assert find_dates(Text("March 16-18 2022"), WEEKLY).start == D(2022, 3, 16)
 
 
 @pytest.mark.parametrize("text, month", [("dec 20-23", 12), ("oct 14-16", 10), ("sept 30-oct 2", 9),
