@@ -83,7 +83,7 @@ _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s
 _SLASH_DAYS = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})\s*(?:-|to|thru|through|till|until)\s*(?P<c>\d{1,2})\b(?![/.\d])")
 _TMRW = alternation(_T["relative"]["tomorrow"])
 #: "today" is the start only after a start word ("leaving today"): "it's Wednesday today" dates nothing
-_TODAY = r"\b(?:leaving|starting|from|going|departing|heading out|head out)\s+" + alternation(_T["relative"]["today"])
+_TODAY = r"\b(?:leaving|leave|starting|from|going|departing|heading out|head out)\s+" + alternation(_T["relative"]["today"])
 #: this month / next month
 _REL_MONTH = re.compile(r"\b(?P<w>this|next)\s+month\b")
 #: a weekday span: "fri-sun", "tues thru thurs"
