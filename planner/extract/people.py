@@ -41,12 +41,31 @@ GROUP_OF = frozenset(_T["group_of"]["words"])
 PETS = frozenset(_T["pets"]["words"])
 FILLERS = frozenset(_T["fillers"]["words"])
 JOINS = frozenset(_T["joins"]["words"])
+WITH = frozenset(_T["joins"]["with"])
 SOLO = tuple(_T["solo"]["phrases"])
 NOT_RELATIONS = frozenset(_T["not_relations"]["words"])
 TOTAL_UNITS = frozenset(_T["units"]["everyone"])
 #: verbs before a companion phrase that take the speaker along ("I'm taking my mom, my aunt and my grandma")
 TAKE = frozenset(_T["units"]["take"])
 _FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5)
+#: how a stated total is introduced ("we're 4", "its 3 now", "just us 2")
+_WE_ARE = tuple(sorted((tuple(x.split()) for x in _T["totals"]["we_are"]), key=len, reverse=True))
+#: a companion "coming too" travels with the writer
+COMING = tuple(tuple(x.split()) for x in _T["coming"]["phrases"])
+CORRECTIONS = tuple(_T["corrections"]["words"])
+THIRD_PERSON = tuple(_T["others"]["third_person"])
+ALONE = tuple(_T["others"]["alone"])
+WRITER_GOES = tuple(_T["others"]["writer_goes"])
+UNNUMBERED = tuple(_T["others"]["unnumbered"])
+#: words before a companion the writer visits or stays with: a host, not a traveller ("visiting my sister")
+HOSTS = frozenset(_T["others"]["hosts"])
+#: companions a head count may leave out ("2 ppl … w/ a baby")
+INFANTS = frozenset(_T["others"]["infants"])
+#: the most people one request is read as (a larger number is an amount, a year, a street …)
+MAX_PEOPLE = 50
+#: a bare number joined to a companion list ("me + 2") is people only up to this
+MAX_BARE = 20
+POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -57,8 +76,6 @@ NOT_PEOPLE = frozenset({
 })
 _AGE_AFTER = re.compile(r"^(?:year-old|year-olds|yr-old|yo|y/o|years?(?:\s+old)?|yrs?(?:\s+old)?|months?(?:\s+old)?|"
                         r"month-old|mo)$")
-_WE_ARE = {("we", "are"), ("we're",), ("we", "re"), ("we'll", "be"), ("we", "will", "be"), ("there", "are"),
-           ("there", "will", "be"), ("there'll", "be"), ("there're",), ("we're", "a", "group", "of"), ("we", "are", "a")}
 _TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]")
 _NUMBER_WORD = re.compile(r"^(?:zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|"
                           r"fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|fifty)(?:-\w+)?$")
@@ -112,7 +129,7 @@ class _Phrase:
     def counts(self) -> bool:
         """A phrase that says how many travel (not "my brother lives there")."""
         people = [i for i in self.items if i.kind != "pet"]
-        if self.implied_speaker or len(people) >= 2 or (people and any(i.kind == "speaker" for i in self.items)
+        if (self.implied_speaker and people) or len(people) >= 2 or (people and any(i.kind == "speaker" for i in self.items)
                                                          and len(self.items) >= 2):
             return True
         return len(people) == 1 and (people[0].kind in ("count", "group", "total") or people[0].numbered)
@@ -165,7 +182,7 @@ def _relation(word: str, after_filler: bool) -> str | None:
 _MULTI_REL = {tuple(k.split()): v for k, v in RELATIONS.items() if " " in k}
 
 
-def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
+def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], int]:
     """Ages after a companion ("who's 17", "(ages 10 and 12)", "who are 2 and 7", "(2, 5, 7)"): the ages
     and the index after them."""
     k = j
@@ -177,12 +194,18 @@ def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
         k += 1
         if k < len(toks) and toks[k].w in ("is", "are", "aged"):
             k += 1
-    elif not paren:
+    elif k < len(toks) and toks[k].w in ("are", "r") and plural:
+        k += 1  # "kids are 6 & 9", "kids r 2, 5, 13"
+    elif not paren and not (plural and k < len(toks) and re.fullmatch(r"\d{1,2}", toks[k].w)):
         return [], j
     ages: list[int] = []
     while k < len(toks):
         w = toks[k].w
         if re.fullmatch(r"\d{1,2}", w):
+            nxt = toks[k + 1].w if k + 1 < len(toks) else ""
+            if nxt in UNITS or nxt in TOTAL_UNITS or nxt in PETS or _relation(nxt, True) or (
+                    nxt in NOT_PEOPLE and not _AGE_AFTER.match(nxt)):
+                break  # "me, wife, 3 kids": a count of the next companions, not an age
             ages.append(int(w))
             k += 1
         elif w in (",", "and", "&") and ages:
@@ -200,8 +223,19 @@ def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
     return ages, k
 
 
+def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
+    """ "(4 of them)", ", 3 of them" after a plural companion: how many they are, and the index after."""
+    k = j + (j < len(toks) and toks[j].w in ("(", ","))
+    n, used = _number(toks, k) if k < len(toks) else (None, 0)
+    if used and [t.w for t in toks[k + used:k + used + 2]] == ["of", "them"]:
+        end = k + used + 2
+        return n, end + (end < len(toks) and toks[end].w == ")")
+    return None, j
+
+
 def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
-    """One traveller phrase at token ``i``: the speaker, "my two daughters", "2 adults", "a couple", "her"."""
+    """One traveller phrase at token ``i``: the speaker, "my two daughters", "2 adults", "a couple", "her",
+    "our 4yo" (a child named by its age)."""
     j = i
     w = toks[j].w
     if w in SPEAKER:
@@ -213,6 +247,11 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
         return _Item(2, i, i + 3, "group")
     num = None
     filler = False
+    aged = False  # "our 4yo", "a 9 month old": an age with no relation word after it is a child
+
+    def child() -> _Item | None:
+        return _Item(1, i, j, "relation", "child") if aged and (filler or after_join) else None
+
     while j < len(toks):
         w = toks[j].w
         n, used = _number(toks, j) if num is None else (None, 0)
@@ -221,37 +260,42 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
             if _AGE_AFTER.match(after) or (after == "years" and toks[j + used + 1:j + used + 2]
                                            and toks[j + used + 1].w == "old"):
                 j += used + 1 + (after == "years")  # "my 5-year-old grandson": an age
-                filler = True
+                aged = filler = True
                 continue
-            if after in NOT_PEOPLE or after in (":", "/", "-", "$", "."):
+            if after in NOT_PEOPLE or after in (":", "/", "-", "$", ".") or n > MAX_PEOPLE or _per_person_after(toks, j + used):
                 return None
             if w == "a" and used == 1:  # "a" alone is no number
                 j += 1
                 filler = True
                 continue
             num, j = n, j + used
+            if after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
+                j += 1  # "3 of my sorority sisters"
             continue
         if w.endswith("'s") and w[:-2] in RELATIONS:
             j += 1  # "his brother's girlfriend"
             filler = True
             continue
         nxt = toks[j + 1].w if j + 1 < len(toks) else ""
+        multi = _phrase_at(toks, j, _MULTI_REL)  # "the little guy", "my mother in law"
+        if multi:
+            key, used = multi
+            per = RELATIONS[" ".join(key)]
+            return _Item(num if num is not None else per, i, j + used, "relation", " ".join(key), numbered=num is not None)
         if w in FILLERS and w != "two" and not ((w in RELATIONS or w in UNITS) and not (_relation(nxt, True) or nxt in UNITS)):
             j += 1
             filler = True
             if j - i > 4:
-                return None
+                return child()
             continue
-        multi = _phrase_at(toks, j, _MULTI_REL)
-        if multi:
-            key, used = multi
-            per = RELATIONS[" ".join(key)]
-            return _Item(num if num is not None else per, i, j + used, "relation", " ".join(key))
-        rel = _relation(w, filler or num is not None)
+        rel = _relation(w, filler or num is not None or after_join)
         if rel is not None:
             per = RELATIONS[rel]
-            ages, k = _ages(toks, j + 1)
             n = num if num is not None else per
+            many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
+            if many is not None:
+                return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
+            ages, k = _ages(toks, j + 1, plural=per is None or per > 1)
             if n is None and ages:
                 n = len(ages)  # "our kids who are 2 and 7"
             return _Item(n, i, k if ages else j + 1, "relation", rel, numbered=num is not None)
@@ -273,18 +317,33 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
         if num is not None and (w in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
-            return _Item(num, i, j + (2 if w == "of" else 1), "count")
+            return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):
             return _Item(0, i, j + 1, "pet")
-        if num is not None and after_join and j == i + 1 and (
-                j >= len(toks) or toks[j].w in JOINS or toks[j].w in _CLAUSE_END or toks[j].w in (")", "$")):
-            return _Item(num, i, j, "count")  # "me + 1", "me and 2"
+        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
+            return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
                 j + 1 < len(toks) and toks[j + 1].w in UNITS:
             j += 1  # "4 college friends": one free word before the unit
             continue
-        return None
-    return None
+        return child()
+    if num is not None and j == i + 1:
+        return _bare(num, i, j, after_join)  # "… me + 3" at the end
+    return child()
+
+
+def _bare(num: int, i: int, j: int, after_join: bool) -> _Item | None:
+    """A number alone after a joining word ("me + 1", "me and 2"): people when it is small."""
+    return _Item(num, i, j, "bare") if after_join and num <= MAX_BARE else None
+
+
+_PER_PERSON_WORDS = tuple(tuple(x.split()) for x in table("money")["per_person"]["after"])
+
+
+def _per_person_after(toks: list[_Tok], j: int) -> bool:
+    """ "1200 a person", "300 each": the number before is an amount per person, not people."""
+    words = tuple(t.w for t in toks[j:j + 4])
+    return any(words[:len(p)] == p for p in _PER_PERSON_WORDS)
 
 
 def _join_at(toks: list[_Tok], i: int) -> int:
@@ -302,37 +361,59 @@ def _join_at(toks: list[_Tok], i: int) -> int:
     return j - i
 
 
+def _side_by_side(toks: list[_Tok], item: _Item) -> bool:
+    """A companion that may follow the last one with no joining word: "2 adults 1 baby", "me my wife"."""
+    if item.kind == "bare":
+        return False
+    return item.numbered or item.kind in ("count", "total") or toks[item.start].w in POSSESSIVES
+
+
+def _coming(toks: list[_Tok], j: int) -> bool:
+    """ "gf coming too", "my sister is coming along", "my husband will join me" after a companion at ``j``."""
+    words = tuple(t.w for t in toks[j:j + 4])
+    return any(words[:len(p)] == p for p in COMING)
+
+
 def _phrases(toks: list[_Tok]) -> list[_Phrase]:
     out: list[_Phrase] = []
     i = 0
     while i < len(toks):
         lead = _join_at(toks, i)
-        item = _item_at(toks, i + lead, False) if i + lead < len(toks) else None
-        if item is None:
+        take = lead == 0 and i > 0 and toks[i - 1].w in TAKE  # "taking my parents", "take her"
+        item = _item_at(toks, i + lead, take) if i + lead < len(toks) else None
+        if item is None or item.kind == "bare":
             i += max(1, lead)
             continue
-        lead_words = {t.w for t in toks[i:i + lead]}
-        implied = bool(lead_words & {"with", "w/"}) or (lead == 0 and i > 0 and toks[i - 1].w in TAKE)
+        lead_words = " ".join(t.w for t in toks[i:i + lead])
+        implied = any(re.search(rf"(?:^|\s){re.escape(x)}(?:\s|$)", lead_words) for x in WITH) or take
         items = [item]
         j = item.end
         while j < len(toks):
             n = _join_at(toks, j)
-            if not n or j + n >= len(toks):
+            if j + n >= len(toks):
                 break
-            nxt = _item_at(toks, j + n, True)
-            if nxt is None:
+            nxt = _item_at(toks, j + n, n > 0)
+            if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
+            if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
+            if items[-1].kind in ("count", "total", "bare") and toks[j].w == "(":
+                break  # "five of us (my wife, our three children and I)": what follows says who they are
             items.append(nxt)
             j = nxt.end
         includes = False
-        tail = [t.w for t in toks[j:j + 3]]
+        tail = [t.w for t in toks[j + (j < len(toks) and toks[j].w == "("):][:3]]
         if tail[:2] in (["including", "me"], ["counting", "me"], ["me", "included"], ["incl", "me"],
                         ["including", "myself"], ["myself", "included"]):
-            includes, j = True, j + 2
+            includes, j = True, j + 2 + (toks[j].w == "(")
+            j += j < len(toks) and toks[j].w == ")"
+        elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
+                toks[items[-1].start - 1].w == "(":
+            includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
         ph = _Phrase(items, items[0].start, j, includes_speaker=includes)
-        if implied and not any(x.kind == "speaker" for x in items):
+        if (implied or _coming(toks, j)) and not any(x.kind == "speaker" for x in items):
             ph.implied_speaker = True
-            ph.start = i
+            ph.start = min(i, ph.start)
         prev = out[-1] if out else None
         if (prev is not None and ph.implied_speaker and any(x.kind == "speaker" for x in prev.items)
                 and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
@@ -360,8 +441,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         if not used:
             return None, 0
         after = words[j + used] if j + used < len(words) else ""
-        if after in NOT_PEOPLE or _AGE_AFTER.match(after) or after in ("-", "/", "to") or (after == "of" and not (
-                j + used + 1 < len(words) and words[j + used + 1] == "us")):
+        # "for 3 to 4 days" is a length; "for 3 to new orleans" a count
+        to_number = after == "to" and j + used + 1 < len(words) and _number(toks, j + used + 1)[1] > 0
+        if after in NOT_PEOPLE or after in GROUP_OF or _AGE_AFTER.match(after) or after in ("-", "/") or to_number or (
+                after == "of" and not (j + used + 1 < len(words) and words[j + used + 1] == "us")):
             return None, 0
         return n, used
 
@@ -370,7 +453,13 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         # "the three of us", "all 4 of us"
         n, used = _number(toks, i)
         if used and words[i + used:i + used + 2] == ["of", "us"]:
-            out.append((n, i - (1 if i and words[i - 1] in ("the", "all") else 0), i + used + 2, "of us"))
+            a, b = i - (1 if i and words[i - 1] in ("the", "all") else 0), i + used + 2
+            ph = starts.get(a) or starts.get(i)
+            if ph is not None and ph.total is not None and ph.items[0].kind == "count" and len(ph.items) > 1 and all(
+                    x.kind in ("relation", "group", "pronoun", "pet") for x in ph.items[1:]) and \
+                    words[b] in ("+", "and", "&", "plus", "with", "w/", "w"):
+                n, b = ph.total, ph.end  # "the two of us and our 5yo": the companions come on top
+            out.append((n, a, b, "of us"))
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
         for key in _WE_ARE:
@@ -397,7 +486,7 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
             n, used = number_at(i + 1)
             if used:
                 nxt = words[i + 1 + used] if i + 1 + used < len(words) else ""
-                if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "to", "-", "of", "or") \
+                if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "-", "of", "or") \
                         and not re.fullmatch(r"\d+", nxt):
                     out.append((n, i, i + 1 + used, w))
         # "Travelers: 2", "party size 3", "pax: 4"
@@ -424,12 +513,111 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
 
 
 def _subset(words: list[str], end: int) -> bool:
-    return end < len(words) and words[end] in ("are", "is", "have", "eat", "don't", "can't", "will", "would", "need",
-                                                "prefer", "like", "love", "hate", "want")
+    return end < len(words) and words[end] in _SUBSET_VERBS
+
+
+#: "two of us are vegetarian", "2 of us smoke": a verb after "N of us" makes it a part of the group
+_SUBSET_VERBS = frozenset({
+    "are", "is", "have", "eat", "don't", "dont", "can't", "cant", "will", "would", "need", "prefer", "like", "love",
+    "hate", "want", "wanna", "smoke", "smokes", "drink", "drive", "fly", "work", "use", "do", "can", "might", "may",
+    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r"})
 
 
 def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
     return text.quote(toks[a].start, toks[b - 1].end)
+
+
+def _has(s: str, phrases: tuple[str, ...]) -> re.Match | None:
+    return re.search(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in phrases) + r")(?![\w'])", s)
+
+
+def _hosts(toks: list[_Tok]) -> set[int]:
+    """Token indexes of companions the writer visits or stays with ("visiting my sister"): hosts, not travellers."""
+    out = set()
+    for k, t in enumerate(toks):
+        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS):
+            j = k + 1
+            while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w)):
+                j += 1
+            if j < len(toks) and _relation(toks[j].w, True):
+                out.add(j)
+    return out
+
+
+def _for_others(text: Text, toks: list[_Tok], p: _Phrase) -> bool:
+    """The writer books the trip for the companions of ``p`` and does not travel: they are spoken of in the
+    third person ("booking for my parents, they want …", "my sister and her kids are going, im booking for
+    them") and nothing says the writer goes ("we", "me and …", "I'm joining")."""
+    if any(i.kind == "speaker" for i in p.items) or p.implied_speaker or p.includes_speaker:
+        return False
+    s = text.norm
+    if not _has(s, THIRD_PERSON) or _has(s, WRITER_GOES):
+        return False
+    before = [t.w for t in toks[max(0, p.start - 2):p.start]]
+    after = [t.w for t in toks[p.end:p.end + 2]]
+    return "for" in before or bool(after and after[0] in _THIRD_VERBS)
+
+
+_THIRD_VERBS = frozenset({"are", "is", "want", "wants", "would", "will", "need", "needs", "have", "has", "plan", "plans",
+                          "like", "love", "live", "lives", "'re", "were", "was", "wanna", "can't", "cant", "don't", "dont",
+                          "travel", "travels", "fly", "drive", "go", "hope", "hopes", "prefer", "prefers"})
+
+
+def _corrected(text: Text, toks: list[_Tok], end: int, start: int) -> bool:
+    """A correction word between token ``end`` (exclusive) and ``start`` ("4 of us … actually its 3")."""
+    between = text.norm[toks[end - 1].end:toks[start].start]
+    return _has(between, CORRECTIONS) is not None
+
+
+def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, int, str]],
+                   counted: list[_Phrase]) -> PeopleReading:
+    def span(a: int, b: int) -> Span:
+        return Span(toks[a].start, toks[b - 1].end)
+
+    values = {t[0] for t in totals}
+    n, a, b, _kind = totals[0]
+    uncertain, note = False, None
+    if len(values) > 1:
+        last = totals[-1]
+        prior = [t for t in totals if t[0] != last[0] and t[2] <= last[1]]
+        if prior and len({t[0] for t in totals if t[1] > prior[-1][1]}) == 1 and _corrected(text, toks, prior[-1][2], last[1]):
+            # "3 of us … oh wait my cousin is coming too so 4": the writer corrects the count
+            n, a, b = last[0], last[1], last[2]
+            note = f"{_quote(text, toks, prior[-1][1], prior[-1][2])!r} corrected to {_quote(text, toks, a, b)!r}"
+        else:
+            best = max(totals, key=lambda t: (t[3] in ("group of", "we are", "of us", "in total", "n people"), t[1]))
+            n, a, b = best[0], best[1], best[2]
+            shown = ", ".join(repr(_quote(text, toks, t[1], t[2])) for t in totals)
+            uncertain, note = True, f"the request gives different counts: {shown}"
+    over = [p for p in counted if p.total is not None and p.total > n and not (p.start >= a and p.end <= b)
+            and not (note and p.end <= b)]
+    if over and not uncertain:
+        uncertain = True
+        note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
+    # "2 ppl … w/ a baby": many people leave a baby out of a head count
+    baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS), None)
+    if baby is not None and not uncertain:
+        uncertain = True
+        note = f"does {_quote(text, toks, a, b)!r} count {_quote(text, toks, baby.start, baby.end)!r}?"
+    return PeopleReading(n, span(a, b), uncertain, note)
+
+
+def _taken_back_total(text: Text, toks: list[_Tok], totals: list[tuple[int, int, int, str]]):
+    """ "we're 4, no wait, 5": a bare number right after a correction replaces the count it takes back."""
+    for t in totals:
+        c = text.taken_back(toks[t[1]].start)
+        if c is None:
+            continue
+        k = next((k for k, x in enumerate(toks) if x.start >= c.after[0]), None)
+        if k is None:
+            continue
+        n, used = _number(toks, k)
+        nxt = toks[k + used].w if k + used < len(toks) else ""
+        if used and 0 < n <= MAX_PEOPLE and (not nxt or nxt in _CLAUSE_END or nxt in (",", "of", "people", "ppl", "pax")
+                                             or nxt in TOTAL_UNITS):
+            end = k + used + (2 if nxt == "of" else 1 if nxt in TOTAL_UNITS else 0)
+            return [x for x in totals if x is not t] + [(n, k, min(end, len(toks)), "corrected")]
+    return totals
 
 
 def find_people(text: Text) -> PeopleReading:
@@ -440,8 +628,9 @@ def find_people(text: Text) -> PeopleReading:
         return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)",
                              default=True)
     phrases = _phrases(toks)
-    totals = _totals(toks, phrases)
+    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
     counted = [p for p in phrases if p.counts]
+    hosts = _hosts(toks)
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)
@@ -449,19 +638,7 @@ def find_people(text: Text) -> PeopleReading:
     reading: PeopleReading | None = None
     used: list[tuple[int, int]] = []
     if totals:
-        values = {t[0] for t in totals}
-        n, a, b, _kind = totals[0]
-        uncertain, note = False, None
-        if len(values) > 1:
-            best = max(totals, key=lambda t: (t[3] in ("group of", "we are", "of us", "in total", "n people"), t[1]))
-            n, a, b = best[0], best[1], best[2]
-            shown = ", ".join(repr(_quote(text, toks, t[1], t[2])) for t in totals)
-            uncertain, note = True, f"the request gives different counts: {shown}"
-        over = [p for p in counted if p.total is not None and p.total > n and not (p.start >= a and p.end <= b)]
-        if over and not uncertain:
-            uncertain = True
-            note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
-        reading = PeopleReading(n, span(a, b), uncertain, note)
+        reading = _total_reading(text, toks, totals, counted)
         used = [(t[1], t[2]) for t in totals] + [(p.start, p.end) for p in counted]
     elif counted:
         best = max(counted, key=lambda p: (len([i for i in p.items if i.kind != "pet"]) + p.implied_speaker,
@@ -478,40 +655,62 @@ def find_people(text: Text) -> PeopleReading:
                     repr(_quote(text, toks, p.start, p.end)) for p in counted)
             reading = PeopleReading(best.total, sp, bool(others), note)
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
-            plural = _WE.search(s)
+            plural = _we_beside(text, best, toks)
             if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):
                 # "we're taking our two kids": the writer's side is "we", of no stated size
                 reading.uncertain = True
-                reading.note = (f"{text.quote_span(sp)!r} with {text.quote(plural.start(), plural.end())!r}: "
-                                "how many are 'we'?")
+                reading.note = f"{sp and text.quote_span(sp)!r} with {plural!r}: how many are 'we'?"
             if not speaker and not others and _SINGULAR.search(s) and not any(i.kind == "total" for i in best.items):
-                # "booking for my wife and our son": does the writer travel too?
-                reading.uncertain = True
-                reading.note = f"{text.quote_span(sp)!r} does not say whether the writer travels too"
+                if _for_others(text, toks, best):
+                    reading.note = f"{text.quote_span(sp)!r}: the writer books for them and does not travel"
+                else:
+                    # "booking for my wife and our son": does the writer travel too?
+                    reading.uncertain = True
+                    reading.note = f"{text.quote_span(sp)!r} does not say whether the writer travels too"
+    else:
+        # "trip for my parents, theyre going …": one companion word, spoken of in the third person
+        alone = [p for p in phrases if p.total and not any(k in hosts for k in range(p.start, p.end))
+                 and _for_others(text, toks, p)]
+        if alone:
+            best = alone[0]
+            sp = span(best.start, best.end)
+            used = [(best.start, best.end)]
+            reading = PeopleReading(best.total, sp, len({p.total for p in alone}) > 1,
+                                    f"{text.quote_span(sp)!r}: the writer books for them and does not travel")
     if reading is None:
         m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
         if m:
             return PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
-        return _pronouns(text)
+        return _pronouns(text, toks, hosts)
+    if totals:
+        used += [(p.start, p.end) for p in phrases]
+    used += [(p.start, p.end) for p in phrases if all(i.kind == "pet" for i in p.items if i.kind != "speaker")]
     reading.spans = [span(a, b) for a, b in used]
     if totals:
         return reading  # a stated total includes whoever else the request mentions ("a family of 4 … the kids")
-    return _unaccounted(text, toks, reading, phrases, used)
+    return _unaccounted(text, toks, reading, phrases, used, hosts)
+
+
+def _we_beside(text: Text, p: _Phrase, toks: list[_Tok]) -> str | None:
+    """ "we" in the clause of a companion phrase that only implies the writer ("we're taking our two kids")."""
+    a, b = text.clause_of(toks[p.start].start)
+    m = _WE.search(text.norm, a, toks[p.start].start)
+    return text.quote(m.start(), m.end()) if m else None
 
 
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],
-                 used: list[tuple[int, int]]) -> PeopleReading:
+                 used: list[tuple[int, int]], hosts: set[int]) -> PeopleReading:
     """A companion the reading did not count ("kids under 10 with us" beside "my wife and I") makes it uncertain."""
     if reading.uncertain or reading.value is None:
         return reading
     counted = {i.relation for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)}
     for k, t in enumerate(toks):
-        if any(a <= k < b for a, b in used):
+        if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
         rel = _relation(t.w, prev in FILLERS)
-        if rel is None or rel in counted or prev in ("no", "without", "not"):
-            continue
+        if rel is None or rel in counted or f"{rel}s" in counted or prev in ("no", "without", "not"):
+            continue  # "me + 2 friends … my friend hates it": one of those counted
         if k + 1 < len(toks) and toks[k + 1].w in ("under", "over", "aged", "ages", "age", "allowed", "welcome", "friendly"):
             if not re.search(r"\b(?:with us|coming|too|as well|along)\b", text.norm[t.end:t.end + 40]):
                 continue  # "kids under 10 welcome" speaks of a rule; "kids under 10 with us" travel
@@ -521,18 +720,27 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
 
 
 _WE = re.compile(r"\b(?:we|us|we're|we'd|we'll|we've|ourselves)\b")
-_SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|i'd|i'll|i've|mine)\b")
+_SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|im|i'd|i'll|i've|mine)\b")
 _PLURAL = re.compile(r"\b(?:we|us|our|ours|ourselves|we're|we'd|we'll|we've|they|their|them|each|apiece|"
                      r"per (?:person|head|traveller|traveler)|a head|everyone|everybody|all of us)\b")
 
 
-def _pronouns(text: Text) -> PeopleReading:
-    """No count and no companion: "I" alone reads as one (uncertain), "we" alone stays missing."""
+def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
+    """No count and no companion: "I" alone is one traveller, "we" alone stays missing. "I" beside words for
+    other people of no stated number ("w my fam", "for Mr. and Mrs. Lee", "my sister") reads as one, to confirm."""
     s = text.norm
     sing, plur = _SINGULAR.search(s), _PLURAL.search(s)
     if sing and not plur:
-        return PeopleReading(1, Span(sing.start(), sing.end()), True,
-                             f"no traveller count; read as 1 from {text.quote(sing.start(), sing.end())!r}")
+        said = text.quote(sing.start(), sing.end())
+        others = _has(s, UNNUMBERED)
+        rel = next((t for k, t in enumerate(toks) if k not in hosts and _relation(t.w, k > 0 and toks[k - 1].w in FILLERS)
+                    and not (k and toks[k - 1].w in ("no", "without", "not"))), None)
+        if others or rel is not None:
+            word = text.quote(others.start(), others.end()) if others else text.quote(rel.start, rel.end)
+            return PeopleReading(1, Span(sing.start(), sing.end()), True,
+                                 f"read as 1 from {said!r}, but the request also speaks of {word!r}: do they travel?")
+        return PeopleReading(1, Span(sing.start(), sing.end()), False, f"the writer alone ({said!r})",
+                             spans=[Span(sing.start(), sing.end())])
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
     return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)", default=True)

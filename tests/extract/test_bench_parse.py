@@ -132,11 +132,11 @@ def test_calibration_asks_everything_and_keeps_nothing(demo):
 
 
 def test_flag_figures_overall_and_per_class(demo):
-    # right and unflagged; right but flagged (a count read from "me" alone); missing and right (gold null)
+    # right and unflagged; right but flagged (a count read from "me" beside "my family"); missing and right (gold null)
     a = q("We go from Chicago to Denver, 3 days, 2 people", org="Chicago", dest="Denver", days=3,
           visiting_city_number=1, people_number=2)
     a["classes"] = ["people"]
-    b = q("plan me a trip from Chicago to Denver, 3 days", org="Chicago", dest="Denver", days=3,
+    b = q("plan me a trip from Chicago to Denver, 3 days, my family may come", org="Chicago", dest="Denver", days=3,
           visiting_city_number=1, people_number=1)
     b["classes"] = ["people", "terse"]
     res = bench.run([a, b], lambda _q: demo)

@@ -64,9 +64,13 @@ def test_an_everyday_word_is_no_misspelt_relation():
     assert find_people(Text("don't bother with my college stuff, just me")).value == 1
 
 
-def test_first_person_singular_reads_as_one_and_is_uncertain():
+def test_first_person_singular_alone_reads_as_one():
+    # GOLD.md: a request in the first person singular ("I", "me", "my") is one traveller
     r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
-    assert r.value == 1 and r.uncertain and "read as 1" in r.note
+    assert r.value == 1 and not r.uncertain
+    # others of no stated number beside it: one, to confirm
+    r = find_people(Text("Plan me a trip to Chicago with my family; my budget is $2,000."))
+    assert r.value == 1 and r.uncertain and "family" in r.note
 
 
 @pytest.mark.parametrize("text", ["We want to go from Chicago to Denver", "our kids and us",

@@ -1,0 +1,169 @@
+"""Traveller counts (planner/extract/people.py): phrasing classes (issue 13, second round).
+
+Each class was named from a miss on another author's requests; the variants below were written for the
+class before looking at how the corpora phrase the rest."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.extract.people import find_people
+from tripsmt.planner.extract.text import Text
+
+
+def people(text):
+    r = find_people(Text(text))
+    return r.value, r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a bare amount after a companion list is money, not "and 2500 more"
+        ("me and my fiance, 2500, private room pls", 2), ("2 ppl, 2500, no driving", 2),
+        ("me + bf + his sister, 2700, flights only", 3), ("4 ppl 1200", 4), ("just me, 800, i wont fly", 1),
+        ("me and 2 friends, 2400, not flying", 3), ("me, my bf, his mom, 1200", 3),
+        # a bare count after "+", "and", "plus" is still people
+        ("me + 1", 2), ("me and 2 others", 3), ("it's me plus 3", 4), ("4 days, me + 3", 4),
+    ],
+)
+def test_a_bare_amount_is_no_companion(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a child named by its age ("our 4yo", "a 9 month old") is a traveller
+        ("me, my husband, our 4yo and 7yo", 4), ("me & my husband and our 3 yr old", 3),
+        ("travelling with my wife and our 2-year-old", 3), ("my partner, me and our 18-month-old", 3),
+        ("me and my wife and a 6 year old", 3), ("my wife, our 8 month old and me", 3),
+        ("me, my wife, our 5 yr old, 1500", 3),
+        # a total followed by more companions: the companions come on top of "us"
+        ("2 of us + our 9 month old", 3), ("the two of us and our 5yo", 3), ("the 3 of us plus my mom", 4),
+        ("the 4 of us and our dog", 4),
+    ],
+)
+def test_a_child_named_by_its_age_and_companions_after_a_total(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # counts and companions side by side with no joining word
+        ("2 adults 1 baby", 3), ("2 adults 2 kids (10 and 12), 1400", 4), ("2 adults 2 teens from Philadelphia", 4),
+        ("me my wife and 2 kids (7 and 9)", 4), ("3 adults 1 child", 4), ("1 adult 2 kids", 3),
+        # relation words without "my"
+        ("me, wife, 3 kids (2, 6 and 12)", 5), ("me, wife, 3 kids 3, 5, 8", 5), ("me and gf", 2),
+        ("me, wife, baby 900", 3), ("me + wife", 2),
+    ],
+)
+def test_lists_without_joining_words_or_possessives(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "w" is "with" in a chat message: the writer goes along
+        ("w my bf and our 2 cats", 2), ("going to vegas w my 3 besties", 4), ("w 2 friends", 3), ("sf for 2 days w my gf", 2),
+        # pets, numbered or not, are not travellers
+        ("for me my wife and our dog", 2), ("me, wife, 2 dogs, 500", 2), ("me and my husband + dog, 800", 2),
+        # a companion "coming too" goes with the writer
+        ("im in raleigh, wanna go to dc. gf coming too", 2), ("I'd like to go; my sister is coming along", 2),
+        ("i want to go to Denver and my husband will join me", 2),
+        # "take her", "bring him": one companion named by a pronoun
+        ("i wanna take her to san francisco", 2), ("I'm bringing him along", 2),
+    ],
+)
+def test_w_pets_and_companions_coming_along(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer books for others, who are spoken of in the third person: the writer does not travel
+        ("need a trip for my parents, theyre going from tampa to savannah", 2),
+        ("booking for my grandparents, they want to go to branson", 2),
+        ("trip for my grandparents (both in their 80s lol). they cant drive anymore", 2),
+        ("planning for my boss: she's going from atlanta to boston, by herself", 1),
+        ("booking for my dad, hes going from phoenix to tucson by himself", 1),
+        ("my sister and her 2 kids (4 and 6) are going to tampa, im booking for them", 3),
+        ("I'm arranging this for my mom and her 2 friends. They are all retired.", 3),
+        ("My parents would like to go to Denver; I am organising it for them.", 2),
+        ("can u plan something for my parents anniversary. they live in tucson. they want to go to san diego", 2),
+    ],
+)
+def test_a_trip_booked_for_others(text, n):
+    assert people(text) == (n, False)
+
+
+def test_others_with_the_writer_are_not_a_booking_for_others():
+    assert people("for my parents and me, they want a quiet place") == (3, False)
+    assert people("I'm taking my parents, they have never been") == (3, False)
+    # "for my wife and our son" with no third person and no "me": does the writer go? (asked)
+    assert people("I'd like a trip for my wife and our son")[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("trip for 3 to new orleans", 3), ("trip for 2 to miami march 14-17", 2), ("a getaway for 4 to Denver", 4),
+        ("fam of 4 (kids are 6 & 9)", 4), ("fam of 5, kids r 2, 5, 13. dog coming too", 5), ("fam of 3 w our 2 yr old", 3),
+        ("just us 2, 1100", 2), ("only us three", 3), ("us 4 from denver", 4),
+        ("me and the boys (4 of them)", 5), ("my kids (3 of them) and me", 4),
+        ("me and 3 of my sorority sisters", 4), ("me and 2 of my coworkers", 3),
+        ("me and my roomie", 2), ("me, my wife, my mother in law and father in law", 4), ("two moms and a newborn", 3),
+        ("we are one family, 2 adults and 2 children (12 and 14)", 4),
+    ],
+)
+def test_totals_and_relation_words(text, n):
+    assert people(text) == (n, False)
+
+
+def test_for_n_before_a_length_is_no_count():
+    assert find_people(Text("for 3 to 4 days")).value != 3
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a count the writer corrects: the later one, after the correction, is the count
+        ("3 of us from nashville. oh wait my cousin is coming too so 4", 4),
+        ("4 of us from seattle actually its 3 now my friend bailed", 3),
+        ("5 of us from columbus, actually make that 6 ppl", 6), ("we're 4, no wait, 5", 5),
+        ("for 2 people. Sorry, for 3 people", 3), ("2 of us, 2000. actually make that 3 ppl", 3),
+    ],
+)
+def test_a_corrected_count_is_the_later_one(text, n):
+    assert people(text) == (n, False)
+
+
+def test_two_counts_without_a_correction_are_asked():
+    v, unsure = people("for 2 people, the 3 of us")
+    assert unsure
+
+
+@pytest.mark.parametrize("text", ["can i do boston for 4 nights? from philly, march 22. budget 1500",
+                                  "trip to portland from sf march 4 - 8, me, 1500",
+                                  "book something for me march 9-11 in boston", "I want to see Denver in March"])
+def test_the_writer_alone_is_one(text):
+    assert people(text) == (1, False)
+
+
+@pytest.mark.parametrize("text", ["I want to go with the team", "I'd like a trip, my family wants to come",
+                                  "i need a trip, kids are 4 and 6", "I want to go, and 2 more may join"])
+def test_the_writer_alone_but_others_mentioned_is_asked(text):
+    assert people(text)[1] is True or people(text)[0] is None
+
+
+@pytest.mark.parametrize("text", ["5 of us total, 1200 a person", "3 ppl 300/person", "the 6 of us, 500 a person",
+                                  "4 of us, 1200, a whole cabin"])
+def test_an_amount_per_person_names_no_people(text):
+    assert people(text)[1] is False
+
+
+@pytest.mark.parametrize("text", ["2 ppl 900 w/ a baby", "we're 2, bringing our newborn", "we are 4 people. we travel with our baby"])
+def test_a_baby_beside_a_head_count_is_asked(text):
+    assert people(text)[1] is True
