@@ -263,7 +263,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
                 aged = filler = True
                 continue
             if after in NOT_PEOPLE or after in (":", "/", "-", "$", ".") or n > MAX_PEOPLE or _per_person_after(toks, j + used):
-                return None
+                return child()
             if w == "a" and used == 1:  # "a" alone is no number
                 j += 1
                 filler = True
