@@ -31,8 +31,11 @@ from tripsmt.planner.extract.text import Span, Text
 _NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?:k\b|(?P<ord>st|nd|rd|th)\b|(?![a-z]))|(?:two|three|four|five|six|"
                      r"seven|eight|nine|ten|eleven|twelve|twenty|thirty|forty|fifty|hundred|thousand|a dozen)\b)(?![/:]\d)")
 #: ages ("kids are 1 and 4", "I'm 16", "(ages 10 and 12)", "5-year-old") and restatements ("four (4)"): no field
-_AGES = re.compile(r"\b(?:is|are|aged?|ages|turned|turning|she's|he's|they're|who's|who are|who is|i'm|im|i am)\s+"
-                   r"\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\b|\b\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\s*(?:-\s*)?"
+_AGE_N = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|" \
+         r"seventeen|eighteen|nineteen)"
+_AGES = re.compile(rf"\b(?:is|are|r|aged?|ages|turned|turning|she's|he's|they're|who's|who are|who is|i'm|im|i am)\s+"
+                   rf"{_AGE_N}(?:\s*(?:,|and|&)\s*{_AGE_N})*\b"
+                   r"|\b\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\s*(?:-\s*)?"
                    r"(?:yo\b|y/o|years?[\s-]+old|year-old)|\(\s*\d{1,2}(?:\s*,\s*\d{1,2})*\s*\)|\bunder\s+(?:the age of\s+)?"
                    r"(?:10|ten)\b")
 #: a number that is an age, a time, a rating or a street: no field of the spec
@@ -81,7 +84,8 @@ def _number_field(t: Text, m: re.Match, fields: dict[str, Field]) -> str | None:
     before, after = s[max(0, m.start() - 20):m.start()], s[m.end():m.end() + 20]
     if _NO_FIELD_AFTER.match(after) or _NO_FIELD_BEFORE.search(before):
         return None
-    if _MONEY_NEAR.search(before[-8:]) or _MONEY_NEAR.match(after.lstrip()[:8]) or m.group(0).endswith("k"):
+    near = re.sub(r"^[a-z]+", "", before[-8:]) if re.match(r"[a-z]{2}", before[-9:]) else before[-8:]  # not "(yor)k"
+    if _MONEY_NEAR.search(near) or _MONEY_NEAR.match(after.lstrip()[:8]) or m.group(0).endswith("k"):
         return "budget"
     if _PEOPLE_NEAR.match(after.lstrip()[:14]) or re.search(r"\b(?:me|us)\s*(?:\+|and|plus)\s*$", before):
         return "people_number"
