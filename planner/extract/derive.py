@@ -117,18 +117,35 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
         else:
             f["visiting_city_number"] = Field("visiting_city_number", None, None, None, False,
                                               "not stated, and the length is missing")
-    # ---- per-person / per-day budget
+    # ---- per-person / per-day / per-night budget (or both: "100 pp per day")
     if ctx.budget_per is not None and _settable(f["budget"]):
-        per, amount = ctx.budget_per
-        by = "people_number" if per == "person" else "days"
-        n = f[by].value
-        if n is not None:
-            f["budget"] = Field("budget", amount * int(n), "extractor", ctx.budget_evidence, f[by].uncertain,
-                                f"${amount:,.0f} per {per} × {n}", derived=True)
-        else:
-            f["budget"] = Field("budget", None, None, ctx.budget_evidence, False,
-                                f"${amount:,.0f} per {per}; the {'traveller count' if per == 'person' else 'length'} is missing")
+        f["budget"] = _per_budget(f, ctx)
     return f
+
+
+#: what a per-unit amount is multiplied by: the field, how to count from it, and the name of what is missing
+_PER = {"person": ("people_number", 0, "traveller count"), "day": ("days", 0, "length"), "night": ("days", -1, "length")}
+
+
+def _per_budget(f: dict[str, Field], ctx: Context) -> Field:
+    """ "$600 each" × travellers, "$300 a day" × days, "$150 a night" × nights (asked: the room alone, or
+    everything?), "100 pp per day" × travellers × days."""
+    per, amount = ctx.budget_per
+    total, uncertain, parts = amount, False, []
+    for unit in per.split("-"):
+        name, shift, what = _PER[unit]
+        n = f[name].value
+        if n is None:
+            return Field("budget", None, None, ctx.budget_evidence, False,
+                         f"${amount:,.0f} per {per.replace('-', ' per ')}; the {what} is missing")
+        count = int(n) + shift
+        total *= count
+        uncertain = uncertain or f[name].uncertain or unit == "night"
+        parts.append(f"{count} {'night' if unit == 'night' else unit}{'s' if count != 1 else ''}")
+    note = f"${amount:,.0f} per {per.replace('-', ' per ')} × " + " × ".join(parts)
+    if "night" in per:
+        note += " (a nightly amount: for the room alone, or for everything?)"
+    return Field("budget", total, "extractor", ctx.budget_evidence, uncertain, note, derived=True)
 
 
 def rederive(req: ParsedRequest, changed: str) -> ParsedRequest:

@@ -15,8 +15,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from tripsmt.planner.extract.lexicon import alternation, table
-from tripsmt.planner.extract.numbers import DIGITS, TENS, UNITS, WORDNUM, parse_number
+from tripsmt.planner.extract.lexicon import alternation, near_word, table
+from tripsmt.planner.extract.numbers import AMOUNT_DIGITS, TENS, UNITS, WORDNUM, parse_amount
 from tripsmt.planner.extract.text import Span, Text
 
 _T = table("money")
@@ -24,29 +24,55 @@ MIN_UNMARKED = _T["cues"]["min_unmarked"]
 FOREIGN = _T["currency"]["foreign"]
 _THOUSANDS = alternation(_T["currency"]["thousands"], boundary=False) + r"\b"
 #: an amount: digits ("1,500", "1 200" before a currency word), or words ("fourteen hundred")
-_N = rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)"
+_N = rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)"
 _AMOUNT = rf"{_N}(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_BEFORE = re.compile(r"(?P<cur>" + "|".join(re.escape(c) if not c.isalpha() else rf"\b{c}" for c in
                                                 _T["currency"]["before"]) + rf")\s?{_AMOUNT}")
 #: "1 200 USD": thousands set off by a space, before a currency word
-_AMOUNT_SPACED = rf"(?P<n>\d{{1,3}}(?: \d{{3}})+(?!\d)|{DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
+_AMOUNT_SPACED = rf"(?P<n>\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_AFTER = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + "|".join(
     re.escape(c) + (r"\b" if c.isalpha() else "") for c in _T["currency"]["after"]) + ")")
 #: "3k", "2.5k", "three grand", "six thousand": a thousands word marks money by itself
 _MORE_WORDS = r"(?![\s-]+(?:and[\s-]+)?(?:" + "|".join([*UNITS, *TENS, "hundred"]) + r")\b)"
-_K = re.compile(rf"(?P<n>{DIGITS}|\b{WORDNUM}\b)\s?(?P<k>{_THOUSANDS}){_MORE_WORDS}")
+_K = re.compile(rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)\s?(?P<k>{_THOUSANDS}){_MORE_WORDS}")
 _BETWEEN = alternation(_T["cues"]["between"])
-_CUE_AMOUNT = re.compile(alternation(_T["cues"]["before"]) + rf"(?:\s+{_BETWEEN})*[\s:]*{_AMOUNT}")
+_CUE_AMOUNT = re.compile(alternation(_T["cues"]["before"]) + rf"(?:\s*{_BETWEEN})*[\s:~]*{_AMOUNT}")
+#: what may follow a budget word before its amount ("… is about 1200")
+_AFTER_CUE = re.compile(rf"(?:\s*{_BETWEEN})*[\s:~]*{_AMOUNT}")
+#: budget words a slip of the keyboard away ("budgte", "buget"), and everyday words they must not be read from
+_TYPO_CUES = ("budget",)
+_NOT_CUES = frozenset({"budge", "budged", "bugs", "buggy", "fudge", "nudge", "gadget", "midget"})
 _AMOUNT_CUE = re.compile(rf"{_AMOUNT}\s+" + alternation(_T["cues"]["after"]))
-_PER_PERSON = re.compile(r"^\s*(?:" + alternation(_T["per_person"]["after"], boundary=False) + r")(?![a-z])")
+def _after(words) -> str:
+    return r"(?:" + alternation(words, boundary=False) + r")(?![a-z])"
+
+
+#: what an amount is for, by the words right after it: each traveller, each day, each night
+_PER_AFTER = {"person": _after(_T["per_person"]["after"]), "day": _after(_T["per_day"]["after"]),
+              "night": _after(_T["per_night"]["after"])}
 _PER_PERSON_BEFORE = re.compile(alternation(_T["per_person"]["before"]))
-_PER_PERSON_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:" + alternation(_T["per_person"]["after"], boundary=False) + r")(?![a-z])")
-_PER_DAY = re.compile(r"^\s*(?:" + alternation(_T["per_day"]["after"], boundary=False) + r")(?![a-z])")
+_PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
+                      "night": re.compile(alternation(_T["per_night"]["before"]))}
+#: "600 each", "200 a day", "150/night": a per-person or per-day word marks a number as money by itself
+_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())})")
+#: the smallest number read as money from a per-day or per-night word alone ("3 meals a day" is none)
+MIN_PER_DAY = 20
 _FINAL = re.compile(alternation(_T["final"]["words"], boundary=False) + r"[^.;!?]{0,12}$")
 _NO_BUDGET = re.compile(alternation(_T["none"]["phrases"]))
-_NOT_MONEY_AFTER = re.compile(r"^\s*" + alternation(_T["not_money_after"]["words"]))
+_NOT_MONEY_AFTER = re.compile(r"^\s*(?:" + alternation(_T["not_money_after"]["words"], boundary=False) + r")(?![a-z])")
+#: words after a small number that count things, not dollars ("2 dogs", "3 bedrooms"); after a big one they are
+#: the next words ("800 dogs r coming": 800, and the dogs come)
+_SMALL_COUNT_AFTER = re.compile(r"^\s*(?:" + alternation(_T["not_money_after"]["small_counts"], boundary=False)
+                                + r")(?![a-z])")
+_NOT_MONEY_BEFORE = re.compile(r"(?<![a-z])(?:" + alternation(_T["not_money_after"]["before"], boundary=False)
+                               + r")\s*$")
 _RANGE = re.compile(r"^\s*(?:-|to|and|or|\u2013)\s*$")
-_BARE = re.compile(rf"(?<![\d/.:$-])\b(?:\d{{1,3}}(?:,\d{{3}})+|\d{{3,6}})\b(?![/.:-]\d)|\b{WORDNUM}\b")
+_APPROX = _after(_T["approx"]["after"])
+#: a number no money word marks: "900", "1,200", "1.500", "fifteen hundred", a range "1200-1500" (its upper end),
+#: "700ish", "~900"
+_BARE_N = r"(?:\d{1,3}(?:,\d{3})+|\d{1,3}(?:\.\d{3})+|\d{3,6})"
+_BARE = re.compile(rf"(?<![\d/.:$-])(?P<approx>~\s?)?\b(?P<n>{_BARE_N})(?:\s?(?:-|to|\u2013)\s?(?P<hi>{_BARE_N}))?"
+                   rf"(?P<ish>\s?{_APPROX})?(?![/.:-]?\d)(?![a-z])|\b(?P<w>{WORDNUM})\b")
 
 
 @dataclass
@@ -71,13 +97,45 @@ class BudgetReading:
 
 def _value(m: re.Match) -> float | None:
     raw = m.group("n")
-    n = parse_number(raw.replace(" ", ",") if re.fullmatch(r"[\d ]+", raw) else raw)
+    k = (m.groupdict().get("k") or "").strip()
+    if k and re.fullmatch(r"\d+\.\d{3}", raw):
+        raw = raw.rstrip("0") or raw  # "1.500k" is 1.5 thousand, not a European 1500 thousand
+    n = parse_amount(raw.replace(" ", ",") if re.fullmatch(r"[\d ]+", raw) else raw)
     if n is None:
         return None
-    k = (m.groupdict().get("k") or "").strip()
     if k:
         n *= 1000
     return n
+
+
+def _per(text: Text, start: int, end: int) -> str | None:
+    """What an amount at ``start``-``end`` is for, by the words after it ("$600 each", "$300 a day", "100 pp per
+    day", "$150 a night") or before it in its sentence ("each of us has $350", "a daily budget of $200"):
+    "person", "day", "night", "person-day", "person-night" or None (the whole trip)."""
+    s = text.norm
+    found: list[str] = []
+    pos = end
+    for _ in range(2):  # "pp per day", "a day each": two words, in either order
+        for kind in ("day", "night", "person"):  # "each day" before "each"
+            m = re.match(r"\s*" + _PER_AFTER[kind], s[pos:])
+            if m and kind not in found:
+                found.append(kind)
+                pos += m.end()
+                break
+        else:
+            break
+    a = max(text.sentence_of(start)[0], start - 40)
+    head = s[a:start]
+    if "person" not in found and _PER_PERSON_BEFORE.search(head) and not re.search(
+            r"\b(?:for|between)\s+(?:all|us|everyone)", head):
+        found.append("person")  # "each of us has $350", "budget per person is 700 dollars"
+    for kind in ("day", "night"):
+        if not ({"day", "night"} & set(found)) and _PER_LENGTH_BEFORE[kind].search(head):
+            found.append(kind)  # "a daily budget of $200"
+    length = next((k for k in found if k in ("day", "night")), None)
+    if "person" in found:
+        return f"person-{length}" if length else "person"
+    return length
 
 
 def find_amounts(text: Text) -> list[Amount]:
@@ -94,12 +152,7 @@ def find_amounts(text: Text) -> list[Amount]:
             return
         if _NOT_MONEY_AFTER.match(s[m.end():]) and not m.groupdict().get("cur"):
             return
-        per = per or ("person" if _PER_PERSON.match(s[m.end():]) else "day" if _PER_DAY.match(s[m.end():]) else None)
-        if per is None:
-            a = max(text.sentence_of(m.start())[0], m.start() - 40)
-            if _PER_PERSON_BEFORE.search(s[a:m.start()]) and not re.search(r"\b(?:for|between)\s+(?:all|us|everyone)", s[a:m.start()]):
-                per = "person"  # "each of us has $350", "budget per person is 700 dollars"
-        out.append(Amount(v, span, True, per, foreign))
+        out.append(Amount(v, span, True, per or _per(text, m.start(), m.end()), foreign))
 
     for m in _CUR_BEFORE.finditer(s):
         add(m, FOREIGN.get(m.group("cur").strip()))
@@ -107,12 +160,19 @@ def find_amounts(text: Text) -> list[Amount]:
         add(m, FOREIGN.get(m.group("cur")))
     for m in _K.finditer(s):
         add(m)
-    for m in _PER_PERSON_AMOUNT.finditer(s):
-        add(m, per="person")  # "600 each"
+    for m in _PER_AMOUNT.finditer(s):
+        per = _per(text, m.start("n"), m.end("k") if m.group("k") else m.end("n"))
+        if per is not None and (per.startswith("person") or (_value(m) or 0) >= MIN_PER_DAY):
+            add(m, per=per)  # "600 each", "200 a day", "150/night"
     for rx in (_CUE_AMOUNT, _AMOUNT_CUE):
         for m in rx.finditer(s):
             v = _value(m)
             if v is not None and v >= MIN_UNMARKED:
+                add(m)
+    for w in re.finditer(r"[a-z]{5,}", s):  # a slip in the budget word ("budgte 1400", "buget: 900")
+        if w.group(0) not in ("budget", "budgets") and near_word(w.group(0), _TYPO_CUES, not_words=_NOT_CUES):
+            m = _AFTER_CUE.match(s, w.end())
+            if m and (_value(m) or 0) >= MIN_UNMARKED:
                 add(m)
     out.sort(key=lambda a: a.span.start)
     return _ranges(text, out)
@@ -196,20 +256,64 @@ def _taken_back(text: Text, a: Amount, amounts: list[Amount]) -> bool:
 
 
 def _bare(text: Text, taken: list[Span]) -> BudgetReading:
-    """A number no reader explains, big enough to be a trip's budget: read as the budget, to confirm."""
-    found = []
-    for m in _BARE.finditer(text.norm):
+    """A number no reader explains, big enough to be a trip's budget ("boise to salt lake, 3/27-3/29, 900"):
+    the budget. It is read with confidence when it is the only such number and stands by itself, set off by
+    punctuation or right after what another reader used ("2 ppl 800 we want a whole apt", "me and my dad
+    350"); otherwise it is read to confirm. A bare 19xx/20xx is a year unless it stands by itself away from
+    a month or a day ("march 7-10, 2 ppl, 2000")."""
+    s = text.norm
+    found: list[tuple[float, Span, bool]] = []
+    for m in _BARE.finditer(s):
         span = Span(m.start(), m.end())
-        if any(span.overlaps(t) for t in taken) or _NOT_MONEY_AFTER.match(text.norm[m.end():]):
+        if any(span.overlaps(t) for t in taken) or _NOT_MONEY_AFTER.match(s[m.end():]) or \
+                _NOT_MONEY_BEFORE.search(s[max(0, m.start() - 16):m.start()]):
             continue
-        v = parse_number(m.group(0))
-        if v is None or not MIN_UNMARKED <= v <= 100_000 or (1900 <= v <= 2099 and re.fullmatch(r"\d{4}", m.group(0))):
+        if _SMALL_COUNT_AFTER.match(s[m.end():]) and (parse_amount(m.group("n") or m.group("w")) or 0) <= 50:
+            continue  # "2 dogs"; "800 dogs r coming" is 800, then the dogs
+        raw = m.group("n") or m.group("w")
+        v = parse_amount(raw)
+        hi = parse_amount(m.group("hi")) if m.group("hi") else None
+        if v is not None and hi is not None:
+            if hi <= v:
+                continue  # "300-200" is no range of money
+            v = hi  # "1200-1500": its upper end
+        if v is None or not MIN_UNMARKED <= v <= 100_000:
             continue
-        found.append((v, span))
+        alone = _set_off(text, span, taken)
+        if re.fullmatch(r"(?:19|20)\d\d", raw) and hi is None:
+            if not alone:
+                continue  # a year ("since 2019")
+            alone = not _after_date_word(s, span.start)  # "march 26-29, 2000": the budget, or a year? (asked)
+        found.append((v, span, alone))
     if not found:
         return BudgetReading(None, None)
-    v, span = found[-1]
+    v, span, alone = found[-1]
+    if len(found) == 1 and alone:
+        return BudgetReading(v, span, False, f"the number {text.quote_span(span)!r}, set off by itself: the budget",
+                             None, v)
     note = f"read the bare number {text.quote_span(span)!r} as the budget"
     if len(found) > 1:
-        note += " (the request has other numbers: " + ", ".join(repr(text.quote_span(s)) for _, s in found[:-1]) + ")"
+        note += " (the request has other numbers: " + ", ".join(repr(text.quote_span(x[1])) for x in found[:-1]) + ")"
     return BudgetReading(v, span, True, note, None, v)
+
+
+def _set_off(text: Text, span: Span, taken: list[Span]) -> bool:
+    """A number that stands by itself: after the start, punctuation or what another reader used, and before
+    the end, punctuation or a word (not a question mark: "idk 800?")."""
+    s = text.norm
+    head = re.sub(r"\s*(?:\b(?:and|with|plus)|[&+])\s*$", "", s[:span.start].rstrip())  # "march 14-17 and 1500"
+    after = s[span.end:].lstrip()
+    if after.startswith("?"):
+        return False
+    if not head or head[-1] in ",.;:!()" or head.endswith(" -") or head.endswith("--"):
+        return True
+    return any(abs(t.end - len(head)) <= 1 for t in taken)
+
+
+_DATE_WORD = re.compile(r"(?:\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|nov|dec)[a-z]*\.?|\d{1,2}(?:st|nd|rd|th)?|"
+                        r"\b(?:in|of|year))\s*,?\s*$")
+
+
+def _after_date_word(s: str, start: int) -> bool:
+    """ "March 2000", "the 5th, 2000", "in 2000": a month or a day before a 19xx/20xx makes it a year."""
+    return _DATE_WORD.search(s[max(0, start - 16):start]) is not None

@@ -32,6 +32,11 @@ WORDNUM = rf"(?:(?:{_WORD})(?:(?:[\s-]+|[\s-]+and[\s-]+)(?:{_WORD}))*)"
 DIGITS = r"(?:\d{1,3}(?:,\d{3})+|\d+)(?:\.\d+)?"
 #: either
 NUMBER = rf"(?:{DIGITS}|\b{WORDNUM}\b|\ba dozen\b)"
+#: an amount of money in digits, in the formats people write: "1,500", "1,250.50", "1500", European
+#: "1.500" / "2.000" / "1.250,00" (a dot before every three digits), and a decimal comma before a thousands
+#: word ("1,5k")
+AMOUNT_DIGITS = (r"(?:\d{1,3}(?:\.\d{3})+(?:,\d{1,2})?(?!\.?\d)|\d{1,3}(?:,\d{3})+(?:\.\d{1,2})?(?!,?\d)"
+                 r"|\d+,\d{1,2}(?=\s?(?:k|grand|thousand)\b)|\d+(?:\.\d+)?)")
 
 _ORD_TENS = "twenty|thirty"
 _ORD_WORD = "|".join(sorted(ORDINAL_WORDS, key=len, reverse=True))
@@ -65,6 +70,17 @@ def parse_number(text: str) -> float | None:
         return float(text.replace(",", ""))
     value = words_to_int(text)
     return float(value) if value is not None else None
+
+
+def parse_amount(text: str) -> float | None:
+    """An amount as people write it (see ``AMOUNT_DIGITS``): "1.500" -> 1500, "1.250,00" -> 1250, "1,5" (before
+    a thousands word) -> 1.5, "1,250.50" -> 1250.5; words as :func:`parse_number`."""
+    text = text.strip().lower()
+    if re.fullmatch(r"\d{1,3}(?:\.\d{3})+(?:,\d{1,2})?", text):
+        return float(text.replace(".", "").replace(",", "."))
+    if re.fullmatch(r"\d+,\d{1,2}", text):
+        return float(text.replace(",", "."))
+    return parse_number(text)
 
 
 def parse_int(text: str) -> int | None:

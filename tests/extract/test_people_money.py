@@ -159,10 +159,13 @@ def test_per_person_amounts_before_or_after(text):
 
 
 def test_a_bare_number_nothing_else_explains_is_the_budget_to_confirm():
-    t = Text("boise to salt lake, 3/27-3/29, 900")
+    t = Text("boise to salt lake 3/27-3/29 900 or so we hope")
     r = find_budget(t, taken=[])
     assert r.value == 900 and r.uncertain and "bare number" in r.note
     assert find_budget(t).value is None  # without the other readers' spans nothing is guessed
+    # set off by itself, it is the budget (tests/extract/test_money.py)
+    r = find_budget(Text("boise to salt lake, 3/27-3/29, 900"), taken=[])
+    assert r.value == 900 and not r.uncertain
     assert find_budget(Text("Chicago to Denver in 2022"), taken=[]).value is None  # a year is no budget
 
 
