@@ -205,7 +205,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                                t.quote(count.start, count.end), count.uncertain or conflict, note)
 
     # ---------------------------------------------------------------- people, budget
-    people = find_people(t)
+    people = find_people(t, places=name_spans)
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
