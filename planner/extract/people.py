@@ -47,7 +47,7 @@ NOT_RELATIONS = frozenset(_T["not_relations"]["words"])
 TOTAL_UNITS = frozenset(_T["units"]["everyone"])
 #: verbs before a companion phrase that take the speaker along ("I'm taking my mom, my aunt and my grandma")
 TAKE = frozenset(_T["units"]["take"])
-_FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5)
+_FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5 and w not in _T["fuzzy"]["exact_only"])
 #: how a stated total is introduced ("we're 4", "its 3 now", "just us 2")
 _WE_ARE = tuple(sorted((tuple(x.split()) for x in _T["totals"]["we_are"]), key=len, reverse=True))
 #: a companion "coming too" travels with the writer
@@ -59,6 +59,15 @@ WRITER_GOES = tuple(_T["others"]["writer_goes"])
 UNNUMBERED = tuple(_T["others"]["unnumbered"])
 #: words before a companion the writer visits or stays with: a host, not a traveller ("visiting my sister")
 HOSTS = frozenset(_T["others"]["hosts"])
+WRITER_STAYS = tuple(_T["others"]["writer_stays"])
+HONORIFICS = frozenset(_T["names"]["honorifics"])
+NOT_NAMES = frozenset(_T["names"]["not_names"])
+#: words before a relation that make it a rule, not a traveller ("allows young children"); words after it that say
+#: the person does not travel ("my sister lives there", "our friends can visit us")
+RULE_WORDS = frozenset(_T["others"]["rule_words"])
+NOT_TRAVELLING = tuple(_T["others"]["not_travelling"])
+#: words for children: one counted ("our baby daughter") covers another ("the place must accept babies")
+CHILD_WORDS = frozenset(_T["others"]["child_words"])
 #: companions a head count may leave out ("2 ppl … w/ a baby")
 INFANTS = frozenset(_T["others"]["infants"])
 #: the most people one request is read as (a larger number is an amount, a year, a street …)
@@ -66,6 +75,8 @@ MAX_PEOPLE = 50
 #: a bare number joined to a companion list ("me + 2") is people only up to this
 MAX_BARE = 20
 POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
+#: companions of no stated number read only after a possessive ("his family"; "a family trip" names no one)
+POSSESSED = frozenset(_T["possessed"]["words"])
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -170,6 +181,8 @@ def _phrase_at(toks: list[_Tok], i: int, table_: dict[tuple[str, ...], int]) -> 
 
 
 def _relation(word: str, after_filler: bool) -> str | None:
+    if word in POSSESSED:
+        return None  # read only after "my", "his", … (in _item_at)
     if word in RELATIONS:
         return word
     if word.endswith("'s") and word[:-2] in RELATIONS:
@@ -190,7 +203,7 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
         toks[k + 1].w in ("ages", "age", "aged", "she's", "he's", "they're", "both") or re.fullmatch(r"\d+", toks[k + 1].w))
     if paren:
         k += 1
-    if k < len(toks) and toks[k].w in ("who's", "who", "ages", "age", "aged", "she's", "he's", "they're", "both"):
+    if k < len(toks) and toks[k].w in ("who's", "who", "ages", "age", "aged", "she's", "he's", "they're", "both", "of"):
         k += 1
         if k < len(toks) and toks[k].w in ("is", "are", "aged"):
             k += 1
@@ -208,8 +221,8 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
                 break  # "me, wife, 3 kids": a count of the next companions, not an age
             ages.append(int(w))
             k += 1
-        elif w in (",", "and", "&") and ages:
-            k += 1
+        elif w in (",", "and", "&", "to", "or") and ages:
+            k += 1  # "(2, 5 and 7)", "aged 12 to 14"
         elif _AGE_AFTER.match(w) and ages:
             k += 1
         else:
@@ -233,16 +246,37 @@ def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
     return None, j
 
 
-def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
+def _name_at(toks: list[_Tok], i: int, names: frozenset[int]) -> tuple[int, int] | None:
+    """People named by name at token ``i``: "Mr. Hale" (1), "Mr. and Mrs. Delacroix" (2), "Anil Patel" (1):
+    how many, and the index after the name."""
+    k, count = i, 0
+    while k < len(toks) and toks[k].w in HONORIFICS:
+        count, k = count + 1, k + 1
+        k += k < len(toks) and toks[k].w == "."
+        if k + 1 < len(toks) and toks[k].w in ("and", "&") and toks[k + 1].w in HONORIFICS:
+            k += 1
+    if k not in names:
+        return None
+    while k in names:
+        k += 1
+    return max(count, 1), k
+
+
+def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] = frozenset()) -> _Item | None:
     """One traveller phrase at token ``i``: the speaker, "my two daughters", "2 adults", "a couple", "her",
-    "our 4yo" (a child named by its age)."""
+    "our 4yo" (a child named by its age), "Mr. Hale", "Bill" (a name)."""
     j = i
     w = toks[j].w
     if w in SPEAKER:
         return _Item(None, i, i + 1, "speaker")
-    if w in ("her", "him") and after_join and not (j + 1 < len(toks) and (
-            toks[j + 1].w in FILLERS or _relation(toks[j + 1].w, True) or _number(toks, j + 1)[1])):
-        return _Item(1, i, i + 1, "pronoun")
+    nxt0 = toks[j + 1].w if j + 1 < len(toks) else ""
+    listed = nxt0 in ("and", "&", ",", "+")  # "he and I", "him, my mother and me"
+    if ((w in ("her", "him") and (after_join or listed)) or (w in ("he", "she") and listed)) and not (nxt0 and (
+            nxt0 in FILLERS or _relation(nxt0, True) or _number(toks, j + 1)[1])):
+        return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
+    named = _name_at(toks, i, names)
+    if named is not None:
+        return _Item(named[0], i, named[1], "group" if named[0] > 1 else "name", "name")
     if w == "both" and tuple(t.w for t in toks[j:j + 3]) == ("both", "of", "us"):
         return _Item(2, i, i + 3, "group")
     num = None
@@ -289,6 +323,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
                 return child()
             continue
         rel = _relation(w, filler or num is not None or after_join)
+        if w in POSSESSED and j > 0 and toks[j - 1].w in POSSESSIVES:
+            rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
             n = num if num is not None else per
@@ -368,39 +404,68 @@ def _side_by_side(toks: list[_Tok], item: _Item) -> bool:
     return item.numbered or item.kind in ("count", "total") or toks[item.start].w in POSSESSIVES
 
 
+def _everyone(toks: list[_Tok], item: _Item) -> bool:
+    """A count of everyone: "2 persons", "3 ppl", "the 4 of us"."""
+    return item.kind == "total" or (item.kind == "count" and toks[item.end - 1].w == "us")
+
+
 def _coming(toks: list[_Tok], j: int) -> bool:
     """ "gf coming too", "my sister is coming along", "my husband will join me" after a companion at ``j``."""
     words = tuple(t.w for t in toks[j:j + 4])
     return any(words[:len(p)] == p for p in COMING)
 
 
-def _phrases(toks: list[_Tok]) -> list[_Phrase]:
+def _apposition(toks: list[_Tok], item: _Item, names: frozenset[int]) -> _Item:
+    """A name after a relation word is the same person: "my husband Gerald and I", "my boss, Mr. Hale, and his
+    daughter"."""
+    if item.kind not in ("relation", "pet") or (item.kind == "relation" and item.n != 1) or item.numbered:
+        return item  # "our old Labrador, Max,": the dog's name
+    k = item.end
+    named = _name_at(toks, k, names)
+    if named is not None and named[0] == 1:
+        item.end = named[1]
+    elif k + 1 < len(toks) and toks[k].w == ",":
+        named = _name_at(toks, k + 1, names)
+        if named is not None and named[0] == 1 and (named[1] >= len(toks) or toks[named[1]].w == "," or
+                                                    toks[named[1]].w in _CLAUSE_END or toks[named[1]].w == ")"):
+            item.end = named[1]
+    return item
+
+
+def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset()) -> list[_Phrase]:
     out: list[_Phrase] = []
     i = 0
     while i < len(toks):
         lead = _join_at(toks, i)
         take = lead == 0 and i > 0 and toks[i - 1].w in TAKE  # "taking my parents", "take her"
-        item = _item_at(toks, i + lead, take) if i + lead < len(toks) else None
+        item = _item_at(toks, i + lead, take, names) if i + lead < len(toks) else None
         if item is None or item.kind == "bare":
             i += max(1, lead)
             continue
+        item = _apposition(toks, item, names)
         lead_words = " ".join(t.w for t in toks[i:i + lead])
         implied = any(re.search(rf"(?:^|\s){re.escape(x)}(?:\s|$)", lead_words) for x in WITH) or take
+        if implied and i > 0 and (toks[i - 1].w in GROUP_OF or toks[i - 1].w in GROUPS):
+            implied = False  # "a family with two adults and one child": who the group are, not the writer's companions
         items = [item]
         j = item.end
         while j < len(toks):
             n = _join_at(toks, j)
             if j + n >= len(toks):
                 break
-            nxt = _item_at(toks, j + n, n > 0)
+            nxt = _item_at(toks, j + n, n > 0, names)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
                 break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
-            if items[-1].kind in ("count", "total", "bare") and toks[j].w == "(":
-                break  # "five of us (my wife, our three children and I)": what follows says who they are
-            items.append(nxt)
-            j = nxt.end
+            if [t.w for t in toks[j:j + n]] == ["("] or (toks[j].w == "(" and items[-1].kind in ("count", "total", "bare")):
+                # "five of us (my wife, our three children and I)", "Mr. & Mrs. Lee (my boss and his wife)": the
+                # same people again; "my sister and I (and her 2 kids)" adds
+                break
+            if _everyone(toks, items[-1]) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "we are 2 persons, my sister and me": the list says who the total are
+            items.append(_apposition(toks, nxt, names))
+            j = items[-1].end
         includes = False
         tail = [t.w for t in toks[j + (j < len(toks) and toks[j].w == "("):][:3]]
         if tail[:2] in (["including", "me"], ["counting", "me"], ["me", "included"], ["incl", "me"],
@@ -532,12 +597,18 @@ def _has(s: str, phrases: tuple[str, ...]) -> re.Match | None:
 
 
 def _hosts(toks: list[_Tok]) -> set[int]:
-    """Token indexes of companions the writer visits or stays with ("visiting my sister"): hosts, not travellers."""
+    """Token indexes of companions the writer visits or stays with ("visiting my sister"): hosts, not travellers;
+    and of the writer's own role ("I'm the coach", "I am his assistant")."""
     out = set()
     for k, t in enumerate(toks):
-        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS):
+        role = (t.w in _SELF or (k and toks[k - 1].w == "i" and t.w in ("am", "was"))) and k + 1 < len(toks) and \
+            toks[k + 1].w in ("a", "an", "the", "his", "her", "their")  # "I'm the coach", "I am his assistant"
+        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
             j = k + 1
-            while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w)):
+            # "visiting my sister"; "I am a Spanish teacher": the writer's own role, up to two words before it
+            while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w) or (
+                    role and toks[j].w.isalpha() and toks[j].w not in TAKE and toks[j].w not in JOINS
+                    and toks[j].w not in _NAME_SLOT and toks[j].w != "for" and not _relation(toks[j].w, True))):
                 j += 1
             if j < len(toks) and _relation(toks[j].w, True):
                 out.add(j)
@@ -551,13 +622,18 @@ def _for_others(text: Text, toks: list[_Tok], p: _Phrase) -> bool:
     if any(i.kind == "speaker" for i in p.items) or p.implied_speaker or p.includes_speaker:
         return False
     s = text.norm
-    if not _has(s, THIRD_PERSON) or _has(s, WRITER_GOES):
+    stays = _has(s, WRITER_STAYS) is not None  # "I'm his assistant and won't be going"
+    if not stays and (not _has(s, THIRD_PERSON) or _has(s, WRITER_GOES)):
         return False
+    if stays:
+        return True
     before = [t.w for t in toks[max(0, p.start - 2):p.start]]
-    after = [t.w for t in toks[p.end:p.end + 2]]
-    return "for" in before or bool(after and after[0] in _THIRD_VERBS)
+    after = [t.w for t in toks[p.end:p.end + 2] if t.w != ","]
+    return "for" in before or "of" in before[-1:] or bool(after and (after[0] in _THIRD_VERBS or after[0] == "who"))
 
 
+#: the writer's own role follows ("I'm the coach", "as their teacher")
+_SELF = frozenset({"i'm", "im", "as"})
 _THIRD_VERBS = frozenset({"are", "is", "want", "wants", "would", "will", "need", "needs", "have", "has", "plan", "plans",
                           "like", "love", "live", "lives", "'re", "were", "was", "wanna", "can't", "cant", "don't", "dont",
                           "travel", "travels", "fly", "drive", "go", "hope", "hopes", "prefer", "prefers"})
@@ -620,14 +696,62 @@ def _taken_back_total(text: Text, toks: list[_Tok], totals: list[tuple[int, int,
     return totals
 
 
-def find_people(text: Text) -> PeopleReading:
-    """The traveller count (see the module docstring)."""
+_NAME_SLOT = frozenset({"from", "to", "in", "at", "via", "near", "visit", "visiting", "of", "on", "into", "through"})
+
+
+def _names(text: Text, toks: list[_Tok], places: list[Span]) -> frozenset[int]:
+    """Token indexes of words that may be people's names: capitalised in the request ("Bill", "Hale"), not a
+    place the database has, not in a place's slot ("from Hyannis"), not a word that is no one's name; at the
+    start of a sentence only when the writer follows ("Bill and I")."""
+    if text.all_lower or text.shouting:
+        return frozenset()
+    out = set()
+    for k, t in enumerate(toks):
+        raw = text.raw[t.start:t.end]
+        if not (raw[:1].isupper() and raw[1:].islower() and raw.isalpha() and len(raw) > 1):
+            continue
+        if t.w in NOT_NAMES or t.w in RELATIONS or t.w in FILLERS or t.w in SPEAKER or t.w in HONORIFICS or \
+                t.w in UNITS or t.w in GROUPS or t.w in GROUP_OF or t.w in PETS or any(Span(t.start, t.end).overlaps(p) for p in places):
+            continue
+        prev = toks[k - 1].w if k else ""
+        if prev in _NAME_SLOT:
+            continue
+        if (not k or prev in _CLAUSE_END) and not _before_writer(text, toks, k):
+            continue  # a capitalised word that opens a sentence is a name only in a list with the writer
+        out.add(k)
+    # "Mr. Hale": a capitalised word after an honorific is a name wherever it stands
+    for k, t in enumerate(toks):
+        if t.w in HONORIFICS:
+            j = k + 1 + (k + 1 < len(toks) and toks[k + 1].w == ".")
+            while j < len(toks) and text.raw[toks[j].start:toks[j].start + 1].isupper() and toks[j].w.isalpha() and \
+                    toks[j].w not in HONORIFICS and toks[j].w not in NOT_NAMES:
+                out.add(j)
+                j += 1
+    return frozenset(out)
+
+
+def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
+    """ "Bill and I", "Priya, Tom and I": capitalised words and joining words, then the writer."""
+    j = k + 1
+    while j < len(toks) and j - k <= 6:
+        w = toks[j].w
+        if w in SPEAKER:
+            return toks[j - 1].w in ("and", "&")
+        if not (w in (",", "and", "&") or text.raw[toks[j].start:toks[j].start + 1].isupper()):
+            return False
+        j += 1
+    return False
+
+
+def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
+    """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
+    name)."""
     s = text.norm
     toks = _tokens(s)
     if not toks:
         return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)",
                              default=True)
-    phrases = _phrases(toks)
+    phrases = _phrases(toks, _names(text, toks, places or []))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
     counted = [p for p in phrases if p.counts]
     hosts = _hosts(toks)
@@ -653,7 +777,11 @@ def find_people(text: Text) -> PeopleReading:
             if others:
                 note = "the request names travellers in more than one way: " + ", ".join(
                     repr(_quote(text, toks, p.start, p.end)) for p in counted)
-            reading = PeopleReading(best.total, sp, bool(others), note)
+            unknown = [p for p in counted if p.total is None]
+            if unknown and not others:
+                note = (f"{_quote(text, toks, unknown[0].start, unknown[0].end)!r} does not say how many, beside "
+                        f"{text.quote_span(sp)!r}")
+            reading = PeopleReading(best.total, sp, bool(others) or bool(unknown), note)
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
             plural = _we_beside(text, best, toks)
             if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):
@@ -661,7 +789,7 @@ def find_people(text: Text) -> PeopleReading:
                 reading.uncertain = True
                 reading.note = f"{sp and text.quote_span(sp)!r} with {plural!r}: how many are 'we'?"
             if not speaker and not others and _SINGULAR.search(s) and not any(i.kind == "total" for i in best.items):
-                if _for_others(text, toks, best):
+                if any(_for_others(text, toks, p) for p in counted if p.total == best.total):
                     reading.note = f"{text.quote_span(sp)!r}: the writer books for them and does not travel"
                 else:
                     # "booking for my wife and our son": does the writer travel too?
@@ -673,9 +801,13 @@ def find_people(text: Text) -> PeopleReading:
                  and _for_others(text, toks, p)]
         if alone:
             best = alone[0]
-            sp = span(best.start, best.end)
-            used = [(best.start, best.end)]
-            reading = PeopleReading(best.total, sp, len({p.total for p in alone}) > 1,
+            # "my boss, who has a fear of flying, and his wife": companions of the same sentence joined by "and"
+            group = [best] + [p for p in phrases if p.start > best.end and p.total and text.sentence_of(toks[p.start].start)
+                              == text.sentence_of(toks[best.start].start) and toks[p.start - 1].w in ("and", "&", "plus")
+                              and not any(k in hosts for k in range(p.start, p.end))]
+            sp = span(best.start, group[-1].end)
+            used = [(p.start, p.end) for p in group]
+            reading = PeopleReading(sum(p.total for p in group), sp, False,
                                     f"{text.quote_span(sp)!r}: the writer books for them and does not travel")
     if reading is None:
         m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
@@ -698,22 +830,52 @@ def _we_beside(text: Text, p: _Phrase, toks: list[_Tok]) -> str | None:
     return text.quote(m.start(), m.end()) if m else None
 
 
+def _stem(word: str) -> str:
+    """ "babies" -> "baby", "children" -> "child", "friends" -> "friend": one form for a relation word."""
+    for tail, repl in (("ies", "y"), ("ren", ""), ("s", "")):
+        if word.endswith(tail) and len(word) > len(tail) + 2:
+            return word[: -len(tail)] + repl
+    return word
+
+
+def _no_traveller(toks: list[_Tok], k: int) -> bool:
+    """A relation word that names no one travelling: a rule ("allows young children", "kids under 10 welcome"),
+    a greeting ("Dear friends"), visitors ("our friends can visit us"), someone who stays or is gone ("my
+    sister lives there", "my grandmother passed away")."""
+    before = [t.w for t in toks[max(0, k - 3):k]]
+    after = " ".join(t.w for t in toks[k + 1:k + 4])
+    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not"):
+        return True
+    if any(w in RULE_WORDS for w in before):
+        return True  # "a place that accepts children"
+    later = " ".join(t.w for t in toks[k + 1:k + 8])
+    return _has(after, NOT_TRAVELLING) is not None and not re.search(r"\b(?:with us|coming|too|as well|along)\b", later)
+
+
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],
                  used: list[tuple[int, int]], hosts: set[int]) -> PeopleReading:
     """A companion the reading did not count ("kids under 10 with us" beside "my wife and I") makes it uncertain."""
     if reading.uncertain or reading.value is None:
         return reading
-    counted = {i.relation for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)}
+    mine = [i for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)]
+    counted = {_stem(i.relation) for i in mine if i.relation}
+    child = any(i.relation and _stem(i.relation) in CHILD_WORDS for i in mine)
+    pronoun = any(i.kind == "pronoun" for i in mine)  # "So he and I will go": he is the son named before
+    # "my director … She's travelling with one colleague": the one who takes the companions along is named before
+    taker = any(p.implied_speaker and not any(i.kind == "speaker" for i in p.items) and any(
+        a <= p.start and p.end <= b for a, b in used) and _has(text.norm[:toks[p.start].start], THIRD_PERSON)
+        for p in phrases)
+    single = 0
     for k, t in enumerate(toks):
         if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
         rel = _relation(t.w, prev in FILLERS)
-        if rel is None or rel in counted or f"{rel}s" in counted or prev in ("no", "without", "not"):
+        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k):
             continue  # "me + 2 friends … my friend hates it": one of those counted
-        if k + 1 < len(toks) and toks[k + 1].w in ("under", "over", "aged", "ages", "age", "allowed", "welcome", "friendly"):
-            if not re.search(r"\b(?:with us|coming|too|as well|along)\b", text.norm[t.end:t.end + 40]):
-                continue  # "kids under 10 welcome" speaks of a rule; "kids under 10 with us" travel
+        if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:
+            single += 1
+            continue
         note = f"{text.quote(t.start, t.end)!r} travel too but are not counted in {text.quote_span(reading.span)!r}"
         return PeopleReading(reading.value, reading.span, True, note, spans=reading.spans)
     return reading
@@ -741,6 +903,16 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
                                  f"read as 1 from {said!r}, but the request also speaks of {word!r}: do they travel?")
         return PeopleReading(1, Span(sing.start(), sing.end()), False, f"the writer alone ({said!r})",
                              spans=[Span(sing.start(), sing.end())])
+    we = _WE.search(s)
+    if we:
+        # "My wife has always dreamed of Broadway … We'll come from Rochester": 'we' beside one companion
+        rels = [(k, t) for k, t in enumerate(toks) if k not in hosts and RELATIONS.get(_relation(t.w, True) or (
+            t.w[:-2] if t.w.endswith("'s") else ""), 0) == 1 and not (k and toks[k - 1].w in ("no", "without", "not"))]
+        if len({_relation(t.w, True) or t.w[:-2] for _, t in rels}) == 1 and not _has(s, UNNUMBERED):
+            t = rels[0][1]
+            return PeopleReading(2, Span(we.start(), we.end()), True,
+                                 f"{text.quote(we.start(), we.end())!r} beside {text.quote(t.start, t.end)!r}: "
+                                 "the two of you? (confirm)")
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
     return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)", default=True)

@@ -167,3 +167,99 @@ def test_an_amount_per_person_names_no_people(text):
 @pytest.mark.parametrize("text", ["2 ppl 900 w/ a baby", "we're 2, bringing our newborn", "we are 4 people. we travel with our baby"])
 def test_a_baby_beside_a_head_count_is_asked(text):
     assert people(text)[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # people named by name: an honorific and a name, a first name beside the writer, a name after a relation word
+        ("My husband Gerald and I would like to go", 2), ("Bill and I will be going over from Tulsa", 2),
+        ("now that we have both retired, Frank and I want to see more", 2), ("Harriet and myself fancy a few nights", 2),
+        ("me and Jake from Denver", 2), ("Priya, Tom and I are going", 3), ("my friend Sam and I", 2),
+        ("I'm booking on behalf of Mr. Lowell and his wife (I'm not travelling). They want an entire place.", 2),
+        ("a trip for my employer, Mr. Fitzgerald, and his two adult sons. They wish to go to Boston", 3),
+        ("please book Dr. Lee and Ms. Park; they are flying in together", 2),
+        ("I am the assistant to Mr. and Mrs. Delacroix, who will travel together; they need a whole house", 2),
+    ],
+)
+def test_people_named_by_name(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # work and school words
+        ("booking for my CEO and her husband, they fly on Monday", 2), ("three of our directors (I'm not going with them)", 3),
+        ("we're a teacher and two students from Roanoke", 3), ("5 kids aged 12 to 14, plus me and one other parent", 7),
+        ("arranging a trip for my employer and his wife. They require an entire apartment", 2),
+        ("I'm the coach, travelling with 4 players", 5), ("our founder and her sister; they will travel together", 2),
+    ],
+)
+def test_work_and_school_companions(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a total before its breakdown, after a comma or a colon: the breakdown is not added
+        ("We are 2 persons, my sister and me, and we want to travel", 2), ("we are 3 persons, me, my wife and my brother", 3),
+        ("2 people: me and my husband", 2), ("4 ppl - me, my wife and our 2 kids", 4),
+        # ... and a total said after the list
+        ("my dad, my mom, my wife and my brother. That's 5 including me.", 5), ("me, wife, 2 kids, so that makes 4", 4),
+        # a group "with" its members: the writer is not added
+        ("we are a family with two adults and one child of 12 years", 3), ("we're a group with 3 adults", 3),
+        # companions named by a pronoun in a list
+        ("It will be him, my mother and me", 3), ("So he and I will go from Chicago", 2), ("she and I want to fly", 2),
+    ],
+)
+def test_breakdowns_and_pronoun_companions(text, n):
+    assert people(text) == (n, False)
+
+
+def test_companions_of_a_trip_for_others_split_by_a_clause():
+    t = "I'm booking for my boss, who has a real fear of flying, and his wife. They're going from St. Louis"
+    assert people(t) == (2, False)
+
+
+@pytest.mark.parametrize("text", ["My wife has always dreamed of Broadway. We'll come from Rochester.",
+                                  "my bf's bday is the 14th. we want to go to chicago"])
+def test_we_beside_one_companion_is_two_to_confirm(text):
+    assert people(text) == (2, True)
+
+
+@pytest.mark.parametrize("text", ["I'm his assistant and won't be going. Mr. Patel and his family: Mrs. Patel and their kids",
+                                  "They and their granddaughter will travel. I am the assistant to Mr. and Mrs. Roy."])
+def test_families_named_in_parts_are_asked(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer's own role is no companion
+        ("I am a Spanish teacher organising a trip for six students and myself", 7),
+        ("I'm the coach and I'm taking 4 players", 5), ("I am his assistant; I'm booking for Mr. Hale and his wife, "
+                                                        "they fly on Monday", 2),
+        # relation words that name no one travelling: a rule, a greeting, visitors, someone who stays or is gone
+        ("me + my 2 kids (3 and 5), somewhere that allows young children", 3),
+        ("me, my wife and our baby daughter; the place must accept babies", 3),
+        ("Dear friends at the travel service, my husband and I would like to go", 2),
+        ("I and my boyfriend want a place where our friends can visit us", 2),
+        ("My grandmother passed away last month. My brother and I need to be there", 2),
+        ("my sister lives in Denver; me and my husband want to go", 2),
+        # the one who takes companions along, named before ("she's travelling with one colleague")
+        ("I'm booking for my director. She's travelling with one colleague.", 2),
+        ("My son is touring universities. So he and I will go from Chicago", 2),
+        # pets named by breed, with a name
+        ("my wife and I have two rescue greyhounds coming along", 2), ("My wife and I, plus our old Labrador, Max", 2),
+        # ages after "of"
+        ("we are 4 persons: me, my wife and our two sons of 6 and 8 years", 4),
+        # "his", "her", "their" speak of others: a trip booked for them
+        ("I'm organising a trip for my boss and his daughter", 2), ("a trip for my son and his friend, 600 total", 2),
+    ],
+)
+def test_roles_rules_visitors_and_others(text, n):
+    assert people(text) == (n, False)

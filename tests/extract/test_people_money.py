@@ -68,8 +68,10 @@ def test_first_person_singular_alone_reads_as_one():
     # GOLD.md: a request in the first person singular ("I", "me", "my") is one traveller
     r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
     assert r.value == 1 and not r.uncertain
-    # others of no stated number beside it: one, to confirm
+    # others of no stated number beside it: asked
     r = find_people(Text("Plan me a trip to Chicago with my family; my budget is $2,000."))
+    assert r.value is None and r.uncertain and "family" in r.note
+    r = find_people(Text("Plan me a trip to Chicago, the family may come; my budget is $2,000."))
     assert r.value == 1 and r.uncertain and "family" in r.note
 
 
