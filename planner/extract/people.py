@@ -66,6 +66,11 @@ NOT_NAMES = frozenset(_T["names"]["not_names"])
 #: the person does not travel ("my sister lives there", "our friends can visit us")
 RULE_WORDS = frozenset(_T["others"]["rule_words"])
 NOT_TRAVELLING = tuple(_T["others"]["not_travelling"])
+RULE_VERBS = frozenset(_T["others"]["rule_verbs"])
+#: nouns a relation word describes ("a Girl Scout troop", "a girls trip", "the kids menu")
+MODIFIED = frozenset(_T["others"]["modified"])
+#: verbs that leave companions behind ("we'll leave the kids with my mother")
+LEAVE = frozenset(_T["others"]["leave"])
 #: words for children: one counted ("our baby daughter") covers another ("the place must accept babies")
 CHILD_WORDS = frozenset(_T["others"]["child_words"])
 #: companions a head count may leave out ("2 ppl … w/ a baby")
@@ -77,6 +82,9 @@ MAX_BARE = 20
 POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
 #: companions of no stated number read only after a possessive ("his family"; "a family trip" names no one)
 POSSESSED = frozenset(_T["possessed"]["words"])
+MULTIPLES: dict[str, int] = dict(_T["multiples"])
+UNKNOWN_COUNT = tuple(_T["unknown_count"]["phrases"])
+NOT_COMPANIONS = frozenset(_T["not_companions"]["words"])
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -127,6 +135,8 @@ class _Phrase:
     end: int
     implied_speaker: bool = False  # "traveling with my sister": the speaker goes too
     includes_speaker: bool = False  # "seven ladies including me"
+    unknown: str | None = None  # a word where the list seems to go on ("… and our bairn")
+    restates: bool = False  # in parentheses right after another phrase: the same people ("a quartet (4 students)")
 
     @property
     def total(self) -> int | None:
@@ -203,6 +213,7 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
         toks[k + 1].w in ("ages", "age", "aged", "she's", "he's", "they're", "both") or re.fullmatch(r"\d+", toks[k + 1].w))
     if paren:
         k += 1
+    of = k < len(toks) and toks[k].w == "of"  # "two sons of 6 and 8 years" (not "a family of five")
     if k < len(toks) and toks[k].w in ("who's", "who", "ages", "age", "aged", "she's", "he's", "they're", "both", "of"):
         k += 1
         if k < len(toks) and toks[k].w in ("is", "are", "aged"):
@@ -214,20 +225,21 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
     ages: list[int] = []
     while k < len(toks):
         w = toks[k].w
-        if re.fullmatch(r"\d{1,2}", w):
-            nxt = toks[k + 1].w if k + 1 < len(toks) else ""
+        age, used = _number(toks, k) if (re.fullmatch(r"\d{1,2}", w) or _NUMBER_WORD.match(w)) else (None, 0)
+        if used and age is not None and age < 120:
+            nxt = toks[k + used].w if k + used < len(toks) else ""
             if nxt in UNITS or nxt in TOTAL_UNITS or nxt in PETS or _relation(nxt, True) or (
                     nxt in NOT_PEOPLE and not _AGE_AFTER.match(nxt)):
                 break  # "me, wife, 3 kids": a count of the next companions, not an age
-            ages.append(int(w))
-            k += 1
+            ages.append(age)
+            k += used  # "(2, 5 and 7)", "(they're six)"
         elif w in (",", "and", "&", "to", "or") and ages:
             k += 1  # "(2, 5 and 7)", "aged 12 to 14"
         elif _AGE_AFTER.match(w) and ages:
             k += 1
         else:
             break
-    if not ages:
+    if not ages or (of and not (_AGE_AFTER.match(toks[k - 1].w) or toks[k - 1].w in ("years", "old"))):
         return [], j
     if paren and k < len(toks) and toks[k].w == ")":
         k += 1
@@ -276,7 +288,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
     named = _name_at(toks, i, names)
     if named is not None:
-        return _Item(named[0], i, named[1], "group" if named[0] > 1 else "name", "name")
+        titled = toks[i].w in HONORIFICS  # "Mr. Hale" (a title) or "Bill" (a capitalised word beside the writer)
+        return _Item(named[0], i, named[1], "group" if named[0] > 1 else "name", "title" if titled else "name")
     if w == "both" and tuple(t.w for t in toks[j:j + 3]) == ("both", "of", "us"):
         return _Item(2, i, i + 3, "group")
     num = None
@@ -317,13 +330,19 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             per = RELATIONS[" ".join(key)]
             return _Item(num if num is not None else per, i, j + used, "relation", " ".join(key), numbered=num is not None)
         if w in FILLERS and w != "two" and not ((w in RELATIONS or w in UNITS) and not (_relation(nxt, True) or nxt in UNITS)):
+            if w in MULTIPLES and num is None and _relation(nxt, True) and RELATIONS.get(_relation(nxt, True)) != 1:
+                num = MULTIPLES[w]  # "our twin boys"
             j += 1
             filler = True
             if j - i > 4:
                 return child()
             continue
         rel = _relation(w, filler or num is not None or after_join)
+        if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
+            return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
         if w in POSSESSED and j > 0 and toks[j - 1].w in POSSESSIVES:
+            if nxt == "of":
+                return None  # "our family of five": a stated total
             rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
@@ -350,6 +369,12 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 elif w in ("couple", "pair"):
                     return None
             return _Item(size * (num or 1), i, k, "group")
+        if num is None and w in GROUP_OF and after_join and nxt == "of":
+            n2, used2 = _number(toks, j + 2) if j + 2 < len(toks) else (None, 0)
+            if used2 and n2 <= MAX_PEOPLE:  # "taking a small group of 6 kids": the writer takes six
+                k = j + 2 + used2
+                k += k < len(toks) and (toks[k].w in UNITS or _relation(toks[k].w, True) is not None)
+                return _Item(n2, i, k, "count", numbered=True)
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
         if num is not None and (w in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
@@ -359,13 +384,33 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
             return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
-                j + 1 < len(toks) and toks[j + 1].w in UNITS:
-            j += 1  # "4 college friends": one free word before the unit
+                j + 1 < len(toks) and (toks[j + 1].w in UNITS or _relation(toks[j + 1].w, False)):
+            j += 1  # "4 college friends", "two Aussie grandparents": one free word before the unit
+            continue
+        k = _past_correction(toks, j) if (filler or num is not None) and w not in UNITS and w not in PETS else None
+        if k is not None:
+            j = k  # "five of my A-level... sorry, senior students": the word taken back is skipped
             continue
         return child()
     if num is not None and j == i + 1:
         return _bare(num, i, j, after_join)  # "… me + 3" at the end
     return child()
+
+
+_TAKE_BACK = frozenset({"sorry", "er", "erm", "um", "uh", "rather", "mean", "meant", "actually", "correction"})
+
+
+def _past_correction(toks: list[_Tok], j: int) -> int | None:
+    """The index after "<word>... sorry," at ``j``: a word the writer takes back in the middle of a phrase."""
+    k = j + 1
+    while k < len(toks) and toks[k].w in (".", ",", "-"):
+        k += 1
+    if k == j + 1 or k >= len(toks) or toks[k].w not in _TAKE_BACK:
+        return None
+    k += 1
+    while k < len(toks) and toks[k].w in (".", ",", "i", "-"):
+        k += 1
+    return k if k < len(toks) else None
 
 
 def _bare(num: int, i: int, j: int, after_join: bool) -> _Item | None:
@@ -404,6 +449,32 @@ def _side_by_side(toks: list[_Tok], item: _Item) -> bool:
     return item.numbered or item.kind in ("count", "total") or toks[item.start].w in POSSESSIVES
 
 
+def _taken_along(toks: list[_Tok], i: int) -> bool:
+    """A verb that takes companions along stands before token ``i``, with at most two describing words between
+    ("taking my parents", "bringing a string quartet")."""
+    for k in range(i - 1, max(-1, i - 4), -1):
+        w = toks[k].w
+        if w in TAKE:
+            return not (k and toks[k - 1].w in ("that", "which", "it", "place", "they", "host", "hotel"))  # "a place that takes kids"
+        if w in JOINS or w in _CLAUSE_END or not w.isalpha() or _relation(w, False) or w in SPEAKER:
+            return False
+    return False
+
+
+def _unknown_after(toks: list[_Tok], j: int) -> str | None:
+    """A companion list that stops at a joining word and "our"/"my" before a word no table knows ("me, my wife
+    and our bairn"): that word, which may be a companion."""
+    n = _join_at(toks, j)
+    k = j + n
+    if not n or k + 1 >= len(toks) or toks[k].w not in POSSESSIVES:
+        return None
+    w = toks[k + 1].w
+    if not w.isalpha() or w in NOT_COMPANIONS or w in FILLERS or w in PETS or w in NOT_PEOPLE or w in NOT_RELATIONS or \
+            w in POSSESSED or w in GROUPS or _relation(w, True) or w in UNITS:
+        return None
+    return w
+
+
 def _everyone(toks: list[_Tok], item: _Item) -> bool:
     """A count of everyone: "2 persons", "3 ppl", "the 4 of us"."""
     return item.kind == "total" or (item.kind == "count" and toks[item.end - 1].w == "us")
@@ -432,13 +503,21 @@ def _apposition(toks: list[_Tok], item: _Item, names: frozenset[int]) -> _Item:
     return item
 
 
-def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset()) -> list[_Phrase]:
+def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozenset[int] = frozenset()) -> list[_Phrase]:
+    """The companion phrases of the request; ``skip``: relation words that name no traveller (hosts, the writer's role)."""
     out: list[_Phrase] = []
     i = 0
+
+    def at(k: int, after_join: bool) -> _Item | None:
+        item = _item_at(toks, k, after_join, names)
+        if item is not None and item.kind == "relation" and any(x in skip for x in range(item.start, item.end)):
+            return None
+        return item
+
     while i < len(toks):
         lead = _join_at(toks, i)
-        take = lead == 0 and i > 0 and toks[i - 1].w in TAKE  # "taking my parents", "take her"
-        item = _item_at(toks, i + lead, take, names) if i + lead < len(toks) else None
+        take = lead == 0 and _taken_along(toks, i)  # "taking my parents", "take her", "bringing a string quartet"
+        item = at(i + lead, take) if i + lead < len(toks) else None
         if item is None or item.kind == "bare":
             i += max(1, lead)
             continue
@@ -453,7 +532,7 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset()) -> list[_Phr
             n = _join_at(toks, j)
             if j + n >= len(toks):
                 break
-            nxt = _item_at(toks, j + n, n > 0, names)
+            nxt = at(j + n, n > 0)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
@@ -466,6 +545,7 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset()) -> list[_Phr
                 break  # "we are 2 persons, my sister and me": the list says who the total are
             items.append(_apposition(toks, nxt, names))
             j = items[-1].end
+        stop = j
         includes = False
         tail = [t.w for t in toks[j + (j < len(toks) and toks[j].w == "("):][:3]]
         if tail[:2] in (["including", "me"], ["counting", "me"], ["me", "included"], ["incl", "me"],
@@ -475,16 +555,20 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset()) -> list[_Phr
         elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
                 toks[items[-1].start - 1].w == "(":
             includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
-        ph = _Phrase(items, items[0].start, j, includes_speaker=includes)
+        if j < len(toks) and toks[j].w == "here" and not any(x.kind == "speaker" for x in items):
+            includes, j = True, j + 1  # "two Aussie grandparents here": the writers themselves
+        ph = _Phrase(items, items[0].start, j, includes_speaker=includes, unknown=_unknown_after(toks, stop))
         if (implied or _coming(toks, j)) and not any(x.kind == "speaker" for x in items):
             ph.implied_speaker = True
             ph.start = min(i, ph.start)
         prev = out[-1] if out else None
-        if (prev is not None and ph.implied_speaker and any(x.kind == "speaker" for x in prev.items)
+        if (prev is not None and ph.implied_speaker and (any(x.kind == "speaker" for x in prev.items) or prev.includes_speaker)
                 and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
             # "me and my wife are taking our two kids": the companions join the writer's group
-            out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker)
+            out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker,
+                              unknown=ph.unknown or prev.unknown)
         else:
+            ph.restates = bool(prev is not None and ph.start >= 1 and toks[ph.start - 1].w == "(" and prev.end == ph.start - 1)
             out.append(ph)
         i = j
     return out
@@ -538,8 +622,9 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                 if used and (j + used >= len(words) or words[j + used] not in UNITS):
                     out.append((n, i, j + used, "we are"))
                 break
-        # "a family of 4", "party of five", "group of 3 friends"
-        if w in GROUP_OF and i + 1 < len(words) and words[i + 1] == "of":
+        # "a family of 4", "party of five", "group of 3 friends" (not "taking a group of 6 kids": the writer's companions)
+        if w in GROUP_OF and i + 1 < len(words) and words[i + 1] == "of" and not (
+                _taken_along(toks, i) or any(x in WITH for x in words[max(0, i - 3):i])):
             n, used = number_at(i + 2)
             if used:
                 end = i + 2 + used
@@ -592,6 +677,15 @@ def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
     return text.quote(toks[a].start, toks[b - 1].end)
 
 
+def _unknown_count(s: str) -> re.Match | None:
+    """ "I don't know yet how many students will sign up", "Total members I will confirm": the count is not known."""
+    for m in re.finditer(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in UNKNOWN_COUNT) + r")(?![\w'])", s):
+        if re.search(r"\b(?:how many|number|members|count|headcount|people|persons|travell?ers|guests|attendees|pax|of us)\b",
+                     s[max(0, m.start() - 40):m.end() + 40]):
+            return m
+    return None
+
+
 def _has(s: str, phrases: tuple[str, ...]) -> re.Match | None:
     return re.search(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in phrases) + r")(?![\w'])", s)
 
@@ -607,11 +701,22 @@ def _hosts(toks: list[_Tok]) -> set[int]:
             j = k + 1
             # "visiting my sister"; "I am a Spanish teacher": the writer's own role, up to two words before it
             while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w) or (
-                    role and toks[j].w.isalpha() and toks[j].w not in TAKE and toks[j].w not in JOINS
+                    role and re.fullmatch(r"[a-z]+(?:-[a-z]+)*", toks[j].w) and toks[j].w not in TAKE and toks[j].w not in JOINS
                     and toks[j].w not in _NAME_SLOT and toks[j].w != "for" and not _relation(toks[j].w, True))):
                 j += 1
             if j < len(toks) and _relation(toks[j].w, True):
                 out.add(j)
+        if t.w in ("staying", "stay", "stays"):
+            for j in range(k + 1, min(len(toks), k + 6)):
+                if toks[j].w in _CLAUSE_END:
+                    break
+                if toks[j].w == "with":
+                    m = j + 1 + (j + 1 < len(toks) and toks[j + 1].w in FILLERS)
+                    if m < len(toks) and _relation(toks[m].w, True):
+                        out.add(m)  # "we are staying in DC with friends": hosts
+                    break
+        if t.w == "here" and k and _relation(toks[k - 1].w, True) and RELATIONS.get(_relation(toks[k - 1].w, True)) == 1:
+            out.add(k - 1)  # "Drama teacher here": the writer
     return out
 
 
@@ -632,6 +737,8 @@ def _for_others(text: Text, toks: list[_Tok], p: _Phrase) -> bool:
     return "for" in before or "of" in before[-1:] or bool(after and (after[0] in _THIRD_VERBS or after[0] == "who"))
 
 
+#: a third person who may take companions along ("she's travelling with one colleague")
+_SUBJECTS = ("he", "she", "he's", "she's", "hes", "shes", "he'll", "she'll", "he'd", "she'd")
 #: the writer's own role follows ("I'm the coach", "as their teacher")
 _SELF = frozenset({"i'm", "im", "as"})
 _THIRD_VERBS = frozenset({"are", "is", "want", "wants", "would", "will", "need", "needs", "have", "has", "plan", "plans",
@@ -714,8 +821,8 @@ def _names(text: Text, toks: list[_Tok], places: list[Span]) -> frozenset[int]:
                 t.w in UNITS or t.w in GROUPS or t.w in GROUP_OF or t.w in PETS or any(Span(t.start, t.end).overlaps(p) for p in places):
             continue
         prev = toks[k - 1].w if k else ""
-        if prev in _NAME_SLOT:
-            continue
+        if prev in _NAME_SLOT or prev in ("am", "i'm", "im", "is", "called", "name's"):
+            continue  # "from Hyannis"; "I am Carlos", "this is Greg": the writer's own name
         if (not k or prev in _CLAUSE_END) and not _before_writer(text, toks, k):
             continue  # a capitalised word that opens a sentence is a name only in a list with the writer
         out.add(k)
@@ -751,10 +858,15 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
     if not toks:
         return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)",
                              default=True)
-    phrases = _phrases(toks, _names(text, toks, places or []))
-    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
-    counted = [p for p in phrases if p.counts]
     hosts = _hosts(toks)
+    phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
+    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
+    # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
+    left = [p for p in phrases if any(t.w in LEAVE for t in toks[max(0, p.start - 3):p.start])]
+    hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
+    counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
+               and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
+               and p not in left]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)
@@ -772,7 +884,8 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
         if best.total is None:
             reading = PeopleReading(None, sp, True, f"{text.quote_span(sp)!r} does not say how many people")
         else:
-            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total}
+            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total
+                      and not (p.restates and p.total <= best.total)}
             note = None
             if others:
                 note = "the request names travellers in more than one way: " + ", ".join(
@@ -809,6 +922,9 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
             used = [(p.start, p.end) for p in group]
             reading = PeopleReading(sum(p.total for p in group), sp, False,
                                     f"{text.quote_span(sp)!r}: the writer books for them and does not travel")
+    if reading is None and _unknown_count(s):
+        m = _unknown_count(s)
+        return PeopleReading(None, None, True, f"the request says {text.quote(m.start(), m.end())!r}: how many travel?")
     if reading is None:
         m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
         if m:
@@ -818,6 +934,22 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
         used += [(p.start, p.end) for p in phrases]
     used += [(p.start, p.end) for p in phrases if all(i.kind == "pet" for i in p.items if i.kind != "speaker")]
     reading.spans = [span(a, b) for a, b in used]
+    unsure = _unknown_count(s)
+    if unsure is not None:  # "Total members I will confirm after …": the writer says the count is not known yet
+        return PeopleReading(None, reading.span, True, f"the request says {text.quote(unsure.start(), unsure.end())!r}: "
+                             "how many travel?", spans=reading.spans)
+    solo = next((m for m in re.finditer(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
+                 if not any(Span(m.start(), m.end()).overlaps(x) or 0 <= x.start - m.end() <= 1 for x in reading.spans)
+                 and (m.group(0) != "alone" or re.search(r"\b(?:travel\w*|go|going|fly\w*|coming|trip)\s+$",
+                                                          s[max(0, m.start() - 16):m.start()]))),
+                None)  # "travelling alone" beside companions; not "alone in our room"
+    if solo and reading.value is not None and reading.value > 1 and not reading.uncertain:
+        reading.uncertain = True  # "travelling alone, well, with my sister"
+        reading.note = f"{text.quote(solo.start(), solo.end())!r} beside {text.quote_span(reading.span)!r}: how many travel?"
+    unknown = next((p.unknown for p in phrases if p.unknown and any(a <= p.start and p.end <= b for a, b in used)), None)
+    if unknown and not reading.uncertain:
+        reading.uncertain = True  # "me, my wife and our bairn": a word the tables do not know, where a companion stands
+        reading.note = f"is {unknown!r} someone travelling too? (read {reading.value} from {text.quote_span(reading.span)!r})"
     if totals:
         return reading  # a stated total includes whoever else the request mentions ("a family of 4 … the kids")
     return _unaccounted(text, toks, reading, phrases, used, hosts)
@@ -830,6 +962,15 @@ def _we_beside(text: Text, p: _Phrase, toks: list[_Tok]) -> str | None:
     return text.quote(m.start(), m.end()) if m else None
 
 
+def _rule_before(toks: list[_Tok], k: int) -> bool:
+    """ "a place that allows young kids", "ok with small kids", "doesn't turn away young children": the words
+    before token ``k`` make what follows a rule about who may stay, not companions."""
+    before = [t.w for t in toks[max(0, k - 3):k + 1]]
+    return any(w in RULE_VERBS for w in before) or any(
+        a in ("ok", "okay", "fine", "good", "friendly", "great", "safe") and b in ("with", "for")
+        for a, b in zip(before, before[1:]))
+
+
 def _stem(word: str) -> str:
     """ "babies" -> "baby", "children" -> "child", "friends" -> "friend": one form for a relation word."""
     for tail, repl in (("ies", "y"), ("ren", ""), ("s", "")):
@@ -838,13 +979,18 @@ def _stem(word: str) -> str:
     return word
 
 
-def _no_traveller(toks: list[_Tok], k: int) -> bool:
+def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     """A relation word that names no one travelling: a rule ("allows young children", "kids under 10 welcome"),
     a greeting ("Dear friends"), visitors ("our friends can visit us"), someone who stays or is gone ("my
-    sister lives there", "my grandmother passed away")."""
+    sister lives there", "my grandmother passed away"), a word that describes another ("a Girl Scout troop",
+    "our friends' house"), the past ("since we were kids"), people left behind ("we'll leave the kids with …")."""
     before = [t.w for t in toks[max(0, k - 3):k]]
     after = " ".join(t.w for t in toks[k + 1:k + 4])
-    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not"):
+    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was"):
+        return True
+    if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):
+        return True
+    if any(w in LEAVE for w in before):
         return True
     if any(w in RULE_WORDS for w in before):
         return True  # "a place that accepts children"
@@ -863,15 +1009,15 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
     pronoun = any(i.kind == "pronoun" for i in mine)  # "So he and I will go": he is the son named before
     # "my director … She's travelling with one colleague": the one who takes the companions along is named before
     taker = any(p.implied_speaker and not any(i.kind == "speaker" for i in p.items) and any(
-        a <= p.start and p.end <= b for a, b in used) and _has(text.norm[:toks[p.start].start], THIRD_PERSON)
-        for p in phrases)
+        a <= p.start and p.end <= b for a, b in used) and (_has(text.norm[:toks[p.start].start], _SUBJECTS) or any(
+            toks[i.start].w in ("his", "her", "their") for i in p.items)) for p in phrases)
     single = 0
     for k, t in enumerate(toks):
         if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
         rel = _relation(t.w, prev in FILLERS)
-        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k):
+        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
             continue  # "me + 2 friends … my friend hates it": one of those counted
         if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:
             single += 1

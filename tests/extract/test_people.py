@@ -263,3 +263,78 @@ def test_families_named_in_parts_are_asked(text):
 )
 def test_roles_rules_visitors_and_others(text, n):
     assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # ages in words after a companion, then the list goes on
+        ("my husband and me, our twins (they're six), and my mother-in-law", 5),
+        ("me, my wife and our son (he's nine) and my dad", 4),
+        # "twin boys", "triplet girls": how many the word says
+        ("me, my wife and our twin boys (aged 4)", 4), ("our triplet girls and I", 4),
+        # the writers describe themselves, then take companions along
+        ("two Aussie grandparents here, taking our grandson (he's 15)", 3),
+        ("a retired couple here, bringing our granddaughter", 3),
+        # a verb that takes the companions along may stand a few words before them
+        ("I'm a music teacher bringing a string quartet (4 students)", 5), ("I'm taking a small group of 6 kids", 7),
+        # school trips
+        ("myself, one parent volunteer and four pupils, all aged 8 or 9", 6),
+        ("me, my co-leader, and four girls who are 7 and 8", 6), ("two teachers and 10 pupils", 12),
+        ("myself, my partner and our lad, who is 8", 3),
+    ],
+)
+def test_ages_in_words_twins_self_descriptions_and_school_trips(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text", ["I am Carlos, I travel alone from Los Angeles", "Hi, this is Greg. Just me, flying out Monday",
+                                  "My name is Ana and I will travel by myself"])
+def test_the_writers_own_name_is_no_companion(text):
+    assert people(text) == (1, False)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Total members I will confirm after discussing with my in-laws",
+        "I don't know yet how many students will sign up", "we're not sure how many of us will come, maybe 4",
+        "the head count is still to be confirmed",
+    ],
+)
+def test_a_count_not_known_yet_is_missing(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+def test_an_unknown_word_in_a_companion_list_is_asked():
+    # "our bairn": a word the tables do not know, where a companion stands
+    assert people("me, my wife and our bairn")[1] is True
+    assert people("just me and my shadow lol, solo trip")[0] == 1
+
+
+def test_solo_beside_companions_is_asked():
+    assert people("travelling alone, well, with my sister")[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # someone else takes the companions along: the boss and those named
+        ("my boss doesn't drive and wants to take his wife and mother-in-law to Boston", 3),
+        ("my boss Ms. Kim would like to go to Miami with her husband and their two teenagers", 4),
+        # relation words that describe something else, the past, people left behind, a friends' house
+        ("I'm the leader of a small Girl Scout troop: me, my co-leader, and four girls who are 7 and 8", 6),
+        ("my sister and I, a girls trip at last", 2), ("My sister and I have wanted this since we were kids", 2),
+        ("We'll leave the kids (4 and 6) with my mother. My husband and I want to go", 2),
+        ("my wife and I will be starting from our friends' house in Tampa", 2),
+        ("my husband and I (we are staying in DC with friends)", 2),
+        ("Drama teacher here. I'm taking 4 of my students to New York", 5),
+        ("I'm a Chinese-language teacher taking 4 students to San Francisco", 5),
+        # "alone in our room" is no solo trip; capitalised words that are not people
+        ("we are two students and we want to be alone in our room", 2),
+        ("my husband and I want Creole, Cajun and French food", 2),
+    ],
+)
+def test_takers_modifiers_and_people_left_behind(text, n):
+    assert people(text) == (n, False)
