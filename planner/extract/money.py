@@ -217,6 +217,13 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
         if taken is not None:
             return _bare(text, taken)
         return BudgetReading(None, None)
+    dollars = [a for a in amounts if not a.foreign]
+    if len(dollars) < len(amounts) and dollars and len({a.value for a in dollars}) == 1:
+        # "about £1,500, which at today's rate is roughly $2,000": the dollar amount beside the foreign one
+        a = dollars[-1]
+        foreign = next(x for x in amounts if x.foreign)
+        return BudgetReading(a.value, a.span, False, f"{text.quote_span(a.span)!r}, the dollars given for "
+                             f"{text.quote_span(foreign.span)!r}", a.per, a.value)
     values = {a.value for a in amounts}
     chosen = amounts[0]
     note = chosen.note

@@ -153,3 +153,20 @@ def test_a_bare_year_like_number_after_a_date_is_asked():
     v, unsure, _ = budget("2 ppl, 2000", [])
     assert (v, unsure) == (2000, False)
     assert budget("we have been going since 2019", [])[0] is None
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        ("Our budget is about £1,500, which at today's rate is roughly $2,000, so please work to $2,000.", 2000),
+        ("£1,500 (about $2,000)", 2000), ("1.500 euros, so roughly 1,650 USD", 1650),
+        ("budget is 2000 CAD which is about 1500 USD", 1500),
+    ],
+)
+def test_a_foreign_amount_with_its_dollars_takes_the_dollars(text, amount):
+    assert budget(text)[:2] == (amount, False)
+
+
+def test_a_foreign_amount_alone_is_read_as_dollars_to_confirm():
+    v, unsure, _ = budget("budget 2.000 euros")
+    assert v == 2000 and unsure
