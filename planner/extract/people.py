@@ -85,6 +85,7 @@ POSSESSED = frozenset(_T["possessed"]["words"])
 MULTIPLES: dict[str, int] = dict(_T["multiples"])
 UNKNOWN_COUNT = tuple(_T["unknown_count"]["phrases"])
 NOT_COMPANIONS = frozenset(_T["not_companions"]["words"])
+PLANNER_WORDS = tuple(_T["nobody"]["planner_words"])
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -856,8 +857,7 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
     s = text.norm
     toks = _tokens(s)
     if not toks:
-        return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)",
-                             default=True)
+        return _nobody(text)
     hosts = _hosts(toks)
     phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
@@ -1061,4 +1061,14 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
                                  "the two of you? (confirm)")
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
-    return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)", default=True)
+    return _nobody(text)
+
+
+def _nobody(text: Text) -> PeopleReading:
+    """A request that names no traveller in no person. Asked for a "travel plan" or an "itinerary" (TravelPlanner's
+    own phrasing, whose convention is one traveller): one, marked; otherwise the count is missing (GOLD.md: never
+    invented)."""
+    if _has(text.norm, PLANNER_WORDS):
+        return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller, the usual "
+                             "reading of a request for a travel plan (confirm)", default=True)
+    return PeopleReading(None, None, False, "the request names no traveller: how many travel?")

@@ -38,8 +38,7 @@ def test_parse_reads_stdin():
     assert res.exit_code == 0
     d = json.loads(res.stdout)
     assert d["query"] == "3 days from Chicago to Denver"
-    assert d["missing"] == ["date", "budget"] and d["spec"] is None
-    assert d["fields"]["people_number"]["source"] == "default" and d["fields"]["people_number"]["uncertain"]
+    assert d["missing"] == ["date", "people_number", "budget"] and d["spec"] is None  # it names no traveller: asked
 
 
 def test_parse_unknown_city_is_one_error_line_with_a_hint():

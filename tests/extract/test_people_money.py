@@ -82,8 +82,12 @@ def test_no_count_is_missing(text):
 
 
 def test_a_request_naming_no_traveller_is_one_by_default():
+    # in TravelPlanner's words (a travel plan) that benchmark's convention is one traveller, to confirm
     r = find_people(Text("Can you devise a travel plan that departs from Memphis?"))
     assert (r.value, r.default, r.uncertain) == (1, True, True) and "one traveller" in r.note
+    # in anyone else's (GOLD.md: never invented) the count is asked
+    r = find_people(Text("fort wayne to chicago march 12-14 no flights, 1000"))
+    assert r.value is None and "no traveller" in r.note
 
 
 def test_uncounted_children_make_the_count_uncertain():

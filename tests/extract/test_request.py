@@ -55,8 +55,8 @@ def test_defaults_are_marked_and_uncertain(demo):
 
 
 def test_with_value_sets_a_field_and_rederives(demo):
-    r = parse(demo, "Chicago to Denver starting March 16 2026, budget $1,500")
-    assert r.missing == ["days", "date"]  # the request names no traveller: one, by default, to confirm
+    r = parse(demo, "A travel plan from Chicago to Denver starting March 16 2026, budget $1,500")
+    assert r.missing == ["days", "date"]  # a travel plan that names no traveller: one, by default, to confirm
     assert (r.fields["people_number"].value, r.fields["people_number"].source) == (1, "default")
     r2 = r.with_value("days", 3).with_value("people_number", "2")
     assert r2.fields["people_number"].source == "user" and r2.fields["people_number"].value == 2

@@ -38,7 +38,8 @@ class Script:
 
 NO_BUDGET = "3 days from Chicago to Denver, March 16-18 2022, for 2 people"
 NO_PEOPLE = "We want 3 days from Chicago to Denver, March 16-18 2022, budget $1,500"  # "we": how many?
-NOBODY = "3 days from Chicago to Denver, March 16-18 2022, budget $1,500"  # names no traveller at all
+# names no traveller at all: in TravelPlanner's words ("a travel plan") its convention is one traveller
+NOBODY = "Please create a travel plan: 3 days from Chicago to Denver, March 16-18 2022, budget $1,500"
 
 
 def test_missing_budget_is_asked_and_empty_means_the_cheapest(db):
@@ -80,6 +81,14 @@ def test_a_request_that_names_no_traveller_is_one_by_default_to_confirm(db):
     assert settle(req, None, yes=True).fields["people_number"].value == 1
     person = Script("travellers 3", "yes")
     assert settle(req, person.talk()).fields["people_number"].value == 3
+
+
+def test_a_request_that_names_no_traveller_in_other_words_asks_the_count(db):
+    req = parse_request("3 days from Chicago to Denver, March 16-18 2022, budget $1,500", db)
+    assert "people_number" in req.missing
+    person = Script("2")
+    assert settle(req, person.talk()).fields["people_number"].value == 2
+    assert "how many" in person.questions[0].lower()
 
 
 def test_without_a_person_a_missing_field_is_an_error_naming_it(db):
