@@ -86,6 +86,8 @@ MULTIPLES: dict[str, int] = dict(_T["multiples"])
 UNKNOWN_COUNT = tuple(_T["unknown_count"]["phrases"])
 NOT_COMPANIONS = frozenset(_T["not_companions"]["words"])
 PLANNER_WORDS = tuple(_T["nobody"]["planner_words"])
+#: everyday words that may follow "me and …" without naming anyone ("me and then …", "me and i")
+FUNCTION_WORDS = frozenset(_T["function_words"]["words"])
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -575,6 +577,15 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
     return out
 
 
+#: "it's 3 now", "that's 5 including me", "just us 2": introductions that are a count only when the number ends the
+#: clause or is followed by one of these words (not "it's 2 blocks away")
+_WEAK_TOTALS = frozenset(k for k in _WE_ARE if k[0] in ("it's", "its", "it", "that's", "thats", "that", "us", "just", "only",
+                                                        "which", "making", "makes", "so"))
+_AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "now", "total", "of", "including", "incl", "counting",
+                               "people", "persons", "ppl", "pax", "adults", "travellers", "travelers", "guests", "in",
+                               "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
+
+
 def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, int, str]]:
     """Stated totals: (count, first token, end token, kind)."""
     out: list[tuple[int, int, int, str]] = []
@@ -620,7 +631,9 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                     out.append((ph.total, i, ph.end, "we are"))
                     break
                 n, used = number_at(j)
-                if used and (j + used >= len(words) or words[j + used] not in UNITS):
+                after = words[j + used] if j + used < len(words) else ""
+                weak = key in _WEAK_TOTALS  # "it's 2 blocks away", "us 3 days": only a count when nothing else follows
+                if used and after not in UNITS and (not weak or not after or after in _AFTER_WEAK_TOTAL):
                     out.append((n, i, j + used, "we are"))
                 break
         # "a family of 4", "party of five", "group of 3 friends" (not "taking a group of 6 kids": the writer's companions)
@@ -1043,8 +1056,10 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
         others = _has(s, UNNUMBERED)
         rel = next((t for k, t in enumerate(toks) if k not in hosts and _relation(t.w, k > 0 and toks[k - 1].w in FILLERS)
                     and not (k and toks[k - 1].w in ("no", "without", "not"))), None)
-        if others or rel is not None:
-            word = text.quote(others.start(), others.end()) if others else text.quote(rel.start, rel.end)
+        joined = _joined_to_writer(toks)
+        if others or rel is not None or joined is not None:
+            t = joined or rel
+            word = text.quote(others.start(), others.end()) if others else text.quote(t.start, t.end)
             return PeopleReading(1, Span(sing.start(), sing.end()), True,
                                  f"read as 1 from {said!r}, but the request also speaks of {word!r}: do they travel?")
         return PeopleReading(1, Span(sing.start(), sing.end()), False, f"the writer alone ({said!r})",
@@ -1062,6 +1077,23 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
     return _nobody(text)
+
+
+def _joined_to_writer(toks: list[_Tok]) -> _Tok | None:
+    """ "me and jake", "me + ana", "jess and i": a word the tables do not know, joined to the writer (a name in lower
+    case, a relation word they lack)."""
+    for k, t in enumerate(toks):
+        if t.w not in SPEAKER:
+            continue
+        for j, step in ((k + 2, 1), (k - 2, -1)):
+            if 0 <= j < len(toks) and toks[k + step].w in ("and", "&", "+", "n", "plus", "w/", "with"):
+                w = toks[j].w
+                if step > 0 and w in POSSESSIVES and j + 1 < len(toks):
+                    j, w = j + 1, toks[j + 1].w  # "me and my bairn"
+                if w.isalpha() and w not in FUNCTION_WORDS and w not in NOT_COMPANIONS and w not in PETS and \
+                        w not in FILLERS and w not in NOT_PEOPLE and w not in SPEAKER and not _relation(w, True):
+                    return toks[j]
+    return None
 
 
 def _nobody(text: Text) -> PeopleReading:

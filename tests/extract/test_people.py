@@ -338,3 +338,14 @@ def test_solo_beside_companions_is_asked():
 )
 def test_takers_modifiers_and_people_left_behind(text, n):
     assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text", ["me and jake from denver, 800", "jess and i wanna go to austin", "me + ana, march 3-5"])
+def test_a_lowercase_name_beside_the_writer_is_asked(text):
+    assert people(text)[1] is True
+
+
+@pytest.mark.parametrize("text, n", [("it's 2 blocks from the beach, just me", 1), ("we're 4, it's 10 minutes away", 4),
+                                     ("actually its 3 now", 3), ("that's 5 including me", 5), ("just us 2, 1100", 2)])
+def test_weak_total_introductions_need_a_count_after_them(text, n):
+    assert people(text)[0] == n
