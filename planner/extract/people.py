@@ -86,6 +86,11 @@ MULTIPLES: dict[str, int] = dict(_T["multiples"])
 UNKNOWN_COUNT = tuple(_T["unknown_count"]["phrases"])
 NOT_COMPANIONS = frozenset(_T["not_companions"]["words"])
 PLANNER_WORDS = tuple(_T["nobody"]["planner_words"])
+#: companions a number in front does not count ("two families")
+UNKNOWN_SIZE = frozenset(_T["unknown_size"]["words"])
+#: labels of a form's counts ("Travelers: 2", "Adults: 2, Children: 1")
+FORM_LABELS = frozenset(_T["form"]["labels"]) | frozenset(_T["form"]["children"])
+FORM_CHILDREN = frozenset(_T["form"]["children"])
 #: everyday words that may follow "me and …" without naming anyone ("me and then …", "me and i")
 FUNCTION_WORDS = frozenset(_T["function_words"]["words"])
 
@@ -327,6 +332,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             filler = True
             continue
         nxt = toks[j + 1].w if j + 1 < len(toks) else ""
+        if w == "+" and nxt == "1" and filler:
+            return _Item(1, i, j + 2, "relation", "plus one")  # "me and my +1"
         multi = _phrase_at(toks, j, _MULTI_REL)  # "the little guy", "my mother in law"
         if multi:
             key, used = multi
@@ -349,13 +356,13 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
-            n = num if num is not None else per
+            n = None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families": how many people?
             many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
             if many is not None:
                 return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
             ages, k = _ages(toks, j + 1, plural=per is None or per > 1)
-            if n is None and ages:
-                n = len(ages)  # "our kids who are 2 and 7"
+            if n is None and ages and not (len(ages) == 1 and toks[j + 1].w == "(" and k == j + 4):
+                n = len(ages)  # "our kids who are 2 and 7"; "the kids (3)": three kids, or one of 3? (asked)
             return _Item(n, i, k if ages else j + 1, "relation", rel, numbered=num is not None)
         if w in GROUPS:
             size = GROUPS[w]
@@ -581,7 +588,7 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
 #: clause or is followed by one of these words (not "it's 2 blocks away")
 _WEAK_TOTALS = frozenset(k for k in _WE_ARE if k[0] in ("it's", "its", "it", "that's", "thats", "that", "us", "just", "only",
                                                         "which", "making", "makes", "so"))
-_AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "now", "total", "of", "including", "incl", "counting",
+_AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plus", "now", "total", "of", "including", "incl", "counting",
                                "people", "persons", "ppl", "pax", "adults", "travellers", "travelers", "guests", "in",
                                "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
 
@@ -644,6 +651,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                 end = i + 2 + used
                 if end < len(words) and (words[end] in UNITS or _relation(words[end], True)):
                     end += 1
+                more = starts.get(end + 1) if end < len(words) and words[end] in ("+", "plus", "and", "&") else None
+                if more is not None and more.total is not None and all(
+                        x.kind in ("relation", "name", "pet", "pronoun") for x in more.items):
+                    n, end = n + more.total, more.end  # "a family of 4 plus grandma"
                 out.append((n, i, end, "group of"))
         # "for 2", "so 4", "total of 5"
         if w in ("for", "so", "of") and (w != "of" or (i and words[i - 1] == "total")):
@@ -653,14 +664,18 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                 if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "-", "of", "or") \
                         and not re.fullmatch(r"\d+", nxt):
                     out.append((n, i, i + 1 + used, w))
-        # "Travelers: 2", "party size 3", "pax: 4"
-        if w in ("travelers", "travellers", "people", "persons", "guests", "pax", "adults", "headcount", "size") \
-                and i + 1 < len(words):
+        # "Travelers: 2", "party size 3", "pax: 4", "Party: 4"; "Adults: 2, Children: 1" (a form: the sum)
+        if w in FORM_LABELS and i + 1 < len(words) and w not in FORM_CHILDREN:
             j = i + 1 + (words[i + 1] in (":", "="))
             if j > i + 1 or w in ("size", "headcount"):
                 n, used = number_at(j)
                 if used:
                     out.append((n, i, j + used, "travellers:"))
+    form = _form(toks, number_at)
+    if form is not None:
+        out = [t for t in out if not (form[1] <= t[1] < form[2])] + [form]
+    for i in range(len(toks)):
+        w = words[i]
         # "5 in total", "4 total"
         n, used = number_at(i)
         if used and words[i + used:i + used + 2] in (["in", "total"], ["total"]) and (i == 0 or words[i - 1] != "$"):
@@ -674,6 +689,20 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
     # "two of us are vegetarian" beside "there are five of us": a part of the group, not its size
     strong = [t for t in out if t[3] != "of us" or not _subset(words, t[2])]
     return sorted(strong or out, key=lambda t: t[1])
+
+
+def _form(toks: list[_Tok], number_at) -> tuple[int, int, int, str] | None:
+    """ "Adults: 2, Children: 1", "adults 2 / kids 2": a form's counts of grown-ups and of children, summed."""
+    found = []
+    for i, t in enumerate(toks):
+        if t.w in FORM_LABELS and i + 1 < len(toks):
+            j = i + 1 + (toks[i + 1].w in (":", "="))
+            n, used = number_at(j)
+            if used:
+                found.append((t.w in FORM_CHILDREN, n, i, j + used))
+    if not any(c for c, *_ in found) or all(c for c, *_ in found):
+        return None
+    return sum(n for _, n, _, _ in found), min(a for *_, a, _ in found), max(b for *_, b in found), "form"
 
 
 def _subset(words: list[str], end: int) -> bool:

@@ -349,3 +349,28 @@ def test_a_lowercase_name_beside_the_writer_is_asked(text):
                                      ("actually its 3 now", 3), ("that's 5 including me", 5), ("just us 2, 1100", 2)])
 def test_weak_total_introductions_need_a_count_after_them(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # numbers no one states: asked, never read as one
+        "me and a few friends", "me and several coworkers", "me + some buddies from work", "two families from Ohio",
+        "my wife, myself and the kids (3)", "me and the mrs, plus the kids",
+    ],
+)
+def test_vague_numbers_of_companions_are_asked(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("me and the mrs", 2), ("me and my +1", 2), ("a family of 4 plus grandma", 5), ("party of 3 + my mom", 4),
+        ("us two + the dog", 2), ("Party: 4", 4), ("Adults: 2, Children: 1", 3), ("adults 2 / kids 2", 4),
+        ("No. of travellers: 3", 3), ("my daughter (12) and I", 2), ("me and my 3 kids ages 2-8", 4),
+    ],
+)
+def test_more_ways_to_give_a_count(text, n):
+    assert people(text) == (n, False)
