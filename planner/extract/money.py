@@ -37,6 +37,7 @@ _MORE_WORDS = r"(?![\s-]+(?:and[\s-]+)?(?:" + "|".join([*UNITS, *TENS, "hundred"
 _K = re.compile(rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)\s?(?P<k>{_THOUSANDS}){_MORE_WORDS}")
 _BETWEEN = alternation(_T["cues"]["between"])
 _CUE_AMOUNT = re.compile(alternation(_T["cues"]["before"]) + rf"(?:\s*{_BETWEEN})*[\s:~]*{_AMOUNT}")
+_A_GRAND = re.compile(r"\ba\s+(?:(?P<q>couple(?:\s+of)?|few)\s+)?(?:grand|thousand)\b(?!\s+(?:dollars|bucks)?\s*\d)")
 #: what may follow a budget word before its amount ("… is about 1200")
 _AFTER_CUE = re.compile(rf"(?:\s*{_BETWEEN})*[\s:~]*{_AMOUNT}")
 #: budget words a slip of the keyboard away ("budgte", "buget"), and everyday words they must not be read from
@@ -83,6 +84,7 @@ class Amount:
     per: str | None = None  # "person" | "day"
     foreign: str | None = None  # "pounds" / "euros": read as dollars, noted
     note: str | None = None
+    vague: bool = False  # "a couple grand": a rough amount, asked
 
 
 @dataclass
@@ -160,6 +162,14 @@ def find_amounts(text: Text) -> list[Amount]:
         add(m, FOREIGN.get(m.group("cur")))
     for m in _K.finditer(s):
         add(m)
+    for m in _A_GRAND.finditer(s):  # "a grand", "a couple grand" (2000, rough), "a few grand" (no amount)
+        word = (m.group("q") or "").split()[0] if m.group("q") else None
+        if word == "few":
+            continue
+        span = Span(m.start(), m.end())
+        if not any(a.span.overlaps(span) for a in out):
+            out.append(Amount(2000.0 if word == "couple" else 1000.0, span, True, _per(text, m.start(), m.end()),
+                              vague=word == "couple"))
     for m in _PER_AMOUNT.finditer(s):
         per = _per(text, m.start("n"), m.end("k") if m.group("k") else m.end("n"))
         if per is not None and (per.startswith("person") or (_value(m) or 0) >= MIN_PER_DAY):
@@ -208,6 +218,22 @@ def _ranges(text: Text, amounts: list[Amount]) -> list[Amount]:
 
 def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
     """The budget (see the module docstring). ``taken``: spans other readers explain (for a bare number)."""
+    r = _find_budget(text, taken)
+    if r.value is None or r.span is None or r.uncertain:
+        return r
+    part = _PART.match(text.norm, r.span.end)
+    if part:  # "$600 per couple", "$1,500 for the hotel": the price of a part of the trip
+        what = text.quote(part.start(), part.end())
+        r.uncertain = True
+        r.note = "; ".join(x for x in (r.note, f"{text.quote_span(r.span)!r} {what}: the whole trip's budget?") if x)
+    return r
+
+
+#: words after an amount that make it the price of a part of the trip ("per couple", "for the hotel", "a week")
+_PART = re.compile(r"\s*(?:" + alternation(_T["part"]["after"], boundary=False) + r")(?![a-z])")
+
+
+def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
     found = find_amounts(text)
     amounts = [a for a in found if not _taken_back(text, a, found)]
     if not amounts:
@@ -252,6 +278,9 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
         uncertain = True
     if chosen.foreign:
         note = f"read {text.quote_span(chosen.span)!r} ({chosen.foreign}) as dollars (tripsmt's prices are in dollars)"
+        uncertain = True
+    if chosen.vague:
+        note = "; ".join(x for x in (note, f"{text.quote_span(chosen.span)!r} is a rough amount: how much?") if x)
         uncertain = True
     return BudgetReading(chosen.value, chosen.span, uncertain, note, chosen.per, chosen.value)
 

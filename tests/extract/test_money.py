@@ -170,3 +170,38 @@ def test_a_foreign_amount_with_its_dollars_takes_the_dollars(text, amount):
 def test_a_foreign_amount_alone_is_read_as_dollars_to_confirm():
     v, unsure, _ = budget("budget 2.000 euros")
     assert v == 2000 and unsure
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # an amount for something other than the whole trip or a traveller: asked
+        "$600 per couple", "$150 per room", "$2,000 a week for a 5-day trip", "about $300 per flight",
+        "we have $1,500 for the hotel", "$800 for flights",
+    ],
+)
+def test_an_amount_for_something_else_is_asked(text):
+    v, unsure, per = budget(text)
+    assert v is None or unsure or per is not None
+
+
+@pytest.mark.parametrize("text", ["money is no issue", "budget isn't a concern", "the budget doesn't matter",
+                                  "unlimited budget", "cost is no issue"])
+def test_no_budget_in_other_words(text):
+    r = find_budget(Text(text))
+    assert r.value is None and r.note and "no budget" in r.note
+
+
+@pytest.mark.parametrize("text, amount", [("budget is a grand", 1000), ("about a grand total", 1000),
+                                          ("one grand tops", 1000)])
+def test_a_grand(text, amount):
+    assert budget(text)[0] == amount
+
+
+def test_a_few_grand_is_asked():
+    v, unsure, _ = budget("a few grand")
+    assert v is None or unsure
+
+
+def test_a_couple_grand_is_two_thousand_to_confirm():
+    assert budget("we have a couple grand") == (2000, True, None)
