@@ -28,15 +28,17 @@ from tripsmt.planner.extract.dates import MONTHS
 from tripsmt.planner.extract.request import Field
 from tripsmt.planner.extract.text import Span, Text
 
-_NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?:k\b|(?P<ord>st|nd|rd|th)\b|(?![a-z]))|(?:two|three|four|five|six|"
+_NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?!\d)(?:k\b|(?P<ord>st|nd|rd|th)\b|(?![a-z]))|(?:two|three|four|five|six|"
                      r"seven|eight|nine|ten|eleven|twelve|twenty|thirty|forty|fifty|hundred|thousand|a dozen)\b)(?![/:]\d)")
 #: ages ("kids are 1 and 4", "I'm 16", "(ages 10 and 12)", "5-year-old") and restatements ("four (4)"): no field
 _AGE_N = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|" \
          r"seventeen|eighteen|nineteen)"
-_AGES = re.compile(rf"\b(?:is|are|r|aged?|ages|turned|turning|she's|he's|they're|who's|who are|who is|i'm|im|i am)\s+"
-                   rf"{_AGE_N}(?:\s*(?:,|and|&)\s*{_AGE_N})*\b"
+_AGES = re.compile(rf"\b(?:is|are|r|aged?|ages|turned|turning|she's|he's|they're|shes|hes|theyre|who's|who are|who is|"
+                   rf"i'm|im|i am)\s+(?:(?:all|now|both|only|just)\s+)?(?:aged\s+)?"
+                   rf"{_AGE_N}(?:\s*(?:,|and|&|or|-|to)\s*{_AGE_N})*\b\+?"
+                   rf"|\(\s*(?:all|both)\s+{_AGE_N}(?:\s*(?:-|to|and|or)\s*{_AGE_N})?\s*\)"
                    r"|\b\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*\s*(?:-\s*)?"
-                   r"(?:yo\b|y/o|years?[\s-]+old|year-old)|\(\s*\d{1,2}(?:\s*,\s*\d{1,2})*\s*\)|\bunder\s+(?:the age of\s+)?"
+                   rf"(?:yo\b|y/o|years?[\s-]+old|year-olds?)|\b{_AGE_N}-year-olds?\b|\(\s*\d{1,2}(?:\s*,\s*\d{1,2})*\s*\)|\bunder\s+(?:the age of\s+)?"
                    r"(?:10|ten)\b")
 #: a number that is an age, a time, a rating or a street: no field of the spec
 _NO_FIELD_AFTER = re.compile(r"^\s*(?:-\s*)?(?:yo\b|y/o|years?(?:[\s-]+old)?|yrs?\b|year-old|months?[\s-]old|month-old|"
@@ -45,6 +47,9 @@ _NO_FIELD_AFTER = re.compile(r"^\s*(?:-\s*)?(?:yo\b|y/o|years?(?:[\s-]+old)?|yrs
                              r"of them\b|of those\b|lol|ish\b)")
 _NO_FIELD_BEFORE = re.compile(r"(?:\b(?:aged?|ages|turned|turning|route|highway|interstate|i-|room|flight|no\.|number|"
                               r"is|are|she's|he's|they're|who's|at|by|under|over|top|around the)\s*|#)$")
+#: "trip 2 atlanta", "i need 2 go": "2" written for "to" in a chat message
+_TWO_FOR_TO = re.compile(r"\b(?:trip|going|go|goin|headed|heading|fly|flying|drive|driving|need|needs|want|wanna|have|"
+                         r"has|got|back|way|road|come|coming|move|get|like|love|due|plan|planning)\s+2\s+[a-z]")
 _MONEY_NEAR = re.compile(r"\$|\b(?:dollars?|bucks|usd|budget|spend|grand|k)\b")
 _PEOPLE_NEAR = re.compile(r"\b(?:people|persons?|ppl|pax|adults?|kids?|children|of us|travell?ers?|guests|friends|"
                           r"others|more)\b")
@@ -115,6 +120,7 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
     out = dict(fields)
     taken_back = [Span(*c.before) for c in t.corrections]
     ages = [Span(m.start(), m.end()) for m in _AGES.finditer(t.norm)]
+    ages += [Span(m.end() - 3, m.end() - 2) for m in _TWO_FOR_TO.finditer(t.norm)]  # "2" for "to": no number
     restated = [Span(m.start(), m.end()) for m in re.finditer(r"\b[a-z]+\s*\(\s*\d+\s*\)", t.norm)]
     dates = out["date"].value
     first = _dt.date.fromisoformat(dates[0]) if dates else None

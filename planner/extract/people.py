@@ -107,6 +107,8 @@ _TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]
 _NUMBER_WORD = re.compile(r"^(?:zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|"
                           r"fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|fifty)(?:-\w+)?$")
 _CLAUSE_END = frozenset({".", ";", "!", "?", ":"})
+_AGE_WORD = re.compile(r"^(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|"
+                       r"sixteen|seventeen)-(?:year|month)-olds?$")
 
 
 @dataclass
@@ -247,12 +249,14 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
             k += 1
         else:
             break
-    if not ages or (of and not (_AGE_AFTER.match(toks[k - 1].w) or toks[k - 1].w in ("years", "old"))):
+    if not ages:
         return [], j
     if paren and k < len(toks) and toks[k].w == ")":
         k += 1
     while ages and toks[k - 1].w in (",", "and", "&"):
         k -= 1
+    if of and not (_AGE_AFTER.match(toks[k - 1].w) or toks[k - 1].w in ("years", "old")):
+        return [], j
     return ages, k
 
 
@@ -305,7 +309,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
     aged = False  # "our 4yo", "a 9 month old": an age with no relation word after it is a child
 
     def child() -> _Item | None:
-        return _Item(1, i, j, "relation", "child") if aged and (filler or after_join) else None
+        return _Item(num or 1, i, j, "relation", "child", numbered=num is not None) if aged and (
+            filler or after_join or num is not None) else None
 
     while j < len(toks):
         w = toks[j].w
@@ -330,6 +335,14 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if w.endswith("'s") and w[:-2] in RELATIONS:
             j += 1  # "his brother's girlfriend"
             filler = True
+            continue
+        if _AGE_WORD.match(w):
+            j += 1  # "a four-year-old", "two six-year-olds": children named by an age in words
+            aged = filler = True
+            continue
+        if num is not None and re.fullmatch(r"\d{1,2}", w) and j + 1 < len(toks) and _AGE_AFTER.match(toks[j + 1].w):
+            j += 2  # "two 5-year-olds"
+            aged = filler = True
             continue
         nxt = toks[j + 1].w if j + 1 < len(toks) else ""
         if w == "+" and nxt == "1" and filler:
@@ -394,7 +407,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
             return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
-                j + 1 < len(toks) and (toks[j + 1].w in UNITS or _relation(toks[j + 1].w, False)):
+                j + 1 < len(toks) and (toks[j + 1].w in UNITS or toks[j + 1].w in PETS or _relation(toks[j + 1].w, False)):
             j += 1  # "4 college friends", "two Aussie grandparents": one free word before the unit
             continue
         k = _past_correction(toks, j) if (filler or num is not None) and w not in UNITS and w not in PETS else None

@@ -46,7 +46,9 @@ def test_a_weekday_that_is_not_the_dates_weekday_flags_the_dates(demo):
 
 
 @pytest.mark.parametrize("extra", [", the kids are 4 and 7", " (2 adults, 2 kids)", ", a 5-star hotel is not needed",
-                                   ", leaving at 9am"])
+                                   ", leaving at 9am", ", the kids are all aged 8 or 9", ", our son is now 13",
+                                   ", grandma and grandpa are in their 80s", ", we r all 21+", ", they are five and eight",
+                                   ", i need 2 go soon"])
 def test_ages_times_and_ratings_bear_on_no_field(demo, extra):
     got, _ = flagged(demo, BASE.replace("me and my wife", "a family of 4") + extra)
     assert not got & {"people_number", "budget", "date", "days"}

@@ -374,3 +374,9 @@ def test_vague_numbers_of_companions_are_asked(text):
 )
 def test_more_ways_to_give_a_count(text, n):
     assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text, n", [("me and my wife with two four-year-olds", 4), ("my husband, me and a six-year-old", 3),
+                                     ("we're two adults and two 5-year-olds", 4)])
+def test_children_named_by_an_age_in_words(text, n):
+    assert people(text) == (n, False)
