@@ -306,6 +306,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         return _Item(2, i, i + 3, "group")
     num = None
     filler = False
+    base = i  # where the describing words start (after a word taken back)
     aged = False  # "our 4yo", "a 9 month old": an age with no relation word after it is a child
 
     def child() -> _Item | None:
@@ -357,7 +358,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 num = MULTIPLES[w]  # "our twin boys"
             j += 1
             filler = True
-            if j - i > 4:
+            if j - base > 4:
                 return child()
             continue
         rel = _relation(w, filler or num is not None or after_join)
@@ -412,7 +413,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             continue
         k = _past_correction(toks, j) if (filler or num is not None) and w not in UNITS and w not in PETS else None
         if k is not None:
-            j = k  # "five of my A-level... sorry, senior students": the word taken back is skipped
+            j = base = k  # "five of my A-level... sorry, senior students": the word taken back is skipped
             continue
         return child()
     if num is not None and j == i + 1:
@@ -736,8 +737,11 @@ def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
 def _unknown_count(s: str) -> re.Match | None:
     """ "I don't know yet how many students will sign up", "Total members I will confirm": the count is not known."""
     for m in re.finditer(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in UNKNOWN_COUNT) + r")(?![\w'])", s):
-        if re.search(r"\b(?:how many|number|members|count|headcount|people|persons|travell?ers|guests|attendees|pax|of us)\b",
-                     s[max(0, m.start() - 40):m.end() + 40]):
+        near = s[max(0, m.start() - 40):m.start()] + " " + s[m.end():m.end() + 40]
+        if re.match(r"\s*(?:towns?|cities|city|days?|nights?|stops?|places?|states?)\b", s[m.end():]):
+            continue  # "we haven't decided how many towns"
+        if re.search(r"\b(?:members|count|headcount|people|persons|travell?ers|guests|attendees|pax|of us|students|kids|"
+                     r"children|friends|adults|family|coming|come|sign up|join)\b", near):
             return m
     return None
 

@@ -380,3 +380,11 @@ def test_more_ways_to_give_a_count(text, n):
                                      ("we're two adults and two 5-year-olds", 4)])
 def test_children_named_by_an_age_in_words(text, n):
     assert people(text) == (n, False)
+
+
+def test_how_many_of_something_else_is_no_unknown_count():
+    assert people("we're a retired couple, 6 days. We haven't decided how many towns to stop in.") == (2, False)
+
+
+def test_a_word_taken_back_inside_a_companion_phrase():
+    assert people("I'm a geography teacher taking five of my A-level... sorry, senior students") == (6, False)
