@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import cache
 
 from tripsmt.planner.extract.lexicon import near_word, table
 from tripsmt.planner.extract.numbers import parse_int
@@ -43,6 +44,7 @@ FILLERS = frozenset(_T["fillers"]["words"])
 JOINS = frozenset(_T["joins"]["words"])
 WITH = frozenset(_T["joins"]["with"])
 SOLO = tuple(_T["solo"]["phrases"])
+_SOLO_RX = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b")
 NOT_RELATIONS = frozenset(_T["not_relations"]["words"])
 TOTAL_UNITS = frozenset(_T["units"]["everyone"])
 #: verbs before a companion phrase that take the speaker along ("I'm taking my mom, my aunt and my grandma")
@@ -50,6 +52,9 @@ TAKE = frozenset(_T["units"]["take"])
 _FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5 and w not in _T["fuzzy"]["exact_only"])
 #: how a stated total is introduced ("we're 4", "its 3 now", "just us 2")
 _WE_ARE = tuple(sorted((tuple(x.split()) for x in _T["totals"]["we_are"]), key=len, reverse=True))
+_WE_ARE_BY_FIRST: dict[str, list[tuple[str, ...]]] = {}
+for _key in _WE_ARE:
+    _WE_ARE_BY_FIRST.setdefault(_key[0], []).append(_key)
 #: a companion "coming too" travels with the writer
 COMING = tuple(tuple(x.split()) for x in _T["coming"]["phrases"])
 CORRECTIONS = tuple(_T["corrections"]["words"])
@@ -644,7 +649,7 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
             out.append((n, a, b, "of us"))
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
-        for key in _WE_ARE:
+        for key in _WE_ARE_BY_FIRST.get(w, ()):
             if tuple(words[i:i + len(key)]) == key:
                 j = i + len(key)
                 ph = starts.get(j)
@@ -736,7 +741,7 @@ def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
 
 def _unknown_count(s: str) -> re.Match | None:
     """ "I don't know yet how many students will sign up", "Total members I will confirm": the count is not known."""
-    for m in re.finditer(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in UNKNOWN_COUNT) + r")(?![\w'])", s):
+    for m in _phrase_rx(UNKNOWN_COUNT).finditer(s):
         near = s[max(0, m.start() - 40):m.start()] + " " + s[m.end():m.end() + 40]
         if re.match(r"\s*(?:towns?|cities|city|days?|nights?|stops?|places?|states?)\b", s[m.end():]):
             continue  # "we haven't decided how many towns"
@@ -747,7 +752,14 @@ def _unknown_count(s: str) -> re.Match | None:
 
 
 def _has(s: str, phrases: tuple[str, ...]) -> re.Match | None:
-    return re.search(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+") for x in phrases) + r")(?![\w'])", s)
+    """The first of ``phrases`` (a table's words) in ``s``, as whole words."""
+    return _phrase_rx(phrases).search(s)
+
+
+@cache
+def _phrase_rx(phrases: tuple[str, ...]) -> re.Pattern:
+    return re.compile(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+")
+                                                  for x in sorted(phrases, key=len, reverse=True)) + r")(?![\w'])")
 
 
 def _hosts(toks: list[_Tok]) -> set[int]:
@@ -985,7 +997,7 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
         m = _unknown_count(s)
         return PeopleReading(None, None, True, f"the request says {text.quote(m.start(), m.end())!r}: how many travel?")
     if reading is None:
-        m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
+        m = _SOLO_RX.search(s)
         if m:
             return PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
         return _pronouns(text, toks, hosts)
@@ -997,7 +1009,7 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
     if unsure is not None:  # "Total members I will confirm after …": the writer says the count is not known yet
         return PeopleReading(None, reading.span, True, f"the request says {text.quote(unsure.start(), unsure.end())!r}: "
                              "how many travel?", spans=reading.spans)
-    solo = next((m for m in re.finditer(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
+    solo = next((m for m in _SOLO_RX.finditer(s)
                  if not any(Span(m.start(), m.end()).overlaps(x) or 0 <= x.start - m.end() <= 1 for x in reading.spans)
                  and (m.group(0) != "alone" or re.search(r"\b(?:travel\w*|go|going|fly\w*|coming|trip)\s+$",
                                                           s[max(0, m.start() - 16):m.start()]))),
