@@ -1,13 +1,17 @@
-"""The budget: "$7,900", "2.5k", "3 grand", "seven thousand nine hundred dollars", "USD 2,000",
-"budget 1300", "2,200 all in", "600 tops", "$600 each" / "each of us has $350" (times the
-travellers), "$300 a day" (times the days), "$1,200-$1,500" / "between 1500 and 2000" (the upper
-end), "she says 2 grand … let's just say 2.5k" (the later one).
+"""The budget: "$7,900", "2.5k", "3 grand", "a grand", "seven thousand nine hundred dollars", "USD 2,000",
+"1.500 dollars" (European), "budget 1300", "2,200 all in", "600 tops", "700ish", "$600 each" / "300/person"
+/ "each of us has $350" (times the travellers), "$300 a day" (times the days), "100 pp per day" (both),
+"$150 a night" (times the nights, asked), "$1,200-$1,500" / "between 1500 and 2000" / "1200-1500" (the
+upper end), "she says 2 grand … let's just say 2.5k" (the later one), "£1,500, roughly $2,000" (the
+dollars).
 
 The words are data (``tables/money.toml``). An amount counts only with a currency word or sign, a
-thousands word, or beside a budget word: such a number is money, never a year or a day. With
-``taken`` (the spans every other reader accounted for), a bare number of 100 or more that nothing
-else explains ("boise to salt lake, 3/27-3/29, 900") is read as the budget and marked to confirm.
-"No budget limit" leaves the budget missing (and says so).
+thousands word, a per-person or per-day word, or beside a budget word: such a number is money, never a
+year or a day. With ``taken`` (the spans every other reader accounted for), a bare number of 100 or more
+that nothing else explains is the budget: with confidence when it is the only one and stands by itself
+("boise to salt lake, 3/27-3/29, 900", "2 ppl 800 we want a whole apt"), to confirm otherwise. The price of
+a part of the trip ("$600 per couple", "$1,500 for the hotel"), a foreign amount alone, a rough one ("a
+couple grand") and a tiny one are asked. "No budget limit" leaves the budget missing (and says so).
 """
 
 from __future__ import annotations

@@ -1,26 +1,30 @@
 """How many travel: "a group of 3", "party of five", "2ppl", "3 pax", "the three of us", "we're
-four", "for two", "my wife and I", "me + 2 coworkers", "my two sisters and I", "2 adults and a
-toddler", "a couple + their son", "two couples", "a trio", "solo".
+four", "for two", "my wife and I", "me + 2 coworkers", "my two sisters and I", "2 adults 1 baby",
+"a couple + their son", "two couples", "a trio", "Mr. and Mrs. Lee", "Bill and I", "solo".
 
 The words are data (``tables/people.toml``: the speaker, relation words and how many people each
-is, group words, units that need a number, pets, the words that join a companion phrase). The
-request is read as words, and two kinds of evidence are found:
+is, group words, units that need a number, pets, the words that join a companion phrase, the words
+that say who travels and who does not). The request is read as words, and two kinds of evidence are
+found:
 
 * a **stated total**: "the five of us", "we're 4", "a family of 4", "party of five", "for 2",
-  "so 4", "Travelers: 3", "seven ladies including me";
+  "so 4", "Travelers: 3", "Adults: 2, Children: 1", "seven ladies including me", "that's 5";
 * a **companion phrase**, read as the sum of its parts: "me, my wife and our two kids" = 4,
   "my brother, his wife, their newborn and me" = 4, "traveling w/ 2 friends" = 3 (the speaker
-  goes with them), "2 adults + her" = 3; a plural with no number ("my kids") is an unknown
-  number unless its ages are listed ("our kids who are 2 and 7"); pets do not count. A relation
-  word one slip from the table's ("my freind", "her husbnd") is read as that word.
+  goes with them), "2 adults + her" = 3, "our 4yo and 7yo", "my husband Gerald and I" = 2; a
+  plural with no number ("my kids") is an unknown number unless its ages are listed ("our kids
+  who are 2 and 7"); pets do not count. A relation word one slip from the table's ("my freind",
+  "her husbnd") is read as that word.
 
-A stated total wins over a sum (and is uncertain when a phrase names more people than it);
-then the longest companion phrase; then a solo word ("just me", "solo"). A bare "I" or "we" never
-outvotes a count: only when nothing else is said does a request in the first person singular
-read as one traveller (uncertain) and "we" stay missing. A request that names no traveller at
-all, in no person (as TravelPlanner's solo requests read), is one traveller by default (marked).
-A relation word that no reading accounted for ("my wife and I … kids under 10 with us") makes
-the count uncertain: the person is asked.
+A stated total wins over a sum (a corrected one, the later: "3 of us … oh wait … so 4"); then the
+longest companion phrase, with the writer only when the request says the writer goes (a trip booked
+for others spoken of in the third person counts only them); then a solo word ("just me", "solo").
+A bare "I" or "we" never outvotes a count: only when nothing else is said does a request in the
+first person singular read as one traveller and "we" stay missing. A request that names no one
+leaves the count missing, unless it asks for a "travel plan" in TravelPlanner's words (one, marked).
+Whatever the reading did not account for and may be a traveller ("kids under 10 with us" beside
+"my wife and I", "me and jake", "a few friends", a baby beside a head count) makes the count
+uncertain: the person is asked.
 """
 
 from __future__ import annotations
@@ -59,7 +63,6 @@ for _key in _WE_ARE:
 COMING = tuple(tuple(x.split()) for x in _T["coming"]["phrases"])
 CORRECTIONS = tuple(_T["corrections"]["words"])
 THIRD_PERSON = tuple(_T["others"]["third_person"])
-ALONE = tuple(_T["others"]["alone"])
 WRITER_GOES = tuple(_T["others"]["writer_goes"])
 UNNUMBERED = tuple(_T["others"]["unnumbered"])
 #: words before a companion the writer visits or stays with: a host, not a traveller ("visiting my sister")
