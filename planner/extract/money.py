@@ -52,6 +52,9 @@ def _after(words) -> str:
     return r"(?:" + alternation(words, boundary=False) + r")(?![a-z])"
 
 
+#: after a slash ("$1200/per person", "150 / night")
+_SLASH = {"person": r"(?:person|pp|ppl|head|pax|adult|traveler|traveller|guest)", "day": r"(?:day|diem)",
+          "night": r"(?:night|nite)"}
 #: what an amount is for, by the words right after it: each traveller, each day, each night
 _PER_AFTER = {"person": _after(_T["per_person"]["after"]), "day": _after(_T["per_day"]["after"]),
               "night": _after(_T["per_night"]["after"])}
@@ -59,7 +62,7 @@ _PER_PERSON_BEFORE = re.compile(alternation(_T["per_person"]["before"]))
 _PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
                       "night": re.compile(alternation(_T["per_night"]["before"]))}
 #: "600 each", "200 a day", "150/night": a per-person or per-day word marks a number as money by itself
-_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())})")
+_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
 #: the smallest number read as money from a per-day or per-night word alone ("3 meals a day" is none)
 MIN_PER_DAY = 20
 _FINAL = re.compile(alternation(_T["final"]["words"], boundary=False) + r"[^.;!?]{0,12}$")
@@ -122,8 +125,8 @@ def _per(text: Text, start: int, end: int) -> str | None:
     found: list[str] = []
     pos = end
     for _ in range(2):  # "pp per day", "a day each": two words, in either order
-        for kind in ("day", "night", "person"):  # "each day" before "each"
-            m = re.match(r"\s*" + _PER_AFTER[kind], s[pos:])
+        for kind in ("day", "night", "person"):  # "each day" before "each"; "$1200/per person"
+            m = re.match(r"\s*" + _PER_AFTER[kind], s[pos:]) or re.match(rf"\s*/\s*(?:per\s+)?{_SLASH[kind]}(?![a-z])", s[pos:])
             if m and kind not in found:
                 found.append(kind)
                 pos += m.end()

@@ -301,6 +301,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
     w = toks[j].w
     if w in SPEAKER:
         return _Item(None, i, i + 1, "speaker")
+    if w == "yours" and j + 1 < len(toks) and toks[j + 1].w == "truly":
+        return _Item(None, i, i + 2, "speaker")  # "and yours truly"
     nxt0 = toks[j + 1].w if j + 1 < len(toks) else ""
     listed = nxt0 in ("and", "&", ",", "+")  # "he and I", "him, my mother and me"
     if ((w in ("her", "him") and (after_join or listed)) or (w in ("he", "she") and listed)) and not (nxt0 and (
@@ -412,7 +414,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if num is not None and (w in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
             return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):
-            return _Item(0, i, j + 1, "pet")
+            k = j + 1 + (j + 1 < len(toks) and _relation(toks[j + 1].w, True) is not None)  # "our 3 fur babies"
+            return _Item(0, i, k, "pet")
         if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
             return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
@@ -673,6 +676,9 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                 end = i + 2 + used
                 if end < len(words) and (words[end] in UNITS or _relation(words[end], True)):
                     end += 1
+                whole = starts.get(i + 2)
+                if whole is not None and whole.total is not None and whole.total > n and whole.end > end:
+                    n, end = whole.total, whole.end  # "party of 2 adults and 1 child"
                 more = starts.get(end + 1) if end < len(words) and words[end] in ("+", "plus", "and", "&") else None
                 if more is not None and more.total is not None and all(
                         x.kind in ("relation", "name", "pet", "pronoun") for x in more.items):
@@ -691,7 +697,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
             j = i + 1 + (words[i + 1] in (":", "="))
             if j > i + 1 or w in ("size", "headcount"):
                 n, used = number_at(j)
-                if used:
+                whole = starts.get(j)
+                if whole is not None and whole.total is not None and whole.counts:
+                    out.append((whole.total, i, whole.end, "travellers:"))  # "our group: 3 couples"
+                elif used:
                     out.append((n, i, j + used, "travellers:"))
     form = _form(toks, number_at)
     if form is not None:
@@ -700,7 +709,8 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         w = words[i]
         # "5 in total", "4 total"
         n, used = number_at(i)
-        if used and words[i + used:i + used + 2] in (["in", "total"], ["total"]) and (i == 0 or words[i - 1] != "$"):
+        if used and (words[i + used:i + used + 2] == ["in", "total"] or words[i + used:i + used + 1] == ["total"]) and (
+                i == 0 or words[i - 1] != "$"):
             if not (i + used + 1 < len(words) and words[i + used + 1] in ("budget", "dollars", "usd")):
                 out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
     for p in phrases:
@@ -781,6 +791,8 @@ def _hosts(toks: list[_Tok]) -> set[int]:
                 j += 1
             if j < len(toks) and _relation(toks[j].w, True):
                 out.add(j)
+                if role and j + 1 < len(toks) and _relation(toks[j + 1].w, True):
+                    out.add(j + 1)  # "I'm the executive assistant"
         if t.w in ("staying", "stay", "stays"):
             for j in range(k + 1, min(len(toks), k + 6)):
                 if toks[j].w in _CLAUSE_END:
@@ -853,7 +865,8 @@ def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, in
         uncertain = True
         note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
     # "2 ppl … w/ a baby": many people leave a baby out of a head count
-    baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS), None)
+    baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS
+                 and not (p.start and toks[p.start - 1].w in ("including", "incl", "inc", "incl."))), None)
     if baby is not None and not uncertain:
         uncertain = True
         note = f"does {_quote(text, toks, a, b)!r} count {_quote(text, toks, baby.start, baby.end)!r}?"
@@ -1002,7 +1015,8 @@ def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
     if reading is None:
         m = _SOLO_RX.search(s)
         if m:
-            return PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
+            solo = PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
+            return _unaccounted(text, toks, solo, phrases, [], hosts)  # "flying solo, my wife might join later"
         return _pronouns(text, toks, hosts)
     if totals:
         used += [(p.start, p.end) for p in phrases]
@@ -1059,7 +1073,7 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     sister lives there", "my grandmother passed away"), a word that describes another ("a Girl Scout troop",
     "our friends' house"), the past ("since we were kids"), people left behind ("we'll leave the kids with …")."""
     before = [t.w for t in toks[max(0, k - 3):k]]
-    after = " ".join(t.w for t in toks[k + 1:k + 4])
+    after = " ".join(t.w for t in toks[k + 1:k + 6])
     if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was"):
         return True
     if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):

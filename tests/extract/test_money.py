@@ -205,3 +205,8 @@ def test_a_few_grand_is_asked():
 
 def test_a_couple_grand_is_two_thousand_to_confirm():
     assert budget("we have a couple grand") == (2000, True, None)
+
+
+def test_a_slash_before_a_per_person_word():
+    assert budget("$1200/per person")[2] == "person"
+    assert budget("150 / night")[2] == "night"

@@ -388,3 +388,21 @@ def test_how_many_of_something_else_is_no_unknown_count():
 
 def test_a_word_taken_back_inside_a_companion_phrase():
     assert people("I'm a geography teacher taking five of my A-level... sorry, senior students") == (6, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("It'll be my 3 kids, my husband, and yours truly", 5), ("Party of 2 adults and 1 child", 3),
+        ("Me + the fam (5 total)", 5), ("me n my 2 munchkins", 3), ("Me, the wife and 3 kiddos", 5),
+        ("taking my 6 bridesmaids to Denver for the hen do", 7), ("2 adults, 1 senior", 3),
+        ("our group: 3 couples", 6), ("My husband and I + our 3 fur babies", 2),
+        ("Kindly book for 4 pax including 1 infant", 4),
+    ],
+)
+def test_probe_classes(text, n):
+    assert people(text) == (n, False)
+
+
+def test_solo_with_a_companion_who_may_join_is_asked():
+    assert people("flying solo this time, my wife might join later")[1] is True
