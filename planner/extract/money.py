@@ -65,6 +65,8 @@ _PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
 _PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
 #: the smallest number read as money from a per-day or per-night word alone ("3 meals a day" is none)
 MIN_PER_DAY = 20
+_CEILING = re.compile(alternation(_T["cues"]["ceiling"]) + r"\W*$")
+_CEILING_AFTER = re.compile(r"\s*" + alternation(_T["cues"]["ceiling"]))
 _FINAL = re.compile(alternation(_T["final"]["words"], boundary=False) + r"[^.;!?]{0,12}$")
 _NO_BUDGET = re.compile(alternation(_T["none"]["phrases"]))
 _NOT_MONEY_AFTER = re.compile(r"^\s*(?:" + alternation(_T["not_money_after"]["words"], boundary=False) + r")(?![a-z])")
@@ -274,8 +276,12 @@ def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
                 best = min(best, (not same, d))
             return best
 
+        ceiling = [a for a in amounts if _CEILING.search(text.norm[max(0, a.span.start - 16):a.span.start])
+                   or _CEILING_AFTER.match(text.norm, a.span.end)]
         if final:
             chosen = final[-1]
+        elif len(ceiling) == 1:
+            chosen = ceiling[0]  # "2k budget, 2.5k max": the ceiling
         elif cues:
             chosen = min(amounts, key=distance)
         shown = ", ".join(repr(text.quote_span(a.span)) for a in amounts)

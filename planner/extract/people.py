@@ -271,6 +271,7 @@ def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], in
 def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
     """ "(4 of them)", ", 3 of them" after a plural companion: how many they are, and the index after."""
     k = j + (j < len(toks) and toks[j].w in ("(", ","))
+    k += k < len(toks) and toks[k].w == "all"  # "(all 3 of them)"
     n, used = _number(toks, k) if k < len(toks) else (None, 0)
     if used and [t.w for t in toks[k + used:k + used + 2]] == ["of", "them"]:
         end = k + used + 2

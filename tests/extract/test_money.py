@@ -210,3 +210,9 @@ def test_a_couple_grand_is_two_thousand_to_confirm():
 def test_a_slash_before_a_per_person_word():
     assert budget("$1200/per person")[2] == "person"
     assert budget("150 / night")[2] == "night"
+
+
+@pytest.mark.parametrize("text, amount", [("2k budget, 2.5k max", 2500), ("budget $1,800, absolute max $2,000", 2000),
+                                          ("we'll split 2000", 2000)])
+def test_a_ceiling_among_several_amounts_and_a_split(text, amount):
+    assert budget(text)[0] == amount

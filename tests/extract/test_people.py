@@ -406,3 +406,8 @@ def test_probe_classes(text, n):
 
 def test_solo_with_a_companion_who_may_join_is_asked():
     assert people("flying solo this time, my wife might join later")[1] is True
+
+
+@pytest.mark.parametrize("text, n", [("me and 1 other, 700", 2), ("I'm bringing the kids (all 3 of them)", 4)])
+def test_one_other_and_all_of_them(text, n):
+    assert people(text) == (n, False)
