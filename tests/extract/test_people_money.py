@@ -64,9 +64,15 @@ def test_an_everyday_word_is_no_misspelt_relation():
     assert find_people(Text("don't bother with my college stuff, just me")).value == 1
 
 
-def test_first_person_singular_reads_as_one_and_is_uncertain():
+def test_first_person_singular_alone_reads_as_one():
+    # GOLD.md: a request in the first person singular ("I", "me", "my") is one traveller
     r = find_people(Text("Plan me a trip from New York to Chicago; my budget is $2,000."))
-    assert r.value == 1 and r.uncertain and "read as 1" in r.note
+    assert r.value == 1 and not r.uncertain
+    # others of no stated number beside it: asked
+    r = find_people(Text("Plan me a trip to Chicago with my family; my budget is $2,000."))
+    assert r.value is None and r.uncertain and "family" in r.note
+    r = find_people(Text("Plan me a trip to Chicago, the family may come; my budget is $2,000."))
+    assert r.value == 1 and r.uncertain and "family" in r.note
 
 
 @pytest.mark.parametrize("text", ["We want to go from Chicago to Denver", "our kids and us",
@@ -76,8 +82,12 @@ def test_no_count_is_missing(text):
 
 
 def test_a_request_naming_no_traveller_is_one_by_default():
+    # in TravelPlanner's words (a travel plan) that benchmark's convention is one traveller, to confirm
     r = find_people(Text("Can you devise a travel plan that departs from Memphis?"))
     assert (r.value, r.default, r.uncertain) == (1, True, True) and "one traveller" in r.note
+    # in anyone else's (GOLD.md: never invented) the count is asked
+    r = find_people(Text("fort wayne to chicago march 12-14 no flights, 1000"))
+    assert r.value is None and "no traveller" in r.note
 
 
 def test_uncounted_children_make_the_count_uncertain():
@@ -155,10 +165,13 @@ def test_per_person_amounts_before_or_after(text):
 
 
 def test_a_bare_number_nothing_else_explains_is_the_budget_to_confirm():
-    t = Text("boise to salt lake, 3/27-3/29, 900")
+    t = Text("boise to salt lake 3/27-3/29 900 or so we hope")
     r = find_budget(t, taken=[])
     assert r.value == 900 and r.uncertain and "bare number" in r.note
     assert find_budget(t).value is None  # without the other readers' spans nothing is guessed
+    # set off by itself, it is the budget (tests/extract/test_money.py)
+    r = find_budget(Text("boise to salt lake, 3/27-3/29, 900"), taken=[])
+    assert r.value == 900 and not r.uncertain
     assert find_budget(Text("Chicago to Denver in 2022"), taken=[]).value is None  # a year is no budget
 
 

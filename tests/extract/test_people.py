@@ -1,0 +1,413 @@
+"""Traveller counts (planner/extract/people.py): phrasing classes (issue 13, second round).
+
+Each class was named from a miss on another author's requests; the variants below were written for the
+class before looking at how the corpora phrase the rest."""
+
+from __future__ import annotations
+
+import pytest
+from tripsmt.planner.extract.people import find_people
+from tripsmt.planner.extract.text import Text
+
+
+def people(text):
+    r = find_people(Text(text))
+    return r.value, r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a bare amount after a companion list is money, not "and 2500 more"
+        ("me and my fiance, 2500, private room pls", 2), ("2 ppl, 2500, no driving", 2),
+        ("me + bf + his sister, 2700, flights only", 3), ("4 ppl 1200", 4), ("just me, 800, i wont fly", 1),
+        ("me and 2 friends, 2400, not flying", 3), ("me, my bf, his mom, 1200", 3),
+        # a bare count after "+", "and", "plus" is still people
+        ("me + 1", 2), ("me and 2 others", 3), ("it's me plus 3", 4), ("4 days, me + 3", 4),
+    ],
+)
+def test_a_bare_amount_is_no_companion(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a child named by its age ("our 4yo", "a 9 month old") is a traveller
+        ("me, my husband, our 4yo and 7yo", 4), ("me & my husband and our 3 yr old", 3),
+        ("travelling with my wife and our 2-year-old", 3), ("my partner, me and our 18-month-old", 3),
+        ("me and my wife and a 6 year old", 3), ("my wife, our 8 month old and me", 3),
+        ("me, my wife, our 5 yr old, 1500", 3),
+        # a total followed by more companions: the companions come on top of "us"
+        ("2 of us + our 9 month old", 3), ("the two of us and our 5yo", 3), ("the 3 of us plus my mom", 4),
+        ("the 4 of us and our dog", 4),
+    ],
+)
+def test_a_child_named_by_its_age_and_companions_after_a_total(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # counts and companions side by side with no joining word
+        ("2 adults 1 baby", 3), ("2 adults 2 kids (10 and 12), 1400", 4), ("2 adults 2 teens from Philadelphia", 4),
+        ("me my wife and 2 kids (7 and 9)", 4), ("3 adults 1 child", 4), ("1 adult 2 kids", 3),
+        # relation words without "my"
+        ("me, wife, 3 kids (2, 6 and 12)", 5), ("me, wife, 3 kids 3, 5, 8", 5), ("me and gf", 2),
+        ("me, wife, baby 900", 3), ("me + wife", 2),
+    ],
+)
+def test_lists_without_joining_words_or_possessives(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "w" is "with" in a chat message: the writer goes along
+        ("w my bf and our 2 cats", 2), ("going to vegas w my 3 besties", 4), ("w 2 friends", 3), ("sf for 2 days w my gf", 2),
+        # pets, numbered or not, are not travellers
+        ("for me my wife and our dog", 2), ("me, wife, 2 dogs, 500", 2), ("me and my husband + dog, 800", 2),
+        # a companion "coming too" goes with the writer
+        ("im in raleigh, wanna go to dc. gf coming too", 2), ("I'd like to go; my sister is coming along", 2),
+        ("i want to go to Denver and my husband will join me", 2),
+        # "take her", "bring him": one companion named by a pronoun
+        ("i wanna take her to san francisco", 2), ("I'm bringing him along", 2),
+    ],
+)
+def test_w_pets_and_companions_coming_along(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer books for others, who are spoken of in the third person: the writer does not travel
+        ("need a trip for my parents, theyre going from tampa to savannah", 2),
+        ("booking for my grandparents, they want to go to branson", 2),
+        ("trip for my grandparents (both in their 80s lol). they cant drive anymore", 2),
+        ("planning for my boss: she's going from atlanta to boston, by herself", 1),
+        ("booking for my dad, hes going from phoenix to tucson by himself", 1),
+        ("my sister and her 2 kids (4 and 6) are going to tampa, im booking for them", 3),
+        ("I'm arranging this for my mom and her 2 friends. They are all retired.", 3),
+        ("My parents would like to go to Denver; I am organising it for them.", 2),
+        ("can u plan something for my parents anniversary. they live in tucson. they want to go to san diego", 2),
+    ],
+)
+def test_a_trip_booked_for_others(text, n):
+    assert people(text) == (n, False)
+
+
+def test_others_with_the_writer_are_not_a_booking_for_others():
+    assert people("for my parents and me, they want a quiet place") == (3, False)
+    assert people("I'm taking my parents, they have never been") == (3, False)
+    # "for my wife and our son" with no third person and no "me": does the writer go? (asked)
+    assert people("I'd like a trip for my wife and our son")[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("trip for 3 to new orleans", 3), ("trip for 2 to miami march 14-17", 2), ("a getaway for 4 to Denver", 4),
+        ("fam of 4 (kids are 6 & 9)", 4), ("fam of 5, kids r 2, 5, 13. dog coming too", 5), ("fam of 3 w our 2 yr old", 3),
+        ("just us 2, 1100", 2), ("only us three", 3), ("us 4 from denver", 4),
+        ("me and the boys (4 of them)", 5), ("my kids (3 of them) and me", 4),
+        ("me and 3 of my sorority sisters", 4), ("me and 2 of my coworkers", 3),
+        ("me and my roomie", 2), ("me, my wife, my mother in law and father in law", 4), ("two moms and a newborn", 3),
+        ("we are one family, 2 adults and 2 children (12 and 14)", 4),
+    ],
+)
+def test_totals_and_relation_words(text, n):
+    assert people(text) == (n, False)
+
+
+def test_for_n_before_a_length_is_no_count():
+    assert find_people(Text("for 3 to 4 days")).value != 3
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a count the writer corrects: the later one, after the correction, is the count
+        ("3 of us from nashville. oh wait my cousin is coming too so 4", 4),
+        ("4 of us from seattle actually its 3 now my friend bailed", 3),
+        ("5 of us from columbus, actually make that 6 ppl", 6), ("we're 4, no wait, 5", 5),
+        ("for 2 people. Sorry, for 3 people", 3), ("2 of us, 2000. actually make that 3 ppl", 3),
+    ],
+)
+def test_a_corrected_count_is_the_later_one(text, n):
+    assert people(text) == (n, False)
+
+
+def test_two_counts_without_a_correction_are_asked():
+    v, unsure = people("for 2 people, the 3 of us")
+    assert unsure
+
+
+@pytest.mark.parametrize("text", ["can i do boston for 4 nights? from philly, march 22. budget 1500",
+                                  "trip to portland from sf march 4 - 8, me, 1500",
+                                  "book something for me march 9-11 in boston", "I want to see Denver in March"])
+def test_the_writer_alone_is_one(text):
+    assert people(text) == (1, False)
+
+
+@pytest.mark.parametrize("text", ["I want to go with the team", "I'd like a trip, my family wants to come",
+                                  "i need a trip, kids are 4 and 6", "I want to go, and 2 more may join"])
+def test_the_writer_alone_but_others_mentioned_is_asked(text):
+    assert people(text)[1] is True or people(text)[0] is None
+
+
+@pytest.mark.parametrize("text", ["5 of us total, 1200 a person", "3 ppl 300/person", "the 6 of us, 500 a person",
+                                  "4 of us, 1200, a whole cabin"])
+def test_an_amount_per_person_names_no_people(text):
+    assert people(text)[1] is False
+
+
+@pytest.mark.parametrize("text", ["2 ppl 900 w/ a baby", "we're 2, bringing our newborn", "we are 4 people. we travel with our baby"])
+def test_a_baby_beside_a_head_count_is_asked(text):
+    assert people(text)[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # people named by name: an honorific and a name, a first name beside the writer, a name after a relation word
+        ("My husband Gerald and I would like to go", 2), ("Bill and I will be going over from Tulsa", 2),
+        ("now that we have both retired, Frank and I want to see more", 2), ("Harriet and myself fancy a few nights", 2),
+        ("me and Jake from Denver", 2), ("Priya, Tom and I are going", 3), ("my friend Sam and I", 2),
+        ("I'm booking on behalf of Mr. Lowell and his wife (I'm not travelling). They want an entire place.", 2),
+        ("a trip for my employer, Mr. Fitzgerald, and his two adult sons. They wish to go to Boston", 3),
+        ("please book Dr. Lee and Ms. Park; they are flying in together", 2),
+        ("I am the assistant to Mr. and Mrs. Delacroix, who will travel together; they need a whole house", 2),
+    ],
+)
+def test_people_named_by_name(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # work and school words
+        ("booking for my CEO and her husband, they fly on Monday", 2), ("three of our directors (I'm not going with them)", 3),
+        ("we're a teacher and two students from Roanoke", 3), ("5 kids aged 12 to 14, plus me and one other parent", 7),
+        ("arranging a trip for my employer and his wife. They require an entire apartment", 2),
+        ("I'm the coach, travelling with 4 players", 5), ("our founder and her sister; they will travel together", 2),
+    ],
+)
+def test_work_and_school_companions(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a total before its breakdown, after a comma or a colon: the breakdown is not added
+        ("We are 2 persons, my sister and me, and we want to travel", 2), ("we are 3 persons, me, my wife and my brother", 3),
+        ("2 people: me and my husband", 2), ("4 ppl - me, my wife and our 2 kids", 4),
+        # ... and a total said after the list
+        ("my dad, my mom, my wife and my brother. That's 5 including me.", 5), ("me, wife, 2 kids, so that makes 4", 4),
+        # a group "with" its members: the writer is not added
+        ("we are a family with two adults and one child of 12 years", 3), ("we're a group with 3 adults", 3),
+        # companions named by a pronoun in a list
+        ("It will be him, my mother and me", 3), ("So he and I will go from Chicago", 2), ("she and I want to fly", 2),
+    ],
+)
+def test_breakdowns_and_pronoun_companions(text, n):
+    assert people(text) == (n, False)
+
+
+def test_companions_of_a_trip_for_others_split_by_a_clause():
+    t = "I'm booking for my boss, who has a real fear of flying, and his wife. They're going from St. Louis"
+    assert people(t) == (2, False)
+
+
+@pytest.mark.parametrize("text", ["My wife has always dreamed of Broadway. We'll come from Rochester.",
+                                  "my bf's bday is the 14th. we want to go to chicago"])
+def test_we_beside_one_companion_is_two_to_confirm(text):
+    assert people(text) == (2, True)
+
+
+@pytest.mark.parametrize("text", ["I'm his assistant and won't be going. Mr. Patel and his family: Mrs. Patel and their kids",
+                                  "They and their granddaughter will travel. I am the assistant to Mr. and Mrs. Roy."])
+def test_families_named_in_parts_are_asked(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer's own role is no companion
+        ("I am a Spanish teacher organising a trip for six students and myself", 7),
+        ("I'm the coach and I'm taking 4 players", 5), ("I am his assistant; I'm booking for Mr. Hale and his wife, "
+                                                        "they fly on Monday", 2),
+        # relation words that name no one travelling: a rule, a greeting, visitors, someone who stays or is gone
+        ("me + my 2 kids (3 and 5), somewhere that allows young children", 3),
+        ("me, my wife and our baby daughter; the place must accept babies", 3),
+        ("Dear friends at the travel service, my husband and I would like to go", 2),
+        ("I and my boyfriend want a place where our friends can visit us", 2),
+        ("My grandmother passed away last month. My brother and I need to be there", 2),
+        ("my sister lives in Denver; me and my husband want to go", 2),
+        # the one who takes companions along, named before ("she's travelling with one colleague")
+        ("I'm booking for my director. She's travelling with one colleague.", 2),
+        ("My son is touring universities. So he and I will go from Chicago", 2),
+        # pets named by breed, with a name
+        ("my wife and I have two rescue greyhounds coming along", 2), ("My wife and I, plus our old Labrador, Max", 2),
+        # ages after "of"
+        ("we are 4 persons: me, my wife and our two sons of 6 and 8 years", 4),
+        # "his", "her", "their" speak of others: a trip booked for them
+        ("I'm organising a trip for my boss and his daughter", 2), ("a trip for my son and his friend, 600 total", 2),
+    ],
+)
+def test_roles_rules_visitors_and_others(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # ages in words after a companion, then the list goes on
+        ("my husband and me, our twins (they're six), and my mother-in-law", 5),
+        ("me, my wife and our son (he's nine) and my dad", 4),
+        # "twin boys", "triplet girls": how many the word says
+        ("me, my wife and our twin boys (aged 4)", 4), ("our triplet girls and I", 4),
+        # the writers describe themselves, then take companions along
+        ("two Aussie grandparents here, taking our grandson (he's 15)", 3),
+        ("a retired couple here, bringing our granddaughter", 3),
+        # a verb that takes the companions along may stand a few words before them
+        ("I'm a music teacher bringing a string quartet (4 students)", 5), ("I'm taking a small group of 6 kids", 7),
+        # school trips
+        ("myself, one parent volunteer and four pupils, all aged 8 or 9", 6),
+        ("me, my co-leader, and four girls who are 7 and 8", 6), ("two teachers and 10 pupils", 12),
+        ("myself, my partner and our lad, who is 8", 3),
+    ],
+)
+def test_ages_in_words_twins_self_descriptions_and_school_trips(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text", ["I am Carlos, I travel alone from Los Angeles", "Hi, this is Greg. Just me, flying out Monday",
+                                  "My name is Ana and I will travel by myself"])
+def test_the_writers_own_name_is_no_companion(text):
+    assert people(text) == (1, False)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Total members I will confirm after discussing with my in-laws",
+        "I don't know yet how many students will sign up", "we're not sure how many of us will come, maybe 4",
+        "the head count is still to be confirmed",
+    ],
+)
+def test_a_count_not_known_yet_is_missing(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+def test_an_unknown_word_in_a_companion_list_is_asked():
+    # "our bairn": a word the tables do not know, where a companion stands
+    assert people("me, my wife and our bairn")[1] is True
+    assert people("just me and my shadow lol, solo trip")[0] == 1
+
+
+def test_solo_beside_companions_is_asked():
+    assert people("travelling alone, well, with my sister")[1] is True
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # someone else takes the companions along: the boss and those named
+        ("my boss doesn't drive and wants to take his wife and mother-in-law to Boston", 3),
+        ("my boss Ms. Kim would like to go to Miami with her husband and their two teenagers", 4),
+        # relation words that describe something else, the past, people left behind, a friends' house
+        ("I'm the leader of a small Girl Scout troop: me, my co-leader, and four girls who are 7 and 8", 6),
+        ("my sister and I, a girls trip at last", 2), ("My sister and I have wanted this since we were kids", 2),
+        ("We'll leave the kids (4 and 6) with my mother. My husband and I want to go", 2),
+        ("my wife and I will be starting from our friends' house in Tampa", 2),
+        ("my husband and I (we are staying in DC with friends)", 2),
+        ("Drama teacher here. I'm taking 4 of my students to New York", 5),
+        ("I'm a Chinese-language teacher taking 4 students to San Francisco", 5),
+        # "alone in our room" is no solo trip; capitalised words that are not people
+        ("we are two students and we want to be alone in our room", 2),
+        ("my husband and I want Creole, Cajun and French food", 2),
+    ],
+)
+def test_takers_modifiers_and_people_left_behind(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text", ["me and jake from denver, 800", "jess and i wanna go to austin", "me + ana, march 3-5"])
+def test_a_lowercase_name_beside_the_writer_is_asked(text):
+    assert people(text)[1] is True
+
+
+@pytest.mark.parametrize("text, n", [("it's 2 blocks from the beach, just me", 1), ("we're 4, it's 10 minutes away", 4),
+                                     ("actually its 3 now", 3), ("that's 5 including me", 5), ("just us 2, 1100", 2)])
+def test_weak_total_introductions_need_a_count_after_them(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # numbers no one states: asked, never read as one
+        "me and a few friends", "me and several coworkers", "me + some buddies from work", "two families from Ohio",
+        "my wife, myself and the kids (3)", "me and the mrs, plus the kids",
+    ],
+)
+def test_vague_numbers_of_companions_are_asked(text):
+    v, unsure = people(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("me and the mrs", 2), ("me and my +1", 2), ("a family of 4 plus grandma", 5), ("party of 3 + my mom", 4),
+        ("us two + the dog", 2), ("Party: 4", 4), ("Adults: 2, Children: 1", 3), ("adults 2 / kids 2", 4),
+        ("No. of travellers: 3", 3), ("my daughter (12) and I", 2), ("me and my 3 kids ages 2-8", 4),
+    ],
+)
+def test_more_ways_to_give_a_count(text, n):
+    assert people(text) == (n, False)
+
+
+@pytest.mark.parametrize("text, n", [("me and my wife with two four-year-olds", 4), ("my husband, me and a six-year-old", 3),
+                                     ("we're two adults and two 5-year-olds", 4)])
+def test_children_named_by_an_age_in_words(text, n):
+    assert people(text) == (n, False)
+
+
+def test_how_many_of_something_else_is_no_unknown_count():
+    assert people("we're a retired couple, 6 days. We haven't decided how many towns to stop in.") == (2, False)
+
+
+def test_a_word_taken_back_inside_a_companion_phrase():
+    assert people("I'm a geography teacher taking five of my A-level... sorry, senior students") == (6, False)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        ("It'll be my 3 kids, my husband, and yours truly", 5), ("Party of 2 adults and 1 child", 3),
+        ("Me + the fam (5 total)", 5), ("me n my 2 munchkins", 3), ("Me, the wife and 3 kiddos", 5),
+        ("taking my 6 bridesmaids to Denver for the hen do", 7), ("2 adults, 1 senior", 3),
+        ("our group: 3 couples", 6), ("My husband and I + our 3 fur babies", 2),
+        ("Kindly book for 4 pax including 1 infant", 4),
+    ],
+)
+def test_probe_classes(text, n):
+    assert people(text) == (n, False)
+
+
+def test_solo_with_a_companion_who_may_join_is_asked():
+    assert people("flying solo this time, my wife might join later")[1] is True
+
+
+@pytest.mark.parametrize("text, n", [("me and 1 other, 700", 2), ("I'm bringing the kids (all 3 of them)", 4)])
+def test_one_other_and_all_of_them(text, n):
+    assert people(text) == (n, False)
