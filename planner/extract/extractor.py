@@ -238,7 +238,11 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                                t.quote(count.start, count.end), count.uncertain or conflict, note)
 
     # ---------------------------------------------------------------- people, budget
-    people = find_people(t, places=name_spans)
+    # a number another reader used (a day, a date, a length, a city count, an amount) is no traveller count
+    numbers_used = [x for x in (length.span if length else None, dates.span if dates else None) if x is not None]
+    numbers_used += (length.spans if length else []) + [a.span for a in amounts]
+    numbers_used += [Span(count.start, count.end)] if count is not None and count.value is not None else []
+    people = find_people(t, places=name_spans, taken=numbers_used)
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)

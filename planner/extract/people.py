@@ -134,6 +134,7 @@ class _Tok:
     w: str
     start: int
     end: int
+    taken: bool = False  # a number another reader used (a day of the dates, a length, an amount): no count
 
 
 @dataclass
@@ -181,6 +182,8 @@ def _tokens(s: str) -> list[_Tok]:
 def _number(toks: list[_Tok], i: int) -> tuple[int | None, int]:
     """A number at token ``i`` ("2", "two", "twenty one", "a dozen"): its value and the tokens it takes."""
     w = toks[i].w
+    if toks[i].taken:
+        return None, 0
     if re.fullmatch(r"\d+", w):
         if i > 0 and toks[i - 1].w == "$":
             return None, 0
@@ -939,11 +942,46 @@ def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
     return False
 
 
-def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
+def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] | None = None) -> PeopleReading:
     """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
-    name)."""
+    name); ``taken``: what other readers used (a number there is a day, a length or an amount, never a count)."""
+    toks = _tokens(text.norm)
+    for t in toks:
+        t.taken = t.w[:1].isdigit() and any(Span(t.start, t.end).overlaps(x) for x in taken or ())
+    reading = _find_people(text, toks, places)
+    if reading.value is None and taken is not None and not _unknown_count(text.norm):
+        bare = _set_off_count(text, toks)
+        if bare is not None:
+            return bare
+    return reading
+
+
+#: what may stand on either side of a count written by itself in a terse request ("…, 3/21-3/23, two, 1400")
+_SEPARATORS = frozenset(",|;-:/")
+
+
+def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
+    """A small number standing by itself between separators, that no other reader used ("San Fran from San Diego,
+    3/21-3/23, two, 1400"): the travellers, to confirm (the only number left in a list of the trip's fields)."""
     s = text.norm
-    toks = _tokens(s)
+    found = []
+    for k, t in enumerate(toks):
+        n, used = _number(toks, k)
+        if not used or used > 1 or not 1 <= n <= 12:
+            continue
+        head, tail = s[:t.start].rstrip(), s[t.end:].lstrip()
+        if (not head or head[-1] in _SEPARATORS) and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
+                not head.endswith("$"):
+            found.append((n, Span(t.start, t.end)))
+    if len(found) != 1:
+        return None
+    n, span = found[0]
+    return PeopleReading(n, span, True, f"read the number {text.quote_span(span)!r}, set off by itself, as how many "
+                         "travel (confirm)", spans=[span])
+
+
+def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> PeopleReading:
+    s = text.norm
     if not toks:
         return _nobody(text)
     hosts = _hosts(toks)

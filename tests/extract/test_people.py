@@ -411,3 +411,53 @@ def test_solo_with_a_companion_who_may_join_is_asked():
 @pytest.mark.parametrize("text, n", [("me and 1 other, 700", 2), ("I'm bringing the kids (all 3 of them)", 4)])
 def test_one_other_and_all_of_them(text, n):
     assert people(text) == (n, False)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Round 3 (issue 13, "make it generalise"): classes named from the misses on author E's requests; the variants of
+# each class were written for the class before running the reader on them.
+
+def value(text):
+    return find_people(Text(text)).value
+
+
+def _parsed_people(tp, text):
+    import datetime as dt
+
+    from tripsmt.planner.extract import parse_request
+
+    f = parse_request(text, tp, today=dt.date(2022, 3, 1)).fields["people_number"]
+    return f.value, f.uncertain
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a number another reader used (a day, a date, a length, a city count) is no traveller
+        ("knoxvile to ashville 2 days march 26 27 my wife and me $450", 2),
+        ("Trip request:\n- From: Seattle\n- To: San Diego\n- Dates: 2022-03-14 to 2022-03-17\n- Travelers: 2 adults", 2),
+        ("chicago to detroit march 10 11 12 me and my son 700", 2), ("from tampa to miami on the 3rd 4th and 5th 2 people $600", 2),
+        ("Reno to Vegas 4 days 3 of us 900", 3), ("denver to phoenix march 21 22 23 my mom and i $1000", 2),
+        ("Atlanta -> Savannah, 2022-03-09 - 2022-03-11, Guests: 3", 3), ("Miami to Orlando March 18 19 20 my husband and I", 2),
+        ("Boston to Philly, 3/12-3/14 3 friends and me, $900", 4), ("to Oregon from Boise 5 days 2 cities 2 adults $2000", 2),
+    ],
+)
+def test_a_number_another_reader_used_is_no_traveller(tp, text, n):
+    assert _parsed_people(tp, text)[0] == n
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a small number set off by itself in a terse request, that no reader explains: the travellers, to confirm
+        ("San Fran from San Diego, 3/21-3/23, two, 1400", 2), ("boston to nyc, march 3-5, 3, $900", 3),
+        ("LA to SF, 3/1-3/3, 2, 1k", 2), ("denver to aspen, 4 days from 3/12, four, 2000", 4),
+        ("tampa to miami | march 4-6 | 2 | 900", 2), ("Austin from Dallas, 3/4-3/6, one, 500", 1),
+        ("chicago->detroit; 3/8-3/10; 2; $700", 2), ("Seattle to Portland, March 5 to 7, 3, 1200 dollars", 3),
+        ("phoenix to tucson, mar 2-4, 2, $500", 2), ("Houston - Austin - march 11 to 13 - 4 - $1600", 4),
+    ],
+)
+def test_a_small_number_set_off_by_itself_is_the_count_to_confirm(tp, text, n):
+    assert _parsed_people(tp, text) == (n, True)
