@@ -32,14 +32,15 @@ def alternation(words, *, boundary: bool = True) -> str:
     return rf"\b(?:{alts})\b" if boundary else f"(?:{alts})"
 
 
-def near_word(word: str, vocabulary, *, not_words=frozenset()) -> str | None:
+def near_word(word: str, vocabulary, *, not_words=frozenset(), min_length: int = 5) -> str | None:
     """The vocabulary word ``word`` is a slip of the keyboard away from ("freind" -> "friend"), or None.
 
     A slip is one edit (a letter left out, added, changed, or two swapped: Damerau-Levenshtein) in
     a word of five or six letters, two in a longer one; the first letter must agree, and a word
-    that is itself an everyday word (``not_words``: "bother" is not "brother") is never read so.
+    that is itself an everyday word (``not_words``: "bother" is not "brother") is never read so. A slot that
+    says what the word must be ("<word> of 4") may read shorter words (``min_length``: "grup of 4").
     """
-    if len(word) < 5 or not word.isalpha() or word in not_words:
+    if len(word) < min_length or not word.isalpha() or word in not_words:
         return None
     edits = 1 if len(word) <= 6 else 2
     pool = [w for w in vocabulary if w[:1] == word[:1] and abs(len(w) - len(word)) <= edits]

@@ -337,6 +337,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 j += used + 1 + (after == "years")  # "my 5-year-old grandson": an age
                 aged = filler = True
                 continue
+            if after == "." and after_join and j == i and n <= MAX_BARE:
+                return _bare(n, i, j + used, after_join)  # "Me + 1."
             if after in NOT_PEOPLE or after in (":", "/", "-", "$", ".") or n > MAX_PEOPLE or _per_person_after(toks, j + used):
                 return child()
             if w == "a" and used == 1:  # "a" alone is no number
@@ -672,8 +674,9 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                 if used and after not in UNITS and (not weak or not after or after in _AFTER_WEAK_TOTAL):
                     out.append((n, i, j + used, "we are"))
                 break
-        # "a family of 4", "party of five", "group of 3 friends" (not "taking a group of 6 kids": the writer's companions)
-        if w in GROUP_OF and i + 1 < len(words) and words[i + 1] == "of" and not (
+        # "a family of 4", "party of five", "group of 3 friends", "famly of 3" (a slip: the slot says what it is; not
+        # "taking a group of 6 kids": the writer's companions)
+        if _group_of(w) and i + 1 < len(words) and words[i + 1] == "of" and not (
                 _taken_along(toks, i) or any(x in WITH for x in words[max(0, i - 3):i])):
             n, used = number_at(i + 2)
             if used:
@@ -694,7 +697,8 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
             if used:
                 nxt = words[i + 1 + used] if i + 1 + used < len(words) else ""
                 if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "-", "of", "or") \
-                        and not re.fullmatch(r"\d+", nxt):
+                        and not re.fullmatch(r"\d+", nxt) and (w != "so" or not nxt or nxt in _AFTER_WEAK_TOTAL):
+                    # "so 4", not "so one last trip"
                     out.append((n, i, i + 1 + used, w))
         # "Travelers: 2", "party size 3", "pax: 4", "Party: 4"; "Adults: 2, Children: 1" (a form: the sum)
         if w in FORM_LABELS and i + 1 < len(words) and w not in FORM_CHILDREN:
@@ -727,6 +731,14 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
     return sorted(strong or out, key=lambda t: t[1])
 
 
+_GROUP_POOL = tuple(w for w in GROUP_OF if len(w) >= 4)
+
+
+def _group_of(word: str) -> bool:
+    """A word for a group whose size follows ("family of 4"), or one slip from one ("famly of 3", "grup of 5")."""
+    return word in GROUP_OF or (word not in NOT_RELATIONS and near_word(word, _GROUP_POOL, min_length=4) is not None)
+
+
 def _form(toks: list[_Tok], number_at) -> tuple[int, int, int, str] | None:
     """ "Adults: 2, Children: 1", "adults 2 / kids 2": a form's counts of grown-ups and of children, summed."""
     found = []
@@ -756,12 +768,19 @@ def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
     return text.quote(toks[a].start, toks[b - 1].end)
 
 
+#: words for another field right before "TBD", "to be confirmed", "will confirm" ("budget TBD", "dates tbc")
+_OTHER_FIELD = re.compile(r"\b(?:budget|money|cost|costs|price|prices|dates?|hotels?|return|departure|flights?|times?|"
+                          r"itinerary|destination|lodging|accommodations?|room|rooms)\b\W*(?:\w+\W+)?$")
+
+
 def _unknown_count(s: str) -> re.Match | None:
     """ "I don't know yet how many students will sign up", "Total members I will confirm": the count is not known."""
     for m in _phrase_rx(UNKNOWN_COUNT).finditer(s):
         near = s[max(0, m.start() - 40):m.start()] + " " + s[m.end():m.end() + 40]
         if re.match(r"\s*(?:towns?|cities|city|days?|nights?|stops?|places?|states?)\b", s[m.end():]):
             continue  # "we haven't decided how many towns"
+        if _OTHER_FIELD.search(s[max(0, m.start() - 24):m.start()]):
+            continue  # "budget TBD", "return date tbc": another field is not known yet
         if re.search(r"\b(?:members|count|headcount|people|persons|travell?ers|guests|attendees|pax|of us|students|kids|"
                      r"children|friends|adults|family|coming|come|sign up|join)\b", near):
             return m
@@ -895,6 +914,7 @@ def _taken_back_total(text: Text, toks: list[_Tok], totals: list[tuple[int, int,
     return totals
 
 
+_ARTICLES = frozenset({"the", "a", "an", "this", "that", "these", "those"})
 _NAME_SLOT = frozenset({"from", "to", "in", "at", "via", "near", "visit", "visiting", "of", "on", "into", "through"})
 
 
@@ -915,6 +935,8 @@ def _names(text: Text, toks: list[_Tok], places: list[Span]) -> frozenset[int]:
         prev = toks[k - 1].w if k else ""
         if prev in _NAME_SLOT or prev in ("am", "i'm", "im", "is", "called", "name's"):
             continue  # "from Hyannis"; "I am Carlos", "this is Greg": the writer's own name
+        if prev in _ARTICLES:
+            continue  # "near the Strip, I hate noise": a place or a thing, not someone's name
         if (not k or prev in _CLAUSE_END) and not _before_writer(text, toks, k):
             continue  # a capitalised word that opens a sentence is a name only in a list with the writer
         out.add(k)

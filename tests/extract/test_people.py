@@ -461,3 +461,63 @@ def test_a_number_another_reader_used_is_no_traveller(tp, text, n):
 )
 def test_a_small_number_set_off_by_itself_is_the_count_to_confirm(tp, text, n):
     assert _parsed_people(tp, text) == (n, True)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a slip in a group word
+        ("famly of 3", 3), ("familly of 4", 4), ("a grup of 5", 5), ("fmaily of 3", 3), ("famiy of four", 4),
+        ("gruop of 3", 3), ("faimly of 5", 5), ("familiy of 4", 4), ("famliy of 3", 3), ("a gorup of 6 friends", 6),
+    ],
+)
+def test_a_slip_in_a_group_word(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "so" or "it's" before a number that is no count; "me + 1." before a full stop is two
+        ("PCS'ing soon so one last trip: me + spouse + 3 kids (ages 2, 4, 9)", 5), ("so one more thing: me and my wife", 2),
+        ("so two days there, just me", 1), ("Me + 1.", 2), ("me +1.", 2), ("me + 1, $500", 2), ("Me and 1 more.", 2),
+        ("just me + 2.", 3), ("so 4.", 4), ("its me and 2 others.", 3),
+    ],
+)
+def test_weak_totals_and_bare_companions_before_a_stop(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a capitalised word after "the" is a place or a thing, not someone's name
+        "Please avoid anything near the Strip, I hate noise. Just me.", "Near the Capitol, I'd like quiet. Solo.",
+        "I love the Ozarks and I go every year, just me.", "Staying by the Pier, I think. Just me.",
+        "Close to the Riverwalk and I'm happy. Travelling solo.", "Not far from the Gulch, I hope. Just me.",
+        "Anything but the Loop, I'm alone.", "The Mall and I go way back, just me this time",
+        "away from the Quarter, I need sleep. solo trip", "Somewhere near the Embarcadero, I guess. Just me.",
+    ],
+)
+def test_a_capitalised_word_after_the_is_no_name(text):
+    r = find_people(Text(text))
+    assert r.value == 1 and not r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "TBD" about something else is no unknown head count
+        ("Need: Minneapolis to Milwaukee, 2 pax, budget TBD, dates 3/3-3/5.", 2), ("3 ppl, dates TBD", 3),
+        ("budget tbc, 4 people", 4), ("2 adults, hotel TBD", 2), ("me and my wife, budget to be confirmed", 2),
+        ("4 of us, budget: will confirm", 4), ("two people, return date TBD", 2), ("family of 4, budget TBC later", 4),
+        ("we're 3; exact dates tbd", 3), ("party of 2, final budget tbd", 2),
+    ],
+)
+def test_tbd_about_another_field_is_no_unknown_count(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize("text", ["number of people TBD", "headcount tbd", "Travelers: TBD", "how many of us: tbc"])
+def test_tbd_about_the_count_is_missing(text):
+    assert value(text) is None
