@@ -380,7 +380,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         rel = _relation(w, filler or num is not None or after_join)
         if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
             return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
-        if w in POSSESSED and j > 0 and toks[j - 1].w in POSSESSIVES:
+        if w in POSSESSED and j > 0 and (toks[j - 1].w in POSSESSIVES or (after_join and (j == i or (toks[j - 1].w == "the" and j == i + 1)))):
+            # "his family", "me and the family", "myself and family"
             if nxt == "of":
                 return None  # "our family of five": a stated total
             rel = w  # "his family": companions of no stated number
@@ -570,6 +571,10 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
         items = [item]
         j = item.end
         while j < len(toks):
+            aside = _aside(toks, j)
+            if aside is not None:
+                j = aside  # "4 students (all 16-17) and me": words about them in parentheses, and the list goes on
+                continue
             n = _join_at(toks, j)
             if j + n >= len(toks):
                 break
@@ -610,14 +615,36 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                               unknown=ph.unknown or prev.unknown)
         else:
             ph.restates = bool(prev is not None and ph.start >= 1 and toks[ph.start - 1].w == "(" and prev.end == ph.start - 1)
-            out.append(ph)
+            last = prev.items[-1] if prev is not None else None
+            if ph.restates and last is not None and last.n is None and last.relation in POSSESSED | UNKNOWN_SIZE and \
+                    ph.total is not None:
+                # "myself and family (wife + 2 kids)": the parentheses say who the family are
+                out[-1] = _Phrase(prev.items[:-1] + ph.items, prev.start, j + (j < len(toks) and toks[j].w == ")"),
+                                  prev.implied_speaker or ph.implied_speaker, prev.includes_speaker or ph.includes_speaker)
+            else:
+                out.append(ph)
         i = j
     return out
 
 
+def _aside(toks: list[_Tok], j: int) -> int | None:
+    """The index after words in parentheses at ``j`` that name no one ("(all 16-17)", "(both vegetarian)", "(both in
+    their 70s)"), when the list of companions goes on after them; None otherwise."""
+    if j >= len(toks) or toks[j].w != "(":
+        return None
+    k = next((k for k in range(j + 1, min(len(toks), j + 10)) if toks[k].w in (")", "(")), None)
+    if k is None or toks[k].w != ")" or k + 1 >= len(toks) or not (toks[k + 1].w in JOINS or toks[k + 1].w in SPEAKER):
+        return None
+    inner = toks[j + 1:k]
+    if any(t.w in SPEAKER or t.w in UNITS or t.w in TOTAL_UNITS or t.w in PETS or t.w in GROUPS or _relation(t.w, True)
+           or t.w in ("+", "&", "and", "plus", "with", "w/") for t in inner):
+        return None
+    return k + 1
+
+
 #: "it's 3 now", "that's 5 including me", "just us 2": introductions that are a count only when the number ends the
 #: clause or is followed by one of these words (not "it's 2 blocks away")
-_WEAK_TOTALS = frozenset(k for k in _WE_ARE if k[0] in ("it's", "its", "it", "that's", "thats", "that", "us", "just", "only",
+_WEAK_TOTALS = frozenset(k for k in _WE_ARE if k == ("we",) or k[0] in ("it's", "its", "it", "that's", "thats", "that", "us", "just", "only",
                                                         "which", "making", "makes", "so"))
 _AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plus", "now", "total", "of", "including", "incl", "counting",
                                "people", "persons", "ppl", "pax", "adults", "travellers", "travelers", "guests", "in",
@@ -726,9 +753,23 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         if len(people) == 1 and people[0].kind == "total":
             out.append((people[0].n, p.start, p.end, "n people"))
     out = [t for t in out if t[0] is not None and 0 < t[0] <= 50]
+    out = [_companions_on_top(toks, starts, t) for t in out]
     # "two of us are vegetarian" beside "there are five of us": a part of the group, not its size
     strong = [t for t in out if t[3] != "of us" or not _subset(words, t[2])]
     return sorted(strong or out, key=lambda t: t[1])
+
+
+def _companions_on_top(toks: list[_Tok], starts: dict[int, _Phrase],
+                       total: tuple[int, int, int, str]) -> tuple[int, int, int, str]:
+    """A stated total joined to companions right after it ("us two + our grandson", "we're 2 + our son", "just us 2
+    and the baby"): they come on top of it."""
+    n, a, b, kind = total
+    if b < len(toks) and toks[b].w in ("+", "and", "&", "plus"):
+        more = starts.get(b + 1)
+        if more is not None and more.total is not None and all(
+                x.kind in ("relation", "name", "pet", "pronoun", "group") and not x.numbered for x in more.items):
+            return n + more.total, a, more.end, kind
+    return total
 
 
 _GROUP_POOL = tuple(w for w in GROUP_OF if len(w) >= 4)
@@ -907,8 +948,8 @@ def _taken_back_total(text: Text, toks: list[_Tok], totals: list[tuple[int, int,
             continue
         n, used = _number(toks, k)
         nxt = toks[k + used].w if k + used < len(toks) else ""
-        if used and 0 < n <= MAX_PEOPLE and (not nxt or nxt in _CLAUSE_END or nxt in (",", "of", "people", "ppl", "pax")
-                                             or nxt in TOTAL_UNITS):
+        if used and 0 < n <= MAX_PEOPLE and (not nxt or nxt in _CLAUSE_END or nxt in (",", "of", "people", "ppl", "pax", "(")
+                                             or nxt in TOTAL_UNITS):  # "for 3, no wait, 4 (forgot my nephew)"
             end = k + used + (2 if nxt == "of" else 1 if nxt in TOTAL_UNITS else 0)
             return [x for x in totals if x is not t] + [(n, k, min(end, len(toks)), "corrected")]
     return totals
@@ -971,6 +1012,13 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
     for t in toks:
         t.taken = t.w[:1].isdigit() and any(Span(t.start, t.end).overlaps(x) for x in taken or ())
     reading = _find_people(text, toks, places)
+    if reading.value is not None and reading.span is not None and not reading.uncertain:
+        c = text.taken_back(reading.span.start)
+        later = c and next((t for t in toks if c.after[0] <= t.start < c.after[1] and _number(toks, toks.index(t))[1]), None)
+        if later is not None:  # "for 3, sorry, I meant for 4 people": the count read is taken back
+            reading.uncertain = True
+            reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
+                            f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
     if reading.value is None and taken is not None and not _unknown_count(text.norm):
         bare = _set_off_count(text, toks)
         if bare is not None:

@@ -521,3 +521,46 @@ def test_tbd_about_another_field_is_no_unknown_count(text, n):
 @pytest.mark.parametrize("text", ["number of people TBD", "headcount tbd", "Travelers: TBD", "how many of us: tbc"])
 def test_tbd_about_the_count_is_missing(text):
     assert value(text) is None
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a count taken back: the later one, whatever follows it
+        ("Trip for 3, no wait, 4 (forgot my nephew)", 4), ("3 of us, sorry, 4", 4), ("for two... make that three", 3),
+        ("party of 5 -- actually 6", 6), ("2 people, no, 3 people", 3), ("for 6, oops, 7 of us", 7),
+        ("4 ppl. Correction: 5 ppl", 5), ("two adults, wait, three adults", 3), ("for 3? no 4 (my cousin is coming)", 4),
+        ("It's 2 of us. Actually, 3 (my sister joins)", 3),
+    ],
+)
+def test_a_count_taken_back(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a total with companions added after it
+        ("us two + our grandson who's 3", 3), ("we two and our daughter", 3), ("just us 2 and the baby", 3),
+        ("we're 2 + our son", 3), ("us 3 and grandma", 4), ("us four plus my niece", 5), ("us two & my brother", 3),
+        ("the two of us and my dad", 3), ("2 of us plus my mom", 3), ("us 2 + a toddler", 3),
+        ("we're 2 + a dog", 2),
+    ],
+)
+def test_a_total_with_companions_added(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a word for a group explained in parentheses, and ages in parentheses inside a list
+        ("Myself and family (wife + 2 kids, both above 10)", 4), ("me and the family (husband and 3 kids)", 5),
+        ("I'm taking my family (wife and two kids)", 4), ("4 students (all 16-17) and me", 5),
+        ("2 colleagues (both vegetarian) and I", 3), ("my parents (both in their 70s) and me", 3),
+        ("me and my family (my wife and our 2 boys)", 4), ("Myself + family (hubby, 3 kids)", 5),
+        ("our group (me, my brother and his wife)", 3), ("my crew (me + 3 friends)", 4),
+    ],
+)
+def test_groups_explained_in_parentheses(text, n):
+    assert value(text) == n
