@@ -311,6 +311,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
     listed = nxt0 in ("and", "&", ",", "+")  # "he and I", "him, my mother and me"
     if ((w in ("her", "him") and (after_join or listed)) or (w in ("he", "she") and listed)) and not (nxt0 and (
             nxt0 in FILLERS or _relation(nxt0, True) or _number(toks, j + 1)[1])):
+        if _pet_before(toks, i):
+            return _Item(0, i, i + 1, "pet")  # "my cat … I'm going with her": the cat
         return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
     named = _name_at(toks, i, names)
     if named is not None:
@@ -442,6 +444,18 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
 _TAKE_BACK = frozenset({"sorry", "er", "erm", "um", "uh", "rather", "mean", "meant", "actually", "correction"})
 
 
+def _pet_before(toks: list[_Tok], i: int) -> bool:
+    """Whether the nearest word for someone before the pronoun at ``i`` is a pet ("My cat has more travel experience
+    than me. I'm going to Miami with her")."""
+    for k in range(i - 1, max(-1, i - 30), -1):
+        w = toks[k].w
+        if w in PETS and k and toks[k - 1].w in POSSESSIVES | {"the"} | FILLERS:
+            return True
+        if _relation(w, False) or w in HONORIFICS:
+            return False
+    return False
+
+
 def _past_correction(toks: list[_Tok], j: int) -> int | None:
     """The index after "<word>... sorry," at ``j``: a word the writer takes back in the middle of a phrase."""
     k = j + 1
@@ -559,12 +573,14 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
     while i < len(toks):
         lead = _join_at(toks, i)
         take = lead == 0 and _taken_along(toks, i)  # "taking my parents", "take her", "bringing a string quartet"
-        item = at(i + lead, take) if i + lead < len(toks) else None
+        lead_words = " ".join(t.w for t in toks[i:i + lead])
+        along = lead > 0 and i + lead < len(toks) and toks[i + lead].w in ("him", "her") and any(
+            re.search(rf"(?:^|\s){re.escape(x)}(?:\s|$)", lead_words) for x in WITH)  # "I'll go with him"
+        item = at(i + lead, take or along) if i + lead < len(toks) else None
         if item is None or item.kind == "bare":
             i += max(1, lead)
             continue
         item = _apposition(toks, item, names)
-        lead_words = " ".join(t.w for t in toks[i:i + lead])
         implied = any(re.search(rf"(?:^|\s){re.escape(x)}(?:\s|$)", lead_words) for x in WITH) or take
         if implied and i > 0 and (toks[i - 1].w in GROUP_OF or toks[i - 1].w in GROUPS):
             implied = False  # "a family with two adults and one child": who the group are, not the writer's companions
@@ -1137,9 +1153,16 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
                              "how many travel?", spans=reading.spans)
     solo = next((m for m in _SOLO_RX.finditer(s)
                  if not any(Span(m.start(), m.end()).overlaps(x) or 0 <= x.start - m.end() <= 1 for x in reading.spans)
-                 and (m.group(0) != "alone" or re.search(r"\b(?:travel\w*|go|going|fly\w*|coming|trip)\s+$",
+                 and (m.group(0) != "alone" or re.search(r"\b(?:travel\w*|go|goes|going|fly\w*|coming|trip)\s+(?:(?:back|there|out|up|down|all)\s+)?$",
                                                           s[max(0, m.start() - 16):m.start()]))),
                 None)  # "travelling alone" beside companions; not "alone in our room"
+    if solo and reading.value is not None and reading.value > 1 and not reading.uncertain and \
+            _in_the_past(text, reading.span) and not _in_the_past(text, Span(solo.start(), solo.end())) and \
+            not _WE.search(s, *text.clause_of(solo.start())):
+        # "My late husband and I always went to Sarasota. I'd like to go back on my own": companions of the past
+        return PeopleReading(1, Span(solo.start(), solo.end()), False, f"{text.quote_span(reading.span)!r} is in the "
+                             f"past; {text.quote(solo.start(), solo.end())!r} now", spans=reading.spans + [
+                                 Span(solo.start(), solo.end())])
     if solo and reading.value is not None and reading.value > 1 and not reading.uncertain:
         reading.uncertain = True  # "travelling alone, well, with my sister"
         reading.note = f"{text.quote(solo.start(), solo.end())!r} beside {text.quote_span(reading.span)!r}: how many travel?"
@@ -1150,6 +1173,17 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     if totals:
         return reading  # a stated total includes whoever else the request mentions ("a family of 4 … the kids")
     return _unaccounted(text, toks, reading, phrases, used, hosts)
+
+
+#: words that put companions in the past ("my late husband and I always went", "we broke up", "in 2019")
+_PAST = re.compile(r"\b(?:went|used to|was|were|did|had|broke up|passed|passed away|died|divorced|late|ex|former|"
+                   r"deceased|last (?:year|time|summer|spring|winter|fall|month)|years ago|in (?:19|20)\d\d|back in)\b")
+
+
+def _in_the_past(text: Text, span: Span) -> bool:
+    """Whether the clause of ``span`` speaks of the past."""
+    a, b = text.clause_of(span.start)
+    return _PAST.search(text.norm, a, max(b, span.end)) is not None
 
 
 def _we_beside(text: Text, p: _Phrase, toks: list[_Tok]) -> str | None:

@@ -564,3 +564,39 @@ def test_a_total_with_companions_added(text, n):
 )
 def test_groups_explained_in_parentheses(text, n):
     assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer goes with a companion named by a pronoun; a pronoun for a pet is no one
+        ("need to get my elderly father to Tucson, he can't fly anymore, I'll go with him.", 2),
+        ("my mom can't drive so I'm going with her", 2), ("my son has a tournament, I'll take him", 2),
+        ("my grandma wants to see the coast; I'm taking her", 2), ("my wife wants Miami, I'll go with her", 2),
+        ("my friend is flying in and I'll travel with him", 2), ("I'll accompany my mother", 2),
+        ("My sister wants to see Austin. I'll join her.", 2),
+        ("My cat has more travel experience than me. I'm going to Miami with her.", 1),
+        ("my dog loves the beach, I'm taking him to Miami", 1), ("me and my pup, I'm bringing her along", 1),
+    ],
+)
+def test_pronoun_companions(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # companions of the past, or gone, beside the writer alone now
+        "My late husband and I always went to Sarasota. I'd like to go back on my own for a week.",
+        "my ex and I used to go there; this time it's just me", "Since my wife passed, I travel alone.",
+        "My husband and I went last year; this year I'm going solo.",
+        "my former roommate and I went to Austin in college. Now I'm going back alone.",
+        "we used to go as a family, but it's just me now",
+        "I lost my husband last year and want to go to Tucson by myself.",
+        "My late wife loved Savannah. Just me this time.",
+        "My girlfriend and I broke up, so it's a solo trip now.",
+        "I went with my brother in 2019; this time I'm on my own.",
+    ],
+)
+def test_companions_of_the_past_beside_a_solo_trip(text):
+    assert value(text) == 1
