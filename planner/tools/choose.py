@@ -20,6 +20,8 @@ from typing import Generic, TypeVar
 
 import z3
 
+from tripsmt.planner import terms
+
 T = TypeVar("T")
 
 
@@ -58,8 +60,7 @@ class Options(Generic[T]):
 
     def any(self, pred: Callable[[T], bool] | None = None) -> z3.BoolRef:
         """True iff some chosen item satisfies ``pred`` (every item when ``pred`` is None)."""
-        vs = self.vars if pred is None else self.where(pred)
-        return z3.Or(vs) if vs else z3.BoolVal(False)
+        return terms.or_(self.vars if pred is None else self.where(pred))
 
     def exactly(self, n: int | z3.ArithRef) -> z3.BoolRef:
         """Exactly ``n`` chosen (``n`` may be an Int term)."""
@@ -100,14 +101,14 @@ def exactly(bools: Sequence[z3.BoolRef], n: int) -> z3.BoolRef:
     if len(bools) < n:
         return z3.BoolVal(False)
     if n == 0:
-        return z3.And([z3.Not(b) for b in bools]) if bools else z3.BoolVal(True)
-    return z3.PbEq([(b, 1) for b in bools], n)
+        return terms.and_([z3.Not(b) for b in bools])
+    return terms.pb_eq([(b, 1) for b in bools], n)
 
 
 def at_most(bools: Sequence[z3.BoolRef], n: int) -> z3.BoolRef:
     if len(bools) <= n:
         return z3.BoolVal(True)
-    return z3.AtMost(*bools, n)
+    return terms.at_most(bools, n)
 
 
 def count(bools: Sequence[z3.BoolRef]) -> z3.ArithRef:
