@@ -70,3 +70,11 @@ def parse_duration_minutes(text: str) -> int:
         raise ValueError(f"not a duration: {text!r}")
     per_unit = {"d": MINUTES_PER_DAY, "h": 60, "m": 1}
     return sum(int(number) * per_unit[unit[0]] for number, unit in parts)
+
+
+def duration_words(minutes: int) -> str:
+    """Minutes for people: ``720`` -> ``"12 h"``, ``1228`` -> ``"20 h 28 min"``, ``45`` -> ``"45 min"``."""
+    h, m = divmod(int(round(minutes)), 60)
+    if not h:
+        return f"{m} min"
+    return f"{h} h" + (f" {m:02d} min" if m else "")

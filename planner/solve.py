@@ -17,10 +17,10 @@ import z3
 
 from tripsmt.planner import plan as planfmt
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.encode import dates
-from tripsmt.planner.encode.bounds import CostBounds
-from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.encoding import Encoding
+from tripsmt.planner.itinerary import alternative, chosen_options, extract_timeline
+from tripsmt.planner.objective import OBJECTIVES, Search, choose
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.program import encode_program, encode_spec
 
@@ -38,11 +38,18 @@ class SolveResult:
     seconds: float = 0.0  # encoding + solving
     solve_seconds: float = 0.0  # the solver's checks (with optimize="cost", the whole search)
     reason_unknown: str | None = None
-    optimal: bool | None = None  # with optimize="cost": proven cheapest?
+    optimal: bool | None = None  # with an objective: proven best under it? (None: no objective)
     core_minimal: bool | None = None  # unsat: no label of the core can be dropped
     stats: dict[str, Any] = field(default_factory=dict)
     verdict: Any = None  # tripsmt.planner.verify.Verdict when verified
     warnings: list[str] = field(default_factory=list)  # what a traveller should know about the plan
+    objective: str = "any"  # the objective the plan is best for (tripsmt.planner.objective), or "any"
+    rules: str = TIMELINE  # the rule set travel days followed (tripsmt.planner.rules)
+    travel_minutes: int | None = None  # the plan's time on the way, as the encoder counts it
+    timeline: dict[str, Any] | None = None  # the plan's times (tripsmt.planner.itinerary)
+    alternatives: list[dict[str, Any]] = field(default_factory=list)  # the other objectives' best plans
+    #: unsat under the timeline rules: the plan TravelPlanner's rules admit and why ours refuse it
+    travelplanner_plan: dict[str, Any] | None = None
 
     @property
     def verified(self) -> bool:
@@ -62,9 +69,16 @@ class SolveResult:
             "reasons": [self.reasons[c] for c in self.core],
             "reason_unknown": self.reason_unknown,
             "optimal": self.optimal,
+            "objective": self.objective,
+            "rules": self.rules,
+            "travel_minutes": self.travel_minutes,
+            "timeline": self.timeline,
+            "alternatives": self.alternatives,
             "stats": self.stats,
             "warnings": self.warnings,
         }
+        if self.travelplanner_plan is not None:
+            out["travelplanner_plan"] = {k: v for k, v in self.travelplanner_plan.items() if k != "result"}
         if self.verdict is not None:
             out["verification"] = self.verdict.to_dict()
         return out
@@ -81,6 +95,9 @@ def solve(
     *,
     timeout: float | None = 60.0,
     optimize: str | None = None,
+    prefer: str | None = None,
+    rules: str = TIMELINE,
+    alternatives: bool = False,
     program=None,
 ) -> SolveResult:
     """Encode ``spec`` over ``db`` and solve it.
@@ -88,20 +105,25 @@ def solve(
     ``program`` (a :class:`tripsmt.planner.travel.api.Program` whose sections have run) is encoded
     instead of ``spec``'s reference program: that is how model-written section code is solved.
 
-    ``timeout`` is in seconds (None: no limit). ``optimize="cost"`` asks for the cheapest plan
-    within the timeout (:func:`cheapest`); the best plan found is returned with ``optimal``
-    saying whether it was proven cheapest.
+    ``timeout`` is in seconds (None: no limit). ``prefer`` names the objective
+    (:mod:`tripsmt.planner.objective`: ``fastest`` - the default -, ``cheapest``, ``balanced``, or
+    ``any`` for the first plan found; ``optimize="cost"`` is ``cheapest``); the best plan found in
+    the time is returned, ``optimal`` saying whether it was proven best. ``rules`` is the rule set
+    (:mod:`tripsmt.planner.rules`). ``alternatives``: also find the best plan of each other
+    objective, for the trade-off shown beside the plan.
     """
     start = time.perf_counter()
     deadline = None if timeout is None else start + timeout
     if not isinstance(db, TravelDB):
         db = TravelDB(db)
-    if spec.budget is None:  # no budget given: the cheapest trip
-        optimize = "cost"
+    objective = choose(prefer, spec.budget, optimize)
     solver = z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
-    problem = encode_spec(spec, db, solver) if program is None else encode_program(program, solver)
+    if program is None:
+        problem = encode_spec(spec, db, solver, rules=rules)
+    else:
+        problem = encode_program(program, solver, rules=rules)
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())
     answer = solver.check(*[z3.Not(g) for g in guards])
@@ -111,19 +133,20 @@ def solve(
         # no plan without the fallbacks (e.g. skipping a travel day's meal): allow them
         _time_left(solver, start, timeout)
         answer = solver.check()
-    result = SolveResult(status=UNKNOWN, spec=spec, stats=dict(problem.stats))
+    result = SolveResult(status=UNKNOWN, spec=spec, stats=dict(problem.stats), rules=rules,
+                         objective=objective.name if objective is not None else "any")
     if answer == z3.sat:
         model = solver.model()
         if fell_back:
             model = _fewest_given_up(solver, problem, model, start, timeout)
-        if optimize == "cost":
-            found = cheapest(problem, model, fell_back=fell_back, deadline=deadline)
-            model, result.optimal, result.reason_unknown = found.model, found.proven, found.reason
-            result.stats.update(found.stats)
+        if objective is not None:
+            model = _optimise(result, problem, model, objective, fell_back, deadline, alternatives)
         result.status = SAT
         result.plan = extract_plan(problem, model)
         result.cost = problem.cost_in(model) / 100
+        result.travel_minutes = problem.travel_minutes_in(model)
         result.warnings = _fallback_warnings(problem, model)
+        result.timeline = extract_timeline(problem, model, result.plan)
     elif answer == z3.unsat:
         result.status = UNSAT
         core = [str(c) for c in solver.unsat_core()]
@@ -138,186 +161,18 @@ def solve(
     return result
 
 
-# --------------------------------------------------------------------- the cheapest plan
-@dataclass
-class Cheapest:
-    model: z3.ModelRef
-    proven: bool  # no plan of lower cost exists (among those giving up no more items)
-    reason: str | None = None  # why not proven (timeout, ...)
-    stats: dict[str, Any] = field(default_factory=dict)
-
-
-def cheapest(p: Encoding, model: z3.ModelRef, *, fell_back: bool = False, deadline: float | None = None) -> Cheapest:
-    """The cheapest plan of ``p``, starting from the plan ``model``, proven so when time allows.
-
-    The plans compared are those of the encoding with every labelled constraint and, as in the
-    first solve, no fallback (or, when one was needed, no more items given up than ``model``
-    gives up). A plan is *proven* cheapest when Z3 shows that no plan costs less: skeleton by
-    skeleton (route + leg days, :mod:`tripsmt.planner.encode.bounds`), cheapest lower bound
-    first, each skeleton's cheapest plan found by bisection on a pseudo-Boolean cost bound (in
-    steps of the costs' common divisor), until the next skeleton's bound reaches the best cost.
-    Without bounds (an encoding they cannot read) the whole problem is one skeleton of bound 0.
-    ``deadline`` (a ``time.perf_counter()`` value) stops the search with the best plan so far and
-    ``proven`` False.
-    """
-    facts = [z3.Bool(label) for label in p.labels]
-    if fell_back:
-        given_up = sum(z3.is_true(model.eval(x, model_completion=True)) for x in p.given_up)
-        facts.append(z3.AtMost(*p.given_up, given_up) if p.given_up else z3.BoolVal(True))
-    else:
-        facts += [z3.Not(g) for g in p.fallbacks.values()]
-    s = _search_solver(p, facts)
-    best, best_cost = model, p.cost_in(model)
-    stats = {"optimize_skeletons": 0, "optimize_checks": 0}
-
-    def check(*assumptions) -> z3.CheckSatResult:
-        if deadline is not None:
-            left = deadline - time.perf_counter()
-            if left <= 0:
-                return z3.unknown
-            s.set("timeout", max(1, int(left * 1000)))
-        stats["optimize_checks"] += 1
-        return s.check(*assumptions)
-
-    def stop(reason: str) -> Cheapest:
-        return Cheapest(best, False, reason, stats)
-
-    bounds = None
-    if _skeletons_cover(p, s, check):
-        bounds = CostBounds.build(p, _excluded(p, facts), travel_meals=not fell_back,
-                                  classes=_never_mixed(p, s, check), cuisines=_served_cuisines(p, s, check))
-    if deadline is not None and time.perf_counter() >= deadline:
-        return stop("timeout")
-    step = p.cost_step()
-    limits: dict[int, z3.BoolRef] = {}
-
-    def at_most(cents: int) -> z3.BoolRef:
-        if cents not in limits:
-            limits[cents] = z3.Bool(f"cost_at_most[{cents}]")
-            s.add(z3.Implies(limits[cents], p.cost_at_most(cents)))
-        return limits[cents]
-
-    if bounds is not None:
-        low = bounds.bound_of(*bounds.skeleton_of(best))
-        if best_cost < low:
-            return stop(f"internal: a plan costs less than its lower bound ({best_cost} < {low})")
-        day_is = _day_literals(p, s)
-        skeletons = bounds.skeletons(lambda: best_cost)
-    else:
-        skeletons = iter([None])
-    for sk in skeletons:
-        stats["optimize_skeletons"] += 1
-        if sk is None:
-            assume, lo = [], 0
-        else:
-            assume = [p.v["route"][i][bounds.cities.index(c)] for i, c in enumerate(sk.route)]
-            assume += [day_is[j, d] for j, d in enumerate(sk.days)]
-            lo = -(-sk.bound // step) * step
-            stats["optimize_lower_bound"] = sk.bound / 100
-        hi = best_cost - step
-        probes = [lo, hi] if sk is not None else [hi]
-        while lo <= hi:
-            # the bound (often met exactly), then whether the skeleton beats the best at all (often
-            # not: a bound counts no attractions), then bisection in steps of the common divisor
-            mid = probes.pop(0) if probes else lo + (hi - lo) // step // 2 * step
-            if not lo <= mid <= hi:
-                continue
-            answer = check(*assume, at_most(mid))
-            if answer == z3.sat:
-                found = s.model()
-                cost = p.cost_in(found)
-                bad = sk is not None and cost < sk.bound
-                best, best_cost = found, cost
-                if bad:  # a real plan, and cheaper: kept, but the bounds are wrong and prove nothing
-                    return stop(f"internal: a plan costs less than its lower bound ({cost} < {sk.bound})")
-                hi = cost - step
-            elif answer == z3.unsat:
-                lo = mid + step
-            else:
-                timed_out = deadline is not None and time.perf_counter() >= deadline
-                return stop("timeout" if timed_out else s.reason_unknown())
-    stats.pop("optimize_lower_bound", None)
-    return Cheapest(best, True, None, stats)
-
-
-def _search_solver(p: Encoding, facts: list):
-    """A fresh solver holding ``p``'s constraints with ``facts`` (the labels, the fallback choice)
-    asserted outright rather than assumed, so every check starts from them."""
-    s = z3.Solver()
-    s.add(p.solver.assertions())
-    s.add(facts)
-    return s
-
-
-def _excluded(p: Encoding, facts: list) -> set[int]:
-    """Ids of the Bools false in every plan, as propagating the facts shows (options a rule
-    forbids, stays of the wrong room type): the bounds take their minima over the others."""
-    goal = z3.Goal()
-    goal.add(p.solver.assertions())
-    goal.add(facts)
-    out = set()
-    for sub in z3.Then("simplify", "propagate-values")(goal):
-        out |= {f.arg(0).get_id() for f in sub if z3.is_not(f) and z3.is_const(f.arg(0))}
-    return out
-
-
-def _skeletons_cover(p: Encoding, s, check) -> bool:
-    """Whether every plan has a skeleton the bounds enumerate: each slot one candidate, no city
-    twice, every leg on one of its days in increasing order (the destination and date sections'
-    rules, confirmed by Z3 rather than assumed; one small check each is far quicker than one
-    check of their disjunction)."""
-    if any(key not in p.v for key in ("route", "leg_day", "candidates")):
-        return False
-    route, t = p.v["route"], p.v["leg_day"]
-    bad = [z3.Not(z3.Or(row)) for row in route] + [z3.AtLeast(*row, 2) for row in route if len(row) > 1]
-    bad += [z3.AtLeast(*col, 2) for col in zip(*route) if len(col) > 1]
-    for j in range(p.k + 1):
-        days = dates.day_range(p, j)
-        bad.append(z3.Or(t[j] < days.start, t[j] >= days.stop))
-        if j < p.k:
-            bad.append(t[j] >= t[j + 1])
-    for n, case in enumerate(bad):
-        probe = z3.Bool(f"skeleton_outside_enumeration[{n}]")
-        s.add(z3.Implies(probe, case))
-        if check(probe) != z3.unsat:
-            return False
-    return True
-
-
-def _never_mixed(p: Encoding, s, check) -> bool:
-    """Whether no plan both self-drives and flies or takes a taxi (the transportation section's
-    conflict rule, confirmed by Z3)."""
-    opts = [o for leg in legs(p) for o in leg]
-    driving = [o.var for o in opts if o.mode == "self-driving"]
-    others = [o.var for o in opts if o.mode != "self-driving"]
-    if not driving or not others:
-        return True
-    probe = z3.Bool("modes_mixed")
-    s.add(z3.Implies(probe, z3.And(z3.Or(driving), z3.Or(others))))
-    return check(probe) == z3.unsat
-
-
-def _served_cuisines(p: Encoding, s, check) -> list[str]:
-    """The requested cuisines some meal of every plan serves (the restaurant section's rule,
-    confirmed by Z3 for each)."""
-    out = []
-    for cuisine in p.spec.local_constraint.cuisine or []:
-        serving = [v for opts in p.v.get("restaurants", {}).values() for r, v in opts if cuisine in r.cuisines]
-        probe = z3.Bool(f"no_meal_serves[{cuisine}]")
-        s.add(z3.Implies(probe, z3.And([z3.Not(v) for v in serving])))
-        if check(probe) == z3.unsat:
-            out.append(cuisine)
-    return out
-
-
-def _day_literals(p: Encoding, s) -> dict[tuple[int, int], z3.BoolRef]:
-    """A Bool per (leg, day) equal to "leg j leaves on day d": assumptions must be literals."""
-    out = {}
-    for j, t in enumerate(p.v["leg_day"]):
-        for d in dates.day_range(p, j):
-            out[j, d] = z3.Bool(f"leg_day[{j}]={d}")
-            s.add(out[j, d] == (t == d))
-    return out
+def _optimise(result: SolveResult, p: Encoding, model, objective, fell_back: bool, deadline, alternatives: bool):
+    """The best plan under ``objective`` (filling ``result``'s optimal, reason and stats) and,
+    with ``alternatives``, the best plan of each objective shown beside it."""
+    search = Search(p, model, fell_back=fell_back, deadline=deadline)
+    found = search.best(objective, model)
+    result.optimal, result.reason_unknown = found.proven, found.reason
+    if alternatives:
+        for name in objective.alternatives:
+            other = search.best(OBJECTIVES[name], found.model)
+            result.alternatives.append(alternative(p, other, found))
+    result.stats.update(search.stats)
+    return found.model
 
 
 def solve_and_verify(spec: TripSpec, db_path: str | Path, **kwargs) -> SolveResult:
@@ -326,7 +181,7 @@ def solve_and_verify(spec: TripSpec, db_path: str | Path, **kwargs) -> SolveResu
 
     result = solve(spec, TravelDB(db_path), **kwargs)
     if result.status == SAT:
-        result.verdict = verify(spec, result.plan, db_path)
+        result.verdict = verify(spec, result.plan, db_path, rules=result.rules, times=result.timeline)
     return result
 
 
@@ -403,9 +258,13 @@ def _fallback_warnings(p: Encoding, model) -> list[str]:
     t = [model.eval(d, model_completion=True).as_long() for d in p.v["leg_day"]]
     for j in range(p.k + 1):
         for m, name in enumerate(("breakfast", "lunch", "dinner")):
+            if true(p.v["meal_on_way"][j][m]):
+                continue  # the timeline leaves it no place: no fallback
             if true(p.v["meal_skipped"][j][m]) and not at_origin(j, true(p.v["meal_new"][j][m])):
                 out.append(f"day {t[j] + 1} {name} is not planned: no plan exists with every travel-day meal "
                            "(too few restaurants or too small a budget)")
+        if true(p.v["attraction_on_way"][j]):
+            continue
         if true(p.v["attraction_skipped"][j]) and not at_origin(j, true(p.v["attraction_new"][j])):
             out.append(f"day {t[j] + 1} has no attraction: no plan exists with one on every travel day "
                        "(too few attractions in the cities on the way)")
@@ -434,7 +293,7 @@ def extract_plan(p: Encoding, model: z3.ModelRef) -> list[dict]:
     cands = p.v["candidates"]
     cities = [next(c for ci, c in enumerate(cands) if true(p.v["route"][i][ci])) for i in range(p.k)]
     t = [model.eval(d, model_completion=True).as_long() for d in p.v["leg_day"]]
-    chosen = [next(o for o in opts if true(o.var)) for opts in legs(p)]
+    chosen = chosen_options(p, model)
     fixed_meals = p.db.meta_number("meal_price_per_person") is not None
 
     meals = {c: [r for r in p.v["restaurants"][c].chosen(model)] for c in cities} if not fixed_meals else {}
@@ -478,8 +337,10 @@ def extract_plan(p: Encoding, model: z3.ModelRef) -> list[dict]:
             rec["current_city"] = planfmt.current_city(old, new)
             rec["transportation"] = _transport_text(opt)
             for m, name in enumerate(("breakfast", "lunch", "dinner")):
-                rec[name] = "-" if true(p.v["meal_skipped"][j][m]) else meal(new if true(p.v["meal_new"][j][m]) else old)
-            rec["attraction"] = "-" if true(p.v["attraction_skipped"][j]) else sight(new if true(p.v["attraction_new"][j]) else old)
+                gone = true(p.v["meal_skipped"][j][m]) or true(p.v["meal_on_way"][j][m])
+                rec[name] = "-" if gone else meal(new if true(p.v["meal_new"][j][m]) else old)
+            gone = true(p.v["attraction_skipped"][j]) or true(p.v["attraction_on_way"][j])
+            rec["attraction"] = "-" if gone else sight(new if true(p.v["attraction_new"][j]) else old)
             rec["accommodation"] = stay(new) if day < spec.days - 1 else "-"
         else:
             slot = max(i for i in range(p.k) if t[i] < day)

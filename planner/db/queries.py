@@ -42,6 +42,14 @@ class Flight:
     airline: str | None = None
     nonstop: bool | None = None
     new_day: bool | None = None
+    duration_minutes: int | None = None  # elapsed time (the local times may be in two time zones)
+
+    @property
+    def minutes(self) -> int:
+        """Time in the air: the elapsed time when known, else from the local times."""
+        if self.duration_minutes:
+            return self.duration_minutes
+        return self.arr_minute + (1440 if self.new_day else 0) - self.dep_minute
 
 
 @dataclass(frozen=True)
@@ -294,4 +302,5 @@ def _flight(r: sqlite3.Row) -> Flight:
         airline=r["airline"],
         nonstop=None if r["nonstop"] is None else bool(r["nonstop"]),
         new_day=None if r["new_day"] is None else bool(r["new_day"]),
+        duration_minutes=r["duration_minutes"],
     )

@@ -56,15 +56,15 @@ def encode(p: Encoding) -> None:
             f"the stay in {c} must last at least the accommodation's minimum nights",
         )
         if admits:
-            p.require(
+            p.forbid(
                 f"room_type[{c}]",
-                [z3.Not(v) for a, v in opts if a.room_type not in admits],
+                [v for a, v in opts if a.room_type not in admits],
                 f"the accommodation in {c} must be a {lc.room_type}",
             )
         if banned:
-            p.require(
+            p.forbid(
                 f"house_rule[{c}]",
-                [z3.Not(v) for a, v in opts if any(b in a.rules for b in banned)],
+                [v for a, v in opts if any(b in a.rules for b in banned)],
                 f"the accommodation in {c} must allow {' and '.join(lc.house_rules)}",
             )
         for a, v in opts:

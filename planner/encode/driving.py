@@ -1,14 +1,18 @@
-"""Section 5, driving: a self-driving and a taxi option for every drivable (from, to) of a leg.
+"""Section 5, driving: self-driving and taxi options for every drivable (from, to) of a leg.
 
-A drive can happen on whatever day its leg does; it is assumed to leave at 08:00, so it arrives
-at 08:00 + its duration. Costs follow TravelPlanner: self-driving int(km x 0.05) per car of 5,
-a taxi int(km) per car of 4.
+A drive can happen on whatever day its leg does. Under TravelPlanner's rules it is assumed to
+leave at 08:00; under the timeline rules it may leave at any minute from 06:00 and must arrive by
+23:00, and it gets one option per departure that matters (:func:`timeline.drive_departures`:
+right after a meal in the city left, or the last moment a meal still fits in the city reached).
+It arrives its duration later. Costs follow TravelPlanner: self-driving int(km x 0.05) per car
+of 5, a taxi int(km) per car of 4.
 """
 
 from __future__ import annotations
 
+from tripsmt.planner.encode import timeline
 from tripsmt.planner.encode.legs import TransportOption, add_option, city_pairs
-from tripsmt.planner.encode.encoding import DRIVE_DEPARTURE_MINUTE, Encoding
+from tripsmt.planner.encode.encoding import Encoding
 
 
 def encode(p: Encoding) -> None:
@@ -18,8 +22,10 @@ def encode(p: Encoding) -> None:
             d = p.db.drive(a, b)
             if d is None:
                 continue
-            arrival = DRIVE_DEPARTURE_MINUTE + d.duration_minutes
-            add_option(p, TransportOption("self-driving", leg, a, b, d.self_driving_cost * 100 * p.cars(5), arrival, drive=d))
-            add_option(p, TransportOption("taxi", leg, a, b, d.taxi_cost * 100 * p.cars(4), arrival, drive=d))
-            n += 2
+            L = d.duration_minutes
+            for depart in timeline.drive_departures(p.rules, L):
+                for mode, cost in (("self-driving", d.self_driving_cost * p.cars(5)), ("taxi", d.taxi_cost * p.cars(4))):
+                    add_option(p, TransportOption(mode, leg, a, b, cost * 100, depart + L, drive=d,
+                                                  depart_minute=depart, minutes=L))
+                    n += 1
     p.stats["drive_options"] = n

@@ -7,28 +7,18 @@ each group under a stable label so that an unsat core reads as a list of reasons
 
 from __future__ import annotations
 
+import ctypes
 import math
 from dataclasses import dataclass, field
 from typing import Any
 
 import z3
 
+from tripsmt.planner import terms
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.rules import RULE_SETS, TIMELINE
 from tripsmt.planner.spec import TripSpec
 
-#: drives are assumed to leave at 08:00: a drive's arrival is 08:00 + its duration
-DRIVE_DEPARTURE_MINUTE = 8 * 60
-
-#: (meal, earliest-arrival-for-old-city-only, latest-arrival-for-new-city-only), in minutes:
-#: a meal on a travel day is in the city reached when the arrival is before ``new_before``,
-#: in the city left when the arrival is after ``old_after``, and either in between.
-MEALS = (
-    ("breakfast", 5 * 60, 10 * 60),
-    ("lunch", 10 * 60, 15 * 60),
-    ("dinner", 17 * 60, 22 * 60),
-)
-#: the day's attraction is in the city reached when the arrival is at or before 18:00
-ATTRACTION_NEW_CITY_BY = 18 * 60
 #: the largest coefficient or bound Z3 takes in a pseudo-Boolean constraint (a C int)
 PB_MAX = 2**31 - 1
 
@@ -66,6 +56,14 @@ class Encoding:
     given_up: list[z3.BoolRef] = field(default_factory=list)
     #: the destination candidates the program chose (its ``plan.visit(cities, …)``); None: from the spec
     candidates: list[str] | None = None
+    #: the rule set travel days follow (:mod:`tripsmt.planner.rules`): "timeline" or "travelplanner"
+    rules: str = TIMELINE
+    #: label -> the Bools it forbids (:meth:`forbid`)
+    forbidden: dict[str, list[z3.BoolRef]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.rules not in RULE_SETS:
+            raise ValueError(f"unknown rules {self.rules!r}: use one of {', '.join(RULE_SETS)}")
 
     def fallback(self, name: str, items: list[z3.BoolRef]) -> None:
         """Let ``items`` (each "this one is given up") be true only under the guard of ``name``."""
@@ -79,7 +77,7 @@ class Encoding:
         ``room_type[Rockford]``), with ``why`` the sentence a user reads when it is in the core.
         Adding again under the same label strengthens that group."""
         if isinstance(constraint, (list, tuple)):
-            constraint = z3.And(list(constraint)) if constraint else z3.BoolVal(True)
+            constraint = terms.and_(list(constraint))
         if isinstance(constraint, bool):
             constraint = z3.BoolVal(constraint)
         if label in self.labels:
@@ -88,6 +86,12 @@ class Encoding:
             return
         self.labels[label] = why
         self.solver.assert_and_track(constraint, z3.Bool(label))
+
+    def forbid(self, label: str, bools: list[z3.BoolRef], why: str) -> None:
+        """Require every Bool of ``bools`` (options, stays) false under ``label``, and remember
+        them: the bounds leave out what a rule in force forbids (:attr:`forbidden`)."""
+        self.require(label, [z3.Not(b) for b in bools], why)
+        self.forbidden.setdefault(label, []).extend(bools)
 
     def add(self, constraint: z3.BoolRef | list) -> None:
         """Add a structural constraint (a definition, not a reason a user could relax)."""
@@ -110,37 +114,30 @@ class Encoding:
 
     def cost_in(self, model: z3.ModelRef) -> int:
         """The cost in cents of the plan ``model`` describes."""
-        chosen = sum(c for pairs in self.pb_costs.values() for b, c in pairs
-                     if z3.is_true(model.eval(b, model_completion=True)))
+        truth = terms.truth_of(model)
+        chosen = sum(c for pairs in self.pb_costs.values() for b, c in pairs if truth(b))
         return chosen + sum(model.eval(t, model_completion=True).as_long() for t in self.costs.values())
 
     def cost_pairs(self) -> list[tuple[z3.BoolRef, int]]:
         """Every section's (Bool, cents) pairs in one list."""
         return [pair for pairs in self.pb_costs.values() for pair in pairs]
 
-    def cost_at_most(self, limit: int) -> z3.BoolRef:
-        """"The trip costs at most ``limit`` cents", in the form Z3 handles best, with no arithmetic
-        limit on the numbers.
+    def travel_pairs(self) -> list[tuple[z3.BoolRef, int]]:
+        """(option Bool, minutes travelling) for every transport option: a plan's time on the way
+        is the sum over the options it takes (set by the transportation section)."""
+        return list(self.v.get("travel_minutes", []))
 
-        Z3's pseudo-Boolean constraints take 32-bit coefficients and bounds (a budget of
-        $21,474,837 or more is "k is too large"). A limit no plan can reach (at least the sum of
-        every cost pair: each is paid at most once) is no constraint at all; a limit or a cost
-        beyond 32 bits, or a section with an Int cost term, falls back to linear arithmetic.
-        """
-        limit = int(limit)
-        pairs = self.cost_pairs()
-        if not self.costs:
-            if limit >= sum(c for _, c in pairs if c > 0):
-                return z3.BoolVal(True)
-            if abs(limit) <= PB_MAX and all(abs(c) <= PB_MAX for _, c in pairs):
-                return z3.PbLe(pairs, limit)
-        return self.total_cost() <= limit
+    def travel_minutes_in(self, model: z3.ModelRef) -> int:
+        truth = terms.truth_of(model)
+        return sum(m for b, m in self.travel_pairs() if truth(b))
+
+    def cost_at_most(self, limit: int) -> z3.BoolRef:
+        """"The trip costs at most ``limit`` cents", in the form Z3 handles best (:func:`at_most`)."""
+        return at_most(self.cost_pairs(), list(self.costs.values()), limit)
 
     def cost_step(self) -> int:
         """The largest number of cents every plan's cost is a multiple of (1 with an Int cost term)."""
-        if self.costs:
-            return 1
-        return math.gcd(*(c for _, c in self.cost_pairs())) or 1
+        return step_of(self.cost_pairs(), list(self.costs.values()))
 
     # -------------------------------------------------------------- facts
     @property
@@ -158,3 +155,45 @@ class Encoding:
 
     def cars(self, per_car: int) -> int:
         return math.ceil(self.people / per_car)
+
+
+class PbSum:
+    """A sum of (Bool, weight) pairs, its arrays built once: each ``at_most(k)`` is then one call
+    into Z3 (``z3.PbLe`` re-reads thousands of pairs through the Python layer every time)."""
+
+    def __init__(self, pairs: list[tuple[z3.BoolRef, int]]):
+        self.pairs = list(pairs)
+        self.n = len(self.pairs)
+        self.ctx = self.pairs[0][0].ctx if self.pairs else z3.main_ctx()
+        self._args = (z3.Ast * self.n)(*[b.as_ast() for b, _ in self.pairs])
+        self._coeffs = (ctypes.c_int * self.n)(*[c for _, c in self.pairs])
+
+    def at_most(self, k: int) -> z3.BoolRef:
+        return z3.BoolRef(z3.Z3_mk_pble(self.ctx.ref(), self.n, self._args, self._coeffs, int(k)), self.ctx)
+
+
+def at_most(pairs: list[tuple[z3.BoolRef, int]], terms: list[z3.ArithRef], limit: int,
+            pb: PbSum | None = None) -> z3.BoolRef:
+    """"The sum of the (Bool, weight) ``pairs`` chosen and the Int ``terms`` is at most ``limit``",
+    in the form Z3 handles best, with no arithmetic limit on the numbers.
+
+    Z3's pseudo-Boolean constraints take 32-bit coefficients and bounds (a budget of
+    $21,474,837 or more is "k is too large"). A limit no plan can reach (at least the sum of
+    every positive pair: each is paid at most once) is no constraint at all; a limit or a weight
+    beyond 32 bits, or an Int term, falls back to linear arithmetic.
+    """
+    limit = int(limit)
+    if not terms:
+        if limit >= sum(c for _, c in pairs if c > 0):
+            return z3.BoolVal(True)
+        if abs(limit) <= PB_MAX and all(abs(c) <= PB_MAX for _, c in pairs):
+            return (pb or PbSum(pairs)).at_most(limit)
+    sum_terms = list(terms) + [z3.If(b, c, 0) for b, c in pairs]
+    return (z3.Sum(sum_terms) if sum_terms else z3.IntVal(0)) <= limit
+
+
+def step_of(pairs: list[tuple[z3.BoolRef, int]], terms: list) -> int:
+    """The largest number every sum of ``pairs`` is a multiple of (1 with an Int term)."""
+    if terms:
+        return 1
+    return math.gcd(*(c for _, c in pairs)) or 1

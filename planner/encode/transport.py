@@ -1,7 +1,9 @@
 """Section 3, transportation methods: exactly one option per leg, no self-driving mixed with
-flights or taxis, and the user's rule ("no flight", "no self-driving", or "flight" only).
+flights or taxis, and the user's rule ("no flight", "no self-driving", or "flight" only); under
+the timeline rules, no day with more than 12 hours of driving or taxi (``daily_driving``).
 
-It runs after the flight and driving sections have listed every leg's options.
+It runs after the flight and driving sections have listed every leg's options, and records each
+option's cost and its time on the way (:meth:`Encoding.travel_pairs`).
 """
 
 from __future__ import annotations
@@ -10,6 +12,9 @@ import z3
 
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.encoding import Encoding
+from tripsmt.planner import terms
+from tripsmt.planner.clock import duration_words
+from tripsmt.planner.rules import DAILY_DRIVE_LIMIT, DRIVE_EARLIEST, DRIVE_LATEST, DRIVING_MODES, TIMELINE
 from tripsmt.planner.tools.choose import exactly
 
 RULES = {
@@ -34,11 +39,19 @@ def encode(p: Encoding) -> None:
     if driving and others:
         p.require(
             "transport_conflict",
-            z3.Not(z3.And(z3.Or(driving), z3.Or(others))),
+            z3.Not(z3.And(terms.or_(driving), terms.or_(others))),
             "a trip that self-drives cannot also fly or take a taxi",
         )
     rule = p.spec.local_constraint.transportation
     if rule in RULES:
         banned, why = RULES[rule]
-        p.require("transportation_rule", [z3.Not(o.var) for o in all_opts if o.mode in banned], why)
+        p.forbid("transportation_rule", [o.var for o in all_opts if o.mode in banned], why)
+    if p.rules == TIMELINE:
+        too_long = [o.var for o in all_opts if o.mode in DRIVING_MODES
+                    and (o.minutes > DAILY_DRIVE_LIMIT or o.depart_minute < DRIVE_EARLIEST or o.arrival_minute > DRIVE_LATEST)]
+        if too_long:
+            p.forbid("daily_driving", too_long,
+                      f"no day may hold more than {duration_words(DAILY_DRIVE_LIMIT)} of driving or taxi, "
+                      "between 06:00 and 23:00 (tripsmt's timeline rules)")
     p.add_cost("transportation", [(o.var, o.cost) for o in all_opts])
+    p.v["travel_minutes"] = [(o.var, o.minutes) for o in all_opts if o.minutes]

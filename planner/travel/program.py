@@ -42,18 +42,19 @@ def reference_program(spec: TripSpec, db: TravelDB) -> Program:
     return program
 
 
-def encode_program(program: Program, solver) -> Any:
-    """The Z3 encoding of the trip ``program`` describes, on ``solver`` (an empty Solver/Optimize)."""
+def encode_program(program: Program, solver, rules: str = "timeline") -> Any:
+    """The Z3 encoding of the trip ``program`` describes, on ``solver`` (an empty Solver/Optimize),
+    under ``rules`` (tripsmt.planner.rules)."""
     from tripsmt.planner.encode import encode
     from tripsmt.planner.encode.encoding import Encoding
 
-    problem = Encoding(spec=program.spec(), db=program.db, solver=solver, candidates=program.candidates)
+    problem = Encoding(spec=program.spec(), db=program.db, solver=solver, candidates=program.candidates, rules=rules)
     return encode(problem)
 
 
-def encode_spec(spec: TripSpec, db: TravelDB, solver) -> Any:
+def encode_spec(spec: TripSpec, db: TravelDB, solver, rules: str = "timeline") -> Any:
     """:func:`encode_program` of :func:`reference_program`: what ``solve`` encodes."""
-    problem = encode_program(reference_program(spec, db), solver)
+    problem = encode_program(reference_program(spec, db), solver, rules=rules)
     # the encoding's spec is the one the code describes; keep the caller's identity fields
     problem.spec.idx, problem.spec.query, problem.spec.level = spec.idx, spec.query, spec.level
     return problem

@@ -11,6 +11,7 @@ import z3
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.encoding import PB_MAX, Encoding
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.rules import TRAVELPLANNER
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.verify import verify
@@ -28,8 +29,8 @@ def trip(days: int, people: int, budget: float, **kw) -> TripSpec:
 def test_huge_budget_is_planned(tiny_db, budget):
     # 21,474,837 dollars is 2**31 cents and more: "k is too large" for a pseudo-Boolean bound
     s = spec(budget=budget)
-    for optimize in (None, "cost"):
-        r = solve(s, tiny_db, optimize=optimize)
+    for prefer in ("any", "cheapest"):
+        r = solve(s, tiny_db, prefer=prefer, rules=TRAVELPLANNER)
         assert r.status == "sat", r.reason_unknown
         assert verify(s, r.plan, tiny_db).passed
     assert r.optimal is True and r.cost == pytest.approx(290.0)
@@ -52,10 +53,11 @@ def test_infinite_budget_is_no_constraint_and_nan_is_refused():
 
 
 def test_the_budget_is_counted_to_the_cent(tiny_db):
-    # the cheapest plan with every meal costs $290.00 exactly: it fits $290 but not $289.999,
-    # where only the fallback (a travel-day meal left out) fits
-    assert solve(spec(budget=290), tiny_db).warnings == []
-    r = solve(spec(budget=289.999), tiny_db)
+    # the cheapest plan with every meal costs $290.00 exactly (TravelPlanner's rules, where every
+    # travel-day meal has a place): it fits $290 but not $289.999, where only the fallback (a
+    # travel-day meal left out) fits
+    assert solve(spec(budget=290), tiny_db, rules=TRAVELPLANNER).warnings == []
+    r = solve(spec(budget=289.999), tiny_db, rules=TRAVELPLANNER)
     assert r.status == "sat" and r.warnings and r.cost <= 289.99
 
 

@@ -18,11 +18,14 @@ import z3
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import dates
-from tripsmt.planner.encode.bounds import CostBounds, Skeleton, new_city_meals
+from tripsmt.planner.encode.bounds import CostBounds, Skeleton
 from tripsmt.planner.encode.legs import legs
+from tripsmt.planner.encode.timeline import meal_splits
+from tripsmt.planner.objective import _excluded, cheapest
 from tripsmt.planner.paths import demo_db as demo_db_path
 from tripsmt.planner.paths import resource_dir
-from tripsmt.planner.solve import _excluded, cheapest, solve
+from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
+from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec, load_specs
 from tripsmt.planner.travel.program import encode_spec
 from tripsmt.planner.verify import verify
@@ -39,8 +42,8 @@ def demo_multi() -> TripSpec:
     return load_specs(resource_dir("examples") / "demo_trip_multi.json")[0]
 
 
-def encoded(s: TripSpec, db):
-    p = encode_spec(s, db if isinstance(db, TravelDB) else TravelDB(db), z3.Solver())
+def encoded(s: TripSpec, db, rules: str = TIMELINE):
+    p = encode_spec(s, db if isinstance(db, TravelDB) else TravelDB(db), z3.Solver(), rules=rules)
     facts = [z3.Bool(label) for label in p.labels] + [z3.Not(g) for g in p.fallbacks.values()]
     return p, facts
 
@@ -92,28 +95,44 @@ def skeleton_minima(p, facts) -> dict:
     (23 * 60, {0}),       # after 22:00: every meal in the city left
     (1440 + 60, {0}),     # arriving the next day
 ])
-def test_new_city_meals(minute, expected):
-    assert set(new_city_meals(minute)) == expected
+def test_travelplanner_meal_splits(minute, expected):
+    # TravelPlanner's rules read the arrival alone, and every meal is in one city or the other
+    assert meal_splits(TRAVELPLANNER, 0, minute) == {(3 - x, x) for x in expected}
 
 
-def test_new_city_meals_agrees_with_the_restaurant_section(demo_db):
-    # a plan never puts more or fewer of a travel day's meals in the new city than the bound allows
-    p, facts = encoded(demo_multi(), demo_db)
+@pytest.mark.parametrize("depart, arrive, expected", [
+    (6 * 60, 7 * 60, {(0, 3)}),                  # leave at dawn: every meal in the city reached
+    (8 * 60, 9 * 60, {(1, 2), (0, 3)}),          # breakfast either side
+    (11 * 60, 21 * 60, {(1, 1)}),                # ten hours on the road: lunch on the way
+    (12 * 60 + 30, 22 * 60 + 30, {(2, 0)}),      # breakfast and lunch before, dinner on the way
+    (19 * 60, 23 * 60, {(3, 0)}),                # after dinner
+    (9 * 60, 1440 + 60, {(1, 0)}),               # landing the next day
+])
+def test_timeline_meal_splits(depart, arrive, expected):
+    assert meal_splits(TIMELINE, depart, arrive) == expected
+
+
+@pytest.mark.parametrize("rules", [TIMELINE, TRAVELPLANNER])
+def test_meal_splits_agree_with_the_restaurant_section(demo_db, rules):
+    # a plan never puts more or fewer of a travel day's meals in either city than the bound allows
+    p, facts = encoded(demo_multi(), demo_db, rules)
     s = z3.Solver()
     s.add(p.solver.assertions())
     s.add(facts)
     tried = 0
     for j, opts in enumerate(legs(p)):
-        count = z3.Sum([z3.If(e, 1, 0) for e in p.v["meal_new"][j]])
+        eaten = [z3.And(z3.Not(p.v["meal_skipped"][j][m]), z3.Not(p.v["meal_on_way"][j][m])) for m in range(3)]
+        new = z3.Sum([z3.If(z3.And(e, x), 1, 0) for e, x in zip(eaten, p.v["meal_new"][j])])
+        old = z3.Sum([z3.If(z3.And(e, z3.Not(x)), 1, 0) for e, x in zip(eaten, p.v["meal_new"][j])])
         seen = set()
         for o in opts:
-            allowed = set(new_city_meals(o.arrival_minute))
-            if (tuple(allowed), o.arrival_minute // 60) in seen:
+            allowed = meal_splits(rules, o.depart_minute, o.arrival_minute)
+            if allowed in seen:
                 continue
-            seen.add((tuple(allowed), o.arrival_minute // 60))
-            for x in set(range(4)) - allowed:
+            seen.add(allowed)
+            for pair in set(itertools.product(range(4), repeat=2)) - allowed:
                 tried += 1
-                assert s.check(o.var, count == x) == z3.unsat, (o, x)
+                assert s.check(o.var, old == pair[0], new == pair[1]) == z3.unsat, (o, pair)
     assert tried > 20
 
 
@@ -228,12 +247,13 @@ def test_cheapest_single_city_plan_matches_z3_optimize(tiny_db, lc):
 def test_cheapest_with_a_fallback_gives_up_the_fewest_then_costs_the_least(tiny_db):
     # $2,000 with taxis only: no plan has every travel-day meal, so the fewest are left out
     s = spec(date=["2022-03-02", "2022-03-03", "2022-03-04"], lc={"transportation": "no self-driving"}, budget=2000)
-    plain = solve(s, tiny_db)
-    r = solve(s, tiny_db, optimize="cost")
+    # (TravelPlanner's rules: the timeline rules leave those meals on the way, no fallback needed)
+    plain = solve(s, tiny_db, prefer="any", rules=TRAVELPLANNER)
+    r = solve(s, tiny_db, optimize="cost", rules=TRAVELPLANNER)
     assert r.status == "sat" and r.optimal is True and len(r.warnings) == len(plain.warnings) > 0
     assert verify(s, r.plan, tiny_db).passed
     # the oracle: Z3's Optimize over plans giving up that many
-    p = encode_spec(s, TravelDB(tiny_db), z3.Optimize())
+    p = encode_spec(s, TravelDB(tiny_db), z3.Optimize(), rules=TRAVELPLANNER)
     p.solver.add(z3.AtMost(*p.given_up, len(r.warnings)))
     p.solver.minimize(p.total_cost())
     assert p.solver.check() == z3.sat
@@ -243,7 +263,7 @@ def test_cheapest_with_a_fallback_gives_up_the_fewest_then_costs_the_least(tiny_
 def test_no_bounds_still_proves(tiny_db, monkeypatch):
     # an encoding the bounds cannot read is searched as one skeleton of bound 0
     monkeypatch.setattr(CostBounds, "build", classmethod(lambda cls, *a, **k: None))
-    r = solve(spec(budget=5000), tiny_db, optimize="cost")
+    r = solve(spec(budget=5000), tiny_db, optimize="cost", rules=TRAVELPLANNER)
     assert r.optimal is True and r.cost == pytest.approx(290.0)
 
 
@@ -290,7 +310,7 @@ def test_a_mixed_trip_is_bounded_as_one_class(tmp_path, monkeypatch):
 def test_what_the_bounds_assume_is_asked_of_z3(demo_db, monkeypatch, dropped):
     # with a section's rule gone, the guard that relies on it must say so
     from tripsmt.planner.encode import encoding as problem_module
-    from tripsmt.planner.solve import _search_solver, _served_cuisines, _skeletons_cover
+    from tripsmt.planner.objective import _search_solver, _served_cuisines, _skeletons_cover
 
     original = problem_module.Encoding.require
 
@@ -349,7 +369,8 @@ def test_the_bench_counts_proven_plans(tiny_db, tmp_path):
     for s, i in zip(specs, (1, 2)):
         s.idx = i
     assert bench.run(specs, tiny_db, optimize="cost").to_dict()["proven_optimal"] == 2
-    assert bench.run(specs, tiny_db).to_dict()["proven_optimal"] == 0
+    assert bench.run(specs, tiny_db).to_dict()["proven_optimal"] == 2  # the default objective
+    assert bench.run(specs, tiny_db, prefer="any").to_dict()["proven_optimal"] == 0
     json.dumps(bench.run(specs, tiny_db, optimize="cost").to_dict())
 
 

@@ -8,6 +8,7 @@ import z3
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.legs import legs
+from tripsmt.planner.rules import TRAVELPLANNER
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
 from tripsmt.planner.travel.program import encode_spec
@@ -160,7 +161,7 @@ def test_rooms_for_a_group(tiny_db):
 def test_budget_unsat_and_cheapest(tiny_db):
     r = solve(spec(budget=200), tiny_db)
     assert r.status == "unsat" and "budget" in r.core
-    r = solve(spec(budget=5000), tiny_db, optimize="cost")
+    r = solve(spec(budget=5000), tiny_db, optimize="cost", rules=TRAVELPLANNER)
     assert r.status == "sat" and r.optimal is True
     # cheapest: drive both ways ($45 + $45), Beta Room 2 nights ($100), 5 cheapest meals ($100)
     assert r.cost == pytest.approx(290.0)
@@ -197,12 +198,13 @@ def test_a_real_timeout_is_not_unsat(tiny_db):
 def test_travel_day_meals_are_skipped_only_when_nothing_else_fits(tiny_db):
     # taxis both ways ($900 + $905), Beta Room 2 nights ($100): with every travel-day meal the
     # cheapest plan costs $2,005; TravelPlanner lets a travel day go without meals, so at $2,000
-    # a plan exists, with a warning per meal left out
+    # a plan exists, with a warning per meal left out (TravelPlanner's rules: under the timeline
+    # rules a nine-hour taxi leaves some meals on the way anyway, see test_timeline.py)
     dates = ["2022-03-02", "2022-03-03", "2022-03-04"]
-    roomy = solve(spec(date=dates, lc={"transportation": "no self-driving"}, budget=5000), tiny_db)
+    roomy = solve(spec(date=dates, lc={"transportation": "no self-driving"}, budget=5000), tiny_db, rules=TRAVELPLANNER)
     assert roomy.status == "sat" and roomy.warnings == []
     tight_spec = spec(date=dates, lc={"transportation": "no self-driving"}, budget=2000)
-    tight = solve(tight_spec, tiny_db)
+    tight = solve(tight_spec, tiny_db, rules=TRAVELPLANNER)
     assert tight.status == "sat" and tight.cost <= 2000
     from tripsmt.planner.verify import verify
 
@@ -211,7 +213,7 @@ def test_travel_day_meals_are_skipped_only_when_nothing_else_fits(tiny_db):
     travel_meals = [tight.plan[d][m] for d in (0, 2) for m in ("breakfast", "lunch", "dinner")]
     assert "-" in travel_meals
     # too small even without them: unsat, and the core names the budget
-    broke = solve(spec(date=dates, lc={"transportation": "no self-driving"}, budget=1500), tiny_db)
+    broke = solve(spec(date=dates, lc={"transportation": "no self-driving"}, budget=1500), tiny_db, rules=TRAVELPLANNER)
     assert broke.status == "unsat" and "budget" in broke.core
 
 
