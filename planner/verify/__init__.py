@@ -18,7 +18,9 @@ from typing import Any
 from tripsmt.planner.verify import commonsense as _cs
 from tripsmt.planner.verify import hard as _hard
 from tripsmt.planner.verify import unsatchristmas as _uc
+from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.verify.dataview import DataView, as_dataview
+from tripsmt.planner.verify.timeline import TIMELINE_CHECKS, check_timeline
 from tripsmt.planner.verify.verdict import (
     COMMONSENSE,
     HARD,
@@ -32,6 +34,7 @@ from tripsmt.planner.verify.verdict import (
 )
 
 __all__ = [
+    "TIMELINE_CHECKS",
     "COMMONSENSE",
     "HARD",
     "UNSATCHRISTMAS_HARD",
@@ -65,10 +68,23 @@ def applicable_hard(spec: Any, view: DataView | None = None) -> list[str]:
     return _uc.applicable_hard(spec) if is_unsatchristmas(spec, view) else _hard.applicable_hard(spec)
 
 
-def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | DataView, *, idx: int | None = None) -> Verdict:
+def verify(spec: Any, plan: Any, db: str | Path | sqlite3.Connection | DataView, *, idx: int | None = None,
+           rules: str = TRAVELPLANNER, times: Any = None) -> Verdict:
     """Check ``plan`` (a :class:`tripsmt.planner.plan.Plan`, a list of day records, or anything) for
-    the query ``spec`` (a :class:`tripsmt.planner.spec.TripSpec`) against the database ``db``."""
+    the query ``spec`` (a :class:`tripsmt.planner.spec.TripSpec`) against the database ``db``.
+
+    ``rules="timeline"`` adds tripsmt's timeline checks (:mod:`tripsmt.planner.verify.timeline`),
+    with ``times`` the times the plan states (a result's ``timeline``), when it has them."""
     view = as_dataview(db)
+    verdict = _verify(spec, plan, view, idx)
+    if rules == TIMELINE:
+        verdict.rules = TIMELINE
+        verdict.timeline = check_timeline(spec, verdict.records, view, times) if verdict.delivered else {
+            k: fail("no plan was delivered") for k in TIMELINE_CHECKS}
+    return verdict
+
+
+def _verify(spec: Any, plan: Any, view: DataView, idx: int | None) -> Verdict:
     records = getattr(plan, "days", plan)
     if idx is None:
         idx = getattr(plan, "idx", None)

@@ -44,6 +44,10 @@ PAPER_NAMES = {
     "valid_flight_rule": "Flight Rule",
     "valid_airlines": "Airlines",
     "valid_attraction_category": "Attraction Category",
+    # tripsmt's timeline rules (not TravelPlanner's)
+    "valid_daily_driving": "Daily Driving",
+    "valid_day_times": "Days in Time",
+    "valid_stated_times": "Stated Times",
 }
 
 PASS, FAIL, NA = "pass", "fail", "n/a"
@@ -109,6 +113,10 @@ class Verdict:
     hard_evaluated: bool
     costs: list[CostLine] = field(default_factory=list)
     idx: int | None = None
+    #: the rule set checked: "travelplanner" (TravelPlanner's checks only) or "timeline" (and
+    #: tripsmt's timeline checks, :mod:`tripsmt.planner.verify.timeline`)
+    rules: str = "travelplanner"
+    timeline: dict[str, CheckResult] = field(default_factory=dict)
 
     # --------------------------------------------------------------- summary
     @property
@@ -131,13 +139,24 @@ class Verdict:
         return self.hard_evaluated and all(r.ok for r in self.hard.values())
 
     @property
+    def timeline_passed(self) -> bool:
+        """Every timeline check passes or does not apply (True when none was run)."""
+        return all(r.ok for r in self.timeline.values())
+
+    @property
     def passed(self) -> bool:
-        """Every commonsense and every hard check passes (or does not apply): "verified"."""
-        return self.commonsense_passed and self.hard_passed
+        """Every commonsense and every hard check passes (or does not apply), and under the
+        timeline rules every timeline check: "verified"."""
+        return self.commonsense_passed and self.hard_passed and self.timeline_passed
+
+    @property
+    def checks(self) -> dict[str, CheckResult]:
+        """Every check run: commonsense, hard, and the timeline's when they were."""
+        return {**self.commonsense, **self.hard, **self.timeline}
 
     @property
     def failed(self) -> dict[str, CheckResult]:
-        return {k: r for k, r in {**self.commonsense, **self.hard}.items() if r.status == FAIL}
+        return {k: r for k, r in self.checks.items() if r.status == FAIL}
 
     @property
     def reason(self) -> str:
@@ -148,7 +167,7 @@ class Verdict:
 
     def reasons(self) -> dict[str, str]:
         """Why each failing check fails."""
-        return {k: r.reason for k, r in {**self.commonsense, **self.hard}.items() if r.status == FAIL}
+        return {k: r.reason for k, r in self.checks.items() if r.status == FAIL}
 
     def to_dict(self) -> dict[str, Any]:
         """The per-plan record of ``tripsmt eval --per-plan``."""
@@ -161,9 +180,11 @@ class Verdict:
             "commonsense": {k: r.as_bool() for k, r in self.commonsense.items()},
             "hard": {k: r.as_bool() for k, r in self.hard.items()},
             "reasons": self.reasons(),
-            "notes": {k: list(r.notes) for k, r in {**self.commonsense, **self.hard}.items() if r.notes},
+            "notes": {k: list(r.notes) for k, r in self.checks.items() if r.notes},
             "total_cost": total,
             "budget": self.spec.budget,
+            **({"rules": self.rules, "timeline": {k: r.as_bool() for k, r in self.timeline.items()}}
+               if self.timeline else {}),
         }
 
     # ------------------------------------------------------------------ rich
@@ -246,7 +267,7 @@ class Verdict:
         table.add_column("Check")
         table.add_column("Status")
         table.add_column("Reason", overflow="fold")
-        for group, results in (("commonsense", self.commonsense), ("hard", self.hard)):
+        for group, results in (("commonsense", self.commonsense), ("hard", self.hard), ("timeline", self.timeline)):
             for name, r in results.items():
                 label = f"{PAPER_NAMES.get(name, name)} ({name})"
                 if r.status == PASS:
@@ -259,7 +280,7 @@ class Verdict:
                 for note in r.notes:
                     reason.append(("\n" if reason.plain else "") + f"note: {note}", style="yellow")
                 table.add_row(label, status, reason)
-            if group == "commonsense":
+            if group != "timeline" and results:
                 table.add_section()
         if self.delivered and not self.hard_evaluated:
             table.caption = "hard checks are not evaluated: complete information or within sandbox fails"
