@@ -46,6 +46,21 @@ class Optimize(str, Enum):
     cost = "cost"
 
 
+class Prefer(str, Enum):
+    """``--prefer``: the objective a plan is best for (planner.objective)."""
+
+    fastest = "fastest"
+    cheapest = "cheapest"
+    balanced = "balanced"
+
+
+class Rules(str, Enum):
+    """``--rules``: the rule set travel days follow (planner.rules)."""
+
+    timeline = "timeline"
+    travelplanner = "travelplanner"
+
+
 class ParseMode(str, Enum):
     """``--parse`` / ``--mode``: how a request is read (planner.extract.MODES)."""
 
@@ -64,7 +79,34 @@ class InputKind(str, Enum):
 DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",
                         dir_okay=False)
 JsonOption = typer.Option(False, "--json", help="print one JSON object instead of tables")
-OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest plan, proven or the cheapest found in time")
+OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest plan (the same as --prefer cheapest)")
+PreferOption = typer.Option(None, "--prefer", help="the plan to return, proven best (or the best found in time): "
+                            "fastest (the least time on the way, then the least cost; the default with a budget), "
+                            "cheapest (the default without one) or balanced (cost plus $25 per traveller-hour)")
+AnyOption = typer.Option(False, "--any", help="no objective: the first plan the solver finds (a request without a "
+                         "budget still gets the cheapest)")
+
+
+def RulesOption(default: str = "timeline"):  # noqa: N802 - a typer option, named like the others
+    return typer.Option(default, "--rules", help="timeline: tripsmt's rules (TravelPlanner's, and days that fit in "
+                        "a day: drives between 06:00 and 23:00, at most 12 h a day, meals and sights while you are "
+                        "there); travelplanner: TravelPlanner's rules only, as its evaluator reads them")
+
+
+def objective_of(prefer: Optional["Prefer"], any_plan: bool, optimize: Optional["Optimize"]) -> str | None:
+    """The ``prefer`` argument of the planner from ``--prefer``, ``--any`` and ``--optimize``."""
+    from tripsmt.planner.errors import SpecError
+
+    if any_plan and (prefer is not None or optimize is not None):
+        raise SpecError("--any asks for no objective: leave out --prefer and --optimize", hint="use one of them")
+    if prefer is not None and optimize is not None and prefer != Prefer.cheapest:
+        raise SpecError(f"--optimize cost asks for the cheapest plan, --prefer {prefer.value} for another",
+                        hint="use one of them")
+    if any_plan:
+        return "any"
+    if prefer is not None:
+        return prefer.value
+    return "cheapest" if optimize is not None else None
 
 
 # ------------------------------------------------------------------------- databases

@@ -11,11 +11,16 @@ import typer
 from rich.markup import escape
 
 from tripsmt.cli.common import (
+    AnyOption,
     DbOption,
     JsonOption,
     Optimize,
     OptimizeOption,
     ParseMode,
+    Prefer,
+    PreferOption,
+    Rules,
+    RulesOption,
     choose_db,
     console,
     err_console,
@@ -50,6 +55,9 @@ def plan_command(
     out: Optional[Path] = typer.Option(None, "--out", help="write the outcome (plan, spec, provenance) as JSON to this file"),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("timeline"),
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of the repair dialogue when no plan exists"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
 ) -> None:
@@ -66,11 +74,13 @@ def plan_command(
     terminal), 3 database problem, 4 solver undecided, 5 model problem, 6 plan failed
     verification, 70 internal error, 130 interrupted.
     """
+    from tripsmt.cli.common import objective_of
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import plan_request
     from tripsmt.planner.settle import Conversation, settle
 
     with reported_errors():
+        objective = objective_of(prefer, any_plan, optimize)
         text = (sys.stdin.read() if query == "-" else query).strip()
         if not text:
             from tripsmt.planner.errors import SpecError
@@ -102,7 +112,8 @@ def plan_command(
 
         outcome = plan_request(
             text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
-            progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
+            progress=show, timeout=timeout, prefer=objective, rules=rules.value, alternatives=objective != "any",
+            write_code=model_code,
         )
         show.done()
         result = outcome.result
@@ -112,7 +123,8 @@ def plan_command(
             from tripsmt.planner.repair import repair_interactively
             from tripsmt.planner.travel.domain import TravelDomain
 
-            domain = TravelDomain(choice.path, timeout=timeout, optimize=optimize.value if optimize else None)
+            domain = TravelDomain(choice.path, timeout=timeout, prefer=objective, rules=rules.value,
+                                  alternatives=objective != "any")
 
             def resolve(spec):
                 # the paper's code-modify step: only the sections whose steps the change touched are

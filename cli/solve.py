@@ -9,10 +9,15 @@ from typing import Optional
 import typer
 
 from tripsmt.cli.common import (
+    AnyOption,
     DbOption,
     JsonOption,
     Optimize,
     OptimizeOption,
+    Prefer,
+    PreferOption,
+    Rules,
+    RulesOption,
     choose_db,
     console,
     err_console,
@@ -31,6 +36,9 @@ def solve_command(
     json_out: bool = JsonOption,
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("timeline"),
     full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
 ) -> None:
     """Solve a query spec with Z3 and verify the plan independently.
@@ -40,11 +48,14 @@ def solve_command(
     3 database problem, 4 solver undecided (timeout/unknown), 6 plan failed verification,
     70 internal error, 130 interrupted.
     """
+    from tripsmt.cli.common import objective_of
     from tripsmt.planner.render import render_result
+    from tripsmt.planner.repair.rules import offer_travelplanner_plan
     from tripsmt.planner.solve import solve_and_verify
     from tripsmt.planner.specio import read_spec
 
     with reported_errors():
+        objective = objective_of(prefer, any_plan, optimize)
         choice = choose_db(db)
         path = choice.path
         try:
@@ -54,7 +65,9 @@ def solve_command(
                 exc.hint = (f"{exc.hint}; " if exc.hint else "") + "this ran on the bundled demo database: pass --db"
             raise
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
-            result = solve_and_verify(spec, path, timeout=timeout, optimize=optimize.value if optimize else None)
+            result = solve_and_verify(spec, path, timeout=timeout, prefer=objective, rules=rules.value,
+                                      alternatives=objective != "any")
+            offer_travelplanner_plan(result, path, prefer=objective, timeout=timeout)
         if result.status == "unknown" and Z3_INTERRUPTED in (result.reason_unknown or ""):
             err_console.print("[yellow]interrupted[/]", highlight=False)
             raise typer.Exit(int(ExitCode.INTERRUPTED))

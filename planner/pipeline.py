@@ -76,7 +76,10 @@ class Outcome:
             out["model_failure"] = self.program.model_failure
             r = self.result
             out.update(plan=r.plan, cost=r.cost, core=r.core, reasons=[r.reasons.get(c, c) for c in r.core],
-                       warnings=r.warnings)
+                       warnings=r.warnings, objective=r.objective, optimal=r.optimal, rules=r.rules,
+                       travel_minutes=r.travel_minutes, timeline=r.timeline, alternatives=r.alternatives)
+            if r.travelplanner_plan is not None:
+                out["travelplanner_plan"] = {k: v for k, v in r.travelplanner_plan.items() if k != "result"}
             if self.explanation:
                 out["why"] = [x.to_dict() for x in self.explanation]
             if r.verdict is not None:
@@ -101,12 +104,19 @@ def plan_request(
     progress: Progress | None = None,
     timeout: float = 60.0,
     optimize: str | None = None,
+    prefer: str | None = None,
+    rules: str = "timeline",
+    alternatives: bool = True,
     write_code: bool = True,
 ) -> Outcome:
     """Run the whole pipeline on ``text`` over the database ``db``.
 
     ``backend`` None runs with no model at all (extractor only, reference code everywhere);
     ``write_code=False`` keeps the model out of the code (reference code for every section).
+    ``prefer`` / ``rules`` / ``alternatives`` are :func:`tripsmt.planner.solve.solve`'s, for the
+    model's program and the reference alike (the cross-check compares the same optimum); a
+    request with no plan under the timeline rules gets the plan TravelPlanner's rules admit, if
+    any, with its reason (``result.travelplanner_plan``).
     """
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.engine import run_program
@@ -128,7 +138,7 @@ def plan_request(
         outcome.request = request
     outcome.spec = request.to_spec()  # SpecError naming the missing field(s) when unsettled
 
-    domain = TravelDomain(db, timeout=timeout, optimize=optimize)
+    domain = TravelDomain(db, timeout=timeout, optimize=optimize, prefer=prefer, rules=rules, alternatives=alternatives)
     outcome.spec.validate(domain.db.conn)
 
     def engine_progress(stage: str, detail: str, seconds: float | None) -> None:
@@ -138,6 +148,10 @@ def plan_request(
 
     outcome.program = run_program(domain, outcome.spec, backend if write_code else None, progress=engine_progress)
     result = outcome.program.answer
+    if result.status == "unsat":
+        from tripsmt.planner.repair.rules import offer_travelplanner_plan
+
+        offer_travelplanner_plan(result, db, prefer=prefer, timeout=timeout)
     if result.status == "unsat" and result.core:
         from tripsmt.planner.repair.reasons import explain
 

@@ -19,6 +19,7 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
+from tripsmt.planner.clock import duration_words
 from tripsmt.planner.plan import DAY_KEYS, MEALS, NOTHING
 
 #: irregular plurals of the nouns tripsmt counts
@@ -82,8 +83,20 @@ def _name(entry: str, cities: list[str]) -> str:
     return head if head and tail.strip() in cities else entry
 
 
-def compact_plan(verdict: Any) -> Table:
-    """The plan of a verdict, a block per day with the day's cost (the verifier's pricing)."""
+def _leg_times(timeline: Any, day: int) -> str:
+    """``" 06:00–16:28"``: a drive's times from the plan's timeline (a flight's are in its text)."""
+    days = (timeline or {}).get("days") or []
+    entry = next((d for d in days if d.get("day") == day), None)
+    for leg in (entry or {}).get("legs") or []:
+        if leg.get("mode") != "flight":
+            nxt = " next day" if leg.get("arrive_next_day") else ""
+            return f" {leg.get('depart')}–{leg.get('arrive')}{nxt}"
+    return ""
+
+
+def compact_plan(verdict: Any, timeline: Any = None) -> Table:
+    """The plan of a verdict, a block per day with the day's cost (the verifier's pricing) and, on
+    travel days, the times (``timeline``: the plan's own, from the solver)."""
     per_day: dict[int, list[float | None]] = {}
     for line in verdict.costs:
         per_day.setdefault(line.day, []).append(line.amount)
@@ -99,7 +112,7 @@ def compact_plan(verdict: Any) -> Table:
         text = Text(where, style="bold")
         travel = str(day.get("transportation", NOTHING))
         if travel != NOTHING:
-            text.append(f" · {_travel(travel)}")
+            text.append(f" · {_travel(travel)}{_leg_times(timeline, i)}")
         details = []
         meals = [_name(str(day.get(m, NOTHING)), cities) for m in MEALS]
         if any(m != NOTHING for m in meals):
@@ -131,7 +144,7 @@ def checks_line(verdict: Any) -> Group:
     """The verifier's checks in a line, plus a line per failing check with its reason."""
     from tripsmt.planner.verify import PAPER_NAMES
 
-    results = {**verdict.commonsense, **verdict.hard}
+    results = verdict.checks
     counts = {s: sum(1 for r in results.values() if r.status == s) for s in ("pass", "fail", "n/a")}
     parts = [f"{counts['pass']} pass"]
     if counts["n/a"]:
@@ -166,17 +179,16 @@ def render_result(result: Any, full: bool = False) -> Group:
             if full:
                 parts.append(result.verdict)
             else:
-                parts.append(compact_plan(result.verdict))
+                parts.append(compact_plan(result.verdict, result.timeline))
                 parts.append(checks_line(result.verdict))
         else:
             parts.append(Text.from_markup("[yellow]plan (not verified)[/]: ") + Text(head))
             parts.append(plan_table(result.plan))
         for warning in result.warnings:
             parts.append(Text(f"warning: {warning}", style="yellow"))
-        cost = f"solver's cost {money(result.cost)}" if result.cost is not None else ""
-        extra = "" if result.optimal is None else (" (proven cheapest)" if result.optimal else " (cheapest found in time)")
+        parts.extend(objective_lines(result))
         more = "" if full or result.verdict is None else "; --full shows every entry and check"
-        parts.append(Text(f"{cost}{extra}; solved in {result.seconds:.2f} s{more}", style="dim"))
+        parts.append(Text(f"{rules_words(result.rules)}; solved in {result.seconds:.2f} s{more}", style="dim"))
     elif result.status == "unsat":
         parts.append(Text.from_markup("[bold red]no plan exists[/]: ") + Text(head))
         title = "unsat core (minimal)" if result.core_minimal else "unsat core (shrunk within the time budget; may not be minimal)"
@@ -184,7 +196,12 @@ def render_result(result: Any, full: bool = False) -> Group:
         for label in result.core:
             table.add_row(Text(label), Text(result.reasons.get(label, "")))
         parts.append(table)
-        parts.append(Text(f"proved in {result.seconds:.2f} s", style="dim"))
+        found = getattr(result, "travelplanner_plan", None)
+        if found:
+            parts.append(Text(f"TravelPlanner's rules admit a plan ({money(found['cost'])}, "
+                              f"{duration_words(found['travel_minutes'] or 0)} on the way), {found['reason']}; "
+                              "`--rules travelplanner` shows it", style="yellow"))
+        parts.append(Text(f"{rules_words(result.rules)}; proved in {result.seconds:.2f} s", style="dim"))
     else:
         parts.append(
             Text.from_markup("[bold yellow]undecided[/]: ")
@@ -192,6 +209,41 @@ def render_result(result: Any, full: bool = False) -> Group:
                    "this is neither a plan nor a proof that none exists")
         )
     return Group(*parts)
+
+
+def rules_words(rules: str) -> str:
+    return "tripsmt's timeline rules" if rules == "timeline" else "TravelPlanner's rules"
+
+
+def objective_lines(result: Any) -> list[Text]:
+    """What the plan is best for, whether that is proven, and the trade-off: each alternative's
+    best plan beside this one (computed by the solver)."""
+    from tripsmt.planner.itinerary import travel_words
+    from tripsmt.planner.objective import OBJECTIVES
+
+    here = f"{money(result.cost)}, {_travel_of(result)}"
+    objective = OBJECTIVES.get(result.objective)
+    if objective is None:
+        return [Text(f"this plan: {here} (the first plan found: no objective)", style="dim")]
+    proof = "proven" if result.optimal else "the best found in time, not proven"
+    lines = [Text(f"this plan: {here} - {result.objective}: {objective.words} ({proof})",
+                  style="dim" if result.optimal else "yellow")]
+    for alt in result.alternatives:
+        name = f"the {alt['objective']} plan"
+        if alt["same_as_plan"]:
+            lines.append(Text(f"{name} is this one", style="dim"))
+            continue
+        proven = "" if alt["proven_optimal"] else " (best found in time)"
+        lines.append(Text(f"{name}: {money(alt['cost'])} with {travel_words(alt['legs'])}{proven}; "
+                          f"`--prefer {alt['objective']}`"))
+    return lines
+
+
+def _travel_of(result: Any) -> str:
+    from tripsmt.planner.itinerary import travel_words
+
+    legs = [leg for d in (result.timeline or {}).get("days") or [] for leg in d.get("legs") or []]
+    return travel_words(legs) if legs else f"{duration_words(result.travel_minutes or 0)} on the way"
 
 
 # ------------------------------------------------------------------ plan outcomes

@@ -21,6 +21,7 @@ from typing import Any
 from tripsmt.planner.bench.timing import peak_rss_mb, percentile
 from tripsmt.planner.bench.workers import run_tasks, stop_on_signals
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.rules import TRAVELPLANNER
 from tripsmt.planner.spec import TripSpec
 
 #: a query whose solve raised (a bug or a broken database row): counted, never a plan
@@ -43,21 +44,24 @@ class Solved:
     core: list[str] = field(default_factory=list)
     reason_unknown: str | None = None  # unknown: Z3's reason; error / invalid: what went wrong
     reasons: dict[str, str] = field(default_factory=dict)  # unsat: core label -> sentence
-    optimal: bool | None = None  # --optimize cost: proven cheapest
+    optimal: bool | None = None  # with an objective: proven best under it
+    cost: float | None = None  # the solver's price of the plan
+    travel_minutes: int | None = None  # the plan's time on the way, as the encoder counts it
+    timeline: dict | None = None  # the plan's times (tripsmt.planner.itinerary)
 
 
-def _solve_one(args: tuple[dict, str, float | None, str | None]) -> Solved:
+def _solve_one(args: tuple[dict, str, float | None, str | None, str | None, str]) -> Solved:
     from tripsmt.planner.solve import solve
 
-    spec_dict, db_path, timeout, optimize = args
+    spec_dict, db_path, timeout, optimize, prefer, rules = args
     spec = TripSpec.from_dict(spec_dict)
     start = time.perf_counter()
     try:
-        r = solve(spec, _db(db_path), timeout=timeout, optimize=optimize)
+        r = solve(spec, _db(db_path), timeout=timeout, optimize=optimize, prefer=prefer, rules=rules)
     except Exception as exc:  # one query's failure is its own result, not the whole run's
         return Solved(spec.idx, ERROR, None, time.perf_counter() - start, 0.0, [], f"{type(exc).__name__}: {exc}")
     return Solved(spec.idx, r.status, r.plan, r.seconds, r.solve_seconds, r.core, r.reason_unknown, dict(r.reasons),
-                  r.optimal)
+                  r.optimal, r.cost, r.travel_minutes, r.timeline)
 
 
 def _init_worker() -> None:
@@ -211,6 +215,8 @@ def run(
     jobs: int = 1,
     timeout: float | None = 60.0,
     optimize: str | None = None,
+    prefer: str | None = None,
+    rules: str = TRAVELPLANNER,
     progress: Callable[[Solved], None] | None = None,
     input: str = INPUT_SPEC,
     skipped_lines: list[tuple[str, str]] | None = None,
@@ -236,7 +242,7 @@ def run(
         if progress:
             progress(done[i])
     todo = [i for i in range(len(specs)) if i not in invalid]
-    tasks = [(specs[i].to_dict(), db_path, timeout, optimize) for i in todo]
+    tasks = [(specs[i].to_dict(), db_path, timeout, optimize, prefer, rules) for i in todo]
 
     def arrived(k: int, solved: Solved) -> None:
         if progress:

@@ -43,9 +43,11 @@ def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, A
             return {"ok": False, "error": str(exc)}
         return {"ok": True}
 
-    def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None) -> dict:
+    def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None, prefer: str | None = None,
+                      rules: str = "timeline", alternatives: bool = False) -> dict:
         spec = program.spec()
-        result = solve(spec, program.db, timeout=timeout, optimize=optimize, program=program)
+        result = solve(spec, program.db, timeout=timeout, optimize=optimize, prefer=prefer, rules=rules,
+                       alternatives=alternatives, program=program)
         out = result.to_dict()
         out["program_spec"] = spec.to_dict()
         return out
@@ -67,6 +69,11 @@ def answer_from_json(spec: TripSpec, data: dict[str, Any]) -> SolveResult:
     result.core_minimal = data.get("core_minimal")
     result.stats = dict(data.get("stats") or {})
     result.warnings = list(data.get("warnings") or [])
+    result.objective = data.get("objective") or "any"
+    result.rules = data.get("rules") or result.rules
+    result.travel_minutes = data.get("travel_minutes")
+    result.timeline = data.get("timeline")
+    result.alternatives = list(data.get("alternatives") or [])
     return result
 
 
@@ -81,11 +88,15 @@ class TravelDomain:
     #: sandbox drops the names it bound, so the engine need not replay the accepted sections
     restarts_sections = True
 
-    def __init__(self, db: str | Path, *, timeout: float = 60.0, optimize: str | None = None):
+    def __init__(self, db: str | Path, *, timeout: float = 60.0, optimize: str | None = None,
+                 prefer: str | None = None, rules: str = "timeline", alternatives: bool = False):
         self.db_path = str(db)
         self.db = TravelDB(db)
         self.timeout = timeout
         self.optimize = optimize
+        self.prefer = prefer
+        self.rules = rules
+        self.alternatives = alternatives
 
     def load(self, query: dict[str, Any]) -> TripSpec:
         spec = TripSpec.from_dict(query)
@@ -112,7 +123,8 @@ class TravelDomain:
         return "".join(line + "\n" for line in out)
 
     def finish_args(self, spec: TripSpec) -> dict[str, Any]:
-        return {"timeout": self.timeout, "optimize": self.optimize}
+        return {"timeout": self.timeout, "optimize": self.optimize, "prefer": self.prefer, "rules": self.rules,
+                "alternatives": self.alternatives}
 
     def answer(self, spec: TripSpec, finished: dict[str, Any]) -> SolveResult:
         return answer_from_json(spec, finished)
@@ -123,15 +135,19 @@ class TravelDomain:
 
         if answer.status != SAT:
             return None
-        answer.verdict = verify(spec, answer.plan, self.db_path)
+        answer.verdict = verify(spec, answer.plan, self.db_path, rules=answer.rules, times=answer.timeline)
         return answer.verdict
 
     def agree(self, reference: SolveResult, answer: SolveResult) -> bool:
         """The model's program and the reference agree when both find a plan or both prove none,
-        and, where the reference proved its plan the cheapest (no budget, or --optimize cost),
-        the model's plan is proven cheapest at the same cost (not merely within a budget it made up)."""
+        and, where the reference proved its plan the best under its objective (the fastest, the
+        cheapest - no budget, or --optimize cost - ...), the model's plan is proven best under the
+        same objective with the same time on the way and the same cost (not merely within a budget
+        it made up)."""
         if reference.status != answer.status or reference.status not in (SAT, UNSAT):
             return False
         if reference.status == SAT and reference.optimal:
-            return bool(answer.optimal) and answer.cost is not None and abs(answer.cost - reference.cost) < 0.005
+            return (bool(answer.optimal) and answer.objective == reference.objective
+                    and answer.travel_minutes == reference.travel_minutes
+                    and answer.cost is not None and abs(answer.cost - reference.cost) < 0.005)
         return True

@@ -11,6 +11,8 @@ from tripsmt.cli.app import app
 
 runner = CliRunner()
 REQUEST = "Plan 3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000, no flights, Italian food"
+#: without flights Chicago-Denver is a 20-hour drive: a plan under TravelPlanner's rules only
+TP_RULES = ("--rules", "travelplanner")
 
 
 def run(*args, input=None):
@@ -18,7 +20,7 @@ def run(*args, input=None):
 
 
 def test_a_request_becomes_a_verified_plan_with_provenance():
-    res = run(REQUEST, "--backend", "none", "--json")
+    res = run(REQUEST, "--backend", "none", "--json", *TP_RULES)
     assert res.exit_code == 0, res.output
     out = json.loads(res.stdout)
     assert out["verified"] is True and out["status"] == "verified" and out["input"] == "natural language"
@@ -31,7 +33,7 @@ def test_a_request_becomes_a_verified_plan_with_provenance():
 
 
 def test_the_table_view_says_verified_and_who_wrote_what():
-    res = run(REQUEST, "--backend", "none")
+    res = run(REQUEST, "--backend", "none", *TP_RULES)
     assert res.exit_code == 0, res.output
     assert "VERIFIED: every commonsense and hard check passes" in res.stdout
     assert "request: 9 from the text" in res.stdout and "by the reference (no model)" in res.stdout
@@ -55,14 +57,14 @@ def test_yes_takes_the_defaults_and_the_output_says_so(tmp_path):
 
 def test_yes_says_which_uncertain_fields_it_took_as_read():
     res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $2,000. We'd rather drive than fly.",
-              "--backend", "none", "--yes")
+              "--backend", "none", "--yes", *TP_RULES)
     assert res.exit_code == 0, res.output
     assert 'taken as read, not confirmed: transport = no flight ("rather drive than fly")' in res.stdout
-    assert "taken as read" not in run(REQUEST, "--backend", "none").stdout  # nothing uncertain: no such line
+    assert "taken as read" not in run(REQUEST, "--backend", "none", *TP_RULES).stdout  # nothing uncertain: no such line
 
 
 def test_a_wish_the_spec_cannot_hold_is_said_in_the_plan_output():
-    res = run(REQUEST + ", seafood too, and no taxis", "--backend", "none")
+    res = run(REQUEST + ", seafood too, and no taxis", "--backend", "none", *TP_RULES)
     assert res.exit_code == 0, res.output
     assert "note (cuisine): 'seafood' is not one of the cuisines" in res.stdout
     assert "note (transport): 'taxis'" in res.stdout
@@ -77,8 +79,22 @@ def test_an_unknown_city_is_a_clear_error():
 
 def test_an_empty_request_and_stdin():
     assert run("   ", "--backend", "none").exit_code == 2
-    res = run("-", "--backend", "none", "--json", input=REQUEST)
+    res = run("-", "--backend", "none", "--json", *TP_RULES, input=REQUEST)
     assert res.exit_code == 0 and json.loads(res.stdout)["verified"] is True
+
+
+def test_a_plan_only_travelplanners_rules_admit_is_offered_with_its_reason():
+    # no flights, so two 20-hour drives: no plan under the timeline rules (the default), and the
+    # output says which plan TravelPlanner's rules would give and what it breaks - never silently
+    res = run(REQUEST, "--backend", "none", "--json")
+    assert res.exit_code == 1, res.output
+    out = json.loads(res.stdout)
+    assert out["status"] == "unsat" and "daily_driving" in out["core"]
+    offer = out["travelplanner_plan"]
+    assert offer["verified"] and offer["rules"] == "travelplanner" and offer["plan"]
+    assert "day 1: 20 h 28 min of self-driving (Chicago to Denver), more than 12 h in a day" in offer["reason"]
+    table = run(REQUEST, "--backend", "none")
+    assert "TravelPlanner's rules admit a plan" in table.stdout and "--rules travelplanner" in table.stdout
 
 
 def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():

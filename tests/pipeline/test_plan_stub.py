@@ -19,8 +19,13 @@ REQUESTS = {r["name"]: r["text"] for r in tomllib.loads(
     (resource_dir("models") / "stub" / "requests.toml").read_text())["request"]}
 
 
+#: requests with a plan only under TravelPlanner's rules (one-city: no flights, Chicago-Denver
+#: is a 20-hour drive)
+RULES = {"one-city": ("--rules", "travelplanner")}
+
+
 def plan(name: str, *args: str):
-    res = runner.invoke(app, ["plan", REQUESTS[name], "--backend", "stub", "--yes", "--json", *args])
+    res = runner.invoke(app, ["plan", REQUESTS[name], "--backend", "stub", "--yes", "--json", *RULES.get(name, ()), *args])
     return res, (json.loads(res.stdout) if res.stdout.strip().startswith("{") else None)
 
 
