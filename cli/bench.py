@@ -12,11 +12,17 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from tripsmt.cli.common import (
     ParseMode,
     TYPER_SETTINGS,
+    AnyOption,
     DbOption,
     InputKind,
     JsonOption,
     Optimize,
     OptimizeOption,
+    Prefer,
+    PreferOption,
+    Rules,
+    RulesOption,
+    objective_of,
     announce_db,
     choose_db,
     console,
@@ -48,6 +54,9 @@ def travelplanner(
                                        dir_okay=False),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("travelplanner"),
     skip_bad_lines: bool = typer.Option(False, "--skip-bad-lines", help="leave out (and list) query lines that are "
                                         "not specs, instead of refusing the file"),
     json_out: bool = JsonOption,
@@ -65,6 +74,7 @@ def travelplanner(
     from tripsmt.planner.spec import load_spec_file, numbered
 
     with reported_errors():
+        objective = objective_of(prefer, any_plan, optimize)
         choice = choose_db(db)
         announce_db(choice)
         spec_file = load_spec_file(queries, skip_bad_lines=skip_bad_lines)
@@ -96,13 +106,13 @@ def travelplanner(
                     be = backend_from_options(backend, model=model, quiet=json_out)
                 with stop_on_signals() as stop:
                     result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode.value, model_code=model_code,
-                                         timeout=timeout, optimize=optimize.value if optimize else None,
+                                         timeout=timeout, prefer=objective, rules=rules.value,
                                          progress=step, should_stop=stop)
                     result.interrupted = stop.signal
             else:
-                result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
-                                   optimize=optimize.value if optimize else None, progress=step,
-                                   input=input_kind.value, skipped_lines=spec_file.skipped)
+                result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout, prefer=objective,
+                                   rules=rules.value, progress=step, input=input_kind.value,
+                                   skipped_lines=spec_file.skipped)
         if out is not None:
             bench.write_plans(result, out)
         if json_out:
@@ -113,6 +123,50 @@ def travelplanner(
             where = f"; the plans so far are in {out}" if out is not None else ""
             err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)
             raise typer.Exit(int(ExitCode.INTERRUPTED))
+
+
+@app.command("annotated")
+def annotated(
+    queries: Path = typer.Option(..., "--queries", help="query specs with an annotated_plan each (TravelPlanner's "
+                                 "train.jsonl), one JSON object per line"),
+    db: Optional[Path] = DbOption,
+    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("travelplanner"),
+    json_out: bool = JsonOption,
+) -> None:
+    """Plan every query and compare the plan with the annotator's: time on the way and cost, both
+    by the independent verifier's ruler (oracle spec input).
+
+    Prints how often tripsmt's plan spends no more time travelling, costs no more, and is worse on
+    both, with a row per query.
+    """
+    from tripsmt.planner.bench import annotated as bench
+    from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.spec import load_specs, numbered
+
+    with reported_errors():
+        objective = objective_of(prefer, any_plan, None)
+        choice = choose_db(db)
+        announce_db(choice)
+        specs = numbered(load_specs(queries), queries)
+        refuse_foreign_queries(specs, choice)
+        if not any(isinstance(s.extra.get("annotated_plan"), list) for s in specs):
+            raise SpecError(f"{queries} holds no query with an annotated_plan",
+                            hint="use TravelPlanner's train.jsonl (../shared/travelplanner/queries/train.jsonl)")
+        with Progress(TextColumn("[bold]comparing"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
+            task = progress.add_task("compare", total=len(specs), last="")
+
+            def step(p) -> None:
+                progress.update(task, advance=1, last=escape(f"idx {p.idx}: {p.status} in {p.seconds:.2f}s"))
+
+            result = bench.run(specs, choice.path, prefer=objective, rules=rules.value, timeout=timeout, progress=step)
+        if json_out:
+            print_json(result.to_dict())
+        else:
+            console.print(result)
 
 
 def _register_domains() -> None:

@@ -11,6 +11,8 @@ from rich.markup import escape
 from tripsmt.cli.common import (
     DbOption,
     JsonOption,
+    Rules,
+    RulesOption,
     announce_db,
     choose_db,
     console,
@@ -35,11 +37,13 @@ def eval_command(
     show: Optional[List[int]] = typer.Option(
         None, "--show", help="also print the day-by-day verdict of this idx (repeatable)"
     ),
+    rules: Rules = RulesOption("travelplanner"),
 ) -> None:
     """Score plans against queries with TravelPlanner's commonsense and hard checks.
 
     Prints delivery rate, commonsense and hard pass rates (micro and macro) and the final pass
-    rate with their counts; rates in --json are fractions between 0 and 1.
+    rate with their counts; rates in --json are fractions between 0 and 1. --rules timeline also
+    runs tripsmt's timeline checks and reports them beside (the official figures do not change).
     """
     with reported_errors():
         from tripsmt.planner.errors import SpecError
@@ -76,13 +80,14 @@ def eval_command(
                 f"queries but {choice.path} is a {sb.kind} database",
                 highlight=False,
             )
-        metrics = evaluate(specs, plan_map, sb, by=groups)
+        metrics = evaluate(specs, plan_map, sb, by=groups, timeline=rules == Rules.timeline)
 
         if per_plan is not None:
             write_json_lines(per_plan, metrics.per_plan(), "per-plan file")
 
         if json_out:
             out = metrics.to_dict()
+            out["rules"] = rules.value
             out["db"] = str(choice.path)
             if sb.meta.get("partial_flights") == "1":
                 out["sandbox"] = "partial-flights"

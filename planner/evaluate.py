@@ -68,6 +68,9 @@ class Counts:
     hard_total: int = 0
     hard_plans: int = 0
     final: int = 0
+    #: with the timeline checks run: delivered plans passing them, and passing them and every official check
+    timeline_plans: int = 0
+    final_timeline: int = 0
 
     def add(self, v: Verdict, view: DataView | None = None) -> None:
         spec = v.spec
@@ -82,7 +85,10 @@ class Counts:
             self.hard_passed += sum(1 for r in v.hard.values() if r.passed)
         self.commonsense_plans += int(v.commonsense_passed)
         self.hard_plans += int(v.hard_passed)
-        self.final += int(v.passed)
+        self.final += int(v.official_passed)
+        if v.timeline:
+            self.timeline_plans += int(v.timeline_passed)
+            self.final_timeline += int(v.passed)
 
     # (numerator, denominator) of each rate
     def fractions(self) -> dict[str, tuple[int, int]]:
@@ -113,10 +119,27 @@ class Metrics:
     verdicts: list[Verdict]
     groups: dict[str, dict[str, Counts]] = field(default_factory=dict)
     unmatched_plans: list[int] = field(default_factory=list)
+    timeline: bool = False  # the timeline checks were run beside the official ones
+
+    def timeline_figures(self) -> dict[str, Any]:
+        """tripsmt's timeline rules beside the official figures: plans whose days fit in a day,
+        and plans passing every official check and those too (fractions of n, with counts)."""
+        c = self.overall
+        return {
+            "timeline_pass_rate": c.timeline_plans / c.n if c.n else None,
+            "final_pass_rate_with_timeline": c.final_timeline / c.n if c.n else None,
+            "timeline_counts": {"timeline_pass": {"passed": c.timeline_plans, "total": c.n},
+                                "final_with_timeline": {"passed": c.final_timeline, "total": c.n}},
+            "timeline_failures": {str(v.idx): {k: r.reason for k, r in v.timeline.items() if r.status == "fail"}
+                                  for v in self.verdicts if v.timeline and not v.timeline_passed},
+        }
 
     def to_dict(self) -> dict[str, Any]:
-        """``n``, ``delivered``, the six rates (fractions), ``counts``, and ``by`` when grouped."""
+        """``n``, ``delivered``, the six rates (fractions), ``counts``, ``by`` when grouped, and
+        the timeline figures when those checks ran."""
         out = self.overall.to_dict()
+        if self.timeline:
+            out.update(self.timeline_figures())
         if self.groups:
             out["by"] = {key: {g: c.to_dict() for g, c in groups.items()} for key, groups in self.groups.items()}
         if self.unmatched_plans:
@@ -128,6 +151,16 @@ class Metrics:
 
     def __rich__(self) -> Group:
         parts: list[Any] = [metrics_table(self.overall, "TravelPlanner metrics")]
+        if self.timeline:
+            c = self.overall
+            table = Table(title="tripsmt's timeline rules (beside the official figures)")
+            table.add_column("Metric")
+            table.add_column("Rate", justify="right")
+            table.add_column("Count", justify="right")
+            for label, k in (("Days that fit in a day (timeline checks pass)", c.timeline_plans),
+                             ("Final pass rate with the timeline checks", c.final_timeline)):
+                table.add_row(label, _pct(k / c.n if c.n else None), f"{k}/{c.n}")
+            parts.append(table)
         for key, groups in self.groups.items():
             parts.append(breakdown_table(key, groups))
         if self.unmatched_plans:
@@ -179,12 +212,16 @@ def evaluate(
     db: Any,
     *,
     by: Iterable[str] = (),
+    timeline: bool = False,
+    times: Mapping[int, Any] | None = None,
 ) -> Metrics:
     """Score ``plans`` against ``specs`` (TripSpecs with ``idx``) on the database ``db``.
 
     ``plans`` maps idx -> plan (a list of day records, a :class:`~tripsmt.planner.plan.Plan`, None, or
     anything); an iterable of Plans with ``idx`` works too. A query with no plan is undelivered.
-    ``by`` names breakdowns: ``"level"`` and/or ``"days"``.
+    ``by`` names breakdowns: ``"level"`` and/or ``"days"``. ``timeline`` runs tripsmt's timeline
+    checks too (``times``: idx -> the times a plan states), reported beside the official figures,
+    which they never change.
     """
     view = as_dataview(db)
     if not isinstance(plans, Mapping):
@@ -200,11 +237,12 @@ def evaluate(
     for position, spec in enumerate(specs, 1):
         idx = spec.idx if spec.idx is not None else position
         seen.add(idx)
-        verdict = verify(spec, plans.get(idx), view, idx=idx)
+        verdict = verify(spec, plans.get(idx), view, idx=idx, rules="timeline" if timeline else "travelplanner",
+                         times=(times or {}).get(idx))
         verdicts.append(verdict)
         overall.add(verdict, view)
         for b in by:
             groups[b].setdefault(_group_value(spec, b), Counts()).add(verdict, view)
     groups = {b: {g: groups[b][g] for g in _order(b, groups[b])} for b in by}
     unmatched = sorted((i for i in plans if i not in seen), key=lambda x: (str(type(x)), x))
-    return Metrics(overall, verdicts, groups, unmatched)
+    return Metrics(overall, verdicts, groups, unmatched, timeline)

@@ -75,6 +75,8 @@ def run_natural(
     model_code: bool = True,
     timeout: float = 60.0,
     optimize: str | None = None,
+    prefer: str | None = None,
+    rules: str = "travelplanner",
     progress: Callable[[Any], None] | None = None,
     should_stop: Callable[[], bool] = lambda: False,
 ):
@@ -107,10 +109,10 @@ def run_natural(
                 raise TripsmtError(f"query idx {spec.idx} has no 'query' text to read")
             outcome = plan_request(spec.query, db_path, backend=backend, parse_mode=parse_mode,
                                    settle=lambda r: settle(r, None, yes=True), timeout=timeout, optimize=optimize,
-                                   write_code=model_code)
+                                   prefer=prefer, rules=rules, alternatives=False, write_code=model_code)
             r = outcome.result
             s = Solved(spec.idx, r.status, r.plan, time.perf_counter() - t0, r.solve_seconds, r.core,
-                       r.reason_unknown, dict(r.reasons))
+                       r.reason_unknown, dict(r.reasons), r.optimal, r.cost, r.travel_minutes, r.timeline)
         except TripsmtError as exc:  # the text could not be read into a plannable spec
             s = Solved(spec.idx, INVALID, None, time.perf_counter() - t0, 0.0, [], exc.message)
         except Exception as exc:  # a bug: counted, never a plan
@@ -142,8 +144,10 @@ def run_natural(
             progress(s)
     wall = time.perf_counter() - start
     done = specs[: len(solved)]
-    metrics = evaluate(done, {s.idx: s.plan for s in solved}, str(db_path))
+    times = {s.idx: s.timeline for s in solved} if rules == "timeline" else None
+    metrics = evaluate(done, {s.idx: s.plan for s in solved}, str(db_path), timeline=True, times=times)
     result = BenchResult(solved, metrics, str(db_path), partial_flights, 1, wall, peak_rss_mb(), INPUT_NL,
-                         [s.idx for s in specs[len(solved):]], "SIGINT" if stopped else None)
+                         [s.idx for s in specs[len(solved):]], "SIGINT" if stopped else None, prefer=prefer,
+                         rules=rules)
     result.extras = extras
     return result

@@ -21,7 +21,7 @@ from typing import Any
 from tripsmt.planner.bench.timing import peak_rss_mb, percentile
 from tripsmt.planner.bench.workers import run_tasks, stop_on_signals
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.rules import TRAVELPLANNER
+from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.spec import TripSpec
 
 #: a query whose solve raised (a bug or a broken database row): counted, never a plan
@@ -102,6 +102,8 @@ class BenchResult:
     interrupted: str | None = None  # the signal that stopped the run
     skipped_lines: list[tuple[str, str]] = field(default_factory=list)  # (where, why) left out of the file
     extras: Any = None  # input "nl": tripsmt.planner.bench.natural.NaturalExtras
+    prefer: str | None = None  # the objective asked for (None: the default)
+    rules: str = TRAVELPLANNER  # the rule set the solver planned under
 
     @property
     def partial(self) -> bool:
@@ -122,7 +124,7 @@ class BenchResult:
             "sat": len(self._with("sat")),
             "errors": len(self._with(ERROR)),
             "invalid": len(self._with(INVALID)),
-            "proven_optimal": sum(1 for s in self.solved if s.optimal),  # with --optimize cost
+            "proven_optimal": sum(1 for s in self.solved if s.optimal),  # with an objective
         }
 
     def to_dict(self) -> dict[str, Any]:
@@ -130,6 +132,8 @@ class BenchResult:
         out.update(self.timing())
         out.update(
             input=self.input,
+            rules=self.rules,
+            objective=self.prefer or "default (fastest; cheapest without a budget)",
             partial=self.partial,
             interrupted_by=self.interrupted,
             queries_done=len(self.solved),
@@ -165,7 +169,7 @@ class BenchResult:
             table.add_row(key.replace("_s", " (s)").replace("_", " "), f"{t[key]}")
         table.add_row("sat / unsat / undecided", f"{t['sat']} / {t['unsat']} / {t['timeouts']}")
         if any(s.optimal is not None for s in self.solved):
-            table.add_row("proven cheapest", f"{t['proven_optimal']} of {t['sat']}")
+            table.add_row("proven best (objective)", f"{t['proven_optimal']} of {t['sat']}")
         for status, label in ((INVALID, "invalid specs"), (ERROR, "errors")):
             bad = self._with(status)
             if bad:
@@ -184,8 +188,9 @@ class BenchResult:
             parts.append(Text(
                 f"PARTIAL: interrupted by {self.interrupted} after {plural(len(self.solved), 'query')}; "
                 f"the metrics cover those, {plural(len(self.not_run), 'query')} not run", style="bold yellow"))
-        parts.append(Text(f"input: {INPUT_LABELS.get(self.input, self.input)}; database: {self.db} ({note})",
-                          style="dim"))
+        parts.append(Text(f"input: {INPUT_LABELS.get(self.input, self.input)}; planned under "
+                          f"{'tripsmt timeline' if self.rules == 'timeline' else 'TravelPlanner'} rules, objective "
+                          f"{self.prefer or 'default'}; database: {self.db} ({note})", style="dim"))
         return Group(*parts)
 
 
@@ -256,10 +261,14 @@ def run(
         wall = time.perf_counter() - start
         finished = sorted(done)
         solved_list = [done[i] for i in finished]
-        metrics = evaluate([specs[i] for i in finished], {s.idx: s.plan for s in solved_list}, db_path)
+        # the official figures, and tripsmt's timeline checks beside them (the times a plan states
+        # are checked too when it was planned under those rules)
+        times = {s.idx: s.timeline for s in solved_list} if rules == TIMELINE else None
+        metrics = evaluate([specs[i] for i in finished], {s.idx: s.plan for s in solved_list}, db_path,
+                           timeline=True, times=times)
     not_run = [specs[i].idx for i in range(len(specs)) if i not in done]
     return BenchResult(solved_list, metrics, db_path, partial_flights, jobs, wall, peak_rss_mb(), input,
-                       not_run, stop.signal, list(skipped_lines or []))
+                       not_run, stop.signal, list(skipped_lines or []), prefer=prefer, rules=rules)
 
 
 def _invalid(spec: TripSpec, conn) -> str | None:

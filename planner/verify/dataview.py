@@ -117,6 +117,7 @@ class Flight:
     price: float
     airline: str | None
     nonstop: int | None
+    duration: str | None = None  # the elapsed time as written ("2 hours 30 minutes")
 
     @property
     def day_of_week(self) -> int | None:
@@ -267,7 +268,7 @@ class DataView:
         return self._flight_number(number)
 
     _FLIGHT_COLS = (
-        "id, flight_number, origin, destination, date, weekday, dep_time, arr_time, price, airline, nonstop"
+        "id, flight_number, origin, destination, date, weekday, dep_time, arr_time, price, airline, nonstop, duration"
     )
 
     def _flights_on_route(self, number: str, origin: str, destination: str) -> tuple[Flight, ...]:

@@ -80,6 +80,7 @@ class Leg:
     depart: int | None = None  # flights: from the database; drives: found by the check
     arrive: int | None = None
     minutes: int | None = None  # drives: the raw duration
+    elapsed: int | None = None  # time on the way: a drive's duration, a flight's elapsed time
 
 
 @dataclass
@@ -125,7 +126,7 @@ def _leg(day: int, mode: str, a: str, b: str, text: str, spec: Any, view: DataVi
         drive = view.drive(a, b)
         if drive is None:
             raise Unreadable(f"day {day}: no drive from {a} to {b} in the database")
-        return Leg(day, mode, a, b, minutes=span(drive.duration))
+        return Leg(day, mode, a, b, minutes=span(drive.duration), elapsed=span(drive.duration))
     number = (flight_number(text) or "").strip()
     rows = view.flights(number, a, b)
     if not rows:
@@ -140,7 +141,11 @@ def _leg(day: int, mode: str, a: str, b: str, text: str, spec: Any, view: DataVi
     depart, arrive = clock(row.dep_time), clock(row.arr_time)
     if arrive < depart:  # landing before leaving, in local times: the next day
         arrive += DAY
-    return Leg(day, mode, a, b, depart, arrive)
+    try:  # the elapsed time as recorded (the local times may be in two time zones)
+        elapsed = span(row.duration)
+    except Unreadable:
+        elapsed = arrive - depart
+    return Leg(day, mode, a, b, depart, arrive, elapsed=elapsed)
 
 
 def schedule(kinds: list[str], start: int, end: int) -> tuple[int, dict[int, tuple[int, int]]] | None:
@@ -278,6 +283,17 @@ def stated_times(spec: Any, records: list, view: DataView, times: Any) -> CheckR
             if s2 < e1:
                 bad.append(f"day {day}: {k1} and {k2} overlap")
     return fail("; ".join(bad)) if bad else ok()
+
+
+def travel_minutes(spec: Any, records: Any, view: DataView) -> int | None:
+    """A plan's time on the way, door to door: each flight's elapsed time as recorded, each drive's
+    and taxi's duration as imported; None when a leg cannot be read. The same ruler for any
+    plan (tripsmt's, an annotator's): the figures of ``tripsmt bench annotated``."""
+    try:
+        legs, _ = _legs_and_items(spec, records if isinstance(records, list) else [], view)
+    except Unreadable:
+        return None
+    return sum(leg.elapsed or 0 for leg in legs.values())
 
 
 def check_timeline(spec: Any, records: Any, view: DataView, times: Any = None) -> dict[str, CheckResult]:

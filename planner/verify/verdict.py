@@ -144,10 +144,15 @@ class Verdict:
         return all(r.ok for r in self.timeline.values())
 
     @property
+    def official_passed(self) -> bool:
+        """Every commonsense and every hard check passes (or does not apply): TravelPlanner's final pass."""
+        return self.commonsense_passed and self.hard_passed
+
+    @property
     def passed(self) -> bool:
         """Every commonsense and every hard check passes (or does not apply), and under the
         timeline rules every timeline check: "verified"."""
-        return self.commonsense_passed and self.hard_passed and self.timeline_passed
+        return self.official_passed and self.timeline_passed
 
     @property
     def checks(self) -> dict[str, CheckResult]:

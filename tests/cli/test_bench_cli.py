@@ -216,3 +216,18 @@ def test_natural_language_input_reads_each_query_and_scores_against_its_fields(t
     assert out["sat"] == 1 and out["invalid"] == 1 and "no 'query' text" in out["invalid_idx"]["2"]
     assert out["parse_field_accuracy"]["org"] == 0.5 and out["parse_all_fields_right"] == 0.5
     assert out["final_pass_rate"] == 0.5 and out["model_section_share"] == 0.0
+
+
+def test_the_objective_and_rules_are_named_and_the_timeline_reported_beside(tiny_db, tmp_path):
+    queries = write_lines(tmp_path / "q.jsonl", [tiny_spec(idx=1, budget=5000), tiny_spec(idx=2, budget=5000)])
+    default = json.loads(run("--queries", queries, "--db", tiny_db, "--json").stdout)
+    assert default["rules"] == "travelplanner" and default["objective"].startswith("default")
+    assert default["proven_optimal"] == 2 and default["final_pass_rate"] == 1.0
+    assert default["timeline_counts"]["timeline_pass"]["total"] == 2
+    timeline = json.loads(run("--queries", queries, "--db", tiny_db, "--json", "--rules", "timeline",
+                              "--prefer", "cheapest").stdout)
+    assert timeline["rules"] == "timeline" and timeline["objective"] == "cheapest"
+    assert timeline["timeline_pass_rate"] == 1.0  # every plan keeps the rules it was planned under
+    first = json.loads(run("--queries", queries, "--db", tiny_db, "--json", "--any").stdout)
+    assert first["objective"] == "any" and first["proven_optimal"] == 0
+    assert run("--queries", queries, "--db", tiny_db, "--any", "--prefer", "fastest").exit_code == 2

@@ -146,3 +146,20 @@ def test_train_plans_on_shared_db(tp_db, shared, tmp_path):  # noqa: F811  (tp_d
     assert data["counts"]["commonsense_micro"] == {"passed": 360, "total": 360}
     assert data["counts"]["hard_micro"] == {"passed": 105, "total": 105}  # TravelPlanner's train denominators
     assert data["final_pass_rate"] == 1.0 and data["sandbox"] == "partial-flights"
+
+
+def test_the_timeline_rules_are_reported_beside_the_official_figures(tiny_db, files, tmp_path):
+    q, p = files
+    official = json.loads(run("-q", q, "-p", p, "--db", tiny_db, "--json").stdout)
+    # a third plan that is official but dines in Beta after leaving it at noon
+    late = tiny_plan()
+    late[2]["dinner"], late[1]["dinner"] = "Beta Diner 4, Beta", "Beta Diner 6, Beta"
+    p.write_text(p.read_text() + json.dumps({"idx": 3, "plan": late}) + "\n")
+    plain = json.loads(run("-q", q, "-p", p, "--db", tiny_db, "--json").stdout)
+    both = json.loads(run("-q", q, "-p", p, "--db", tiny_db, "--json", "--rules", "timeline").stdout)
+    assert official["rules"] == plain["rules"] == "travelplanner" and "timeline_pass_rate" not in plain
+    assert {k: both[k] for k in KEYS} == {k: plain[k] for k in KEYS}  # the official figures do not move
+    assert both["rules"] == "timeline" and both["timeline_counts"]["timeline_pass"] == {"passed": 2, "total": 3}
+    assert list(both["timeline_failures"]) == ["3"] and "valid_day_times" in both["timeline_failures"]["3"]
+    table = run("-q", q, "-p", p, "--db", tiny_db, "--rules", "timeline")
+    assert "tripsmt's timeline rules" in table.stdout and "2/3" in table.stdout
