@@ -133,7 +133,8 @@ def plan_command(
                 return outcome.program.answer
 
             # the session shows the reasons, the menu and, at the end, the plan it found
-            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
+            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve,
+                                           rules=rules.value)
             repaired = True
             if getattr(session, "result", None) is not None:
                 outcome.program.answer = session.result

@@ -153,6 +153,7 @@ def run(
     backend_name: str | None = None,
     search_seconds: float = 60.0,
     progress: Callable[[Run], None] | None = None,
+    rules: str = "travelplanner",
 ) -> RepairBench:
     from tripsmt.planner.db import schema
     from tripsmt.planner.db.queries import TravelDB
@@ -176,7 +177,7 @@ def run(
         except SpecError as exc:
             skipped[str(spec.idx)] = f"invalid spec: {exc.message}"
             continue
-        first = solve_and_verify(spec, db_path)
+        first = solve_and_verify(spec, db_path, rules=rules)
         if first.status == "sat":
             skipped[str(spec.idx)] = "has a plan as asked" + ("" if first.verified else " (unverified)")
             continue
@@ -184,10 +185,10 @@ def run(
         for u in types:
             locked = {u.hard} if u.hard else set()
             try:
-                fixable = FixSearch(spec, db, locked=locked, seconds=search_seconds).fixable()
+                fixable = FixSearch(spec, db, locked=locked, seconds=search_seconds, rules=rules).fixable()
                 io = MimicUser(u, spec, feedback=ablation != "no-feedback")
                 session = RepairSession(spec, db_path, io=io, backend=backend, max_rounds=max_rounds,
-                                        ablation=ablation, result=first, search_seconds=search_seconds)
+                                        ablation=ablation, result=first, search_seconds=search_seconds, rules=rules)
                 out = session.run()
                 keeps = u.hard is None or G.keeps(spec, out.spec, u.hard)
                 r = Run(spec.idx, u.name, fixable, out.solved and keeps, out.status, len(out.rounds), out.seconds,

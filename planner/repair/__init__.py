@@ -28,6 +28,7 @@ def repair_interactively(
     backend: Any = None,
     max_rounds: int = 10,
     save: str | Path | None = None,
+    rules: str = "timeline",
 ):
     """Open a repair session on an unsat (or undecided) :class:`~tripsmt.planner.solve.SolveResult`.
 
@@ -39,7 +40,7 @@ def repair_interactively(
     from tripsmt.planner.repair.terminal import ConsoleIO
 
     session = RepairSession(result.spec, db_path, io=io if io is not None else ConsoleIO(), resolve=resolve,
-                            backend=backend, max_rounds=max_rounds, save_path=save, result=result)
+                            backend=backend, max_rounds=max_rounds, save_path=save, result=result, rules=rules)
     return session.run()
 
 

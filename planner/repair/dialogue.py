@@ -50,12 +50,15 @@ from tripsmt.planner.repair.reply import (
     read_reply,
 )
 from tripsmt.planner.repair.suggest import (
+    RULES,
+    Change,
     Suggestion,
     Suggestions,
     apply_changes,
     money,
     suggest,
 )
+from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.spec import TripSpec
 
 ABLATIONS = ("none", "no-reason", "no-feedback", "no-solver")
@@ -224,10 +227,10 @@ class Outcome:
 
 
 # ====================================================================================== session
-def default_resolve(db_path: Path, timeout: float = 60.0) -> Callable[[TripSpec], Any]:
+def default_resolve(db_path: Path, timeout: float = 60.0, rules: str = TIMELINE) -> Callable[[TripSpec], Any]:
     from tripsmt.planner.solve import solve_and_verify
 
-    return lambda spec: solve_and_verify(spec, db_path, timeout=timeout)
+    return lambda spec: solve_and_verify(spec, db_path, timeout=timeout, rules=rules)
 
 
 class RepairSession:
@@ -249,6 +252,7 @@ class RepairSession:
         timeout: float = 60.0,
         agent_steps: int = 6,
         original: TripSpec | None = None,
+        rules: str = TIMELINE,
     ):
         if ablation not in ABLATIONS:
             raise SpecError(f"unknown ablation {ablation!r}", hint="one of: " + ", ".join(ABLATIONS))
@@ -266,7 +270,8 @@ class RepairSession:
         self.timeout = timeout
         self.agent_steps = agent_steps
         self._own_resolve = resolve is None
-        self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout)
+        self.rules = rules
+        self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout, rules)
         self.locks: set[str] = set()
         self.rejected: set[str] = set()
         self.penalties: Counter[str] = Counter()
@@ -329,7 +334,8 @@ class RepairSession:
         number = len(self.history) + 1
         spec, r = self.spec, self.result
         use_core = self.ablation not in ("no-reason", "no-solver")
-        rel = Relaxable(spec, self.db, timeout=min(self.timeout, 20.0)) if self.ablation != "no-solver" else None
+        rel = Relaxable(spec, self.db, timeout=min(self.timeout, 20.0), rules=self.rules) \
+            if self.ablation != "no-solver" else None
         reasons: list[Reason] = []
         if use_core and r.status == "unsat":
             with busy(self.io, "explaining"):
@@ -381,9 +387,29 @@ class RepairSession:
             with busy(self.io, "looking up the data (no solver)"):
                 return guess(self.spec, self.db, backend=self.backend)
         with busy(self.io, "looking for changes that work (each is solved and verified first)"):
-            return suggest(self.spec, self.db_path, db=self.db, locked=self.locks, rejected=self.rejected,
-                           penalties=dict(self.penalties), use_core=use_core, seconds=self.search_seconds,
-                           timeout=min(self.timeout, 20.0), base=rel)
+            found = suggest(self.spec, self.db_path, db=self.db, locked=self.locks, rejected=self.rejected,
+                            penalties=dict(self.penalties), use_core=use_core, seconds=self.search_seconds,
+                            timeout=min(self.timeout, 20.0), base=rel, rules=self.rules)
+        offer = self._travelplanner_rules()
+        if offer is not None and offer.key not in self.rejected:
+            found.options.append(offer)
+        return found
+
+    def _travelplanner_rules(self) -> Suggestion | None:
+        """Under the timeline rules, a plan TravelPlanner's rules admit, as one more suggestion
+        with what it breaks ("only with 20 h 28 min of self-driving on day 1") - never silently."""
+        if self.rules != TIMELINE or getattr(self.result, "status", None) != "unsat":
+            return None
+        found = getattr(self.result, "travelplanner_plan", None)
+        if found is None:
+            from tripsmt.planner.repair.rules import travelplanner_plan
+
+            with busy(self.io, "trying TravelPlanner's rules"):
+                found = travelplanner_plan(self.spec, self.db_path, timeout=min(self.timeout, 20.0))
+        if found is None:
+            return None
+        change = Change(RULES, TIMELINE, TRAVELPLANNER, f"plan under TravelPlanner's rules, {found['reason']}")
+        return Suggestion((change,), self.spec, result=found["result"])
 
     def _ask(self, menu: Menu) -> Reply:
         feedback = self.ablation != "no-feedback"
@@ -437,7 +463,7 @@ class RepairSession:
             return "applied"
         if reply.kind in (CHOOSE, ACCEPT):
             chosen = menu.options[reply.choice - 1]
-            if self._own_resolve and chosen.result is not None:
+            if (self._own_resolve or RULES in chosen.groups) and chosen.result is not None:
                 self.spec, self.result = chosen.spec, chosen.result
             else:
                 self._set(chosen.spec)

@@ -23,6 +23,7 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.repair.groups import item_of
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
@@ -49,13 +50,14 @@ class Check:
 class Relaxable:
     """One spec, encoded once: :meth:`check` with any set of items dropped."""
 
-    def __init__(self, spec: TripSpec, db: TravelDB, *, timeout: float = 20.0):
+    def __init__(self, spec: TripSpec, db: TravelDB, *, timeout: float = 20.0, rules: str = TIMELINE):
         self.spec = spec
         self.db = db
         self.timeout = timeout
+        self.rules = rules
         encoding = z3.Solver()
         start = time.perf_counter()
-        self.problem = encode(Encoding(spec=spec, db=db, solver=encoding))
+        self.problem = encode(Encoding(spec=spec, db=db, solver=encoding, rules=rules))
         # Z3 assumes every assert_and_track literal in every check; a copy of the assertions
         # (``label => constraint``) leaves the labels free, so a label not assumed is switched off
         self.solver = z3.Solver()

@@ -30,7 +30,11 @@ from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.repair import alternatives as alt
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.relax import SAT, UNKNOWN, UNSAT, Relaxable
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
+
+#: the group of the suggestion "plan under TravelPlanner's rules" (not a wish of the spec)
+RULES = "rules"
 
 #: how many destinations are offered for one correction set
 PER_SET = 3
@@ -126,6 +130,20 @@ class Suggestion:
         t = "; ".join(c.text for c in self.changes)
         return t[:1].upper() + t[1:]
 
+    def plan_text(self) -> str:
+        """What the verified plan looks like (it is the best under the objective): its cost and how
+        it travels - for a raised budget, the best plan at that budget."""
+        r = self.result
+        if r is None or r.status != "sat" or not getattr(r, "timeline", None):
+            return ""
+        from tripsmt.planner.itinerary import travel_words
+
+        legs = [leg for d in r.timeline.get("days", []) for leg in d.get("legs", [])]
+        best = {"fastest": "the fastest", "cheapest": "the cheapest", "balanced": "the best"}.get(r.objective)
+        where = " at that budget" if any(c.group == G.BUDGET for c in self.changes) else ""
+        head = f"{best} plan{where}" if best else "the plan"
+        return f"{head}: {money(r.cost)}, {travel_words(legs)}" + ("" if r.optimal or not best else " (best found in time)")
+
     def cost_text(self) -> str:
         """What the change costs the user, in words."""
         if not self.checked:
@@ -177,10 +195,10 @@ class Suggestions:
         }
 
 
-def _default_verify(db_path: Path) -> Callable[[TripSpec], Any]:
+def _default_verify(db_path: Path, rules: str = TIMELINE) -> Callable[[TripSpec], Any]:
     from tripsmt.planner.solve import solve_and_verify
 
-    return lambda spec: solve_and_verify(spec, db_path)
+    return lambda spec: solve_and_verify(spec, db_path, rules=rules)
 
 
 class FixSearch:
@@ -196,6 +214,7 @@ class FixSearch:
         seconds: float = 60.0,
         timeout: float = 20.0,
         base: Relaxable | None = None,
+        rules: str = TIMELINE,
     ):
         self.spec = spec
         self.db = db
@@ -203,7 +222,8 @@ class FixSearch:
         self.use_core = use_core
         self.seconds = seconds
         self.timeout = timeout
-        self.base = base if base is not None else Relaxable(spec, db, timeout=timeout)
+        self.rules = rules
+        self.base = base if base is not None else Relaxable(spec, db, timeout=timeout, rules=rules)
         self.items = [it for it in self.base.items
                       if G.WISHES[G.group_of_item(it)].suggestible and G.group_of_item(it) not in self.locked]
         self.dest_free = G.DESTINATION not in self.locked
@@ -218,7 +238,8 @@ class FixSearch:
         """The encoding for another destination; None when it admits no plan even with every
         relaxable wish given up (then it never will)."""
         if dest not in self._rel:
-            rel = Relaxable(G.with_value(self.spec, G.DESTINATION, alt.as_spec_dest(dest)), self.db, timeout=self.timeout)
+            rel = Relaxable(G.with_value(self.spec, G.DESTINATION, alt.as_spec_dest(dest)), self.db, timeout=self.timeout,
+                            rules=self.rules)
             widest = rel.check(self._all_items(rel))
             if widest.status == UNKNOWN:
                 self.complete = False
@@ -382,7 +403,7 @@ class FixSearch:
             if not trial:
                 continue
             test = G.with_value(spec, G.AIRLINES, old + trial)
-            if Relaxable(test, self.db, timeout=self.timeout).check(()).status == SAT:
+            if Relaxable(test, self.db, timeout=self.timeout, rules=self.rules).check(()).status == SAT:
                 added = trial
         return Change(G.AIRLINES, old, old + added, f"also accept {_listing(added)}")
 
@@ -402,6 +423,7 @@ def suggest(
     timeout: float = 20.0,
     verify: Callable[[TripSpec], Any] | None = None,
     base: Relaxable | None = None,
+    rules: str = TIMELINE,
 ) -> Suggestions:
     """Up to ``max_options`` verified suggestions for an unsatisfiable ``spec``.
 
@@ -411,9 +433,10 @@ def suggest(
     """
     start = time.perf_counter()
     db = db if db is not None else TravelDB(db_path)
-    verify = verify if verify is not None else _default_verify(Path(db_path))
+    verify = verify if verify is not None else _default_verify(Path(db_path), rules)
     rejected = set(rejected)
-    search = FixSearch(spec, db, locked=locked, use_core=use_core, seconds=seconds, timeout=timeout, base=base)
+    search = FixSearch(spec, db, locked=locked, use_core=use_core, seconds=seconds, timeout=timeout, base=base,
+                       rules=rules)
     penalties = penalties or {}
 
     def skip(S, dest) -> bool:

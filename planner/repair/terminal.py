@@ -59,6 +59,9 @@ def render_menu(menu) -> Group:
         cost = o.cost_text()
         if cost:
             body.append(f"\n{cost}", style="dim")
+        shape = o.plan_text()
+        if shape:
+            body.append(f"\n{shape}", style="dim")
         if o.note:
             body.append(f"\n{o.note}", style="italic dim")
         table.add_row(f"{i}.", body)

@@ -226,3 +226,43 @@ def test_repair_interactively_starts_from_an_unsat_result(repair_db, spec_of):
     assert first.status == "unsat"
     out = repair_interactively(first, repair_db, io=ScriptedIO(["1"]))
     assert out.solved
+
+
+def test_a_plan_only_travelplanners_rules_admit_is_offered_in_the_menu(tmp_path):
+    # Chicago-Denver without flights is two 20-hour drives on the demo database: no plan under the
+    # timeline rules; the menu offers the TravelPlanner-rules plan with what it breaks, and taking
+    # it gives that plan (verified under TravelPlanner's rules), even through a pluggable re-solve
+    from tripsmt.planner.paths import demo_db
+    from tripsmt.planner.spec import TripSpec
+
+    spec = TripSpec.from_dict({"org": "Chicago", "dest": "Denver", "days": 3, "visiting_city_number": 1,
+                               "date": ["2022-03-16", "2022-03-17", "2022-03-18"], "people_number": 2,
+                               "budget": 3000, "local_constraint": {"transportation": "no flight"}})
+    first = solve_and_verify(spec, demo_db())
+    assert first.status == "unsat" and "daily_driving" in first.core
+    calls = []
+
+    def resolve(s):
+        calls.append(s)
+        return solve_and_verify(s, demo_db())
+
+    io = ScriptedIO(["q"])
+    RepairSession(spec, demo_db(), io=io, result=first, resolve=resolve).run()
+    (menu,) = io.events(Menu)
+    offer = [o for o in menu.options if "TravelPlanner's rules" in o.text]
+    assert len(offer) == 1 and "20 h 28 min of self-driving" in offer[0].text
+    n = menu.options.index(offer[0]) + 1
+    io = ScriptedIO([str(n)])
+    out = RepairSession(spec, demo_db(), io=io, result=first, resolve=resolve).run()
+    assert out.solved and out.result.rules == "travelplanner" and calls == []
+
+
+def test_the_least_budget_suggestion_says_what_the_best_plan_then_is(repair_db, spec_of):
+    spec = spec_of(dest="Beta", budget=100)
+    io = ScriptedIO(["q"])
+    RepairSession(spec, repair_db, io=io).run()
+    (menu,) = io.events(Menu)
+    raised = [o for o in menu.options if any(c.group == G.BUDGET for c in o.changes)]
+    assert raised and raised[0].result.optimal
+    text = raised[0].plan_text()
+    assert text.startswith("the fastest plan at that budget: $") and ("flying" in text or "driving" in text)
