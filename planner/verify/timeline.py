@@ -2,8 +2,7 @@
 
 The rules (:mod:`tripsmt.planner.rules`, the statement both sides read; ``docs/verifier.md``):
 
-* ``valid_daily_driving`` - no day holds more than 12 hours of driving or taxi, and each drive
-  fits between 06:00 and 23:00;
+* ``valid_daily_driving`` - no day holds more than 12 hours of driving or taxi;
 * ``valid_day_times`` - every day's meals and sights fit, one after the other, in their windows
   while the traveller is in their city: on a travel day, what is in the city left before the
   departure, what is in the city reached after the arrival. A flight leaves and lands at its
@@ -179,12 +178,9 @@ def daily_driving(spec: Any, records: list, view: DataView) -> CheckResult:
         if leg.minutes is None:
             continue
         what = "self-driving" if leg.mode == "Self-driving" else "taxi"
-        if leg.minutes > DAILY_DRIVE_LIMIT:
+        if leg.minutes > DAILY_DRIVE_LIMIT:  # (12 hours always fit between 06:00 and 23:00)
             bad.append(f"day {leg.day}: {words(leg.minutes)} of {what} ({leg.origin} to {leg.destination}), "
                        f"more than {words(DAILY_DRIVE_LIMIT)} in a day")
-        elif DRIVE_EARLIEST + leg.minutes > DRIVE_LATEST:
-            bad.append(f"day {leg.day}: {words(leg.minutes)} of {what} does not fit between "
-                       f"{_hhmm(DRIVE_EARLIEST)} and {_hhmm(DRIVE_LATEST)}")
     return fail("; ".join(bad)) if bad else ok()
 
 

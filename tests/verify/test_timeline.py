@@ -182,8 +182,9 @@ def _spoiled(solved, change):
     ("a flight at other times", lambda t: _day(t, 1)["legs"][0].update(depart="07:00")),
     ("a meal outside its window", lambda t: next(i for i in _day(t, 2)["items"] if i["kind"] == "lunch").update(
         start="16:00", end="17:00")),
-    ("two items at once", lambda t: [i.update(start="12:30", end="13:30") for i in _day(t, 2)["items"]
-                                     if i["kind"] in ("lunch", "attraction")]),
+    ("two items at once", lambda t: [i.update(start="12:30" if i["kind"] == "lunch" else "11:30", end="13:30")
+                                     for i in _day(t, 2)["items"] if i["kind"] in ("lunch", "attraction")]),
+
     ("an item the plan does not have", lambda t: _day(t, 2)["items"][0].update(name="Nowhere Diner")),
     ("a leg the plan does not have", lambda t: _day(t, 2)["legs"].append(dict(_day(t, 1)["legs"][0]))),
 ])
@@ -191,6 +192,20 @@ def test_spoiled_times_fail(solved, tiny_db, what, change):
     status, v = timeline(solved.plan, tiny_db, times=_spoiled(solved, change))
     assert status["valid_stated_times"] == "fail", what
     assert not v.passed
+
+
+def test_an_item_stated_while_the_traveller_is_away_fails(solved, tiny_db):
+    # a sight in Beta from 14:00 to 16:00 on day 3 - inside its window, but the flight left at noon
+    plan = copy.deepcopy(solved.plan)
+    plan[2]["attraction"] = "Beta Museum 3, Beta;"
+    times = copy.deepcopy(solved.timeline)
+    _day(times, 3)["items"].append({"kind": "attraction", "name": "Beta Museum 3", "city": "Beta",
+                                    "start": "14:00", "end": "16:00"})
+    status, v = timeline(plan, tiny_db, times=times)
+    assert status["valid_stated_times"] == "fail" and "while the traveller is not there" in \
+        v.timeline["valid_stated_times"].reason
+    _day(times, 3)["items"][-1].update(start="09:30", end="11:30")
+    assert timeline(plan, tiny_db, times=times)[0]["valid_stated_times"] == "pass"
 
 
 def test_a_drive_stated_shorter_than_it_is_fails(tiny_db):
