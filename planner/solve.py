@@ -167,6 +167,7 @@ def _optimise(result: SolveResult, p: Encoding, model, objective, fell_back: boo
     search = Search(p, model, fell_back=fell_back, deadline=deadline)
     found = search.best(objective, model)
     result.optimal, result.reason_unknown = found.proven, found.reason
+    result.stats["objective_values"] = dict(found.values)  # each measure of the plan (cents, minutes)
     if alternatives:
         for name in objective.alternatives:
             other = search.best(OBJECTIVES[name], found.model)
