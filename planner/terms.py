@@ -46,6 +46,20 @@ def and_(bools: Sequence[z3.BoolRef]) -> z3.BoolRef:
     return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(bools), _array(bools)), ctx)
 
 
+def boolean(name: str, ctx: z3.Context | None = None) -> z3.BoolRef:
+    """``z3.Bool(name)``."""
+    ctx = ctx or z3.main_ctx()
+    ref = ctx.ref()
+    return z3.BoolRef(z3.Z3_mk_const(ref, z3.Z3_mk_string_symbol(ref, name), z3.Z3_mk_bool_sort(ref)), ctx)
+
+
+def assert_all(solver: z3.Solver, bools: Sequence[z3.BoolRef]) -> None:
+    """``solver.add(*bools)`` for Boolean terms."""
+    ctx, s = solver.ctx.ref(), solver.solver
+    for b in bools:
+        z3.Z3_solver_assert(ctx, s, b.as_ast())
+
+
 def implies(a: z3.BoolRef, b: z3.BoolRef) -> z3.BoolRef:
     ctx = a.ctx
     return z3.BoolRef(z3.Z3_mk_implies(ctx.ref(), a.as_ast(), b.as_ast()), ctx)

@@ -81,6 +81,7 @@ class CostBounds:
         self.p = p
         self.travel_meals = travel_meals
         self.k, self.d = p.k, p.days
+        self._leg_days: dict[int, range] = {}
         self.cities = list(p.v["candidates"])
         index = {c: i for i, c in enumerate(self.cities)}
         pairs = p.cost_pairs() if pairs is None else pairs
@@ -93,23 +94,26 @@ class CostBounds:
         self.sights = [len(p.v["attractions"][c]) if "attractions" in p.v else INF for c in self.cities]
         #: the options themselves, for bounds under caps: options[j][(a, b)] = [(option, class, splits)]
         self.options: list[dict] = [{} for _ in range(self.k + 1)]
-        splits: dict[tuple[int, int], frozenset] = {}
         for j, opts in enumerate(legs(p)):
+            days = self.leg_days(j)
+            table = self.G[j]
             for o in opts:
                 if o.vid in excluded:
                     continue
-                times = (o.depart_minute, o.arrival_minute)
-                if times not in splits:
-                    splits[times] = timeline.meal_splits(p.rules, *times, skipping=not travel_meals)
+                sp = timeline.meal_splits(p.rules, o.depart_minute, o.arrival_minute, skipping=not travel_meals)
                 cls = SELF_DRIVING if (classes and o.mode == "self-driving") else OTHER
                 a = -1 if j == 0 else index[o.origin]
                 b = -1 if j == self.k else index[o.destination]
-                self.options[j].setdefault((a, b), []).append((o, cls, splits[times]))
+                self.options[j].setdefault((a, b), []).append((o, cls, sp))
                 cost = coef.get(o.vid, 0)
-                for day in ([o.day] if o.day is not None else self.leg_days(j)):
-                    row = self.G[j][cls].setdefault((a, b, day), _grid())
-                    for x, y in splits[times]:
-                        row[x][y] = min(row[x][y], cost)
+                rows = table[cls]
+                for day in ((o.day,) if o.day is not None else days):
+                    row = rows.get((a, b, day))
+                    if row is None:
+                        row = rows[(a, b, day)] = _grid()
+                    for x, y in sp:
+                        if cost < row[x][y]:
+                            row[x][y] = cost
         self.classes = (OTHER, SELF_DRIVING) if classes else (OTHER,)
         # the same rows by the city a leg leaves: out[j][class][a] = [(b, day, row), ...]
         self.out: list[list[dict]] = [[{}, {}] for _ in range(self.k + 1)]
@@ -177,7 +181,9 @@ class CostBounds:
 
     def leg_days(self, j: int) -> range:
         """Days on which leg j can happen (the first on day 0, the last on the last day)."""
-        return dates.day_range(self.p, j)
+        if j not in self._leg_days:
+            self._leg_days[j] = dates.day_range(self.p, j)
+        return self._leg_days[j]
 
     def _slot(self, c: int, nights: int):
         return self.S[c][nights] if 1 <= nights < len(self.S[c]) else None
@@ -190,8 +196,10 @@ class CostBounds:
         for cls in self.classes:
             for i in range(k - 1, -1, -1):
                 cur = self.V[cls][i]
+                # leaving[(a, day)][x]: the cheapest rest of the trip leaving a on day with x of
+                # the day's meals still there, over every next city
+                leaving: dict[tuple[int, int], list[float]] = {}
                 for (a, b, day), g in self.G[i + 1][cls].items():
-                    # after[x]: the rest of the trip, leaving with x of the day's meals still in a
                     if i == k - 1:
                         after = [min(g[x]) for x in range(width)]
                     else:
@@ -199,6 +207,9 @@ class CostBounds:
                         if nxt is None:
                             continue
                         after = [min(g[x][y] + nxt[y] for y in range(width)) for x in range(width)]
+                    known = leaving.get((a, day))
+                    leaving[a, day] = after if known is None else [min(u, v) for u, v in zip(known, after)]
+                for (a, day), after in leaving.items():
                     if min(after) == INF:
                         continue
                     for t in self.leg_days(i):

@@ -95,11 +95,12 @@ class Encoding:
 
     def add(self, constraint: z3.BoolRef | list) -> None:
         """Add a structural constraint (a definition, not a reason a user could relax)."""
-        if isinstance(constraint, (list, tuple)):
-            for c in constraint:
-                self.solver.add(c)
+        items = constraint if isinstance(constraint, (list, tuple)) else [constraint]
+        if isinstance(self.solver, z3.Solver) and all(isinstance(c, z3.BoolRef) for c in items):
+            terms.assert_all(self.solver, items)  # through the C API: thousands of these per trip
         else:
-            self.solver.add(constraint)
+            for c in items:
+                self.solver.add(c)
 
     def add_cost(self, section: str, pairs: list[tuple[z3.BoolRef, int]]) -> None:
         """Record a section's cost as (Bool, cents) pairs (pseudo-Boolean form)."""

@@ -50,8 +50,8 @@ def add_option(p: Encoding, opt: TransportOption) -> TransportOption:
     """Register an option with its Bool and the structural facts it implies."""
     from tripsmt.planner.encode.destinations import slot_is
 
-    opt.var = z3.Bool(f"leg[{opt.leg}]:{opt.mode}:{opt.origin}->{opt.destination}"
-                      + (f"@{opt.day}:{opt.flight.flight_number}" if opt.flight else f"@{opt.depart_minute}"))
+    opt.var = terms.boolean(f"leg[{opt.leg}]:{opt.mode}:{opt.origin}->{opt.destination}"
+                            + (f"@{opt.day}:{opt.flight.flight_number}" if opt.flight else f"@{opt.depart_minute}"))
     opt.vid = opt.var.get_id()
     opt.where = timeline.places(p.rules, opt.depart_minute, opt.arrival_minute)
     facts = [slot_is(p, opt.leg - 1, opt.origin), slot_is(p, opt.leg, opt.destination)]

@@ -39,6 +39,7 @@ OLD, NEW = "old", "new"
 ITEMS = (*MEALS, "attraction")
 
 
+@lru_cache(maxsize=65536)
 def places(rules: str, depart: int, arrive: int) -> tuple[frozenset[str], ...]:
     """For each item of :data:`ITEMS`, where it may be on a travel day that leaves at ``depart``
     and arrives at ``arrive`` (minutes of the day; an arrival after midnight is above 1440): a set
@@ -100,6 +101,7 @@ def _timeline_departures(minutes: int) -> tuple[int, ...]:
     return tuple(sorted(kept))
 
 
+@lru_cache(maxsize=65536)
 def meal_splits(rules: str, depart: int, arrive: int, *, skipping: bool = False) -> frozenset[tuple[int, int]]:
     """The possible (meals in the city left, meals in the city reached) of a travel day.
 
