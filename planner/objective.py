@@ -168,7 +168,11 @@ class Search:
         else:
             facts += [z3.Not(g) for g in p.fallbacks.values()]
         self.facts = facts
-        self.s = _search_solver(p, facts)
+        # the encoding's own solver (what it learnt in the first solve is kept): its labels are
+        # assumed in every check already; the fallback choice rides on one more literal
+        self.s = p.solver
+        self._given = z3.Bool("search_facts")
+        self.s.add(z3.Implies(self._given, z3.And([f for f in facts if not (z3.is_const(f) and str(f) in p.labels)])))
         self.stats: dict[str, Any] = {"optimize_skeletons": 0, "optimize_checks": 0}
         self._guards: _Guards | None = None
         self._limits: dict[tuple[str, int], z3.BoolRef] = {}
@@ -194,7 +198,7 @@ class Search:
                 return z3.unknown
             self.s.set("timeout", max(1, int(left * 1000)))
         self.stats["optimize_checks"] += 1
-        return self.s.check(*assumptions)
+        return self.s.check(self._given, *assumptions)
 
     def timed_out(self) -> bool:
         return self.deadline is not None and time.perf_counter() >= self.deadline
