@@ -23,6 +23,17 @@ DRIVE_OUT = "Self-driving, from Alpha to Beta, duration: 9 hours 10 mins, distan
 DRIVE_BACK = "Self-driving, from Beta to Alpha, duration: 9 hours 12 mins, distance: 905 km, cost: 45"
 
 
+def planted(tmp_path, *statements: str):
+    """A copy of the tiny database with ``statements`` run on it."""
+    db = build_tiny_db(tmp_path / "planted.sqlite")
+    conn = sqlite3.connect(db)
+    for sql in statements:
+        assert conn.execute(sql).rowcount > 0, sql
+    conn.commit()
+    conn.close()
+    return db
+
+
 def timeline(plan, db, **kw):
     v = verify(tiny_spec(), plan, db, rules="timeline", **kw)
     return {k: r.status for k, r in v.timeline.items()}, v
@@ -96,11 +107,7 @@ def test_a_drive_arrives_by_eleven(tiny_db):
 
 
 def test_no_day_holds_more_than_twelve_hours_of_driving(tmp_path):
-    db = build_tiny_db(tmp_path / "long.sqlite")
-    conn = sqlite3.connect(db)
-    conn.execute("UPDATE driving SET duration = '13 hours 5 mins' WHERE origin = 'Alpha' AND destination = 'Beta'")
-    conn.commit()
-    conn.close()
+    db = planted(tmp_path, "UPDATE driving SET duration = '13 hours 5 mins' WHERE origin = 'Alpha' AND destination = 'Beta'")
     plan = tiny_plan()
     plan[0].update(transportation=DRIVE_OUT.replace("9 hours 10", "13 hours 5"), lunch="-", attraction="-")
     plan[2]["transportation"] = DRIVE_BACK  # breakfast and a sight in Beta, then 9 h 12 min: dinner at home
@@ -113,12 +120,8 @@ def test_no_day_holds_more_than_twelve_hours_of_driving(tmp_path):
 # ------------------------------------------------------------------ the raw data, not the importer's
 def test_the_drive_duration_is_read_from_its_text(tmp_path):
     # a planted duration_minutes (derived) of 5 hours: the raw text still says 13 hours
-    db = build_tiny_db(tmp_path / "planted.sqlite")
-    conn = sqlite3.connect(db)
-    conn.execute("UPDATE driving SET duration = '13 hours 5 mins', duration_minutes = 300 "
-                 "WHERE origin = 'Alpha' AND destination = 'Beta'")
-    conn.commit()
-    conn.close()
+    db = planted(tmp_path, "UPDATE driving SET duration = '13 hours 5 mins', duration_minutes = 300 "
+                           "WHERE origin = 'Alpha' AND destination = 'Beta'")
     plan = tiny_plan()
     plan[0].update(transportation=DRIVE_OUT.replace("9 hours 10", "13 hours 5"), lunch="-", attraction="-")
     assert timeline(plan, db)[0]["valid_daily_driving"] == "fail"
@@ -126,11 +129,7 @@ def test_the_drive_duration_is_read_from_its_text(tmp_path):
 
 def test_flight_times_are_read_as_imported(tmp_path):
     # planted minute columns (derived) that would let lunch happen after a late flight
-    db = build_tiny_db(tmp_path / "planted.sqlite")
-    conn = sqlite3.connect(db)
-    conn.execute("UPDATE flights SET dep_minute = 360, arr_minute = 420 WHERE flight_number = 'F002'")
-    conn.commit()
-    conn.close()
+    db = planted(tmp_path, "UPDATE flights SET dep_minute = 360, arr_minute = 420 WHERE flight_number = 'F002'")
     plan = tiny_plan()
     plan[0]["transportation"] = "Flight Number: F002, from Alpha to Beta, Departure Time: 19:00, Arrival Time: 20:30"
     assert timeline(plan, db)[0]["valid_day_times"] == "fail"
@@ -141,13 +140,8 @@ def test_the_solver_planning_on_planted_data_is_caught(tmp_path):
     # verifier reads the duration text and refuses the plan
     from tripsmt.planner.solve import solve_and_verify
 
-    db = build_tiny_db(tmp_path / "planted.sqlite")
-    conn = sqlite3.connect(db)
-    conn.execute("UPDATE driving SET duration = '13 hours 5 mins', duration_minutes = 300 "
-                 "WHERE distance_km > 800")
-    conn.execute("DELETE FROM flights")
-    conn.commit()
-    conn.close()
+    db = planted(tmp_path, "UPDATE driving SET duration = '13 hours 5 mins', duration_minutes = 300 WHERE distance_km > 800",
+                 "DELETE FROM flights")
     r = solve_and_verify(tiny_spec(budget=5000), db, prefer="fastest")
     assert r.status == "sat" and not r.verified
     assert r.verdict.timeline["valid_daily_driving"].status == "fail"
@@ -199,8 +193,9 @@ def test_an_item_stated_while_the_traveller_is_away_fails(solved, tiny_db):
     plan = copy.deepcopy(solved.plan)
     plan[2]["attraction"] = "Beta Museum 3, Beta;"
     times = copy.deepcopy(solved.timeline)
-    _day(times, 3)["items"].append({"kind": "attraction", "name": "Beta Museum 3", "city": "Beta",
-                                    "start": "14:00", "end": "16:00"})
+    day = _day(times, 3)
+    day["items"] = [i for i in day["items"] if i["kind"] != "attraction"]
+    day["items"].append({"kind": "attraction", "name": "Beta Museum 3", "city": "Beta", "start": "14:00", "end": "16:00"})
     status, v = timeline(plan, tiny_db, times=times)
     assert status["valid_stated_times"] == "fail" and "while the traveller is not there" in \
         v.timeline["valid_stated_times"].reason
