@@ -113,6 +113,7 @@ def test_a_month_for_a_hundred_in_three_texan_cities(shared_tp_db):
         "date": [(dt.date(2022, 3, 1) + dt.timedelta(days=i)).isoformat() for i in range(30)],
         "people_number": 100, "budget": 1e9, "local_constraint": {},
     })
-    r = solve(s, TravelDB(shared_tp_db), timeout=120, optimize="cost")
+    # (TravelPlanner's rules: Harrisburg-Texas is a 21-hour drive, too long for a day)
+    r = solve(s, TravelDB(shared_tp_db), timeout=120, optimize="cost", rules=TRAVELPLANNER)
     assert r.status == "sat" and r.optimal is True, r.reason_unknown
     assert verify(s, r.plan, shared_tp_db).passed

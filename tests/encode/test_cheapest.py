@@ -381,6 +381,6 @@ def test_dev_cheapest_plans_are_proven_and_verified(shared, shared_tp_db):
     db = TravelDB(shared_tp_db)
     specs = {s.idx: s for s in load_specs(shared / "travelplanner" / "queries" / "validation_dev.jsonl")}
     for idx in (22, 58, 109, 142, 151, 172):  # two to three cities, the slowest for Z3's Optimize
-        r = solve(specs[idx], db, optimize="cost", timeout=60)
+        r = solve(specs[idx], db, optimize="cost", timeout=60, rules=TRAVELPLANNER)
         assert r.status == "sat" and r.optimal is True, (idx, r.reason_unknown)
         assert verify(specs[idx], r.plan, shared_tp_db).passed, idx

@@ -11,6 +11,7 @@ import pytest
 
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.paths import default_db
+from tripsmt.planner.rules import TRAVELPLANNER
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import CUISINES, HOUSE_RULES, ROOM_TYPES, TripSpec
 from tripsmt.planner.verify import verify
@@ -49,10 +50,10 @@ def test_random_spec_answers_are_honest(seed):
     r = solve(spec, db, timeout=60)
     assert r.status in ("sat", "unsat"), r.reason_unknown
     if r.status == "sat":
-        v = verify(spec, r.plan, db_path)
-        failed = {k: c.reason for k, c in {**v.commonsense, **v.hard}.items() if c.status == "fail"}
+        v = verify(spec, r.plan, db_path, rules=r.rules, times=r.timeline)  # the timeline checks too
+        failed = v.reasons()
         assert v.passed, (spec.to_dict(), failed)
-        assert r.cost <= spec.budget
+        assert r.cost <= spec.budget and r.optimal is True
     else:
         assert r.core and all(label in r.reasons for label in r.core)
 
@@ -72,9 +73,11 @@ def test_random_cheapest_plan_is_the_minimum_over_every_skeleton(seed):
         changes.update(days=5, visiting_city_number=2, date=spec.date[:5])
     spec = TripSpec.from_dict({**spec.to_dict(), **changes})
     spec.validate(db.conn)
-    r = solve(spec, db, timeout=120, optimize="cost")
+    # (TravelPlanner's rules: the oracle minimises the price; under the timeline rules the cost
+    # measure also counts the meals left on the way, checked in test_objective.py)
+    r = solve(spec, db, timeout=120, optimize="cost", rules=TRAVELPLANNER)
     assert r.status in ("sat", "unsat"), r.reason_unknown
-    p, facts = encoded(spec, db)
+    p, facts = encoded(spec, db, TRAVELPLANNER)
     if r.status == "unsat" or r.warnings:  # the oracle knows no fallbacks
         return
     minima = [c for c in skeleton_minima(p, facts).values() if c is not None]
