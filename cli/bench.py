@@ -7,7 +7,6 @@ from typing import Optional
 
 import typer
 from rich.markup import escape
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from tripsmt.cli.common import (
     ParseMode,
@@ -25,9 +24,9 @@ from tripsmt.cli.common import (
     objective_of,
     announce_db,
     choose_db,
-    console,
+    counting,
     err_console,
-    print_json,
+    print_result,
     refuse_foreign_queries,
     reported_errors,
 )
@@ -86,14 +85,10 @@ def travelplanner(
         refuse_foreign_queries(specs, choice)
         if out is not None:
             check_output(out, "--out")
-        with Progress(
-            TextColumn("[bold]solving"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-            TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
-        ) as progress:
-            task = progress.add_task("solve", total=len(specs), last="")
+        with counting("solving", len(specs), json_out) as done:
 
             def step(s) -> None:
-                progress.update(task, advance=1, last=escape(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s"))
+                done(f"idx {s.idx}: {s.status} in {s.seconds:.2f}s")
 
             if input_kind == InputKind.nl:
                 from tripsmt.planner.bench.natural import run_natural
@@ -115,10 +110,7 @@ def travelplanner(
                                    skipped_lines=spec_file.skipped)
         if out is not None:
             bench.write_plans(result, out)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        print_result(result, json_out)
         if result.partial:
             where = f"; the plans so far are in {out}" if out is not None else ""
             err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)
@@ -155,18 +147,10 @@ def annotated(
         if not any(isinstance(s.extra.get("annotated_plan"), list) for s in specs):
             raise SpecError(f"{queries} holds no query with an annotated_plan",
                             hint="use TravelPlanner's train.jsonl (../shared/travelplanner/queries/train.jsonl)")
-        with Progress(TextColumn("[bold]comparing"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                      TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
-            task = progress.add_task("compare", total=len(specs), last="")
-
-            def step(p) -> None:
-                progress.update(task, advance=1, last=escape(f"idx {p.idx}: {p.status} in {p.seconds:.2f}s"))
-
-            result = bench.run(specs, choice.path, prefer=objective, rules=rules.value, timeout=timeout, progress=step)
-        if json_out:
-            print_json(result.to_dict())
-        else:
-            console.print(result)
+        with counting("comparing", len(specs), json_out) as done:
+            result = bench.run(specs, choice.path, prefer=objective, rules=rules.value, timeout=timeout,
+                               progress=lambda p: done(f"idx {p.idx}: {p.status} in {p.seconds:.2f}s"))
+        print_result(result, json_out)
 
 
 def _register_domains() -> None:

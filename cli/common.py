@@ -18,10 +18,9 @@ import sys
 import traceback
 import warnings
 from contextlib import contextmanager
-from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
-from typing import Any, Iterator, Optional
+from typing import Any, Callable, Iterator, Optional
 
 import typer
 from rich.console import Console
@@ -29,6 +28,7 @@ from rich.markup import escape
 from typer.core import TyperGroup
 
 from tripsmt.planner.errors import EXIT_CODES, ExitCode, TripsmtError
+from tripsmt.planner.paths import DbChoice, choose_db
 
 console = Console()
 err_console = Console(stderr=True, soft_wrap=True)  # one message, one line: never wrapped
@@ -110,29 +110,6 @@ def objective_of(prefer: Optional["Prefer"], any_plan: bool, optimize: Optional[
 
 
 # ------------------------------------------------------------------------- databases
-@dataclass(frozen=True)
-class DbChoice:
-    """The database a command uses and where that choice came from."""
-
-    path: Path
-    source: str  # "--db" | "$TRIPSMT_DB" | "bundled demo"
-
-    @property
-    def is_bundled_demo(self) -> bool:
-        return self.source == "bundled demo"
-
-
-def choose_db(db: Optional[Path]) -> DbChoice:
-    from tripsmt.planner.paths import demo_db
-
-    if db is not None:
-        return DbChoice(db, "--db")
-    env = os.environ.get("TRIPSMT_DB")
-    if env:
-        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
-    return DbChoice(demo_db(), "bundled demo")
-
-
 def db_path(db: Optional[Path]) -> Path:
     return choose_db(db).path
 
@@ -177,6 +154,26 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+
+
+def print_result(result: Any, json_out: bool) -> None:
+    """A result for scripts (``--json``: its ``to_dict()``) or for people (its rich rendering)."""
+    if json_out:
+        print_json(result.to_dict())
+    else:
+        console.print(result)
+
+
+@contextmanager
+def counting(label: str, total: int, json_out: bool) -> Iterator[Callable[[str], None]]:
+    """A progress bar on stderr over ``total`` items; yields ``done(text)``: one more item done,
+    ``text`` shown beside the bar. Under ``--json`` the bar is gone once the work ends."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(TextColumn(f"[bold]{escape(label)}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
+        task = progress.add_task(label, total=total, last="")
+        yield lambda text: progress.update(task, advance=1, last=escape(text))
 
 
 def print_error(exc: TripsmtError) -> None:

@@ -17,12 +17,12 @@ import z3
 
 from tripsmt.planner import plan as planfmt
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.itinerary import alternative, chosen_options, extract_timeline
 from tripsmt.planner.objective import OBJECTIVES, Search, choose
 from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.program import encode_program, encode_spec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
@@ -98,12 +98,13 @@ def solve(
     prefer: str | None = None,
     rules: str = TIMELINE,
     alternatives: bool = False,
-    program=None,
+    candidates: list[str] | None = None,
 ) -> SolveResult:
-    """Encode ``spec`` over ``db`` and solve it.
+    """Encode ``spec`` over ``db`` with the reference encoder and solve it.
 
-    ``program`` (a :class:`tripsmt.planner.travel.api.Program` whose sections have run) is encoded
-    instead of ``spec``'s reference program: that is how model-written section code is solved.
+    ``candidates`` are the destination cities a program chose (its ``plan.visit(cities, …)``, in
+    its order); None: the encoder takes them from the spec. Model-written section code is solved
+    as the spec and candidates its calls describe (:mod:`tripsmt.planner.travel.domain`).
 
     ``timeout`` is in seconds (None: no limit). ``prefer`` names the objective
     (:mod:`tripsmt.planner.objective`: ``fastest`` - the default -, ``cheapest``, ``balanced``, or
@@ -120,10 +121,7 @@ def solve(
     solver = z3.Solver()
     if timeout is not None:
         solver.set("timeout", max(1, int(timeout * 1000)))
-    if program is None:
-        problem = encode_spec(spec, db, solver, rules=rules)
-    else:
-        problem = encode_program(program, solver, rules=rules)
+    problem = encode_spec(spec, db, solver, candidates=candidates, rules=rules)
     check_start = time.perf_counter()
     guards = list(problem.fallbacks.values())
     answer = solver.check(*[z3.Not(g) for g in guards])

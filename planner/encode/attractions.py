@@ -15,10 +15,10 @@ from __future__ import annotations
 import z3
 
 from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.choose import Options, count
 from tripsmt.planner.encode.legs import by_place
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.encode.timeline import ITEMS
-from tripsmt.planner.tools.choose import Options, count
 
 SIGHT = ITEMS.index("attraction")
 

@@ -28,10 +28,10 @@ import z3
 
 from tripsmt.planner import terms
 from tripsmt.planner.encode import dates
+from tripsmt.planner.encode.choose import Options, count
 from tripsmt.planner.encode.legs import by_place, legs
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner.rules import MEALS
-from tripsmt.planner.tools.choose import Options, count
 
 
 def encode(p: Encoding) -> None:

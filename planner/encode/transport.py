@@ -14,8 +14,8 @@ from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.encode.encoding import Encoding
 from tripsmt.planner import terms
 from tripsmt.planner.clock import duration_words
+from tripsmt.planner.encode.choose import exactly
 from tripsmt.planner.rules import DAILY_DRIVE_LIMIT, DRIVE_EARLIEST, DRIVE_LATEST, DRIVING_MODES, TIMELINE
-from tripsmt.planner.tools.choose import exactly
 
 RULES = {
     "no flight": (("flight",), "no leg may be a flight (\"no flight\")"),

@@ -12,14 +12,13 @@ from typing import Any
 
 from tripsmt.planner.extract.request import Field, ParsedRequest
 
-#: TravelPlanner's convention for the number of cities when a state is the destination
-CITY_CONVENTION = {3: 1, 5: 2, 7: 3}
+#: TravelPlanner's convention for the number of cities when a state is the destination (3, 5, 7 days);
+#: a 2-day trip has room for one city only. Other lengths (4, 6, 8+ days) have no convention: asked.
+CITY_CONVENTION = {2: 1, 3: 1, 5: 2, 7: 3}
 
 
-def convention_cities(days: int) -> int:
-    if days in CITY_CONVENTION:
-        return CITY_CONVENTION[days]
-    return 1 if days <= 4 else 2 if days <= 6 else 3
+def convention_cities(days: int) -> int | None:
+    return CITY_CONVENTION.get(days)
 
 
 @dataclass
@@ -34,6 +33,7 @@ class Context:
     date_evidence: str | None = None
     date_note: str | None = None
     date_uncertain: bool = False
+    date_blocked: str | None = None  # the dates the request gives cannot be used (a year the database lacks)
     budget_per: tuple[str, float] | None = None  # ("person", 600.0) for "$600 each"
     budget_evidence: str | None = None
     dest_kind: str | None = None  # "city" | "state": how the extractor read a name that is both
@@ -77,12 +77,16 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
             f["days"] = replace(days, uncertain=True, note=note)
             ctx.date_uncertain = True
             ctx.date_note = "; ".join(x for x in (ctx.date_note, note) if x)
-        if f["date"].source != "user":
+        if f["date"].source != "user" and ctx.date_blocked:
+            f["date"] = Field("date", None, None, ctx.date_evidence, False, ctx.date_blocked)
+        elif f["date"].source != "user":
             f["date"] = Field("date", _expand(ctx.start, span_days), ctx.date_source, ctx.date_evidence,
                               ctx.date_uncertain, ctx.date_note)
     elif ctx.start is not None and f["date"].source != "user":
         n = f["days"].value
-        if n is not None:
+        if ctx.date_blocked:
+            f["date"] = Field("date", None, None, ctx.date_evidence, False, ctx.date_blocked)
+        elif n is not None:
             f["date"] = Field("date", _expand(ctx.start, int(n)), ctx.date_source, ctx.date_evidence,
                               ctx.date_uncertain or f["days"].uncertain,
                               "; ".join(x for x in (ctx.date_note, f"{ctx.start.isoformat()} and {n} days") if x),
@@ -96,17 +100,20 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
         dest = f["dest"].value
         is_state = isinstance(dest, str) and dest_kind(dest, ctx, f["days"].value) == "state"
         if isinstance(dest, list):
-            f["visiting_city_number"] = Field("visiting_city_number", len(dest), "extractor", f["dest"].evidence, False,
-                                              "one per destination city", derived=True)
+            f["visiting_city_number"] = Field("visiting_city_number", len(dest), "extractor", f["dest"].evidence,
+                                              f["dest"].uncertain, "one per destination city", derived=True)
         elif isinstance(dest, str) and not is_state:
-            f["visiting_city_number"] = Field("visiting_city_number", 1, "extractor", f["dest"].evidence, False,
-                                              "the destination is a city", derived=True)
+            f["visiting_city_number"] = Field("visiting_city_number", 1, "extractor", f["dest"].evidence,
+                                              f["dest"].uncertain and f["dest"].source != "user"
+                                              and "city and a state" in (f["dest"].note or ""), "the destination is a city",
+                                              derived=True)
+        elif f["days"].value is not None and (n := convention_cities(int(f["days"].value))) is not None:
+            why = ("a 2-day trip has room for one city" if int(f["days"].value) == 2 else
+                   f"TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}")
+            f["visiting_city_number"] = Field("visiting_city_number", n, "default", None, True, f"not stated; {why}")
         elif f["days"].value is not None:
-            n = convention_cities(int(f["days"].value))
-            f["visiting_city_number"] = Field(
-                "visiting_city_number", n, "default", None, True,
-                f"not stated; TravelPlanner's convention for {f['days'].value} days is {n} {'city' if n == 1 else 'cities'}",
-            )
+            f["visiting_city_number"] = Field("visiting_city_number", None, None, None, False,
+                                              f"not stated, and a {f['days'].value}-day trip has no usual number of cities")
         else:
             f["visiting_city_number"] = Field("visiting_city_number", None, None, None, False,
                                               "not stated, and the length is missing")
@@ -138,6 +145,7 @@ def rederive(req: ParsedRequest, changed: str) -> ParsedRequest:
             # a start date alone: the dates follow from the length
             fields["date"] = Field("date", None)
         ctx.date_source, ctx.date_evidence, ctx.date_note, ctx.date_uncertain = "user", None, None, False
+        ctx.date_blocked = None
         if len(d) > 1 and fields["days"].source != "user":
             fields["days"] = Field("days", None)
     if changed == "days" and fields["date"].source == "user" and ctx.end is not None:

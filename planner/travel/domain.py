@@ -26,33 +26,37 @@ from tripsmt.planner.travel.sections import Section, travel_sections
 # ----------------------------------------------------------------- the sandbox side (trusted)
 def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The names generated code runs with, and the finishers only the parent may call."""
+    from tripsmt.planner.sandbox.policy import GeneratedCodeError
     from tripsmt.planner.solve import solve
-    from tripsmt.planner.travel.api import ApiError, Program, namespace
+    from tripsmt.planner.travel.api import ApiError, TripCalls, namespace
 
-    program = Program(TravelDB(args["db"]))
-    program.db.conn.execute("PRAGMA temp_store = MEMORY")  # the child may not create files
+    calls = TripCalls(TravelDB(args["db"]))
+    calls.db.conn.execute("PRAGMA temp_store = MEMORY")  # the child may not create files
 
     def begin(names: dict, section: str) -> dict:
-        program.begin_section(section)
+        calls.begin_section(section)
         return {"ok": True}
 
     def end(names: dict, section: str) -> dict:
         try:
-            program.end_section()
+            calls.end_section()
         except ApiError as exc:
             return {"ok": False, "error": str(exc)}
         return {"ok": True}
 
     def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None, prefer: str | None = None,
                       rules: str = "timeline", alternatives: bool = False) -> dict:
-        spec = program.spec()
-        result = solve(spec, program.db, timeout=timeout, optimize=optimize, prefer=prefer, rules=rules,
-                       alternatives=alternatives, program=program)
+        try:
+            spec = calls.spec()
+            result = solve(spec, calls.db, timeout=timeout, optimize=optimize, prefer=prefer, rules=rules,
+                           alternatives=alternatives, candidates=calls.candidates)
+        except ApiError as exc:  # the sections' calls do not make a trip: their fault, not the solver's
+            raise GeneratedCodeError(str(exc)) from exc
         out = result.to_dict()
         out["program_spec"] = spec.to_dict()
         return out
 
-    return namespace(program), {"begin": begin, "end": end, "solve": solve_program}
+    return namespace(calls), {"begin": begin, "end": end, "solve": solve_program}
 
 
 def answer_from_json(spec: TripSpec, data: dict[str, Any]) -> SolveResult:
@@ -84,9 +88,6 @@ class TravelDomain:
     name = "travel"
     title = "Travel planning"
     namespace = "tripsmt.planner.travel.domain:sandbox_namespace"
-    #: a failed attempt leaves nothing behind: `begin` forgets the calls a section made, and the
-    #: sandbox drops the names it bound, so the engine need not replay the accepted sections
-    restarts_sections = True
 
     def __init__(self, db: str | Path, *, timeout: float = 60.0, optimize: str | None = None,
                  prefer: str | None = None, rules: str = "timeline", alternatives: bool = False):

@@ -225,12 +225,17 @@ def stated_times(spec: Any, records: list, view: DataView, times: Any) -> CheckR
     """The plan's stated times (a result's ``timeline``) against the data and the rules."""
     if not times:
         return na("the plan states no times")
-    if not isinstance(times, dict) or not isinstance(times.get("days"), list):
-        raise Unreadable("the stated times are not a timeline (a 'days' list)")
+    if not isinstance(times, dict) or not isinstance(times.get("days"), list) or \
+            not all(isinstance(e, dict) and isinstance(e.get("legs", []), list) and isinstance(e.get("items", []), list)
+                    and all(isinstance(x, dict) for x in [*e.get("legs", []), *e.get("items", [])])
+                    for e in times["days"]):
+        raise Unreadable("the stated times are not a timeline (a 'days' list of days with 'legs' and 'items')")
     legs, items = _legs_and_items(spec, records, view)
     bad = []
     for entry in times["days"]:
-        day = int(entry.get("day", 0))
+        day = entry.get("day")
+        if not isinstance(day, int):
+            raise Unreadable(f"a stated day has no day number ({day!r})")
         stated_legs = entry.get("legs") or []
         leg = legs.get(day)
         if bool(stated_legs) != bool(leg) or len(stated_legs) > 1:
@@ -302,4 +307,4 @@ def check_timeline(spec: Any, records: Any, view: DataView, times: Any = None) -
         "valid_day_times": lambda _: day_times(spec, records, view),
         "valid_stated_times": lambda _: stated_times(spec, records, view, times),
     }
-    return {name: run(fn, None) for name, fn in checks.items()}
+    return {name: run(fn, None, name) for name, fn in checks.items()}

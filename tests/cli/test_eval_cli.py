@@ -163,3 +163,20 @@ def test_the_timeline_rules_are_reported_beside_the_official_figures(tiny_db, fi
     assert list(both["timeline_failures"]) == ["3"] and "valid_day_times" in both["timeline_failures"]["3"]
     table = run("-q", q, "-p", p, "--db", tiny_db, "--rules", "timeline")
     assert "tripsmt's timeline rules" in table.stdout and "2/3" in table.stdout
+
+
+def test_a_verifier_bug_is_an_internal_error_not_a_failed_plan(tiny_db, files, monkeypatch):
+    from tripsmt.planner.verify import commonsense
+
+    def broken(ctx):
+        raise KeyError("a bug")
+
+    monkeypatch.setitem(commonsense.CHECKS, "is_valid_restaurants", broken)
+    q, p = files
+    res = run("-q", q, "-p", p, "--db", tiny_db, "--json")
+    assert res.exit_code == 70, res.output
+    assert "internal error: CheckCrashed: the verifier's check is_valid_restaurants raised KeyError" in res.stderr
+    assert "Traceback" not in res.stderr
+    debug = runner.invoke(app, ["--debug", "eval", "-q", str(q), "-p", str(p), "--db", str(tiny_db)])
+    assert debug.exit_code == 70 and "Traceback (most recent call last)" in debug.stderr
+    assert "KeyError: 'a bug'" in debug.stderr  # the original exception, chained

@@ -13,6 +13,8 @@ from typer.testing import CliRunner
 
 from tripsmt.cli.app import app
 
+from tests import conftest
+
 runner = CliRunner()
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
@@ -22,14 +24,9 @@ def run(*args):
 
 
 def tiny_spec(**over) -> dict:
-    spec = {
-        "org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
-        "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 1,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None},
-        "budget": 2000,
-    }
-    spec.update(over)
-    return spec
+    """tests/conftest.py's tiny trip as a spec file's JSON (with no idx unless one is given)."""
+    spec = conftest.tiny_spec(**over).to_dict()
+    return spec if "idx" in over else {k: v for k, v in spec.items() if k != "idx"}
 
 
 def write(tmp_path: Path, name: str, obj) -> Path:
@@ -163,11 +160,19 @@ def test_absurd_values_pass_the_spec(over):
     spec.validate()  # no SpecError: only the solver may say no
 
 
-@pytest.mark.parametrize("over", ABSURD)
-def test_absurd_but_valid_values_are_planned(tmp_path, over):
+@pytest.mark.parametrize("over, status", [pytest.param(p.values[0], s, id=p.id)
+                                          for p, s in zip(ABSURD, ["sat", "sat", "sat", "unsat"])])
+def test_absurd_but_valid_values_are_planned(tmp_path, over, status):
+    """A huge budget or party is planned and verified; 30 days in Denver cannot be: the demo has
+    too few restaurants and attractions for 30 days without repeats, and the proof says so."""
     res = run("solve", _absurd(tmp_path, "absurd.json", **over), "--json", "--timeout", "60")
-    assert res.exit_code in (0, 1, 4), res.output  # planned, proven infeasible, or undecided in time
-    assert json.loads(res.stdout)["status"] in ("sat", "unsat", "unknown")
+    out = json.loads(res.stdout)
+    assert out["status"] == status, res.output
+    if status == "sat":
+        assert res.exit_code == 0 and out["verified"] and len(out["plan"]) == 3
+    else:
+        assert res.exit_code == 1 and not out["verified"] and out["core_minimal"]
+        assert {"restaurants[Denver]", "attractions[Denver]"} & set(out["core"]), out["core"]
 
 
 def test_solve_unsat_shows_the_budget(tiny_db, tmp_path):

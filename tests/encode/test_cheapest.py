@@ -27,7 +27,7 @@ from tripsmt.planner.paths import resource_dir
 from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec, load_specs
-from tripsmt.planner.travel.program import encode_spec
+from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.verify import verify
 
 from .test_sections import spec

@@ -9,8 +9,7 @@ and pseudo-Boolean reasoning like it:
   pseudo-Boolean constraints and integer ``cost`` terms;
 * :func:`cost_sum` - an integer cost term from (Bool, int) pairs.
 
-The reference encoder (``tripsmt.planner.encode``) and model-written code use these same calls, so a
-model-written section and its fallback are interchangeable.
+The encoder's sections (``tripsmt.planner.encode``) build their choices with these.
 """
 
 from __future__ import annotations
@@ -118,5 +117,5 @@ def count(bools: Sequence[z3.BoolRef]) -> z3.ArithRef:
 
 def cost_sum(pairs: Iterable[tuple[z3.BoolRef, int]]) -> z3.ArithRef:
     """Σ cost over the true Bools, as an Int term (zero costs are dropped)."""
-    terms = [z3.If(b, z3.IntVal(c), 0) for b, c in pairs if c]
-    return z3.Sum(terms) if terms else z3.IntVal(0)
+    parts = [z3.If(b, z3.IntVal(c), 0) for b, c in pairs if c]
+    return z3.Sum(parts) if parts else z3.IntVal(0)
