@@ -115,8 +115,9 @@ def extract_timeline(p, model: z3.ModelRef, plan: list[dict]) -> dict[str, Any]:
                 item.update(start=hhmm(slots[kind][0]), end=hhmm(slots[kind][1]), window=[hhmm(w.start), hhmm(w.end)])
             entry["items"].append(item)
         days.append(entry)
+    legs_ = [leg for d in days for leg in d["legs"]]
     return {"rules": p.rules, "convention": CONVENTION, "travel_minutes": sum(o.minutes for o in chosen),
-            "days": days, "stays": _stays(p, model, plan)}
+            "travel": travel_words(legs_), "days": days, "stays": _stays(p, model, plan)}
 
 
 def _stays(p, model: z3.ModelRef, plan: list[dict]) -> list[dict[str, Any]]:

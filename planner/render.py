@@ -218,15 +218,11 @@ def rules_words(rules: str) -> str:
 def objective_lines(result: Any) -> list[Text]:
     """What the plan is best for, whether that is proven, and the trade-off: each alternative's
     best plan beside this one (computed by the solver)."""
-    from tripsmt.planner.itinerary import travel_words
-    from tripsmt.planner.objective import OBJECTIVES
-
-    here = f"{money(result.cost)}, {_travel_of(result)}"
-    objective = OBJECTIVES.get(result.objective)
-    if objective is None:
+    here = f"{money(result.cost)}, {(result.timeline or {}).get('travel') or duration_words(result.travel_minutes or 0)}"
+    if result.objective == "any" or not result.objective_words:
         return [Text(f"this plan: {here} (the first plan found: no objective)", style="dim")]
     proof = "proven" if result.optimal else "the best found in time, not proven"
-    lines = [Text(f"this plan: {here} - {result.objective}: {objective.words} ({proof})",
+    lines = [Text(f"this plan: {here} - {result.objective}: {result.objective_words} ({proof})",
                   style="dim" if result.optimal else "yellow")]
     for alt in result.alternatives:
         name = f"the {alt['objective']} plan"
@@ -234,16 +230,9 @@ def objective_lines(result: Any) -> list[Text]:
             lines.append(Text(f"{name} is this one", style="dim"))
             continue
         proven = "" if alt["proven_optimal"] else " (best found in time)"
-        lines.append(Text(f"{name}: {money(alt['cost'])} with {travel_words(alt['legs'])}{proven}; "
+        lines.append(Text(f"{name}: {money(alt['cost'])} with {alt['travel']}{proven}; "
                           f"`--prefer {alt['objective']}`"))
     return lines
-
-
-def _travel_of(result: Any) -> str:
-    from tripsmt.planner.itinerary import travel_words
-
-    legs = [leg for d in (result.timeline or {}).get("days") or [] for leg in d.get("legs") or []]
-    return travel_words(legs) if legs else f"{duration_words(result.travel_minutes or 0)} on the way"
 
 
 # ------------------------------------------------------------------ plan outcomes

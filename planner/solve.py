@@ -44,6 +44,7 @@ class SolveResult:
     verdict: Any = None  # tripsmt.planner.verify.Verdict when verified
     warnings: list[str] = field(default_factory=list)  # what a traveller should know about the plan
     objective: str = "any"  # the objective the plan is best for (tripsmt.planner.objective), or "any"
+    objective_words: str = ""  # what that objective minimises, for people
     rules: str = TIMELINE  # the rule set travel days followed (tripsmt.planner.rules)
     travel_minutes: int | None = None  # the plan's time on the way, as the encoder counts it
     timeline: dict[str, Any] | None = None  # the plan's times (tripsmt.planner.itinerary)
@@ -70,6 +71,7 @@ class SolveResult:
             "reason_unknown": self.reason_unknown,
             "optimal": self.optimal,
             "objective": self.objective,
+            "objective_words": self.objective_words,
             "rules": self.rules,
             "travel_minutes": self.travel_minutes,
             "timeline": self.timeline,
@@ -132,7 +134,8 @@ def solve(
         _time_left(solver, start, timeout)
         answer = solver.check()
     result = SolveResult(status=UNKNOWN, spec=spec, stats=dict(problem.stats), rules=rules,
-                         objective=objective.name if objective is not None else "any")
+                         objective=objective.name if objective is not None else "any",
+                         objective_words=objective.words if objective is not None else "")
     if answer == z3.sat:
         model = solver.model()
         if fell_back:

@@ -35,12 +35,12 @@ ROOT = "tripsmt.planner"
 #: the layers of docs/architecture.md: a unit imports from the layers above it and, without a
 #: cycle, from its own
 LAYERS = [
-    ["errors", "clock", "names", "paths", "files", "display"],
+    ["errors", "clock", "names", "paths", "files", "display", "rules", "terms"],
     ["spec", "specio", "plan", "db"],
     ["llm", "prompting", "sandbox"],
     ["verify", "evaluate"],
     ["extract", "settle", "render"],
-    ["encode", "solve"],
+    ["encode", "objective", "itinerary", "solve"],
     ["travel", "repair"],
     ["domains", "engine"],
     ["pipeline", "bench"],

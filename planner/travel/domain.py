@@ -74,6 +74,7 @@ def answer_from_json(spec: TripSpec, data: dict[str, Any]) -> SolveResult:
     result.stats = dict(data.get("stats") or {})
     result.warnings = list(data.get("warnings") or [])
     result.objective = data.get("objective") or "any"
+    result.objective_words = data.get("objective_words") or ""
     result.rules = data.get("rules") or result.rules
     result.travel_minutes = data.get("travel_minutes")
     result.timeline = data.get("timeline")

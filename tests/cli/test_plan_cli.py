@@ -104,9 +104,9 @@ def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():
 
 
 def test_the_outputs_say_which_sandbox_walls_stood_and_what_the_budget_was():
-    out = json.loads(run(REQUEST, "--backend", "none", "--json").stdout)
+    out = json.loads(run(REQUEST, "--backend", "none", "--json", *TP_RULES).stdout)
     assert out["walls"]["python_guard"]["stands"] is True
     assert set(out["walls"]) >= {"network", "filesystem", "unprivileged_user", "syscall_filter"}
     assert out["time_budget"]["seconds"] > 0 and out["time_budget"]["exhausted"] is False
-    explained = run(REQUEST, "--backend", "none", "--explain")
+    explained = run(REQUEST, "--backend", "none", "--explain", *TP_RULES)
     assert explained.exit_code == 0 and "sandbox walls: python guard" in explained.stdout

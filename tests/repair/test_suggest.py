@@ -161,8 +161,10 @@ def test_penalties_move_suggestions_down(repair_db):
 def test_airlines_are_added_not_dropped(xmas_db):
     spec = TripSpec.from_dict(xmas_spec(dest=("London",), airlines=["Emirates"]))
     (s,) = suggest(spec, xmas_db).options
-    assert s.spec.local_constraint.airlines == ["Emirates", "Budget Air"]
-    assert s.text == "Also accept Budget Air"
+    # one airline flying Paris-London is added (which one depends on the plan the search met)
+    first, added = s.spec.local_constraint.airlines
+    assert first == "Emirates" and added in ("Air France", "Budget Air")
+    assert s.text == f"Also accept {added}" and s.result.verified
 
 
 def test_fixable_is_exact(repair_db, xmas_db):
