@@ -15,6 +15,9 @@ REQUESTS = [
     "Me and my wife, Seattle to San Francisco, 3 days from April 2 2022, about $1.8k all in, we'd rather not fly, "
     "and a private room is fine.",
 ]
+#: the rules each request is planned under: without flights Seattle-San Francisco is 13 h 19 min
+#: of driving on the demo database, a plan only TravelPlanner's rules admit
+RULES = {REQUESTS[1]: "travelplanner"}
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +30,8 @@ def _plan(text, backend):
     from tripsmt.planner.pipeline import plan_request
     from tripsmt.planner.settle import settle
 
-    return plan_request(text, demo_db(), backend=backend, settle=lambda r: settle(r, None, yes=True))
+    return plan_request(text, demo_db(), backend=backend, settle=lambda r: settle(r, None, yes=True),
+                        rules=RULES.get(text, "timeline"))
 
 
 @pytest.mark.parametrize("text", REQUESTS)
