@@ -12,11 +12,16 @@ from rich.markup import escape
 
 from tripsmt.cli.common import (
     check_seconds,
+    AnyOption,
     DbOption,
     JsonOption,
     Optimize,
     OptimizeOption,
     ParseMode,
+    Prefer,
+    PreferOption,
+    Rules,
+    RulesOption,
     choose_db,
     console,
     err_console,
@@ -51,6 +56,9 @@ def plan_command(
     out: Optional[Path] = typer.Option(None, "--out", help="write the outcome (plan, spec, provenance) as JSON to this file"),
     timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("timeline"),
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of the repair dialogue when no plan exists"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
 ) -> None:
@@ -67,12 +75,14 @@ def plan_command(
     terminal), 3 database problem, 4 solver undecided, 5 model problem, 6 plan failed
     verification, 70 internal error, 130 interrupted.
     """
+    from tripsmt.cli.common import objective_of
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import read_request
     from tripsmt.planner.pipeline import plan_request
     from tripsmt.planner.settle import Conversation, settle
 
     with reported_errors():
+        objective = objective_of(prefer, any_plan, optimize)
         text = (read_request(query)).strip()
         if not text:
             from tripsmt.planner.errors import SpecError
@@ -105,7 +115,8 @@ def plan_command(
 
         outcome = plan_request(
             text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
-            progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
+            progress=show, timeout=timeout, prefer=objective, rules=rules.value, alternatives=objective != "any",
+            write_code=model_code,
         )
         show.done()
         result = outcome.result
@@ -115,7 +126,8 @@ def plan_command(
             from tripsmt.planner.repair import repair_interactively
             from tripsmt.planner.travel.domain import TravelDomain
 
-            domain = TravelDomain(choice.path, timeout=timeout, optimize=optimize.value if optimize else None)
+            domain = TravelDomain(choice.path, timeout=timeout, prefer=objective, rules=rules.value,
+                                  alternatives=objective != "any")
 
             def resolve(spec):
                 # the paper's code-modify step: only the sections whose steps the change touched are
@@ -124,7 +136,8 @@ def plan_command(
                 return outcome.program.answer
 
             # the session shows the reasons, the menu and, at the end, the plan it found
-            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
+            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve,
+                                           rules=rules.value)
             if session.status == "interrupted":  # Ctrl-C in the dialogue ends as it does in `tripsmt repair`
                 raise typer.Exit(int(ExitCode.INTERRUPTED))
             repaired = True
