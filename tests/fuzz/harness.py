@@ -149,7 +149,11 @@ def _child(probe: Probe, folder: Path, write_fd: int, zero: Path | None, pipe_fd
         stdin = open(zero, "rb")
     elif probe.stdin == "pipe":
         stdin = os.fdopen(pipe_fd, "rb")
-    env = {"TRIPSMT_STUB_DIR": str(folder / ".stub-records"), **probe.env}
+    # no real model runs here: where llama-cpp-python and the bundled model are installed, a probe
+    # with no --model would otherwise run real inference, which is long work, not a hang (the
+    # crafted GGUF files still come through --model and $TRIPSMT_MODEL draws)
+    env = {"TRIPSMT_STUB_DIR": str(folder / ".stub-records"),
+           "TRIPSMT_MODEL": str(folder / "no-real-model-in-the-fuzz-suite.gguf"), **probe.env}
     started = time.monotonic()
     try:
         res = CliRunner().invoke(app, probe.args, input=stdin, env=env)

@@ -86,6 +86,9 @@ SPEC = path("in", inputs.spec_file, stdin=True)
 QUERIES = path("in", inputs.query_lines())
 PLANS = path("in", inputs.plan_lines(), stdin=True)
 OPTIMIZE = st.sampled_from(["cost", "speed", "", "COST"])
+PREFER = st.sampled_from(["fastest", "cheapest", "balanced", "", "FASTEST", "slowest"])
+RULES = st.sampled_from(["timeline", "travelplanner", "", "bogus"])
+OBJECTIVE = {"prefer": PREFER, "any_plan": flag(), "rules": RULES}
 DATE = inputs.text_option(["2022-03-01", "2022-03-03", "9999-12-31", "2022-13-01", "20220301"])
 FOLDER = st.one_of(st.builds(lambda kind, victim, how: PathArg("in", "folder:" + kind, f"{victim}|{how}".encode()),
                              st.sampled_from(["tp", "uc"]), st.integers(0, 6),
@@ -103,18 +106,21 @@ PROGRAM = st.one_of(st.sampled_from([
 ]), inputs.spec_file)
 
 COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
-    "solve": {"spec_file": SPEC, "db": DB, "json_out": JSON, "timeout": TIMEOUT, "optimize": OPTIMIZE, "full": flag()},
+    "solve": {"spec_file": SPEC, "db": DB, "json_out": JSON, "timeout": TIMEOUT, "optimize": OPTIMIZE, "full": flag(),
+              **OBJECTIVE},
     "parse": {"query": inputs.request_text(), "db": DB, "mode": PARSE_MODE, "backend": BACKEND, "model": MODEL,
               "today": DATE, "record": flag(), "json_out": JSON},
     "plan": {"query": inputs.request_text(), "db": DB, "backend": st.sampled_from(["none", "none", "stub", "bogus",
              "llama-cpp"]), "model": MODEL, "url": URL, "allow_remote": flag(), "parse_mode": PARSE_MODE,
              "model_code": flag(), "yes": flag(), "json_out": JSON, "explain": flag(), "full": flag(),
-             "out": path("out", None), "timeout": TIMEOUT, "optimize": OPTIMIZE, "max_rounds": INT, "record": flag()},
+             "out": path("out", None), "timeout": TIMEOUT, "optimize": OPTIMIZE, "max_rounds": INT, "record": flag(),
+             **OBJECTIVE},
     "repair": {"spec_file": SPEC, "db": DB, "backend": BACKEND, "model_name": MODEL, "record": flag(),
                "max_rounds": st.sampled_from(["1", "2"]) | INT, "save": path("out", None),
                "resume": path("in", st.just(b"session")), "timeout": TIMEOUT, "json_out": JSON},
     "eval": {"queries": QUERIES, "plans": PLANS, "db": DB, "json_out": JSON, "per_plan": path("out", None),
-             "by": inputs.text_option(["level", "days", "level,days", ",", "level,level"]), "show": INT},
+             "by": inputs.text_option(["level", "days", "level,days", ",", "level,level"]), "show": INT,
+             "rules": RULES},
     "version": {},
     "db import": {"path": FOLDER, "out": path("out", None), "as_json": JSON},
     "db import-unsatchristmas": {"path": FOLDER, "out": path("out", None), "as_json": JSON},
@@ -143,7 +149,8 @@ COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
                             "backend": st.sampled_from(["none", "stub", "bogus"]), "model": MODEL,
                             "parse_mode": PARSE_MODE, "model_code": flag(), "db": DB,
                             "jobs": st.sampled_from(["1", "2"]) | INT, "out": path("out", None), "timeout": TIMEOUT,
-                            "optimize": OPTIMIZE, "skip_bad_lines": flag(), "json_out": JSON},
+                            "optimize": OPTIMIZE, "skip_bad_lines": flag(), "json_out": JSON, **OBJECTIVE},
+    "bench annotated": {"queries": QUERIES, "db": DB, "timeout": TIMEOUT, "json_out": JSON, **OBJECTIVE},
     "bench domains": {"scenarios": path("in", inputs.scenario_file()),
                       "input_kind": st.sampled_from(["reference", "llm", "bogus"]), "backend": BACKEND,
                       "model": MODEL, "domain": st.sampled_from(["block", "tsp", "task_allocation", "warehouse", "x"]),
@@ -168,7 +175,7 @@ COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
 REQUIRED = {"solve": {"spec_file"}, "parse": {"query"}, "plan": {"query"}, "eval": {"queries", "plans"},
             "db import": {"path", "out"}, "db import-unsatchristmas": {"path", "out"}, "db build-demo": {"out"},
             "db build-stress": {"src", "out"}, "bench parse": {"queries"}, "bench repair": {"dataset", "queries"},
-            "bench travelplanner": {"queries"}, "bench domains": {"scenarios"}, "sandbox run": {"program"},
+            "bench travelplanner": {"queries"}, "bench annotated": {"queries"}, "bench domains": {"scenarios"}, "sandbox run": {"program"},
             "domain solve": {"domain",
             "scenario_file"}, "db search flights": {"origin", "destination"}, "db search driving": {"origin",
             "destination"}, "db search restaurants": {"city"}, "db search attractions": {"city"},
@@ -176,6 +183,7 @@ REQUIRED = {"solve": {"spec_file"}, "parse": {"query"}, "plan": {"query"}, "eval
 #: options that keep a probe quick (a probe may still drop them)
 FAST = {"plan": ["--yes", "--backend", "none", "--timeout", "5"], "repair": ["--max-rounds", "1", "--timeout", "5"],
         "bench repair": ["--max-rounds", "1"], "bench travelplanner": ["--timeout", "5"], "solve": ["--timeout", "5"],
+        "bench annotated": ["--timeout", "5"],
         "domain solve": ["--timeout", "5"], "bench domains": ["--timeout", "5", "--limit", "2"]}
 
 
@@ -410,7 +418,8 @@ def run_and_check(name: str, data, materials) -> None:
 #: exit codes that are a command's outcome rather than a refusal (see harness.check)
 RESULT_CODES = {"sandbox run": frozenset({5})}
 
-SLOW_COMMANDS = {"plan", "repair", "sandbox run", "doctor", "bench repair", "bench travelplanner", "db build-demo", "bench domains",
+SLOW_COMMANDS = {"plan", "repair", "sandbox run", "doctor", "bench repair", "bench travelplanner", "bench annotated",
+                 "db build-demo", "bench domains",
                  "domain solve", "db import", "db import-unsatchristmas", "bench parse"}
 
 
