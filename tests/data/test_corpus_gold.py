@@ -57,6 +57,8 @@ CORPORA = (
     Corpus("voices_c.jsonl", "vc-", 250),
     Corpus("voices_d.jsonl", "vd-", 250),
     Corpus("voices_e.jsonl", "ve-", 250),
+    Corpus("voices_f.jsonl", "vf-", 250, min_cities=100),
+    Corpus("voices_g.jsonl", "vg-", 250, min_cities=100),
     Corpus("people_heldout.jsonl", "vb-", 160),
 )
 #: the database covers one year; a request in another year has date null (the agent must ask)
