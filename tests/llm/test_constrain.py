@@ -5,12 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tests.conftest import need_module
-
-pytestmark = pytest.mark.llm
-np = need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
-
-from tripsmt.planner.llm.constrain import Vocabulary, pick  # noqa: E402 (after the skip)
-from tripsmt.planner.llm.grammar import (  # noqa: E402
+from tripsmt.planner.llm.grammar import (
     DEAD,
     build,
     choice,
@@ -19,23 +14,44 @@ from tripsmt.planner.llm.grammar import (  # noqa: E402
     seq,
 )
 
+pytestmark = pytest.mark.llm
+
 PIECES = [b"", b"<eos>", b"a", b"b", b"ab", b"abc", b"c", b"1", b"12", b"123", b"x", b"(", b'"', b"\xe2\x82", b"\xac",
           b"\xe2\x82\xac", b"ab", b" ", b"cab"]
 EOS = 1
 
 
-def vocab() -> Vocabulary:
+# numpy (and so planner.llm.constrain) is imported by fixtures, not at module level: the fast suite
+# deselects these tests, and a module-level import would fail its collection where numpy is absent
+@pytest.fixture(scope="module")
+def np():
+    return need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
+
+
+@pytest.fixture(scope="module")
+def constrain(np):
+    from tripsmt.planner.llm import constrain
+
+    return constrain
+
+
+@pytest.fixture
+def v(constrain):
     pieces = list(PIECES)
     pieces[EOS] = b""  # control tokens have no text
-    return Vocabulary(pieces, eog=[EOS])
+    return constrain.Vocabulary(pieces, eog=[EOS])
 
 
-def brute_allowed(v: Vocabulary, m, state) -> set[int]:
+@pytest.fixture
+def pick(constrain):
+    return constrain.pick
+
+
+def brute_allowed(v, m, state) -> set[int]:
     return {i for i, p in enumerate(v.pieces) if p and i not in v.eog and m.walk(state, p) != DEAD}
 
 
-def test_allowed_tokens_equal_a_brute_force_check():
-    v = vocab()
+def test_allowed_tokens_equal_a_brute_force_check(v):
     grammars = [
         build("g1", seq(choice(["ab", "abc"]), digits(1, 3))),
         build("g2", seq("€", choice(["a", "cab"]))),
@@ -53,8 +69,7 @@ def test_allowed_tokens_equal_a_brute_force_check():
             todo.extend(s for s in m.table(state) if s != DEAD)
 
 
-def test_pick_is_the_best_admitted_token_and_eos_only_when_complete():
-    v = vocab()
+def test_pick_is_the_best_admitted_token_and_eos_only_when_complete(v, pick, np):
     m = compile_grammar(build("g", seq(choice(["ab", "abc"]), digits(1, 3))))
     logits = np.full(len(v), -10.0, dtype=np.float32)
     logits[[10, 2, 4, 5]] = [9.0, 5.0, 6.0, 7.0]  # "x" is best but refused; then "abc"
@@ -69,29 +84,26 @@ def test_pick_is_the_best_admitted_token_and_eos_only_when_complete():
     assert third.eog  # "abc123" is complete and the model prefers ending
 
 
-def test_pick_falls_back_to_the_vocabulary_walk_when_top_k_all_fail():
-    v = vocab()
+def test_pick_falls_back_to_the_vocabulary_walk_when_top_k_all_fail(v, pick, np):
     m = compile_grammar(build("digit", digits(1, 1)))
     logits = np.arange(len(v), dtype=np.float32)  # "cab" is best, digits are far down
     choice_ = pick(v, m, m.start, logits, top_k=2)
     assert choice_.scanned and choice_.token == 7  # "1" is the only one-digit token
 
 
-def test_vocabulary_round_trips_through_its_cache_file(tmp_path):
-    v = vocab()
+def test_vocabulary_round_trips_through_its_cache_file(tmp_path, v, constrain):
     v.save(tmp_path / "v.npz")
-    back = Vocabulary.load(tmp_path / "v.npz")
+    back = constrain.Vocabulary.load(tmp_path / "v.npz")
     assert back.pieces == v.pieces and back.eog == v.eog and back.keys == v.keys
     assert back.ids.tolist() == v.ids.tolist()
     m = compile_grammar(build("g", seq(choice(["ab", "abc"]), digits(1, 3))))
     assert back.allowed(m, m.start).tolist() == v.allowed(m, m.start).tolist()
 
 
-def test_pick_equals_brute_force_greedy_on_random_logits():
+def test_pick_equals_brute_force_greedy_on_random_logits(v, pick, np):
     """Narrow and wide states alike: the pick is the best admitted token (eos only when complete)."""
     from tripsmt.planner.llm.grammar import chars, star
 
-    v = vocab()
     rng = np.random.default_rng(0)
     grammars = [build("g1", seq(choice(["ab", "abc"]), digits(1, 3))), build("wide", star(chars("^x"))),
                 build("g2", seq("€", choice(["a", "cab"])))]
@@ -113,10 +125,9 @@ def test_pick_equals_brute_force_greedy_on_random_logits():
                 assert got.eog == (best in v.eog)
 
 
-def test_wide_states_use_top_k_rounds_not_the_walk():
+def test_wide_states_use_top_k_rounds_not_the_walk(v, pick, np):
     from tripsmt.planner.llm.grammar import chars, star
 
-    v = vocab()
     m = compile_grammar(build("wide", star(chars("^x"))))
     logits = np.zeros(len(v), dtype=np.float32)
     logits[10] = 9.0  # "x": refused
