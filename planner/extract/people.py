@@ -145,6 +145,7 @@ class _Item:
     kind: str  # "speaker" | "relation" | "count" | "group" | "pet" | "pronoun" | "total"
     relation: str | None = None
     numbered: bool = False  # a number in front ("5 friends")
+    guess: str | None = None  # a word no table knows, read as people by where it stands ("two of our VPs")
 
 
 @dataclass
@@ -219,8 +220,22 @@ def _relation(word: str, after_filler: bool) -> str | None:
     if word.endswith("'s") and word[:-2] in RELATIONS:
         return None  # "my sister's place": a possessive, not a traveller
     if after_filler and word not in NOT_RELATIONS:
+        tail = _compound(word)
+        if tail in RELATIONS:
+            return tail  # "my 2 labmates", "me and 3 bandmates"
         return near_word(word, _FUZZY_POOL, not_words=NOT_RELATIONS)
     return None
+
+
+#: the ends of compound words for people ("labmates", "bandmates", "schoolteachers")
+COMPOUND_TAILS = tuple(sorted(_T["compounds"]["tails"], key=len, reverse=True))
+
+
+def _compound(word: str) -> str | None:
+    """The word for people a compound ends with ("labmates" -> "mates", "schoolteachers" -> "teachers"), or None."""
+    if word in NOT_RELATIONS or not word.isalpha():
+        return None
+    return next((t for t in COMPOUND_TAILS if word.endswith(t) and len(word) - len(t) >= 3), None)
 
 
 _MULTI_REL = {tuple(k.split()): v for k, v in RELATIONS.items() if " " in k}
@@ -350,6 +365,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             num, j = n, j + used
             if after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
                 j += 1  # "3 of my sorority sisters"
+                guess = _people_noun(toks, j + 1) if n > 1 else None  # "one of our requirements" is no one
+                if guess is not None:  # "two of our VPs": people the tables do not know, to confirm
+                    return _Item(num, i, guess, "count", numbered=True, guess=toks[guess - 1].w)
             continue
         if w.endswith("'s") and w[:-2] in RELATIONS:
             j += 1  # "his brother's girlfriend"
@@ -420,7 +438,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 return _Item(n2, i, k, "count", numbered=True)
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
-        if num is not None and (w in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
+        if num is not None and (w in UNITS or _compound(w) in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
             return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):
             k = j + 1 + (j + 1 < len(toks) and _relation(toks[j + 1].w, True) is not None)  # "our 3 fur babies"
@@ -454,6 +472,29 @@ def _pet_before(toks: list[_Tok], i: int) -> bool:
         if _relation(w, False) or w in HONORIFICS:
             return False
     return False
+
+
+THINGS = frozenset(_T["things"]["words"])
+#: the ends of plural words for things and ideas, never people ("requirements", "options", "activities")
+THING_ENDS = tuple(_T["things"]["ends"])
+
+
+def _people_noun(toks: list[_Tok], j: int) -> int | None:
+    """The index after a plural noun at ``j`` (one describing word may stand before it: "food lovers") that no
+    table knows and that is no thing people count ("museums", "bags"): words for people by where they stand."""
+    for k in (j, j + 1):
+        if k >= len(toks):
+            return None
+        w = toks[k].w
+        if not re.fullmatch(r"[a-z]{3,}", w) or w in NOT_PEOPLE or w in THINGS or w in PETS \
+                or w in FUNCTION_WORDS or w in SPEAKER or w in JOINS or w in POSSESSIVES or w in UNITS or w in GROUPS \
+                or _relation(w, True) or _compound(w) in UNITS:
+            return None  # a known word is read as such
+        if w.endswith("s") and not w.endswith("ss"):
+            if w in NOT_COMPANIONS or w.endswith(THING_ENDS):
+                return None  # "food lovers" are people, "foods" and "requirements" are not
+            return k + 1
+    return None
 
 
 def _past_correction(toks: list[_Tok], j: int) -> int | None:
@@ -1035,11 +1076,37 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    if reading.value is None and not _unknown_count(text.norm):
+        guessed = _guessed_count(text, toks)
+        if guessed is not None:
+            return guessed
     if reading.value is None and taken is not None and not _unknown_count(text.norm):
         bare = _set_off_count(text, toks)
         if bare is not None:
             return bare
     return reading
+
+
+def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
+    """A number before words for people no table knows, where the travellers are named ("Three dudes, one car",
+    "…, two food lovers, $1,100", "for 2 birders"): that many, to confirm; only when nothing else says how many."""
+    found = []
+    for k in range(len(toks)):
+        n, used = _number(toks, k)
+        if not used or not 1 <= n <= MAX_BARE:
+            continue
+        prev = toks[k - 1].w if k else ""
+        if k and prev not in _CLAUSE_END and prev not in (",", "for", "(") and toks[k - 1].w not in ("are", "we're"):
+            continue
+        end = _people_noun(toks, k + used)
+        nxt = toks[end].w if end is not None and end < len(toks) else ""
+        if end is not None and (not nxt or nxt in _CLAUSE_END or nxt in (",", ")", "from", "on", "in", "to", "going",
+                                                                         "heading", "who", "with", "and", "want", "need")):
+            found.append((n, Span(toks[k].start, toks[end - 1].end)))
+    if len(found) != 1:
+        return None
+    n, span = found[0]
+    return PeopleReading(n, span, True, f"read {text.quote_span(span)!r} as {n} travellers (confirm)", spans=[span])
 
 
 #: what may stand on either side of a count written by itself in a terse request ("…, 3/21-3/23, two, 1400")
@@ -1166,6 +1233,10 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     if solo and reading.value is not None and reading.value > 1 and not reading.uncertain:
         reading.uncertain = True  # "travelling alone, well, with my sister"
         reading.note = f"{text.quote(solo.start(), solo.end())!r} beside {text.quote_span(reading.span)!r}: how many travel?"
+    guess = next((i for p in phrases for i in p.items if i.guess and any(a <= p.start and p.end <= b for a, b in used)), None)
+    if guess is not None and not reading.uncertain:
+        reading.uncertain = True  # "two of our VPs": a word no table knows, read as people by where it stands
+        reading.note = f"read {_quote(text, toks, guess.start, guess.end)!r} as {guess.n} travellers (confirm)"
     unknown = next((p.unknown for p in phrases if p.unknown and any(a <= p.start and p.end <= b for a, b in used)), None)
     if unknown and not reading.uncertain:
         reading.uncertain = True  # "me, my wife and our bairn": a word the tables do not know, where a companion stands

@@ -600,3 +600,35 @@ def test_pronoun_companions(text, n):
 )
 def test_companions_of_the_past_beside_a_solo_trip(text):
     assert value(text) == 1
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a number before a word for people no table knows is that many people, to confirm: compounds of a
+        # relation word ("labmates", "bandmates"), "N of our <people>", agent nouns ("food lovers", "birders")
+        ("me and 2 labmates going to dc", 3), ("me and 3 bandmates", 4), ("me and 2 housemates, $600", 3),
+        ("my 2 shipmates and I", 3), ("Booking for two of our VPs (I won't be travelling)", 2),
+        ("booking for three of our engineers, they fly out monday", 3), ("two food lovers, $1,100", 2),
+        ("Three dudes, one car, zero plans", 3), ("4 bros from college, $1,600", 4), ("two wine snobs, 900", 2),
+        ("5 fellas on a golf trip", 5), ("two birders from Ohio", 2), ("3 hockey dads, 1200", 3),
+        ("me and three of my teammates", 4), ("2 retired schoolteachers", 2),
+    ],
+)
+def test_a_number_before_an_unknown_word_for_people(text, n):
+    assert value(text) == n
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a number before a thing is no traveller
+        "2 of us, we want to see two museums", "3 of us, 2 bags each", "just me, two beaches in one day",
+        "2 ppl, 3 stops along the way", "the two of us, 2 queen beds", "me and my wife, two dinners out",
+        "a group of 3 people; smoking is one of our requirements", "2 of us, two of our reservations fell through",
+        "3 of us, three of our favourite activities",
+    ],
+)
+def test_a_number_before_a_thing_is_no_traveller(text):
+    r = find_people(Text(text))
+    assert r.value in (1, 2, 3) and not r.uncertain
