@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 from tripsmt.planner.extract.lexicon import alternation, near_word, table
 from tripsmt.planner.extract.numbers import AMOUNT_DIGITS, TENS, UNITS, WORDNUM, parse_amount
+from tripsmt.planner.extract.people import RELATIONS
 from tripsmt.planner.extract.text import Span, Text
 
 _T = table("money")
@@ -52,11 +53,19 @@ def _after(words) -> str:
     return r"(?:" + alternation(words, boundary=False) + r")(?![a-z])"
 
 
+#: thousands and a half: "two and a half grand", "2-and-a-half k", "a grand and a half", "half a grand"
+_HALF = re.compile(rf"(?:(?P<n>\d+|\b{WORDNUM})[\s-]+and[\s-]+a[\s-]+half[\s-]*{_THOUSANDS}"
+                   rf"|\b(?P<one>a|one)\s+{_THOUSANDS}\s+and\s+a\s+half\b|\bhalf\s+a\s+{_THOUSANDS})"
+                   r"(?:\s*(?:dollars|bucks|usd))?")
 #: after a slash ("$1200/per person", "150 / night")
 _SLASH = {"person": r"(?:person|pp|ppl|head|pax|adult|traveler|traveller|guest)", "day": r"(?:day|diem)",
           "night": r"(?:night|nite)"}
+#: a word for one traveller: "per girl", "a man", "/guy" make an amount per person, whatever the word
+_ONE_TRAVELLER = sorted({*_T["per_person"]["one_traveller"], *(w for w, n in RELATIONS.items() if n == 1 and w.isalpha())},
+                        key=len, reverse=True)
+_PER_ONE = r"(?:(?:per|a|an)\s+|/\s*)" + alternation(_ONE_TRAVELLER, boundary=False) + r"(?![a-z])"
 #: what an amount is for, by the words right after it: each traveller, each day, each night
-_PER_AFTER = {"person": _after(_T["per_person"]["after"]), "day": _after(_T["per_day"]["after"]),
+_PER_AFTER = {"person": rf"(?:{_after(_T['per_person']['after'])}|{_PER_ONE})", "day": _after(_T["per_day"]["after"]),
               "night": _after(_T["per_night"]["after"])}
 _PER_PERSON_BEFORE = re.compile(alternation(_T["per_person"]["before"]))
 _PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
@@ -189,6 +198,10 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
             return
         out.append(Amount(v, span, True, per or _per(text, m.start(), m.end()), foreign))
 
+    for m in _HALF.finditer(s):  # "two and a half grand", "a grand and a half", "half a grand"
+        n = parse_amount(m.group("n")) if m.group("n") else 1.0 if m.group("one") else 0.0
+        if n is not None:
+            out.append(Amount((n + 0.5) * 1000, Span(m.start(), m.end()), True, _per(text, m.start(), m.end())))
     for m in _CUR_BEFORE.finditer(s):
         add(m, FOREIGN.get(m.group("cur").strip()))
     for m in _CUR_AFTER.finditer(s):
@@ -254,7 +267,7 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
     r = _find_budget(text, taken)
     if r.value is None or r.span is None or r.uncertain:
         return r
-    part = _PART.match(text.norm, r.span.end)
+    part = _PART.match(text.norm, r.span.end) or (None if r.per else _PER_OTHER.match(text.norm, r.span.end))
     if part:  # "$600 per couple", "$1,500 for the hotel": the price of a part of the trip
         what = text.quote(part.start(), part.end())
         r.uncertain = True
@@ -264,6 +277,8 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
 
 #: words after an amount that make it the price of a part of the trip ("per couple", "for the hotel", "a week")
 _PART = re.compile(r"\s*(?:" + alternation(_T["part"]["after"], boundary=False) + r")(?![a-z])")
+#: "per <word>" after an amount that is for no traveller, day or night ("$400 per booking"): a part, whatever the word
+_PER_OTHER = re.compile(r"\s*(?:per\s+|/\s*)[a-z]+")
 
 
 def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
@@ -337,7 +352,7 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     the budget. It is read with confidence when it is the only such number and stands by itself, set off by
     punctuation or right after what another reader used ("2 ppl 800 we want a whole apt", "me and my dad
     350"); otherwise it is read to confirm. A bare 19xx/20xx is a year unless it stands by itself away from
-    a month or a day ("march 7-10, 2 ppl, 2000")."""
+    a month or a day ("march 7-10, 2 ppl, 2000") and round; "(2023)" is only ever read to confirm."""
     s = text.norm
     found: list[tuple[float, Span, bool]] = []
     for m in _BARE.finditer(s):
@@ -360,7 +375,9 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
         if re.fullmatch(r"(?:19|20)\d\d", raw) and hi is None:
             if not alone:
                 continue  # a year ("since 2019")
-            alone = not _after_date_word(s, span.start)  # "march 26-29, 2000": the budget, or a year? (asked)
+            # "march 26-29, 2000": the budget, or a year? (asked); so is any number a writer would not round
+            # ("(2023)", "2023 trip": a year, never a confident budget)
+            alone = not _after_date_word(s, span.start) and v % 100 == 0
         found.append((v, span, alone))
     if not found:
         return BudgetReading(None, None)

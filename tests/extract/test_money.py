@@ -216,3 +216,96 @@ def test_a_slash_before_a_per_person_word():
                                           ("we'll split 2000", 2000)])
 def test_a_ceiling_among_several_amounts_and_a_split(text, amount):
     assert budget(text)[0] == amount
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Round 3 (issue 13, "make it generalise"): classes named from the misses on author E's requests; the variants of
+# each class were written for the class before running the reader on them.
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # any word for one traveller after "per", "a" or "each" makes the amount per person
+        ("400 a man", 400), ("Budget is $350 per girl", 350), ("$200 a head", 200), ("$300 per guy", 300),
+        ("$250 per dude", 250), ("$600 per traveler", 600), ("300 per member", 300), ("$500 per bro", 500),
+        ("$800 per lady", 800), ("$200/guy", 200), ("$450 per gal", 450), ("$700 per participant", 700),
+        ("400 a pop", 400), ("$350 a person", 350), ("$300 per friend", 300),
+    ],
+)
+def test_an_amount_for_each_traveller_in_any_word(text, amount):
+    assert budget(text)[0::2] == (amount, "person")
+
+
+@pytest.mark.parametrize("text", ["$500 per room", "$900 a week", "$120 per ticket", "$300 per bedroom", "$600 per car",
+                                  "$400 per booking", "$200 per stop", "$700 per leg", "$1,000 per unit", "$250 per visit"])
+def test_an_amount_for_something_else_than_a_traveller_is_asked(text):
+    v, unsure, per = budget(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # fractions written in words
+        ("two and a half grand for the pair of us", 2500), ("one and a half thousand", 1500), ("a grand and a half", 1500),
+        ("half a grand", 500), ("2 and a half k", 2500), ("three and a half thousand dollars", 3500),
+        ("one and a half grand", 1500), ("four and a half thousand", 4500), ("two-and-a-half grand", 2500),
+        ("1 and a half grand", 1500), ("two and a half thousand bucks", 2500), ("budget: one and a half k", 1500),
+    ],
+)
+def test_fractions_in_words(text, amount):
+    assert budget(text)[0] == amount
+
+
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # an amount taken back: the later one, even written bare
+        ("Budget 900, actually make that 1,000.", 1000), ("$800, no wait, 900", 900), ("budget 1200... sorry, 1500", 1500),
+        ("max $700 - make it 750", 750), ("spend 2000, or rather 2200", 2200), ("budget is 1.5k, no, 1800", 1800),
+        ("budget 900? no, 1100", 1100), ("budget $1,000 - correction: 1,200", 1200), ("1400 budget, scratch that, 1600", 1600),
+        ("budget of 500, I mean 600", 600),
+    ],
+)
+def test_an_amount_taken_back(text, amount):
+    assert budget(text)[0] == amount
+
+
+def _parsed_budget(tp, text):
+    from tripsmt.planner.extract import parse_request
+
+    f = parse_request(text, tp, today=dt.date(2022, 3, 1)).fields["budget"]
+    return f.value, f.uncertain
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a year is never read as the budget with confidence
+        "Next year (2023), first week of April, Seattle to Spokane, 3 days, 2 people",
+        "Seattle to Spokane, 2 ppl, 3 days (2023)", "2023 trip: boston to nyc, 3 days, 2 ppl",
+        "Spring, 2023. Boston to NYC, 2 ppl, 3 days", "Boston to NYC for 3 days, 2 ppl - 2024",
+        "in 2023, 3 days from Boston to NYC, 2 people", "Denver to Austin, 4 days, 2 of us. 2021 was our last trip.",
+        "Boston to NYC, 2 ppl, 3 days, sometime in 2023", "Reunion of the class of 2010! Boston to NYC, 3 days, 5 of us",
+        "Boston to NYC, (2023), 3 days, 2 adults",
+    ],
+)
+def test_a_year_is_never_a_confident_budget(tp, text):
+    v, unsure = _parsed_budget(tp, text)
+    assert v is None or unsure
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text, amount",
+    [
+        # per traveller, times the travellers
+        ("Fishing trip. Me and 3 guys from the plant. Duluth from Minneapolis, March 11-14. 400 a man.", 1600),
+        ("7 girls, Dallas to Las Vegas March 25-28. Budget is $350 per girl", 2450),
+        ("Three dudes, one car. Omaha to Kansas City, March 4 to 6. $200 a head.", 600),
+        ("me and 2 labmates from Ithaca to Washington DC, 3/26-3/27, $150 each", 450),
+    ],
+)
+def test_an_amount_for_each_traveller_times_the_travellers(tp, text, amount):
+    assert _parsed_budget(tp, text)[0] == amount
