@@ -231,7 +231,25 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
             if m and (_value(m) or 0) >= MIN_UNMARKED:
                 add(m)
     out.sort(key=lambda a: a.span.start)
+    out += _replacements(text, out)
+    out.sort(key=lambda a: a.span.start)
     return _ranges(text, out)
+
+
+def _replacements(text: Text, amounts: list[Amount]) -> list[Amount]:
+    """ "Budget 900, actually make that 1,000", "$800, no wait, 900": the first number after a correction that
+    takes an amount back is the new amount, money even written bare (the correction says what it replaces)."""
+    out: list[Amount] = []
+    for a in amounts:
+        c = text.taken_back(a.span.start)
+        if c is None or any(c.after[0] <= b.span.start < c.after[1] for b in amounts + out):
+            continue
+        m = _BARE.search(text.norm, c.after[0], c.after[1])
+        raw = m and (m.group("hi") or m.group("n") or m.group("w"))
+        v = parse_amount(raw) if raw else None
+        if v is not None and v >= MIN_UNMARKED and not _NOT_MONEY_AFTER.match(text.norm[m.end():]):
+            out.append(Amount(v, Span(m.start(), m.end()), True, a.per or _per(text, m.start(), m.end()), a.foreign))
+    return out
 
 
 _RANGE_END = re.compile(rf"^\s*(?:-|to|and|\u2013)\s*\$?\s*{_AMOUNT}")

@@ -33,6 +33,7 @@ CORRECTION = re.compile(
     r"(?:\?+|\s*-+|\.{2,}|\u2026)\s*" + alternation(_CORRECTION_WORDS) + r"[\s,!.]*"
     r"|,\s*" + alternation([w for w in _CORRECTION_WORDS if " " in w or w in ("sorry", "actually", "correction")])
     + r"[\s,!.]*"
+    r"|,\s*no\s*,\s*"  # "budget 1.5k, no, 1800": a bare "no" set off by commas
     # strong words need no punctuation ("austin no wait dallas"); a sentence may open with one ("... actually, ...")
     r"|\s+" + alternation(_STRONG_CORRECTIONS) + r"[\s,!.:]*"
     r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*")
