@@ -54,7 +54,17 @@ _CHILDREN = _T["children"]
 _NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
 _NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]
 _GROWN = [re.compile(p) for p in _CHILDREN["grown"]]
+_GROWN_AFTER = [re.compile(p) for p in _CHILDREN["grown_after"]]
+#: relation words that name a child only with an age under 10 right after them ("my little brother (hes 7)")
+_AGED_ONLY = re.compile(alternation(_CHILDREN["aged_only"]))
+_ATTACHED_AGE = re.compile(_CHILDREN["attached_age"])
+#: animal words that more often name something else ("the lab", "an early bird flight"): see tables/wishes.toml
+_AMBIGUOUS_ANIMALS = frozenset(_T["animals"]["ambiguous"])
+_ANIMAL_TRAVELS = re.compile(_T["animals"]["travels"])
+_ANIMAL_COMPOUND = re.compile(_T["animals"]["compound"])
 _AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
+#: "10 months", "a 9-month": an age under a year, read as 0
+_MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
 #: a traveller named by age: "our 3 yr old", "a 9 month old", "their four-year-old granddaughter", "my 6yo"
 AGE_NOUN = re.compile(rf"\b(?P<n>{_AGE_WORD})[\s-]*(?:(?P<y>years?|yrs?|yr|y)[\s-]*olds?|(?P<mo>months?|mos?|mo)[\s-]*olds?|"
                       r"(?P<yo>yo|y/o|y\.o\.?))\b")
@@ -76,7 +86,8 @@ _AGES = (
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons))"),
     re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
-    re.compile(r"\bof (\d{1,2}) years\b"),  # "one child of 11 years"
+    # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
+    re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
     re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins),?\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
@@ -246,7 +257,7 @@ def _child_ages(text: Text, pos: int) -> list[int]:
     idx = next((i for i, (x, y) in enumerate(bounds) if x == a), None)
     if idx is not None and idx + 1 < len(bounds):
         b = max(b, bounds[idx + 1][1])
-    chunk = text.norm[a:b]
+    chunk = _MONTHS.sub("0 years", text.norm[a:b])  # "baby is 10 months": under a year
     ages: list[int] = []
     for rx in _AGES:
         for m in rx.finditer(chunk):
@@ -271,8 +282,8 @@ def _travels(text: Text, m: re.Match) -> bool:
 def _grown(text: Text, m: re.Match) -> bool:
     """ "our teenage kids", "broke college kids", "three children, all teenagers": no child under 10."""
     s = text.norm
-    return any(rx.search(s[max(0, m.start() - 30):m.start()]) for rx in _GROWN[:1]) or \
-        any(rx.search(s[m.end():m.end() + 30]) for rx in _GROWN[1:])
+    return any(rx.search(s[max(0, m.start() - 40):m.start()]) for rx in _GROWN) or \
+        any(rx.search(s[m.end():m.end() + 30]) for rx in _GROWN_AFTER)
 
 
 def _children(text: Text) -> Wish:
@@ -286,6 +297,12 @@ def _children(text: Text) -> Wish:
         if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
                 not re.search(ANIMALS + r"\W+(?:\w+\W+){0,2}$", s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old"
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
+    # a brother, a sister, a cousin named with an age under 10 right after ("my little brother (hes 7)")
+    for m in _AGED_ONLY.finditer(s):
+        age = _ATTACHED_AGE.match(s, m.end())
+        n = _age(age.group(1)) if age else None
+        if n is not None and n < 10 and _travels(text, m) and not _negated(text, m.start(), m.end(), 3):
+            return Wish("children under 10", Span(m.start(), age.end()), topic=True)
     named = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
     hits = [m for m in named if _travels(text, m)]
     grown = [m for m in hits if _grown(text, m)]
@@ -332,6 +349,9 @@ def house_rules(text: Text) -> Wish:
                 w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
                 if rule == "pets" and not _travels(text, m):
                     continue  # "we'll leave the dog with a sitter"
+                if rule == "pets" and m.group(0) in _AMBIGUOUS_ANIMALS and (
+                        _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):
+                    continue  # "my advisor's old lab", "a lab coat", "an early bird flight": no animal
                 neg = _negated(text, w0, m.end(), 4)
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
