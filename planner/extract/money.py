@@ -162,6 +162,8 @@ def _per(text: Text, start: int, end: int) -> str | None:
                 break
         else:
             break
+    if not found and _per_named_traveller(s, pos):
+        found.append("person")  # "5 engineers … $600 per engineer"
     a = max(text.sentence_of(start)[0], start - 40)
     head = s[a:start]
     if "person" not in found and _PER_PERSON_BEFORE.search(head) and not re.search(
@@ -174,6 +176,21 @@ def _per(text: Text, start: int, end: int) -> str | None:
     if "person" in found:
         return f"person-{length}" if length else "person"
     return length
+
+
+_PER_WORD = re.compile(r"\s*(?:per\s+|/\s*)([a-z]{3,})(?![a-z])")
+#: words after "per" that are never the travellers, even counted elsewhere ("2 weeks … $500 per week")
+_NOT_TRAVELLERS = frozenset(_T["not_money_after"]["words"] + _T["not_money_after"]["small_counts"]
+                            + ["hour", "week", "month", "year", "room", "bed", "car", "ticket", "meal", "leg", "trip"])
+
+
+def _per_named_traveller(s: str, pos: int) -> bool:
+    """ "5 engineers … $600 per engineer": "per" a word the request counts its travellers by is per person."""
+    m = _PER_WORD.match(s, pos)
+    if m is None or m.group(1) in _NOT_TRAVELLERS or _PART.match(s, pos):
+        return False
+    w = re.escape(m.group(1))
+    return re.search(rf"\b(?:\d{{1,2}}|{WORDNUM})\s+(?:[a-z]+\s+)?{w}(?:s|es)\b", s) is not None
 
 
 def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> list[Amount]:

@@ -47,9 +47,10 @@ HOUSE_RULE_TRIGGERS: dict[str, tuple[str, ...]] = {k: tuple(v) + ((ANIMALS,) if 
 _VISIT = re.compile(HOUSE_RULE_TRIGGERS["visitors"][-1])
 CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
                          r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
-                         r"grandsons?|granddaughters?|girls|boys|lads?|lass(?:es)?|nieces?|nephews?)\b")
+                         r"grandsons?|granddaughters?|girls|boys|lads?|lass(?:es)?|nieces?|nephews?|"
+                         r"(?:(?<=our )|(?<=my ))(?:girl|boy)(?![\s-]*friend))\b")  # "our girl of 4 years"
 #: family words that say nothing of age ("my son", "our nieces"): the rule needs their ages
-_FAMILY = re.compile(r"sons?|daughters?|girls|boys|grandsons?|granddaughters?|lads?|lass(?:es)?|nieces?|nephews?")
+_FAMILY = re.compile(r"sons?|daughters?|girls?|boys?|grandsons?|granddaughters?|lads?|lass(?:es)?|nieces?|nephews?")
 _CHILDREN = _T["children"]
 _NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
 _NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]

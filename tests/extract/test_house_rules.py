@@ -26,6 +26,10 @@ def rules(value):
         "we'd like to have some peeps over", "I want to have the girls over for drinks", "we'll have a couple people over",
         "my cousins will swing by the place", "people will be coming over on saturday", "we plan to have my cousins over",
         "we'll host a few ppl one evening", "we'd invite some folks over", "we'll have our neighbours over",
+        # probe 6: an event held at the place, a describing word before the people
+        "we'd want to host a small dinner for clients at the place", "we're hosting a get-together on friday",
+        "we'll host drinks for the team", "we're def having the other girls over one night",
+        "we'll have a few old friends over",
     ],
 )
 def test_visitors_in_any_word_for_people(text):
@@ -45,6 +49,7 @@ def test_a_party_and_visitors_together():
         "my brother, he's 6, and me", "me and my little cousin aged 7",
         "I want to travel with my wife and my two sons (they have 5 and 9 years)",
         "my wife, me and our baby. Baby is 10 months.", "me and my two sons of 5 and 9 years", "our baby, 10 months old, and us",
+        "me, my husband, our girl of 4 years and my mother", "my boy (he's 6) and me",
     ],
 )
 def test_a_traveller_of_any_relation_under_ten(text):
@@ -117,6 +122,7 @@ def test_an_animal_word_for_an_animal_that_travels(text):
 
 
 @pytest.mark.parametrize("text", ["me and my brother", "my sister, 30, and me", "me and my cousin, 3 of us in total",
-                                  "my brother and I are 2", "my sisters (both in their 20s)"])
+                                  "my brother and I are 2", "my sisters (both in their 20s)",
+                                  "my girl friend and I", "me and my boy friend"])
 def test_a_brother_or_sister_with_no_young_age_asks_nothing(text):
     assert rule(text) == (None, False)

@@ -244,6 +244,24 @@ def test_an_amount_for_something_else_than_a_traveller_is_asked(text):
 
 
 @pytest.mark.parametrize(
+    "text",
+    [
+        # "per" the word the request counts its travellers by (probe 6)
+        "Team offsite: 5 engineers. Cap is $600 per engineer.", "3 nurses, $400 per nurse", "two pilots, $900/pilot",
+        "we're 4 cyclists, $250 per cyclist", "six scouts and $150 per scout", "2 interns at $500 per intern",
+    ],
+)
+def test_per_the_word_the_travellers_are_counted_by(text):
+    assert budget(text)[2] == "person"
+
+
+@pytest.mark.parametrize("text", ["2 weeks away, $500 per week", "3 rooms, $200 per room", "2 cars, $100 per car"])
+def test_per_a_counted_thing_is_not_per_person(text):
+    v, unsure, per = budget(text)
+    assert v is None or unsure
+
+
+@pytest.mark.parametrize(
     "text, amount",
     [
         # fractions written in words
