@@ -936,15 +936,21 @@ def _for_others(text: Text, toks: list[_Tok], p: _Phrase) -> bool:
         return False
     s = text.norm
     stays = _has(s, WRITER_STAYS) is not None  # "I'm his assistant and won't be going"
+    before = [t.w for t in toks[max(0, p.start - 2):p.start]]
+    if not stays and not _has(s, THIRD_PERSON) and p.items and all(i.kind == "name" for i in p.items) and \
+            any(toks[i.start].w in HONORIFICS for i in p.items) and ("for" in before or "of" in before[-1:]) and \
+            not any(t.w in SPEAKER or t.w in _FIRST_PLURAL for t in toks):
+        return True  # "On behalf of Dr. Patel: Chicago to Detroit …": a booking for a titled name, no word of the writer
     if not stays and (not _has(s, THIRD_PERSON) or _has(s, WRITER_GOES)):
         return False
     if stays:
         return True
-    before = [t.w for t in toks[max(0, p.start - 2):p.start]]
     after = [t.w for t in toks[p.end:p.end + 2] if t.w != ","]
     return "for" in before or "of" in before[-1:] or bool(after and (after[0] in _THIRD_VERBS or after[0] == "who"))
 
 
+#: words of the writer among others: a request with one of them is no booking for someone else alone
+_FIRST_PLURAL = frozenset({"we", "we're", "were", "we'll", "we'd", "us", "our", "ours", "my", "i'm", "im", "i'll", "i'd"})
 #: a third person who may take companions along ("she's travelling with one colleague")
 _SUBJECTS = ("he", "she", "he's", "she's", "hes", "shes", "he'll", "she'll", "he'd", "she'd")
 #: the writer's own role follows ("I'm the coach", "as their teacher")

@@ -632,3 +632,32 @@ def test_a_number_before_an_unknown_word_for_people(text, n):
 def test_a_number_before_a_thing_is_no_traveller(text):
     r = find_people(Text(text))
     assert r.value in (1, 2, 3) and not r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a booking for one titled name, with no word of the writer (probe 6: "On behalf of Dr. Patel: …")
+        "On behalf of Dr. Patel: Chicago to Detroit, March 8-10, lodging and meals not to exceed $1,400.",
+        "For Ms. Alvarez: LAX to Vegas and back, March 11-13. Budget 1800.",
+        "Trip for Mr. Okafor - Houston to Austin, 3/4-3/6, $900", "Request for Prof. Lindqvist: Boston to Albany, March 9-10",
+        "Booking for Mrs. Reyes. Miami to Tampa, March 2-4.",
+        "Itinerary for Miss Holloway: Denver to Boise, March 5-7",
+        "For Dr. Singh — Chicago to Milwaukee, Mar 3-4, budget $500", "Please book for Mr. Chen. Needs a private room.",
+    ],
+)
+def test_a_booking_for_one_titled_name(text):
+    assert value(text) == 1
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize("text", ["on behalf of Mr. Brandt, Atlanta to Savannah, 3/15-3/17",
+                                  "Travel for Dr. Nakamura, Seattle to Portland, March 21-23, $700"])
+def test_a_booking_for_one_titled_name_before_the_places(tp, text):
+    assert _parsed_people(tp, text)[0] == 1
+
+
+@pytest.mark.parametrize("text", ["Trip for Dr. Patel and me", "For Mr. and Mrs. Lee: Boston to NYC",
+                                  "for Dr. Patel, we need two rooms", "booking for Ms. Alvarez and my husband"])
+def test_a_titled_name_beside_the_writer_or_another(text):
+    assert value(text) != 1
