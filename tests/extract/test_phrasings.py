@@ -5,7 +5,8 @@ corrected); the classes those misses named were then fixed by table entries and 
 file keeps them read right. A second probe of 60, written the same way after that, read 196 of its
 199 fields right on its first run (1 silent: "a room of our own"), and a third of 40 harder ones 148 of
 154 (1 silent), and a fourth of 40 in the voices the held-back authors are said to use 135 of 141 (2 silent:
-a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent). A new class is added here the same way: written first, run after."""
+a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent), and a sixth of 40 on head counts, budgets and house rules 100 of 105 (2
+silent: "our girl of 4 years", "host a small dinner for clients"). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -254,6 +255,51 @@ PROBES = [
     {"q": "Hartford to Boston, March 26-28, family of 3 (our daughter is 9), $900", "org": "Hartford", "dest": "Boston", "house_rule": "children under 10"},
     {"q": "Buffalo to Cleveland, March 1-3, me and my 10-year-old, $600", "org": "Buffalo", "dest": "Cleveland", "house_rule": None},
     {"q": "Fresno to San Francisco, March 11-13, 2 adults, $1,000, Chinese and Mexican food please, no Italian", "org": "Fresno", "dest": "San Francisco", "cuisine": ["Chinese", "Mexican"]},
+]
+
+# a sixth probe (round 3, 40 requests on head counts, budgets and house rules, in voices none of the corpora has):
+# first run 100 of 105 fields right, 2 silent ("our girl of 4 years", "host a small dinner for clients"), 3 asked
+PROBES += [
+    {"q": "Grandpa here. Taking the twins (they just turned 6) from Tulsa to Dallas, March 12-14. I've got about $900 set by.", "people_number": 3, "budget": 900, "house_rule": "children under 10"},
+    {"q": "yo so its me n my 2 roomies, lubbock to austin 3/18-3/20, we got like 250 each, need a spot where we can have ppl over saturday", "people_number": 3, "budget": 750, "house_rule": "visitors"},
+    {"q": "On behalf of Dr. Patel: Chicago to Detroit, March 8-10, lodging and meals not to exceed $1,400.", "people_number": 1, "budget": 1400},
+    {"q": "My husband and I plus my sister and her husband — four of us — Charlotte to Savannah, Mar 17-20. We'd like to keep it to three thousand dollars.", "people_number": 4, "budget": 3000},
+    {"q": "Hola, we are a family: me, my husband, our girl of 4 years and my mother. From San Antonio to Houston 10 to 12 March. We have 1.800 dollars.", "people_number": 4, "budget": 1800, "house_rule": "children under 10"},
+    {"q": "solo trip!! portland to seattle march 5-7, tryna keep it under 500. my pup Biscuit comes w me obv", "people_number": 1, "budget": 500, "house_rule": "pets"},
+    {"q": "Team offsite: 5 engineers, Denver to Boulder... wait no, to Colorado Springs, March 22-24. Cap is $600 per engineer.", "people_number": 5, "budget": 3000},
+    {"q": "Me, the missus and our three lads (all in their twenties now) fancy a trip from Boston to New York, 14th-17th March, five grand all told.", "people_number": 5, "budget": 5000, "house_rule": None},
+    {"q": "Two couples, Phoenix to San Diego, March 3-6, $1,200 per couple.", "people_number": 4},
+    {"q": "Reno to Sacramento for a bachelor party: 8 guys, March 25-27, $300 a guy, gotta be a party house.", "people_number": 8, "budget": 2400, "house_rule": "parties"},
+    {"q": "It'll be just the two of us this time (our son stays with his grandparents). Nashville to Atlanta, March 9-12, $1,500.", "people_number": 2, "budget": 1500, "house_rule": None},
+    {"q": "I'm travelling with my nephew who is 5 and my niece who is 12. Miami to Orlando, March 19-21. $1,100.", "people_number": 3, "budget": 1100, "house_rule": "children under 10"},
+    {"q": "Cleveland to Columbus, 3/4-3/6, three of us, we all smoke, about 700 bucks", "people_number": 3, "budget": 700, "house_rule": "smoking"},
+    {"q": "We are 6 retired teachers going from Albany to Boston on March 15 for 3 days, budget is around eighteen hundred dollars.", "people_number": 6, "budget": 1800},
+    {"q": "Seattle to Spokane Mar 11-13. Party of 3. $1k, actually let's say $1,200 to be safe.", "people_number": 3, "budget": 1200},
+    {"q": "me and my bf + his brother (he's 8, we're watching him that week) from el paso to albuquerque march 4-6, 600", "people_number": 3, "budget": 600, "house_rule": "children under 10"},
+    {"q": "Houston to New Orleans March 18-20. Two adults, our 7-month-old and the dog. Budget $1,300.", "people_number": 3, "budget": 1300, "house_rule": ["children under 10", "pets"]},
+    {"q": "Looking at Pittsburgh to Philadelphia, March 2-4, myself and two colleagues, and we'd want to host a small dinner for clients at the place. $2,000 total.", "people_number": 3, "budget": 2000, "house_rule": "visitors"},
+    {"q": "Going from Denver to Santa Fe, March 10-13, with my wife. We have roughly 2.5k. The 2019 trip was lovely, let's repeat it.", "people_number": 2, "budget": 2500},
+    {"q": "Orlando to Tampa, March 5-7. There'll be 4 of us: me, my two daughters (14 and 16) and my mom. $1,000", "people_number": 4, "budget": 1000, "house_rule": None},
+    {"q": "A quick one: Baltimore → Richmond, 3/12–3/14, 2 people, 350 each.", "people_number": 2, "budget": 700},
+    {"q": "Our book club (seven ladies) wants a weekend in Charleston from Columbia, March 25-27, about 200 per lady.", "people_number": 7, "budget": 1400},
+    {"q": "Minneapolis to Chicago, March 18-20, 2 ppl, budget: fifteen hundred, no pets please we're allergic", "people_number": 2, "budget": 1500, "house_rule": None},
+    {"q": "Please arrange travel for three members of our research group, Ann Arbor to Detroit, March 7-9, $450 per member.", "people_number": 3, "budget": 1350},
+    {"q": "Salt Lake to Las Vegas Mar 20-23, my best friend and me, one and a half grand between us, we'd like to throw a birthday party at the rental", "people_number": 2, "budget": 1500, "house_rule": "parties"},
+    {"q": "Austin → Houston, March 3-5, me and my little sister (she's 9) and my dad. $800", "people_number": 3, "budget": 800, "house_rule": "children under 10"},
+    {"q": "Atlanta to Birmingham March 11-13, 2 adults. We want a lab-friendly place: our yellow lab is coming!", "people_number": 2, "house_rule": "pets"},
+    {"q": "Visiting the marine biology lab at the university in Miami, from Tampa, March 9-11, just me, $600", "people_number": 1, "budget": 600, "house_rule": None},
+    {"q": "Boise to Portland March 14-16. My wife and I. We want to see old friends who'll drop by the Airbnb. 1,000 dollars", "people_number": 2, "budget": 1000, "house_rule": "visitors"},
+    {"q": "San Francisco to Los Angeles, 3/22-3/25, a group of five, $350/person", "people_number": 5, "budget": 1750},
+    {"q": "Kansas City to St. Louis, March 6-8, 4 adults and 2 kids (ages 3 and 11), budget $2,400", "people_number": 6, "budget": 2400, "house_rule": "children under 10"},
+    {"q": "Dallas to Oklahoma City, March 12-13, me and 3 coworkers, 900 max, no partying obviously, it's a work trip", "people_number": 4, "budget": 900, "house_rule": None},
+    {"q": "From Raleigh to Asheville, 18-20 March. Us: two grandparents and our grandson (he is 10). Budget $1,200.", "people_number": 3, "budget": 1200, "house_rule": None},
+    {"q": "Philly to DC march 4-6 for me and 4 sorority sisters, 250/girl, we're def having the other girls over one night", "people_number": 5, "budget": 1250, "house_rule": "visitors"},
+    {"q": "Newark to Boston, March 17-19. 2 people. $800 or so — hmm, make it $950.", "people_number": 2, "budget": 950},
+    {"q": "Tucson to Phoenix, March 1-3, a retired couple with a parrot, about half a grand", "people_number": 2, "budget": 500, "house_rule": "pets"},
+    {"q": "Louisville to Nashville, March 24-26, 3 ppl. Spending cap: 1,350 USD. Early bird flights if possible.", "people_number": 3, "budget": 1350, "house_rule": None},
+    {"q": "Memphis to Little Rock March 5-7, we're a family of five (kids are 2, 6 and 13), two grand", "people_number": 5, "budget": 2000, "house_rule": "children under 10"},
+    {"q": "Hi, I am Priya, going with my husband and my in-laws from Columbus to Cincinnati, 11 to 13 March, the budget is 1600 USD in total.", "people_number": 4, "budget": 1600},
+    {"q": "Omaha to Des Moines March 19-20 just me and my cousin (we're both 19), $400", "people_number": 2, "budget": 400, "house_rule": None},
 ]
 
 
