@@ -1083,7 +1083,7 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
     if reading.value is None and not _unknown_count(text.norm):
-        guessed = _guessed_count(text, toks)
+        guessed = _guessed_count(text, toks) or _one_other(text)
         if guessed is not None:
             return guessed
     if reading.value is None and taken is not None and not _unknown_count(text.norm):
@@ -1091,6 +1091,34 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
         if bare is not None:
             return bare
     return reading
+
+
+#: a form's label for the one traveller, then a name ("traveler J. Kim", "Passenger: Mr. Jones", "Traveller: Dr. A. Singh")
+_HON = r"(?i:" + "|".join(HONORIFICS) + r")\.?\s+"
+_LABELLED = re.compile(r"\b(?i:" + "|".join(sorted(_T["others"]["labels"], key=len, reverse=True)) + r")"
+                       rf"(?:\s*:\s*(?:{_HON})?(?:[A-Z]\.\s*){{0,2}}|\s+(?:{_HON}(?:[A-Z]\.\s*){{0,2}}|(?:[A-Z]\.\s*){{1,2}}))"
+                       r"[A-Z][a-z'\-]+\b(?!\s*(?:and\b|&|\+|/|,\s*(?:(?i:" + "|".join(HONORIFICS) + r")\b|[A-Z]\.)))")
+#: a booking for one person by role, spoken of as he or she ("Arranging travel for our board chair: … He will not
+#: drive himself"): up to three words after "for our/the/my", then a stop
+_FOR_ROLE = re.compile(r"\b(?:for|on behalf of)\s+(?:our|the|my)\s+((?:[a-z]+\s+){0,2}[a-z]+)\s*(?=[:;,.(]|\s+who\b)")
+_ONE_PRONOUN = re.compile(r"\b(?:he|she|he's|she's|he'll|she'll|he'd|she'd|his|her|him|himself|herself)\b")
+_NOT_ONE = re.compile(r"\b(?:we|we're|we'll|us|our|i|i'm|i'll|i'd|me|my|they|they're|them|their|both|each)\b")
+
+
+def _one_other(text: Text) -> PeopleReading | None:
+    """One traveller the writer books for, where nothing else names anyone: a form's label and a name
+    ("traveler J. Kim"), or a role spoken of as he or she and no one else ("for our board chair: … He will …")."""
+    m = _LABELLED.search(text.raw)
+    if m and not re.search(r"\b(?:travell?ers|passengers|guests)\b", text.norm):
+        span = Span(m.start(), m.end())
+        return PeopleReading(1, span, False, f"{text.quote_span(span)!r}: one traveller named", spans=[span])
+    m = _FOR_ROLE.search(text.norm)
+    rest = text.norm[m.end():] if m else ""
+    if m and _ONE_PRONOUN.search(rest) and not _NOT_ONE.search(text.norm[:m.start()] + " " + rest):
+        span = Span(m.start(1), m.end(1))
+        return PeopleReading(1, span, True, f"read {text.quote_span(span)!r}, spoken of as he or she, as the one "
+                             "traveller (the writer does not go?)", spans=[span])
+    return None
 
 
 def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:

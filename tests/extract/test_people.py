@@ -661,3 +661,40 @@ def test_a_booking_for_one_titled_name_before_the_places(tp, text):
                                   "for Dr. Patel, we need two rooms", "booking for Ms. Alvarez and my husband"])
 def test_a_titled_name_beside_the_writer_or_another(text):
     assert value(text) != 1
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # one person named or by role, booked for by someone who does not travel
+        "For Ms. Alvarez: LAX to Vegas and back, March 11-13. Budget 1800. She'd like Italian options.",
+        "Arranging travel for our board chair: Washington to Chicago. He will not drive himself.",
+        "TRV REQ #4471: traveler J. Kim; ORD to MSP; dep 03/09/2022; ret 03/11/2022",
+        "TRV REQ #4502: traveler T. Brandt; LGA to ATL; budget: pending approval.",
+        "Passenger: Mr. Jones. Boston to Denver, March 3-5.", "Traveller: Dr. A. Singh, Chicago to Austin",
+        "Please book for Mr. Chen. He needs a private room.", "a trip for our provost; she won't fly",
+        "Arranging a trip for the head of sales; he prefers Italian food.", "travel for Dr. Okafor, who flies out Monday",
+        "Booking on behalf of our new hire. She starts in Denver on March 7.",
+    ],
+)
+def test_one_person_booked_for_by_name_or_role(text):
+    assert value(text) == 1
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # no one label and one name: not one traveller
+        "Traveler: Smith and Jones, Boston to Denver", "Passengers: Mr. Jones, Mrs. Jones", "traveller names: Ann and Bob",
+        "Traveler Reviews matter to us, 3 of us", "passenger Seats by the window for the 2 of us",
+        "Arranging travel for our board chair and his wife: Washington to Chicago. He will not drive.",
+        "for our team lead; we will all go with him, 4 of us",
+    ],
+)
+def test_no_single_labelled_or_role_traveller(text):
+    assert value(text) != 1
+
+
+def test_a_role_spoken_of_as_he_or_she_is_read_to_confirm():
+    r = find_people(Text("Arranging a trip for the head of sales; he prefers Italian food."))
+    assert (r.value, r.uncertain) == (1, True) and "he or she" in r.note
