@@ -90,7 +90,7 @@ _AGES = (
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
     re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
-    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins),?\s+{_AGES_LIST}\b"
+    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)[,:]?\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
 )
 
@@ -251,19 +251,25 @@ def _hedged(text: Text, pos: int) -> bool:
 
 
 # ------------------------------------------------------------------ house rules
-def _child_ages(text: Text, pos: int) -> list[int]:
+def _child_ages(text: Text, pos: int, spans: list[Span] | None = None) -> list[int]:
+    """The ages under 18 given in the sentence at ``pos`` (or the next); the stretches that give them go to ``spans``."""
     a, b = text.sentence_of(pos)
     # the ages may follow in the next sentence ("… my two daughters and me? … The girls are 7 and 11.")
     bounds = text.sentence_bounds
     idx = next((i for i, (x, y) in enumerate(bounds) if x == a), None)
     if idx is not None and idx + 1 < len(bounds):
         b = max(b, bounds[idx + 1][1])
-    chunk = _MONTHS.sub("0 years", text.norm[a:b])  # "baby is 10 months": under a year
+    chunk = text.norm[a:b]
     ages: list[int] = []
     for rx in _AGES:
         for m in rx.finditer(chunk):
-            ages += [x for x in (_age(w) for w in re.findall(_AGE_WORD, m.group(1))) if x is not None]
-    return [x for x in ages if x <= 17]
+            found = [0 if _MONTHS.match(chunk, a1.start()) else _age(a1.group(0))  # "baby is 10 months": under a year
+                     for a1 in re.finditer(_AGE_WORD, chunk[:m.end(1) + 12]) if a1.start() >= m.start(1) and a1.end() <= m.end(1)]
+            young = [x for x in found if x is not None and x <= 17]
+            ages += young
+            if young and spans is not None:
+                spans.append(Span(a + m.start(), a + m.end()))
+    return ages
 
 
 def _travels(text: Text, m: re.Match) -> bool:
@@ -308,20 +314,25 @@ def _children(text: Text) -> Wish:
     hits = [m for m in named if _travels(text, m)]
     grown = [m for m in hits if _grown(text, m)]
     hits = [m for m in hits if m not in grown]
+    # "both above 10": the words that make them grown are explained, for the audit
+    older = [Span(m.end(), m.end() + g.end()) for m in grown for g in
+             (rx.match(s[m.end():m.end() + 30]) for rx in _GROWN_AFTER) if g]
     # sons, daughters, girls and boys count only with their ages given
     kids = [m for m in hits if not _FAMILY.fullmatch(m.group(0))]
     family = [m for m in hits if m not in kids]
     if not hits:
         if named or re.search(r"\b(?:no kids|without kids|no children|adults only|adults-only)\b", s):
-            return Wish(None, topic=True)
+            return Wish(None, topic=True, spans=older)
         return Wish(None)
-    ages = sorted({a for m in hits for a in _child_ages(text, m.start())})
+    said: list[Span] = []  # the stretches giving ages: explained, for the audit
+    ages = sorted({a for m in hits for a in _child_ages(text, m.start(), said)})
     first = (kids or family)[0]
     span = Span(first.start(), first.end())
     if ages:
         if any(a < 10 for a in ages):
-            return Wish("children under 10", span, topic=True)
-        return Wish(None, span, topic=True, notes=[f"children aged {', '.join(map(str, ages))}: no children-under-10 rule needed"])
+            return Wish("children under 10", span, topic=True, spans=[span, *said])
+        return Wish(None, span, topic=True, notes=[f"children aged {', '.join(map(str, ages))}: no children-under-10 rule needed"],
+                    spans=[span, *said])
     if not kids:
         grown = [m for m in family if re.search(r"\b(?:adult|grown(?:-up)?|teenage|college|older|married)\s+(?:\w+\s+)?$",
                                                   s[max(0, m.start() - 20):m.start()])]
@@ -377,9 +388,9 @@ def house_rules(text: Text) -> Wish:
             spans.append(span)
             uncertain = uncertain or unc
     if not rules:
-        return Wish(None, notes=notes, topic=topic, uncertain=kids.uncertain)
+        return Wish(None, notes=notes, topic=topic, uncertain=kids.uncertain, spans=kids.spans)
     value: str | list[str] = rules[0] if len(rules) == 1 else rules
-    return Wish(value, _cover(spans), uncertain, notes, topic, spans)
+    return Wish(value, _cover(spans), uncertain, notes, topic, spans + [x for x in kids.spans if x not in spans])
 
 
 def _cover(spans: list[Span]) -> Span:

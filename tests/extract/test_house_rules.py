@@ -49,7 +49,7 @@ def test_a_party_and_visitors_together():
         "my brother, he's 6, and me", "me and my little cousin aged 7",
         "I want to travel with my wife and my two sons (they have 5 and 9 years)",
         "my wife, me and our baby. Baby is 10 months.", "me and my two sons of 5 and 9 years", "our baby, 10 months old, and us",
-        "me, my husband, our girl of 4 years and my mother", "my boy (he's 6) and me",
+        "me, my husband, our girl of 4 years and my mother", "my boy (he's 6) and me", "me, my husband, 3 kids: 1, 3 and 5",
     ],
 )
 def test_a_traveller_of_any_relation_under_ten(text):
@@ -126,3 +126,24 @@ def test_an_animal_word_for_an_animal_that_travels(text):
                                   "my girl friend and I", "me and my boy friend"])
 def test_a_brother_or_sister_with_no_young_age_asks_nothing(text):
     assert rule(text) == (None, False)
+
+
+def _parsed(tp, text):
+    from tripsmt.planner.extract import parse_request
+
+    return parse_request(text, tp)
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text",
+    [
+        # the ages that settle the children rule explain their numbers: no "the request also says '5'"
+        "Myself and family (wife + 2 kids, both above 10), Chicago to Seattle, 7 days from March 19, budget $8,000",
+        "me, my husband, 3 kids: 1, 3 and 5. Killeen to San Antonio, 3/18-3/20, $1,000",
+        "I travel with my wife and my two sons (they have 5 and 9 years), Miami to Atlanta, March 17-20, $2,500",
+    ],
+)
+def test_ages_read_are_no_stray_numbers(tp, text):
+    r = _parsed(tp, text)
+    assert "also says" not in (r.fields["people_number"].note or "")
