@@ -390,6 +390,7 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     a month or a day ("march 7-10, 2 ppl, 2000") and round; "(2023)" is only ever read to confirm."""
     s = text.norm
     found: list[tuple[float, Span, bool]] = []
+    years: list[tuple[float, Span, bool]] = []  # "(2019)": a year, unless nothing else could be the budget
     for m in _BARE.finditer(s):
         span = Span(m.start(), m.end())
         if any(span.overlaps(t) for t in taken) or _NOT_MONEY_AFTER.match(s[m.end():]) or \
@@ -413,7 +414,12 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
             # "march 26-29, 2000": the budget, or a year? (asked); so is any number a writer would not round
             # ("(2023)", "2023 trip": a year, never a confident budget)
             alone = not _after_date_word(s, span.start) and v % 100 == 0
+            if not alone and v % 100:
+                years.append((v, span, alone))
+                continue
         found.append((v, span, alone))
+    if not found:
+        found = years  # "(2023)" and nothing else: read to confirm
     if not found:
         return BudgetReading(None, None)
     v, span, alone = found[-1]

@@ -327,3 +327,17 @@ def test_a_year_is_never_a_confident_budget(tp, text):
 )
 def test_an_amount_for_each_traveller_times_the_travellers(tp, text, amount):
     assert _parsed_budget(tp, text)[0] == amount
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a year-like number beside the budget is the year (probe 7: "600. Last time (2019) it rained")
+        "Houston to Austin March 4-6, 2 ppl, 600. Last time (2019) it rained the whole time lol",
+        "Boston to NYC, 3 days from March 4, 2 ppl, 900 - we went in 2018 too", "2021 was great! Denver to Austin, March 3-5, 2 ppl, 1100",
+        "Seattle to Portland 3/4-3/6, 2 of us, 750, first trip since 2019",
+    ],
+)
+def test_a_year_beside_a_bare_budget(tp, text):
+    assert _parsed_budget(tp, text)[0] in (600, 900, 1100, 750)

@@ -6,7 +6,7 @@ file keeps them read right. A second probe of 60, written the same way after tha
 199 fields right on its first run (1 silent: "a room of our own"), and a third of 40 harder ones 148 of
 154 (1 silent), and a fourth of 40 in the voices the held-back authors are said to use 135 of 141 (2 silent:
 a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent), and a sixth of 40 on head counts, budgets and house rules 100 of 105 (2
-silent: "our girl of 4 years", "host a small dinner for clients"). A new class is added here the same way: written first, run after."""
+silent: "our girl of 4 years", "host a small dinner for clients"), and a seventh of 25 64 of 65 (0 silent). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -300,6 +300,36 @@ PROBES += [
     {"q": "Memphis to Little Rock March 5-7, we're a family of five (kids are 2, 6 and 13), two grand", "people_number": 5, "budget": 2000, "house_rule": "children under 10"},
     {"q": "Hi, I am Priya, going with my husband and my in-laws from Columbus to Cincinnati, 11 to 13 March, the budget is 1600 USD in total.", "people_number": 4, "budget": 1600},
     {"q": "Omaha to Des Moines March 19-20 just me and my cousin (we're both 19), $400", "people_number": 2, "budget": 400, "house_rule": None},
+]
+
+# a seventh (25 more on the same fields, written after the sixth's fixes, run once): 64 of 65 right, 0 silent (a
+# year beside a bare budget, "600. Last time (2019)", read as the budget and asked)
+PROBES += [
+    {"q": "Cincinnati to Cleveland, Mar 9-11, me & two of my bandmates, $175 a dude", "people_number": 3, "budget": 525},
+    {"q": "For Mrs. Okonkwo: Atlanta to Charlotte, March 14-16, not more than $1,100.", "people_number": 1, "budget": 1100},
+    {"q": "dallas to houston 3/4-3/6 me and the wife plus our daughter (she's 3), call it two and a half grand", "people_number": 3, "budget": 2500, "house_rule": "children under 10"},
+    {"q": "Boston to Portland ME, March 20-22. Four of us, $900, er, actually $1,000.", "people_number": 4, "budget": 1000},
+    {"q": "Phoenix to Tucson, March 5-6, solo, and my old lab partner might meet me there for dinner. $400", "people_number": 1, "budget": 400, "house_rule": None},
+    {"q": "we're 3 nurses going from Tampa to Miami, March 12-14, $300 per nurse, and we'd like to have a few coworkers over on saturday", "people_number": 3, "budget": 900, "house_rule": "visitors"},
+    {"q": "My wife and I, plus our grandkids (8 and 11). Detroit to Chicago, March 18-20. Around $1,600.", "people_number": 4, "budget": 1600, "house_rule": "children under 10"},
+    {"q": "Seattle to Vancouver... no, Seattle to Portland, March 7-9, 2 people, budget 800, no wait, 850", "people_number": 2, "budget": 850},
+    {"q": "Austin to San Antonio, March 11-13, 6 friends, the place has to be cool with parties, $250/friend", "people_number": 6, "budget": 1500, "house_rule": "parties"},
+    {"q": "Nashville to Memphis Mar 3-5, me and my cousin (he's 7, I'm his guardian for the week), $700", "people_number": 2, "budget": 700, "house_rule": "children under 10"},
+    {"q": "Denver to Salt Lake City, March 21-24, our whole family of 5, kids are all teenagers, budget three thousand", "people_number": 5, "budget": 3000, "house_rule": None},
+    {"q": "Passenger: Ms. R. Alvarez. Route: San Diego to Sacramento. Dates: 3/9-3/11. Budget: $950.", "people_number": 1, "budget": 950},
+    {"q": "2 adults going Richmond to Norfolk, March 15-17, kids are staying with their aunt, $650", "people_number": 2, "budget": 650, "house_rule": None},
+    {"q": "Orlando to Jacksonville, March 26-28, 4 adults, we'll host a barbecue for the neighbours one evening, $1,200", "people_number": 4, "budget": 1200, "house_rule": "visitors"},
+    {"q": "Indianapolis to Louisville, 3/8-3/10, party of 2, half a grand tops", "people_number": 2, "budget": 500},
+    {"q": "Houston to Austin March 4-6, 2 ppl, 600. Last time (2019) it rained the whole time lol", "people_number": 2, "budget": 600},
+    {"q": "Milwaukee to Madison, March 12-13, the three of us, 150 a head, and our bird Kiwi travels with us", "people_number": 3, "budget": 450, "house_rule": "pets"},
+    {"q": "Raleigh to Wilmington, March 19-21, me, my sister and her son (he is 4), $900 total", "people_number": 3, "budget": 900, "house_rule": "children under 10"},
+    {"q": "Las Vegas to Phoenix, March 2-4, 5 golf buddies, $400 per buddy, need a house that's ok with a party", "people_number": 5, "budget": 2000, "house_rule": "parties"},
+    {"q": "Kansas City to Omaha March 10-12 just me, $500, and I'd love to see the bird sanctuary", "people_number": 1, "budget": 500, "house_rule": None},
+    {"q": "Pittsburgh to Cleveland March 6-8, two of our sales reps, $700 each", "people_number": 2, "budget": 1400},
+    {"q": "New York to Boston, March 17-19, me and my two little brothers (6 and 8), $1,000", "people_number": 3, "budget": 1000, "house_rule": "children under 10"},
+    {"q": "Chicago to St. Louis, March 23-25, 3 of us, about 1.2k, maybe 1.4k max", "people_number": 3, "budget": 1400},
+    {"q": "Albuquerque to Santa Fe, March 14-15, our group of 4 retirees, one and a half thousand all in", "people_number": 4, "budget": 1500},
+    {"q": "Charlotte to Atlanta, March 25-27, me + my 2 teammates, $350 per teammate, no smoking", "people_number": 3, "budget": 1050, "house_rule": None},
 ]
 
 
