@@ -1082,6 +1082,10 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    if reading.value in (None, 1):
+        listed = _listed_names(text, toks, places or [])
+        if listed is not None:
+            return listed
     if reading.value is None and not _unknown_count(text.norm):
         guessed = _guessed_count(text, toks) or _one_other(text)
         if guessed is not None:
@@ -1118,6 +1122,59 @@ def _one_other(text: Text) -> PeopleReading | None:
         span = Span(m.start(1), m.end(1))
         return PeopleReading(1, span, True, f"read {text.quote_span(span)!r}, spoken of as he or she, as the one "
                              "traveller (the writer does not go?)", spans=[span])
+    return None
+
+
+#: what joins the names of a list ("me, jake and dev", "me & jo & lee", "me + raj")
+_LIST_JOINS = frozenset({",", "and", "&", "+", "n"})
+
+
+def _name_like(t: _Tok, places: list[Span]) -> bool:
+    """A lower-case word no table knows, where a list of people stands: a first name ("jake", "dev"), to confirm."""
+    w = t.w
+    return bool(re.fullmatch(r"[a-z]{2,10}", w)) and not (
+        w in FUNCTION_WORDS or w in NOT_PEOPLE or w in THINGS or w in NOT_COMPANIONS or w in NOT_NAMES or w in PETS
+        or w in SPEAKER or w in JOINS or w in POSSESSIVES or w in UNITS or w in GROUPS or w in HONORIFICS
+        or w in RELATIONS or _relation(w, True) or any(Span(t.start, t.end).overlaps(p) for p in places))
+
+
+def _listed_names(text: Text, toks: list[_Tok], places: list[Span]) -> PeopleReading | None:
+    """ "its me, jake, tyler, marcus and dev", "jake, tyler and me": the writer in a list of lower-case words no table
+    knows: the writer and that many named, to confirm (the words may be no one's names)."""
+    toks = [t for k, t in enumerate(toks) if not (t.w == "," and k + 1 < len(toks) and toks[k + 1].w in ("and", "&"))]
+
+    def name(k: int) -> bool:  # a word before "to" is a route's start ("…, chicago to detroit")
+        return _name_like(toks[k], places) and not (k + 1 < len(toks) and toks[k + 1].w in ("to", "->", "from"))
+
+    for i, t in enumerate(toks):
+        if t.w not in ("me", "i", "myself"):
+            continue
+        names: list[int] = []
+        k = i + 1  # forwards: "me, jake and dev"; the first name may follow with no comma ("me jess and kate")
+        while k + 1 < len(toks) and toks[k].w in _LIST_JOINS and name(k + 1):
+            names.append(k + 1)
+            k += 2
+        if not names and k + 2 < len(toks) and name(k) and toks[k + 1].w in _LIST_JOINS:
+            j = k
+            while j < len(toks) and name(j):
+                names.append(j)
+                j += 1
+                if j + 1 < len(toks) and toks[j].w in _LIST_JOINS and name(j + 1):
+                    j += 1
+                else:
+                    break
+            k = j
+        k = i - 1  # backwards: "jake, tyler and me"
+        while k - 1 >= 0 and toks[k].w in _LIST_JOINS and name(k - 1):
+            names.insert(0, k - 1)
+            k -= 2
+        if len(names) < (1 if text.all_lower else 2) or (len(names) == 1 and toks[i].w == "i"):
+            continue
+        a, b = min(names + [i]), max(names + [i])
+        span = Span(toks[a].start, toks[b].end)
+        n = len(names) + 1
+        return PeopleReading(n, span, True, f"read {text.quote_span(span)!r} as {n} travellers: are "
+                             + ", ".join(repr(toks[j].w) for j in names) + " people's names? (confirm)", spans=[span])
     return None
 
 

@@ -698,3 +698,24 @@ def test_no_single_labelled_or_role_traveller(text):
 def test_a_role_spoken_of_as_he_or_she_is_read_to_confirm():
     r = find_people(Text("Arranging a trip for the head of sales; he prefers Italian food."))
     assert (r.value, r.uncertain) == (1, True) and "he or she" in r.note
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer and first names in lower case, listed: that many, to confirm
+        ("guys trip!! its me, jake, tyler, marcus and dev. from denver", 5), ("me, sam and alex going to austin", 3),
+        ("me, tom, and priya, 900 total", 3), ("me jess and kate, march 4-6", 3), ("me & jo & lee", 3),
+        ("its me, ana, bea, cam, dee and eve lol", 6), ("me + raj + tom, chicago to detroit", 3),
+        ("jake, tyler and me from denver", 3), ("me, nico and sofia (my cousins)", 3), ("me and dev", 2),
+    ],
+)
+def test_the_writer_and_first_names_in_lower_case(text, n):
+    r = find_people(Text(text))
+    assert r.value == n and (r.uncertain or n == 2)
+
+
+@pytest.mark.parametrize("text", ["me, food and fun", "me, nothing and nobody", "me, march and april", "me, myself and i"])
+def test_a_list_of_everyday_words_is_no_confident_count(text):
+    r = find_people(Text(text))
+    assert r.value in (None, 1) or r.uncertain
