@@ -82,6 +82,9 @@ def test_shared_folder_is_resolved_at_session_start(tmp_path):
 
 
 NO_MODEL = '''
+import sys
+import types
+
 import pytest
 
 import tripsmt.planner.llm.models as models
@@ -93,6 +96,9 @@ def _missing(name=None):
 
 
 models.resolve_model = _missing  # this machine has no model
+# the runtime may be installed or not (the fast suite runs without it): stand it in, so the missing
+# model, not the missing llama_cpp, is what the fixture reports
+sys.modules.setdefault("llama_cpp", types.ModuleType("llama_cpp"))
 
 
 @pytest.mark.model
