@@ -101,9 +101,9 @@ def compact_plan(verdict: Any) -> Table:
         if travel != NOTHING:
             text.append(f" · {_travel(travel)}")
         details = []
-        meals = [_name(str(day.get(m, NOTHING)), cities) for m in MEALS]
-        if any(m != NOTHING for m in meals):
-            details.append("meals: " + ", ".join(meals))
+        meals = [f"{m} {_name(str(day[m]), cities)}" for m in MEALS if str(day.get(m, NOTHING)) != NOTHING]
+        if meals:  # each meal says which it is: "lunch Moksha, dinner Coco Bambu"
+            details.append(", ".join(meals))
         sights = [_name(s.strip(), cities) for s in str(day.get("attraction", NOTHING)).split(";") if s.strip()]
         if sights and sights != [NOTHING]:
             details.append("see: " + "; ".join(sights))

@@ -79,8 +79,11 @@ def test_five_day_plan_fits_a_40_line_terminal():
         assert " ".join(name.split()) in flat, (key, name)
     full = _terminal("solve", EXAMPLES / "demo_trip_multi.json", "--full")
     assert full.returncode == 0 and len(full.stdout.splitlines()) > 40
-    for item in ("breakfast", "accommodation", "Within Sandbox (is_valid_information_in_sandbox)"):
+    for item in ("accommodation", "Within Sandbox (is_valid_information_in_sandbox)"):
         assert item in full.stdout and item not in res.stdout
+    # each meal says which meal it is (not "-, -, Moksha")
+    meals = [f"{key} {plan[2][key].rsplit(', ', 1)[0]}" for key in ("breakfast", "lunch", "dinner")]
+    assert all(" ".join(m.split()) in flat for m in meals), meals
 
 
 def test_undecided_exits_4(tmp_path, monkeypatch):
