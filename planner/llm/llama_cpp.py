@@ -21,9 +21,12 @@ from __future__ import annotations
 import ctypes
 import json
 import os
+import signal
 import sys
+import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
 try:
@@ -109,6 +112,44 @@ def _import_llama():
 _QUIET_LOG: list[Any] = []
 
 
+@contextmanager
+def _abortable_load(llama_cpp) -> Iterator[None]:
+    """Ctrl-C while llama.cpp loads a model stops the load at once (``KeyboardInterrupt``).
+
+    Left alone it is lost: Python raises it inside whichever ctypes callback runs next (llama.cpp
+    logs hundreds of lines while loading), and ctypes swallows exceptions raised in callbacks,
+    so the load, and the plan, ran on. Here SIGINT only sets a flag, and llama.cpp's load-progress
+    callback (called as the tensors load) answers "stop" once it is set; the interrupt is raised
+    when the load returns. Outside the main thread no handler can be set and nothing changes.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    stop: list[int] = []
+    progress = llama_cpp.llama_progress_callback(lambda fraction, user_data: not stop)
+    lib = sys.modules.get("llama_cpp.llama_cpp", llama_cpp)
+    defaults = lib.llama_model_default_params
+
+    def params():  # llama-cpp-python's Llama() takes no progress callback: it is set on its params
+        p = defaults()
+        p.progress_callback = progress
+        return p
+
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: stop.append(signum))
+    lib.llama_model_default_params = params
+    try:
+        yield
+    except (ValueError, RuntimeError, OSError):
+        if stop:  # the load was stopped on purpose
+            raise KeyboardInterrupt from None
+        raise
+    finally:
+        lib.llama_model_default_params = defaults
+        signal.signal(signal.SIGINT, previous)
+    if stop:
+        raise KeyboardInterrupt
+
+
 class _Engine:
     """A loaded model with one context; the KV cache holds ``llm.input_ids[:llm.n_tokens]``."""
 
@@ -138,11 +179,12 @@ class _Engine:
         if old is not None:
             old.close()
         try:
-            self.llm = llama_cpp.Llama(
-                model_path=str(self.model.path), n_ctx=n_ctx, n_batch=self.n_batch, n_ubatch=self.n_batch,
-                n_threads=self.threads, n_threads_batch=self.threads_batch, seed=self.seed, logits_all=False,
-                verbose=False,
-            )
+            with _abortable_load(llama_cpp):
+                self.llm = llama_cpp.Llama(
+                    model_path=str(self.model.path), n_ctx=n_ctx, n_batch=self.n_batch, n_ubatch=self.n_batch,
+                    n_threads=self.threads, n_threads_batch=self.threads_batch, seed=self.seed, logits_all=False,
+                    verbose=False,
+                )
         except (ValueError, RuntimeError, OSError) as exc:
             raise BackendUnavailable(f"llama.cpp could not load {self.model.path}: {exc}",
                                      hint="check that the file is a complete GGUF model") from None
