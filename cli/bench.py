@@ -87,18 +87,16 @@ def travelplanner(
 
             if input_kind == InputKind.nl:
                 from tripsmt.planner.bench.natural import run_natural
-                from tripsmt.planner.bench.workers import stop_on_signals
 
                 be = None
                 if backend != "none":
                     from tripsmt.cli.model import backend_from_options
 
                     be = backend_from_options(backend, model=model, quiet=json_out)
-                with stop_on_signals() as stop:
-                    result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode.value, model_code=model_code,
-                                         timeout=timeout, optimize=optimize.value if optimize else None,
-                                         progress=step, should_stop=stop)
-                    result.interrupted = stop.signal
+                # Ctrl-C (or SIGTERM) raises at once, in the query it lands in: that query is
+                # dropped and the ones before it are scored
+                result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode.value, model_code=model_code,
+                                     timeout=timeout, optimize=optimize.value if optimize else None, progress=step)
             else:
                 result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
                                    optimize=optimize.value if optimize else None, progress=step,

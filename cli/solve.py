@@ -15,14 +15,10 @@ from tripsmt.cli.common import (
     OptimizeOption,
     choose_db,
     console,
-    err_console,
     print_json,
     reported_errors,
 )
-from tripsmt.planner.errors import ExitCode, SpecError
-
-#: Z3's reason when Ctrl-C cancelled its check (it catches SIGINT itself while it runs)
-Z3_INTERRUPTED = "interrupted from keyboard"
+from tripsmt.planner.errors import ExitCode, SpecError, raise_if_cancelled
 
 
 def solve_command(
@@ -55,9 +51,7 @@ def solve_command(
             raise
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
             result = solve_and_verify(spec, path, timeout=timeout, optimize=optimize.value if optimize else None)
-        if result.status == "unknown" and Z3_INTERRUPTED in (result.reason_unknown or ""):
-            err_console.print("[yellow]interrupted[/]", highlight=False)
-            raise typer.Exit(int(ExitCode.INTERRUPTED))
+        raise_if_cancelled(result)  # Ctrl-C reached Z3: interrupted (exit 130), not undecided
         if json_out:
             print_json(result.to_dict())
         else:

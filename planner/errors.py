@@ -21,6 +21,7 @@ class ExitCode(IntEnum):
     UNDECIDED = 4
     MODEL = 5
     UNVERIFIED = 6
+    ENDED = 7  # the person stopped at a question: not an error
     INTERNAL = 70  # EX_SOFTWARE of sysexits.h
     INTERRUPTED = 130  # 128 + SIGINT, as shells report Ctrl-C
 
@@ -34,9 +35,21 @@ EXIT_CODES: dict[ExitCode, str] = {
     ExitCode.UNDECIDED: "solver undecided (timeout or unknown): neither a plan nor a proof that none exists",
     ExitCode.MODEL: "language model or code sandbox problem: no model file, a backend or server that fails, a sandbox that died",
     ExitCode.UNVERIFIED: "the solver's plan failed independent verification",
+    ExitCode.ENDED: "you stopped at a question before anything was planned: 'n' to 'Plan this trip?', or Ctrl-D",
     ExitCode.INTERNAL: "internal error (a bug): `tripsmt --debug …` shows the traceback",
     ExitCode.INTERRUPTED: "interrupted (Ctrl-C or SIGTERM); a bench writes what it solved so far",
 }
+
+
+#: Z3's reasons for an ``unknown`` answer when Ctrl-C cancelled its check (Z3 catches SIGINT itself
+#: while a check runs, so Python never sees the KeyboardInterrupt)
+Z3_CANCELLED = ("canceled", "interrupted from keyboard")
+
+
+def raise_if_cancelled(result) -> None:
+    """Ctrl-C reached Z3 during ``result``'s check: go on as Python would have (KeyboardInterrupt)."""
+    if getattr(result, "status", None) == "unknown" and str(getattr(result, "reason_unknown", "") or "") in Z3_CANCELLED:
+        raise KeyboardInterrupt
 
 
 class TripsmtError(Exception):
@@ -75,6 +88,12 @@ class PlanFormatError(TripsmtError):
     """A plan file cannot be read at all (not JSON lines, wrong shape)."""
 
     exit_code = ExitCode.BAD_INPUT
+
+
+class Ended(TripsmtError):
+    """The person stopped at a question (declined, or the input ended): not an error, nothing done."""
+
+    exit_code = ExitCode.ENDED
 
 
 class FileError(TripsmtError):

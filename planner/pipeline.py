@@ -110,6 +110,7 @@ def plan_request(
     """
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.engine import run_program
+    from tripsmt.planner.errors import raise_if_cancelled
     from tripsmt.planner.extract import parse_request
     from tripsmt.planner.travel.domain import TravelDomain
 
@@ -138,6 +139,7 @@ def plan_request(
 
     outcome.program = run_program(domain, outcome.spec, backend if write_code else None, progress=engine_progress)
     result = outcome.program.answer
+    raise_if_cancelled(result)  # Ctrl-C during the solve: an interruption, not an undecided plan
     if result.status == "unsat" and result.core:
         from tripsmt.planner.repair.reasons import explain
 

@@ -109,6 +109,9 @@ def run_natural(
                                    settle=lambda r: settle(r, None, yes=True), timeout=timeout, optimize=optimize,
                                    write_code=model_code)
             r = outcome.result
+        except KeyboardInterrupt:  # Ctrl-C stops the query it lands in: it is not counted
+            stopped = True
+            break
             s = Solved(spec.idx, r.status, r.plan, time.perf_counter() - t0, r.solve_seconds, r.core,
                        r.reason_unknown, dict(r.reasons))
         except TripsmtError as exc:  # the text could not be read into a plannable spec

@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.errors import SpecError, TripsmtError
+from tripsmt.planner.errors import SpecError, TripsmtError, raise_if_cancelled
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.reasons import Reason, explain
 from tripsmt.planner.repair.relax import Relaxable
@@ -296,9 +296,7 @@ class RepairSession:
 
     def _resolve(self, spec: TripSpec):
         result = self._resolve_fn(spec)
-        if getattr(result, "status", None) == "unknown" and str(getattr(result, "reason_unknown", "")) in (
-                "canceled", "interrupted from keyboard"):
-            raise KeyboardInterrupt
+        raise_if_cancelled(result)
         return result
 
     def _loop(self) -> None:

@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.errors import raise_if_cancelled
 from tripsmt.planner.repair import alternatives as alt
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.relax import SAT, UNKNOWN, UNSAT, Relaxable
@@ -436,6 +437,7 @@ def suggest(
         if s is None or s.key in rejected:
             continue
         result = verify(s.spec)
+        raise_if_cancelled(result)  # Ctrl-C during the proof: not an unverified suggestion
         if getattr(result, "verified", False):
             s.result = result
             options.append(s)
