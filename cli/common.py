@@ -132,15 +132,30 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
         )
 
 
+def stdin_is_terminal() -> bool:
+    """Is a person typing at stdin (then questions are asked)? One place, so tests can say yes."""
+    return sys.stdin.isatty()
+
+
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
 
 
 def print_error(exc: TripsmtError) -> None:
-    err_console.print(f"[bold red]error:[/] {escape(exc.message)}", highlight=False)
+    fresh_line()
+    label = "[bold yellow]stopped:[/]" if exc.exit_code == ExitCode.ENDED else "[bold red]error:[/]"
+    err_console.print(f"{label} {escape(exc.message)}", highlight=False)
     if exc.hint:
         err_console.print(f"[yellow]hint:[/] {escape(exc.hint)}", highlight=False)
+
+
+def fresh_line() -> None:
+    """In a terminal, clear the line the cursor is on (a progress line ended by ``\\r``, an echoed
+    ``^C``), so a message never runs into what was there."""
+    if err_console.is_terminal:
+        err_console.file.write("\r\x1b[2K")
+        err_console.file.flush()
 
 
 @contextmanager
@@ -177,6 +192,7 @@ class TripsmtGroup(TyperGroup):
         try:
             return super().invoke(ctx)
         except KeyboardInterrupt:
+            fresh_line()
             err_console.print("[yellow]interrupted[/]", highlight=False)
             raise typer.Exit(int(ExitCode.INTERRUPTED)) from None
         except TripsmtError as exc:

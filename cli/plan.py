@@ -21,6 +21,7 @@ from tripsmt.cli.common import (
     err_console,
     print_json,
     reported_errors,
+    stdin_is_terminal,
 )
 from tripsmt.planner.errors import ExitCode
 
@@ -51,6 +52,9 @@ def plan_command(
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of the repair dialogue when no plan exists"),
+    save: Optional[Path] = typer.Option(None, "--save", help="keep the repair dialogue (when no plan exists) in this JSON "
+                                                             "file, written after every round; go on with "
+                                                             "`tripsmt repair --resume FILE`"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
 ) -> None:
     """Plan a trip from a request in plain English, offline, and verify the plan.
@@ -64,10 +68,12 @@ def plan_command(
     \b
     Exit codes: 0 verified plan, 1 no plan exists, 2 bad input (or a detail missing without a
     terminal), 3 database problem, 4 solver undecided, 5 model problem, 6 plan failed
-    verification, 70 internal error, 130 interrupted.
+    verification, 7 you stopped at a question ('n' to "Plan this trip?", Ctrl-D), 70 internal
+    error, 130 interrupted.
     """
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import plan_request
+    from tripsmt.planner.repair.terminal import ask_line
     from tripsmt.planner.settle import Conversation, settle
 
     with reported_errors():
@@ -76,15 +82,16 @@ def plan_command(
             from tripsmt.planner.errors import SpecError
 
             raise SpecError("the request is empty", hint='e.g. tripsmt plan "3 days from Chicago to Denver, March 3-5 2022, 2 people, $1,500"')
-        if out is not None:
-            from tripsmt.planner.files import check_output
+        for path, option in ((out, "--out"), (save, "--save")):
+            if path is not None:
+                from tripsmt.planner.files import check_output
 
-            check_output(out, "--out")
+                check_output(path, option)
         choice = choose_db(db)
-        interactive = query != "-" and sys.stdin.isatty() and not json_out
+        interactive = query != "-" and stdin_is_terminal() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
-        talk = Conversation(ask=lambda q: asker.input(f"[bold cyan]?[/] {escape(q)} "), say=asker.print) if interactive else None
+        talk = Conversation(ask=lambda q: ask_line(asker, f"[bold cyan]?[/] {escape(q)} "), say=asker.print) if interactive else None
         show = _Progress(quiet=json_out)
         be = None
         if backend != "none":
@@ -100,10 +107,13 @@ def plan_command(
             finally:
                 show.resume()
 
-        outcome = plan_request(
-            text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
-            progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
-        )
+        try:
+            outcome = plan_request(
+                text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
+                progress=show, timeout=timeout, optimize=optimize.value if optimize else None, write_code=model_code,
+            )
+        finally:  # an error or Ctrl-C: the spinner goes before the message is printed
+            show.pause()
         show.done()
         result = outcome.result
         repaired = False
@@ -121,7 +131,8 @@ def plan_command(
                 return outcome.program.answer
 
             # the session shows the reasons, the menu and, at the end, the plan it found
-            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve)
+            session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve,
+                                           save=save)
             repaired = True
             if getattr(session, "result", None) is not None:
                 outcome.program.answer = session.result

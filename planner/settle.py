@@ -11,7 +11,9 @@ The rules (the CLI's ``tripsmt plan`` follows them; a test drives them with scri
 * **uncertain** fields (a default the extractor applied, hedged or conflicting words) are shown
   with the whole parsed request, and the person confirms or edits (``budget 2500``,
   ``travellers = 3``); ``yes`` skips the confirmation;
-* without a person (no terminal) nothing is asked: a problem or a missing field is an error.
+* without a person (no terminal) nothing is asked: a problem or a missing field is an error;
+* a person who answers no to "Plan this trip?", or whose input ends at a question (Ctrl-D), has
+  stopped, which is not an error: :class:`~tripsmt.planner.errors.Ended` (exit 7), nothing planned.
 
 Everything a person answers is checked by the request's own coercion (the extractor's readers),
 so "two", "$2.5k" and "next Friday" work as they do in a request.
@@ -22,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from tripsmt.planner.errors import SpecError
+from tripsmt.planner.errors import Ended, SpecError
 from tripsmt.planner.extract.request import ASK, CHEAPEST, FIELDS, LABELS, ParsedRequest
 
 #: the defaults ``yes`` may take for a missing field, and the note shown beside them
@@ -58,6 +60,14 @@ class Conversation:
 
 def settle(request: ParsedRequest, talk: Conversation | None, *, yes: bool = False) -> ParsedRequest:
     """The request with every problem and missing field resolved (see the module docstring)."""
+    try:
+        return _settle(request, talk, yes=yes)
+    except EOFError:
+        raise Ended("the input ended at a question: nothing was planned",
+                    hint="run again and answer, or pass --yes to take the defaults") from None
+
+
+def _settle(request: ParsedRequest, talk: Conversation | None, *, yes: bool) -> ParsedRequest:
     for problem in list(request.problems):
         if talk is None:
             raise SpecError(problem.message, hint=problem.hint)
@@ -107,7 +117,7 @@ def confirm(request: ParsedRequest, talk: Conversation) -> ParsedRequest:
         if low in ("", "y", "yes", "ok", "sure"):
             return request.confirmed()
         if low in ("n", "no", "q", "quit"):
-            raise SpecError("planning cancelled", hint="run again with the details you want")
+            raise Ended("not planned: you said no", hint="run again with the details you want")
         name, value = parse_edit(answer)
         if name is None:
             talk.say(f"[yellow]say yes, no, or a field and its value; fields: {', '.join(LABELS.values())}[/]")

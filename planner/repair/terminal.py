@@ -113,6 +113,18 @@ def restore_sigint() -> None:
             signal.signal(signal.SIGINT, handler)
 
 
+def ask_line(console: Console, markup: str) -> str:
+    """One answer typed at ``console`` after the prompt ``markup``. Ctrl-D and Ctrl-C leave the
+    cursor at the end of the prompt; a newline is printed first so that what follows starts on
+    a line of its own, then ``EOFError`` / ``KeyboardInterrupt`` go on to the caller."""
+    restore_sigint()
+    try:
+        return console.input(markup)
+    except (EOFError, KeyboardInterrupt):
+        console.print()
+        raise
+
+
 class ConsoleIO:
     """A person at a terminal."""
 
@@ -124,8 +136,7 @@ class ConsoleIO:
         self.console.print(event)
 
     def ask(self, prompt: str) -> str:
-        restore_sigint()
-        return self._input.input(f"[bold]{escape(prompt)}[/]")
+        return ask_line(self._input, f"[bold]{escape(prompt)}[/]")
 
     def busy(self, text: str) -> AbstractContextManager:
         return self.console.status(f"{text}…", spinner="dots")

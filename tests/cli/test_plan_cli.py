@@ -85,3 +85,54 @@ def test_no_plan_without_a_terminal_prints_the_reasons_and_exits_1():
     res = run("3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100", "--backend", "none")
     assert res.exit_code == 1, res.output
     assert "no plan exists" in res.stdout and "budget" in res.stdout
+
+
+# ------------------------------------------------------------------ a person at the terminal
+UNCERTAIN = "3 days from Chicago to Denver starting March 16 for 2 people, budget $2,000"  # no year: to confirm
+TIGHT = "3 days from Chicago to Denver, March 16 2022, 2 people, budget $100, entire home, no flights"  # no plan
+
+
+def ask(monkeypatch, *args, input):
+    """``tripsmt plan`` as if a person typed ``input`` at a terminal."""
+    import tripsmt.cli.plan as plan_cli
+
+    monkeypatch.setattr(plan_cli, "stdin_is_terminal", lambda: True)
+    return run(*args, "--backend", "none", input=input)
+
+
+def test_ctrl_d_at_the_confirmation_ends_cleanly_with_exit_7(monkeypatch):
+    res = ask(monkeypatch, UNCERTAIN, input="")
+    assert res.exit_code == 7, res.output
+    assert "stopped: the input ended at a question" in " ".join(res.output.split())
+    assert "internal error" not in res.output and "EOFError" not in res.output
+
+
+def test_declining_the_trip_is_not_bad_input(monkeypatch):
+    res = ask(monkeypatch, UNCERTAIN, input="n\n")
+    assert res.exit_code == 7, res.output
+    assert "stopped: not planned: you said no" in " ".join(res.output.split())
+    assert "error" not in res.output
+
+
+def test_ctrl_d_in_the_repair_dialogue_ends_it_with_exit_1(monkeypatch):
+    res = ask(monkeypatch, TIGHT, input="")
+    assert res.exit_code == 1, res.output
+    assert "input ended after 0 rounds; no plan" in " ".join(res.output.split())
+
+
+def test_plan_saves_its_repair_dialogue_and_repair_resumes_it(monkeypatch, tmp_path):
+    session = tmp_path / "s" / "session.json"
+    res = ask(monkeypatch, TIGHT, "--save", session, input="I won't change the destination\n")
+    assert res.exit_code == 1, res.output
+    saved = json.loads(session.read_text())
+    assert saved["locks"] == ["destination"] and len(saved["rounds"]) == 1 and saved["status"] == "eof"
+    res = runner.invoke(app, ["repair", "--resume", str(session)], input="yes\n")
+    assert res.exit_code == 0, res.output
+    saved = json.loads(session.read_text())
+    assert saved["status"] == "solved" and len(saved["rounds"]) == 2
+    assert saved["spec"]["dest"] == "Denver" and saved["spec"]["budget"] > 100  # the destination was kept
+
+
+def test_save_to_a_folder_is_refused_before_any_work(tmp_path):
+    res = run(TIGHT, "--backend", "none", "--save", tmp_path)
+    assert res.exit_code == 2 and "--save" in res.output and "is a folder" in res.output

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.errors import SpecError
+from tripsmt.planner.errors import Ended, ExitCode, SpecError
 from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.request import CHEAPEST
 from tripsmt.planner.paths import demo_db
@@ -100,8 +100,11 @@ def test_uncertain_fields_are_confirmed_or_edited(db):
     assert done.fields["budget"].value == 4500 and done.fields["budget"].source == "user"
     assert not done.uncertain  # the person saw the table and said yes: nothing is left unconfirmed
     assert done.fields["visiting_city_number"].source == req.fields["visiting_city_number"].source
-    with pytest.raises(SpecError, match="cancelled"):
+    with pytest.raises(Ended, match="you said no") as info:  # declining is not bad input
         settle(req, Script("no").talk())
+    assert info.value.exit_code == ExitCode.ENDED
+    with pytest.raises(Ended, match="input ended"):  # Ctrl-D at the question: the script runs out
+        settle(req, Script().talk())
     unconfirmed = settle(req, None, yes=True)
     assert unconfirmed.fields["budget"].value == 4000 and "visiting_city_number" in unconfirmed.uncertain  # --yes
 
@@ -117,8 +120,9 @@ def test_a_date_answered_in_words_is_read_as_the_question_suggests(db):
 
 
 def test_an_absent_person_ends_the_questions(db):
-    with pytest.raises(EOFError):
+    with pytest.raises(Ended, match="input ended") as info:  # Ctrl-D: a clean end (exit 7), not a bug
         settle(parse_request(NO_PEOPLE, db), Script().talk())
+    assert info.value.exit_code == ExitCode.ENDED
 
 
 @pytest.mark.parametrize("text, want", [
