@@ -113,8 +113,9 @@ _QUIET_LOG: list[Any] = []
 
 
 @contextmanager
-def _abortable_load(llama_cpp) -> Iterator[None]:
-    """Ctrl-C while llama.cpp loads a model stops the load at once (``KeyboardInterrupt``).
+def _abortable_load(lib) -> Iterator[None]:
+    """Ctrl-C while llama.cpp loads a model stops the load at once (``KeyboardInterrupt``);
+    ``lib`` is llama-cpp-python's ctypes module (``llama_cpp.llama_cpp``).
 
     Left alone it is lost: Python raises it inside whichever ctypes callback runs next (llama.cpp
     logs hundreds of lines while loading), and ctypes swallows exceptions raised in callbacks,
@@ -126,8 +127,7 @@ def _abortable_load(llama_cpp) -> Iterator[None]:
         yield
         return
     stop: list[int] = []
-    progress = llama_cpp.llama_progress_callback(lambda fraction, user_data: not stop)
-    lib = sys.modules.get("llama_cpp.llama_cpp", llama_cpp)
+    progress = lib.llama_progress_callback(lambda fraction, user_data: not stop)
     defaults = lib.llama_model_default_params
 
     def params():  # llama-cpp-python's Llama() takes no progress callback: it is set on its params
@@ -145,7 +145,7 @@ def _abortable_load(llama_cpp) -> Iterator[None]:
         raise
     finally:
         lib.llama_model_default_params = defaults
-        signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, previous if previous is not None else signal.default_int_handler)
     if stop:
         raise KeyboardInterrupt
 
@@ -179,7 +179,7 @@ class _Engine:
         if old is not None:
             old.close()
         try:
-            with _abortable_load(llama_cpp):
+            with _abortable_load(llama_cpp.llama_cpp):
                 self.llm = llama_cpp.Llama(
                     model_path=str(self.model.path), n_ctx=n_ctx, n_batch=self.n_batch, n_ubatch=self.n_batch,
                     n_threads=self.threads, n_threads_batch=self.threads_batch, seed=self.seed, logits_all=False,
