@@ -6,7 +6,8 @@ the defaults a person would accept under ``--yes`` (no budget: the cheapest trip
 count: one), the model writing each section's code, the sandbox, Z3 and the verifier. The plan is
 then scored against the **gold** spec, as TravelPlanner scores any planner, so a misread request
 costs what it should. One process, one loaded model, queries in order (the model's context and
-prefix cache are reused from one query to the next).
+prefix cache are reused from one query to the next). Ctrl-C stops the query it lands in at once
+(that query is not counted) and the result holds the queries before it, marked partial.
 
 The result is a :class:`~tripsmt.planner.bench.travelplanner.BenchResult` with ``input="nl"``
 and the extras of :class:`NaturalExtras`: how well the requests were read (per field and all
@@ -109,11 +110,11 @@ def run_natural(
                                    settle=lambda r: settle(r, None, yes=True), timeout=timeout, optimize=optimize,
                                    write_code=model_code)
             r = outcome.result
+            s = Solved(spec.idx, r.status, r.plan, time.perf_counter() - t0, r.solve_seconds, r.core,
+                       r.reason_unknown, dict(r.reasons))
         except KeyboardInterrupt:  # Ctrl-C stops the query it lands in: it is not counted
             stopped = True
             break
-            s = Solved(spec.idx, r.status, r.plan, time.perf_counter() - t0, r.solve_seconds, r.core,
-                       r.reason_unknown, dict(r.reasons))
         except TripsmtError as exc:  # the text could not be read into a plannable spec
             s = Solved(spec.idx, INVALID, None, time.perf_counter() - t0, 0.0, [], exc.message)
         except Exception as exc:  # a bug: counted, never a plan
