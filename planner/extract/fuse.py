@@ -48,6 +48,13 @@ def examples() -> dict[str, list[dict[str, str]]]:
     return load_toml("parse/examples.toml")
 
 
+def _not_used(confidence: float, threshold: float) -> str:
+    """Why the model's answer was not used, in words a person reads (no "threshold inf")."""
+    if math.isinf(threshold):
+        return "not used: this model's answers to this question were not reliable when measured"
+    return f"not used: it was {confidence:.0%} sure, and only answers {threshold:.0%} sure were measured to be right"
+
+
 def _load_thresholds() -> dict[str, dict[str, float]]:
     from tripsmt.planner.prompting import load_toml
 
@@ -158,7 +165,7 @@ def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | 
                               time.perf_counter() - q0, prompt.template, current.value))
         value = _answer_value(field, answer)
         if accepted:
-            note = f"the model's answer ({confidence:.2f} ≥ its measured threshold {threshold:g})"
+            note = f"the model's answer ({confidence:.0%} sure; answers this sure were measured to be right)"
             if field in ("house_rule",) and isinstance(current.value, list) and value in current.value:
                 continue  # the model confirms one of several rules the text states: keep them all
             try:
@@ -168,7 +175,7 @@ def fused(text: str, db, backend, *, today=None, thresholds: dict[str, float] | 
             f = req.fields[field]
             req.fields[field] = replace(f, evidence=current.evidence)
         elif value != current.value:
-            suggestion = f"{MODEL_SUGGESTS} {answer!r} ({confidence:.2f}, below its threshold {threshold:g})"
+            suggestion = f"{MODEL_SUGGESTS} {answer!r} ({_not_used(confidence, threshold)})"
             req.fields[field] = Field(current.name, current.value, current.source, current.evidence, current.uncertain,
                                       "; ".join(x for x in (current.note, suggestion) if x), current.derived)
     return replace(req, mode="fused", questions=asked, seconds=time.perf_counter() - t0)

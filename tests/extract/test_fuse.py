@@ -39,7 +39,9 @@ def test_an_unmeasured_model_never_overrides_the_extractor(demo, fake):
     q = r.questions[0]
     assert (q.answer, q.accepted, q.threshold) == ("no flight", False, float("inf"))
     assert r.value("transportation") is None and r.fields["transportation"].source == "extractor"
-    assert "the model suggests 'no flight'" in r.fields["transportation"].note
+    note = r.fields["transportation"].note
+    assert "the model suggests 'no flight' (not used: this model's answers to this question were not reliable" in note
+    assert "threshold" not in note and "inf" not in note  # the person reads this note: no jargon
 
 
 def test_a_measured_model_above_its_threshold_is_kept_as_model(demo, fake, tmp_path, monkeypatch):
@@ -54,6 +56,7 @@ def test_a_measured_model_above_its_threshold_is_kept_as_model(demo, fake, tmp_p
     # the same model, unsure (low margin between options): below the threshold, not kept
     r = fused(demo, fake(prefer={"transportation": "no flight"}, model="strong-model", margin=0.5), UNSURE_TRANSPORT)
     assert r.value("transportation") is None and not r.questions[0].accepted
+    assert "only answers 90% sure were measured to be right" in r.fields["transportation"].note
 
 
 def test_uncertain_fields_are_asked_and_stay_uncertain_below_threshold(demo, fake):
