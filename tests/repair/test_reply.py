@@ -92,7 +92,7 @@ def test_no_flying_is_a_wish_not_a_no(tp, repair_db):
     ("3k is my max", G.BUDGET, 3000), ("I can go up to 4,200 dollars", G.BUDGET, 4200),
     ("try Gamma instead", G.DESTINATION, "Gamma"), ("how about Beta?", G.DESTINATION, "Beta"),
     ("flights are fine", G.TRANSPORTATION, None), ("allow flights", G.TRANSPORTATION, None),
-    ("a private room is fine", G.ROOM_TYPE, "private room"), ("any room is fine", G.ROOM_TYPE, None),
+    ("a private room is fine", G.ROOM_TYPE, "not shared room"), ("any room is fine", G.ROOM_TYPE, None),
     ("forget the room type", G.ROOM_TYPE, None),
 ])
 def test_own_changes(tp, text, group, after):
