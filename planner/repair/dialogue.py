@@ -384,31 +384,43 @@ class RepairSession:
                            timeout=min(self.timeout, 20.0), base=rel)
 
     def _ask(self, menu: Menu) -> Reply:
+        """The person's answer to ``menu``, read; asked again until it means one thing the session
+        can act on. A reading by the model is said back and used only when the person confirms it."""
         feedback = self.ablation != "no-feedback"
         n = len(menu.options)
+        text: str | None = None
         while True:
-            text = self.io.ask("your answer> ")
+            if text is None:
+                text = self.io.ask("your answer> ")
             reply = read_reply(text, spec=self.spec, options=n, db=self.db, feedback=feedback)
+            text = None
             if reply.kind == UNKNOWN and reply.problem == UNREAD and self.backend is not None and feedback:
-                from tripsmt.planner.repair.reply import read_with_model
-
-                try:
-                    reply = read_with_model(text, spec=self.spec, options=n, backend=self.backend,
-                                            menu_text="\n".join(f"{i}. {o.text}" for i, o in enumerate(menu.options, 1)))
-                except TripsmtError as exc:
-                    self.io.show(Notice(f"the model could not help read that ({exc.message})", "yellow"))
+                reply, text = self._model_reading(reply, menu)
+                if reply is None:
+                    continue
             if reply.kind in (CHOOSE, ACCEPT) and not 1 <= (reply.choice or 0) <= n:
                 reply.kind, reply.problem = UNKNOWN, (f"there is no suggestion {reply.choice}" if n
                                                       else "there is no suggestion to take")
+            if reply.kind in (CHOOSE, ACCEPT):
+                clash = menu.options[reply.choice - 1].groups & (reply.locks | self.locks - reply.unlocks)
+                if clash:  # "yes, but keep the budget" when suggestion 1 raises it
+                    what = " and ".join(G.WISHES[g].title for g in sorted(clash))
+                    reply.kind, reply.problem = UNKNOWN, (f"suggestion {reply.choice} changes {what}, which you "
+                                                          "want to keep; choose another, or say what may change")
             if reply.kind == HELP:
                 self.io.show(Notice(HELP_TEXT))
                 continue
             if reply.kind == UNKNOWN:
-                why = reply.problem or "I could not read that"
+                why = reply.problem or UNREAD
                 self.io.show(Notice(f"{why}. {HELP_TEXT if feedback else 'Answer yes, no or q.'}", "yellow"))
                 continue
-            if reply.kind in (CHANGE, PREFER) or reply.locks or reply.changes or reply.source == "model":
-                self.io.show(Reading(reply))
+            if reply.kind == PREFER and not (reply.locks or reply.unlocks or reply.changes):
+                self.io.show(Notice("; ".join(reply.notes) + ". " + "Say what else may change, or pick a suggestion.",
+                                    "yellow"))  # nothing to do: what was asked already holds
+                continue
+            if reply.kind in (CHANGE, PREFER) or reply.locks or reply.changes:
+                if reply.source != "model":  # the model's reading was said back and confirmed already
+                    self.io.show(Reading(reply))
             if reply.changes:
                 try:
                     new = apply_changes(self.spec, reply.changes)
@@ -418,6 +430,33 @@ class RepairSession:
                                         "yellow"))
                     continue
             return reply
+
+    def _model_reading(self, unread: Reply, menu: Menu) -> tuple[Reply | None, str | None]:
+        """Ask the model what an unread reply means, say its reading back and ask the person to
+        confirm. Returns (the confirmed reading, None), or (None, None) to ask again, or
+        (None, text) when the person answered the confirmation with a reply of its own."""
+        from tripsmt.planner.repair.reply import read_with_model
+
+        try:
+            with busy(self.io, "asking the model what that means"):
+                reply = read_with_model(unread.text, spec=self.spec, options=len(menu.options), backend=self.backend,
+                                        menu_text="\n".join(f"{i}. {o.text}" for i, o in enumerate(menu.options, 1)),
+                                        menu=[o.text for o in menu.options])
+        except TripsmtError as exc:
+            self.io.show(Notice(f"the model could not help read that ({exc.message}). {UNREAD}. {HELP_TEXT}", "yellow"))
+            return None, None
+        if reply.kind == UNKNOWN:
+            self.io.show(Notice(f"{UNREAD}. {HELP_TEXT}", "yellow"))
+            return None, None
+        answer = self.io.ask(f"I read that as: {reply.label} — yes? ")
+        check = read_reply(answer, spec=self.spec, options=1, db=self.db)
+        if check.kind == ACCEPT:
+            self.io.show(Reading(reply))
+            return reply, None
+        if check.kind == REJECT and not (check.locks or check.changes):
+            self.io.show(Notice(f"Then say it another way. {HELP_TEXT}", "yellow"))
+            return None, None
+        return None, answer  # the person said something else: read that instead
 
     def _apply(self, reply: Reply, menu: Menu) -> str:
         if reply.kind == QUIT:

@@ -1,5 +1,6 @@
 """A scripted fake of the :class:`~tripsmt.planner.llm.base.Backend` protocol: it answers from a
-list, in order, and records every prompt, grammar and option list it was given. Like a real
+list, in order (a score list may be a function of the options), and records every prompt,
+grammar and option list it was given. Like a real
 backend it refuses to return text the call's grammar does not admit, unless ``lax`` (a backend
 that ignores grammars, to test what the agent does with such output)."""
 
@@ -15,10 +16,10 @@ from tripsmt.planner.llm.grammar import matches
 class ScriptedBackend:
     name = "scripted"
 
-    def __init__(self, completions: Sequence[str] = (), scores: Sequence[Sequence[float]] = (), *, lax: bool = False):
+    def __init__(self, completions: Sequence[str] = (), scores: Sequence[Any] = (), *, lax: bool = False):
         self.lax = lax
         self.completions = list(completions)
-        self.scores = [list(s) for s in scores]
+        self.scores = [s if callable(s) else list(s) for s in scores]
         self.prompts: list[Prompt] = []
         self.grammars: list[Grammar | None] = []
         self.options: list[list[str]] = []
@@ -36,6 +37,8 @@ class ScriptedBackend:
         self.prompts.append(prompt)
         self.options.append(list(options))
         logprobs = self.scores.pop(0) if self.scores else [0.0] * len(options)
+        if callable(logprobs):  # a function of the options: "the reading that says X"
+            logprobs = logprobs([o.strip() for o in options])
         return Scores(list(options), logprobs)
 
     def info(self) -> ModelInfo:

@@ -119,14 +119,20 @@ def test_reply_reader_falls_back_to_the_model(repair_db, spec_of):
     assert read_with_model("hmm", spec=spec, options=3, backend=unsure).kind == UNKNOWN
 
 
+def first(options):
+    """Scores that make the first reading near certain."""
+    return [0.0] + [-9.0] * (len(options) - 1)
+
+
 def test_session_uses_the_model_only_for_replies_the_rules_cannot_read(repair_db, spec_of):
     spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
-    backend = ScriptedBackend(["Suggest[1]"], scores=[[0.0] + [-9.0] * 20])
-    io = ScriptedIO(["splendid, mate, go for it"])
+    backend = ScriptedBackend(["Suggest[1]"], scores=[first])
+    io = ScriptedIO(["splendid, mate, cheers", "yes"])  # the model's reading is confirmed before it counts
     out = RepairSession(spec, repair_db, io=io, backend=backend).run()
     assert out.solved
     assert len(backend.options) == 1  # one reply read by the model
     assert out.rounds[0].reply["source"] == "model" and out.rounds[0].reply["kind"] == ACCEPT
+    assert io.asked[1].startswith("I read that as: yes, take suggestion 1: ") and io.asked[1].endswith(" — yes? ")
 
 
 def test_a_note_about_what_the_model_never_saw_is_not_shown(repair_db, spec_of):
@@ -149,9 +155,9 @@ def test_grounding_check():
 def test_the_model_never_takes_a_suggestion_from_an_empty_menu(repair_db, spec_of):
     """Found by hand: with no suggestion left, '1' went to the model, which read 'take the first'."""
     spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
-    likes_first = ScriptedBackend(["Suggest[1]"] * 5, scores=[[0.0] + [-9.0] * 20] * 5)
+    likes_first = ScriptedBackend(["Suggest[1]"] * 5, scores=[first] * 5)
     answers = ["No, I will not change the house rule.", "No, I will not change the room type.",
-               "No, I will not change the destination.", "1", "gibberish, mate", "q"]
+               "No, I will not change the destination.", "1", "gibberish, mate", "yes", "q"]
     io = ScriptedIO(answers)
     out = RepairSession(spec, repair_db, io=io, backend=likes_first).run()
     assert out.status == "stuck" and not out.solved  # the model read the gibberish as "no": nothing left
