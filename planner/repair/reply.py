@@ -88,6 +88,13 @@ def _any(phrases) -> str:
     return "(?:" + "|".join(sorted(phrases, key=len, reverse=True)) + ")"
 
 
+@lru_cache(maxsize=None)
+def _rx(pattern: str) -> re.Pattern:
+    """Compiled once: a reply is read with a few thousand patterns (names, cues), more than
+    :mod:`re`'s own cache keeps."""
+    return re.compile(pattern)
+
+
 @dataclass(frozen=True)
 class Tables:
     acts: dict[str, re.Pattern]
@@ -166,7 +173,7 @@ class _Finder:
         self.candidates.append(Thing(kind, value, a, b, group, **kw))
 
     def pattern(self, kind: str, group: str, rx: str, value: Any) -> None:
-        for m in re.finditer(_words(rx), self.t):
+        for m in _rx(_words(rx)).finditer(self.t):
             self.add(kind, value, m.start(), m.end(), group)
 
     def run(self) -> list[Thing]:
@@ -292,11 +299,10 @@ def _stance_before(t: str, start: int, floor: int) -> tuple[str, int] | None:
     tb = tables()
     head = t[floor:start]
     best = None
-    for s in STANCES:
-        for cue in tb.before[s]:
-            m = re.search(rf"{_words(cue)}(?:\s+{_words(tb.between)})*\s*$", head)
-            if m and (best is None or m.end() - m.start() > best[2]):
-                best = (s, floor + m.start(), m.end() - m.start())
+    for s in STANCES:  # anchored at the end, the leftmost match of a stance's cues is its longest
+        m = _rx(rf"{_words(_any(tb.before[s]))}(?:\s+{_words(tb.between)})*\s*$").search(head)
+        if m and (best is None or m.end() - m.start() > best[2]):
+            best = (s, floor + m.start(), m.end() - m.start())
     return None if best is None else (best[0], best[1])
 
 
@@ -306,7 +312,7 @@ def _stance_after(t: str, end: int, ceiling: int) -> tuple[str, int] | None:
     best = None
     for s in STANCES:
         for cue in tb.after[s]:
-            m = re.match(rf"\s*(?:(?:is|are|would be|will be)\s+)?{_words(cue)}", tail)
+            m = _rx(rf"\s*(?:(?:is|are|would be|will be)\s+)?{_words(cue)}").match(tail)
             if m and (best is None or m.end() > best[1]):
                 best = (s, m.end())
     return None if best is None else (best[0], end + best[1])
@@ -594,7 +600,7 @@ def _read(t: str, finder: _Finder, reading: _Reading, spec: TripSpec) -> None:
             before = _stance_before(t, x.start, floor)
             after = _stance_after(t, x.end, ceiling)
             s = _combine(before[0] if before else None, after[0] if after else None)
-            if s is None and i and re.fullmatch(rf"\s*(?:,|and|or|nor|&|/)?\s*(?:{tb.between}\s+)*", t[floor:x.start]):
+            if s is None and i and _rx(rf"\s*(?:,|and|or|nor|&|/)?\s*(?:{tb.between}\s+)*").fullmatch(t[floor:x.start]):
                 s = stances[-1]  # "the destination or the budget": one cue for the list
             stances.append(s)
             if s is not None and clause_stance is None:
@@ -603,9 +609,9 @@ def _read(t: str, finder: _Finder, reading: _Reading, spec: TripSpec) -> None:
             s = stances[i]
             if s is None and clause_stance is not None and x.kind in ("wish", "any"):
                 s = clause_stance
-            if s is None and previous is not None and re.fullmatch(
-                    rf"\s*(?:(?:{tb.between}|{tb.filler}|also|too|either)\s+)*", t[a:x.start]) and \
-                    re.fullmatch(rf"\s*(?:(?:{tb.filler}|also|too|either)\s*)*[.!?]*\s*", t[x.end:b]):
+            if s is None and previous is not None and _rx(
+                    rf"\s*(?:(?:{tb.between}|{tb.filler}|also|too|either)\s+)*").fullmatch(t[a:x.start]) and \
+                    _rx(rf"\s*(?:(?:{tb.filler}|also|too|either)\s*)*[.!?]*\s*").fullmatch(t[x.end:b]):
                 s = previous  # "keep the room type and the budget": the second clause is only a name
             _apply(x, s, reading, spec, t[x.start:x.end])
         if clause_stance is not None:
