@@ -114,6 +114,95 @@ def _city_lists(spec: TripSpec, db: TravelDB) -> Iterator[tuple[str, ...]]:
                     yield cities
 
 
+def linked(db: TravelDB, spec: TripSpec, order: tuple[str, ...], ok, *, dated: bool = False) -> bool:
+    """Does every leg of ``order`` (from the origin and back) have a flight ``ok`` accepts, on
+    any day (``dated``: the first leg on the first day, the last on the last, the others on a day
+    of the trip)?"""
+    stops = [spec.org, *order, spec.org]
+    if not dated:
+        return all(any(ok(f) for f in db.flights_from(a) if f.destination == b) for a, b in itertools.pairwise(stops))
+    last = len(stops) - 2
+    return all(any(ok(f) for d in ([spec.date[0]] if i == 0 else [spec.date[-1]] if i == last else spec.date)
+                   for f in db.flights(a, b, d))
+               for i, (a, b) in enumerate(itertools.pairwise(stops)))
+
+
+def could_keep(spec: TripSpec, dest: Dest, dropped: frozenset[str], db: TravelDB) -> bool:
+    """Could a trip to ``dest`` keep every wish of ``spec`` but the ``dropped`` items, as far as
+    the data alone can tell? False only when the data rules it out for any plan: no place to
+    stay of the kept room type and house rules (one stay per city, at most the trip's nights as
+    its minimum), a kept cuisine no restaurant there serves, a kept category no attraction there
+    is, no flight or road for a kept way to travel on the first and last day, or no order of the
+    cities whose legs all have a flight of the kept airlines and stops (the first leg on the
+    first day, the last on the last, the others on some day of the trip), or, where the nights
+    have a fixed price (UnsatChristmas), a kept budget below the cheapest such flights and the
+    nights alone. So a search may skip such a destination without encoding it, and stays
+    complete."""
+    from tripsmt.planner.repair import groups as G
+    from tripsmt.planner.spec import ROOM_TYPE_ADMITS
+
+    lc = spec.local_constraint
+
+    def kept(group: str) -> bool:
+        return group not in dropped and G.present(spec, group)
+
+    k = kind(spec)
+    cities = list(dest) if k == "cities" else [dest] if k == "city" else \
+        [c for c in db.cities_in_state(dest) if c != spec.org]
+    admits = ROOM_TYPE_ADMITS.get(lc.room_type) if kept(G.ROOM_TYPE) else None
+    banned = [f"No {r}" for r in G.house_rules(spec)] if kept(G.HOUSE_RULE) else []
+    nights = max(1, spec.days - 1)
+
+    def stay(c: str) -> bool:
+        return any((admits is None or a.room_type in admits) and not any(b in a.rules for b in banned)
+                   and a.minimum_nights <= nights for a in db.accommodations(c))
+
+    if db.meta_number("night_price_per_person") is None:  # places to stay are in the data (not UnsatChristmas)
+        staying = [c for c in cities if stay(c)]
+        if len(staying) < (spec.visiting_city_number if k == "state" else len(cities)):
+            return False
+    for cuisine in (lc.cuisine or []) if kept(G.CUISINE) else []:
+        if not any(cuisine in r.cuisines for c in cities for r in db.restaurants(c)):
+            return False
+    for cat in lc.attraction_category or []:
+        if f"attraction_category[{cat}]" not in dropped and not any(cat in a.categories for c in cities
+                                                                        for a in db.attractions(c)):
+            return False
+    if k == "city" and kept(G.TRANSPORTATION):
+        legs = [(spec.org, dest, spec.date[0]), (dest, spec.org, spec.date[-1])]
+        fly = all(db.flights(a, b, d) for a, b, d in legs)
+        drive = all(db.drive(a, b) is not None for a, b, _ in legs)
+        if (lc.transportation == "flight" and not fly) or (lc.transportation == "no flight" and not drive):
+            return False
+    night = db.meta_number("night_price_per_person")
+    capped = kept(G.BUDGET) and spec.budget is not None and night is not None
+    if k == "cities" and (kept(G.FLIGHT_RULE) or kept(G.AIRLINES) or capped):
+        nonstop = kept(G.FLIGHT_RULE) and lc.flight_rule == "non-stop"
+        airlines = set(lc.airlines or []) if kept(G.AIRLINES) else set()
+
+        def ok(f) -> bool:
+            return (f.nonstop or not nonstop) and (not airlines or f.airline in airlines)
+
+        orders = [o for o in itertools.permutations(cities) if linked(db, spec, o, ok, dated=True)]
+        if not orders:
+            return False
+        if capped:  # UnsatChristmas prices nights per person: flights and nights alone may pass the budget
+            nights = night * spec.people_number * (spec.days - 1)
+            if min(_cheapest_flights(db, spec, o, ok) for o in orders) * spec.people_number + nights > spec.budget:
+                return False
+    return True
+
+
+def _cheapest_flights(db: TravelDB, spec: TripSpec, order: tuple[str, ...], ok) -> float:
+    """The least the flights of ``order`` can cost one traveller (each leg's cheapest on any day
+    it may fly: a lower bound)."""
+    stops = [spec.org, *order, spec.org]
+    last = len(stops) - 2
+    return sum(min((f.price for d in ([spec.date[0]] if i == 0 else [spec.date[-1]] if i == last else spec.date)
+                    for f in db.flights(a, b, d) if ok(f)), default=float("inf"))
+               for i, (a, b) in enumerate(itertools.pairwise(stops)))
+
+
 def describe(spec: TripSpec, dest: Dest) -> str:
     """The change in words: "go to Chicago instead of Rockford", "replace Macau with Bangkok"."""
     k = kind(spec)

@@ -96,21 +96,16 @@ def _transport_rule(spec: TripSpec, db: TravelDB, cities: list[str]) -> list[Cha
     return [Change(G.DESTINATION, spec.dest, other, alt.describe(spec, other))] if other else []
 
 
-def _linked(db: TravelDB, spec: TripSpec, order: tuple[str, ...], ok) -> bool:
-    stops = [spec.org, *order, spec.org]
-    return all(any(ok(f) for f in db.flights_from(a) if f.destination == b) for a, b in itertools.pairwise(stops))
-
-
 def _flight_rules(spec: TripSpec, db: TravelDB, cities: list[str]) -> list[Change]:
     lc = spec.local_constraint
     out = []
     nonstop = lc.flight_rule == "non-stop"
     airlines = set(lc.airlines or [])
     orders = list(itertools.permutations(cities))
-    if nonstop and not any(_linked(db, spec, o, lambda f: f.nonstop) for o in orders):
+    if nonstop and not any(alt.linked(db, spec, o, lambda f: f.nonstop) for o in orders):
         out.append(Change(G.FLIGHT_RULE, lc.flight_rule, None, DROP_TEXT[G.FLIGHT_RULE](lc.flight_rule)))
         nonstop = False
-    if airlines and not any(_linked(db, spec, o, lambda f: f.airline in airlines and (f.nonstop or not nonstop))
+    if airlines and not any(alt.linked(db, spec, o, lambda f: f.airline in airlines and (f.nonstop or not nonstop))
                             for o in orders):
         order = orders[0]
         stops = [spec.org, *order, spec.org]

@@ -21,7 +21,7 @@ import itertools
 import json
 import re
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -163,6 +163,7 @@ class Suggestions:
     checks: int = 0
     encodings: int = 0
     note: str = ""
+    resumable: bool = False  # the search stopped for the menu and can go on ("more")
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -175,6 +176,7 @@ class Suggestions:
             "checks": self.checks,
             "encodings": self.encodings,
             "note": self.note,
+            "resumable": self.resumable,
         }
 
 
@@ -184,8 +186,49 @@ def _default_verify(db_path: Path) -> Callable[[TripSpec], Any]:
     return lambda spec: solve_and_verify(spec, db_path)
 
 
+class SearchCache:
+    """What the solver has learnt about one spec, kept across the rounds of a session (and the
+    'more' of a round) while the spec stays as it is: the encoding of each destination tried,
+    its unsat cores, and every decided answer. Locks and refusals change what is searched,
+    never these facts, so a later search with other locks starts from them."""
+
+    def __init__(self, spec: TripSpec, db: TravelDB, timeout: float = 20.0, base: Relaxable | None = None):
+        self.spec, self.db, self.timeout = spec, db, timeout
+        self.encodings: dict[Any, Relaxable] = {} if base is None else {None: base}
+        self.cores: dict[Any, list[frozenset[str]]] = {}
+        self.answers: dict[tuple[Any, frozenset[str]], str] = {}  # (destination, dropped items) -> sat | unsat
+        self.candidates: list | None = None
+
+    def encoding(self, dest) -> Relaxable:
+        """The spec encoded once, as asked (``dest`` None) or with another destination."""
+        if dest not in self.encodings:
+            spec = self.spec if dest is None else G.with_value(self.spec, G.DESTINATION, alt.as_spec_dest(dest))
+            self.encodings[dest] = Relaxable(spec, self.db, timeout=self.timeout)
+        return self.encodings[dest]
+
+    def destinations(self) -> list:
+        if self.candidates is None:
+            self.candidates = list(alt.candidates(self.spec, self.db))
+        return self.candidates
+
+    def checks(self) -> int:
+        return sum(r.checks for r in self.encodings.values())
+
+
+#: what the resumable search yields between two answers, so that its caller can look at the clock
+TICK = None
+
+
 class FixSearch:
-    """Minimal correction sets for one spec, with the wishes in ``locked`` never touched."""
+    """Minimal correction sets for one spec, with the wishes in ``locked`` never touched.
+
+    The search is resumable: :meth:`sets` yields each minimal set as it is found (and a
+    :data:`TICK` after every check), so a caller can show a menu from what is found so far and
+    come back for more; :attr:`found` keeps everything found, :attr:`exhausted` says whether the
+    search has ended. Sets that keep the destination come first (they need only the request's
+    own encoding), smallest first, then changes of destination, smallest first: the same sets,
+    in the order they are cheapest to find.
+    """
 
     def __init__(
         self,
@@ -197,6 +240,7 @@ class FixSearch:
         seconds: float = 60.0,
         timeout: float = 20.0,
         base: Relaxable | None = None,
+        cache: SearchCache | None = None,
     ):
         self.spec = spec
         self.db = db
@@ -204,43 +248,43 @@ class FixSearch:
         self.use_core = use_core
         self.seconds = seconds
         self.timeout = timeout
-        self.base = base if base is not None else Relaxable(spec, db, timeout=timeout)
+        self.cache = cache if cache is not None else SearchCache(spec, db, timeout, base)
+        self.base = self.cache.encoding(None)
         self.items = [it for it in self.base.items
                       if G.WISHES[G.group_of_item(it)].suggestible and G.group_of_item(it) not in self.locked]
         self.dest_free = G.DESTINATION not in self.locked
-        self._rel: dict[Any, Relaxable | None] = {}
-        self._cores: dict[Any, list[frozenset[str]]] = {}
-        self._cands: list | None = None
+        self._rel: dict[Any, Relaxable | None] = {}  # destinations with a plan when every wish is given up
         self.complete = True
-        self._deadline = 0.0
+        self.found: list[tuple[frozenset[str], Any]] = []
+        self.exhausted = False
+        self._minimal: list[frozenset[str]] = []  # minimal sets, "destination" a member when it changes
+        self._stream: Iterator | None = None
+        self._spent = 0.0  # seconds searched so far, over every resumption
+        self._deadline = float("inf")
 
     # --------------------------------------------------------------------- encodings
     def relaxable(self, dest) -> Relaxable | None:
         """The encoding for another destination; None when it admits no plan even with every
         relaxable wish given up (then it never will)."""
         if dest not in self._rel:
-            rel = Relaxable(G.with_value(self.spec, G.DESTINATION, alt.as_spec_dest(dest)), self.db, timeout=self.timeout)
-            widest = rel.check(self._all_items(rel))
-            if widest.status == UNKNOWN:
-                self.complete = False
-            self._rel[dest] = rel if widest.status == SAT else None
-            if widest.status == UNSAT:
-                self._cores.setdefault(dest, []).append(widest.core_items)
+            every = frozenset(self._all_items(self.base))  # another destination has the same wishes
+            self._rel[dest] = self.cache.encoding(dest) if self._check_dest(dest, every) == SAT else None
         return self._rel[dest]
 
     def _all_items(self, rel: Relaxable) -> list[str]:
         return [it for it in rel.items if G.WISHES[G.group_of_item(it)].suggestible and G.group_of_item(it) not in self.locked]
 
     def candidates(self) -> list:
-        if self._cands is None:
-            self._cands = list(alt.candidates(self.spec, self.db)) if self.dest_free else []
-        return self._cands
+        return self.cache.destinations() if self.dest_free else []
 
     def _pruned(self, where, S: frozenset[str]) -> bool:
         """Known unsat: some core of ``where`` has none of its relaxable wishes in ``S``."""
-        return self.use_core and any(not (core & S) for core in self._cores.get(where, ()))
+        return self.use_core and any(not (core & S) for core in self.cache.cores.get(where, ()))
 
     def _check(self, where, rel: Relaxable, S: frozenset[str]) -> str:
+        known = self.cache.answers.get((where, S))
+        if known is not None:
+            return known
         if self._pruned(where, S):
             return UNSAT
         left = self._deadline - time.perf_counter()
@@ -248,11 +292,24 @@ class FixSearch:
             self.complete = False
             return UNKNOWN
         r = rel.check(S, timeout=min(self.timeout, left))
-        if r.status == UNSAT and self.use_core:
-            self._cores.setdefault(where, []).append(r.core_items)
+        if r.status == UNSAT:
+            self.cache.cores.setdefault(where, []).append(r.core_items)
         if r.status == UNKNOWN:
             self.complete = False
+        else:
+            self.cache.answers[(where, S)] = r.status
         return r.status
+
+    def _check_dest(self, dest, S: frozenset[str]) -> str:
+        """Is there a plan at ``dest`` with ``S`` given up? The data is asked first (a destination
+        it rules out is never encoded), then the destination's own encoding. No "widest" check
+        comes first: an unsat answer's core prunes the destination's later sets (a core without
+        relaxable wishes prunes them all)."""
+        if (dest, S) not in self.cache.answers and not self._pruned(dest, S) and \
+                not alt.could_keep(self.spec, dest, S, self.db):
+            self.cache.answers[(dest, S)] = UNSAT
+            return UNSAT
+        return self._check(dest, self.cache.encoding(dest), S)
 
     def _time_left(self) -> bool:
         if time.perf_counter() >= self._deadline:
@@ -261,23 +318,46 @@ class FixSearch:
         return True
 
     # --------------------------------------------------------------------- the search
-    def minimal_sets(self, *, skip: Callable[[frozenset[str], Any], bool] = lambda s, d: False,
-                     per_set: int = PER_SET) -> list[tuple[frozenset[str], Any]]:
-        """Every minimal correction set, smallest first, as (items, destination or None); for a
-        set that changes the destination, up to ``per_set`` destinations (not ``skip``-ped)."""
-        self._deadline = time.perf_counter() + self.seconds
-        found: list[frozenset[str]] = []  # minimal sets, "destination" a member when it changes
-        out: list[tuple[frozenset[str], Any]] = []
-        for size in range(len(self.items) + 2):
+    def sets(self, *, skip: Callable[[frozenset[str], Any], bool] = lambda s, d: False,
+             per_set: int = PER_SET) -> Iterator[tuple[frozenset[str], Any] | None]:
+        """Go on with the search: each minimal set found, as (items, destination or None), and a
+        :data:`TICK` after each check. For a set that changes the destination, up to ``per_set``
+        destinations (not ``skip``-ped). Stops for good when everything was tried or the search's
+        ``seconds`` are spent; a caller that stops pulling may come back later."""
+        if self._stream is None:
+            self._stream = self._search(skip, per_set)
+        while not self.exhausted:
+            self._deadline = time.perf_counter() + max(0.0, self.seconds - self._spent)
+            start = time.perf_counter()
+            try:
+                item = next(self._stream)
+            except StopIteration:
+                self.exhausted = True
+                return
+            finally:
+                self._spent += time.perf_counter() - start
+            if item is not TICK:
+                self.found.append(item)
+            yield item
+
+    def _search(self, skip, per_set) -> Iterator[tuple[frozenset[str], Any] | None]:
+        found = self._minimal
+        for size in range(len(self.items) + 1):  # the destination kept: the request's own encoding
             for S in map(frozenset, itertools.combinations(self.items, size)):
-                if size > len(self.items) or any(F <= S for F in found) or not self._time_left():
+                if any(F <= S for F in found):
                     continue
-                if self._check(None, self.base, S) == SAT:
+                if not self._time_left():
+                    return
+                status = self._check(None, self.base, S)
+                if status == SAT:
                     found.append(S)
-                    out.append((S, None))
-            if not self.dest_free or size == 0:
-                continue
-            for S in map(frozenset, itertools.combinations(self.items, size - 1)):
+                    yield S, None
+                else:
+                    yield TICK
+        if not self.dest_free:
+            return
+        for size in range(len(self.items) + 1):  # another destination, and ``size`` wishes given up
+            for S in map(frozenset, itertools.combinations(self.items, size)):
                 C = S | {G.DESTINATION}
                 if any(F <= C for F in found):
                     continue
@@ -285,21 +365,28 @@ class FixSearch:
                 exists = False
                 for dest in self.candidates():
                     if not self._time_left():
-                        break
-                    rel = self.relaxable(dest)
-                    if rel is None:
+                        return
+                    if dest in self._rel and self._rel[dest] is None:
                         continue
-                    if self._check(dest, rel, S) == SAT:
+                    if self._check_dest(dest, S) == SAT:
                         exists = True
-                        if skip(S, dest):
-                            continue
-                        out.append((S, dest))
-                        hits += 1
-                        if hits >= per_set:
-                            break
+                        if not skip(S, dest):
+                            yield S, dest
+                            hits += 1
+                            if hits >= per_set:
+                                break
+                    else:
+                        yield TICK
                 if exists:
                     found.append(C)
-        return out
+
+    def minimal_sets(self, *, skip: Callable[[frozenset[str], Any], bool] = lambda s, d: False,
+                     per_set: int = PER_SET) -> list[tuple[frozenset[str], Any]]:
+        """Every minimal correction set, smallest first, as (items, destination or None); for a
+        set that changes the destination, up to ``per_set`` destinations (not ``skip``-ped)."""
+        for _ in self.sets(skip=skip, per_set=per_set):
+            pass
+        return list(self.found)
 
     def fixable(self) -> bool | None:
         """Is there any fix that keeps the locked wishes? True / False (proven) / None (undecided)."""
@@ -320,9 +407,7 @@ class FixSearch:
     def concrete(self, S: frozenset[str], dest) -> Suggestion | None:
         """The correction set as a change of the spec (None when it turns out not to work)."""
         spec = self.spec
-        rel = self.base if dest is None else self.relaxable(dest)
-        if rel is None:
-            return None
+        rel = self.cache.encoding(dest)
         changes: list[Change] = []
         if dest is not None:
             changes.append(Change(G.DESTINATION, spec.dest, alt.as_spec_dest(dest), alt.describe(spec, dest)))
@@ -387,6 +472,29 @@ class FixSearch:
                 added = trial
         return Change(G.AIRLINES, old, old + added, f"also accept {_listing(added)}")
 
+    def witness(self, s: Suggestion, verify_plan: Callable[[TripSpec, list], Any]) -> Any:
+        """The proof that ``s`` works, from the search's own encoding: a plan the solver finds with
+        the suggestion's wishes given up (at most its budget) that the independent verifier passes
+        for the changed request, as a :class:`~tripsmt.planner.solve.SolveResult`; None when
+        this way does not give one (airline changes keep some airlines: they are re-solved)."""
+        from tripsmt.planner.solve import SAT as SOLVED, SolveResult, extract_plan
+
+        S = frozenset(s.items) - {G.DESTINATION}
+        if G.AIRLINES in S:
+            return None
+        start = time.perf_counter()
+        rel = self.cache.encoding(s.dest)
+        cap = int(s.spec.budget) if G.BUDGET in S and s.spec.budget is not None else None
+        r = rel.check(S, cap_dollars=cap, want_model=True)
+        if r.status != SAT:
+            return None
+        plan = extract_plan(rel.problem, r.model)
+        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=r.cost_cents / 100,
+                             stats={"witness": True}, seconds=time.perf_counter() - start)
+        result.verdict = verify_plan(s.spec, plan)
+        return result if result.verified else None
+
+
 
 def suggest(
     spec: TripSpec,
@@ -403,24 +511,41 @@ def suggest(
     timeout: float = 20.0,
     verify: Callable[[TripSpec], Any] | None = None,
     base: Relaxable | None = None,
+    search: FixSearch | None = None,
+    cache: SearchCache | None = None,
+    menu_seconds: float | None = None,
 ) -> Suggestions:
     """Up to ``max_options`` verified suggestions for an unsatisfiable ``spec``.
 
     ``locked`` wishes are never changed; ``rejected`` keys (:attr:`Suggestion.key`) are never
     offered again; ``penalties`` (group -> how often the user said no to a change of it) move
     suggestions touching those groups down the menu.
+
+    With ``menu_seconds`` the search stops once that long has passed and something was found
+    (``complete`` is then False and ``resumable`` True): pass the same ``search`` again to go on
+    from where it stopped ("more"). ``cache`` carries what an earlier search of the same spec
+    learnt. Each suggestion is proven before it is offered: ``verify(spec)`` when given, else a
+    plan from the search's own encoding that the independent verifier passes (re-solved with
+    :func:`~tripsmt.planner.solve.solve_and_verify` when that gives none).
     """
+    from tripsmt.planner.verify import verify as verify_plan
+
     start = time.perf_counter()
     db = db if db is not None else TravelDB(db_path)
-    verify = verify if verify is not None else _default_verify(Path(db_path))
     rejected = set(rejected)
-    search = FixSearch(spec, db, locked=locked, use_core=use_core, seconds=seconds, timeout=timeout, base=base)
+    if search is None:
+        search = FixSearch(spec, db, locked=locked, use_core=use_core, seconds=seconds, timeout=timeout, base=base,
+                           cache=cache)
     penalties = penalties or {}
 
     def skip(S, dest) -> bool:
         return set_key(S, dest) in rejected
 
-    sets = search.minimal_sets(skip=skip, per_set=per_set)
+    stop_at = None if menu_seconds is None else start + menu_seconds
+    for _ in search.sets(skip=skip, per_set=per_set):
+        if stop_at is not None and time.perf_counter() >= stop_at and search.found:
+            break
+    sets = [(S, d) for S, d in search.found if not skip(S, d)]
     order = {g: i for i, g in enumerate(G.SUGGESTIBLE)}
 
     def rank(entry) -> tuple:
@@ -428,6 +553,7 @@ def suggest(
         groups = {G.group_of_item(i) for i in S} | ({G.DESTINATION} if dest is not None else set())
         return (sum(penalties.get(g, 0) for g in groups), len(groups), sorted(order[g] for g in groups))
 
+    fallback = _default_verify(Path(db_path))
     options: list[Suggestion] = []
     unverified: list[str] = []
     for S, dest in sorted(sets, key=rank):
@@ -436,7 +562,12 @@ def suggest(
         s = search.concrete(S, dest)
         if s is None or s.key in rejected:
             continue
-        result = verify(s.spec)
+        if verify is not None:
+            result = verify(s.spec)
+        else:
+            result = search.witness(s, lambda changed, plan: verify_plan(changed, plan, db_path))
+            if result is None:
+                result = fallback(s.spec)
         raise_if_cancelled(result)  # Ctrl-C during the proof: not an unverified suggestion
         if getattr(result, "verified", False):
             s.result = result
@@ -446,17 +577,18 @@ def suggest(
             if why == "sat" and getattr(result, "verdict", None) is not None:
                 why = "; ".join(f"{k}: {v}" for k, v in result.verdict.reasons().items()) or "failed verification"
             unverified.append(f"{s.text}: {why}")
-    checks = search.base.checks + sum(r.checks for r in search._rel.values() if r is not None)
+    resumable = not search.exhausted
+    complete = search.exhausted and search.complete
     note = ""
-    if not options and sets and not unverified:
+    if not options and search.found and not unverified:
         note = ("every change that is proven to work was turned down; say which wish matters most "
                 "('keep the budget') or what you would change yourself")
     elif not options:
         kept = [G.WISHES[g].title for g in sorted(search.locked) if g in G.WISHES]
         note = ("no change of the other wishes admits a plan" + (f" that keeps {_listing(kept)}" if kept else "")
-                + ("" if search.complete else " (the search ran out of time: not a proof)"))
-    return Suggestions(options, sets, search.complete, unverified, time.perf_counter() - start, checks,
-                       1 + len(search._rel), note)
+                + ("" if complete else " (the search ran out of time: not a proof)"))
+    return Suggestions(options, list(search.found), complete, unverified, time.perf_counter() - start,
+                       search.cache.checks(), len(search.cache.encodings), note, resumable)
 
 
 def set_key(S: Iterable[str], dest) -> str:

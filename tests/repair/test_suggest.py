@@ -204,3 +204,60 @@ def test_nothing_unverified_is_ever_offered(repair_db):
     found = suggest(spec, repair_db, verify=lambda s: Refused())
     assert found.options == []
     assert found.unverified and all(u.endswith("valid_cost: over budget") for u in found.unverified)
+
+
+# ------------------------------------------------------------------ the search's speed-ups stay sound
+@pytest.mark.parametrize("which,raw", CASES, ids=[f"case{i}" for i in range(len(CASES))])
+def test_the_data_never_rules_out_a_destination_the_solver_would_plan(dbs, which, raw):
+    """``could_keep`` skips a destination without encoding it: it may only do so when a plain
+    solve of that destination, with those wishes given up, finds no plan."""
+    from tripsmt.planner.repair import alternatives as alt
+
+    db = TravelDB(dbs[which])
+    spec = TripSpec.from_dict(raw)
+    brute = Brute(spec, db)
+    ruled_out = 0
+    for dest in brute.dests:
+        for n in range(len(brute.items) + 1):
+            for S in map(frozenset, itertools.combinations(brute.items, n)):
+                if not alt.could_keep(spec, tuple(dest) if isinstance(dest, list) else dest, S, db):
+                    ruled_out += 1
+                    changed = G.with_value(_relaxed(spec, S), G.DESTINATION, dest)
+                    assert not brute.sat(changed), (dest, sorted(S))
+    if which == "xmas" and raw["local_constraint"].get("flight rule") == "non-stop" and len(raw["dest"]) == 1:
+        assert ruled_out  # Paris-Dubai has no non-stop flight: the data says so without a solver
+
+
+def test_the_search_resumes_where_the_menu_stopped_it(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    db = TravelDB(repair_db)
+    whole = suggest(spec, repair_db, db=db)
+    search = FixSearch(spec, db)
+    first = suggest(spec, repair_db, db=db, search=search, menu_seconds=0.0)  # stop at the first set found
+    assert first.resumable and not first.complete and len(first.options) == 1
+    assert first.options[0].text in [o.text for o in whole.options] and first.options[0].dest is None
+    encoded = len(search.cache.encodings)
+    more = suggest(spec, repair_db, db=db, search=search)  # 'more': on from there, to the end
+    assert more.complete and not more.resumable
+    assert [o.text for o in more.options] == [o.text for o in whole.options]
+    assert len(search.cache.encodings) >= encoded
+
+
+def test_a_later_search_of_the_same_request_reuses_what_was_learnt(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    db = TravelDB(repair_db)
+    first = FixSearch(spec, db)
+    first.minimal_sets()
+    checks = first.cache.checks()
+    again = FixSearch(spec, db, locked={G.HOUSE_RULE}, cache=first.cache)  # a lock changes the search, not the facts
+    found = again.minimal_sets()
+    assert found and all(G.HOUSE_RULE not in S for S, _ in found)
+    assert again.cache.checks() == checks  # every answer was known already
+
+
+def test_each_suggestion_is_proven_by_a_plan_the_verifier_passed(repair_db):
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    found = suggest(spec, repair_db)
+    for s in found.options:
+        assert s.result.verified and s.result.spec.to_dict() == s.spec.to_dict()
+        assert s.result.cost <= s.spec.budget
