@@ -41,6 +41,7 @@ from tripsmt.planner.repair.reply import (
     CHANGE,
     CHOOSE,
     HELP,
+    MORE,
     PREFER,
     QUIT,
     REJECT,
@@ -50,6 +51,8 @@ from tripsmt.planner.repair.reply import (
     read_reply,
 )
 from tripsmt.planner.repair.suggest import (
+    FixSearch,
+    SearchCache,
     Suggestion,
     Suggestions,
     apply_changes,
@@ -66,7 +69,11 @@ SOLVED, QUITTED, MAX_ROUNDS, EOF, INTERRUPTED, UNVERIFIED, STUCK = (
 
 HELP_TEXT = ("Answer with a number to take that suggestion, 'yes' for the first, 'no' for none of them, "
              "a wish to keep ('I won't change the budget', 'no flying'), your own change "
-             "('make it $2,500', 'try Chicago instead', 'stops are fine'), or 'q' to stop.")
+             "('make it $2,500', 'try Chicago instead', 'stops are fine'), 'more' for other changes, or 'q' to stop.")
+
+#: seconds the suggestion search runs before the first menu is shown, once it has found a change
+#: that works (the rest is found on 'more', or by the next round, which goes on from there)
+MENU_SECONDS = 1.0
 
 
 # ====================================================================================== events
@@ -95,6 +102,7 @@ class Menu:
     single: bool = False  # the "no feedback" ablation: one suggestion, yes or no
     model_note: str = ""
     applied_together: bool = False  # the "no solver" ablation: every suggestion is applied at once
+    resumable: bool = False  # the search stopped to show the menu: 'more' goes on
 
     def __rich__(self):
         from tripsmt.planner.repair.terminal import render_menu
@@ -249,6 +257,7 @@ class RepairSession:
         timeout: float = 60.0,
         agent_steps: int = 6,
         original: TripSpec | None = None,
+        menu_seconds: float | None = MENU_SECONDS,
     ):
         if ablation not in ABLATIONS:
             raise SpecError(f"unknown ablation {ablation!r}", hint="one of: " + ", ".join(ABLATIONS))
@@ -265,6 +274,10 @@ class RepairSession:
         self.search_seconds = search_seconds
         self.timeout = timeout
         self.agent_steps = agent_steps
+        self.menu_seconds = menu_seconds
+        self._cache: SearchCache | None = None  # what the solver learnt about the current spec
+        self._search: FixSearch | None = None  # this round's search ('more' goes on with it)
+        self._more_seconds = 0.0
         self._own_resolve = resolve is None
         self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout)
         self.locks: set[str] = set()
@@ -273,10 +286,13 @@ class RepairSession:
         self.history: list[Round] = []  # rounds of earlier runs (resumed sessions) and this one
         self.rounds_here = 0
         self.status = "open"
+        self.first_menu_seconds: float | None = None  # from run() to the first menu on screen
+        self._started = time.perf_counter()
         self.kind = "unsatchristmas" if self.db.kind == "unsatchristmas" else "travelplanner"
 
     # ---------------------------------------------------------------------------- running
     def run(self) -> Outcome:
+        self._started = time.perf_counter()
         try:
             self._loop()
         except KeyboardInterrupt:
@@ -327,7 +343,7 @@ class RepairSession:
         number = len(self.history) + 1
         spec, r = self.spec, self.result
         use_core = self.ablation not in ("no-reason", "no-solver")
-        rel = Relaxable(spec, self.db, timeout=min(self.timeout, 20.0)) if self.ablation != "no-solver" else None
+        rel = self._cache_for(spec).encoding(None) if self.ablation != "no-solver" else None
         reasons: list[Reason] = []
         if use_core and r.status == "unsat":
             with busy(self.io, "explaining"):
@@ -356,17 +372,21 @@ class RepairSession:
         if self.ablation == "no-feedback":
             options = options[:1]
         menu = Menu(number, options, found.note, found.complete, single=self.ablation == "no-feedback",
-                    model_note=model_note, applied_together=self.ablation == "no-solver")
+                    model_note=model_note, applied_together=self.ablation == "no-solver",
+                    resumable=found.resumable and self.ablation != "no-feedback")
         self.io.show(menu)
+        if self.first_menu_seconds is None:
+            self.first_menu_seconds = time.perf_counter() - self._started
         work = time.perf_counter() - start
         record = Round(number, spec.to_dict(), r.status, [x.to_dict() for x in reasons],
                        [o.to_dict() for o in options], found.note, found.complete, search={k: v for k, v in found.to_dict().items() if k != "options"},
                        agent=agent_info)
-        reply = self._ask(menu)
+        self._more_seconds = 0.0
+        reply, menu = self._ask(menu, record)
         start = time.perf_counter()
         record.reply = reply.to_dict()
         record.outcome = self._apply(reply, menu)
-        record.seconds = work + (time.perf_counter() - start)
+        record.seconds = work + self._more_seconds + (time.perf_counter() - start)
         self.history.append(record)
         self.rounds_here += 1
         self._save()
@@ -378,22 +398,54 @@ class RepairSession:
 
             with busy(self.io, "looking up the data (no solver)"):
                 return guess(self.spec, self.db, backend=self.backend)
+        self._search = FixSearch(self.spec, self.db, locked=self.locks, use_core=use_core, seconds=self.search_seconds,
+                                 timeout=min(self.timeout, 20.0), cache=self._cache_for(self.spec))
         with busy(self.io, "looking for changes that work (each is solved and verified first)"):
-            return suggest(self.spec, self.db_path, db=self.db, locked=self.locks, rejected=self.rejected,
-                           penalties=dict(self.penalties), use_core=use_core, seconds=self.search_seconds,
-                           timeout=min(self.timeout, 20.0), base=rel)
+            return self._suggest()
 
-    def _ask(self, menu: Menu) -> Reply:
-        """The person's answer to ``menu``, read; asked again until it means one thing the session
-        can act on. A reading by the model is said back and used only when the person confirms it."""
+    def _suggest(self) -> Suggestions:
+        return suggest(self.spec, self.db_path, db=self.db, rejected=self.rejected, penalties=dict(self.penalties),
+                       search=self._search, menu_seconds=self.menu_seconds)
+
+    def _cache_for(self, spec: TripSpec) -> SearchCache:
+        """The solver's knowledge of ``spec``, kept while the spec stays the same."""
+        if self._cache is None or self._cache.spec.to_dict() != spec.to_dict():
+            self._cache = SearchCache(spec, self.db, timeout=min(self.timeout, 20.0))
+        return self._cache
+
+    def _more(self, menu: Menu, record: Round) -> Menu:
+        """'more': the search goes on from where the menu stopped it; the menu grows."""
+        start = time.perf_counter()
+        with busy(self.io, "looking for more changes that work"):
+            found = self._suggest()
+        new = Menu(menu.round, found.options, found.note, found.complete, single=menu.single,
+                   resumable=found.resumable)
+        record.options = [o.to_dict() for o in new.options]
+        record.note, record.complete = found.note, found.complete
+        record.search = {k: v for k, v in found.to_dict().items() if k != "options"}
+        self._more_seconds += time.perf_counter() - start
+        self.io.show(new)
+        return new
+
+    def _ask(self, menu: Menu, record: Round) -> tuple[Reply, Menu]:
+        """The person's answer to ``menu``, read, and the menu it answers ('more' grows it); asked
+        again until it means one thing the session can act on. A reading by the model is said
+        back and used only when the person confirms it."""
         feedback = self.ablation != "no-feedback"
-        n = len(menu.options)
         text: str | None = None
         while True:
+            n = len(menu.options)
             if text is None:
                 text = self.io.ask("your answer> ")
             reply = read_reply(text, spec=self.spec, options=n, db=self.db, feedback=feedback)
             text = None
+            if reply.kind == MORE:
+                if menu.resumable and self._search is not None:
+                    menu = self._more(menu, record)
+                else:
+                    self.io.show(Notice("that is every change the search found" + (
+                        " (it looked at every wish and every destination)" if menu.complete else ""), "yellow"))
+                continue
             if reply.kind == UNKNOWN and reply.problem == UNREAD and self.backend is not None and feedback:
                 reply, text = self._model_reading(reply, menu)
                 if reply is None:
@@ -429,7 +481,7 @@ class RepairSession:
                     self.io.show(Notice(f"that change does not work: {exc.message}" + (f" ({exc.hint})" if exc.hint else ""),
                                         "yellow"))
                     continue
-            return reply
+            return reply, menu
 
     def _model_reading(self, unread: Reply, menu: Menu) -> tuple[Reply | None, str | None]:
         """Ask the model what an unread reply means, say its reading back and ask the person to
@@ -474,7 +526,8 @@ class RepairSession:
             return "applied"
         if reply.kind in (CHOOSE, ACCEPT):
             chosen = menu.options[reply.choice - 1]
-            if self._own_resolve and chosen.result is not None:
+            witness = bool(getattr(chosen.result, "stats", {}).get("witness"))
+            if self._own_resolve and chosen.result is not None and not witness:
                 self.spec, self.result = chosen.spec, chosen.result
             else:
                 self._set(chosen.spec)

@@ -29,8 +29,8 @@ from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.suggest import DROP_TEXT, Change, money
 from tripsmt.planner.spec import CUISINES, TripSpec
 
-CHOOSE, ACCEPT, REJECT, QUIT, PREFER, CHANGE, HELP, UNKNOWN = (
-    "choose", "accept", "reject", "quit", "prefer", "change", "help", "unknown")
+CHOOSE, ACCEPT, REJECT, QUIT, PREFER, CHANGE, HELP, MORE, UNKNOWN = (
+    "choose", "accept", "reject", "quit", "prefer", "change", "help", "more", "unknown")
 #: the problem of a reply the rules could not read at all (only such a reply goes to the model)
 UNREAD = "I could not read that"
 
@@ -65,6 +65,8 @@ class Reply:
             parts.append("none of these")
         elif self.kind == QUIT:
             parts.append("stop here")
+        elif self.kind == MORE:
+            parts.append("show more changes")
         changed = {c.group for c in self.changes}
         parts += [f"keep {G.WISHES[g].title}" for g in sorted(self.locks - changed)]
         parts += [f"{G.WISHES[g].title} may change" for g in sorted(self.unlocks)]
@@ -120,7 +122,7 @@ def tables() -> Tables:
     acts = t["acts"]
     filler = _any(acts["filler"])
     whole = {}
-    for act in ("help", "quit", "yes", "no"):
+    for act in ("help", "quit", "more", "yes", "no"):
         one = _any(re.escape(p) if act == "help" else p for p in acts[act])
         whole[act] = re.compile(rf"(?:(?:{filler})[\s,.!]*)*{one}(?:[\s,.!]+(?:{filler}|{one}))*[\s,.!]*")
     things = {kind: sorted(((p, value) for value, ps in table.items() for p in ps), key=lambda x: -len(x[0]))
@@ -463,6 +465,9 @@ def read_reply(text: str, *, spec: TripSpec, options: int, db: TravelDB | None =
         return reply
     if tb.acts["quit"].fullmatch(plain):
         reply.kind = QUIT
+        return reply
+    if tb.acts["more"].fullmatch(plain) or tb.acts["more"].fullmatch(t):
+        reply.kind = MORE
         return reply
     picks = _choice(plain, options)
     if picks is not None:

@@ -46,7 +46,8 @@ def render_menu(menu) -> Group:
     parts: list[Any] = []
     if not menu.options:
         parts.append(Text.from_markup(f"[yellow]{escape(menu.note or 'I have no suggestion that works')}[/]"))
-        parts.append(Text("Say what you would change ('make it $3,000', 'try another city'), or q to stop.", style="dim"))
+        parts.append(Text("Say what you would change ('make it $3,000', 'try another city'), "
+                          + ("'more' to keep looking, " if menu.resumable else "") + "or q to stop.", style="dim"))
         return Group(*parts)
     title = ("Suggested changes (not checked by a solver; all applied together)" if menu.applied_together
              else "Suggestion (each solved and verified)" if menu.single
@@ -65,7 +66,9 @@ def render_menu(menu) -> Group:
     parts.append(table)
     if menu.model_note:
         parts.append(Text(f"model's note: {menu.model_note}", style="italic dim"))
-    if not menu.complete:
+    if menu.resumable:
+        parts.append(Text("(found in the first second; say 'more' for other changes)", style="dim"))
+    elif not menu.complete:
         parts.append(Text("(the search ran out of time; there may be other changes)", style="dim"))
     if menu.single:
         parts.append(Text("Answer yes or no (q to stop).", style="dim"))
@@ -73,7 +76,8 @@ def render_menu(menu) -> Group:
         n = len(menu.options)
         pick = "1" if n == 1 else f"1-{n}"
         parts.append(Text(f"Answer {pick}, yes (= 1), no, what to keep ('I won't change the budget'), "
-                          "your own change ('make it $2,500'), or q.", style="dim"))
+                          "your own change ('make it $2,500'), " + ("more, " if menu.resumable else "") + "or q.",
+                          style="dim"))
     return Group(*parts)
 
 

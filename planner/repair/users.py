@@ -1,7 +1,8 @@
 """Mimic users: the paper's simulated travellers, as :class:`DialogueIO` objects.
 
 Each has at most one hard wish. Shown a menu, a user takes the first suggestion that keeps its
-hard wish (``yes`` when that is the first, else its number); when none does it says no - with
+hard wish (``yes`` when that is the first, else its number); when none does and the search stopped early to
+show the menu it asks for ``more``; when none does it says no - with
 its reason in words ("No, I will not change the budget."), or a bare ``no`` in the "no feedback"
 ablation. The always-agree user takes the first suggestion. With no suggestion at all a user
 stops. Their words go through the same reply reader as a person's.
@@ -120,6 +121,8 @@ class MimicUser:
 
     def _answer(self) -> str:
         menu = self.menus[-1] if self.menus else None
+        if menu is not None and not menu.options and menu.resumable and self.feedback:
+            return "more"
         if menu is None or not menu.options:
             return "quit"
         if menu.applied_together:  # no solver: every change at once; refuse if one touches the hard wish
@@ -130,4 +133,6 @@ class MimicUser:
                 return "yes" if i == 1 else str(i)
             if menu.single or not self.feedback:
                 break
+        if menu.resumable and self.feedback:  # the search stopped to show the menu: look further first
+            return "more"
         return self.user.refusal if self.feedback and self.user.refusal else "no"

@@ -226,3 +226,56 @@ def test_repair_interactively_starts_from_an_unsat_result(repair_db, spec_of):
     assert first.status == "unsat"
     out = repair_interactively(first, repair_db, io=ScriptedIO(["1"]))
     assert out.solved
+
+
+# ------------------------------------------------------------------ a quick first menu, and 'more'
+def test_the_first_menu_comes_when_the_menu_time_is_up_and_more_goes_on(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    out, io = run(spec, repair_db, ["more"] * 12 + ["q"], menu_seconds=0.0)  # each "more": one more change
+    menus = io.events(Menu)
+    assert menus[0].resumable and len(menus[0].options) == 1  # shown as soon as one change was proven
+    assert len(menus[-1].options) > 1 and not menus[-1].resumable and menus[-1].complete
+    assert all(m.round == 1 for m in menus) and len(out.rounds) == 1  # 'more' uses no round
+    assert out.rounds[0].options == [o.to_dict() for o in menus[-1].options]  # the record holds the menu answered
+    full, _ = run(spec, repair_db, ["q"], menu_seconds=None)
+    assert [o["text"] for o in out.rounds[0].options] == [o["text"] for o in full.rounds[0].options]
+    assert any("that is every change the search found" in e.text for e in io.events(Notice))
+
+
+def test_a_mimic_user_asks_for_more_before_refusing(repair_db, spec_of):
+    from tripsmt.planner.repair.users import MimicUser, user_types
+
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    user = MimicUser(user_types("travelplanner", "house_type")[0], spec)  # the first change found: the room type
+    out = RepairSession(spec, repair_db, io=user, menu_seconds=0.0).run()
+    assert out.solved and G.keeps(spec, out.spec, G.ROOM_TYPE) and len(out.rounds) == 1
+    assert "more" in user.answers
+
+
+def test_the_first_menu_time_is_recorded(repair_db, spec_of):
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    io = ScriptedIO(["q"])
+    session = RepairSession(spec, repair_db, io=io)
+    session.run()
+    assert 0 < session.first_menu_seconds < 60
+
+
+def test_a_taken_suggestion_is_solved_again_by_the_planner(repair_db, spec_of, monkeypatch):
+    """The menu's proof is a plan from the search's own encoding; the plan delivered comes from
+    the session's re-solve (the planner's own objective), and the verifier passes it too."""
+    import tripsmt.planner.repair.dialogue as dialogue
+
+    calls = []
+
+    def resolve(db_path, timeout=60.0):
+        def solve(spec):
+            calls.append(spec.to_dict())
+            return solve_and_verify(spec, db_path, timeout=timeout)
+        return solve
+
+    monkeypatch.setattr(dialogue, "default_resolve", resolve)
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    out, io = run(spec, repair_db, ["yes"])
+    menu = io.events(Menu)[0]
+    assert menu.options[0].result.stats.get("witness") and out.solved
+    assert calls[-1] == menu.options[0].spec.to_dict() and out.result.verified
