@@ -198,6 +198,7 @@ class SearchCache:
         self.cores: dict[Any, list[frozenset[str]]] = {}
         self.answers: dict[tuple[Any, frozenset[str]], str] = {}  # (destination, dropped items) -> sat | unsat
         self.candidates: list | None = None
+        self.others: dict[str, Relaxable] = {}
 
     def encoding(self, dest) -> Relaxable:
         """The spec encoded once, as asked (``dest`` None) or with another destination."""
@@ -206,13 +207,20 @@ class SearchCache:
             self.encodings[dest] = Relaxable(spec, self.db, timeout=self.timeout)
         return self.encodings[dest]
 
+    def encoding_of(self, spec: TripSpec) -> Relaxable:
+        """Another request encoded once (an airline list being tried)."""
+        key = spec.to_json()
+        if key not in self.others:
+            self.others[key] = Relaxable(spec, self.db, timeout=self.timeout)
+        return self.others[key]
+
     def destinations(self) -> list:
         if self.candidates is None:
             self.candidates = list(alt.candidates(self.spec, self.db))
         return self.candidates
 
     def checks(self) -> int:
-        return sum(r.checks for r in self.encodings.values())
+        return sum(r.checks for r in [*self.encodings.values(), *self.others.values()])
 
 
 #: what the resumable search yields between two answers, so that its caller can look at the clock
@@ -259,6 +267,7 @@ class FixSearch:
         self.exhausted = False
         self._minimal: list[frozenset[str]] = []  # minimal sets, "destination" a member when it changes
         self._stream: Iterator | None = None
+        self._witnesses: dict[str, tuple[list, int]] = {}  # set key -> (plan, cents) proving its airlines
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
 
@@ -434,7 +443,7 @@ class FixSearch:
                                       f"raise the budget from {money(spec.budget)} to {money(budget)} "
                                       f"(+{money(budget - spec.budget)})"))
         if G.AIRLINES in S:
-            change = self._airlines(apply_changes(spec, changes), rel, S, budget)
+            change = self._airlines(apply_changes(spec, changes), rel, S, budget, set_key(S, dest))
             if change is None:
                 return None
             changes.append(change)
@@ -443,8 +452,9 @@ class FixSearch:
         items = S | ({G.DESTINATION} if dest is not None else frozenset())
         return Suggestion(tuple(changes), apply_changes(spec, changes), items=frozenset(items), dest=dest)
 
-    def _airlines(self, spec: TripSpec, rel: Relaxable, S: frozenset[str], budget: float) -> Change | None:
-        """The fewest airlines to add (greedy, each step solver-checked), else "any airline"."""
+    def _airlines(self, spec: TripSpec, rel: Relaxable, S: frozenset[str], budget: float, key: str) -> Change | None:
+        """The fewest airlines to add (greedy, each step solver-checked), else "any airline".
+        The plan of the last successful step is kept as the change's proof (:meth:`witness`)."""
         from tripsmt.planner.solve import extract_plan
 
         old = list(self.spec.local_constraint.airlines or [])
@@ -452,6 +462,7 @@ class FixSearch:
         if r.status != SAT:
             return None
         plan = extract_plan(rel.problem, r.model)
+        self._witnesses[key] = (plan, r.cost_cents)
         used = []
         for day in plan:
             m = re.search(r"Flight Number: (\S+?),", str(day.get("transportation", "")))
@@ -468,28 +479,34 @@ class FixSearch:
             if not trial:
                 continue
             test = G.with_value(spec, G.AIRLINES, old + trial)
-            if Relaxable(test, self.db, timeout=self.timeout).check(()).status == SAT:
+            encoded = self.cache.encoding_of(test)
+            t = encoded.check((), want_model=True)
+            if t.status == SAT:
                 added = trial
+                self._witnesses[key] = (extract_plan(encoded.problem, t.model), t.cost_cents)
         return Change(G.AIRLINES, old, old + added, f"also accept {_listing(added)}")
 
     def witness(self, s: Suggestion, verify_plan: Callable[[TripSpec, list], Any]) -> Any:
         """The proof that ``s`` works, from the search's own encoding: a plan the solver finds with
-        the suggestion's wishes given up (at most its budget) that the independent verifier passes
-        for the changed request, as a :class:`~tripsmt.planner.solve.SolveResult`; None when
-        this way does not give one (airline changes keep some airlines: they are re-solved)."""
+        the suggestion's wishes given up (at most its budget; for added airlines, the plan that
+        chose them) that the independent verifier passes for the changed request, as a
+        :class:`~tripsmt.planner.solve.SolveResult`; None when this way does not give one."""
         from tripsmt.planner.solve import SAT as SOLVED, SolveResult, extract_plan
 
         S = frozenset(s.items) - {G.DESTINATION}
-        if G.AIRLINES in S:
-            return None
         start = time.perf_counter()
-        rel = self.cache.encoding(s.dest)
-        cap = int(s.spec.budget) if G.BUDGET in S and s.spec.budget is not None else None
-        r = rel.check(S, cap_dollars=cap, want_model=True)
-        if r.status != SAT:
-            return None
-        plan = extract_plan(rel.problem, r.model)
-        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=r.cost_cents / 100,
+        if G.AIRLINES in S:  # the plan that chose the airlines to add
+            if set_key(S, s.dest) not in self._witnesses:
+                return None
+            plan, cents = self._witnesses[set_key(S, s.dest)]
+        else:
+            rel = self.cache.encoding(s.dest)
+            cap = int(s.spec.budget) if G.BUDGET in S and s.spec.budget is not None else None
+            r = rel.check(S, cap_dollars=cap, want_model=True)
+            if r.status != SAT:
+                return None
+            plan, cents = extract_plan(rel.problem, r.model), r.cost_cents
+        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=cents / 100,
                              stats={"witness": True}, seconds=time.perf_counter() - start)
         result.verdict = verify_plan(s.spec, plan)
         return result if result.verified else None
