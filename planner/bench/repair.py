@@ -31,10 +31,12 @@ class Run:
     seconds: float
     changed: list[str] = field(default_factory=list)
     error: str | None = None
+    first_menu: float | None = None  # seconds from the request to its first menu (first solve included)
 
     def to_dict(self) -> dict[str, Any]:
         return {"idx": self.idx, "user": self.user, "fixable": self.fixable, "success": self.success,
                 "status": self.status, "rounds": self.rounds, "seconds": round(self.seconds, 3),
+                "first_menu_s": None if self.first_menu is None else round(self.first_menu, 3),
                 "changed": self.changed, "error": self.error}
 
 
@@ -73,6 +75,16 @@ class RepairBench:
             }
         return out
 
+    def first_menu(self) -> dict[str, float | None]:
+        """Seconds from a request to its first menu (the first solve, the reasons and the search;
+        not the process's start), over every run: p50, p95, max."""
+        from tripsmt.planner.bench.timing import percentile
+
+        xs = sorted(r.first_menu for r in self.runs if r.first_menu is not None)
+        if not xs:
+            return {"p50": None, "p95": None, "max": None}
+        return {"p50": round(percentile(xs, 50), 3), "p95": round(percentile(xs, 95), 3), "max": round(xs[-1], 3)}
+
     def to_dict(self) -> dict[str, Any]:
         from tripsmt.planner.repair.users import PAPER
 
@@ -91,6 +103,7 @@ class RepairBench:
             "average_success_rate": round(sum(rates) / len(rates), 1) if rates else None,
             "paper": PAPER.get(self.dataset, {}).get(self.ablation),
             "skipped": self.skipped,
+            "first_menu_s": self.first_menu(),
             "wall_s": round(self.wall_seconds, 2),
             "runs": [r.to_dict() for r in self.runs],
         }
@@ -126,7 +139,10 @@ class RepairBench:
             if key in paper:
                 row(f"paper: {names[key]} %", [paper[key].get(u.name) for u in self.users], "dim")
         note = "partial-flights sandbox" if self.partial_flights else "full database"
-        parts = [table, Text(f"input: oracle spec; database: {self.db} ({note}); wall {self.wall_seconds:.1f} s; "
+        first = self.first_menu()
+        menu = (f"first menu p50 {first['p50']:.2f} s, p95 {first['p95']:.2f} s, max {first['max']:.2f} s (the "
+                "machine's work from the request; no model); " if first["p50"] is not None else "")
+        parts = [table, Text(f"input: oracle spec; database: {self.db} ({note}); {menu}wall {self.wall_seconds:.1f} s; "
                              "the paper's queries are 39 / 12, ours the dev subset", style="dim")]
         if self.skipped:
             parts.append(Text("skipped: " + "; ".join(f"idx {k}: {v}" for k, v in self.skipped.items()), style="yellow"))
@@ -176,7 +192,9 @@ def run(
         except SpecError as exc:
             skipped[str(spec.idx)] = f"invalid spec: {exc.message}"
             continue
+        t0 = time.perf_counter()
         first = solve_and_verify(spec, db_path)
+        first_seconds = time.perf_counter() - t0
         if first.status == "sat":
             skipped[str(spec.idx)] = "has a plan as asked" + ("" if first.verified else " (unverified)")
             continue
@@ -190,8 +208,9 @@ def run(
                                         ablation=ablation, result=first, search_seconds=search_seconds)
                 out = session.run()
                 keeps = u.hard is None or G.keeps(spec, out.spec, u.hard)
+                first_menu = None if session.first_menu_seconds is None else first_seconds + session.first_menu_seconds
                 r = Run(spec.idx, u.name, fixable, out.solved and keeps, out.status, len(out.rounds), out.seconds,
-                        out.changed)
+                        out.changed, first_menu=first_menu)
             except Exception as exc:  # one run's failure is its own result, not the whole bench's
                 r = Run(spec.idx, u.name, None, False, "error", 0, 0.0, error=f"{type(exc).__name__}: {exc}")
             runs.append(r)

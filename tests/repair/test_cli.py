@@ -107,9 +107,12 @@ def test_bench_repair_json(repair_db, tmp_path):
         assert u["success_rate"] == u["fixable"]
     assert out["users"]["always_agree"]["success_rate"] == 100.0
     assert out["paper"]["house_type"] == 75.0
+    first = out["first_menu_s"]  # the time to the first menu, over every run
+    assert 0 < first["p50"] <= first["p95"] <= first["max"]
+    assert all(r["first_menu_s"] > 0 for r in out["runs"])
     res = runner.invoke(app, ["bench", "repair", "--dataset", "travelplanner", "--queries", str(queries),
                               "--db", str(repair_db), "--users", "always_agree"])
-    assert res.exit_code == 0 and "paper: Ours" in flat(res)
+    assert res.exit_code == 0 and "paper: Ours" in flat(res) and "first menu p50" in flat(res)
 
 
 def test_bench_repair_refuses_mismatched_input(repair_db, xmas_db, tmp_path):
