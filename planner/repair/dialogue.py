@@ -462,9 +462,11 @@ class RepairSession:
             if reply.kind == HELP:
                 self.io.show(Notice(HELP_TEXT))
                 continue
-            if reply.kind == UNKNOWN:
+            if reply.kind == UNKNOWN:  # nothing read: the examples; a reading that does not work: why
                 why = reply.problem or UNREAD
-                self.io.show(Notice(f"{why}. {HELP_TEXT if feedback else 'Answer yes, no or q.'}", "yellow"))
+                more = (HELP_TEXT if why in (UNREAD, "empty answer") else "? shows what you can say.") if feedback \
+                    else "Answer yes, no or q."
+                self.io.show(Notice(f"{why}. {more}", "yellow"))
                 continue
             if reply.kind == PREFER and not (reply.locks or reply.unlocks or reply.changes):
                 self.io.show(Notice("; ".join(reply.notes) + ". " + "Say what else may change, or pick a suggestion.",

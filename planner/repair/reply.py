@@ -398,7 +398,7 @@ class _Reading:
             if "lock" in kept and (ops & {"unlock", "change"}) or len(changes) > 1:
                 a, b = ss[0], next(s for s in ss[1:] if s.op != ss[0].op or s.change != ss[0].change)
                 reply.problem = (f"that says both {_say(a, title)} and {_say(b, title)}; which do you mean? "
-                                 f"(say one, e.g. 'keep {title.removeprefix('the ')}')")
+                                 f"(say one, e.g. 'keep {title}')")
                 return
             for s in ss:
                 if s.op == "lock":

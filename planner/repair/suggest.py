@@ -62,7 +62,8 @@ _TRANSPORT_DROP = {
 }
 DROP_TEXT: dict[str, Callable[[Any], str]] = {
     G.HOUSE_RULE: lambda old: f"drop the house rule (places need not allow {_listing(G._as_list(old))})",
-    G.ROOM_TYPE: lambda old: f"accept any room type, not only {_article(old)}",
+    G.ROOM_TYPE: lambda old: ("accept any room type, shared rooms too" if old == "not shared room"
+                              else f"accept any room type, not only {_article(old)}"),
     G.TRANSPORTATION: lambda old: _TRANSPORT_DROP.get(old, f"drop the transportation rule {old!r}"),
     G.FLIGHT_RULE: lambda old: "accept flights with stops (drop 'non-stop only')",
     G.AIRLINES: lambda old: "accept any airline",
