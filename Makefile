@@ -71,6 +71,7 @@ test-all: install-llm
 record-stubs: install-llm
 	$(BIN)/python -c "import tomllib; [print(r['text']) for r in tomllib.load(open('models/stub/requests.toml','rb'))['request']]" \
 	  | while IFS= read -r request; do $(BIN)/tripsmt plan "$$request" --yes --record --json > /dev/null; done; true
+	printf 'asdf\nno\nq\n' | $(BIN)/tripsmt repair examples/demo_trip_tight.json --backend llama-cpp --complete --record > /dev/null; true
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

@@ -50,6 +50,9 @@ def repair_command(
     save: Optional[Path] = typer.Option(None, "--save", help="keep the session (spec, history, plan) in this JSON file"),
     resume: Optional[Path] = typer.Option(None, "--resume", help="continue a session saved with --save"),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per solve, seconds"),
+    complete: bool = typer.Option(False, "--complete", help="search every wish and destination before each menu "
+                                                            "(default: the menu comes after about a second, 'more' "
+                                                            "goes on)"),
     json_out: bool = JsonOption,
 ) -> None:
     """Find out why a request has no plan and change it, in a dialogue, until a verified plan exists.
@@ -62,7 +65,7 @@ def repair_command(
     """
     from rich.console import Console
     from tripsmt.planner.errors import SpecError
-    from tripsmt.planner.repair.dialogue import RepairSession
+    from tripsmt.planner.repair.dialogue import MENU_SECONDS, RepairSession
     from tripsmt.planner.repair.session import resume as resume_session
     from tripsmt.planner.repair.terminal import ConsoleIO
 
@@ -75,7 +78,8 @@ def repair_command(
         io = ConsoleIO(Console(stderr=True)) if json_out else ConsoleIO(console)
         model = get_backend(backend, model_name, record)
         if resume is not None:
-            session = resume_session(resume, io=io, db_path=db, backend=model, max_rounds=max_rounds, timeout=timeout)
+            session = resume_session(resume, io=io, db_path=db, backend=model, max_rounds=max_rounds, timeout=timeout,
+                                     menu_seconds=None if complete else MENU_SECONDS)
             if save is not None:
                 session.save_path = save
         else:
@@ -84,7 +88,7 @@ def repair_command(
             path = db_path(db)
             spec = read_spec(spec_file, path)
             session = RepairSession(spec, path, io=io, backend=model, max_rounds=max_rounds, save_path=save,
-                                    timeout=timeout)
+                                    timeout=timeout, menu_seconds=None if complete else MENU_SECONDS)
         if model is None and not json_out:
             console.print("[dim]no model: suggestions and replies by rules + solver[/]")
         outcome = session.run()
