@@ -73,7 +73,7 @@ HELP_TEXT = ("Answer with a number to take that suggestion, 'yes' for the first,
 
 #: seconds the suggestion search runs before the first menu is shown, once it has found a change
 #: that works (the rest is found on 'more', or by the next round, which goes on from there)
-MENU_SECONDS = 1.0
+MENU_SECONDS = 0.8
 
 
 # ====================================================================================== events

@@ -269,6 +269,7 @@ class FixSearch:
         self._minimal: list[frozenset[str]] = []  # minimal sets, "destination" a member when it changes
         self._stream: Iterator | None = None
         self._witnesses: dict[str, tuple[list, int]] = {}  # set key -> (plan, cents) proving its airlines
+        self.proofs: dict[str, tuple[Suggestion | None, Any]] = {}  # set key -> (change, its proof), once each
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
 
@@ -539,7 +540,8 @@ def suggest(
     offered again; ``penalties`` (group -> how often the user said no to a change of it) move
     suggestions touching those groups down the menu.
 
-    With ``menu_seconds`` the search stops once that long has passed and something was found
+    With ``menu_seconds`` the search stops once that long has passed and something was found, and
+    the sets found are worked out into changes for at most half as long again once one is proven
     (``complete`` is then False and ``resumable`` True): pass the same ``search`` again to go on
     from where it stopped ("more"). ``cache`` carries what an earlier search of the same spec
     learnt. Each suggestion is proven before it is offered: ``verify(spec)`` when given, else a
@@ -572,21 +574,39 @@ def suggest(
         return (sum(penalties.get(g, 0) for g in groups), len(groups), sorted(order[g] for g in groups))
 
     fallback = _default_verify(Path(db_path))
+
+    def proven(S, dest) -> tuple[Suggestion | None, Any]:
+        """The set as a change and its proof, each worked out once per search."""
+        key = set_key(S, dest)
+        if key not in search.proofs:
+            s = search.concrete(S, dest)
+            result = None
+            if s is not None and s.key not in rejected:
+                if verify is not None:
+                    result = verify(s.spec)
+                else:
+                    result = search.witness(s, lambda changed, plan: verify_plan(changed, plan, db_path))
+                    if result is None:
+                        result = fallback(s.spec)
+                raise_if_cancelled(result)  # Ctrl-C during the proof: not an unverified suggestion
+            search.proofs[key] = (s, result)
+        return search.proofs[key]
+
     options: list[Suggestion] = []
     unverified: list[str] = []
+    cut = False  # the menu's time ran out before every set found was worked out
+    worked = 0  # sets worked out by this call: each call (each 'more') works out one at least
     for S, dest in sorted(sets, key=rank):
         if len(options) >= max_options:
             break
-        s = search.concrete(S, dest)
+        fresh = set_key(S, dest) not in search.proofs
+        if stop_at is not None and options and worked and fresh and time.perf_counter() >= stop_at + menu_seconds / 2:
+            cut = True
+            break
+        worked += fresh
+        s, result = proven(S, dest)
         if s is None or s.key in rejected:
             continue
-        if verify is not None:
-            result = verify(s.spec)
-        else:
-            result = search.witness(s, lambda changed, plan: verify_plan(changed, plan, db_path))
-            if result is None:
-                result = fallback(s.spec)
-        raise_if_cancelled(result)  # Ctrl-C during the proof: not an unverified suggestion
         if getattr(result, "verified", False):
             s.result = result
             options.append(s)
@@ -595,8 +615,8 @@ def suggest(
             if why == "sat" and getattr(result, "verdict", None) is not None:
                 why = "; ".join(f"{k}: {v}" for k, v in result.verdict.reasons().items()) or "failed verification"
             unverified.append(f"{s.text}: {why}")
-    resumable = not search.exhausted
-    complete = search.exhausted and search.complete
+    resumable = not search.exhausted or cut
+    complete = search.exhausted and search.complete and not cut
     note = ""
     if not options and search.found and not unverified:
         note = ("every change that is proven to work was turned down; say which wish matters most "

@@ -67,7 +67,7 @@ def render_menu(menu) -> Group:
     if menu.model_note:
         parts.append(Text(f"model's note: {menu.model_note}", style="italic dim"))
     if menu.resumable:
-        parts.append(Text("(found in the first second; say 'more' for other changes)", style="dim"))
+        parts.append(Text("(the search stopped to show you these quickly; say 'more' for other changes)", style="dim"))
     elif not menu.complete:
         parts.append(Text("(the search ran out of time; there may be other changes)", style="dim"))
     if menu.single:
