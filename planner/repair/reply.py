@@ -669,7 +669,6 @@ def _swap(reading: _Reading, spec: TripSpec, olds: list[str], news: list[str], s
 # ---------------------------------------------------------------------------------- meanings
 def _apply(x: Thing, stance: str | None, reading: _Reading, spec: TripSpec, said: str) -> None:
     """What a thing with a stance means for the spec."""
-    lc = spec.local_constraint
     k, g = x.kind, x.group
     if k == "done":
         return
@@ -701,49 +700,39 @@ def _apply(x: Thing, stance: str | None, reading: _Reading, spec: TripSpec, said
         word = "raise" if spec.budget is None or value > spec.budget else "lower"
         reading.change(G.BUDGET, value, f"{word} the budget to {money(value)}", said, lock=stance in (KEEP, NEED))
         return
-    if k == "place":
-        _place(x.value, stance, reading, spec, said)
-        return
-    if k == "transport":
-        _transport(x.value, stance, reading, spec, said)
-        return
-    if k == "room":
-        _room(x.value, stance, reading, spec, said)
-        return
-    if k == "house_rule":
-        _house_rule(x.value, stance, reading, spec, said)
-        return
-    if k == "stops":
-        _stops(x.value, stance, reading, spec, said)
-        return
-    if k == "airline":
-        old = list(lc.airlines or [])
-        if stance in (ALLOW, SET):
-            if not old:
-                reading.note(G.AIRLINES, "any airline is already fine", said)
-            else:
-                reading.change(G.AIRLINES, old + [x.value] if x.value not in old else old,
-                               f"also accept {x.value}", said)
-        elif stance == KEEP or (stance == NEED and x.value in old):
-            reading.lock(G.AIRLINES, said)
-        elif stance == NEED:
-            reading.change(G.AIRLINES, [x.value], f"fly only with {x.value}", said, lock=True)
-        elif stance in (WAIVE, REFUSE) and x.value in old:
-            left = [a for a in old if a != x.value]
-            reading.change(G.AIRLINES, left or None, f"no longer insist on {x.value}" if left else "accept any airline", said)
-        return
-    if k == "category":
-        cats = list(lc.attraction_category or [])
-        if stance in (WAIVE, REFUSE) and x.value in cats:
-            left = [c for c in cats if c != x.value]
-            reading.change(G.ATTRACTION_CATEGORY, left or None, f"give up seeing {_article(x.value)}", said)
-        elif stance in (KEEP, NEED) and x.value in cats:
-            reading.lock(G.ATTRACTION_CATEGORY, said)
-        return
-    if k == "cuisine":
-        if stance in (WAIVE, REFUSE) and lc.cuisine and x.value in lc.cuisine:
-            left = [c for c in lc.cuisine if c != x.value]
-            reading.change(G.CUISINE, left or None, f"give up {x.value} food", said)
+    MEANINGS[k](x.value, stance, reading, spec, said)
+
+
+def _airline(name: str, stance: str | None, reading: _Reading, spec: TripSpec, said: str) -> None:
+    old = list(spec.local_constraint.airlines or [])
+    if stance in (ALLOW, SET):
+        if not old:
+            reading.note(G.AIRLINES, "any airline is already fine", said)
+        else:
+            reading.change(G.AIRLINES, old + [name] if name not in old else old, f"also accept {name}", said)
+    elif stance == KEEP or (stance == NEED and name in old):
+        reading.lock(G.AIRLINES, said)
+    elif stance == NEED:
+        reading.change(G.AIRLINES, [name], f"fly only with {name}", said, lock=True)
+    elif stance in (WAIVE, REFUSE) and name in old:
+        left = [a for a in old if a != name]
+        reading.change(G.AIRLINES, left or None, f"no longer insist on {name}" if left else "accept any airline", said)
+
+
+def _category(name: str, stance: str | None, reading: _Reading, spec: TripSpec, said: str) -> None:
+    cats = list(spec.local_constraint.attraction_category or [])
+    if stance in (WAIVE, REFUSE) and name in cats:
+        left = [c for c in cats if c != name]
+        reading.change(G.ATTRACTION_CATEGORY, left or None, f"give up seeing {_article(name)}", said)
+    elif stance in (KEEP, NEED) and name in cats:
+        reading.lock(G.ATTRACTION_CATEGORY, said)
+
+
+def _cuisine(name: str, stance: str | None, reading: _Reading, spec: TripSpec, said: str) -> None:
+    wanted = spec.local_constraint.cuisine or []
+    if stance in (WAIVE, REFUSE) and name in wanted:
+        left = [c for c in wanted if c != name]
+        reading.change(G.CUISINE, left or None, f"give up {name} food", said)
 
 
 def _article(word: str) -> str:
@@ -874,6 +863,11 @@ def _stops(value: str, stance: str | None, reading: _Reading, spec: TripSpec, sa
             reading.change(G.FLIGHT_RULE, None, DROP_TEXT[G.FLIGHT_RULE](rule), said)
         else:
             reading.note(G.FLIGHT_RULE, "flights with stops are already allowed", said)
+
+
+#: what a named thing with a stance means, by the kind of thing
+MEANINGS = {"place": _place, "transport": _transport, "room": _room, "house_rule": _house_rule, "stops": _stops,
+            "airline": _airline, "category": _category, "cuisine": _cuisine}
 
 
 # ---------------------------------------------------------------------------------- the model's help
