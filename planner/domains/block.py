@@ -17,19 +17,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    int_list,
-    need,
-    numbers_of,
-    sep_list,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, int_list, need, numbers_of, objective_section,
+    sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, opt, seq
@@ -77,48 +66,66 @@ def load(query) -> BlockSpec:
 
 def namespace(args: dict):
     """The sandbox factory: ``BlockSearch`` and ``maximize``/``minimize`` over one problem."""
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
 
     class Picked:
+        """The blocks chosen by ``pick``: one variable per candidate (read-only)."""
+
         def __init__(self, blocks, xs):
-            self.blocks, self.xs = blocks, xs
+            self._blocks, self._xs = blocks, tuple(xs)
+
+        @property
+        def xs(self):
+            return self._xs
 
     class Blocks:
-        """Candidate blocks: ``ids`` and ``scores`` of the blocks of the requested colours."""
+        """Candidate blocks: ``ids`` and ``scores`` of the blocks of the requested colours (read-only)."""
 
         def __init__(self, colors):
-            self.colors = colors
-            self.ids = [i for i, c in enumerate(spec.colors) if c in colors]
-            self.scores = [spec.scores[i] for i in self.ids]
+            self._colors = tuple(colors)
+            self._ids = tuple(i for i, c in enumerate(spec.colors) if c in colors)
+            self._scores = tuple(spec.scores[i] for i in self._ids)
+
+        @property
+        def colors(self):
+            return self._colors
+
+        @property
+        def ids(self):
+            return self._ids
+
+        @property
+        def scores(self):
+            return self._scores
 
         def __len__(self):
-            return len(self.ids)
+            return len(self._ids)
 
         def pick(self, count, distinct=True):
             """Choose ``count`` blocks among the candidates (each at most once unless
             ``distinct=False``)."""
             if isinstance(count, bool) or not isinstance(count, int) or count < 1:
                 raise ValueError(f"pick needs a positive whole number of blocks, not {count!r}")
-            names = [f"pick[{i}]" for i in self.ids]
+            names = [f"pick[{i}]" for i in self._ids]
             if distinct:
                 xs = [problem.binary(n) for n in names]
             else:
                 xs = [problem.var(n, lo=0, hi=count, integral=True) for n in names]
             problem.require(linear_sum(xs) == count, "pick",
-                            f"{count} different blocks are needed but only {len(self.ids)} have the colour "
-                            f"{' or '.join(self.colors)}" if distinct else f"pick {count} blocks")
+                            f"{count} different blocks are needed but only {len(self._ids)} have the colour "
+                            f"{' or '.join(self._colors)}" if distinct else f"pick {count} blocks")
             picked = Picked(self, xs)
-            problem.output("blocks", lambda v: [i for i, n in zip(self.ids, names) for _ in range(int(v[n]))])
+            problem.output("blocks", lambda v: [i for i, n in zip(self._ids, names) for _ in range(int(v[n]))])
             return picked
 
         def total_score(self, picked):
             """The summed score of the picked blocks."""
-            if not isinstance(picked, Picked) or picked.blocks is not self:
+            if not isinstance(picked, Picked) or picked._blocks is not self:
                 raise ValueError("total_score needs the result of this candidate list's pick(...)")
-            return linear_sum(s * x for s, x in zip(self.scores, picked.xs))
+            return linear_sum(s * x for s, x in zip(self._scores, picked._xs))
 
     class BlockSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self, colors):
@@ -196,34 +203,22 @@ TABLE = [
             lit("picked = blocks.pick("), numbers_of(steps),
             opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "maximize(blocks.total_score(picked))\n",
-        grammar=lambda s, steps: build("block/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(blocks.total_score(picked))\n"))),
-    ),
+    objective_section("block", "maximize", "blocks.total_score(picked)"),
 ]
 
 
 class BlockDomain(ProgramDomain):
     name = "block"
     title = "Block picking"
-    namespace = "tripsmt.planner.domains.block:namespace"
     names = ("BlockSearch", "maximize", "minimize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: BlockSpec) -> dict:
         query = {"block_number": len(spec.scores), "color": list(spec.required), "pick": spec.pick}
         return {"colors": list(spec.required), "pick": spec.pick, "blocks": len(spec.scores),
                 "summary": json.dumps(query)}
 
-    def answer(self, spec: BlockSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"blocks": [int(b) for b in sol["blocks"]]})
-
-    def check(self, spec: BlockSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"blocks": [int(b) for b in solution["blocks"]]}
 
 
 DOMAIN = BlockDomain()

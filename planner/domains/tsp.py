@@ -14,24 +14,14 @@ programming over subsets of cities, in floating point.
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    close,
-    numbers_of,
-    points,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, numbers_of,
+    objective_section, path_length, points,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -70,7 +60,7 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``DistanceSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     n = len(spec.cities)
@@ -78,8 +68,19 @@ def namespace(args: dict):
     HOME = n  # the extra node an open path starts from and ends at
 
     class Route:
+        """A route made by ``path``: its legs' 0/1 variables, read-only."""
+
         def __init__(self, edges, closed):
-            self.edges, self.closed = edges, closed  # (i, j) -> variable; HOME is i or j for the ends
+            self._edges, self._closed = edges, closed  # (i, j) -> variable; HOME is i or j for the ends
+
+        @property
+        def edges(self):
+            """(i, j) -> the 0/1 variable of the leg from city i to city j (a read-only view)."""
+            return MappingProxyType(self._edges)
+
+        @property
+        def closed(self):
+            return self._closed
 
     class Distances:
         """Distances between the cities (0 … n-1)."""
@@ -149,7 +150,7 @@ def namespace(args: dict):
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by path(...)")
             return linear_sum(z3.RealVal(repr(_distance(spec.cities[i], spec.cities[j]))) * v
-                              for (i, j), v in route.edges.items() if HOME not in (i, j))
+                              for (i, j), v in route._edges.items() if HOME not in (i, j))
 
     class DistanceSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self):
@@ -206,7 +207,7 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
     n = len(spec.cities)
     if not isinstance(order, list) or sorted(order) != list(range(n)):
         return verdict(False, f"the order {order} does not visit each of the {n} cities exactly once")
-    value = sum(math.dist(spec.cities[a], spec.cities[b]) for a, b in itertools.pairwise(order))
+    value = path_length(spec.cities, order)
     if not close(value, optimum):
         return verdict(False, f"path length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every city once, length {value:.10g} = the shortest open path", value)
@@ -216,45 +217,29 @@ def independent_check(spec: TSPSpec, answer: Answer) -> Check:
 # the program: its sections as data (steps in prompts/domains/tsp/steps.toml)
 
 TABLE = [
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = DistanceSearch.run()\n",
-        grammar=lambda s, steps: build("tsp/distances", lit("dist = DistanceSearch.run()\n")),
-    ),
+    fixed_section("tsp", "distances", "dist = DistanceSearch.run()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = dist.path(legs={len(s.cities) - 1})\n",
         grammar=lambda s, steps: build("tsp/route", seq(
             lit("route = dist.path(legs="), numbers_of(steps), lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("tsp/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("tsp", "minimize", "dist.length(route)"),
 ]
 
 
 class TSPDomain(ProgramDomain):
     name = "tsp"
     title = "Travelling salesman (open path)"
-    namespace = "tripsmt.planner.domains.tsp:namespace"
     names = ("DistanceSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: TSPSpec) -> dict:
         n = len(spec.cities)
         return {"cities": n, "legs": n - 1,
                 "summary": json.dumps({"cities": n, "return_to_start": False})}
 
-    def answer(self, spec: TSPSpec, finished: dict) -> Answer:
-        return answer_from_finished(finished, lambda sol: {"order": [int(c) for c in sol["order"]]})
-
-    def check(self, spec: TSPSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
+    def read_solution(self, solution: dict) -> dict:
+        return {"order": [int(c) for c in solution["order"]]}
 
 
 DOMAIN = TSPDomain()

@@ -18,28 +18,15 @@ programming over the layers (and a scan of the data for unoffered tasks).
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 import re
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    GOALS,
-    INFEASIBLE,
-    OPTIMAL,
-    Answer,
-    Check,
-    ProgramDomain,
-    SectionSpec,
-    answer_from_finished,
-    close,
-    int_list,
-    need,
-    numbers_of,
-    points,
-    sep_list,
-    words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, int_list, need, numbers_of,
+    objective_section, path_length, points, sep_list,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -82,7 +69,7 @@ def _distance(a, b) -> float:
 def namespace(args: dict):
     """The sandbox factory: ``StationSearch`` and ``minimize``/``maximize``."""
     import z3
-    from tripsmt.planner.domains.program import IntegerProgram, linear_sum
+    from tripsmt.planner.domains.integer_program import IntegerProgram, linear_sum
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
@@ -94,24 +81,41 @@ def namespace(args: dict):
         return value
 
     class Route:
+        """A route made by ``stations.route``: its legs' 0/1 variables, read-only."""
+
         def __init__(self, legs):
-            self.legs = legs  # (layer, from station, to station) -> variable
+            self._legs = legs  # (layer, from station, to station) -> variable
+
+        @property
+        def legs(self):
+            """(layer, from station, to station) -> the 0/1 variable of that leg (a read-only view)."""
+            return MappingProxyType(self._legs)
 
     class Stations:
-        """For each task of the list, the stations that offer it."""
+        """For each task of the list, the stations that offer it (read-only)."""
 
         def __init__(self, tasks):
-            self.tasks = tasks
-            self.options = [sorted({s for s, offered in enumerate(spec.offers) if t in offered}) for t in tasks]
+            self._tasks = tuple(tasks)
+            self._options = tuple(tuple(sorted({s for s, offered in enumerate(spec.offers) if t in offered}))
+                                  for t in tasks)
+
+        @property
+        def tasks(self):
+            return self._tasks
+
+        @property
+        def options(self):
+            """For each task, the stations that offer it."""
+            return self._options
 
         def route(self, start, end):
             """Leave ``start``, do the tasks in order (each at one station offering it), end at ``end``."""
-            layers = [[station(start, "start")], *self.options, [station(end, "end")]]
+            layers = [[station(start, "start")], *map(list, self._options), [station(end, "end")]]
             last = len(layers) - 1
             # at[k][p]: station p does task k (the start and the end are fixed)
             at = [{layer[0]: 1} if k in (0, last) else {p: problem.binary(f"at[{k},{p}]") for p in layer}
                   for k, layer in enumerate(layers)]
-            for k, task in enumerate(self.tasks, start=1):
+            for k, task in enumerate(self._tasks, start=1):
                 offered = layers[k]
                 why = (f"task {task} (number {k} of the list) is done at one of the stations {offered}" if offered
                        else f"no station offers task {task} (number {k} of the list), so the robot cannot do it")
@@ -150,7 +154,7 @@ def namespace(args: dict):
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by stations.route(...)")
             return linear_sum(z3.RealVal(repr(_distance(spec.stations[p], spec.stations[q]))) * v
-                              for (k, p, q), v in route.legs.items() if p != q)
+                              for (k, p, q), v in route._legs.items() if p != q)
 
     class StationSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run_task(self, tasks):
@@ -234,7 +238,7 @@ def independent_check(spec: WarehouseSpec, answer: Answer) -> Check:
     for k, (task, s) in enumerate(zip(spec.tasks, route[1:-1]), start=1):
         if task not in spec.offers[s]:
             return verdict(False, f"task {task} (number {k}) is done at station {s}, which does not offer it")
-    value = sum(math.dist(spec.stations[a], spec.stations[b]) for a, b in itertools.pairwise(route))
+    value = path_length(spec.stations, route)
     if not close(value, optimum):
         return verdict(False, f"route length {value:.10g}, the shortest is {optimum:.10g}", value)
     return verdict(True, f"every task at a station offering it, length {value:.10g} = the shortest", value)
@@ -250,11 +254,7 @@ TABLE = [
         grammar=lambda s, steps: build("warehouse/stations", seq(
             lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps)), lit("])\n"))),
     ),
-    SectionSpec(
-        "distances",
-        code=lambda s: "dist = StationSearch.run_distance()\n",
-        grammar=lambda s, steps: build("warehouse/distances", lit("dist = StationSearch.run_distance()\n")),
-    ),
+    fixed_section("warehouse", "distances", "dist = StationSearch.run_distance()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = stations.route(start={HOME}, end={HOME})\n",
@@ -262,12 +262,7 @@ TABLE = [
             lit("route = stations.route(start="), numbers_of(steps), lit(", end="), numbers_of(steps),
             lit(")\n"))),
     ),
-    SectionSpec(
-        "objective",
-        code=lambda s: "minimize(dist.length(route))\n",
-        grammar=lambda s, steps: build("warehouse/objective", seq(
-            words_of(GOALS, steps, quote=False), lit("(dist.length(route))\n"))),
-    ),
+    objective_section("warehouse", "minimize", "dist.length(route)"),
 ]
 
 _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
@@ -276,19 +271,18 @@ _TASK_LABEL = re.compile(r"task\[(\d+)\]$")
 class WarehouseDomain(ProgramDomain):
     name = "warehouse"
     title = "Warehouse routing"
-    namespace = "tripsmt.planner.domains.warehouse:namespace"
     names = ("StationSearch", "minimize", "maximize")
-    table = TABLE
-    reader = staticmethod(load)
-
 
     def context(self, spec: WarehouseSpec) -> dict:
         return {"tasks": list(spec.tasks), "stations": len(spec.stations), "home": HOME,
                 "summary": json.dumps({"task_id": list(spec.tasks), "task_number": len(spec.tasks),
                                        "total_station_number": len(spec.stations)})}
 
+    def read_solution(self, solution: dict) -> dict:
+        return {"route": [int(s) for s in solution["route"]]}
+
     def answer(self, spec: WarehouseSpec, finished: dict) -> Answer:
-        answer = answer_from_finished(finished, lambda sol: {"route": [int(s) for s in sol["route"]]})
+        answer = super().answer(spec, finished)
         if answer.status == INFEASIBLE:
             # which tasks the solver's reasons name (labels task[k] of the route's layers)
             named = []
@@ -298,9 +292,6 @@ class WarehouseDomain(ProgramDomain):
                     named.append({"position": int(m.group(1)), "task": spec.tasks[int(m.group(1)) - 1]})
             answer.solution = {"unoffered": named}
         return answer
-
-    def check(self, spec: WarehouseSpec, answer: Answer) -> Check:
-        return independent_check(spec, answer)
 
 
 DOMAIN = WarehouseDomain()

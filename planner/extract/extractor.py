@@ -15,28 +15,31 @@ from tripsmt.planner.errors import SpecError
 from tripsmt.planner.extract.dates import DateContext, find_dates, find_length
 from tripsmt.planner.extract.derive import Context, derive
 from tripsmt.planner.extract.gazetteer import Gazetteer, Mention
-from tripsmt.planner.extract.money import find_budget
+from tripsmt.planner.extract.money import find_amounts, find_budget
 from tripsmt.planner.extract.people import find_people
 from tripsmt.planner.extract.places import (
     CityCount,
     assign_roles,
     drop_qualifiers,
+    drop_taken_back,
     find_city_count,
     force_kinds,
     unknown_places,
 )
 from tripsmt.planner.extract.request import FIELDS, Field, ParsedRequest, RequestIssue
-from tripsmt.planner.extract.text import Text
+from tripsmt.planner.extract.text import Span, Text
 from tripsmt.planner.extract.wishes import (
     Wish,
     cuisines,
     house_rules,
     room_type,
     transportation,
+    trigger_spans,
 )
+from tripsmt.planner.extract.audit import audit
 
 EXAMPLE = 'e.g. "3 days from Chicago to Denver, March 3-5 2022, 2 people, budget $1,500"'
-_ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities"}
+_ROLE_WORDS = {"first place named", "place named", "->", "… to", "… cities", "the other place named", "for …"}
 
 
 def _date_context(db, today: _dt.date | None) -> DateContext:
@@ -49,6 +52,9 @@ def _date_context(db, today: _dt.date | None) -> DateContext:
 
 def _evidence(t: Text, m: Mention) -> str:
     """The place with the cue words before it ("leaving from Reno")."""
+    if m.cue and m.cue not in _ROLE_WORDS and t.norm.find(m.cue, m.end, m.end + 60) >= 0 and \
+            t.norm.rfind(m.cue, max(0, m.start - 60), m.start) < 0:
+        return t.quote(m.start, t.norm.find(m.cue, m.end) + len(m.cue))  # "Dothan is where we live"
     if m.cue and m.cue not in _ROLE_WORDS:
         lo = max(0, m.start - 60)
         idx = t.norm[lo:m.start].rfind(m.cue)
@@ -79,9 +85,9 @@ def _decide_kind(t: Text, m: Mention, count: CityCount | None, days: int | None)
         return "state", None
     if count is not None and count.value:
         return ("state", None) if count.value > 1 else ("city", None)
-    if days is not None and days >= 5:
-        return "state", f"{m.name} is a city and a state: read as the state (a {days}-day trip)"
-    return "city", f"{m.name} is a city and a state: read as the city" if days is None else None
+    if days is not None and days < 5:
+        return "city", None  # a short trip "to New York" is to the city
+    return "city", f"{m.name} is a city and a state: read as the city"
 
 
 def _wish_field(name: str, t: Text, w: Wish) -> Field:
@@ -106,26 +112,47 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         fields["days"] = Field("days", length.days, "extractor", t.quote_span(length.span), length.uncertain, length.note)
     elif length_notes:
         fields["days"] = Field("days", None, None, None, False, "; ".join(length_notes))
-    dates = find_dates(t, ctx.dates)
+    amounts = find_amounts(t)
+    notes: list[str] = []
+    dates = find_dates(t.masked([a.span for a in amounts]), ctx.dates)  # a number beside a money word is no date
     if dates is not None:
         ctx.start, ctx.end = dates.start, dates.end
         ctx.date_source = "default" if dates.year_default else "extractor"
         ctx.date_evidence = t.quote_span(dates.span)
         ctx.date_note = "; ".join(dates.notes) or None
         ctx.date_uncertain = dates.uncertain
+        if dates.outside is not None:
+            years = ctx.dates.years
+            ctx.date_blocked = (f"{dates.outside} is outside this database's dates "
+                                f"({years[0] if len(years) == 1 else f'{years[0]}-{years[-1]}'}): which dates?")
+        elif dates.year_default and not dates.uncertain:
+            notes.append(dates.notes[-1] if dates.notes else "no year given")
 
     # ---------------------------------------------------------------- places
     mentions = gaz.find(t)
+    name_spans = [Span(m.start, m.end) for m in mentions]
     mentions = drop_qualifiers(t, mentions)
     force_kinds(t, mentions)
     assign_roles(t, mentions)
+    mentions = drop_taken_back(t, mentions)
     ctx.places = list(dict.fromkeys(m.name for m in mentions))
     count = find_city_count(t, gaz)
     days = fields["days"].value or (dates.days if dates is not None else None)
     orgs = [m for m in mentions if m.role == "org"]
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
-        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy, _place_note(org))
+        note = _place_note(org)
+        rivals = [m for m in orgs if m.name != org.name and "city" in m.kinds and not m.cue.startswith(("back", "return", "home"))
+                  and m.cue not in ("the other place named",)]
+        if rivals:  # two places the words give as the start: which one?
+            org.guess = True
+            note = "; ".join(x for x in (note, "the request also starts from " + ", ".join(repr(m.surface) for m in rivals))
+                             if x)
+        if org.guess:
+            note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
+                                               "starts") if x)
+        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,
+                              note)
     elif orgs:
         m = orgs[0]
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
@@ -146,7 +173,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note and days is None)
+        uncertain = chosen.fuzzy or bool(note)
         others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
         if kind == "city" and others and all("city" in m.kinds for m in others):
             names = [place.name] + [m.of_kind("city").name for m in others]
@@ -182,7 +209,9 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
-    budget = find_budget(t)
+    taken = [x for x in (length.span if length else None, dates.span if dates else None) if x is not None]
+    taken += people.spans + ([Span(count.start, count.end)] if count is not None else [])
+    budget = find_budget(t, taken)
     if budget.per is not None and budget.amount is not None:
         ctx.budget_per = (budget.per, budget.amount)
         ctx.budget_evidence = t.quote_span(budget.span)
@@ -191,15 +220,25 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                  t.quote_span(budget.span) if budget.span else None, budget.uncertain, budget.note)
 
     # ---------------------------------------------------------------- wishes
+    wishes: dict[str, Wish] = {}
     for name, fn in (("house_rule", house_rules), ("cuisine", cuisines), ("room_type", room_type),
                      ("transportation", transportation)):
         w = fn(t)
+        wishes[name] = w
         fields[name] = _wish_field(name, t, w)
         ctx.topics[name] = w.topic
 
     fields = derive(fields, ctx)
+
+    # ---------------------------------------------------------------- what no reading used
+    used = taken + [a.span for a in amounts] + ([budget.span] if budget.span else [])
+    used += [sp for w in wishes.values() for sp in (w.spans or ([w.span] if w.span else []))]
+    if length is not None:
+        used += length.spans or [length.span]
+    name_spans += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
+    fields = audit(t, fields, used, names=name_spans, wish_words=trigger_spans(t))
     if count is not None and count.value is None:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,
                                                "; ".join(x for x in (count.note, f.note) if x))
-    return ParsedRequest(text, fields, "extractor", problems, [], time.perf_counter() - t0, context=ctx)
+    return ParsedRequest(text, fields, "extractor", problems, [], time.perf_counter() - t0, context=ctx, notes=notes)

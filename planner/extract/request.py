@@ -129,7 +129,8 @@ class ParsedRequest:
     problems: list[RequestIssue] = field(default_factory=list)
     questions: list[Question] = field(default_factory=list)
     seconds: float = 0.0
-    context: Any = field(default=None, repr=False, compare=False)  # extract.derive.Context: re-derivation, validation
+    context: Any = field(default=None, repr=False, compare=False)
+    notes: list[str] = field(default_factory=list)  # said once about the whole request ("no year given: 2022, …")  # extract.derive.Context: re-derivation, validation
 
     # ------------------------------------------------------------------ views
     @property
@@ -212,6 +213,7 @@ class ParsedRequest:
             "missing": self.missing,
             "uncertain": self.uncertain,
             "problems": [p.to_dict() for p in self.problems],
+            "notes": list(self.notes),
             "questions": [q.to_dict() for q in self.questions],
             "spec": self.spec_dict(),
             "seconds": round(self.seconds, 4),
@@ -244,6 +246,8 @@ class ParsedRequest:
             if p.hint:
                 line.append(f" ({p.hint})", style="yellow")
             parts.append(line)
+        for note in self.notes:
+            parts.append(RichText("note: " + note, style="dim"))
         if self.uncertain:
             parts.append(RichText("to confirm: " + ", ".join(LABELS[n] for n in self.uncertain), style="yellow"))
         if self.missing:
@@ -283,7 +287,11 @@ def _positive_int(name: str, value: Any) -> int:
     try:
         n = int(str(value).strip()) if not isinstance(value, int) else value
     except ValueError:
-        raise SpecError(f"{name} must be a whole number, got {value!r}", hint=ASK.get(name)) from None
+        # "2 cities", "four days", "three": the number a person's answer starts with
+        m = re.fullmatch(r"\s*([\w-]+)(?:\s+(?:cities|city|days?|people|persons|travell?ers))?\s*", str(value).lower())
+        n = parse_int(m.group(1)) if m else None
+        if n is None:
+            raise SpecError(f"{name} must be a whole number, got {value!r}", hint=ASK.get(name)) from None
     if n < 1:
         raise SpecError(f"{name} must be at least 1, got {n}")
     return n

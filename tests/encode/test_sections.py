@@ -7,24 +7,21 @@ import pytest
 import z3
 
 from tripsmt.planner.db.queries import TravelDB
+from tripsmt.planner.errors import SpecError
 from tripsmt.planner.encode.legs import legs
 from tripsmt.planner.solve import solve
 from tripsmt.planner.spec import TripSpec
-from tripsmt.planner.travel.program import encode_spec
+from tripsmt.planner.encode import encode_spec
+
+from tests.conftest import tiny_spec
 
 DATES3 = ["2022-03-01", "2022-03-02", "2022-03-03"]
 DATES5 = ["2022-03-01", "2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05"]
 
 
-def spec(**kw) -> TripSpec:
-    lc = kw.pop("lc", {})
-    base = {
-        "org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1, "date": DATES3,
-        "people_number": 1, "budget": 3000,
-        "local_constraint": {"house rule": None, "cuisine": None, "room type": None, "transportation": None, **lc},
-    }
-    base.update(kw)
-    return TripSpec.from_dict(base)
+def spec(lc: dict | None = None, **kw) -> TripSpec:
+    """The tiny trip with a $3,000 budget (room for every section's options)."""
+    return tiny_spec(**{"budget": 3000, **kw, "local_constraint": lc or {}})
 
 
 def _legs(plan):
@@ -243,3 +240,15 @@ def test_travel_day_attractions_are_skipped_only_when_needed(tmp_path):
     assert [d["attraction"] for d in r.plan] == ["-", "The Only Museum, Beta;", "-"]
     assert len(r.warnings) == 2 and all("has no attraction" in w for w in r.warnings)
     assert verify(s, r.plan, path).passed
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"org": "Nowhere"}, "unknown city 'Nowhere'"),
+    ({"dest": "Atlantis"}, "unknown city 'Atlantis'"),
+    ({"lc": {"room type": "bogus"}}, "unknown room type 'bogus'"),
+])
+def test_solve_refuses_a_spec_the_database_cannot_hold(tiny_db, changes, message):
+    """solve() encodes the spec itself, so it checks it as the section API checks a program's calls:
+    an unknown place or rule is a SpecError, never a problem that quietly drops it."""
+    with pytest.raises(SpecError, match=message):
+        solve(spec(**changes), tiny_db)

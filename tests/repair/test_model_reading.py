@@ -9,9 +9,8 @@ import pytest
 from tripsmt.planner.llm.errors import GenerationError
 from tripsmt.planner.repair.dialogue import HELP_TEXT, Notice, Reading, RepairSession
 from tripsmt.planner.repair.reply import CHOOSE, REJECT, UNKNOWN, UNREAD, model_readings, read_with_model
-from tripsmt.planner.repair.terminal import ScriptedIO
 
-from tests.repair.fakes import ScriptedBackend
+from tests.repair.fakes import ScriptedBackend, ScriptedIO
 
 
 def picks(phrase_start: str):
