@@ -5,22 +5,23 @@
 recorded from the bundled model (Gemma 3 270M, ``make record-stubs``), replayed. The model reads
 the nonsense "asdf" as "no, keep the destination"; that is asked about, and the person's "no"
 leaves the request as it was. (``--complete``: the menu, and so the prompt, does not depend on
-how fast the machine searched.)"""
+how fast the machine searched; a fresh process: Z3's plans, whose costs the menu shows, can differ
+in a process that solved other things.)"""
 
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
-from tripsmt.cli.app import app
 from tripsmt.planner.paths import resource_dir
-from typer.testing import CliRunner
 
 
-def test_the_recorded_model_reading_is_asked_about_and_refused(tmp_path):
+def test_the_recorded_model_reading_is_asked_about_and_refused():
     spec = resource_dir("examples") / "demo_trip_tight.json"
-    res = CliRunner().invoke(app, ["repair", str(spec), "--backend", "stub", "--complete", "--json"],
-                             input="asdf\nno\nq\n")
-    assert res.exit_code == 1, res.output
+    res = subprocess.run([sys.executable, "-m", "tripsmt.cli.app", "repair", str(spec), "--backend", "stub", "--complete",
+                          "--json"], input="asdf\nno\nq\n", capture_output=True, text=True, timeout=300)
+    assert res.returncode == 1, res.stderr
     out = json.loads(res.stdout)
     flat = " ".join(res.stderr.split())
     assert "I read that as: no, keep the destination — yes?" in flat and "Then say it another way" in flat
