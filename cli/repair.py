@@ -52,7 +52,9 @@ def repair_command(
 
     Each round shows the reasons and a numbered menu of changes, each already solved and verified.
     Answer with a number, yes, no, a wish to keep ("I won't change the budget"), your own change
-    ("make it $2,500", "try Chicago instead"), or q. Works without a model (rules + solver).
+    ("make it $2,500", "try Chicago instead"), more (when the menu says the search stopped early),
+    or q. Works without a model (rules + solver); with one, its reading of a reply the rules
+    cannot read is asked about before anything changes.
     Exit codes: 0 verified plan, 1 ended without a plan, 2 bad input, 3 database problem,
     6 plan failed verification, 130 interrupted (Ctrl-C).
     """
