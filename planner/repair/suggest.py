@@ -562,8 +562,10 @@ def suggest(
         return set_key(S, dest) in rejected
 
     stop_at = None if menu_seconds is None else start + menu_seconds
+    before = len(search.found)  # on 'more', something new must be found before the menu comes back
     for _ in search.sets(skip=skip, per_set=per_set):
-        if stop_at is not None and time.perf_counter() >= stop_at and search.found:
+        if stop_at is not None and time.perf_counter() >= stop_at and \
+                any(not skip(S, d) for S, d in search.found[before:]):  # a set refused before is no find
             break
     sets = [(S, d) for S, d in search.found if not skip(S, d)]
     order = {g: i for i, g in enumerate(G.SUGGESTIBLE)}

@@ -261,3 +261,15 @@ def test_each_suggestion_is_proven_by_a_plan_the_verifier_passed(repair_db):
     for s in found.options:
         assert s.result.verified and s.result.spec.to_dict() == s.spec.to_dict()
         assert s.result.cost <= s.spec.budget
+
+
+def test_a_quick_menu_never_comes_back_with_only_refused_changes(repair_db):
+    """Found by the no-feedback bench: with the wishes' changes refused, the menu's time ran out
+    on sets that could not be offered, and the menu came back empty."""
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    db = TravelDB(repair_db)
+    whole = suggest(spec, repair_db, db=db)
+    refused = {o.key for o in whole.options if o.dest is None}
+    assert refused and len(refused) < len(whole.options)
+    quick = suggest(spec, repair_db, db=db, rejected=refused, menu_seconds=0.0)
+    assert quick.options and all(o.key not in refused for o in quick.options)
