@@ -9,7 +9,8 @@ from typing import Optional
 import typer
 
 from tripsmt.planner.errors import ExitCode
-from tripsmt.cli.common import DbOption, JsonOption, console, counting, db_path, print_json, print_result, reported_errors
+from tripsmt.cli.common import (DbOption, JsonOption, check_seconds, console, counting, db_path, print_json,
+                                print_result, reported_errors)
 
 #: exit codes of ``tripsmt repair``
 
@@ -39,10 +40,10 @@ def repair_command(
     backend: Optional[str] = BackendOption,
     model_name: Optional[str] = ModelOption,
     record: bool = RecordOption,
-    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds of suggestions before giving up"),
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of suggestions before giving up"),
     save: Optional[Path] = typer.Option(None, "--save", help="keep the session (spec, history, plan) in this JSON file"),
     resume: Optional[Path] = typer.Option(None, "--resume", help="continue a session saved with --save"),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per solve, seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per solve, seconds"),
     complete: bool = typer.Option(False, "--complete", help="search every wish and destination before each menu "
                                                             "(default: the menu comes after about a second, 'more' "
                                                             "goes on)"),
@@ -56,7 +57,7 @@ def repair_command(
     or q. Works without a model (rules + solver); with one, its reading of a reply the rules
     cannot read is asked about before anything changes.
     Exit codes: 0 verified plan, 1 ended without a plan, 2 bad input, 3 database problem,
-    6 plan failed verification, 130 interrupted (Ctrl-C).
+    4 solver undecided (timeout), 6 plan failed verification, 130 interrupted (Ctrl-C).
     """
     from rich.console import Console
     from tripsmt.planner.errors import SpecError
@@ -71,12 +72,16 @@ def repair_command(
             raise SpecError("the dialogue reads your answers from stdin, so the spec cannot come from there",
                             hint="save the spec to a file: tripsmt repair SPEC.json")
         io = ConsoleIO(Console(stderr=True)) if json_out else ConsoleIO(console)
+        if save is not None:
+            from tripsmt.planner.files import check_output
+
+            save = check_output(save, "--save", inputs=[spec_file, resume, db_path(db)])
         model = get_backend(backend, model_name, record)
         if resume is not None:
-            session = resume_session(resume, io=io, db_path=db, backend=model, max_rounds=max_rounds, timeout=timeout,
+            # the session file is read, never rewritten: --save names where the session goes on
+            session = resume_session(resume, io=io, db_path=db_path(db) if db is not None else None, backend=model,
+                                     max_rounds=max_rounds, timeout=timeout, save_path=save,
                                      menu_seconds=None if complete else MENU_SECONDS)
-            if save is not None:
-                session.save_path = save
         else:
             from tripsmt.planner.specio import read_spec
 
@@ -93,6 +98,8 @@ def repair_command(
         raise typer.Exit(int(ExitCode.INTERRUPTED))
     if outcome.status == "unverified":
         raise typer.Exit(int(ExitCode.UNVERIFIED))
+    if not outcome.solved and getattr(outcome.result, "status", None) == "unknown":
+        raise typer.Exit(int(ExitCode.UNDECIDED))  # the solver ran out of time: neither a plan nor a proof
     if not outcome.solved:
         raise typer.Exit(int(ExitCode.NO_PLAN))
 
@@ -102,7 +109,7 @@ def bench_repair_command(
     queries: Path = typer.Option(..., "--queries", help="unsatisfiable query specs, one JSON object per line"),
     db: Optional[Path] = DbOption,
     users: str = typer.Option("all", "--users", help="all, or mimic users by name, comma-separated"),
-    max_rounds: int = typer.Option(10, "--max-rounds", min=1, help="rounds a session may take"),
+    max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds a session may take"),
     ablation: str = AblationOption,
     backend: Optional[str] = BackendOption,
     model_name: Optional[str] = ModelOption,

@@ -41,14 +41,23 @@ EXIT_CODES: dict[ExitCode, str] = {
 }
 
 
-#: Z3's reasons for an ``unknown`` answer when Ctrl-C cancelled its check (Z3 catches SIGINT itself
-#: while a check runs, so Python never sees the KeyboardInterrupt)
-Z3_CANCELLED = ("canceled", "interrupted from keyboard")
+def was_interrupted(reason: str | None, seconds: float | None, limit: float | None) -> bool:
+    """Did Ctrl-C stop a Z3 check that answered unknown for ``reason`` after ``seconds`` (of a
+    time limit of ``limit``)? Z3 catches SIGINT itself while a check runs, so Python never sees the
+    KeyboardInterrupt; and it says "canceled" both for Ctrl-C and for its own time limit: a check
+    cancelled well before its limit was interrupted, one cancelled at the limit timed out."""
+    if reason == "interrupted from keyboard":
+        return True
+    if reason != "canceled":
+        return False
+    return seconds is not None and limit is not None and seconds < 0.9 * limit
 
 
-def raise_if_cancelled(result) -> None:
-    """Ctrl-C reached Z3 during ``result``'s check: go on as Python would have (KeyboardInterrupt)."""
-    if getattr(result, "status", None) == "unknown" and str(getattr(result, "reason_unknown", "") or "") in Z3_CANCELLED:
+def raise_if_cancelled(result, limit: float | None) -> None:
+    """Ctrl-C reached Z3 during ``result``'s check (a solve with time limit ``limit``): go on as
+    Python would have (KeyboardInterrupt). A check that ran out of time stays undecided."""
+    if getattr(result, "status", None) == "unknown" and was_interrupted(
+            str(getattr(result, "reason_unknown", "") or ""), getattr(result, "solve_seconds", None), limit):
         raise KeyboardInterrupt
 
 

@@ -38,10 +38,14 @@ class DbChoice:
 
 
 def choose_db(db: str | Path | None = None) -> DbChoice:
-    """The database to use: ``db`` when given (``--db``), else ``$TRIPSMT_DB``, else the bundled demo."""
+    """The database to use: ``db`` when given (``--db``), else ``$TRIPSMT_DB``, else the bundled demo.
+    The path is made absolute here, so that a relative ``--db tp.sqlite`` means the same file in
+    the sandbox's child (which runs in a folder of its own) as in the command."""
+    from tripsmt.planner.files import user_path
+
     if db is not None:
-        return DbChoice(Path(db), "--db")
+        return DbChoice(Path(os.path.abspath(user_path(db, "--db"))), "--db")
     env = os.environ.get("TRIPSMT_DB")
     if env:
-        return DbChoice(Path(env).expanduser(), "$TRIPSMT_DB")
+        return DbChoice(Path(os.path.abspath(user_path(env, "$TRIPSMT_DB"))), "$TRIPSMT_DB")
     return DbChoice(demo_db(), "bundled demo")

@@ -88,6 +88,14 @@ def auto_threads() -> int:
     return _AUTO_THREADS[0]
 
 
+def _env_threads(value: str) -> int:
+    """``$TRIPSMT_THREADS``: a count of threads, 1 to 1024."""
+    from tripsmt.planner import limits
+    from tripsmt.planner.errors import TripsmtError
+
+    return limits.whole(value, "$TRIPSMT_THREADS", 1, 1024, TripsmtError)
+
+
 def _import_llama():
     try:
         import llama_cpp
@@ -178,6 +186,7 @@ class _Engine:
         self.llm = None
         if old is not None:
             old.close()
+        read_gguf(self.model.path)  # a crafted header is refused here, before llama.cpp parses it
         try:
             with _abortable_load(llama_cpp.llama_cpp):
                 self.llm = llama_cpp.Llama(
@@ -209,12 +218,13 @@ class _Engine:
             except (OSError, ValueError, KeyError):
                 pass
         vocab = self._vocabulary(llama_cpp)
+        from tripsmt.planner.errors import FileError
+        from tripsmt.planner.files import atomic_path
+
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_name(f"{os.getpid()}.tmp.npz")
-            vocab.save(tmp)
-            tmp.replace(path)
-        except OSError:
+            with atomic_path(path, "vocabulary cache") as tmp, open(tmp, "wb") as fh:
+                vocab.save(fh)
+        except (OSError, FileError):
             pass
         return vocab
 
@@ -389,7 +399,7 @@ class LlamaCppBackend:
     ):
         self._model_arg = model
         env_threads = os.environ.get("TRIPSMT_THREADS")
-        self.threads = threads or (int(env_threads) if env_threads else auto_threads())
+        self.threads = threads or (_env_threads(env_threads) if env_threads else auto_threads())
         self.threads_batch = threads_batch or self.threads
         self.n_ctx = n_ctx
         self.n_batch = n_batch

@@ -312,7 +312,7 @@ class RepairSession:
 
     def _resolve(self, spec: TripSpec):
         result = self._resolve_fn(spec)
-        raise_if_cancelled(result)
+        raise_if_cancelled(result, self.timeout)  # a check Ctrl-C stopped ends the session; a timeout does not
         return result
 
     def _loop(self) -> None:

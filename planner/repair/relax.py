@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import z3
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode_spec
+from tripsmt.planner.errors import was_interrupted
 from tripsmt.planner.repair.groups import item_of
 from tripsmt.planner.spec import TripSpec
 
@@ -120,9 +121,10 @@ class Relaxable:
     def _run(self, assumptions: list, timeout: float | None):
         t = self.timeout if timeout is None else timeout
         self.solver.set("timeout", max(1, int(t * 1000)))
+        start = time.perf_counter()
         answer = self.solver.check(*assumptions)
         self.checks += 1
-        if answer == z3.unknown and self.solver.reason_unknown() in ("canceled", "interrupted from keyboard"):
+        if answer == z3.unknown and was_interrupted(self.solver.reason_unknown(), time.perf_counter() - start, t):
             raise Interrupted()
         return answer
 

@@ -154,6 +154,9 @@ class Thing:
 
 
 _NUMBER = r"\d[\d,]*(?:\.\d+)?"
+#: after a number, a unit that makes it no amount of money ("make it 4 days", "make it 3 people"), or an exponent
+_NOT_MONEY = re.compile(r"\s*(?:days?|nights?|weeks?|people|persons?|travell?ers?|adults?|cities|city|stops?|hours?)\b"
+                        r"|[e][+-]?\d", re.IGNORECASE)
 
 
 class _Finder:
@@ -248,27 +251,38 @@ class _Finder:
             self.found.append(Thing("unknown_place", surface, a, b, G.DESTINATION,
                                     note=", ".join(gaz.suggest(surface, want))))
 
+    def _money_at(self, a: int, b: int) -> bool:
+        """Is the number at ``a``..``b`` money: not a length or a count ("make it 4 days"), an
+        exponent ("$1e308") or below zero ("-$500")?"""
+        return not _NOT_MONEY.match(self.t, b) and not self.t[max(0, a - 3):a].rstrip("$ ").endswith("-")
+
     def _amounts(self) -> None:
         from tripsmt.planner.extract.money import find_amounts
         from tripsmt.planner.extract.text import Text
 
         tb, t, spec = tables(), self.t, self.spec
         for a in find_amounts(Text(self.raw)):
+            digits = re.search(r"\d[\d,.]*", t[a.span.start:a.span.end])
+            end = a.span.start + digits.end() if digits else a.span.end
+            if not self._money_at(a.span.start + (digits.start() if digits else 0), end):
+                continue
             value = a.value * (spec.people_number if a.per == "person" else len(spec.date) if a.per == "day" else 1)
             self.add("amount", value, a.span.start, a.span.end, G.BUDGET, plus=self._plus(a.span.start, a.span.end))
         # a bare number is an amount beside a word of change ("make it 2500", "raise it by 500", "400 more")
         cue = _any(tb.before[SET] + ["by", "extra", "an extra", "another", "add", "plus"])
         for m in re.finditer(rf"{_words(cue)}\s*:?\s*(?P<cur>\$)?(?P<n>{_NUMBER})(?:\s?(?P<k>k)\b)?", t):
+            if not self._money_at(m.start("n"), m.end("n")):
+                continue
             n = float(m.group("n").replace(",", "")) * (1000 if m.group("k") else 1)
             if n >= 100 or m.group("k") or m.group("cur"):  # "make it $0" is read (and then refused)
                 self.add("amount", n, m.start("n"), m.end(), G.BUDGET, plus=self._plus(m.start("n"), m.end()))
         for m in re.finditer(rf"(?<![\w$.,])(?P<n>{_NUMBER})\s+{_words(tb.plus_after)}", t):
             n = float(m.group("n").replace(",", ""))
-            if n >= 10:
+            if n >= 10 and self._money_at(m.start("n"), m.end("n")):
                 self.add("amount", n, m.start("n"), m.end("n"), G.BUDGET, plus=True)
         if any(x.kind == "amount" for x in self.candidates):  # "make it 2500, no, 3000": every amount counts
             for m in re.finditer(rf"(?<![\w$.,#])(?P<n>{_NUMBER})(?![\w.,])", t):
-                if float(m.group("n").replace(",", "")) >= 100:
+                if float(m.group("n").replace(",", "")) >= 100 and self._money_at(m.start(), m.end()):
                     self.add("amount", float(m.group("n").replace(",", "")), m.start(), m.end(), G.BUDGET)
 
     def _plus(self, a: int, b: int) -> bool:
@@ -697,7 +711,7 @@ def _apply(x: Thing, stance: str | None, reading: _Reading, spec: TripSpec, said
         if stance in (WAIVE, REFUSE):
             return
         value = float((spec.budget or 0) + x.value) if x.plus else float(x.value)
-        word = "raise" if spec.budget is None or value > spec.budget else "lower"
+        word = "set" if spec.budget is None else "raise" if value > spec.budget else "lower"
         reading.change(G.BUDGET, value, f"{word} the budget to {money(value)}", said, lock=stance in (KEEP, NEED))
         return
     MEANINGS[k](x.value, stance, reading, spec, said)

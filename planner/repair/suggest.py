@@ -181,10 +181,14 @@ class Suggestions:
         }
 
 
+#: the time limit of a suggestion's proof when it is solved from scratch
+VERIFY_SECONDS = 60.0
+
+
 def _default_verify(db_path: Path) -> Callable[[TripSpec], Any]:
     from tripsmt.planner.solve import solve_and_verify
 
-    return lambda spec: solve_and_verify(spec, db_path)
+    return lambda spec: solve_and_verify(spec, db_path, timeout=VERIFY_SECONDS)
 
 
 class SearchCache:
@@ -590,7 +594,7 @@ def suggest(
                     result = search.witness(s, lambda changed, plan: verify_plan(changed, plan, db_path))
                     if result is None:
                         result = fallback(s.spec)
-                raise_if_cancelled(result)  # Ctrl-C during the proof: not an unverified suggestion
+                raise_if_cancelled(result, VERIFY_SECONDS)  # Ctrl-C during the proof: not an unverified suggestion
             search.proofs[key] = (s, result)
         return search.proofs[key]
 

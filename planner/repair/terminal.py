@@ -11,6 +11,7 @@ session: the bench's mimic users are one, the tests' scripted answers another.
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from contextlib import AbstractContextManager
 from typing import Any
@@ -141,7 +142,16 @@ class ConsoleIO:
         self.console.print(event)
 
     def ask(self, prompt: str) -> str:
-        return ask_line(self._input, f"[bold]{escape(prompt)}[/]")
+        """The person's answer (at most a request's length); a closed stdin is the end of input."""
+        from tripsmt.planner import limits
+
+        if sys.stdin is None or sys.stdin.closed:
+            raise EOFError  # stdin closed (`<&-`): nobody can answer
+        try:
+            answer = ask_line(self._input, f"[bold]{escape(prompt)}[/]")
+        except RuntimeError:  # input(): lost sys.stdin
+            raise EOFError from None
+        return answer[: limits.MAX_REQUEST_CHARS]
 
     def busy(self, text: str) -> AbstractContextManager:
         return self.console.status(f"{text}…", spinner="dots")

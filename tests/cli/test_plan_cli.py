@@ -96,6 +96,21 @@ def test_the_outputs_say_which_sandbox_walls_stood_and_what_the_budget_was():
     assert explained.exit_code == 0 and "sandbox walls: python guard" in explained.stdout
 
 
+def test_ctrl_c_in_the_repair_dialogue_exits_130_as_repair_does(monkeypatch):
+    import typer.testing
+
+    from tripsmt.planner.repair import terminal
+
+    def interrupted(self, prompt):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(terminal.ConsoleIO, "ask", interrupted)
+    monkeypatch.setattr(typer.testing._NamedTextIOWrapper, "isatty", lambda self: True, raising=False)  # a terminal
+    res = runner.invoke(app, ["plan", "3 days from Chicago to Denver starting 2022-03-10 for 2 people, budget $100",
+                              "--backend", "none", "--yes"])
+    assert res.exit_code == 130, res.output
+
+
 # ------------------------------------------------------------------ a person at the terminal
 UNCERTAIN = "3 days from Chicago to Denver starting March 16 for 2 people, budget $2,000"  # no year: to confirm
 TIGHT = "3 days from Chicago to Denver, March 16 2022, 2 people, budget $100, entire home, no flights"  # no plan
@@ -135,9 +150,10 @@ def test_plan_saves_its_repair_dialogue_and_repair_resumes_it(monkeypatch, tmp_p
     assert res.exit_code == 1, res.output
     saved = json.loads(session.read_text())
     assert saved["locks"] == ["destination"] and len(saved["rounds"]) == 1 and saved["status"] == "eof"
-    res = runner.invoke(app, ["repair", "--resume", str(session)], input="yes\n")
+    after = tmp_path / "s" / "after.json"  # a resumed session is read, never rewritten: --save says where it goes on
+    res = runner.invoke(app, ["repair", "--resume", str(session), "--save", str(after)], input="yes\n")
     assert res.exit_code == 0, res.output
-    saved = json.loads(session.read_text())
+    saved = json.loads(after.read_text())
     assert saved["status"] == "solved" and len(saved["rounds"]) == 2
     assert saved["spec"]["dest"] == "Denver" and saved["spec"]["budget"] > 100  # the destination was kept
 

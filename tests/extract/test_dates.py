@@ -122,7 +122,7 @@ def test_no_date(text):
     ],
 )
 def test_lengths(text, days, uncertain):
-    r, _ = find_length(Text(text))
+    r, _, _ = find_length(Text(text))
     assert r.days == days and r.uncertain is uncertain
 
 
@@ -130,7 +130,7 @@ def test_next_week_and_weekend_give_no_length():
     assert find_length(Text("next week"))[0] is None
     assert find_length(Text("leaving a week from Friday"))[0] is None  # a date, not a length
     assert find_length(Text("a week from today"))[0] is None
-    r, notes = find_length(Text("a long weekend in Denver"))
+    r, notes, _ = find_length(Text("a long weekend in Denver"))
     assert r is None and "weekend" in notes[0]
 
 
@@ -164,8 +164,8 @@ def test_a_relative_span_and_this_month():
 
 
 def test_a_week_from_a_day_and_a_span_without_a_month():
-    r, _ = find_length(Text("for a week from the 13th of March"))
+    r, _, _ = find_length(Text("for a week from the 13th of March"))
     assert r.days == 7
-    r, _ = find_length(Text("Pittsburgh to Cleveland, the 5th-7th"))
+    r, _, _ = find_length(Text("Pittsburgh to Cleveland, the 5th-7th"))
     assert r.days == 3 and "no month" in r.note
     assert find_dates(Text("Pittsburgh to Cleveland, the 5th-7th"), DATED) is None

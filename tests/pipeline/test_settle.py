@@ -150,3 +150,28 @@ def test_a_two_day_state_trip_has_room_for_one_city(db):
     req = parse_request("2 days in Texas from Denver, March 10-11 2026, 2 people, $1,000", db)
     f = req.fields["visiting_city_number"]
     assert f.value == 1 and f.source == "default" and "one city" in f.note
+
+
+NO_DAYS = "From Chicago to Denver starting March 16 2022, for 2 people, budget $1,500"
+
+
+@pytest.mark.parametrize("answer", ["3 days", "3", "three", "3 Days"])
+def test_the_days_question_takes_the_answer_its_example_shows(db, answer):
+    person = Script(answer, "March 16 2022", "yes", "yes")
+    req = settle(parse_request(NO_DAYS, db), person.talk())
+    assert "e.g. '3 days'" in person.questions[0] or "days" in person.questions[0].lower()
+    assert req.fields["days"].value == 3 and req.fields["days"].source == "user"
+
+
+@pytest.mark.parametrize("request_text, field", [
+    ("budget -$500, 3 days from Chicago to Denver, March 16-18 2022, for 2 people", "budget"),
+    ("$1e308 for 3 days from Chicago to Denver, March 16-18 2022, for 2 people", "budget"),
+    ("for -3 days from Chicago to Denver starting March 16 2022, for 2 people, $900", "days"),
+])
+def test_an_impossible_amount_or_length_is_asked_never_read(db, request_text, field):
+    req = parse_request(request_text, db)
+    assert [p.field for p in req.problems] == [field] and req.fields[field].value is None
+    with pytest.raises(SpecError, match="negative|exponent"):
+        settle(req, None, yes=True)  # --yes without a person: refused, not planned as the cheapest trip
+    person = Script("$900" if field == "budget" else "3 days", "yes")
+    assert settle(req, person.talk()).fields[field].value in (900, 3)
