@@ -140,7 +140,12 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     ctx.places = list(dict.fromkeys(m.name for m in mentions))
     count = find_city_count(t, gaz)
     days = fields["days"].value or (dates.days if dates is not None else None)
-    orgs = [m for m in mentions if m.role == "org"]
+    orgs = [m for m in mentions if m.role == "org" and not m.undecided]
+    homes = [m for m in mentions if m.role == "home" and not m.undecided and "city" in m.kinds and m.kind != "state"]
+    if not orgs and homes and not unknown_places(t, mentions, gaz, {"org"}):
+        # where they are from, when nothing else says where the trip starts ("three friends from Boston to Miami")
+        homes[0].role = "org"
+        orgs = homes[:1]
     org = next((m for m in orgs if "city" in m.kinds and m.kind != "state"), None)
     if org is not None:
         note = _place_note(org)
@@ -153,14 +158,15 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         if org.guess:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)
-        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org), org.fuzzy or org.guess,
-                              note)
+        fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org),
+                              org.fuzzy or org.guess or org.elsewhere, note)
     elif orgs:
         m = orgs[0]
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
                                 hint=f"which city in {m.name}? e.g. " + ", ".join(gaz.cities_in(m.name)[:3])))
         fields["org"] = Field("org", None, None, _evidence(t, m), False, f"{m.surface!r} is a state, not a city")
-    dests = [m for m in mentions if m.role == "dest" and (org is None or m.name != org.name or m.kinds != {"city"})]
+    dests = [m for m in mentions if m.role == "dest" and not m.undecided
+             and (org is None or m.name != org.name or m.kinds != {"city"})]
     dests = [m for m in dests if org is None or m.start != org.start]
     if org is not None:
         dests = [m for m in dests if not (m.name == org.name and "state" not in m.kinds)]
@@ -175,7 +181,11 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note)
+        uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
+        if chosen.cue == "place named" and org is not None and org.guess:
+            # no word says which place is which: both are read in the order written, and both asked
+            uncertain = True
+            notes.append("no word says which place is the destination: read in the order written")
         others = [m for m in distinct if m is not chosen and not (kind == "state" and gaz.cities.get(m.name) == place.name)]
         if kind == "city" and others and all("city" in m.kinds for m in others):
             names = [place.name] + [m.of_kind("city").name for m in others]
@@ -190,8 +200,29 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                 uncertain = True
             fields["dest"] = Field("dest", place.name, "extractor", _evidence(t, chosen), uncertain,
                                    "; ".join(notes) or None)
+    # a city named that no reading placed in the trip ("thinking San Diego, Palm Springs too"): part of it?
+    placed = {x for x in (fields["org"].value, fields["dest"].value) if isinstance(x, str)} | set(
+        fields["dest"].value if isinstance(fields["dest"].value, list) else [])
+    stray = [m for m in mentions if m.role is None and not m.undecided and m.name not in placed and "city" in m.kinds
+             and m.kind != "state" and not (ctx.dest_kind == "state" and gaz.cities.get(m.name) == fields["dest"].value)]
+    if stray and fields["dest"].value is not None and not fields["dest"].uncertain:
+        f = fields["dest"]
+        fields["dest"] = Field(f.name, f.value, f.source, f.evidence, True, "; ".join(
+            x for x in (f.note, "the request also names " + ", ".join(repr(m.surface) for m in stray) +
+                        ": is it part of the trip?") if x))
+    undecided = [m for m in mentions if m.undecided]
+    if undecided:
+        # "haven't decided between Los Angeles and San Diego": the field the choice is for is asked
+        role = next((m.role for m in undecided if m.role in ("org", "dest")), None)
+        if role is None or fields[role].value is not None:
+            role = "org" if fields["dest"].value is not None and fields["org"].value is None else "dest"
+        if fields[role].value is None:
+            names = " and ".join(dict.fromkeys(m.name for m in undecided))
+            fields[role] = Field(role, None, None, "; ".join(_evidence(t, m) for m in undecided), False,
+                                 f"not decided yet between {names}")
     for role in ("org", "dest"):
-        if fields[role].value is None and not any(p.field == role for p in problems):
+        if fields[role].value is None and not any(p.field == role for p in problems) and not (
+                undecided and "decided" in (fields[role].note or "")):
             unknown = unknown_places(t, mentions, gaz, {role})
             if unknown:
                 u = unknown[0]
@@ -207,7 +238,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
                                                t.quote(count.start, count.end), count.uncertain or conflict, note)
 
     # ---------------------------------------------------------------- people, budget
-    people = find_people(t)
+    people = find_people(t, places=name_spans)
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)

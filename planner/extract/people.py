@@ -1,32 +1,37 @@
 """How many travel: "a group of 3", "party of five", "2ppl", "3 pax", "the three of us", "we're
-four", "for two", "my wife and I", "me + 2 coworkers", "my two sisters and I", "2 adults and a
-toddler", "a couple + their son", "two couples", "a trio", "solo".
+four", "for two", "my wife and I", "me + 2 coworkers", "my two sisters and I", "2 adults 1 baby",
+"a couple + their son", "two couples", "a trio", "Mr. and Mrs. Lee", "Bill and I", "solo".
 
 The words are data (``tables/people.toml``: the speaker, relation words and how many people each
-is, group words, units that need a number, pets, the words that join a companion phrase). The
-request is read as words, and two kinds of evidence are found:
+is, group words, units that need a number, pets, the words that join a companion phrase, the words
+that say who travels and who does not). The request is read as words, and two kinds of evidence are
+found:
 
 * a **stated total**: "the five of us", "we're 4", "a family of 4", "party of five", "for 2",
-  "so 4", "Travelers: 3", "seven ladies including me";
+  "so 4", "Travelers: 3", "Adults: 2, Children: 1", "seven ladies including me", "that's 5";
 * a **companion phrase**, read as the sum of its parts: "me, my wife and our two kids" = 4,
   "my brother, his wife, their newborn and me" = 4, "traveling w/ 2 friends" = 3 (the speaker
-  goes with them), "2 adults + her" = 3; a plural with no number ("my kids") is an unknown
-  number unless its ages are listed ("our kids who are 2 and 7"); pets do not count. A relation
-  word one slip from the table's ("my freind", "her husbnd") is read as that word.
+  goes with them), "2 adults + her" = 3, "our 4yo and 7yo", "my husband Gerald and I" = 2; a
+  plural with no number ("my kids") is an unknown number unless its ages are listed ("our kids
+  who are 2 and 7"); pets do not count. A relation word one slip from the table's ("my freind",
+  "her husbnd") is read as that word.
 
-A stated total wins over a sum (and is uncertain when a phrase names more people than it);
-then the longest companion phrase; then a solo word ("just me", "solo"). A bare "I" or "we" never
-outvotes a count: only when nothing else is said does a request in the first person singular
-read as one traveller (uncertain) and "we" stay missing. A request that names no traveller at
-all, in no person (as TravelPlanner's solo requests read), is one traveller by default (marked).
-A relation word that no reading accounted for ("my wife and I … kids under 10 with us") makes
-the count uncertain: the person is asked.
+A stated total wins over a sum (a corrected one, the later: "3 of us … oh wait … so 4"); then the
+longest companion phrase, with the writer only when the request says the writer goes (a trip booked
+for others spoken of in the third person counts only them); then a solo word ("just me", "solo").
+A bare "I" or "we" never outvotes a count: only when nothing else is said does a request in the
+first person singular read as one traveller and "we" stay missing. A request that names no one
+leaves the count missing, unless it asks for a "travel plan" in TravelPlanner's words (one, marked).
+Whatever the reading did not account for and may be a traveller ("kids under 10 with us" beside
+"my wife and I", "me and jake", "a few friends", a baby beside a head count) makes the count
+uncertain: the person is asked.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import cache
 
 from tripsmt.planner.extract.lexicon import near_word, table
 from tripsmt.planner.extract.numbers import parse_int
@@ -41,12 +46,61 @@ GROUP_OF = frozenset(_T["group_of"]["words"])
 PETS = frozenset(_T["pets"]["words"])
 FILLERS = frozenset(_T["fillers"]["words"])
 JOINS = frozenset(_T["joins"]["words"])
+WITH = frozenset(_T["joins"]["with"])
 SOLO = tuple(_T["solo"]["phrases"])
+_SOLO_RX = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b")
 NOT_RELATIONS = frozenset(_T["not_relations"]["words"])
 TOTAL_UNITS = frozenset(_T["units"]["everyone"])
 #: verbs before a companion phrase that take the speaker along ("I'm taking my mom, my aunt and my grandma")
 TAKE = frozenset(_T["units"]["take"])
-_FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5)
+_FUZZY_POOL = tuple(w for w in RELATIONS if w.isalpha() and len(w) >= 5 and w not in _T["fuzzy"]["exact_only"])
+#: how a stated total is introduced ("we're 4", "its 3 now", "just us 2")
+_WE_ARE = tuple(sorted((tuple(x.split()) for x in _T["totals"]["we_are"]), key=len, reverse=True))
+_WE_ARE_BY_FIRST: dict[str, list[tuple[str, ...]]] = {}
+for _key in _WE_ARE:
+    _WE_ARE_BY_FIRST.setdefault(_key[0], []).append(_key)
+#: a companion "coming too" travels with the writer
+COMING = tuple(tuple(x.split()) for x in _T["coming"]["phrases"])
+CORRECTIONS = tuple(_T["corrections"]["words"])
+THIRD_PERSON = tuple(_T["others"]["third_person"])
+WRITER_GOES = tuple(_T["others"]["writer_goes"])
+UNNUMBERED = tuple(_T["others"]["unnumbered"])
+#: words before a companion the writer visits or stays with: a host, not a traveller ("visiting my sister")
+HOSTS = frozenset(_T["others"]["hosts"])
+WRITER_STAYS = tuple(_T["others"]["writer_stays"])
+HONORIFICS = frozenset(_T["names"]["honorifics"])
+NOT_NAMES = frozenset(_T["names"]["not_names"])
+#: words before a relation that make it a rule, not a traveller ("allows young children"); words after it that say
+#: the person does not travel ("my sister lives there", "our friends can visit us")
+RULE_WORDS = frozenset(_T["others"]["rule_words"])
+NOT_TRAVELLING = tuple(_T["others"]["not_travelling"])
+RULE_VERBS = frozenset(_T["others"]["rule_verbs"])
+#: nouns a relation word describes ("a Girl Scout troop", "a girls trip", "the kids menu")
+MODIFIED = frozenset(_T["others"]["modified"])
+#: verbs that leave companions behind ("we'll leave the kids with my mother")
+LEAVE = frozenset(_T["others"]["leave"])
+#: words for children: one counted ("our baby daughter") covers another ("the place must accept babies")
+CHILD_WORDS = frozenset(_T["others"]["child_words"])
+#: companions a head count may leave out ("2 ppl … w/ a baby")
+INFANTS = frozenset(_T["others"]["infants"])
+#: the most people one request is read as (a larger number is an amount, a year, a street …)
+MAX_PEOPLE = 50
+#: a bare number joined to a companion list ("me + 2") is people only up to this
+MAX_BARE = 20
+POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
+#: companions of no stated number read only after a possessive ("his family"; "a family trip" names no one)
+POSSESSED = frozenset(_T["possessed"]["words"])
+MULTIPLES: dict[str, int] = dict(_T["multiples"])
+UNKNOWN_COUNT = tuple(_T["unknown_count"]["phrases"])
+NOT_COMPANIONS = frozenset(_T["not_companions"]["words"])
+PLANNER_WORDS = tuple(_T["nobody"]["planner_words"])
+#: companions a number in front does not count ("two families")
+UNKNOWN_SIZE = frozenset(_T["unknown_size"]["words"])
+#: labels of a form's counts ("Travelers: 2", "Adults: 2, Children: 1")
+FORM_LABELS = frozenset(_T["form"]["labels"]) | frozenset(_T["form"]["children"])
+FORM_CHILDREN = frozenset(_T["form"]["children"])
+#: everyday words that may follow "me and …" without naming anyone ("me and then …", "me and i")
+FUNCTION_WORDS = frozenset(_T["function_words"]["words"])
 
 #: words after a number that make it something other than people
 NOT_PEOPLE = frozenset({
@@ -57,12 +111,12 @@ NOT_PEOPLE = frozenset({
 })
 _AGE_AFTER = re.compile(r"^(?:year-old|year-olds|yr-old|yo|y/o|years?(?:\s+old)?|yrs?(?:\s+old)?|months?(?:\s+old)?|"
                         r"month-old|mo)$")
-_WE_ARE = {("we", "are"), ("we're",), ("we", "re"), ("we'll", "be"), ("we", "will", "be"), ("there", "are"),
-           ("there", "will", "be"), ("there'll", "be"), ("there're",), ("we're", "a", "group", "of"), ("we", "are", "a")}
 _TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]")
 _NUMBER_WORD = re.compile(r"^(?:zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|"
                           r"fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|fifty)(?:-\w+)?$")
 _CLAUSE_END = frozenset({".", ";", "!", "?", ":"})
+_AGE_WORD = re.compile(r"^(?:one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|"
+                       r"sixteen|seventeen)-(?:year|month)-olds?$")
 
 
 @dataclass
@@ -99,6 +153,8 @@ class _Phrase:
     end: int
     implied_speaker: bool = False  # "traveling with my sister": the speaker goes too
     includes_speaker: bool = False  # "seven ladies including me"
+    unknown: str | None = None  # a word where the list seems to go on ("… and our bairn")
+    restates: bool = False  # in parentheses right after another phrase: the same people ("a quartet (4 students)")
 
     @property
     def total(self) -> int | None:
@@ -112,7 +168,7 @@ class _Phrase:
     def counts(self) -> bool:
         """A phrase that says how many travel (not "my brother lives there")."""
         people = [i for i in self.items if i.kind != "pet"]
-        if self.implied_speaker or len(people) >= 2 or (people and any(i.kind == "speaker" for i in self.items)
+        if (self.implied_speaker and people) or len(people) >= 2 or (people and any(i.kind == "speaker" for i in self.items)
                                                          and len(self.items) >= 2):
             return True
         return len(people) == 1 and (people[0].kind in ("count", "group", "total") or people[0].numbered)
@@ -153,6 +209,8 @@ def _phrase_at(toks: list[_Tok], i: int, table_: dict[tuple[str, ...], int]) -> 
 
 
 def _relation(word: str, after_filler: bool) -> str | None:
+    if word in POSSESSED:
+        return None  # read only after "my", "his", … (in _item_at)
     if word in RELATIONS:
         return word
     if word.endswith("'s") and word[:-2] in RELATIONS:
@@ -165,7 +223,7 @@ def _relation(word: str, after_filler: bool) -> str | None:
 _MULTI_REL = {tuple(k.split()): v for k, v in RELATIONS.items() if " " in k}
 
 
-def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
+def _ages(toks: list[_Tok], j: int, plural: bool = False) -> tuple[list[int], int]:
     """Ages after a companion ("who's 17", "(ages 10 and 12)", "who are 2 and 7", "(2, 5, 7)"): the ages
     and the index after them."""
     k = j
@@ -173,20 +231,28 @@ def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
         toks[k + 1].w in ("ages", "age", "aged", "she's", "he's", "they're", "both") or re.fullmatch(r"\d+", toks[k + 1].w))
     if paren:
         k += 1
-    if k < len(toks) and toks[k].w in ("who's", "who", "ages", "age", "aged", "she's", "he's", "they're", "both"):
+    of = k < len(toks) and toks[k].w == "of"  # "two sons of 6 and 8 years" (not "a family of five")
+    if k < len(toks) and toks[k].w in ("who's", "who", "ages", "age", "aged", "she's", "he's", "they're", "both", "of"):
         k += 1
         if k < len(toks) and toks[k].w in ("is", "are", "aged"):
             k += 1
-    elif not paren:
+    elif k < len(toks) and toks[k].w in ("are", "r") and plural:
+        k += 1  # "kids are 6 & 9", "kids r 2, 5, 13"
+    elif not paren and not (plural and k < len(toks) and re.fullmatch(r"\d{1,2}", toks[k].w)):
         return [], j
     ages: list[int] = []
     while k < len(toks):
         w = toks[k].w
-        if re.fullmatch(r"\d{1,2}", w):
-            ages.append(int(w))
-            k += 1
-        elif w in (",", "and", "&") and ages:
-            k += 1
+        age, used = _number(toks, k) if (re.fullmatch(r"\d{1,2}", w) or _NUMBER_WORD.match(w)) else (None, 0)
+        if used and age is not None and age < 120:
+            nxt = toks[k + used].w if k + used < len(toks) else ""
+            if nxt in UNITS or nxt in TOTAL_UNITS or nxt in PETS or _relation(nxt, True) or (
+                    nxt in NOT_PEOPLE and not _AGE_AFTER.match(nxt)):
+                break  # "me, wife, 3 kids": a count of the next companions, not an age
+            ages.append(age)
+            k += used  # "(2, 5 and 7)", "(they're six)"
+        elif w in (",", "and", "&", "to", "or") and ages:
+            k += 1  # "(2, 5 and 7)", "aged 12 to 14"
         elif _AGE_AFTER.match(w) and ages:
             k += 1
         else:
@@ -197,22 +263,67 @@ def _ages(toks: list[_Tok], j: int) -> tuple[list[int], int]:
         k += 1
     while ages and toks[k - 1].w in (",", "and", "&"):
         k -= 1
+    if of and not (_AGE_AFTER.match(toks[k - 1].w) or toks[k - 1].w in ("years", "old")):
+        return [], j
     return ages, k
 
 
-def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
-    """One traveller phrase at token ``i``: the speaker, "my two daughters", "2 adults", "a couple", "her"."""
+def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
+    """ "(4 of them)", ", 3 of them" after a plural companion: how many they are, and the index after."""
+    k = j + (j < len(toks) and toks[j].w in ("(", ","))
+    k += k < len(toks) and toks[k].w == "all"  # "(all 3 of them)"
+    n, used = _number(toks, k) if k < len(toks) else (None, 0)
+    if used and [t.w for t in toks[k + used:k + used + 2]] == ["of", "them"]:
+        end = k + used + 2
+        return n, end + (end < len(toks) and toks[end].w == ")")
+    return None, j
+
+
+def _name_at(toks: list[_Tok], i: int, names: frozenset[int]) -> tuple[int, int] | None:
+    """People named by name at token ``i``: "Mr. Hale" (1), "Mr. and Mrs. Delacroix" (2), "Anil Patel" (1):
+    how many, and the index after the name."""
+    k, count = i, 0
+    while k < len(toks) and toks[k].w in HONORIFICS:
+        count, k = count + 1, k + 1
+        k += k < len(toks) and toks[k].w == "."
+        if k + 1 < len(toks) and toks[k].w in ("and", "&") and toks[k + 1].w in HONORIFICS:
+            k += 1
+    if k not in names:
+        return None
+    while k in names:
+        k += 1
+    return max(count, 1), k
+
+
+def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] = frozenset()) -> _Item | None:
+    """One traveller phrase at token ``i``: the speaker, "my two daughters", "2 adults", "a couple", "her",
+    "our 4yo" (a child named by its age), "Mr. Hale", "Bill" (a name)."""
     j = i
     w = toks[j].w
     if w in SPEAKER:
         return _Item(None, i, i + 1, "speaker")
-    if w in ("her", "him") and after_join and not (j + 1 < len(toks) and (
-            toks[j + 1].w in FILLERS or _relation(toks[j + 1].w, True) or _number(toks, j + 1)[1])):
-        return _Item(1, i, i + 1, "pronoun")
+    if w == "yours" and j + 1 < len(toks) and toks[j + 1].w == "truly":
+        return _Item(None, i, i + 2, "speaker")  # "and yours truly"
+    nxt0 = toks[j + 1].w if j + 1 < len(toks) else ""
+    listed = nxt0 in ("and", "&", ",", "+")  # "he and I", "him, my mother and me"
+    if ((w in ("her", "him") and (after_join or listed)) or (w in ("he", "she") and listed)) and not (nxt0 and (
+            nxt0 in FILLERS or _relation(nxt0, True) or _number(toks, j + 1)[1])):
+        return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
+    named = _name_at(toks, i, names)
+    if named is not None:
+        titled = toks[i].w in HONORIFICS  # "Mr. Hale" (a title) or "Bill" (a capitalised word beside the writer)
+        return _Item(named[0], i, named[1], "group" if named[0] > 1 else "name", "title" if titled else "name")
     if w == "both" and tuple(t.w for t in toks[j:j + 3]) == ("both", "of", "us"):
         return _Item(2, i, i + 3, "group")
     num = None
     filler = False
+    base = i  # where the describing words start (after a word taken back)
+    aged = False  # "our 4yo", "a 9 month old": an age with no relation word after it is a child
+
+    def child() -> _Item | None:
+        return _Item(num or 1, i, j, "relation", "child", numbered=num is not None) if aged and (
+            filler or after_join or num is not None) else None
+
     while j < len(toks):
         w = toks[j].w
         n, used = _number(toks, j) if num is None else (None, 0)
@@ -221,39 +332,62 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
             if _AGE_AFTER.match(after) or (after == "years" and toks[j + used + 1:j + used + 2]
                                            and toks[j + used + 1].w == "old"):
                 j += used + 1 + (after == "years")  # "my 5-year-old grandson": an age
-                filler = True
+                aged = filler = True
                 continue
-            if after in NOT_PEOPLE or after in (":", "/", "-", "$", "."):
-                return None
+            if after in NOT_PEOPLE or after in (":", "/", "-", "$", ".") or n > MAX_PEOPLE or _per_person_after(toks, j + used):
+                return child()
             if w == "a" and used == 1:  # "a" alone is no number
                 j += 1
                 filler = True
                 continue
             num, j = n, j + used
+            if after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
+                j += 1  # "3 of my sorority sisters"
             continue
         if w.endswith("'s") and w[:-2] in RELATIONS:
             j += 1  # "his brother's girlfriend"
             filler = True
             continue
-        nxt = toks[j + 1].w if j + 1 < len(toks) else ""
-        if w in FILLERS and w != "two" and not ((w in RELATIONS or w in UNITS) and not (_relation(nxt, True) or nxt in UNITS)):
-            j += 1
-            filler = True
-            if j - i > 4:
-                return None
+        if _AGE_WORD.match(w):
+            j += 1  # "a four-year-old", "two six-year-olds": children named by an age in words
+            aged = filler = True
             continue
-        multi = _phrase_at(toks, j, _MULTI_REL)
+        if num is not None and re.fullmatch(r"\d{1,2}", w) and j + 1 < len(toks) and _AGE_AFTER.match(toks[j + 1].w):
+            j += 2  # "two 5-year-olds"
+            aged = filler = True
+            continue
+        nxt = toks[j + 1].w if j + 1 < len(toks) else ""
+        if w == "+" and nxt == "1" and filler:
+            return _Item(1, i, j + 2, "relation", "plus one")  # "me and my +1"
+        multi = _phrase_at(toks, j, _MULTI_REL)  # "the little guy", "my mother in law"
         if multi:
             key, used = multi
             per = RELATIONS[" ".join(key)]
-            return _Item(num if num is not None else per, i, j + used, "relation", " ".join(key))
-        rel = _relation(w, filler or num is not None)
+            return _Item(num if num is not None else per, i, j + used, "relation", " ".join(key), numbered=num is not None)
+        if w in FILLERS and w != "two" and not ((w in RELATIONS or w in UNITS) and not (_relation(nxt, True) or nxt in UNITS)):
+            if w in MULTIPLES and num is None and _relation(nxt, True) and RELATIONS.get(_relation(nxt, True)) != 1:
+                num = MULTIPLES[w]  # "our twin boys"
+            j += 1
+            filler = True
+            if j - base > 4:
+                return child()
+            continue
+        rel = _relation(w, filler or num is not None or after_join)
+        if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
+            return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
+        if w in POSSESSED and j > 0 and toks[j - 1].w in POSSESSIVES:
+            if nxt == "of":
+                return None  # "our family of five": a stated total
+            rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
-            ages, k = _ages(toks, j + 1)
-            n = num if num is not None else per
-            if n is None and ages:
-                n = len(ages)  # "our kids who are 2 and 7"
+            n = None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families": how many people?
+            many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
+            if many is not None:
+                return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
+            ages, k = _ages(toks, j + 1, plural=per is None or per > 1)
+            if n is None and ages and not (len(ages) == 1 and toks[j + 1].w == "(" and k == j + 4):
+                n = len(ages)  # "our kids who are 2 and 7"; "the kids (3)": three kids, or one of 3? (asked)
             return _Item(n, i, k if ages else j + 1, "relation", rel, numbered=num is not None)
         if w in GROUPS:
             size = GROUPS[w]
@@ -270,21 +404,63 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool) -> _Item | None:
                 elif w in ("couple", "pair"):
                     return None
             return _Item(size * (num or 1), i, k, "group")
+        if num is None and w in GROUP_OF and after_join and nxt == "of":
+            n2, used2 = _number(toks, j + 2) if j + 2 < len(toks) else (None, 0)
+            if used2 and n2 <= MAX_PEOPLE:  # "taking a small group of 6 kids": the writer takes six
+                k = j + 2 + used2
+                k += k < len(toks) and (toks[k].w in UNITS or _relation(toks[k].w, True) is not None)
+                return _Item(n2, i, k, "count", numbered=True)
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
         if num is not None and (w in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
-            return _Item(num, i, j + (2 if w == "of" else 1), "count")
+            return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):
-            return _Item(0, i, j + 1, "pet")
-        if num is not None and after_join and j == i + 1 and (
-                j >= len(toks) or toks[j].w in JOINS or toks[j].w in _CLAUSE_END or toks[j].w in (")", "$")):
-            return _Item(num, i, j, "count")  # "me + 1", "me and 2"
+            k = j + 1 + (j + 1 < len(toks) and _relation(toks[j + 1].w, True) is not None)  # "our 3 fur babies"
+            return _Item(0, i, k, "pet")
+        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
+            return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
-                j + 1 < len(toks) and toks[j + 1].w in UNITS:
-            j += 1  # "4 college friends": one free word before the unit
+                j + 1 < len(toks) and (toks[j + 1].w in UNITS or toks[j + 1].w in PETS or _relation(toks[j + 1].w, False)):
+            j += 1  # "4 college friends", "two Aussie grandparents": one free word before the unit
             continue
+        k = _past_correction(toks, j) if (filler or num is not None) and w not in UNITS and w not in PETS else None
+        if k is not None:
+            j = base = k  # "five of my A-level... sorry, senior students": the word taken back is skipped
+            continue
+        return child()
+    if num is not None and j == i + 1:
+        return _bare(num, i, j, after_join)  # "… me + 3" at the end
+    return child()
+
+
+_TAKE_BACK = frozenset({"sorry", "er", "erm", "um", "uh", "rather", "mean", "meant", "actually", "correction"})
+
+
+def _past_correction(toks: list[_Tok], j: int) -> int | None:
+    """The index after "<word>... sorry," at ``j``: a word the writer takes back in the middle of a phrase."""
+    k = j + 1
+    while k < len(toks) and toks[k].w in (".", ",", "-"):
+        k += 1
+    if k == j + 1 or k >= len(toks) or toks[k].w not in _TAKE_BACK:
         return None
-    return None
+    k += 1
+    while k < len(toks) and toks[k].w in (".", ",", "i", "-"):
+        k += 1
+    return k if k < len(toks) else None
+
+
+def _bare(num: int, i: int, j: int, after_join: bool) -> _Item | None:
+    """A number alone after a joining word ("me + 1", "me and 2"): people when it is small."""
+    return _Item(num, i, j, "bare") if after_join and num <= MAX_BARE else None
+
+
+_PER_PERSON_WORDS = tuple(tuple(x.split()) for x in table("money")["per_person"]["after"])
+
+
+def _per_person_after(toks: list[_Tok], j: int) -> bool:
+    """ "1200 a person", "300 each": the number before is an amount per person, not people."""
+    words = tuple(t.w for t in toks[j:j + 4])
+    return any(words[:len(p)] == p for p in _PER_PERSON_WORDS)
 
 
 def _join_at(toks: list[_Tok], i: int) -> int:
@@ -302,46 +478,145 @@ def _join_at(toks: list[_Tok], i: int) -> int:
     return j - i
 
 
-def _phrases(toks: list[_Tok]) -> list[_Phrase]:
+def _side_by_side(toks: list[_Tok], item: _Item) -> bool:
+    """A companion that may follow the last one with no joining word: "2 adults 1 baby", "me my wife"."""
+    if item.kind == "bare":
+        return False
+    return item.numbered or item.kind in ("count", "total") or toks[item.start].w in POSSESSIVES
+
+
+def _taken_along(toks: list[_Tok], i: int) -> bool:
+    """A verb that takes companions along stands before token ``i``, with at most two describing words between
+    ("taking my parents", "bringing a string quartet")."""
+    for k in range(i - 1, max(-1, i - 4), -1):
+        w = toks[k].w
+        if w in TAKE:
+            return not (k and toks[k - 1].w in ("that", "which", "it", "place", "they", "host", "hotel"))  # "a place that takes kids"
+        if w in JOINS or w in _CLAUSE_END or not w.isalpha() or _relation(w, False) or w in SPEAKER:
+            return False
+    return False
+
+
+def _unknown_after(toks: list[_Tok], j: int) -> str | None:
+    """A companion list that stops at a joining word and "our"/"my" before a word no table knows ("me, my wife
+    and our bairn"): that word, which may be a companion."""
+    n = _join_at(toks, j)
+    k = j + n
+    if not n or k + 1 >= len(toks) or toks[k].w not in POSSESSIVES:
+        return None
+    w = toks[k + 1].w
+    if not w.isalpha() or w in NOT_COMPANIONS or w in FILLERS or w in PETS or w in NOT_PEOPLE or w in NOT_RELATIONS or \
+            w in POSSESSED or w in GROUPS or _relation(w, True) or w in UNITS:
+        return None
+    return w
+
+
+def _everyone(toks: list[_Tok], item: _Item) -> bool:
+    """A count of everyone: "2 persons", "3 ppl", "the 4 of us"."""
+    return item.kind == "total" or (item.kind == "count" and toks[item.end - 1].w == "us")
+
+
+def _coming(toks: list[_Tok], j: int) -> bool:
+    """ "gf coming too", "my sister is coming along", "my husband will join me" after a companion at ``j``."""
+    words = tuple(t.w for t in toks[j:j + 4])
+    return any(words[:len(p)] == p for p in COMING)
+
+
+def _apposition(toks: list[_Tok], item: _Item, names: frozenset[int]) -> _Item:
+    """A name after a relation word is the same person: "my husband Gerald and I", "my boss, Mr. Hale, and his
+    daughter"."""
+    if item.kind not in ("relation", "pet") or (item.kind == "relation" and item.n != 1) or item.numbered:
+        return item  # "our old Labrador, Max,": the dog's name
+    k = item.end
+    named = _name_at(toks, k, names)
+    if named is not None and named[0] == 1:
+        item.end = named[1]
+    elif k + 1 < len(toks) and toks[k].w == ",":
+        named = _name_at(toks, k + 1, names)
+        if named is not None and named[0] == 1 and (named[1] >= len(toks) or toks[named[1]].w == "," or
+                                                    toks[named[1]].w in _CLAUSE_END or toks[named[1]].w == ")"):
+            item.end = named[1]
+    return item
+
+
+def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozenset[int] = frozenset()) -> list[_Phrase]:
+    """The companion phrases of the request; ``skip``: relation words that name no traveller (hosts, the writer's role)."""
     out: list[_Phrase] = []
     i = 0
+
+    def at(k: int, after_join: bool) -> _Item | None:
+        item = _item_at(toks, k, after_join, names)
+        if item is not None and item.kind == "relation" and any(x in skip for x in range(item.start, item.end)):
+            return None
+        return item
+
     while i < len(toks):
         lead = _join_at(toks, i)
-        item = _item_at(toks, i + lead, False) if i + lead < len(toks) else None
-        if item is None:
+        take = lead == 0 and _taken_along(toks, i)  # "taking my parents", "take her", "bringing a string quartet"
+        item = at(i + lead, take) if i + lead < len(toks) else None
+        if item is None or item.kind == "bare":
             i += max(1, lead)
             continue
-        lead_words = {t.w for t in toks[i:i + lead]}
-        implied = bool(lead_words & {"with", "w/"}) or (lead == 0 and i > 0 and toks[i - 1].w in TAKE)
+        item = _apposition(toks, item, names)
+        lead_words = " ".join(t.w for t in toks[i:i + lead])
+        implied = any(re.search(rf"(?:^|\s){re.escape(x)}(?:\s|$)", lead_words) for x in WITH) or take
+        if implied and i > 0 and (toks[i - 1].w in GROUP_OF or toks[i - 1].w in GROUPS):
+            implied = False  # "a family with two adults and one child": who the group are, not the writer's companions
         items = [item]
         j = item.end
         while j < len(toks):
             n = _join_at(toks, j)
-            if not n or j + n >= len(toks):
+            if j + n >= len(toks):
                 break
-            nxt = _item_at(toks, j + n, True)
-            if nxt is None:
+            nxt = at(j + n, n > 0)
+            if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
-            items.append(nxt)
-            j = nxt.end
+            if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
+            if [t.w for t in toks[j:j + n]] == ["("] or (toks[j].w == "(" and items[-1].kind in ("count", "total", "bare")):
+                # "five of us (my wife, our three children and I)", "Mr. & Mrs. Lee (my boss and his wife)": the
+                # same people again; "my sister and I (and her 2 kids)" adds
+                break
+            if _everyone(toks, items[-1]) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "we are 2 persons, my sister and me": the list says who the total are
+            items.append(_apposition(toks, nxt, names))
+            j = items[-1].end
+        stop = j
         includes = False
-        tail = [t.w for t in toks[j:j + 3]]
+        tail = [t.w for t in toks[j + (j < len(toks) and toks[j].w == "("):][:3]]
         if tail[:2] in (["including", "me"], ["counting", "me"], ["me", "included"], ["incl", "me"],
                         ["including", "myself"], ["myself", "included"]):
-            includes, j = True, j + 2
-        ph = _Phrase(items, items[0].start, j, includes_speaker=includes)
-        if implied and not any(x.kind == "speaker" for x in items):
+            includes, j = True, j + 2 + (toks[j].w == "(")
+            j += j < len(toks) and toks[j].w == ")"
+        elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
+                toks[items[-1].start - 1].w == "(":
+            includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
+        if j < len(toks) and toks[j].w == "here" and not any(x.kind == "speaker" for x in items):
+            includes, j = True, j + 1  # "two Aussie grandparents here": the writers themselves
+        ph = _Phrase(items, items[0].start, j, includes_speaker=includes, unknown=_unknown_after(toks, stop))
+        if (implied or _coming(toks, j)) and not any(x.kind == "speaker" for x in items):
             ph.implied_speaker = True
-            ph.start = i
+            ph.start = min(i, ph.start)
         prev = out[-1] if out else None
-        if (prev is not None and ph.implied_speaker and any(x.kind == "speaker" for x in prev.items)
+        if (prev is not None and ph.implied_speaker and (any(x.kind == "speaker" for x in prev.items) or prev.includes_speaker)
                 and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
             # "me and my wife are taking our two kids": the companions join the writer's group
-            out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker)
+            out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker,
+                              unknown=ph.unknown or prev.unknown)
         else:
+            ph.restates = bool(prev is not None and ph.start >= 1 and toks[ph.start - 1].w == "(" and prev.end == ph.start - 1)
             out.append(ph)
         i = j
     return out
+
+
+#: "it's 3 now", "that's 5 including me", "just us 2": introductions that are a count only when the number ends the
+#: clause or is followed by one of these words (not "it's 2 blocks away")
+_WEAK_TOTALS = frozenset(k for k in _WE_ARE if k[0] in ("it's", "its", "it", "that's", "thats", "that", "us", "just", "only",
+                                                        "which", "making", "makes", "so"))
+_AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plus", "now", "total", "of", "including", "incl", "counting",
+                               "people", "persons", "ppl", "pax", "adults", "travellers", "travelers", "guests", "in",
+                               "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
 
 
 def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, int, str]]:
@@ -360,8 +635,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         if not used:
             return None, 0
         after = words[j + used] if j + used < len(words) else ""
-        if after in NOT_PEOPLE or _AGE_AFTER.match(after) or after in ("-", "/", "to") or (after == "of" and not (
-                j + used + 1 < len(words) and words[j + used + 1] == "us")):
+        # "for 3 to 4 days" is a length; "for 3 to new orleans" a count
+        to_number = after == "to" and j + used + 1 < len(words) and _number(toks, j + used + 1)[1] > 0
+        if after in NOT_PEOPLE or after in GROUP_OF or _AGE_AFTER.match(after) or after in ("-", "/") or to_number or (
+                after == "of" and not (j + used + 1 < len(words) and words[j + used + 1] == "us")):
             return None, 0
         return n, used
 
@@ -370,10 +647,16 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
         # "the three of us", "all 4 of us"
         n, used = _number(toks, i)
         if used and words[i + used:i + used + 2] == ["of", "us"]:
-            out.append((n, i - (1 if i and words[i - 1] in ("the", "all") else 0), i + used + 2, "of us"))
+            a, b = i - (1 if i and words[i - 1] in ("the", "all") else 0), i + used + 2
+            ph = starts.get(a) or starts.get(i)
+            if ph is not None and ph.total is not None and ph.items[0].kind == "count" and len(ph.items) > 1 and all(
+                    x.kind in ("relation", "group", "pronoun", "pet") for x in ph.items[1:]) and \
+                    words[b] in ("+", "and", "&", "plus", "with", "w/", "w"):
+                n, b = ph.total, ph.end  # "the two of us and our 5yo": the companions come on top
+            out.append((n, a, b, "of us"))
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
-        for key in _WE_ARE:
+        for key in _WE_ARE_BY_FIRST.get(w, ()):
             if tuple(words[i:i + len(key)]) == key:
                 j = i + len(key)
                 ph = starts.get(j)
@@ -381,36 +664,54 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                     out.append((ph.total, i, ph.end, "we are"))
                     break
                 n, used = number_at(j)
-                if used and (j + used >= len(words) or words[j + used] not in UNITS):
+                after = words[j + used] if j + used < len(words) else ""
+                weak = key in _WEAK_TOTALS  # "it's 2 blocks away", "us 3 days": only a count when nothing else follows
+                if used and after not in UNITS and (not weak or not after or after in _AFTER_WEAK_TOTAL):
                     out.append((n, i, j + used, "we are"))
                 break
-        # "a family of 4", "party of five", "group of 3 friends"
-        if w in GROUP_OF and i + 1 < len(words) and words[i + 1] == "of":
+        # "a family of 4", "party of five", "group of 3 friends" (not "taking a group of 6 kids": the writer's companions)
+        if w in GROUP_OF and i + 1 < len(words) and words[i + 1] == "of" and not (
+                _taken_along(toks, i) or any(x in WITH for x in words[max(0, i - 3):i])):
             n, used = number_at(i + 2)
             if used:
                 end = i + 2 + used
                 if end < len(words) and (words[end] in UNITS or _relation(words[end], True)):
                     end += 1
+                whole = starts.get(i + 2)
+                if whole is not None and whole.total is not None and whole.total > n and whole.end > end:
+                    n, end = whole.total, whole.end  # "party of 2 adults and 1 child"
+                more = starts.get(end + 1) if end < len(words) and words[end] in ("+", "plus", "and", "&") else None
+                if more is not None and more.total is not None and all(
+                        x.kind in ("relation", "name", "pet", "pronoun") for x in more.items):
+                    n, end = n + more.total, more.end  # "a family of 4 plus grandma"
                 out.append((n, i, end, "group of"))
         # "for 2", "so 4", "total of 5"
         if w in ("for", "so", "of") and (w != "of" or (i and words[i - 1] == "total")):
             n, used = number_at(i + 1)
             if used:
                 nxt = words[i + 1 + used] if i + 1 + used < len(words) else ""
-                if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "to", "-", "of", "or") \
+                if nxt not in UNITS and not _relation(nxt, True) and nxt not in ("more", "-", "of", "or") \
                         and not re.fullmatch(r"\d+", nxt):
                     out.append((n, i, i + 1 + used, w))
-        # "Travelers: 2", "party size 3", "pax: 4"
-        if w in ("travelers", "travellers", "people", "persons", "guests", "pax", "adults", "headcount", "size") \
-                and i + 1 < len(words):
+        # "Travelers: 2", "party size 3", "pax: 4", "Party: 4"; "Adults: 2, Children: 1" (a form: the sum)
+        if w in FORM_LABELS and i + 1 < len(words) and w not in FORM_CHILDREN:
             j = i + 1 + (words[i + 1] in (":", "="))
             if j > i + 1 or w in ("size", "headcount"):
                 n, used = number_at(j)
-                if used:
+                whole = starts.get(j)
+                if whole is not None and whole.total is not None and whole.counts:
+                    out.append((whole.total, i, whole.end, "travellers:"))  # "our group: 3 couples"
+                elif used:
                     out.append((n, i, j + used, "travellers:"))
+    form = _form(toks, number_at)
+    if form is not None:
+        out = [t for t in out if not (form[1] <= t[1] < form[2])] + [form]
+    for i in range(len(toks)):
+        w = words[i]
         # "5 in total", "4 total"
         n, used = number_at(i)
-        if used and words[i + used:i + used + 2] in (["in", "total"], ["total"]) and (i == 0 or words[i - 1] != "$"):
+        if used and (words[i + used:i + used + 2] == ["in", "total"] or words[i + used:i + used + 1] == ["total"]) and (
+                i == 0 or words[i - 1] != "$"):
             if not (i + used + 1 < len(words) and words[i + used + 1] in ("budget", "dollars", "usd")):
                 out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
     for p in phrases:
@@ -423,25 +724,237 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
     return sorted(strong or out, key=lambda t: t[1])
 
 
+def _form(toks: list[_Tok], number_at) -> tuple[int, int, int, str] | None:
+    """ "Adults: 2, Children: 1", "adults 2 / kids 2": a form's counts of grown-ups and of children, summed."""
+    found = []
+    for i, t in enumerate(toks):
+        if t.w in FORM_LABELS and i + 1 < len(toks):
+            j = i + 1 + (toks[i + 1].w in (":", "="))
+            n, used = number_at(j)
+            if used:
+                found.append((t.w in FORM_CHILDREN, n, i, j + used))
+    if not any(c for c, *_ in found) or all(c for c, *_ in found):
+        return None
+    return sum(n for _, n, _, _ in found), min(a for *_, a, _ in found), max(b for *_, b in found), "form"
+
+
 def _subset(words: list[str], end: int) -> bool:
-    return end < len(words) and words[end] in ("are", "is", "have", "eat", "don't", "can't", "will", "would", "need",
-                                                "prefer", "like", "love", "hate", "want")
+    return end < len(words) and words[end] in _SUBSET_VERBS
+
+
+#: "two of us are vegetarian", "2 of us smoke": a verb after "N of us" makes it a part of the group
+_SUBSET_VERBS = frozenset({
+    "are", "is", "have", "eat", "don't", "dont", "can't", "cant", "will", "would", "need", "prefer", "like", "love",
+    "hate", "want", "wanna", "smoke", "smokes", "drink", "drive", "fly", "work", "use", "do", "can", "might", "may",
+    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r"})
 
 
 def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
     return text.quote(toks[a].start, toks[b - 1].end)
 
 
-def find_people(text: Text) -> PeopleReading:
-    """The traveller count (see the module docstring)."""
+def _unknown_count(s: str) -> re.Match | None:
+    """ "I don't know yet how many students will sign up", "Total members I will confirm": the count is not known."""
+    for m in _phrase_rx(UNKNOWN_COUNT).finditer(s):
+        near = s[max(0, m.start() - 40):m.start()] + " " + s[m.end():m.end() + 40]
+        if re.match(r"\s*(?:towns?|cities|city|days?|nights?|stops?|places?|states?)\b", s[m.end():]):
+            continue  # "we haven't decided how many towns"
+        if re.search(r"\b(?:members|count|headcount|people|persons|travell?ers|guests|attendees|pax|of us|students|kids|"
+                     r"children|friends|adults|family|coming|come|sign up|join)\b", near):
+            return m
+    return None
+
+
+def _has(s: str, phrases: tuple[str, ...]) -> re.Match | None:
+    """The first of ``phrases`` (a table's words) in ``s``, as whole words."""
+    return _phrase_rx(phrases).search(s)
+
+
+@cache
+def _phrase_rx(phrases: tuple[str, ...]) -> re.Pattern:
+    return re.compile(r"(?<![\w'])(?:" + "|".join(re.escape(x).replace(r"\ ", r"\s+")
+                                                  for x in sorted(phrases, key=len, reverse=True)) + r")(?![\w'])")
+
+
+def _hosts(toks: list[_Tok]) -> set[int]:
+    """Token indexes of companions the writer visits or stays with ("visiting my sister"): hosts, not travellers;
+    and of the writer's own role ("I'm the coach", "I am his assistant")."""
+    out = set()
+    for k, t in enumerate(toks):
+        role = (t.w in _SELF or (k and toks[k - 1].w == "i" and t.w in ("am", "was"))) and k + 1 < len(toks) and \
+            toks[k + 1].w in ("a", "an", "the", "his", "her", "their")  # "I'm the coach", "I am his assistant"
+        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
+            j = k + 1
+            # "visiting my sister"; "I am a Spanish teacher": the writer's own role, up to two words before it
+            while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w) or (
+                    role and re.fullmatch(r"[a-z]+(?:-[a-z]+)*", toks[j].w) and toks[j].w not in TAKE and toks[j].w not in JOINS
+                    and toks[j].w not in _NAME_SLOT and toks[j].w != "for" and not _relation(toks[j].w, True))):
+                j += 1
+            if j < len(toks) and _relation(toks[j].w, True):
+                out.add(j)
+                if role and j + 1 < len(toks) and _relation(toks[j + 1].w, True):
+                    out.add(j + 1)  # "I'm the executive assistant"
+        if t.w in ("staying", "stay", "stays"):
+            for j in range(k + 1, min(len(toks), k + 6)):
+                if toks[j].w in _CLAUSE_END:
+                    break
+                if toks[j].w == "with":
+                    m = j + 1 + (j + 1 < len(toks) and toks[j + 1].w in FILLERS)
+                    if m < len(toks) and _relation(toks[m].w, True):
+                        out.add(m)  # "we are staying in DC with friends": hosts
+                    break
+        if t.w == "here" and k and _relation(toks[k - 1].w, True) and RELATIONS.get(_relation(toks[k - 1].w, True)) == 1:
+            out.add(k - 1)  # "Drama teacher here": the writer
+    return out
+
+
+def _for_others(text: Text, toks: list[_Tok], p: _Phrase) -> bool:
+    """The writer books the trip for the companions of ``p`` and does not travel: they are spoken of in the
+    third person ("booking for my parents, they want …", "my sister and her kids are going, im booking for
+    them") and nothing says the writer goes ("we", "me and …", "I'm joining")."""
+    if any(i.kind == "speaker" for i in p.items) or p.implied_speaker or p.includes_speaker:
+        return False
+    s = text.norm
+    stays = _has(s, WRITER_STAYS) is not None  # "I'm his assistant and won't be going"
+    if not stays and (not _has(s, THIRD_PERSON) or _has(s, WRITER_GOES)):
+        return False
+    if stays:
+        return True
+    before = [t.w for t in toks[max(0, p.start - 2):p.start]]
+    after = [t.w for t in toks[p.end:p.end + 2] if t.w != ","]
+    return "for" in before or "of" in before[-1:] or bool(after and (after[0] in _THIRD_VERBS or after[0] == "who"))
+
+
+#: a third person who may take companions along ("she's travelling with one colleague")
+_SUBJECTS = ("he", "she", "he's", "she's", "hes", "shes", "he'll", "she'll", "he'd", "she'd")
+#: the writer's own role follows ("I'm the coach", "as their teacher")
+_SELF = frozenset({"i'm", "im", "as"})
+_THIRD_VERBS = frozenset({"are", "is", "want", "wants", "would", "will", "need", "needs", "have", "has", "plan", "plans",
+                          "like", "love", "live", "lives", "'re", "were", "was", "wanna", "can't", "cant", "don't", "dont",
+                          "travel", "travels", "fly", "drive", "go", "hope", "hopes", "prefer", "prefers"})
+
+
+def _corrected(text: Text, toks: list[_Tok], end: int, start: int) -> bool:
+    """A correction word between token ``end`` (exclusive) and ``start`` ("4 of us … actually its 3")."""
+    between = text.norm[toks[end - 1].end:toks[start].start]
+    return _has(between, CORRECTIONS) is not None
+
+
+def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, int, str]],
+                   counted: list[_Phrase]) -> PeopleReading:
+    def span(a: int, b: int) -> Span:
+        return Span(toks[a].start, toks[b - 1].end)
+
+    values = {t[0] for t in totals}
+    n, a, b, _kind = totals[0]
+    uncertain, note = False, None
+    if len(values) > 1:
+        last = totals[-1]
+        prior = [t for t in totals if t[0] != last[0] and t[2] <= last[1]]
+        if prior and len({t[0] for t in totals if t[1] > prior[-1][1]}) == 1 and _corrected(text, toks, prior[-1][2], last[1]):
+            # "3 of us … oh wait my cousin is coming too so 4": the writer corrects the count
+            n, a, b = last[0], last[1], last[2]
+            note = f"{_quote(text, toks, prior[-1][1], prior[-1][2])!r} corrected to {_quote(text, toks, a, b)!r}"
+        else:
+            best = max(totals, key=lambda t: (t[3] in ("group of", "we are", "of us", "in total", "n people"), t[1]))
+            n, a, b = best[0], best[1], best[2]
+            shown = ", ".join(repr(_quote(text, toks, t[1], t[2])) for t in totals)
+            uncertain, note = True, f"the request gives different counts: {shown}"
+    over = [p for p in counted if p.total is not None and p.total > n and not (p.start >= a and p.end <= b)
+            and not (note and p.end <= b)]
+    if over and not uncertain:
+        uncertain = True
+        note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
+    # "2 ppl … w/ a baby": many people leave a baby out of a head count
+    baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS
+                 and not (p.start and toks[p.start - 1].w in ("including", "incl", "inc", "incl."))), None)
+    if baby is not None and not uncertain:
+        uncertain = True
+        note = f"does {_quote(text, toks, a, b)!r} count {_quote(text, toks, baby.start, baby.end)!r}?"
+    return PeopleReading(n, span(a, b), uncertain, note)
+
+
+def _taken_back_total(text: Text, toks: list[_Tok], totals: list[tuple[int, int, int, str]]):
+    """ "we're 4, no wait, 5": a bare number right after a correction replaces the count it takes back."""
+    for t in totals:
+        c = text.taken_back(toks[t[1]].start)
+        if c is None:
+            continue
+        k = next((k for k, x in enumerate(toks) if x.start >= c.after[0]), None)
+        if k is None:
+            continue
+        n, used = _number(toks, k)
+        nxt = toks[k + used].w if k + used < len(toks) else ""
+        if used and 0 < n <= MAX_PEOPLE and (not nxt or nxt in _CLAUSE_END or nxt in (",", "of", "people", "ppl", "pax")
+                                             or nxt in TOTAL_UNITS):
+            end = k + used + (2 if nxt == "of" else 1 if nxt in TOTAL_UNITS else 0)
+            return [x for x in totals if x is not t] + [(n, k, min(end, len(toks)), "corrected")]
+    return totals
+
+
+_NAME_SLOT = frozenset({"from", "to", "in", "at", "via", "near", "visit", "visiting", "of", "on", "into", "through"})
+
+
+def _names(text: Text, toks: list[_Tok], places: list[Span]) -> frozenset[int]:
+    """Token indexes of words that may be people's names: capitalised in the request ("Bill", "Hale"), not a
+    place the database has, not in a place's slot ("from Hyannis"), not a word that is no one's name; at the
+    start of a sentence only when the writer follows ("Bill and I")."""
+    if text.all_lower or text.shouting:
+        return frozenset()
+    out = set()
+    for k, t in enumerate(toks):
+        raw = text.raw[t.start:t.end]
+        if not (raw[:1].isupper() and raw[1:].islower() and raw.isalpha() and len(raw) > 1):
+            continue
+        if t.w in NOT_NAMES or t.w in RELATIONS or t.w in FILLERS or t.w in SPEAKER or t.w in HONORIFICS or \
+                t.w in UNITS or t.w in GROUPS or t.w in GROUP_OF or t.w in PETS or any(Span(t.start, t.end).overlaps(p) for p in places):
+            continue
+        prev = toks[k - 1].w if k else ""
+        if prev in _NAME_SLOT or prev in ("am", "i'm", "im", "is", "called", "name's"):
+            continue  # "from Hyannis"; "I am Carlos", "this is Greg": the writer's own name
+        if (not k or prev in _CLAUSE_END) and not _before_writer(text, toks, k):
+            continue  # a capitalised word that opens a sentence is a name only in a list with the writer
+        out.add(k)
+    # "Mr. Hale": a capitalised word after an honorific is a name wherever it stands
+    for k, t in enumerate(toks):
+        if t.w in HONORIFICS:
+            j = k + 1 + (k + 1 < len(toks) and toks[k + 1].w == ".")
+            while j < len(toks) and text.raw[toks[j].start:toks[j].start + 1].isupper() and toks[j].w.isalpha() and \
+                    toks[j].w not in HONORIFICS and toks[j].w not in NOT_NAMES:
+                out.add(j)
+                j += 1
+    return frozenset(out)
+
+
+def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
+    """ "Bill and I", "Priya, Tom and I": capitalised words and joining words, then the writer."""
+    j = k + 1
+    while j < len(toks) and j - k <= 6:
+        w = toks[j].w
+        if w in SPEAKER:
+            return toks[j - 1].w in ("and", "&")
+        if not (w in (",", "and", "&") or text.raw[toks[j].start:toks[j].start + 1].isupper()):
+            return False
+        j += 1
+    return False
+
+
+def find_people(text: Text, places: list[Span] | None = None) -> PeopleReading:
+    """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
+    name)."""
     s = text.norm
     toks = _tokens(s)
     if not toks:
-        return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)",
-                             default=True)
-    phrases = _phrases(toks)
-    totals = _totals(toks, phrases)
-    counted = [p for p in phrases if p.counts]
+        return _nobody(text)
+    hosts = _hosts(toks)
+    phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
+    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
+    # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
+    left = [p for p in phrases if any(t.w in LEAVE for t in toks[max(0, p.start - 3):p.start])]
+    hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
+    counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
+               and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
+               and p not in left]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)
@@ -449,19 +962,7 @@ def find_people(text: Text) -> PeopleReading:
     reading: PeopleReading | None = None
     used: list[tuple[int, int]] = []
     if totals:
-        values = {t[0] for t in totals}
-        n, a, b, _kind = totals[0]
-        uncertain, note = False, None
-        if len(values) > 1:
-            best = max(totals, key=lambda t: (t[3] in ("group of", "we are", "of us", "in total", "n people"), t[1]))
-            n, a, b = best[0], best[1], best[2]
-            shown = ", ".join(repr(_quote(text, toks, t[1], t[2])) for t in totals)
-            uncertain, note = True, f"the request gives different counts: {shown}"
-        over = [p for p in counted if p.total is not None and p.total > n and not (p.start >= a and p.end <= b)]
-        if over and not uncertain:
-            uncertain = True
-            note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
-        reading = PeopleReading(n, span(a, b), uncertain, note)
+        reading = _total_reading(text, toks, totals, counted)
         used = [(t[1], t[2]) for t in totals] + [(p.start, p.end) for p in counted]
     elif counted:
         best = max(counted, key=lambda p: (len([i for i in p.items if i.kind != "pet"]) + p.implied_speaker,
@@ -471,68 +972,211 @@ def find_people(text: Text) -> PeopleReading:
         if best.total is None:
             reading = PeopleReading(None, sp, True, f"{text.quote_span(sp)!r} does not say how many people")
         else:
-            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total}
+            others = {p.total for p in counted if p is not best and p.total is not None and p.total != best.total
+                      and not (p.restates and p.total <= best.total)}
             note = None
             if others:
                 note = "the request names travellers in more than one way: " + ", ".join(
                     repr(_quote(text, toks, p.start, p.end)) for p in counted)
-            reading = PeopleReading(best.total, sp, bool(others), note)
+            unknown = [p for p in counted if p.total is None]
+            if unknown and not others:
+                note = (f"{_quote(text, toks, unknown[0].start, unknown[0].end)!r} does not say how many, beside "
+                        f"{text.quote_span(sp)!r}")
+            reading = PeopleReading(best.total, sp, bool(others) or bool(unknown), note)
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
-            plural = _WE.search(s)
+            plural = _we_beside(text, best, toks)
             if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):
                 # "we're taking our two kids": the writer's side is "we", of no stated size
                 reading.uncertain = True
-                reading.note = (f"{text.quote_span(sp)!r} with {text.quote(plural.start(), plural.end())!r}: "
-                                "how many are 'we'?")
+                reading.note = f"{sp and text.quote_span(sp)!r} with {plural!r}: how many are 'we'?"
             if not speaker and not others and _SINGULAR.search(s) and not any(i.kind == "total" for i in best.items):
-                # "booking for my wife and our son": does the writer travel too?
-                reading.uncertain = True
-                reading.note = f"{text.quote_span(sp)!r} does not say whether the writer travels too"
+                if any(_for_others(text, toks, p) for p in counted if p.total == best.total):
+                    reading.note = f"{text.quote_span(sp)!r}: the writer books for them and does not travel"
+                else:
+                    # "booking for my wife and our son": does the writer travel too?
+                    reading.uncertain = True
+                    reading.note = f"{text.quote_span(sp)!r} does not say whether the writer travels too"
+    else:
+        # "trip for my parents, theyre going …": one companion word, spoken of in the third person
+        alone = [p for p in phrases if p.total and not any(k in hosts for k in range(p.start, p.end))
+                 and _for_others(text, toks, p)]
+        if alone:
+            best = alone[0]
+            # "my boss, who has a fear of flying, and his wife": companions of the same sentence joined by "and"
+            group = [best] + [p for p in phrases if p.start > best.end and p.total and text.sentence_of(toks[p.start].start)
+                              == text.sentence_of(toks[best.start].start) and toks[p.start - 1].w in ("and", "&", "plus")
+                              and not any(k in hosts for k in range(p.start, p.end))]
+            sp = span(best.start, group[-1].end)
+            used = [(p.start, p.end) for p in group]
+            reading = PeopleReading(sum(p.total for p in group), sp, False,
+                                    f"{text.quote_span(sp)!r}: the writer books for them and does not travel")
+    if reading is None and _unknown_count(s):
+        m = _unknown_count(s)
+        return PeopleReading(None, None, True, f"the request says {text.quote(m.start(), m.end())!r}: how many travel?")
     if reading is None:
-        m = re.search(r"\b(?:" + "|".join(re.escape(x) for x in SOLO) + r")\b", s)
+        m = _SOLO_RX.search(s)
         if m:
-            return PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
-        return _pronouns(text)
+            solo = PeopleReading(1, Span(m.start(), m.end()), spans=[Span(m.start(), m.end())])
+            return _unaccounted(text, toks, solo, phrases, [], hosts)  # "flying solo, my wife might join later"
+        return _pronouns(text, toks, hosts)
+    if totals:
+        used += [(p.start, p.end) for p in phrases]
+    used += [(p.start, p.end) for p in phrases if all(i.kind == "pet" for i in p.items if i.kind != "speaker")]
     reading.spans = [span(a, b) for a, b in used]
+    unsure = _unknown_count(s)
+    if unsure is not None:  # "Total members I will confirm after …": the writer says the count is not known yet
+        return PeopleReading(None, reading.span, True, f"the request says {text.quote(unsure.start(), unsure.end())!r}: "
+                             "how many travel?", spans=reading.spans)
+    solo = next((m for m in _SOLO_RX.finditer(s)
+                 if not any(Span(m.start(), m.end()).overlaps(x) or 0 <= x.start - m.end() <= 1 for x in reading.spans)
+                 and (m.group(0) != "alone" or re.search(r"\b(?:travel\w*|go|going|fly\w*|coming|trip)\s+$",
+                                                          s[max(0, m.start() - 16):m.start()]))),
+                None)  # "travelling alone" beside companions; not "alone in our room"
+    if solo and reading.value is not None and reading.value > 1 and not reading.uncertain:
+        reading.uncertain = True  # "travelling alone, well, with my sister"
+        reading.note = f"{text.quote(solo.start(), solo.end())!r} beside {text.quote_span(reading.span)!r}: how many travel?"
+    unknown = next((p.unknown for p in phrases if p.unknown and any(a <= p.start and p.end <= b for a, b in used)), None)
+    if unknown and not reading.uncertain:
+        reading.uncertain = True  # "me, my wife and our bairn": a word the tables do not know, where a companion stands
+        reading.note = f"is {unknown!r} someone travelling too? (read {reading.value} from {text.quote_span(reading.span)!r})"
     if totals:
         return reading  # a stated total includes whoever else the request mentions ("a family of 4 … the kids")
-    return _unaccounted(text, toks, reading, phrases, used)
+    return _unaccounted(text, toks, reading, phrases, used, hosts)
+
+
+def _we_beside(text: Text, p: _Phrase, toks: list[_Tok]) -> str | None:
+    """ "we" in the clause of a companion phrase that only implies the writer ("we're taking our two kids")."""
+    a, b = text.clause_of(toks[p.start].start)
+    m = _WE.search(text.norm, a, toks[p.start].start)
+    return text.quote(m.start(), m.end()) if m else None
+
+
+def _rule_before(toks: list[_Tok], k: int) -> bool:
+    """ "a place that allows young kids", "ok with small kids", "doesn't turn away young children": the words
+    before token ``k`` make what follows a rule about who may stay, not companions."""
+    before = [t.w for t in toks[max(0, k - 3):k + 1]]
+    return any(w in RULE_VERBS for w in before) or any(
+        a in ("ok", "okay", "fine", "good", "friendly", "great", "safe") and b in ("with", "for")
+        for a, b in zip(before, before[1:]))
+
+
+def _stem(word: str) -> str:
+    """ "babies" -> "baby", "children" -> "child", "friends" -> "friend": one form for a relation word."""
+    for tail, repl in (("ies", "y"), ("ren", ""), ("s", "")):
+        if word.endswith(tail) and len(word) > len(tail) + 2:
+            return word[: -len(tail)] + repl
+    return word
+
+
+def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
+    """A relation word that names no one travelling: a rule ("allows young children", "kids under 10 welcome"),
+    a greeting ("Dear friends"), visitors ("our friends can visit us"), someone who stays or is gone ("my
+    sister lives there", "my grandmother passed away"), a word that describes another ("a Girl Scout troop",
+    "our friends' house"), the past ("since we were kids"), people left behind ("we'll leave the kids with …")."""
+    before = [t.w for t in toks[max(0, k - 3):k]]
+    after = " ".join(t.w for t in toks[k + 1:k + 6])
+    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was"):
+        return True
+    if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):
+        return True
+    if any(w in LEAVE for w in before):
+        return True
+    if any(w in RULE_WORDS for w in before):
+        return True  # "a place that accepts children"
+    later = " ".join(t.w for t in toks[k + 1:k + 8])
+    return _has(after, NOT_TRAVELLING) is not None and not re.search(r"\b(?:with us|coming|too|as well|along)\b", later)
 
 
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],
-                 used: list[tuple[int, int]]) -> PeopleReading:
+                 used: list[tuple[int, int]], hosts: set[int]) -> PeopleReading:
     """A companion the reading did not count ("kids under 10 with us" beside "my wife and I") makes it uncertain."""
     if reading.uncertain or reading.value is None:
         return reading
-    counted = {i.relation for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)}
+    mine = [i for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)]
+    counted = {_stem(i.relation) for i in mine if i.relation}
+    child = any(i.relation and _stem(i.relation) in CHILD_WORDS for i in mine)
+    pronoun = any(i.kind == "pronoun" for i in mine)  # "So he and I will go": he is the son named before
+    # "my director … She's travelling with one colleague": the one who takes the companions along is named before
+    taker = any(p.implied_speaker and not any(i.kind == "speaker" for i in p.items) and any(
+        a <= p.start and p.end <= b for a, b in used) and (_has(text.norm[:toks[p.start].start], _SUBJECTS) or any(
+            toks[i.start].w in ("his", "her", "their") for i in p.items)) for p in phrases)
+    single = 0
     for k, t in enumerate(toks):
-        if any(a <= k < b for a, b in used):
+        if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
         rel = _relation(t.w, prev in FILLERS)
-        if rel is None or rel in counted or prev in ("no", "without", "not"):
+        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
+            continue  # "me + 2 friends … my friend hates it": one of those counted
+        if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:
+            single += 1
             continue
-        if k + 1 < len(toks) and toks[k + 1].w in ("under", "over", "aged", "ages", "age", "allowed", "welcome", "friendly"):
-            if not re.search(r"\b(?:with us|coming|too|as well|along)\b", text.norm[t.end:t.end + 40]):
-                continue  # "kids under 10 welcome" speaks of a rule; "kids under 10 with us" travel
         note = f"{text.quote(t.start, t.end)!r} travel too but are not counted in {text.quote_span(reading.span)!r}"
         return PeopleReading(reading.value, reading.span, True, note, spans=reading.spans)
     return reading
 
 
 _WE = re.compile(r"\b(?:we|us|we're|we'd|we'll|we've|ourselves)\b")
-_SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|i'd|i'll|i've|mine)\b")
+_SINGULAR = re.compile(r"\b(?:i|me|my|myself|i'm|im|i'd|i'll|i've|mine)\b")
 _PLURAL = re.compile(r"\b(?:we|us|our|ours|ourselves|we're|we'd|we'll|we've|they|their|them|each|apiece|"
                      r"per (?:person|head|traveller|traveler)|a head|everyone|everybody|all of us)\b")
 
 
-def _pronouns(text: Text) -> PeopleReading:
-    """No count and no companion: "I" alone reads as one (uncertain), "we" alone stays missing."""
+def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
+    """No count and no companion: "I" alone is one traveller, "we" alone stays missing. "I" beside words for
+    other people of no stated number ("w my fam", "for Mr. and Mrs. Lee", "my sister") reads as one, to confirm."""
     s = text.norm
     sing, plur = _SINGULAR.search(s), _PLURAL.search(s)
     if sing and not plur:
-        return PeopleReading(1, Span(sing.start(), sing.end()), True,
-                             f"no traveller count; read as 1 from {text.quote(sing.start(), sing.end())!r}")
+        said = text.quote(sing.start(), sing.end())
+        others = _has(s, UNNUMBERED)
+        rel = next((t for k, t in enumerate(toks) if k not in hosts and _relation(t.w, k > 0 and toks[k - 1].w in FILLERS)
+                    and not (k and toks[k - 1].w in ("no", "without", "not"))), None)
+        joined = _joined_to_writer(toks)
+        if others or rel is not None or joined is not None:
+            t = joined or rel
+            word = text.quote(others.start(), others.end()) if others else text.quote(t.start, t.end)
+            return PeopleReading(1, Span(sing.start(), sing.end()), True,
+                                 f"read as 1 from {said!r}, but the request also speaks of {word!r}: do they travel?")
+        return PeopleReading(1, Span(sing.start(), sing.end()), False, f"the writer alone ({said!r})",
+                             spans=[Span(sing.start(), sing.end())])
+    we = _WE.search(s)
+    if we:
+        # "My wife has always dreamed of Broadway … We'll come from Rochester": 'we' beside one companion
+        rels = [(k, t) for k, t in enumerate(toks) if k not in hosts and RELATIONS.get(_relation(t.w, True) or (
+            t.w[:-2] if t.w.endswith("'s") else ""), 0) == 1 and not (k and toks[k - 1].w in ("no", "without", "not"))]
+        if len({_relation(t.w, True) or t.w[:-2] for _, t in rels}) == 1 and not _has(s, UNNUMBERED):
+            t = rels[0][1]
+            return PeopleReading(2, Span(we.start(), we.end()), True,
+                                 f"{text.quote(we.start(), we.end())!r} beside {text.quote(t.start, t.end)!r}: "
+                                 "the two of you? (confirm)")
     if plur:
         return PeopleReading(None, None, False, f"the request says {text.quote(plur.start(), plur.end())!r} but not how many")
-    return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller (confirm)", default=True)
+    return _nobody(text)
+
+
+def _joined_to_writer(toks: list[_Tok]) -> _Tok | None:
+    """ "me and jake", "me + ana", "jess and i": a word the tables do not know, joined to the writer (a name in lower
+    case, a relation word they lack)."""
+    for k, t in enumerate(toks):
+        if t.w not in SPEAKER:
+            continue
+        for j, step in ((k + 2, 1), (k - 2, -1)):
+            if 0 <= j < len(toks) and toks[k + step].w in ("and", "&", "+", "n", "plus", "w/", "with"):
+                w = toks[j].w
+                if step > 0 and w in POSSESSIVES and j + 1 < len(toks):
+                    j, w = j + 1, toks[j + 1].w  # "me and my bairn"
+                if w.isalpha() and w not in FUNCTION_WORDS and w not in NOT_COMPANIONS and w not in PETS and \
+                        w not in FILLERS and w not in NOT_PEOPLE and w not in SPEAKER and not _relation(w, True):
+                    return toks[j]
+    return None
+
+
+def _nobody(text: Text) -> PeopleReading:
+    """A request that names no traveller in no person. Asked for a "travel plan" or an "itinerary" (TravelPlanner's
+    own phrasing, whose convention is one traveller): one, marked; otherwise the count is missing (GOLD.md: never
+    invented)."""
+    if _has(text.norm, PLANNER_WORDS):
+        return PeopleReading(1, None, True, "the request names no traveller: planning for one traveller, the usual "
+                             "reading of a request for a travel plan (confirm)", default=True)
+    return PeopleReading(None, None, False, "the request names no traveller: how many travel?")
