@@ -55,8 +55,9 @@ def was_interrupted(reason: str | None, seconds: float | None, limit: float | No
 
 def raise_if_cancelled(result, limit: float | None) -> None:
     """Ctrl-C reached Z3 during ``result``'s check (a solve with time limit ``limit``): go on as
-    Python would have (KeyboardInterrupt). A check that ran out of time stays undecided."""
-    if getattr(result, "status", None) == "unknown" and was_interrupted(
+    Python would have (KeyboardInterrupt). A check that ran out of time stays undecided. A plan
+    whose search for a better one was cancelled so (its ``reason_unknown``) was interrupted too."""
+    if getattr(result, "status", None) in ("unknown", "sat") and was_interrupted(
             str(getattr(result, "reason_unknown", "") or ""), getattr(result, "solve_seconds", None), limit):
         raise KeyboardInterrupt
 

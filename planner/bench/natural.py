@@ -76,6 +76,8 @@ def run_natural(
     model_code: bool = True,
     timeout: float = 60.0,
     optimize: str | None = None,
+    prefer: str | None = None,
+    rules: str = "travelplanner",
     progress: Callable[[Any], None] | None = None,
     should_stop: Callable[[], bool] = lambda: False,
 ):
@@ -108,10 +110,10 @@ def run_natural(
                 raise TripsmtError(f"query idx {spec.idx} has no 'query' text to read")
             outcome = plan_request(spec.query, db_path, backend=backend, parse_mode=parse_mode,
                                    settle=lambda r: settle(r, None, yes=True), timeout=timeout, optimize=optimize,
-                                   write_code=model_code)
+                                   prefer=prefer, rules=rules, alternatives=False, write_code=model_code)
             r = outcome.result
             s = Solved(spec.idx, r.status, r.plan, time.perf_counter() - t0, r.solve_seconds, r.core,
-                       r.reason_unknown, dict(r.reasons))
+                       r.reason_unknown, dict(r.reasons), r.optimal, r.cost, r.travel_minutes, r.timeline)
         except KeyboardInterrupt:  # Ctrl-C stops the query it lands in: it is not counted
             stopped = True
             break
@@ -146,8 +148,10 @@ def run_natural(
             progress(s)
     wall = time.perf_counter() - start
     done = specs[: len(solved)]
-    metrics = evaluate(done, {s.idx: s.plan for s in solved}, str(db_path))
+    times = {s.idx: s.timeline for s in solved} if rules == "timeline" else None
+    metrics = evaluate(done, {s.idx: s.plan for s in solved}, str(db_path), timeline=True, times=times)
     result = BenchResult(solved, metrics, str(db_path), partial_flights, 1, wall, peak_rss_mb(), INPUT_NL,
-                         [s.idx for s in specs[len(solved):]], "SIGINT" if stopped else None)
+                         [s.idx for s in specs[len(solved):]], "SIGINT" if stopped else None, prefer=prefer,
+                         rules=rules)
     result.extras = extras
     return result

@@ -169,6 +169,7 @@ def run(
     backend_name: str | None = None,
     search_seconds: float = 60.0,
     progress: Callable[[Run], None] | None = None,
+    rules: str = "travelplanner",
 ) -> RepairBench:
     from tripsmt.planner.db import schema
     from tripsmt.planner.db.queries import TravelDB
@@ -193,7 +194,7 @@ def run(
             skipped[str(spec.idx)] = f"invalid spec: {exc.message}"
             continue
         t0 = time.perf_counter()
-        first = solve_and_verify(spec, db_path)
+        first = solve_and_verify(spec, db_path, rules=rules)
         first_seconds = time.perf_counter() - t0
         if first.status == "sat":
             skipped[str(spec.idx)] = "has a plan as asked" + ("" if first.verified else " (unverified)")
@@ -202,10 +203,10 @@ def run(
         for u in types:
             locked = {u.hard} if u.hard else set()
             try:
-                fixable = FixSearch(spec, db, locked=locked, seconds=search_seconds).fixable()
+                fixable = FixSearch(spec, db, locked=locked, seconds=search_seconds, rules=rules).fixable()
                 io = MimicUser(u, spec, feedback=ablation != "no-feedback")
                 session = RepairSession(spec, db_path, io=io, backend=backend, max_rounds=max_rounds,
-                                        ablation=ablation, result=first, search_seconds=search_seconds)
+                                        ablation=ablation, result=first, search_seconds=search_seconds, rules=rules)
                 out = session.run()
                 keeps = u.hard is None or G.keeps(spec, out.spec, u.hard)
                 first_menu = None if session.first_menu_seconds is None else first_seconds + session.first_menu_seconds

@@ -51,6 +51,8 @@ from tripsmt.planner.repair.reply import (
     read_reply,
 )
 from tripsmt.planner.repair.suggest import (
+    RULES,
+    Change,
     FixSearch,
     SearchCache,
     Suggestion,
@@ -59,6 +61,7 @@ from tripsmt.planner.repair.suggest import (
     money,
     suggest,
 )
+from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.spec import TripSpec
 
 ABLATIONS = ("none", "no-reason", "no-feedback", "no-solver")
@@ -232,10 +235,10 @@ class Outcome:
 
 
 # ====================================================================================== session
-def default_resolve(db_path: Path, timeout: float = 60.0) -> Callable[[TripSpec], Any]:
+def default_resolve(db_path: Path, timeout: float = 60.0, rules: str = TIMELINE) -> Callable[[TripSpec], Any]:
     from tripsmt.planner.solve import solve_and_verify
 
-    return lambda spec: solve_and_verify(spec, db_path, timeout=timeout)
+    return lambda spec: solve_and_verify(spec, db_path, timeout=timeout, rules=rules)
 
 
 class RepairSession:
@@ -258,6 +261,7 @@ class RepairSession:
         agent_steps: int = 6,
         original: TripSpec | None = None,
         menu_seconds: float | None = MENU_SECONDS,
+        rules: str = TIMELINE,
     ):
         if ablation not in ABLATIONS:
             raise SpecError(f"unknown ablation {ablation!r}", hint="one of: " + ", ".join(ABLATIONS))
@@ -277,9 +281,11 @@ class RepairSession:
         self.menu_seconds = menu_seconds
         self._cache: SearchCache | None = None  # what the solver learnt about the current spec
         self._search: FixSearch | None = None  # this round's search ('more' goes on with it)
+        self._offer: Suggestion | None = None  # this round's plan under TravelPlanner's rules, if any
         self._more_seconds = 0.0
         self._own_resolve = resolve is None
-        self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout)
+        self.rules = rules
+        self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout, rules)
         self.locks: set[str] = set()
         self.rejected: set[str] = set()
         self.penalties: Counter[str] = Counter()
@@ -399,18 +405,39 @@ class RepairSession:
             with busy(self.io, "looking up the data (no solver)"):
                 return guess(self.spec, self.db, backend=self.backend)
         self._search = FixSearch(self.spec, self.db, locked=self.locks, use_core=use_core, seconds=self.search_seconds,
-                                 timeout=min(self.timeout, 20.0), cache=self._cache_for(self.spec))
+                                 timeout=min(self.timeout, 20.0), cache=self._cache_for(self.spec), rules=self.rules)
+        self._offer = self._travelplanner_rules()
         with busy(self.io, "looking for changes that work (each is solved and verified first)"):
             return self._suggest()
 
+    def _travelplanner_rules(self) -> Suggestion | None:
+        """Under the timeline rules, a plan TravelPlanner's rules admit, as one more suggestion
+        with what it breaks ("only with 20 h 28 min of self-driving on day 1") - never silently."""
+        if self.rules != TIMELINE or getattr(self.result, "status", None) != "unsat":
+            return None
+        found = getattr(self.result, "travelplanner_plan", None)
+        if found is None:
+            from tripsmt.planner.repair.rules import travelplanner_plan
+
+            with busy(self.io, "trying TravelPlanner's rules"):
+                found = travelplanner_plan(self.spec, self.db_path, timeout=min(self.timeout, 20.0))
+        if found is None:
+            return None
+        change = Change(RULES, TIMELINE, TRAVELPLANNER, f"plan under TravelPlanner's rules, {found['reason']}")
+        return Suggestion((change,), self.spec, result=found["result"])
+
     def _suggest(self) -> Suggestions:
-        return suggest(self.spec, self.db_path, db=self.db, rejected=self.rejected, penalties=dict(self.penalties),
-                       search=self._search, menu_seconds=self.menu_seconds)
+        """This round's search, from where it stopped, with the TravelPlanner-rules plan after its changes."""
+        found = suggest(self.spec, self.db_path, db=self.db, rejected=self.rejected, penalties=dict(self.penalties),
+                        search=self._search, menu_seconds=self.menu_seconds)
+        if self._offer is not None and self._offer.key not in self.rejected:
+            found.options.append(self._offer)
+        return found
 
     def _cache_for(self, spec: TripSpec) -> SearchCache:
         """The solver's knowledge of ``spec``, kept while the spec stays the same."""
         if self._cache is None or self._cache.spec.to_dict() != spec.to_dict():
-            self._cache = SearchCache(spec, self.db, timeout=min(self.timeout, 20.0))
+            self._cache = SearchCache(spec, self.db, timeout=min(self.timeout, 20.0), rules=self.rules)
         return self._cache
 
     def _more(self, menu: Menu, record: Round) -> Menu:
@@ -529,7 +556,7 @@ class RepairSession:
         if reply.kind in (CHOOSE, ACCEPT):
             chosen = menu.options[reply.choice - 1]
             witness = bool(getattr(chosen.result, "stats", {}).get("witness"))
-            if self._own_resolve and chosen.result is not None and not witness:
+            if (self._own_resolve or RULES in chosen.groups) and chosen.result is not None and not witness:
                 self.spec, self.result = chosen.spec, chosen.result
             else:
                 self._set(chosen.spec)

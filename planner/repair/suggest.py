@@ -31,7 +31,11 @@ from tripsmt.planner.errors import raise_if_cancelled
 from tripsmt.planner.repair import alternatives as alt
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.relax import SAT, UNKNOWN, UNSAT, Relaxable
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
+
+#: the group of the suggestion "plan under TravelPlanner's rules" (not a wish of the spec)
+RULES = "rules"
 
 #: how many destinations are offered for one correction set
 PER_SET = 3
@@ -128,6 +132,20 @@ class Suggestion:
         t = "; ".join(c.text for c in self.changes)
         return t[:1].upper() + t[1:]
 
+    def plan_text(self) -> str:
+        """What the verified plan looks like (it is the best under the objective): its cost and how
+        it travels - for a raised budget, the best plan at that budget."""
+        r = self.result
+        if r is None or r.status != "sat" or not getattr(r, "timeline", None):
+            return ""
+        from tripsmt.planner.itinerary import travel_words
+
+        legs = [leg for d in r.timeline.get("days", []) for leg in d.get("legs", [])]
+        best = {"fastest": "the fastest", "cheapest": "the cheapest", "balanced": "the best"}.get(r.objective)
+        where = " at that budget" if any(c.group == G.BUDGET for c in self.changes) else ""
+        head = f"{best} plan{where}" if best else "the plan"
+        return f"{head}: {money(r.cost)}, {travel_words(legs)}" + ("" if r.optimal or not best else " (best found in time)")
+
     def cost_text(self) -> str:
         """What the change costs the user, in words."""
         if not self.checked:
@@ -185,10 +203,10 @@ class Suggestions:
 VERIFY_SECONDS = 60.0
 
 
-def _default_verify(db_path: Path) -> Callable[[TripSpec], Any]:
+def _default_verify(db_path: Path, rules: str = TIMELINE) -> Callable[[TripSpec], Any]:
     from tripsmt.planner.solve import solve_and_verify
 
-    return lambda spec: solve_and_verify(spec, db_path, timeout=VERIFY_SECONDS)
+    return lambda spec: solve_and_verify(spec, db_path, timeout=VERIFY_SECONDS, rules=rules)
 
 
 class SearchCache:
@@ -197,8 +215,9 @@ class SearchCache:
     its unsat cores, and every decided answer. Locks and refusals change what is searched,
     never these facts, so a later search with other locks starts from them."""
 
-    def __init__(self, spec: TripSpec, db: TravelDB, timeout: float = 20.0, base: Relaxable | None = None):
-        self.spec, self.db, self.timeout = spec, db, timeout
+    def __init__(self, spec: TripSpec, db: TravelDB, timeout: float = 20.0, base: Relaxable | None = None,
+                 rules: str = TIMELINE):
+        self.spec, self.db, self.timeout, self.rules = spec, db, timeout, rules
         self.encodings: dict[Any, Relaxable] = {} if base is None else {None: base}
         self.cores: dict[Any, list[frozenset[str]]] = {}
         self.answers: dict[tuple[Any, frozenset[str]], str] = {}  # (destination, dropped items) -> sat | unsat
@@ -209,14 +228,14 @@ class SearchCache:
         """The spec encoded once, as asked (``dest`` None) or with another destination."""
         if dest not in self.encodings:
             spec = self.spec if dest is None else G.with_value(self.spec, G.DESTINATION, alt.as_spec_dest(dest))
-            self.encodings[dest] = Relaxable(spec, self.db, timeout=self.timeout)
+            self.encodings[dest] = Relaxable(spec, self.db, timeout=self.timeout, rules=self.rules)
         return self.encodings[dest]
 
     def encoding_of(self, spec: TripSpec) -> Relaxable:
         """Another request encoded once (an airline list being tried)."""
         key = spec.to_json()
         if key not in self.others:
-            self.others[key] = Relaxable(spec, self.db, timeout=self.timeout)
+            self.others[key] = Relaxable(spec, self.db, timeout=self.timeout, rules=self.rules)
         return self.others[key]
 
     def destinations(self) -> list:
@@ -254,6 +273,7 @@ class FixSearch:
         timeout: float = 20.0,
         base: Relaxable | None = None,
         cache: SearchCache | None = None,
+        rules: str = TIMELINE,
     ):
         self.spec = spec
         self.db = db
@@ -261,7 +281,8 @@ class FixSearch:
         self.use_core = use_core
         self.seconds = seconds
         self.timeout = timeout
-        self.cache = cache if cache is not None else SearchCache(spec, db, timeout, base)
+        self.cache = cache if cache is not None else SearchCache(spec, db, timeout, base, rules)
+        self.rules = self.cache.rules
         self.base = self.cache.encoding(None)
         self.items = [it for it in self.base.items
                       if G.WISHES[G.group_of_item(it)].suggestible and G.group_of_item(it) not in self.locked]
@@ -272,7 +293,7 @@ class FixSearch:
         self.exhausted = False
         self._minimal: list[frozenset[str]] = []  # minimal sets, "destination" a member when it changes
         self._stream: Iterator | None = None
-        self._witnesses: dict[str, tuple[list, int]] = {}  # set key -> (plan, cents) proving its airlines
+        self._witnesses: dict[str, tuple[Any, Any]] = {}  # set key -> (encoding, model) proving its airlines
         self.proofs: dict[str, tuple[Suggestion | None, Any]] = {}  # set key -> (change, its proof), once each
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
@@ -468,7 +489,7 @@ class FixSearch:
         if r.status != SAT:
             return None
         plan = extract_plan(rel.problem, r.model)
-        self._witnesses[key] = (plan, r.cost_cents)
+        self._witnesses[key] = (rel.problem, r.model)
         used = []
         for day in plan:
             m = re.search(r"Flight Number: (\S+?),", str(day.get("transportation", "")))
@@ -489,34 +510,40 @@ class FixSearch:
             t = encoded.check((), want_model=True)
             if t.status == SAT:
                 added = trial
-                self._witnesses[key] = (extract_plan(encoded.problem, t.model), t.cost_cents)
+                self._witnesses[key] = (encoded.problem, t.model)
         return Change(G.AIRLINES, old, old + added, f"also accept {_listing(added)}")
 
-    def witness(self, s: Suggestion, verify_plan: Callable[[TripSpec, list], Any]) -> Any:
+    def witness(self, s: Suggestion, verify_plan: Callable[..., Any]) -> Any:
         """The proof that ``s`` works, from the search's own encoding: a plan the solver finds with
-        the suggestion's wishes given up (at most its budget; for added airlines, the plan that
-        chose them) that the independent verifier passes for the changed request, as a
-        :class:`~tripsmt.planner.solve.SolveResult`; None when this way does not give one."""
+        the suggestion's wishes given up (for added airlines, the plan that chose them) that the
+        independent verifier passes for the changed request under the search's rules, with the
+        times it states, as a :class:`~tripsmt.planner.solve.SolveResult` (no objective: not
+        claimed best); None when this way does not give one. A raised budget gets none: its menu
+        line says what the best plan at that budget is, which only the planner's solve proves."""
+        from tripsmt.planner.itinerary import extract_timeline
         from tripsmt.planner.solve import SAT as SOLVED, SolveResult, extract_plan
 
         S = frozenset(s.items) - {G.DESTINATION}
+        if G.BUDGET in S:
+            return None
         start = time.perf_counter()
         if G.AIRLINES in S:  # the plan that chose the airlines to add
             if set_key(S, s.dest) not in self._witnesses:
                 return None
-            plan, cents = self._witnesses[set_key(S, s.dest)]
+            problem, model = self._witnesses[set_key(S, s.dest)]
         else:
             rel = self.cache.encoding(s.dest)
-            cap = int(s.spec.budget) if G.BUDGET in S and s.spec.budget is not None else None
-            r = rel.check(S, cap_dollars=cap, want_model=True)
+            r = rel.check(S, want_model=True)
             if r.status != SAT:
                 return None
-            plan, cents = extract_plan(rel.problem, r.model), r.cost_cents
-        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=cents / 100,
-                             stats={"witness": True}, seconds=time.perf_counter() - start)
-        result.verdict = verify_plan(s.spec, plan)
+            problem, model = rel.problem, r.model
+        plan = extract_plan(problem, model)
+        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=problem.cost_in(model) / 100,
+                             travel_minutes=problem.travel_minutes_in(model), rules=self.rules, objective="any",
+                             timeline=extract_timeline(problem, model, plan), stats={"witness": True},
+                             seconds=time.perf_counter() - start)
+        result.verdict = verify_plan(s.spec, plan, rules=self.rules, times=result.timeline)
         return result if result.verified else None
-
 
 
 def suggest(
@@ -537,6 +564,7 @@ def suggest(
     search: FixSearch | None = None,
     cache: SearchCache | None = None,
     menu_seconds: float | None = None,
+    rules: str = TIMELINE,
 ) -> Suggestions:
     """Up to ``max_options`` verified suggestions for an unsatisfiable ``spec``.
 
@@ -559,7 +587,7 @@ def suggest(
     rejected = set(rejected)
     if search is None:
         search = FixSearch(spec, db, locked=locked, use_core=use_core, seconds=seconds, timeout=timeout, base=base,
-                           cache=cache)
+                           cache=cache, rules=rules)
     penalties = penalties or {}
 
     def skip(S, dest) -> bool:
@@ -579,7 +607,7 @@ def suggest(
         groups = {G.group_of_item(i) for i in S} | ({G.DESTINATION} if dest is not None else set())
         return (sum(penalties.get(g, 0) for g in groups), len(groups), sorted(order[g] for g in groups))
 
-    fallback = _default_verify(Path(db_path))
+    fallback = _default_verify(Path(db_path), search.rules)
 
     def proven(S, dest) -> tuple[Suggestion | None, Any]:
         """The set as a change and its proof, each worked out once per search."""
@@ -591,7 +619,7 @@ def suggest(
                 if verify is not None:
                     result = verify(s.spec)
                 else:
-                    result = search.witness(s, lambda changed, plan: verify_plan(changed, plan, db_path))
+                    result = search.witness(s, lambda changed, plan, **kw: verify_plan(changed, plan, db_path, **kw))
                     if result is None:
                         result = fallback(s.spec)
                 raise_if_cancelled(result, VERIFY_SECONDS)  # Ctrl-C during the proof: not an unverified suggestion

@@ -287,10 +287,10 @@ def test_a_taken_suggestion_is_solved_again_by_the_planner(repair_db, spec_of, m
 
     calls = []
 
-    def resolve(db_path, timeout=60.0):
+    def resolve(db_path, timeout=60.0, rules="timeline"):
         def solve(spec):
             calls.append(spec.to_dict())
-            return solve_and_verify(spec, db_path, timeout=timeout)
+            return solve_and_verify(spec, db_path, timeout=timeout, rules=rules)
         return solve
 
     monkeypatch.setattr(dialogue, "default_resolve", resolve)
@@ -299,3 +299,43 @@ def test_a_taken_suggestion_is_solved_again_by_the_planner(repair_db, spec_of, m
     menu = io.events(Menu)[0]
     assert menu.options[0].result.stats.get("witness") and out.solved
     assert calls[-1] == menu.options[0].spec.to_dict() and out.result.verified
+
+
+def test_a_plan_only_travelplanners_rules_admit_is_offered_in_the_menu(tmp_path):
+    # Chicago-Denver without flights is two 20-hour drives on the demo database: no plan under the
+    # timeline rules; the menu offers the TravelPlanner-rules plan with what it breaks, and taking
+    # it gives that plan (verified under TravelPlanner's rules), even through a pluggable re-solve
+    from tripsmt.planner.paths import demo_db
+    from tripsmt.planner.spec import TripSpec
+
+    spec = TripSpec.from_dict({"org": "Chicago", "dest": "Denver", "days": 3, "visiting_city_number": 1,
+                               "date": ["2022-03-16", "2022-03-17", "2022-03-18"], "people_number": 2,
+                               "budget": 3000, "local_constraint": {"transportation": "no flight"}})
+    first = solve_and_verify(spec, demo_db())
+    assert first.status == "unsat" and "daily_driving" in first.core
+    calls = []
+
+    def resolve(s):
+        calls.append(s)
+        return solve_and_verify(s, demo_db())
+
+    io = ScriptedIO(["q"])
+    RepairSession(spec, demo_db(), io=io, result=first, resolve=resolve).run()
+    (menu,) = io.events(Menu)
+    offer = [o for o in menu.options if "TravelPlanner's rules" in o.text]
+    assert len(offer) == 1 and "20 h 28 min of self-driving" in offer[0].text
+    n = menu.options.index(offer[0]) + 1
+    io = ScriptedIO([str(n)])
+    out = RepairSession(spec, demo_db(), io=io, result=first, resolve=resolve).run()
+    assert out.solved and out.result.rules == "travelplanner" and calls == []
+
+
+def test_the_least_budget_suggestion_says_what_the_best_plan_then_is(repair_db, spec_of):
+    spec = spec_of(dest="Beta", budget=100)
+    io = ScriptedIO(["q"])
+    RepairSession(spec, repair_db, io=io).run()
+    (menu,) = io.events(Menu)
+    raised = [o for o in menu.options if any(c.group == G.BUDGET for c in o.changes)]
+    assert raised and raised[0].result.optimal
+    text = raised[0].plan_text()
+    assert text.startswith("the fastest plan at that budget: $") and ("flying" in text or "driving" in text)
