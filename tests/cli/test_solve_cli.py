@@ -97,11 +97,15 @@ def test_undecided_exits_4(tmp_path, monkeypatch):
     assert res.exit_code == 4 and json.loads(res.stdout)["status"] == "unknown"
 
 
-def test_ctrl_c_during_the_check_exits_130(monkeypatch):
+@pytest.mark.parametrize("status, reason", [
+    ("unknown", "interrupted from keyboard"),  # Ctrl-C reached the first check
+    ("sat", "canceled"),  # Ctrl-C reached the search for a better plan, long before the time limit
+])
+def test_ctrl_c_during_the_check_exits_130(monkeypatch, status, reason):
     import tripsmt.planner.solve as solve_mod
 
     def cancelled(spec, db_path, **kwargs):  # what Z3 answers when Ctrl-C reaches its check
-        return solve_mod.SolveResult(status="unknown", spec=spec, reason_unknown="interrupted from keyboard")
+        return solve_mod.SolveResult(status=status, spec=spec, reason_unknown=reason, solve_seconds=0.2)
 
     monkeypatch.setattr(solve_mod, "solve_and_verify", cancelled)
     res = run("solve", EXAMPLES / "demo_trip.json")
