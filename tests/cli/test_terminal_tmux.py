@@ -7,6 +7,7 @@ Each test starts ``tripsmt`` in a detached tmux session of its own, types as a p
 
 from __future__ import annotations
 
+import json
 import os
 import shlex
 import shutil
@@ -26,11 +27,11 @@ SPINNER = "⠋⠙⠹⠸⠼⠴⠦⠧⠇⠏"
 
 
 class Screen:
-    def __init__(self, command: list[str], tmp: Path):
+    def __init__(self, command: list[str], tmp: Path, cwd: Path = ROOT):
         self.name = f"tripsmt-test-{uuid.uuid4().hex[:8]}"
-        self.rc = tmp / "rc"
+        self.rc = tmp / f"rc-{self.name}"
         line = f"{shlex.join(command)}; echo $? > {shlex.quote(str(self.rc))}; sleep 60"
-        subprocess.run(["tmux", "new-session", "-d", "-s", self.name, "-x", "160", "-y", "60", "-c", str(ROOT), line],
+        subprocess.run(["tmux", "new-session", "-d", "-s", self.name, "-x", "160", "-y", "60", "-c", str(cwd), line],
                        check=True, env={**os.environ, "TERM": "xterm-256color"})
 
     def text(self) -> str:
@@ -68,8 +69,8 @@ class Screen:
 def screen(tmp_path):
     opened: list[Screen] = []
 
-    def start(*args: str) -> Screen:
-        s = Screen([str(TRIPSMT), *args], tmp_path)
+    def start(*args: str, cwd: Path = ROOT) -> Screen:
+        s = Screen([str(TRIPSMT), *args], tmp_path, cwd)
         opened.append(s)
         return s
 
@@ -115,3 +116,54 @@ def test_ctrl_c_while_the_search_runs_clears_the_spinner(screen, shared, shared_
     lines = s.lines()
     assert lines[-1].startswith("interrupted") and not any(c in line for line in lines[-3:] for c in SPINNER)
     assert not any("Traceback" in line for line in lines)
+
+
+def test_a_relative_db_is_planned_on(screen, tmp_path):
+    from tripsmt.planner.paths import demo_db
+
+    shutil.copy(demo_db(), tmp_path / "tp.sqlite")
+    s = screen("plan", "3 of us from Atlanta to 2 cities in Florida, March 16 to 20 2022, budget $7,900",
+               "--db", "tp.sqlite", "--yes", "--backend", "none", cwd=tmp_path)
+    assert s.exit_code(120) == 0, s.text()
+    flat = " ".join(s.text().split())
+    assert "verified" in flat and "error" not in flat.lower()
+
+
+def test_a_damaged_session_file_is_refused_and_left_as_it_was(screen, tmp_path):
+    session = tmp_path / "session.json"
+    subprocess.run([str(TRIPSMT), "repair", str(ROOT / "examples" / "demo_trip_tight.json"), "--save", str(session)],
+                   input="I won't change the budget\n", capture_output=True, text=True, timeout=300)
+    data = json.loads(session.read_text())
+    data["rounds"] = "oops"
+    session.write_text(json.dumps(data))
+    before = session.read_bytes()
+    s = screen("repair", "--resume", str(session))
+    assert s.exit_code() == 2
+    flat = " ".join(s.text().split())
+    assert "'rounds' must be a list" in flat and "internal error" not in flat and "Traceback" not in flat
+    assert session.read_bytes() == before
+
+
+@pytest.mark.model
+def test_ctrl_c_while_the_model_loads_stops_the_plan(screen):
+    """What the person sees: Ctrl-C as the model's load is announced ends the plan at once (exit 130,
+    one line, no plan). Whether the key lands inside llama.cpp's load or just after it is a race
+    here; the stop inside the load itself is guarded by tests/llm/test_load_interrupt.py."""
+    pytest.importorskip("llama_cpp")
+    from tripsmt.planner.llm.errors import ModelNotFound
+    from tripsmt.planner.llm.models import resolve_model
+
+    try:
+        resolve_model(None)
+    except ModelNotFound as exc:
+        pytest.skip(f"no model: {exc}")
+    s = screen("plan", "2 of us from Chicago to Denver for 3 days starting March 16 2022, budget 4000", "--yes",
+               "--backend", "llama-cpp")
+    s.wait_for("loading model")
+    s.keys("C-c")
+    started = time.monotonic()
+    assert s.exit_code() == 130
+    assert time.monotonic() - started < 5  # honoured at once, not after the plan
+    lines = s.lines()
+    assert lines[-1].startswith("interrupted") and not any("Traceback" in line for line in lines)
+    assert not any("verified" in line for line in lines)
