@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.rules import RULE_SETS, TIMELINE
 from tripsmt.planner.spec import TripSpec
 
 VERSION = 1
@@ -24,6 +25,7 @@ def to_dict(session) -> dict[str, Any]:
         "tripsmt_repair_session": VERSION,
         "db": str(session.db_path),
         "ablation": session.ablation,
+        "rules": session.rules,
         "status": session.status,
         "original": session.original.to_dict(),
         "spec": session.spec.to_dict(),
@@ -82,6 +84,8 @@ def load(path: str | Path) -> dict[str, Any]:
         raise bad("db", "the database's path")
     if data.get("ablation", "none") not in ABLATIONS:
         raise bad("ablation", "one of " + ", ".join(ABLATIONS))
+    if data.get("rules", TIMELINE) not in RULE_SETS:
+        raise bad("rules", "one of " + ", ".join(RULE_SETS))
     if not isinstance(data.get("status", ""), str):
         raise bad("status", "a text")
     for key in ("original", "spec"):
@@ -137,6 +141,7 @@ def resume(path: str | Path, *, io, db_path: str | Path | None = None, **options
     spec = TripSpec.from_dict(data["spec"])
     check_places_in(spec, db, f"{path}: the saved spec does not fit the database {db}")
     options.setdefault("ablation", data.get("ablation", "none"))
+    options.setdefault("rules", data.get("rules", TIMELINE))  # a session goes on under the rules it began with
     session = RepairSession(spec, db, io=io, original=original, **options)
     session.locks = set(data.get("locks", []))
     session.rejected = set(data.get("rejected", []))

@@ -215,6 +215,22 @@ def test_save_and_resume(repair_db, spec_of, tmp_path):
     assert final["original"] == spec.to_dict()
 
 
+def test_a_session_resumes_under_the_rules_it_began_with(repair_db, spec_of, tmp_path):
+    path = tmp_path / "s.json"
+    spec = spec_of(dest="Beta", room_type="entire room", house_rule="pets")
+    run(spec, repair_db, ["No, I will not change the house rule."], save_path=path, rules="travelplanner")
+    assert load(path)["rules"] == "travelplanner"
+    again = resume(path, io=ScriptedIO(["yes"]))
+    assert again.rules == "travelplanner"
+    out = again.run()
+    assert out.solved and out.result.rules == "travelplanner"
+    data = json.loads(path.read_text())
+    data["rules"] = "fastest"
+    path.write_text(json.dumps(data))
+    with pytest.raises(SpecError, match="'rules' must be one of timeline, travelplanner"):
+        resume(path, io=ScriptedIO([]))
+
+
 def test_resume_refuses_what_is_not_a_session(tmp_path, repair_db):
     bad = tmp_path / "x.json"
     bad.write_text('{"org": "Alpha"}')
