@@ -27,6 +27,7 @@ from tripsmt.cli.common import (
     err_console,
     print_json,
     reported_errors,
+    stdin_is_terminal,
 )
 from tripsmt.planner.errors import ExitCode
 
@@ -60,6 +61,9 @@ def plan_command(
     any_plan: bool = AnyOption,
     rules: Rules = RulesOption("timeline"),
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of the repair dialogue when no plan exists"),
+    save: Optional[Path] = typer.Option(None, "--save", help="keep the repair dialogue (when no plan exists) in this JSON "
+                                                             "file, written after every round; go on with "
+                                                             "`tripsmt repair --resume FILE`"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
 ) -> None:
     """Plan a trip from a request in plain English, offline, and verify the plan.
@@ -73,12 +77,14 @@ def plan_command(
     \b
     Exit codes: 0 verified plan, 1 no plan exists, 2 bad input (or a detail missing without a
     terminal), 3 database problem, 4 solver undecided, 5 model problem, 6 plan failed
-    verification, 70 internal error, 130 interrupted.
+    verification, 7 you stopped at a question ('n' to "Plan this trip?", Ctrl-D), 70 internal
+    error, 130 interrupted.
     """
     from tripsmt.cli.common import objective_of
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import read_request
     from tripsmt.planner.pipeline import plan_request
+    from tripsmt.planner.repair.terminal import ask_line
     from tripsmt.planner.settle import Conversation, settle
 
     with reported_errors():
@@ -90,14 +96,15 @@ def plan_command(
             raise SpecError("the request is empty", hint='e.g. tripsmt plan "3 days from Chicago to Denver, March 3-5 2022, 2 people, $1,500"')
         choice = choose_db(db)
         inputs = [choice.path, model]
-        if out is not None:
-            from tripsmt.planner.files import check_output
+        for path, option in ((out, "--out"), (save, "--save")):
+            if path is not None:
+                from tripsmt.planner.files import check_output
 
-            check_output(out, "--out", inputs)
-        interactive = query != "-" and sys.stdin.isatty() and not json_out
+                check_output(path, option, inputs)
+        interactive = query != "-" and stdin_is_terminal() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
-        talk = Conversation(ask=lambda q: asker.input(f"[bold cyan]?[/] {escape(q)} "), say=asker.print) if interactive else None
+        talk = Conversation(ask=lambda q: ask_line(asker, f"[bold cyan]?[/] {escape(q)} "), say=asker.print) if interactive else None
         show = _Progress(quiet=json_out)
         be = None
         if backend != "none":
@@ -113,11 +120,14 @@ def plan_command(
             finally:
                 show.resume()
 
-        outcome = plan_request(
-            text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
-            progress=show, timeout=timeout, prefer=objective, rules=rules.value, alternatives=objective != "any",
-            write_code=model_code,
-        )
+        try:
+            outcome = plan_request(
+                text, choice.path, backend=be, parse_mode=parse_mode.value, settle=settle_here,
+                progress=show, timeout=timeout, prefer=objective, rules=rules.value, alternatives=objective != "any",
+                write_code=model_code,
+            )
+        finally:  # an error or Ctrl-C: the spinner goes before the message is printed
+            show.pause()
         show.done()
         result = outcome.result
         repaired = False
@@ -137,7 +147,7 @@ def plan_command(
 
             # the session shows the reasons, the menu and, at the end, the plan it found
             session = repair_interactively(result, choice.path, backend=be, max_rounds=max_rounds, resolve=resolve,
-                                           rules=rules.value)
+                                           save=save, rules=rules.value)
             if session.status == "interrupted":  # Ctrl-C in the dialogue ends as it does in `tripsmt repair`
                 raise typer.Exit(int(ExitCode.INTERRUPTED))
             repaired = True

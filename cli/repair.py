@@ -44,19 +44,24 @@ def repair_command(
     save: Optional[Path] = typer.Option(None, "--save", help="keep the session (spec, history, plan) in this JSON file"),
     resume: Optional[Path] = typer.Option(None, "--resume", help="continue a session saved with --save"),
     timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per solve, seconds"),
+    complete: bool = typer.Option(False, "--complete", help="search every wish and destination before each menu "
+                                                            "(default: the menu comes after about a second, 'more' "
+                                                            "goes on)"),
     json_out: bool = JsonOption,
 ) -> None:
     """Find out why a request has no plan and change it, in a dialogue, until a verified plan exists.
 
     Each round shows the reasons and a numbered menu of changes, each already solved and verified.
     Answer with a number, yes, no, a wish to keep ("I won't change the budget"), your own change
-    ("make it $2,500", "try Chicago instead"), or q. Works without a model (rules + solver).
+    ("make it $2,500", "try Chicago instead"), more (when the menu says the search stopped early),
+    or q. Works without a model (rules + solver); with one, its reading of a reply the rules
+    cannot read is asked about before anything changes.
     Exit codes: 0 verified plan, 1 ended without a plan, 2 bad input, 3 database problem,
     4 solver undecided (timeout), 6 plan failed verification, 130 interrupted (Ctrl-C).
     """
     from rich.console import Console
     from tripsmt.planner.errors import SpecError
-    from tripsmt.planner.repair.dialogue import RepairSession
+    from tripsmt.planner.repair.dialogue import MENU_SECONDS, RepairSession
     from tripsmt.planner.repair.session import resume as resume_session
     from tripsmt.planner.repair.terminal import ConsoleIO
 
@@ -75,14 +80,15 @@ def repair_command(
         if resume is not None:
             # the session file is read, never rewritten: --save names where the session goes on
             session = resume_session(resume, io=io, db_path=db_path(db) if db is not None else None, backend=model,
-                                     max_rounds=max_rounds, timeout=timeout, save_path=save)
+                                     max_rounds=max_rounds, timeout=timeout, save_path=save,
+                                     menu_seconds=None if complete else MENU_SECONDS)
         else:
             from tripsmt.planner.specio import read_spec
 
             path = db_path(db)
             spec = read_spec(spec_file, path)
             session = RepairSession(spec, path, io=io, backend=model, max_rounds=max_rounds, save_path=save,
-                                    timeout=timeout)
+                                    timeout=timeout, menu_seconds=None if complete else MENU_SECONDS)
         if model is None and not json_out:
             console.print("[dim]no model: suggestions and replies by rules + solver[/]")
         outcome = session.run()

@@ -21,14 +21,10 @@ from tripsmt.cli.common import (
     RulesOption,
     choose_db,
     console,
-    err_console,
     print_json,
     reported_errors,
 )
-from tripsmt.planner.errors import ExitCode, SpecError
-
-#: Z3's reason when Ctrl-C cancelled its check (it catches SIGINT itself while it runs)
-Z3_INTERRUPTED = "interrupted from keyboard"
+from tripsmt.planner.errors import ExitCode, SpecError, raise_if_cancelled
 
 
 def solve_command(
@@ -68,10 +64,8 @@ def solve_command(
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
             result = solve_and_verify(spec, path, timeout=timeout, prefer=objective, rules=rules.value,
                                       alternatives=objective != "any")
+            raise_if_cancelled(result, timeout)  # Ctrl-C reached Z3: interrupted (exit 130), not undecided
             offer_travelplanner_plan(result, path, prefer=objective, timeout=timeout)
-        if result.status == "unknown" and Z3_INTERRUPTED in (result.reason_unknown or ""):
-            err_console.print("[yellow]interrupted[/]", highlight=False)
-            raise typer.Exit(int(ExitCode.INTERRUPTED))
         if json_out:
             print_json(result.to_dict())
         else:

@@ -21,6 +21,7 @@ class ExitCode(IntEnum):
     UNDECIDED = 4
     MODEL = 5
     UNVERIFIED = 6
+    ENDED = 7  # the person stopped at a question: not an error
     INTERNAL = 70  # EX_SOFTWARE of sysexits.h
     INTERRUPTED = 130  # 128 + SIGINT, as shells report Ctrl-C
 
@@ -34,9 +35,31 @@ EXIT_CODES: dict[ExitCode, str] = {
     ExitCode.UNDECIDED: "solver undecided (timeout or unknown): neither a plan nor a proof that none exists",
     ExitCode.MODEL: "language model or code sandbox problem: no model file, a backend or server that fails, a sandbox that died",
     ExitCode.UNVERIFIED: "the solver's plan failed independent verification",
+    ExitCode.ENDED: "you stopped at a question before anything was planned: 'n' to 'Plan this trip?', or Ctrl-D",
     ExitCode.INTERNAL: "internal error (a bug): `tripsmt --debug …` shows the traceback",
     ExitCode.INTERRUPTED: "interrupted (Ctrl-C or SIGTERM); a bench writes what it solved so far",
 }
+
+
+def was_interrupted(reason: str | None, seconds: float | None, limit: float | None) -> bool:
+    """Did Ctrl-C stop a Z3 check that answered unknown for ``reason`` after ``seconds`` (of a
+    time limit of ``limit``)? Z3 catches SIGINT itself while a check runs, so Python never sees the
+    KeyboardInterrupt; and it says "canceled" both for Ctrl-C and for its own time limit: a check
+    cancelled well before its limit was interrupted, one cancelled at the limit timed out."""
+    if reason == "interrupted from keyboard":
+        return True
+    if reason != "canceled":
+        return False
+    return seconds is not None and limit is not None and seconds < 0.9 * limit
+
+
+def raise_if_cancelled(result, limit: float | None) -> None:
+    """Ctrl-C reached Z3 during ``result``'s check (a solve with time limit ``limit``): go on as
+    Python would have (KeyboardInterrupt). A check that ran out of time stays undecided. A plan
+    whose search for a better one was cancelled so (its ``reason_unknown``) was interrupted too."""
+    if getattr(result, "status", None) in ("unknown", "sat") and was_interrupted(
+            str(getattr(result, "reason_unknown", "") or ""), getattr(result, "solve_seconds", None), limit):
+        raise KeyboardInterrupt
 
 
 class TripsmtError(Exception):
@@ -75,6 +98,12 @@ class PlanFormatError(TripsmtError):
     """A plan file cannot be read at all (not JSON lines, wrong shape)."""
 
     exit_code = ExitCode.BAD_INPUT
+
+
+class Ended(TripsmtError):
+    """The person stopped at a question (declined, or the input ended): not an error, nothing done."""
+
+    exit_code = ExitCode.ENDED
 
 
 class FileError(TripsmtError):

@@ -134,6 +134,7 @@ def plan_request(
     """
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.engine import run_program
+    from tripsmt.planner.errors import raise_if_cancelled
     from tripsmt.planner.extract import parse_request
     from tripsmt.planner.travel.domain import TravelDomain
 
@@ -162,6 +163,7 @@ def plan_request(
 
     outcome.program = run_program(domain, outcome.spec, backend if write_code else None, progress=engine_progress)
     result = outcome.program.answer
+    raise_if_cancelled(result, timeout)  # Ctrl-C during the solve: an interruption, not an undecided plan
     if result.status == "unsat":
         from tripsmt.planner.repair.rules import offer_travelplanner_plan
 

@@ -32,15 +32,16 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from tripsmt.planner.db.queries import TravelDB
-from tripsmt.planner.errors import SpecError, TripsmtError
+from tripsmt.planner.errors import SpecError, TripsmtError, raise_if_cancelled
 from tripsmt.planner.repair import groups as G
 from tripsmt.planner.repair.reasons import Reason, explain
-from tripsmt.planner.repair.relax import Relaxable, was_interrupted
+from tripsmt.planner.repair.relax import Relaxable
 from tripsmt.planner.repair.reply import (
     ACCEPT,
     CHANGE,
     CHOOSE,
     HELP,
+    MORE,
     PREFER,
     QUIT,
     REJECT,
@@ -52,6 +53,8 @@ from tripsmt.planner.repair.reply import (
 from tripsmt.planner.repair.suggest import (
     RULES,
     Change,
+    FixSearch,
+    SearchCache,
     Suggestion,
     Suggestions,
     apply_changes,
@@ -69,7 +72,11 @@ SOLVED, QUITTED, MAX_ROUNDS, EOF, INTERRUPTED, UNVERIFIED, STUCK = (
 
 HELP_TEXT = ("Answer with a number to take that suggestion, 'yes' for the first, 'no' for none of them, "
              "a wish to keep ('I won't change the budget', 'no flying'), your own change "
-             "('make it $2,500', 'try Chicago instead', 'stops are fine'), or 'q' to stop.")
+             "('make it $2,500', 'try Chicago instead', 'stops are fine'), 'more' for other changes, or 'q' to stop.")
+
+#: seconds the suggestion search runs before the first menu is shown, once it has found a change
+#: that works (the rest is found on 'more', or by the next round, which goes on from there)
+MENU_SECONDS = 0.8
 
 
 # ====================================================================================== events
@@ -98,6 +105,7 @@ class Menu:
     single: bool = False  # the "no feedback" ablation: one suggestion, yes or no
     model_note: str = ""
     applied_together: bool = False  # the "no solver" ablation: every suggestion is applied at once
+    resumable: bool = False  # the search stopped to show the menu: 'more' goes on
 
     def __rich__(self):
         from tripsmt.planner.repair.terminal import render_menu
@@ -252,6 +260,7 @@ class RepairSession:
         timeout: float = 60.0,
         agent_steps: int = 6,
         original: TripSpec | None = None,
+        menu_seconds: float | None = MENU_SECONDS,
         rules: str = TIMELINE,
     ):
         if ablation not in ABLATIONS:
@@ -269,6 +278,11 @@ class RepairSession:
         self.search_seconds = search_seconds
         self.timeout = timeout
         self.agent_steps = agent_steps
+        self.menu_seconds = menu_seconds
+        self._cache: SearchCache | None = None  # what the solver learnt about the current spec
+        self._search: FixSearch | None = None  # this round's search ('more' goes on with it)
+        self._offer: Suggestion | None = None  # this round's plan under TravelPlanner's rules, if any
+        self._more_seconds = 0.0
         self._own_resolve = resolve is None
         self.rules = rules
         self._resolve_fn = resolve if resolve is not None else default_resolve(self.db_path, timeout, rules)
@@ -278,10 +292,13 @@ class RepairSession:
         self.history: list[Round] = []  # rounds of earlier runs (resumed sessions) and this one
         self.rounds_here = 0
         self.status = "open"
+        self.first_menu_seconds: float | None = None  # from run() to the first menu on screen
+        self._started = time.perf_counter()
         self.kind = "unsatchristmas" if self.db.kind == "unsatchristmas" else "travelplanner"
 
     # ---------------------------------------------------------------------------- running
     def run(self) -> Outcome:
+        self._started = time.perf_counter()
         try:
             self._loop()
         except KeyboardInterrupt:
@@ -301,10 +318,7 @@ class RepairSession:
 
     def _resolve(self, spec: TripSpec):
         result = self._resolve_fn(spec)
-        # a check Ctrl-C stopped ends the session; one that ran out of time is undecided, not an interrupt
-        if getattr(result, "status", None) == "unknown" and was_interrupted(
-                str(getattr(result, "reason_unknown", "")), getattr(result, "solve_seconds", None), self.timeout):
-            raise KeyboardInterrupt
+        raise_if_cancelled(result, self.timeout)  # a check Ctrl-C stopped ends the session; a timeout does not
         return result
 
     def _loop(self) -> None:
@@ -335,8 +349,7 @@ class RepairSession:
         number = len(self.history) + 1
         spec, r = self.spec, self.result
         use_core = self.ablation not in ("no-reason", "no-solver")
-        rel = Relaxable(spec, self.db, timeout=min(self.timeout, 20.0), rules=self.rules) \
-            if self.ablation != "no-solver" else None
+        rel = self._cache_for(spec).encoding(None) if self.ablation != "no-solver" else None
         reasons: list[Reason] = []
         if use_core and r.status == "unsat":
             with busy(self.io, "explaining"):
@@ -365,17 +378,21 @@ class RepairSession:
         if self.ablation == "no-feedback":
             options = options[:1]
         menu = Menu(number, options, found.note, found.complete, single=self.ablation == "no-feedback",
-                    model_note=model_note, applied_together=self.ablation == "no-solver")
+                    model_note=model_note, applied_together=self.ablation == "no-solver",
+                    resumable=found.resumable and self.ablation != "no-feedback")
         self.io.show(menu)
+        if self.first_menu_seconds is None:
+            self.first_menu_seconds = time.perf_counter() - self._started
         work = time.perf_counter() - start
         record = Round(number, spec.to_dict(), r.status, [x.to_dict() for x in reasons],
                        [o.to_dict() for o in options], found.note, found.complete, search={k: v for k, v in found.to_dict().items() if k != "options"},
                        agent=agent_info)
-        reply = self._ask(menu)
+        self._more_seconds = 0.0
+        reply, menu = self._ask(menu, record)
         start = time.perf_counter()
         record.reply = reply.to_dict()
         record.outcome = self._apply(reply, menu)
-        record.seconds = work + (time.perf_counter() - start)
+        record.seconds = work + self._more_seconds + (time.perf_counter() - start)
         self.history.append(record)
         self.rounds_here += 1
         self._save()
@@ -387,14 +404,11 @@ class RepairSession:
 
             with busy(self.io, "looking up the data (no solver)"):
                 return guess(self.spec, self.db, backend=self.backend)
+        self._search = FixSearch(self.spec, self.db, locked=self.locks, use_core=use_core, seconds=self.search_seconds,
+                                 timeout=min(self.timeout, 20.0), cache=self._cache_for(self.spec), rules=self.rules)
+        self._offer = self._travelplanner_rules()
         with busy(self.io, "looking for changes that work (each is solved and verified first)"):
-            found = suggest(self.spec, self.db_path, db=self.db, locked=self.locks, rejected=self.rejected,
-                            penalties=dict(self.penalties), use_core=use_core, seconds=self.search_seconds,
-                            timeout=min(self.timeout, 20.0), base=rel, rules=self.rules)
-        offer = self._travelplanner_rules()
-        if offer is not None and offer.key not in self.rejected:
-            found.options.append(offer)
-        return found
+            return self._suggest()
 
     def _travelplanner_rules(self) -> Suggestion | None:
         """Under the timeline rules, a plan TravelPlanner's rules admit, as one more suggestion
@@ -412,32 +426,82 @@ class RepairSession:
         change = Change(RULES, TIMELINE, TRAVELPLANNER, f"plan under TravelPlanner's rules, {found['reason']}")
         return Suggestion((change,), self.spec, result=found["result"])
 
-    def _ask(self, menu: Menu) -> Reply:
-        feedback = self.ablation != "no-feedback"
-        n = len(menu.options)
-        while True:
-            text = self.io.ask("your answer> ")
-            reply = read_reply(text, spec=self.spec, options=n, db=self.db, feedback=feedback)
-            if reply.kind == UNKNOWN and reply.problem == UNREAD and self.backend is not None and feedback:
-                from tripsmt.planner.repair.reply import read_with_model
+    def _suggest(self) -> Suggestions:
+        """This round's search, from where it stopped, with the TravelPlanner-rules plan after its changes."""
+        found = suggest(self.spec, self.db_path, db=self.db, rejected=self.rejected, penalties=dict(self.penalties),
+                        search=self._search, menu_seconds=self.menu_seconds)
+        if self._offer is not None and self._offer.key not in self.rejected:
+            found.options.append(self._offer)
+        return found
 
-                try:
-                    reply = read_with_model(text, spec=self.spec, options=n, backend=self.backend,
-                                            menu_text="\n".join(f"{i}. {o.text}" for i, o in enumerate(menu.options, 1)))
-                except TripsmtError as exc:
-                    self.io.show(Notice(f"the model could not help read that ({exc.message})", "yellow"))
+    def _cache_for(self, spec: TripSpec) -> SearchCache:
+        """The solver's knowledge of ``spec``, kept while the spec stays the same."""
+        if self._cache is None or self._cache.spec.to_dict() != spec.to_dict():
+            self._cache = SearchCache(spec, self.db, timeout=min(self.timeout, 20.0), rules=self.rules)
+        return self._cache
+
+    def _more(self, menu: Menu, record: Round) -> Menu:
+        """'more': the search goes on from where the menu stopped it; the menu grows."""
+        start = time.perf_counter()
+        with busy(self.io, "looking for more changes that work"):
+            found = self._suggest()
+        new = Menu(menu.round, found.options, found.note, found.complete, single=menu.single,
+                   resumable=found.resumable)
+        record.options = [o.to_dict() for o in new.options]
+        record.note, record.complete = found.note, found.complete
+        record.search = {k: v for k, v in found.to_dict().items() if k != "options"}
+        self._more_seconds += time.perf_counter() - start
+        self.io.show(new)
+        return new
+
+    def _ask(self, menu: Menu, record: Round) -> tuple[Reply, Menu]:
+        """The person's answer to ``menu``, read, and the menu it answers ('more' grows it); asked
+        again until it means one thing the session can act on. A reading by the model is said
+        back and used only when the person confirms it."""
+        feedback = self.ablation != "no-feedback"
+        text: str | None = None
+        while True:
+            n = len(menu.options)
+            if text is None:
+                text = self.io.ask("your answer> ")
+            reply = read_reply(text, spec=self.spec, options=n, db=self.db, feedback=feedback)
+            text = None
+            if reply.kind == MORE:
+                if menu.resumable and self._search is not None:
+                    menu = self._more(menu, record)
+                else:
+                    self.io.show(Notice("that is every change the search found" + (
+                        " (it looked at every wish and every destination)" if menu.complete else ""), "yellow"))
+                continue
+            if reply.kind == UNKNOWN and reply.problem == UNREAD and self.backend is not None and feedback:
+                reply, text = self._model_reading(reply, menu)
+                if reply is None:
+                    continue
             if reply.kind in (CHOOSE, ACCEPT) and not 1 <= (reply.choice or 0) <= n:
                 reply.kind, reply.problem = UNKNOWN, (f"there is no suggestion {reply.choice}" if n
                                                       else "there is no suggestion to take")
+            if reply.kind in (CHOOSE, ACCEPT):
+                clash = menu.options[reply.choice - 1].groups & (reply.locks | self.locks - reply.unlocks)
+                if clash:  # "yes, but keep the budget" when suggestion 1 raises it
+                    what = " and ".join(G.WISHES[g].title for g in sorted(clash))
+                    reply.kind, reply.problem = UNKNOWN, (f"suggestion {reply.choice} changes {what}, which you "
+                                                          "want to keep; choose another, or say what may change")
             if reply.kind == HELP:
                 self.io.show(Notice(HELP_TEXT))
                 continue
-            if reply.kind == UNKNOWN:
-                why = reply.problem or "I could not read that"
-                self.io.show(Notice(f"{why}. {HELP_TEXT if feedback else 'Answer yes, no or q.'}", "yellow"))
+            if reply.kind == UNKNOWN:  # nothing read: the examples; a reading that does not work: why
+                why = reply.problem or UNREAD
+                more = (HELP_TEXT if why in (UNREAD, "empty answer") else "? shows what you can say.") if feedback \
+                    else "Answer yes, no or q."
+                self.io.show(Notice(f"{why}. {more}", "yellow"))
                 continue
-            if reply.kind in (CHANGE, PREFER) or reply.locks or reply.changes or reply.source == "model":
-                self.io.show(Reading(reply))
+            if reply.kind == PREFER and not (reply.locks or reply.unlocks or reply.changes):
+                self.io.show(Notice("; ".join(reply.notes) + ". " + "Say what else may change, or pick a suggestion.",
+                                    "yellow"))  # nothing to do: what was asked already holds
+                continue
+            if reply.kind in (CHANGE, PREFER) or reply.locks or reply.changes:
+                if reply.source != "model":  # the model's reading was said back and confirmed already
+                    self.io.show(Reading(reply))
             if reply.changes:
                 try:
                     new = apply_changes(self.spec, reply.changes)
@@ -446,7 +510,34 @@ class RepairSession:
                     self.io.show(Notice(f"that change does not work: {exc.message}" + (f" ({exc.hint})" if exc.hint else ""),
                                         "yellow"))
                     continue
-            return reply
+            return reply, menu
+
+    def _model_reading(self, unread: Reply, menu: Menu) -> tuple[Reply | None, str | None]:
+        """Ask the model what an unread reply means, say its reading back and ask the person to
+        confirm. Returns (the confirmed reading, None), or (None, None) to ask again, or
+        (None, text) when the person answered the confirmation with a reply of its own."""
+        from tripsmt.planner.repair.reply import read_with_model
+
+        try:
+            with busy(self.io, "asking the model what that means"):
+                reply = read_with_model(unread.text, spec=self.spec, options=len(menu.options), backend=self.backend,
+                                        menu_text="\n".join(f"{i}. {o.text}" for i, o in enumerate(menu.options, 1)),
+                                        menu=[o.text for o in menu.options])
+        except TripsmtError as exc:
+            self.io.show(Notice(f"the model could not help read that ({exc.message}). {UNREAD}. {HELP_TEXT}", "yellow"))
+            return None, None
+        if reply.kind == UNKNOWN:
+            self.io.show(Notice(f"{UNREAD}. {HELP_TEXT}", "yellow"))
+            return None, None
+        answer = self.io.ask(f"I read that as: {reply.label} — yes? ")
+        check = read_reply(answer, spec=self.spec, options=1, db=self.db)
+        if check.kind == ACCEPT:
+            self.io.show(Reading(reply))
+            return reply, None
+        if check.kind == REJECT and not (check.locks or check.changes):
+            self.io.show(Notice(f"Then say it another way. {HELP_TEXT}", "yellow"))
+            return None, None
+        return None, answer  # the person said something else: read that instead
 
     def _apply(self, reply: Reply, menu: Menu) -> str:
         if reply.kind == QUIT:
@@ -464,7 +555,8 @@ class RepairSession:
             return "applied"
         if reply.kind in (CHOOSE, ACCEPT):
             chosen = menu.options[reply.choice - 1]
-            if (self._own_resolve or RULES in chosen.groups) and chosen.result is not None:
+            witness = bool(getattr(chosen.result, "stats", {}).get("witness"))
+            if (self._own_resolve or RULES in chosen.groups) and chosen.result is not None and not witness:
                 self.spec, self.result = chosen.spec, chosen.result
             else:
                 self._set(chosen.spec)

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import z3
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode_spec
+from tripsmt.planner.errors import was_interrupted
 from tripsmt.planner.repair.groups import item_of
 from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
@@ -30,17 +31,6 @@ SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
 class Interrupted(KeyboardInterrupt):
     """Z3 was interrupted by Ctrl-C inside a check (it answers ``unknown`` / "canceled")."""
-
-
-def was_interrupted(reason: str | None, seconds: float | None, limit: float | None) -> bool:
-    """Did Ctrl-C stop a Z3 check that answered unknown for ``reason`` after ``seconds`` (of a
-    time limit of ``limit``)? Z3 says "canceled" both for Ctrl-C and for its own time limit: a
-    check cancelled well before its limit was interrupted, one cancelled at the limit timed out."""
-    if reason == "interrupted from keyboard":
-        return True
-    if reason != "canceled":
-        return False
-    return seconds is not None and limit is not None and seconds < 0.9 * limit
 
 
 @dataclass

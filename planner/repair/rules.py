@@ -13,6 +13,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from tripsmt.planner.errors import raise_if_cancelled
 from tripsmt.planner.rules import TIMELINE, TRAVELPLANNER
 from tripsmt.planner.spec import TripSpec
 
@@ -25,6 +26,7 @@ def travelplanner_plan(spec: TripSpec, db_path: str | Path, *, prefer: str | Non
     from tripsmt.planner.verify import verify
 
     result = solve_and_verify(spec, db_path, prefer=prefer, rules=TRAVELPLANNER, timeout=timeout)
+    raise_if_cancelled(result, timeout)  # Ctrl-C during this solve is an interruption, not 'no such plan'
     if not result.verified:
         return None
     breaches = verify(spec, result.plan, db_path, rules=TIMELINE).timeline

@@ -48,7 +48,8 @@ def render_menu(menu) -> Group:
     parts: list[Any] = []
     if not menu.options:
         parts.append(Text.from_markup(f"[yellow]{escape(menu.note or 'I have no suggestion that works')}[/]"))
-        parts.append(Text("Say what you would change ('make it $3,000', 'try another city'), or q to stop.", style="dim"))
+        parts.append(Text("Say what you would change ('make it $3,000', 'try another city'), "
+                          + ("'more' to keep looking, " if menu.resumable else "") + "or q to stop.", style="dim"))
         return Group(*parts)
     title = ("Suggested changes (not checked by a solver; all applied together)" if menu.applied_together
              else "Suggestion (each solved and verified)" if menu.single
@@ -70,7 +71,9 @@ def render_menu(menu) -> Group:
     parts.append(table)
     if menu.model_note:
         parts.append(Text(f"model's note: {menu.model_note}", style="italic dim"))
-    if not menu.complete:
+    if menu.resumable:
+        parts.append(Text("(the search stopped to show you these quickly; say 'more' for other changes)", style="dim"))
+    elif not menu.complete:
         parts.append(Text("(the search ran out of time; there may be other changes)", style="dim"))
     if menu.single:
         parts.append(Text("Answer yes or no (q to stop).", style="dim"))
@@ -78,7 +81,8 @@ def render_menu(menu) -> Group:
         n = len(menu.options)
         pick = "1" if n == 1 else f"1-{n}"
         parts.append(Text(f"Answer {pick}, yes (= 1), no, what to keep ('I won't change the budget'), "
-                          "your own change ('make it $2,500'), or q.", style="dim"))
+                          "your own change ('make it $2,500'), " + ("more, " if menu.resumable else "") + "or q.",
+                          style="dim"))
     return Group(*parts)
 
 
@@ -118,6 +122,18 @@ def restore_sigint() -> None:
             signal.signal(signal.SIGINT, handler)
 
 
+def ask_line(console: Console, markup: str) -> str:
+    """One answer typed at ``console`` after the prompt ``markup``. Ctrl-D and Ctrl-C leave the
+    cursor at the end of the prompt; a newline is printed first so that what follows starts on
+    a line of its own, then ``EOFError`` / ``KeyboardInterrupt`` go on to the caller."""
+    restore_sigint()
+    try:
+        return console.input(markup)
+    except (EOFError, KeyboardInterrupt):
+        console.print()
+        raise
+
+
 class ConsoleIO:
     """A person at a terminal."""
 
@@ -132,11 +148,10 @@ class ConsoleIO:
         """The person's answer (at most a request's length); a closed stdin is the end of input."""
         from tripsmt.planner import limits
 
-        restore_sigint()
         if sys.stdin is None or sys.stdin.closed:
             raise EOFError  # stdin closed (`<&-`): nobody can answer
         try:
-            answer = self._input.input(f"[bold]{escape(prompt)}[/]")
+            answer = ask_line(self._input, f"[bold]{escape(prompt)}[/]")
         except RuntimeError:  # input(): lost sys.stdin
             raise EOFError from None
         return answer[: limits.MAX_REQUEST_CHARS]
