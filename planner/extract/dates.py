@@ -82,6 +82,9 @@ _MDY_LIST = re.compile(
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
 #: a month and day, then the last day alone: "3/19-20", "3/26 thru 29"
 _SLASH_DAYS = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})\s*(?:-|to|thru|through|till|until)\s*(?P<c>\d{1,2})\b(?![/.\d])")
+#: two days that share a month written in numbers, day first: "10.-14.03.2022", "10-14.03.", "8.-11.3.", "10-14/03/2022"
+_DM_DAYS = re.compile(r"(?<![\d./])\b(?P<d1>\d{1,2})(?P<dot>\.)?\s*(?:-|to|till|until|thru|through)\s*(?P<d2>\d{1,2})(?P<sep>[./])"
+                      r"(?P<m>\d{1,2})(?:(?P=sep)(?P<y>\d{4}|\d{2})\b|(?P<trail>\.))?(?![\d/])")
 _TMRW = alternation(_T["relative"]["tomorrow"])
 #: "today" is the start only after a start word ("leaving today"): "it's Wednesday today" dates nothing
 _TODAY = r"\b(?:leaving|leave|starting|from|going|departing|heading out|head out)\s+" + alternation(_T["relative"]["today"])
@@ -89,14 +92,18 @@ _TODAY = r"\b(?:leaving|leave|starting|from|going|departing|heading out|head out
 _REL_MONTH = re.compile(r"\b(?P<w>this|next)\s+month\b")
 #: a weekday span: "fri-sun", "tues thru thurs"
 _WD_SPAN = re.compile(rf"\b(?P<d1>{_WDN})\.?\s*(?:-|to|through|thru|till|until)\s*(?P<d2>{_WDN})\b\.?")
+#: weekdays listed one after another: "tuesday and wednesday", "fri, sat and sun", "thu+fri"
+_WD_SEP = r"(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*[&+]\s*)"
+_WD_LIST = re.compile(rf"\b(?P<d1>{_WDN})\.?(?P<mid>(?:{_WD_SEP}(?:{_WDN})\.?)*){_WD_SEP}(?P<d2>{_WDN})\b\.?")
 _TMRW_SPAN = re.compile(rf"(?P<t>{_TMRW})\s*(?:-|to|through|thru|till|until)\s*(?P<d2>{_WDN})\b")
 _REL_DAY = re.compile(rf"\b(?P<q>this\s+coming|this|next|coming|upcoming)\s+(?P<d>{_WDN})\b|"
                       rf"\b(?P<d0>{_WDN})\s+(?P<nw>next\s+week)\b|(?P<t>{_TMRW})|(?P<td>{_TODAY})")
 _QUALIFIER_BEFORE = re.compile(r"\b(?P<q>this\s+coming|this|next|coming|upcoming)\s+$|\b(?P<nw>next\s+week)[\s,]+(?:from\s+|on\s+)?$")
-_NEXT_WEEK_AFTER = re.compile(r"^\s*,?\s*(?P<nw>next\s+week|this\s+week)\b")
+_NEXT_WEEK_AFTER = re.compile(r"^\s*,?\s*(?:(?:of|in)\s+)?(?P<nw>next\s+week|this\s+week)\b")
 _MDY = re.compile(rf"\b{_WD}(?P<m>{_M})\.?\s+(?:the\s+)?(?P<d>{ORDINAL})\b{_Y.format('y')}?")
 _DMY = re.compile(rf"\b(?:the\s+)?(?P<d>{ORDINAL})\s+(?:of\s+)?(?P<m>{_M})\b\.?{_Y.format('y')}?")
-_ISO = re.compile(r"\b(?P<y>\d{4})-(?P<a>\d{1,2})-(?P<b>\d{1,2})\b")
+#: year first, as ISO and several languages write it: "2022-03-07", "2022.3.11", "2022/03/11"
+_ISO = re.compile(r"\b(?P<y>\d{4})(?P<sep>[-./])(?P<a>\d{1,2})(?P=sep)(?P<b>\d{1,2})\b(?![./]\d)")
 _SLASH = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})(?:/(?P<y>\d{4}|\d{2}))?\b")
 _DOT = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?P<y>\d{4}|\d{2})\b")
 #: "14.03." (day first, no year), and "3.14" (only in a span of two: "3.14-3.16")
@@ -109,14 +116,32 @@ _DAY_SPAN = re.compile(rf"\b(?:the\s+)?(?P<d1>{_DAY}){_CONN}{_WD}(?:the\s+)?(?P<
 _START_CUES = alternation(_T["cues"]["start"])
 _END_CUES = alternation(_T["cues"]["end"])
 _START_DAY = re.compile(rf"{_START_CUES}\s+(?:{_WDN})?\.?,?\s*the\s+(?P<d>{_DAY})\b")
-_END_DAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:(?:{_WDN})\.?,?\s+)?(?:the\s+)?(?P<d>{_DAY})\b(?!\s*(?:of\s+)?(?:{_M})\b)")
+#: "coming back home to Hartford on Sunday", "returning to Austin on the 7th": the place between the cue and the day
+_HOME_TO = r"(?:\s+home)?(?:\s+(?:to|in)(?:\s+[a-z.'-]+){1,3}?(?=\s+(?:on\s+)?(?:the\s+)?(?:\d|(?:" + _WDN + r")\b)))?"
+_END_DAY = re.compile(rf"{_END_CUES}{_HOME_TO}\s+(?:on\s+)?(?:(?:{_WDN})\.?,?\s+)?(?:the\s+)?(?P<d>{_DAY})\b(?!\s*(?:of\s+)?(?:{_M})\b)")
 #: "back sun", "back on the Monday", "home Sunday": the end is a weekday
-_END_WEEKDAY = re.compile(rf"{_END_CUES}\s+(?:on\s+)?(?:the\s+)?(?P<w>{_WDN})\b(?!,?\s*(?:the\s+)?\d{{1,2}}(?:st|nd|rd|th)?\b"
+_END_WEEKDAY = re.compile(rf"{_END_CUES}{_HOME_TO}\s+(?:on\s+)?(?:the\s+|that\s+)?(?:(?:following|next)\s+)?(?P<w>{_WDN})\b(?!,?\s*(?:the\s+)?\d{{1,2}}(?:st|nd|rd|th)?\b"
                           r"(?!\s*(?:ppl|people|persons?|adults?|of\s+us|pax|guests|travell?ers|kids|children))|\s+(?:"
                           rf"{_M})\b)")
 #: a numeric date after one of these words is a date even without a year ("leaving 3/7")
-_DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN}))\.?,?\s*$")
+_WEEK_OF = r"\bweek\s+(?:of|starting|beginning|commencing|from)\s+(?:the\s+|on\s+)?"
+_DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN})|{_WEEK_OF})\.?,?\s*$")
 _YEAR = re.compile(r"\b((?:19|20)\d{2})\b")
+
+# ---- days named around a dated event ("the wedding is Saturday March 26 ... come Friday, back Sunday")
+_FULL_WD = r"(?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|tues|thurs|weds)"
+#: a weekday alone after a travel word ("arriving monday", "I'll come ... on Friday", "get in Saturday")
+_WD_ALONE = re.compile(rf"\b(?P<w>{_FULL_WD})\b")
+_TRAVEL_BEFORE = re.compile(alternation(_T["cues"]["around"]) + r"(?:\s+[a-z'.]+){0,5}?\s+(?:on\s+)?(?:the\s+)?$")
+#: "the day before", "two days after", "the night before", "the Friday before": a day counted from the event
+_OFFSET = re.compile(rf"\b(?:the\s+)?(?:(?P<n>{NUMBER}|a\s+couple\s+of|a)\s+days?|(?P<one>day|night|morning|evening|afternoon)|"
+                     rf"(?P<w>{_FULL_WD}))\s+(?P<dir>before|after|prior|earlier|later)\b(?!\s+(?:tomorrow|today|next|that\s+week))")
+#: "the following Monday", "the next Saturday", "the Tuesday after (that)": the way home after the start
+_FOLLOWING_WD = re.compile(rf"\b(?:(?:the\s+)?following\s+(?P<w>{_WDN})|the\s+next\s+(?P<w2>{_WDN})|"
+                           rf"the\s+(?P<w3>{_FULL_WD})\s+after(?:\s+that)?)\b")
+#: "the 18th" alone, dated by the month the request names ("I'm coming the 18th and leaving the 20th")
+_BARE_DAY = re.compile(rf"\bthe\s+(?P<d>{_DAY_ONLY})\b(?=\s*(?:[,.;:!?)(]|$|and\b|to\b|thru\b|through\b|till\b|"
+                       r"until\b|-|or\b|from\b|we\b|i\b|back\b|then\b|so\b|but\b|for\b))")
 
 
 @dataclass
@@ -148,6 +173,11 @@ class DateReading:
     notes: list[str] = field(default_factory=list)
     guess: bool = False  # uncertain for a reason other than the missing year (day/month order, a relative date)
     outside: int | None = None  # a stated year the database's flights do not cover
+    spans: list[Span] = field(default_factory=list)  # the words of each date used (the span covers them all)
+
+    def __post_init__(self) -> None:
+        if not self.spans:
+            self.spans = [self.span]
 
     @property
     def days(self) -> int | None:
@@ -221,6 +251,35 @@ def _fix_months(text: Text) -> tuple[Text, list[str]]:
     return out, notes
 
 
+#: "the day 17 of march", "day 8 march" (the word "day" before the day), "17-mar", "mar-17" (a dash between day and month)
+_DAY_WORD = re.compile(rf"\b(?P<the>the\s+)?day\s+(?=\d{{1,2}}(?:st|nd|rd|th)?\b(?:\s+(?:of\s+)?(?:{_M})\b|"
+                       r"(?!\s*(?:days?|nights?|of\s+(?:the|our|my|this)\b|[/.:]\d))))")
+_DASHED_MONTH = re.compile(rf"\b(?:\d{{1,2}}[-/](?={_M}\b)|(?:{_M})-(?=\d{{1,2}}\b(?![-/.]\d)))")
+
+
+def _respell(text: Text) -> Text:
+    """A copy of ``text`` (same length) in which dates written in other languages' orders read as English:
+    "the day 17 of march" as "the 17 of march", "arriving day 8 march" as "arriving 8 march", "17-mar" and
+    "mar-17" as "17 mar" and "mar 17"."""
+    s = text.norm
+    if "day" not in s and "-" not in s and "/" not in s:
+        return text
+    chars = list(s)
+    for m in _DAY_WORD.finditer(s):
+        if m.group("the") or not re.search(r"\b(?:\d+|a|one|two|three|four|five|six|seven)\s*$", s[:m.start()]):
+            # "the day 20" -> "    the 20" (the words move right, the length stays)
+            size = m.end() - m.start()
+            chars[m.start():m.end()] = list(("the " if m.group("the") else "").rjust(size))
+    for m in _DASHED_MONTH.finditer(s):
+        chars[m.end() - 1] = " "
+    norm = "".join(chars)
+    if norm == s:
+        return text
+    out = Text(text.raw)
+    out.norm = norm
+    return out
+
+
 def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     s = text.norm
     today = ctx.today
@@ -270,6 +329,14 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
         a, b, c = int(m.group("a")), int(m.group("b")), int(m.group("c"))
         if free(m.start(), m.end()) and 1 <= a <= 12 and 1 <= b < c <= 31 and _ok_day(text, m.end()):
             add(_Candidate("span", m.start(), m.end(), [[_Part(a, b, None), _Part(a, c, None)]]))
+    for m in _DM_DAYS.finditer(s):
+        # "10.-14.03.2022", "10-14/03/2022": day first, the month and year shared (a dot form needs a dot or a year)
+        d1, d2, mo = int(m.group("d1")), int(m.group("d2")), int(m.group("m"))
+        y = year(m, "y") if m.group("y") else None
+        dotted = m.group("sep") == "."
+        if (free(m.start(), m.end()) and 1 <= d1 < d2 <= 31 and 1 <= mo <= 12
+                and (not dotted or m.group("dot") or m.group("trail") or m.group("y"))):
+            add(_Candidate("span", m.start(), m.end(), [[_Part(mo, d1, y), _Part(mo, d2, y)]]))
 
     for rx in (_MDY_SPAN, _DMY_SPAN):
         for m in rx.finditer(s):
@@ -360,8 +427,14 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     for m in _TMRW_SPAN.finditer(s):
         if free(m.start(), m.end()):
             add(_Candidate("relspan", m.start(), m.end(), [], match=m))
-    for m in _WD_SPAN.finditer(s):
-        if free(m.start(), m.end()) and not re.match(rf"\s*,?\s*(?:the\s+)?\d|\s+(?:{_M})\b", s[m.end():]):
+    for rx in (_WD_SPAN, _WD_LIST):
+        for m in rx.finditer(s):
+            if not free(m.start(), m.end()) or re.match(rf"\s*,?\s*(?:the\s+)?\d|\s+(?:{_M})\b", s[m.end():]):
+                continue
+            if rx is _WD_LIST:  # "tuesday and wednesday", "fri, sat and sun": days one after another
+                days = [WEEKDAYS[w] for w in re.findall(_WDN, m.group(0))]
+                if any((b - a) % 7 != 1 for a, b in zip(days, days[1:])):
+                    continue
             add(_Candidate("relspan", m.start(), m.end(), [], match=m))
     # the way home first: "going home on the 13th" is an end, not a start "on the 13th"
     for m in _END_DAY.finditer(s):
@@ -375,6 +448,23 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     for m in _END_WEEKDAY.finditer(s):
         if free(m.start(), m.end()):
             add(_Candidate("endwd", m.start("w"), m.end("w"), [], match=m))
+    for m in _FOLLOWING_WD.finditer(s):
+        if free(m.start(), m.end()):
+            w = m.group("w") or m.group("w2") or m.group("w3")
+            add(_Candidate("endwd", m.start(), m.end(), [], match=re.match(rf"(?P<w>{_WDN})", w)))
+    # days named around an event the request dates: weekdays, "the day before", "the 18th"
+    for m in _OFFSET.finditer(s):
+        if free(m.start(), m.end()):
+            add(_Candidate("offset", m.start(), m.end(), [], match=m))
+    for m in _BARE_DAY.finditer(s):
+        month = _month_near(text, m.start(), today)
+        if month is not None and free(m.start(), m.end()) and parse_ordinal(m.group("d")):
+            add(_Candidate("single", m.start(), m.end(), [[_Part(month, parse_ordinal(m.group("d")), None)]]))
+    for m in _WD_ALONE.finditer(s):
+        clause = text.clause_of(m.start())[0]
+        if free(m.start(), m.end()) and _TRAVEL_BEFORE.search(s[max(clause, m.start() - 40):m.start()]) and not re.search(
+                r"\b(?:this|next|coming|last|every|each)\s+$", s[max(0, m.start() - 14):m.start()]):
+            add(_Candidate("wd", m.start(), m.end(), [], match=m))
     for m in _REL_DAY.finditer(s):
         if free(m.start(), m.end()):
             add(_Candidate("relative", m.start(), m.end(), [], match=m))
@@ -501,7 +591,7 @@ def find_dates(text: Text, ctx: DateContext) -> DateReading | None:
     """The trip's start (and end, when given). A stated year the database does not cover is kept
     on the reading (``outside``) for the caller to refuse; a missing year is only a note when the
     database's flights lie in one year (that year is assumed), and uncertain otherwise."""
-    text, fixed = _fix_months(text)
+    text, fixed = _fix_months(_respell(text))
     got = _find_dates(text, ctx)
     if got is None:
         return None
@@ -593,31 +683,51 @@ def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
         if got:
             dates, defaulted, notes, unc = got
             unc = unc or bool(c.notes)
-            end, until = dates[1], c.end
+            end, until, pieces = dates[1], c.end, [Span(c.start, c.end)]
             # "two nights, the 11th and 12th of March, going home on the 13th": the nights listed, then the way home
             later = next((x for x in cands if x.kind == "end" and x.start >= c.end), None)
             if later is not None and end.day < later.parts[0][0].day <= end.day + 3:
                 end, until = end.replace(day=later.parts[0][0].day), later.end
+                pieces.append(Span(later.start, later.end))
             return DateReading(dates[0], end, Span(c.start, until), defaulted, unc or defaulted, c.notes + notes,
-                               guess=unc)
+                               guess=unc, spans=pieces)
     today = ctx.today
+    singles = [c for c in cands if c.kind == "single"]
+    picked = [(c, p) for c in singles if (p := pick(c))]
     for c in cands:
         if c.kind == "relspan":
+            if picked and not _qualified(text, c):
+                # "the week of March 14, Monday to Thursday", "Fri-Sun; the party is Saturday March 12": the weekdays
+                # around the date the request gives, not around today
+                a, (dates_a, defaulted_a, notes_a, unc_a) = min(picked, key=lambda p: abs(p[0].start - c.start))
+                d, e = _weekdays_around(text, c, a, dates_a[0])
+                return DateReading(d, e, Span(min(a.start, c.start), max(a.end, c.end)), defaulted_a, unc_a or defaulted_a,
+                                   notes_a + [f"read {text.quote(c.start, c.end)!r} around {dates_a[0]:%B} {dates_a[0].day}: "
+                                              f"{d:%B} {d.day} to {e:%B} {e.day}"], guess=unc_a,
+                                   spans=[Span(a.start, a.end), Span(c.start, c.end)])
             # "tmrw thru sunday", "this fri-sun", "mon-fri next week": from the day named to the next such weekday
             d, guess = _relative_start(text, c, today)
             e = _weekday_after(d, WEEKDAYS[c.match.group("d2")], include=True)
             return DateReading(d, e, Span(c.start, c.end), False, guess,
                                [f"read {text.quote(c.start, c.end)!r} as {d.isoformat()} to {e.isoformat()} "
                                 f"(today is {today.isoformat()})"], guess=guess)
-    singles = [c for c in cands if c.kind == "single"]
-    picked = [(c, pick(c)) for c in singles]
-    picked = [(c, p) for c, p in picked if p]
     rel = [c for c in cands if c.kind == "relative"]
+    named: list[tuple[_Candidate, _dt.date]] = []
+    more_notes: list[str] = []
     if picked:
         # an event the trip is for lies inside it ("the wedding is on the 19th ... flying March 18, back March 20"):
-        # the trip starts at the earliest date named
+        # the trip starts at the earliest date named, and the days named around it ("arriving Friday", "the day
+        # after") are counted from the date nearest them in the request
         c0, (dates0, defaulted0, notes0, unc0) = min(picked, key=lambda p: p[1][0][0])
-        start = dates0[0]
+        named = [(c, p[0][0]) for c, p in picked]
+        for c in cands:
+            if c.kind in ("wd", "offset"):
+                a, (dates_a, *_rest) = min(picked, key=lambda p: abs(p[0].start - c.start))
+                d = _around(c, dates_a[0])
+                if d is not None and abs((d - dates_a[0]).days) <= 14:
+                    named.append((c, d))
+                    more_notes.append(f"read {text.quote(c.start, c.end)!r} as {d:%A %B} {d.day}")
+        c0, start = min(named, key=lambda x: x[1])
     elif rel:
         c0 = rel[0]
         start, unc0 = _relative_start(text, c0, today)
@@ -625,31 +735,77 @@ def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
         notes0 = [f"read {text.quote(c0.start, c0.end)!r} as {start.isoformat()} (today is {today.isoformat()})"]
     else:
         return None
+    first_at = min([c0.start] + [c.start for c, _ in named])
     end, until = None, c0
     # the way home given apart ("coming back on the 19th", "back sunday") ends the trip; else the latest date
     for c in cands:
-        if c.kind == "end" and c.start > c0.start:
+        if c.kind == "end" and c.start > first_at:
             cand = _day_after(start, c.parts[0][0].day)
             if cand is not None:
                 end, until = cand, c
                 break
-        if c.kind == "endwd" and c.start > c0.start:
+        if c.kind == "endwd" and c.start > first_at:
             end, until = _weekday_after(start, WEEKDAYS[c.match.group("w")]), c
             break
     if end is None:
-        later = [(p[0][0], c, p[3]) for c, p in picked if 0 < (p[0][0] - start).days <= 30]
+        later = [(d, c) for c, d in named if 0 < (d - start).days <= 30]
         if later:
-            end, until, unc = max(later, key=lambda x: x[0])
-            unc0 = unc0 or unc
-    used = [c0, until] + [c for c, _ in picked]
+            end, until = max(later, key=lambda x: x[0])
+            unc0 = unc0 or any(p[3] for c, p in picked if c is until)
+    used = [c0, until] + [c for c, _ in named]
     span = Span(min(c.start for c in used), max(c.end for c in used))
     last = end or start
-    outside = [c for c, p in picked if not start <= p[0][0] <= last]
+    outside = [c for c, d in named if not start <= d <= last]
+    notes0 = notes0 + more_notes
     if outside:
         unc0 = True
         notes0 = notes0 + [f"the request also gives {', '.join(repr(text.quote(c.start, c.end)) for c in outside)}: "
                            "which dates are the trip's?"]
-    return DateReading(start, end, span, defaulted0, unc0 or defaulted0, notes0, guess=unc0)
+    return DateReading(start, end, span, defaulted0, unc0 or defaulted0, notes0, guess=unc0,
+                       spans=list(dict.fromkeys(Span(c.start, c.end) for c in used)))
+
+
+def _qualified(text: Text, c: _Candidate) -> bool:
+    """Whether a weekday span is dated from today by its own words ("this fri-sun", "mon-fri next week")."""
+    return bool(_QUALIFIER_BEFORE.search(text.norm[max(0, c.start - 24):c.start]) or _NEXT_WEEK_AFTER.match(text.norm[c.end:]))
+
+
+def _weekdays_around(text: Text, c: _Candidate, anchor: _Candidate, day: _dt.date) -> tuple[_dt.date, _dt.date]:
+    """The weekdays of a span ("Monday to Thursday") in the week a date names ("the week of March 14"), or else
+    the span that holds that date ("Fri-Sun" around Saturday March 12), or the one nearest it."""
+    d1, d2 = WEEKDAYS[c.match.group("d1")], WEEKDAYS[c.match.group("d2")]
+    if re.search(_WEEK_OF + r"$", text.norm[max(0, anchor.start - 24):anchor.start]):
+        d = day - _dt.timedelta(days=day.weekday()) + _dt.timedelta(days=d1)
+        return d, _weekday_after(d, d2, include=True)
+    d = day - _dt.timedelta(days=(day.weekday() - d1) % 7)  # the first weekday of the span on or before the date
+    e = _weekday_after(d, d2, include=True)
+    if e < day:
+        d = _weekday_after(day, d1, include=True)
+        e = _weekday_after(d, d2, include=True)
+    return d, e
+
+
+def _around(c: _Candidate, day: _dt.date) -> _dt.date | None:
+    """The date a day named around an event stands for: a weekday is the one nearest the event ("the wedding is
+    Saturday March 26 ... I'll come on Friday" is March 25), "the day before/after" and "the Friday before" count
+    from it."""
+    m = c.match
+    if c.kind == "wd":
+        ahead = (WEEKDAYS[m.group("w")] - day.weekday()) % 7
+        return day + _dt.timedelta(days=ahead - 7 if ahead > 3 else ahead)
+    sign = -1 if m.group("dir") in ("before", "prior", "earlier") else 1
+    if m.group("w"):
+        want = WEEKDAYS[m.group("w")]
+        gap = ((day.weekday() - want) % 7 or 7) if sign < 0 else ((want - day.weekday()) % 7 or 7)
+        return day + _dt.timedelta(days=sign * gap)
+    if m.group("one"):
+        n = 1
+    else:
+        word = m.group("n")
+        n = 1 if word == "a" else 2 if word.startswith("a couple") else parse_int(word)
+    if not n or n > 14:
+        return None
+    return day + _dt.timedelta(days=sign * n)
 
 
 def _day_after(start: _dt.date, day: int) -> _dt.date | None:
@@ -679,6 +835,62 @@ _LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER}|a)[\s-]*nights?\b")
 _STAY_BEFORE = re.compile(r"\b(?:for|stay|staying|spend|spending|book|booking|just|only|need|want)\s+(?:just\s+|only\s+)?$")
 _WEEKEND = re.compile(r"\b(?:long\s+)?weekend\b")
 _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')})\b|\d{{1,2}}/\d{{1,2}}")
+
+
+_L = _T["lengths"]
+_NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
+_TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
+#: "4 or 5 days", "4-5 days", "between 3 and 5 days", "4/5 days": a choice of lengths
+_CHOICE_BEFORE = re.compile(rf"(?:\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
+_CHOICE_AFTER = re.compile(r"^\s*[,(]?\s*(?:" + alternation([w for w in _L["choice_after"]
+                                                              if w not in ("or", "maybe", "perhaps", "possibly", "or maybe")],
+                                                             boundary=False) + r"\b|(?:or|maybe|perhaps|possibly|or maybe)\s+"
+                           rf"(?:{NUMBER}|a\s+week|two\s+weeks|longer|shorter)\b)")
+#: a length turned down by the words before it ("5 days instead of 3 days", "not 5 days, 4 days", "rather than a week")
+_TURNED_DOWN_BEFORE = re.compile(r"\b(?:instead of|rather than|not|than|no longer)\s+(?:a\s+|the\s+)?$")
+_TOO_MUCH_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|'s|seems|sounds|feels)\s+(?:\w+\s+)?too\s+\w+|"
+                             r"(?:but|is)\s+(?:that's|thats|that is|it's|its)\s+(?:\w+\s+)?too\s+\w+)")
+_WISHED = re.compile(alternation(_L["wished"]))
+
+
+def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthReading], str | None]:
+    """The lengths that say how long the trip is: not "2 days to plan", "in 3 days", "10 days away"; not one taken
+    back ("5 days... no, 4 days"), turned down ("5 days instead of 3", "two weeks is too long, so one week") or
+    wished for before a "but" and a later length; and a choice of lengths ("4 or 5 days", "5 days, maybe 6") is
+    no length at all (the note says so)."""
+    s = text.norm
+    kept = []
+    for f in found:
+        head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
+        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head):
+            continue
+        kept.append(f)
+    for f in kept:
+        head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
+        if _CHOICE_BEFORE.search(head) or _CHOICE_AFTER.match(tail):
+            a = f.span.start - len(head) + (_CHOICE_BEFORE.search(head).start() if _CHOICE_BEFORE.search(head) else len(head))
+            b = f.span.end + (_CHOICE_AFTER.match(tail).end() if _CHOICE_AFTER.match(tail) else 0)
+            return [], f"{text.quote(a, b)!r} leaves the length open: how many days?"
+    out = []
+    for k, f in enumerate(kept):
+        later = [g for g in kept[k + 1:] if g.days != f.days]
+        others = [g for g in kept if g is not f and g.days != f.days]
+        corr = text.taken_back(f.span.start)
+        if corr is not None and any(corr.after[0] <= g.span.start for g in later):
+            continue  # "5 days... no, 4 days"
+        if others and _TURNED_DOWN_BEFORE.search(s[max(0, f.span.start - 16):f.span.start]):
+            continue  # "5 days instead of 3 days", "not 5 days, 4 days"
+        if others and _TOO_MUCH_AFTER.match(s[f.span.end:f.span.end + 40]):
+            continue  # "two weeks is too long, so one week"
+        a, _b = text.sentence_of(f.span.start)
+        wished = _WISHED.search(s[a:f.span.start]) and re.search(r"\bbut\b", s[f.span.end:f.span.end + 60])
+        if wished and later:
+            continue  # "we were going to do 3 nights but now it's 2 nights"
+        if wished:
+            f.uncertain = True
+            f.note = f"{text.quote_span(f.span)!r} is what was wished for, before a 'but': how many days?"
+        out.append(f)
+    return out, None
 
 
 def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None]:
@@ -728,6 +940,9 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
                 found.append(LengthReading(d2 - d1 + 1, Span(first.start(), last.end()), False,
                                            f"from {text.quote(first.start(), last.end())!r} ({d2 - d1 + 1} days; "
                                            "no month given)"))
+    found, choice = _judge_lengths(text, sorted(found, key=lambda f: f.span.start))
+    if choice:
+        return None, [choice], refused
     if not found:
         if _WEEKEND.search(text.norm):
             notes.append("'weekend' does not say how many days")

@@ -242,7 +242,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     fields["people_number"] = Field("people_number", people.value,
                                     ("default" if people.default else "extractor") if people.value else None,
                                     t.quote_span(people.span) if people.span else None, people.uncertain, people.note)
-    taken = [x for x in (length.span if length else None, dates.span if dates else None) if x is not None]
+    taken = ([length.span] if length else []) + (dates.spans if dates else [])  # each date's own words, not between
     taken += people.spans + ([Span(count.start, count.end)] if count is not None else [])
     budget = find_budget(t, taken)
     if budget.refused:  # "-$500", "$1e308": asked, never read as $500 or $1
