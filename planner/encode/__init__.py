@@ -22,6 +22,7 @@ from tripsmt.planner.encode import (
 )
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode.encoding import Encoding
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
 
 #: (name, module) in encoding order; names are the paper's section names
@@ -45,15 +46,17 @@ def encode(problem: Encoding) -> Encoding:
     return problem
 
 
-def encode_spec(spec: TripSpec, db: TravelDB, solver, candidates: list[str] | None = None) -> Encoding:
+def encode_spec(spec: TripSpec, db: TravelDB, solver, candidates: list[str] | None = None,
+                rules: str = TIMELINE) -> Encoding:
     """The encoding of ``spec`` over ``db`` on ``solver`` (an empty Solver/Optimize); ``candidates``
     are the destination cities a program chose (None: from the spec, reachable ones first).
 
     A spec given as it is (no ``candidates``) has its places and rules checked first, as the
     section API checks a program's calls: a place the database lacks or a rule tripsmt does not
     know is a :class:`~tripsmt.planner.errors.SpecError`, never an encoding that silently ignores
-    it. (What only the solver can decide - three cities in three days, say - is left to it.)"""
+    it. (What only the solver can decide - three cities in three days, say - is left to it.)
+    ``rules`` is the rule set travel days follow (:mod:`tripsmt.planner.rules`)."""
     if candidates is None:
         spec.check_places(db.conn)
         spec._validate_local()  # the local constraints' vocabulary (spec.py's own check)
-    return encode(Encoding(spec=spec, db=db, solver=solver, candidates=candidates))
+    return encode(Encoding(spec=spec, db=db, solver=solver, candidates=candidates, rules=rules))
