@@ -182,7 +182,12 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
         uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
-        if chosen.cue == "place named" and org is not None and org.guess:
+        if chosen.cue == "place named" and org is None:
+            # the only place named, and no word says it is where the trip goes ("Portland. March 3-5. 2 people"):
+            # the destination, or where they start? asked
+            uncertain = True
+            notes.append(f"no word says {chosen.surface!r} is where the trip goes")
+        elif chosen.cue == "place named" and org is not None and org.guess:
             # no word says which place is which: both are read in the order written, and both asked
             uncertain = True
             notes.append("no word says which place is the destination: read in the order written")

@@ -26,9 +26,15 @@ NO_ROLE_CUES = tuple(_T["roles"]["none"])
 _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
                + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
-_AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]],
+_AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]]
+                     + [(c, "home") for c in _T["roles"]["home_after"]] + [(c, "none") for c in _T["roles"]["none_after"]],
                      key=lambda c: -len(c[0]))
-_AFTER_CUE_RX = [(re.compile(r"\s*,?\s*" + re.escape(c).replace(r"\ ", r"\s+") + r"\b"), c, role) for c, role in _AFTER_CUES]
+#: the words right after a name that say what it is ("Boston based", "Dallas-based", "Atlanta native", "Orlando is
+#: off", "Key West instead") stand right after it; the longer sentences ("…, is where we live") may follow a comma
+_TIGHT = frozenset(_T["roles"]["home_after"] + _T["roles"]["none_after"] + [
+    c for c in _T["roles"]["org_after"] + _T["roles"]["dest_after"] if not c.startswith(("is ", "'s ", "for "))])
+_AFTER_CUE_RX = [(re.compile((r"\s*" if c in _TIGHT else r"\s*,?\s*") + re.escape(c).replace(r"\ ", r"\s+")
+                             + r"(?![a-z])"), c, role) for c, role in _AFTER_CUES]
 _ORG_PATTERNS = [re.compile(p) for p in _T["roles"]["org_patterns"]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
@@ -69,9 +75,20 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
+    home = None
     for rx, cue, role in _AFTER_CUE_RX:
         if rx.match(tail) or (cue.startswith("'") and tail.startswith(cue)):
+            if role == "home":  # "Atlanta native", "a Houston family": where they are from, unless a cue says more
+                home = ("home", "… " + cue)
+                break
             return role, cue
+    if home is not None:
+        role, cue = _cue_before(text, mention, head, tail, s0, s1)
+        return (role, cue) if role is not None else home
+    return _cue_before(text, mention, head, tail, s0, s1)
+
+
+def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1: int) -> tuple[str | None, str | None]:
     # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
     stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
     if stop is not None:
