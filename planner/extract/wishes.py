@@ -7,7 +7,9 @@ flying", "open to flying or driving") cancels it, and a hedge ("maybe", "not sur
 uncertain. TravelPlanner reads a preference not to ("we'd prefer not to fly") as a refusal ("no
 flight"), and so does tripsmt; a comparison ("we'd rather take the train than the car") prefers one
 mode without refusing the other: no rule, asked. Saying how they go ("we'll fly out of Los Angeles")
-is no wish; "flights only", "wanna fly", "flight pls" are. A wish tripsmt's spec cannot hold
+is no wish; "flights only", "wanna fly", "flight pls" are. A refusal made soft in its sentence ("no
+flying if possible", "I'd rather not fly but will if I have to") is kept and asked; one taken back
+("we won't drive. jk") is none. A wish tripsmt's spec cannot hold
 ("non-smoking", "seafood") is noted, never stored as something else.
 
 Children: a traveller under 10 named by age ("our 3 yr old", "a 9 month old") or by a word for a
@@ -106,7 +108,10 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
 )
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
-NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"])
+NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
+#: a refusal made soft ("if possible", "but will if I have to") is kept and asked; one taken back ("jk") is dropped
+CONCESSIONS = re.compile(_T["transport"]["concessions"])
+RETRACTIONS = re.compile(_T["transport"]["retractions"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
@@ -460,6 +465,18 @@ def _transportation(text: Text) -> Wish:
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
+    taken_back, soft = [], []
+    for value, spans in banned.items():
+        kept = [sp for sp in spans if not RETRACTIONS.match(s, sp.end)]
+        taken_back += [sp for sp in spans if sp not in kept]
+        banned[value] = kept
+        for sp in kept:
+            a, b = text.sentence_of(sp.start)
+            if (c := CONCESSIONS.search(s, a, max(b, sp.end))) is not None:
+                soft.append(f"{text.quote(c.start(), c.end())!r} makes {text.quote_span(sp)!r} soft: a rule or a wish?")
+    if taken_back and not any(banned.values()):
+        return Wish(None, None, False, [f"{text.quote_span(taken_back[0])!r} is taken back"], True, taken_back)
+    hedged = hedged or bool(soft)
     hits = [k for k, v in banned.items() if v]
     wish = FLIGHT_WISH.search(s)
     if wish is not None and (_negated(text, wish.start(), wish.end()) or FLIGHT_KINDS.search(s)):
@@ -485,7 +502,7 @@ def _transportation(text: Text) -> Wish:
                     ["the request rules out both flights and self-driving; tripsmt's spec holds one: kept 'no flight'"],
                     True, spans)
     spans = banned[hits[0]]
-    return Wish(hits[0], _cover(spans), hedged, [], True, spans)
+    return Wish(hits[0], _cover(spans), hedged, soft[:1], True, spans)
 
 
 # ------------------------------------------------------------------ cuisines
