@@ -74,6 +74,8 @@ _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|
                           r"->|=>|>)\s*$")
 _SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b|-\s*[a-z])")
 #: a form's cue before a code ("Destination: DEN", "From: SEA")
+#: what joins two places of a route: "SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"
+_ROUTE_GAP = re.compile(r"\s*(?:-+|–|—|->|=>|>|/)\s*")
 _FORM_CUE = re.compile(r"\b(?:from|to|origin|destination|dest|departure|departing|arrival|arriving|return)\s*:?\s*$")
 #: words after a lower-case short name or code that leave it a name by itself ("from la march 20", "to dc 2 ppl")
 _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next", "this", "trip", "solo", "me", "us",
@@ -251,9 +253,15 @@ class Gazetteer:
         """Every place named in the request, longest match first, left to right."""
         toks = self.tokens(text)
         out: list[Mention] = []
+        paired = self._code_pairs(toks, text)
         i = 0
         while i < len(toks):
             hit = self._match_at(toks, i, text)
+            if hit is None and i in paired:
+                out.append(Mention((self._codes[toks[i].key.upper()][0],), toks[i].start, toks[i].end, toks[i].raw,
+                                   kind="city"))
+                i += 1
+                continue
             if hit is None:
                 tok = toks[i]
                 prev = out[-1] if out else None
@@ -284,6 +292,32 @@ class Gazetteer:
         self._partials(toks, out, text)
         self._fuzzy(toks, out, text)
         out.sort(key=lambda m: m.start)
+        return out
+
+    def _code_pairs(self, toks: list[_Tok], text: Text) -> set[int]:
+        """Two airport codes a route joins ("SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"): both cities,
+        even a code that is also a word ("sea", "den"), for the two agree; one such word alone is not read."""
+        def code(k: int) -> bool:
+            """A code by itself: not part of a word ("in-law") nor of a longer name ("las vegas"); or a short
+            name of three letters ("SLC")."""
+            t = toks[k]
+            if len(t.key) != 3 or not t.key.isalpha() or "-" in t.gap:
+                return False
+            hit = self._match_at(toks, k, text)
+            return hit[1] == 1 if hit is not None else t.key.upper() in self._codes
+
+        out: set[int] = set()
+        for i, a in enumerate(toks[:-1]):
+            if not code(i):
+                continue
+            b = toks[i + 1]
+            if len(b.key) == 3 and _ROUTE_GAP.fullmatch(b.gap) and b.key != a.key and (  # "day-to-day" is no route
+                    b.key.upper() in self._codes and self._match_at(toks, i + 1, text) is None
+                    or (hit := self._match_at(toks, i + 1, text)) is not None and hit[1] == 1):
+                out |= {i, i + 1}
+            elif b.key in ("to", "from") and i + 2 < len(toks) and code(i + 2) and toks[i + 2].key != a.key \
+                    and b.gap.isspace():
+                out |= {i, i + 2}
         return out
 
     def _match_at(self, toks: list[_Tok], i: int, text: Text) -> tuple[Mention, int] | None:
