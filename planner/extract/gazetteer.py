@@ -222,6 +222,11 @@ class Gazetteer:
         return out
 
     @cached_property
+    def _joined(self) -> dict[str, tuple[str, ...]]:
+        """A name of several words, its spaces left out ("sanantonio") -> its key."""
+        return {"".join(k): k for k in self._index if len(k) > 1}
+
+    @cached_property
     def _keys_by_len(self) -> dict[int, list[tuple[str, ...]]]:
         out: dict[int, list[tuple[str, ...]]] = {}
         for key in self._index:
@@ -387,7 +392,7 @@ class Gazetteer:
                 and re.fullmatch(r"[ \t-]*", toks[i + 1].gap) is not None)
             capital = tok.raw[:1].isupper()
             if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES
-                    or not (capital or cued)):
+                    or not (capital or cued or tok.key in self._joined)):
                 i += 1
                 continue
             alone = self._alone(toks, i)
@@ -420,6 +425,18 @@ class Gazetteer:
                 i += 1  # "in the North End" is a part of town, not a misspelt North Bend
                 continue
             best: tuple[float, int, tuple[str, ...]] | None = None
+            # a name of several words written as one ("sanantonio", "newyork", "Sanfransisco"): read, and confirmed
+            # unless it is the name exactly, its spaces left out
+            joined = self._joined.get(tok.key) if len(tok.key) >= 6 else None
+            if joined is None and len(tok.key) >= 8:
+                near = process.extractOne(tok.key, list(self._joined), scorer=fuzz.ratio, score_cutoff=88)
+                joined = self._joined[near[0]] if near is not None and near[0][0] == tok.key[0] else None
+            if joined is not None:
+                found.append(Mention(tuple(sorted(self._index[joined], key=lambda p: p.kind)), tok.start, tok.end,
+                                     tok.raw, fuzzy="".join(joined) != tok.key))
+                taken.append((tok.start, tok.end))
+                i += 1
+                continue
             for n in range(1, 4):
                 window = toks[i:i + n]
                 if len(window) < n or not all(free(t) for t in window):
