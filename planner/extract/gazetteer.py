@@ -301,7 +301,8 @@ class Gazetteer:
 
     def _code_pairs(self, toks: list[_Tok], text: Text) -> set[int]:
         """Two airport codes a route joins ("SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"): both cities,
-        even a code that is also a word ("sea", "den"), for the two agree; one such word alone is not read."""
+        even a code that is also a word ("sea", "den"), for the two agree; one such word alone is not read. A code
+        that is no word before "to"/"from" and a place's name is one too ("atl from savannah")."""
         def code(k: int) -> bool:
             """A code by itself: not part of a word ("in-law") nor of a longer name ("las vegas"); or a short
             name of three letters ("SLC")."""
@@ -323,6 +324,9 @@ class Gazetteer:
             elif b.key in ("to", "from") and i + 2 < len(toks) and code(i + 2) and toks[i + 2].key != a.key \
                     and b.gap.isspace():
                 out |= {i, i + 2}
+            elif b.key in ("to", "from") and i + 2 < len(toks) and self._match_at(toks, i, text) is None and (
+                    a.raw.isupper() or a.key.upper() not in NOT_CODES) and self._match_at(toks, i + 2, text) is not None:
+                out.add(i)  # "atl from savannah": a code, then a route's word and a place's name
         return out
 
     def _match_at(self, toks: list[_Tok], i: int, text: Text) -> tuple[Mention, int] | None:

@@ -353,6 +353,8 @@ CODES = [
     ("BOS to DCA, March 3-5", {"org": "Boston", "dest": "Washington"}),
     ("atl from mia 3/3-3/5", {"org": "Miami", "dest": "Atlanta"}),
     ("sea to slc 3/10-3/12", {"org": "Seattle", "dest": "Salt Lake City"}),
+    ("atl from savannah apr 8-10", {"org": "Savannah", "dest": "Atlanta"}),
+    ("phx to san diego march 3-5", {"org": "Phoenix", "dest": "San Diego"}),
     # a code inside a word or beside a longer name is no route ("mother-in-law to Las Vegas": not Lawton)
     ("taking my mother-in-law to Las Vegas from Los Angeles, March 3-6", {"org": "Los Angeles", "dest": "Las Vegas"}),
     ("we take it day-to-day, Boston to Denver, March 3-5", {"org": "Boston", "dest": "Denver"}),
