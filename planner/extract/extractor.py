@@ -63,6 +63,16 @@ def _evidence(t: Text, m: Mention) -> str:
     return t.quote(m.start, m.end)
 
 
+def _one_city_inside(state: Mention, mentions: list[Mention], org: Mention | None, count) -> Mention | None:
+    """The one city a request names in the state it goes to, when no count of cities above one is stated."""
+    if "state" not in state.kinds or state.kind == "city" or (count is not None and count.value != 1):
+        return None
+    name = state.of_kind("state").name
+    inside = [m for m in mentions if m.role in (None, "dest") and not m.undecided and m.kind != "state" and m.name != name
+              and (c := m.of_kind("city")) is not None and c.state == name and (org is None or m.name != org.name)]
+    return inside[0] if len({m.name for m in inside}) == 1 else None
+
+
 def _place_note(m: Mention) -> str | None:
     notes = []
     if m.fuzzy:
@@ -177,11 +187,18 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         distinct = list(by_name.values())
         states = [m for m in distinct if "state" in m.kinds and m.kind != "city"]
         chosen = states[0] if states and (len(distinct) > 1 or "city" not in states[0].kinds) else distinct[0]
+        inside = _one_city_inside(chosen, mentions, org, count)
+        if inside is not None:  # "Hawaii? ... Honolulu", "Michigan, Detroit specifically": the city named in the state
+            chosen = inside
         kind, note = _decide_kind(t, chosen, count, days)
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
         uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
+        if inside is not None and count is None:
+            uncertain = True
+            notes.append(f"{inside.surface!r} is the one city named in {inside.of_kind('city').state}: "
+                         "read as the destination, not a tour of the state")
         if chosen.cue == "place named" and org is None:
             # the only place named, and no word says it is where the trip goes ("Portland. March 3-5. 2 people"):
             # the destination, or where they start? asked
