@@ -25,6 +25,8 @@ DEST_CUES = tuple(_T["roles"]["dest"])
 NO_ROLE_CUES = tuple(_T["roles"]["none"])
 _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
                + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
+#: the words of a correction that turn a route round ("other way around", "vice versa", "the reverse")
+_REVERSAL = re.compile(r"\b(?:other\s+way\s+a?round|vice\s+versa|reverse|backwards|the\s+opposite)\b")
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
 _AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]]
                      + [(c, "home") for c in _T["roles"]["home_after"]] + [(c, "none") for c in _T["roles"]["none_after"]],
@@ -193,11 +195,26 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue = "dest", "… cities"
     # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
     for c in text.corrections:
-        back = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest")]
-        new = next((m for m in mentions if c.after[0] <= m.start < c.after[1]), None)
-        # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver)
-        if back and new is not None and new.role is None and re.fullmatch(r"[\s,?.!-]*", text.norm[back[-1].end:c.before[1]]):
-            new.role, new.cue = back[-1].role, "correction"
+        said = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest", None)]
+        later = [m for m in mentions if c.after[0] <= m.start < c.after[1]]
+        if _REVERSAL.search(text.norm[c.before[1]:c.after[0]]):
+            # "Denver to Austin, wait, other way around": the route turned round, or given again after the words
+            if not later and len(said) == 2 and {said[0].role, said[1].role} in ({None, "dest"}, {None, "org"}):
+                said[0].role, said[1].role = "org", "dest"  # the route as written, before it is turned
+            for m in said:
+                if later:
+                    m.role, m.cue = "none", "taken back"
+                elif m.role in ("org", "dest"):
+                    m.role, m.cue = ("dest" if m.role == "org" else "org"), "turned round"
+            continue
+        new = later[0] if later else None
+        # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver);
+        # the one said after it takes its part ("from Tampa, no, Sarasota, to Atlanta", "Vegas? Kidding. Reno")
+        if said and new is not None and re.fullmatch(r"[\s,?.!-]*", text.norm[said[-1].end:c.before[1]]) and (
+                new.role is None or new.role == said[-1].role):
+            if new.role is None and said[-1].role is not None:
+                new.role, new.cue = said[-1].role, "correction"
+            said[-1].role, said[-1].cue = "none", "taken back"
     # "heading lansing to detroit": a place a loose cue leads to, followed by "to <place>", is the origin
     for a, b in itertools.pairwise(mentions):
         if a.role == "dest" and a.cue in ("heading", "going", "go", "travelling", "traveling", "headed") and \

@@ -35,7 +35,9 @@ CORRECTION = re.compile(
     + r"[\s,!.]*"
     # strong words need no punctuation ("austin no wait dallas"); a sentence may open with one ("... actually, ...")
     r"|\s+" + alternation(_STRONG_CORRECTIONS) + r"[\s,!.:]*"
-    r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*")
+    r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*"
+    # a bare "no" between commas ("from Tampa, no, Sarasota")
+    r"|,\s*no\s*,\s*")
 
 
 @dataclass(frozen=True)
