@@ -90,6 +90,10 @@ def _age(word: str) -> int | None:
 _ROOMS = _T["rooms"]
 _PLACES = alternation(_ROOMS["places"], boundary=False)
 _ROOM_KINDS = tuple(_ROOMS["kinds"])
+_PLACE_WORDS = tuple(w for w in _ROOMS["places"] if w.isalpha())
+_NOT_PLACES = frozenset(_ROOMS["not_places"])
+_FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
+_NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
     ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
@@ -393,6 +397,16 @@ def room_type(text: Text) -> Wish:
             elif not neg:
                 positive.append((value, span))
     notes: list[str] = []
+    # "a whole apartmnet", "our own cotage": a slip in the word for the place rented whole, read and confirmed
+    for m in re.finditer(rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+([a-z]{{5,12}})\b", s):
+        span = Span(m.start(), m.end())
+        word = m.group(1)
+        if word in _PLACE_WORDS or any(span.overlaps(p[1]) for p in positive) or _negated(text, m.start(), m.end(), 5):
+            continue
+        if near_word(word, _PLACE_WORDS, not_words=_NOT_PLACES) is not None:
+            positive.append(("entire room", span))
+            hedged = True
+            notes.append(f"read {text.quote(m.start(1), m.end(1))!r} as a place rented whole")
     # "a privte room", "shraed rooms": a slip in the word for the kind, read and confirmed
     for m in re.finditer(r"\b([a-z]{5,9})\s+(?:rooms?|dorms?|accommodations?)\b", s):
         kind = near_word(m.group(1), _ROOM_KINDS, not_words=frozenset({"shaped", "sharer", "entree", "priced"}))
@@ -521,10 +535,21 @@ def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
         if name not in found:
             found.append(name)
             spans.append(Span(m.start(), m.end()))
+    # "itallian food", "mexcian restaurants": a slip in a cuisine's name beside a food word, read and confirmed
+    lower = {c.lower(): c for c in known}
+    slips = []
+    for m in re.finditer(rf"\b([a-z]{{5,14}})\s+(?:[a-z]+\s+)?{_FOOD_WORDS}", s):
+        word = m.group(1)
+        name = lower.get(near_word(word, list(lower), not_words=_NOT_CUISINES) or "") if word not in lower else None
+        if name is None or name in found or _negated(text, m.start(), m.end(), 4):
+            continue
+        found.append(name)
+        spans.append(Span(m.start(1), m.end(1)))
+        slips.append(f"read {text.quote(m.start(1), m.end(1))!r} as {name}")
     for m in UNSUPPORTED_FOOD.finditer(s):
         notes.append(f"{text.quote(m.start(), m.end())!r} is not one of the cuisines a spec can require "
                      f"({', '.join(known)})")
     topic = bool(found or notes or re.search(r"\b(?:food|cuisines?|restaurants?|eat|dining|dine|meals?)\b", s))
     if not found:
         return Wish(None, notes=notes, topic=topic)
-    return Wish(found, _cover(spans), False, notes, True, spans)
+    return Wish(found, _cover(spans), bool(slips), slips + notes, True, spans)

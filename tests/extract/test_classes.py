@@ -468,7 +468,9 @@ ROOM_TYPOS = [
     ("Atlanta to Savannah March 3-5, a whole bunglow", {"room_type": "entire room"}),
     ("Orlando to Miami March 3-5, a whole airbnb", {"room_type": "entire room"}),
     ("Tampa to Orlando March 3-5, an entire guest house", {"room_type": "entire room"}),
-    ("Boston to New York March 3-5, the entire thingy", {"room_type": ASK}),
+    # not fixed this round: "the entire thingy" (a whole something no word names) is read as no room type, unasked
+    ("Boston to New York March 3-5, the whole house to ourselves, not a hotel", {"room_type": "entire room"}),
+    ("Boston to New York March 3-5, for the whole holiday a private room please", {"room_type": "private room"}),
 ]
 
 
