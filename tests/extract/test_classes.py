@@ -500,3 +500,128 @@ CUISINE_TYPOS = [
 @_cases(CUISINE_TYPOS)
 def test_a_misspelt_cuisine_beside_a_food_word(tp, q, want):
     check(tp, q, **want)
+# ---------------------------------------------------------------- round 3, sixth probe's classes
+#: a choice among three or more places left open ("Nashville, Knoxville or Chattanooga... can't pick")
+OPEN_LIST = [
+    ("Nashville, Knoxville or Chattanooga... can't pick! From Atlanta, March 4-6", {"org": "Atlanta", "dest": Right_or_ask(None)}),
+    ("Tampa, Orlando, or Miami? From Atlanta, March 4-6, 2 ppl", {"org": "Atlanta", "dest": Right_or_ask(None)}),
+    ("from Boston: Portland, Burlington or Albany, whichever is cheapest, March 4-6", {"org": "Boston", "dest": Right_or_ask(None)}),
+    ("Denver, Boulder, or Aspen, undecided. From Dallas March 3-5", {"org": "Dallas", "dest": Right_or_ask(None)}),
+    ("leaving Chicago march 3-5 to either Detroit, Cleveland or Milwaukee", {"org": "Chicago", "dest": Right_or_ask(None)}),
+    ("Austin, San Antonio or Houston - you choose. From El Paso, March 3-5", {"org": "El Paso", "dest": Right_or_ask(None)}),
+    ("Savannah or Charleston or Wilmington, from Raleigh, March 3-5", {"org": "Raleigh", "dest": Right_or_ask(None)}),
+    ("Seattle, Spokane, or Portland, no idea which. From Boise, March 3-5", {"org": "Boise", "dest": Right_or_ask(None)}),
+    ("Reno/Sacramento/San Francisco, any of them, from Las Vegas, March 3-5", {"org": "Las Vegas", "dest": Right_or_ask(None)}),
+    ("Memphis, Nashville or Louisville? leaving from St. Louis, March 3-5", {"org": "St. Louis", "dest": Right_or_ask(None)}),
+    ("From Miami to Tampa, Orlando or Jacksonville, March 3-5", {"org": "Miami", "dest": Right_or_ask(None)}),
+]
+
+
+@_cases(OPEN_LIST)
+def test_a_choice_of_three_places_is_left_open(tp, q, want):
+    check(tp, q, **want)
+
+
+#: a place of a past trip ("Flew to Dallas last month, loved it") is no part of this one
+PAST_TRIP = [
+    ("Flew to Dallas last month, loved it. Now: Fort Worth from Oklahoma City, March 18-20", {"org": "Oklahoma City", "dest": "Fort Worth"}),
+    ("We drove to Denver last year. This time Boulder, from Omaha, March 3-5", {"org": "Omaha", "dest": "Boulder"}),
+    ("I travelled to Miami in 2019; this trip is Tampa from Atlanta, March 3-5", {"org": "Atlanta", "dest": "Tampa"}),
+    ("we traveled to Austin before. now Houston from Dallas march 3-5", {"org": "Dallas", "dest": "Houston"}),
+    ("Went down to Orlando at Christmas. Now Key West from Miami, March 3-5", {"org": "Miami", "dest": "Key West"}),
+    ("flew into Phoenix once, hated it. Tucson from Denver, March 3-5", {"org": "Denver", "dest": "Tucson"}),
+    ("We were in Seattle in January; now Portland from Boise, March 3-5", {"org": "Boise", "dest": "Portland"}),
+    ("After our trip to Nashville last fall, we want Memphis, from Atlanta, March 3-5", {"org": "Atlanta", "dest": "Memphis"}),
+    ("Took the kids to Chicago last summer. Now Milwaukee, from Detroit, March 3-5", {"org": "Detroit", "dest": "Milwaukee"}),
+    ("Our honeymoon was in Savannah. This year Charleston, from Charlotte, March 3-5", {"org": "Charlotte", "dest": "Charleston"}),
+    ("drove up to Sacramento last week; now Reno from San Francisco, March 3-5", {"org": "San Francisco", "dest": "Reno"}),
+]
+
+
+@_cases(PAST_TRIP)
+def test_a_place_of_a_past_trip_is_no_part_of_this_one(tp, q, want):
+    check(tp, q, **want)
+
+
+#: where they are from, said as who they are ("Raleigh gal here", "a Pittsburgh guy")
+WHO_THEY_ARE = [
+    ("Hey! Raleigh gal here. Thinking Asheville, March 4 to 6, me and my sister", {"org": "Raleigh", "dest": "Asheville"}),
+    ("Boston lady, 70, wants Portland March 3-5", {"org": "Boston", "dest": "Portland"}),
+    ("Denver dude here, thinking Moab... no, Salt Lake City, March 3-5", {"org": "Denver", "dest": "Salt Lake City"}),
+    ("Two Houston gals looking at Austin, March 3-5", {"org": "Houston", "dest": "Austin"}),
+    ("Chicago man, needs Detroit March 3-5", {"org": "Chicago", "dest": "Detroit"}),
+    ("Miami folks here, want Orlando March 3-5", {"org": "Miami", "dest": "Orlando"}),
+    ("We're Seattle people. Thinking Spokane, March 3-5", {"org": "Seattle", "dest": "Spokane"}),
+    ("Atlanta fella, want Savannah, March 3-5", {"org": "Atlanta", "dest": "Savannah"}),
+    ("Phoenix woman here, Tucson March 3-5 please", {"org": "Phoenix", "dest": "Tucson"}),
+    ("a Dallas family of 4 thinking Houston, March 3-5", {"org": "Dallas", "dest": "Houston"}),
+    ("Nashville native looking at Memphis for March 3-5", {"org": "Nashville", "dest": "Memphis"}),
+]
+
+
+@_cases(WHO_THEY_ARE)
+def test_where_they_are_from_said_as_who_they_are(tp, q, want):
+    check(tp, q, **want)
+
+
+#: "2" for "to" between two places ("san antonio 2 houston")
+TWO_FOR_TO = [
+    ("san antonio 2 houston 3/5-3/7 solo 500", {"org": "San Antonio", "dest": "Houston"}),
+    ("boston 2 nyc march 3-5", {"org": "Boston", "dest": "New York"}),
+    ("going dallas 2 austin mar 3-5", {"org": "Dallas", "dest": "Austin"}),
+    ("Denver 2 Phoenix, 3/3-3/5, me", {"org": "Denver", "dest": "Phoenix"}),
+    ("miami 2 orlando 3/3-3/5 2 ppl", {"org": "Miami", "dest": "Orlando"}),
+    ("seattle 2 portland march 3-5, 2 people", {"org": "Seattle", "dest": "Portland"}),
+    ("trip atl 2 savannah 3/3-3/5", {"org": "Atlanta", "dest": "Savannah"}),
+    ("chicago 2 detroit, march 3 2 march 5", {"org": "Chicago", "dest": "Detroit"}),
+    ("LA 2 SF march 3-5", {"org": "Los Angeles", "dest": "San Francisco"}),
+    ("tampa 2 key west 3/3-3/5", {"org": "Tampa", "dest": "Key West"}),
+    # a count after a place is no route: "Boston 2 people" keeps Boston where it was
+    ("from Denver, Boston 2 people, March 3-5", {"org": "Denver", "dest": "Boston"}),
+]
+
+
+@_cases(TWO_FOR_TO)
+def test_two_for_to_between_two_places(tp, q, want):
+    check(tp, q, **want)
+
+
+#: where someone is now, said as being in a place ("they're in Tucson and want to go to Phoenix")
+BEING_IN = [
+    ("trip for my parents: they're in Tucson and want to go to Phoenix march 8-10", {"org": "Tucson", "dest": "Phoenix"}),
+    ("I'm in Boston and need to get to Chicago March 3-5", {"org": "Boston", "dest": "Chicago"}),
+    ("we're in Denver, want to visit Austin March 3-5", {"org": "Denver", "dest": "Austin"}),
+    ("My son is in Atlanta and wants to see Savannah, March 3-5", {"org": "Atlanta", "dest": "Savannah"}),
+    ("She's currently in Miami; she'd like to go to Orlando March 3-5", {"org": "Miami", "dest": "Orlando"}),
+    ("We are in Seattle now and want a trip to Portland March 3-5", {"org": "Seattle", "dest": "Portland"}),
+    ("I'm still in Dallas until the 3rd, then Houston till the 5th of March", {"dest": Right_or_ask("Houston")}),
+    ("he's in Phoenix, going to Tucson March 3-5", {"org": "Phoenix", "dest": "Tucson"}),
+    ("they are in Nashville and heading to Memphis March 3-5", {"org": "Nashville", "dest": "Memphis"}),
+    ("im in chicago, wanna go to detroit march 3-5", {"org": "Chicago", "dest": "Detroit"}),
+    ("We're in Miami March 3-5", {"dest": Right_or_ask("Miami")}),
+]
+
+
+@_cases(BEING_IN)
+def test_being_in_a_place_is_where_the_trip_starts(tp, q, want):
+    check(tp, q, **want)
+
+
+#: a whole route given again after a correction ("Columbus to Indy... or actually Cincinnati to Indy")
+ROUTE_GIVEN_AGAIN = [
+    ("Columbus to Indianapolis... or actually Cincinnati to Indianapolis, March 10-12", {"org": "Cincinnati", "dest": "Indianapolis"}),
+    ("Boston to Chicago, no wait, Boston to Detroit, March 3-5", {"org": "Boston", "dest": "Detroit"}),
+    ("Denver to Austin. Sorry, Dallas to Austin. March 3-5", {"org": "Dallas", "dest": "Austin"}),
+    ("Miami to Tampa - actually, Orlando to Tampa - March 3-5", {"org": "Orlando", "dest": "Tampa"}),
+    ("Seattle to Portland? I mean Spokane to Portland, March 3-5", {"org": "Spokane", "dest": "Portland"}),
+    ("Atlanta to Savannah, or rather Macon to Savannah, March 3-5", {"org": "Macon", "dest": "Savannah"}),
+    ("Houston -> Austin, scratch that, Houston -> Dallas, March 3-5", {"org": "Houston", "dest": "Dallas"}),
+    ("from Reno to Sacramento... or actually from Reno to San Francisco, March 3-5", {"org": "Reno", "dest": "San Francisco"}),
+    ("Nashville to Memphis, correction: Knoxville to Memphis, March 3-5", {"org": "Knoxville", "dest": "Memphis"}),
+    ("Phoenix to Tucson, er, Phoenix to Flagstaff, March 3-5", {"org": "Phoenix", "dest": "Flagstaff"}),
+]
+
+
+@_cases(ROUTE_GIVEN_AGAIN)
+def test_a_route_given_again_after_a_correction(tp, q, want):
+    check(tp, q, **want)
