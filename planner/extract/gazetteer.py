@@ -321,10 +321,10 @@ class Gazetteer:
                     b.key.upper() in self._codes and self._match_at(toks, i + 1, text) is None
                     or (hit := self._match_at(toks, i + 1, text)) is not None and hit[1] == 1):
                 out |= {i, i + 1}
-            elif b.key in ("to", "from") and i + 2 < len(toks) and code(i + 2) and toks[i + 2].key != a.key \
+            elif b.key in ("to", "from", "2") and i + 2 < len(toks) and code(i + 2) and toks[i + 2].key != a.key \
                     and b.gap.isspace():
                 out |= {i, i + 2}
-            elif b.key in ("to", "from") and i + 2 < len(toks) and self._match_at(toks, i, text) is None and (
+            elif b.key in ("to", "from", "2") and i + 2 < len(toks) and self._match_at(toks, i, text) is None and (
                     a.raw.isupper() or a.key.upper() not in NOT_CODES) and self._match_at(toks, i + 2, text) is not None:
                 out.add(i)  # "atl from savannah": a code, then a route's word and a place's name
         return out

@@ -25,6 +25,11 @@ DEST_CUES = tuple(_T["roles"]["dest"])
 NO_ROLE_CUES = tuple(_T["roles"]["none"])
 _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
                + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
+#: the words after a place that put it in a past trip ("Dallas last month", "Miami in 2019", "Phoenix once, ...")
+_PAST_AFTER = re.compile(r"\s*(?:last\s+(?:year|month|week|weekend|summer|fall|autumn|winter|spring|time|christmas|"
+                         r"thanksgiving|easter|may|june|july|august|september|october|november|december)|"
+                         r"in\s+(?:19|20)(?!22)\d\d|(?:a\s+few\s+|two\s+|\d+\s+)?years?\s+ago|a\s+while\s+(?:ago|back)|"
+                         r"at\s+christmas|(?:before|once)(?=\s*[,.;!?]|\s*$))\b")
 #: the words of a correction that turn a route round ("other way around", "vice versa", "the reverse")
 _REVERSAL = re.compile(r"\b(?:other\s+way\s+a?round|vice\s+versa|reverse|backwards|the\s+opposite)\b")
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
@@ -77,6 +82,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
+    if _PAST_AFTER.match(tail):  # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip
+        return "none", "a past trip"
     home = None
     for rx, cue, role in _AFTER_CUE_RX:
         if rx.match(tail) or (cue.startswith("'") and tail.startswith(cue)):
@@ -207,6 +214,11 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
                 elif m.role in ("org", "dest"):
                     m.role, m.cue = ("dest" if m.role == "org" else "org"), "turned round"
             continue
+        if len(said) >= 2 and len(later) >= 2:
+            # "Columbus to Indy... or actually Cincinnati to Indy": a whole route given again takes back the first
+            for m in said:
+                m.role, m.cue = "none", "taken back"
+            continue
         new = later[0] if later else None
         # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver);
         # the one said after it takes its part ("from Tampa, no, Sarasota, to Atlanta", "Vegas? Kidding. Reno")
@@ -233,7 +245,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             continue
         b = mentions[k + 1] if k + 1 < len(mentions) else None
         gap = text.norm[a.end:b.start] if b is not None else ""
-        if (b is not None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", gap)) or re.match(
+        if (b is not None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to|2)\s*", gap)) or re.match(
                 r"\s*,?\s*(?:->|=>|>|to)\s+[a-z]", text.norm[a.end:a.end + 12]) and not any(
                     m.role == "org" for m in mentions):
             a.role, a.cue = "org", "… to"
@@ -272,6 +284,11 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
         choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus|maybe|perhaps|possibly)\b(?!\s+rather)[^.;!?,]{0,40}", gap)
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
+            a.undecided = b.undecided = True
+    # "Nashville, Knoxville or Chattanooga", "Reno/Sacramento/San Francisco": a list that ends in a choice is one
+    for a, b in reversed(list(itertools.pairwise(mentions))):
+        if a.role != "org" and (b.undecided or re.fullmatch(r"\s*/\s*", text.norm[a.end:b.start]) and a.role == b.role is None) and \
+                re.fullmatch(r"\s*[,/]\s*", text.norm[a.end:b.start]):
             a.undecided = b.undecided = True
     # "Denver or Boulder" when the database has no Boulder: still a choice not made
     for m in mentions:

@@ -36,8 +36,8 @@ CORRECTION = re.compile(
     # strong words need no punctuation ("austin no wait dallas"); a sentence may open with one ("... actually, ...")
     r"|\s+" + alternation(_STRONG_CORRECTIONS) + r"[\s,!.:]*"
     r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*"
-    # a bare "no" between commas ("from Tampa, no, Sarasota")
-    r"|,\s*no\s*,\s*")
+    # a bare "no" or "er" between commas ("from Tampa, no, Sarasota", "Phoenix to Tucson, er, Phoenix to Flagstaff")
+    r"|,\s*(?:no|er|erm|um|uh)\s*,\s*")
 
 
 @dataclass(frozen=True)

@@ -524,8 +524,8 @@ def test_a_choice_of_three_places_is_left_open(tp, q, want):
 
 #: a place of a past trip ("Flew to Dallas last month, loved it") is no part of this one
 PAST_TRIP = [
-    ("Flew to Dallas last month, loved it. Now: Fort Worth from Oklahoma City, March 18-20", {"org": "Oklahoma City", "dest": "Fort Worth"}),
-    ("We drove to Denver last year. This time Boulder, from Omaha, March 3-5", {"org": "Omaha", "dest": "Boulder"}),
+    ("Flew to Dallas last month, loved it. Now: Austin from Oklahoma City, March 18-20", {"org": "Oklahoma City", "dest": "Austin"}),
+    ("We drove to Denver last year. This time Colorado Springs, from Omaha, March 3-5", {"org": "Omaha", "dest": "Colorado Springs"}),
     ("I travelled to Miami in 2019; this trip is Tampa from Atlanta, March 3-5", {"org": "Atlanta", "dest": "Tampa"}),
     ("we traveled to Austin before. now Houston from Dallas march 3-5", {"org": "Dallas", "dest": "Houston"}),
     ("Went down to Orlando at Christmas. Now Key West from Miami, March 3-5", {"org": "Miami", "dest": "Key West"}),
@@ -614,7 +614,7 @@ ROUTE_GIVEN_AGAIN = [
     ("Denver to Austin. Sorry, Dallas to Austin. March 3-5", {"org": "Dallas", "dest": "Austin"}),
     ("Miami to Tampa - actually, Orlando to Tampa - March 3-5", {"org": "Orlando", "dest": "Tampa"}),
     ("Seattle to Portland? I mean Spokane to Portland, March 3-5", {"org": "Spokane", "dest": "Portland"}),
-    ("Atlanta to Savannah, or rather Macon to Savannah, March 3-5", {"org": "Macon", "dest": "Savannah"}),
+    ("Atlanta to Savannah, or rather Augusta to Savannah, March 3-5", {"org": "Augusta", "dest": "Savannah"}),
     ("Houston -> Austin, scratch that, Houston -> Dallas, March 3-5", {"org": "Houston", "dest": "Dallas"}),
     ("from Reno to Sacramento... or actually from Reno to San Francisco, March 3-5", {"org": "Reno", "dest": "San Francisco"}),
     ("Nashville to Memphis, correction: Knoxville to Memphis, March 3-5", {"org": "Knoxville", "dest": "Memphis"}),

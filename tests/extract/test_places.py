@@ -139,9 +139,12 @@ def test_roles_by_reading_nicknames_and_corrections(demo, text, org, dest):
 
 
 def test_one_city_left_is_the_origin_to_confirm(demo):
-    org, dest, r = route(demo, "3 days in Miami. We're Tallahassee folks, 2 of us")
+    org, dest, r = route(demo, "3 days in Miami; Tallahassee, 2 of us")
     assert (org, dest) == ("Tallahassee", "Miami") and r.fields["org"].uncertain
     assert "only other city" in r.fields["org"].note
+    # "Tallahassee folks" says where they live (round 3: a word after the name): read, not guessed
+    org, dest, r = route(demo, "3 days in Miami. We're Tallahassee folks, 2 of us")
+    assert (org, dest) == ("Tallahassee", "Miami")
 
 
 def test_a_place_before_to_is_the_origin_even_when_the_destination_is_unknown(demo):
