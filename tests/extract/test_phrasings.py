@@ -5,7 +5,8 @@ corrected); the classes those misses named were then fixed by table entries and 
 file keeps them read right. A second probe of 60, written the same way after that, read 196 of its
 199 fields right on its first run (1 silent: "a room of our own"), and a third of 40 harder ones 148 of
 154 (1 silent), and a fourth of 40 in the voices the held-back authors are said to use 135 of 141 (2 silent:
-a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent). A new class is added here the same way: written first, run after."""
+a route written with a dash, "anywhere but Cleveland"), and a fifth of 30 in 87 of 91 (0 silent), and a sixth of 36 (round 3) 131 of 140 (2 silent: a choice of three places, a
+past trip's place). A new class is added here the same way: written first, run after."""
 
 from __future__ import annotations
 
@@ -254,6 +255,46 @@ PROBES = [
     {"q": "Hartford to Boston, March 26-28, family of 3 (our daughter is 9), $900", "org": "Hartford", "dest": "Boston", "house_rule": "children under 10"},
     {"q": "Buffalo to Cleveland, March 1-3, me and my 10-year-old, $600", "org": "Buffalo", "dest": "Cleveland", "house_rule": None},
     {"q": "Fresno to San Francisco, March 11-13, 2 adults, $1,000, Chinese and Mexican food please, no Italian", "org": "Fresno", "dest": "San Francisco", "cuisine": ["Chinese", "Mexican"]},
+    # a sixth probe (round 3: 36 requests in voices none of the corpora has — texting, formal letters, non-native
+    # English, assistants, teenagers — on dates, lengths, places and transport): first run 131 of 140 right, 2 silent
+    # ("Nashville, Knoxville or Chattanooga... can't pick", "Flew to Dallas last month"); one expectation corrected:
+    # the database has no Fort Worth
+    {"q": "yo. orlando -> nola. 3/14 to 3/16. just me n my roommate. 700ish. no planes fr", "org": "Orlando", "dest": "New Orleans", "days": 3, "date": ["2022-03-14", "2022-03-15", "2022-03-16"], "transportation": "no flight"},
+    {"q": "Dear sir or madam, my husband and I wish to travel from Richmond to Charleston, departing on the seventh of March and returning on the tenth. Our budget is $1,200.", "org": "Richmond", "dest": "Charleston", "days": 4, "date": ["2022-03-07", "2022-03-08", "2022-03-09", "2022-03-10"]},
+    {"q": "I am coming from Houston. I want go to Memphis 3 days, start 11 March. Alone. 600 dollar.", "org": "Houston", "dest": "Memphis", "days": 3, "date": ["2022-03-11", "2022-03-12", "2022-03-13"]},
+    {"q": "pls book: ATL>MSY 03/22-03/24, 2 pax, $1k cap", "org": "Atlanta", "dest": "New Orleans", "days": 3, "date": ["2022-03-22", "2022-03-23", "2022-03-24"]},
+    {"q": "Client trip. Origin Minneapolis, destination Chicago, 3/3 - 3/5. One traveler. $900.", "org": "Minneapolis", "dest": "Chicago", "days": 3, "date": ["2022-03-03", "2022-03-04", "2022-03-05"]},
+    {"q": "omg spring break!! me + 3 besties, tampa bound from gainesville, march 12 thru 15, like 1500 total", "org": "Gainesville", "dest": "Tampa", "days": 4, "date": ["2022-03-12", "2022-03-13", "2022-03-14", "2022-03-15"]},
+    {"q": "Could you plan two nights in Savannah for us? We'd set off from Charlotte on March 18th. There are two of us, and we have $900.", "org": "Charlotte", "dest": "Savannah", "days": 3, "date": ["2022-03-18", "2022-03-19", "2022-03-20"]},
+    {"q": "Looking at Denver. We live in Albuquerque. March 5-8, family of 4, 2 grand.", "org": "Albuquerque", "dest": "Denver", "days": 4, "date": ["2022-03-05", "2022-03-06", "2022-03-07", "2022-03-08"]},
+    {"q": "From Phoenix. Going to San Diego March 9, back March 12. 2 ppl, $1,100, we won't be driving.", "org": "Phoenix", "dest": "San Diego", "days": 4, "date": ["2022-03-09", "2022-03-10", "2022-03-11", "2022-03-12"], "transportation": "no self-driving"},
+    {"q": "Nashville, Knoxville or Chattanooga... can't pick! Leaving from Atlanta, March 4-6, me and my wife, $800", "org": "Atlanta", "dest": None},
+    {"q": "We'll take our car from Portland to Boise, 4 days starting 3/20, 3 people, 1,300", "org": "Portland", "dest": "Boise", "days": 4, "date": ["2022-03-20", "2022-03-21", "2022-03-22", "2022-03-23"], "transportation": None},
+    {"q": "Going back to Chicago for the weekend of the 12th & 13th of March, flying in from Detroit, solo, $500", "org": "Detroit", "dest": "Chicago", "days": 2, "date": ["2022-03-12", "2022-03-13"], "transportation": None},
+    {"q": "a 5 day texas trip, 2 cities, from oklahoma city, starting march 21, 2 adults, $2,000", "org": "Oklahoma City", "dest": "Texas", "days": 5, "visiting_city_number": 2, "date": ["2022-03-21", "2022-03-22", "2022-03-23", "2022-03-24", "2022-03-25"]},
+    {"q": "Seven days touring Colorado, three cities, out of Dallas, from March 1, for two, $3,500", "org": "Dallas", "dest": "Colorado", "days": 7, "visiting_city_number": 3},
+    {"q": "Hi there, I'm a Pittsburgh guy, looking to see Cleveland March 25-27, by myself, $450", "org": "Pittsburgh", "dest": "Cleveland", "days": 3},
+    {"q": "sacramento to reno, 3/2-3/4. actually make it 3/3-3/5. 2 ppl. 600", "org": "Sacramento", "dest": "Reno", "date": ["2022-03-03", "2022-03-04", "2022-03-05"]},
+    {"q": "We need to get from El Paso to Albuquerque and stay 3 days from the 15th of March. Four adults. $1,200. We hate flying.", "org": "El Paso", "dest": "Albuquerque", "days": 3, "date": ["2022-03-15", "2022-03-16", "2022-03-17"], "transportation": "no flight"},
+    {"q": "Salt Lake City to Las Vegas on 3/26, returning 3/28, party of 2, $1,000", "org": "Salt Lake City", "dest": "Las Vegas", "days": 3, "date": ["2022-03-26", "2022-03-27", "2022-03-28"]},
+    {"q": "trip for my parents: they're in Tucson and want to go to Phoenix march 8 - march 10, 2 people, $700", "org": "Tucson", "dest": "Phoenix", "days": 3},
+    {"q": "Milwaukee → Madison, 2022-03-14 to 2022-03-16, 1 person, $400", "org": "Milwaukee", "dest": "Madison", "days": 3, "date": ["2022-03-14", "2022-03-15", "2022-03-16"]},
+    {"q": "Want to fly from San Francisco to Seattle March 3-6, two of us, $1,400", "org": "San Francisco", "dest": "Seattle", "days": 4, "transportation": "flight"},
+    {"q": "Boston to Portland Maine, March 18-20, 2 ppl, $900", "org": "Boston", "dest": "Portland", "days": 3},
+    {"q": "my boss wants me in Omaha by March 7 and I can leave March 9. I'm in Des Moines. Just me. $600", "org": "Des Moines", "dest": "Omaha", "days": 3, "date": ["2022-03-07", "2022-03-08", "2022-03-09"]},
+    {"q": "4 nights in Miami starting on the 2nd of march from new york city, 2 adults, $2,500", "org": "New York", "dest": "Miami", "days": 5, "date": ["2022-03-02", "2022-03-03", "2022-03-04", "2022-03-05", "2022-03-06"]},
+    {"q": "Louisville to Lexington, Sat Mar 19 - Mon Mar 21, 2 adults, $600", "org": "Louisville", "dest": "Lexington", "days": 3, "date": ["2022-03-19", "2022-03-20", "2022-03-21"]},
+    {"q": "Columbus to Indianapolis... or actually Cincinnati to Indianapolis, March 10-12, 3 ppl, $700", "org": "Cincinnati", "dest": "Indianapolis"},
+    {"q": "Hey! Raleigh gal here. Thinking Asheville, March 4 to 6, me and my sister, $800", "org": "Raleigh", "dest": "Asheville", "days": 3},
+    {"q": "plan a trip to Austin for me, flying out of Denver on March 16 and flying home March 19, $1,300", "org": "Denver", "dest": "Austin", "days": 4, "date": ["2022-03-16", "2022-03-17", "2022-03-18", "2022-03-19"], "transportation": None},
+    {"q": "From Baltimore to Philadelphia, March 29 to April 1, 2 people, $900, we'd prefer not to drive", "org": "Baltimore", "dest": "Philadelphia", "days": 4, "date": ["2022-03-29", "2022-03-30", "2022-03-31", "2022-04-01"], "transportation": "no self-driving"},
+    {"q": "I'm after a trip from Tampa to Key West, three days, from the 21st of March, me and the missus, $1,100", "org": "Tampa", "dest": "Key West", "days": 3, "date": ["2022-03-21", "2022-03-22", "2022-03-23"]},
+    {"q": "Anchorage from Seattle, Mar 10-14, 1 person, $1,500, no car", "org": "Seattle", "dest": "Anchorage", "days": 5, "transportation": "no self-driving"},
+    {"q": "Kansas City to Denver. March 3. Coming back March 6. Solo. $900.", "org": "Kansas City", "dest": "Denver", "days": 4, "date": ["2022-03-03", "2022-03-04", "2022-03-05", "2022-03-06"]},
+    {"q": "somewhere within a couple hours of Nashville, March 11-13, 2 people, $700", "org": "Nashville", "dest": None},
+    {"q": "We are from Chicago, we go to New York 5 days from 8th March, 2 persons, 2500 dollars, without flight", "org": "Chicago", "dest": "New York", "days": 5, "date": ["2022-03-08", "2022-03-09", "2022-03-10", "2022-03-11", "2022-03-12"], "transportation": "no flight"},
+    {"q": "san antonio 2 houston 3/5-3/7 solo 500", "org": "San Antonio", "dest": "Houston", "days": 3},
+    {"q": "Flew to Dallas last month, loved it. Now: Fort Worth from Oklahoma City, March 18-20, 2 adults, $800", "org": "Oklahoma City", "dest": None, "days": 3},
 ]
 
 
