@@ -50,6 +50,9 @@ _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|t
 #: "a couple from Melbourne", "Hello from Melbourne": where people are from (the start only when nothing else is)
 _HOME_BEFORE = re.compile(r"(?:\b(?:" + "|".join(re.escape(w).replace(r"\ ", r"\s+") for w in sorted(
     _T["home"]["before"], key=len, reverse=True)) + r")|\d|\))[\s,!]*$")
+#: a date just before "from" ("Still March 19-23 from Philly"): its number is no head count ("4 of us from …")
+_DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|nov|dec)[a-z]*\.?\s+\d{1,2}(?:st|nd|rd|th)?"
+                          r"(?:\s*(?:-|–|to|through|thru|until|till)\s*\d{1,2}(?:st|nd|rd|th)?)?[\s,]*$|\d{1,2}/\d{1,2}[\s,]*$")
 #: who lives where: "I live in", "we're living in" (the start) against "my sister lives in" (the destination)
 _WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've|we've)\b(?:\s+(?:am|are|have|been|now|currently|"
                             r"still|both|all|actually|also|already)){0,3}\s*$|"
@@ -132,7 +135,7 @@ def _who(head: str, role: str, cue: str, n: int) -> tuple[str, str]:
     """The role a cue gives, read with who it is about: "a couple from Melbourne" is where they are from
     ("home"), "my sister lives in Denver" is where the trip goes, "we live in Tampa" where it starts."""
     before = re.sub(r"(?:[a-z0-9']+\W*){%d}$" % n, "", head) if n else head
-    if cue == "from" and _HOME_BEFORE.search(before):
+    if cue == "from" and _HOME_BEFORE.search(before) and not _DATE_BEFORE.search(before):
         return "home", "… from"
     if cue in _LIVE_CUES:
         if _WRITER_BEFORE.search(before):

@@ -625,3 +625,47 @@ ROUTE_GIVEN_AGAIN = [
 @_cases(ROUTE_GIVEN_AGAIN)
 def test_a_route_given_again_after_a_correction(tp, q, want):
     check(tp, q, **want)
+
+
+#: a date just before "from" is no head count: "March 19-23 from Philly" is where the trip starts
+DATE_THEN_FROM = [
+    ("Update from Dave: still March 19-23 from Philly, but Tampa instead", {"org": "Philadelphia", "dest": "Tampa"}),
+    ("to Denver march 3-5 from Dallas", {"org": "Dallas", "dest": "Denver"}),
+    ("Tampa, Mar 4 - 6 from Atlanta, 2 ppl", {"org": "Atlanta", "dest": "Tampa"}),
+    ("Chicago trip, March 10th to 12th from Detroit", {"org": "Detroit", "dest": "Chicago"}),
+    ("Note from Jen: Boston, 3/4 from Albany, 3 days", {"org": "Albany", "dest": "Boston"}),
+    ("Austin, march 3 through 5 from Houston", {"org": "Houston", "dest": "Austin"}),
+    ("Message from Sam. Seattle March 7-9 from Spokane", {"org": "Spokane", "dest": "Seattle"}),
+    ("Miami, mar 3 till 5, from Orlando", {"org": "Orlando", "dest": "Miami"}),
+    ("Savannah Mar. 12-14 from Charlotte", {"org": "Charlotte", "dest": "Savannah"}),
+    ("to Nashville on March 3rd from Memphis, back the 5th", {"org": "Memphis", "dest": "Nashville"}),
+    ("Memphis, 4 of us from Little Rock, March 3-5", {"org": "Little Rock", "dest": "Memphis"}),
+]
+
+
+@_cases(DATE_THEN_FROM)
+def test_a_date_before_from_is_no_head_count(tp, q, want):
+    check(tp, q, **want)
+
+
+#: working from a place is being there: "work from Miami for 5 days" is the destination
+WORK_FROM = [
+    ("Next month I want to work from Miami for 5 days. From Chicago.", {"org": "Chicago", "dest": "Miami"}),
+    ("I'd like to work remotely from Denver March 3-7, I live in Dallas", {"org": "Dallas", "dest": "Denver"}),
+    ("working from Austin for a week from March 3, leaving Houston", {"org": "Houston", "dest": "Austin"}),
+    ("we both work remotely, so we'd work from Savannah March 3-5, coming from Atlanta", {"org": "Atlanta", "dest": "Savannah"}),
+    ("a workation: work from Key West March 3-7, from Miami", {"org": "Miami", "dest": "Key West"}),
+    ("I'll be working remotely from Seattle March 3-5; I'm from Portland", {"org": "Portland", "dest": "Seattle"}),
+    ("want to work out of Nashville for 3 days from March 3, from Memphis", {"org": "Memphis", "dest": "Nashville"}),
+    ("Work-from-Phoenix week! From Denver, March 3-9", {"org": "Denver", "dest": "Phoenix"}),
+    ("could I work from Boston March 3-5? I'm in New York", {"org": "New York", "dest": "Boston"}),
+    ("remote work from Chicago March 3-5, leaving Detroit", {"org": "Detroit", "dest": "Chicago"}),
+    # "work" as a noun leaves "from" its own
+    ("a trip for work from Kansas City to St. Louis March 22-24", {"org": "Kansas City", "dest": "St. Louis"}),
+    ("off work from Boston to Denver March 3-5", {"org": "Boston", "dest": "Denver"}),
+]
+
+
+@_cases(WORK_FROM)
+def test_working_from_a_place_is_being_there(tp, q, want):
+    check(tp, q, **want)
