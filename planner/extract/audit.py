@@ -55,6 +55,9 @@ _PEOPLE_NEAR = re.compile(r"\b(?:people|persons?|ppl|pax|adults?|kids?|children|
                           r"others|more)\b")
 _DAYS_NEAR = re.compile(r"\b(?:days?|nights?|weeks?)\b")
 _CITIES_NEAR = re.compile(r"\b(?:cities|city|stops|places)\b")
+#: words of time around a number that may make it a year ("next year (2023)", "in 2023", "March 2023")
+_YEAR_WORDS = re.compile(r"\b(?:years?|yr|in|by|until|till|since|next|this|spring|summer|fall|autumn|winter|"
+                         + "|".join(sorted(MONTHS, key=len, reverse=True)) + r")\b")
 _MONTH = re.compile(r"\b(" + "|".join(sorted((m for m in MONTHS if m != "may"), key=len, reverse=True)) + r")\b\.?")
 _WEEKDAY = re.compile(r"\b(mon|tues?|wed|thurs?|fri|sat|sun)(?:day|nesday|rsday|urday)?\b")
 _WEEKDAY_NAMES = {"mon": 0, "tue": 1, "tues": 1, "wed": 2, "thu": 3, "thur": 3, "thurs": 3, "fri": 4, "sat": 5, "sun": 6}
@@ -217,6 +220,14 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                     r"\b(?:flight|flights) (?:dates?|times?|prices?|costs?)\b|\b(?:drive|driving) (?:time|distance)\b",
                     t.norm[sp.start:sp.end + 12]):
                 _flag(out, "transportation", f"{t.quote(sp.start, sp.end)!r}: is this a wish about how to travel?")
+                break
+    # ---- a budget that is a year beside words of time ("Next year (2023)", "in 2023"): which is it?
+    b = out["budget"]
+    if b.value is not None and not b.uncertain and 2015 <= b.value <= 2035 and b.evidence and re.fullmatch(
+            r"\(?\s*(?:19|20)\d\d\s*\)?", b.evidence.strip()):
+        for m in re.finditer(r"\b" + str(int(b.value)) + r"\b", t.norm):
+            if _YEAR_WORDS.search(t.norm[max(0, m.start() - 20):m.end() + 20]):
+                _flag(out, "budget", f"{t.quote(m.start(), m.end())!r} may be a year, not the budget")
                 break
     # ---- "party" beside no parties rule ("it's a birthday party"): is it one?
     if "parties" not in (out["house_rule"].value or []) and not out["house_rule"].uncertain:

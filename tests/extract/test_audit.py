@@ -112,3 +112,28 @@ def test_more_guards(demo, text, field):
 def test_the_negation_guard_knows_double_negation_and_idioms(demo, extra):
     got, r = flagged(demo, BASE + extra)
     assert "house_rule" not in got and r.value("house_rule"), (extra, r.fields["house_rule"])
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize("text", [
+    "Next year (2023), first week of April, Seattle to Spokane, 3 days, 2 people",
+    "Seattle to Spokane, 3 days, 2 people, sometime next year (2023)",
+    "Boston to Denver, 3 days, 2 ppl, (2024) in spring",
+    "we'd go in (2023), Miami to Tampa, 3 days, 2 people",
+    "Chicago to Detroit 3 days 2 people, by 2023",
+    "Austin to Dallas, 3 days, 2 people. This year, 2022.",
+    "Reno to Sacramento, 3 days, 2 people, summer 2023",
+    "Denver to Phoenix, 3 days, 2 people, until 2023",
+    "Tampa to Orlando, 3 days, 2 people — March, 2023",
+    "Houston to Austin, 3 days, 2 people, (2022) march",
+])
+def test_a_year_read_as_the_budget_is_asked(tp, text):
+    """A bare number that may be a year, beside words of time, is no budget in silence."""
+    f = parse_request(text, tp).fields["budget"]
+    assert f.value is None or f.uncertain, (f.value, f.note)
+
+
+@pytest.mark.shared
+def test_a_bare_budget_beside_no_word_of_time_stays(tp):
+    f = parse_request("Seattle to Spokane in March, 3 days 2 people 2000", tp).fields["budget"]
+    assert f.value == 2000 and not f.uncertain
