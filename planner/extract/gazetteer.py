@@ -74,6 +74,8 @@ _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|
                           r"->|=>|>)\s*$")
 _SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b|-\s*[a-z])")
 #: a form's cue before a code ("Destination: DEN", "From: SEA")
+#: what joins two places of a route: "SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"
+_ROUTE_GAP = re.compile(r"\s*(?:-+|–|—|->|=>|>|/)\s*")
 _FORM_CUE = re.compile(r"\b(?:from|to|origin|destination|dest|departure|departing|arrival|arriving|return)\s*:?\s*$")
 #: words after a lower-case short name or code that leave it a name by itself ("from la march 20", "to dc 2 ppl")
 _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next", "this", "trip", "solo", "me", "us",
@@ -220,6 +222,11 @@ class Gazetteer:
         return out
 
     @cached_property
+    def _joined(self) -> dict[str, tuple[str, ...]]:
+        """A name of several words, its spaces left out ("sanantonio") -> its key."""
+        return {"".join(k): k for k in self._index if len(k) > 1}
+
+    @cached_property
     def _keys_by_len(self) -> dict[int, list[tuple[str, ...]]]:
         out: dict[int, list[tuple[str, ...]]] = {}
         for key in self._index:
@@ -251,9 +258,15 @@ class Gazetteer:
         """Every place named in the request, longest match first, left to right."""
         toks = self.tokens(text)
         out: list[Mention] = []
+        paired = self._code_pairs(toks, text)
         i = 0
         while i < len(toks):
             hit = self._match_at(toks, i, text)
+            if hit is None and i in paired:
+                out.append(Mention((self._codes[toks[i].key.upper()][0],), toks[i].start, toks[i].end, toks[i].raw,
+                                   kind="city"))
+                i += 1
+                continue
             if hit is None:
                 tok = toks[i]
                 prev = out[-1] if out else None
@@ -284,6 +297,36 @@ class Gazetteer:
         self._partials(toks, out, text)
         self._fuzzy(toks, out, text)
         out.sort(key=lambda m: m.start)
+        return out
+
+    def _code_pairs(self, toks: list[_Tok], text: Text) -> set[int]:
+        """Two airport codes a route joins ("SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"): both cities,
+        even a code that is also a word ("sea", "den"), for the two agree; one such word alone is not read. A code
+        that is no word before "to"/"from" and a place's name is one too ("atl from savannah")."""
+        def code(k: int) -> bool:
+            """A code by itself: not part of a word ("in-law") nor of a longer name ("las vegas"); or a short
+            name of three letters ("SLC")."""
+            t = toks[k]
+            if len(t.key) != 3 or not t.key.isalpha() or "-" in t.gap:
+                return False
+            hit = self._match_at(toks, k, text)
+            return hit[1] == 1 if hit is not None else t.key.upper() in self._codes
+
+        out: set[int] = set()
+        for i, a in enumerate(toks[:-1]):
+            if not code(i):
+                continue
+            b = toks[i + 1]
+            if len(b.key) == 3 and _ROUTE_GAP.fullmatch(b.gap) and b.key != a.key and (  # "day-to-day" is no route
+                    b.key.upper() in self._codes and self._match_at(toks, i + 1, text) is None
+                    or (hit := self._match_at(toks, i + 1, text)) is not None and hit[1] == 1):
+                out |= {i, i + 1}
+            elif b.key in ("to", "from", "2") and i + 2 < len(toks) and code(i + 2) and toks[i + 2].key != a.key \
+                    and b.gap.isspace():
+                out |= {i, i + 2}
+            elif b.key in ("to", "from", "2") and i + 2 < len(toks) and self._match_at(toks, i, text) is None and (
+                    a.raw.isupper() or a.key.upper() not in NOT_CODES) and self._match_at(toks, i + 2, text) is not None:
+                out.add(i)  # "atl from savannah": a code, then a route's word and a place's name
         return out
 
     def _match_at(self, toks: list[_Tok], i: int, text: Text) -> tuple[Mention, int] | None:
@@ -353,7 +396,7 @@ class Gazetteer:
                 and re.fullmatch(r"[ \t-]*", toks[i + 1].gap) is not None)
             capital = tok.raw[:1].isupper()
             if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES
-                    or not (capital or cued)):
+                    or not (capital or cued or tok.key in self._joined)):
                 i += 1
                 continue
             alone = self._alone(toks, i)
@@ -386,6 +429,18 @@ class Gazetteer:
                 i += 1  # "in the North End" is a part of town, not a misspelt North Bend
                 continue
             best: tuple[float, int, tuple[str, ...]] | None = None
+            # a name of several words written as one ("sanantonio", "newyork", "Sanfransisco"): read, and confirmed
+            # unless it is the name exactly, its spaces left out
+            joined = self._joined.get(tok.key) if len(tok.key) >= 6 else None
+            if joined is None and len(tok.key) >= 8:
+                near = process.extractOne(tok.key, list(self._joined), scorer=fuzz.ratio, score_cutoff=88)
+                joined = self._joined[near[0]] if near is not None and near[0][0] == tok.key[0] else None
+            if joined is not None:
+                found.append(Mention(tuple(sorted(self._index[joined], key=lambda p: p.kind)), tok.start, tok.end,
+                                     tok.raw, fuzzy="".join(joined) != tok.key))
+                taken.append((tok.start, tok.end))
+                i += 1
+                continue
             for n in range(1, 4):
                 window = toks[i:i + n]
                 if len(window) < n or not all(free(t) for t in window):

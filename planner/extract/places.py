@@ -25,10 +25,23 @@ DEST_CUES = tuple(_T["roles"]["dest"])
 NO_ROLE_CUES = tuple(_T["roles"]["none"])
 _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
                + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
+#: the words after a place that put it in a past trip ("Dallas last month", "Miami in 2019", "Phoenix once, ...")
+_PAST_AFTER = re.compile(r"\s*(?:last\s+(?:year|month|week|weekend|summer|fall|autumn|winter|spring|time|christmas|"
+                         r"thanksgiving|easter|may|june|july|august|september|october|november|december)|"
+                         r"in\s+(?:19|20)(?!22)\d\d|(?:a\s+few\s+|two\s+|\d+\s+)?years?\s+ago|a\s+while\s+(?:ago|back)|"
+                         r"at\s+christmas|(?:before|once)(?=\s*[,.;!?]|\s*$))\b")
+#: the words of a correction that turn a route round ("other way around", "vice versa", "the reverse")
+_REVERSAL = re.compile(r"\b(?:other\s+way\s+a?round|vice\s+versa|reverse|backwards|the\s+opposite)\b")
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
-_AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]],
+_AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]]
+                     + [(c, "home") for c in _T["roles"]["home_after"]] + [(c, "none") for c in _T["roles"]["none_after"]],
                      key=lambda c: -len(c[0]))
-_AFTER_CUE_RX = [(re.compile(r"\s*,?\s*" + re.escape(c).replace(r"\ ", r"\s+") + r"\b"), c, role) for c, role in _AFTER_CUES]
+#: the words right after a name that say what it is ("Boston based", "Dallas-based", "Atlanta native", "Orlando is
+#: off", "Key West instead") stand right after it; the longer sentences ("…, is where we live") may follow a comma
+_TIGHT = frozenset(_T["roles"]["home_after"] + _T["roles"]["none_after"] + [
+    c for c in _T["roles"]["org_after"] + _T["roles"]["dest_after"] if not c.startswith(("is ", "'s ", "for "))])
+_AFTER_CUE_RX = [(re.compile((r"\s*" if c in _TIGHT else r"\s*,?\s*") + re.escape(c).replace(r"\ ", r"\s+")
+                             + r"(?![a-z])"), c, role) for c, role in _AFTER_CUES]
 _ORG_PATTERNS = [re.compile(p) for p in _T["roles"]["org_patterns"]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
@@ -37,6 +50,9 @@ _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|t
 #: "a couple from Melbourne", "Hello from Melbourne": where people are from (the start only when nothing else is)
 _HOME_BEFORE = re.compile(r"(?:\b(?:" + "|".join(re.escape(w).replace(r"\ ", r"\s+") for w in sorted(
     _T["home"]["before"], key=len, reverse=True)) + r")|\d|\))[\s,!]*$")
+#: a date just before "from" ("Still March 19-23 from Philly"): its number is no head count ("4 of us from …")
+_DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|nov|dec)[a-z]*\.?\s+\d{1,2}(?:st|nd|rd|th)?"
+                          r"(?:\s*(?:-|–|to|through|thru|until|till)\s*\d{1,2}(?:st|nd|rd|th)?)?[\s,]*$|\d{1,2}/\d{1,2}[\s,]*$")
 #: who lives where: "I live in", "we're living in" (the start) against "my sister lives in" (the destination)
 _WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've|we've)\b(?:\s+(?:am|are|have|been|now|currently|"
                             r"still|both|all|actually|also|already)){0,3}\s*$|"
@@ -69,9 +85,22 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
+    if _PAST_AFTER.match(tail):  # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip
+        return "none", "a past trip"
+    home = None
     for rx, cue, role in _AFTER_CUE_RX:
         if rx.match(tail) or (cue.startswith("'") and tail.startswith(cue)):
+            if role == "home":  # "Atlanta native", "a Houston family": where they are from, unless a cue says more
+                home = ("home", "… " + cue)
+                break
             return role, cue
+    if home is not None:
+        role, cue = _cue_before(text, mention, head, tail, s0, s1)
+        return (role, cue) if role is not None else home
+    return _cue_before(text, mention, head, tail, s0, s1)
+
+
+def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1: int) -> tuple[str | None, str | None]:
     # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
     stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
     if stop is not None:
@@ -106,7 +135,7 @@ def _who(head: str, role: str, cue: str, n: int) -> tuple[str, str]:
     """The role a cue gives, read with who it is about: "a couple from Melbourne" is where they are from
     ("home"), "my sister lives in Denver" is where the trip goes, "we live in Tampa" where it starts."""
     before = re.sub(r"(?:[a-z0-9']+\W*){%d}$" % n, "", head) if n else head
-    if cue == "from" and _HOME_BEFORE.search(before):
+    if cue == "from" and _HOME_BEFORE.search(before) and not _DATE_BEFORE.search(before):
         return "home", "… from"
     if cue in _LIVE_CUES:
         if _WRITER_BEFORE.search(before):
@@ -176,11 +205,31 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue = "dest", "… cities"
     # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
     for c in text.corrections:
-        back = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest")]
-        new = next((m for m in mentions if c.after[0] <= m.start < c.after[1]), None)
-        # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver)
-        if back and new is not None and new.role is None and re.fullmatch(r"[\s,?.!-]*", text.norm[back[-1].end:c.before[1]]):
-            new.role, new.cue = back[-1].role, "correction"
+        said = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest", None)]
+        later = [m for m in mentions if c.after[0] <= m.start < c.after[1]]
+        if _REVERSAL.search(text.norm[c.before[1]:c.after[0]]):
+            # "Denver to Austin, wait, other way around": the route turned round, or given again after the words
+            if not later and len(said) == 2 and {said[0].role, said[1].role} in ({None, "dest"}, {None, "org"}):
+                said[0].role, said[1].role = "org", "dest"  # the route as written, before it is turned
+            for m in said:
+                if later:
+                    m.role, m.cue = "none", "taken back"
+                elif m.role in ("org", "dest"):
+                    m.role, m.cue = ("dest" if m.role == "org" else "org"), "turned round"
+            continue
+        if len(said) >= 2 and len(later) >= 2:
+            # "Columbus to Indy... or actually Cincinnati to Indy": a whole route given again takes back the first
+            for m in said:
+                m.role, m.cue = "none", "taken back"
+            continue
+        new = later[0] if later else None
+        # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver);
+        # the one said after it takes its part ("from Tampa, no, Sarasota, to Atlanta", "Vegas? Kidding. Reno")
+        if said and new is not None and re.fullmatch(r"[\s,?.!-]*", text.norm[said[-1].end:c.before[1]]) and (
+                new.role is None or new.role == said[-1].role):
+            if new.role is None and said[-1].role is not None:
+                new.role, new.cue = said[-1].role, "correction"
+            said[-1].role, said[-1].cue = "none", "taken back"
     # "heading lansing to detroit": a place a loose cue leads to, followed by "to <place>", is the origin
     for a, b in itertools.pairwise(mentions):
         if a.role == "dest" and a.cue in ("heading", "going", "go", "travelling", "traveling", "headed") and \
@@ -199,7 +248,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             continue
         b = mentions[k + 1] if k + 1 < len(mentions) else None
         gap = text.norm[a.end:b.start] if b is not None else ""
-        if (b is not None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to)\s*", gap)) or re.match(
+        if (b is not None and re.fullmatch(r"\s*,?\s*(?:->|=>|>|to|2)\s*", gap)) or re.match(
                 r"\s*,?\s*(?:->|=>|>|to)\s+[a-z]", text.norm[a.end:a.end + 12]) and not any(
                     m.role == "org" for m in mentions):
             a.role, a.cue = "org", "… to"
@@ -238,6 +287,11 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
         choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus|maybe|perhaps|possibly)\b(?!\s+rather)[^.;!?,]{0,40}", gap)
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
+            a.undecided = b.undecided = True
+    # "Nashville, Knoxville or Chattanooga", "Reno/Sacramento/San Francisco": a list that ends in a choice is one
+    for a, b in reversed(list(itertools.pairwise(mentions))):
+        if a.role != "org" and (b.undecided or re.fullmatch(r"\s*/\s*", text.norm[a.end:b.start]) and a.role == b.role is None) and \
+                re.fullmatch(r"\s*[,/]\s*", text.norm[a.end:b.start]):
             a.undecided = b.undecided = True
     # "Denver or Boulder" when the database has no Boulder: still a choice not made
     for m in mentions:

@@ -7,7 +7,9 @@ flying", "open to flying or driving") cancels it, and a hedge ("maybe", "not sur
 uncertain. TravelPlanner reads a preference not to ("we'd prefer not to fly") as a refusal ("no
 flight"), and so does tripsmt; a comparison ("we'd rather take the train than the car") prefers one
 mode without refusing the other: no rule, asked. Saying how they go ("we'll fly out of Los Angeles")
-is no wish; "flights only", "wanna fly", "flight pls" are. A wish tripsmt's spec cannot hold
+is no wish; "flights only", "wanna fly", "flight pls" are. A refusal made soft in its sentence ("no
+flying if possible", "I'd rather not fly but will if I have to") is kept and asked; one taken back
+("we won't drive. jk") is none. A wish tripsmt's spec cannot hold
 ("non-smoking", "seafood") is noted, never stored as something else.
 
 Children: a traveller under 10 named by age ("our 3 yr old", "a 9 month old") or by a word for a
@@ -100,6 +102,10 @@ def _age(word: str) -> int | None:
 _ROOMS = _T["rooms"]
 _PLACES = alternation(_ROOMS["places"], boundary=False)
 _ROOM_KINDS = tuple(_ROOMS["kinds"])
+_PLACE_WORDS = tuple(w for w in _ROOMS["places"] if w.isalpha())
+_NOT_PLACES = frozenset(_ROOMS["not_places"])
+_FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
+_NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
     ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
@@ -118,7 +124,10 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
 )
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
-NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"])
+NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
+#: a refusal made soft ("if possible", "but will if I have to") is kept and asked; one taken back ("jk") is dropped
+CONCESSIONS = re.compile(_T["transport"]["concessions"])
+RETRACTIONS = re.compile(_T["transport"]["retractions"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
@@ -420,6 +429,16 @@ def room_type(text: Text) -> Wish:
             elif not neg:
                 positive.append((value, span))
     notes: list[str] = []
+    # "a whole apartmnet", "our own cotage": a slip in the word for the place rented whole, read and confirmed
+    for m in re.finditer(rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+([a-z]{{5,12}})\b", s):
+        span = Span(m.start(), m.end())
+        word = m.group(1)
+        if word in _PLACE_WORDS or any(span.overlaps(p[1]) for p in positive) or _negated(text, m.start(), m.end(), 5):
+            continue
+        if near_word(word, _PLACE_WORDS, not_words=_NOT_PLACES) is not None:
+            positive.append(("entire room", span))
+            hedged = True
+            notes.append(f"read {text.quote(m.start(1), m.end(1))!r} as a place rented whole")
     # "a privte room", "shraed rooms": a slip in the word for the kind, read and confirmed
     for m in re.finditer(r"\b([a-z]{5,9})\s+(?:rooms?|dorms?|accommodations?)\b", s):
         kind = near_word(m.group(1), _ROOM_KINDS, not_words=frozenset({"shaped", "sharer", "entree", "priced"}))
@@ -492,6 +511,18 @@ def _transportation(text: Text) -> Wish:
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
+    taken_back, soft = [], []
+    for value, spans in banned.items():
+        kept = [sp for sp in spans if not RETRACTIONS.match(s, sp.end)]
+        taken_back += [sp for sp in spans if sp not in kept]
+        banned[value] = kept
+        for sp in kept:
+            a, b = text.sentence_of(sp.start)
+            if (c := CONCESSIONS.search(s, a, max(b, sp.end))) is not None:
+                soft.append(f"{text.quote(c.start(), c.end())!r} makes {text.quote_span(sp)!r} soft: a rule or a wish?")
+    if taken_back and not any(banned.values()):
+        return Wish(None, None, False, [f"{text.quote_span(taken_back[0])!r} is taken back"], True, taken_back)
+    hedged = hedged or bool(soft)
     hits = [k for k, v in banned.items() if v]
     wish = FLIGHT_WISH.search(s)
     if wish is not None and (_negated(text, wish.start(), wish.end()) or FLIGHT_KINDS.search(s)):
@@ -517,7 +548,7 @@ def _transportation(text: Text) -> Wish:
                     ["the request rules out both flights and self-driving; tripsmt's spec holds one: kept 'no flight'"],
                     True, spans)
     spans = banned[hits[0]]
-    return Wish(hits[0], _cover(spans), hedged, [], True, spans)
+    return Wish(hits[0], _cover(spans), hedged, soft[:1], True, spans)
 
 
 # ------------------------------------------------------------------ cuisines
@@ -536,10 +567,21 @@ def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
         if name not in found:
             found.append(name)
             spans.append(Span(m.start(), m.end()))
+    # "itallian food", "mexcian restaurants": a slip in a cuisine's name beside a food word, read and confirmed
+    lower = {c.lower(): c for c in known}
+    slips = []
+    for m in re.finditer(rf"\b([a-z]{{5,14}})\s+(?:[a-z]+\s+)?{_FOOD_WORDS}", s):
+        word = m.group(1)
+        name = lower.get(near_word(word, list(lower), not_words=_NOT_CUISINES) or "") if word not in lower else None
+        if name is None or name in found or _negated(text, m.start(), m.end(), 4):
+            continue
+        found.append(name)
+        spans.append(Span(m.start(1), m.end(1)))
+        slips.append(f"read {text.quote(m.start(1), m.end(1))!r} as {name}")
     for m in UNSUPPORTED_FOOD.finditer(s):
         notes.append(f"{text.quote(m.start(), m.end())!r} is not one of the cuisines a spec can require "
                      f"({', '.join(known)})")
     topic = bool(found or notes or re.search(r"\b(?:food|cuisines?|restaurants?|eat|dining|dine|meals?)\b", s))
     if not found:
         return Wish(None, notes=notes, topic=topic)
-    return Wish(found, _cover(spans), False, notes, True, spans)
+    return Wish(found, _cover(spans), bool(slips), slips + notes, True, spans)
