@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from tripsmt.cli import bench, db, doctor, domain, eval as eval_cmd, model, parse, plan, sandbox, solve
+from tripsmt.cli import bench, db, doctor, domain, eval as eval_cmd, export, model, parse, plan, sandbox, solve
 from tripsmt.cli.common import TYPER_SETTINGS, TripsmtGroup, exit_codes_help
 from tripsmt.cli import repair as repair_cmd
 
@@ -28,6 +28,7 @@ app.command("eval")(eval_cmd.eval_command)
 app.command("solve")(solve.solve_command)
 app.command("parse")(parse.parse_command)
 app.command("plan")(plan.plan_command)
+app.command("export")(export.export_command)
 
 
 def _version() -> str:

@@ -28,8 +28,8 @@ from tripsmt.cli.common import (
     print_json,
     reported_errors,
 )
+from tripsmt.cli.export import ExportFormatOption, ExportOption, ForceOption, UnverifiedOption
 from tripsmt.planner.errors import ExitCode
-
 
 BackendOption = typer.Option(
     "llama-cpp", "--backend",
@@ -61,6 +61,10 @@ def plan_command(
     rules: Rules = RulesOption("timeline"),
     max_rounds: int = typer.Option(10, "--max-rounds", min=1, max=100, help="rounds of the repair dialogue when no plan exists"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
+    export: Optional[str] = ExportOption,
+    export_format: Optional[str] = ExportFormatOption,
+    force: bool = ForceOption,
+    unverified: bool = UnverifiedOption,
 ) -> None:
     """Plan a trip from a request in plain English, offline, and verify the plan.
 
@@ -76,6 +80,7 @@ def plan_command(
     verification, 70 internal error, 130 interrupted.
     """
     from tripsmt.cli.common import objective_of
+    from tripsmt.cli.export import check_export, export_result
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import read_request
     from tripsmt.planner.pipeline import plan_request
@@ -94,6 +99,7 @@ def plan_command(
             from tripsmt.planner.files import check_output
 
             check_output(out, "--out", inputs)
+        check_export(export, export_format, force, inputs, json_out)
         interactive = query != "-" and sys.stdin.isatty() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
@@ -146,6 +152,8 @@ def plan_command(
                 outcome.spec = session.result.spec
         if out is not None:
             write_json(out, outcome.to_dict(), inputs=inputs)
+        if export is not None:
+            export_result(outcome.to_dict(), export, export_format, force, unverified, inputs)
         if json_out:
             print_json(outcome.to_dict())
         elif repaired:

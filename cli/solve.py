@@ -25,6 +25,7 @@ from tripsmt.cli.common import (
     print_json,
     reported_errors,
 )
+from tripsmt.cli.export import ExportFormatOption, ExportOption, ForceOption, UnverifiedOption
 from tripsmt.planner.errors import ExitCode, SpecError
 
 #: Z3's reason when Ctrl-C cancelled its check (it catches SIGINT itself while it runs)
@@ -41,6 +42,10 @@ def solve_command(
     any_plan: bool = AnyOption,
     rules: Rules = RulesOption("timeline"),
     full: bool = typer.Option(False, "--full", help="show every entry of every day and every check"),
+    export: Optional[str] = ExportOption,
+    export_format: Optional[str] = ExportFormatOption,
+    force: bool = ForceOption,
+    unverified: bool = UnverifiedOption,
 ) -> None:
     """Solve a query spec with Z3 and verify the plan independently.
 
@@ -50,6 +55,7 @@ def solve_command(
     70 internal error, 130 interrupted.
     """
     from tripsmt.cli.common import objective_of
+    from tripsmt.cli.export import check_export, export_result
     from tripsmt.planner.render import render_result
     from tripsmt.planner.repair.rules import offer_travelplanner_plan
     from tripsmt.planner.solve import solve_and_verify
@@ -65,6 +71,7 @@ def solve_command(
             if choice.is_bundled_demo and exc.message.split(": ")[-1].startswith(("unknown city", "unknown state")):
                 exc.hint = (f"{exc.hint}; " if exc.hint else "") + "this ran on the bundled demo database: pass --db"
             raise
+        check_export(export, export_format, force, [spec_file, path], json_out)
         with console.status("solving…", spinner="dots") if not json_out else nullcontext():
             result = solve_and_verify(spec, path, timeout=timeout, prefer=objective, rules=rules.value,
                                       alternatives=objective != "any")
@@ -75,7 +82,9 @@ def solve_command(
         if json_out:
             print_json(result.to_dict())
         else:
-            console.print(render_result(result, full=full))
+            (err_console if export == "-" else console).print(render_result(result, full=full))
+        if export is not None:
+            export_result(result.to_dict(), export, export_format, force, unverified, [spec_file, path])
     if result.status == "unsat":
         raise typer.Exit(int(ExitCode.NO_PLAN))
     if result.status != "sat":

@@ -41,7 +41,7 @@ LAYERS = [
     ["verify", "evaluate"],
     ["extract", "settle", "render"],
     ["encode", "objective", "itinerary", "solve"],
-    ["travel", "repair"],
+    ["travel", "repair", "export"],
     ["domains", "engine"],
     ["pipeline", "bench"],
 ]

@@ -188,6 +188,8 @@ class Verdict:
             "notes": {k: list(r.notes) for k, r in self.checks.items() if r.notes},
             "total_cost": total,
             "budget": self.spec.budget,
+            # each priced entry as the budget check counts it (what exports show per day)
+            "costs": [{"day": c.day, "item": c.item, "amount": c.amount} for c in self.costs],
             **({"rules": self.rules, "timeline": {k: r.as_bool() for k, r in self.timeline.items()}}
                if self.timeline else {}),
         }

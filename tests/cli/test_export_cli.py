@@ -1,0 +1,110 @@
+"""``tripsmt export`` and the ``--export`` option of ``solve``: files, refusals, exit codes."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from tests.export.readback import calendar_description, check_ics, money_words, read_ics
+from tripsmt.cli.app import app
+
+ROOT = Path(__file__).resolve().parents[2]
+SPEC = str(ROOT / "examples" / "demo_trip.json")
+runner = CliRunner()
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory) -> Path:
+    r = runner.invoke(app, ["solve", SPEC, "--json"])
+    assert r.exit_code == 0, r.output
+    path = tmp_path_factory.mktemp("export") / "plan.json"
+    path.write_text(r.stdout)
+    return path
+
+
+def test_solve_exports_by_suffix_and_never_overwrites(tmp_path):
+    out = tmp_path / "trip.ics"
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(out)])
+    assert r.exit_code == 0, r.output
+    first = out.read_text()
+    assert first.startswith("BEGIN:VCALENDAR")
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(out)])
+    assert r.exit_code == 2 and "exists" in r.output and "--force" in r.output
+    assert out.read_text() == first
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(out), "--force"])
+    assert r.exit_code == 0, r.output
+
+
+def test_solve_refuses_an_unknown_format_before_solving(tmp_path):
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(tmp_path / "trip.txt")])
+    assert r.exit_code == 2 and "cannot tell the export format" in r.output
+    assert "verified plan" not in r.output
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(tmp_path / "trip.txt"), "--format", "ics"])
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "trip.txt").read_text().startswith("BEGIN:VCALENDAR")
+
+
+def test_export_a_saved_plan_to_a_file_and_to_stdout(saved, tmp_path):
+    data = json.loads(saved.read_text())
+    out = tmp_path / "out" / "trip.ics"
+    r = runner.invoke(app, ["export", str(saved), "--to", "ics", "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    check_ics(out.read_text(), data)
+    r = runner.invoke(app, ["export", str(saved), "--to", "ics"])
+    assert r.exit_code == 0
+    check_ics(r.stdout, data)
+
+
+def test_export_refuses_its_own_input_and_a_folder(saved, tmp_path):
+    before = saved.read_text()
+    r = runner.invoke(app, ["export", str(saved), "--to", "ics", "--out", str(saved), "--force"])
+    assert r.exit_code == 2 and "input" in r.output
+    assert saved.read_text() == before
+    r = runner.invoke(app, ["export", str(saved), "--to", "ics", "--out", str(tmp_path)])
+    assert r.exit_code == 2 and "folder" in r.output
+
+
+def test_an_unverified_plan_needs_unverified(saved, tmp_path):
+    data = json.loads(saved.read_text())
+    data["verified"] = False
+    data["verification"]["passed"] = False
+    data["verification"]["reasons"] = {"valid_cost": "over the budget"}
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    out = tmp_path / "bad.ics"
+    r = runner.invoke(app, ["export", str(bad), "--out", str(out)])
+    assert r.exit_code == 6 and "--unverified" in r.output
+    assert not out.exists()
+    r = runner.invoke(app, ["export", str(bad), "--out", str(out), "--unverified"])
+    assert r.exit_code == 0, r.output
+    assert "NOT VERIFIED" in out.read_text()
+
+
+def test_a_bench_line_is_verified_against_its_query(saved, tmp_path):
+    data = json.loads(saved.read_text())
+    spec = json.loads(Path(SPEC).read_text())
+    queries = tmp_path / "queries.jsonl"
+    queries.write_text(json.dumps({**spec, "idx": 7}) + "\n")
+    plans = tmp_path / "plans.jsonl"
+    plans.write_text(json.dumps({"idx": 7, "plan": data["plan"]}) + "\n")
+    out = tmp_path / "line.ics"
+    r = runner.invoke(app, ["export", str(plans), "--idx", "7", "--queries", str(queries), "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    text = out.read_text()
+    assert text.count("CATEGORIES:flight") == 2 and "VERIFIED" in text
+    desc = calendar_description(read_ics(text))
+    assert f"Total: {money_words(data['verification']['total_cost'])}" in desc
+    r = runner.invoke(app, ["export", str(plans), "--idx", "8", "--queries", str(queries), "--out", str(out), "--force"])
+    assert r.exit_code == 2 and "idx 8" in r.output
+    r = runner.invoke(app, ["export", str(plans), "--out", str(tmp_path / "x.ics")])
+    assert r.exit_code == 2
+
+
+def test_a_result_without_a_plan_is_refused(tmp_path):
+    f = tmp_path / "unsat.json"
+    f.write_text(json.dumps({"status": "unsat", "plan": None}))
+    r = runner.invoke(app, ["export", str(f), "--to", "ics"])
+    assert r.exit_code == 2 and "no plan" in r.output
