@@ -8,7 +8,9 @@ from typing import Optional
 
 import typer
 
-from tripsmt.cli.common import DbOption, choose_db, err_console, reported_errors
+from rich.markup import escape
+
+from tripsmt.cli.common import DbOption, choose_db, console, err_console, reported_errors
 
 
 class ExportTo(str, Enum):
@@ -57,8 +59,8 @@ def export_command(
         check_target(out, force, inputs)
         doc = load_saved(plan_file, idx=idx, queries=queries, db=database)
         write_export(doc, out, fmt, force=force, unverified=unverified, inputs=inputs)
-        if out != "-":
-            err_console.print(f"[green]wrote[/] {out} ({fmt.description.split(':')[0]})", highlight=False)
+        if out != "-":  # (stdout is free: the export went to the file)
+            console.print(f"[green]wrote[/] {escape(out)} ({fmt.description.split(':')[0]})", highlight=False)
 
 
 def export_result(data: dict, out: str, fmt: Optional[str], force: bool, unverified: bool, inputs: list) -> None:
@@ -67,11 +69,11 @@ def export_result(data: dict, out: str, fmt: Optional[str], force: bool, unverif
     from tripsmt.planner.export import from_result, write_export
 
     if data.get("status") != "sat" or not data.get("plan"):
-        err_console.print(f"[yellow]no plan, so nothing was exported to[/] {out}", highlight=False)
+        err_console.print(f"[yellow]no plan, so nothing was exported to[/] {escape(out)}", highlight=False)
         return
     f = write_export(from_result(data), out, fmt, force=force, unverified=unverified, inputs=inputs)
     if out != "-":
-        err_console.print(f"[green]exported[/] {out} ({f.description.split(':')[0]})", highlight=False)
+        err_console.print(f"[green]exported[/] {escape(out)} ({f.description.split(':')[0]})", highlight=False)
 
 
 def check_export(out: Optional[str], fmt: Optional[str], force: bool, inputs: list, json_out: bool = False) -> None:

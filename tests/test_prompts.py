@@ -126,6 +126,11 @@ def _rendered_by(tmp_path) -> set[str]:
         repair_render("repair/propose.j2", **context, steps=[],
                       examples=repair_examples("repair/propose_examples.json")["travelplanner"])
         repair_render("repair/reply.j2", menu="1. raise the budget", reply="yes", readings=["take option 1"])
+        from tripsmt.planner.export import render as export_render
+        from tripsmt.planner.export.document import build
+
+        export_render(build([{"days": 1, "current_city": "Denver"}], timeline=None, verification=None, verified=True,
+                            spec={"date": ["2022-03-16"]}), "md")
     finally:
         env.get_template = original
     return loaded

@@ -23,7 +23,7 @@ MODEL_COMMANDS = ("tripsmt plan ",)
 #: what a person answers a command that asks (the repair dialogue's menu: take the first change)
 ANSWERS = {"tripsmt repair ": "1\n"}
 #: the options that name a file a command writes
-OUTPUT_OPTIONS = ("--out", "-o", "--per-plan")
+OUTPUT_OPTIONS = ("--out", "-o", "--per-plan", "--export")
 
 
 def readme_commands() -> list[str]:
@@ -83,7 +83,7 @@ def test_readme_commands_write_into_the_ignored_out_folder():
         args = shlex.split(command)
         outputs += [args[i + 1] for i, a in enumerate(args[:-1]) if a in OUTPUT_OPTIONS]
     assert len(outputs) >= 5
-    assert all(o.startswith("out/") for o in outputs), outputs
+    assert all(o.startswith("out/") or o == "-" for o in outputs), outputs  # "-": standard output
 
 
 def test_readme_exit_codes_are_the_table():

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from tests.export.readback import calendar_description, check_ics, money_words, read_ics
+from tests.export.readback import calendar_description, check_ics, check_markdown, money_words, read_ics
 from tripsmt.cli.app import app
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -108,3 +108,14 @@ def test_a_result_without_a_plan_is_refused(tmp_path):
     f.write_text(json.dumps({"status": "unsat", "plan": None}))
     r = runner.invoke(app, ["export", str(f), "--to", "ics"])
     assert r.exit_code == 2 and "no plan" in r.output
+
+
+def test_markdown_from_solve_and_from_a_saved_plan(saved, tmp_path):
+    data = json.loads(saved.read_text())
+    out = tmp_path / "trip.md"
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(out)])
+    assert r.exit_code == 0, r.output
+    check_markdown(out.read_text(), data)
+    r = runner.invoke(app, ["export", str(saved), "--to", "md"])
+    assert r.exit_code == 0
+    check_markdown(r.stdout, data)

@@ -138,3 +138,45 @@ def check_ics(text: str, data: dict) -> dict:
         assert "NOT VERIFIED" in desc
     assert "floating local times" in desc
     return {e.uid: e.summary for e in events}
+
+
+def check_markdown(text: str, data: dict) -> None:
+    """Assert that the itinerary ``text`` shows every day of the plan ``data`` with its date, its
+    places, meals, sights, night and cost (the verifier's lines), and the same total."""
+    records = data["plan"]
+    verification = data["verification"]
+    dates = [d["date"] for d in data["timeline"]["days"]] if data.get("timeline") else (data.get("spec") or {})["date"]
+    per_day: dict[int, float] = {}
+    for line in verification["costs"]:
+        per_day[line["day"]] = per_day.get(line["day"], 0.0) + line["amount"]
+    heads = re.findall(r"^## Day (\d+) · \w+ (\S+) · (.+)$", text, flags=re.M)
+    assert [int(n) for n, _, _ in heads] == list(range(1, len(records) + 1)), heads
+    sections = re.split(r"^## ", text, flags=re.M)
+    day_sections = [s for s in sections if s.startswith("Day ")]
+    for (n, when, where), section, rec in zip(heads, day_sections, records):
+        n = int(n)
+        assert when == dates[n - 1]
+        city = str(rec["current_city"])
+        m = re.fullmatch(r"from (.+?) to (.+)", city)
+        unescape = re.sub(r"\\(.)", r"\1", section)
+        for place in (m.groups() if m else (city,)):
+            assert place in re.sub(r"\\(.)", r"\1", where), (place, where)
+        for kind in ("breakfast", "attraction", "lunch", "dinner", "accommodation"):
+            for name in entries(rec, kind):
+                assert name in unescape, (n, kind, name)
+        for leg in (data.get("timeline") or {}).get("days", [{}] * len(records))[n - 1].get("legs", []):
+            assert f"**{leg['depart']}–{leg['arrive']}" in section, (n, leg)
+            if leg.get("flight_number"):
+                assert leg["flight_number"] in section
+        costs = re.findall(rf"Day {n} costs \*\*\$([\d,.]+)\*\*", section)
+        assert costs and amount(costs[0]) == round(per_day.get(n, 0.0), 2), (n, costs, per_day.get(n))
+        row = re.search(rf"^\| {n} · \w+ {when} \| \$([\d,.]+) \|$", text, flags=re.M)
+        assert row and amount(row.group(1)) == round(per_day.get(n, 0.0), 2)
+    totals = re.findall(r"\*\*Total: \$([\d,.]+)\*\*|\| \*\*Total\*\* \| \*\*\$([\d,.]+)\*\* \|", text)
+    found = [amount(a or b) for a, b in totals]
+    assert len(found) == 2 and all(t == verification["total_cost"] for t in found), (found, verification["total_cost"])
+    assert abs(sum(per_day.values()) - verification["total_cost"]) < 0.01
+    if data["verified"]:
+        assert "**Verified:**" in text and "NOT VERIFIED" not in text
+    else:
+        assert "NOT VERIFIED" in text
