@@ -107,7 +107,11 @@ class _Calendar:
                        if leg.depart else "; no start time in the plan") + cost + f"\n({leg.text})")
         if leg.timed:
             start = _at(day.date, leg.depart)  # type: ignore[arg-type]
-            end = start + timedelta(minutes=int(leg.minutes))  # type: ignore[arg-type]
+            if leg.mode == "flight" and leg.arrive:  # lands at its local clock time (zones make it differ
+                # from departure + flight time)
+                end = _at(day.date + timedelta(days=1 if leg.arrive_next_day else 0), leg.arrive)
+            else:
+                end = start + timedelta(minutes=int(leg.minutes))  # type: ignore[arg-type]
             self.event(f"day{day.number}-{leg.mode}-{n}", summary, start, end, text, leg.mode, leg.origin)
         else:
             self.event(f"day{day.number}-{leg.mode}-{n}", summary, day.date, day.date + timedelta(days=1), text,

@@ -30,8 +30,9 @@ _SPECIAL = re.compile(r"([\\`*_{}\[\]<>()#+!|~])")
 
 
 def md(text: Any) -> str:
-    """``text`` with Markdown's special characters escaped (and on one line)."""
-    return _SPECIAL.sub(r"\\\1", " ".join(str(text).split()))
+    """``text`` with Markdown's special characters escaped (and on one line; other spacing kept,
+    so a name reads as the database writes it)."""
+    return _SPECIAL.sub(r"\\\1", re.sub(r"\s*[\r\n]+\s*", " ", str(text)))
 
 
 def cost_words(x: float | None) -> str:

@@ -78,8 +78,9 @@ def check_ics(text: str, data: dict) -> dict:
         for leg in tday["legs"]:
             start = clock(d, leg["depart"])
             if leg["mode"] == "flight":
+                # at its local arrival time (across time zones, not departure + flight time)
                 end = clock(d + timedelta(days=1 if leg["arrive_next_day"] else 0), leg["arrive"])
-                assert end - start == timedelta(minutes=leg["minutes"]) or leg["arrive_next_day"]
+                assert end > start
             else:
                 end = start + timedelta(minutes=leg["minutes"])
             expected_legs[(leg["mode"], start, end, leg.get("flight_number"), money_words(leg["cost"]))] += 1
