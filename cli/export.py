@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from enum import Enum
 from pathlib import Path
 from typing import Optional
@@ -66,25 +67,35 @@ def export_command(
 def export_result(data: dict, out: str, fmt: Optional[str], force: bool, unverified: bool, inputs: list) -> None:
     """``--export`` of ``solve`` and ``plan``: write the result's JSON ``data`` as an export (a
     result without a plan writes nothing, and says so)."""
-    from tripsmt.planner.export import from_result, write_export
+    from tripsmt.planner.export import UnverifiedExport, from_result, write_export
+    from tripsmt.planner.export.document import has_plan
 
-    if data.get("status") != "sat" or not data.get("plan"):
+    if not has_plan(data):
         err_console.print(f"[yellow]no plan, so nothing was exported to[/] {escape(out)}", highlight=False)
         return
-    f = write_export(from_result(data), out, fmt, force=force, unverified=unverified, inputs=inputs)
+    try:
+        f = write_export(from_result(data), out, fmt, force=force, unverified=unverified, inputs=inputs)
+    except UnverifiedExport as exc:  # the command's own exit code says the plan is unverified
+        err_console.print(f"[yellow]not exported:[/] {escape(exc.message)}; {escape(exc.hint or '')}",
+                          highlight=False)
+        return
     if out != "-":
         err_console.print(f"[green]exported[/] {escape(out)} ({f.description.split(':')[0]})", highlight=False)
 
 
-def check_export(out: Optional[str], fmt: Optional[str], force: bool, inputs: list, json_out: bool = False) -> None:
-    """Refuse a bad --export before any work (an unknown format, a file in the way, or stdout
-    taken by --json)."""
+def check_export(out: Optional[str], fmt: Optional[str], force: bool, inputs: list, json_out: bool = False,
+                 other: Optional[Path] = None) -> None:
+    """Refuse a bad --export before any work (an unknown format, a file in the way, stdout taken
+    by --json, or the same file as the command's ``other`` output)."""
     if out is None:
         return
     from tripsmt.planner.export import ExportError, check_target, choose_format
 
     if out == "-" and json_out:
         raise ExportError("--export - and --json would both write to standard output", hint="export to a file")
+    if other is not None and out != "-" and os.path.abspath(os.path.expanduser(out)) == \
+            os.path.abspath(os.path.expanduser(str(other))):
+        raise ExportError(f"--export and --out both name {out}", hint="give the export another file")
 
     choose_format(out, fmt)
     check_target(out, force, inputs)

@@ -99,7 +99,7 @@ def plan_command(
             from tripsmt.planner.files import check_output
 
             check_output(out, "--out", inputs)
-        check_export(export, export_format, force, inputs, json_out)
+        check_export(export, export_format, force, inputs, json_out, other=out)
         interactive = query != "-" and sys.stdin.isatty() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import re
 from dataclasses import dataclass, field
 from datetime import date, timedelta
@@ -22,6 +23,7 @@ from typing import Any
 
 from tripsmt.planner.errors import PlanFormatError
 from tripsmt.planner.itinerary import CONVENTION
+from tripsmt.planner.limits import MAX_DAYS, MAX_PEOPLE
 from tripsmt.planner.plan import NOTHING
 
 #: how a plan's transportation text names its mode (the records' wording)
@@ -171,10 +173,79 @@ def leg_from_text(text: str) -> Leg | None:
     return None
 
 
-def _leg_from_timeline(leg: dict, text: str) -> Leg:
-    return Leg(str(leg.get("mode")), str(leg.get("from")), str(leg.get("to")), leg.get("depart"), leg.get("arrive"),
-               leg.get("minutes"), leg.get("cost"), bool(leg.get("arrive_next_day")), leg.get("flight_number"),
-               leg.get("airline"), text)
+# ------------------------------------------------------------------- the fields, checked
+# A saved plan is a file a person may have edited: every field an export uses is checked here,
+# so that a bad value is one clear error naming it, never a crash while the file is written.
+_TIME = re.compile(r"([01]\d|2[0-3]):[0-5]\d")
+#: the longest leg or plan length an export believes (minutes: a week; days: limits of a trip)
+MAX_MINUTES = 7 * 1440
+
+
+def _bad(what: str, value: Any, expected: str) -> PlanFormatError:
+    shown = repr(value)
+    return PlanFormatError(f"{what} is {shown[:60] + ('…' if len(shown) > 60 else '')}, not {expected}",
+                           hint="export the JSON of `tripsmt solve --json` or `plan --json` as written")
+
+
+def _text(value: Any, what: str, optional: bool = True) -> str | None:
+    if value is None and optional:
+        return None
+    if not isinstance(value, str):
+        raise _bad(what, value, "a text")
+    return value
+
+
+def _number(value: Any, what: str) -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or not -1e12 < value < 1e12:
+        raise _bad(what, value, "an amount")
+    return float(value)
+
+
+def _count(value: Any, what: str, top: int = MAX_MINUTES) -> int | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= top:
+        raise _bad(what, value, f"a whole number from 0 to {top}")
+    return value
+
+
+def _clock_text(value: Any, what: str) -> str | None:
+    if value is None:
+        return None
+    if not isinstance(value, str) or not _TIME.fullmatch(value):
+        raise _bad(what, value, "a time HH:MM")
+    return value
+
+
+def _object(value: Any, what: str) -> dict:
+    if value is None:
+        return {}
+    if not isinstance(value, dict):
+        raise _bad(what, value, "a JSON object")
+    return value
+
+
+def _list(value: Any, what: str) -> list:
+    if value is None:
+        return []
+    if not isinstance(value, list):
+        raise _bad(what, value, "a list")
+    return value
+
+
+def _leg_from_timeline(leg: Any, text: str, what: str) -> Leg:
+    leg = _object(leg, what)
+    mode = _text(leg.get("mode"), f"{what} mode", optional=False)
+    if mode not in ("flight", "self-driving", "taxi"):
+        raise _bad(f"{what} mode", mode, "flight, self-driving or taxi")
+    return Leg(mode, _text(leg.get("from"), f"{what} from", False), _text(leg.get("to"), f"{what} to", False),
+               _clock_text(leg.get("depart"), f"{what} depart"), _clock_text(leg.get("arrive"), f"{what} arrive"),
+               _count(leg.get("minutes"), f"{what} minutes"), _number(leg.get("cost"), f"{what} cost"),
+               leg.get("arrive_next_day") is True, _text(leg.get("flight_number"), f"{what} flight number"),
+               _text(leg.get("airline"), f"{what} airline"), text)
 
 
 def _places(current_city: str) -> tuple[str, list[str]]:
@@ -195,30 +266,47 @@ def _split(entry: str, cities: list[str]) -> tuple[str, str | None]:
 
 def _date(text: Any, what: str) -> date:
     try:
-        return date.fromisoformat(str(text))
+        if not isinstance(text, str):
+            raise ValueError(text)
+        return date.fromisoformat(text)
     except ValueError:
-        raise PlanFormatError(f"{what}: {text!r} is not a date (YYYY-MM-DD)") from None
+        raise _bad(what, text, "a date (YYYY-MM-DD)") from None
 
 
-def _dates(n: int, timeline: dict | None, spec_dates: list | None) -> list[date]:
-    given: list[Any] = [None] * n
-    for d in (timeline or {}).get("days") or []:
-        if isinstance(d, dict) and isinstance(d.get("day"), int) and 1 <= d["day"] <= n:
-            given[d["day"] - 1] = d.get("date")
-    for i, text in enumerate(spec_dates or []):
+def _dates(n: int, tdays: dict[int, dict], spec_dates: list) -> list[date]:
+    given: list[Any] = [tdays.get(i + 1, {}).get("date") for i in range(n)]
+    for i, text in enumerate(spec_dates):
         if i < n and given[i] is None:
             given[i] = text
     if given[0] is None:
         raise PlanFormatError("the plan has no dates (no timeline and no query dates)",
                               hint="export the JSON of `tripsmt solve --json` or `plan --json`, or give the query")
     first = _date(given[0], "day 1's date")
-    return [_date(g, f"day {i + 1}'s date") if g is not None else first + timedelta(days=i) for i, g in enumerate(given)]
+    if first > date.max - timedelta(days=n + 1):
+        raise _bad("day 1's date", given[0], "a date a trip can start on")
+    dates = [_date(g, f"day {i + 1}'s date") if g is not None else first + timedelta(days=i)
+             for i, g in enumerate(given)]
+    if any(b != a + timedelta(days=1) for a, b in zip(dates, dates[1:])):
+        raise PlanFormatError("the plan's days are not consecutive dates: " + ", ".join(d.isoformat() for d in dates))
+    return dates
+
+
+def _timeline_days(timeline: dict, n: int) -> dict[int, dict]:
+    out: dict[int, dict] = {}
+    for k, d in enumerate(_list(timeline.get("days"), "the timeline's days"), 1):
+        d = _object(d, f"timeline day {k}")
+        number = _count(d.get("day"), f"timeline day {k}'s number", n)
+        if number is not None:
+            out[number] = d
+    return out
 
 
 def _check_records(records: Any) -> list[dict]:
     if not isinstance(records, list) or not records:
         raise PlanFormatError("the input holds no plan (its \"plan\" is empty or missing)",
                               hint="only a solved trip (status sat) can be exported")
+    if len(records) > MAX_DAYS:
+        raise PlanFormatError(f"the plan has {len(records)} days; a trip has at most {MAX_DAYS}")
     for i, rec in enumerate(records, 1):
         if not isinstance(rec, dict):
             raise PlanFormatError(f"day {i} of the plan is not a day record (a JSON object)")
@@ -230,13 +318,16 @@ def build(records: Any, *, timeline: dict | None, verification: dict | None, ver
           rules: str | None = None, spec: dict | None = None) -> TripDoc:
     """A :class:`TripDoc` from a plan's parts (see :func:`from_result`)."""
     records = _check_records(records)
-    spec = spec or {}
-    verification = verification or {}
-    dates = _dates(len(records), timeline, spec.get("date"))
-    tdays = {d.get("day"): d for d in (timeline or {}).get("days") or [] if isinstance(d, dict)}
+    spec = _object(spec, "the spec")
+    verification = _object(verification, "the verification")
+    timeline = _object(timeline, "the timeline")
+    tdays = _timeline_days(timeline, len(records))
+    dates = _dates(len(records), tdays, _list(spec.get("date"), "the spec's dates"))
     day_cost: dict[int, list[float | None]] = {}
-    for line in verification.get("costs") or []:
-        day_cost.setdefault(int(line["day"]), []).append(line.get("amount"))
+    for k, line in enumerate(_list(verification.get("costs"), "the verification's costs"), 1):
+        line = _object(line, f"cost line {k}")
+        number = _count(line.get("day"), f"cost line {k}'s day", len(records))
+        day_cost.setdefault(number or 0, []).append(_number(line.get("amount"), f"cost line {k}'s amount"))
     days: list[Day] = []
     for i, rec in enumerate(records, 1):
         where, cities = _places(str(rec.get("current_city") or "?"))
@@ -244,14 +335,18 @@ def build(records: Any, *, timeline: dict | None, verification: dict | None, ver
         day = Day(i, dates[i - 1], where)
         travel = str(rec.get("transportation") or NOTHING)
         if travel != NOTHING:
-            tlegs = tday.get("legs") or []
+            tlegs = _list(tday.get("legs"), f"day {i}'s legs")
             if tlegs:
-                day.legs = [_leg_from_timeline(leg, travel) for leg in tlegs]
+                day.legs = [_leg_from_timeline(leg, travel, f"day {i}'s leg {n}") for n, leg in enumerate(tlegs, 1)]
             else:
                 leg = leg_from_text(travel)
                 day.legs = [leg] if leg is not None else [Leg("other", *(cities * 2)[:2], None, None, None, None,
                                                                text=travel)]
-        slots = {(it.get("kind"), it.get("name")): it for it in tday.get("items") or [] if isinstance(it, dict)}
+        slots = {}
+        for n, it in enumerate(_list(tday.get("items"), f"day {i}'s items"), 1):
+            it = _object(it, f"day {i}'s item {n}")
+            slots[(it.get("kind"), it.get("name"))] = {"start": _clock_text(it.get("start"), f"day {i}'s item {n} start"),
+                                                       "end": _clock_text(it.get("end"), f"day {i}'s item {n} end")}
         for kind in ("breakfast", "attraction", "lunch", "dinner"):
             texts = [t.strip() for t in str(rec.get(kind) or NOTHING).split(";")] if kind == "attraction" \
                 else [str(rec.get(kind) or NOTHING).strip()]
@@ -269,24 +364,26 @@ def build(records: Any, *, timeline: dict | None, verification: dict | None, ver
         elif "costs" in verification:
             day.cost = 0.0
         days.append(day)
+    reasons = _object(verification.get("reasons"), "the verification's reasons")
+    budget = verification["budget"] if verification.get("budget") is not None else spec.get("budget")
     return TripDoc(
         days=days,
         stays=_stays(records, dates, timeline),
-        verified=bool(verified),
-        reasons=dict(verification.get("reasons") or {}),
-        total=verification.get("total_cost"),
-        budget=verification.get("budget", spec.get("budget")),
-        objective=objective or "any",
-        objective_words=objective_words or "",
-        optimal=optimal,
-        rules=rules or (timeline or {}).get("rules") or verification.get("rules") or "travelplanner",
-        people=spec.get("people_number"),
-        convention=(timeline or {}).get("convention") or CONVENTION,
+        verified=verified is True,
+        reasons={str(k): str(v) for k, v in reasons.items()},
+        total=_number(verification.get("total_cost"), "the verification's total_cost"),
+        budget=_number(budget, "the budget"),
+        objective=_text(objective, "the objective") or "any",
+        objective_words=_text(objective_words, "the objective's words") or "",
+        optimal=optimal is True,
+        rules=str(rules or timeline.get("rules") or verification.get("rules") or "travelplanner"),
+        people=_count(spec.get("people_number"), "the spec's people_number", MAX_PEOPLE),
+        convention=_text(timeline.get("convention"), "the timeline's convention") or CONVENTION,
         key=plan_key(records),
     )
 
 
-def _stays(records: list[dict], dates: list[date], timeline: dict | None) -> list[Stay]:
+def _stays(records: list[dict], dates: list[date], timeline: dict) -> list[Stay]:
     """The stays of the timeline (with cost and rules), else runs of the same accommodation."""
     runs: list[dict] = []
     for d, rec in enumerate(records):
@@ -297,7 +394,8 @@ def _stays(records: list[dict], dates: list[date], timeline: dict | None) -> lis
             runs[-1]["last"] = d
         else:
             runs.append({"text": text, "first": d, "last": d})
-    known = [s for s in (timeline or {}).get("stays") or [] if isinstance(s, dict)]
+    known = [_object(s, f"the timeline's stay {k}") for k, s in enumerate(_list(timeline.get("stays"),
+                                                                               "the timeline's stays"), 1)]
     stays = []
     for n, run in enumerate(runs):
         cities = [c for c in _places(str(records[run["first"]].get("current_city") or ""))[1]]
@@ -305,9 +403,21 @@ def _stays(records: list[dict], dates: list[date], timeline: dict | None) -> lis
         info = known[n] if n < len(known) and known[n].get("name") == name else {}
         check_in = dates[run["first"]]
         nights = run["last"] - run["first"] + 1
-        stays.append(Stay(name, city, check_in, check_in + timedelta(days=nights), nights, info.get("cost"),
-                          info.get("room_type"), tuple(info.get("house_rules") or ()), info.get("minimum_nights")))
+        what = f"the stay at {name}"
+        rules = [_text(r, f"{what}'s house rule", False) for r in _list(info.get("house_rules"), f"{what}'s rules")]
+        stays.append(Stay(name, city, check_in, check_in + timedelta(days=nights), nights,
+                          _number(info.get("cost"), f"{what}'s cost"), _text(info.get("room_type"), f"{what}'s room"),
+                          tuple(rules), _count(info.get("minimum_nights"), f"{what}'s minimum nights", 10**4)))
     return stays
+
+
+#: the statuses of a result with a plan: solve's "sat", plan's "verified" / "not verified"
+PLAN_STATUSES = ("sat", "verified", "not verified")
+
+
+def has_plan(data: dict) -> bool:
+    """Whether the JSON of solve/plan holds a plan to export."""
+    return data.get("status", "sat") in PLAN_STATUSES and bool(data.get("plan"))
 
 
 def from_result(data: Any) -> TripDoc:
@@ -317,14 +427,14 @@ def from_result(data: Any) -> TripDoc:
                               hint="save the output of `tripsmt solve --json` or `tripsmt plan --json`")
     if "plan" not in data:
         raise PlanFormatError("the JSON has no \"plan\": it is not the output of `solve --json` or `plan --json`")
-    if data.get("status", "sat") != "sat" or not data.get("plan"):
+    if not has_plan(data):
         raise PlanFormatError(f"the JSON holds no plan (status {data.get('status')!r}): nothing to export",
                               hint="only a solved trip can be exported")
-    verification = data.get("verification")
+    verification = _object(data.get("verification"), "the verification")
     return build(data["plan"], timeline=data.get("timeline"), verification=verification,
-                 verified=bool(data.get("verified")) and bool((verification or {}).get("passed")),
+                 verified=data.get("verified") is True and verification.get("passed") is True,
                  objective=data.get("objective") or "any", objective_words=data.get("objective_words") or "",
-                 optimal=data.get("optimal"), rules=data.get("rules"), spec=data.get("spec"))
+                 optimal=data.get("optimal"), rules=_text(data.get("rules"), "the rules"), spec=data.get("spec"))
 
 
 def from_records(records: Any, spec: Any, verdict: Any) -> TripDoc:

@@ -119,3 +119,40 @@ def test_markdown_from_solve_and_from_a_saved_plan(saved, tmp_path):
     r = runner.invoke(app, ["export", str(saved), "--to", "md"])
     assert r.exit_code == 0
     check_markdown(r.stdout, data)
+
+
+def test_a_damaged_saved_plan_is_one_clear_error(saved, tmp_path):
+    data = json.loads(saved.read_text())
+    data["timeline"]["days"][0]["legs"][0]["depart"] = "25:00"
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(data))
+    r = runner.invoke(app, ["export", str(bad), "--to", "ics"])
+    assert r.exit_code == 2 and "depart is '25:00', not a time HH:MM" in r.output
+    data["timeline"]["days"][0]["date"] = "2022-02-30"
+    bad.write_text(json.dumps(data))
+    r = runner.invoke(app, ["export", str(bad), "--to", "md"])
+    assert r.exit_code == 2 and "not a date" in r.output
+
+
+REQUEST = "3 days from Chicago to Denver, March 16 to 18 2022, 2 people, budget $2,200"
+
+
+def test_plan_exports_its_plan(tmp_path):
+    out, ics = tmp_path / "outcome.json", tmp_path / "trip.ics"
+    r = runner.invoke(app, ["plan", REQUEST, "--yes", "--backend", "none", "--out", str(out), "--export", str(ics)])
+    assert r.exit_code == 0, r.output
+    data = json.loads(out.read_text())
+    check_ics(ics.read_text(), data)
+    r = runner.invoke(app, ["export", str(out), "--to", "md"])
+    assert r.exit_code == 0, r.output
+    check_markdown(r.stdout, data)
+    assert "2 travellers" in r.stdout  # plan --json carries the spec
+    r = runner.invoke(app, ["plan", REQUEST, "--yes", "--backend", "none", "--out", str(out), "--export", str(out)])
+    assert r.exit_code == 2 and "both name" in r.output
+
+
+def test_no_plan_exports_nothing_and_keeps_the_exit_code(tmp_path):
+    out = tmp_path / "none.ics"
+    r = runner.invoke(app, ["solve", str(ROOT / "examples" / "demo_trip_tight.json"), "--export", str(out)])
+    assert r.exit_code == 1, r.output  # no plan exists
+    assert "nothing was exported" in r.output and not out.exists()

@@ -132,6 +132,41 @@ def plan_lines(draw) -> bytes:
     return "\n".join(lines).encode()
 
 
+#: a saved result as `solve --json` writes it (README, docs/export.md): a one-day plan with its
+#: timeline and verification, what `tripsmt export` reads
+RESULT = {
+    "status": "sat", "verified": True, "objective": "fastest", "optimal": True, "rules": "timeline",
+    "plan": [dict(DAY, attraction="Beta Museum, Beta;")],
+    "timeline": {"convention": "floating local times", "days": [{
+        "day": 1, "date": "2022-03-01",
+        "legs": [{"mode": "flight", "from": "Alpha", "to": "Beta", "depart": "08:00", "arrive": "09:30",
+                  "arrive_next_day": False, "minutes": 90, "cost": 100.0, "flight_number": "F001"}],
+        "items": [{"kind": "lunch", "name": "Beta Diner 0", "city": "Beta", "start": "12:00", "end": "13:00"}]}],
+        "stays": [{"name": "Beta Loft", "city": "Beta", "nights": 1, "cost": 50.0, "house_rules": ["No pets"]}]},
+    "verification": {"passed": True, "total_cost": 180.0, "budget": 1000, "reasons": {},
+                     "costs": [{"day": 1, "item": "transportation", "amount": 100.0}]},
+}
+
+
+@st.composite
+def result_file(draw) -> bytes:
+    """A saved result: as written, or with a field anywhere in it set to an edge value or dropped."""
+    data = json.loads(json.dumps(RESULT))
+    if draw(st.booleans()):
+        spots = [(data, k) for k in data] + [(data["timeline"], k) for k in data["timeline"]]
+        day = data["timeline"]["days"][0]
+        spots += [(day, k) for k in day] + [(day["legs"][0], k) for k in day["legs"][0]]
+        spots += [(day["items"][0], k) for k in day["items"][0]] + [(data["verification"], k) for k in data["verification"]]
+        spots += [(data["timeline"]["stays"][0], k) for k in data["timeline"]["stays"][0]]
+        spots += [(data["plan"][0], k) for k in data["plan"][0]]
+        for where, key in draw(st.lists(st.sampled_from(spots), min_size=1, max_size=3)):
+            if draw(st.integers(0, 4)):
+                where[key] = draw(st.one_of(EDGE_JSON, st.sampled_from(["25:00", "8:00", "2022-02-30", "flight", []])))
+            else:
+                where.pop(key, None)
+    return draw(st.one_of(st.just(_dumps(data).encode()), st.sampled_from(BROKEN)))
+
+
 # ---------------------------------------------------------------------- requests
 REQUESTS = [
     "3 days from Alpha to Beta starting March 1 2022 for 2 people, budget $2,000",

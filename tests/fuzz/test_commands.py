@@ -105,16 +105,24 @@ PROGRAM = st.one_of(st.sampled_from([
     "s = ' '\n".encode(), b"\xff\xfe",
 ]), inputs.spec_file)
 
+EXPORT_FORMAT = st.sampled_from(["ics", "md", "ICS", "", "pdf"])
+#: --export on solve and plan
+EXPORT = {"export": st.one_of(path("out", None), st.just("-")),
+          "export_format": EXPORT_FORMAT, "force": flag(), "unverified": flag()}
+
 COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
     "solve": {"spec_file": SPEC, "db": DB, "json_out": JSON, "timeout": TIMEOUT, "optimize": OPTIMIZE, "full": flag(),
-              **OBJECTIVE},
+              **OBJECTIVE, **EXPORT},
+    "export": {"plan_file": st.one_of(path("in", inputs.result_file(), stdin=True), PLANS), "to": EXPORT_FORMAT,
+               "out": st.one_of(path("out", None), st.just("-")), "idx": st.sampled_from(["1", "2"]) | INT,
+               "queries": QUERIES, "db": DB, "force": flag(), "unverified": flag()},
     "parse": {"query": inputs.request_text(), "db": DB, "mode": PARSE_MODE, "backend": BACKEND, "model": MODEL,
               "today": DATE, "record": flag(), "json_out": JSON},
     "plan": {"query": inputs.request_text(), "db": DB, "backend": st.sampled_from(["none", "none", "stub", "bogus",
              "llama-cpp"]), "model": MODEL, "url": URL, "allow_remote": flag(), "parse_mode": PARSE_MODE,
              "model_code": flag(), "yes": flag(), "json_out": JSON, "explain": flag(), "full": flag(),
              "out": path("out", None), "timeout": TIMEOUT, "optimize": OPTIMIZE, "max_rounds": INT, "record": flag(),
-             **OBJECTIVE},
+             **OBJECTIVE, **EXPORT},
     "repair": {"spec_file": SPEC, "db": DB, "backend": BACKEND, "model_name": MODEL, "record": flag(),
                "max_rounds": st.sampled_from(["1", "2"]) | INT, "save": path("out", None),
                "resume": path("in", st.just(b"session")), "timeout": TIMEOUT, "json_out": JSON},
@@ -172,7 +180,7 @@ COMMANDS: dict[str, dict[str, st.SearchStrategy]] = {
                      "json_out": JSON},
 }
 #: options that must be given for the command to do anything (others are drawn in or out)
-REQUIRED = {"solve": {"spec_file"}, "parse": {"query"}, "plan": {"query"}, "eval": {"queries", "plans"},
+REQUIRED = {"solve": {"spec_file"}, "export": {"plan_file"}, "parse": {"query"}, "plan": {"query"}, "eval": {"queries", "plans"},
             "db import": {"path", "out"}, "db import-unsatchristmas": {"path", "out"}, "db build-demo": {"out"},
             "db build-stress": {"src", "out"}, "bench parse": {"queries"}, "bench repair": {"dataset", "queries"},
             "bench travelplanner": {"queries"}, "bench annotated": {"queries"}, "bench domains": {"scenarios"}, "sandbox run": {"program"},
