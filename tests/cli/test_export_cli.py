@@ -47,15 +47,19 @@ def test_solve_refuses_an_unknown_format_before_solving(tmp_path):
     assert (tmp_path / "trip.txt").read_text().startswith("BEGIN:VCALENDAR")
 
 
-def test_export_a_saved_plan_to_a_file_and_to_stdout(saved, tmp_path):
+@pytest.mark.parametrize("fmt, check", [("ics", check_ics), ("md", check_markdown)])
+def test_solve_and_a_saved_plan_export_to_a_file_and_to_stdout(saved, tmp_path, fmt, check):
     data = json.loads(saved.read_text())
-    out = tmp_path / "out" / "trip.ics"
-    r = runner.invoke(app, ["export", str(saved), "--to", "ics", "--out", str(out)])
+    out = tmp_path / "out" / f"trip.{fmt}"
+    r = runner.invoke(app, ["export", str(saved), "--out", str(out)])  # the format from the suffix
     assert r.exit_code == 0, r.output
-    check_ics(out.read_text(), data)
-    r = runner.invoke(app, ["export", str(saved), "--to", "ics"])
+    check(out.read_text(), data)
+    r = runner.invoke(app, ["export", str(saved), "--to", fmt])
     assert r.exit_code == 0
-    check_ics(r.stdout, data)
+    check(r.stdout, data)
+    r = runner.invoke(app, ["solve", SPEC, "--export", str(tmp_path / f"solved.{fmt}")])
+    assert r.exit_code == 0, r.output
+    check((tmp_path / f"solved.{fmt}").read_text(), data)
 
 
 def test_export_refuses_its_own_input_and_a_folder(saved, tmp_path):
@@ -108,17 +112,6 @@ def test_a_result_without_a_plan_is_refused(tmp_path):
     f.write_text(json.dumps({"status": "unsat", "plan": None}))
     r = runner.invoke(app, ["export", str(f), "--to", "ics"])
     assert r.exit_code == 2 and "no plan" in r.output
-
-
-def test_markdown_from_solve_and_from_a_saved_plan(saved, tmp_path):
-    data = json.loads(saved.read_text())
-    out = tmp_path / "trip.md"
-    r = runner.invoke(app, ["solve", SPEC, "--export", str(out)])
-    assert r.exit_code == 0, r.output
-    check_markdown(out.read_text(), data)
-    r = runner.invoke(app, ["export", str(saved), "--to", "md"])
-    assert r.exit_code == 0
-    check_markdown(r.stdout, data)
 
 
 def test_a_damaged_saved_plan_is_one_clear_error(saved, tmp_path):

@@ -46,11 +46,16 @@ DEMO_CASES = {
 }
 
 
-@pytest.mark.parametrize("case", list(DEMO_CASES))
-def test_every_event_read_back_matches_the_plan(case):
+def solved_case(case: str) -> dict:
+    """The result JSON of one of :data:`DEMO_CASES`."""
     changes = dict(DEMO_CASES[case])
     kw = {"rules": changes.pop("_rules", "timeline"), "prefer": changes.pop("_prefer", None)}
-    data = solved(demo_spec(**changes), **kw)
+    return solved(demo_spec(**changes), **kw)
+
+
+@pytest.mark.parametrize("case", list(DEMO_CASES))
+def test_every_event_read_back_matches_the_plan(case):
+    data = solved_case(case)
     check_ics(render(from_result(data), "ics"), data)
 
 

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from tests.export.readback import check_markdown
-from tests.export.test_ics import DEMO_CASES, demo_spec, solved
+from tests.export.test_ics import DEMO_CASES, demo_spec, solved, solved_case
 from tripsmt.planner.export import from_result, render
 from tripsmt.planner.export.markdown import md
 
@@ -19,9 +19,7 @@ def demo() -> dict:
 
 @pytest.mark.parametrize("case", list(DEMO_CASES))
 def test_every_day_and_cost_is_in_the_itinerary(case):
-    changes = dict(DEMO_CASES[case])
-    kw = {"rules": changes.pop("_rules", "timeline"), "prefer": changes.pop("_prefer", None)}
-    data = solved(demo_spec(**changes), **kw)
+    data = solved_case(case)
     check_markdown(render(from_result(data), "md"), data)
 
 
