@@ -445,14 +445,8 @@ def from_records(records: Any, spec: Any, verdict: Any) -> TripDoc:
                  spec=spec.to_dict() if hasattr(spec, "to_dict") else spec)
 
 
-def meals_and_sights(day: Day) -> list[Entry]:
-    """The day's entries in the order of the day (timed ones by their start)."""
-    timed = sorted((e for e in day.entries if e.timed), key=lambda e: e.start or "")
-    return timed + [e for e in day.entries if not e.timed]
-
-
-__all__ = ["Day", "Entry", "Leg", "Stay", "TripDoc", "build", "from_records", "from_result", "leg_from_text", "load_saved",
-           "meals_and_sights", "plan_key"]
+__all__ = ["Day", "Entry", "Leg", "Stay", "TripDoc", "build", "from_records", "from_result", "has_plan",
+           "leg_from_text", "load_saved", "plan_key"]
 
 
 # ------------------------------------------------------------------------------ saved plans
