@@ -29,8 +29,8 @@ from tripsmt.cli.common import (
     reported_errors,
     stdin_is_terminal,
 )
+from tripsmt.cli.export import ExportFormatOption, ExportOption, ForceOption, UnverifiedOption
 from tripsmt.planner.errors import ExitCode
-
 
 BackendOption = typer.Option(
     "llama-cpp", "--backend",
@@ -65,6 +65,10 @@ def plan_command(
                                                              "file, written after every round; go on with "
                                                              "`tripsmt repair --resume FILE`"),
     record: bool = typer.Option(False, "--record", help="write every model call as a stub transcript (models/stub/)"),
+    export: Optional[str] = ExportOption,
+    export_format: Optional[str] = ExportFormatOption,
+    force: bool = ForceOption,
+    unverified: bool = UnverifiedOption,
 ) -> None:
     """Plan a trip from a request in plain English, offline, and verify the plan.
 
@@ -81,6 +85,7 @@ def plan_command(
     error, 130 interrupted.
     """
     from tripsmt.cli.common import objective_of
+    from tripsmt.cli.export import check_export, export_result
     from tripsmt.planner.files import write_json
     from tripsmt.planner.pipeline import read_request
     from tripsmt.planner.pipeline import plan_request
@@ -101,6 +106,7 @@ def plan_command(
                 from tripsmt.planner.files import check_output
 
                 check_output(path, option, inputs)
+        check_export(export, export_format, force, inputs, json_out, other=out)
         interactive = query != "-" and stdin_is_terminal() and not json_out
         # questions go where the person sees them: stdout when it is the terminal, else stderr
         asker = console if sys.stdout.isatty() else err_console
@@ -156,6 +162,8 @@ def plan_command(
                 outcome.spec = session.result.spec
         if out is not None:
             write_json(out, outcome.to_dict(), inputs=inputs)
+        if export is not None:
+            export_result(outcome.to_dict(), export, export_format, force, unverified, inputs)
         if json_out:
             print_json(outcome.to_dict())
         elif repaired:
