@@ -3,7 +3,6 @@ of scenario objects each with a ``domain`` key, or one such object."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -81,7 +80,7 @@ def _check_numbers(value: Any, where: str, depth: int = 0) -> None:
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return
     if isinstance(value, (int, float)):
-        if not (math.isfinite(value) and abs(value) <= MAX_SCENARIO_NUMBER):
+        if not abs(value) <= MAX_SCENARIO_NUMBER:  # false for NaN and infinities; no float() of a huge int
             raise SpecError(f"{where} holds the number {str(value)[:30]}, outside -{MAX_SCENARIO_NUMBER:,} to "
                             f"{MAX_SCENARIO_NUMBER:,}", hint="a scenario's counts, scores and coordinates are small numbers")
         return

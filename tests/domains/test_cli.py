@@ -86,6 +86,14 @@ def test_solve_file_that_is_not_json(tmp_path):
     assert res.exit_code == 2 and "not valid JSON" in flat(res.output)
 
 
+@pytest.mark.parametrize("number", ["1" + "0" * 400, "-" + "9" * 320, "1e400", "NaN", "Infinity"])
+def test_a_number_too_big_for_a_float_is_bad_input_not_a_crash(tmp_path, number):
+    path = tmp_path / "s.json"
+    path.write_text('{"domain": "warehouse", "task_id": [' + number + '], "coordinates": [[0, 0]], "station_task": [[]]}')
+    res = run("domain", "solve", "warehouse", path)
+    assert res.exit_code == 2 and "outside -10,000 to 10,000" in flat(res.output), res.output
+
+
 def test_bench_domains_json_fields(tmp_path):
     path = write(tmp_path, "s.json", {"tsp": [TSP, TSP[:4]], "warehouse": [WAREHOUSE]})
     res = run("bench", "domains", "--scenarios", path, "--json")
