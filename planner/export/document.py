@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import re
 from dataclasses import dataclass, field
 from datetime import date, timedelta
@@ -198,8 +197,8 @@ def _text(value: Any, what: str, optional: bool = True) -> str | None:
 def _number(value: Any, what: str) -> float | None:
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or not -1e12 < value < 1e12:
+    # the range check alone refuses NaN and the infinities, and never turns a huge int into a float
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not -1e12 < value < 1e12:
         raise _bad(what, value, "an amount")
     return float(value)
 

@@ -125,6 +125,11 @@ def test_a_damaged_saved_plan_is_one_clear_error(saved, tmp_path):
     bad.write_text(json.dumps(data))
     r = runner.invoke(app, ["export", str(bad), "--to", "md"])
     assert r.exit_code == 2 and "not a date" in r.output
+    data = json.loads(saved.read_text())
+    data["verification"]["total_cost"] = 10**400  # JSON holds integers no float can
+    bad.write_text(json.dumps(data))
+    r = runner.invoke(app, ["export", str(bad), "--to", "md"])
+    assert r.exit_code == 2 and "total_cost" in r.output, r.output
 
 
 REQUEST = "3 days from Chicago to Denver, March 16 to 18 2022, 2 people, budget $2,200"
