@@ -235,4 +235,149 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
             if not re.match(r"\s+of\b", t.norm[m.end():]) and _free(Span(m.start(), m.end()), used):
                 _flag(out, "house_rule", f"{t.quote(m.start(), m.end())!r}: must the place allow parties?")
                 break
+    return contrary(t, out, used, names=names, wish_words=wish_words)
+
+
+# ---------------------------------------------------------------- contrary evidence
+# A reading is confident only when nothing else in the request speaks against it. Each rule below names the
+# second cue that makes a reading a question; the reading itself is kept (the person confirms it).
+
+#: the writer says they do not travel ("I won't be going", "not me", "without me")
+_WRITER_OUT = re.compile(r"\b(?:i|i'm|im|i am)\s+(?:won't|wont|will not|am not|'m not|not|can't|cannot|cant)\s+"
+                         r"(?:be\s+)?(?:going|coming|travell?ing|joining|on (?:this|the) trip|go|come|travel)\b"
+                         r"|\b(?:i'm|im|i am)\s+not\s+(?:going|coming|travell?ing|joining)\b"
+                         r"|\bwithout me\b|\b(?:going|go|travel\w*),?\s+not me\b")
+#: the writer travels alone ("just me", "solo")
+_ALONE = re.compile(r"\b(?:just me|only me|solo|by myself|on my own|alone)\b(?!\s+(?:and|&|\+|n|with)\b)")
+#: "we're 19", "we are 25": a number after "we are" with no people word may be an age
+_WE_ARE_N = re.compile(r"\b(?:we're|we are|were|were both)\s+(\d{1,3})\b(?!\s*(?:people|of us|persons|adults|travell?ers|ppl|pax))")
+#: the writer and someone the relation table does not know ("me and my lab partner", "my co-pilot and I")
+_WRITER_AND = re.compile(r"\b(?:me|i)\s+(?:and|&|\+|n|plus)\s+(?:my|a|our)\s+[a-z][\w-]*"
+                         r"|\bmy\s+[a-z][\w-]*(?:\s+[a-z][\w-]*)?\s+(?:and|&|\+|n)\s+(?:i|me|myself)\b")
+#: a young child brought along ("our 2-year-old", "the baby", "our toddler")
+_CHILD_ALONG = re.compile(r"\b(?:our|my|the|a|bring(?:ing)?|with)\s+(?:\d{1,2}|one|two|three|four|five|six|seven|eight|"
+                          r"nine)[\s-]*(?:years?|yrs?|yr|months?|mo)[\s-]*olds?\b"
+                          r"|\b(?:our|the|my)\s+(?:toddler|baby|infant|newborn|little one)\b")
+#: a per-day and a per-person word on one amount ("$100 a day each")
+_PER_DAY = re.compile(r"\b(?:a|per|each|every)\s+(?:day|night)\b|/\s*(?:day|night)\b|\bdaily\b|\bnightly\b")
+_PER_HEAD = re.compile(r"\b(?:each|apiece|per (?:person|head|traveller|traveler)|a head|pp|for each of us)\b|/\s*person\b")
+
+
+def _mode(t: Text, sp: Span) -> str:
+    from tripsmt.planner.extract.wishes import FLIGHT
+
+    return "flight" if re.fullmatch(FLIGHT, t.norm[sp.start:sp.end]) else "drive"
+
+
+def _in_question(t: Text, pos: int) -> bool:
+    a, b = t.sentence_of(pos)
+    return t.norm[a:b].rstrip().endswith("?")
+
+
+def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, list[Span]]) -> None:
+    from tripsmt.planner.extract.wishes import _negated, _neutral
+
+    f = out["transportation"]
+    if f.value is None or f.uncertain:
+        return
+    refused = str(f.value).startswith(("no ", "not "))
+    mode = "flight" if "flight" in str(f.value) else "drive"
+    for sp in wish_words.get("transportation", []):
+        if _neutral(t, sp.start, sp.end):
+            continue
+        other, negated = _mode(t, sp) != mode, _negated(t, sp.start, sp.end)
+        question = _in_question(t, sp.start)
+        if question and not other and not refused:
+            _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
+            return
+        if (other and not negated and not refused) or (not other and refused and not negated and not question):
+            _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {show(f)}: which is the wish?")
+            return
+
+
+def show(f: Field) -> str:
+    return repr(f.evidence) if f.evidence else repr(str(f.value))
+
+
+def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
+    f = out["people_number"]
+    if f.value is None or f.uncertain:
+        return
+    s = t.norm
+    m = _WRITER_OUT.search(s)
+    if m:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: is the writer one of the {f.value}?")
+        return
+    m = _ALONE.search(s)
+    if m and f.value != 1:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} says one traveller, {show(f)} says {f.value}")
+        return
+    m = _WE_ARE_N.search(s)
+    if m and f.evidence and m.group(1) in f.evidence and int(m.group(1)) >= 10:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: the number of travellers, or an age?")
+        return
+    m = _WRITER_AND.search(s)
+    if m and f.value == 1:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} names someone beside the writer: is it 2?")
+        return
+    for m in _CHILD_ALONG.finditer(s):
+        if not (f.evidence and t.quote(m.start(), m.end()) in f.evidence):
+            _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} travels too: is the child counted?")
+            return
+
+
+def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
+    b = out["budget"]
+    if b.value is None or b.uncertain or not b.note:
+        return
+    if "persons" in b.note and out["people_number"].uncertain:
+        _flag(out, "budget", "an amount per person, and the number of travellers is asked")
+        return
+    at = t.raw.find(b.evidence) if b.evidence else -1
+    if at < 0:
+        return
+    a, z = t.clause_of(at)
+    near = t.norm[at:max(z, at + len(b.evidence) + 25)][:len(b.evidence) + 25]
+    near = t.norm[max(a, at - 12):at] + " " + near
+    if "per day" in b.note or "per night" in b.note:
+        other = _PER_HEAD.search(near)
+    elif "per person" in b.note:
+        other = _PER_DAY.search(near)
+    else:
+        return
+    if other:
+        _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
+
+
+def _contrary_places(t: Text, out: dict[str, Field], names: list[Span]) -> None:
+    """Places changed more than once, or a place read from a correction with another place named after it
+    ("Actually, make it Austin. Hmm, no - San Antonio"): the last word on the places is not sure."""
+    regions = [Span(c.before[0], c.after[1]) for c in t.corrections]
+    if not regions:
+        return
+    spans: dict[str, Span] = {}
+    for role in ("org", "dest"):
+        f = out[role]
+        at = t.raw.find(f.evidence) if isinstance(f.value, str) and f.evidence and not f.uncertain else -1
+        if at >= 0:
+            spans[role] = Span(at, at + len(f.evidence))
+    several = len(regions) >= 2 and any(sp.overlaps(r) for sp in names for r in regions)
+    for role, sp in spans.items():
+        corrected = any(sp.overlaps(Span(*c.after)) for c in t.corrections)
+        later = [n for n in names if n.start >= sp.end and not any(n.overlaps(o) for o in spans.values())]
+        if (several and any(sp.overlaps(r) for r in regions)) or (corrected and later):
+            _flag(out, role, "the request changes its mind about the places: which is meant?")
+    if several and not any(out[r].uncertain for r in spans):
+        for role in spans:
+            _flag(out, role, "the request changes its mind about the places more than once: which is meant?")
+
+
+def contrary(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Span],
+             wish_words: dict[str, list[Span]]) -> dict[str, Field]:
+    """``fields`` with every reading flagged that a second cue in the request speaks against."""
+    out = dict(fields)
+    _contrary_transport(t, out, wish_words)
+    _contrary_people(t, out, used)
+    _contrary_budget(t, out)
+    _contrary_places(t, out, names)
     return out
