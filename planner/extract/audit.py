@@ -25,6 +25,7 @@ import re
 from dataclasses import replace
 
 from tripsmt.planner.extract.dates import MONTHS
+from tripsmt.planner.extract.people import PETS
 from tripsmt.planner.extract.request import Field
 from tripsmt.planner.extract.text import Span, Text
 
@@ -248,19 +249,29 @@ _WRITER_OUT = re.compile(r"\b(?:i|i'm|im|i am)\s+(?:won't|wont|will not|am not|'
                          r"|\b(?:i'm|im|i am)\s+not\s+(?:going|coming|travell?ing|joining)\b"
                          r"|\bwithout me\b|\b(?:going|go|travel\w*),?\s+not me\b")
 #: the writer travels alone ("just me", "solo")
-_ALONE = re.compile(r"\b(?:just me|only me|solo|by myself|on my own|alone)\b(?!\s+(?:and|&|\+|n|with)\b)")
+_ALONE = re.compile(r"\b(?:just me|only me|solo|by myself|on my own|(?:travell?ing|going|go|travel) alone)\b"
+                    r"(?!\s+(?:and|&|\+|n|with)\b)")
 #: "we're 19", "we are 25": a number after "we are" with no people word may be an age
 _WE_ARE_N = re.compile(r"\b(?:we're|we are|were|were both)\s+(\d{1,3})\b(?!\s*(?:people|of us|persons|adults|travell?ers|ppl|pax))")
 #: the writer and someone the relation table does not know ("me and my lab partner", "my co-pilot and I")
-_WRITER_AND = re.compile(r"\b(?:me|i)\s+(?:and|&|\+|n|plus)\s+(?:my|a|our)\s+[a-z][\w-]*"
-                         r"|\bmy\s+[a-z][\w-]*(?:\s+[a-z][\w-]*)?\s+(?:and|&|\+|n)\s+(?:i|me|myself)\b")
+_WRITER_AND = re.compile(r"(?<!just )(?<!only )\b(?:me|i)\s+(?:and|&|\+|n|plus)\s+(?:my|a|our)\s+(?P<who>[a-z][\w-]*)"
+                         r"(?:\s+(?P<noun>partner|buddy|mate|friend|pal|sitter))?"
+                         r"|\bmy\s+(?P<who2>[a-z][\w-]*)(?:\s+[a-z][\w-]*)?\s+(?:and|&|\+|n)\s+(?:i|me|myself)\b")
 #: a young child brought along ("our 2-year-old", "the baby", "our toddler")
-_CHILD_ALONG = re.compile(r"\b(?:our|my|the|a|bring(?:ing)?|with)\s+(?:\d{1,2}|one|two|three|four|five|six|seven|eight|"
-                          r"nine)[\s-]*(?:years?|yrs?|yr|months?|mo)[\s-]*olds?\b"
-                          r"|\b(?:our|the|my)\s+(?:toddler|baby|infant|newborn|little one)\b")
+_CHILD = (r"(?:our|my|the)\s+(?:(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine)[\s-]*(?:years?|yrs?|yr|months?|mo)"
+          r"[\s-]*olds?|toddler|baby|infant|newborn|little one)")
+_CHILD_ALONG = re.compile(rf"\b(?:bring|bringing|brings|take|taking|plus|with|and)\s+(?:along\s+)?{_CHILD}\b"
+                          rf"|\b{_CHILD}\s+(?:comes|is coming|will come|too|as well)\b")
+#: words of the writer in a count's evidence ("my parents, I"): the writer is counted
+_FIRST_PERSON = re.compile(r"\b(?:i|me|us|we|our|myself|of us)\b")
 #: a per-day and a per-person word on one amount ("$100 a day each")
 _PER_DAY = re.compile(r"\b(?:a|per|each|every)\s+(?:day|night)\b|/\s*(?:day|night)\b|\bdaily\b|\bnightly\b")
 _PER_HEAD = re.compile(r"\b(?:each|apiece|per (?:person|head|traveller|traveler)|a head|pp|for each of us)\b|/\s*person\b")
+
+
+#: words before a mode that make it a wish of someone's ("wants to drive", "prefers his car", "might take the car")
+_WISH_VERB = re.compile(r"\b(?:want|wants|wanted|wanna|love|loves|like|likes|prefer\w*|rather|could|should|might|may|"
+                        r"take|taking|or|let's|lets|rent|hire)\b")
 
 
 def _mode(t: Text, sp: Span) -> str:
@@ -290,7 +301,7 @@ def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, li
         if question and not other and not refused:
             _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
             return
-        if (other and not negated and not refused) or (not other and refused and not negated and not question):
+        if other and not negated and not refused and _WISH_VERB.search(t.before(sp.start, 4)):
             _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {show(f)}: which is the wish?")
             return
 
@@ -305,7 +316,7 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
         return
     s = t.norm
     m = _WRITER_OUT.search(s)
-    if m:
+    if m and f.evidence and _FIRST_PERSON.search(f.evidence.lower()):
         _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: is the writer one of the {f.value}?")
         return
     m = _ALONE.search(s)
@@ -317,7 +328,9 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
         _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: the number of travellers, or an age?")
         return
     m = _WRITER_AND.search(s)
-    if m and f.value == 1:
+    who = (m.group("who") or m.group("who2")) if m else ""
+    if m and f.value == 1 and (who not in PETS or m.group("noun")) and not (
+            f.note and re.search(rf"\b{re.escape(who)}\b", f.note.lower())):  # "husband and I is in the past": accounted for
         _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} names someone beside the writer: is it 2?")
         return
     for m in _CHILD_ALONG.finditer(s):
@@ -339,6 +352,8 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
     a, z = t.clause_of(at)
     near = t.norm[at:max(z, at + len(b.evidence) + 25)][:len(b.evidence) + 25]
     near = t.norm[max(a, at - 12):at] + " " + near
+    if ("per day" in b.note or "per night" in b.note) and "per person" in b.note:
+        return  # both multipliers applied
     if "per day" in b.note or "per night" in b.note:
         other = _PER_HEAD.search(near)
     elif "per person" in b.note:
@@ -361,7 +376,9 @@ def _contrary_places(t: Text, out: dict[str, Field], names: list[Span]) -> None:
         at = t.raw.find(f.evidence) if isinstance(f.value, str) and f.evidence and not f.uncertain else -1
         if at >= 0:
             spans[role] = Span(at, at + len(f.evidence))
-    several = len(regions) >= 2 and any(sp.overlaps(r) for sp in names for r in regions)
+    # more than once, and among more places than the two roles (not "Salt Lake to Boise, I mean Boise to Salt Lake")
+    named = {t.norm[sp.start:sp.end] for sp in names if any(sp.overlaps(r) for r in regions)}
+    several = len(regions) >= 2 and len(named) >= 3
     for role, sp in spans.items():
         corrected = any(sp.overlaps(Span(*c.after)) for c in t.corrections)
         later = [n for n in names if n.start >= sp.end and not any(n.overlaps(o) for o in spans.values())]

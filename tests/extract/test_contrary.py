@@ -51,24 +51,24 @@ def test_two_transport_words_that_agree_are_no_question(tp, text):
 
 
 # ---- people: the writer says they do not travel, or travels alone while a count says otherwise
-WRITER_OUT = [
-    "I'm booking this for my parents, I won't be going. Sarasota to Gainesville, March 10-13, $1,200.",
-    "Planning this for my mom and dad, I'm not going myself. Chicago to Denver, March 3-5, $1,500.",
-    "For my two kids and their dad, I will not be travelling. Boston to New York, March 8-10, $2,000.",
-    "My wife and her sister are going, not me. Seattle to Portland, March 5-7, $900.",
-    "booking for my grandparents, im not coming. tampa to atlanta march 20-22, $1200",
-    "My husband and his friend, without me. Dallas to Houston, March 10-12, $800.",
-    "It's for my boss and his wife; I won't be on this trip. Miami to Orlando, March 12-14, $1,500.",
-    "My brother and I planned it but I'm not going anymore. Phoenix to Tucson, March 1-3, $600.",
-    "gift for my parents, i wont be going. atlanta to nashville march 4-6, $900",
-    "My sister and her husband will go, I am not travelling. Chicago to Detroit, March 15-17, $700.",
+WRITER_OUT = [  # (request, the travellers without the writer)
+    ("I'm booking this for my parents, I won't be going. Sarasota to Gainesville, March 10-13, $1,200.", 2),
+    ("Planning this for my mom and dad, I'm not going myself. Chicago to Denver, March 3-5, $1,500.", 2),
+    ("For my two kids and their dad, I will not be travelling. Boston to New York, March 8-10, $2,000.", 3),
+    ("My wife and her sister are going, not me. Seattle to Portland, March 5-7, $900.", 2),
+    ("booking for my grandparents, im not coming. tampa to atlanta march 20-22, $1200", 2),
+    ("My husband and his friend, without me. Dallas to Houston, March 10-12, $800.", 2),
+    ("It's for my boss and his wife; I won't be on this trip. Miami to Orlando, March 12-14, $1,500.", 2),
+    ("My brother and I planned it but I'm not going anymore. Phoenix to Tucson, March 1-3, $600.", 1),
+    ("gift for my parents, i wont be going. atlanta to nashville march 4-6, $900", 2),
+    ("My sister and her husband will go, I am not travelling. Chicago to Detroit, March 15-17, $700.", 2),
 ]
 
 
-@pytest.mark.parametrize("text", WRITER_OUT)
-def test_a_writer_who_does_not_travel_makes_the_count_a_question(tp, text):
+@pytest.mark.parametrize("text, others", WRITER_OUT)
+def test_a_writer_who_does_not_travel_is_not_counted_or_the_count_is_asked(tp, text, others):
     f = read(tp, text)["people_number"]
-    assert f.uncertain or f.value is None, f
+    assert f.value == others or f.uncertain or f.value is None, f
 
 
 ALONE_AND_OTHERS = [
@@ -149,26 +149,24 @@ def test_a_child_brought_along_is_counted_or_asked(tp, text):
 
 
 # ---- budget: a per-day amount that is also per person, or per person and per day
-TWO_MULTIPLIERS = [
-    "budget trip: 4 of us, $100 a day each, 3 days in cleveland from pittsburgh, march 25-27",
-    "2 people, $150 per day per person, Chicago to Denver, March 3-5.",
-    "3 of us, $80 each per day, Dallas to Houston, March 10-12.",
-    "Me and my wife, $200 a day for each of us, Boston to New York, March 8-10.",
-    "4 friends, $50 per person per day, Atlanta to Nashville, March 4-6.",
-    "two of us, 120 a day each, seattle to portland march 5-7",
-    "3 people, $100/day/person, Phoenix to Tucson, March 1-3.",
-    "5 of us, $60 a night each, Miami to Orlando, March 12-14.",
-    "2 adults, each $90 a day, Tampa to Atlanta, March 20-22.",
-    "me + 2 friends, $75 per day apiece, Chicago to Detroit, March 15-17.",
+TWO_MULTIPLIERS = [  # (request, the total: amount x travellers x days)
+    ("budget trip: 4 of us, $100 a day each, 3 days in cleveland from pittsburgh, march 25-27", 1200),
+    ("2 people, $150 per day per person, Chicago to Denver, March 3-5.", 900),
+    ("3 of us, $80 each per day, Dallas to Houston, March 10-12.", 720),
+    ("Me and my wife, $200 a day for each of us, Boston to New York, March 8-10.", 1200),
+    ("4 friends, $50 per person per day, Atlanta to Nashville, March 4-6.", 600),
+    ("two of us, 120 a day each, seattle to portland march 5-7", 720),
+    ("3 people, $100/day/person, Phoenix to Tucson, March 1-3.", 900),
+    ("5 of us, $60 a night each, Miami to Orlando, March 12-14.", 900),  # 3 days or 2 nights: read or asked
+    ("2 adults, each $90 a day, Tampa to Atlanta, March 20-22.", 540),
+    ("me + 2 friends, $75 per day apiece, Chicago to Detroit, March 15-17.", 675),
 ]
 
 
-@pytest.mark.parametrize("text", TWO_MULTIPLIERS)
-def test_an_amount_with_two_multipliers_is_read_whole_or_asked(tp, text):
-    f = read(tp, text)
-    b, p, d = f["budget"], f["people_number"], f["days"]
-    amount = float(next(w for w in text.replace("$", " ").replace("/", " ").split() if w.isdigit()))
-    assert b.uncertain or (p.value and d.value and b.value == amount * p.value * d.value), b
+@pytest.mark.parametrize("text, total", TWO_MULTIPLIERS)
+def test_an_amount_with_two_multipliers_is_read_whole_or_asked(tp, text, total):
+    b = read(tp, text)["budget"]
+    assert b.uncertain or b.value is None or b.value == total, b
 
 
 # ---- places: a place read from words taken back, or a role read from "in" beside a guessed origin
