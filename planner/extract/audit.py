@@ -258,7 +258,7 @@ _WRITER_AND = re.compile(r"(?<!just )(?<!only )\b(?:me|i)\s+(?:and|&|\+|n|plus)\
                          r"(?:\s+(?P<noun>partner|buddy|mate|friend|pal|sitter))?"
                          r"|\bmy\s+(?P<who2>[a-z][\w-]*)(?:\s+[a-z][\w-]*)?\s+(?:and|&|\+|n)\s+(?:i|me|myself)\b")
 #: a young child brought along ("our 2-year-old", "the baby", "our toddler")
-_CHILD = (r"(?:our|my|the)\s+(?:(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine)[\s-]*(?:years?|yrs?|yr|months?|mo)"
+_CHILD = (r"(?:our|my|the)\s+(?:(?:\d|1[0-2]|one|two|three|four|five|six|seven|eight|nine)[\s-]*(?:years?|yrs?|yr|months?|mo)"
           r"[\s-]*olds?|toddler|baby|infant|newborn|little one)")
 _CHILD_ALONG = re.compile(rf"\b(?:bring|bringing|brings|take|taking|plus|with|and)\s+(?:along\s+)?{_CHILD}\b"
                           rf"|\b{_CHILD}\s+(?:comes|is coming|will come|too|as well)\b")
@@ -364,6 +364,59 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
         _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
 
 
+#: words that make an animal one that travels, or the rule asked for ("must allow", "dog-friendly")
+_ANIMAL_RULE = re.compile(r"\b(?:allow\w*|friendly|welcome|accept\w*|ok|okay|permit\w*)\b")
+#: an animal someone has or brings ("our old lab", "we have a cat", "w/ dog", "+ 2 dogs", "me and the pup")
+_OWN = re.compile(r"(?:\b(?:our|my|have|has|had|w|with|one|two|three|\d+)\b/?|\+)\s*(?:[a-z]+\s+){0,2}$"
+                  r"|\b(?:me|i|us|wife|husband|bf|gf)\s*(?:and|&|\+|,)\s*(?:the\s+)?$")
+#: an animal left at home ("the dogs stay home with a sitter")
+_LEFT_HOME = re.compile(r"\b(?:stays? (?:at )?home|stays? behind|sitter|kennel|boarding|leave|leaving)\b")
+#: words after a room type that make it acceptable rather than asked for ("shared room np", "is fine")
+_ACCEPTABLE = re.compile(r"^\W{0,3}(?:rooms?\W{0,3})?(?:(?:is|are|would be|'s)\s+)?(?:np\b|no problem|fine\b|ok\b|okay\b|"
+                         r"works\b|would do\b|will do\b|is cool|cool\b|doesn't bother|does not bother|"
+                         r"(?:is |are )?(?:also )?(?:fine|ok|okay|acceptable)\b)")
+_ACCEPTABLE_BEFORE = re.compile(r"\b(?:happy with|fine with|ok with|okay with|don't mind|do not mind)\s+(?:a|an|the)?\s*$")
+
+
+def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
+    """An animal read as the pets rule with no word that it travels or that the place must allow it
+    ("burgers and dogs"); a room type said only to be acceptable ("shared room np")."""
+    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, ANIMALS
+
+    s = t.norm
+    h = out["house_rule"]
+    if h.value is not None and not h.uncertain and "pets" in (h.value if isinstance(h.value, list) else [h.value]):
+        animals = [sp for sp in wish_words.get("house_rule", []) if not _free(sp, used)
+                   and re.fullmatch(ANIMALS, s[sp.start:sp.end])]
+        words = [sp for sp in wish_words.get("house_rule", []) if not _free(sp, used) and re.match(r"pet", s[sp.start:])]
+        def travels(sp: Span) -> bool:
+            a, b = t.clause_of(sp.start)
+            return not _LEFT_HOME.search(s, a, b) and bool(
+                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start]))
+
+        if animals and not words and not any(travels(sp) for sp in animals):
+            sp = animals[0]
+            _flag(out, "house_rule", f"{t.quote_span(sp)!r}: an animal that travels with you (the place must allow pets)?")
+    r = out["room_type"]
+    if r.value == "shared room" and not r.uncertain:  # "private room is fine": the least they accept, read as asked
+        for sp in wish_words.get("room_type", []):
+            if not _free(sp, used) and (_ACCEPTABLE.match(s[sp.end:sp.end + 30])
+                                        or _ACCEPTABLE_BEFORE.search(s[max(0, sp.start - 20):sp.start])):
+                _flag(out, "room_type", f"{t.quote(sp.start, min(len(s), sp.end + 12))!r}: a room that would do, "
+                                        "or the only kind you want?")
+                break
+
+
+def _contrary_roles(t: Text, out: dict[str, Field]) -> None:
+    """A destination read from "in X" alone ("rancher in cheyenne") while the origin is only the other city
+    left: "in" says where someone is as often as where the trip goes."""
+    d, o = out["dest"], out["org"]
+    if d.value is None or d.uncertain or not o.uncertain or not d.evidence:
+        return
+    if "only other city" in (o.note or "") and re.match(r"in\s", d.evidence.lower()):
+        _flag(out, "dest", f"{d.evidence!r} may say where you are, not where the trip goes")
+
+
 def _contrary_places(t: Text, out: dict[str, Field], names: list[Span]) -> None:
     """Places changed more than once, or a place read from a correction with another place named after it
     ("Actually, make it Austin. Hmm, no - San Antonio"): the last word on the places is not sure."""
@@ -397,4 +450,6 @@ def contrary(t: Text, fields: dict[str, Field], used: list[Span], *, names: list
     _contrary_people(t, out, used)
     _contrary_budget(t, out)
     _contrary_places(t, out, names)
+    _contrary_wishes(t, out, used, wish_words)
+    _contrary_roles(t, out)
     return out

@@ -189,3 +189,82 @@ def test_places_changed_more_than_once_are_asked(tp, text):
     f = read(tp, text)
     assert f["org"].uncertain or f["dest"].uncertain or f["org"].value is None or f["dest"].value is None, (
         f["org"], f["dest"])
+
+
+# ---- wishes: an animal word with no word that it travels; a room type said only to be acceptable
+ANIMAL_NOT_TRAVELLING = [
+    "Cubs game in St Louis, March 29-31, me and my dad from Chicago, $1400. American food, burgers and dogs.",
+    "Chicago to Denver, March 3-5, 2 people, $1,200. We love dogs but we don't have any.",
+    "Boston to New York, March 8-10, 2 of us, $900. Hot dogs and pizza all weekend!",
+    "Seattle to Portland, March 5-7, solo, $700. Want to see the cat cafe there.",
+    "Dallas to Houston, March 10-12, 2 people, $800. Going to a dog show.",
+    "Miami to Orlando, March 12-14, me and my wife, $1,000. She's allergic to cats, so be careful.",
+    "atlanta to nashville march 4-6, 2 of us, $600. corn dogs at the fair lol",
+    "Phoenix to Tucson, March 1-3, 3 of us, $800. Birding trip, lots of birds to see.",
+    "Tampa to Atlanta, March 20-22, 2 people, $900. Visiting my sister's puppies.",
+    "Chicago to Detroit, March 15-17, 2 of us, $700. We're dog people but the dogs stay home with a sitter.",
+]
+
+
+@pytest.mark.parametrize("text", ANIMAL_NOT_TRAVELLING)
+def test_an_animal_that_is_not_said_to_travel_is_no_pets_rule_in_silence(tp, text):
+    f = read(tp, text)["house_rule"]
+    assert "pets" not in (f.value or []) or f.uncertain, f
+
+
+ANIMAL_TRAVELLING = [
+    "Phoenix to Tucson, March 20-22, $700. Just me and the pup.",
+    "okc to tulsa mar 19-20, me, wife, 2 dogs, 500",
+    "Rapid City from Billings, March 2-6, 2 of us, $1,400. We have a little dog who goes everywhere.",
+    "Chicago to Denver, March 3-5, me and my dog, $900.",
+    "Boston to New York, March 8-10, 2 people, $900, bringing our cat.",
+    "Seattle to Portland, March 5-7, solo, $700, the place must allow pets.",
+]
+
+
+@pytest.mark.parametrize("text", ANIMAL_TRAVELLING)
+def test_an_animal_that_travels_is_the_pets_rule(tp, text):
+    f = read(tp, text)["house_rule"]
+    assert "pets" in (f.value or []) and not f.uncertain, f
+
+
+ROOM_ACCEPTABLE = [
+    "speedrun marathon in minneapolis!! from madison. 3/4-3/7. just me. 800. shared room np",
+    "Chicago to Denver, March 3-5, solo, $600. A shared room is fine.",
+    "boston to new york march 8-10, just me, $500, shared room no problem",
+    "Seattle to Portland, March 5-7, solo, $700. Shared room would do.",
+    "Dallas to Houston, March 10-12, 1 person, $500, shared room ok",
+    "Miami to Orlando, March 12-14, solo, $600. Shared rooms are okay with me.",
+    "atlanta to nashville march 4-6, just me, $400, shared room works",
+    "Phoenix to Tucson, March 1-3, solo, $500. Happy with a shared room too.",
+    "Tampa to Atlanta, March 20-22, just me, $600. Shared room is cool.",
+    "Chicago to Detroit, March 15-17, solo, $500, shared room doesn't bother me",
+]
+
+
+@pytest.mark.parametrize("text", ROOM_ACCEPTABLE)
+def test_a_room_type_said_to_be_acceptable_is_asked_not_required_in_silence(tp, text):
+    f = read(tp, text)["room_type"]
+    assert f.value is None or f.uncertain, f
+
+
+# ---- places: a destination read from "in" alone while the origin is only the other city left
+ROLE_BY_IN = [  # (request, the origin and destination the writer means)
+    ('rancher in cheyenne, wife wants to see the city. denver, march 3 to 5. the 2 of us. dont have much, say 700', ('Cheyenne', 'Denver')),
+    ('nurse in tucson, need a break. phoenix, march 1-3, just me, $500', ('Tucson', 'Phoenix')),
+    ('Teacher in Dallas, spring break! Houston, March 10-12, 2 of us, $800.', ('Dallas', 'Houston')),
+    ('Student in Boston. New York, March 8-10, solo, $600.', ('Boston', 'New York')),
+    ('retired in tampa. atlanta march 20-22, me and the wife, $900', ('Tampa', 'Atlanta')),
+    ('Working in Seattle all winter. Portland, March 5-7, 2 people, $700.', ('Seattle', 'Portland')),
+    ('Stuck in Chicago for work. Detroit, March 15-17, solo, $500.', ('Chicago', 'Detroit')),
+    ('grad student in austin, want to see dallas, march 10-12, 2 of us, $600', ('Austin', 'Dallas')),
+    ('Living in Miami. Orlando, March 12-14, 3 of us, $1,000.', ('Miami', 'Orlando')),
+    ('Born and raised in Nashville. Atlanta, March 4-6, 2 people, $800.', ('Nashville', 'Atlanta')),
+]
+
+
+@pytest.mark.parametrize("text, route", ROLE_BY_IN)
+def test_a_destination_read_from_in_beside_a_guessed_origin_is_read_right_or_asked(tp, text, route):
+    f = read(tp, text)
+    assert (f["org"].value, f["dest"].value) == route or f["dest"].uncertain or f["dest"].value is None, (
+        f["org"], f["dest"])
