@@ -323,6 +323,10 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
     if m and f.value != 1:
         _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} says one traveller, {show(f)} says {f.value}")
         return
+    m = _group_restated(f)
+    if m:
+        _flag(out, "people_number", f"{m.group(1)!r}: the travellers named before it, or more of them?")
+        return
     m = _WE_ARE_N.search(s)
     if m and f.evidence and m.group(1) in f.evidence and int(m.group(1)) >= 10:
         _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: the number of travellers, or an age?")
@@ -337,6 +341,20 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
         if not (f.evidence and t.quote(m.start(), m.end()) in f.evidence):
             _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} travels too: is the child counted?")
             return
+
+
+def _group_restated(f: Field) -> re.Match | None:
+    """A group word after the travellers it may restate ("Me and my wife, honeymoon", "my wife and i, a couple"):
+    the count read adds it to them."""
+    from tripsmt.planner.extract.lexicon import table
+
+    ev = (f.evidence or "").lower()
+    first = _FIRST_PERSON.search(ev)
+    if first is None:
+        return None
+    groups = sorted(table("people")["groups"], key=len, reverse=True)
+    rx = re.compile(r"[,;!.(-]\s*(?:[a-z]+\s+){0,3}?(" + "|".join(re.escape(g) for g in groups) + r")\b")
+    return rx.search(ev, first.end())
 
 
 def _contrary_budget(t: Text, out: dict[str, Field]) -> None:

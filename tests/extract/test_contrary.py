@@ -268,3 +268,29 @@ def test_a_destination_read_from_in_beside_a_guessed_origin_is_read_right_or_ask
     f = read(tp, text)
     assert (f["org"].value, f["dest"].value) == route or f["dest"].uncertain or f["dest"].value is None, (
         f["org"], f["dest"])
+
+
+# ---- people: a group word after the travellers it may restate ("me and my wife, honeymoon")
+GROUP_RESTATED = [
+    "Hawaii, 7 days, from Los Angeles, 3/12-3/18. Me and my wife, honeymoon. $6,000.",
+    "Me and my husband, honeymoon! Chicago to Denver, March 3-5, $1,500.",
+    "me n my gf, a couple of lovebirds lol. dallas to houston march 10-12, $800",
+    "My fiance and I, newlyweds by then! Boston to New York, March 8-10, $1,200.",
+    "Me and my wife, honeymooning. Seattle to Portland, March 5-7, $900.",
+    "me and my boyfriend, just a couple on a getaway, atlanta to nashville march 4-6, $700",
+    "My partner and I - a happy pair - Miami to Orlando, March 12-14, $1,000.",
+    "Me and my bf, the perfect duo. Phoenix to Tucson, March 1-3, $600.",
+    "my wife and i, honeymooners! tampa to atlanta march 20-22, $1100",
+    "Me and my husband, both of us teachers. Chicago to Detroit, March 15-17, $800.",
+]
+
+
+@pytest.mark.parametrize("text", GROUP_RESTATED)
+def test_a_group_word_after_the_travellers_is_not_more_travellers_in_silence(tp, text):
+    p = read(tp, text)["people_number"]
+    assert p.value == 2 or p.uncertain, p
+
+
+def test_a_group_word_before_its_additions_still_adds(tp):
+    p = read(tp, "A couple + their son, Chicago to Denver, March 3-5, $1,500.")["people_number"]
+    assert p.value == 3 and not p.uncertain, p
