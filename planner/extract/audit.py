@@ -15,7 +15,18 @@ The readers say which stretches of the request they used (their evidence spans).
   wish ("pets are a no for the landlord");
 * a **relation word** no traveller reading counted flags the count (``people``).
 
-The word lists are the readers' own tables; this module adds only how a stray word maps to a field.
+Then **contrary evidence** (``contrary``): a reading is confident only when no second cue in the request
+speaks against it. A wish for one mode of transport beside someone's wish for the other, or only asked ("Do I
+want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
+of more; "we're 19"; a companion beside "me" read as one; a child brought along and not counted; a group word
+after the travellers it may restate ("me and my wife, honeymoon"); an amount per day that is also per person;
+a per-person budget whose count is asked; a place read from words a correction takes back with another place
+after it, or places changed more than once among three or more; an animal read as the pets rule with no word
+that it travels or is owned; a shared room said only to be acceptable ("np", "is fine"); a destination read
+from "in X" alone beside an origin that is only the other city left.
+
+The word lists are the readers' own tables, and the contrary cues are ``tables/contrary.toml``; this module
+adds only how a stray word or a second cue maps to a field.
 """
 
 from __future__ import annotations
@@ -25,6 +36,7 @@ import re
 from dataclasses import replace
 
 from tripsmt.planner.extract.dates import MONTHS
+from tripsmt.planner.extract.lexicon import table
 from tripsmt.planner.extract.people import PETS
 from tripsmt.planner.extract.request import Field
 from tripsmt.planner.extract.text import Span, Text
@@ -243,35 +255,12 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
 # A reading is confident only when nothing else in the request speaks against it. Each rule below names the
 # second cue that makes a reading a question; the reading itself is kept (the person confirms it).
 
-#: the writer says they do not travel ("I won't be going", "not me", "without me")
-_WRITER_OUT = re.compile(r"\b(?:i|i'm|im|i am)\s+(?:won't|wont|will not|am not|'m not|not|can't|cannot|cant)\s+"
-                         r"(?:be\s+)?(?:going|coming|travell?ing|joining|on (?:this|the) trip|go|come|travel)\b"
-                         r"|\b(?:i'm|im|i am)\s+not\s+(?:going|coming|travell?ing|joining)\b"
-                         r"|\bwithout me\b|\b(?:going|go|travel\w*),?\s+not me\b")
-#: the writer travels alone ("just me", "solo")
-_ALONE = re.compile(r"\b(?:just me|only me|solo|by myself|on my own|(?:travell?ing|going|go|travel) alone)\b"
-                    r"(?!\s+(?:and|&|\+|n|with)\b)")
-#: "we're 19", "we are 25": a number after "we are" with no people word may be an age
-_WE_ARE_N = re.compile(r"\b(?:we're|we are|were|were both)\s+(\d{1,3})\b(?!\s*(?:people|of us|persons|adults|travell?ers|ppl|pax))")
-#: the writer and someone the relation table does not know ("me and my lab partner", "my co-pilot and I")
-_WRITER_AND = re.compile(r"(?<!just )(?<!only )\b(?:me|i)\s+(?:and|&|\+|n|plus)\s+(?:my|a|our)\s+(?P<who>[a-z][\w-]*)"
-                         r"(?:\s+(?P<noun>partner|buddy|mate|friend|pal|sitter))?"
-                         r"|\bmy\s+(?P<who2>[a-z][\w-]*)(?:\s+[a-z][\w-]*)?\s+(?:and|&|\+|n)\s+(?:i|me|myself)\b")
-#: a young child brought along ("our 2-year-old", "the baby", "our toddler")
-_CHILD = (r"(?:our|my|the)\s+(?:(?:\d|1[0-2]|one|two|three|four|five|six|seven|eight|nine)[\s-]*(?:years?|yrs?|yr|months?|mo)"
-          r"[\s-]*olds?|toddler|baby|infant|newborn|little one)")
-_CHILD_ALONG = re.compile(rf"\b(?:bring|bringing|brings|take|taking|plus|with|and)\s+(?:along\s+)?{_CHILD}\b"
-                          rf"|\b{_CHILD}\s+(?:comes|is coming|will come|too|as well)\b")
-#: words of the writer in a count's evidence ("my parents, I"): the writer is counted
-_FIRST_PERSON = re.compile(r"\b(?:i|me|us|we|our|myself|of us)\b")
-#: a per-day and a per-person word on one amount ("$100 a day each")
-_PER_DAY = re.compile(r"\b(?:a|per|each|every)\s+(?:day|night)\b|/\s*(?:day|night)\b|\bdaily\b|\bnightly\b")
-_PER_HEAD = re.compile(r"\b(?:each|apiece|per (?:person|head|traveller|traveler)|a head|pp|for each of us)\b|/\s*person\b")
-
-
-#: words before a mode that make it a wish of someone's ("wants to drive", "prefers his car", "might take the car")
-_WISH_VERB = re.compile(r"\b(?:want|wants|wanted|wanna|love|loves|like|likes|prefer\w*|rather|could|should|might|may|"
-                        r"take|taking|or|let's|lets|rent|hire)\b")
+_CUES = table("contrary")["cues"]
+#: the second cues (tables/contrary.toml): the writer out of the trip, alone, "we're 19", the writer and someone,
+#: a child brought along, the writer in a count's words, per-day and per-person words, a wish for a mode
+_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB = (
+    re.compile(_CUES[k]) for k in ("writer_out", "alone", "we_are_n", "writer_and", "child_along", "first_person",
+                                   "per_day", "per_head", "wish_verb"))
 
 
 def _mode(t: Text, sp: Span) -> str:
@@ -302,15 +291,15 @@ def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, li
             _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
             return
         if other and not negated and not refused and _WISH_VERB.search(t.before(sp.start, 4)):
-            _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {show(f)}: which is the wish?")
+            _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {_shown(f)}: which is the wish?")
             return
 
 
-def show(f: Field) -> str:
+def _shown(f: Field) -> str:
     return repr(f.evidence) if f.evidence else repr(str(f.value))
 
 
-def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
+def _contrary_people(t: Text, out: dict[str, Field]) -> None:
     f = out["people_number"]
     if f.value is None or f.uncertain:
         return
@@ -321,7 +310,7 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
         return
     m = _ALONE.search(s)
     if m and f.value != 1:
-        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} says one traveller, {show(f)} says {f.value}")
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} says one traveller, {_shown(f)} says {f.value}")
         return
     m = _group_restated(f)
     if m:
@@ -346,8 +335,6 @@ def _contrary_people(t: Text, out: dict[str, Field], used: list[Span]) -> None:
 def _group_restated(f: Field) -> re.Match | None:
     """A group word after the travellers it may restate ("Me and my wife, honeymoon", "my wife and i, a couple"):
     the count read adds it to them."""
-    from tripsmt.planner.extract.lexicon import table
-
     ev = (f.evidence or "").lower()
     first = _FIRST_PERSON.search(ev)
     if first is None:
@@ -382,18 +369,8 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
         _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
 
 
-#: words that make an animal one that travels, or the rule asked for ("must allow", "dog-friendly")
-_ANIMAL_RULE = re.compile(r"\b(?:allow\w*|friendly|welcome|accept\w*|ok|okay|permit\w*)\b")
-#: an animal someone has or brings ("our old lab", "we have a cat", "w/ dog", "+ 2 dogs", "me and the pup")
-_OWN = re.compile(r"(?:\b(?:our|my|have|has|had|w|with|one|two|three|\d+)\b/?|\+)\s*(?:[a-z]+\s+){0,2}$"
-                  r"|\b(?:me|i|us|wife|husband|bf|gf)\s*(?:and|&|\+|,)\s*(?:the\s+)?$")
-#: an animal left at home ("the dogs stay home with a sitter")
-_LEFT_HOME = re.compile(r"\b(?:stays? (?:at )?home|stays? behind|sitter|kennel|boarding|leave|leaving)\b")
-#: words after a room type that make it acceptable rather than asked for ("shared room np", "is fine")
-_ACCEPTABLE = re.compile(r"^\W{0,3}(?:rooms?\W{0,3})?(?:(?:is|are|would be|'s)\s+)?(?:np\b|no problem|fine\b|ok\b|okay\b|"
-                         r"works\b|would do\b|will do\b|is cool|cool\b|doesn't bother|does not bother|"
-                         r"(?:is |are )?(?:also )?(?:fine|ok|okay|acceptable)\b)")
-_ACCEPTABLE_BEFORE = re.compile(r"\b(?:happy with|fine with|ok with|okay with|don't mind|do not mind)\s+(?:a|an|the)?\s*$")
+_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE = (
+    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before"))
 
 
 def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
@@ -465,7 +442,7 @@ def contrary(t: Text, fields: dict[str, Field], used: list[Span], *, names: list
     """``fields`` with every reading flagged that a second cue in the request speaks against."""
     out = dict(fields)
     _contrary_transport(t, out, wish_words)
-    _contrary_people(t, out, used)
+    _contrary_people(t, out)
     _contrary_budget(t, out)
     _contrary_places(t, out, names)
     _contrary_wishes(t, out, used, wish_words)
