@@ -15,7 +15,18 @@ The readers say which stretches of the request they used (their evidence spans).
   wish ("pets are a no for the landlord");
 * a **relation word** no traveller reading counted flags the count (``people``).
 
-The word lists are the readers' own tables; this module adds only how a stray word maps to a field.
+Then **contrary evidence** (``contrary``): a reading is confident only when no second cue in the request
+speaks against it. A wish for one mode of transport beside someone's wish for the other, or only asked ("Do I
+want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
+of more; "we're 19"; a companion beside "me" read as one; a child brought along and not counted; a group word
+after the travellers it may restate ("me and my wife, honeymoon"); an amount per day that is also per person;
+a per-person budget whose count is asked; a place read from words a correction takes back with another place
+after it, or places changed more than once among three or more; an animal read as the pets rule with no word
+that it travels or is owned; a shared room said only to be acceptable ("np", "is fine"); a destination read
+from "in X" alone beside an origin that is only the other city left.
+
+The word lists are the readers' own tables, and the contrary cues are ``tables/contrary.toml``; this module
+adds only how a stray word or a second cue maps to a field.
 """
 
 from __future__ import annotations
@@ -25,6 +36,8 @@ import re
 from dataclasses import replace
 
 from tripsmt.planner.extract.dates import MONTHS
+from tripsmt.planner.extract.lexicon import table
+from tripsmt.planner.extract.people import PETS
 from tripsmt.planner.extract.request import Field
 from tripsmt.planner.extract.text import Span, Text
 
@@ -235,4 +248,203 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
             if not re.match(r"\s+of\b", t.norm[m.end():]) and _free(Span(m.start(), m.end()), used):
                 _flag(out, "house_rule", f"{t.quote(m.start(), m.end())!r}: must the place allow parties?")
                 break
+    return contrary(t, out, used, names=names, wish_words=wish_words)
+
+
+# ---------------------------------------------------------------- contrary evidence
+# A reading is confident only when nothing else in the request speaks against it. Each rule below names the
+# second cue that makes a reading a question; the reading itself is kept (the person confirms it).
+
+_CUES = table("contrary")["cues"]
+#: the second cues (tables/contrary.toml): the writer out of the trip, alone, "we're 19", the writer and someone,
+#: a child brought along, the writer in a count's words, per-day and per-person words, a wish for a mode
+_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB = (
+    re.compile(_CUES[k]) for k in ("writer_out", "alone", "we_are_n", "writer_and", "child_along", "first_person",
+                                   "per_day", "per_head", "wish_verb"))
+
+
+def _mode(t: Text, sp: Span) -> str:
+    from tripsmt.planner.extract.wishes import FLIGHT
+
+    return "flight" if re.fullmatch(FLIGHT, t.norm[sp.start:sp.end]) else "drive"
+
+
+def _in_question(t: Text, pos: int) -> bool:
+    a, b = t.sentence_of(pos)
+    return t.norm[a:b].rstrip().endswith("?")
+
+
+def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, list[Span]]) -> None:
+    from tripsmt.planner.extract.wishes import _negated, _neutral
+
+    f = out["transportation"]
+    if f.value is None or f.uncertain:
+        return
+    refused = str(f.value).startswith(("no ", "not "))
+    mode = "flight" if "flight" in str(f.value) else "drive"
+    for sp in wish_words.get("transportation", []):
+        if _neutral(t, sp.start, sp.end):
+            continue
+        other, negated = _mode(t, sp) != mode, _negated(t, sp.start, sp.end)
+        question = _in_question(t, sp.start)
+        if question and not other and not refused:
+            _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
+            return
+        if other and not negated and not refused and _WISH_VERB.search(t.before(sp.start, 4)):
+            _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {_shown(f)}: which is the wish?")
+            return
+
+
+def _shown(f: Field) -> str:
+    return repr(f.evidence) if f.evidence else repr(str(f.value))
+
+
+def _contrary_people(t: Text, out: dict[str, Field]) -> None:
+    f = out["people_number"]
+    if f.value is None or f.uncertain:
+        return
+    s = t.norm
+    m = _WRITER_OUT.search(s)
+    if m and f.evidence and _FIRST_PERSON.search(f.evidence.lower()):
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: is the writer one of the {f.value}?")
+        return
+    m = _ALONE.search(s)
+    if m and f.value != 1:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} says one traveller, {_shown(f)} says {f.value}")
+        return
+    m = _group_restated(f)
+    if m:
+        _flag(out, "people_number", f"{m.group(1)!r}: the travellers named before it, or more of them?")
+        return
+    m = _WE_ARE_N.search(s)
+    if m and f.evidence and m.group(1) in f.evidence and int(m.group(1)) >= 10:
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r}: the number of travellers, or an age?")
+        return
+    m = _WRITER_AND.search(s)
+    who = (m.group("who") or m.group("who2")) if m else ""
+    if m and f.value == 1 and (who not in PETS or m.group("noun")) and not (
+            f.note and re.search(rf"\b{re.escape(who)}\b", f.note.lower())):  # "husband and I is in the past": accounted for
+        _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} names someone beside the writer: is it 2?")
+        return
+    for m in _CHILD_ALONG.finditer(s):
+        if not (f.evidence and t.quote(m.start(), m.end()) in f.evidence):
+            _flag(out, "people_number", f"{t.quote(m.start(), m.end())!r} travels too: is the child counted?")
+            return
+
+
+def _group_restated(f: Field) -> re.Match | None:
+    """A group word after the travellers it may restate ("Me and my wife, honeymoon", "my wife and i, a couple"):
+    the count read adds it to them."""
+    ev = (f.evidence or "").lower()
+    first = _FIRST_PERSON.search(ev)
+    if first is None:
+        return None
+    groups = sorted(table("people")["groups"], key=len, reverse=True)
+    rx = re.compile(r"[,;!.(-]\s*(?:[a-z]+\s+){0,3}?(" + "|".join(re.escape(g) for g in groups) + r")\b")
+    return rx.search(ev, first.end())
+
+
+def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
+    b = out["budget"]
+    if b.value is None or b.uncertain or not b.note:
+        return
+    if "persons" in b.note and out["people_number"].uncertain:
+        _flag(out, "budget", "an amount per person, and the number of travellers is asked")
+        return
+    at = t.raw.find(b.evidence) if b.evidence else -1
+    if at < 0:
+        return
+    a, z = t.clause_of(at)
+    near = t.norm[at:max(z, at + len(b.evidence) + 25)][:len(b.evidence) + 25]
+    near = t.norm[max(a, at - 12):at] + " " + near
+    if ("per day" in b.note or "per night" in b.note) and "per person" in b.note:
+        return  # both multipliers applied
+    if "per day" in b.note or "per night" in b.note:
+        other = _PER_HEAD.search(near)
+    elif "per person" in b.note:
+        other = _PER_DAY.search(near)
+    else:
+        return
+    if other:
+        _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
+
+
+_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE = (
+    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before"))
+
+
+def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
+    """An animal read as the pets rule with no word that it travels or that the place must allow it
+    ("burgers and dogs"); a room type said only to be acceptable ("shared room np")."""
+    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, ANIMALS
+
+    s = t.norm
+    h = out["house_rule"]
+    if h.value is not None and not h.uncertain and "pets" in (h.value if isinstance(h.value, list) else [h.value]):
+        animals = [sp for sp in wish_words.get("house_rule", []) if not _free(sp, used)
+                   and re.fullmatch(ANIMALS, s[sp.start:sp.end])]
+        words = [sp for sp in wish_words.get("house_rule", []) if not _free(sp, used) and re.match(r"pet", s[sp.start:])]
+        def travels(sp: Span) -> bool:
+            a, b = t.clause_of(sp.start)
+            return not _LEFT_HOME.search(s, a, b) and bool(
+                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start]))
+
+        if animals and not words and not any(travels(sp) for sp in animals):
+            sp = animals[0]
+            _flag(out, "house_rule", f"{t.quote_span(sp)!r}: an animal that travels with you (the place must allow pets)?")
+    r = out["room_type"]
+    if r.value == "shared room" and not r.uncertain:  # "private room is fine": the least they accept, read as asked
+        for sp in wish_words.get("room_type", []):
+            if not _free(sp, used) and (_ACCEPTABLE.match(s[sp.end:sp.end + 30])
+                                        or _ACCEPTABLE_BEFORE.search(s[max(0, sp.start - 20):sp.start])):
+                _flag(out, "room_type", f"{t.quote(sp.start, min(len(s), sp.end + 12))!r}: a room that would do, "
+                                        "or the only kind you want?")
+                break
+
+
+def _contrary_roles(t: Text, out: dict[str, Field]) -> None:
+    """A destination read from "in X" alone ("rancher in cheyenne") while the origin is only the other city
+    left: "in" says where someone is as often as where the trip goes."""
+    d, o = out["dest"], out["org"]
+    if d.value is None or d.uncertain or not o.uncertain or not d.evidence:
+        return
+    if "only other city" in (o.note or "") and re.match(r"in\s", d.evidence.lower()):
+        _flag(out, "dest", f"{d.evidence!r} may say where you are, not where the trip goes")
+
+
+def _contrary_places(t: Text, out: dict[str, Field], names: list[Span]) -> None:
+    """Places changed more than once, or a place read from a correction with another place named after it
+    ("Actually, make it Austin. Hmm, no - San Antonio"): the last word on the places is not sure."""
+    regions = [Span(c.before[0], c.after[1]) for c in t.corrections]
+    if not regions:
+        return
+    spans: dict[str, Span] = {}
+    for role in ("org", "dest"):
+        f = out[role]
+        at = t.raw.find(f.evidence) if isinstance(f.value, str) and f.evidence and not f.uncertain else -1
+        if at >= 0:
+            spans[role] = Span(at, at + len(f.evidence))
+    # more than once, and among more places than the two roles (not "Salt Lake to Boise, I mean Boise to Salt Lake")
+    named = {t.norm[sp.start:sp.end] for sp in names if any(sp.overlaps(r) for r in regions)}
+    several = len(regions) >= 2 and len(named) >= 3
+    for role, sp in spans.items():
+        corrected = any(sp.overlaps(Span(*c.after)) for c in t.corrections)
+        later = [n for n in names if n.start >= sp.end and not any(n.overlaps(o) for o in spans.values())]
+        if (several and any(sp.overlaps(r) for r in regions)) or (corrected and later):
+            _flag(out, role, "the request changes its mind about the places: which is meant?")
+    if several and not any(out[r].uncertain for r in spans):
+        for role in spans:
+            _flag(out, role, "the request changes its mind about the places more than once: which is meant?")
+
+
+def contrary(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Span],
+             wish_words: dict[str, list[Span]]) -> dict[str, Field]:
+    """``fields`` with every reading flagged that a second cue in the request speaks against."""
+    out = dict(fields)
+    _contrary_transport(t, out, wish_words)
+    _contrary_people(t, out)
+    _contrary_budget(t, out)
+    _contrary_places(t, out, names)
+    _contrary_wishes(t, out, used, wish_words)
+    _contrary_roles(t, out)
     return out
