@@ -18,6 +18,7 @@ character classes (``[a-z]``, ``[^"\\\\]``), ``.`` (any character), groups, ``* 
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
@@ -971,6 +972,60 @@ class Matcher:
         data = text.encode() if isinstance(text, str) else text
         return self.accepting(self.walk(self.start, data))
 
+    # -- the language ------------------------------------------------------------------------
+    def _edges(self, state: int) -> list[tuple[int, int]]:
+        """(byte, next state) of the state's live transitions."""
+        return [(b, nxt) for b, nxt in enumerate(self.table(state)) if nxt != DEAD]
+
+    def size(self) -> float:
+        """How many sentences the grammar admits: an int, or ``math.inf`` (a loop: ``[0-9]+``,
+        ``( ", " x )*``). Counted over the automaton's paths (one per sentence: it is
+        deterministic), each state once."""
+        counts: dict[int, float] = {}
+        on_path: set[int] = set()
+
+        def count(state: int) -> float:
+            if state in counts:
+                return counts[state]
+            if state in on_path:
+                return math.inf
+            on_path.add(state)
+            total: float = 1 if self.accepting(state) else 0
+            for _, nxt in self._edges(state):
+                total += count(nxt)
+            on_path.discard(state)
+            counts[state] = total
+            return total
+
+        return _deep(count, self.start)
+
+    def sentences(self, limit: int) -> list[str] | None:
+        """Every sentence, in byte order, when there are at most ``limit`` of them (else None)."""
+        if self.size() > limit:
+            return None
+        out: list[str] = []
+
+        def walk(state: int, prefix: bytes) -> None:
+            if self.accepting(state):
+                out.append(prefix.decode("utf-8"))
+            for byte, nxt in self._edges(state):
+                walk(nxt, prefix + bytes([byte]))
+
+        _deep(walk, self.start, b"")
+        return out
+
+
+def _deep(fn, *args):
+    """``fn(*args)`` with room for a recursion as deep as a long sentence."""
+    import sys
+
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, 20_000))
+    try:
+        return fn(*args)
+    finally:
+        sys.setrecursionlimit(old)
+
 
 @lru_cache(maxsize=128)
 def _compile_cached(gbnf: str, name: str) -> Matcher:
@@ -985,3 +1040,20 @@ def compile_grammar(grammar: Grammar) -> Matcher:
 def matches(grammar: Grammar, text: str) -> bool:
     """Whether ``text`` is exactly a sentence of ``grammar`` (regular grammars only)."""
     return compile_grammar(grammar).matches(text)
+
+
+def language_size(grammar: Grammar) -> float:
+    """How many sentences ``grammar`` admits (``math.inf``: infinitely many, or a recursive
+    grammar). 1 means the grammar *forces* its one sentence: a model under it decides nothing."""
+    try:
+        return compile_grammar(grammar).size()
+    except NotRegular:
+        return math.inf
+
+
+def sentences(grammar: Grammar, limit: int) -> list[str] | None:
+    """Every sentence of ``grammar`` when it has at most ``limit`` (else None)."""
+    try:
+        return compile_grammar(grammar).sentences(limit)
+    except NotRegular:
+        return None

@@ -257,3 +257,25 @@ def test_utf8_sequences_cover_exactly_the_range():
             enc = chr(cp).encode()
             hit = any(len(s) == len(enc) and all(a <= b <= c for (a, c), b in zip(s, enc)) for s in seqs)
             assert hit == (lo <= cp <= hi), (hex(lo), hex(hi), hex(cp))
+
+
+def test_the_language_of_a_grammar_is_counted_and_listed_when_finite():
+    from tripsmt.planner.llm.grammar import language_size, sentences
+
+    assert language_size(ROOM) == 3
+    assert sentences(ROOM, 3) == ['stays.room_type("entire room")\n', 'stays.room_type("not shared room")\n',
+                                  'stays.room_type("private room")\n']
+    assert sentences(ROOM, 2) is None  # more than the limit
+    one = build("one", seq(lit("plan.cheapest()\n")))
+    assert language_size(one) == 1 and sentences(one, 5) == ["plan.cheapest()\n"]
+    # shared prefixes and optional parts: each sentence once
+    opt_g = build("opt", seq(lit("pick(10"), opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")")))
+    assert language_size(opt_g) == 3 and set(sentences(opt_g, 9)) == {"pick(10)", "pick(10, distinct=True)",
+                                                                      "pick(10, distinct=False)"}
+    bounded = build("list", seq("[", choice(['"a"', '"b"']), rep(seq(", ", choice(['"a"', '"b"'])), 0, 1), "]"))
+    assert language_size(bounded) == 2 + 4
+    for loop in (build("digits", digits(1)), build("star", seq("[", choice(["a", "b"]), star(seq(",", "a")), "]"))):
+        assert language_size(loop) == float("inf") and sentences(loop, 1000) is None
+    # a recursive grammar is not counted (treated as unbounded)
+    rec = Grammar("rec", 'root ::= "(" root ")" | "x"\n')
+    assert language_size(rec) == float("inf") and sentences(rec, 10) is None
