@@ -7,10 +7,11 @@ blank lines, and two filters help write grammars and code as data:
 * ``tojson`` (Jinja's own) writes a Python-safe literal for a string or a list of strings;
 * ``gbnf_choice`` writes a GBNF alternation of quoted strings: ``"\\"a\\"" | "\\"b\\""``;
 * ``gbnf_int_choice`` an alternation of numbers written as code literals (``7900 | 3``);
-* ``mentioned(text)`` keeps the names of a vocabulary that ``text`` mentions (all of them when
-  it mentions none), so that a grammar admits the literals a section's steps speak of;
-  ``mentioned_only(text)`` the same but empty when none is mentioned; ``lines_with(word)`` the
-  lines of a text that contain a word (the step a literal belongs to).
+* ``mentioned(text)`` keeps the names of a vocabulary that ``text`` states (none: an empty
+  list, and the grammar then offers no call that takes such a literal), so that a grammar admits
+  only the literals a section's steps state; ``lines_with(word)`` the lines of a text that
+  contain a word (the step a slot belongs to, so that each slot takes its own step's literals);
+  ``numbers`` the numbers a text writes.
 """
 
 from __future__ import annotations
@@ -40,20 +41,25 @@ def gbnf_choice(options) -> str:
 
 
 def gbnf_int_choice(numbers) -> str:
-    """A GBNF alternation of numbers as code literals (any number when there are none)."""
+    """A GBNF alternation of numbers as code literals."""
     numbers = list(dict.fromkeys(numbers))
-    return " | ".join(gbnf_literal(str(n)) for n in numbers) if numbers else "[0-9]+"
+    if not numbers:
+        raise ValueError("a grammar choice of numbers needs at least one number")
+    return " | ".join(gbnf_literal(str(n)) for n in numbers)
 
 
 def mentioned(vocabulary, text: str) -> list[str]:
-    """The names of ``vocabulary`` that ``text`` mentions as whole words (all when none is)."""
-    vocabulary = list(vocabulary)
-    return mentioned_only(vocabulary, text) or vocabulary
+    """The names of ``vocabulary`` that ``text`` states as whole words, in the vocabulary's
+    order (none: an empty list). A name found only inside a longer stated name is not stated
+    ("shared room" in "not shared room", "York" in "New York")."""
+    spans = {v: [m.span() for m in re.finditer(r"(?<![\w])" + re.escape(v) + r"(?![\w])", text)]
+             for v in dict.fromkeys(vocabulary)}
+    spans = {v: found for v, found in spans.items() if found}
 
+    def inside_longer(v: str, span: tuple[int, int]) -> bool:
+        return any(len(w) > len(v) and a <= span[0] and span[1] <= b for w, found in spans.items() for a, b in found)
 
-def mentioned_only(vocabulary, text: str) -> list[str]:
-    """The names of ``vocabulary`` that ``text`` mentions as whole words (none: an empty list)."""
-    return [v for v in vocabulary if re.search(r"(?<![\w])" + re.escape(v) + r"(?![\w])", text)]
+    return [v for v, found in spans.items() if any(not inside_longer(v, span) for span in found)]
 
 
 def lines_with(text: str, word: str) -> str:
@@ -85,8 +91,8 @@ def environment() -> jinja2.Environment:
     env.filters["gbnf_choice"] = gbnf_choice
     env.filters["gbnf_int_choice"] = gbnf_int_choice
     env.filters["mentioned"] = mentioned
-    env.filters["mentioned_only"] = mentioned_only
     env.filters["lines_with"] = lines_with
+    env.filters["numbers"] = numbers_in
     env.filters["zip"] = lambda a, b: list(zip(a, b))
     env.policies["json.dumps_kwargs"] = {"ensure_ascii": False}
     return env

@@ -143,3 +143,49 @@ def test_every_template_is_rendered_by_the_code_that_uses_it(tmp_path):
     folder = resource_dir("prompts")
     templates = {str(p.relative_to(folder)) for p in folder.rglob("*") if p.suffix in (".j2", ".md")}
     assert _rendered_by(tmp_path) >= templates - {"travel/example.md"} | set()
+
+
+def test_a_section_grammar_admits_only_the_literals_its_steps_state(tiny_db):
+    """No step states a literal: the call that takes one is not in the grammar (no forbid without
+    a Forbid step, no cuisine without a cuisine step), so such a section is forced; and each slot
+    takes its own step's literals (the travellers' count is not the number of cities to visit,
+    the origin is no destination)."""
+    from tripsmt.planner.llm.grammar import language_size, matches
+    from tripsmt.planner.spec import TripSpec
+
+    def sections(**lc):
+        spec = TripSpec.from_dict({"org": "Alpha", "dest": "Beta", "days": 3, "visiting_city_number": 1,
+                                   "date": ["2022-03-01", "2022-03-02", "2022-03-03"], "people_number": 2,
+                                   "budget": 2000, "local_constraint": lc})
+        return {s.name: s for s in travel_sections(spec, TravelDB(tiny_db))}
+
+    plain = sections()
+    for name in ("departure dates", "flights", "driving", "restaurants", "attractions", "accommodations", "budget"):
+        assert language_size(plain[name].grammar) == 1, name
+    transport = plain["transportation methods"]
+    assert language_size(transport.grammar) == 2  # the order of its two lines, and nothing else
+    assert "forbid" not in transport.grammar.gbnf
+    assert "require_cuisine" not in plain["restaurants"].grammar.gbnf
+    dest = plain["destination cities"]
+    good = _completion(dest)
+    assert matches(dest.grammar, good)
+    for wrong in (good.replace("plan.travellers(2)", "plan.travellers(1)"),  # 1 is the visit step's number
+                  good.replace('plan.start_from("Alpha")', 'plan.start_from("Beta")'),
+                  good.replace('cities = ["Beta"]', 'cities = ["Alpha"]')):
+        assert wrong != good and not matches(dest.grammar, wrong)
+    # one step forbids flying, one names a cuisine and a house rule: those calls, those literals only
+    wishes = sections(transportation="no flight", cuisine=["Indian"], **{"house rule": "pets"})
+    transport = wishes["transportation methods"].grammar
+    assert '"\\"flight\\""' in transport.gbnf and "taxi\\\"" not in transport.gbnf
+    restaurants = wishes["restaurants"].grammar.gbnf
+    assert '"\\"Indian\\""' in restaurants and "Chinese" not in restaurants
+    stays = wishes["accommodations"].grammar.gbnf
+    assert "house_rule" in stays and "room_type" not in stays and "smoking" not in stays
+
+
+def test_a_name_inside_a_longer_stated_name_is_not_stated():
+    from tripsmt.planner.prompting import mentioned
+
+    assert mentioned(["shared room", "not shared room"], "The room type must be not shared room") == ["not shared room"]
+    assert mentioned(["York", "New York"], "from New York to York") == ["York", "New York"]
+    assert mentioned(["Mexican"], "No cuisine was named") == []

@@ -95,7 +95,7 @@ def _vocabularies(path: str) -> tuple:
 def render_section(slug: str, name: str, view: dict[str, Any], grammar: bool = True) -> Section:
     """One section from its templates: ``<slug>.j2`` writes each step (a ``# `` line) followed by
     its line of reference code; ``<slug>.gbnf.j2`` the grammar of one line of the section's code,
-    admitting the literals its steps mention (``grammar=False``: none, for the examples)."""
+    admitting only the literals its steps state (``grammar=False``: none, for the examples)."""
     lines = [ln for ln in render(f"travel/sections/{slug}.j2", **view).splitlines() if ln.strip()]
     steps, code = lines[0::2], lines[1::2]
     if len(steps) != len(code) or not all(s.startswith("# ") for s in steps) or any(c.startswith("#") for c in code):
@@ -103,8 +103,7 @@ def render_section(slug: str, name: str, view: dict[str, Any], grammar: bool = T
     gbnf = ""
     if grammar:
         text = "\n".join(steps)
-        rules = render(f"travel/sections/{slug}.gbnf.j2", **view, text=text, numbers=numbers_in(text),
-                       dates_mentioned=[d for d in view["dates"] if d in text] or view["dates"])
+        rules = render(f"travel/sections/{slug}.gbnf.j2", **view, text=text, numbers=numbers_in(text))
         gbnf = compose(steps, rules)
     return Section(name=name, slug=slug, steps=steps, code=code, grammar=Grammar(name=f"travel/{slug}", gbnf=gbnf))
 
