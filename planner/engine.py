@@ -23,18 +23,33 @@ than what is left of it, and once it is spent the remaining sections are the ref
 asking the model (``ProgramResult.time_budget`` says so). The walls that stood around the sandbox's
 child are ``ProgramResult.walls``.
 
+**What the model decides.** A section whose grammar admits exactly one program is *forced*: it
+runs without asking the model (``source`` ``forced``), since any sampler would write the same.
+Otherwise the model *chooses*: token by token under the grammar, or - when the domain says so
+(``whole_options``: the most programs a section may have for this) - by scoring every program
+the grammar admits, whole, with ``backend.score`` and taking the likeliest (a retry scores the
+ones that have not failed). Every section's ``end`` finisher reports its *effect* (the calls it
+made, as data); a chosen section is *right* when its effect equals the reference code's
+(:meth:`ProgramResult.choices` counts forced / chosen / chosen-right).
+
 Then ``box.finish("solve")`` → ``domain.answer`` → ``domain.check`` (independent of the
 encoder). When a section is the model's and ``cross_check`` is on, the all-reference program is
-solved too: a model answer that fails the check or disagrees with the reference (``domain.agree``)
-is a **model failure**, reported as such, and the reference answer is the one returned.
+run too and the two are compared by **meaning** (the ``meaning`` finisher: the problem the
+program states - for travel the spec-level facts, for the other domains the objective and the
+constraints): a model program that means another problem, or whose answer fails the check, is a
+**model failure**, reported as such with what differs, and the reference program is solved and
+its answer returned. A domain without a ``meaning`` finisher is compared by its answers instead
+(``domain.agree``).
 
 ``backend=None`` runs every section's reference code (the "reference" input).
 
 Optional domain hooks (the engine uses them when present): ``code_of(section, completion)`` (the
 code a completion wrote), ``finish_args(spec)`` (the ``solve`` finisher's arguments; default
 ``{"timeout": timeout}``), ``solve_reference(spec)`` (the all-reference answer computed without
-the sandbox); finishers ``begin`` / ``end`` (called around every section
-run with ``{"section": name}``; ``end`` answering ``{"ok": False, "error": …}`` fails the attempt).
+the sandbox), ``whole_options`` (see above; default 0: token by token); finishers ``begin`` /
+``end`` (called around every section run with ``{"section": name}``; ``end`` answering
+``{"ok": False, "error": …}`` fails the attempt, ``{"ok": True, "effect": …}`` says what the
+section did) and ``meaning`` (the problem the program states, as JSON).
 """
 
 from __future__ import annotations
@@ -48,8 +63,12 @@ from typing import Any
 
 from tripsmt.planner.domains.base import ERROR, UNKNOWN, Answer, Section
 from tripsmt.planner.errors import TripsmtError
+from tripsmt.planner.llm.errors import ScoreUnsupported
+from tripsmt.planner.llm.grammar import language_size, sentences
 
-MODEL, REFERENCE = "model", "reference"
+#: who wrote the code a section ran: the model; the reference (the fallback, or nobody asked the
+#: model); the grammar (it admits one program: the model was not asked, it had nothing to decide)
+MODEL, REFERENCE, FORCED = "model", "reference", "forced"
 #: the stages whose seconds a result reports, in order
 STAGES = ("start", "prompt", "generate", "check", "run", "replay", "solve", "verify", "cross_check")
 #: answer statuses that are a plan, and that prove there is none (the combinatorial domains' and travel's)
@@ -71,18 +90,48 @@ class EngineError(TripsmtError):
 @dataclass
 class SectionRun:
     name: str
-    source: str  # MODEL | REFERENCE
+    source: str  # MODEL | REFERENCE | FORCED
     code: str
     steps: list[str]
     attempts: list[tuple[str, str]] = field(default_factory=list)  # the model's failed (code, error)
     seconds: float = 0.0
     kept: bool = False  # the code of an earlier run, kept because the section's steps did not change
     past_time_budget: bool = False  # the reference's because the request's budget for the model was spent
+    programs: float = math.inf  # how many programs the section's grammar admits (1: forced)
+    asked: bool = False  # the model chose this section's code (it had a choice and was asked)
+    how: str | None = None  # how it chose: "walk" (token by token) or "score" (whole programs)
+    effect: Any = None  # what the code that ran did (the ``end`` finisher's effect), None: not reported
+    right: bool | None = None  # asked: its effect equals the reference code's (None: not compared)
+
+    @property
+    def decision(self) -> str:
+        """``forced`` (the grammar admits one program), ``chosen`` (the model chose), or
+        ``not asked`` (the reference's, without asking the model)."""
+        if self.source == FORCED:
+            return "forced"
+        return "chosen" if self.asked else "not asked"
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "source": self.source, "code": self.code, "steps": self.steps,
                 "attempts": [{"code": c, "error": e} for c, e in self.attempts], "seconds": round(self.seconds, 4),
-                "kept": self.kept, "past_time_budget": self.past_time_budget}
+                "kept": self.kept, "past_time_budget": self.past_time_budget, "decision": self.decision,
+                "programs": None if math.isinf(self.programs) else int(self.programs), "how": self.how,
+                "right": self.right, "effect": self.effect}
+
+
+#: the counts of the model's share: forced sections, chosen ones, and chosen ones it got right
+CHOICE_KEYS = ("forced", "chosen", "chosen_right", "not_asked")
+
+
+def count_choices(sections: list[SectionRun]) -> dict[str, int]:
+    """``forced`` / ``chosen`` / ``chosen_right`` / ``not_asked`` over ``sections``."""
+    out = dict.fromkeys(CHOICE_KEYS, 0)
+    for s in sections:
+        decision = s.decision
+        out[decision.replace(" ", "_")] += 1
+        if decision == "chosen" and s.right:
+            out["chosen_right"] += 1
+    return out
 
 
 class TimeBudget:
@@ -127,6 +176,9 @@ class ProgramResult:
     time_budget: dict[str, Any] = field(default_factory=dict)
     #: the walls around the sandbox's child: name -> {"stands", "how", "reason"} (docs/sandbox.md)
     walls: dict[str, Any] = field(default_factory=dict)
+    #: the problem the model's program and the reference program state (``meaning`` finisher)
+    model_meaning: Any = None
+    reference_meaning: Any = None
 
     @property
     def verified(self) -> bool:
@@ -143,8 +195,26 @@ class ProgramResult:
 
     @property
     def all_model(self) -> bool:
-        """Every section is the model's code."""
-        return bool(self.sections) and self.reference_sections == 0
+        """Every section is the model's code or forced by its grammar, and the model chose at
+        least one (an all-forced program is no decision of the model's)."""
+        return self.model_sections > 0 and self.reference_sections == 0
+
+    @property
+    def forced_sections(self) -> int:
+        return sum(s.source == FORCED for s in self.sections)
+
+    def choices(self) -> dict[str, int]:
+        """What the model decided: ``forced`` sections (its grammar admitted one program),
+        ``chosen`` ones (the model chose its code), ``chosen_right`` (of those, the code's effect
+        equals the reference's) and ``not_asked`` (the reference's without asking the model)."""
+        return count_choices(self.sections)
+
+    @property
+    def own_program_right(self) -> bool:
+        """The model wrote the program (every section its choice or forced, at least one chosen),
+        every chosen section is right, and the independent check confirmed the answer."""
+        return (self.all_model and self.model_failure is None and self.verified
+                and all(s.right for s in self.sections if s.source == MODEL))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -161,6 +231,11 @@ class ProgramResult:
             "sections": [s.to_dict() for s in self.sections],
             "model_sections": self.model_sections,
             "reference_sections": self.reference_sections,
+            "forced_sections": self.forced_sections,
+            **self.choices(),
+            "own_program_right": self.own_program_right,
+            "model_meaning": self.model_meaning,
+            "reference_meaning": self.reference_meaning,
             "replays": self.replays,
             "time_budget": self.time_budget,
             "walls": self.walls,
@@ -176,10 +251,16 @@ class ProgramResult:
         parts: list = [self._answer_view()]
         if self.model_failure:
             parts.append(Text(f"model failure: {self.model_failure} (the reference answer is shown)", style="yellow"))
-        table = Table("section", "written by", "failed attempts", "seconds", title=f"{self.domain} program")
+        table = Table("section", "written by", "decision", "right", "failed attempts", "seconds",
+                      title=f"{self.domain} program")
         for s in self.sections:
-            table.add_row(s.name, s.source, str(len(s.attempts)), f"{s.seconds:.3f}")
+            right = "-" if s.right is None else ("yes" if s.right else "no")
+            table.add_row(s.name, s.source, s.decision, right, str(len(s.attempts)), f"{s.seconds:.3f}")
         parts.append(table)
+        c = self.choices()
+        if self.input == "llm":
+            parts.append(Text(f"the model's share: {c['forced']} forced, {c['chosen']} chosen, "
+                              f"{c['chosen_right']} of them right", style="dim"))
         stages = ", ".join(f"{k} {v:.2f}s" for k, v in self.stages.items() if v)
         parts.append(Text(f"{stages}; total {self.seconds:.2f}s", style="dim"))
         return Group(*parts)
@@ -259,6 +340,8 @@ class _ProgramSession:
         self.dirty = False
         self.replays = 0
         self.walls: dict[str, Any] = {}
+        #: per section label, what its last accepted run did (the ``end`` finisher's effect)
+        self.effects: dict[str, Any] = {}
 
     def open(self) -> None:
         """Start the session (the ``start`` stage: spawn, imports, the factory)."""
@@ -311,7 +394,20 @@ class _ProgramSession:
             ended = self._hook("end", label)
             if ended is not None and not ended.get("ok", False):
                 return _Failed(str(ended.get("error") or "the section is incomplete"))
+            self.effects[label] = None if ended is None else ended.get("effect")
         return r
+
+    def meaning(self) -> Any:
+        """The problem the program's sections state (the ``meaning`` finisher), or None when the
+        domain has no such finisher."""
+        self._ensure()
+        if "meaning" not in getattr(self.box, "finishers", ()):
+            return None
+        try:
+            return self.box.finish("meaning", {})
+        except self.sandbox.SandboxError as exc:
+            self.dirty = True
+            return {"error": f"the program's meaning could not be read: {exc}"}
 
     def run(self, code: str, label: str, timeout: float | None = None):
         self._ensure()
@@ -383,6 +479,7 @@ def run_program(
     finish_args = domain.finish_args(spec) if hasattr(domain, "finish_args") else {"timeout": timeout}
     program = _ProgramSession(sb, domain, domain.namespace_args(spec), limits, clock)
     runs: list[SectionRun] = []
+    model_meaning = None
     try:
         clock.run("start", "sandbox session", program.open)
         done: list[tuple[Section, str]] = []
@@ -397,28 +494,48 @@ def run_program(
                                      allowance)
             runs.append(run)
             done.append((section, run.code))
+        chose = any(r.source == MODEL for r in runs)
+        if chose and cross_check:
+            model_meaning = program.meaning()
         finished = clock.run("solve", f"{domain.name} program", program.finish, finish_args, timeout,
-                             all(r.source == REFERENCE for r in runs))
+                             all(r.source != MODEL for r in runs))
     finally:
         program.close()
     answer = domain.answer(spec, finished)
     check = clock.run("verify", "independent checker", domain.check, spec, answer)
     result = ProgramResult(domain=domain.name, input="llm" if backend is not None else "reference",
                            sections=runs, answer=answer, check=check, replays=program.replays,
-                           time_budget=allowance.to_dict(runs), walls=program.walls)
-    if any(r.source == MODEL for r in runs):
+                           time_budget=allowance.to_dict(runs), walls=program.walls, model_meaning=model_meaning)
+    if chose:
+        failure = None
         reference = None
         if cross_check:
-            reference = clock.run("cross_check", "the all-reference program", _reference_answer,
-                                  domain, spec, sections, sb, limits, finish_args, timeout)
-            result.reference_answer = reference
-        failure = _model_failure(domain, answer, check, reference)
+            reference = _Reference(domain, spec, sections, sb, limits, finish_args, timeout)
+            try:
+                clock.run("cross_check", "the all-reference program", reference.run)
+                _judge_sections(runs, reference.effects)
+                result.reference_meaning = reference.meaning
+                if model_meaning is not None and reference.meaning is not None:
+                    failure = _meaning_differs(model_meaning, reference.meaning)
+                    if failure is None and check is not None and not check.passed:
+                        failure = f"the model's answer fails the independent check: {check.reason}"
+                else:  # no meaning to compare: compare the answers
+                    clock.run("cross_check", "the all-reference program's answer", reference.solve)
+                    failure = _model_failure(domain, answer, check, reference.answer)
+                if failure is not None and reference.answer is None:
+                    clock.run("cross_check", "the all-reference program's answer", reference.solve)
+            finally:
+                reference.close()
+            result.reference_answer = reference.answer
+        else:
+            failure = _model_failure(domain, answer, check, None)
         if failure:
             result.model_failure = failure
             if reference is not None:
                 result.model_answer = answer
-                result.answer = reference
-                result.check = clock.run("verify", "independent checker (reference)", domain.check, spec, reference)
+                result.answer = reference.answer
+                result.check = clock.run("verify", "independent checker (reference)", domain.check, spec,
+                                         reference.answer)
     result.stages = clock.stages
     result.seconds = time.perf_counter() - start
     return result
@@ -432,25 +549,53 @@ def _keep_section(old: SectionRun, program: _ProgramSession, clock: _Clock) -> S
     if not r.ok:
         return None
     return SectionRun(name=old.name, source=old.source, code=old.code, steps=list(old.steps), attempts=[],
-                      seconds=time.perf_counter() - start, kept=True)
+                      seconds=time.perf_counter() - start, kept=True, programs=old.programs, asked=old.asked,
+                      how=old.how, effect=program.effects.get(old.name))
 
 
 def _write_section(domain, spec, section: Section, done, backend, program: _ProgramSession, sb, clock: _Clock,
                    regenerate: int, max_tokens: int, budget: TimeBudget) -> SectionRun:
     start = time.perf_counter()
     run = SectionRun(name=section.name, source=REFERENCE, code=section.reference_code, steps=list(section.steps))
+    code_of = getattr(domain, "code_of", None)
     if backend is not None:
-        code_of = getattr(domain, "code_of", None)
+        run.programs = language_size(section.grammar)
+        whole = int(getattr(domain, "whole_options", 0) or 0)
+        options = sentences(section.grammar, max(whole, 1))
+        if run.programs == 1 and options:  # the grammar admits one program: nothing to decide
+            code = code_of(section, options[0]) if code_of else options[0]
+            r = clock.run("run", f"section {section.name} (forced)", program.run, code, section.name)
+            if not r.ok:
+                raise EngineError(f"the one program the grammar of {domain.name} section {section.name!r} admits "
+                                  f"failed: {r.error}", hint="this is a bug in tripsmt's domain, not in the input")
+            run.source, run.code, run.effect = FORCED, code, program.effects.get(section.name)
+            run.seconds = time.perf_counter() - start
+            return run
+        failed: set[str] = set()
         retry: str | None = None
         for attempt in range(1 + max(0, regenerate)):
             if budget.left() <= 0:
                 run.past_time_budget = True
                 break
+            run.asked = True
             label = f"section {section.name}" + (f" (retry {attempt})" if attempt else "")
             prompt = clock.run("prompt", label, domain.prompt, spec, section, done, retry)
-            completion = clock.run("generate", label, backend.complete, prompt, grammar=section.grammar,
-                                   max_tokens=max_tokens)
-            code = code_of(section, completion.text) if code_of else completion.text
+            text = None
+            left = [o for o in options or () if o not in failed]
+            if len(left) > 1 and whole > 1:
+                try:
+                    scores = clock.run("generate", label, backend.score, prompt, left)
+                    text, run.how = scores.best, "score"
+                except ScoreUnsupported:
+                    text = None
+            elif len(left) == 1:
+                text, run.how = left[0], "score"  # the only one that has not failed
+            if text is None:
+                completion = clock.run("generate", label, backend.complete, prompt, grammar=section.grammar,
+                                       max_tokens=max_tokens)
+                text, run.how = completion.text, "walk"
+            failed.add(text)
+            code = code_of(section, text) if code_of else text
             code = code if code.endswith("\n") else code + "\n"
             try:
                 clock.run("check", label, sb.check_code, code, names=program.names(), protected=program.api())
@@ -464,7 +609,7 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
                 break
             r = clock.run("run", label, program.run, code, section.name, min(program.limits.wall_seconds, left))
             if r.ok:
-                run.source, run.code = MODEL, code
+                run.source, run.code, run.effect = MODEL, code, program.effects.get(section.name)
                 run.seconds = time.perf_counter() - start
                 return run
             retry = r.error
@@ -473,6 +618,9 @@ def _write_section(domain, spec, section: Section, done, backend, program: _Prog
     if not r.ok:
         raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
                           hint="this is a bug in tripsmt's domain, not in the input")
+    run.effect = program.effects.get(section.name)
+    if run.asked:
+        run.right = False  # the model chose, and none of its code ran
     run.seconds = time.perf_counter() - start
     return run
 
@@ -483,20 +631,74 @@ def _refusal(exc) -> str:
     return f"refused: {reason}" + (f" (line {line})" if line else "")
 
 
-def _reference_answer(domain, spec, sections: list[Section], sb, limits, finish_args: dict, timeout: float):
-    if hasattr(domain, "solve_reference"):
-        return domain.solve_reference(spec)
-    program = _ProgramSession(sb, domain, domain.namespace_args(spec), limits, _Clock(None))
-    try:
-        for section in sections:
-            r = program.run(section.reference_code, section.name)
+class _Reference:
+    """The all-reference program of the cross-check: its sections' effects and meaning first
+    (cheap), its answer only when it is needed (:meth:`solve`)."""
+
+    def __init__(self, domain, spec, sections: list[Section], sb, limits, finish_args: dict, timeout: float):
+        self.domain, self.spec, self.sections = domain, spec, sections
+        self.finish_args, self.timeout = finish_args, timeout
+        self.effects: dict[str, Any] = {}
+        self.meaning: Any = None
+        self.answer: Any = None
+        self.in_process = hasattr(domain, "solve_reference")
+        self.program = None if self.in_process else _ProgramSession(sb, domain, domain.namespace_args(spec), limits,
+                                                                    _Clock(None))
+
+    def run(self) -> None:
+        if self.program is None:
+            return
+        for section in self.sections:
+            r = self.program.run(section.reference_code, section.name)
             if not r.ok:
-                raise EngineError(f"the reference code of {domain.name} section {section.name!r} failed: {r.error}",
-                                  hint="this is a bug in tripsmt's domain, not in the input")
-        finished = program.finish(finish_args, timeout, reference_only=True)
-    finally:
-        program.close()
-    return domain.answer(spec, finished)
+                raise EngineError(f"the reference code of {self.domain.name} section {section.name!r} failed: "
+                                  f"{r.error}", hint="this is a bug in tripsmt's domain, not in the input")
+        self.effects = dict(self.program.effects)
+        self.meaning = self.program.meaning()
+
+    def solve(self) -> None:
+        if self.in_process:
+            self.answer = self.domain.solve_reference(self.spec)
+            return
+        finished = self.program.finish(self.finish_args, self.timeout, reference_only=True)
+        self.answer = self.domain.answer(self.spec, finished)
+
+    def close(self) -> None:
+        if self.program is not None:
+            self.program.close()
+
+
+def _judge_sections(runs: list[SectionRun], reference_effects: dict[str, Any]) -> None:
+    """Mark each section the model chose right when its effect equals the reference code's."""
+    for run in runs:
+        if run.source == MODEL and run.name in reference_effects and run.effect is not None:
+            run.right = run.effect == reference_effects[run.name]
+
+
+def _meaning_differs(model: Any, reference: Any) -> str | None:
+    """None when the two programs state the same problem, else what differs, in one line."""
+    if model == reference:
+        return None
+    if isinstance(model, dict) and "error" in model and "error" not in reference:
+        return f"the model's program states no problem the planner can solve ({model['error']})"
+    diffs = list(_differences(model, reference))
+    shown = "; ".join(diffs[:4]) + (f"; and {len(diffs) - 4} more" if len(diffs) > 4 else "")
+    return f"the model's program means another problem than the reference's: {shown or 'they differ'}"
+
+
+def _differences(model: Any, reference: Any, path: str = ""):
+    """``where: the model's value (the reference: its value)`` for each place the two differ."""
+    if isinstance(model, dict) and isinstance(reference, dict):
+        for key in list(reference) + [k for k in model if k not in reference]:
+            where = f"{path}.{key}" if path else str(key)
+            if key not in model:
+                yield f"{where}: missing (the reference: {_short(reference[key], 60)})"
+            elif key not in reference:
+                yield f"{where}: {_short(model[key], 60)} (the reference: none)"
+            elif model[key] != reference[key]:
+                yield from _differences(model[key], reference[key], where)
+        return
+    yield f"{path or 'the program'}: {_short(model, 60)} (the reference: {_short(reference, 60)})"
 
 
 def _model_failure(domain, answer, check, reference) -> str | None:

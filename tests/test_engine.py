@@ -11,7 +11,7 @@ import pytest
 from tripsmt.planner.domains import get_domain
 from tripsmt.planner.domains.base import INFEASIBLE, OPTIMAL, SectionSpec
 from tripsmt.planner.domains.block import BlockDomain
-from tripsmt.planner.engine import MODEL, REFERENCE, EngineError, run_program
+from tripsmt.planner.engine import FORCED, MODEL, REFERENCE, EngineError, run_program
 
 from tests.conftest import tiny_spec
 from tests.domains import doubles
@@ -49,12 +49,22 @@ def test_reference_path_runs_every_reference_section():
 
 def test_model_sections_are_used_and_cross_checked():
     r, backend = run(script=GOOD)
-    assert r.input == "llm" and [s.source for s in r.sections] == [MODEL] * 3
-    assert r.all_model and r.model_sections == 3 and r.reference_sections == 0
-    assert r.verified and r.model_failure is None
-    assert r.reference_answer is not None and r.reference_answer.objective == 22
-    # each section was generated under its own grammar, with its steps in the prompt
-    assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick", "block/objective"]
+    # blocks and pick are choices (their grammars admit 6 and 3 programs); the objective's grammar
+    # admits one program, so it is forced: the model is not asked
+    assert r.input == "llm" and [s.source for s in r.sections] == [MODEL, MODEL, FORCED]
+    assert [s.decision for s in r.sections] == ["chosen", "chosen", "forced"]
+    assert [s.programs for s in r.sections] == [6, 3, 1]
+    assert r.all_model and r.model_sections == 2 and r.forced_sections == 1 and r.reference_sections == 0
+    assert r.choices() == {"forced": 1, "chosen": 2, "chosen_right": 2, "not_asked": 0}
+    assert r.verified and r.model_failure is None and r.own_program_right
+    # the cross-check compared what the two programs mean; equal, the reference was not solved
+    assert r.model_meaning == r.reference_meaning == {
+        "BlockSearch.run": ["red", "yellow"], "pick": {"count": 3, "distinct": True},
+        "objective": {"goal": "maximize", "of": "total_score(picked)"}}
+    assert r.reference_answer is None
+    # both choices were scored whole (few programs), with the section's steps in the prompt
+    assert backend.scored == ["blocks", "pick"] and backend.grammars == []
+    assert [s.how for s in r.sections] == ["score", "score", None]
     assert "# Pick 3 blocks among the candidates" in backend.prompts[1].text
     assert r.stages["generate"] > 0 and r.stages["check"] > 0 and r.stages["cross_check"] > 0
 
@@ -64,18 +74,22 @@ def test_code_that_does_not_parse_is_regenerated_once_then_replaced_by_the_refer
     pick = r.sections[1]
     assert pick.source == REFERENCE and pick.code == "picked = blocks.pick(3)\n"
     assert len(pick.attempts) == 2 and all("refused: syntax error" in e for _, e in pick.attempts)
-    pick_prompts = [p for p, g in zip(backend.prompts, backend.grammars) if g.name == "block/pick"]
+    pick_prompts = [p for p, g in zip(backend.prompts[1:], backend.grammars) if g.name == "block/pick"]
     assert len(pick_prompts) == 2 and "did not work: refused: syntax error" in pick_prompts[1].text
-    assert r.verified and r.model_sections == 2
+    assert r.verified and r.model_sections == 1
+    # the model chose, and none of its code ran: a choice it got wrong
+    assert pick.decision == "chosen" and pick.right is False
+    assert r.choices() == {"forced": 1, "chosen": 2, "chosen_right": 1, "not_asked": 0}
+    assert not r.own_program_right
 
 
 def test_code_the_checker_rejects_gets_the_reason_back():
-    r, backend = run(script=with_section("objective", "maximize(score_of(picked))\n",
-                                         "maximize(blocks.total_score(picked))\n"))
-    objective = r.sections[2]
-    assert objective.source == MODEL and len(objective.attempts) == 1
-    assert "unknown name 'score_of'" in objective.attempts[0][1]
-    assert "unknown name 'score_of'" in backend.prompts[-1].text
+    r, backend = run(script=with_section("pick", "picked = choose(3)\n", "picked = blocks.pick(3)\n"))
+    pick = r.sections[1]
+    assert pick.source == MODEL and len(pick.attempts) == 1
+    assert "unknown name 'choose'" in pick.attempts[0][1]
+    assert "unknown name 'choose'" in backend.prompts[-1].text
+    assert pick.right is True  # its second program does what the reference does
 
 
 def test_regenerate_zero_falls_back_at_once():
@@ -104,44 +118,65 @@ def test_run_errors_reach_the_retry_prompt():
     assert "pick needs a positive whole number of blocks" in backend.prompts[2].text
 
 
-def test_a_model_program_with_another_optimum_is_a_model_failure():
-    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"))
-    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
-    assert r.model_answer.objective == 9
-    assert r.answer.objective == 22 and r.verified  # the reference answer is the one returned
-
-
-def test_a_model_program_that_repeats_blocks_fails_the_check():
+def test_a_model_program_that_means_another_problem_is_a_model_failure():
     # the paper's failure: the same high-scoring block picked again and again
     r, _ = run(script=with_section("pick", "picked = blocks.pick(3, distinct=False)\n"))
+    assert r.model_failure == ("the model's program means another problem than the reference's: "
+                               "pick.distinct: False (the reference: True)")
     assert r.model_answer.solution["blocks"] == [1, 1, 1]
-    assert "differs from the reference's 22" in r.model_failure and r.verified
+    assert r.answer.objective == 22 and r.verified  # the reference answer is the one returned
+    assert r.reference_answer is r.answer and r.sections[1].right is False and not r.own_program_right
+
+
+def test_a_model_program_is_judged_by_what_it_means_even_when_its_answer_would_pass():
+    """Picking 3 of the red blocks only has the optimum 22 too (the yellow one is not among the
+    best), so no answer comparison would notice; the meaning does."""
+    r, _ = run(query={**BLOCK, "score": [5, 1, 9, 7, 8, 3]}, script=with_section(
+        "blocks", 'blocks = BlockSearch.run(["red"])\n'))
+    assert r.model_answer is not None and r.model_answer.objective == r.answer.objective
+    assert r.model_failure.endswith("BlockSearch.run: ['red'] (the reference: ['red', 'yellow'])")
+    assert r.sections[0].right is False and r.sections[1].right is True
 
 
 def test_infeasible_where_the_reference_finds_a_plan():
     r, _ = run(script=with_section("blocks", 'blocks = BlockSearch.run(["pink"])\n'))
     assert r.model_answer.status == INFEASIBLE
-    assert r.model_failure == "the model's program is infeasible where the reference finds a plan"
+    assert "BlockSearch.run: ['pink'] (the reference: ['red', 'yellow'])" in r.model_failure
     assert r.answer.status == OPTIMAL and r.verified
 
 
 def test_a_plan_where_the_reference_proves_none_exists():
     query = {"task_id": [1, 7], "coordinates": [[0, 0], [1, 0]], "station_task": [[], [1]]}
-    script = {"stations": ["stations = StationSearch.run_task([1])\n"],
-              "distances": ["dist = StationSearch.run_distance()\n"],
-              "route": ["route = stations.route(start=0, end=0)\n"],
-              "objective": ["minimize(dist.length(route))\n"]}
-    r, _ = run(query, script, domain="warehouse")
-    assert r.model_failure == "the model's program finds a plan where the reference proves none exists"
+    r, _ = run(query, {"stations": ["stations = StationSearch.run_task([1])\n"]}, domain="warehouse")
+    assert r.model_answer.status == OPTIMAL
+    assert r.model_failure.endswith("run_task: [1] (the reference: [1, 7])")
     assert r.answer.status == INFEASIBLE and r.verified
     assert "no station offers task 7" in r.answer.reasons[0]
 
 
+class BlockWithoutMeaning(BlockDomain):
+    namespace = "tests.domains.doubles:block_without_meaning"
+
+
+@pytest.mark.parametrize(("script", "failure"), [
+    (with_section("pick", "picked = blocks.pick(3, distinct=False)\n"),
+     "the model's program's optimum 27 differs from the reference's 22"),
+    (with_section("blocks", 'blocks = BlockSearch.run(["pink"])\n'),
+     "the model's program is infeasible where the reference finds a plan"),
+])
+def test_a_domain_that_states_no_meaning_is_cross_checked_by_its_answers(script, failure):
+    r, _ = run(script=script, domain=BlockWithoutMeaning())
+    assert r.model_meaning is None and r.reference_meaning is None
+    assert r.model_failure == failure and r.answer.objective == 22 and r.verified
+    assert all(s.right is None for s in r.sections if s.source == MODEL)  # no effects to compare
+
+
 def test_without_cross_check_a_failed_check_is_still_a_model_failure():
-    r, _ = run(script=with_section("objective", "minimize(blocks.total_score(picked))\n"), cross_check=False)
-    assert r.reference_answer is None
-    assert r.model_failure.startswith("the model's answer fails the independent check: total score 9")
+    r, _ = run(script=with_section("pick", "picked = blocks.pick(3, distinct=False)\n"), cross_check=False)
+    assert r.reference_answer is None and r.reference_meaning is None
+    assert r.model_failure == "the model's answer fails the independent check: a block is picked more than once"
     assert not r.verified  # nothing to fall back on: reported as not verified
+    assert r.sections[1].right is None  # nothing to compare it with
 
 
 def test_progress_reports_each_stage_start_and_end():
@@ -159,7 +194,10 @@ def test_result_serialises_and_renders():
 
     r, _ = run(script=with_section("pick", "picked = blocks.pick(3\n"))
     data = json.loads(json.dumps(r.to_dict()))
-    assert data["verified"] is True and data["model_sections"] == 2 and data["reference_sections"] == 1
+    assert data["verified"] is True and data["model_sections"] == 1 and data["reference_sections"] == 1
+    assert (data["forced"], data["chosen"], data["chosen_right"], data["forced_sections"]) == (1, 2, 1, 1)
+    assert [s["decision"] for s in data["sections"]] == ["chosen", "chosen", "forced"]
+    assert [s["right"] for s in data["sections"]] == [True, False, None]
     assert data["sections"][1]["attempts"][0]["error"].startswith("refused")
     console = Console(record=True, width=120)
     console.print(r)
@@ -224,9 +262,9 @@ def test_real_sandbox_failed_run_is_replayed_in_a_fresh_session():
 
 
 def test_real_sandbox_model_disagreement_uses_the_reference():
-    r = real(BLOCK, with_section("objective", "minimize(blocks.total_score(picked))\n"))
-    assert r.model_failure == "the model's program's optimum 9 differs from the reference's 22"
-    assert r.answer.objective == 22 and r.verified
+    r = real(BLOCK, with_section("pick", "picked = blocks.pick(3, distinct=False)\n"))
+    assert r.model_failure.endswith("pick.distinct: False (the reference: True)")
+    assert r.model_answer.objective == 27 and r.answer.objective == 22 and r.verified
 
 
 # --------------------------------------------------------------------------------------------
@@ -264,23 +302,47 @@ def test_travel_runs_through_the_engine_with_its_hooks(tiny_db):
     ref = run_program(travel, spec)
     assert ref.answer.status == "sat" and ref.verified and ref.reference_sections == 9
     model = run_program(travel, spec, TravelScript(travel.sections(spec)))
-    assert model.all_model and model.verified and model.model_failure is None
-    assert model.reference_answer is not None  # cross-checked (in process: solve_reference)
+    assert model.all_model and model.verified and model.model_failure is None and model.own_program_right
+    # the sections with a choice (the order of the destination and transport lines) are the
+    # model's; the other seven are forced by their grammars
+    assert {s.name: s.decision for s in model.sections if s.decision == "chosen"} == {
+        "destination cities": "chosen", "transportation methods": "chosen"}
+    assert model.choices() == {"forced": 7, "chosen": 2, "chosen_right": 2, "not_asked": 0}
+    assert model.model_meaning == model.reference_meaning and model.model_meaning["people_number"] == 1
+    assert model.reference_answer is None  # the same trip: the reference need not be solved
 
 
-def test_travel_model_section_that_drops_a_wish_is_a_model_failure(tiny_db):
+def test_a_travel_program_that_states_another_trip_is_a_model_failure(tiny_db):
+    """The random sampler's example: two travellers for one person. The trip it plans passes the
+    budget and every rule, so only comparing what the program means catches it."""
+    from tripsmt.planner.travel.domain import TravelDomain
+
+    travel = TravelDomain(tiny_db)
+    spec = travel.load(TRIP)
+    sections = travel.sections(spec)
+    dest = next(s for s in sections if s.name == "destination cities")
+    script = TravelScript(sections, {dest.name: [line.replace("(1)", "(2)") for line in dest.code]})
+    result = run_program(travel, spec, script)
+    assert result.model_failure == ("the model's program means another problem than the reference's: "
+                                    "people_number: 2 (the reference: 1)")
+    assert result.answer.status == "sat" and result.verified and result.answer.plan is not None
+    assert result.reference_answer is result.answer and result.model_answer.status == "sat"
+    assert [s.right for s in result.sections if s.decision == "chosen"] == [False, True]
+
+
+def test_a_travel_program_that_disagrees_on_an_unplannable_trip_is_a_model_failure(tiny_db):
     from tripsmt.planner.travel.domain import TravelDomain
 
     travel = TravelDomain(tiny_db)
     spec = travel.load({**TRIP, "budget": 100})  # no plan within $100
     sections = travel.sections(spec)
-    budget = next(s for s in sections if s.name == "budget")
-    script = TravelScript(sections, {"budget": [line.replace("100", "9999") if "budget(" in line else line
-                                                for line in budget.code]})
+    dest = next(s for s in sections if s.name == "destination cities")
+    script = TravelScript(sections, {dest.name: [line.replace('"Alpha"', '"Beta"').replace('["Beta"]', '["Alpha"]')
+                                                 for line in dest.code]})
     result = run_program(travel, spec, script)
-    assert result.reference_answer.status == "unsat"
-    assert result.model_failure == "the model's program finds a plan where the reference proves none exists"
-    assert result.answer.status == "unsat"
+    assert result.model_failure.startswith("the model's program means another problem than the reference's: ")
+    assert "org: Beta (the reference: Alpha); dest: Alpha (the reference: Beta)" in result.model_failure
+    assert result.answer.status == "unsat" and result.reference_answer.status == "unsat"
 
 
 def test_an_end_finisher_that_finds_a_section_incomplete_fails_the_attempt(tiny_db):
@@ -334,8 +396,9 @@ def test_a_later_run_keeps_the_sections_whose_steps_did_not_change():
     backend = ScriptedBackend({**GOOD, "pick": ["picked = blocks.pick(2)\n"]})
     r = run_program(d, d.load(changed), backend, sandbox=doubles, previous=first)
     assert [s.kept for s in r.sections] == [True, False, True]
-    assert [g.name for g in backend.grammars] == ["block/pick"]  # the unchanged sections were not asked again
+    assert backend.scored == ["pick"]  # the unchanged sections were not asked again
     assert r.sections[0].source == MODEL and r.verified and r.answer.objective == 17  # 9 + 8
+    assert [s.decision for s in r.sections] == ["chosen", "chosen", "forced"]  # what each was, kept
 
 
 # --------------------------------------------------------------------------------------------
@@ -355,7 +418,7 @@ def test_an_accepted_section_cannot_unbind_the_api_for_the_sections_after_it(tin
     written = result.sections[0]
     assert written.source == REFERENCE and len(written.attempts) == 2
     assert all("'plan' is a name of the planner's API and cannot be assigned" in e for _, e in written.attempts)
-    assert result.model_sections == len(sections) - 1 and result.verified
+    assert result.model_sections == 1 and result.forced_sections == 7 and result.verified
 
 
 class FailsOnce(TravelScript):
@@ -382,15 +445,15 @@ def test_after_a_failed_section_the_next_runs_in_a_new_child(tiny_db):
     spec = travel.load(TRIP)
     sections = travel.sections(spec)
     seen: list[tuple[str, set[int]]] = []
-    result = run_program(travel, spec, FailsOnce(sections, "departure dates", 'plan.travel_dates("2022-13-01", days=3)'),
+    result = run_program(travel, spec, FailsOnce(sections, "destination cities", "plan.travellers(0)"),
                          cross_check=False,
                          progress=lambda stage, detail, t: t is None and stage == "run" and seen.append(
                              (detail, set(sandbox_children()))))
-    dates = next(s for s in result.sections if s.name == "departure dates")
-    assert "is not a date" in dates.attempts[0][1] and dates.source == MODEL
+    dest = next(s for s in result.sections if s.name == "destination cities")
+    assert "must be at least 1" in dest.attempts[0][1] and dest.source == MODEL
     assert result.replays == 1 and result.verified
-    failed = next(pids for detail, pids in seen if detail == "section departure dates")
-    retried = next(pids for detail, pids in seen if detail == "section departure dates (retry 1)")
+    failed = next(pids for detail, pids in seen if detail == "section destination cities")
+    retried = next(pids for detail, pids in seen if detail == "section destination cities (retry 1)")
     assert len(failed) == len(retried) == 1 and failed != retried
 
 
@@ -403,13 +466,13 @@ def test_the_native_memory_of_a_failed_section_goes_with_its_child(tiny_db):
     travel = TravelDomain(tiny_db)
     spec = travel.load(TRIP)
     bloat = ("from z3 import Int, Solver\ns = Solver()\nfor i in range(150000):\n    s.add(Int('x' + str(i)) > i)\n"
-             'plan.travel_dates("2022-13-01", days=3)\n')
+             "plan.travellers(0)\n")
     rss: list[tuple[str, float | None, dict[int, int]]] = []
-    r = run_program(travel, spec, FailsOnce(travel.sections(spec), "departure dates", bloat), cross_check=False,
+    r = run_program(travel, spec, FailsOnce(travel.sections(spec), "destination cities", bloat), cross_check=False,
                     progress=lambda stage, detail, t: stage == "run" and rss.append((detail, t, sandbox_children())))
     assert r.replays == 1 and r.verified
-    after_failure = next(kids for detail, t, kids in rss if detail == "section departure dates" and t is not None)
-    retry = next(kids for detail, t, kids in rss if detail == "section departure dates (retry 1)" and t is None)
+    after_failure = next(kids for detail, t, kids in rss if detail == "section destination cities" and t is not None)
+    retry = next(kids for detail, t, kids in rss if detail == "section destination cities (retry 1)" and t is None)
     (old, old_kb), = after_failure.items()
     (new, new_kb), = retry.items()
     print(f"child after the failed section: {old_kb / 1024:.0f} MB; the retry's new child: {new_kb / 1024:.0f} MB")
@@ -432,13 +495,14 @@ def test_one_wall_clock_budget_bounds_the_models_share_of_a_request():
     assert took < 30, took
     pick, objective = r.sections[1], r.sections[2]
     assert "timed out after" in pick.attempts[0][1] and len(pick.attempts) == 1
-    assert pick.source == REFERENCE and pick.past_time_budget and objective.source == REFERENCE and objective.past_time_budget
-    assert [g.name for g in backend.grammars] == ["block/blocks", "block/pick"]  # the model was not asked again
+    assert pick.source == REFERENCE and pick.past_time_budget
+    assert objective.source == FORCED and not objective.past_time_budget  # it needs no model, nor its time
+    assert backend.scored == ["blocks"] and [g.name for g in backend.grammars] == ["block/pick"]  # not asked again
     assert r.time_budget["seconds"] == 4.0 and r.time_budget["exhausted"] and r.time_budget["exhausted_after"] >= 4.0
-    assert r.time_budget["sections_past_it"] == ["pick", "objective"]
+    assert r.time_budget["sections_past_it"] == ["pick"]
     assert r.verified
     data = json.loads(json.dumps(r.to_dict()))
-    assert data["time_budget"]["exhausted"] and data["sections"][2]["past_time_budget"] is True
+    assert data["time_budget"]["exhausted"] and data["sections"][1]["past_time_budget"] is True
 
 
 def test_the_budget_is_stated_when_it_was_not_spent_and_the_walls_too():

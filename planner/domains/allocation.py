@@ -18,11 +18,11 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    GOALS, INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, int_list, numbers_of,
-    sep_list, words_of,
+    GOALS, INFEASIBLE, OPTIMAL, Answer, Check, ProgramCalls, ProgramDomain, SectionSpec, fixed_section, int_list,
+    names_stated, numbers_of, sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.llm.grammar import build, choice, lit, seq
+from tripsmt.planner.llm.grammar import build, lit, seq
 
 ROBOTS = ("robotA", "robotB", "robotC")
 TASKS = ("taskA", "taskB", "taskC")
@@ -70,6 +70,7 @@ def namespace(args: dict):
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
+    calls = ProgramCalls()
 
     class Work:
         """The tasks shared among the robots by ``assign`` (read-only)."""
@@ -87,7 +88,8 @@ def namespace(args: dict):
             if robot not in ROBOTS:
                 raise ValueError(f"unknown robot {robot!r}; the robots are {', '.join(ROBOTS)}")
             r = ROBOTS.index(robot)
-            return linear_sum(spec.times[r][t] * self._x[r][t] for t in range(3) if self._x[r][t] is not None)
+            return calls.name(linear_sum(spec.times[r][t] * self._x[r][t] for t in range(3)
+                                         if self._x[r][t] is not None), f"time({robot})")
 
     class Times:
         """The robots' work time on each task type."""
@@ -107,6 +109,7 @@ def namespace(args: dict):
                     raise ValueError(f"unknown task {task!r}; the tasks are {', '.join(TASKS)}")
                 if isinstance(count, bool) or not isinstance(count, int) or count < 0:
                     raise ValueError(f"the count of {task} must be a whole number, not {count!r}")
+            calls.note("assign", dict(sorted(tasks.items())))
             x = [[None] * 3 for _ in ROBOTS]
             for task, count in tasks.items():
                 t = TASKS.index(task)
@@ -130,15 +133,12 @@ def namespace(args: dict):
         """The largest of a list of values (as the goal of ``minimize``)."""
         if not isinstance(items, list | tuple) or not items:
             raise TypeError("Max takes one list of values: Max([a, b, c])")
-        return problem.max_of(list(items), f"max[{len(problem.vars)}]")
+        of = sorted(set(calls.named(item) for item in items))
+        calls.note("Max", of)
+        return calls.name(problem.max_of(list(items), f"max[{len(problem.vars)}]"), f"Max({', '.join(of)})")
 
-    names = {
-        "TimeSearch": TimeSearchTool(),
-        "Max": Max,
-        "minimize": lambda expr: problem.set_objective("minimize", expr),
-        "maximize": lambda expr: problem.set_objective("maximize", expr),
-    }
-    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
+    names = {"TimeSearch": TimeSearchTool(), "Max": Max, **calls.goals(problem)}
+    return names, {**calls.finishers(), "solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -235,14 +235,15 @@ TABLE = [
         code=lambda s: f"work = times.assign({_tasks_code(s)})\n",
         grammar=lambda s, steps: build("task_allocation/assign", seq(
             lit("work = times.assign({"),
-            sep_list(seq(lit('"'), choice(TASKS), lit('": '), numbers_of(steps))),
+            sep_list(seq(words_of(TASKS, steps[:1]), lit(": "), numbers_of(steps[:1])),
+                     len(names_stated(TASKS, steps[:1]))),
             lit("})\n"))),
     ),
     SectionSpec(
         "objective",
         code=lambda s: "finish = Max([" + ", ".join(f'work.time("{r}")' for r in ROBOTS) + "])\nminimize(finish)\n",
         grammar=lambda s, steps: build("task_allocation/objective", seq(
-            lit("finish = Max(["), sep_list(_robot_time(steps)), lit("])\n"),
+            lit("finish = Max(["), sep_list(_robot_time(steps), len(names_stated(ROBOTS, steps))), lit("])\n"),
             words_of(GOALS, steps, quote=False), lit("(finish)\n"))),
     ),
 ]

@@ -32,7 +32,7 @@ from typing import Any, Protocol, runtime_checkable
 
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.base import Grammar, Prompt
-from tripsmt.planner.llm.grammar import build, choice, integer, lit, seq, star
+from tripsmt.planner.llm.grammar import build, choice, lit, rep, seq, star
 from tripsmt.planner.prompting import environment, load_toml, numbers_in, render
 
 #: answer statuses; "optimal" and "infeasible" are proofs, "feasible" a plan without one
@@ -130,32 +130,50 @@ def _steps_table(domain: str) -> dict[str, list[str]]:
     return {name: list(entry["steps"]) for name, entry in data.items()}
 
 
-#: a whole number written as a code literal (no sign, no leading zeros)
-NATURAL = integer(negative=False, max_digits=6)
+def sep_list(item, most: int | None = None, sep: str = ", "):
+    """One or more ``item`` separated by ``sep``; at most ``most`` of them when given (as many
+    as the names the steps state: repeats and omissions stay writable, the language finite)."""
+    if most == 1:
+        return seq(item)
+    return seq(item, star(seq(sep, item)) if most is None else rep(seq(sep, item), 0, most - 1))
 
 
-def sep_list(item, sep: str = ", "):
-    """One or more ``item`` separated by ``sep``."""
-    return seq(item, star(seq(sep, item)))
+def lines_with(steps: Sequence[str], word: str) -> list[str]:
+    """The steps that contain ``word`` (the step a slot belongs to: each slot takes its own
+    step's literals, not another slot's)."""
+    return [s for s in steps if word in s]
+
+
+def numbers_stated(steps: Sequence[str]) -> list[int]:
+    """The whole numbers the steps state, each once, in order."""
+    return list(dict.fromkeys(n for n in numbers_in(" ".join(steps)) if isinstance(n, int)))
 
 
 def numbers_of(steps: Sequence[str]):
-    """A whole number the steps mention, written as a code literal (any number when they
-    mention none): a section's grammar admits the literals its steps speak of."""
-    found = [n for n in numbers_in(" ".join(steps)) if isinstance(n, int)]
-    return choice([lit(str(n)) for n in dict.fromkeys(found)]) if found else NATURAL
+    """A whole number the steps state, written as a code literal: a slot's grammar admits the
+    literals of its own steps, nothing else (steps that state none are a domain's bug)."""
+    found = numbers_stated(steps)
+    if not found:
+        raise ValueError(f"no number is stated in the steps {list(steps)!r}")
+    return choice([lit(str(n)) for n in found])
 
 
 #: the goal functions every domain injects; a section's grammar admits the one its steps name
 GOALS = ("minimize", "maximize")
 
 
-def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True):
-    """One of ``vocabulary`` that the steps mention, in any case ("Minimize the distance" names
-    ``minimize``); all of them when the steps mention none."""
+def names_stated(vocabulary: Sequence[str], steps: Sequence[str]) -> list[str]:
+    """The names of ``vocabulary`` that the steps state, in any case ("Minimize the distance"
+    states ``minimize``), in the vocabulary's order."""
     text = " ".join(steps)
-    names = [v for v in vocabulary if re.search(r"(?<!\w)" + re.escape(v) + r"(?!\w)", text, re.IGNORECASE)]
-    names = names or list(vocabulary)
+    return [v for v in vocabulary if re.search(r"(?<!\w)" + re.escape(v) + r"(?!\w)", text, re.IGNORECASE)]
+
+
+def words_of(vocabulary: Sequence[str], steps: Sequence[str], quote: bool = True):
+    """One of ``vocabulary`` that the steps state (steps that state none are a domain's bug)."""
+    names = names_stated(vocabulary, steps)
+    if not names:
+        raise ValueError(f"none of {list(vocabulary)!r} is stated in the steps {list(steps)!r}")
     return choice([lit(f'"{n}"' if quote else n) for n in names])
 
 
@@ -175,6 +193,61 @@ def objective_section(domain: str, goal: str, expression: str) -> SectionSpec:
         grammar=lambda s, steps: build(f"{domain}/objective", seq(words_of(GOALS, steps, quote=False),
                                                                   lit(f"({expression})\n"))),
     )
+
+
+# --------------------------------------------------------------------------------------------
+# what a program's tools were asked (run in the sandbox's child, beside the tools)
+
+
+class ProgramCalls:
+    """What a program's tools were asked, as data: per section (the ``end`` finisher's
+    *effect*, which decides whether a section the model chose is right) and for the whole
+    program (the ``meaning`` finisher: the objective and the constraints, which the cross-check
+    compares with the reference's). Tools call :meth:`note` with their arguments made
+    order-free where order means nothing (a set of colours), and name the values they return
+    with :meth:`name` so that a goal can say what it is of (``maximize`` of ``total_score``)."""
+
+    def __init__(self) -> None:
+        self.sections: dict[str, dict[str, Any]] = {}
+        self.current = ""
+        self._names: list[tuple[Any, str]] = []
+
+    def note(self, call: str, value: Any) -> None:
+        self.sections.setdefault(self.current, {})[call] = value
+
+    def name(self, value: Any, text: str) -> Any:
+        """Remember that ``value`` (an expression a tool returned) is ``text``; returns it."""
+        self._names.append((value, text))
+        return value
+
+    def named(self, value: Any) -> str:
+        """What ``value`` was named (``"a value of its own"`` for one no tool returned)."""
+        return next((text for v, text in reversed(self._names) if v is value), "a value of its own")
+
+    def goals(self, problem) -> dict[str, Callable[[Any], None]]:
+        """``minimize`` and ``maximize`` over ``problem``, noting the goal and what it is of."""
+        def goal(sense: str):
+            def set_goal(expr):
+                self.note("objective", {"goal": sense, "of": self.named(expr)})
+                problem.set_objective(sense, expr)
+            return set_goal
+        return {"minimize": goal("minimize"), "maximize": goal("maximize")}
+
+    def finishers(self) -> dict[str, Callable[..., Any]]:
+        """``begin`` / ``end`` (a section's effect) and ``meaning`` (the whole program's)."""
+        def begin(namespace, section: str) -> dict:
+            self.current = section
+            self.sections[section] = {}
+            return {"ok": True}
+
+        def end(namespace, section: str) -> dict:
+            self.current = ""
+            return {"ok": True, "effect": self.sections.get(section, {})}
+
+        def meaning(namespace) -> dict:
+            return {call: value for section in self.sections.values() for call, value in section.items()}
+
+        return {"begin": begin, "end": end, "meaning": meaning}
 
 
 # --------------------------------------------------------------------------------------------
@@ -209,6 +282,11 @@ class ProgramDomain:
     names: tuple[str, ...] = ()
     #: objective values closer than this (relative) are equal (real distances)
     tolerance: float = 1e-9
+    #: a section whose grammar admits at most this many programs is chosen by scoring each of
+    #: them whole (``Backend.score``), not token by token: a small model that writes the first,
+    #: shortest option greedily (one colour of three, one robot of three) ranks the whole lists
+    #: right (docs/domains.md has the figures)
+    whole_options: int = 64
 
     def _module_of(self, attr: str) -> str:
         """The name of the domain's module defining ``attr`` (a subclass elsewhere, a test's say,

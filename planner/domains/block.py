@@ -17,8 +17,8 @@ import json
 from dataclasses import dataclass
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, int_list, need, numbers_of, objective_section,
-    sep_list, words_of,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramCalls, ProgramDomain, SectionSpec, int_list, names_stated, need,
+    numbers_of, objective_section, sep_list, words_of,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, choice, lit, opt, seq
@@ -70,6 +70,7 @@ def namespace(args: dict):
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
+    calls = ProgramCalls()
 
     class Picked:
         """The blocks chosen by ``pick``: one variable per candidate (read-only)."""
@@ -109,6 +110,7 @@ def namespace(args: dict):
             ``distinct=False``)."""
             if isinstance(count, bool) or not isinstance(count, int) or count < 1:
                 raise ValueError(f"pick needs a positive whole number of blocks, not {count!r}")
+            calls.note("pick", {"count": count, "distinct": bool(distinct)})
             names = [f"pick[{i}]" for i in self._ids]
             if distinct:
                 xs = [problem.binary(n) for n in names]
@@ -125,7 +127,7 @@ def namespace(args: dict):
             """The summed score of the picked blocks."""
             if not isinstance(picked, Picked) or picked._blocks is not self:
                 raise ValueError("total_score needs the result of this candidate list's pick(...)")
-            return linear_sum(s * x for s, x in zip(self._scores, picked._xs))
+            return calls.name(linear_sum(s * x for s, x in zip(self._scores, picked._xs)), "total_score(picked)")
 
     class BlockSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self, colors):
@@ -135,14 +137,11 @@ def namespace(args: dict):
             unknown = [c for c in colors if c not in COLORS]
             if unknown:
                 raise ValueError(f"unknown colour {unknown[0]!r}; the colours are {', '.join(COLORS)}")
+            calls.note("BlockSearch.run", sorted(set(colors)))
             return Blocks(list(dict.fromkeys(colors)))
 
-    names = {
-        "BlockSearch": BlockSearchTool(),
-        "maximize": lambda expr: problem.set_objective("maximize", expr),
-        "minimize": lambda expr: problem.set_objective("minimize", expr),
-    }
-    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
+    names = {"BlockSearch": BlockSearchTool(), **calls.goals(problem)}
+    return names, {**calls.finishers(), "solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -193,14 +192,14 @@ TABLE = [
         "blocks",
         code=lambda s: f"blocks = BlockSearch.run({_colors_code(s)})\n",
         grammar=lambda s, steps: build("block/blocks", seq(
-            lit("blocks = BlockSearch.run(["), sep_list(words_of(COLORS, steps)),
+            lit("blocks = BlockSearch.run(["), sep_list(words_of(COLORS, steps), len(names_stated(COLORS, steps))),
             lit("])\n"))),
     ),
     SectionSpec(
         "pick",
         code=lambda s: f"picked = blocks.pick({s.pick})\n",
         grammar=lambda s, steps: build("block/pick", seq(
-            lit("picked = blocks.pick("), numbers_of(steps),
+            lit("picked = blocks.pick("), numbers_of(steps[:1]),
             opt(seq(lit(", distinct="), choice(["True", "False"]))), lit(")\n"))),
     ),
     objective_section("block", "maximize", "blocks.total_score(picked)"),

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, numbers_of,
-    objective_section, path_length, points,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramCalls, ProgramDomain, SectionSpec, close, fixed_section, lines_with,
+    numbers_of, objective_section, path_length, points,
 )
 from tripsmt.planner.errors import SpecError
 from tripsmt.planner.llm.grammar import build, lit, seq
@@ -65,6 +65,7 @@ def namespace(args: dict):
     spec = load(args["scenario"])
     n = len(spec.cities)
     problem = IntegerProgram()
+    calls = ProgramCalls()
     HOME = n  # the extra node an open path starts from and ends at
 
     class Route:
@@ -97,6 +98,7 @@ def namespace(args: dict):
             if legs not in (n - 1, n) or isinstance(legs, bool):
                 raise ValueError(f"a route through the {n} cities has {n - 1} legs (an open path) "
                                  f"or {n} (back to the start), not {legs!r}")
+            calls.note("path", {"legs": legs})
             closed = legs == n
             nodes = list(range(n)) if closed else list(range(n + 1))
             edges = {}
@@ -149,20 +151,16 @@ def namespace(args: dict):
             """The total distance of the legs of ``route``."""
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by path(...)")
-            return linear_sum(z3.RealVal(repr(_distance(spec.cities[i], spec.cities[j]))) * v
-                              for (i, j), v in route._edges.items() if HOME not in (i, j))
+            return calls.name(linear_sum(z3.RealVal(repr(_distance(spec.cities[i], spec.cities[j]))) * v
+                                         for (i, j), v in route._edges.items() if HOME not in (i, j)), "length(route)")
 
     class DistanceSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run(self):
             """The distances between the cities."""
             return Distances()
 
-    names = {
-        "DistanceSearch": DistanceSearchTool(),
-        "minimize": lambda expr: problem.set_objective("minimize", expr),
-        "maximize": lambda expr: problem.set_objective("maximize", expr),
-    }
-    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
+    names = {"DistanceSearch": DistanceSearchTool(), **calls.goals(problem)}
+    return names, {**calls.finishers(), "solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -222,7 +220,7 @@ TABLE = [
         "route",
         code=lambda s: f"route = dist.path(legs={len(s.cities) - 1})\n",
         grammar=lambda s, steps: build("tsp/route", seq(
-            lit("route = dist.path(legs="), numbers_of(steps), lit(")\n"))),
+            lit("route = dist.path(legs="), numbers_of(lines_with(steps, "legs")), lit(")\n"))),
     ),
     objective_section("tsp", "minimize", "dist.length(route)"),
 ]

@@ -25,10 +25,11 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from tripsmt.planner.domains.base import (
-    INFEASIBLE, OPTIMAL, Answer, Check, ProgramDomain, SectionSpec, fixed_section, close, int_list, need, numbers_of,
-    objective_section, path_length, points, sep_list,
+    INFEASIBLE, OPTIMAL, Answer, Check, ProgramCalls, ProgramDomain, SectionSpec, close, fixed_section, int_list,
+    lines_with, need, numbers_of, objective_section, path_length, points, sep_list,
 )
 from tripsmt.planner.errors import SpecError
+from tripsmt.planner.prompting import numbers_in
 from tripsmt.planner.llm.grammar import build, lit, seq
 
 HOME = 0  # the robot starts and ends at station 0
@@ -73,6 +74,7 @@ def namespace(args: dict):
 
     spec = load(args["scenario"])
     problem = IntegerProgram()
+    calls = ProgramCalls()
     n_stations = len(spec.stations)
 
     def station(value, what):
@@ -111,6 +113,7 @@ def namespace(args: dict):
         def route(self, start, end):
             """Leave ``start``, do the tasks in order (each at one station offering it), end at ``end``."""
             layers = [[station(start, "start")], *map(list, self._options), [station(end, "end")]]
+            calls.note("route", {"start": start, "end": end})
             last = len(layers) - 1
             # at[k][p]: station p does task k (the start and the end are fixed)
             at = [{layer[0]: 1} if k in (0, last) else {p: problem.binary(f"at[{k},{p}]") for p in layer}
@@ -153,8 +156,8 @@ def namespace(args: dict):
             """The distance travelled along ``route``."""
             if not isinstance(route, Route):
                 raise TypeError("length needs the route made by stations.route(...)")
-            return linear_sum(z3.RealVal(repr(_distance(spec.stations[p], spec.stations[q]))) * v
-                              for (k, p, q), v in route._legs.items() if p != q)
+            return calls.name(linear_sum(z3.RealVal(repr(_distance(spec.stations[p], spec.stations[q]))) * v
+                                         for (k, p, q), v in route._legs.items() if p != q), "length(route)")
 
     class StationSearchTool:  # injected as an instance: the sandbox refuses attributes of classes
         def run_task(self, tasks):
@@ -164,18 +167,15 @@ def namespace(args: dict):
             for t in tasks:
                 if isinstance(t, bool) or not isinstance(t, int):
                     raise TypeError(f"tasks are numbers, not {t!r}")
+            calls.note("run_task", list(tasks))  # in order: the robot does them in this order
             return Stations(list(tasks))
 
         def run_distance(self):
             """The distances between the stations."""
             return Distances()
 
-    names = {
-        "StationSearch": StationSearchTool(),
-        "minimize": lambda expr: problem.set_objective("minimize", expr),
-        "maximize": lambda expr: problem.set_objective("maximize", expr),
-    }
-    return names, {"solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
+    names = {"StationSearch": StationSearchTool(), **calls.goals(problem)}
+    return names, {**calls.finishers(), "solve": lambda namespace, timeout=60.0: problem.finish(timeout)}
 
 
 # --------------------------------------------------------------------------------------------
@@ -252,14 +252,16 @@ TABLE = [
         "stations",
         code=lambda s: f"stations = StationSearch.run_task({list(s.tasks)})\n",
         grammar=lambda s, steps: build("warehouse/stations", seq(
-            lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps)), lit("])\n"))),
+            lit("stations = StationSearch.run_task(["), sep_list(numbers_of(steps), len(numbers_in(steps[0]))),
+            lit("])\n"))),
     ),
     fixed_section("warehouse", "distances", "dist = StationSearch.run_distance()\n"),
     SectionSpec(
         "route",
         code=lambda s: f"route = stations.route(start={HOME}, end={HOME})\n",
         grammar=lambda s, steps: build("warehouse/route", seq(
-            lit("route = stations.route(start="), numbers_of(steps), lit(", end="), numbers_of(steps),
+            lit("route = stations.route(start="), numbers_of(lines_with(steps, "starts")), lit(", end="),
+            numbers_of(lines_with(steps, "ends")),
             lit(")\n"))),
     ),
     objective_section("warehouse", "minimize", "dist.length(route)"),

@@ -185,6 +185,35 @@ class TripCalls:
     def candidates(self) -> list[str]:
         return list(self.need("visit", "the trip")["cities"])
 
+    def effect(self, name: str) -> dict[str, Any]:
+        """What section ``name``'s code asked for, as data that compares equal exactly when two
+        sections asked for the same (repeatable calls and city lists as sorted sets)."""
+        return {call: _normal(value) for call, value in sorted(self.sections[name].calls.items())} \
+            if name in self.sections else {}
+
+    def meaning(self) -> dict[str, Any]:
+        """The trip the calls state, spec-level: who travels, from where, the candidate cities and
+        how many to visit, the dates, every wish (sets, not lists), the budget or the cheapest
+        trip - everything the solver's objective is made of besides its own arguments, which
+        both programs of a cross-check share. Two programs that state the same trip mean the same."""
+        spec = self.spec()
+        out = {k: v for k, v in spec.to_dict().items() if k not in ("idx", "query", "level")}
+        out["dest"] = _normal(out["dest"])
+        out["local_constraint"] = {k: _normal(v) for k, v in sorted(out["local_constraint"].items())
+                                   if v not in (None, [], "")}
+        out["candidates"] = sorted(self.candidates)
+        return out
+
+
+def _normal(value: Any) -> Any:
+    """A call's argument with its order made irrelevant (a set of names, a city list; the dates
+    of a trip are in order already)."""
+    if isinstance(value, dict):
+        return {k: _normal(v) for k, v in sorted(value.items())}
+    if isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value):
+        return sorted(dict.fromkeys(value))
+    return value
+
 
 def _call_name(call: str) -> str:
     return {

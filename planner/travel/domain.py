@@ -3,8 +3,9 @@
 * its sections are the nine of :mod:`tripsmt.planner.travel.sections`, written over the section
   API of :mod:`tripsmt.planner.travel.api`;
 * its sandbox namespace (:func:`sandbox_namespace`, run in the code sandbox's child process) holds
-  that API and three trusted finishers: ``begin`` / ``end`` a section (``end`` checks the
-  section made its required calls) and ``solve`` the program;
+  that API and four trusted finishers: ``begin`` / ``end`` a section (``end`` checks the
+  section made its required calls and reports what it asked for), ``meaning`` (the trip the
+  program states, spec-level: what the cross-check compares) and ``solve`` the program;
 * its answer is a :class:`tripsmt.planner.solve.SolveResult`, and its independent check is the
   verifier (:mod:`tripsmt.planner.verify`), run against the *request's* spec - not the spec the
   program describes - so a program that dropped a wish cannot pass.
@@ -42,7 +43,13 @@ def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, A
             calls.end_section()
         except ApiError as exc:
             return {"ok": False, "error": str(exc)}
-        return {"ok": True}
+        return {"ok": True, "effect": calls.effect(section)}
+
+    def meaning(names: dict) -> dict:
+        try:
+            return calls.meaning()
+        except ApiError as exc:
+            return {"error": str(exc)}
 
     def solve_program(names: dict, timeout: float = 60.0, optimize: str | None = None) -> dict:
         try:
@@ -54,7 +61,7 @@ def sandbox_namespace(args: dict[str, Any]) -> tuple[dict[str, Any], dict[str, A
         out["program_spec"] = spec.to_dict()
         return out
 
-    return namespace(calls), {"begin": begin, "end": end, "solve": solve_program}
+    return namespace(calls), {"begin": begin, "end": end, "meaning": meaning, "solve": solve_program}
 
 
 def answer_from_json(spec: TripSpec, data: dict[str, Any]) -> SolveResult:

@@ -129,6 +129,7 @@ class ScriptedBackend:
     name: str = "scripted"
     prompts: list = field(default_factory=list)
     grammars: list = field(default_factory=list)
+    scored: list = field(default_factory=list)  # the sections answered by score, in order
 
     def complete(self, prompt, *, grammar=None, json_schema=None, max_tokens=256, stop=()):
         self.prompts.append(prompt)
@@ -138,8 +139,34 @@ class ScriptedBackend:
         n = sum(1 for g in self.grammars if g.name == grammar.name) - 1
         return Completion(text=codes[min(n, len(codes) - 1)])
 
-    def score(self, prompt, options):  # pragma: no cover - not used by the engine
-        raise NotImplementedError
+    def score(self, prompt, options):
+        """The scripted code among the options scores best; a script that is none of them (code
+        the grammar would refuse, to test what the engine does with it) is not scored: the
+        engine then asks ``complete``, which answers it."""
+        from tripsmt.planner.llm.base import Scores
+        from tripsmt.planner.llm.errors import ScoreUnsupported
+
+        section = options and self._section_of(prompt)
+        codes = self.script.get(section, []) if section else []
+        n = self.scored.count(section)
+        code = codes[min(n, len(codes) - 1)] if codes else None
+        if code not in options:
+            raise ScoreUnsupported("the script's code is not one of the options")
+        self.scored.append(section)
+        self.prompts.append(prompt)
+        return Scores(options=list(options), logprobs=[0.0 if o == code else -10.0 for o in options])
+
+    def _section_of(self, prompt):
+        return next((name for name in self.script if f'## Section "{name}"' in prompt.text), None)
 
     def info(self):
         return ModelInfo(name="scripted", backend="scripted")
+
+
+def block_without_meaning(args: dict):
+    """The block domain's namespace without its ``meaning`` finisher (and without effects): the
+    engine then compares the model's program with the reference by their answers."""
+    from tripsmt.planner.domains.block import namespace
+
+    names, finishers = namespace(args)
+    return names, {"solve": finishers["solve"]}

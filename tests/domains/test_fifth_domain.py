@@ -119,5 +119,8 @@ def test_one_module_and_one_prompt_folder_make_a_domain(fifth_domain):
     spec = knapsack.load({"weights": [3, 3, 4], "values": [4, 4, 6], "limit": 6})
     script = {"objective": ["maximize(Items.choose(6))\n"]}
     result = run_program(knapsack, spec, doubles.ScriptedBackend(script), sandbox=doubles)
-    assert result.all_model and result.verified and result.answer.objective == 8
+    # its one section's grammar admits one program (the limit its step states): forced, so the
+    # model is not asked, and the program is the reference's
+    assert result.verified and result.answer.objective == 8
+    assert result.sections[0].source == "forced" and not result.all_model
     assert "Take the most valuable items weighing at most 6" in result.sections[0].steps[0]

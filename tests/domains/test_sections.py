@@ -12,7 +12,7 @@ import tripsmt.planner.domains as pkg
 from tripsmt.planner.domains import domain_names, get_domain
 from tripsmt.planner.domains.base import Domain
 from tripsmt.planner.errors import SpecError
-from tripsmt.planner.llm.grammar import matches, validate
+from tripsmt.planner.llm.grammar import language_size, matches, validate
 from tripsmt.planner.paths import resource_dir
 
 SMALL = {
@@ -95,10 +95,36 @@ def test_grammars_admit_only_the_literals_the_steps_mention():
     domain = get_domain("warehouse")
     stations, _, route, _ = domain.sections(domain.load(SMALL["warehouse"]))
     assert not matches(stations.grammar, "stations = StationSearch.run_task([1, 3])\n")
-    assert matches(route.grammar, "route = stations.route(start=2, end=0)\n")  # "the 2 tasks" is mentioned
+    # each slot takes its own step's literals: "the 2 tasks" is no station to start or end at
+    assert not matches(route.grammar, "route = stations.route(start=2, end=0)\n")
+    assert language_size(route.grammar) == 1
     # the goal is the one the steps name ("Maximize that score")
     objective = get_domain("block").sections(get_domain("block").load(SMALL["block"]))[-1]
     assert not matches(objective.grammar, "minimize(blocks.total_score(picked))\n")
+    # a list holds at most as many names as the step states
+    blocks = get_domain("block").sections(get_domain("block").load(SMALL["block"]))[0]
+    assert not matches(blocks.grammar, 'blocks = BlockSearch.run(["red", "blue", "red"])\n')
+
+
+def test_steps_that_state_no_literal_for_a_slot_are_a_domains_bug():
+    from tripsmt.planner.domains.base import numbers_of, words_of
+
+    with pytest.raises(ValueError, match="no number is stated"):
+        numbers_of(["Look up the distances"])
+    with pytest.raises(ValueError, match="is stated in the steps"):
+        words_of(("minimize", "maximize"), ["The distance travelled"])
+
+
+@pytest.mark.parametrize(("name", "sizes"), [
+    ("block", {"blocks": 6, "pick": 3, "objective": 1}),  # red or blue: a list of one or two of them
+    ("task_allocation", {"times": 1, "assign": 819, "objective": 39}),
+    ("tsp", {"distances": 1, "route": 1, "objective": 1}),  # nothing to decide: every section is forced
+    ("warehouse", {"stations": 6, "distances": 1, "route": 1, "objective": 1}),  # tasks 1 and 2: the list is the choice
+])
+def test_how_many_programs_each_section_admits(name, sizes):
+    domain = get_domain(name)
+    got = {s.name: language_size(s.grammar) for s in domain.sections(domain.load(SMALL[name]))}
+    assert got == sizes
 
 
 def test_grammars_admit_plausible_mistakes_the_checker_must_catch():
@@ -108,13 +134,15 @@ def test_grammars_admit_plausible_mistakes_the_checker_must_catch():
     blocks, pick, objective = domain.sections(domain.load(SMALL["block"]))
     assert matches(blocks.grammar, 'blocks = BlockSearch.run(["blue"])\n')
     assert matches(pick.grammar, "picked = blocks.pick(2, distinct=False)\n")
-    assert matches(objective.grammar, "maximize(blocks.total_score(picked))\n")
-    domain = get_domain("tsp")
-    _, route, _ = domain.sections(domain.load(SMALL["tsp"]))
-    assert matches(route.grammar, "route = dist.path(legs=3)\n")
+    assert matches(blocks.grammar, 'blocks = BlockSearch.run(["red", "red"])\n')
+    domain = get_domain("task_allocation")
+    _, assign, objective = domain.sections(domain.load(SMALL["task_allocation"]))
+    assert matches(objective.grammar, 'finish = Max([work.time("robotA")])\nminimize(finish)\n')
+    assert matches(assign.grammar, 'work = times.assign({"taskB": 2})\n')
     domain = get_domain("warehouse")
-    stations, *_ = domain.sections(domain.load(SMALL["warehouse"]))
+    stations, *_ = domain.sections(domain.load({**SMALL["warehouse"], "task_id": [2, 3]}))
     assert matches(stations.grammar, "stations = StationSearch.run_task([2])\n")
+    assert matches(stations.grammar, "stations = StationSearch.run_task([3, 2])\n")
 
 
 @pytest.mark.parametrize("name", ["block", "task_allocation", "tsp", "warehouse"])
