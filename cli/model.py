@@ -25,7 +25,7 @@ from tripsmt.cli.common import JsonOption, console, err_console, print_json, pri
 
 app = typer.Typer(no_args_is_help=True)
 
-BackendOption = typer.Option("llama-cpp", "--backend", help="stub | llama-cpp | openai-local")
+BackendOption = typer.Option("llama-cpp", "--backend", help="stub | llama-cpp | openai-local | random (chance)")
 ModelOption = typer.Option(None, "--model", help="GGUF file or known model name (openai-local: the server's model)")
 RecordOption = typer.Option(False, "--record", help="write each model call as a stub transcript (models/stub/)")
 UrlOption = typer.Option(None, "--url", help="openai-local: server URL (default http://127.0.0.1:8080)")

@@ -27,8 +27,10 @@ from tripsmt.planner.errors import ExitCode
 
 BackendOption = typer.Option(
     "llama-cpp", "--backend",
-    help="language-model backend: llama-cpp (a local GGUF), openai-local (llama-server or Ollama on this "
-         "machine), stub (recorded transcripts), or none (no model: extractor and reference code only)")
+    help="language-model backend: llama-cpp (a local GGUF), openai-local (a model server on this machine: "
+         "llama-server, Ollama or /v1/completions), stub (recorded transcripts), random (chance: uniform "
+         "choices under the same grammars, to compare a model with), or none (no model: extractor and "
+         "reference code only)")
 ModelOption = typer.Option(None, "--model", help="GGUF file or registry name (default: $TRIPSMT_MODEL, else the bundled model)")
 
 

@@ -95,10 +95,11 @@ def _import_llama():
         ) from None
     if not _QUIET_LOG:
         # llama.cpp's log lines would land in tripsmt's output: keep errors, except the note about
-        # the sliding-window cache that llama.cpp logs as an error at every Gemma 3 load
+        # the sliding-window cache that llama.cpp logs as an error at every Gemma 3 load, and the
+        # context-size note of a vocabulary-only load (which has no context to overflow)
         @llama_cpp.llama_log_callback
         def errors_only(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
-            if (level == 3 and b"full-size SWA cache" not in text) or os.environ.get("TRIPSMT_LLAMA_LOG"):
+            if (level == 3 and not any(note in text for note in _QUIET_NOTES)) or os.environ.get("TRIPSMT_LLAMA_LOG"):
                 sys.stderr.write(text.decode("utf-8", errors="replace"))
 
         _QUIET_LOG.append(errors_only)  # the callback must outlive every call into llama.cpp
@@ -107,6 +108,7 @@ def _import_llama():
 
 
 _QUIET_LOG: list[Any] = []
+_QUIET_NOTES = (b"full-size SWA cache", b"possible training context overflow")
 
 
 class _Engine:
@@ -150,47 +152,10 @@ class _Engine:
         self.n_vocab = self.llm.n_vocab()
         self.n_ctx_train = self.llm._model.n_ctx_train() or 4096
         if self.vocab is None:
-            self.vocab = self._cached_vocabulary(llama_cpp)
+            self.vocab = model_vocabulary(self.model, self.llm)
         self.load_seconds = time.perf_counter() - start
         if progress:
             progress(label, self.load_seconds)
-
-    def _cached_vocabulary(self, llama_cpp) -> Vocabulary:
-        """The token strings, read from llama.cpp once per model file and kept under
-        ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s)."""
-        path = cache_dir() / "vocab" / f"{model_key(self.model.path)}.npz"
-        if path.is_file():
-            try:
-                vocab = Vocabulary.load(path)
-                if len(vocab) == self.n_vocab:
-                    return vocab
-            except (OSError, ValueError, KeyError):
-                pass
-        vocab = self._vocabulary(llama_cpp)
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_name(f"{os.getpid()}.tmp.npz")
-            vocab.save(tmp)
-            tmp.replace(path)
-        except OSError:
-            pass
-        return vocab
-
-    def _vocabulary(self, llama_cpp) -> Vocabulary:
-        vocab = llama_cpp.llama_model_get_vocab(self.llm.model)
-        buf = ctypes.create_string_buffer(512)
-        pieces: list[bytes] = []
-        eog: list[int] = []
-        control = llama_cpp.LLAMA_TOKEN_ATTR_CONTROL
-        for token in range(self.n_vocab):
-            if llama_cpp.llama_vocab_is_eog(vocab, token):
-                eog.append(token)
-            if llama_cpp.llama_vocab_get_attr(vocab, token) & control:
-                pieces.append(b"")
-                continue
-            n = llama_cpp.llama_token_to_piece(vocab, token, buf, len(buf), 0, False)
-            pieces.append(buf.raw[:n] if n > 0 else b"")
-        return Vocabulary(pieces, eog)
 
     # -- tokens
     def tokenize(self, text: str, bos: bool) -> list[int]:
@@ -306,6 +271,53 @@ class _Engine:
 
         ptr = llama_cpp.llama_get_logits_ith(self.llm._ctx.ctx, -1)
         return np.ctypeslib.as_array(ptr, shape=(self.n_vocab,))
+
+
+def model_vocabulary(model: ResolvedModel, llm: Any = None) -> Vocabulary:
+    """The model's token strings, read from llama.cpp once per model file and kept under
+    ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s).
+    ``llm`` is the loaded model when there is one; else only the vocabulary is loaded."""
+    path = cache_dir() / "vocab" / f"{model_key(model.path)}.npz"
+    if path.is_file():
+        try:
+            vocab = Vocabulary.load(path)
+            if llm is None or len(vocab) == llm.n_vocab():
+                return vocab
+        except (OSError, ValueError, KeyError):
+            pass
+    llama_cpp = _import_llama()
+    if llm is None:
+        try:
+            llm = llama_cpp.Llama(model_path=str(model.path), vocab_only=True, verbose=False)
+        except (ValueError, RuntimeError, OSError) as exc:
+            raise BackendUnavailable(f"llama.cpp could not read the vocabulary of {model.path}: {exc}",
+                                     hint="check that the file is a complete GGUF model") from None
+    vocab = _read_vocabulary(llama_cpp, llm)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{os.getpid()}.tmp.npz")
+        vocab.save(tmp)
+        tmp.replace(path)
+    except OSError:
+        pass
+    return vocab
+
+
+def _read_vocabulary(llama_cpp, llm) -> Vocabulary:
+    vocab = llama_cpp.llama_model_get_vocab(llm.model)
+    buf = ctypes.create_string_buffer(512)
+    pieces: list[bytes] = []
+    eog: list[int] = []
+    control = llama_cpp.LLAMA_TOKEN_ATTR_CONTROL
+    for token in range(llm.n_vocab()):
+        if llama_cpp.llama_vocab_is_eog(vocab, token):
+            eog.append(token)
+        if llama_cpp.llama_vocab_get_attr(vocab, token) & control:
+            pieces.append(b"")
+            continue
+        n = llama_cpp.llama_token_to_piece(vocab, token, buf, len(buf), 0, False)
+        pieces.append(buf.raw[:n] if n > 0 else b"")
+    return Vocabulary(pieces, eog)
 
 
 def _common_prefix(have: np.ndarray, tokens: Sequence[int]) -> int:

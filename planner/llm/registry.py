@@ -29,7 +29,11 @@ BACKENDS: dict[str, BackendEntry] = {
         BackendEntry("llama-cpp", "tripsmt.planner.llm.llama_cpp:LlamaCppBackend",
                      "a local GGUF model through llama-cpp-python (the default)", ("model", "progress")),
         BackendEntry("openai-local", "tripsmt.planner.llm.openai_local:OpenAILocalBackend",
-                     "a llama.cpp llama-server or Ollama on this machine", ("model", "url", "allow_remote")),
+                     "a model server on this machine (llama-server, Ollama, or an OpenAI /v1/completions server)",
+                     ("model", "url", "allow_remote")),
+        BackendEntry("random", "tripsmt.planner.llm.chance:RandomBackend",
+                     "chance: the same constrained walk, each choice uniform among the tokens the grammar allows "
+                     "(seeded; a calibration baseline, not a model)", ("model", "progress")),
     )
 }
 
