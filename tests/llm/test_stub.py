@@ -110,7 +110,7 @@ def test_bad_template_name_is_refused(tmp_path):
 
 
 def test_registry_names_and_unknown_backend(tmp_path):
-    assert backend_names() == ["stub", "llama-cpp", "openai-local"]
+    assert backend_names() == ["stub", "llama-cpp", "openai-local", "random"]
     assert isinstance(get_backend("stub", folder=tmp_path), StubBackend)
     with pytest.raises(UnknownBackend) as info:
         get_backend("gpt-cloud")
