@@ -61,8 +61,11 @@ test-slow: install
 	@$(call PYTEST,-m "slow and not model")
 
 # the tests that run the real bundled model, and those that need llama-cpp-python's runtime
-# (both skip without it locally; under CI=true a missing model, or no model test passing, fails)
+# (both skip without it locally; under CI=true a missing model, or no model test passing, fails);
+# llama-cpp-python's server extra is a test dependency only: the openai-local backend is tested
+# against a real `python -m llama_cpp.server` on loopback
 test-model: install-llm
+	$(PIP) install --progress-bar off 'llama-cpp-python[server]>=0.3.38,<0.4'
 	@$(call PYTEST,-m "model or llm")
 
 test-all: install-llm

@@ -27,6 +27,8 @@ from tripsmt.cli.common import (
 from tripsmt.planner.errors import ExitCode
 
 app = typer.Typer(**TYPER_SETTINGS)
+#: the backends whose figures a bench prints beside chance's by default (a model's)
+CHANCE_BESIDE = ("llama-cpp", "openai-local")
 app.command("parse")(__import__("tripsmt.cli.parse", fromlist=["bench_parse_command"]).bench_parse_command)
 app.command("repair")(__import__("tripsmt.cli.repair", fromlist=["bench_repair_command"]).bench_repair_command)
 
@@ -41,6 +43,9 @@ def travelplanner(
     model: Optional[str] = typer.Option(None, "--model", help="--input nl: GGUF file or registry name"),
     parse_mode: ParseMode = typer.Option(ParseMode.fused, "--parse", help="--input nl: how each query is read"),
     model_code: bool = typer.Option(True, "--model-code/--reference-code", help="--input nl: the model writes section code"),
+    chance: Optional[bool] = typer.Option(None, "--chance/--no-chance", help="--input nl: also run the random backend "
+                                          "(chance) on the same queries and print its figures beside the model's "
+                                          "(default: with llama-cpp and openai-local)"),
     db: Optional[Path] = DbOption,
     jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
     out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)",
@@ -89,15 +94,24 @@ def travelplanner(
                     from tripsmt.cli.model import backend_from_options
 
                     be = backend_from_options(backend, model=model, quiet=json_out)
+                options = dict(parse_mode=parse_mode.value, model_code=model_code, timeout=timeout,
+                               optimize=optimize.value if optimize else None)
                 with stop_on_signals() as stop:
-                    result = run_natural(specs, choice.path, backend=be, parse_mode=parse_mode.value, model_code=model_code,
-                                         timeout=timeout, optimize=optimize.value if optimize else None,
-                                         progress=step, should_stop=stop)
+                    result = run_natural(specs, choice.path, backend=be, progress=step, should_stop=stop, **options)
                     result.interrupted = stop.signal
             else:
                 result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
                                    optimize=optimize.value if optimize else None, progress=step,
                                    input=input_kind.value, skipped_lines=spec_file.skipped)
+        if input_kind == InputKind.nl and (backend in CHANCE_BESIDE if chance is None else chance) and model_code \
+                and not result.partial:
+            from tripsmt.planner.bench.natural import chance_of
+            from tripsmt.planner.bench.workers import stop_on_signals
+
+            with counting("chance (random backend)", len(specs), json_out) as done, stop_on_signals() as stop:
+                result.extras.chance = chance_of(specs, choice.path, model=model if backend == "llama-cpp" else None,
+                                                 progress=lambda s: done(f"idx {s.idx}: {s.status}"),
+                                                 should_stop=stop, **options)
         if out is not None:
             bench.write_plans(result, out)
         print_result(result, json_out)

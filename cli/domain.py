@@ -104,11 +104,16 @@ def bench_domains_command(
     domain: list[str] | None = typer.Option(None, "--domain", help="only this domain (repeatable)"),
     limit: int | None = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
     timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per scenario, seconds"),
+    chance: bool | None = typer.Option(None, "--chance/--no-chance", help="--input llm: also run the random backend "
+                                       "(chance) on the same scenarios and print its figures beside the model's "
+                                       "(default: with llama-cpp and openai-local)"),
     json_out: bool = JsonOption,
 ) -> None:
     """The paper's Table 3 on tripsmt: delivery and optimal rates per domain beside the paper's.
 
-    Also seconds per scenario and, for --input llm, how often the model's code ran versus the reference.
+    Also seconds per scenario and, for --input llm, what the model decided: sections forced by
+    their grammar, sections it chose, those it got right, and its own programs right - beside
+    chance's (the random backend under the same grammars).
     """
     from tripsmt.planner.bench import domains as bench
     from tripsmt.planner.domains.scenarios import read_scenarios
@@ -135,4 +140,12 @@ def bench_domains_command(
 
             result = bench.run(data, input=input_kind, backend=llm, backend_name=backend, domains=domain or None,
                                limit=limit, timeout=timeout, progress=step)
+        if input_kind == "llm" and (backend in ("llama-cpp", "openai-local") if chance is None else chance):
+            from tripsmt.planner.llm.chance import RandomBackend
+
+            with counting("chance (random backend)", total, json_out) as done:
+                result.chance = bench.run(data, input="llm", backend=RandomBackend(model if backend == "llama-cpp"
+                                                                                   else None),
+                                          backend_name="random", domains=domain or None, limit=limit, timeout=timeout,
+                                          progress=lambda r: done(f"{r.domain}[{r.index}] {r.status}"))
         print_result(result, json_out)

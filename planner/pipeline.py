@@ -74,6 +74,7 @@ class Outcome:
         if self.program is not None:
             program = self.program.to_dict()
             out["sections"] = program.get("sections")
+            out.update({k: program[k] for k in ("forced", "chosen", "chosen_right", "not_asked")})
             out["model_failure"] = self.program.model_failure
             out["time_budget"] = program.get("time_budget")  # the model's wall-clock budget, what it left to the reference
             out["walls"] = program.get("walls")  # the sandbox walls that stood around the code child

@@ -16,6 +16,7 @@ from typing import Any
 
 from rich import box
 from rich.console import Group
+from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
@@ -234,15 +235,17 @@ def provenance_lines(outcome: Any) -> list[Text]:
             lines.append(Text("taken as read, not confirmed: " + "; ".join(unconfirmed), style="yellow"))
     program = outcome.program
     if program is not None:
-        by_model = [s.name for s in program.sections if s.source == "model"]
         by_ref = [s for s in program.sections if s.source == "reference"]
         if outcome.backend == "none" or program.input == "reference":
             lines.append(Text(f"code: all {plural(len(program.sections), 'section')} by the reference (no model)", style="dim"))
         else:
+            c = program.choices()
             failed = [s.name for s in by_ref if s.attempts]
-            text = f"code: {len(by_model)} of {plural(len(program.sections), 'section')} written by the model ({outcome.backend})"
+            text = (f"code: {c['forced']} of {plural(len(program.sections), 'section')} forced by their grammars "
+                    f"(one program each), {c['chosen']} chosen by the model ({outcome.backend}), "
+                    f"{c['chosen_right']} of them as the reference would")
             if by_ref:
-                text += f", {len(by_ref)} by the reference"
+                text += f"; {len(by_ref)} by the reference"
                 if failed:
                     text += f" (the model's code failed in: {', '.join(failed)})"
             lines.append(Text(text, style="dim"))
@@ -262,7 +265,11 @@ def explain_program(program: Any) -> Group:
     # the model's code and errors are shown with every control character escaped (visible)
     parts: list = [Text(walls_summary(getattr(program, "walls", {})), style="dim")]
     for s in program.sections:
-        parts.append(Text.from_markup(f"[bold]## {s.name}[/] [dim]({s.source}, {s.seconds:.2f} s)[/]"))
+        decision = getattr(s, "decision", s.source)
+        if decision == "chosen" and s.right is not None:
+            decision += ", right" if s.right else ", not what the reference does"
+        parts.append(Text.from_markup(f"[bold]## {escape(s.name)}[/] [dim]({s.source}: {escape(decision)}, "
+                                      f"{s.seconds:.2f} s)[/]"))
         for code, error in s.attempts:
             parts.append(Text(f"  the model wrote (refused: {visible(error)}):", style="yellow"))
             parts.append(Syntax(visible(code.rstrip()), "python", theme="ansi_dark", background_color="default"))

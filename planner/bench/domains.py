@@ -11,9 +11,13 @@ answer. Per domain:
   infeasibility with its reason (the paper counts those as correct);
 * ``infeasible_proven``: of those, the confirmed infeasibility answers;
 * ``model_sections`` / ``reference_sections``: who wrote the sections that ran;
-* for ``llm`` also ``all_model`` (programs the model wrote entirely), ``all_model_optimal`` (of
-  those, confirmed by the checker with no fallback - the figure to set beside the paper's) and
-  ``model_failures`` (model answers the check or the cross-check rejected).
+* for ``llm`` also what the model decided: ``forced`` (sections whose grammar admits one program:
+  no decision), ``chosen`` (sections it chose the code of) and ``chosen_right`` (of those, the
+  ones whose effect is the reference's); ``own_program_right`` (programs the model chose in,
+  every choice right and the answer confirmed by the checker - the figure to set beside the
+  paper's), ``all_forced`` (programs with nothing to choose), ``model_failures`` (model programs
+  the cross-check or the check rejected), and ``chance``: the same figures with the ``random``
+  backend, when measured (:func:`run` with ``chance=True``).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from typing import Any
 
 from tripsmt.planner.domains import get_domain
 from tripsmt.planner.domains.base import INFEASIBLE
+from tripsmt.planner.engine import CHOICE_KEYS
 from tripsmt.planner.errors import TripsmtError
 
 #: Table 3 of the paper, "Ours (GPT-4o)": delivery and optimal rate, percent (25 scenarios each)
@@ -46,6 +51,8 @@ class ScenarioRun:
     reference_sections: int = 0
     all_model: bool = False
     model_failure: str | None = None
+    choices: dict[str, int] = field(default_factory=lambda: dict.fromkeys(CHOICE_KEYS, 0))
+    own_program_right: bool = False
     reason: str = ""  # the checker's line, or the error
     stages: dict[str, float] = field(default_factory=dict)  # the engine's seconds per stage
 
@@ -57,6 +64,7 @@ class ScenarioRun:
         return {"index": self.index, "status": self.status, "passed": self.passed, "feasible": self.feasible,
                 "objective": self.objective, "seconds": round(self.seconds, 4),
                 "model_sections": self.model_sections, "reference_sections": self.reference_sections,
+                **self.choices, "own_program_right": self.own_program_right,
                 "model_failure": self.model_failure, "reason": self.reason}
 
 
@@ -95,13 +103,21 @@ class DomainRow:
             "input": input_kind,
         }
         if input_kind == "llm":
-            out["all_model"] = self.count(lambda r: r.all_model)
-            out["all_model_optimal"] = self.count(lambda r: r.all_model and r.passed and not r.model_failure)
+            out.update(self.choice_counts())
             out["model_failures"] = self.count(lambda r: r.model_failure is not None)
         if self.domain in PAPER:
             out["paper"] = {"delivery_rate": PAPER[self.domain][0] / 100, "optimal_rate": PAPER[self.domain][1] / 100,
                             "method": "Ours (GPT-4o), Table 3"}
         return out
+
+
+    def choice_counts(self) -> dict[str, Any]:
+        """What the model decided over the domain's scenarios (see the module docstring)."""
+        totals = {key: sum(r.choices[key] for r in self.runs) for key in CHOICE_KEYS}
+        return {**totals, "own_program_right": self.count(lambda r: r.own_program_right),
+                "all_model": self.count(lambda r: r.all_model),
+                "all_forced": self.count(lambda r: r.choices["chosen"] == 0 and r.choices["forced"] > 0),
+                "has_choice": totals["chosen"] > 0}
 
 
 def _rate(k: int, n: int) -> float | None:
@@ -114,14 +130,23 @@ class DomainsBench:
     backend: str | None
     rows: list[DomainRow]
     seconds: float = 0.0
+    #: the same run with the random backend (chance), when measured
+    chance: DomainsBench | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        domains = {row.domain: row.to_dict(self.input) for row in self.rows}
+        if self.chance is not None:
+            for row in self.chance.rows:
+                if row.domain in domains:
+                    domains[row.domain]["chance"] = {**row.choice_counts(),
+                                                     "model_failures": row.count(lambda r: r.model_failure is not None)}
         return {
             "input": self.input,
             "backend": self.backend,
-            "domains": {row.domain: row.to_dict(self.input) for row in self.rows},
+            "domains": domains,
             "scenarios": {row.domain: [r.to_dict() for r in row.runs] for row in self.rows},
             "seconds": round(self.seconds, 3),
+            "chance_seconds": round(self.chance.seconds, 3) if self.chance is not None else None,
         }
 
     def __rich__(self):
@@ -136,8 +161,12 @@ class DomainsBench:
                     "paper optimal", "s / scenario"):
             table.add_column(col, justify="left" if col == "domain" else "right")
         if llm:
-            for col in ("model sections", "reference sections", "all-model optimal", "model failures"):
+            for col in ("forced", "chosen", "chosen right", "own program right", "model failures"):
                 table.add_column(col, justify="right")
+            if self.chance is not None:
+                for col in ("chance: chosen right", "chance: own program right"):
+                    table.add_column(col, justify="right")
+        chance = {row.domain: row for row in self.chance.rows} if self.chance is not None else {}
         for row in self.rows:
             d = row.to_dict(self.input)
             paper = PAPER.get(row.domain)
@@ -146,8 +175,13 @@ class DomainsBench:
                      f"{paper[0]}%" if paper else "-", f"{paper[1]}%" if paper else "-",
                      f"{d['seconds_per_scenario']:.2f}" if d["seconds_per_scenario"] is not None else "-"]
             if llm:
-                cells += [str(d["model_sections"]), str(d["reference_sections"]),
-                          f"{d['all_model_optimal']}/{d['n']}", str(d["model_failures"])]
+                cells += [str(d["forced"]), str(d["chosen"]), str(d["chosen_right"]),
+                          f"{d['own_program_right']}/{d['n']}" if d["has_choice"] else "no choice",
+                          str(d["model_failures"])]
+                if self.chance is not None:
+                    c = chance[row.domain].choice_counts() if row.domain in chance else None
+                    cells += [str(c["chosen_right"]) if c else "-",
+                              (f"{c['own_program_right']}/{d['n']}" if c["has_choice"] else "no choice") if c else "-"]
             table.add_row(*cells)
         notes = [table]
         if not llm:
@@ -155,9 +189,12 @@ class DomainsBench:
                               "encoder and solver, not a language model; the paper's figures are GPT-4o writing "
                               "the code.", style="dim"))
         else:
-            notes.append(Text("all-model optimal: programs the model wrote entirely whose answer the independent "
-                              "checker confirmed - the figure comparable to the paper's; 'optimal' includes "
-                              "sections replaced by the reference.", style="dim"))
+            notes.append(Text("forced: sections whose grammar admits one program (no decision of the model's); "
+                              "chosen right: chosen sections whose code did what the reference's does; own program "
+                              "right: programs the model chose in, every choice right, the answer confirmed by the "
+                              "checker - the figure to set beside the paper's (and beside chance's); 'optimal' "
+                              "counts the answers delivered, the reference's where the model's program was wrong.",
+                              style="dim"))
         failed = [(row.domain, r) for row in self.rows for r in row.runs if not r.passed]
         for domain, r in failed[:10]:
             notes.append(Text(f"{domain}[{r.index}]: {r.status}: {r.reason}", style="yellow"))
@@ -208,7 +245,8 @@ def run(
                     objective=result.answer.objective, seconds=result.seconds,
                     model_sections=result.model_sections, reference_sections=result.reference_sections,
                     all_model=result.all_model, model_failure=result.model_failure, reason=result.check.reason,
-                    stages=dict(result.stages))
+                    stages=dict(result.stages), choices=result.choices(),
+                    own_program_right=result.own_program_right)
             row.runs.append(run_)
             if progress:
                 progress(run_)

@@ -10,8 +10,11 @@ prefix cache are reused from one query to the next).
 
 The result is a :class:`~tripsmt.planner.bench.travelplanner.BenchResult` with ``input="nl"``
 and the extras of :class:`NaturalExtras`: how well the requests were read (per field and all
-fields right, against the gold spec), seconds per stage and per request, and the share of the
-delivered plans' sections the model wrote.
+fields right, against the gold spec), seconds per stage and per request, and what the model
+decided: per section and in all, the sections its grammar *forced* (one program: no decision),
+those the model *chose*, and of those the ones *right* (their effect is the reference's). A
+model's figures come with chance's beside them (:func:`chance_of`: the same queries with the
+``random`` backend), under ``chance``.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from tripsmt.planner.bench.timing import peak_rss_mb, percentile
+from tripsmt.planner.engine import CHOICE_KEYS, count_choices
 from tripsmt.planner.spec import TripSpec
 
 INPUT_NL = "nl"
@@ -36,16 +40,35 @@ class NaturalExtras:
     all_fields_right: list[bool] = field(default_factory=list)
     stages: list[dict[str, float]] = field(default_factory=list)  # per query
     request_seconds: list[float] = field(default_factory=list)  # per query: text in -> verdict out
-    model_sections: int = 0  # sections of delivered answers written by the model
-    reference_sections: int = 0
+    #: per section name: forced / chosen / chosen_right / not_asked, over the queries' programs
+    choices: dict[str, dict[str, int]] = field(default_factory=dict)
+    own_programs_right: int = 0  # programs the model chose in and got right in every chosen section
     model_failures: list[str] = field(default_factory=list)
     backend: str = "none"
     parse_mode: str = "extractor"
+    #: the same figures with the random backend (chance), when measured
+    chance: dict[str, Any] | None = None
+
+    def add_program(self, program) -> None:
+        for s in program.sections:
+            row = self.choices.setdefault(s.name, dict.fromkeys(CHOICE_KEYS, 0))
+            for key, n in count_choices([s]).items():
+                row[key] += n
+        self.own_programs_right += program.own_program_right
+
+    def choice_counts(self) -> dict[str, Any]:
+        """``forced`` / ``chosen`` / ``chosen_right`` / ``not_asked`` in all and ``by_section``."""
+        total = dict.fromkeys(CHOICE_KEYS, 0)
+        for row in self.choices.values():
+            for key, n in row.items():
+                total[key] += n
+        return {**total, "chosen_right_rate": round(total["chosen_right"] / total["chosen"], 4) if total["chosen"]
+                else None, "own_programs_right": self.own_programs_right,
+                "by_section": {name: dict(row) for name, row in self.choices.items()}}
 
     def to_dict(self) -> dict[str, Any]:
         n = len(self.all_fields_right)
         stage_names = sorted({k for s in self.stages for k in s})
-        total = self.model_sections + self.reference_sections
         return {
             "backend": self.backend,
             "parse_mode": self.parse_mode,
@@ -55,10 +78,10 @@ class NaturalExtras:
             "request_p95_s": _round(percentile(self.request_seconds, 95)),
             "request_mean_s": _round(sum(self.request_seconds) / n) if n else None,
             "stage_mean_s": {k: _round(sum(s.get(k, 0.0) for s in self.stages) / n) for k in stage_names} if n else {},
-            "model_section_share": round(self.model_sections / total, 4) if total else None,
-            "model_sections": self.model_sections,
-            "reference_sections": self.reference_sections,
+            **self.choice_counts(),
             "model_failures": len(self.model_failures),
+            "model_failure_idx": list(self.model_failures),
+            "chance": self.chance,
         }
 
 
@@ -134,10 +157,7 @@ def run_natural(
             program = outcome.program
             if program.model_failure:
                 extras.model_failures.append(f"idx {spec.idx}: {program.model_failure}")
-                extras.reference_sections += len(program.sections)  # the delivered answer is the reference's
-            else:
-                extras.model_sections += program.model_sections
-                extras.reference_sections += program.reference_sections
+            extras.add_program(program)
         if progress:
             progress(s)
     wall = time.perf_counter() - start
@@ -147,3 +167,16 @@ def run_natural(
                          [s.idx for s in specs[len(solved):]], "SIGINT" if stopped else None)
     result.extras = extras
     return result
+
+
+def chance_of(specs: list[TripSpec], db_path: str | Path, *, model: str | None = None, seed: int | None = None,
+              **kwargs: Any) -> dict[str, Any]:
+    """The model's-share figures chance gets on ``specs``: the same run with the ``random``
+    backend (the vocabulary of ``model``, else the bundled one's), its counts and failures."""
+    from tripsmt.planner.llm.chance import RandomBackend
+
+    backend = RandomBackend(model, seed=seed)
+    result = run_natural(specs, db_path, backend=backend, **kwargs)
+    x = result.extras
+    return {"backend": "random", "seed": backend.seed, **x.choice_counts(), "model_failures": len(x.model_failures),
+            "final_pass_rate": result.metrics.to_dict().get("final_pass_rate")}

@@ -186,7 +186,9 @@ class BenchResult:
 
 
 def _natural_table(x: dict[str, Any]):
-    """The natural-language run's own figures: reading, time per request and stage, model share."""
+    """The natural-language run's own figures: reading, time per request and stage, and what the
+    model decided (beside chance, when measured)."""
+    from rich.console import Group
     from rich.table import Table
 
     table = Table("natural language", "value", title=f"from the request's words ({x['backend']}, {x['parse_mode']} parse)")
@@ -194,10 +196,31 @@ def _natural_table(x: dict[str, Any]):
     table.add_row("per field", ", ".join(f"{k} {v:.2f}" for k, v in x["parse_field_accuracy"].items()))
     table.add_row("request p50 / p95 / mean (s)", f"{x['request_p50_s']} / {x['request_p95_s']} / {x['request_mean_s']}")
     table.add_row("stage means (s)", ", ".join(f"{k} {v}" for k, v in x["stage_mean_s"].items()))
-    share = x["model_section_share"]
-    table.add_row("sections by the model", f"{x['model_sections']} of {x['model_sections'] + x['reference_sections']}"
-                  + (f" ({share:.0%})" if share is not None else "") + f"; model failures {x['model_failures']}")
+    table.add_row("model failures", f"{x['model_failures']} (the reference program's answer was delivered)")
+    return Group(table, choices_table(x, x.get("chance"), "section", "by_section"))
+
+
+def choices_table(model: dict[str, Any], chance: dict[str, Any] | None, what: str, key: str):
+    """Forced / chosen / chosen-right per ``what`` (``model[key]``) and in all, the model's beside
+    chance's: a forced section is no decision of the model's, a chosen one is right when its
+    code did what the reference's does."""
+    from rich.table import Table
+
+    title = "what the model decided" + (" (chance: the random backend, same grammars)" if chance else "")
+    table = Table(what, "forced", "chosen", "chosen right", *(["chance: right"] if chance else []), title=title)
+    rows = [(name, row) for name, row in model[key].items()] + [("all", model)]
+    for name, row in rows:
+        cells = [name, str(row["forced"]), str(row["chosen"]), _right(row)]
+        if chance:
+            other = chance if name == "all" else chance[key].get(name)
+            cells.append(_right(other) if other else "-")
+        table.add_row(*cells)
     return table
+
+
+def _right(row: dict[str, Any]) -> str:
+    chosen = row["chosen"]
+    return f"{row['chosen_right']} ({row['chosen_right'] / chosen:.0%})" if chosen else "-"
 
 
 def _round(x: float | None) -> float | None:

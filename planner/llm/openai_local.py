@@ -1,6 +1,6 @@
 """The ``openai-local`` backend: a model server already running on this machine.
 
-Two dialects, found by asking the server (or chosen with ``dialect=``):
+Three dialects, found by asking the server (or chosen with ``dialect=``):
 
 * **llama-server** (llama.cpp): ``POST /completion`` with ``grammar`` / ``json_schema``,
   ``temperature 0``, ``seed``, ``cache_prompt`` (the server keeps the prefix), ``n_probs``;
@@ -10,9 +10,21 @@ Two dialects, found by asking the server (or chosen with ``dialect=``):
   grammar and gives no token probabilities: a grammar is a :class:`BackendUnavailable` error and
   ``score`` a :class:`ScoreUnsupported` one, which callers handle by asking differently.
 
+* **openai**: the OpenAI completions API most local servers share - ``GET /v1/models``,
+  ``POST /v1/completions`` (llama-cpp-python's ``python -m llama_cpp.server``, llamafile's
+  OpenAI endpoint, vLLM, LM Studio): ``temperature 0``, ``seed``, ``stop``, and a grammar sent
+  as ``grammar`` (llama-cpp-python, llamafile) and ``guided_grammar`` (vLLM). A server that
+  ignores both is found out (the answer is checked against the grammar) and named in the error.
+  ``score`` uses ``logprobs`` (the top candidates of the next token, by their text): a server
+  that gives none raises :class:`ScoreUnsupported`.
+
 ``score`` on llama-server is an approximation: the prompt and each option prefix are sent as
 token ids, and the option's next token is looked up among the server's top ``n_probs``
-candidates; a token outside them gets the lowest listed log-probability (an upper bound).
+candidates; a token outside them gets the lowest listed log-probability (an upper bound). On the
+openai dialect it is one too, without a tokenizer: from the prompt, the longest of the server's
+top candidates that the rest of the option starts with is taken and the prompt extended by it;
+when none is, the rest gets the lowest listed log-probability once (an upper bound) - one
+request per token of the option.
 
 Standard library only (urllib). Loopback only (127.0.0.0/8, ::1, ``localhost``) unless the
 caller passes ``allow_remote=True`` (``--allow-remote``): tripsmt is offline by design, and a
@@ -47,7 +59,7 @@ from tripsmt.planner.llm.grammar import (
 )
 
 DEFAULT_URL = "http://127.0.0.1:8080"
-DIALECTS = ("llama-server", "ollama")
+DIALECTS = ("llama-server", "ollama", "openai")
 
 
 def is_loopback(host: str) -> bool:
@@ -77,6 +89,7 @@ class OpenAILocalBackend:
         if dialect not in ("auto", *DIALECTS):
             raise BackendUnavailable(f"unknown server dialect {dialect!r}", hint=f"use one of: auto, {', '.join(DIALECTS)}")
         self.model = model
+        self._served: list[str] | None = None
         self._dialect = None if dialect == "auto" else dialect
         self.timeout = timeout
         self.n_probs = n_probs
@@ -119,14 +132,28 @@ class OpenAILocalBackend:
         return self._dialect
 
     def _detect(self) -> str:
-        for path, dialect in (("/props", "llama-server"), ("/api/version", "ollama")):
+        for path, dialect in (("/props", "llama-server"), ("/api/version", "ollama"), ("/v1/models", "openai")):
             try:
                 self._call(path, timeout=min(self.timeout, 10.0))
                 return dialect
             except _HTTPFailure:
                 continue
-        raise BackendUnavailable(f"the server at {self.url} is neither llama-server nor Ollama",
-                                 hint="pass the dialect explicitly, or check --url")
+        raise BackendUnavailable(f"the server at {self.url} speaks none of llama-server's, Ollama's or the OpenAI "
+                                 "API's dialects (no /props, /api/version or /v1/models)",
+                                 hint="check --url, or pass the dialect explicitly")
+
+    def _openai_model(self) -> str:
+        """``--model``, else the first model the server lists."""
+        if self.model:
+            return self.model
+        if self._served is None:
+            data = self._call("/v1/models")
+            models = [m.get("id") for m in (data.get("data") or []) if isinstance(m, dict) and m.get("id")]
+            if not models:
+                raise BackendUnavailable(f"the server at {self.url} lists no model at /v1/models",
+                                         hint="start it with a model, or pass --model NAME")
+            self._served = models
+        return self._served[0]
 
     # -- the protocol
     def complete(self, prompt: Prompt, *, grammar: Grammar | None = None, json_schema: dict[str, Any] | None = None,
@@ -150,6 +177,8 @@ class OpenAILocalBackend:
                                 cached_tokens=int(data.get("tokens_cached", 0) or 0),
                                 completion_tokens=int(data.get("tokens_predicted", 0) or 0),
                                 finish="length" if limited else "stop")
+        elif self.dialect == "openai":
+            result = self._openai_complete(prompt, grammar, json_schema, max_tokens, stop)
         else:
             if grammar is not None:
                 raise BackendUnavailable("Ollama takes no GBNF grammar",
@@ -169,6 +198,24 @@ class OpenAILocalBackend:
         self._check_constrained(result, grammar, json_schema)
         result.seconds = time.perf_counter() - start
         return result
+
+    def _openai_complete(self, prompt: Prompt, grammar: Grammar | None, json_schema: dict[str, Any] | None,
+                         max_tokens: int, stop: Sequence[str]) -> Completion:
+        if json_schema is not None:  # the OpenAI completions API has no schema: send it as a grammar
+            grammar = from_json_schema(json_schema, name=f"{prompt.template}:schema")
+        body: dict[str, Any] = {"model": self._openai_model(), "prompt": prompt.text, "max_tokens": max_tokens,
+                                "temperature": 0.0, "top_p": 1.0, "seed": self.seed}
+        if stop:
+            body["stop"] = list(stop)
+        if grammar is not None:
+            body["grammar"] = grammar.gbnf  # llama-cpp-python's server, llamafile
+            body["guided_grammar"] = grammar.gbnf  # vLLM
+        data = self._post_generation("/v1/completions", body, grammar, None)
+        choice = (data.get("choices") or [{}])[0]
+        usage = data.get("usage") or {}
+        return Completion(text=choice.get("text") or "", prompt_tokens=int(usage.get("prompt_tokens", 0) or 0),
+                          completion_tokens=int(usage.get("completion_tokens", 0) or 0),
+                          finish="length" if choice.get("finish_reason") == "length" else "stop")
 
     def _post_generation(self, path: str, body: dict[str, Any], grammar: Grammar | None,
                          json_schema: dict[str, Any] | None) -> dict[str, Any]:
@@ -212,6 +259,12 @@ class OpenAILocalBackend:
     def score(self, prompt: Prompt, options: Sequence[str]) -> Scores:
         start = time.perf_counter()
         options = list(options)
+        if self.dialect == "openai":
+            if any(not o for o in options):
+                raise GenerationError("options must be non-empty text")
+            rows: dict[str, dict[str, float]] = {}
+            return Scores(options=options, logprobs=[self._openai_logprob(prompt.text, o, rows) for o in options],
+                          seconds=time.perf_counter() - start)
         if self.dialect != "llama-server":
             raise ScoreUnsupported(f"{self.dialect} gives no token probabilities, so options cannot be scored",
                                    hint="ask with a grammar or JSON schema instead")
@@ -231,6 +284,39 @@ class OpenAILocalBackend:
                 total += top.get(token, min(top.values()) if top else -100.0)
             logprobs.append(total)
         return Scores(options=options, logprobs=logprobs, seconds=time.perf_counter() - start)
+
+    def _openai_logprob(self, prompt: str, option: str, rows: dict[str, dict[str, float]]) -> float:
+        """The option's log-probability after ``prompt``, token by the server's own top candidates
+        (see the module docstring); ``rows`` caches the candidates after each text."""
+        total, done = 0.0, ""
+        while done != option:
+            context = prompt + done
+            if context not in rows:
+                rows[context] = self._openai_top(context)
+            top = rows[context]
+            rest = option[len(done):]
+            fits = [t for t in top if t and rest.startswith(t)]
+            if not fits:
+                return total + min(top.values())  # the rest is less likely than any listed candidate
+            piece = max(fits, key=len)
+            total += top[piece]
+            done += piece
+        return total
+
+    def _openai_top(self, text: str) -> dict[str, float]:
+        body = {"model": self._openai_model(), "prompt": text, "max_tokens": 1, "temperature": 0.0, "top_p": 1.0,
+                "seed": self.seed, "logprobs": self.n_probs, "echo": False}
+        try:
+            data = self._call("/v1/completions", body)
+        except _HTTPFailure as exc:
+            raise ScoreUnsupported(f"the server at {self.url} gives no log-probabilities (HTTP {exc.code}: "
+                                   f"{exc.detail[:120]})", hint="ask with a grammar instead") from None
+        logprobs = ((data.get("choices") or [{}])[0] or {}).get("logprobs") or {}
+        top = (logprobs.get("top_logprobs") or [None])[0]
+        if not isinstance(top, dict) or not top:
+            raise ScoreUnsupported(f"the server at {self.url} answered without log-probabilities",
+                                   hint="ask with a grammar instead")
+        return {str(k): float(v) for k, v in top.items()}
 
     def _tokenize(self, text: str, special: bool) -> list[int]:
         try:
@@ -266,6 +352,14 @@ class OpenAILocalBackend:
         return out
 
     def info(self) -> ModelInfo:
+        if self.dialect == "openai":
+            model = self._openai_model()
+            return ModelInfo(name=os.path.basename(model.rstrip("/")) or model, backend=self.name, path=self.url,
+                             source=f"OpenAI-API server at {self.url}",
+                             extra={"dialect": "openai", "model": model, "served": self._served or [model],
+                                    "grammar": "sent as grammar and guided_grammar; an answer outside it is an error",
+                                    "score": "from the top log-probabilities of /v1/completions, where the server "
+                                             "gives them"})
         if self.dialect == "llama-server":
             props = self._call("/props")
             settings = props.get("default_generation_settings", {}) or {}

@@ -212,4 +212,4 @@ def test_natural_language_input_reads_each_query_and_scores_against_its_fields(t
     assert out["input"] == "nl" and out["backend"] == "none"
     assert out["sat"] == 1 and out["invalid"] == 1 and "no 'query' text" in out["invalid_idx"]["2"]
     assert out["parse_field_accuracy"]["org"] == 0.5 and out["parse_all_fields_right"] == 0.5
-    assert out["final_pass_rate"] == 0.5 and out["model_section_share"] == 0.0
+    assert out["final_pass_rate"] == 0.5 and out["chosen"] == 0 and out["forced"] == 0 and out["chance"] is None

@@ -1,5 +1,6 @@
-"""The openai-local backend against a fake server (http.server on 127.0.0.1) speaking both
-the llama-server and the Ollama dialect."""
+"""The openai-local backend against a fake server (http.server on 127.0.0.1) speaking the
+llama-server, the Ollama and the OpenAI /v1/completions dialect (the real llama-cpp-python server
+is tested in tests/llm/test_openai_server.py, by make test-model)."""
 
 from __future__ import annotations
 
@@ -34,6 +35,7 @@ def fake_logprobs(context: str) -> list[tuple[int, float]]:
 class Handler(BaseHTTPRequestHandler):
     dialect = "llama-server"
     honour_grammar = True
+    give_logprobs = True
     seen: ClassVar[list[dict]] = []
 
     def log_message(self, *args):  # keep test output quiet
@@ -53,6 +55,8 @@ class Handler(BaseHTTPRequestHandler):
                                     "chat_template": ""})
         if self.dialect == "ollama" and self.path == "/api/version":
             return self._send(200, {"version": "0.9.0"})
+        if self.dialect == "openai" and self.path == "/v1/models":
+            return self._send(200, {"object": "list", "data": [{"id": "/models/fake-7b.gguf", "object": "model"}]})
         self._send(404, {"error": "not found"})
 
     def do_POST(self):
@@ -73,6 +77,18 @@ class Handler(BaseHTTPRequestHandler):
                     content = '{"cuisine": "Italian"}'
                 return self._send(200, {"content": content, "tokens_predicted": 3, "tokens_evaluated": len(text),
                                         "tokens_cached": 0, "stop_type": "eos"})
+        if self.dialect == "openai" and self.path == "/v1/completions":
+            if body.get("logprobs") and self.give_logprobs:
+                # tokens of the fake model's own choosing: whole words after the colon, else letters
+                top = {" Italian": math.log(0.6), " Chinese": math.log(0.3), " It": math.log(0.05)} \
+                    if body["prompt"].endswith(":") else {"x": math.log(0.5), ".": math.log(0.4)}
+                return self._send(200, {"choices": [{"text": next(iter(top)), "finish_reason": "length",
+                                                     "logprobs": {"top_logprobs": [top]}}]})
+            if body.get("logprobs"):
+                return self._send(200, {"choices": [{"text": "x", "finish_reason": "length", "logprobs": None}]})
+            text = "Italian" if (body.get("grammar") and self.honour_grammar) else "I think Italian food"
+            return self._send(200, {"choices": [{"text": text, "finish_reason": "stop"}],
+                                    "usage": {"prompt_tokens": 9, "completion_tokens": 2}})
         if self.dialect == "ollama":
             if self.path == "/api/generate":
                 text = '{"cuisine":"Chinese"}' if "format" in body else "Chinese food, then"
@@ -89,8 +105,9 @@ class Handler(BaseHTTPRequestHandler):
 def server():
     started = []
 
-    def start(dialect: str = "llama-server", honour_grammar: bool = True) -> str:
-        handler = type("H", (Handler,), {"dialect": dialect, "honour_grammar": honour_grammar, "seen": []})
+    def start(dialect: str = "llama-server", honour_grammar: bool = True, give_logprobs: bool = True) -> str:
+        handler = type("H", (Handler,), {"dialect": dialect, "honour_grammar": honour_grammar,
+                                         "give_logprobs": give_logprobs, "seen": []})
         httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
         thread = threading.Thread(target=httpd.serve_forever, daemon=True)
         thread.start()
@@ -208,10 +225,42 @@ def test_loopback_addresses():
     assert not any(is_loopback(h) for h in ["10.0.0.1", "0.0.0.0", "my-laptop", "128.0.0.1", "::ffff:8.8.8.8"])
 
 
-def test_neither_dialect(server):
+def test_no_known_dialect(server):
     url = server("nothing")
-    with pytest.raises(BackendUnavailable, match="neither llama-server nor Ollama"):
+    with pytest.raises(BackendUnavailable, match="none of llama-server's, Ollama's or the OpenAI API's"):
         OpenAILocalBackend(url).complete(P)
+
+
+def test_the_openai_completions_dialect(server):
+    """llama-cpp-python's own server (python -m llama_cpp.server), llamafile, vLLM and LM Studio
+    serve /v1/models and /v1/completions; tripsmt used to refuse them (exit 5)."""
+    url = server("openai")
+    backend = OpenAILocalBackend(url)
+    out = backend.complete(P, grammar=CUISINE, max_tokens=8, stop=["\n"])
+    assert out.text == "Italian" and backend.dialect == "openai" and out.prompt_tokens == 9
+    sent = server.handler.seen[-1]
+    assert sent["path"] == "/v1/completions" and sent["model"] == "/models/fake-7b.gguf"  # the server's first model
+    assert sent["grammar"] == sent["guided_grammar"] == CUISINE.gbnf
+    assert sent["temperature"] == 0 and sent["seed"] == 0 and sent["max_tokens"] == 8 and sent["stop"] == ["\n"]
+    info = backend.info()
+    assert info.name == "fake-7b.gguf" and info.extra["dialect"] == "openai" and "grammar" in info.extra["grammar"]
+
+
+def test_openai_dialect_scores_with_log_probabilities(server):
+    backend = OpenAILocalBackend(server("openai"))
+    scores = backend.score(P, [" Italian", " Chinese", " Thai"])
+    assert scores.best == " Italian"
+    assert scores.logprobs[0] == pytest.approx(math.log(0.6)) and scores.logprobs[1] == pytest.approx(math.log(0.3))
+    assert scores.logprobs[2] == pytest.approx(math.log(0.05))  # not listed: the lowest listed stands in (a bound)
+    sent = [s for s in server.handler.seen if s.get("logprobs")]
+    assert len(sent) == 1 and sent[0]["max_tokens"] == 1 and sent[0]["echo"] is False  # one row, shared
+
+
+def test_openai_dialect_without_log_probabilities_or_grammar_says_so(server):
+    with pytest.raises(ScoreUnsupported, match="without log-probabilities"):
+        OpenAILocalBackend(server("openai", give_logprobs=False)).score(P, [" Italian"])
+    with pytest.raises(BackendUnavailable, match="ignored the grammar"):
+        OpenAILocalBackend(server("openai", honour_grammar=False)).complete(P, grammar=CUISINE)
 
 
 def test_model_info_cli_for_a_server(server):
