@@ -5,7 +5,9 @@
 * ``model info [NAME|PATH]`` - one model (default: the one ``tripsmt plan`` would use) with its
   GGUF metadata, or a server's model with ``--backend openai-local``;
 * ``model check`` - two fixed questions through a backend (``--record`` writes stub transcripts);
-* ``model bench`` - load, prompt-evaluation, constrained-decoding, score and prefix-cache figures.
+* ``model bench`` - what a model decides (forced / chosen / chosen right, its own programs right)
+  and the parse thresholds it earns, beside chance; with llama-cpp also load, prompt-evaluation,
+  constrained-decoding, score and prefix-cache figures.
 
 The backend options (``BackendOption``, ``ModelOption``, …) and :func:`backend_from_options` are
 shared with the commands that use a model (``tripsmt plan``).
@@ -14,8 +16,9 @@ shared with the commands that use a model (``tripsmt plan``).
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from typing import Any
 
 import typer
@@ -201,12 +204,13 @@ def _gguf_info(name: str | None):
 
 
 @contextmanager
-def _status(message: str, quiet: bool) -> Iterator[None]:
+def _status(message: str, quiet: bool) -> Iterator[Callable[[str], None]]:
+    """A spinner on stderr (none under --json); yields a callback that changes its text."""
     if quiet:
-        yield
+        yield lambda text: None
     else:
-        with err_console.status(message, spinner="dots"):
-            yield
+        with err_console.status(message, spinner="dots") as status:
+            yield lambda text: status.update(f"{message} {text}")
 
 
 @app.command("check")
@@ -232,15 +236,61 @@ def check_command(
 
 @app.command("bench")
 def bench_command(
+    backend: str = BackendOption,
     model: str | None = ModelOption,
+    url: str | None = UrlOption,
+    allow_remote: bool = AllowRemoteOption,
+    speed: bool | None = typer.Option(None, "--speed/--no-speed", help="llama-cpp: load, prompt, decoding and "
+                                      "prefix-cache figures (default: on with llama-cpp)"),
+    queries: Path | None = typer.Option(None, "--queries", help="TravelPlanner queries: what the model decides in "
+                                        "their travel sections, beside chance (needs --db)", dir_okay=False),
+    db: Path | None = typer.Option(None, "--db", help="the database of --queries and --requests", dir_okay=False),
+    scenarios: Path | None = typer.Option(None, "--scenarios", help="domain scenarios (e.g. the paper's "
+                                          "scenarios.json): the model's own programs right, beside chance",
+                                          dir_okay=False),
+    requests: Path | None = typer.Option(None, "--requests", help="requests with gold fields: the parse questions' "
+                                         "answers and the thresholds the model earns (needs --db)", dir_okay=False),
+    limit: int = typer.Option(10, "--limit", min=1, help="the first N queries (and N/2 scenarios per domain, "
+                              "2N requests)"),
     threads: int | None = typer.Option(None, "--threads", min=1, help="llama.cpp threads (default: idle cores)"),
-    repeat: int = typer.Option(7, "--repeat", min=1, help="few-shot prefix size in blocks of ~150 tokens"),
+    repeat: int = typer.Option(7, "--repeat", min=1, help="speed: few-shot prefix size in blocks of ~150 tokens"),
     json_out: bool = JsonOption,
 ) -> None:
-    """Speed figures of the llama-cpp backend: load, prompt eval, warm prompt, constrained decoding
-    (fast vs llama.cpp's sampler), score, the prefix cache, peak RSS."""
+    """Measure a model: what it decides (sections forced by their grammars, chosen, chosen right,
+    its own programs right) and the parse thresholds it earns, each beside chance (the random
+    backend under the same grammars); with llama-cpp also its speed. Any GGUF (--model) or local
+    server (--backend openai-local --url)."""
+    from tripsmt.planner.bench.model import measure
     from tripsmt.planner.llm.check import bench
 
-    with reported_errors(), _status("measuring…", json_out):
-        result = bench(model, threads=threads, repeat=repeat)
-    print_result(result, json_out)
+    with reported_errors():
+        result: dict = {}
+        parts = []
+        if speed if speed is not None else backend == "llama-cpp":
+            if backend != "llama-cpp":
+                from tripsmt.planner.errors import SpecError
+
+                raise SpecError("--speed measures the llama-cpp backend", hint="drop --speed, or use --backend llama-cpp")
+            with _status("measuring speed…", json_out):
+                figures = bench(model, threads=threads, repeat=repeat)
+            result["speed"] = figures.to_dict()
+            parts.append(figures)
+        if queries is not None or scenarios is not None or requests is not None:
+            chosen = backend_from_options(backend, model, False, url, allow_remote, quiet=json_out)
+            with _status("measuring what the model decides…", json_out) as status:
+                measured = measure(chosen, queries=queries if db else None, db=db, scenarios=scenarios,
+                                   requests=requests if db else None, limits=(limit, max(1, limit // 2), 2 * limit),
+                                   vocabulary_of=model if backend == "llama-cpp" else None,
+                                   progress=status)
+            result.update(measured.to_dict())
+            parts.append(measured)
+        if not parts:
+            from tripsmt.planner.errors import SpecError
+
+            raise SpecError("nothing to measure", hint="give --queries/--db, --scenarios or --requests/--db "
+                                                       "(and --speed for llama-cpp)")
+    if json_out:
+        print_json(result)
+        return
+    for part in parts:
+        console.print(part)

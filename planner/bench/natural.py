@@ -169,14 +169,20 @@ def run_natural(
     return result
 
 
-def chance_of(specs: list[TripSpec], db_path: str | Path, *, model: str | None = None, seed: int | None = None,
-              **kwargs: Any) -> dict[str, Any]:
-    """The model's-share figures chance gets on ``specs``: the same run with the ``random``
-    backend (the vocabulary of ``model``, else the bundled one's), its counts and failures."""
-    from tripsmt.planner.llm.chance import RandomBackend
-
-    backend = RandomBackend(model, seed=seed)
-    result = run_natural(specs, db_path, backend=backend, **kwargs)
+def share(result) -> dict[str, Any]:
+    """A natural-language run's model-share figures: the counts, the model failures, the final pass."""
     x = result.extras
-    return {"backend": "random", "seed": backend.seed, **x.choice_counts(), "model_failures": len(x.model_failures),
+    return {**x.choice_counts(), "model_failures": len(x.model_failures),
             "final_pass_rate": result.metrics.to_dict().get("final_pass_rate")}
+
+
+def chance_of(specs: list[TripSpec], db_path: str | Path, *, model: str | None = None, seed: int | None = None,
+              backend: Any = None, **kwargs: Any) -> dict[str, Any]:
+    """The model's-share figures chance gets on ``specs``: the same run with the ``random``
+    backend (the vocabulary of ``model``, else the bundled one's; ``backend`` replaces it)."""
+    if backend is None:
+        from tripsmt.planner.llm.chance import RandomBackend
+
+        backend = RandomBackend(model, seed=seed)
+    return {"backend": backend.name, "seed": getattr(backend, "seed", None),
+            **share(run_natural(specs, db_path, backend=backend, **kwargs))}

@@ -77,3 +77,10 @@ def test_check_with_no_transcripts_names_the_template(monkeypatch, tmp_path):
 def test_unknown_backend():
     res = runner.invoke(app, ["model", "check", "--backend", "cloud"])
     assert res.exit_code == 2 and "unknown backend" in res.output
+
+
+def test_bench_with_nothing_to_measure_says_what_it_needs():
+    res = runner.invoke(app, ["model", "bench", "--backend", "stub"])
+    assert res.exit_code == 2 and "nothing to measure" in res.output and "--scenarios" in res.output
+    res = runner.invoke(app, ["model", "bench", "--backend", "stub", "--speed"])
+    assert res.exit_code == 2 and "--speed measures the llama-cpp backend" in res.output
