@@ -9,13 +9,20 @@ import typer
 from rich.markup import escape
 
 from tripsmt.cli.common import (
+    check_seconds,
     ParseMode,
     TYPER_SETTINGS,
+    AnyOption,
     DbOption,
     InputKind,
     JsonOption,
     Optimize,
     OptimizeOption,
+    Prefer,
+    PreferOption,
+    Rules,
+    RulesOption,
+    objective_of,
     announce_db,
     choose_db,
     counting,
@@ -47,11 +54,14 @@ def travelplanner(
                                           "(chance) on the same queries and print its figures beside the model's "
                                           "(default: with llama-cpp and openai-local)"),
     db: Optional[Path] = DbOption,
-    jobs: int = typer.Option(1, "--jobs", min=1, help="solver processes"),
+    jobs: int = typer.Option(1, "--jobs", min=1, max=64, help="solver processes"),
     out: Optional[Path] = typer.Option(None, "--out", help="write plans in the leaderboard format (JSON lines)",
                                        dir_okay=False),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per query, seconds"),
     optimize: Optional[Optimize] = OptimizeOption,
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("travelplanner"),
     skip_bad_lines: bool = typer.Option(False, "--skip-bad-lines", help="leave out (and list) query lines that are "
                                         "not specs, instead of refusing the file"),
     json_out: bool = JsonOption,
@@ -69,6 +79,7 @@ def travelplanner(
     from tripsmt.planner.spec import load_spec_file, numbered
 
     with reported_errors():
+        objective = objective_of(prefer, any_plan, optimize)
         choice = choose_db(db)
         announce_db(choice)
         spec_file = load_spec_file(queries, skip_bad_lines=skip_bad_lines)
@@ -79,7 +90,7 @@ def travelplanner(
             raise SpecError(f"{queries} holds no query", hint="one JSON spec a line (see docs/spec.md)")
         refuse_foreign_queries(specs, choice)
         if out is not None:
-            check_output(out, "--out")
+            check_output(out, "--out", inputs=[queries, choice.path])
         with counting("solving", len(specs), json_out) as done:
 
             def step(s) -> None:
@@ -95,14 +106,14 @@ def travelplanner(
 
                     be = backend_from_options(backend, model=model, quiet=json_out)
                 options = dict(parse_mode=parse_mode.value, model_code=model_code, timeout=timeout,
-                               optimize=optimize.value if optimize else None)
+                               prefer=objective, rules=rules.value)
                 with stop_on_signals() as stop:
                     result = run_natural(specs, choice.path, backend=be, progress=step, should_stop=stop, **options)
                     result.interrupted = stop.signal
             else:
-                result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout,
-                                   optimize=optimize.value if optimize else None, progress=step,
-                                   input=input_kind.value, skipped_lines=spec_file.skipped)
+                result = bench.run(specs, choice.path, jobs=jobs, timeout=timeout, prefer=objective,
+                                   rules=rules.value, progress=step, input=input_kind.value,
+                                   skipped_lines=spec_file.skipped)
         if input_kind == InputKind.nl and (backend in CHANCE_BESIDE if chance is None else chance) and model_code \
                 and not result.partial:
             from tripsmt.planner.bench.natural import chance_of
@@ -113,12 +124,48 @@ def travelplanner(
                                                  progress=lambda s: done(f"idx {s.idx}: {s.status}"),
                                                  should_stop=stop, **options)
         if out is not None:
-            bench.write_plans(result, out)
+            bench.write_plans(result, out, inputs=[queries, choice.path])
         print_result(result, json_out)
         if result.partial:
             where = f"; the plans so far are in {out}" if out is not None else ""
             err_console.print(f"[bold yellow]interrupted by {result.interrupted}[/]{escape(where)}", highlight=False)
             raise typer.Exit(int(ExitCode.INTERRUPTED))
+
+
+@app.command("annotated")
+def annotated(
+    queries: Path = typer.Option(..., "--queries", help="query specs with an annotated_plan each (TravelPlanner's "
+                                 "train.jsonl), one JSON object per line"),
+    db: Optional[Path] = DbOption,
+    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per query, seconds"),
+    prefer: Optional[Prefer] = PreferOption,
+    any_plan: bool = AnyOption,
+    rules: Rules = RulesOption("travelplanner"),
+    json_out: bool = JsonOption,
+) -> None:
+    """Plan every query and compare the plan with the annotator's: time on the way and cost, both
+    by the independent verifier's ruler (oracle spec input).
+
+    Prints how often tripsmt's plan spends no more time travelling, costs no more, and is worse on
+    both, with a row per query.
+    """
+    from tripsmt.planner.bench import annotated as bench
+    from tripsmt.planner.errors import SpecError
+    from tripsmt.planner.spec import load_specs, numbered
+
+    with reported_errors():
+        objective = objective_of(prefer, any_plan, None)
+        choice = choose_db(db)
+        announce_db(choice)
+        specs = numbered(load_specs(queries), queries)
+        refuse_foreign_queries(specs, choice)
+        if not any(isinstance(s.extra.get("annotated_plan"), list) for s in specs):
+            raise SpecError(f"{queries} holds no query with an annotated_plan",
+                            hint="use TravelPlanner's train.jsonl (../shared/travelplanner/queries/train.jsonl)")
+        with counting("comparing", len(specs), json_out) as done:
+            result = bench.run(specs, choice.path, prefer=objective, rules=rules.value, timeout=timeout,
+                               progress=lambda p: done(f"idx {p.idx}: {p.status} in {p.seconds:.2f}s"))
+        print_result(result, json_out)
 
 
 def _register_domains() -> None:

@@ -11,6 +11,7 @@ anything else is an internal error: one line, exit 70, and the traceback only un
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import sqlite3
@@ -46,6 +47,21 @@ class Optimize(str, Enum):
     cost = "cost"
 
 
+class Prefer(str, Enum):
+    """``--prefer``: the objective a plan is best for (planner.objective)."""
+
+    fastest = "fastest"
+    cheapest = "cheapest"
+    balanced = "balanced"
+
+
+class Rules(str, Enum):
+    """``--rules``: the rule set travel days follow (planner.rules)."""
+
+    timeline = "timeline"
+    travelplanner = "travelplanner"
+
+
 class ParseMode(str, Enum):
     """``--parse`` / ``--mode``: how a request is read (planner.extract.MODES)."""
 
@@ -61,10 +77,60 @@ class InputKind(str, Enum):
     nl = "nl"
 
 
+#: the largest count an option takes (--limit, --index): beyond it SQLite's integers overflow
+MAX_ROWS = 1_000_000
+
+
+def check_seconds(value: Optional[float]) -> Optional[float]:
+    """``--timeout``: a finite number of seconds between 0.001 and a day (not inf, not NaN)."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and limits.MIN_SECONDS <= value <= limits.MAX_SECONDS):
+        raise typer.BadParameter(f"{value} is not a number of seconds between {limits.MIN_SECONDS} and "
+                                 f"{limits.MAX_SECONDS:,.0f}")
+    return value
+
+
+def check_amount(value: Optional[float]) -> Optional[float]:
+    """A price option (``--max-price``): a finite number of dollars, at least 0."""
+    from tripsmt.planner import limits
+
+    if value is not None and not (math.isfinite(value) and 0 <= value <= limits.MAX_PRICE):
+        raise typer.BadParameter(f"{value} is not an amount between 0 and {limits.MAX_PRICE:,.0f}")
+    return value
+
+
 DbOption = typer.Option(None, "--db", help="tripsmt database file (default: $TRIPSMT_DB, else the bundled demo)",
                         dir_okay=False)
 JsonOption = typer.Option(False, "--json", help="print one JSON object instead of tables")
-OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest plan, proven or the cheapest found in time")
+OptimizeOption = typer.Option(None, "--optimize", help="'cost': the cheapest plan (the same as --prefer cheapest)")
+PreferOption = typer.Option(None, "--prefer", help="the plan to return, proven best (or the best found in time): "
+                            "fastest (the least time on the way, then the least cost; the default with a budget), "
+                            "cheapest (the default without one) or balanced (cost plus $25 per traveller-hour)")
+AnyOption = typer.Option(False, "--any", help="no objective: the first plan the solver finds (a request without a "
+                         "budget still gets the cheapest)")
+
+
+def RulesOption(default: str = "timeline"):  # noqa: N802 - a typer option, named like the others
+    return typer.Option(default, "--rules", help="timeline: tripsmt's rules (TravelPlanner's, and days that fit in "
+                        "a day: drives between 06:00 and 23:00, at most 12 h a day, meals and sights while you are "
+                        "there); travelplanner: TravelPlanner's rules only, as its evaluator reads them")
+
+
+def objective_of(prefer: Optional["Prefer"], any_plan: bool, optimize: Optional["Optimize"]) -> str | None:
+    """The ``prefer`` argument of the planner from ``--prefer``, ``--any`` and ``--optimize``."""
+    from tripsmt.planner.errors import SpecError
+
+    if any_plan and (prefer is not None or optimize is not None):
+        raise SpecError("--any asks for no objective: leave out --prefer and --optimize", hint="use one of them")
+    if prefer is not None and optimize is not None and prefer != Prefer.cheapest:
+        raise SpecError(f"--optimize cost asks for the cheapest plan, --prefer {prefer.value} for another",
+                        hint="use one of them")
+    if any_plan:
+        return "any"
+    if prefer is not None:
+        return prefer.value
+    return "cheapest" if optimize is not None else None
 
 
 # ------------------------------------------------------------------------- databases
@@ -111,7 +177,9 @@ def refuse_foreign_queries(specs: list, choice: DbChoice) -> None:
 
 # ----------------------------------------------------------------------------- output
 def print_json(obj: Any) -> None:
-    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=str) + "\n")
+    """``obj`` as indented JSON on stdout; escaped to ASCII when stdout cannot encode UTF-8."""
+    encoding = (getattr(sys.stdout, "encoding", None) or "utf-8").lower().replace("-", "").replace("_", "")
+    sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=not encoding.startswith("utf"), default=str) + "\n")
 
 
 def print_result(result: Any, json_out: bool) -> None:

@@ -9,7 +9,8 @@ from pathlib import Path
 import typer
 
 from tripsmt.planner.errors import ExitCode
-from tripsmt.cli.common import JsonOption, console, counting, err_console, print_json, print_result, reported_errors
+from tripsmt.cli.common import (MAX_ROWS, JsonOption, check_seconds, console, counting, err_console, print_json,
+                                print_result, reported_errors)
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -57,11 +58,11 @@ def solve_command(
     domain: str = typer.Argument(..., help="domain name (see `tripsmt domain list`)"),
     scenario_file: Path = typer.Argument(..., help="scenario JSON: one object (with or without a \"domain\" key), "
                                                    "or a file of several with --index"),
-    index: int | None = typer.Option(None, "--index", min=0, help="the N-th scenario of DOMAIN in the file "
+    index: int | None = typer.Option(None, "--index", min=0, max=MAX_ROWS, help="the N-th scenario of DOMAIN in the file "
                                                                      "(e.g. the paper's scenarios.json)"),
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit in seconds"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit in seconds"),
     json_out: bool = JsonOption,
 ) -> None:
     """Solve one scenario: the program (reference code, or a model's with --backend), Z3, the independent checker.
@@ -102,8 +103,8 @@ def bench_domains_command(
     backend: str | None = BackendOption,
     model: str | None = ModelOption,
     domain: list[str] | None = typer.Option(None, "--domain", help="only this domain (repeatable)"),
-    limit: int | None = typer.Option(None, "--limit", min=1, help="at most N scenarios per domain"),
-    timeout: float = typer.Option(60.0, "--timeout", min=0.001, help="solver time limit per scenario, seconds"),
+    limit: int | None = typer.Option(None, "--limit", min=1, max=MAX_ROWS, help="at most N scenarios per domain"),
+    timeout: float = typer.Option(60.0, "--timeout", callback=check_seconds, help="solver time limit per scenario, seconds"),
     chance: bool | None = typer.Option(None, "--chance/--no-chance", help="--input llm: also run the random backend "
                                        "(chance) on the same scenarios and print its figures beside the model's "
                                        "(default: with llama-cpp and openai-local)"),

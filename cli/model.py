@@ -24,7 +24,7 @@ from typing import Any
 import typer
 from rich.table import Table
 from rich.text import Text
-from tripsmt.cli.common import JsonOption, console, err_console, print_json, print_result, reported_errors
+from tripsmt.cli.common import MAX_ROWS, JsonOption, console, err_console, print_json, print_result, reported_errors
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -250,10 +250,10 @@ def bench_command(
                                           dir_okay=False),
     requests: Path | None = typer.Option(None, "--requests", help="requests with gold fields: the parse questions' "
                                          "answers and the thresholds the model earns (needs --db)", dir_okay=False),
-    limit: int = typer.Option(10, "--limit", min=1, help="the first N queries (and N/2 scenarios per domain, "
+    limit: int = typer.Option(10, "--limit", min=1, max=MAX_ROWS, help="the first N queries (and N/2 scenarios per domain, "
                               "2N requests)"),
-    threads: int | None = typer.Option(None, "--threads", min=1, help="llama.cpp threads (default: idle cores)"),
-    repeat: int = typer.Option(7, "--repeat", min=1, help="speed: few-shot prefix size in blocks of ~150 tokens"),
+    threads: int | None = typer.Option(None, "--threads", min=1, max=1024, help="llama.cpp threads (default: idle cores)"),
+    repeat: int = typer.Option(7, "--repeat", min=1, max=1000, help="speed: few-shot prefix size in blocks of ~150 tokens"),
     json_out: bool = JsonOption,
 ) -> None:
     """Measure a model: what it decides (sections forced by their grammars, chosen, chosen right,

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import datetime as _dt
-import sys
 from pathlib import Path
 
 import typer
-from tripsmt.cli.common import DbOption, JsonOption, ParseMode, counting, db_path, print_result, reported_errors
+from tripsmt.cli.common import (MAX_ROWS, DbOption, JsonOption, ParseMode, counting, db_path, print_result, reported_errors)
 
 ModeOption = typer.Option(ParseMode.extractor, "--mode", help="extractor (no model), fused (extractor + model questions) or llm (model alone)")
 BackendOption = typer.Option(None, "--backend", help="language-model backend for fused/llm modes (default: llama-cpp)")
@@ -15,7 +14,7 @@ ModelOption = typer.Option(None, "--model", help="model file or name for the bac
 QueriesOption = typer.Option(..., "--queries", help="JSON lines: 'query' text plus the gold fields")
 BenchDbOption = typer.Option(None, "--db", help="database for the queries (default: $TRIPSMT_DB or the demo); "
                              "lines marked \"db\": \"demo\" always use the bundled demo")
-LimitOption = typer.Option(None, "--limit", min=1, help="only the first N queries")
+LimitOption = typer.Option(None, "--limit", min=1, max=MAX_ROWS, help="only the first N queries")
 CalibrateOption = typer.Option(False, "--calibrate", help="fused mode: ask the model every question on every query, keep "
                                "no answer, and report how often it is right at each confidence (to choose thresholds)")
 RecordOption = typer.Option(False, "--record", help="fused/llm: write each model call as a stub transcript (models/stub/)")
@@ -27,10 +26,12 @@ def _today(value: str | None) -> _dt.date | None:
 
     if value is None:
         return None
+    from tripsmt.planner import limits
+
     try:
-        return _dt.date.fromisoformat(value)
-    except ValueError:
-        raise SpecError(f"--today {value!r} is not a date", hint="use YYYY-MM-DD") from None
+        return limits.trip_date(value, "--today")
+    except SpecError as exc:
+        raise SpecError(exc.message, hint="use YYYY-MM-DD") from None
 
 
 def _backend(mode: str, name: str | None, model: str | None, record: bool = False, quiet: bool = False):
@@ -59,10 +60,11 @@ def parse_command(
     """
     from tripsmt.planner.db.queries import TravelDB
     from tripsmt.planner.extract import parse_request
+    from tripsmt.planner.pipeline import read_request
 
     mode = ParseMode(mode).value
     with reported_errors():
-        text = (sys.stdin.read() if query == "-" else query).strip()
+        text = read_request(query).strip()
         day = _today(today)
         path = db_path(db)
         if not path.exists():

@@ -22,6 +22,7 @@ import z3
 from tripsmt.planner.db.queries import TravelDB
 from tripsmt.planner.encode import encode_spec
 from tripsmt.planner.repair.groups import item_of
+from tripsmt.planner.rules import TIMELINE
 from tripsmt.planner.spec import TripSpec
 
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
@@ -29,6 +30,17 @@ SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
 class Interrupted(KeyboardInterrupt):
     """Z3 was interrupted by Ctrl-C inside a check (it answers ``unknown`` / "canceled")."""
+
+
+def was_interrupted(reason: str | None, seconds: float | None, limit: float | None) -> bool:
+    """Did Ctrl-C stop a Z3 check that answered unknown for ``reason`` after ``seconds`` (of a
+    time limit of ``limit``)? Z3 says "canceled" both for Ctrl-C and for its own time limit: a
+    check cancelled well before its limit was interrupted, one cancelled at the limit timed out."""
+    if reason == "interrupted from keyboard":
+        return True
+    if reason != "canceled":
+        return False
+    return seconds is not None and limit is not None and seconds < 0.9 * limit
 
 
 @dataclass
@@ -48,12 +60,13 @@ class Check:
 class Relaxable:
     """One spec, encoded once: :meth:`check` with any set of items dropped."""
 
-    def __init__(self, spec: TripSpec, db: TravelDB, *, timeout: float = 20.0):
+    def __init__(self, spec: TripSpec, db: TravelDB, *, timeout: float = 20.0, rules: str = TIMELINE):
         self.spec = spec
         self.db = db
         self.timeout = timeout
+        self.rules = rules
         encoding = z3.Solver()
-        self.problem = encode_spec(spec, db, encoding)
+        self.problem = encode_spec(spec, db, encoding, rules=rules)
         # Z3 assumes every assert_and_track literal in every check; a copy of the assertions
         # (``label => constraint``) leaves the labels free, so a label not assumed is switched off
         self.solver = z3.Solver()
@@ -120,9 +133,10 @@ class Relaxable:
     def _run(self, assumptions: list, timeout: float | None):
         t = self.timeout if timeout is None else timeout
         self.solver.set("timeout", max(1, int(t * 1000)))
+        start = time.perf_counter()
         answer = self.solver.check(*assumptions)
         self.checks += 1
-        if answer == z3.unknown and self.solver.reason_unknown() in ("canceled", "interrupted from keyboard"):
+        if answer == z3.unknown and was_interrupted(self.solver.reason_unknown(), time.perf_counter() - start, t):
             raise Interrupted()
         return answer
 

@@ -11,6 +11,7 @@ session: the bench's mimic users are one, the tests' scripted answers another.
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 from contextlib import AbstractContextManager
 from typing import Any
@@ -60,6 +61,9 @@ def render_menu(menu) -> Group:
         cost = o.cost_text()
         if cost:
             body.append(f"\n{cost}", style="dim")
+        shape = o.plan_text()
+        if shape:
+            body.append(f"\n{shape}", style="dim")
         if o.note:
             body.append(f"\n{o.note}", style="italic dim")
         table.add_row(f"{i}.", body)
@@ -125,8 +129,17 @@ class ConsoleIO:
         self.console.print(event)
 
     def ask(self, prompt: str) -> str:
+        """The person's answer (at most a request's length); a closed stdin is the end of input."""
+        from tripsmt.planner import limits
+
         restore_sigint()
-        return self._input.input(f"[bold]{escape(prompt)}[/]")
+        if sys.stdin is None or sys.stdin.closed:
+            raise EOFError  # stdin closed (`<&-`): nobody can answer
+        try:
+            answer = self._input.input(f"[bold]{escape(prompt)}[/]")
+        except RuntimeError:  # input(): lost sys.stdin
+            raise EOFError from None
+        return answer[: limits.MAX_REQUEST_CHARS]
 
     def busy(self, text: str) -> AbstractContextManager:
         return self.console.status(f"{text}…", spinner="dots")

@@ -55,7 +55,7 @@ def test_load_queries_errors_name_the_line(tmp_path):
     with pytest.raises(SpecError, match=r"q.jsonl:1: the gold lacks dest"):
         bench.load_queries(p)
     p.write_text("not json\n")
-    with pytest.raises(SpecError, match=r":1: not valid JSON"):
+    with pytest.raises(SpecError, match=r":1 is not valid JSON"):
         bench.load_queries(p)
     with pytest.raises(SpecError, match="does not exist"):
         bench.load_queries(tmp_path / "none.jsonl")
@@ -132,11 +132,11 @@ def test_calibration_asks_everything_and_keeps_nothing(demo):
 
 
 def test_flag_figures_overall_and_per_class(demo):
-    # right and unflagged; right but flagged (a count read from "me" alone); missing and right (gold null)
+    # right and unflagged; right but flagged (a count read from "me" beside "my family"); missing and right (gold null)
     a = q("We go from Chicago to Denver, 3 days, 2 people", org="Chicago", dest="Denver", days=3,
           visiting_city_number=1, people_number=2)
     a["classes"] = ["people"]
-    b = q("plan me a trip from Chicago to Denver, 3 days", org="Chicago", dest="Denver", days=3,
+    b = q("plan me a trip from Chicago to Denver, 3 days, my family may come", org="Chicago", dest="Denver", days=3,
           visiting_city_number=1, people_number=1)
     b["classes"] = ["people", "terse"]
     res = bench.run([a, b], lambda _q: demo)
