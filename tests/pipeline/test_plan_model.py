@@ -45,9 +45,12 @@ def test_the_model_writes_grammatical_code_and_the_plan_is_verified(text, backen
     assert outcome.status == "verified" and outcome.verified
     program = outcome.program
     assert program.input == "llm" and len(program.sections) == 9
-    # the model, not the reference fallback, wrote the program (it writes 98% of the sections of
-    # the dev queries), and its own plan is the one shown
-    assert program.model_sections >= 8, [(s.name, s.source, s.attempts) for s in program.sections]
+    # the model, not the reference fallback, chose every section that had a choice (the others
+    # are forced by their grammars), chose them right, and its own plan is the one shown
+    counts = program.choices()
+    assert program.reference_sections == 0 and counts["chosen"] >= 1, [(s.name, s.source, s.attempts)
+                                                                        for s in program.sections]
+    assert counts["chosen_right"] == counts["chosen"] and counts["forced"] + counts["chosen"] == 9
     assert program.model_failure is None, program.model_failure
     for section, ran in zip(travel_sections(outcome.spec, TravelDB(demo_db())), program.sections):
         attempts = [code for code, _ in ran.attempts] + ([ran.code] if ran.source == "model" else [])

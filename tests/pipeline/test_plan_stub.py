@@ -36,7 +36,13 @@ def test_recorded_requests_become_verified_plans_written_by_the_model(name):
     assert out["verified"] and out["verification"]["passed"] and out["backend"] == "stub"
     assert out["model_failure"] is None
     sections = out["sections"]
-    assert len(sections) == 9 and sum(s["source"] == "model" for s in sections) >= 8
+    # every section is the model's choice or forced by its grammar (one program); the chosen
+    # ones are right (their effect is the reference's), and the counts say the same
+    assert len(sections) == 9 and all(s["source"] in ("model", "forced") for s in sections)
+    chosen = [s for s in sections if s["decision"] == "chosen"]
+    assert chosen and all(s["source"] == "model" and s["right"] and s["programs"] > 1 for s in chosen)
+    assert all(s["programs"] == 1 for s in sections if s["decision"] == "forced")
+    assert (out["chosen"], out["chosen_right"], out["forced"]) == (len(chosen), len(chosen), 9 - len(chosen))
 
 
 def test_the_model_code_is_what_the_section_grammar_admits():
@@ -72,7 +78,8 @@ def test_no_plan_reports_reasons_in_words():
 
 
 def test_a_request_nobody_recorded_is_a_stub_miss_naming_the_template():
-    res = runner.invoke(app, ["plan", "3 days from Chicago to Denver starting 2022-03-10 for 2, budget 2222",
+    # two cities to choose the order of: a section the model is asked (an all-forced program asks none)
+    res = runner.invoke(app, ["plan", "5 days from Atlanta to 2 cities in Florida starting 2022-03-16 for 2, budget 4444",
                               "--backend", "stub", "--yes"])
     assert res.exit_code == 5
     assert "travel/codegen" in res.stderr and "--record" in res.stderr
