@@ -117,3 +117,20 @@ class Backend(Protocol):
     def score(self, prompt: Prompt, options: Sequence[str]) -> Scores: ...
 
     def info(self) -> ModelInfo: ...
+
+
+def stopped(out: bytes | bytearray, stop: Sequence[str]) -> bool:
+    """The bytes written so far contain one of the ``stop`` strings."""
+    if not stop:
+        return False
+    text = bytes(out).decode("utf-8", errors="ignore")
+    return any(s and s in text for s in stop)
+
+
+def cut_at_stop(out: bytes | bytearray, stop: Sequence[str]) -> str:
+    """The text written, up to the first of the ``stop`` strings it holds (each in turn)."""
+    text = bytes(out).decode("utf-8", errors="replace")
+    for s in stop:
+        if s and s in text:
+            text = text[: text.index(s)]
+    return text

@@ -26,7 +26,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores, cut_at_stop, stopped
 from tripsmt.planner.llm.errors import GenerationError, GrammarError
 from tripsmt.planner.llm.grammar import DEAD, NotRegular, compile_grammar, from_json_schema
 
@@ -110,13 +110,10 @@ class RandomBackend:
             out += vocab.pieces[token]
             state = vocab.admits(matcher, state, token)
             assert state != DEAD
-            if stop and any(s and s in out.decode("utf-8", errors="ignore") for s in stop):
+            if stopped(out, stop):
                 finish = "stop"
                 break
-        text = out.decode("utf-8", errors="replace")
-        for s in stop:
-            if s and s in text:
-                text = text[: text.index(s)]
+        text = cut_at_stop(out, stop)
         return Completion(text=text, completion_tokens=produced, finish=finish, seconds=time.perf_counter() - start)
 
     def score(self, prompt: Prompt, options: Sequence[str]) -> Scores:

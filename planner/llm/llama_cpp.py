@@ -30,7 +30,7 @@ try:
     import numpy as np
 except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
     np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
-from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores, cut_at_stop, stopped
 from tripsmt.planner.llm.constrain import TOP_K, Vocabulary, pick
 from tripsmt.planner.llm.errors import BackendUnavailable, GenerationError, GrammarError
 from tripsmt.planner.llm.grammar import (
@@ -532,7 +532,7 @@ class LlamaCppBackend:
                         piece = b"".join(vocab.pieces[t] for t in run)
                         out += piece
                         state = matcher.walk(state, piece)
-                        if self._stopped(out, stop):
+                        if stopped(out, stop):
                             finish = "stop"
                             break
                         continue
@@ -554,25 +554,15 @@ class LlamaCppBackend:
             engine.stats["sampled_tokens"] += 1
             produced += 1
             out += vocab.pieces[token] or engine.llm.detokenize([token])
-            if self._stopped(out, stop):
+            if stopped(out, stop):
                 finish = "stop"
                 break
-        text = out.decode("utf-8", errors="replace")
-        for s in stop:
-            if s and s in text:
-                text = text[: text.index(s)]
+        text = cut_at_stop(out, stop)
         if matcher is not None and finish == "stop" and not stop and not matcher.matches(text):
             raise GenerationError(f"constrained output {text!r} is not a sentence of {matcher.grammar.name!r}")
         completion = Completion(text=text, prompt_tokens=len(tokens), completion_tokens=produced, finish=finish)
         completion.raw = bytes(out)  # type: ignore[attr-defined]
         return completion
-
-    @staticmethod
-    def _stopped(out: bytearray, stop: Sequence[str]) -> bool:
-        if not stop:
-            return False
-        text = out.decode("utf-8", errors="ignore")
-        return any(s and s in text for s in stop)
 
     def _complete_llama_grammar(self, engine: _Engine, tokens: list[int], gbnf: str, max_tokens: int,
                                 stop: Sequence[str]) -> Completion:
