@@ -297,6 +297,22 @@ def provenance_lines(outcome: Any) -> list[Text]:
     return lines
 
 
+def _who_wrote(section: Any) -> str:
+    """Who decided a section's code: its grammar (one program), the model's choice among the
+    programs the grammar admits (and whether it was right), or the reference."""
+    programs = getattr(section, "programs", None)
+    among = f" of {int(programs)} programs" if isinstance(programs, (int, float)) and programs < float("inf") else ""
+    decision = getattr(section, "decision", section.source)
+    if decision == "forced":
+        return "forced: the grammar admits one program"
+    if decision == "chosen" and section.source != "model":
+        return f"{section.source}: the model's choice{among} was refused"
+    if decision == "chosen":
+        right = {True: ", right", False: ", not what the reference does"}.get(getattr(section, "right", None), "")
+        return f"the model's choice{among}{right}"
+    return f"{section.source}: {decision}"
+
+
 def explain_program(program: Any) -> Group:
     """Every section: its steps and code, who wrote it, and the model's failed attempts."""
     from rich.syntax import Syntax
@@ -306,10 +322,7 @@ def explain_program(program: Any) -> Group:
     # the model's code and errors are shown with every control character escaped (visible)
     parts: list = [Text(walls_summary(getattr(program, "walls", {})), style="dim")]
     for s in program.sections:
-        decision = getattr(s, "decision", s.source)
-        if decision == "chosen" and s.right is not None:
-            decision += ", right" if s.right else ", not what the reference does"
-        parts.append(Text.from_markup(f"[bold]## {escape(s.name)}[/] [dim]({s.source}: {escape(decision)}, "
+        parts.append(Text.from_markup(f"[bold]## {escape(s.name)}[/] [dim]({escape(_who_wrote(s))}, "
                                       f"{s.seconds:.2f} s)[/]"))
         for code, error in s.attempts:
             parts.append(Text(f"  the model wrote (refused: {visible(error)}):", style="yellow"))

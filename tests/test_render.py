@@ -62,3 +62,25 @@ def test_explain_escapes_the_models_code_and_errors_before_they_reach_a_terminal
     for shown in ("\\x1b]0;owned\\x07", "\\x1b[2J\\x9b2J", "\\u202eevil", "\\x1b[31mred"):
         assert shown in text, shown
     assert "sandbox walls: network stood; not standing: syscall filter (not x86_64)" in text
+
+
+def test_explain_says_who_decided_each_section():
+    """Forced, the model's choice (right or not, among how many programs), or the reference
+    after the model's choice was refused - never 'the model's code' for a forced section."""
+    import io
+
+    from rich.console import Console
+    from tripsmt.planner.engine import SectionRun
+    from tripsmt.planner.render import explain_program
+
+    runs = [SectionRun(name="budget", source="forced", code="plan.cheapest()\n", steps=[], programs=1),
+            SectionRun(name="cities", source="model", code="x\n", steps=[], programs=12, asked=True, right=True),
+            SectionRun(name="stays", source="model", code="x\n", steps=[], programs=20, asked=True, right=False),
+            SectionRun(name="meals", source="reference", code="x\n", steps=[], programs=3, asked=True)]
+    out = io.StringIO()
+    Console(file=out, width=200, color_system=None).print(explain_program(SimpleNamespace(sections=runs, walls={})))
+    text = out.getvalue()
+    assert "## budget (forced: the grammar admits one program" in text
+    assert "## cities (the model's choice of 12 programs, right," in text
+    assert "## stays (the model's choice of 20 programs, not what the reference does," in text
+    assert "## meals (reference: the model's choice of 3 programs was refused," in text
