@@ -40,7 +40,11 @@ def results(backend):
 def test_the_model_writes_sections_and_the_answer_is_verified(results, name):
     domain, spec, result = results[name]
     assert result.input == "llm" and result.verified  # the returned answer is always a checked one
-    assert result.model_sections >= 1, "every section fell back to the reference: the model wrote nothing"
+    # every section is the model's choice or forced by its grammar (TSP's are all forced: its
+    # steps leave one program); where a section had a choice the model wrote it
+    assert result.reference_sections == 0, [(s.name, s.source, s.attempts) for s in result.sections]
+    chosen = result.choices()["chosen"]
+    assert result.model_sections == chosen and (chosen >= 1 or result.forced_sections == len(result.sections))
     grammars = {s.name: s.grammar for s in domain.sections(spec)}
     for section in result.sections:
         if section.source == MODEL:
@@ -52,8 +56,8 @@ def test_the_model_writes_sections_and_the_answer_is_verified(results, name):
 
 
 def test_the_models_own_program_is_right_somewhere(results):
-    """The bundled model's own programs are right for the TSP and warehouse scenarios (README:
-    TSP 25/25, warehouse 17/25): a model that writes nothing usable fails here, even though the
-    reference fallback keeps every answer verified."""
-    own = [name for name, (_, _, r) in results.items() if r.model_sections and r.model_failure is None]
+    """The bundled model's own programs (every chosen section right, the answer checked) are
+    right in at least two of the domains with a choice: a model that writes nothing usable fails
+    here, even though the reference fallback keeps every answer verified."""
+    own = [name for name, (_, _, r) in results.items() if r.own_program_right]
     assert len(own) >= 2, {name: r.model_failure for name, (_, _, r) in results.items()}

@@ -69,7 +69,7 @@ def test_plan_over_v1_completions_gives_a_verified_plan(server_url):
     from tripsmt.cli.app import app
 
     res = CliRunner().invoke(app, ["plan", REQUEST, "--backend", "openai-local", "--url", server_url, "--yes",
-                                   "--json"])
+                                   "--json", "--rules", "travelplanner"])  # no flights: a plan only under these rules
     assert res.exit_code == 0, res.output
     out = json.loads(res.stdout)
     assert out["verified"] and out["status"] == "verified" and out["backend"] == "openai-local"
