@@ -296,6 +296,7 @@ def model_vocabulary(model: ResolvedModel, llm: Any = None) -> Vocabulary:
             pass
     llama_cpp = _import_llama()
     if llm is None:
+        read_gguf(model.path)  # a crafted header is refused here, before llama.cpp parses it
         try:
             llm = llama_cpp.Llama(model_path=str(model.path), vocab_only=True, verbose=False)
         except (ValueError, RuntimeError, OSError) as exc:
