@@ -328,7 +328,8 @@ def test_travel_program_runs_section_by_section_on_the_section_api(tiny_db):
             assert box.finish("begin", {"section": section.name}) == {"ok": True}
             result = box.run(section.reference_code, label=section.name)
             assert result.ok, (section.name, result.error)
-            assert box.finish("end", {"section": section.name}) == {"ok": True}
+            ended = box.finish("end", {"section": section.name})  # ok, and what the section's calls did
+            assert ended["ok"] is True and isinstance(ended["effect"], dict)
         out = box.finish("solve", {"timeout": 30})
     assert out["status"] == "sat"
     assert [d["transportation"].split(",")[0] for d in out["plan"] if d["transportation"] != "-"] == [
