@@ -33,7 +33,7 @@ try:
     import numpy as np
 except ImportError:  # numpy comes with llama-cpp-python; without both, the backend
     np = None  # says it is unavailable (BackendUnavailable) instead of failing on import
-from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores
+from tripsmt.planner.llm.base import MAX_TOKENS, Completion, Grammar, ModelInfo, Prompt, Scores, cut_at_stop, stopped
 from tripsmt.planner.llm.constrain import TOP_K, Vocabulary, pick
 from tripsmt.planner.llm.errors import BackendUnavailable, GenerationError, GrammarError
 from tripsmt.planner.llm.grammar import (
@@ -106,10 +106,11 @@ def _import_llama():
         ) from None
     if not _QUIET_LOG:
         # llama.cpp's log lines would land in tripsmt's output: keep errors, except the note about
-        # the sliding-window cache that llama.cpp logs as an error at every Gemma 3 load
+        # the sliding-window cache that llama.cpp logs as an error at every Gemma 3 load, and the
+        # context-size note of a vocabulary-only load (which has no context to overflow)
         @llama_cpp.llama_log_callback
         def errors_only(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
-            if (level == 3 and b"full-size SWA cache" not in text) or os.environ.get("TRIPSMT_LLAMA_LOG"):
+            if (level == 3 and not any(note in text for note in _QUIET_NOTES)) or os.environ.get("TRIPSMT_LLAMA_LOG"):
                 sys.stderr.write(text.decode("utf-8", errors="replace"))
 
         _QUIET_LOG.append(errors_only)  # the callback must outlive every call into llama.cpp
@@ -118,6 +119,7 @@ def _import_llama():
 
 
 _QUIET_LOG: list[Any] = []
+_QUIET_NOTES = (b"full-size SWA cache", b"possible training context overflow")
 
 
 @contextmanager
@@ -201,48 +203,10 @@ class _Engine:
         self.n_vocab = self.llm.n_vocab()
         self.n_ctx_train = self.llm._model.n_ctx_train() or 4096
         if self.vocab is None:
-            self.vocab = self._cached_vocabulary(llama_cpp)
+            self.vocab = model_vocabulary(self.model, self.llm)
         self.load_seconds = time.perf_counter() - start
         if progress:
             progress(label, self.load_seconds)
-
-    def _cached_vocabulary(self, llama_cpp) -> Vocabulary:
-        """The token strings, read from llama.cpp once per model file and kept under
-        ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s)."""
-        path = cache_dir() / "vocab" / f"{model_key(self.model.path)}.npz"
-        if path.is_file():
-            try:
-                vocab = Vocabulary.load(path)
-                if len(vocab) == self.n_vocab:
-                    return vocab
-            except (OSError, ValueError, KeyError):
-                pass
-        vocab = self._vocabulary(llama_cpp)
-        from tripsmt.planner.errors import FileError
-        from tripsmt.planner.files import atomic_path
-
-        try:
-            with atomic_path(path, "vocabulary cache") as tmp, open(tmp, "wb") as fh:
-                vocab.save(fh)
-        except (OSError, FileError):
-            pass
-        return vocab
-
-    def _vocabulary(self, llama_cpp) -> Vocabulary:
-        vocab = llama_cpp.llama_model_get_vocab(self.llm.model)
-        buf = ctypes.create_string_buffer(512)
-        pieces: list[bytes] = []
-        eog: list[int] = []
-        control = llama_cpp.LLAMA_TOKEN_ATTR_CONTROL
-        for token in range(self.n_vocab):
-            if llama_cpp.llama_vocab_is_eog(vocab, token):
-                eog.append(token)
-            if llama_cpp.llama_vocab_get_attr(vocab, token) & control:
-                pieces.append(b"")
-                continue
-            n = llama_cpp.llama_token_to_piece(vocab, token, buf, len(buf), 0, False)
-            pieces.append(buf.raw[:n] if n > 0 else b"")
-        return Vocabulary(pieces, eog)
 
     # -- tokens
     def tokenize(self, text: str, bos: bool) -> list[int]:
@@ -358,6 +322,55 @@ class _Engine:
 
         ptr = llama_cpp.llama_get_logits_ith(self.llm._ctx.ctx, -1)
         return np.ctypeslib.as_array(ptr, shape=(self.n_vocab,))
+
+
+def model_vocabulary(model: ResolvedModel, llm: Any = None) -> Vocabulary:
+    """The model's token strings, read from llama.cpp once per model file and kept under
+    ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s).
+    ``llm`` is the loaded model when there is one; else only the vocabulary is loaded."""
+    path = cache_dir() / "vocab" / f"{model_key(model.path)}.npz"
+    if path.is_file():
+        try:
+            vocab = Vocabulary.load(path)
+            if llm is None or len(vocab) == llm.n_vocab():
+                return vocab
+        except (OSError, ValueError, KeyError):
+            pass
+    llama_cpp = _import_llama()
+    if llm is None:
+        read_gguf(model.path)  # a crafted header is refused here, before llama.cpp parses it
+        try:
+            llm = llama_cpp.Llama(model_path=str(model.path), vocab_only=True, verbose=False)
+        except (ValueError, RuntimeError, OSError) as exc:
+            raise BackendUnavailable(f"llama.cpp could not read the vocabulary of {model.path}: {exc}",
+                                     hint="check that the file is a complete GGUF model") from None
+    vocab = _read_vocabulary(llama_cpp, llm)
+    from tripsmt.planner.errors import FileError
+    from tripsmt.planner.files import atomic_path
+
+    try:
+        with atomic_path(path, "vocabulary cache") as tmp, open(tmp, "wb") as fh:
+            vocab.save(fh)
+    except (OSError, FileError):
+        pass
+    return vocab
+
+
+def _read_vocabulary(llama_cpp, llm) -> Vocabulary:
+    vocab = llama_cpp.llama_model_get_vocab(llm.model)
+    buf = ctypes.create_string_buffer(512)
+    pieces: list[bytes] = []
+    eog: list[int] = []
+    control = llama_cpp.LLAMA_TOKEN_ATTR_CONTROL
+    for token in range(llm.n_vocab()):
+        if llama_cpp.llama_vocab_is_eog(vocab, token):
+            eog.append(token)
+        if llama_cpp.llama_vocab_get_attr(vocab, token) & control:
+            pieces.append(b"")
+            continue
+        n = llama_cpp.llama_token_to_piece(vocab, token, buf, len(buf), 0, False)
+        pieces.append(buf.raw[:n] if n > 0 else b"")
+    return Vocabulary(pieces, eog)
 
 
 def _common_prefix(have: np.ndarray, tokens: Sequence[int]) -> int:
@@ -562,7 +575,7 @@ class LlamaCppBackend:
                         piece = b"".join(vocab.pieces[t] for t in run)
                         out += piece
                         state = matcher.walk(state, piece)
-                        if self._stopped(out, stop):
+                        if stopped(out, stop):
                             finish = "stop"
                             break
                         continue
@@ -584,25 +597,15 @@ class LlamaCppBackend:
             engine.stats["sampled_tokens"] += 1
             produced += 1
             out += vocab.pieces[token] or engine.llm.detokenize([token])
-            if self._stopped(out, stop):
+            if stopped(out, stop):
                 finish = "stop"
                 break
-        text = out.decode("utf-8", errors="replace")
-        for s in stop:
-            if s and s in text:
-                text = text[: text.index(s)]
+        text = cut_at_stop(out, stop)
         if matcher is not None and finish == "stop" and not stop and not matcher.matches(text):
             raise GenerationError(f"constrained output {text!r} is not a sentence of {matcher.grammar.name!r}")
         completion = Completion(text=text, prompt_tokens=len(tokens), completion_tokens=produced, finish=finish)
         completion.raw = bytes(out)  # type: ignore[attr-defined]
         return completion
-
-    @staticmethod
-    def _stopped(out: bytearray, stop: Sequence[str]) -> bool:
-        if not stop:
-            return False
-        text = out.decode("utf-8", errors="ignore")
-        return any(s and s in text for s in stop)
 
     def _complete_llama_grammar(self, engine: _Engine, tokens: list[int], gbnf: str, max_tokens: int,
                                 stop: Sequence[str]) -> Completion:
