@@ -223,7 +223,9 @@ class _Progress:
             self.section_seconds += seconds
             self.tries += stage == "generate"
             if stage == "run":
-                who = "reference code" if detail.endswith("reference)") else "the model's code"
+                who = ("reference code" if detail.endswith("reference)")
+                       else "forced (the grammar admits one program)" if detail.endswith("(forced)")
+                       else "the model's code")
                 if "(kept" in detail:
                     who += ", kept (its steps did not change)"
                 if who == "reference code" and self.tries:

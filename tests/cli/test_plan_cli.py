@@ -181,3 +181,12 @@ def test_plan_saves_its_repair_dialogue_and_repair_resumes_it(monkeypatch, tmp_p
 def test_save_to_a_folder_is_refused_before_any_work(tmp_path):
     res = run(TIGHT, "--backend", "none", "--save", tmp_path)
     assert res.exit_code == 2 and "--save" in res.output and "is a folder" in res.output
+
+
+def test_the_progress_lines_say_forced_not_the_models_code_for_a_section_the_grammar_forces():
+    res = run("Plan a 5-day trip for 3 people from Atlanta to 2 cities in Florida, March 16 to 20 2022, with a budget "
+              "of $7,900. We need entire homes that allow parties.", "--backend", "stub", "--yes")  # a recorded request
+    assert res.exit_code == 0, res.output
+    lines = {ln.split(" s  ", 1)[-1].strip() for ln in res.stderr.splitlines() if "✓ code" in ln}
+    assert "departure dates: forced (the grammar admits one program)" in lines, res.stderr
+    assert "destination cities: the model's code" in lines, res.stderr
