@@ -127,6 +127,9 @@ def test_an_undecided_stage_is_never_proven(tiny_db, monkeypatch):
         return original(self, *assumptions)
 
     monkeypatch.setattr(z3.Solver, "check", check)
+    # without bounds the stage must ask Z3 (with them, a first plan that meets its skeleton's lower
+    # bound is proven best with no check at all, and which plan Z3 finds first is not fixed)
+    monkeypatch.setattr(Search, "bounds", lambda self, m, caps=(): None)
     r = solve(spec(budget=5000), tiny_db, prefer=FASTEST)
     assert r.status == "sat" and r.plan and r.optimal is False and r.reason_unknown
 
