@@ -143,3 +143,46 @@ def test_an_empty_selection_passes_locally_and_fails_under_ci(tmp_path):
     assert local.returncode == 0 and "deselected" in local.stdout
     ci = run_inner(tmp_path / "ci", SKIPPED_MODEL_TEST, ("-m", "no_such_marker"), CI="true")
     assert ci.returncode == 5, ci.stdout
+
+
+#: what skips a test for a missing requirement (a failure under CI=true)
+NEEDS = {"need_module", "need_model", "skip_or_fail", "importorskip"}
+
+
+def _module_level_needs(tree) -> list[int]:
+    import ast
+
+    lines = []
+    for node in tree.body:  # statements of the module itself, not inside a function or class
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            continue
+        for call in ast.walk(node):
+            if isinstance(call, ast.Call):
+                f = call.func
+                name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
+                if name in NEEDS:
+                    lines.append(node.lineno)
+    return lines
+
+
+def test_no_test_module_needs_a_requirement_at_module_level():
+    """A requirement asked for at import fails a module's collection under CI=true even when its
+    tests are deselected (the fast suite deselects llm and model tests, and runs without numpy):
+    ask in a fixture or in the test. (Both stops that failed CI this way: test_constrain, test_chance.)"""
+    import ast
+
+    offenders = []
+    for path in sorted(Path(__file__).parent.rglob("*.py")):
+        if path.name == "conftest.py":
+            continue
+        offenders += [f"{path.relative_to(Path(__file__).parent)}:{n}" for n in
+                      _module_level_needs(ast.parse(path.read_text(encoding="utf-8")))]
+    assert offenders == []
+
+
+def test_the_module_level_rule_sees_a_call_at_import():
+    import ast
+
+    assert _module_level_needs(ast.parse('np = need_module("numpy", "why")\n')) == [1]
+    assert _module_level_needs(ast.parse('x = pytest.importorskip("numpy")\n')) == [1]
+    assert _module_level_needs(ast.parse('def f():\n    need_module("numpy", "why")\n')) == []

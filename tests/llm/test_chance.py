@@ -10,14 +10,20 @@ import pytest
 
 from tests.conftest import need_module, tiny_spec
 
-pytestmark = pytest.mark.llm
-np = need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
+from tripsmt.planner.llm.base import Prompt
+from tripsmt.planner.llm.chance import RandomBackend
+from tripsmt.planner.llm.constrain import Vocabulary
+from tripsmt.planner.llm.errors import GenerationError
+from tripsmt.planner.llm.grammar import build, choice, digits, matches, seq
 
-from tripsmt.planner.llm.base import Prompt  # noqa: E402 (after the skip)
-from tripsmt.planner.llm.chance import RandomBackend  # noqa: E402
-from tripsmt.planner.llm.constrain import Vocabulary  # noqa: E402
-from tripsmt.planner.llm.errors import GenerationError  # noqa: E402
-from tripsmt.planner.llm.grammar import build, choice, digits, matches, seq  # noqa: E402
+pytestmark = pytest.mark.llm
+
+
+@pytest.fixture(autouse=True)
+def _numpy():
+    # a fixture, not a module-level call: the fast suite deselects these tests, and collection
+    # must not need numpy (tests/test_isolation.py holds every test module to this)
+    need_module("numpy", "it comes with llama-cpp-python; make test-model runs these")
 
 
 def byte_vocabulary(extra: tuple[bytes, ...] = ()) -> Vocabulary:
