@@ -42,7 +42,14 @@ _TIGHT = frozenset(_T["roles"]["home_after"] + _T["roles"]["none_after"] + [
     c for c in _T["roles"]["org_after"] + _T["roles"]["dest_after"] if not c.startswith(("is ", "'s ", "for "))])
 _AFTER_CUE_RX = [(re.compile((r"\s*" if c in _TIGHT else r"\s*,?\s*") + re.escape(c).replace(r"\ ", r"\s+")
                              + r"(?![a-z])"), c, role) for c, role in _AFTER_CUES]
-_ORG_PATTERNS = [re.compile(p) for p in _T["roles"]["org_patterns"]]
+#: a business of the writer's in a place is where the trip starts ("I run a bakery in Madison", "owner of a tiny
+#: coffee roastery in Asheville", "we have a salon in El Paso"); someone else's ("my sister has a shop in") is not,
+#: nor a business the writer only goes to ("I have an appointment at a clinic in Houston")
+_BUSINESS = (r"(?:\b(?:i|we|i've|we've|ive|i\s+have|we\s+have|my\s+(?:wife|husband|partner)\s+and\s+i)\s+"
+             r"(?:(?:also|still|currently|both|just)\s+)?(?:run|own|have|manage|operate|got|co-own)|\b(?:co-)?owners?\s+of)"
+             r"\s+(?:a|an|my|our|the|this|two|three)\s+(?:(?!(?:at|for|to|with|near|by|in|on|of|from)\s)[a-z'&-]+\s+){0,3}?"
+             + alternation(_T["business"]["nouns"], boundary=False) + r"\s+in\s*$")
+_ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
@@ -85,7 +92,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
-    if _PAST_AFTER.match(tail):  # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip
+    if _PAST_AFTER.match(tail) and not re.search(r"\b(?:moved|relocated)\s+(?:in\s*)?to\s*$", head):
+        # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip (not "moved to X last fall")
         return "none", "a past trip"
     home = None
     for rx, cue, role in _AFTER_CUE_RX:

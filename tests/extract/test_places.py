@@ -51,7 +51,8 @@ def test_org_and_dest_from_cues(demo, text, org, dest):
 
 def test_aliases_and_capital_short_names(demo):
     assert route(demo, "from NYC to LA, 3 days")[:2] == ("New York", "Los Angeles")
-    assert route(demo, "from Chicago to la la land")[1] is None or route(demo, "from Chicago to la la land")[1] != "Los Angeles"
+    # a lower-case "la" is no short name ("la la land" is a nickname in the table, whole)
+    assert route(demo, "from Chicago to la playa")[1] is None or route(demo, "from Chicago to la playa")[1] != "Los Angeles"
 
 
 def test_near_spellings_are_read_and_marked(demo):
