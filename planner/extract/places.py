@@ -13,7 +13,7 @@ import itertools
 import re
 from dataclasses import dataclass
 
-from tripsmt.planner.extract.gazetteer import NOT_PLACES, Gazetteer, Mention
+from tripsmt.planner.extract.gazetteer import NOT_PLACES, STATE_CODES, Gazetteer, Mention
 from tripsmt.planner.extract.lexicon import alternation, table
 from tripsmt.planner.extract.numbers import NUMBER, parse_int
 from tripsmt.planner.extract.text import Text
@@ -64,6 +64,10 @@ _DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|no
 _WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've|we've)\b(?:\s+(?:am|are|have|been|now|currently|"
                             r"still|both|all|actually|also|already)){0,3}\s*$|"
                             r"\b(?:i'm|we're|i\s+am|we\s+are)\s+(?:[a-z'-]+\s+){1,3}$")  # "we are two pensioners living in"
+#: what may stand between a place and the correction that takes it back: punctuation, or the place's state
+#: ("portland maine? no wait, bangor", "from birmingham al... oh its not in your list? ok from huntsville")
+_AFTER_NAME = re.compile(r"[\s,]*(?:" + alternation([k.lower() for k in STATE_CODES] + [v.lower() for v in STATE_CODES.values()])
+                         + r")?[\s,?.!-]*")
 _LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives near", "living near"})
 #: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
 _UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
@@ -109,6 +113,10 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
 
 
 def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1: int) -> tuple[str | None, str | None]:
+    # a label asked and answered ("from? grand forks. to? minneapolis."): the question mark ends a sentence
+    asked = re.search(r"\b([a-z]+)\s*\?+\s*$", text.norm[max(0, s0 - 16):mention.start])
+    if asked and asked.group(1) in _COLON_CUES:
+        return ("org" if asked.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), asked.group(1) + "?"
     # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
     stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
     if stop is not None:
@@ -233,7 +241,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         new = later[0] if later else None
         # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver);
         # the one said after it takes its part ("from Tampa, no, Sarasota, to Atlanta", "Vegas? Kidding. Reno")
-        if said and new is not None and re.fullmatch(r"[\s,?.!-]*", text.norm[said[-1].end:c.before[1]]) and (
+        if said and new is not None and _AFTER_NAME.fullmatch(text.norm[said[-1].end:c.before[1]]) and (
                 new.role is None or new.role == said[-1].role):
             if new.role is None and said[-1].role is not None:
                 new.role, new.cue = said[-1].role, "correction"

@@ -107,3 +107,72 @@ NICKNAMES = [
 @_cases(NICKNAMES)
 def test_nicknames_of_cities(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a route's place taken back in other words
+#: "SJC -> SEA? nah, let's do PDX": a casual no, and the place that replaces it
+NAH_LETS_DO = [
+    ("SJC -> SEA? nah, let's do PDX. Solo, 3/21-3/25", {"org": "San Jose", "dest": "Portland"}),
+    ("Boston to Miami? nah let's do Orlando, March 3-5, 2 of us", {"org": "Boston", "dest": "Orlando"}),
+    ("from denver to vegas? nah lets do reno. march 10-12 solo", {"org": "Denver", "dest": "Reno"}),
+    ("Chicago -> Detroit? Nah, let's do Milwaukee. March 8-10", {"org": "Chicago", "dest": "Milwaukee"}),
+    ("Atlanta to Savannah... nah, let's do Charleston. 3/14-3/16, me and my wife", {"org": "Atlanta", "dest": "Charleston"}),
+    ("dallas to houston? naw, austin. march 2-4", {"org": "Dallas", "dest": "Austin"}),
+    ("Phoenix to San Diego? Nah. Let's do Los Angeles. March 20-22, 3 of us", {"org": "Phoenix", "dest": "Los Angeles"}),
+    ("seattle to portland? nahh let's do spokane, 3/5-3/7", {"org": "Seattle", "dest": "Spokane"}),
+    ("Nashville to Memphis - nah, let's do Knoxville, March 12-14", {"org": "Nashville", "dest": "Knoxville"}),
+    ("Let's do Tampa from Orlando, March 18-20, solo", {"org": "Orlando", "dest": "Tampa"}),
+    ("NYC to Boston? nah, let's do Philly. Mar 4-6, 2 ppl", {"org": "New York", "dest": "Philadelphia"}),
+]
+
+
+@_cases(NAH_LETS_DO)
+def test_a_casual_no_and_the_place_that_replaces_it(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the form's questions answered
+#: "from? grand forks. to? minneapolis.": a label asked and answered
+QUESTION_LABELS = [
+    ("budget? 1500. dates? march 21-24. who? me and my dad. from? grand forks. to? minneapolis.",
+     {"org": "Grand Forks", "dest": "Minneapolis"}),
+    ("to? denver. from? omaha. when? march 3-5. who? just me", {"org": "Omaha", "dest": "Denver"}),
+    ("Origin? Boston. Destination? Chicago. Dates? March 10-12.", {"org": "Boston", "dest": "Chicago"}),
+    ("where to? austin. where from? el paso. march 14-16, 2 of us", {"org": "El Paso", "dest": "Austin"}),
+    ("From?? Seattle. To?? Spokane. 3/8-3/10, solo", {"org": "Seattle", "dest": "Spokane"}),
+    ("dest? nashville. origin? atlanta. march 20-22", {"org": "Atlanta", "dest": "Nashville"}),
+    ("Leaving from? Tampa. Going to? Miami. March 5-7, me and my wife", {"org": "Tampa", "dest": "Miami"}),
+    ("destination? new orleans! start? houston! march 11-13", {"org": "Houston", "dest": "New Orleans"}),
+    ("from? phoenix   to? tucson   when? march 2-4", {"org": "Phoenix", "dest": "Tucson"}),
+    ("Going where? Las Vegas. From? Los Angeles. March 25-27", {"org": "Los Angeles", "dest": "Las Vegas"}),
+]
+
+
+@_cases(QUESTION_LABELS)
+def test_a_question_label_and_its_answer(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a place with its state taken back
+#: "portland maine? no wait, bangor", "from birmingham al... oh its not in your list? ok from huntsville"
+TAKEN_BACK_WITH_STATE = [
+    ("portland maine? no wait, bangor. leaving from boston march 26-28. solo", {"org": "Boston", "dest": "Bangor"}),
+    # "… not in your list? ok …" is no correction word yet: read as one it took back F's "4 of us + coach = 5"
+    # (its sentence runs on past "5."), a silent head count; these two stay asked
+    ("from birmingham al... oh its not in your list? ok from huntsville. to atlanta 3/14-3/16",
+     {"org": Right_or_ask("Huntsville"), "dest": "Atlanta"}),
+    ("Columbus, Ohio? No wait, Cincinnati. From Chicago, March 4-6", {"org": "Chicago", "dest": "Cincinnati"}),
+    ("from Springfield, IL... sorry, from Peoria, to St. Louis March 8-10", {"org": "Peoria", "dest": "St. Louis"}),
+    ("Going to Charleston SC? no, Savannah. From Atlanta, March 12-14", {"org": "Atlanta", "dest": "Savannah"}),
+    ("Salt Lake City, Utah - wait, make it Boise. from Denver 3/2-3/4", {"org": "Denver", "dest": "Boise"}),
+    ("Trip to Austin TX? No wait, Houston TX. From Dallas, March 18-20", {"org": "Dallas", "dest": "Houston"}),
+    ("from Portland, OR? no, from Eugene. To Seattle March 5-7", {"org": "Eugene", "dest": "Seattle"}),
+    ("Albany NY... not on your list? ok Buffalo. From New York, March 20-22", {"org": "New York", "dest": Right_or_ask("Buffalo")}),
+    ("flying out of Jackson, MS? wait no, out of Memphis. To Nashville March 9-11", {"org": "Memphis", "dest": "Nashville"}),
+    ("Savannah, Georgia? no wait, Charleston. From Charlotte March 14-16", {"org": "Charlotte", "dest": "Charleston"}),
+]
+
+
+@_cases(TAKEN_BACK_WITH_STATE)
+def test_a_place_with_its_state_taken_back(tp, q, want):
+    check(tp, q, **want)
