@@ -176,3 +176,70 @@ TAKEN_BACK_WITH_STATE = [
 @_cases(TAKEN_BACK_WITH_STATE)
 def test_a_place_with_its_state_taken_back(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- an event in a place, said with a word that is a cue
+#: "a meet in Wichita Falls … From Lubbock": a sports meet (or a meeting) in a place is where the trip goes
+A_MEET_IN = [
+    ("Taking the tennis team to a meet in Wichita Falls, 8 players and 2 coaches. From Lubbock, March 11-12",
+     {"org": "Lubbock", "dest": "Wichita Falls"}),
+    ("swim meet in Austin march 4-6, from Houston, me and my daughter (she's 12)", {"org": "Houston", "dest": "Austin"}),
+    ("We have a track meet in Eugene on March 10. Leaving from Portland, March 9-11", {"org": "Portland", "dest": "Eugene"}),
+    ("Board meeting in Chicago March 15-17, I'm coming from Detroit, solo", {"org": "Detroit", "dest": "Chicago"}),
+    ("a meeting in Denver 3/8-3/10, from Omaha, 2 of us", {"org": "Omaha", "dest": "Denver"}),
+    ("the meet in Boise is March 20-22; we drive from Salt Lake City, 4 of us", {"org": "Salt Lake City", "dest": "Boise"}),
+    ("Gymnastics meet in Phoenix from Tucson, March 12-13, me + 2 kids aged 11 and 13", {"org": "Tucson", "dest": "Phoenix"}),
+    ("From Dallas to the big meet in San Antonio, March 5-7", {"org": "Dallas", "dest": "San Antonio"}),
+    ("Client meeting in Atlanta. Flying out of Charlotte March 2-4, just me", {"org": "Charlotte", "dest": "Atlanta"}),
+    ("wrestling meet in des moines, from omaha, march 18-19, 3 of us", {"org": "Omaha", "dest": "Des Moines"}),
+]
+
+
+@_cases(A_MEET_IN)
+def test_a_meet_in_a_place_is_where_the_trip_goes(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a honeymoon now, not a past one
+#: "Honeymoon in Honolulu, June 12–18, from San Francisco": the trip is the honeymoon; "our honeymoon was in
+#: Savannah" is a past one
+HONEYMOON_NOW = [
+    ("Honeymoon in Honolulu, June 12-18, from San Francisco. The two of us.", {"org": "San Francisco", "dest": "Honolulu"}),
+    ("honeymoon in new orleans march 10-12 from houston, me and my wife", {"org": "Houston", "dest": "New Orleans"}),
+    ("Our honeymoon in Savannah! March 3-5 from Atlanta", {"org": "Atlanta", "dest": "Savannah"}),
+    ("Planning a honeymoon in Key West, March 20-24, flying out of Miami", {"org": "Miami", "dest": "Key West"}),
+    ("From Denver: a honeymoon in Las Vegas, March 8-10", {"org": "Denver", "dest": "Las Vegas"}),
+    ("mini honeymoon in charleston 3/14-3/16 from charlotte", {"org": "Charlotte", "dest": "Charleston"}),
+    ("We want our honeymoon in Nashville, March 4-6, leaving from Memphis", {"org": "Memphis", "dest": "Nashville"}),
+    # a past honeymoon is no part of this trip
+    ("We had our honeymoon in Savannah years ago. This time Charleston, from Charlotte, March 3-5",
+     {"org": "Charlotte", "dest": "Charleston"}),
+    ("Our honeymoon was in Miami. Now Orlando from Tampa, March 12-14", {"org": "Tampa", "dest": "Orlando"}),
+    ("spent our honeymoon in Denver long ago; this trip: Boston to Chicago March 2-4", {"org": "Boston", "dest": "Chicago"}),
+]
+
+
+@_cases(HONEYMOON_NOW)
+def test_a_honeymoon_now_is_the_trip(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the destination first, then "from"
+#: "frisco from sacto", "moab from grand junction": a name that is also a word, then "from <place>"
+DEST_THEN_FROM = [
+    ("frisco from sacto, 3/17-3/19, me + husband", {"org": "Sacramento", "dest": "San Francisco"}),
+    ("moab from grand junction, me + my brother, march 12th-14th", {"org": "Grand Junction", "dest": "Moab"}),
+    ("jax from atlanta march 3-5 solo", {"org": "Atlanta", "dest": "Jacksonville"}),
+    ("bend from portland, march 8-10, 2 of us", {"org": "Portland", "dest": "Bend"}),
+    ("indy from chicago 3/4-3/6 me and my wife", {"org": "Chicago", "dest": "Indianapolis"}),
+    ("myrtle from charlotte, march 20-22, 4 ppl", {"org": "Charlotte", "dest": "Myrtle Beach"}),
+    ("corpus from san antonio march 11-13", {"org": "San Antonio", "dest": "Corpus Christi"}),
+    ("hiking! moab, from salt lake city, march 2-4", {"org": "Salt Lake City", "dest": "Moab"}),
+    ("the lou from kc, 3/5-3/7, solo", {"org": "Kansas City", "dest": "St. Louis"}),
+    ("salt lake from boise march 15-17, me and my dad", {"org": "Boise", "dest": "Salt Lake City"}),
+]
+
+
+@_cases(DEST_THEN_FROM)
+def test_the_destination_first_then_from(tp, q, want):
+    check(tp, q, **want)
