@@ -392,10 +392,13 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     i = 0
     while i < len(nums):
         a0, a1, ra, weak = nums[i]
-        if i + 1 < len(nums) and re.fullmatch(_CONN_WD, s[a1:nums[i + 1][0]]) and weak == nums[i + 1][3]:
-            _b0, b1, rb, _ = nums[i + 1]
-            readings = [[p, q] for p in ra for q in rb if (p is ra[0]) == (q is rb[0]) or len(ra) == 1 or len(rb) == 1]
-            if _ok_day(text, b1):
+        if i + 1 < len(nums) and re.fullmatch(_CONN_WD, s[a1:nums[i + 1][0]]):
+            _b0, b1, rb, weak_b = nums[i + 1]
+            if weak == weak_b:
+                readings = [[p, q] for p in ra for q in rb if (p is ra[0]) == (q is rb[0]) or len(ra) == 1 or len(rb) == 1]
+            else:  # "25.03 until 27.03.": a bare day.month beside one with its dot, read in one month and forwards
+                readings = [[p, q] for p in ra for q in rb if p.month == q.month and p.day <= q.day]
+            if readings and _ok_day(text, b1):
                 add(_Candidate("span", a0, b1, readings))
                 i += 2
                 continue

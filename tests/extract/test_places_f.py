@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.extract.test_classes import Right_or_ask, _cases, check
+from tests.extract.test_classes import ASK, Right_or_ask, _cases, _days, check
 
 pytestmark = pytest.mark.shared
 
@@ -242,4 +242,27 @@ DEST_THEN_FROM = [
 
 @_cases(DEST_THEN_FROM)
 def test_the_destination_first_then_from(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- dates: a European day.month range in words
+#: "25.03 until 27.03.": day.month pairs, one with its closing dot and one without, joined by a word
+
+EURO_DAY_MONTH_WORDS = [
+    ("We go from Detroit to Chicago 25.03 until 27.03. Maximum 1200 $.", {"date": _days("2022-03-25", "2022-03-27"), "days": 3}),
+    ("From Boston to New York 10.03 to 12.03., two persons", {"date": _days("2022-03-10", "2022-03-12")}),
+    ("Travel Denver - Phoenix 14.03 till 16.03.", {"date": _days("2022-03-14", "2022-03-16")}),
+    ("we travel 8.3 until 11.3. from Seattle to Portland", {"date": _days("2022-03-08", "2022-03-11")}),
+    ("Atlanta to Miami, 20.03 through 24.03., 3 persons", {"date": _days("2022-03-20", "2022-03-24")}),
+    ("Trip from Chicago to Detroit 05.03 - 07.03.", {"date": _days("2022-03-05", "2022-03-07")}),
+    ("From Dallas to Houston from 18.03 to 20.03. please", {"date": _days("2022-03-18", "2022-03-20")}),
+    ("Reise Chicago nach Denver 2.3 bis 4.3.", {"date": ASK}),
+    ("Houston to Austin 15.3 thru 17.3., 2 adults", {"date": _days("2022-03-15", "2022-03-17")}),
+    ("Las Vegas from Los Angeles 26.03 until 28.03. We are 2.", {"date": _days("2022-03-26", "2022-03-28")}),
+    ("Orlando to Tampa 11.03. until 13.03", {"date": _days("2022-03-11", "2022-03-13")}),
+]
+
+
+@_cases(EURO_DAY_MONTH_WORDS)
+def test_a_european_day_month_range_in_words(tp, q, want):
     check(tp, q, **want)
