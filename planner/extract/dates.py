@@ -842,6 +842,7 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 _L = _T["lengths"]
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
+_WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
 #: "4 or 5 days", "4-5 days", "between 3 and 5 days", "4/5 days": a choice of lengths
 _CHOICE_BEFORE = re.compile(rf"(?:\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
@@ -865,8 +866,8 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
     kept = []
     for f in found:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
-        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head):
-            continue
+        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head):
+            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day"
         kept.append(f)
     for f in kept:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]

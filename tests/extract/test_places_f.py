@@ -266,3 +266,24 @@ EURO_DAY_MONTH_WORDS = [
 @_cases(EURO_DAY_MONTH_WORDS)
 def test_a_european_day_month_range_in_words(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- lengths: days of work inside the trip
+#: "OOO 3/21-3/25 … I need to WFH one day": days worked during the trip are no trip length
+WORK_DAYS_INSIDE = [
+    ("OOO 3/21-3/25. SJC -> PDX. Solo. Entire apt, I need to WFH one day.", {"days": 5}),
+    ("Denver to Austin March 8-11, I have to work one day remotely", {"days": 4}),
+    ("Chicago to Detroit 3/2-3/4 but I'll be working one day of it", {"days": 3}),
+    ("Boston to New York, March 14-18, I need to wfh 2 days", {"days": 5}),
+    ("Seattle to Portland march 5-7, gotta work remotely one day", {"days": 3}),
+    ("Houston to Dallas March 20-23. I'll work from home 1 day", {"days": 4}),
+    ("Tampa to Miami, March 10-12, hubby needs to work one day from the hotel", {"days": 3}),
+    ("Phoenix to San Diego 3/15-3/19, I'm working 2 days so need wifi", {"days": 5}),
+    ("Atlanta to Savannah March 3-6, need to WFH for one day", {"days": 4}),
+    ("Reno to Sacramento March 25-27; I'll be WFH one day", {"days": 3}),
+]
+
+
+@_cases(WORK_DAYS_INSIDE)
+def test_days_of_work_inside_the_trip_are_no_length(tp, q, want):
+    check(tp, q, **want)
