@@ -32,6 +32,8 @@ _PAST_AFTER = re.compile(r"\s*(?:last\s+(?:year|month|week|weekend|summer|fall|a
                          r"at\s+christmas|(?:before|once)(?=\s*[,.;!?]|\s*$))\b")
 #: the words of a correction that turn a route round ("other way around", "vice versa", "the reverse")
 _REVERSAL = re.compile(r"\b(?:other\s+way\s+a?round|vice\s+versa|reverse|backwards|the\s+opposite)\b")
+#: "to Seattle and back", "to Providence and come back": a place gone to and come back from
+_AND_BACK = re.compile(r"\s*,?\s*(?:and|&|n)\s+(?:come\s+|coming\s+|go\s+|head\s+|drive\s+|fly\s+)?back\b")
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
 _AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]]
                      + [(c, "home") for c in _T["roles"]["home_after"]] + [(c, "none") for c in _T["roles"]["none_after"]],
@@ -272,6 +274,13 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     for a, b in itertools.pairwise(mentions):
         if b.role is None and a.role == "dest" and re.fullmatch(r"\s*(?:,|and|, and|&)\s*", text.norm[a.end:b.start]):
             b.role, b.cue = "dest", "and"
+    # "a stretch in Portland … go up to Seattle and back": the place gone to and back is where the trip goes, the one
+    # they are in before it where it starts (to confirm)
+    if not any(m.role == "org" for m in mentions):
+        back = [m for m in mentions if m.role == "dest" and _AND_BACK.match(text.norm[m.end:])]
+        there = [m for m in mentions if m.role == "dest" and m.cue == "in" and "city" in m.kinds and m.kind != "state"]
+        if len(back) == 1 and len(there) == 1 and there[0].start < back[0].start and there[0].name != back[0].name:
+            there[0].role, there[0].cue, there[0].guess = "org", "in … (… and back)", True
     has_org = any(m.role == "org" and not m.undecided for m in mentions)
     has_dest = any(m.role == "dest" and not m.undecided for m in mentions)
     for m in mentions:

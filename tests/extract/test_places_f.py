@@ -287,3 +287,28 @@ WORK_DAYS_INSIDE = [
 @_cases(WORK_DAYS_INSIDE)
 def test_days_of_work_inside_the_trip_are_no_length(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "to Y and back" from where they are
+#: "a day off stretch in portland … want to go up to seattle and back": the place they go to and come back from
+#: is the destination; the one they are in is the start (confirmed)
+THERE_AND_BACK = [
+    ("solo tour, day off stretch in portland. march 16 and 17, want to go up to seattle and back",
+     {"org": "Portland", "dest": "Seattle", "visiting_city_number": 1}),
+    # "days in Denver" may be the trip itself with a drive out and back inside it: asked
+    ("Two free days in Denver, March 8-9; I'd like to drive to Colorado Springs and back",
+     {"org": Right_or_ask("Denver"), "dest": Right_or_ask("Colorado Springs")}),
+    ("layover week in chicago, could we go to milwaukee and back march 3-5?", {"org": "Chicago", "dest": "Milwaukee"}),
+    ("On a work stint in Houston. Want to pop over to Austin and back March 12-13", {"org": "Houston", "dest": "Austin"}),
+    ("conference in Atlanta ends March 10; then to Savannah and back, March 11-13", {"org": "Atlanta", "dest": "Savannah"}),
+    ("spring break in Tampa: a trip to Orlando and back, March 14-16, 3 of us", {"org": "Tampa", "dest": "Orlando"}),
+    ("residency in boston, weekend off march 5-6, want to head to providence and come back", {"org": "Boston", "dest": "Providence"}),
+    ("semester abroad in New York; March 18-20 I want to go to Philadelphia and back", {"org": "New York", "dest": "Philadelphia"}),
+    ("Our RV is parked in Phoenix. Going to Tucson and back March 2-4", {"org": "Phoenix", "dest": "Tucson"}),
+    ("rotation in seattle, free march 20-22 - to spokane and back", {"org": "Seattle", "dest": "Spokane"}),
+]
+
+
+@_cases(THERE_AND_BACK)
+def test_to_a_place_and_back_from_where_they_are(tp, q, want):
+    check(tp, q, **want)
