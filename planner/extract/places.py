@@ -70,6 +70,10 @@ _WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've
 #: ("portland maine? no wait, bangor", "from birmingham al... oh its not in your list? ok from huntsville")
 _AFTER_NAME = re.compile(r"[\s,]*(?:" + alternation([k.lower() for k in STATE_CODES] + [v.lower() for v in STATE_CODES.values()])
                          + r")?[\s,?.!-]*")
+_MOVED_CUES = frozenset({"moved to", "just move to", "moved in to", "moved into", "relocated to", "relocate to"})
+#: the writer who moved, or no one named (a sentence that opens "just moved to …")
+_MOVER_BEFORE = re.compile(r"(?:^|[.!?;,:]\s*|\b(?:i|we|i've|we've|ive|weve|i\s+have|we\s+have|(?:me|my\s+\w+)\s+and\s+i|"
+                           r"me\s+and\s+my\s+\w+)\s+)(?:(?:just|recently|newly|only|finally|have|had|also|hi|hey)\s+)*$")
 _LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives near", "living near"})
 #: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
 _UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
@@ -155,6 +159,8 @@ def _who(head: str, role: str, cue: str, n: int) -> tuple[str, str]:
     before = re.sub(r"(?:[a-z0-9']+\W*){%d}$" % n, "", head) if n else head
     if cue == "from" and _HOME_BEFORE.search(before) and not _DATE_BEFORE.search(before):
         return "home", "… from"
+    if cue in _MOVED_CUES:  # "we just moved to Denver" is where they are; "my cousin moved to Houston" says nothing
+        return (role, cue) if _MOVER_BEFORE.search(before) else (None, cue)
     if cue in _LIVE_CUES:
         if _WRITER_BEFORE.search(before):
             return "org", cue
@@ -234,6 +240,14 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
                     m.role, m.cue = "none", "taken back"
                 elif m.role in ("org", "dest"):
                     m.role, m.cue = ("dest" if m.role == "org" else "org"), "turned round"
+            continue
+        pointed = [m for m in later if re.search(r"\bthere\s+instead\b", text.norm[m.end:c.after[1]])]
+        if pointed and any(m.role in ("dest", None) for m in said):
+            # "Greensboro to Asheville. Wait, her sister lives in Wilmington, so let's go there instead"
+            pointed[-1].role, pointed[-1].cue = "dest", "there instead"
+            for m in said:  # the destination said before is taken back (the first place, uncued, stays the start)
+                if m.role == "dest" or (m.role is None and m is not said[0]):
+                    m.role, m.cue = "none", "taken back"
             continue
         if len(said) >= 2 and len(later) >= 2:
             # "Columbus to Indy... or actually Cincinnati to Indy": a whole route given again takes back the first

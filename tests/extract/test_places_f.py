@@ -80,6 +80,9 @@ BEING_THERE_NOW = [
      {"org": "Raleigh", "dest": "Charlotte", "visiting_city_number": 1}),
     ("we have been sitting in Orlando for a week, now we want Miami March 14-16",
      {"org": "Orlando", "dest": "Miami", "visiting_city_number": 1}),
+    # someone else who moved, or a thing moved, says nothing of where the trip starts
+    ("My cousin just moved to Houston and we want to visit her from Dallas, March 4-6", {"org": "Dallas", "dest": "Houston"}),
+    ("The wedding moved to Charleston; we come from Atlanta, March 20-22", {"org": "Atlanta", "dest": Right_or_ask("Charleston")}),
 ]
 
 
@@ -311,4 +314,35 @@ THERE_AND_BACK = [
 
 @_cases(THERE_AND_BACK)
 def test_to_a_place_and_back_from_where_they_are(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "let's go there instead"
+#: "Greensboro to Asheville … Wait, … her sister lives in Wilmington, so let's go there instead": the place a
+#: correction names, then points back to with "there instead", replaces the destination
+THERE_INSTEAD = [
+    ("Greensboro to Asheville for March 19-21. Wait, my wife's sister lives in Wilmington, so let's go there instead. 2 of us",
+     {"org": "Greensboro", "dest": "Wilmington"}),
+    ("Dallas to Austin March 4-6. Actually my cousin just moved to Houston, let's go there instead",
+     {"org": "Dallas", "dest": "Houston"}),
+    ("Boston to New York 3/10-3/12. Wait, there's a festival in Philadelphia, we could go there instead",
+     {"org": "Boston", "dest": "Philadelphia"}),
+    ("chicago to detroit march 8-10. actually my buddy lives in milwaukee so lets go there instead",
+     {"org": "Chicago", "dest": "Milwaukee"}),
+    ("Seattle to Spokane, March 2-4. Oh wait, Portland has a beer fest that weekend, let's head there instead",
+     {"org": "Seattle", "dest": "Portland"}),
+    ("From Denver to Phoenix March 12-14. Wait, my mom is in Tucson, so we'll go there instead",
+     {"org": "Denver", "dest": "Tucson"}),
+    ("Atlanta to Savannah march 20-22. Sorry, the wedding moved to Charleston, so there instead",
+     {"org": "Atlanta", "dest": "Charleston"}),
+    ("Miami to Orlando 3/5-3/7. Actually, Tampa is cheaper, let's do there instead", {"org": "Miami", "dest": "Tampa"}),
+    ("Houston to New Orleans, March 11-13. Wait, my aunt lives in Baton Rouge, let's go there instead",
+     {"org": "Houston", "dest": "Baton Rouge"}),
+    ("Phoenix to Las Vegas March 25-27. Actually, friends are in San Diego, we'd rather go there instead",
+     {"org": "Phoenix", "dest": "San Diego"}),
+]
+
+
+@_cases(THERE_INSTEAD)
+def test_a_place_pointed_back_to_with_there_instead(tp, q, want):
     check(tp, q, **want)
