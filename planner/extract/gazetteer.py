@@ -72,7 +72,7 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
 _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of|(?:trip|go|going|back|heading|fly|get)\s+2)|"
                           r"->|=>|>)\s*$")
-_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b|-\s*[a-z]|from\s+[a-z])")  # "frisco from sacto"
+_SLOT_AFTER = re.compile(r"^\s*(?:,\s*)?(?:to\b|->|=>|>|→|trip\b|-\s*[a-z])")
 #: a form's cue before a code ("Destination: DEN", "From: SEA")
 #: what joins two places of a route: "SEA to DEN", "bos-mia", "atl from mia", "LAX > SEA"
 _ROUTE_GAP = re.compile(r"\s*(?:-+|–|—|->|=>|>|/)\s*")
@@ -88,7 +88,7 @@ PARTIAL_NOT = frozenset(_T["partial_names"]["not_words"])
 
 def in_slot(text: Text, start: int, end: int) -> bool:
     """A word a place's cue stands beside ("from corpus", "jax to …", "-> chi")."""
-    return bool(_SLOT_BEFORE.search(text.norm[max(0, start - 16):start]) or _SLOT_AFTER.match(text.norm[end:end + 10]))
+    return bool(_SLOT_BEFORE.search(text.norm[max(0, start - 16):start]) or _SLOT_AFTER.match(text.norm[end:end + 6]))
 
 
 @dataclass(frozen=True)
@@ -329,6 +329,10 @@ class Gazetteer:
                 out.add(i)  # "atl from savannah": a code, then a route's word and a place's name
         return out
 
+    def _from_place(self, toks: list[_Tok], j: int, text: Text) -> bool:
+        """ "frisco from sacto", "moab, from grand junction": "from" and a place's name follow (a slot)."""
+        return j + 1 < len(toks) and toks[j].key == "from" and self._match_at(toks, j + 1, text) is not None
+
     def _match_at(self, toks: list[_Tok], i: int, text: Text) -> tuple[Mention, int] | None:
         for n in range(min(self.max_words, len(toks) - i), 0, -1):
             window = toks[i:i + n]
@@ -343,13 +347,14 @@ class Gazetteer:
                 surface = text.raw[start:end]
                 if alias:
                     place, kind = self._alias[key]
-                    if key in GUARDED_ALIASES and not surface[:1].isupper() and not in_slot(text, start, end):
+                    if key in GUARDED_ALIASES and not surface[:1].isupper() and not in_slot(text, start, end) \
+                            and not self._from_place(toks, i + n, text):
                         continue
                     return Mention((place,), start, end, surface, kind=kind), n
                 places = tuple(sorted(self._index[key], key=lambda p: p.kind))  # city before state
                 if (n == 1 and key[0] in COMMON_WORDS and not surface[:1].isupper()
                         and not re.search(r"\b(from|to|in|visit|visiting)\s*$", text.norm[:start])
-                        and not re.match(r"\s*,?\s*from\s+[a-z]", text.norm[end:])):  # "moab from grand junction"
+                        and not self._from_place(toks, i + n, text)):
                     continue
                 return Mention(places, start, end, surface), n
         return None

@@ -240,6 +240,8 @@ DEST_THEN_FROM = [
     ("hiking! moab, from salt lake city, march 2-4", {"org": "Salt Lake City", "dest": "Moab"}),
     ("the lou from kc, 3/5-3/7, solo", {"org": "Kansas City", "dest": "St. Louis"}),
     ("salt lake from boise march 15-17, me and my dad", {"org": "Boise", "dest": "Salt Lake City"}),
+    # a word before "from" and no place: no name ("need ac from day one" is air conditioning)
+    ("trip from Denver, need ac from day one, march 3-5", {"org": "Denver", "dest": ASK}),
 ]
 
 
