@@ -51,7 +51,11 @@ _BUSINESS = (r"(?:\b(?:i|we|i've|we've|ive|i\s+have|we\s+have|my\s+(?:wife|husba
              r"(?:(?:also|still|currently|both|just)\s+)?(?:run|own|have|manage|operate|got|co-own)|\b(?:co-)?owners?\s+of)"
              r"\s+(?:a|an|my|our|the|this|two|three)\s+(?:(?!(?:at|for|to|with|near|by|in|on|of|from)\s)[a-z'&-]+\s+){0,3}?"
              + alternation(_T["business"]["nouns"], boundary=False) + r"\s+in\s*$")
-_ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS]]
+#: the writer's job in a place, opening the sentence or after "I'm a" / "as a" ("rancher in cheyenne, …", "I'm a nurse
+#: in Boston", "Retired teacher in Tampa"); someone else's ("a conference for nurses in Boston") is not
+_JOB = (r"(?:^[\s!,.]*(?:(?:hi|hey|hello)[\s,!]+)?(?:an?\s+)?|\b(?:i'm|im|i\s+am|as)\s+(?:an?\s+)?)(?:(?!(?:my|our|his|her|their|your|the)\s)[a-z'-]+\s+)?"
+        + alternation(_T["business"]["jobs"], boundary=False) + r"\s+(?:here\s+)?in\s*$")
+_ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS, _JOB]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"

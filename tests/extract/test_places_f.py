@@ -348,3 +348,31 @@ THERE_INSTEAD = [
 @_cases(THERE_INSTEAD)
 def test_a_place_pointed_back_to_with_there_instead(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the writer's job in a place
+#: "rancher in cheyenne, wife wants to see the city. denver, march 3 to 5": who the writer is, where, is the start
+JOB_IN_A_PLACE = [
+    ("rancher in cheyenne, wife wants to see the city. denver, march 3 to 5. the 2 of us",
+     {"org": "Cheyenne", "dest": "Denver"}),
+    ("I'm a nurse in Boston and I'd love to see New York, March 10-12, solo", {"org": "Boston", "dest": "New York"}),
+    ("Teacher in Tulsa here! Spring break in Dallas, March 14-16, me and my husband", {"org": "Tulsa", "dest": "Dallas"}),
+    ("grad student in Austin, want to see San Antonio march 4-6", {"org": "Austin", "dest": "San Antonio"}),
+    ("Im a firefighter in Phoenix, taking my kids (8 and 11) to San Diego March 20-22",
+     {"org": "Phoenix", "dest": "San Diego"}),
+    # "never been to X" (a past turned round) is another class: asked
+    ("farmer in des moines, never been to chicago. march 8-10, me and the wife",
+     {"org": "Des Moines", "dest": Right_or_ask("Chicago")}),
+    ("As a student in Seattle I can only afford Portland, March 5-7", {"org": "Seattle", "dest": "Portland"}),
+    ("Retired teacher in Tampa. Would like Savannah for March 2-4, just me", {"org": "Tampa", "dest": "Savannah"}),
+    ("dentist in omaha, conference in denver 3/15-3/17", {"org": "Omaha", "dest": "Denver"}),
+    ("I am a pastor in Memphis. Our group of 4 goes to Nashville March 18-20", {"org": "Memphis", "dest": "Nashville"}),
+    # jobs of others in a place are no start
+    ("A conference for nurses in Boston, March 10-12, from Hartford", {"org": "Hartford", "dest": "Boston"}),
+    ("My coach in Dallas says we should go, from Houston, March 3-5", {"org": "Houston", "dest": Right_or_ask("Dallas")}),
+]
+
+
+@_cases(JOB_IN_A_PLACE)
+def test_the_writers_job_in_a_place_is_the_start(tp, q, want):
+    check(tp, q, **want)
