@@ -392,10 +392,13 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     i = 0
     while i < len(nums):
         a0, a1, ra, weak = nums[i]
-        if i + 1 < len(nums) and re.fullmatch(_CONN_WD, s[a1:nums[i + 1][0]]) and weak == nums[i + 1][3]:
-            _b0, b1, rb, _ = nums[i + 1]
-            readings = [[p, q] for p in ra for q in rb if (p is ra[0]) == (q is rb[0]) or len(ra) == 1 or len(rb) == 1]
-            if _ok_day(text, b1):
+        if i + 1 < len(nums) and re.fullmatch(_CONN_WD, s[a1:nums[i + 1][0]]):
+            _b0, b1, rb, weak_b = nums[i + 1]
+            if weak == weak_b:
+                readings = [[p, q] for p in ra for q in rb if (p is ra[0]) == (q is rb[0]) or len(ra) == 1 or len(rb) == 1]
+            else:  # "25.03 until 27.03.": a bare day.month beside one with its dot, read in one month and forwards
+                readings = [[p, q] for p in ra for q in rb if p.month == q.month and p.day <= q.day]
+            if readings and _ok_day(text, b1):
                 add(_Candidate("span", a0, b1, readings))
                 i += 2
                 continue
@@ -839,6 +842,7 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 _L = _T["lengths"]
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
+_WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
 #: "4 or 5 days", "4-5 days", "between 3 and 5 days", "4/5 days": a choice of lengths
 _CHOICE_BEFORE = re.compile(rf"(?:\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
@@ -862,8 +866,8 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
     kept = []
     for f in found:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
-        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head):
-            continue
+        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head):
+            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day"
         kept.append(f)
     for f in kept:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]

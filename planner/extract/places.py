@@ -13,7 +13,7 @@ import itertools
 import re
 from dataclasses import dataclass
 
-from tripsmt.planner.extract.gazetteer import NOT_PLACES, Gazetteer, Mention
+from tripsmt.planner.extract.gazetteer import NOT_PLACES, STATE_CODES, Gazetteer, Mention
 from tripsmt.planner.extract.lexicon import alternation, table
 from tripsmt.planner.extract.numbers import NUMBER, parse_int
 from tripsmt.planner.extract.text import Text
@@ -32,6 +32,8 @@ _PAST_AFTER = re.compile(r"\s*(?:last\s+(?:year|month|week|weekend|summer|fall|a
                          r"at\s+christmas|(?:before|once)(?=\s*[,.;!?]|\s*$))\b")
 #: the words of a correction that turn a route round ("other way around", "vice versa", "the reverse")
 _REVERSAL = re.compile(r"\b(?:other\s+way\s+a?round|vice\s+versa|reverse|backwards|the\s+opposite)\b")
+#: "to Seattle and back", "to Providence and come back": a place gone to and come back from
+_AND_BACK = re.compile(r"\s*,?\s*(?:and|&|n)\s+(?:come\s+|coming\s+|go\s+|head\s+|drive\s+|fly\s+)?back\b")
 #: the words right after a place that give its role ("Dothan is where we live", "Rochester's home")
 _AFTER_CUES = sorted([(c, "org") for c in _T["roles"]["org_after"]] + [(c, "dest") for c in _T["roles"]["dest_after"]]
                      + [(c, "home") for c in _T["roles"]["home_after"]] + [(c, "none") for c in _T["roles"]["none_after"]],
@@ -42,7 +44,18 @@ _TIGHT = frozenset(_T["roles"]["home_after"] + _T["roles"]["none_after"] + [
     c for c in _T["roles"]["org_after"] + _T["roles"]["dest_after"] if not c.startswith(("is ", "'s ", "for "))])
 _AFTER_CUE_RX = [(re.compile((r"\s*" if c in _TIGHT else r"\s*,?\s*") + re.escape(c).replace(r"\ ", r"\s+")
                              + r"(?![a-z])"), c, role) for c, role in _AFTER_CUES]
-_ORG_PATTERNS = [re.compile(p) for p in _T["roles"]["org_patterns"]]
+#: a business of the writer's in a place is where the trip starts ("I run a bakery in Madison", "owner of a tiny
+#: coffee roastery in Asheville", "we have a salon in El Paso"); someone else's ("my sister has a shop in") is not,
+#: nor a business the writer only goes to ("I have an appointment at a clinic in Houston")
+_BUSINESS = (r"(?:\b(?:i|we|i've|we've|ive|i\s+have|we\s+have|my\s+(?:wife|husband|partner)\s+and\s+i)\s+"
+             r"(?:(?:also|still|currently|both|just)\s+)?(?:run|own|have|manage|operate|got|co-own)|\b(?:co-)?owners?\s+of)"
+             r"\s+(?:a|an|my|our|the|this|two|three)\s+(?:(?!(?:at|for|to|with|near|by|in|on|of|from)\s)[a-z'&-]+\s+){0,3}?"
+             + alternation(_T["business"]["nouns"], boundary=False) + r"\s+in\s*$")
+#: the writer's job in a place, opening the sentence or after "I'm a" / "as a" ("rancher in cheyenne, …", "I'm a nurse
+#: in Boston", "Retired teacher in Tampa"); someone else's ("a conference for nurses in Boston") is not
+_JOB = (r"(?:^[\s!,.]*(?:(?:hi|hey|hello)[\s,!]+)?(?:an?\s+)?|\b(?:i'm|im|i\s+am|as)\s+(?:an?\s+)?)(?:(?!(?:my|our|his|her|their|your|the)\s)[a-z'-]+\s+)?"
+        + alternation(_T["business"]["jobs"], boundary=False) + r"\s+(?:here\s+)?in\s*$")
+_ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS, _JOB]]
 #: "Myrtle Beach for March 24-28", "Buffalo for 2 days": a place for a time is where the trip goes
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
@@ -57,6 +70,14 @@ _DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|no
 _WRITER_BEFORE = re.compile(r"\b(?:i|we|i'm|we're|im|me|us|myself|ourselves|i've|we've)\b(?:\s+(?:am|are|have|been|now|currently|"
                             r"still|both|all|actually|also|already)){0,3}\s*$|"
                             r"\b(?:i'm|we're|i\s+am|we\s+are)\s+(?:[a-z'-]+\s+){1,3}$")  # "we are two pensioners living in"
+#: what may stand between a place and the correction that takes it back: punctuation, or the place's state
+#: ("portland maine? no wait, bangor", "from birmingham al... oh its not in your list? ok from huntsville")
+_AFTER_NAME = re.compile(r"[\s,]*(?:" + alternation([k.lower() for k in STATE_CODES] + [v.lower() for v in STATE_CODES.values()])
+                         + r")?[\s,?.!-]*")
+_MOVED_CUES = frozenset({"moved to", "just move to", "moved in to", "moved into", "relocated to", "relocate to"})
+#: the writer who moved, or no one named (a sentence that opens "just moved to …")
+_MOVER_BEFORE = re.compile(r"(?:^|[.!?;,:]\s*|\b(?:i|we|i've|we've|ive|weve|i\s+have|we\s+have|(?:me|my\s+\w+)\s+and\s+i|"
+                           r"me\s+and\s+my\s+\w+)\s+)(?:(?:just|recently|newly|only|finally|have|had|also|hi|hey)\s+)*$")
 _LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives near", "living near"})
 #: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
 _UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
@@ -85,7 +106,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
-    if _PAST_AFTER.match(tail):  # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip
+    if _PAST_AFTER.match(tail) and not re.search(r"\b(?:moved|relocated)\s+(?:in\s*)?to\s*$", head):
+        # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip (not "moved to X last fall")
         return "none", "a past trip"
     home = None
     for rx, cue, role in _AFTER_CUE_RX:
@@ -101,6 +123,10 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
 
 
 def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1: int) -> tuple[str | None, str | None]:
+    # a label asked and answered ("from? grand forks. to? minneapolis."): the question mark ends a sentence
+    asked = re.search(r"\b([a-z]+)\s*\?+\s*$", text.norm[max(0, s0 - 16):mention.start])
+    if asked and asked.group(1) in _COLON_CUES:
+        return ("org" if asked.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), asked.group(1) + "?"
     # a cue ends where punctuation parts it from the name ("$1,900 all in, Salt Lake City"), save "From: Austin"
     stop = re.search(r"[,;.!?()]\s*$|:\s*$", head)
     if stop is not None:
@@ -137,6 +163,8 @@ def _who(head: str, role: str, cue: str, n: int) -> tuple[str, str]:
     before = re.sub(r"(?:[a-z0-9']+\W*){%d}$" % n, "", head) if n else head
     if cue == "from" and _HOME_BEFORE.search(before) and not _DATE_BEFORE.search(before):
         return "home", "… from"
+    if cue in _MOVED_CUES:  # "we just moved to Denver" is where they are; "my cousin moved to Houston" says nothing
+        return (role, cue) if _MOVER_BEFORE.search(before) else (None, cue)
     if cue in _LIVE_CUES:
         if _WRITER_BEFORE.search(before):
             return "org", cue
@@ -217,6 +245,14 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
                 elif m.role in ("org", "dest"):
                     m.role, m.cue = ("dest" if m.role == "org" else "org"), "turned round"
             continue
+        pointed = [m for m in later if re.search(r"\bthere\s+instead\b", text.norm[m.end:c.after[1]])]
+        if pointed and any(m.role in ("dest", None) for m in said):
+            # "Greensboro to Asheville. Wait, her sister lives in Wilmington, so let's go there instead"
+            pointed[-1].role, pointed[-1].cue = "dest", "there instead"
+            for m in said:  # the destination said before is taken back (the first place, uncued, stays the start)
+                if m.role == "dest" or (m.role is None and m is not said[0]):
+                    m.role, m.cue = "none", "taken back"
+            continue
         if len(said) >= 2 and len(later) >= 2:
             # "Columbus to Indy... or actually Cincinnati to Indy": a whole route given again takes back the first
             for m in said:
@@ -225,7 +261,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         new = later[0] if later else None
         # only the place said just before the correction is taken back ("to Aspen? I mean Gunnison": not Denver);
         # the one said after it takes its part ("from Tampa, no, Sarasota, to Atlanta", "Vegas? Kidding. Reno")
-        if said and new is not None and re.fullmatch(r"[\s,?.!-]*", text.norm[said[-1].end:c.before[1]]) and (
+        if said and new is not None and _AFTER_NAME.fullmatch(text.norm[said[-1].end:c.before[1]]) and (
                 new.role is None or new.role == said[-1].role):
             if new.role is None and said[-1].role is not None:
                 new.role, new.cue = said[-1].role, "correction"
@@ -256,6 +292,13 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     for a, b in itertools.pairwise(mentions):
         if b.role is None and a.role == "dest" and re.fullmatch(r"\s*(?:,|and|, and|&)\s*", text.norm[a.end:b.start]):
             b.role, b.cue = "dest", "and"
+    # "a stretch in Portland … go up to Seattle and back": the place gone to and back is where the trip goes, the one
+    # they are in before it where it starts (to confirm)
+    if not any(m.role == "org" for m in mentions):
+        back = [m for m in mentions if m.role == "dest" and _AND_BACK.match(text.norm[m.end:])]
+        there = [m for m in mentions if m.role == "dest" and m.cue == "in" and "city" in m.kinds and m.kind != "state"]
+        if len(back) == 1 and len(there) == 1 and there[0].start < back[0].start and there[0].name != back[0].name:
+            there[0].role, there[0].cue, there[0].guess = "org", "in … (… and back)", True
     has_org = any(m.role == "org" and not m.undecided for m in mentions)
     has_dest = any(m.role == "dest" and not m.undecided for m in mentions)
     for m in mentions:
