@@ -223,8 +223,28 @@ def _relation(word: str, after_filler: bool) -> str | None:
         tail = _compound(word)
         if tail in RELATIONS:
             return tail  # "my 2 labmates", "me and 3 bandmates"
-        return near_word(word, _FUZZY_POOL, not_words=NOT_RELATIONS)
+        return near_word(word, _FUZZY_POOL, not_words=NOT_RELATIONS) or _swapped(word)
     return None
+
+
+#: short relation words a slip may swap two letters of ("wfie", "anut")
+_SHORT_POOL = frozenset(w for w in RELATIONS if w.isalpha() and len(w) == 4 and w not in _T["fuzzy"]["exact_only"])
+#: words for everyone a slip may misspell ("poeple", "peopel")
+_TOTAL_POOL = tuple(w for w in TOTAL_UNITS if len(w) >= 5)
+
+
+def _swapped(word: str) -> str | None:
+    """The four-letter relation word ``word`` is two swapped letters away from ("wfie" -> "wife"), or None."""
+    if len(word) != 4 or not word.isalpha() or word in NOT_RELATIONS or word in FUNCTION_WORDS:
+        return None
+    return next((w for k in (1, 2) if (w := word[:k] + word[k + 1] + word[k] + word[k + 2:]) in _SHORT_POOL), None)
+
+
+def _describes(word: str) -> bool:
+    """A free word that may describe a relation word after it ("business" partner, "nerdy" boyfriend)."""
+    return (word.isalpha() and word not in FILLERS and word not in POSSESSED and word not in FUNCTION_WORDS
+            and word not in NOT_COMPANIONS and word not in UNITS and word not in SPEAKER and word not in JOINS
+            and _relation(word, True) is None)
 
 
 #: the ends of compound words for people ("labmates", "bandmates", "schoolteachers")
@@ -397,6 +417,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             if j - base > 4:
                 return child()
             continue
+        if filler and num is None and j + 1 < len(toks) and _describes(w) and (nxt in RELATIONS or _compound(nxt) in RELATIONS):
+            j += 1  # "my business partner", "my nerdy boyfriend": a free word that describes the relation after it
+            continue
         rel = _relation(w, filler or num is not None or after_join)
         if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
             return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
@@ -438,6 +461,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 return _Item(n2, i, k, "count", numbered=True)
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
+        if num is not None and w not in UNITS and near_word(w, _TOTAL_POOL, not_words=NOT_RELATIONS):
+            return _Item(num, i, j + 1, "total", guess=w)  # "3 poeple": a slip in a word for everyone, to confirm
         if num is not None and (w in UNITS or _compound(w) in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
             return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):

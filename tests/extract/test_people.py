@@ -719,3 +719,32 @@ def test_the_writer_and_first_names_in_lower_case(text, n):
 def test_a_list_of_everyday_words_is_no_confident_count(text):
     r = find_people(Text(text))
     assert r.value in (None, 1) or r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a free word between "my" and a relation word describes the relation ("my business partner"): one person
+        ("me and my business partner, austin to dallas", 2), ("my lab partner and I need a break", 2),
+        ("me + my duo partner, from philly", 2), ("me and my nerdy boyfriend. no idea on money", 2),
+        ("Me & my tennis partner, 900 total", 2), ("me, my crazy aunt and my cousin", 3),
+        ("my dance partner and me from Reno", 2), ("me and my study buddy", 2),
+        ("myself and my hiking buddy, march 3-5", 2), ("me and my amazing husband and our toddler", 3),
+        ("Just me and my business partner.", 2), ("me and my gym buddy and his brother", 3),
+    ],
+)
+def test_a_free_word_before_a_relation_describes_it(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a slip of the keyboard in a short relation word or a word that counts everyone: read, to confirm
+        ("me and my wfie 1400 dollrs", 2), ("me and my wief", 2), ("me n my anut", 2), ("my gril and me", 2),
+        ("3 poeple, $1200", 3), ("4 peopel", 4), ("5 travelres", 5), ("2 gusets from Reno", 2), ("3 pepole", 3),
+        ("two poeple, 900", 2), ("6 indivduals", 6), ("Pittsburg to Philidelphia, Mrach 9-11, 3 poeple, $1200", 3),
+    ],
+)
+def test_a_slip_in_a_short_relation_or_a_count_word(text, n):
+    assert people(text)[0] == n
