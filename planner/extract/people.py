@@ -43,6 +43,7 @@ RELATIONS: dict[str, int | None] = {k: (None if v < 0 else v) for k, v in _T["re
 UNITS = frozenset(_T["units"]["words"])
 GROUPS: dict[str, int] = dict(_T["groups"])
 GROUP_OF = frozenset(_T["group_of"]["words"])
+GROUP_SIZES = frozenset(_T["group_of"]["sizes"])
 PETS = frozenset(_T["pets"]["words"])
 FILLERS = frozenset(_T["fillers"]["words"])
 JOINS = frozenset(_T["joins"]["words"])
@@ -459,6 +460,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 k = j + 2 + used2
                 k += k < len(toks) and (toks[k].w in UNITS or _relation(toks[k].w, True) is not None)
                 return _Item(n2, i, k, "count", numbered=True)
+        if num is not None and w in GROUP_SIZES and nxt in GROUP_OF:
+            return _Item(num, i, j + 2, "total")  # "a 4-piece band", "5 man team": the group's size
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
         if num is not None and w not in UNITS and near_word(w, _TOTAL_POOL, not_words=NOT_RELATIONS):

@@ -748,3 +748,17 @@ def test_a_free_word_before_a_relation_describes_it(text, n):
 )
 def test_a_slip_in_a_short_relation_or_a_count_word(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a group named by its size ("a 4-piece band", "5 man team"): that many travel
+        ("we're a 4-piece band on tour", 4), ("tournament in dallas mar 25-27, 5 man team, from houston", 5),
+        ("a 3 piece band from Austin", 3), ("our 6-person team needs rooms", 6), ("5-man crew heading to Tulsa", 5),
+        ("we are a five piece band", 5), ("4 member team, chicago to detroit", 4), ("a 4 person group from Reno", 4),
+        ("a ten person group, $5000", 10), ("two man team, 900 bucks", 2), ("7-woman squad, girls trip", 7),
+    ],
+)
+def test_a_group_named_by_its_size(text, n):
+    assert people(text)[0] == n
