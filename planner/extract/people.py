@@ -736,8 +736,9 @@ _AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plu
                                "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
 
 
-def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, int, str]]:
-    """Stated totals: (count, first token, end token, kind)."""
+def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> list[tuple[int, int, int, str]]:
+    """Stated totals: (count, first token, end token, kind); ``stays``: the writer says they stay behind, so
+    "the three of them", "the both of them" count everyone who travels."""
     out: list[tuple[int, int, int, str]] = []
     words = [t.w for t in toks]
     starts = {p.start: p for p in phrases}
@@ -771,6 +772,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                     words[b] in ("+", "and", "&", "plus", "with", "w/", "w"):
                 n, b = ph.total, ph.end  # "the two of us and our 5yo": the companions come on top
             out.append((n, a, b, "of us"))
+            continue
+        if stays and (used or w == "both") and words[i + (used or 1):i + (used or 1) + 2] == ["of", "them"] and i and \
+                words[i - 1] in ("the", "all", "both") + (("for", ",", ".", ";", ":") if w == "both" else ()):
+            out.append((n if used else 2, i - 1, i + (used or 1) + 2, "of them"))  # "for the three of them"
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
         for key in _WE_ARE_BY_FIRST.get(w, ()):
@@ -1258,7 +1263,8 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
         return _nobody(text)
     hosts = _hosts(toks)
     phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
-    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
+    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
+                    key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
     left = [p for p in phrases if any(t.w in LEAVE for t in toks[max(0, p.start - 3):p.start])]
     hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay

@@ -762,3 +762,23 @@ def test_a_slip_in_a_short_relation_or_a_count_word(text, n):
 )
 def test_a_group_named_by_its_size(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer stays behind and counts the others: "the three of them", "the both of them"
+        ("Sending my 3 stylists to a show in Phoenix. I stay behind. $1,500 for the three of them.", 3),
+        ("I'm sending my two bakers. I'm not going myself. Keep it under $900 for the both of them.", 2),
+        ("booking for my employees, I'm not going. budget 2000 for the four of them", 4),
+        ("I won't be going; all 5 of them need rooms", 5), ("I'm staying behind, it's for the two of them", 2),
+        ("not travelling myself - the 3 of them fly out of Denver", 3),
+        ("my kids are going, without me. both of them are teens", 2),
+        ("I'll stay behind with the dog; the two of them want Miami", 2),
+        ("I am not going with them. the four of them like Italian food", 4),
+        ("Booking for my interns (I'm not coming), all six of them, from Austin", 6),
+        ("me and my 2 kids, the two of them love pizza", 3),
+    ],
+)
+def test_the_writer_stays_and_counts_the_others(text, n):
+    assert people(text)[0] == n
