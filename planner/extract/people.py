@@ -1257,6 +1257,13 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
                          "travel (confirm)", spans=[span])
 
 
+def _clause_before(toks: list[_Tok], k: int, n: int) -> list[_Tok]:
+    """Up to ``n`` tokens before token ``k`` in its own clause ("leave Sunday. Me and my wife": not "leave")."""
+    before = toks[max(0, k - n):k]
+    ends = [x for x, t in enumerate(before) if t.w in _CLAUSE_END]
+    return before[ends[-1] + 1:] if ends else before
+
+
 def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> PeopleReading:
     s = text.norm
     if not toks:
@@ -1266,7 +1273,7 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
-    left = [p for p in phrases if any(t.w in LEAVE for t in toks[max(0, p.start - 3):p.start])]
+    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3))]
     hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"

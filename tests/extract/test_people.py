@@ -782,3 +782,19 @@ def test_a_group_named_by_its_size(text, n):
 )
 def test_the_writer_stays_and_counts_the_others(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "leave" in the sentence before is a departure, not companions left behind
+        ("I'll arrive Thursday 3/24 and leave Sunday. Me, my wife and our 5-year-old. $1,400.", 3),
+        ("we leave friday. me and my 2 kids", 3), ("Leaving March 3. My husband and I", 2),
+        ("we leave on the 4th; me, my mom and my sister", 3), ("Want to leave early! Me + 3 friends", 4),
+        ("We have to leave by noon. My parents and I", 3), ("I leave Sunday. My wife, our son and me", 3),
+        ("leave 3/10. me, my gf and her sister", 3), ("Leaving Tues. Me and my two daughters", 3),
+        ("we can leave whenever: me, my bro and his wife", 3),
+    ],
+)
+def test_leave_in_the_sentence_before_leaves_no_one(text, n):
+    assert people(text)[0] == n
