@@ -798,3 +798,17 @@ def test_the_writer_stays_and_counts_the_others(text, n):
 )
 def test_leave_in_the_sentence_before_leaves_no_one(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a sum written out with "=": its result is the total
+        ("gaming bootcamp w/ my team, 4 of us + coach = 5. from huntsville", 5), ("me + 2 friends = 3", 3),
+        ("my wife, 2 kids and me = 4 people", 4), ("me+bf+his mom = 3", 3), ("2 adults + 1 kid = 3", 3),
+        ("us 2 + grandma = 3, from Reno", 3), ("5 players + 1 manager = 6 total", 6), ("me, sis, mom = 3 ppl", 3),
+        ("the band (4) + our tech = 5", 5), ("3 nights = $600, 2 of us", 2), ("4 of us plus our driver = 5", 5),
+    ],
+)
+def test_a_sum_written_out_gives_its_total(text, n):
+    assert people(text)[0] == n
