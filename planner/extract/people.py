@@ -163,6 +163,10 @@ class _Phrase:
     def total(self) -> int | None:
         if any(i.n is None for i in self.items if i.kind != "speaker"):
             return None
+        bare = [i for i in self.items[1:] if i.kind == "group" and i.relation == "bare"]
+        if len(bare) == 1 and len(self.items) == 3 and bare[0] is self.items[-1] and bare[0].n == 2 and \
+                sum(1 if i.kind == "speaker" else i.n for i in self.items[:2]) == 2:
+            return 2  # "me and my wife, honeymoon": a bare word for a couple names the two again
         n = sum(i.n for i in self.items if i.kind != "speaker")
         speaker = any(i.kind == "speaker" for i in self.items) or self.implied_speaker
         return n + (1 if speaker and not self.includes_speaker else 0)
@@ -453,7 +457,7 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                     k += 2 + ends[0]
                 elif w in ("couple", "pair"):
                     return None
-            return _Item(size * (num or 1), i, k, "group")
+            return _Item(size * (num or 1), i, k, "group", "bare" if j == i else None)
         if num is None and w in GROUP_OF and after_join and nxt == "of":
             n2, used2 = _number(toks, j + 2) if j + 2 < len(toks) else (None, 0)
             if used2 and n2 <= MAX_PEOPLE:  # "taking a small group of 6 kids": the writer takes six

@@ -812,3 +812,19 @@ def test_leave_in_the_sentence_before_leaves_no_one(text, n):
 )
 def test_a_sum_written_out_gives_its_total(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a bare word for a couple after the two of them names them again ("me and my wife, honeymoon")
+        ("Me and my wife, honeymoon. $6,000.", 2), ("me and my husband, honeymoon!! $3000", 2),
+        ("my fiance and I, honeymooning in Maui", 2), ("me + my wife, newlyweds", 2),
+        ("my wife and me, honeymooners, from Denver", 2), ("Just married! me and my wife, honeymoon", 2),
+        ("me and my partner, duo", 2), ("me & bf, couple, 1200", 2), ("my husband and I, newlyweds, no flying", 2),
+        ("me and my gf, pair of broke students", 2),
+        ("me and my wife and another couple", 4), ("me, my wife and two couples", 6),
+    ],
+)
+def test_a_bare_couple_word_names_the_two_again(text, n):
+    assert people(text)[0] == n
