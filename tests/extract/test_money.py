@@ -341,3 +341,17 @@ def test_an_amount_for_each_traveller_times_the_travellers(tp, text, amount):
 )
 def test_a_year_beside_a_bare_budget(tp, text):
     assert _parsed_budget(tp, text)[0] in (600, 900, 1100, 750)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # "a day each", "a night apiece": per day (or night) and per person at once
+        "4 of us, $100 a day each", "two of us, 120 a day each", "$80 a day each, 3 people", "3 of us: 50 bucks a day each",
+        "$90 a day apiece for the 2 of us", "me + 2 friends, $75 a day per person", "$60 a night each, 5 of us",
+        "2 adults, $110 a day each, march 3-5", "$100 a day each for the four of us", "budget $70 a day pp",
+        "we can each do $100 a day",
+    ],
+)
+def test_a_day_each_is_per_person_and_per_day(text):
+    assert budget(text)[2] in ("person-day", "person-night")
