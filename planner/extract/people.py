@@ -88,6 +88,8 @@ INFANTS = frozenset(_T["others"]["infants"])
 MAX_PEOPLE = 50
 #: a bare number joined to a companion list ("me + 2") is people only up to this
 MAX_BARE = 20
+#: the smallest "we're N" read as the travellers' age beside a list of fewer people ("(we're 19)")
+MIN_AGE_TOTAL = 13
 POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
 #: companions of no stated number read only after a possessive ("his family"; "a family trip" names no one)
 POSSESSED = frozenset(_T["possessed"]["words"])
@@ -1282,6 +1284,9 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
                and p not in left]
+    # "me and my 2 besties (we're 19)": a "we are" beyond a list of fewer people is their age, not their number
+    totals = [t for t in totals if not (t[3] == "we are" and t[0] >= MIN_AGE_TOTAL and any(
+        p.total is not None and p.total < t[0] for p in counted))]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)

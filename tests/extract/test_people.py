@@ -828,3 +828,18 @@ def test_a_sum_written_out_gives_its_total(text, n):
 )
 def test_a_bare_couple_word_names_the_two_again(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "we're 19" beside a companion list of fewer people is their age, not their number
+        ("me and my 2 besties (we're 19) want to go to myrtle beach", 3), ("me and my wife (we're 30)", 2),
+        ("me and 2 friends (we are 20)", 3), ("my bf and i (we're 22), $500", 2), ("me + 3 buddies (we're 18), spring break", 4),
+        ("my sister and me (we're 17)", 2), ("we're 19 and 20, me and 2 friends", 3), ("me and my roommate (we're 21 lol)", 2),
+        ("me and my 2 cousins. we're 16", 3), ("me and my gf, we are 24", 2),
+        ("me and my friends, we're 14.", 14),
+    ],
+)
+def test_we_are_an_age_beside_a_smaller_list(text, n):
+    assert people(text)[0] == n
