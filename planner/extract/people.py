@@ -390,7 +390,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 filler = True
                 continue
             num, j = n, j + used
-            if after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
+            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and toks[j + 2].w in POSSESSED:
+                j += 1  # "3 of the squad"
+            elif after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
                 j += 1  # "3 of my sorority sisters"
                 guess = _people_noun(toks, j + 1) if n > 1 else None  # "one of our requirements" is no one
                 if guess is not None:  # "two of our VPs": people the tables do not know, to confirm
@@ -430,14 +432,15 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         rel = _relation(w, filler or num is not None or after_join)
         if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
             return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
-        if w in POSSESSED and j > 0 and (toks[j - 1].w in POSSESSIVES or (after_join and (j == i or (toks[j - 1].w == "the" and j == i + 1)))):
+        if w in POSSESSED and j > 0 and (toks[j - 1].w in POSSESSIVES or (num is not None and toks[j - 1].w == "the") or (after_join and (j == i or (toks[j - 1].w == "the" and j == i + 1)))):
             # "his family", "me and the family", "myself and family"
             if nxt == "of":
                 return None  # "our family of five": a stated total
             rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
-            n = None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families": how many people?
+            some_of = num is not None and j >= 2 and toks[j - 2].w == "of" and rel in POSSESSED  # "2 of my squad"
+            n = num if some_of else None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families"?
             many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
             if many is not None:
                 return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
@@ -742,6 +745,10 @@ _AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plu
                                "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
 
 
+#: words after a number that say it counts the writer ("six with me", "7 including me")
+_WITH_WRITER = tuple(tuple(t.w for t in _tokens(x)) for x in _T["totals"]["with_writer"])
+
+
 def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> list[tuple[int, int, int, str]]:
     """Stated totals: (count, first token, end token, kind); ``stays``: the writer says they stay behind, so
     "the three of them", "the both of them" count everyone who travels."""
@@ -778,6 +785,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                     words[b] in ("+", "and", "&", "plus", "with", "w/", "w"):
                 n, b = ph.total, ph.end  # "the two of us and our 5yo": the companions come on top
             out.append((n, a, b, "of us"))
+            continue
+        with_writer = next((k for k in _WITH_WRITER if used and tuple(words[i + used:i + used + len(k)]) == k), None)
+        if with_writer:
+            out.append((n, i, i + used + len(with_writer), "with me"))  # "(six with me)", "7 including me"
             continue
         if stays and (used or w == "both") and words[i + (used or 1):i + (used or 1) + 2] == ["of", "them"] and i and \
                 words[i - 1] in ("the", "all", "both") + (("for", ",", ".", ";", ":") if w == "both" else ()):

@@ -843,3 +843,31 @@ def test_a_bare_couple_word_names_the_two_again(text, n):
 )
 def test_we_are_an_age_beside_a_smaller_list(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "two of my squad": that many of a group of no stated size
+        ("me and 2 of my squad, from seattle", 3), ("me + 4 of my crew", 5), ("3 of my team and me", 4),
+        ("me and two of my family", 3), ("me and 2 of my relatives", 3), ("taking 5 of my team to Austin", 6),
+        ("me plus 2 of my gang", 3), ("me n 3 of the squad", 4), ("me & 2 of my fam", 3), ("four of my crew and I", 5),
+        ("me and my squad", None),
+    ],
+)
+def test_some_of_a_group_of_no_stated_size(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "six with me", "(7 including me)": a total that counts the writer
+        ("Taking my crew of five (six with me) from Tulsa", 6), ("my team, 4 with me", 4), ("my crew (7 including me)", 7),
+        ("the band, 5 incl. me", 5), ("bringing my students, 12 counting me", 12), ("my cousins, 6 with me", 6),
+        ("me and the kids, 4 including me", 4), ("my family (five with me)", 5), ("taking my staff, 8 incl me", 8),
+        ("we are taking a crew of 3 (4 with me)", 4),
+    ],
+)
+def test_a_count_with_the_writer_in_it(text, n):
+    assert people(text)[0] == n
