@@ -677,6 +677,9 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 break
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
                 break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
+            if nxt.kind == "speaker" and toks[nxt.start].w == "i" and all(t.w == "," for t in toks[j:j + n]) and \
+                    nxt.end < len(toks) and toks[nxt.end].w not in JOINS and toks[nxt.end].w not in _CLAUSE_END:
+                break  # "for my parents, I won't be going": "I" starts a new clause
             if [t.w for t in toks[j:j + n]] == ["("] or (toks[j].w == "(" and items[-1].kind in ("count", "total", "bare")):
                 # "five of us (my wife, our three children and I)", "Mr. & Mrs. Lee (my boss and his wife)": the
                 # same people again; "my sister and I (and her 2 kids)" adds

@@ -871,3 +871,20 @@ def test_some_of_a_group_of_no_stated_size(text, n):
 )
 def test_a_count_with_the_writer_in_it(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "I" after a comma that starts a new clause ("my parents, I won't be going") is no one in the list
+        ("I'm booking this for my parents, I won't be going. They live in Sarasota.", 2),
+        ("booking for my sister, I am not going", 1), ("for my two kids, I won't travel", 2),
+        ("my mom and dad, I will not be going with them", 2), ("my boss and his wife, I won't be going", 2),
+        ("for my 3 kids, I am staying home", 3), ("a trip for my grandparents, I won't be going myself", 2),
+        ("for my brother and his wife, I am not coming", 2), ("booking for my in-laws, I won't be going along", 2),
+        ("for my niece, I will not travel", 1),
+        ("my wife, my son and I", 3), ("my wife, I and our son", 3), ("my husband, I, and the baby", 3),
+    ],
+)
+def test_i_starting_a_new_clause_is_no_companion(text, n):
+    assert people(text)[0] == n
