@@ -706,7 +706,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             ph.start = min(i, ph.start)
         prev = out[-1] if out else None
         if (prev is not None and ph.implied_speaker and (any(x.kind == "speaker" for x in prev.items) or prev.includes_speaker)
-                and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
+                and ((ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start]))
+                     or _we_bring(toks, ph, prev))):
             # "me and my wife are taking our two kids": the companions join the writer's group
             out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker,
                               unknown=ph.unknown or prev.unknown)
@@ -722,6 +723,23 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 out.append(ph)
         i = j
     return out
+
+
+_WE_SUBJECT = frozenset({"we", "we'll", "we're", "we've", "we'd"})
+
+
+def _we_bring(toks: list[_Tok], ph: _Phrase, prev: _Phrase) -> bool:
+    """ "Me and my wife. We'll bring our 2-year-old": companions "we" bring in a later sentence join the writer's list,
+    unless the list has a child already (one counted covers another) or names the same relation."""
+    k = ph.items[0].start
+    before = [t.w for t in toks[max(0, k - 3):k]]
+    if not (before and before[-1] in TAKE and any(w in _WE_SUBJECT for w in before[:-1])):
+        return False
+    seen = {x.relation for x in prev.items}
+    if any(x.relation in seen for x in ph.items) or (
+            any(x.relation in CHILD_WORDS for x in prev.items) and any(x.relation in CHILD_WORDS for x in ph.items)):
+        return False
+    return True
 
 
 def _aside(toks: list[_Tok], j: int) -> int | None:

@@ -888,3 +888,19 @@ def test_a_count_with_the_writer_in_it(text, n):
 )
 def test_i_starting_a_new_clause_is_no_companion(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "we'll bring our 2-year-old" in a sentence after the writer's list: the companion comes on top
+        ("Me and my wife, from DC. We'll bring our 2-year-old so the place must allow kids under 10.", 3),
+        ("me and my husband. we're bringing our son", 3), ("me + my bf. we're bringing his little sister", 3),
+        ("Me and my wife. We are bringing our baby.", 3), ("me and my partner, march 3-5. we'll take our 4yo too", 3),
+        ("Me and my mom; we'll bring my niece", 3), ("me and my sister. We'll bring her baby.", 3),
+        ("me and my wife. We're taking our twins", 4), ("My girlfriend and I. We will bring her daughter.", 3),
+        ("Me and my wife and our son. We'll bring our son.", 3), ("my husband and I. we're bringing our dog", 2),
+    ],
+)
+def test_a_companion_brought_in_the_next_sentence_comes_on_top(text, n):
+    assert people(text)[0] == n
