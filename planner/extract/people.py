@@ -1285,6 +1285,8 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
         if not used or used > 1 or not 1 <= n <= 12:
             continue
         head, tail = s[:t.start].rstrip(), s[t.end:].lstrip()
+        head = head[:-1].rstrip() if re.search(r"(?:^|[" + re.escape("".join(_SEPARATORS)) + r"]\s*)x$", head) else head
+        tail = tail[1:].lstrip() if re.match(r"x(?![a-z])", tail) else tail  # "x2", "2x": that many
         if (not head or head[-1] in _SEPARATORS) and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
                 not head.endswith("$"):
             found.append((n, Span(t.start, t.end)))

@@ -6,8 +6,11 @@ class before looking at how the corpora phrase the rest."""
 from __future__ import annotations
 
 import pytest
+from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.people import find_people
 from tripsmt.planner.extract.text import Text
+
+from .conftest import TODAY
 
 
 def people(text):
@@ -904,3 +907,19 @@ def test_i_starting_a_new_clause_is_no_companion(text, n):
 )
 def test_a_companion_brought_in_the_next_sentence_comes_on_top(text, n):
     assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "x2", "2x" set off by itself in a list of the trip's fields: the travellers, to confirm
+        ("DEN to Durango, 3/21-3/23, x2, $1k", 2), ("chicago to detroit, march 3-5, x3, 900", 3),
+        ("nyc to boston | 3/4-3/6 | x2 | 700", 2), ("Austin to Dallas, 3/10-3/12, 2x, $800", 2),
+        ("x4, seattle to portland, march 1-3", 4), ("miami to orlando, mar 5-7, x 2, 1k", 2),
+        ("denver to aspen; 3/3-3/5; x2; $1200", 2), ("boston to nyc, march 9-11, 3x, 1200 total", 3),
+        ("Reno to Vegas, 3/1-3/3, x5, $2500", 5), ("phoenix to tucson, 3/14-3/16, x2", 2),
+    ],
+)
+def test_a_times_count_set_off_by_itself(tp, text, n):
+    r = parse_request(text, tp, today=TODAY).fields["people_number"]
+    assert (r.value, r.uncertain) == (n, True)
