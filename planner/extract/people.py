@@ -616,8 +616,22 @@ def _everyone(toks: list[_Tok], item: _Item) -> bool:
 
 def _coming(toks: list[_Tok], j: int) -> bool:
     """ "gf coming too", "my sister is coming along", "my husband will join me" after a companion at ``j``."""
-    words = tuple(t.w for t in toks[j:j + 4])
-    return any(words[:len(p)] == p for p in COMING)
+    words = tuple(t.w for t in toks[j:j + 6])
+    return any(words[:len(p)] == p and not _to_visit(words[len(p):]) for p in COMING)
+
+
+def _visits_after(toks: list[_Tok], k: int) -> bool:
+    """ "(my mom) is coming to visit me", "(my partner) will come see me", "(my sister) visits": a visitor."""
+    words = tuple(t.w for t in toks[k:k + 7])
+    while words[:1] and words[0] in ("will", "may", "might", "can", "could", "would", "is", "are"):
+        words = words[1:]
+    return (words[:1] in (("come",), ("coming",), ("comes",)) and _to_visit(words[1:])) or \
+        words[:1] in (("visit",), ("visits",), ("visiting",))
+
+
+def _to_visit(words: tuple[str, ...]) -> bool:
+    """ "(will come) visit me", "(is coming) to see me", "(will come) by": a visitor, not a traveller."""
+    return words[:1] in (("visit",), ("see",), ("by",)) or words[:2] in (("to", "visit"), ("to", "see"))
 
 
 def _apposition(toks: list[_Tok], item: _Item, names: frozenset[int]) -> _Item:
@@ -675,6 +689,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             nxt = at(j + n, n > 0)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
+            if nxt.kind == "relation" and _visits_after(toks, nxt.end):
+                break  # "just me, my mom is coming to visit me": a visitor, not one of the list
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
                 break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
             if nxt.kind == "speaker" and toks[nxt.start].w == "i" and all(t.w == "," for t in toks[j:j + n]) and \
@@ -1472,7 +1488,8 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     if any(w in RULE_WORDS for w in before):
         return True  # "a place that accepts children"
     later = " ".join(t.w for t in toks[k + 1:k + 8])
-    return _has(after, NOT_TRAVELLING) is not None and not re.search(r"\b(?:with us|coming|too|as well|along)\b", later)
+    return _has(after, NOT_TRAVELLING) is not None and not re.search(
+        r"\b(?:with us|coming(?!\s+(?:to\s+)?(?:visit|see|by)\b)|too|as well|along)\b", later)
 
 
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],

@@ -71,8 +71,7 @@ def test_a_writer_who_does_not_travel_is_not_counted_or_the_count_is_asked(tp, t
     assert f.value == others or f.uncertain or f.value is None, f
 
 
-ALONE_AND_OTHERS = [
-    "My boyfriend will come visit me while I'm there. Just me booking. Trenton to Philadelphia, March 14-17, $800.",
+ALONE_AND_OTHERS = [  # a companion who comes to visit is read as a visitor now (test_people: ..._comes_to_visit_...)
     "Just me, but my sister might join. Chicago to Denver, March 3-5, $900.",
     "Travelling solo, my husband and I. Boston to New York, March 8-10, $1,200.",
     "Just me and my wife. Dallas to Houston, March 10-12, $800.",

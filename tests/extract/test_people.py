@@ -923,3 +923,19 @@ def test_a_companion_brought_in_the_next_sentence_comes_on_top(text, n):
 def test_a_times_count_set_off_by_itself(tp, text, n):
     r = parse_request(text, tp, today=TODAY).fields["people_number"]
     assert (r.value, r.uncertain) == (n, True)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a companion who comes to visit the writer there is a visitor, not a traveller
+        ("My boyfriend will come visit me while I'm there, so the place has to allow guests. Just me booking.", 1),
+        ("my sister will come visit me on saturday. solo trip", 1), ("just me, my mom is coming to visit me there", 1),
+        ("Solo. My husband may come visit one evening.", 1), ("just me; my gf will come see me on the 2nd day", 1),
+        ("only me travelling, my brother is coming to see me for dinner", 1),
+        ("it's just me, but my friend will come by to visit", 1), ("solo trip - my dad comes to visit me there", 1),
+        ("just me. my cousin might come visit", 1), ("by myself, my partner will come to visit at the weekend", 1),
+    ],
+)
+def test_a_companion_who_comes_to_visit_is_no_traveller(text, n):
+    assert people(text)[0] == n
