@@ -1313,6 +1313,17 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
                          "travel (confirm)", spans=[span])
 
 
+_INCLUDING = frozenset({"including", "incl", "inc", "counting"})
+
+
+def _after_including(toks: list[_Tok], k: int) -> bool:
+    """Token ``k`` follows "including", "incl." ("7 girls total incl. me and the bride")."""
+    k -= 1
+    while k >= 0 and toks[k].w in (".", ","):
+        k -= 1
+    return k >= 0 and toks[k].w in _INCLUDING
+
+
 def _clause_before(toks: list[_Tok], k: int, n: int) -> list[_Tok]:
     """Up to ``n`` tokens before token ``k`` in its own clause ("leave Sunday. Me and my wife": not "leave")."""
     before = toks[max(0, k - n):k]
@@ -1334,6 +1345,9 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
                and p not in left]
+    # "7 girls total incl. me and the bride": a list after "including" names some of a count before it
+    counted = [p for p in counted if not (_after_including(toks, p.start) and any(
+        q.end <= p.start and q.total is not None and p.total is not None and q.total >= p.total for q in counted))]
     # "me and my 2 besties (we're 19)": a "we are" beyond a list of fewer people is their age, not their number
     totals = [t for t in totals if not (t[3] == "we are" and t[0] >= MIN_AGE_TOTAL and any(
         p.total is not None and p.total < t[0] for p in counted))]
