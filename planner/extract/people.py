@@ -711,6 +711,12 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                         ["including", "myself"], ["myself", "included"]):
             includes, j = True, j + 2 + (toks[j].w == "(")
             j += j < len(toks) and toks[j].w == ")"
+            while items[-1].kind == "total" or tuple(t.w for t in toks[items[-1].end - 2:items[-1].end]) == ("of", "us"):
+                n = _join_at(toks, j)  # "5 people including me and my wife": the wife is one of the five
+                more = at(j + n, True) if n and j + n < len(toks) and toks[j].w != "(" else None
+                if more is None or more.kind == "bare":
+                    break
+                j = more.end
         elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
                 toks[items[-1].start - 1].w == "(":
             includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"

@@ -941,21 +941,17 @@ def test_a_companion_who_comes_to_visit_is_no_traveller(text, n):
     assert people(text)[0] == n
 
 
-#: falls short: "including me" right after a count ends the phrase there, and "and my wife" is added on top
-_INCLUDING_ME_THEN_MORE = pytest.mark.xfail(strict=True, reason="'N people including me and X': X is counted on top")
-
-
 @pytest.mark.parametrize(
     "text, n",
     [
         # a list after "including" names some of the stated total, not more people
         ("Planning my sister's bachelorette! 7 girls total incl. me and the bride, Las Vegas", 7),
-        pytest.param("5 people including me and my wife", 5, marks=_INCLUDING_ME_THEN_MORE),
+        ("5 people including me and my wife", 5),
         ("6 of us incl my husband and me", 6),
         ("8 friends total, including me and my sister", 8), ("a group of 10 incl. me and 2 teachers", 10),
         ("4 adults including me and my partner", 4), ("6 guys, including me and the groom", 6),
         ("party of 5 including my wife and I", 5), ("9 ladies incl. me, my mom and the bride", 9),
-        pytest.param("3 travelers including myself and my son", 3, marks=_INCLUDING_ME_THEN_MORE),
+        ("3 travelers including myself and my son", 3), ("4 of us including me, my wife and our son", 4),
     ],
 )
 def test_a_list_after_including_is_part_of_the_total(text, n):
