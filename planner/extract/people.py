@@ -43,6 +43,7 @@ RELATIONS: dict[str, int | None] = {k: (None if v < 0 else v) for k, v in _T["re
 UNITS = frozenset(_T["units"]["words"])
 GROUPS: dict[str, int] = dict(_T["groups"])
 GROUP_OF = frozenset(_T["group_of"]["words"])
+GROUP_SIZES = frozenset(_T["group_of"]["sizes"])
 PETS = frozenset(_T["pets"]["words"])
 FILLERS = frozenset(_T["fillers"]["words"])
 JOINS = frozenset(_T["joins"]["words"])
@@ -87,6 +88,8 @@ INFANTS = frozenset(_T["others"]["infants"])
 MAX_PEOPLE = 50
 #: a bare number joined to a companion list ("me + 2") is people only up to this
 MAX_BARE = 20
+#: the smallest "we're N" read as the travellers' age beside a list of fewer people ("(we're 19)")
+MIN_AGE_TOTAL = 13
 POSSESSIVES = frozenset({"my", "our", "his", "her", "their", "your"})
 #: companions of no stated number read only after a possessive ("his family"; "a family trip" names no one)
 POSSESSED = frozenset(_T["possessed"]["words"])
@@ -162,6 +165,10 @@ class _Phrase:
     def total(self) -> int | None:
         if any(i.n is None for i in self.items if i.kind != "speaker"):
             return None
+        bare = [i for i in self.items[1:] if i.kind == "group" and i.relation == "bare"]
+        if len(bare) == 1 and len(self.items) == 3 and bare[0] is self.items[-1] and bare[0].n == 2 and \
+                sum(1 if i.kind == "speaker" else i.n for i in self.items[:2]) == 2:
+            return 2  # "me and my wife, honeymoon": a bare word for a couple names the two again
         n = sum(i.n for i in self.items if i.kind != "speaker")
         speaker = any(i.kind == "speaker" for i in self.items) or self.implied_speaker
         return n + (1 if speaker and not self.includes_speaker else 0)
@@ -223,8 +230,28 @@ def _relation(word: str, after_filler: bool) -> str | None:
         tail = _compound(word)
         if tail in RELATIONS:
             return tail  # "my 2 labmates", "me and 3 bandmates"
-        return near_word(word, _FUZZY_POOL, not_words=NOT_RELATIONS)
+        return near_word(word, _FUZZY_POOL, not_words=NOT_RELATIONS) or _swapped(word)
     return None
+
+
+#: short relation words a slip may swap two letters of ("wfie", "anut")
+_SHORT_POOL = frozenset(w for w in RELATIONS if w.isalpha() and len(w) == 4 and w not in _T["fuzzy"]["exact_only"])
+#: words for everyone a slip may misspell ("poeple", "peopel")
+_TOTAL_POOL = tuple(w for w in TOTAL_UNITS if len(w) >= 5)
+
+
+def _swapped(word: str) -> str | None:
+    """The four-letter relation word ``word`` is two swapped letters away from ("wfie" -> "wife"), or None."""
+    if len(word) != 4 or not word.isalpha() or word in NOT_RELATIONS or word in FUNCTION_WORDS:
+        return None
+    return next((w for k in (1, 2) if (w := word[:k] + word[k + 1] + word[k] + word[k + 2:]) in _SHORT_POOL), None)
+
+
+def _describes(word: str) -> bool:
+    """A free word that may describe a relation word after it ("business" partner, "nerdy" boyfriend)."""
+    return (word.isalpha() and word not in FILLERS and word not in POSSESSED and word not in FUNCTION_WORDS
+            and word not in NOT_COMPANIONS and word not in UNITS and word not in SPEAKER and word not in JOINS
+            and _relation(word, True) is None)
 
 
 #: the ends of compound words for people ("labmates", "bandmates", "schoolteachers")
@@ -363,7 +390,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 filler = True
                 continue
             num, j = n, j + used
-            if after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
+            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and toks[j + 2].w in POSSESSED:
+                j += 1  # "3 of the squad"
+            elif after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
                 j += 1  # "3 of my sorority sisters"
                 guess = _people_noun(toks, j + 1) if n > 1 else None  # "one of our requirements" is no one
                 if guess is not None:  # "two of our VPs": people the tables do not know, to confirm
@@ -397,17 +426,21 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             if j - base > 4:
                 return child()
             continue
+        if filler and num is None and j + 1 < len(toks) and _describes(w) and (nxt in RELATIONS or _compound(nxt) in RELATIONS):
+            j += 1  # "my business partner", "my nerdy boyfriend": a free word that describes the relation after it
+            continue
         rel = _relation(w, filler or num is not None or after_join)
         if rel is not None and nxt in MODIFIED and num is None and not any(t.w in POSSESSIVES for t in toks[i:j]):
             return None  # "a girls trip", "a Girl Scout troop": a word that describes another, no one travelling
-        if w in POSSESSED and j > 0 and (toks[j - 1].w in POSSESSIVES or (after_join and (j == i or (toks[j - 1].w == "the" and j == i + 1)))):
+        if w in POSSESSED and j > 0 and (toks[j - 1].w in POSSESSIVES or (num is not None and toks[j - 1].w == "the") or (after_join and (j == i or (toks[j - 1].w == "the" and j == i + 1)))):
             # "his family", "me and the family", "myself and family"
             if nxt == "of":
                 return None  # "our family of five": a stated total
             rel = w  # "his family": companions of no stated number
         if rel is not None:
             per = RELATIONS[rel]
-            n = None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families": how many people?
+            some_of = num is not None and j >= 2 and toks[j - 2].w == "of" and rel in POSSESSED  # "2 of my squad"
+            n = num if some_of else None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families"?
             many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
             if many is not None:
                 return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
@@ -429,15 +462,19 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                     k += 2 + ends[0]
                 elif w in ("couple", "pair"):
                     return None
-            return _Item(size * (num or 1), i, k, "group")
+            return _Item(size * (num or 1), i, k, "group", "bare" if j == i else None)
         if num is None and w in GROUP_OF and after_join and nxt == "of":
             n2, used2 = _number(toks, j + 2) if j + 2 < len(toks) else (None, 0)
             if used2 and n2 <= MAX_PEOPLE:  # "taking a small group of 6 kids": the writer takes six
                 k = j + 2 + used2
                 k += k < len(toks) and (toks[k].w in UNITS or _relation(toks[k].w, True) is not None)
                 return _Item(n2, i, k, "count", numbered=True)
+        if num is not None and w in GROUP_SIZES and nxt in GROUP_OF:
+            return _Item(num, i, j + 2, "total")  # "a 4-piece band", "5 man team": the group's size
         if num is not None and w in TOTAL_UNITS:
             return _Item(num, i, j + 1, "total")  # "4 people", "2ppl", "3 pax": everyone
+        if num is not None and w not in UNITS and near_word(w, _TOTAL_POOL, not_words=NOT_RELATIONS):
+            return _Item(num, i, j + 1, "total", guess=w)  # "3 poeple": a slip in a word for everyone, to confirm
         if num is not None and (w in UNITS or _compound(w) in UNITS or (w == "of" and j + 1 < len(toks) and toks[j + 1].w == "us")):
             return _Item(num, i, j + (2 if w == "of" else 1), "count", numbered=True)
         if w in PETS and (filler or num is not None):
@@ -579,8 +616,22 @@ def _everyone(toks: list[_Tok], item: _Item) -> bool:
 
 def _coming(toks: list[_Tok], j: int) -> bool:
     """ "gf coming too", "my sister is coming along", "my husband will join me" after a companion at ``j``."""
-    words = tuple(t.w for t in toks[j:j + 4])
-    return any(words[:len(p)] == p for p in COMING)
+    words = tuple(t.w for t in toks[j:j + 6])
+    return any(words[:len(p)] == p and not _to_visit(words[len(p):]) for p in COMING)
+
+
+def _visits_after(toks: list[_Tok], k: int) -> bool:
+    """ "(my mom) is coming to visit me", "(my partner) will come see me", "(my sister) visits": a visitor."""
+    words = tuple(t.w for t in toks[k:k + 7])
+    while words[:1] and words[0] in ("will", "may", "might", "can", "could", "would", "is", "are"):
+        words = words[1:]
+    return (words[:1] in (("come",), ("coming",), ("comes",)) and _to_visit(words[1:])) or \
+        words[:1] in (("visit",), ("visits",), ("visiting",))
+
+
+def _to_visit(words: tuple[str, ...]) -> bool:
+    """ "(will come) visit me", "(is coming) to see me", "(will come) by": a visitor, not a traveller."""
+    return words[:1] in (("visit",), ("see",), ("by",)) or words[:2] in (("to", "visit"), ("to", "see"))
 
 
 def _apposition(toks: list[_Tok], item: _Item, names: frozenset[int]) -> _Item:
@@ -638,8 +689,13 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             nxt = at(j + n, n > 0)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
+            if nxt.kind == "relation" and _visits_after(toks, nxt.end):
+                break  # "just me, my mom is coming to visit me": a visitor, not one of the list
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
                 break  # "me and my fiance, 2500": an amount after a comma, not "and 2500 more"
+            if nxt.kind == "speaker" and toks[nxt.start].w == "i" and all(t.w == "," for t in toks[j:j + n]) and \
+                    nxt.end < len(toks) and toks[nxt.end].w not in JOINS and toks[nxt.end].w not in _CLAUSE_END:
+                break  # "for my parents, I won't be going": "I" starts a new clause
             if [t.w for t in toks[j:j + n]] == ["("] or (toks[j].w == "(" and items[-1].kind in ("count", "total", "bare")):
                 # "five of us (my wife, our three children and I)", "Mr. & Mrs. Lee (my boss and his wife)": the
                 # same people again; "my sister and I (and her 2 kids)" adds
@@ -655,6 +711,12 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                         ["including", "myself"], ["myself", "included"]):
             includes, j = True, j + 2 + (toks[j].w == "(")
             j += j < len(toks) and toks[j].w == ")"
+            while items[-1].kind == "total" or tuple(t.w for t in toks[items[-1].end - 2:items[-1].end]) == ("of", "us"):
+                n = _join_at(toks, j)  # "5 people including me and my wife": the wife is one of the five
+                more = at(j + n, True) if n and j + n < len(toks) and toks[j].w != "(" else None
+                if more is None or more.kind == "bare":
+                    break
+                j = more.end
         elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
                 toks[items[-1].start - 1].w == "(":
             includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
@@ -666,7 +728,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             ph.start = min(i, ph.start)
         prev = out[-1] if out else None
         if (prev is not None and ph.implied_speaker and (any(x.kind == "speaker" for x in prev.items) or prev.includes_speaker)
-                and ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start])):
+                and ((ph.start - prev.end <= 4 and not any(t.w in _CLAUSE_END for t in toks[prev.end:ph.start]))
+                     or _we_bring(toks, ph, prev))):
             # "me and my wife are taking our two kids": the companions join the writer's group
             out[-1] = _Phrase(prev.items + items, prev.start, j, includes_speaker=prev.includes_speaker,
                               unknown=ph.unknown or prev.unknown)
@@ -682,6 +745,23 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 out.append(ph)
         i = j
     return out
+
+
+_WE_SUBJECT = frozenset({"we", "we'll", "we're", "we've", "we'd"})
+
+
+def _we_bring(toks: list[_Tok], ph: _Phrase, prev: _Phrase) -> bool:
+    """ "Me and my wife. We'll bring our 2-year-old": companions "we" bring in a later sentence join the writer's list,
+    unless the list has a child already (one counted covers another) or names the same relation."""
+    k = ph.items[0].start
+    before = [t.w for t in toks[max(0, k - 3):k]]
+    if not (before and before[-1] in TAKE and any(w in _WE_SUBJECT for w in before[:-1])):
+        return False
+    seen = {x.relation for x in prev.items}
+    if any(x.relation in seen for x in ph.items) or (
+            any(x.relation in CHILD_WORDS for x in prev.items) and any(x.relation in CHILD_WORDS for x in ph.items)):
+        return False
+    return True
 
 
 def _aside(toks: list[_Tok], j: int) -> int | None:
@@ -708,8 +788,13 @@ _AFTER_WEAK_TOTAL = frozenset({".", ",", ";", "!", "?", ")", ":", "+", "&", "plu
                                "altogether", "all", "then", "and", "with", "from", "going", "traveling", "travelling"})
 
 
-def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, int, str]]:
-    """Stated totals: (count, first token, end token, kind)."""
+#: words after a number that say it counts the writer ("six with me", "7 including me")
+_WITH_WRITER = tuple(tuple(t.w for t in _tokens(x)) for x in _T["totals"]["with_writer"])
+
+
+def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> list[tuple[int, int, int, str]]:
+    """Stated totals: (count, first token, end token, kind); ``stays``: the writer says they stay behind, so
+    "the three of them", "the both of them" count everyone who travels."""
     out: list[tuple[int, int, int, str]] = []
     words = [t.w for t in toks]
     starts = {p.start: p for p in phrases}
@@ -743,6 +828,14 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase]) -> list[tuple[int, int, in
                     words[b] in ("+", "and", "&", "plus", "with", "w/", "w"):
                 n, b = ph.total, ph.end  # "the two of us and our 5yo": the companions come on top
             out.append((n, a, b, "of us"))
+            continue
+        with_writer = next((k for k in _WITH_WRITER if used and tuple(words[i + used:i + used + len(k)]) == k), None)
+        if with_writer:
+            out.append((n, i, i + used + len(with_writer), "with me"))  # "(six with me)", "7 including me"
+            continue
+        if stays and (used or w == "both") and words[i + (used or 1):i + (used or 1) + 2] == ["of", "them"] and i and \
+                words[i - 1] in ("the", "all", "both") + (("for", ",", ".", ";", ":") if w == "both" else ()):
+            out.append((n if used else 2, i - 1, i + (used or 1) + 2, "of them"))  # "for the three of them"
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
         for key in _WE_ARE_BY_FIRST.get(w, ()):
@@ -1214,6 +1307,8 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
         if not used or used > 1 or not 1 <= n <= 12:
             continue
         head, tail = s[:t.start].rstrip(), s[t.end:].lstrip()
+        head = head[:-1].rstrip() if re.search(r"(?:^|[" + re.escape("".join(_SEPARATORS)) + r"]\s*)x$", head) else head
+        tail = tail[1:].lstrip() if re.match(r"x(?![a-z])", tail) else tail  # "x2", "2x": that many
         if (not head or head[-1] in _SEPARATORS) and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
                 not head.endswith("$"):
             found.append((n, Span(t.start, t.end)))
@@ -1224,19 +1319,44 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
                          "travel (confirm)", spans=[span])
 
 
+_INCLUDING = frozenset({"including", "incl", "inc", "counting"})
+
+
+def _after_including(toks: list[_Tok], k: int) -> bool:
+    """Token ``k`` follows "including", "incl." ("7 girls total incl. me and the bride")."""
+    k -= 1
+    while k >= 0 and toks[k].w in (".", ","):
+        k -= 1
+    return k >= 0 and toks[k].w in _INCLUDING
+
+
+def _clause_before(toks: list[_Tok], k: int, n: int) -> list[_Tok]:
+    """Up to ``n`` tokens before token ``k`` in its own clause ("leave Sunday. Me and my wife": not "leave")."""
+    before = toks[max(0, k - n):k]
+    ends = [x for x, t in enumerate(before) if t.w in _CLAUSE_END]
+    return before[ends[-1] + 1:] if ends else before
+
+
 def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> PeopleReading:
     s = text.norm
     if not toks:
         return _nobody(text)
     hosts = _hosts(toks)
     phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
-    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases)), key=lambda t: t[1])
+    totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
+                    key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
-    left = [p for p in phrases if any(t.w in LEAVE for t in toks[max(0, p.start - 3):p.start])]
+    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3))]
     hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
                and p not in left]
+    # "7 girls total incl. me and the bride": a list after "including" names some of a count before it
+    counted = [p for p in counted if not (_after_including(toks, p.start) and any(
+        q.end <= p.start and q.total is not None and p.total is not None and q.total >= p.total for q in counted))]
+    # "me and my 2 besties (we're 19)": a "we are" beyond a list of fewer people is their age, not their number
+    totals = [t for t in totals if not (t[3] == "we are" and t[0] >= MIN_AGE_TOTAL and any(
+        p.total is not None and p.total < t[0] for p in counted))]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)
@@ -1388,7 +1508,8 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     if any(w in RULE_WORDS for w in before):
         return True  # "a place that accepts children"
     later = " ".join(t.w for t in toks[k + 1:k + 8])
-    return _has(after, NOT_TRAVELLING) is not None and not re.search(r"\b(?:with us|coming|too|as well|along)\b", later)
+    return _has(after, NOT_TRAVELLING) is not None and not re.search(
+        r"\b(?:with us|coming(?!\s+(?:to\s+)?(?:visit|see|by)\b)|too|as well|along)\b", later)
 
 
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],

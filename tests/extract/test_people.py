@@ -6,8 +6,11 @@ class before looking at how the corpora phrase the rest."""
 from __future__ import annotations
 
 import pytest
+from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.people import find_people
 from tripsmt.planner.extract.text import Text
+
+from .conftest import TODAY
 
 
 def people(text):
@@ -719,3 +722,237 @@ def test_the_writer_and_first_names_in_lower_case(text, n):
 def test_a_list_of_everyday_words_is_no_confident_count(text):
     r = find_people(Text(text))
     assert r.value in (None, 1) or r.uncertain
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a free word between "my" and a relation word describes the relation ("my business partner"): one person
+        ("me and my business partner, austin to dallas", 2), ("my lab partner and I need a break", 2),
+        ("me + my duo partner, from philly", 2), ("me and my nerdy boyfriend. no idea on money", 2),
+        ("Me & my tennis partner, 900 total", 2), ("me, my crazy aunt and my cousin", 3),
+        ("my dance partner and me from Reno", 2), ("me and my study buddy", 2),
+        ("myself and my hiking buddy, march 3-5", 2), ("me and my amazing husband and our toddler", 3),
+        ("Just me and my business partner.", 2), ("me and my gym buddy and his brother", 3),
+    ],
+)
+def test_a_free_word_before_a_relation_describes_it(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a slip of the keyboard in a short relation word or a word that counts everyone: read, to confirm
+        ("me and my wfie 1400 dollrs", 2), ("me and my wief", 2), ("me n my anut", 2), ("my gril and me", 2),
+        ("3 poeple, $1200", 3), ("4 peopel", 4), ("5 travelres", 5), ("2 gusets from Reno", 2), ("3 pepole", 3),
+        ("two poeple, 900", 2), ("6 indivduals", 6), ("Pittsburg to Philidelphia, Mrach 9-11, 3 poeple, $1200", 3),
+    ],
+)
+def test_a_slip_in_a_short_relation_or_a_count_word(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a group named by its size ("a 4-piece band", "5 man team"): that many travel
+        ("we're a 4-piece band on tour", 4), ("tournament in dallas mar 25-27, 5 man team, from houston", 5),
+        ("a 3 piece band from Austin", 3), ("our 6-person team needs rooms", 6), ("5-man crew heading to Tulsa", 5),
+        ("we are a five piece band", 5), ("4 member team, chicago to detroit", 4), ("a 4 person group from Reno", 4),
+        ("a ten person group, $5000", 10), ("two man team, 900 bucks", 2), ("7-woman squad, girls trip", 7),
+    ],
+)
+def test_a_group_named_by_its_size(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # the writer stays behind and counts the others: "the three of them", "the both of them"
+        ("Sending my 3 stylists to a show in Phoenix. I stay behind. $1,500 for the three of them.", 3),
+        ("I'm sending my two bakers. I'm not going myself. Keep it under $900 for the both of them.", 2),
+        ("booking for my employees, I'm not going. budget 2000 for the four of them", 4),
+        ("I won't be going; all 5 of them need rooms", 5), ("I'm staying behind, it's for the two of them", 2),
+        ("not travelling myself - the 3 of them fly out of Denver", 3),
+        ("my kids are going, without me. both of them are teens", 2),
+        ("I'll stay behind with the dog; the two of them want Miami", 2),
+        ("I am not going with them. the four of them like Italian food", 4),
+        ("Booking for my interns (I'm not coming), all six of them, from Austin", 6),
+        ("me and my 2 kids, the two of them love pizza", 3),
+    ],
+)
+def test_the_writer_stays_and_counts_the_others(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "leave" in the sentence before is a departure, not companions left behind
+        ("I'll arrive Thursday 3/24 and leave Sunday. Me, my wife and our 5-year-old. $1,400.", 3),
+        ("we leave friday. me and my 2 kids", 3), ("Leaving March 3. My husband and I", 2),
+        ("we leave on the 4th; me, my mom and my sister", 3), ("Want to leave early! Me + 3 friends", 4),
+        ("We have to leave by noon. My parents and I", 3), ("I leave Sunday. My wife, our son and me", 3),
+        ("leave 3/10. me, my gf and her sister", 3), ("Leaving Tues. Me and my two daughters", 3),
+        ("we can leave whenever: me, my bro and his wife", 3),
+    ],
+)
+def test_leave_in_the_sentence_before_leaves_no_one(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a sum written out with "=": its result is the total
+        ("gaming bootcamp w/ my team, 4 of us + coach = 5. from huntsville", 5), ("me + 2 friends = 3", 3),
+        ("my wife, 2 kids and me = 4 people", 4), ("me+bf+his mom = 3", 3), ("2 adults + 1 kid = 3", 3),
+        ("us 2 + grandma = 3, from Reno", 3), ("5 players + 1 manager = 6 total", 6), ("me, sis, mom = 3 ppl", 3),
+        ("the band (4) + our tech = 5", 5), ("3 nights = $600, 2 of us", 2), ("4 of us plus our driver = 5", 5),
+    ],
+)
+def test_a_sum_written_out_gives_its_total(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a bare word for a couple after the two of them names them again ("me and my wife, honeymoon")
+        ("Me and my wife, honeymoon. $6,000.", 2), ("me and my husband, honeymoon!! $3000", 2),
+        ("my fiance and I, honeymooning in Maui", 2), ("me + my wife, newlyweds", 2),
+        ("my wife and me, honeymooners, from Denver", 2), ("Just married! me and my wife, honeymoon", 2),
+        ("me and my partner, duo", 2), ("me & bf, couple, 1200", 2), ("my husband and I, newlyweds, no flying", 2),
+        ("me and my gf, pair of broke students", 2),
+        ("me and my wife and another couple", 4), ("me, my wife and two couples", 6),
+    ],
+)
+def test_a_bare_couple_word_names_the_two_again(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "we're 19" beside a companion list of fewer people is their age, not their number
+        ("me and my 2 besties (we're 19) want to go to myrtle beach", 3), ("me and my wife (we're 30)", 2),
+        ("me and 2 friends (we are 20)", 3), ("my bf and i (we're 22), $500", 2), ("me + 3 buddies (we're 18), spring break", 4),
+        ("my sister and me (we're 17)", 2), ("we're 19 and 20, me and 2 friends", 3), ("me and my roommate (we're 21 lol)", 2),
+        ("me and my 2 cousins. we're 16", 3), ("me and my gf, we are 24", 2),
+        ("me and my friends, we're 14.", 14),
+    ],
+)
+def test_we_are_an_age_beside_a_smaller_list(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "two of my squad": that many of a group of no stated size
+        ("me and 2 of my squad, from seattle", 3), ("me + 4 of my crew", 5), ("3 of my team and me", 4),
+        ("me and two of my family", 3), ("me and 2 of my relatives", 3), ("taking 5 of my team to Austin", 6),
+        ("me plus 2 of my gang", 3), ("me n 3 of the squad", 4), ("me & 2 of my fam", 3), ("four of my crew and I", 5),
+        ("me and my squad", None),
+    ],
+)
+def test_some_of_a_group_of_no_stated_size(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "six with me", "(7 including me)": a total that counts the writer
+        ("Taking my crew of five (six with me) from Tulsa", 6), ("my team, 4 with me", 4), ("my crew (7 including me)", 7),
+        ("the band, 5 incl. me", 5), ("bringing my students, 12 counting me", 12), ("my cousins, 6 with me", 6),
+        ("me and the kids, 4 including me", 4), ("my family (five with me)", 5), ("taking my staff, 8 incl me", 8),
+        ("we are taking a crew of 3 (4 with me)", 4),
+    ],
+)
+def test_a_count_with_the_writer_in_it(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "I" after a comma that starts a new clause ("my parents, I won't be going") is no one in the list
+        ("I'm booking this for my parents, I won't be going. They live in Sarasota.", 2),
+        ("booking for my sister, I am not going", 1), ("for my two kids, I won't travel", 2),
+        ("my mom and dad, I will not be going with them", 2), ("my boss and his wife, I won't be going", 2),
+        ("for my 3 kids, I am staying home", 3), ("a trip for my grandparents, I won't be going myself", 2),
+        ("for my brother and his wife, I am not coming", 2), ("booking for my in-laws, I won't be going along", 2),
+        ("for my niece, I will not travel", 1),
+        ("my wife, my son and I", 3), ("my wife, I and our son", 3), ("my husband, I, and the baby", 3),
+    ],
+)
+def test_i_starting_a_new_clause_is_no_companion(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "we'll bring our 2-year-old" in a sentence after the writer's list: the companion comes on top
+        ("Me and my wife, from DC. We'll bring our 2-year-old so the place must allow kids under 10.", 3),
+        ("me and my husband. we're bringing our son", 3), ("me + my bf. we're bringing his little sister", 3),
+        ("Me and my wife. We are bringing our baby.", 3), ("me and my partner, march 3-5. we'll take our 4yo too", 3),
+        ("Me and my mom; we'll bring my niece", 3), ("me and my sister. We'll bring her baby.", 3),
+        ("me and my wife. We're taking our twins", 4), ("My girlfriend and I. We will bring her daughter.", 3),
+        ("Me and my wife and our son. We'll bring our son.", 3), ("my husband and I. we're bringing our dog", 2),
+    ],
+)
+def test_a_companion_brought_in_the_next_sentence_comes_on_top(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # "x2", "2x" set off by itself in a list of the trip's fields: the travellers, to confirm
+        ("DEN to Durango, 3/21-3/23, x2, $1k", 2), ("chicago to detroit, march 3-5, x3, 900", 3),
+        ("nyc to boston | 3/4-3/6 | x2 | 700", 2), ("Austin to Dallas, 3/10-3/12, 2x, $800", 2),
+        ("x4, seattle to portland, march 1-3", 4), ("miami to orlando, mar 5-7, x 2, 1k", 2),
+        ("denver to aspen; 3/3-3/5; x2; $1200", 2), ("boston to nyc, march 9-11, 3x, 1200 total", 3),
+        ("Reno to Vegas, 3/1-3/3, x5, $2500", 5), ("phoenix to tucson, 3/14-3/16, x2", 2),
+    ],
+)
+def test_a_times_count_set_off_by_itself(tp, text, n):
+    r = parse_request(text, tp, today=TODAY).fields["people_number"]
+    assert (r.value, r.uncertain) == (n, True)
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a companion who comes to visit the writer there is a visitor, not a traveller
+        ("My boyfriend will come visit me while I'm there, so the place has to allow guests. Just me booking.", 1),
+        ("my sister will come visit me on saturday. solo trip", 1), ("just me, my mom is coming to visit me there", 1),
+        ("Solo. My husband may come visit one evening.", 1), ("just me; my gf will come see me on the 2nd day", 1),
+        ("only me travelling, my brother is coming to see me for dinner", 1),
+        ("it's just me, but my friend will come by to visit", 1), ("solo trip - my dad comes to visit me there", 1),
+        ("just me. my cousin might come visit", 1), ("by myself, my partner will come to visit at the weekend", 1),
+    ],
+)
+def test_a_companion_who_comes_to_visit_is_no_traveller(text, n):
+    assert people(text)[0] == n
+
+
+@pytest.mark.parametrize(
+    "text, n",
+    [
+        # a list after "including" names some of the stated total, not more people
+        ("Planning my sister's bachelorette! 7 girls total incl. me and the bride, Las Vegas", 7),
+        ("5 people including me and my wife", 5),
+        ("6 of us incl my husband and me", 6),
+        ("8 friends total, including me and my sister", 8), ("a group of 10 incl. me and 2 teachers", 10),
+        ("4 adults including me and my partner", 4), ("6 guys, including me and the groom", 6),
+        ("party of 5 including my wife and I", 5), ("9 ladies incl. me, my mom and the bride", 9),
+        ("3 travelers including myself and my son", 3), ("4 of us including me, my wife and our son", 4),
+    ],
+)
+def test_a_list_after_including_is_part_of_the_total(text, n):
+    assert people(text)[0] == n
