@@ -101,7 +101,8 @@ def _import_llama():
         import llama_cpp
     except ImportError:
         raise BackendUnavailable(
-            "the llama-cpp backend needs llama-cpp-python, which is not installed",
+            "the llama-cpp and random backends need llama-cpp-python (the random one reads the model's "
+            "vocabulary with it), which is not installed",
             hint="pip install 'tripsmt[llm]' (or use --backend stub / openai-local)",
         ) from None
     if not _QUIET_LOG:
@@ -328,6 +329,7 @@ def model_vocabulary(model: ResolvedModel, llm: Any = None) -> Vocabulary:
     """The model's token strings, read from llama.cpp once per model file and kept under
     ~/.cache/tripsmt/vocab/ (reading 262k pieces through ctypes took 0.3-2 s; the file 0.1 s).
     ``llm`` is the loaded model when there is one; else only the vocabulary is loaded."""
+    llama_cpp = _import_llama()  # before the cache key, which names llama-cpp-python's version
     path = cache_dir() / "vocab" / f"{model_key(model.path)}.npz"
     if path.is_file():
         try:
@@ -336,7 +338,6 @@ def model_vocabulary(model: ResolvedModel, llm: Any = None) -> Vocabulary:
                 return vocab
         except (OSError, ValueError, KeyError):
             pass
-    llama_cpp = _import_llama()
     if llm is None:
         read_gguf(model.path)  # a crafted header is refused here, before llama.cpp parses it
         try:

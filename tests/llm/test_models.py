@@ -174,3 +174,23 @@ def test_model_commands_refuse_a_crafted_gguf_in_one_line(tmp_path):
         assert [ln for ln in res.stderr.splitlines() if ln.startswith("error:")] == [
             f"error: {path} is not a usable GGUF file: a string of 18,446,744,073,709,551,615 bytes at offset 24 (at "
             "most 16,777,216)"]
+
+
+def test_the_random_backend_without_llama_cpp_python_is_one_line_and_exit_5(fake_gguf, tmp_path, monkeypatch):
+    """The random backend reads the model's vocabulary with llama-cpp-python: without it, the command
+    says so (exit 5), never an internal error (the slow fuzz budget found `model bench --backend random`
+    ending in ModuleNotFoundError, exit 70)."""
+    import sys
+
+    from typer.testing import CliRunner
+
+    from tripsmt.cli.app import app
+
+    monkeypatch.setitem(sys.modules, "llama_cpp", None)  # as if llama-cpp-python were not installed
+    scenarios = tmp_path / "s.json"
+    scenarios.write_text('{"domain": "tsp", "scenario": [[0, 0], [1, 0], [2, 1]]}')
+    res = CliRunner().invoke(app, ["model", "bench", "--backend", "random", "--model", str(fake_gguf),
+                                   "--scenarios", str(scenarios), "--limit", "1"])
+    assert res.exit_code == 5, res.output
+    errors = [ln for ln in res.stderr.splitlines() if ln.startswith("error:")]
+    assert len(errors) == 1 and "llama-cpp-python" in errors[0] and "random" in errors[0], res.stderr
