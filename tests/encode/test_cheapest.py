@@ -343,6 +343,12 @@ def test_an_undecided_check_is_never_proven(tiny_db, monkeypatch):
         return original(self, *assumptions)
 
     monkeypatch.setattr(z3.Solver, "check", check)
+    # without bounds the search must ask Z3: with them, a first plan that meets its skeleton's lower
+    # bound is proven with no check, and which plan Z3 finds first depends on the terms earlier tests
+    # made in z3's shared context (this failed in the full suite, never alone)
+    from tripsmt.planner.objective import Search
+
+    monkeypatch.setattr(Search, "bounds", lambda self, m, caps=(): None)
     r = solve(spec(budget=5000), tiny_db, optimize="cost")
     assert r.status == "sat" and r.plan and r.optimal is False and r.reason_unknown is not None
 
