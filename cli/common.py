@@ -201,10 +201,19 @@ def counting(label: str, total: int, json_out: bool) -> Iterator[Callable[[str],
     ``text`` shown beside the bar. Under ``--json`` the bar is gone once the work ends."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    # no refresh thread: a thread that allocates can run the garbage collector, whose z3 __del__
+    # (Z3_solver_dec_ref) then races the main thread's Z3 call on the same context - a segfault
+    # seen in a CI run of `bench repair`; the bar is redrawn from the main thread on each item
     with Progress(TextColumn(f"[bold]{escape(label)}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  TextColumn("{task.fields[last]}"), console=err_console, transient=json_out) as progress:
+                  TextColumn("{task.fields[last]}"), console=err_console, transient=json_out,
+                  auto_refresh=False) as progress:
         task = progress.add_task(label, total=total, last="")
-        yield lambda text: progress.update(task, advance=1, last=escape(text))
+
+        def done(text: str) -> None:
+            progress.update(task, advance=1, last=escape(text))
+            progress.refresh()
+
+        yield done
 
 
 def print_error(exc: TripsmtError) -> None:

@@ -124,3 +124,17 @@ def test_a_finishers_bug_is_an_internal_error_with_the_childs_traceback(monkeypa
     assert "Traceback in the sandbox process (most recent call last)" in res.stderr
     assert 'tests/sandbox/buggy.py", line 14, in solve' in res.stderr
     assert 'return table["objective"]' in res.stderr  # the source line, read by the parent
+
+
+def test_progress_bars_start_no_refresh_thread():
+    """A thread that allocates can run the garbage collector, and a z3 object's __del__ there races
+    the main thread's Z3 call on the same context (a segfault in a CI run of `bench repair`)."""
+    import threading
+
+    from tripsmt.cli.common import counting
+
+    before = threading.active_count()
+    with counting("work", 2, json_out=False) as done:
+        assert threading.active_count() == before
+        done("one")
+        assert threading.active_count() == before
