@@ -116,12 +116,13 @@ def travelplanner(
         if input_kind == InputKind.nl and (backend in CHANCE_BESIDE if chance is None else chance) and model_code \
                 and not result.partial:
             from tripsmt.planner.bench.natural import chance_of
-            from tripsmt.planner.bench.workers import stop_on_signals
 
-            with counting("chance (random backend)", len(specs), json_out) as done, stop_on_signals() as stop:
+            # the same Ctrl-C rule as the model's run: it stops the query it lands in, and the
+            # command then ends interrupted (exit 130) rather than printing partial chance as whole
+            with counting("chance (random backend)", len(specs), json_out) as done:
                 result.extras.chance = chance_of(specs, choice.path, model=model if backend == "llama-cpp" else None,
-                                                 progress=lambda s: done(f"idx {s.idx}: {s.status}"),
-                                                 should_stop=stop, **options)
+                                                 progress=lambda s: done(f"idx {s.idx}: {s.status}"), **options)
+            result.interrupted = result.extras.chance.get("interrupted_by")
         if out is not None:
             bench.write_plans(result, out, inputs=[queries, choice.path])
         print_result(result, json_out)

@@ -192,5 +192,6 @@ def chance_of(specs: list[TripSpec], db_path: str | Path, *, model: str | None =
         from tripsmt.planner.llm.chance import RandomBackend
 
         backend = RandomBackend(model, seed=seed)
-    return {"backend": backend.name, "seed": getattr(backend, "seed", None),
-            **share(run_natural(specs, db_path, backend=backend, **kwargs))}
+    run = run_natural(specs, db_path, backend=backend, **kwargs)
+    return {"backend": backend.name, "seed": getattr(backend, "seed", None), **share(run),
+            "interrupted_by": run.interrupted}

@@ -31,3 +31,20 @@ def test_domains_are_measured_beside_chance(tmp_path, monkeypatch):
     console = Console(record=True, width=160)
     console.print(result)
     assert "chance: own program right" in console.export_text()
+
+
+def test_chance_interrupted_by_ctrl_c_says_so(tiny_db, monkeypatch):
+    """Ctrl-C during chance's run stops it as it stops the model's, and the figures say they are partial
+    (the command then exits 130), never a partial run printed as whole."""
+    from tests.conftest import tiny_spec
+    from tripsmt.planner import pipeline
+    from tripsmt.planner.bench.natural import chance_of
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(pipeline, "plan_request", interrupted)
+    spec = tiny_spec()
+    spec.query = "3 days from Alpha to Beta"
+    out = chance_of([spec], tiny_db, backend=type("B", (), {"name": "random", "seed": 0})())
+    assert out["interrupted_by"] == "SIGINT"
