@@ -10,6 +10,8 @@ Inputs:
   non-UTF-8 bytes with one line naming it;
 * :func:`input_file` checks a file read by another library (a SQLite database, a GGUF model, a
   CSV): it must be a regular file, never a device or a FIFO that would block or never end;
+* :func:`read_line` reads one answer at a prompt from a stdin that is not a terminal, bounded
+  like everything else (an endless line is the end of input);
 * :func:`parse_json` turns JSON text into a value, refusing what Python's parser would raise
   on in other ways than a syntax error (nesting too deep, an integer of thousands of digits).
 
@@ -156,6 +158,36 @@ def read_stdin(what: str = "input", error: type[TripsmtError] = FileError) -> by
     if len(data) > READ_LIMIT:
         raise error(f"standard input holds more than {READ_LIMIT // 2**20} MB; tripsmt reads at most that")
     return data
+
+
+def read_line(limit: int, stream: IO | None = None) -> str:
+    """One line typed at a prompt whose standard input is not a terminal (a pipe, a file, a
+    device): at most ``limit`` characters of it, without its line end. The rest of a longer line
+    is skipped; a line with no end within :data:`READ_LIMIT` bytes (``/dev/zero``) is the end of
+    input, as is an empty read (``EOFError``). Bytes that are not UTF-8 are replaced, never
+    raised on: an answer is read, not a file."""
+    stream = sys.stdin if stream is None else stream
+    if stream is None or getattr(stream, "closed", False):
+        raise EOFError
+    raw = getattr(stream, "buffer", stream)
+    cap = 4 * limit  # UTF-8 needs at most four bytes a character
+    line = raw.readline(cap + 1)
+    if isinstance(line, str):
+        line = line.encode("utf-8", "surrogateescape")
+    if not line:
+        raise EOFError
+    skipped = len(line)
+    end = line.endswith(b"\n")
+    while not end:
+        more = raw.readline(1 << 16)
+        if not more:
+            break
+        skipped += len(more)
+        end = more.endswith(b"\n" if isinstance(more, bytes) else "\n")
+        if not end and skipped > READ_LIMIT:
+            raise EOFError
+    text = line[:cap].decode("utf-8", "replace")
+    return text.rstrip("\r\n")[:limit]
 
 
 def _read_fd(fd: int, where: str, error: type[TripsmtError], idle: float | None) -> bytes:

@@ -73,6 +73,19 @@ def isolated_environment(monkeypatch, tmp_path_factory, _session_cache) -> Path:
     return home
 
 
+@pytest.fixture
+def endless_stdin(monkeypatch):
+    """``/dev/zero`` opened for reading (one line that never ends), and typer's test runner made
+    to take it as ``input=`` (it takes bytes only)."""
+    import typer.testing
+
+    given = typer.testing.make_input_stream
+    monkeypatch.setattr(typer.testing, "make_input_stream",
+                        lambda data, charset: data if hasattr(data, "read") else given(data, charset))
+    with open("/dev/zero", "rb") as zero:
+        yield zero
+
+
 def build_tiny_db(path: Path) -> Path:
     """Four cities in two states with a little of everything; small enough to reason about by hand.
 

@@ -8,7 +8,8 @@ import os
 import pytest
 
 from tripsmt.planner.errors import FileError, SpecError
-from tripsmt.planner.files import atomic_write, check_output, parse_json, read_text
+from tripsmt.planner import files
+from tripsmt.planner.files import atomic_write, check_output, parse_json, read_line, read_text
 
 
 def test_read_text(tmp_path, monkeypatch):
@@ -173,3 +174,18 @@ def test_user_path_names_a_home_that_cannot_be_found():
 
     with pytest.raises(FileError, match="cannot expand '~nosuchuser'"):
         user_path("~nosuchuser/x.sqlite", "--db")
+
+
+def test_read_line_is_one_bounded_answer(monkeypatch):
+    stream = io.BytesIO(b"yes\r\n" + b"x" * 50 + b"\nnext\n" + b"caf\xc3\xa9 \xff\n" + b"last")
+    assert read_line(10, stream) == "yes"
+    assert read_line(10, stream) == "x" * 10  # the rest of a long line is skipped, not the next line
+    assert read_line(10, stream) == "next"
+    assert read_line(10, stream) == "caf\u00e9 \ufffd"  # a bad byte is replaced, never raised on
+    assert read_line(10, stream) == "last"
+    with pytest.raises(EOFError):
+        read_line(10, stream)
+    monkeypatch.setattr(files, "READ_LIMIT", 1000)
+    with pytest.raises(EOFError):  # a line that never ends (/dev/zero) is the end of input
+        read_line(10, io.BytesIO(b"\0" * 5000))
+    assert read_line(10, io.StringIO("text stream\n")) == "text strea"

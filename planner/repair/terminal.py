@@ -21,6 +21,7 @@ from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 from tripsmt.planner.repair.suggest import money
+from tripsmt.planner.status import Status
 
 
 def _trip(spec) -> str:
@@ -126,8 +127,13 @@ def ask_line(console: Console, markup: str) -> str:
     """One answer typed at ``console`` after the prompt ``markup``. Ctrl-D and Ctrl-C leave the
     cursor at the end of the prompt; a newline is printed first so that what follows starts on
     a line of its own, then ``EOFError`` / ``KeyboardInterrupt`` go on to the caller."""
+    from tripsmt.planner import files, limits
+
     restore_sigint()
     try:
+        if sys.stdin is not None and not sys.stdin.closed and not sys.stdin.isatty():
+            console.print(markup, end="")  # input() would read an endless line (/dev/zero) to the end
+            return files.read_line(limits.MAX_REQUEST_CHARS)
         return console.input(markup)
     except (EOFError, KeyboardInterrupt):
         console.print()
@@ -157,4 +163,4 @@ class ConsoleIO:
         return answer[: limits.MAX_REQUEST_CHARS]
 
     def busy(self, text: str) -> AbstractContextManager:
-        return self.console.status(f"{text}…", spinner="dots")
+        return Status(self.console, f"{text}…")

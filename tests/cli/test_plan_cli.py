@@ -151,6 +151,12 @@ def test_ctrl_d_at_the_confirmation_ends_cleanly_with_exit_7(monkeypatch):
     assert "internal error" not in res.output and "EOFError" not in res.output
 
 
+def test_an_endless_line_at_the_confirmation_is_the_end_of_input(monkeypatch, endless_stdin):
+    res = ask(monkeypatch, UNCERTAIN, input=endless_stdin)
+    assert res.exit_code == 7, res.output
+    assert "stopped: the input ended at a question" in " ".join(res.output.split())
+
+
 def test_declining_the_trip_is_not_bad_input(monkeypatch):
     res = ask(monkeypatch, UNCERTAIN, input="n\n")
     assert res.exit_code == 7, res.output

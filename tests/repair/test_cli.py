@@ -58,6 +58,12 @@ def test_repair_quit_and_eof_exit_1_without_traceback(repair_db, spec_file, text
     assert flat(res).endswith(ending), res.output[-300:]
 
 
+def test_an_endless_line_on_stdin_ends_the_dialogue_like_the_end_of_input(repair_db, spec_file, endless_stdin):
+    res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db)], input=endless_stdin)
+    assert res.exit_code == 1, res.output
+    assert flat(res).endswith("your answer> input ended after 0 rounds; no plan"), res.output[-300:]
+
+
 def test_repair_json(repair_db, spec_file):
     res = runner.invoke(app, ["repair", str(spec_file), "--db", str(repair_db), "--json"], input="yes\n")
     assert res.exit_code == 0
