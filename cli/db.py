@@ -38,6 +38,7 @@ from tripsmt.cli.common import (
     reported_errors,
 )
 from tripsmt.planner.render import plural
+from tripsmt.planner.status import Status
 
 app = typer.Typer(**TYPER_SETTINGS)
 search_app = typer.Typer(**TYPER_SETTINGS)
@@ -157,7 +158,7 @@ def build_stress_command(
     with reported_errors():
         schema.connect(src).close()  # the source is checked before anything is written
         # densify writes in place: build in a temporary file beside --out, renamed when complete
-        with atomic_path(out, "--out", inputs=[src]) as tmp, err_console.status(escape(f"densifying {src} ×{factor}")):
+        with atomic_path(out, "--out", inputs=[src]) as tmp, Status(err_console, escape(f"densifying {src} ×{factor}")):
             densify(src, tmp, factor=factor)
         if as_json:
             print_json({"out": str(out), "source": str(src), "factor": factor})

@@ -9,6 +9,7 @@ from pathlib import Path
 import typer
 
 from tripsmt.planner.errors import ExitCode
+from tripsmt.planner.status import Status
 from tripsmt.cli.common import (MAX_ROWS, JsonOption, check_seconds, console, counting, err_console, print_json,
                                 print_result, reported_errors)
 
@@ -83,7 +84,7 @@ def solve_command(
             if seconds is not None and not json_out:
                 err_console.print(f"[dim]{stage:>11}[/] {detail} [dim]{seconds:.2f} s[/]", highlight=False)
 
-        with console.status("solving…", spinner="dots") if not json_out else nullcontext():
+        with Status(console, "solving…") if not json_out else nullcontext():
             result = run_program(d, spec, llm, timeout=timeout, progress=progress)
         print_result(result, json_out)
     status = result.answer.status

@@ -25,6 +25,7 @@ import typer
 from rich.table import Table
 from rich.text import Text
 from tripsmt.cli.common import MAX_ROWS, JsonOption, console, err_console, print_json, print_result, reported_errors
+from tripsmt.planner.status import Status
 
 app = typer.Typer(no_args_is_help=True)
 
@@ -209,7 +210,7 @@ def _status(message: str, quiet: bool) -> Iterator[Callable[[str], None]]:
     if quiet:
         yield lambda text: None
     else:
-        with err_console.status(message, spinner="dots") as status:
+        with Status(err_console, message) as status:
             yield lambda text: status.update(f"{message} {text}")
 
 

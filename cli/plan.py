@@ -31,6 +31,7 @@ from tripsmt.cli.common import (
 )
 from tripsmt.cli.export import ExportFormatOption, ExportOption, ForceOption, UnverifiedOption
 from tripsmt.planner.errors import ExitCode
+from tripsmt.planner.status import Status
 
 BackendOption = typer.Option(
     "llama-cpp", "--backend",
@@ -212,7 +213,7 @@ class _Progress:
             return
         if seconds is None:
             if self.status is None:
-                self.status = err_console.status("", spinner="dots")
+                self.status = Status(err_console)
                 self.status.start()
             self.status.update(f"{stage}: {detail}")
             return

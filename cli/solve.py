@@ -27,6 +27,7 @@ from tripsmt.cli.common import (
 )
 from tripsmt.cli.export import ExportFormatOption, ExportOption, ForceOption, UnverifiedOption
 from tripsmt.planner.errors import ExitCode, SpecError, raise_if_cancelled
+from tripsmt.planner.status import Status
 
 
 def solve_command(
@@ -69,7 +70,7 @@ def solve_command(
                 exc.hint = (f"{exc.hint}; " if exc.hint else "") + "this ran on the bundled demo database: pass --db"
             raise
         check_export(export, export_format, force, [spec_file, path], json_out)
-        with console.status("solving…", spinner="dots") if not json_out else nullcontext():
+        with Status(console, "solving…") if not json_out else nullcontext():
             result = solve_and_verify(spec, path, timeout=timeout, prefer=objective, rules=rules.value,
                                       alternatives=objective != "any")
             raise_if_cancelled(result, timeout)  # Ctrl-C reached Z3: interrupted (exit 130), not undecided

@@ -35,7 +35,7 @@ ROOT = "tripsmt.planner"
 #: the layers of docs/architecture.md: a unit imports from the layers above it and, without a
 #: cycle, from its own
 LAYERS = [
-    ["errors", "clock", "names", "paths", "files", "display", "limits", "rules", "terms"],
+    ["errors", "clock", "names", "paths", "files", "display", "status", "limits", "rules", "terms"],
     ["spec", "specio", "plan", "db"],
     ["llm", "prompting", "sandbox"],
     ["verify", "evaluate"],
