@@ -61,6 +61,7 @@ class SolveResult:
             "idx": self.spec.idx,
             "status": self.status,
             "verified": self.verified,
+            "spec": self.spec.to_dict(),  # the trip asked for: an export names its travellers and budget
             "plan": self.plan,
             "cost": self.cost,
             "seconds": round(self.seconds, 4),

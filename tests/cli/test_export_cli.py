@@ -57,6 +57,8 @@ def test_solve_and_a_saved_plan_export_to_a_file_and_to_stdout(saved, tmp_path, 
     r = runner.invoke(app, ["export", str(saved), "--to", fmt])
     assert r.exit_code == 0
     check(r.stdout, data)
+    if fmt == "md":  # solve --json carries the spec: the itinerary names its travellers
+        assert data["spec"]["people_number"] == 2 and "2 travellers" in r.stdout
     r = runner.invoke(app, ["solve", SPEC, "--export", str(tmp_path / f"solved.{fmt}")])
     assert r.exit_code == 0, r.output
     check((tmp_path / f"solved.{fmt}").read_text(), data)
