@@ -43,7 +43,8 @@ _NOT_MONTHS = frozenset({"augusta", "marche", "marcy", "mayor", "junior", "julie
 
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
 _WDN = "|".join(sorted(WEEKDAYS, key=len, reverse=True))
-_CONN = r"\s*(?:-|to|through|thru|till|until|and|&)\s*"
+#: the words and marks between the two ends of a range ("-", "to", "~", "→" folded to ">", "->", "=>")
+_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&)\s*"
 _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 #: a weekday before a date ("Friday, April 10", "thurs 3/3", "Sat. March 26")
 _WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
@@ -832,7 +833,7 @@ _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tue
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
                        + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
-_LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER}|a)[\s-]*nights?\b")
+
 #: "one night" is a length only as a stay ("for one night", "a one-night stay"); else an evening
 #: ("an Italian dinner one night", "friends over one night")
 _STAY_BEFORE = re.compile(r"\b(?:for|stay|staying|spend|spending|book|booking|just|only|need|want)\s+(?:just\s+|only\s+)?$")
@@ -841,6 +842,8 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 
 _L = _T["lengths"]
+#: "4 nights", "3 nites", "2 nts" ("a" needs a space: "ants" is no night)
+_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER})[\s-]*|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
 _WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
@@ -919,7 +922,7 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
         n = 14 if word in ("two", "2") else 7
         found.append(LengthReading(n, Span(m.start(), m.end())))
     for m in _LEN_NIGHTS.finditer(text.norm):
-        n = 1 if m.group("n") == "a" else parse_int(m.group("n"))
+        n = 1 if m.group("a") else parse_int(m.group("n"))
         if n == 1 and not (_STAY_BEFORE.search(text.norm[max(0, m.start() - 20):m.start()])
                            or re.match(r"[\s-]*(?:stay|trip|getaway)\b", text.norm[m.end():])):
             continue

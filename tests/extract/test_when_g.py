@@ -1,0 +1,243 @@
+"""Author G's misses on dates, lengths and places, read as classes (round 6).
+
+Each class was named from one miss of `voices_g.jsonl` and written out as ten or more other phrasings
+(other words, orders, typos, registers) *before* the fix; the fix is one table entry or one small rule.
+``ASK`` = the field must be flagged; ``Right_or_ask(v)`` = ``v`` or flagged; any other value must be read
+exactly (see tests/extract/test_classes.py).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.extract.test_classes import ASK, Right_or_ask, _cases, _days, check
+
+pytestmark = pytest.mark.shared
+
+# ---------------------------------------------------------------- a range joined by a tilde or an arrow
+#: "3.21~3.24", "3/30 ~ 4/1", "3/31 → 4/2", "March 10~12": the mark between two dates is "to"
+RANGE_MARKS = [
+    ("Chicago to Detroit, 3.21~3.24, two of us", {"date": _days("2022-03-21", "2022-03-24"), "days": 4}),
+    ("Seattle → Portland 3/30 ~ 4/1, solo", {"date": _days("2022-03-30", "2022-04-01"), "days": 3}),
+    ("Denver to Phoenix 3/31 → 4/2, me and my wife", {"date": _days("2022-03-31", "2022-04-02"), "days": 3}),
+    ("We are two. Dallas to Austin, March 10~12. 900$", {"date": _days("2022-03-10", "2022-03-12"), "days": 3}),
+    ("Boston to New York 2022.03.04 ~ 03.06, alone", {"date": _days("2022-03-04", "2022-03-06")}),
+    ("Atlanta to Miami. 3.7 ~ 3.10. Budget 2000 dollars", {"date": _days("2022-03-07", "2022-03-10"), "days": 4}),
+    ("houston to el paso 3/14->3/16 me n my sis", {"date": _days("2022-03-14", "2022-03-16")}),
+    ("Tampa to Orlando March 5 -> March 8, 3 people", {"date": _days("2022-03-05", "2022-03-08"), "days": 4}),
+    ("Reno to Las Vegas, 12~14 March, only me", {"date": _days("2022-03-12", "2022-03-14")}),
+    ("From Miami to Key West, Mar 20 ~ Mar 22, 2 pax", {"date": _days("2022-03-20", "2022-03-22")}),
+    ("Nashville to Memphis 3/8 => 3/10, 4 of us", {"date": _days("2022-03-08", "2022-03-10")}),
+    ("We go Portland to Seattle 3.15 ~ 3.18, two persons", {"date": _days("2022-03-15", "2022-03-18"), "days": 4}),
+]
+
+
+@_cases(RANGE_MARKS)
+def test_a_tilde_or_an_arrow_between_two_dates_is_a_range(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- nights spelt short
+#: "3 nites", "2 nts", "a nite": nights in a text message's spelling
+NIGHTS_SPELT_SHORT = [
+    ("pls book 3 nites in Memphis from Atlanta starting March 17, just me", {"days": 4,
+                                                                           "date": _days("2022-03-17", "2022-03-20")}),
+    ("Booking 3 nts Chicago to Boston from March 20 for 2 pax", {"days": 4, "date": _days("2022-03-20", "2022-03-23")}),
+    ("Cheyenne to Denver, 2 nts starting March 5, me and my husband", {"days": 3}),
+    ("need 2 nites in savannah from charleston, march 3", {"days": 3}),
+    ("4 nite trip to Miami from Tampa starting March 10", {"days": 5}),
+    ("Austin to Houston for 3 nights, leaving March 2", {"days": 4}),
+    ("can u do Nashville to Atlanta, 3 nites from the 12th of march, me + 2", {"days": 4}),
+    ("2 nyts in Reno, from Sacramento, March 9", {"days": 3}),
+    ("Five nites in Orlando from Atlanta, starting March 1", {"days": 6}),
+    ("staying 2 nite in Boise from Spokane starting March 8", {"days": 3}),
+    ("3-nite getaway to San Diego from Phoenix, March 15", {"days": 4}),
+    ("just one nite in Dallas from Austin on March 4", {"days": 2}),
+]
+
+
+@_cases(NIGHTS_SPELT_SHORT)
+def test_nights_spelt_short_are_nights(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a numeric start beside a length
+#: "2 days, 3/12", "2 nites 3/19", "Boise 3/7 for 4 days": a month/day with no year and no date word is the start
+#: when the request gives the trip's length beside it
+NUMERIC_START_BY_A_LENGTH = [
+    ("seattle to spokane, 2 days, 3/12, 3 of us, 500", {"date": _days("2022-03-12", "2022-03-13"), "days": 2}),
+    ("Need Albuquerque to Santa Fe, 2 nights 3/19, solo", {"date": _days("2022-03-19", "2022-03-21"), "days": 3}),
+    ("From Spokane. Going to Boise 3/7 for 4 days. Only me.", {"date": _days("2022-03-07", "2022-03-10")}),
+    ("Louisville to Chicago. 2 nights, 3/19. me and my mom", {"date": _days("2022-03-19", "2022-03-21")}),
+    ("3 days 3/22 dallas to houston solo", {"date": _days("2022-03-22", "2022-03-24")}),
+    ("miami to orlando 3/9, 3 days, me and 2 friends", {"date": _days("2022-03-09", "2022-03-11")}),
+    ("Denver to Phoenix, 3/14 for five days, 2 people", {"date": _days("2022-03-14", "2022-03-18")}),
+    ("Tampa->Atlanta 4 days 3/25 two ppl", {"date": _days("2022-03-25", "2022-03-28")}),
+    ("a week 3/5 in Honolulu from San Francisco, solo", {"date": _days("2022-03-05", "2022-03-11")}),
+    ("Boston to Buffalo, 3/16, 2 days, alone", {"date": _days("2022-03-16", "2022-03-17")}),
+    ("Portland to Seattle 3/20 - 3 days - me", {"date": _days("2022-03-20", "2022-03-22")}),
+    # with no length beside it a bare pair of numbers is not a date
+    ("Reno to Las Vegas, rated 4/5 on reviews, me and my dad", {"date": ASK}),
+]
+
+
+@_cases(NUMERIC_START_BY_A_LENGTH)
+def test_a_numeric_start_beside_a_length_is_the_start(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "Week in Honolulu"
+#: a request that opens with "week" (no article) is a week's trip
+A_WEEK_WITHOUT_ARTICLE = [
+    ("Week in Honolulu from San Francisco, starting March 12, me + 3", {"days": 7,
+                                                                       "date": _days("2022-03-12", "2022-03-18")}),
+    ("week in miami from atlanta from march 3, solo", {"days": 7}),
+    ("Week away in Denver, from Dallas, March 8 start", {"days": 7}),
+    ("Need a break. Week in Orlando from Boston, leaving March 2", {"days": 7}),
+    ("WEEK IN LAS VEGAS FROM PHOENIX STARTING MARCH 14", {"days": 7}),
+    ("Week at the beach in San Diego from Sacramento, March 20 onwards", {"days": 7}),
+    ("Chicago to Nashville, week, starting March 6, 2 people", {"days": 7}),
+    ("Week trip to Seattle from Boise starting March 1", {"days": 7}),
+    ("Week long stay in Austin from Houston, March 10", {"days": 7}),
+    ("Full week in New Orleans from Memphis, from March 12", {"days": 7}),
+    # "next week", "this week", "per week" stay no length
+    ("Houston to Dallas next week, 3 days", {"days": 3}),
+]
+
+
+@_cases(A_WEEK_WITHOUT_ARTICLE)
+def test_a_week_without_an_article_is_seven_days(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the first / last N days of a month
+FIRST_DAYS_OF_A_MONTH = [
+    ("Minneapolis to Duluth the first 3 days of March. Me and my wife.", {"date": _days("2022-03-01", "2022-03-03")}),
+    ("dallas to austin the first four days of march, solo", {"date": _days("2022-03-01", "2022-03-04"), "days": 4}),
+    ("From Boston to New York for the last 3 days of March", {"date": _days("2022-03-29", "2022-03-31"), "days": 3}),
+    ("the last two days of March in Miami from Orlando", {"date": _days("2022-03-30", "2022-03-31")}),
+    ("Seattle to Portland, first 5 days in March, two of us", {"date": _days("2022-03-01", "2022-03-05")}),
+    ("We'd like the first 2 days of march in Reno, coming from Sacramento", {"date": _days("2022-03-01", "2022-03-02")}),
+    ("denver to phoenix during the last 4 days of march", {"date": _days("2022-03-28", "2022-03-31")}),
+    ("The first three days of March: Tampa to Atlanta", {"date": _days("2022-03-01", "2022-03-03")}),
+    ("Chicago to Detroit the 1st 3 days of March", {"date": _days("2022-03-01", "2022-03-03")}),
+    ("Austin to Houston, the final 3 days of March", {"date": _days("2022-03-29", "2022-03-31")}),
+    ("Nashville to Memphis over the first three days of April", {"date": _days("2022-04-01", "2022-04-03")}),
+]
+
+
+@_cases(FIRST_DAYS_OF_A_MONTH)
+def test_the_first_or_last_days_of_a_month(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a named day of the year as the start
+#: "leaving on the ides of March for 3 days": a day the calendar names (a table), after a start word
+NAMED_DAYS = [
+    ("Leaving on the ides of March for 3 days, Philadelphia to New York", {"date": _days("2022-03-15", "2022-03-17")}),
+    ("starting St. Patrick's Day, 3 days in Boston from New York", {"date": _days("2022-03-17", "2022-03-19")}),
+    ("from st patricks day for 2 days, chicago to detroit", {"date": _days("2022-03-17", "2022-03-18")}),
+    ("Arriving on Pi Day, 3 days, Seattle to Portland", {"date": _days("2022-03-14", "2022-03-16")}),
+    ("leaving christmas eve for 3 days, denver to phoenix", {"date": _days("2022-12-24", "2022-12-26")}),
+    ("Starting on New Year's Eve, 2 days, Miami to Orlando", {"date": _days("2022-12-31", "2023-01-01")}),
+    ("Departing Valentine's Day for 3 days, Austin to Dallas", {"date": _days("2022-02-14", "2022-02-16")}),
+    ("leave on halloween, 3 days, Salem? no, Boston from New York", {"date": _days("2022-10-31", "2022-11-02")}),
+    ("From the Ides of March, five days, Atlanta to Savannah", {"date": _days("2022-03-15", "2022-03-19")}),
+    ("Leaving Saint Patrick's Day, two days, Chicago to Milwaukee", {"date": _days("2022-03-17", "2022-03-18")}),
+    # a named day the trip is only around is asked, never taken as the start
+    ("3 days around St. Patrick's Day in Boston from New York", {"date": ASK}),
+]
+
+
+@_cases(NAMED_DAYS)
+def test_a_named_day_after_a_start_word_is_the_start(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- weekdays beside the days
+#: "March 5 (Sat) & 6 (Sun)": a weekday in brackets beside a day; "the 19th of march sat-sun, 600": an amount
+#: after a weekday span is no day
+WEEKDAYS_BESIDE_DAYS = [
+    ("Milwaukee to Madison. March 5 (Sat) & 6 (Sun). Just me", {"date": _days("2022-03-05", "2022-03-06"), "days": 2}),
+    ("Chicago to Detroit, March 11 (Fri) and 12 (Sat), two of us", {"date": _days("2022-03-11", "2022-03-12")}),
+    ("March 18 (fri) - 20 (sun), Boston to New York", {"date": _days("2022-03-18", "2022-03-20")}),
+    ("Dallas to Houston 3/11 (Fri) to 3/13 (Sun), solo", {"date": _days("2022-03-11", "2022-03-13")}),
+    ("Reno to Las Vegas, 19 (Sat) and 20 (Sun) March, me", {"date": _days("2022-03-19", "2022-03-20")}),
+    ("March 25 (Friday) to 27 (Sunday), Tampa to Miami", {"date": _days("2022-03-25", "2022-03-27")}),
+    ("we r 3, dallas to houston, weekend of the 19th of march sat-sun, 600", {"date": _days("2022-03-19", "2022-03-20"),
+                                                                             "days": 2}),
+    ("the 12th of march fri-sun, 900, atlanta to savannah", {"date": _days("2022-03-11", "2022-03-13")}),
+    ("Weekend of March 26, sat-sun, 700 bucks, Seattle to Portland", {"date": _days("2022-03-26", "2022-03-27")}),
+    ("Denver to Phoenix, around March 5, Fri-Sun, $1200", {"date": _days("2022-03-04", "2022-03-06")}),
+    ("Orlando to Miami, Mar 12 (Sat) + 13 (Sun)", {"date": _days("2022-03-12", "2022-03-13")}),
+]
+
+
+@_cases(WEEKDAYS_BESIDE_DAYS)
+def test_weekdays_beside_the_days(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- places: short names
+SHORT_NAMES = [
+    ("bos to dc, 3 nights starting 3/23, me and 2 colleagues", {"org": "Boston", "dest": "Washington"}),
+    ("Bos to Miami March 3-5, 2 people", {"org": "Boston", "dest": "Miami"}),
+    ("from bos to chicago, march 10-12", {"org": "Boston", "dest": "Chicago"}),
+    ("philly to bos march 8-10 solo", {"org": "Philadelphia", "dest": "Boston"}),
+    ("sactown to the bay area 3/5-3/6, me + 2", {"org": "Sacramento", "dest": "San Francisco"}),
+    ("Bay Area from LA, March 4-6, two of us", {"org": "Los Angeles", "dest": "San Francisco"}),
+    ("going to the bay area from sacramento march 11-13", {"dest": "San Francisco"}),
+    ("vegas to bos, march 20-22", {"org": "Las Vegas", "dest": "Boston"}),
+    ("bos → nyc 3/12-3/14", {"org": "Boston", "dest": "New York"}),
+    ("Trip from Bos to Denver March 1-3", {"org": "Boston", "dest": "Denver"}),
+]
+
+
+@_cases(SHORT_NAMES)
+def test_short_names_of_cities(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- studying in a place
+#: "from Seoul but now studying in Los Angeles": where the writer studies now is where the trip starts
+STUDYING_IN = [
+    ("We are 4 friends from Seoul but now studying in Los Angeles. We want to go to San Francisco 3/18-3/20",
+     {"org": "Los Angeles", "dest": "San Francisco", "visiting_city_number": 1}),
+    ("I'm studying in Boston and want to see New York March 4-6", {"org": "Boston", "dest": "New York"}),
+    ("i study in chicago, wanna go to detroit march 10-12", {"org": "Chicago", "dest": "Detroit"}),
+    ("we study in Austin. trip to Houston 3/11-3/13", {"org": "Austin", "dest": "Houston"}),
+    ("Currently studying in Seattle; Portland for March 5-7 please", {"org": "Seattle", "dest": "Portland"}),
+    ("Exchange student from Spain, now studying in Miami, visiting Orlando March 8-10",
+     {"org": "Miami", "dest": "Orlando"}),
+    ("My sister and I are studying in Denver and want to go to Phoenix March 14-16", {"org": "Denver", "dest": "Phoenix"}),
+    ("we're studying at a college in Atlanta, want Savannah march 20-22", {"org": "Atlanta", "dest": "Savannah"}),
+    ("Studying in Philadelphia this year. Going to Washington 3/3-3/5", {"org": "Philadelphia", "dest": "Washington"}),
+    ("I studied in Dallas years ago, now I live in Tulsa, trip to Dallas March 2-4", {"org": "Tulsa", "dest": "Dallas"}),
+]
+
+
+@_cases(STUDYING_IN)
+def test_studying_in_a_place_is_where_the_trip_starts(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a city's name inside a longer name
+#: "from Buffalo (we cross over from Fort Erie)": "Erie" in "Fort Erie" is not the city Erie
+NAME_INSIDE_A_LONGER_NAME = [
+    ("me and the wife, from Buffalo (we cross over from Fort Erie), down to Orlando, March 14-18",
+     {"org": "Buffalo", "dest": "Orlando"}),
+    ("From Detroit (we live in Port Huron actually... no, Detroit) to Chicago March 3-5", {"dest": "Chicago"}),
+    ("Mount Vernon is nice but we start in Seattle and go to Portland March 4-6", {"org": "Seattle", "dest": "Portland"}),
+    ("from Miami to Orlando March 8-10, we drive past Fort Pierce", {"org": "Miami", "dest": "Orlando"}),
+    ("Portland to Seattle March 2-4, my cousin lives in Port Orchard", {"org": "Portland", "dest": "Seattle"}),
+    ("Atlanta to Savannah March 5-7, I grew up near Fort Stewart", {"org": "Atlanta", "dest": "Savannah"}),
+    ("from Denver (I work at Fort Carson) to Phoenix March 12-14", {"org": Right_or_ask("Denver"), "dest": "Phoenix"}),
+    ("Boston to New York March 9-11 then I go back to Cape Cod", {"dest": "New York"}),
+    ("we're in Buffalo near Fort Erie, heading to Boston 3/8-3/10", {"org": "Buffalo", "dest": "Boston"}),
+    ("Houston to Dallas, March 20-22, my husband is stationed at Fort Hood", {"org": "Houston", "dest": "Dallas"}),
+]
+
+
+@_cases(NAME_INSIDE_A_LONGER_NAME)
+def test_a_citys_name_inside_a_longer_name_is_not_the_city(tp, q, want):
+    check(tp, q, **want)
