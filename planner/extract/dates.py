@@ -128,6 +128,12 @@ _END_WEEKDAY = re.compile(rf"{_END_CUES}{_HOME_TO}\s+(?:on\s+)?(?:the\s+|that\s+
 _WEEK_OF = r"\bweek\s+(?:of|starting|beginning|commencing|from)\s+(?:the\s+|on\s+)?"
 _DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN})|{_WEEK_OF})\.?,?\s*$")
 _YEAR = re.compile(r"\b((?:19|20)\d{2})\b")
+#: a trip's length right beside a numeric date makes it the start even with no date word ("2 days, 3/12", "2 nites
+#: 3/19", "Boise 3/7 for 4 days", "3/20 - 3 days")
+_BESIDE_LENGTH = (rf"(?:(?:{NUMBER}|a)[\s-]*(?:days?|weeks?|" + alternation(_T["lengths"]["nights"], boundary=False)
+                  + r")\b|\bweek\b)")
+_LENGTH_BEFORE = re.compile(_BESIDE_LENGTH + r"\s*[,;:-]?\s*$")
+_LENGTH_AFTER = re.compile(r"\s*[,;:-]?\s*(?:for\s+)?" + _BESIDE_LENGTH)
 
 # ---- days named around a dated event ("the wedding is Saturday March 26 ... come Friday, back Sunday")
 _FULL_WD = r"(?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|tues|thurs|weds)"
@@ -404,7 +410,8 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
                 i += 2
                 continue
         # "3/3" alone without a year is too weak, unless a date word stands before it ("leaving 3/7")
-        if not weak and (ra[0].year is not None or len(ra) == 1 or _DATE_CUE_BEFORE.search(s[max(0, a0 - 24):a0])):
+        if not weak and (ra[0].year is not None or len(ra) == 1 or _DATE_CUE_BEFORE.search(s[max(0, a0 - 24):a0])
+                         or _LENGTH_BEFORE.search(s[max(0, a0 - 24):a0]) or _LENGTH_AFTER.match(s, a1)):
             add(_Candidate("single", a0, a1, [[p] for p in ra]))
         i += 1
     # a span of days whose month is named elsewhere in the sentence ("in March: the 6th to the 8th")
@@ -848,7 +855,8 @@ _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=F
 _WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
 #: "4 or 5 days", "4-5 days", "between 3 and 5 days", "4/5 days": a choice of lengths
-_CHOICE_BEFORE = re.compile(rf"(?:\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
+#: (not the day of a date before a dash: "3/20 - 3 days")
+_CHOICE_BEFORE = re.compile(rf"(?:(?<![/.])\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
 _CHOICE_AFTER = re.compile(r"^\s*[,(]?\s*(?:" + alternation([w for w in _L["choice_after"]
                                                               if w not in ("or", "maybe", "perhaps", "possibly", "or maybe")],
                                                              boundary=False) + r"\b|(?:or|maybe|perhaps|possibly|or maybe)\s+"
