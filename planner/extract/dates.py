@@ -261,17 +261,22 @@ def _fix_months(text: Text) -> tuple[Text, list[str]]:
 #: "the day 17 of march", "day 8 march" (the word "day" before the day), "17-mar", "mar-17" (a dash between day and month)
 _DAY_WORD = re.compile(rf"\b(?P<the>the\s+)?day\s+(?=\d{{1,2}}(?:st|nd|rd|th)?\b(?:\s+(?:of\s+)?(?:{_M})\b|"
                        r"(?!\s*(?:days?|nights?|of\s+(?:the|our|my|this)\b|[/.:]\d))))")
+#: a weekday in brackets beside a day ("March 5 (Sat) & 6 (Sun)", "3/11 (Fri) to 3/13 (Sun)")
+_WD_IN_BRACKETS = re.compile(rf"(?<=[\dhtd])\s*\(\s*(?:{_WDN})\.?\s*\)")
 _DASHED_MONTH = re.compile(rf"\b(?:\d{{1,2}}[-/](?={_M}\b)|(?:{_M})-(?=\d{{1,2}}\b(?![-/.]\d)))")
 
 
 def _respell(text: Text) -> Text:
-    """A copy of ``text`` (same length) in which dates written in other languages' orders read as English:
+    """A copy of ``text`` (same length) in which dates written in other languages' orders read as English
+    (and a weekday in brackets beside a day is left out):
     "the day 17 of march" as "the 17 of march", "arriving day 8 march" as "arriving 8 march", "17-mar" and
     "mar-17" as "17 mar" and "mar 17"."""
     s = text.norm
-    if "day" not in s and "-" not in s and "/" not in s:
+    if "day" not in s and "-" not in s and "/" not in s and "(" not in s:
         return text
     chars = list(s)
+    for m in _WD_IN_BRACKETS.finditer(s):  # "March 5 (Sat) & 6 (Sun)" reads as "March 5 & 6"
+        chars[m.start():m.end()] = [" "] * (m.end() - m.start())
     for m in _DAY_WORD.finditer(s):
         if m.group("the") or not re.search(r"\b(?:\d+|a|one|two|three|four|five|six|seven)\s*$", s[:m.start()]):
             # "the day 20" -> "    the 20" (the words move right, the length stays)
@@ -440,7 +445,8 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             add(_Candidate("relspan", m.start(), m.end(), [], match=m))
     for rx in (_WD_SPAN, _WD_LIST):
         for m in rx.finditer(s):
-            if not free(m.start(), m.end()) or re.match(rf"\s*,?\s*(?:the\s+)?\d|\s+(?:{_M})\b", s[m.end():]):
+            # a day after the span dates it ("fri-sun, 3/11"); an amount does not ("sat-sun, 600")
+            if not free(m.start(), m.end()) or re.match(rf"\s*,?\s*(?:the\s+)?\d{{1,2}}(?!\d)|\s+(?:{_M})\b", s[m.end():]):
                 continue
             if rx is _WD_LIST:  # "tuesday and wednesday", "fri, sat and sun": days one after another
                 days = [WEEKDAYS[w] for w in re.findall(_WDN, m.group(0))]
@@ -839,7 +845,9 @@ _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tue
                     r"saturday|sunday|the\s+\d|\d))")
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
-                       + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
+                       + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b"
+                       # "Week in Honolulu", "Chicago to Nashville, week, starting …", "full week in New Orleans"
+                       r"|(?:^|(?<=[.!?;,:])\s*|\b(?:full|whole|entire)\s+)week(?=\s+(?:in|at|away|trip|stay|off|to)\b|\s*,)")
 
 #: "one night" is a length only as a stay ("for one night", "a one-night stay"); else an evening
 #: ("an Italian dinner one night", "friends over one night")
