@@ -24,6 +24,7 @@ it takes back.
 
 from __future__ import annotations
 
+import calendar
 import datetime as _dt
 import re
 from dataclasses import dataclass, field
@@ -79,6 +80,8 @@ _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
     rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL}|{ORDINAL}\s+{ORDINAL})\b{_Y.format('y')}?"
 )
+#: the first or last days of a month: "the first 3 days of March", "the last two days of March"
+_EDGE_DAYS = re.compile(rf"\b(?P<edge>first|1st|last|final)\s+(?P<n>{NUMBER})\s+days\s+(?:of|in)\s+(?P<m>{_M})\b{_Y.format('y')}?")
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
 #: a month and day, then the last day alone: "3/19-20", "3/26 thru 29"
@@ -128,6 +131,12 @@ _END_WEEKDAY = re.compile(rf"{_END_CUES}{_HOME_TO}\s+(?:on\s+)?(?:the\s+|that\s+
 _WEEK_OF = r"\bweek\s+(?:of|starting|beginning|commencing|from)\s+(?:the\s+|on\s+)?"
 _DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN})|{_WEEK_OF})\.?,?\s*$")
 _YEAR = re.compile(r"\b((?:19|20)\d{2})\b")
+#: a day the calendar names, after a start word ("leaving on the ides of March"; not "on": "in Boston on St. Patrick's
+#: Day" is the event, not the start; nor "leaving Christmas week", which is no day)
+NAMED_DAYS: dict[str, tuple[int, int]] = {k: tuple(v) for k, v in _T["named_days"].items()}
+_NAMED_DAY = re.compile(alternation([c for c in _T["cues"]["start"] if c not in ("on", "out", "going", "go on", "going on",
+                                                                              "since")])
+                        + r"(?:\s+on)?\s+(?:the\s+)?(?P<name>" + alternation(NAMED_DAYS, boundary=False) + r")(?![a-z'])(?!\s+(?:week|weekend|break|holidays?|vacation|time|season|period|market|party)\b)")
 #: a trip's length right beside a numeric date makes it the start even with no date word ("2 days, 3/12", "2 nites
 #: 3/19", "Boise 3/7 for 4 days", "3/20 - 3 days")
 _BESIDE_LENGTH = (rf"(?:(?:{NUMBER}|a)[\s-]*(?:days?|weeks?|" + alternation(_T["lengths"]["nights"], boundary=False)
@@ -315,6 +324,13 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             return len(s[:m.start(group)].rstrip(" ,"))
         return m.end()
 
+    for m in _EDGE_DAYS.finditer(s):
+        n, month, y = parse_int(m.group("n")), MONTHS[m.group("m")], year(m, "y")
+        known = y or (ctx.default_year(month, 1) or (today.year, ""))[0]
+        size = calendar.monthrange(known, month)[1]
+        if n and 1 < n <= size and _may_ok(m.group("m"), m, "n"):
+            first = 1 if m.group("edge") in ("first", "1st") else size - n + 1
+            add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, first, y), _Part(month, first + n - 1, y)]]))
     # lists of days: one span from the first to the last ("the 15th, 16th and 17th of March")
     for rx in (_DMY_LIST, _MDY_LIST):
         for m in rx.finditer(s):
@@ -419,6 +435,10 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
                          or _LENGTH_BEFORE.search(s[max(0, a0 - 24):a0]) or _LENGTH_AFTER.match(s, a1)):
             add(_Candidate("single", a0, a1, [[p] for p in ra]))
         i += 1
+    for m in _NAMED_DAY.finditer(s):
+        if free(m.start("name"), m.end("name")):
+            month, day = NAMED_DAYS[re.sub(r"\s+", " ", m.group("name"))]
+            add(_Candidate("single", m.start("name"), m.end("name"), [[_Part(month, day, None)]]))
     # a span of days whose month is named elsewhere in the sentence ("in March: the 6th to the 8th")
     for m in _DAY_SPAN.finditer(s):
         if not free(m.start(), m.end()):

@@ -242,3 +242,9 @@ NAME_INSIDE_A_LONGER_NAME = [
 @_cases(NAME_INSIDE_A_LONGER_NAME)
 def test_a_citys_name_inside_a_longer_name_is_not_the_city(tp, q, want):
     check(tp, q, **want)
+
+
+@pytest.mark.parametrize("q", ["leaving Christmas week, 3 days, Denver to Phoenix", "from christmas break for 3 days, Boston to Miami",
+                               "we'll be in Boston on St. Patrick's Day, 3 days, from New York"])
+def test_a_named_day_that_is_no_start_is_asked(tp, q):
+    check(tp, q, date=ASK)
