@@ -9,6 +9,7 @@ exactly (see tests/extract/test_classes.py).
 from __future__ import annotations
 
 import pytest
+from tripsmt.planner.extract import parse_request
 
 from tests.extract.test_classes import ASK, Right_or_ask, _cases, _days, check
 
@@ -248,3 +249,10 @@ def test_a_citys_name_inside_a_longer_name_is_not_the_city(tp, q, want):
                                "we'll be in Boston on St. Patrick's Day, 3 days, from New York"])
 def test_a_named_day_that_is_no_start_is_asked(tp, q):
     check(tp, q, date=ASK)
+
+
+@pytest.mark.parametrize("q", ["Tampa Bay to Miami? no, from Orlando to Miami March 3-5",
+                               "a room with a view of the bay, Seattle to Portland March 3-5"])
+def test_the_bay_as_a_word_is_no_san_francisco(tp, q):
+    r = parse_request(q, tp)
+    assert r.fields["dest"].value != "San Francisco" and r.fields["org"].value != "San Francisco"
