@@ -84,6 +84,14 @@ _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next"
                      "back", "mid", "early", "late", "over", "2ppl", "ppl", "people", "fam", "family"})
 _MONTH_OR_DAY = frozenset(table("dates")["months"]) | frozenset(table("dates")["weekdays"])
 PARTIAL_NOT = frozenset(_T["partial_names"]["not_words"])
+#: first words of longer names ("Fort Erie", "Port Huron", "Mount Vernon"): a city's name right after one is part of
+#: a place the database does not have, not the city
+LONGER_NAME_HEADS = frozenset(_T["longer_names"]["heads"])
+
+
+def _after_head(toks, i: int) -> bool:
+    """Whether the word at ``i`` follows the first word of a longer name ("Fort Erie")."""
+    return i > 0 and toks[i - 1].key in LONGER_NAME_HEADS and re.fullmatch(r"[ \t-]*", toks[i].gap) is not None
 
 
 def in_slot(text: Text, start: int, end: int) -> bool:
@@ -351,6 +359,8 @@ class Gazetteer:
                             and not self._from_place(toks, i + n, text):
                         continue
                     return Mention((place,), start, end, surface, kind=kind), n
+                if _after_head(toks, i):
+                    continue  # "Fort Erie" is not Erie
                 places = tuple(sorted(self._index[key], key=lambda p: p.kind))  # city before state
                 if (n == 1 and key[0] in COMMON_WORDS and not surface[:1].isupper()
                         and not re.search(r"\b(from|to|in|visit|visiting)\s*$", text.norm[:start])
@@ -401,7 +411,7 @@ class Gazetteer:
                 i + 1 < len(toks) and in_slot(text, toks[i + 1].start, toks[i + 1].end)
                 and re.fullmatch(r"[ \t-]*", toks[i + 1].gap) is not None)
             capital = tok.raw[:1].isupper()
-            if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES
+            if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES or _after_head(toks, i)
                     or not (capital or cued or tok.key in self._joined)):
                 i += 1
                 continue

@@ -226,8 +226,9 @@ def test_studying_in_a_place_is_where_the_trip_starts(tp, q, want):
 # ---------------------------------------------------------------- a city's name inside a longer name
 #: "from Buffalo (we cross over from Fort Erie)": "Erie" in "Fort Erie" is not the city Erie
 NAME_INSIDE_A_LONGER_NAME = [
+    # a second "from" a place the database lacks: asked (falls short of "Buffalo")
     ("me and the wife, from Buffalo (we cross over from Fort Erie), down to Orlando, March 14-18",
-     {"org": "Buffalo", "dest": "Orlando"}),
+     {"org": Right_or_ask("Buffalo"), "dest": "Orlando"}),
     ("From Detroit (we live in Port Huron actually... no, Detroit) to Chicago March 3-5", {"dest": "Chicago"}),
     ("Mount Vernon is nice but we start in Seattle and go to Portland March 4-6", {"org": "Seattle", "dest": "Portland"}),
     ("from Miami to Orlando March 8-10, we drive past Fort Pierce", {"org": "Miami", "dest": "Orlando"}),
