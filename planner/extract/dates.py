@@ -905,8 +905,9 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
     kept = []
     for f in found:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
-        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head):
-            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day"
+        if (_NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head)
+                or text.in_past_trip(f.span.start)):
+            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day", "last trip … for 4 days"
         kept.append(f)
     for f in kept:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]

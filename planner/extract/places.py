@@ -106,6 +106,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
+    if text.in_past_trip(mention.start):  # "Last yr we blew 4 grand in Vegas. This time …"
+        return "none", "a past trip"
     if _PAST_AFTER.match(tail) and not re.search(r"\b(?:moved|relocated)\s+(?:in\s*)?to\s*$", head):
         # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip (not "moved to X last fall")
         return "none", "a past trip"

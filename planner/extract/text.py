@@ -41,6 +41,12 @@ CORRECTION = re.compile(
     r"|,\s*(?:no|er|erm|um|uh)\s*,\s*")
 
 
+_PAST = table("text")["past_trip"]
+#: a sentence that opens on a past trip ("Last yr we …", "Hey so last trip to …"), and the words that turn to this one
+_PAST_OPENER = re.compile(r"^\W*(?:" + alternation(_PAST["fillers"]) + r"[\s,!]+)*" + alternation(_PAST["openers"]))
+_PAST_TURN = re.compile(alternation(_PAST["turns"]))
+
+
 @dataclass(frozen=True)
 class Correction:
     """What a self-correction takes back (``before``: from its sentence's start to the marker) and
@@ -139,6 +145,12 @@ class Text:
             b = self.sentence_of(m.end())[1] if m.end() < len(self.norm) else len(self.norm)
             out.append(Correction((a, m.start()), (m.end(), max(b, m.end()))))
         return out
+
+    def in_past_trip(self, pos: int) -> bool:
+        """Whether ``pos`` lies in a sentence about a past trip, before any words that turn to this one."""
+        a, _b = self.sentence_of(pos)
+        opener = _PAST_OPENER.match(self.norm, a)
+        return opener is not None and opener.end() <= pos and not _PAST_TURN.search(self.norm, opener.end(), pos)
 
     def taken_back(self, start: int) -> Correction | None:
         """The correction that takes back what stands at ``start``, if any."""

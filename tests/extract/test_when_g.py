@@ -257,3 +257,36 @@ def test_a_named_day_that_is_no_start_is_asked(tp, q):
 def test_the_bay_as_a_word_is_no_san_francisco(tp, q):
     r = parse_request(q, tp)
     assert r.fields["dest"].value != "San Francisco" and r.fields["org"].value != "San Francisco"
+
+
+# ---------------------------------------------------------------- a sentence about a past trip
+#: "Last yr we blew 4 grand in Vegas lol. This time it's Phoenix to San Diego": the places and the length of a sentence
+#: that opens on a past trip are not this trip's
+PAST_TRIP_SENTENCE = [
+    ("Last yr we blew 4 grand in Vegas lol. This time it's Phoenix to San Diego, the 4 of us, March 18-21",
+     {"org": "Phoenix", "dest": "San Diego", "visiting_city_number": 1}),
+    ("Hey so last trip to San Antonio cost us like $1900 for 4 days. This time we're going to El Paso from San Antonio, "
+     "3 days from 3/24", {"days": 3, "date": _days("2022-03-24", "2022-03-26"), "dest": "El Paso"}),
+    ("Last time we did 5 days in Miami. Now: Orlando from Atlanta, 3 days starting March 10",
+     {"dest": "Orlando", "days": 3}),
+    ("last year we spent a week in Denver and loved it. this year Phoenix from Dallas, march 4-6",
+     {"dest": "Phoenix", "org": "Dallas", "days": 3}),
+    ("Our last trip was 4 nights in Nashville. We want Memphis from Atlanta, March 8-10",
+     {"dest": "Memphis", "days": 3}),
+    ("The last time we went to Chicago it rained for 3 days. Detroit from Cleveland, 2 days from March 5",
+     {"dest": "Detroit", "days": 2}),
+    ("Previously we went to Boston for 5 days. Going to New York from Philadelphia, March 12-14",
+     {"dest": "New York", "days": 3}),
+    ("A few years ago we drove to Savannah for a week. Charleston from Atlanta this time, March 2-4",
+     {"dest": "Charleston", "days": 3}),
+    ("Last summer: 6 days in Seattle. This time Portland from Boise, 3 days starting March 20",
+     {"dest": "Portland", "days": 3}),
+    ("lol last yr was 4 days in tampa. this time miami from orlando, 3 days from march 15", {"dest": "Miami", "days": 3}),
+    # a sentence about last year's trip that also states this one's asks rather than dropping it
+    ("Last year we went to Dallas, but this time Houston from Austin for 3 days, March 3", {"dest": "Houston", "days": 3}),
+]
+
+
+@_cases(PAST_TRIP_SENTENCE)
+def test_a_sentence_about_a_past_trip_gives_no_place_or_length(tp, q, want):
+    check(tp, q, **want)
