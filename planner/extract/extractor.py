@@ -194,7 +194,9 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere
+        uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere or chosen.guess
+        if chosen.guess and chosen.cue == "maybe":
+            notes.append(f"'maybe {chosen.surface}': is {chosen.name} the destination?")
         if inside is not None and count is None:
             uncertain = True
             notes.append(f"{inside.surface!r} is the one city named in {inside.of_kind('city').state}: "

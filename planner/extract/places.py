@@ -322,6 +322,10 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_org = "org", "first place named", True
 
 
+#: the words between a stated start and a place that hedge it as the destination ("from Orlando, maybe Savannah?")
+_HEDGE = re.compile(r"[\s,.\u2026-]*(?:maybe|perhaps|possibly|probably)\s+(?:to\s+)?")
+
+
 def mark_undecided(text: Text, mentions: list[Mention]) -> None:
     """Places the request has not chosen between: "haven't decided between Los Angeles and San Diego",
     "whether we'll leave from Portland or from Eugene", "Austin or Dallas?" (asked, never picked)."""
@@ -330,6 +334,10 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         s0 = text.sentence_of(a.start)[0]
         head = text.norm[s0:a.start]
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
+        if a.role == "org" and b.role in (None, "dest") and _HEDGE.fullmatch(gap):
+            # "from Orlando, maybe Savannah?": the destination is hedged (to confirm), the start stays
+            b.role, b.cue, b.guess = "dest", b.cue or "maybe", True
+            continue
         choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus|maybe|perhaps|possibly)\b(?!\s+rather)[^.;!?,]{0,40}", gap)
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
             a.undecided = b.undecided = True

@@ -290,3 +290,27 @@ PAST_TRIP_SENTENCE = [
 @_cases(PAST_TRIP_SENTENCE)
 def test_a_sentence_about_a_past_trip_gives_no_place_or_length(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a hedged destination after a stated start
+#: "from Orlando, maybe Savannah?": "maybe" hedges the destination; it is no choice between the start and it
+HEDGED_DESTINATION = [
+    ("hubby and I want to escape for a few nights, from Orlando, maybe Savannah? 3/18-3/20", "Orlando", "Savannah"),
+    ("from Denver, perhaps Phoenix, March 4-6, two of us", "Denver", "Phoenix"),
+    ("leaving Boston, possibly New York, March 10-12", "Boston", "New York"),
+    ("we start in Atlanta, maybe Nashville?? march 3-5", "Atlanta", "Nashville"),
+    ("from austin maybe houston, 3/11-3/13", "Austin", "Houston"),
+    ("From Seattle, maybe Portland, 3 days starting March 8", "Seattle", "Portland"),
+    ("out of Chicago, perhaps Detroit?, March 14-16, solo", "Chicago", "Detroit"),
+    ("Departing from Miami, maybe Orlando. March 20-22", "Miami", "Orlando"),
+    ("from Dallas... maybe San Antonio? March 1-3", "Dallas", "San Antonio"),
+    ("Coming from Tampa, possibly Atlanta, march 25-27", "Tampa", "Atlanta"),
+]
+
+
+@pytest.mark.parametrize("q, org, dest", HEDGED_DESTINATION, ids=[r[0][:48] for r in HEDGED_DESTINATION])
+def test_a_hedged_destination_is_read_and_confirmed_and_the_start_stays(tp, q, org, dest):
+    r = parse_request(q, tp)
+    o, d = r.fields["org"], r.fields["dest"]
+    assert o.value == org and not (o.uncertain or o.missing), o
+    assert d.value == dest and d.uncertain, d
