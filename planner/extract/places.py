@@ -60,9 +60,13 @@ _ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
                          r"nights?)\b)")
+#: the writer introduced by name ("I am Lucia from Florence", "this is dan from boston", "I'm Mei Ling from Seattle"):
+#: a name is no verb ("I'm flying from"), nor a word such as "back" or "just"
+_NAME = r"(?!(?:back|off|home|here|away|out|just|also|now|currently|still|only|not|so|a|an|the|from|done)\b)[a-z][a-z'-]*"
+_NAMED_WRITER = rf"\b(?:i\s+am|i'm|im|this\s+is|my\s+name\s+is|my\s+name's|name's|it's|its)\s+(?!\w+ing\b){_NAME}(?:\s+{_NAME})?"
 #: "a couple from Melbourne", "Hello from Melbourne": where people are from (the start only when nothing else is)
 _HOME_BEFORE = re.compile(r"(?:\b(?:" + "|".join(re.escape(w).replace(r"\ ", r"\s+") for w in sorted(
-    _T["home"]["before"], key=len, reverse=True)) + r")|\d|\))[\s,!]*$")
+    _T["home"]["before"], key=len, reverse=True)) + r")|\d|\)|" + _NAMED_WRITER + r")[\s,!]*$")
 #: a date just before "from" ("Still March 19-23 from Philly"): its number is no head count ("4 of us from …")
 _DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|nov|dec)[a-z]*\.?\s+\d{1,2}(?:st|nd|rd|th)?"
                           r"(?:\s*(?:-|–|to|through|thru|until|till)\s*\d{1,2}(?:st|nd|rd|th)?)?[\s,]*$|\d{1,2}/\d{1,2}[\s,]*$")

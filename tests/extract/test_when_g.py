@@ -314,3 +314,29 @@ def test_a_hedged_destination_is_read_and_confirmed_and_the_start_stays(tp, q, o
     o, d = r.fields["org"], r.fields["dest"]
     assert o.value == org and not (o.uncertain or o.missing), o
     assert d.value == dest and d.uncertain, d
+
+
+# ---------------------------------------------------------------- the writer introduced by name "from" a place
+#: "I am Lucia from Florence, in Italy … I come from Miami": where the writer introduces themselves from is where they
+#: are from; the trip starts where the request says it does
+NAMED_WRITER_FROM = [
+    ("Hi, I am Lucia from Florence, in Italy. I visit my cousin in Sarasota, I come from Miami, 10-14 March.",
+     {"org": "Miami", "dest": "Sarasota"}),
+    ("Hello, this is Tom from Chicago; we fly from Detroit to Boston March 3-5", {"org": "Detroit", "dest": "Boston"}),
+    ("I'm Priya from Houston but I'm leaving from Dallas to go to Austin, March 8-10", {"org": "Dallas", "dest": "Austin"}),
+    ("My name is Karl from Denver. I start in New York and go to Washington March 12-14", {"org": "New York"}),
+    ("It's Jake from Atlanta, I need Nashville from Memphis March 2-4", {"org": "Memphis", "dest": "Nashville"}),
+    ("I am Ahmed from Miami and I depart from Orlando to Atlanta March 9-11", {"org": "Orlando", "dest": "Atlanta"}),
+    ("Hey, I'm Sofia from Denver. Trip from Phoenix to Las Vegas, March 15-17", {"org": "Phoenix", "dest": "Las Vegas"}),
+    ("this is dan from boston, going from new york to philadelphia march 20-22", {"org": "New York",
+                                                                                 "dest": "Philadelphia"}),
+    ("I am Lucia from Florence, Italy; flying out of Miami to Key West, March 10-12", {"org": "Miami"}),
+    ("Hi! I'm Mei Ling from Seattle, my trip goes from Portland to Boise, March 5-7", {"org": "Portland", "dest": "Boise"}),
+    # nothing else says where the trip starts: where the writer is from, to confirm
+    ("Hi, I'm Jake from Atlanta, want to go to Nashville March 2-4", {"org": Right_or_ask("Atlanta"), "dest": "Nashville"}),
+]
+
+
+@_cases(NAMED_WRITER_FROM)
+def test_the_writer_introduced_from_a_place_is_where_they_are_from(tp, q, want):
+    check(tp, q, **want)
