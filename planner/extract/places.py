@@ -232,6 +232,8 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
         m.role, m.cue = _cue(text, m)
+        if m.role == "dest" and _ARRIVED_IN.search(text.norm[max(0, m.start - 24):m.start]) and _THEN_ON.match(text.norm, m.end):
+            m.role, m.cue, m.guess = "org", "arrive in … then on to", True  # "we arrive in New York and we go to Boston"
         if m.role == "none":
             m.role, m.cue = "none", m.cue
         # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
@@ -326,6 +328,9 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_org = "org", "first place named", True
 
 
+#: arriving in a place, then going on to another: the start, to confirm (places.toml [arrival])
+_ARRIVED_IN = re.compile(alternation(_T["arrival"]["cues"]) + r"\s+(?:the\s+)?$")
+_THEN_ON = re.compile(r"[\s,;]*" + alternation(_T["arrival"]["then_on"]))
 #: the words between a stated start and a place that hedge it as the destination ("from Orlando, maybe Savannah?")
 _HEDGE = re.compile(r"[\s,.\u2026-]*(?:maybe|perhaps|possibly|probably)\s+(?:to\s+)?")
 

@@ -340,3 +340,29 @@ NAMED_WRITER_FROM = [
 @_cases(NAMED_WRITER_FROM)
 def test_the_writer_introduced_from_a_place_is_where_they_are_from(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- arriving in one place, then going on to another
+#: "we arrive in New York and we go to Boston": where visitors arrive, then go on from, is where the trip starts (to
+#: confirm)
+ARRIVE_THEN_ON = [
+    ("Hi, we are 5 friends from Milano, we arrive in New York and we go to Boston from 14 march to 17 march",
+     {"org": "New York", "dest": "Boston", "visiting_city_number": 1}),
+    ("We arrive in Chicago and then go to Detroit March 3-5", {"org": "Chicago", "dest": "Detroit"}),
+    ("arriving in miami, then heading to orlando march 8-10", {"org": "Miami", "dest": "Orlando"}),
+    ("I land in Seattle and I go on to Portland, March 4-6", {"org": "Seattle", "dest": "Portland"}),
+    ("We fly into Denver and drive to Phoenix? no, we go to Colorado Springs March 12-14",
+     {"org": Right_or_ask("Denver")}),
+    ("landing in Atlanta, then we travel to Savannah, 3/20-3/22", {"org": "Atlanta", "dest": "Savannah"}),
+    ("We arrive at Boston and after that go to New York March 2-4", {"org": "Boston", "dest": "New York"}),
+    ("my parents arrive in Houston and then go to Austin March 5-7", {"org": "Houston", "dest": "Austin"}),
+    ("Arriving in Los Angeles, and from there to San Diego, March 18-20", {"org": "Los Angeles", "dest": "San Diego"}),
+    ("we will arrive in Dallas and will go to San Antonio 3/9-3/11", {"org": "Dallas", "dest": "San Antonio"}),
+    # arriving in a place with no going on stays the destination
+    ("We arrive in Boston on March 3 and leave March 5, coming from Chicago", {"org": "Chicago", "dest": "Boston"}),
+]
+
+
+@_cases(ARRIVE_THEN_ON)
+def test_arriving_in_a_place_then_going_on_starts_the_trip_there(tp, q, want):
+    check(tp, q, **want)
