@@ -169,7 +169,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
             note = "; ".join(x for x in (note, f"{org.surface!r} is the only other city named: read as where the trip "
                                                "starts") if x)
         fields["org"] = Field("org", org.of_kind("city").name, "extractor", _evidence(t, org),
-                              org.fuzzy or org.guess or org.elsewhere, note)
+                              (org.fuzzy and not org.slip) or org.guess or org.elsewhere, note)
     elif orgs:
         m = orgs[0]
         problems.append(RequestIssue("org", f"{m.surface!r} is a state; a trip starts from a city",
@@ -194,7 +194,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         ctx.dest_kind = kind
         place = chosen.of_kind(kind) or chosen.places[0]
         notes = [x for x in (_place_note(chosen), note) if x]
-        uncertain = chosen.fuzzy or bool(note) or chosen.elsewhere or chosen.guess
+        uncertain = (chosen.fuzzy and not chosen.slip) or bool(note) or chosen.elsewhere or chosen.guess
         if chosen.guess and chosen.cue == "maybe":
             notes.append(f"'maybe {chosen.surface}': is {chosen.name} the destination?")
         if inside is not None and count is None:

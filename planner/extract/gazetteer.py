@@ -118,6 +118,7 @@ class Mention:
     end: int
     surface: str
     fuzzy: bool = False  # a near spelling ("Chicgo")
+    slip: bool = False  # a near spelling sure enough to read without asking (see Gazetteer._sure_slip)
     kind: str | None = None  # forced by an alias or a qualifier ("New York state", "NYC")
     qualifier: str | None = None  # "Charlotte in North Carolina": the state that qualified it
     role: str | None = None  # "org" | "dest", set by places.assign_roles
@@ -397,6 +398,19 @@ class Gazetteer:
         nxt = toks[i + 1].key
         return nxt in _FOLLOW or nxt in _MONTH_OR_DAY or not nxt.isalpha()
 
+    def _sure_slip(self, words: str, key: tuple[str, ...], text: Text, start: int, end: int) -> bool:
+        """A misspelt name read without asking ("Pheonix to Albequerque", "from Tallahasee"): seven letters or more,
+        one slip (a letter left out, added, changed, or two swapped) from the name, no other name of the database
+        within two, and in a route's slot (after "from"/"to"/an arrow, or before "to"/an arrow)."""
+        name = " ".join(key)
+        if len(words.replace(" ", "")) < 7 or DamerauLevenshtein.distance(words, name, score_cutoff=2) > 1:
+            return False
+        if any(other != key and DamerauLevenshtein.distance(words, " ".join(other), score_cutoff=3) <= 2
+               for keys in self._keys_by_len.values() for other in keys):
+            return False
+        return bool(re.search(r"(?:\b(?:from|frm|to)|->|=>|>)\s*$", text.norm[max(0, start - 8):start])
+                    or re.match(r"\s*(?:to\b|->|=>|>)", text.norm[end:end + 5]))
+
     def _fuzzy(self, toks: list[_Tok], found: list[Mention], text: Text) -> None:
         """Near spellings of names for words no exact match took."""
         taken = [(m.start, m.end) for m in found]
@@ -481,6 +495,8 @@ class Gazetteer:
             _, n, key = best
             start, end = toks[i].start, toks[i + n - 1].end
             places = tuple(sorted(self._index[key], key=lambda p: p.kind))
-            found.append(Mention(places, start, end, text.raw[start:end], fuzzy=True))
+            words = " ".join(t.key for t in toks[i:i + n])
+            found.append(Mention(places, start, end, text.raw[start:end], fuzzy=True,
+                                 slip=self._sure_slip(words, key, text, start, end)))
             taken.append((start, end))
             i += n

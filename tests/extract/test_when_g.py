@@ -366,3 +366,36 @@ ARRIVE_THEN_ON = [
 @_cases(ARRIVE_THEN_ON)
 def test_arriving_in_a_place_then_going_on_starts_the_trip_there(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a city misspelt by one slip, in a route
+#: "Pheonix to Albequerque", "frm chicgo to milwakee": a name of seven letters or more one slip (a letter left out,
+#: added, changed or two swapped) from exactly one city of the database, in a route's slot, is that city: read and
+#: said, not asked. Shorter words, two slips, or two cities near stay asked.
+ONE_SLIP_IN_A_ROUTE = [
+    ("Pheonix to Albequerque, march 2-4, 2 ppl, 600", {"org": "Phoenix", "dest": "Albuquerque"}),
+    ("from Tallahasee to Gainsville, 3/19-3/20, just me", {"org": "Tallahassee", "dest": "Gainesville"}),
+    ("Las Vagas to Los Angelas, mar 15-17, me and 3 friends", {"org": "Las Vegas", "dest": "Los Angeles"}),
+    ("Milwakee to Minneaplis 3/18-3/20 me and the hubs", {"org": "Milwaukee", "dest": "Minneapolis"}),
+    ("Philly to Savanah, Mar 5th to 10th", {"dest": "Savannah"}),
+    ("from nashvile to memphis march 3-5", {"org": "Nashville"}),
+    ("clevland to detroit, march 8-10, solo", {"org": "Cleveland"}),
+    ("Denver to Sacremento March 12-14, two of us", {"dest": "Sacramento"}),
+    ("going from Lousville to Chicago 3/4-3/6", {"org": "Louisville"}),
+    ("Jacksonvile to Atlanta, March 20-22", {"org": "Jacksonville"}),
+    ("Boston → Philadelpia, march 1-3", {"dest": "Philadelphia"}),
+    ("from Charlote to Raleigh march 9-11", {"org": "Charlotte"}),
+    # too short, two slips, or not in a route: asked
+    ("frm chicgo to Milwaukee march 15-16", {"org": ASK}),
+    ("cincinatti to Pittsburgh 3/17-3/19", {"org": ASK}),
+    ("we loved Pheonix last time; Tucson to San Diego March 9-11", {"org": "Tucson"}),
+]
+
+
+@_cases(ONE_SLIP_IN_A_ROUTE)
+def test_a_city_one_slip_off_in_a_route_is_read_without_asking(tp, q, want):
+    check(tp, q, **want)
+    r = parse_request(q, tp)
+    for name, v in want.items():
+        if v != ASK:
+            assert not r.fields[name].uncertain, f"{name}: {r.fields[name].note}"
