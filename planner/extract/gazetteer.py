@@ -69,6 +69,12 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
     return out
 
 
+@cache
+def _airport_towns() -> frozenset[tuple[str, ...]]:
+    """The name keys of every town with an airport (a written name that is one is a real place, never a slip)."""
+    return frozenset(key for rows in _airports().values() for key, *_ in rows if key)
+
+
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
 _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of|(?:trip|go|going|back|heading|fly|get)\s+2)|"
                           r"->|=>|>)\s*$")
@@ -401,10 +407,12 @@ class Gazetteer:
     def _sure_slip(self, words: str, key: tuple[str, ...], text: Text, start: int, end: int) -> bool:
         """A misspelt name read without asking ("Pheonix to Albequerque", "from Tallahasee"): seven letters or more,
         one slip (a letter left out, added, changed, or two swapped) from the name, no other name of the database
-        within two, and in a route's slot (after "from"/"to"/an arrow, or before "to"/an arrow)."""
+        within two, no town of its own (an airport's town: "Greeneville" is not Greenville), and in a route's slot (after "from"/"to"/an arrow, or before "to"/an arrow)."""
         name = " ".join(key)
         if len(words.replace(" ", "")) < 7 or DamerauLevenshtein.distance(words, name, score_cutoff=2) > 1:
             return False
+        if tuple(words.split()) in _airport_towns():
+            return False  # "Salinas" is a town of its own, not a slip for Salina
         if any(other != key and DamerauLevenshtein.distance(words, " ".join(other), score_cutoff=3) <= 2
                for keys in self._keys_by_len.values() for other in keys):
             return False

@@ -389,6 +389,9 @@ ONE_SLIP_IN_A_ROUTE = [
     ("frm chicgo to Milwaukee march 15-16", {"org": ASK}),
     ("cincinatti to Pittsburgh 3/17-3/19", {"org": ASK}),
     ("we loved Pheonix last time; Tucson to San Diego March 9-11", {"org": "Tucson"}),
+    # a town of its own one slip from a city of the database is no slip: asked
+    ("Greeneville to Nashville, March 3-5, two of us", {"org": ASK}),
+    ("from Salinas to San Diego march 8-10", {"org": ASK}),
 ]
 
 
