@@ -46,6 +46,10 @@ _NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?!\d)(?:k\b|(?P<ord>st|n
 #: ages ("kids are 1 and 4", "I'm 16", "(ages 10 and 12)", "5-year-old") and restatements ("four (4)"): no field
 _AGE_N = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|" \
          r"seventeen|eighteen|nineteen)"
+#: an ordinal after a possessive is an age or an anniversary ("it's Dan's 30th", "my parents' 40th", "our 25th"), not
+#: after "it's"/"that's" ("it's 30th march"), nor before "of" ("my 30th of March")
+_OCCASION = re.compile(r"(?:(?<!\bit)(?<!\bthat)(?<!\bwhat)(?<!\bthere)(?<!\bhere)(?<!\blet)'s|s'|\b(?:my|our|her|his|their|your))"
+                       r"\s+(?P<n>\d{1,3}(?:st|nd|rd|th))\b(?!\s+of\b)")
 _AGES = re.compile(rf"\b(?:is|are|r|aged?|ages|turned|turning|she's|he's|they're|shes|hes|theyre|who's|who are|who is|"
                    rf"i'm|im|i am)\s+(?:(?:all|now|both|only|just)\s+)?(?:aged\s+)?"
                    rf"{_AGE_N}(?:\s*(?:,|and|&|or|-|to)\s*{_AGE_N})*\b\+?"
@@ -137,6 +141,7 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
     taken_back = [Span(*c.before) for c in t.corrections]
     ages = [Span(m.start(), m.end()) for m in _AGES.finditer(t.norm)]
     ages += [Span(m.end() - 3, m.end() - 2) for m in _TWO_FOR_TO.finditer(t.norm)]  # "2" for "to": no number
+    ages += [Span(m.start("n"), m.end("n")) for m in _OCCASION.finditer(t.norm)]  # "Dan's 30th": an age, no date
     restated = [Span(m.start(), m.end()) for m in re.finditer(r"\b[a-z]+\s*\(\s*\d+\s*\)", t.norm)]
     dates = out["date"].value
     first = _dt.date.fromisoformat(dates[0]) if dates else None

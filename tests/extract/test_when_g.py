@@ -402,3 +402,33 @@ def test_a_city_one_slip_off_in_a_route_is_read_without_asking(tp, q, want):
     for name, v in want.items():
         if v != ASK:
             assert not r.fields[name].uncertain, f"{name}: {r.fields[name].note}"
+
+
+# ---------------------------------------------------------------- an age or anniversary said as an ordinal
+#: "it's Dan's 30th", "my parents' 40th": an ordinal after a possessive is an age or an anniversary, no date that
+#: contradicts the trip's
+ORDINAL_OCCASION = [
+    "the whole crew of us is 6, leaving Columbus for Nashville fri mar 25 thru sun mar 27. it's Dan's 30th",
+    "Booking a surprise for my parents' 40th: Boston to Portland, March 19-21, just the 2 of them",
+    "for my 21st! Chicago to Las Vegas March 10-12, me and 3 friends",
+    "Our 25th anniversary: Denver to Phoenix, March 4-6, my wife and I",
+    "Celebrating her 50th, Miami to Orlando March 14-16, the two of us",
+    "it's my husband's 60th, Atlanta to Savannah March 7-9, 2 people",
+    "Tampa to Miami March 18-20 for Jake's 18th, 4 of us",
+    "his 40th birthday trip, Austin to Houston, March 2-4, me and him",
+    "Seattle to Portland March 11-13 for our 10th, 2 people",
+    "our daughter's 16th: Dallas to San Antonio March 20-22, 3 of us",
+]
+
+
+@pytest.mark.parametrize("q", ORDINAL_OCCASION, ids=[q[:48] for q in ORDINAL_OCCASION])
+def test_an_ordinal_after_a_possessive_is_no_date(tp, q):
+    f = parse_request(q, tp).fields["date"]
+    assert f.value is not None and not f.uncertain, f.note
+
+
+@pytest.mark.parametrize("q", ["Chicago to Detroit March 10-12, it's 30th march for my sister's wedding though",
+                               "Miami to Orlando March 14-16; that's 20th? no, the 14th"])
+def test_an_ordinal_after_it_s_or_that_s_still_bears_on_the_dates(tp, q):
+    f = parse_request(q, tp).fields["date"]
+    assert f.uncertain or f.missing, f.value
