@@ -87,7 +87,10 @@ _NOT_NAMES = frozenset({"I", "March", "April", "May", "June", "July", "August", 
                         "Please", "Airbnb", "Italian", "Chinese", "Mexican", "Indian", "French", "American",
                         "Mediterranean", "Easter", "Christmas", "Thanksgiving", "Spring", "Summer", "Total", "Budget",
                         "Dates", "Route", "Travelers", "Travellers", "People", "Origin", "Destination", "Each", "Both",
-                        "Mom", "Dad", "Just", "Then", "Also", "Any", "All", "No", "Yes", "One", "Two", "Three"})
+                        "Mom", "Dad", "Just", "Then", "Also", "Any", "All", "No", "Yes", "One", "Two", "Three",
+                        # weekdays as people shorten them, and the writer with a verb ("Tues 3/8", "I've always wanted")
+                        "Mon", "Tue", "Tues", "Wed", "Weds", "Thu", "Thur", "Thurs", "Fri", "Sat", "Sun", "I've", "I'm",
+                        "I'd", "I'll", "We've", "We're", "We'd", "We'll"})
 
 
 def _free(span: Span, used: list[Span]) -> bool:
@@ -183,7 +186,7 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
     if not t.all_lower and not t.shouting:
         for m in _SLOT_NAME.finditer(t.raw):
             span = Span(m.start(1), m.end(1))
-            word = m.group(1).split()[0]
+            word = m.group(1).split()[0].rstrip(".").replace("\u2019", "'")  # "in March." is a month
             if word in _NOT_NAMES or not _free(span, names) or not _free(span, used) or not _free(span, taken_back):
                 continue
             cue = t.norm[m.start():m.start(1)].strip()

@@ -432,3 +432,26 @@ def test_an_ordinal_after_a_possessive_is_no_date(tp, q):
 def test_an_ordinal_after_it_s_or_that_s_still_bears_on_the_dates(tp, q):
     f = parse_request(q, tp).fields["date"]
     assert f.uncertain or f.missing, f.value
+
+
+# ---------------------------------------------------------------- words that are no place, in a place's slot
+#: "Dallas → Austin, Tues 3/8", "4 days in March.", "I've always wanted to go to Charleston": a weekday, a month or a
+#: pronoun where a place could stand is no place the database lacks (the destination read is not asked for it)
+NO_PLACE_WORDS = [
+    ("Quick note b4 my 2pm: Dallas → Austin, Tues 3/8 – Thurs 3/10, 3 ppl", "Austin"),
+    ("hey, can you find something Chicago → Nashville for me and hubby? 4 days in March. 2 grand", "Nashville"),
+    ("We're in Charlotte and I've always wanted to go to Charleston, March 4-6", "Charleston"),
+    ("From Lubbock out to El Paso, Thurs the 10th of March to Sunday the 13th", "El Paso"),
+    ("Denver to Phoenix, Friday March 4 to Sunday March 6", "Phoenix"),
+    ("Boston to New York in April. April 8-10 to be exact", "New York"),
+    ("We're in Tampa and I'm dying to go to Miami, March 12-14", "Miami"),
+    ("Seattle → Portland, Weds 3/9 to Fri 3/11", "Portland"),
+    ("Austin to Houston. Sat 3/5 - Mon 3/7. Two of us", "Houston"),
+    ("We live in Reno and we've never been to Las Vegas, March 20-22", "Las Vegas"),
+]
+
+
+@pytest.mark.parametrize("q, dest", NO_PLACE_WORDS, ids=[r[0][:48] for r in NO_PLACE_WORDS])
+def test_a_weekday_a_month_or_a_pronoun_is_no_unknown_place(tp, q, dest):
+    f = parse_request(q, tp).fields["dest"]
+    assert f.value == dest and not f.uncertain, f.note
