@@ -228,6 +228,22 @@ def force_kinds(text: Text, mentions: list[Mention]) -> None:
             m.kind = "city"
 
 
+def _seen_from_where_they_sleep(text: Text, mentions: list[Mention]) -> None:
+    """ "I want to see Niagara Falls but I sleep in Buffalo": the place they sleep in is where the trip goes; one they
+    only see from there, in the same sentence and joined to it by "but", is no place of the trip."""
+    for m in mentions:
+        if m.role not in (None, "dest") or not _SLEEP_IN.search(text.norm[max(0, m.start - 30):m.start]):
+            continue
+        m.role = "dest"
+        s0, s1 = text.sentence_of(m.start)
+        for o in mentions:
+            if o is m or o.role not in (None, "dest") or not s0 <= o.start < s1 or o.name == m.name:
+                continue
+            a, b = (o.end, m.start) if o.start < m.start else (m.end, o.start)
+            if re.search(r"\bbut\b", text.norm[a:b]):
+                o.role, o.cue = "none", "seen from where they sleep"
+
+
 def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
@@ -239,6 +255,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
         if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
             m.role, m.cue = "dest", "… cities"
+    _seen_from_where_they_sleep(text, mentions)
     # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
     for c in text.corrections:
         said = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest", None)]
@@ -328,6 +345,8 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_org = "org", "first place named", True
 
 
+#: where the travellers sleep (places.toml [sleep])
+_SLEEP_IN = re.compile(alternation(_T["sleep"]["cues"]) + r"\s+(?:the\s+)?$")
 #: arriving in a place, then going on to another: the start, to confirm (places.toml [arrival])
 _ARRIVED_IN = re.compile(alternation(_T["arrival"]["cues"]) + r"\s+(?:the\s+)?$")
 _THEN_ON = re.compile(r"[\s,;]*" + alternation(_T["arrival"]["then_on"]))

@@ -455,3 +455,37 @@ NO_PLACE_WORDS = [
 def test_a_weekday_a_month_or_a_pronoun_is_no_unknown_place(tp, q, dest):
     f = parse_request(q, tp).fields["dest"]
     assert f.value == dest and not f.uncertain, f.note
+
+
+# ---------------------------------------------------------------- a place seen from where they sleep
+#: "I want to see Niagara Falls but I sleep in Buffalo": the place they sleep in is the destination; the one they only
+#: see from there (joined by "but") is no second city of the trip
+SEEN_FROM_WHERE_THEY_SLEEP = [
+    ("from New York to Buffalo, 2-3.03. I want to see Niagara Falls but I sleep in Buffalo.",
+     {"dest": "Buffalo", "visiting_city_number": 1}),
+    ("From Chicago to Milwaukee March 3-5, we want to see Madison for a day but we sleep in Milwaukee",
+     {"dest": "Milwaukee", "visiting_city_number": 1}),
+    ("Atlanta to Orlando March 8-10. We'd like to see Tampa one day, but we sleep in Orlando",
+     {"dest": "Orlando", "visiting_city_number": 1}),
+    ("Houston to Dallas, March 4-6, I'd like to see Fort Worth too but we are sleeping in Dallas all 3 nights",
+     {"dest": "Dallas", "visiting_city_number": 1}),
+    ("We sleep in San Francisco but want to visit Oakland for an afternoon, from Los Angeles March 12-14",
+     {"dest": "San Francisco", "visiting_city_number": 1}),
+    ("Boston to Miami March 20-22; maybe we see Fort Lauderdale, but we stay overnight in Miami",
+     {"dest": "Miami", "visiting_city_number": 1}),
+    ("Denver to Phoenix 3/5-3/7, a day to see Tucson but the hotel nights in Phoenix",
+     {"dest": Right_or_ask("Phoenix")}),
+    ("From Seattle to Portland March 2-4. I'll visit Salem but I'm sleeping in Portland",
+     {"dest": "Portland", "visiting_city_number": 1}),
+    ("Nashville from Memphis March 11-13, we want to see Knoxville but we'll sleep in Nashville",
+     {"dest": "Nashville", "visiting_city_number": 1}),
+    ("Philadelphia to New York March 5-7, I want to see Newark but I sleep in New York",
+     {"dest": "New York", "visiting_city_number": 1}),
+    # with no "but", both may be the trip's: asked
+    ("Chicago to Milwaukee and Madison, March 3-6, we sleep in Milwaukee the first night", {"dest": ASK}),
+]
+
+
+@_cases(SEEN_FROM_WHERE_THEY_SLEEP)
+def test_a_place_seen_from_where_they_sleep_is_no_second_city(tp, q, want):
+    check(tp, q, **want)
