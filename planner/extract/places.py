@@ -237,7 +237,7 @@ def _seen_from_where_they_sleep(text: Text, mentions: list[Mention]) -> None:
         m.role = "dest"
         s0, s1 = text.sentence_of(m.start)
         for o in mentions:
-            if o is m or o.role not in (None, "dest") or not s0 <= o.start < s1 or o.name == m.name:
+            if o is m or o.role != "dest" or not s0 <= o.start < s1 or o.name == m.name:  # a route's start stays
                 continue
             a, b = (o.end, m.start) if o.start < m.start else (m.end, o.start)
             if re.search(r"\bbut\b", text.norm[a:b]):

@@ -481,6 +481,9 @@ SEEN_FROM_WHERE_THEY_SLEEP = [
      {"dest": "Nashville", "visiting_city_number": 1}),
     ("Philadelphia to New York March 5-7, I want to see Newark but I sleep in New York",
      {"dest": "New York", "visiting_city_number": 1}),
+    # found by a probe after the fix: the start of a route in the same sentence is no place they only see
+    ("Dallas to Austin, we want to see San Antonio but we sleep in Austin, March 3-5",
+     {"org": "Dallas", "dest": "Austin", "visiting_city_number": 1}),
     # with no "but", both may be the trip's: asked
     ("Chicago to Milwaukee and Madison, March 3-6, we sleep in Milwaukee the first night", {"dest": ASK}),
 ]
