@@ -93,6 +93,9 @@ PARTIAL_NOT = frozenset(_T["partial_names"]["not_words"])
 #: first words of longer names ("Fort Erie", "Port Huron", "Mount Vernon"): a city's name right after one is part of
 #: a place the database does not have, not the city
 LONGER_NAME_HEADS = frozenset(_T["longer_names"]["heads"])
+#: state codes that are everyday words or other names in lower case ("portland or seattle", "in", "me", "la"): never a
+#: lower-case qualifier
+_LOWER_CODES_NOT = frozenset(_T["lower_state_codes"]["not"])
 
 
 def _after_head(toks, i: int) -> bool:
@@ -286,6 +289,9 @@ class Gazetteer:
                 tok = toks[i]
                 prev = out[-1] if out else None
                 state = STATE_CODES.get(tok.raw)
+                if state is None and tok.raw.islower() and tok.key not in _LOWER_CODES_NOT and prev is not None and (
+                        (city := prev.of_kind("city")) is not None and city.state == STATE_CODES.get(tok.raw.upper())):
+                    state = city.state  # "albany ny to boston": a lower-case code of the city's own state
                 if (state and prev is not None and prev.of_kind("city") is not None and prev.qualifier is None
                         and re.fullmatch(r",?[ \t]*", tok.gap) and prev.end == toks[i - 1].end):
                     prev.qualifier = state  # "Greenville, SC", "Columbus OH"

@@ -492,3 +492,32 @@ SEEN_FROM_WHERE_THEY_SLEEP = [
 @_cases(SEEN_FROM_WHERE_THEY_SLEEP)
 def test_a_place_seen_from_where_they_sleep_is_no_second_city(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a route's start with its state, in lower case
+#: "greenville sc to charleston": the state after the first city of a lower-case route is its qualifier; the city is the
+#: start (not a guess) when the database's city of that name lies in that state, else asked
+QUALIFIED_ROUTE_START = [
+    ("greenville sc to charleston march 11-13 me and my gf 900", {"org": "Greenville", "dest": "Charleston"}),
+    # "concord" is an everyday word too: read by the near-spelling pass, still confirmed (falls short)
+    ("concord nh to boston march 13-14 2 ppl 500", {"org": Right_or_ask("Concord"), "dest": "Boston"}),
+    ("salisbury md to baltimore march 25-26 3 ppl", {"org": "Salisbury", "dest": "Baltimore"}),
+    ("fayetteville nc to raleigh march 5-6 2 ppl 300", {"org": "Fayetteville", "dest": "Raleigh"}),
+    ("columbus oh to chicago 3/4-3/6 solo", {"org": "Columbus", "dest": "Chicago"}),
+    ("jackson ms to memphis, march 8-10", {"org": "Jackson", "dest": "Memphis"}),
+    ("kansas city mo to denver march 12-14, 2 of us", {"org": "Kansas City", "dest": "Denver"}),
+    ("wilmington nc -> atlanta 3/20-3/22", {"org": "Wilmington", "dest": "Atlanta"}),
+    ("albany ny to boston march 2-4", {"org": "Albany", "dest": "Boston"}),
+    ("rochester, ny to new york city march 9-11", {"org": "Rochester", "dest": "New York"}),
+    # a state that is not the database city's: another city of the same name, asked
+    ("portland me to boston march 3-5", {"org": ASK}),
+    ("columbus ga to atlanta march 3-5", {"org": ASK}),
+]
+
+
+@_cases(QUALIFIED_ROUTE_START)
+def test_a_lower_case_route_start_with_its_state(tp, q, want):
+    check(tp, q, **want)
+    r = parse_request(q, tp)
+    if isinstance(want["org"], str) and want["org"] != ASK:
+        assert not r.fields["org"].uncertain, r.fields["org"].note
