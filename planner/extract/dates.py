@@ -889,6 +889,8 @@ _CHOICE_AFTER = re.compile(r"^\s*[,(]?\s*(?:" + alternation([w for w in _L["choi
                                                               if w not in ("or", "maybe", "perhaps", "possibly", "or maybe")],
                                                              boundary=False) + r"\b|(?:or|maybe|perhaps|possibly|or maybe)\s+"
                            rf"(?:{NUMBER}|a\s+week|two\s+weeks|longer|shorter)\b)")
+#: a hedge right before a length ("maybe 3 days", "perhaps a week", "for possibly 4 nights"): the length is open
+_HEDGE_BEFORE = re.compile(alternation(_L["hedge_before"]) + r"\s+(?:for\s+)?$")
 #: a length turned down by the words before it ("5 days instead of 3 days", "not 5 days, 4 days", "rather than a week")
 _TURNED_DOWN_BEFORE = re.compile(r"\b(?:instead of|rather than|not|than|no longer)\s+(?:a\s+|the\s+)?$")
 _TOO_MUCH_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|'s|seems|sounds|feels)\s+(?:\w+\s+)?too\s+\w+|"
@@ -911,6 +913,9 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
         kept.append(f)
     for f in kept:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
+        if _HEDGE_BEFORE.search(head):
+            a = f.span.start - len(head) + _HEDGE_BEFORE.search(head).start()
+            return [], f"{text.quote(a, f.span.end)!r} leaves the length open: how many days?"
         if _CHOICE_BEFORE.search(head) or _CHOICE_AFTER.match(tail):
             a = f.span.start - len(head) + (_CHOICE_BEFORE.search(head).start() if _CHOICE_BEFORE.search(head) else len(head))
             b = f.span.end + (_CHOICE_AFTER.match(tail).end() if _CHOICE_AFTER.match(tail) else 0)

@@ -521,3 +521,25 @@ def test_a_lower_case_route_start_with_its_state(tp, q, want):
     r = parse_request(q, tp)
     if isinstance(want["org"], str) and want["org"] != ASK:
         assert not r.fields["org"].uncertain, r.fields["org"].note
+
+
+# ---------------------------------------------------------------- a length hedged before it
+#: "maybe 3 days", "perhaps a week": a hedge before a length leaves it open (asked; found by a probe, read in silence
+#: on main)
+HEDGED_LENGTH = [
+    "Atlanta to Charleston, maybe 3 days from March 3",
+    "Boston to New York, perhaps a week, starting March 10",
+    "Denver to Phoenix for possibly 4 nights from March 5",
+    "chicago to detroit maybe 2 days starting march 8",
+    "Seattle → Portland, perhaps five days, from March 1",
+    "Miami to Orlando, maybe 4 days or so? from March 12",
+    "dallas to houston, possibly 3 days, leaving march 2",
+    "From Reno to Las Vegas, maybe a week, March 14 start",
+    "Austin to San Antonio maybe 5 nights from 3/3",
+    "Tampa to Atlanta, perhaps 2 nights, starting March 20",
+]
+
+
+@pytest.mark.parametrize("q", HEDGED_LENGTH, ids=[q[:48] for q in HEDGED_LENGTH])
+def test_a_hedged_length_is_asked(tp, q):
+    check(tp, q, days=ASK, date=ASK)
