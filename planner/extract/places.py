@@ -86,6 +86,8 @@ _LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives 
 #: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
 _UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
 #: cue words that may stand before a colon ("Origin: Boston", "From: Austin")
+#: a form's label of more words, or one not a cue elsewhere, before a colon (places.toml [labels])
+_LABEL = re.compile("(" + alternation(_T["labels"]["org"] + _T["labels"]["dest"]) + r")\s*:\s*$")
 _COLON_CUES = frozenset({"from", "to", "origin", "destination", "start", "dest", "leaving", "departing", "going"})
 #: words that may stand between a cue and a place ("to beautiful Savannah", "to the city of Boston")
 _FILLERS = frozenset({"the", "beautiful", "sunny", "lovely", "downtown", "city", "of", "just", "only", "a", "an"})
@@ -140,6 +142,9 @@ def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1:
             word = re.search(r"([a-z]+)\s*:\s*$", head)
             if word and word.group(1) in _COLON_CUES:
                 return ("org" if word.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), word.group(1)
+            label = _LABEL.search(head)  # "Source: Newark", "starting point: Boise", "Destination city: Houston"
+            if label:
+                return ("org" if label.group(1) in _T["labels"]["org"] else "dest"), label.group(1)
         return (("dest", "for …") if _FOR_A_TIME.match(tail) else (None, None))
     for rx in _ORG_PATTERNS:
         hit = rx.search(head)

@@ -543,3 +543,27 @@ HEDGED_LENGTH = [
 @pytest.mark.parametrize("q", HEDGED_LENGTH, ids=[q[:48] for q in HEDGED_LENGTH])
 def test_a_hedged_length_is_asked(tp, q):
     check(tp, q, days=ASK, date=ASK)
+
+
+# ---------------------------------------------------------------- a start given by its label
+#: "Our starting point is Hilo; destination Lihue", "Source: Newark. Destination: Chicago": the start named by a label
+STARTING_POINT_LABEL = [
+    ("Our starting point is Hilo; destination Lihue. March 20-23, 3 people", {"org": "Hilo", "dest": "Lihue"}),
+    ("Hi, PFB trip details: Source: Newark. Destination: Chicago. Dates: 7th Mar to 10th Mar.",
+     {"org": "Newark", "dest": "Chicago"}),
+    ("starting point: Boise. end point: Seattle. march 3-5", {"org": "Boise"}),
+    ("My starting point is Denver, going to Phoenix March 4-6", {"org": "Denver", "dest": "Phoenix"}),
+    ("Source - Atlanta, Destination - Miami, March 8-10", {"org": "Atlanta", "dest": "Miami"}),
+    ("Source city: Dallas. Destination city: Houston. 3/11-3/13", {"org": "Dallas", "dest": "Houston"}),
+    ("the starting point will be Chicago and we go to Detroit March 2-4", {"org": "Chicago", "dest": "Detroit"}),
+    ("Departure city: Boston; arrival city: New York; March 5-7", {"org": "Boston", "dest": "New York"}),
+    ("Start point is Tampa, end is Orlando, March 12-14", {"org": "Tampa", "dest": "Orlando"}),
+    ("Trip: Portland to Seattle. Starting point Portland. March 20-22", {"org": "Portland", "dest": "Seattle"}),
+]
+
+
+@_cases(STARTING_POINT_LABEL)
+def test_a_start_given_by_its_label(tp, q, want):
+    check(tp, q, **want)
+    r = parse_request(q, tp)
+    assert not r.fields["org"].uncertain, r.fields["org"].note
