@@ -253,7 +253,9 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
         m.role, m.cue = _cue(text, m)
-        if m.role == "dest" and _ARRIVED_IN.search(text.norm[max(0, m.start - 24):m.start]) and _THEN_ON.match(text.norm, m.end):
+        on = _THEN_ON.match(text.norm, m.end)
+        if (m.role == "dest" and on and _ARRIVED_IN.search(text.norm[max(0, m.start - 24):m.start])
+                and any(on.end() <= o.start <= on.end() + 4 for o in mentions)):  # a place gone on to, not "the hotel"
             m.role, m.cue, m.guess = "org", "arrive in … then on to", True  # "we arrive in New York and we go to Boston"
         if m.role == "none":
             m.role, m.cue = "none", m.cue

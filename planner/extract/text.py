@@ -44,7 +44,8 @@ CORRECTION = re.compile(
 _PAST = table("text")["past_trip"]
 #: a sentence that opens on a past trip ("Last yr we …", "Hey so last trip to …"), and the words that turn to this one
 _PAST_OPENER = re.compile(r"^\W*(?:" + alternation(_PAST["fillers"]) + r"[\s,!]+)*" + alternation(_PAST["openers"]))
-_PAST_TURN = re.compile(alternation(_PAST["turns"]))
+_PAST_TURN = re.compile(alternation([w for w in _PAST["turns"] if w[:1].isalpha()]) + "|"
+                        + "|".join(re.escape(w) for w in _PAST["turns"] if not w[:1].isalpha()))
 
 
 @dataclass(frozen=True)
@@ -147,10 +148,15 @@ class Text:
         return out
 
     def in_past_trip(self, pos: int) -> bool:
-        """Whether ``pos`` lies in a sentence about a past trip, before any words that turn to this one."""
+        """Whether ``pos`` lies in a sentence about a past trip, before any words that turn to this one (or a comma)."""
         a, _b = self.sentence_of(pos)
         opener = _PAST_OPENER.match(self.norm, a)
-        return opener is not None and opener.end() <= pos and not _PAST_TURN.search(self.norm, opener.end(), pos)
+        if opener is None or opener.end() > pos:
+            return False
+        # the past part ends at words that turn to this trip, or at a comma after its first words ("last trip was
+        # great, 3 days again"; not "Last summer, we …")
+        comma = self.norm.find(",", opener.end() + 2, pos)
+        return comma < 0 and not _PAST_TURN.search(self.norm, opener.end(), pos)
 
     def taken_back(self, start: int) -> Correction | None:
         """The correction that takes back what stands at ``start``, if any."""

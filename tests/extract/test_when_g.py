@@ -567,3 +567,19 @@ def test_a_start_given_by_its_label(tp, q, want):
     check(tp, q, **want)
     r = parse_request(q, tp)
     assert not r.fields["org"].uncertain, r.fields["org"].note
+
+
+#: found by a probe after the fixes: words that turn from the past trip to this one, and a place gone on to
+PAST_TRIP_AND_ARRIVAL_AFTER_PROBE = [
+    # "going back to" reads as the way home (as on main): asked
+    ("Last year we loved Savannah so we're going back to Savannah March 3-5 from Atlanta",
+     {"dest": Right_or_ask("Savannah"), "org": Right_or_ask("Atlanta")}),
+    ("Last time we spoke you said Denver; let's do Denver from Boston March 3-5", {"dest": "Denver", "org": "Boston"}),
+    ("last trip was great, 3 days again please, Miami from Orlando from March 4", {"days": 3, "dest": "Miami"}),
+    ("we land in Denver and go to the hotel, March 3-5, from Chicago", {"dest": "Denver", "org": "Chicago"}),
+]
+
+
+@_cases(PAST_TRIP_AND_ARRIVAL_AFTER_PROBE)
+def test_turns_from_a_past_trip_and_a_place_gone_on_to(tp, q, want):
+    check(tp, q, **want)
