@@ -46,6 +46,10 @@ _NUMBER = re.compile(r"(?<![\w/.:$-])(?:\d+(?:[.,]\d+)*(?!\d)(?:k\b|(?P<ord>st|n
 #: ages ("kids are 1 and 4", "I'm 16", "(ages 10 and 12)", "5-year-old") and restatements ("four (4)"): no field
 _AGE_N = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|" \
          r"seventeen|eighteen|nineteen)"
+#: an ordinal after a possessive is an age or an anniversary ("it's Dan's 30th", "my parents' 40th", "our 25th"), not
+#: after "it's"/"that's" ("it's 30th march"), nor before "of" ("my 30th of March")
+_OCCASION = re.compile(r"(?:(?<!\bit)(?<!\bthat)(?<!\bwhat)(?<!\bthere)(?<!\bhere)(?<!\blet)'s|s'|\b(?:my|our|her|his|their|your))"
+                       r"\s+(?P<n>\d{1,3}(?:st|nd|rd|th))\b(?!\s+of\b)")
 _AGES = re.compile(rf"\b(?:is|are|r|aged?|ages|turned|turning|she's|he's|they're|shes|hes|theyre|who's|who are|who is|"
                    rf"i'm|im|i am)\s+(?:(?:all|now|both|only|just)\s+)?(?:aged\s+)?"
                    rf"{_AGE_N}(?:\s*(?:,|and|&|or|-|to)\s*{_AGE_N})*\b\+?"
@@ -83,7 +87,10 @@ _NOT_NAMES = frozenset({"I", "March", "April", "May", "June", "July", "August", 
                         "Please", "Airbnb", "Italian", "Chinese", "Mexican", "Indian", "French", "American",
                         "Mediterranean", "Easter", "Christmas", "Thanksgiving", "Spring", "Summer", "Total", "Budget",
                         "Dates", "Route", "Travelers", "Travellers", "People", "Origin", "Destination", "Each", "Both",
-                        "Mom", "Dad", "Just", "Then", "Also", "Any", "All", "No", "Yes", "One", "Two", "Three"})
+                        "Mom", "Dad", "Just", "Then", "Also", "Any", "All", "No", "Yes", "One", "Two", "Three",
+                        # weekdays as people shorten them, and the writer with a verb ("Tues 3/8", "I've always wanted")
+                        "Mon", "Tue", "Tues", "Wed", "Weds", "Thu", "Thur", "Thurs", "Fri", "Sat", "Sun", "I've", "I'm",
+                        "I'd", "I'll", "We've", "We're", "We'd", "We'll"})
 
 
 def _free(span: Span, used: list[Span]) -> bool:
@@ -137,6 +144,7 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
     taken_back = [Span(*c.before) for c in t.corrections]
     ages = [Span(m.start(), m.end()) for m in _AGES.finditer(t.norm)]
     ages += [Span(m.end() - 3, m.end() - 2) for m in _TWO_FOR_TO.finditer(t.norm)]  # "2" for "to": no number
+    ages += [Span(m.start("n"), m.end("n")) for m in _OCCASION.finditer(t.norm)]  # "Dan's 30th": an age, no date
     restated = [Span(m.start(), m.end()) for m in re.finditer(r"\b[a-z]+\s*\(\s*\d+\s*\)", t.norm)]
     dates = out["date"].value
     first = _dt.date.fromisoformat(dates[0]) if dates else None
@@ -178,7 +186,7 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
     if not t.all_lower and not t.shouting:
         for m in _SLOT_NAME.finditer(t.raw):
             span = Span(m.start(1), m.end(1))
-            word = m.group(1).split()[0]
+            word = m.group(1).split()[0].rstrip(".").replace("\u2019", "'")  # "in March." is a month
             if word in _NOT_NAMES or not _free(span, names) or not _free(span, used) or not _free(span, taken_back):
                 continue
             cue = t.norm[m.start():m.start(1)].strip()

@@ -24,6 +24,7 @@ it takes back.
 
 from __future__ import annotations
 
+import calendar
 import datetime as _dt
 import re
 from dataclasses import dataclass, field
@@ -43,7 +44,8 @@ _NOT_MONTHS = frozenset({"augusta", "marche", "marcy", "mayor", "junior", "julie
 
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
 _WDN = "|".join(sorted(WEEKDAYS, key=len, reverse=True))
-_CONN = r"\s*(?:-|to|through|thru|till|until|and|&)\s*"
+#: the words and marks between the two ends of a range ("-", "to", "~", "→" folded to ">", "->", "=>")
+_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&)\s*"
 _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 #: a weekday before a date ("Friday, April 10", "thurs 3/3", "Sat. March 26")
 _WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
@@ -78,6 +80,8 @@ _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
     rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL}|{ORDINAL}\s+{ORDINAL})\b{_Y.format('y')}?"
 )
+#: the first or last days of a month: "the first 3 days of March", "the last two days of March"
+_EDGE_DAYS = re.compile(rf"\b(?P<edge>first|1st|last|final)\s+(?P<n>{NUMBER})\s+days\s+(?:of|in)\s+(?P<m>{_M})\b{_Y.format('y')}?")
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
 _SLASH_LIST = re.compile(r"\b(?P<days>\d{1,2}/\d{1,2}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s+)\d{1,2}/\d{1,2})+)\b(?!/)")
 #: a month and day, then the last day alone: "3/19-20", "3/26 thru 29"
@@ -127,6 +131,18 @@ _END_WEEKDAY = re.compile(rf"{_END_CUES}{_HOME_TO}\s+(?:on\s+)?(?:the\s+|that\s+
 _WEEK_OF = r"\bweek\s+(?:of|starting|beginning|commencing|from)\s+(?:the\s+|on\s+)?"
 _DATE_CUE_BEFORE = re.compile(rf"(?:{_START_CUES}|{_END_CUES}|\b(?:{_WDN})|{_WEEK_OF})\.?,?\s*$")
 _YEAR = re.compile(r"\b((?:19|20)\d{2})\b")
+#: a day the calendar names, after a start word ("leaving on the ides of March"; not "on": "in Boston on St. Patrick's
+#: Day" is the event, not the start; nor "leaving Christmas week", which is no day)
+NAMED_DAYS: dict[str, tuple[int, int]] = {k: tuple(v) for k, v in _T["named_days"].items()}
+_NAMED_DAY = re.compile(alternation([c for c in _T["cues"]["start"] if c not in ("on", "out", "going", "go on", "going on",
+                                                                              "since")])
+                        + r"(?:\s+on)?\s+(?:the\s+)?(?P<name>" + alternation(NAMED_DAYS, boundary=False) + r")(?![a-z'])(?!\s+(?:week|weekend|break|holidays?|vacation|time|season|period|market|party)\b)")
+#: a trip's length right beside a numeric date makes it the start even with no date word ("2 days, 3/12", "2 nites
+#: 3/19", "Boise 3/7 for 4 days", "3/20 - 3 days")
+_BESIDE_LENGTH = (rf"(?:(?:{NUMBER}|a)[\s-]*(?:days?|weeks?|" + alternation(_T["lengths"]["nights"], boundary=False)
+                  + r")\b|\bweek\b)")
+_LENGTH_BEFORE = re.compile(_BESIDE_LENGTH + r"\s*[,;:-]?\s*$")
+_LENGTH_AFTER = re.compile(r"\s*[,;:-]?\s*(?:for\s+)?" + _BESIDE_LENGTH)
 
 # ---- days named around a dated event ("the wedding is Saturday March 26 ... come Friday, back Sunday")
 _FULL_WD = r"(?:monday|tuesday|wednesday|thursday|friday|saturday|sunday|tues|thurs|weds)"
@@ -254,17 +270,22 @@ def _fix_months(text: Text) -> tuple[Text, list[str]]:
 #: "the day 17 of march", "day 8 march" (the word "day" before the day), "17-mar", "mar-17" (a dash between day and month)
 _DAY_WORD = re.compile(rf"\b(?P<the>the\s+)?day\s+(?=\d{{1,2}}(?:st|nd|rd|th)?\b(?:\s+(?:of\s+)?(?:{_M})\b|"
                        r"(?!\s*(?:days?|nights?|of\s+(?:the|our|my|this)\b|[/.:]\d))))")
+#: a weekday in brackets beside a day ("March 5 (Sat) & 6 (Sun)", "3/11 (Fri) to 3/13 (Sun)")
+_WD_IN_BRACKETS = re.compile(rf"(?<=[\dhtd])\s*\(\s*(?:{_WDN})\.?\s*\)")
 _DASHED_MONTH = re.compile(rf"\b(?:\d{{1,2}}[-/](?={_M}\b)|(?:{_M})-(?=\d{{1,2}}\b(?![-/.]\d)))")
 
 
 def _respell(text: Text) -> Text:
-    """A copy of ``text`` (same length) in which dates written in other languages' orders read as English:
+    """A copy of ``text`` (same length) in which dates written in other languages' orders read as English
+    (and a weekday in brackets beside a day is left out):
     "the day 17 of march" as "the 17 of march", "arriving day 8 march" as "arriving 8 march", "17-mar" and
     "mar-17" as "17 mar" and "mar 17"."""
     s = text.norm
-    if "day" not in s and "-" not in s and "/" not in s:
+    if "day" not in s and "-" not in s and "/" not in s and "(" not in s:
         return text
     chars = list(s)
+    for m in _WD_IN_BRACKETS.finditer(s):  # "March 5 (Sat) & 6 (Sun)" reads as "March 5 & 6"
+        chars[m.start():m.end()] = [" "] * (m.end() - m.start())
     for m in _DAY_WORD.finditer(s):
         if m.group("the") or not re.search(r"\b(?:\d+|a|one|two|three|four|five|six|seven)\s*$", s[:m.start()]):
             # "the day 20" -> "    the 20" (the words move right, the length stays)
@@ -303,6 +324,13 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             return len(s[:m.start(group)].rstrip(" ,"))
         return m.end()
 
+    for m in _EDGE_DAYS.finditer(s):
+        n, month, y = parse_int(m.group("n")), MONTHS[m.group("m")], year(m, "y")
+        known = y or (ctx.default_year(month, 1) or (today.year, ""))[0]
+        size = calendar.monthrange(known, month)[1]
+        if n and 1 < n <= size and _may_ok(m.group("m"), m, "n"):
+            first = 1 if m.group("edge") in ("first", "1st") else size - n + 1
+            add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, first, y), _Part(month, first + n - 1, y)]]))
     # lists of days: one span from the first to the last ("the 15th, 16th and 17th of March")
     for rx in (_DMY_LIST, _MDY_LIST):
         for m in rx.finditer(s):
@@ -403,9 +431,14 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
                 i += 2
                 continue
         # "3/3" alone without a year is too weak, unless a date word stands before it ("leaving 3/7")
-        if not weak and (ra[0].year is not None or len(ra) == 1 or _DATE_CUE_BEFORE.search(s[max(0, a0 - 24):a0])):
+        if not weak and (ra[0].year is not None or len(ra) == 1 or _DATE_CUE_BEFORE.search(s[max(0, a0 - 24):a0])
+                         or _LENGTH_BEFORE.search(s[max(0, a0 - 24):a0]) or _LENGTH_AFTER.match(s, a1)):
             add(_Candidate("single", a0, a1, [[p] for p in ra]))
         i += 1
+    for m in _NAMED_DAY.finditer(s):
+        if free(m.start("name"), m.end("name")):
+            month, day = NAMED_DAYS[re.sub(r"\s+", " ", m.group("name"))]
+            add(_Candidate("single", m.start("name"), m.end("name"), [[_Part(month, day, None)]]))
     # a span of days whose month is named elsewhere in the sentence ("in March: the 6th to the 8th")
     for m in _DAY_SPAN.finditer(s):
         if not free(m.start(), m.end()):
@@ -432,7 +465,8 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             add(_Candidate("relspan", m.start(), m.end(), [], match=m))
     for rx in (_WD_SPAN, _WD_LIST):
         for m in rx.finditer(s):
-            if not free(m.start(), m.end()) or re.match(rf"\s*,?\s*(?:the\s+)?\d|\s+(?:{_M})\b", s[m.end():]):
+            # a day after the span dates it ("fri-sun, 3/11"); an amount does not ("sat-sun, 600")
+            if not free(m.start(), m.end()) or re.match(rf"\s*,?\s*(?:the\s+)?\d{{1,2}}(?!\d)|\s+(?:{_M})\b", s[m.end():]):
                 continue
             if rx is _WD_LIST:  # "tuesday and wednesday", "fri, sat and sun": days one after another
                 days = [WEEKDAYS[w] for w in re.findall(_WDN, m.group(0))]
@@ -831,8 +865,10 @@ _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tue
                     r"saturday|sunday|the\s+\d|\d))")
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
-                       + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b")
-_LEN_NIGHTS = re.compile(rf"\b(?P<n>{NUMBER}|a)[\s-]*nights?\b")
+                       + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b"
+                       # "Week in Honolulu", "Chicago to Nashville, week, starting …", "full week in New Orleans"
+                       r"|(?:^|(?<=[.!?;,:])\s*|\b(?:full|whole|entire)\s+)week(?=\s+(?:in|at|away|trip|stay|off|to)\b|\s*,)")
+
 #: "one night" is a length only as a stay ("for one night", "a one-night stay"); else an evening
 #: ("an Italian dinner one night", "friends over one night")
 _STAY_BEFORE = re.compile(r"\b(?:for|stay|staying|spend|spending|book|booking|just|only|need|want)\s+(?:just\s+|only\s+)?$")
@@ -841,15 +877,20 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 
 _L = _T["lengths"]
+#: "4 nights", "3 nites", "2 nts" ("a" needs a space: "ants" is no night)
+_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER})[\s-]*|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
 _WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
 #: "4 or 5 days", "4-5 days", "between 3 and 5 days", "4/5 days": a choice of lengths
-_CHOICE_BEFORE = re.compile(rf"(?:\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
+#: (not the day of a date before a dash: "3/20 - 3 days")
+_CHOICE_BEFORE = re.compile(rf"(?:(?<![/.])\b{NUMBER}\s*(?:or|-|to|/)\s*|\bbetween\s+{NUMBER}\s+and\s+)$")
 _CHOICE_AFTER = re.compile(r"^\s*[,(]?\s*(?:" + alternation([w for w in _L["choice_after"]
                                                               if w not in ("or", "maybe", "perhaps", "possibly", "or maybe")],
                                                              boundary=False) + r"\b|(?:or|maybe|perhaps|possibly|or maybe)\s+"
                            rf"(?:{NUMBER}|a\s+week|two\s+weeks|longer|shorter)\b)")
+#: a hedge right before a length ("maybe 3 days", "perhaps a week", "for possibly 4 nights"): the length is open
+_HEDGE_BEFORE = re.compile(alternation(_L["hedge_before"]) + r"\s+(?:for\s+)?$")
 #: a length turned down by the words before it ("5 days instead of 3 days", "not 5 days, 4 days", "rather than a week")
 _TURNED_DOWN_BEFORE = re.compile(r"\b(?:instead of|rather than|not|than|no longer)\s+(?:a\s+|the\s+)?$")
 _TOO_MUCH_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|'s|seems|sounds|feels)\s+(?:\w+\s+)?too\s+\w+|"
@@ -866,11 +907,15 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
     kept = []
     for f in found:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
-        if _NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head):
-            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day"
+        if (_NOT_LENGTH_AFTER.match(tail) or _TIME_BEFORE.search(head) or _WORK_BEFORE.search(head)
+                or text.in_past_trip(f.span.start)):
+            continue  # "2 days to plan", "leaving in 3 days", "I need to WFH one day", "last trip … for 4 days"
         kept.append(f)
     for f in kept:
         head, tail = s[max(0, f.span.start - 30):f.span.start], s[f.span.end:f.span.end + 24]
+        if _HEDGE_BEFORE.search(head):
+            a = f.span.start - len(head) + _HEDGE_BEFORE.search(head).start()
+            return [], f"{text.quote(a, f.span.end)!r} leaves the length open: how many days?"
         if _CHOICE_BEFORE.search(head) or _CHOICE_AFTER.match(tail):
             a = f.span.start - len(head) + (_CHOICE_BEFORE.search(head).start() if _CHOICE_BEFORE.search(head) else len(head))
             b = f.span.end + (_CHOICE_AFTER.match(tail).end() if _CHOICE_AFTER.match(tail) else 0)
@@ -919,7 +964,7 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
         n = 14 if word in ("two", "2") else 7
         found.append(LengthReading(n, Span(m.start(), m.end())))
     for m in _LEN_NIGHTS.finditer(text.norm):
-        n = 1 if m.group("n") == "a" else parse_int(m.group("n"))
+        n = 1 if m.group("a") else parse_int(m.group("n"))
         if n == 1 and not (_STAY_BEFORE.search(text.norm[max(0, m.start() - 20):m.start()])
                            or re.match(r"[\s-]*(?:stay|trip|getaway)\b", text.norm[m.end():])):
             continue

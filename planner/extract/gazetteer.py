@@ -69,6 +69,12 @@ def _airports() -> dict[str, list[tuple[tuple[str, ...], str]]]:
     return out
 
 
+@cache
+def _airport_towns() -> frozenset[tuple[str, ...]]:
+    """The name keys of every town with an airport (a written name that is one is a real place, never a slip)."""
+    return frozenset(key for rows in _airports().values() for key, *_ in rows if key)
+
+
 #: words before a place that put it in a place's slot ("from corpus", "to myrtle")
 _SLOT_BEFORE = re.compile(r"(?:\b(?:from|to|in|visit|visiting|leaving|departing|out of|(?:trip|go|going|back|heading|fly|get)\s+2)|"
                           r"->|=>|>)\s*$")
@@ -84,6 +90,17 @@ _FOLLOW = frozenset({"to", "and", "for", "on", "from", "in", "with", "w", "next"
                      "back", "mid", "early", "late", "over", "2ppl", "ppl", "people", "fam", "family"})
 _MONTH_OR_DAY = frozenset(table("dates")["months"]) | frozenset(table("dates")["weekdays"])
 PARTIAL_NOT = frozenset(_T["partial_names"]["not_words"])
+#: first words of longer names ("Fort Erie", "Port Huron", "Mount Vernon"): a city's name right after one is part of
+#: a place the database does not have, not the city
+LONGER_NAME_HEADS = frozenset(_T["longer_names"]["heads"])
+#: state codes that are everyday words or other names in lower case ("portland or seattle", "in", "me", "la"): never a
+#: lower-case qualifier
+_LOWER_CODES_NOT = frozenset(_T["lower_state_codes"]["not"])
+
+
+def _after_head(toks, i: int) -> bool:
+    """Whether the word at ``i`` follows the first word of a longer name ("Fort Erie")."""
+    return i > 0 and toks[i - 1].key in LONGER_NAME_HEADS and re.fullmatch(r"[ \t-]*", toks[i].gap) is not None
 
 
 def in_slot(text: Text, start: int, end: int) -> bool:
@@ -110,6 +127,7 @@ class Mention:
     end: int
     surface: str
     fuzzy: bool = False  # a near spelling ("Chicgo")
+    slip: bool = False  # a near spelling sure enough to read without asking (see Gazetteer._sure_slip)
     kind: str | None = None  # forced by an alias or a qualifier ("New York state", "NYC")
     qualifier: str | None = None  # "Charlotte in North Carolina": the state that qualified it
     role: str | None = None  # "org" | "dest", set by places.assign_roles
@@ -271,6 +289,9 @@ class Gazetteer:
                 tok = toks[i]
                 prev = out[-1] if out else None
                 state = STATE_CODES.get(tok.raw)
+                if state is None and tok.raw.islower() and tok.key not in _LOWER_CODES_NOT and prev is not None and (
+                        (city := prev.of_kind("city")) is not None and city.state == STATE_CODES.get(tok.raw.upper())):
+                    state = city.state  # "albany ny to boston": a lower-case code of the city's own state
                 if (state and prev is not None and prev.of_kind("city") is not None and prev.qualifier is None
                         and re.fullmatch(r",?[ \t]*", tok.gap) and prev.end == toks[i - 1].end):
                     prev.qualifier = state  # "Greenville, SC", "Columbus OH"
@@ -351,6 +372,8 @@ class Gazetteer:
                             and not self._from_place(toks, i + n, text):
                         continue
                     return Mention((place,), start, end, surface, kind=kind), n
+                if _after_head(toks, i):
+                    continue  # "Fort Erie" is not Erie
                 places = tuple(sorted(self._index[key], key=lambda p: p.kind))  # city before state
                 if (n == 1 and key[0] in COMMON_WORDS and not surface[:1].isupper()
                         and not re.search(r"\b(from|to|in|visit|visiting)\s*$", text.norm[:start])
@@ -387,6 +410,21 @@ class Gazetteer:
         nxt = toks[i + 1].key
         return nxt in _FOLLOW or nxt in _MONTH_OR_DAY or not nxt.isalpha()
 
+    def _sure_slip(self, words: str, key: tuple[str, ...], text: Text, start: int, end: int) -> bool:
+        """A misspelt name read without asking ("Pheonix to Albequerque", "from Tallahasee"): seven letters or more,
+        one slip (a letter left out, added, changed, or two swapped) from the name, no other name of the database
+        within two, no town of its own (an airport's town: "Greeneville" is not Greenville), and in a route's slot (after "from"/"to"/an arrow, or before "to"/an arrow)."""
+        name = " ".join(key)
+        if len(words.replace(" ", "")) < 7 or DamerauLevenshtein.distance(words, name, score_cutoff=2) > 1:
+            return False
+        if tuple(words.split()) in _airport_towns():
+            return False  # "Salinas" is a town of its own, not a slip for Salina
+        if any(other != key and DamerauLevenshtein.distance(words, " ".join(other), score_cutoff=3) <= 2
+               for keys in self._keys_by_len.values() for other in keys):
+            return False
+        return bool(re.search(r"(?:\b(?:from|frm|to)|->|=>|>)\s*$", text.norm[max(0, start - 8):start])
+                    or re.match(r"\s*(?:to\b|->|=>|>)", text.norm[end:end + 5]))
+
     def _fuzzy(self, toks: list[_Tok], found: list[Mention], text: Text) -> None:
         """Near spellings of names for words no exact match took."""
         taken = [(m.start, m.end) for m in found]
@@ -401,7 +439,7 @@ class Gazetteer:
                 i + 1 < len(toks) and in_slot(text, toks[i + 1].start, toks[i + 1].end)
                 and re.fullmatch(r"[ \t-]*", toks[i + 1].gap) is not None)
             capital = tok.raw[:1].isupper()
-            if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES
+            if (not free(tok) or len(tok.key) < 2 or not tok.key.isalpha() or tok.key in NOT_PLACES or _after_head(toks, i)
                     or not (capital or cued or tok.key in self._joined)):
                 i += 1
                 continue
@@ -471,6 +509,8 @@ class Gazetteer:
             _, n, key = best
             start, end = toks[i].start, toks[i + n - 1].end
             places = tuple(sorted(self._index[key], key=lambda p: p.kind))
-            found.append(Mention(places, start, end, text.raw[start:end], fuzzy=True))
+            words = " ".join(t.key for t in toks[i:i + n])
+            found.append(Mention(places, start, end, text.raw[start:end], fuzzy=True,
+                                 slip=self._sure_slip(words, key, text, start, end)))
             taken.append((start, end))
             i += n

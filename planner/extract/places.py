@@ -60,9 +60,13 @@ _ORG_PATTERNS = [re.compile(p) for p in [*_T["roles"]["org_patterns"], _BUSINESS
 _FOR_A_TIME = re.compile(r"^\s+for\s+(?:a\s+|the\s+|about\s+)?(?:\d|(?:one|two|three|four|five|six|seven|a few|a couple|"
                          r"several|long)\b|(?:jan|feb|mar|apr|may|jun|jul|aug|sep|oct|nov|dec)[a-z]*\b|(?:week|weekend|days?|"
                          r"nights?)\b)")
+#: the writer introduced by name ("I am Lucia from Florence", "this is dan from boston", "I'm Mei Ling from Seattle"):
+#: a name is no verb ("I'm flying from"), nor a word such as "back" or "just"
+_NAME = r"(?!(?:back|off|home|here|away|out|just|also|now|currently|still|only|not|so|a|an|the|from|done)\b)[a-z][a-z'-]*"
+_NAMED_WRITER = rf"\b(?:i\s+am|i'm|im|this\s+is|my\s+name\s+is|my\s+name's|name's|it's|its)\s+(?!\w+ing\b){_NAME}(?:\s+{_NAME})?"
 #: "a couple from Melbourne", "Hello from Melbourne": where people are from (the start only when nothing else is)
 _HOME_BEFORE = re.compile(r"(?:\b(?:" + "|".join(re.escape(w).replace(r"\ ", r"\s+") for w in sorted(
-    _T["home"]["before"], key=len, reverse=True)) + r")|\d|\))[\s,!]*$")
+    _T["home"]["before"], key=len, reverse=True)) + r")|\d|\)|" + _NAMED_WRITER + r")[\s,!]*$")
 #: a date just before "from" ("Still March 19-23 from Philly"): its number is no head count ("4 of us from …")
 _DATE_BEFORE = re.compile(r"\b(?:jan|feb|mar|apr|may|jun|jul|aug|sep|sept|oct|nov|dec)[a-z]*\.?\s+\d{1,2}(?:st|nd|rd|th)?"
                           r"(?:\s*(?:-|–|to|through|thru|until|till)\s*\d{1,2}(?:st|nd|rd|th)?)?[\s,]*$|\d{1,2}/\d{1,2}[\s,]*$")
@@ -82,6 +86,8 @@ _LIVE_CUES = frozenset({"lives in", "live in", "living in", "live near", "lives 
 #: words that leave a choice between places open ("haven't decided between Austin and Dallas", "Austin or Dallas")
 _UNDECIDED = re.compile(alternation([w for w in _T["undecided"]["words"] if w != "or"]))
 #: cue words that may stand before a colon ("Origin: Boston", "From: Austin")
+#: a form's label of more words, or one not a cue elsewhere, before a colon (places.toml [labels])
+_LABEL = re.compile("(" + alternation(_T["labels"]["org"] + _T["labels"]["dest"]) + r")\s*:\s*$")
 _COLON_CUES = frozenset({"from", "to", "origin", "destination", "start", "dest", "leaving", "departing", "going"})
 #: words that may stand between a cue and a place ("to beautiful Savannah", "to the city of Boston")
 _FILLERS = frozenset({"the", "beautiful", "sunny", "lovely", "downtown", "city", "of", "just", "only", "a", "an"})
@@ -106,6 +112,8 @@ def _cue(text: Text, mention: Mention) -> tuple[str | None, str | None]:
     if re.search(r"(?:->|=>|>)\s*$", head):
         return "dest", "->"
     tail = text.norm[mention.end:s1]
+    if text.in_past_trip(mention.start):  # "Last yr we blew 4 grand in Vegas. This time …"
+        return "none", "a past trip"
     if _PAST_AFTER.match(tail) and not re.search(r"\b(?:moved|relocated)\s+(?:in\s*)?to\s*$", head):
         # "Flew to Dallas last month", "Took the kids to Chicago last summer": a past trip (not "moved to X last fall")
         return "none", "a past trip"
@@ -134,6 +142,9 @@ def _cue_before(text: Text, mention: Mention, head: str, tail: str, s0: int, s1:
             word = re.search(r"([a-z]+)\s*:\s*$", head)
             if word and word.group(1) in _COLON_CUES:
                 return ("org" if word.group(1) in ("from", "origin", "start", "leaving", "departing") else "dest"), word.group(1)
+            label = _LABEL.search(head)  # "Source: Newark", "starting point: Boise", "Destination city: Houston"
+            if label:
+                return ("org" if label.group(1) in _T["labels"]["org"] else "dest"), label.group(1)
         return (("dest", "for …") if _FOR_A_TIME.match(tail) else (None, None))
     for rx in _ORG_PATTERNS:
         hit = rx.search(head)
@@ -222,15 +233,36 @@ def force_kinds(text: Text, mentions: list[Mention]) -> None:
             m.kind = "city"
 
 
+def _seen_from_where_they_sleep(text: Text, mentions: list[Mention]) -> None:
+    """ "I want to see Niagara Falls but I sleep in Buffalo": the place they sleep in is where the trip goes; one they
+    only see from there, in the same sentence and joined to it by "but", is no place of the trip."""
+    for m in mentions:
+        if m.role not in (None, "dest") or not _SLEEP_IN.search(text.norm[max(0, m.start - 30):m.start]):
+            continue
+        m.role = "dest"
+        s0, s1 = text.sentence_of(m.start)
+        for o in mentions:
+            if o is m or o.role != "dest" or not s0 <= o.start < s1 or o.name == m.name:  # a route's start stays
+                continue
+            a, b = (o.end, m.start) if o.start < m.start else (m.end, o.start)
+            if re.search(r"\bbut\b", text.norm[a:b]):
+                o.role, o.cue = "none", "seen from where they sleep"
+
+
 def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
         m.role, m.cue = _cue(text, m)
+        on = _THEN_ON.match(text.norm, m.end)
+        if (m.role == "dest" and on and _ARRIVED_IN.search(text.norm[max(0, m.start - 24):m.start])
+                and any(on.end() <= o.start <= on.end() + 4 for o in mentions)):  # a place gone on to, not "the hotel"
+            m.role, m.cue, m.guess = "org", "arrive in … then on to", True  # "we arrive in New York and we go to Boston"
         if m.role == "none":
             m.role, m.cue = "none", m.cue
         # "visiting New York" vs "leaving New York": a state after "cities"/"city" is a destination
         if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
             m.role, m.cue = "dest", "… cities"
+    _seen_from_where_they_sleep(text, mentions)
     # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
     for c in text.corrections:
         said = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest", None)]
@@ -320,6 +352,15 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_org = "org", "first place named", True
 
 
+#: where the travellers sleep (places.toml [sleep])
+_SLEEP_IN = re.compile(alternation(_T["sleep"]["cues"]) + r"\s+(?:the\s+)?$")
+#: arriving in a place, then going on to another: the start, to confirm (places.toml [arrival])
+_ARRIVED_IN = re.compile(alternation(_T["arrival"]["cues"]) + r"\s+(?:the\s+)?$")
+_THEN_ON = re.compile(r"[\s,;]*" + alternation(_T["arrival"]["then_on"]))
+#: the words between a stated start and a place that hedge it as the destination ("from Orlando, maybe Savannah?")
+_HEDGE = re.compile(r"[\s,.\u2026-]*(?:maybe|perhaps|possibly|probably)\s+(?:to\s+)?")
+
+
 def mark_undecided(text: Text, mentions: list[Mention]) -> None:
     """Places the request has not chosen between: "haven't decided between Los Angeles and San Diego",
     "whether we'll leave from Portland or from Eugene", "Austin or Dallas?" (asked, never picked)."""
@@ -328,6 +369,10 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
         s0 = text.sentence_of(a.start)[0]
         head = text.norm[s0:a.start]
         between = re.search(r"\bbetween\s+(?:the\s+)?$", head) and re.fullmatch(r"\s*(?:the\s+)?\S*\s*(?:and|or)\s+(?:the\s+)?", gap)
+        if a.role == "org" and b.role in (None, "dest") and _HEDGE.fullmatch(gap):
+            # "from Orlando, maybe Savannah?": the destination is hedged (to confirm), the start stays
+            b.role, b.cue, b.guess = "dest", b.cue or "maybe", True
+            continue
         choice = re.fullmatch(r"\s*,?\s*(?:or|vs\.?|versus|maybe|perhaps|possibly)\b(?!\s+rather)[^.;!?,]{0,40}", gap)
         if (between and _UNDECIDED.search(head)) or (choice and text.taken_back(a.start) is None):
             a.undecided = b.undecided = True
