@@ -50,11 +50,13 @@ _VISIT = re.compile(HOUSE_RULE_TRIGGERS["visitors"][-1])
 CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
                          r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
                          r"grandsons?|granddaughters?|girls|boys|lads?|lass(?:es)?|nieces?|nephews?|"
-                         r"(?:(?<=our )|(?<=my ))(?:girl|boy)(?![\s-]*friend))\b")  # "our girl of 4 years"
+                         r"(?:(?<=our )|(?<=my ))(?:girl|boy)(?![\s-]*friend)|"  # "our girl of 4 years"
+                         + alternation(_T["children"]["words"], boundary=False) + r")\b")
 #: family words that say nothing of age ("my son", "our nieces"): the rule needs their ages
 _FAMILY = re.compile(r"sons?|daughters?|girls?|boys?|grandsons?|granddaughters?|lads?|lass(?:es)?|nieces?|nephews?")
 _CHILDREN = _T["children"]
 _NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
+_BORN = [re.compile(p) for p in _CHILDREN["born"]]
 _NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]
 _GROWN = [re.compile(p) for p in _CHILDREN["grown"]]
 _GROWN_AFTER = [re.compile(p) for p in _CHILDREN["grown_after"]]
@@ -65,6 +67,8 @@ _ATTACHED_AGE = re.compile(_CHILDREN["attached_age"])
 _AMBIGUOUS_ANIMALS = frozenset(_T["animals"]["ambiguous"])
 _ANIMAL_TRAVELS = re.compile(_T["animals"]["travels"])
 _ANIMAL_COMPOUND = re.compile(_T["animals"]["compound"])
+_REFUSED_AFTER = re.compile(_T["house_rule_refused_after"])
+_NOT_ANIMAL_BEFORE = re.compile(_T["animals"]["not_animal_before"])
 _AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
 #: "10 months", "a 9-month": an age under a year, read as 0
 _MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
@@ -72,7 +76,7 @@ _MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
 AGE_NOUN = re.compile(rf"\b(?P<n>{_AGE_WORD})[\s-]*(?:(?P<y>years?|yrs?|yr|y)[\s-]*olds?|(?P<mo>months?|mos?|mo)[\s-]*olds?|"
                       r"(?P<yo>yo|y/o|y\.o\.?))\b")
 _YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
-                    r"small children)\b")
+                    r"small children|" + alternation(_CHILDREN["young"], boundary=False) + r")\b")
 CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child)\s+(?:are\s+|must be\s+|need to be\s+|should be\s+|to be\s+)?(?:allowed|welcome|permitted)\b|"
     r"\b(?:kid|child|children|family)[- ]friendly\b|\bsuitable for (?:young )?(?:children|kids)\b|"
@@ -92,7 +96,8 @@ _AGES = (
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
     re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
-    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)[,:]?\s+{_AGES_LIST}\b"
+    # one child too: "our son, 5 years", "my daughter 4 yrs", "my boy 8 and me"
+    re.compile(rf"\b(?:kids?|child|children|sons?|daughters?|girls?|boys?|nieces?|nephews?|twins)[,:]?\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
 )
 
@@ -281,13 +286,14 @@ def _child_ages(text: Text, pos: int, spans: list[Span] | None = None) -> list[i
     return ages
 
 
-def _travels(text: Text, m: re.Match) -> bool:
+def _travels(text: Text, m: re.Match, child: bool = True) -> bool:
     """Whether a child word names a traveller: not one left at home ("we'll leave the kids with my mother"),
     a time ("since we were kids"), the one the trip is to see ("to meet our grandson"), or a visitor's
     ("they'll come round to us with the baby")."""
     s = text.norm
     head, tail = s[max(0, m.start() - 40):m.start()], s[m.end():m.end() + 40]
-    if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER):
+    if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER) or (
+            child and any(rx.search(head) for rx in _BORN)):
         return False
     a, b = text.clause_of(m.start())
     visit = _VISIT.search(s, a, b)
@@ -368,12 +374,13 @@ def house_rules(text: Text) -> Wish:
                 if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
                     continue  # "a party of five" is a count
                 w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
-                if rule == "pets" and not _travels(text, m):
-                    continue  # "we'll leave the dog with a sitter"
+                if rule == "pets" and (not _travels(text, m, child=False)
+                                       or _NOT_ANIMAL_BEFORE.search(s, max(0, m.start() - 12), m.start())):
+                    continue  # "we'll leave the dog with a sitter", "hot dogs"
                 if rule == "pets" and m.group(0) in _AMBIGUOUS_ANIMALS and (
                         _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):
                     continue  # "my advisor's old lab", "a lab coat", "an early bird flight": no animal
-                neg = _negated(text, w0, m.end(), 4)
+                neg = _negated(text, w0, m.end(), 4) or _REFUSED_AFTER.match(s[m.end():]) is not None
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
                     neg = not neg  # "not subject to visitor restrictions": visitors welcome
