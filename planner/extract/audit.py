@@ -22,8 +22,9 @@ of more; "we're 19"; a companion beside "me" read as one; a child brought along 
 after the travellers it may restate ("me and my wife, honeymoon"); an amount per day that is also per person;
 a per-person budget whose count is asked; a place read from words a correction takes back with another place
 after it, or places changed more than once among three or more; an animal read as the pets rule with no word
-that it travels or is owned; a shared room said only to be acceptable ("np", "is fine"); a destination read
-from "in X" alone beside an origin that is only the other city left.
+that it travels or is owned; a shared room said only to be acceptable ("np", "is fine") or shared by the
+travellers among themselves ("they'll share one room"); a destination read from "in X" alone beside an origin
+that is only the other city left.
 
 The word lists are the readers' own tables, and the contrary cues are ``tables/contrary.toml``; this module
 adds only how a stray word or a second cue maps to a field.
@@ -369,13 +370,14 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
         _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
 
 
-_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE = (
-    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before"))
+_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE, _SHARE_AMONG = (
+    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before", "share_among"))
 
 
 def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
     """An animal read as the pets rule with no word that it travels or that the place must allow it
-    ("burgers and dogs"); a room type said only to be acceptable ("shared room np")."""
+    ("burgers and dogs"); a room type said only to be acceptable ("shared room np"); one room the travellers
+    share among themselves ("they'll share one room")."""
     from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, ANIMALS
 
     s = t.norm
@@ -400,6 +402,9 @@ def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_word
                 _flag(out, "room_type", f"{t.quote(sp.start, min(len(s), sp.end + 12))!r}: a room that would do, "
                                         "or the only kind you want?")
                 break
+    r = out["room_type"]
+    if r.value == "shared room" and not r.uncertain and (m := _SHARE_AMONG.search(s)):  # "they'll share one room"
+        _flag(out, "room_type", f"{t.quote(m.start(), m.end())!r}: with strangers (a shared room), or only with each other?")
 
 
 def _contrary_roles(t: Text, out: dict[str, Field]) -> None:

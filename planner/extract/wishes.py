@@ -111,14 +111,17 @@ _PLACE_WORDS = tuple(w for w in _ROOMS["places"] if w.isalpha())
 _NOT_PLACES = frozenset(_ROOMS["not_places"])
 _FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
 _NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
+_ROOM_ALONE, _SHARE_REFUSED = "room alone", "share refused"  # trigger kinds read as "not shared room"
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
     ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
                     r"\bentire\s+rooms?\b"),
-    # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "rooms to ourselves"
-    ("entire room", rf"\b(?:{_PLACES}|rooms?)\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
+    # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "a place to themselves"
+    ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),
+    # "a room only for us", "rooms to ourselves": a room no stranger shares (not a whole place)
+    (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
-    ("private room", r"\bprivate\s+rooms?\b"),
+    ("private room", r"\bprivate\s+rooms?\b"), ("private room", _ROOMS["private_after"]),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b|\brooms?\s+(?:of|to)\s+(?:our|my)\s*(?:own|selves|self)\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
@@ -126,7 +129,11 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"\bshar(?:e|ing)\s+with\s+(?:anyone|anybody|strangers|others|other\s+(?:people|guests|travell?ers))\b|"
                     r"\bto\s+share\b(?=\s*(?:[.,;!?]|$))|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
+    # "nothing shared", "we don't want to share anything": a refusal only ("costs shared" says nothing of rooms)
+    (_SHARE_REFUSED, _ROOMS["share_bare"]),
 )
+#: a private room as the least they accept ("at least", "or better"): anything but a shared room
+_FLOOR = re.compile(_ROOMS["floor"])
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
 NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
@@ -427,10 +434,20 @@ def room_type(text: Text) -> Wish:
                 continue
             hedged = hedged or _hedged(text, m.start())
             at = m.start()
-            if value == "shared room" and "shar" in m.group(0):
+            if value in ("shared room", _SHARE_REFUSED) and "shar" in m.group(0):
                 # "rooms that aren't shared", "non-shared rooms": read the negation where "shared" is
                 at = m.start() + m.group(0).rfind("shar")
             neg = _negated(text, at, m.end(), 5)
+            if value in (_ROOM_ALONE, _SHARE_REFUSED):
+                if neg == (value == _SHARE_REFUSED):
+                    not_shared.append(_with_negator(text, at, m.end()) if neg else span)
+                continue
+            if value == "private room" and not neg and _FLOOR.search(s, *text.clause_of(m.start())):
+                a, b = text.clause_of(m.start())
+                floor = [f for f in _FLOOR.finditer(s, a, b) if f.start() - 25 <= m.end() and f.end() + 25 >= m.start()]
+                if floor:
+                    not_shared.append(_cover([span, Span(floor[0].start(), floor[0].end())]))
+                    continue
             if value == "shared room":
                 (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))
             elif not neg:
@@ -450,7 +467,8 @@ def room_type(text: Text) -> Wish:
     for m in re.finditer(r"\b([a-z]{5,9})\s+(?:rooms?|dorms?|accommodations?)\b", s):
         kind = near_word(m.group(1), _ROOM_KINDS, not_words=frozenset({"shaped", "sharer", "entree", "priced"}))
         span = Span(m.start(), m.end())
-        if kind is None or m.group(1) in _ROOM_KINDS or any(span.overlaps(p[1]) for p in positive):
+        if kind is None or m.group(1) in _ROOM_KINDS or any(span.overlaps(p[1]) for p in positive) or \
+                any(span.overlaps(x) for x in not_shared):
             continue
         value = f"{kind} room"
         hedged = True

@@ -5,9 +5,11 @@ the reader was changed for it; none is copied from the set."""
 from __future__ import annotations
 
 import pytest
+from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.text import Text
-from tripsmt.planner.extract.wishes import house_rules
+from tripsmt.planner.extract.wishes import house_rules, room_type
 
+from .conftest import TODAY
 
 
 def rules(text):
@@ -92,3 +94,104 @@ def test_parties_in_other_words(text):
 @pytest.mark.parametrize("text", ["we can't actually party, it's a work trip", "make it to the party on time"])
 def test_no_party_wish(text):
     assert "parties" not in rules(text)
+
+
+def room(text):
+    return room_type(Text(text)).value
+
+
+# ---- "the room must be private": the kind said after the room
+@pytest.mark.parametrize("text", [
+    "Please room must be private.", "the room has to be private", "rooms should be private", "room private please",
+    "we need the room to be private", "the room needs to be private", "a room that is private",
+    "rooms: private", "room type: private", "room - private", "the rooms must be private, thanks",
+])
+def test_a_room_said_to_be_private(text):
+    assert room(text) == "private room"
+
+
+def test_a_room_said_not_to_be_private_is_no_private_room():
+    assert room("the room need not be private") != "private room"
+
+
+# ---- sharing refused with no room word ("nothing shared", "don't want to share anything")
+@pytest.mark.parametrize("text", [
+    "4 ppl, 1.2k, nothing shared", "Don't want to share anything", "no sharing", "we won't share.",
+    "no shared anything pls", "no sharing pls", "nothing shared pls", "we'd rather not share",
+    "we don't share", "we do not want to share anything, thanks", "not sharing!",
+])
+def test_sharing_refused_with_no_room_word(text):
+    assert room(text) == "not shared room"
+
+
+@pytest.mark.parametrize("text", ["costs shared", "we'll share the driving", "we don't share the driving"])
+def test_sharing_something_else_is_no_room(text):
+    assert room(text) is None
+
+
+# ---- a private room as the least they accept: anything but shared
+@pytest.mark.parametrize("text", [
+    "a private room at least", "at least a private room", "private room or better", "private room minimum",
+    "minimum a private room", "at minimum a private room", "a private room at the very least",
+    "a private room, at least.", "at least private rooms please", "private room or above",
+])
+def test_a_private_room_at_least_is_not_shared(text):
+    assert room(text) == "not shared room"
+
+
+# ---- a place to themselves (the writer books for others)
+@pytest.mark.parametrize("text", [
+    "They want a place all to themselves", "a house to themselves", "an apartment just for them",
+    "a cabin to himself", "a flat to herself", "a home for them only", "a condo all to themselves",
+    "the whole place for them alone", "a house entirely for them", "a cottage just to themselves",
+])
+def test_a_place_to_themselves_is_entire(text):
+    assert room(text) == "entire room"
+
+
+# ---- a room (not a place) for them alone: anything but shared, not a whole place
+@pytest.mark.parametrize("text", [
+    "We want a room only for us, not shared.", "a room just for us", "a room to ourselves", "rooms to ourselves please",
+    "a room all to ourselves", "a room for us alone", "a room for me only", "a room entirely to myself",
+    "we want a room only for us", "a room just for the two of us",
+])
+def test_a_room_for_us_alone_is_not_shared(text):
+    assert room(text) == "not shared room"
+
+
+@pytest.mark.parametrize("text", ["a room for the two of us", "one room for all of us"])
+def test_a_room_for_the_group_says_no_room_type(text):
+    assert room(text) is None
+
+
+# ---- more places rented whole
+@pytest.mark.parametrize("text", [
+    "we need a whole suite to party in lol", "an entire suite for us", "the whole penthouse", "a whole farmhouse",
+    "an entire mansion lol", "a whole treehouse", "the entire yurt", "a whole houseboat", "a full suite",
+    "our own suite",
+])
+def test_more_places_rented_whole(text):
+    assert room(text) == "entire room"
+
+
+def test_an_en_suite_is_no_place():
+    assert room("a room with its own en-suite") != "entire room"
+
+
+# ---- the travellers share a room among themselves: with strangers, or not? (contrary evidence)
+@pytest.mark.parametrize("text", [
+    "They'll share one room, cheapest option", "the kids will share a room", "we can all share one room",
+    "the 3 of us will share a room", "we'll share a room to save money", "my sons can share a room",
+    "the girls will share one room", "we'd share a room, cheapest is fine", "they can share a room",
+    "us two will share a room",
+])
+def test_the_travellers_sharing_one_room_is_asked(tp, text):
+    q = f"Boston to Washington, March 11-13, 3 people, $1500. {text}"
+    f = parse_request(q, tp, today=TODAY).fields["room_type"]
+    assert f.value is None or f.uncertain, f
+
+
+def test_sharing_with_others_stays_confident(tp):
+    f = parse_request("Boston to Washington, March 11-13, 3 people, $1500. we're ok to share a room with strangers",
+                      tp, today=TODAY).fields["room_type"]
+    assert f.value == "shared room"
