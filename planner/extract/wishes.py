@@ -140,6 +140,7 @@ NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["
 #: a refusal made soft ("if possible", "but will if I have to") is kept and asked; one taken back ("jk") is dropped
 CONCESSIONS = re.compile(_T["transport"]["concessions"])
 RETRACTIONS = re.compile(_T["transport"]["retractions"])
+WILLING = re.compile(_T["transport"]["willing"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
@@ -200,6 +201,8 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
         after = re.sub(r"^\s*(?:rooms?|accommodations?|dorms?|spaces?|places?|lodging)\b", "", after)
         return _AFTER_NEGATION.match(after) is not None
     again = _within(head[:first.start()], _NEGATOR_RX, 8)
+    if again is not None and first.group(0) == "no" and again.group(0) in _CONCORD:
+        return True  # "we ain't doing no driving": the "no" repeats the negation
     if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
                               or (first.group(0) == "nor" and again.group(0) == "neither")):
         again = None  # "no flights and no self-driving", "neither shared nor …": one negation each
@@ -207,6 +210,7 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
 
 
 _NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
+_CONCORD = frozenset(_T["concord"])
 NEGATOR_RX, RESTRICTIVE = _NEGATOR_RX, _RESTRICTIVE  # for the audit of words no reading used
 
 
@@ -536,8 +540,11 @@ def _transportation(text: Text) -> Wish:
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
-    taken_back, soft = [], []
+    taken_back, soft, willing = [], [], []
     for value, spans in banned.items():
+        # "we'd rather not fly but will if it's way cheaper": a preference, no refusal
+        willing += [sp for sp in spans if WILLING.search(s, sp.end, max(text.sentence_of(sp.start)[1], sp.end))]
+        spans = [sp for sp in spans if sp not in willing]
         kept = [sp for sp in spans if not RETRACTIONS.match(s, sp.end)]
         taken_back += [sp for sp in spans if sp not in kept]
         banned[value] = kept
@@ -545,6 +552,8 @@ def _transportation(text: Text) -> Wish:
             a, b = text.sentence_of(sp.start)
             if (c := CONCESSIONS.search(s, a, max(b, sp.end))) is not None:
                 soft.append(f"{text.quote(c.start(), c.end())!r} makes {text.quote_span(sp)!r} soft: a rule or a wish?")
+    if willing and not any(banned.values()) and not taken_back:
+        return Wish(None, None, False, [f"{text.quote_span(willing[0])!r} is a preference, not a refusal"], True, willing)
     if taken_back and not any(banned.values()):
         return Wish(None, None, False, [f"{text.quote_span(taken_back[0])!r} is taken back"], True, taken_back)
     hedged = hedged or bool(soft)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.text import Text
-from tripsmt.planner.extract.wishes import house_rules, room_type
+from tripsmt.planner.extract.wishes import house_rules, room_type, transportation
 
 from .conftest import TODAY
 
@@ -195,3 +195,46 @@ def test_sharing_with_others_stays_confident(tp):
     f = parse_request("Boston to Washington, March 11-13, 3 people, $1500. we're ok to share a room with strangers",
                       tp, today=TODAY).fields["room_type"]
     assert f.value == "shared room"
+
+
+def mode(text):
+    return transportation(Text(text)).value
+
+
+# ---- refusals in dialect and negative concord
+@pytest.mark.parametrize("text, want", [
+    ("we ain't flying", "no flight"), ("i aint driving", "no self-driving"), ("we ain't gonna fly", "no flight"),
+    ("ain't no way we're flying", "no flight"), ("I ain't getting on a plane", "no flight"),
+    ("we ain't driving, too far", "no self-driving"), ("me and him ain't flyin", "no flight"),
+    ("we ain't doing no driving", "no self-driving"), ("we don't want no flights", "no flight"),
+    ("I ain't drivin", "no self-driving"),
+])
+def test_refusals_in_dialect(text, want):
+    assert mode(text) == want
+
+
+# ---- flying only, said with "airplane"
+@pytest.mark.parametrize("text", [
+    "We want only airplane.", "only airplane please", "airplane only", "only by airplane", "we travel only with airplane",
+    "we take airplane", "aeroplane only", "only aeroplane", "airplanes only", "only airplanes",
+])
+def test_only_by_airplane_is_a_flight(text):
+    assert mode(text) == "flight"
+
+
+# ---- "rather not fly, but will if …": a preference, no refusal
+@pytest.mark.parametrize("text", [
+    "We'd rather not fly but will if it's way cheaper", "I'd rather not drive but I will if I have to",
+    "prefer not to fly, but we will if needed", "we'd rather not fly, but we'll do it if it's cheaper",
+    "rather not drive but will if we must", "I'd prefer not to fly but would if the price is right",
+    "would rather not fly but I'll fly if it saves money", "rather not drive, though I will if there's no other way",
+    "we'd rather not fly but can if necessary", "I'd rather not fly but will when it's much faster",
+])
+def test_rather_not_but_will_is_no_rule(text):
+    w = transportation(Text(text))
+    assert w.value is None, w
+
+
+@pytest.mark.parametrize("text", ["I'd rather not fly but I will drive", "no flying if possible"])
+def test_a_refusal_with_another_plan_stays(text):
+    assert mode(text) == "no flight"
