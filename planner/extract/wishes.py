@@ -111,6 +111,7 @@ _PLACE_WORDS = tuple(w for w in _ROOMS["places"] if w.isalpha())
 _NOT_PLACES = frozenset(_ROOMS["not_places"])
 _FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
 _NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
+_NATIONALITY_BEFORE = re.compile(_T["cuisines"]["nationality_before"])
 _ROOM_ALONE, _SHARE_REFUSED = "room alone", "share refused"  # trigger kinds read as "not shared room"
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
@@ -595,6 +596,10 @@ def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
         name = next(c for c in known if c.lower() == m.group(1))
         if _NOT_FOOD_AFTER.match(s[m.end():]) or _NOT_FOOD_BEFORE.search(s[max(0, m.start() - 10):m.start()]):
             continue
+        if _NATIONALITY_BEFORE.search(s[max(0, m.start() - 30):m.start()]) and not re.match(
+                rf"\s+(?:[a-z]+\s+)?{_FOOD_WORDS}", s[m.end():]):
+            notes.append(f"{text.quote(m.start(), m.end())!r} says who someone is, not a cuisine to eat")
+            continue  # "I am Italian": who the writer is
         if _negated(text, m.start(), m.end(), 4):
             notes.append(f"not {name}: tripsmt can require cuisines, not rule them out")
             continue

@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 from tripsmt.planner.extract import parse_request
 from tripsmt.planner.extract.text import Text
-from tripsmt.planner.extract.wishes import house_rules, room_type, transportation
+from tripsmt.planner.extract.wishes import cuisines, house_rules, room_type, transportation
 
 from .conftest import TODAY
 
@@ -238,3 +238,21 @@ def test_rather_not_but_will_is_no_rule(text):
 @pytest.mark.parametrize("text", ["I'd rather not fly but I will drive", "no flying if possible"])
 def test_a_refusal_with_another_plan_stays(text):
     assert mode(text) == "no flight"
+
+
+# ---- a nationality is no cuisine
+@pytest.mark.parametrize("text", [
+    "I am Italian, I travel with my boyfriend", "I'm Mexican and my wife is Chinese", "we are French",
+    "we're Indian, from Houston", "my husband is Italian", "as an Italian I know food", "being Chinese, we",
+    "my mom is French", "she's Mexican", "they are Indian",
+])
+def test_a_nationality_is_no_cuisine(text):
+    assert cuisines(Text(text)).value is None
+
+
+@pytest.mark.parametrize("text, want", [
+    ("I'm craving Italian", ["Italian"]), ("we are Italian food lovers", ["Italian"]),
+    ("I'm into Mexican food", ["Mexican"]), ("my wife is Chinese and wants Chinese food", ["Chinese"]),
+])
+def test_a_cuisine_beside_a_nationality_is_kept(text, want):
+    assert cuisines(Text(text)).value == want
