@@ -207,7 +207,8 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                 tail = re.split(r"[,;.!?]|\b(?:and|but|or|so)\b", t.norm[sp.end:min(b, sp.end + 30)])[0]
                 tail = " ".join(tail.split()[:3])
                 odd = NEGATOR_RX.search(tail) and not re.search(r"\b(?:no problem|not a problem|not an issue|no issue|"
-                                                                 r"don't mind|not mind|no exceptions?)\b", tail)
+                                                                 r"don't mind|not mind|no exceptions?)\b", tail) \
+                    and not (name == "room_type" and _CONTRAST_AFTER.match(t.norm[sp.end:b]))
             else:
                 head = t.norm[max(a, sp.start - 40):sp.start]
                 odd = RESTRICTIVE.search(head) and NEGATOR_RX.search(head)
@@ -218,10 +219,14 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                 # restriction turned round ("not subject to visitor restrictions") and no idiom ("can't wait")
                 lo = max(a, sp.start - 60, *(m.end() for m in re.finditer(r",|\b(?:and|but|or|so|because|since|bc)\b",
                                                                           t.norm[:sp.start])))
-                head = re.sub(r"\b(?:can't|cannot|cant) wait\b|\bnot only\b|\bno doubt\b|\bno matter\b", " ",
-                              t.norm[lo:sp.start])
+                head = _IDIOMS.sub(" ", t.norm[lo:sp.start])
                 odd = (len(NEGATOR_RX.findall(head)) == 1 and not RESTRICTIVE.search(t.norm[lo:sp.end + 20])
                        and not re.search(r"\b(?:don't mind|do not mind|no problem|fine with|ok with|okay with)\b", head))
+                at = [n.start() for n in NEGATOR_RX.finditer(t.norm, lo, sp.start)]
+                if odd and at and (not _free(Span(at[-1], at[-1] + 1), used) or any(
+                        at[-1] < w.start and w.end <= sp.start for w in spans)):
+                    odd = False  # the negation is another reading's ("won't fly with the cat", "not a dorm"), or
+                    # another wish word's of this field ("don't need a whole place, just private rooms")
             if odd:
                 _flag(out, name, f"{t.quote(max(a, sp.start - 30), min(b, sp.end + 30))!r}: is this a wish or not?")
                 break
@@ -370,15 +375,16 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
         _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
 
 
-_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE, _SHARE_AMONG = (
-    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before", "share_among"))
+_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE, _SHARE_AMONG, _IDIOMS, _CONTRAST_AFTER = (
+    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before", "share_among",
+                                   "idioms", "contrast_after"))
 
 
 def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
     """An animal read as the pets rule with no word that it travels or that the place must allow it
     ("burgers and dogs"); a room type said only to be acceptable ("shared room np"); one room the travellers
     share among themselves ("they'll share one room")."""
-    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, ANIMALS
+    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, _NEGATION_ELSEWHERE, ANIMALS
 
     s = t.norm
     h = out["house_rule"]
@@ -389,7 +395,8 @@ def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_word
         def travels(sp: Span) -> bool:
             a, b = t.clause_of(sp.start)
             return not _LEFT_HOME.search(s, a, b) and bool(
-                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start]))
+                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start])
+                or _NEGATION_ELSEWHERE.search(s, max(a, sp.start - 40), sp.start))  # "we can't leave the cat"
 
         if animals and not words and not any(travels(sp) for sp in animals):
             sp = animals[0]

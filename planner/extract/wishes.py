@@ -68,6 +68,7 @@ _AMBIGUOUS_ANIMALS = frozenset(_T["animals"]["ambiguous"])
 _ANIMAL_TRAVELS = re.compile(_T["animals"]["travels"])
 _ANIMAL_COMPOUND = re.compile(_T["animals"]["compound"])
 _REFUSED_AFTER = re.compile(_T["house_rule_refused_after"])
+_NEGATION_ELSEWHERE = re.compile(_T["animals"]["negation_elsewhere"])
 _NOT_ANIMAL_BEFORE = re.compile(_T["animals"]["not_animal_before"])
 _AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
 #: "10 months", "a 9-month": an age under a year, read as 0
@@ -86,16 +87,20 @@ CHILD_RULE = re.compile(
 _AGES_LIST = rf"({_AGE_WORD}(?:\s*(?:,|and|&)\s*{_AGE_WORD})*)"
 _AGES = (
     re.compile(rf"\b(?:ages?|aged)\s+{_AGES_LIST}"),
-    re.compile(r"\b(?:is|are|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
+    re.compile(r"\b(?:is|are|r|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|in total|altogether))"),
     # in words only after the child ("the twins are four"; "we are one family" is no age)
-    re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:is|are)\s+{_AGES_LIST}\b"
+    re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:who\s+)?(?:is|are)\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons))"),
-    re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
+    re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|they're|theyre|they\s+are|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
     re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
+    # a bound under 10 for all of them: "all under 8", "both under 6"
+    re.compile(r"\b(?:all|both|each|are)\s+(?:under|below|younger\s+than)\s+([2-9])\b"),
+    # ages set off by dashes (read as " - "): "the kids — 6 and 9 —", "the kids — three of them, 5, 7, 10 —"
+    re.compile(rf"(?<![\d\s])\s+-\s+(?:\w+\s+of\s+them,?\s*)?{_AGES_LIST}\s+-(?=\s)"),
     # one child too: "our son, 5 years", "my daughter 4 yrs", "my boy 8 and me"
     re.compile(rf"\b(?:kids?|child|children|sons?|daughters?|girls?|boys?|nieces?|nephews?|twins)[,:]?\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
@@ -304,6 +309,8 @@ def _travels(text: Text, m: re.Match, child: bool = True) -> bool:
     ("they'll come round to us with the baby")."""
     s = text.norm
     head, tail = s[max(0, m.start() - 40):m.start()], s[m.end():m.end() + 40]
+    if not child and _NEGATION_ELSEWHERE.search(head):
+        return True  # "we can't leave the cat"
     if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER) or (
             child and any(rx.search(head) for rx in _BORN)):
         return False
@@ -393,6 +400,8 @@ def house_rules(text: Text) -> Wish:
                         _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):
                     continue  # "my advisor's old lab", "a lab coat", "an early bird flight": no animal
                 neg = _negated(text, w0, m.end(), 4) or _REFUSED_AFTER.match(s[m.end():]) is not None
+                if neg and rule == "pets" and _NEGATION_ELSEWHERE.search(s, max(0, m.start() - 40), m.start()):
+                    neg = False  # "we can't leave the cat", "we won't fly with the dog"
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
                     neg = not neg  # "not subject to visitor restrictions": visitors welcome
@@ -522,6 +531,12 @@ def transportation(text: Text) -> Wish:
     return wish
 
 
+def _new_subject(s: str, start: int, other: str) -> bool:
+    """ "no flights we're driving": the negation is the other mode's, and a new subject says how they go."""
+    return re.search(other + r"[\s,.!-]*\b(?:we|i)(?:'re|'ll|'m|\s+are|\s+will|\s+am)?\s+(?:\w+\s+){0,2}$",
+                     s[max(0, start - 50):start]) is not None
+
+
 def _transportation(text: Text) -> Wish:
     s = text.norm
     banned: dict[str, list[Span]] = {"no flight": [], "no self-driving": []}
@@ -535,7 +550,8 @@ def _transportation(text: Text) -> Wish:
                 continue
             if (turned_down := _disfavoured(text, m.start())) is not None:
                 preferred.append((value, Span(turned_down, m.end())))
-            elif _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
+            elif (_negated(text, m.start(), m.end()) and not _new_subject(s, m.start(), DRIVE if pat == FLIGHT else FLIGHT)) \
+                    or re.search(r"non-self", m.group(0)):
                 banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
     for m in NO_FLIGHT_PHRASES.finditer(s):

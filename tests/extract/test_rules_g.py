@@ -256,3 +256,75 @@ def test_a_nationality_is_no_cuisine(text):
 ])
 def test_a_cuisine_beside_a_nationality_is_kept(text, want):
     assert cuisines(Text(text)).value == want
+
+
+# ---- questions on right fields that a class makes safe to trust
+def fields(tp, text):
+    return parse_request(text, tp, today=TODAY).fields
+
+
+@pytest.mark.parametrize("text", [
+    "they want a whole place not just a room", "whole place pls not a room", "we want the whole place not a room",
+    "an entire apartment, not a hotel room", "a whole house not just a room", "our own place not a hotel",
+    "a whole cabin, not a dorm", "entire home, not just a room", "the whole flat not a room please",
+    "a whole place, not a motel",
+])
+def test_a_whole_place_beside_the_kind_it_is_not_is_trusted(tp, text):
+    f = fields(tp, f"Tampa to Savannah, March 15-18, 2 people, $2500, {text}")["room_type"]
+    assert f.value == "entire room" and not f.uncertain, f
+
+
+@pytest.mark.parametrize("text, want", [
+    ("we dont need a whole place just private rooms", "private room"),
+    ("we don't need an entire house, just a private room", "private room"),
+    ("no need for a whole apartment, a private room is enough", "private room"),
+    ("we don't need the whole house just a private room", "private room"),
+    ("don't need a whole place, private rooms are fine", "private room"),
+    ("we dont want a whole house just a private room", "private room"),
+    ("not looking for a whole place, just private rooms", "private room"),
+    ("we don't need a full apartment, only a private room", "private room"),
+    ("we won't need a whole condo, just private rooms", "private room"),
+    ("no whole house needed, just a private room", "private room"),
+])
+def test_a_negation_of_another_kind_is_not_the_kinds_read(tp, text, want):
+    f = fields(tp, f"LA to San Francisco, March 18-21, 3 people, $2400, {text}")["room_type"]
+    assert f.value == want and not f.uncertain, f
+
+
+@pytest.mark.parametrize("text", [
+    "me, my wife and our dog, leaving March 25", "me and hubby and our 2 dogs, leaving March 19",
+    "my mother in law has a service dog, we're leaving March 11", "we take the dog, leaving from Denver",
+    "we can't leave the cat, so she comes", "we won't fly with the cat", "our dog comes, we're leaving early",
+    "we're taking the dog", "we cannot leave our dog behind", "me and the pup, leaving on the 25th",
+])
+def test_an_animal_that_travels_is_trusted(tp, text):
+    f = fields(tp, f"Spokane to Portland, March 25-27, 2 people, $900. {text}")["house_rule"]
+    assert f.value == "pets" and not f.uncertain, f
+
+
+@pytest.mark.parametrize("text", ["we're leaving the dog at home", "the dog stays home with a sitter",
+                                  "leaving the dogs with my mom"])
+def test_an_animal_left_at_home_is_no_rule(tp, text):
+    f = fields(tp, f"Spokane to Portland, March 25-27, 2 people, $900. {text}")["house_rule"]
+    assert f.value is None or f.uncertain, f
+
+
+@pytest.mark.parametrize("text", [
+    "me, my brother, and his kids (he's got 3, all under 8)", "my sister's kids (she's not coming) — 6 and 9 — and us",
+    "me and the kids — three of them, 5, 7, 10 — and their dad", "fam of 5, kids r 2, 5, 13",
+    "me my wife and our two kids who are three and seven", "our twins (they're six) and my mother-in-law",
+    "the kids, both under 6", "our girls (they're four and eight)", "kids r 3 and 7", "my kids who are five and nine",
+])
+def test_children_with_ages_said_in_other_ways(text):
+    assert "children under 10" in rules(text)
+    assert not house_rules(Text(text)).uncertain
+
+
+@pytest.mark.parametrize("text", [
+    "no flights we're driving the truck", "no flights we're driving down", "no flying we'll drive",
+    "no planes we're driving", "no flights i'm driving", "not flying we're driving", "no flights we will drive",
+    "no airplanes we're gonna drive", "no flights, we're driving", "no flights - we'll drive",
+])
+def test_a_refusal_then_a_statement_of_the_other_mode(text):
+    w = transportation(Text(text))
+    assert w.value == "no flight" and not w.uncertain, w
