@@ -97,6 +97,8 @@ _AGES = (
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
     re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
+    # in words after he's/she's ("our daughter shes six"; "she's one of the bridesmaids" is no age)
+    re.compile(rf"\b(?:he's|hes|she's|shes|they're|theyre)\s+{_AGES_LIST}\b(?!\s*(?:people|of\b|days|adults|nights|cities|persons))"),
     # a bound under 10 for all of them: "all under 8", "both under 6"
     re.compile(r"\b(?:all|both|each|are)\s+(?:under|below|younger\s+than)\s+([2-9])\b"),
     # ages set off by dashes (read as " - "): "the kids — 6 and 9 —", "the kids — three of them, 5, 7, 10 —"
@@ -139,7 +141,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     (_SHARE_REFUSED, _ROOMS["share_bare"]),
 )
 #: a private room as the least they accept ("at least", "or better"): anything but a shared room
-_FLOOR = re.compile(_ROOMS["floor"])
+_FLOOR_BEFORE, _FLOOR_AFTER = re.compile(_ROOMS["floor_before"]), re.compile(_ROOMS["floor_after"])
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
 NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
@@ -188,10 +190,11 @@ def _within(head: str, rx: re.Pattern, words: int) -> re.Match | None:
     return found[-1] if found else None
 
 
-def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
+def _negated(text: Text, start: int, end: int, window: int = 6, concord: bool = True) -> bool:
     """Whether the wish at ``start`` is turned round: a negation within ``window`` words before it
     (in its clause, not past a comma), or a word that forbids it ("prohibits dogs"); a second negation
-    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places")."""
+    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places"), except a "no"
+    that repeats it (``concord``: "we ain't doing no driving"; a house rule's "don't want a place with no pets" cancels)."""
     before = " " + text.before(start, window, comma=True) + " "
     for phrase in NEUTRAL:
         if f" {phrase} " in before or before.endswith(f" {phrase} "):
@@ -207,7 +210,7 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
         after = re.sub(r"^\s*(?:rooms?|accommodations?|dorms?|spaces?|places?|lodging)\b", "", after)
         return _AFTER_NEGATION.match(after) is not None
     again = _within(head[:first.start()], _NEGATOR_RX, 8)
-    if again is not None and first.group(0) == "no" and again.group(0) in _CONCORD:
+    if concord and again is not None and first.group(0) == "no" and again.group(0) in _CONCORD:
         return True  # "we ain't doing no driving": the "no" repeats the negation
     if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
                               or (first.group(0) == "nor" and again.group(0) == "neither")):
@@ -399,7 +402,7 @@ def house_rules(text: Text) -> Wish:
                 if rule == "pets" and m.group(0) in _AMBIGUOUS_ANIMALS and (
                         _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):
                     continue  # "my advisor's old lab", "a lab coat", "an early bird flight": no animal
-                neg = _negated(text, w0, m.end(), 4) or _REFUSED_AFTER.match(s[m.end():]) is not None
+                neg = _negated(text, w0, m.end(), 4, concord=False) or _REFUSED_AFTER.match(s[m.end():]) is not None
                 if neg and rule == "pets" and _NEGATION_ELSEWHERE.search(s, max(0, m.start() - 40), m.start()):
                     neg = False  # "we can't leave the cat", "we won't fly with the dog"
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
@@ -456,11 +459,10 @@ def room_type(text: Text) -> Wish:
                 if neg == (value == _SHARE_REFUSED):
                     not_shared.append(_with_negator(text, at, m.end()) if neg else span)
                 continue
-            if value == "private room" and not neg and _FLOOR.search(s, *text.clause_of(m.start())):
-                a, b = text.clause_of(m.start())
-                floor = [f for f in _FLOOR.finditer(s, a, b) if f.start() - 25 <= m.end() and f.end() + 25 >= m.start()]
+            if value == "private room" and not neg:
+                floor = _FLOOR_BEFORE.search(s, max(0, m.start() - 25), m.start()) or _FLOOR_AFTER.match(s[m.end():])
                 if floor:
-                    not_shared.append(_cover([span, Span(floor[0].start(), floor[0].end())]))
+                    not_shared.append(span)
                     continue
             if value == "shared room":
                 (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))

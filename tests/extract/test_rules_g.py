@@ -328,3 +328,39 @@ def test_children_with_ages_said_in_other_ways(text):
 def test_a_refusal_then_a_statement_of_the_other_mode(text):
     w = transportation(Text(text))
     assert w.value == "no flight" and not w.uncertain, w
+
+
+# ---- the same words in other roles: no new reading where the class does not hold
+@pytest.mark.parametrize("text, want", [
+    ("we need at least two private rooms", "private room"), ("a private room for at least 3 nights", "private room"),
+    ("at least 2 private rooms please", "private room"), ("private rooms, minimum 2", "private room"),
+])
+def test_at_least_a_number_is_no_floor(text, want):
+    assert room(text) == want
+
+
+@pytest.mark.parametrize("text", ["we have to make the birthday party on saturday", "we'll make the party in time",
+                                  "can't make the party"])
+def test_making_it_to_a_party_is_no_parties_rule(text):
+    assert "parties" not in rules(text)
+
+
+def test_a_place_with_no_pets_not_wanted_is_no_refusal_of_pets():
+    # a double negation in a house rule still cancels ("we don't want a place with no pets")
+    assert "pets" in rules("we don't want a place with no pets")
+
+
+@pytest.mark.parametrize("text", ["we don't want no shared rooms", "we ain't doing no shared room", "don't want no dorms"])
+def test_negative_concord_in_rooms(text):
+    assert room(text) == "not shared room"
+
+
+@pytest.mark.parametrize("text", ["me and my husband and our daughter shes six", "our son hes four", "our boy, he's seven",
+                                  "my daughter she's five"])
+def test_an_age_in_words_after_he_or_she(text):
+    assert "children under 10" in rules(text)
+
+
+@pytest.mark.parametrize("text", ["my daughter, she's one of the bridesmaids", "our son hes one of the players"])
+def test_one_of_is_no_age(text):
+    assert "children under 10" not in rules(text)
