@@ -103,9 +103,12 @@ _AGES = (
     re.compile(r"\b(?:all|both|each|are)\s+(?:under|below|younger\s+than)\s+([2-9])\b"),
     # ages set off by dashes (read as " - "): "the kids — 6 and 9 —", "the kids — three of them, 5, 7, 10 —"
     re.compile(rf"(?<![\d\s])\s+-\s+(?:\w+\s+of\s+them,?\s*)?{_AGES_LIST}\s+-(?=\s)"),
-    # one child too: "our son, 5 years", "my daughter 4 yrs", "my boy 8 and me"
-    re.compile(rf"\b(?:kids?|child|children|sons?|daughters?|girls?|boys?|nieces?|nephews?|twins)[,:]?\s+{_AGES_LIST}\b"
-               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
+    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)[,:]?\s+{_AGES_LIST}\b"
+               r"(?!\s*(?:people|of\b|days?|adults|nights?|weeks?|rooms?|tickets?|cities|persons|[/.]\d))"),
+    # one child too, with nothing after the age but years or the end of the phrase: "our son, 5 years", "my daughter
+    # 4 yrs", "my boy 8 and me" (not "my son 2 weeks", "my daughter 1 night")
+    re.compile(rf"\b(?:kid|child|son|daughter|girl|boy|niece|nephew)[,:]?\s+{_AGES_LIST}\b"
+               r"(?=\s*(?:years?\b|yrs?\b|y/?o\b|[,.;:!?)]|$|and\b|&|\+|-\s|me\b|us\b|with\b|plus\b))"),
 )
 
 

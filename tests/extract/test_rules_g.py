@@ -364,3 +364,19 @@ def test_an_age_in_words_after_he_or_she(text):
 @pytest.mark.parametrize("text", ["my daughter, she's one of the bridesmaids", "our son hes one of the players"])
 def test_one_of_is_no_age(text):
     assert "children under 10" not in rules(text)
+
+
+@pytest.mark.parametrize("text", ["me and my son 2 weeks in march", "my daughter 1 night only", "our kids 2 rooms please",
+                                  "me and my son, 3 tickets", "my boys 2 of them are 14 and 16"])
+def test_a_number_after_a_child_that_counts_something_else_is_no_age(text):
+    assert house_rules(Text(text)).value != "children under 10" or house_rules(Text(text)).uncertain
+
+
+@pytest.mark.parametrize("text", ["room: private bathroom please", "the room must be private bath", "room - private entrance"])
+def test_a_private_part_of_the_room_is_no_room_type(text):
+    assert room(text) != "private room"
+
+
+@pytest.mark.parametrize("text", ["our dog, no bigger than a cat, comes", "pets no problem"])
+def test_no_after_pets_that_refuses_nothing(text):
+    assert "pets" in rules(text)
