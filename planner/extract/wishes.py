@@ -141,7 +141,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"\bto\s+share\b(?=\s*(?:[.,;!?]|$))|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
     # "nothing shared", "we don't want to share anything": a refusal only ("costs shared" says nothing of rooms)
-    (_SHARE_REFUSED, _ROOMS["share_bare"]),
+    (_SHARE_REFUSED, _ROOMS["share_bare"]), (_SHARE_REFUSED, _ROOMS["no_one_else"]),
 )
 #: a private room as the least they accept ("at least", "or better"): anything but a shared room
 _FLOOR_BEFORE, _FLOOR_AFTER = re.compile(_ROOMS["floor_before"]), re.compile(_ROOMS["floor_after"])
@@ -165,7 +165,8 @@ UNSUPPORTED_FOOD = re.compile(
 _NOT_FOOD_AFTER = re.compile(r"^[\s-]*(?:friends?|tourists?|people|family|citizens?|airlines?|express|couple|"
                              r"travell?ers?|passports?|dollars|football|style\s+(?:house|home)|quarter|market|ocean|sea|"
                              r"border|lick|history|historical|museum|heritage|culture|cultural|art|music|league|revolution|"
-                             r"civil|consulate|embassy|village|district|neighbou?rhood|girl|boy|guy|man|woman|wife|husband)\b")
+                             r"civil|consulate|embassy|village|district|neighbou?rhood|girl|boy|guy|man|woman|wife|husband|"
+                             + alternation(_T["cuisines"]["not_food_after"], boundary=False) + r")\b")
 #: "Native American", "Latin American": no cuisine
 _NOT_FOOD_BEFORE = re.compile(r"\b(?:native|latin|african|north|south|central|pan|asian|indo|anglo)[\s-]+$")
 

@@ -380,3 +380,45 @@ def test_a_private_part_of_the_room_is_no_room_type(text):
 @pytest.mark.parametrize("text", ["our dog, no bigger than a cat, comes", "pets no problem"])
 def test_no_after_pets_that_refuses_nothing(text):
     assert "pets" in rules(text)
+
+
+# ---- no roommates, no strangers, no bunks: a room no one else shares
+@pytest.mark.parametrize("text", [
+    "no roommates please", "we don't want roommates", "no strangers in the room pls", "without roommates",
+    "no bunk beds", "we won't room with strangers", "no randoms in our room", "not with strangers",
+    "no room-mates", "we don't do bunks",
+])
+def test_no_roommates_is_not_shared(text):
+    assert room(text) == "not shared room"
+
+
+@pytest.mark.parametrize("text", ["we're roommates from college", "my roommate and I", "strangers things fans lol"])
+def test_roommates_named_are_no_room_type(text):
+    assert room(text) is None
+
+
+# ---- flying wished in other words
+@pytest.mark.parametrize("text", [
+    "we gotta fly, no time to drive", "fly only", "plane tickets only", "we got to fly", "i hafta fly",
+    "flights please, no time to drive", "fly only pls", "air tickets only", "flight tickets only", "we gotta fly there",
+])
+def test_flying_wished_in_other_words(text):
+    assert mode(text) == "flight"
+
+
+# ---- a cuisine's name in a dish or a thing that is no cuisine
+@pytest.mark.parametrize("text", [
+    "french fries and burgers", "french toast for breakfast", "chinese new year", "an indian reservation tour",
+    "my french bulldog", "a french press in the room", "french doors and a balcony", "chinese lanterns",
+    "french kiss lol", "italian leather shoes",
+])
+def test_a_cuisine_name_in_another_thing_is_no_cuisine(text):
+    assert cuisines(Text(text)).value is None
+
+
+# ---- a pet called a child of fur
+@pytest.mark.parametrize("text", ["our fur kid comes too", "bringing the furkids", "me and my fur child",
+                                  "our two fur kids", "fur-kid in tow"])
+def test_a_fur_kid_is_a_pet_not_a_child(text):
+    r = rules(text)
+    assert "pets" in r and "children under 10" not in r
