@@ -57,6 +57,7 @@ _FAMILY = re.compile(r"sons?|daughters?|girls?|boys?|grandsons?|granddaughters?|
 _CHILDREN = _T["children"]
 _NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
 _BORN = [re.compile(p) for p in _CHILDREN["born"]]
+_BORN_AFTER = [re.compile(p) for p in _CHILDREN["born_after"]]
 _NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]
 _GROWN = [re.compile(p) for p in _CHILDREN["grown"]]
 _GROWN_AFTER = [re.compile(p) for p in _CHILDREN["grown_after"]]
@@ -319,7 +320,7 @@ def _travels(text: Text, m: re.Match, child: bool = True) -> bool:
     if not child and _NEGATION_ELSEWHERE.search(head):
         return True  # "we can't leave the cat"
     if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER) or (
-            child and any(rx.search(head) for rx in _BORN)):
+            child and (any(rx.search(head) for rx in _BORN) or any(rx.search(tail) for rx in _BORN_AFTER))):
         return False
     a, b = text.clause_of(m.start())
     visit = _VISIT.search(s, a, b)

@@ -422,3 +422,13 @@ def test_a_cuisine_name_in_another_thing_is_no_cuisine(text):
 def test_a_fur_kid_is_a_pet_not_a_child(text):
     r = rules(text)
     assert "pets" in r and "children under 10" not in r
+
+
+# ---- a child not yet born is no traveller
+@pytest.mark.parametrize("text", [
+    "baby on the way, not born yet", "our baby is due in june", "I'm pregnant with our first baby",
+    "we're expecting a baby in may", "the baby isn't born yet", "babymoon! baby due in july",
+    "pregnant with twins", "baby on the way lol", "our first child is due in august", "pregnant w our second baby",
+])
+def test_a_child_not_yet_born_is_no_rule(text):
+    assert "children under 10" not in rules(text)
