@@ -9,8 +9,10 @@ flight"), and so does tripsmt; a comparison ("we'd rather take the train than th
 mode without refusing the other: no rule, asked. Saying how they go ("we'll fly out of Los Angeles")
 is no wish; "flights only", "wanna fly", "flight pls" are. A refusal made soft in its sentence ("no
 flying if possible", "I'd rather not fly but will if I have to") is kept and asked; one taken back
-("we won't drive. jk") is none. A wish tripsmt's spec cannot hold
-("non-smoking", "seafood") is noted, never stored as something else.
+("we won't drive. jk") is none, and so is one they would do all the same ("rather not fly but will if
+it's cheaper"). A room (not a place) for them alone, sharing refused with no room word ("nothing shared", "no
+roommates") and a private room "at least" are "not shared room". A nationality ("I am Italian") is no cuisine.
+A wish tripsmt's spec cannot hold ("non-smoking", "seafood") is noted, never stored as something else.
 
 Children: a traveller under 10 named by age ("our 3 yr old", "a 9 month old") or by a word for a
 young child is the rule "children under 10"; a child who does not travel (left at home, the one the
