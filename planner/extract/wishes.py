@@ -133,7 +133,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "a place to themselves"
     ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),
     # "a room only for us", "rooms to ourselves": a room no stranger shares (not a whole place)
-    (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
+    (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+){{0,3}}\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
     ("private room", r"\bprivate\s+rooms?\b"), ("private room", _ROOMS["private_after"]),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b|\brooms?\s+(?:of|to)\s+(?:our|my)\s*(?:own|selves|self)\b"),
@@ -155,6 +155,8 @@ NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["
 CONCESSIONS = re.compile(_T["transport"]["concessions"])
 RETRACTIONS = re.compile(_T["transport"]["retractions"])
 WILLING = re.compile(_T["transport"]["willing"])
+_SLIP_WORDS: dict[str, str] = dict(_T["transport"]["slip_words"])
+_NOT_SLIPS = frozenset(_T["transport"]["not_slips"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
@@ -566,6 +568,17 @@ def _transportation(text: Text) -> Wish:
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
+    slips = []
+    # "no fyling pls", "we can't dirving": a slip in the mode refused, read and confirmed
+    for m in re.finditer(rf"(?:{_NEGATOR_RX.pattern})\s+(?:(?:want|wanna|like|do|to|any|more|go|going|for)\s+)?([a-z]{{5,10}})\b", s):
+        word = m.group(1)
+        if re.fullmatch(FLIGHT, word) or re.fullmatch(DRIVE, word) or (near := near_word(word, list(_SLIP_WORDS), not_words=_NOT_SLIPS)) is None:
+            continue
+        topic = True
+        if not banned[_SLIP_WORDS[near]]:  # "NO FLIGHTS, i hate flyng": said already in so many words
+            banned[_SLIP_WORDS[near]].append(Span(m.start(), m.end()))
+            slips.append(f"read {text.quote(m.start(1), m.end(1))!r} as {near!r}")
+            hedged = True
     taken_back, soft, willing = [], [], []
     for value, spans in banned.items():
         # "we'd rather not fly but will if it's way cheaper": a preference, no refusal
@@ -608,7 +621,7 @@ def _transportation(text: Text) -> Wish:
                     ["the request rules out both flights and self-driving; tripsmt's spec holds one: kept 'no flight'"],
                     True, spans)
     spans = banned[hits[0]]
-    return Wish(hits[0], _cover(spans), hedged, soft[:1], True, spans)
+    return Wish(hits[0], _cover(spans), hedged, slips + soft[:1], True, spans)
 
 
 # ------------------------------------------------------------------ cuisines

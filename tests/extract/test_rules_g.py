@@ -432,3 +432,30 @@ def test_a_fur_kid_is_a_pet_not_a_child(text):
 ])
 def test_a_child_not_yet_born_is_no_rule(text):
     assert "children under 10" not in rules(text)
+
+
+# ---- a slip in the word for the mode refused: read, and asked
+@pytest.mark.parametrize("text, want", [
+    ("no fyling pls", "no flight"), ("we don't want flihgts", "no flight"), ("no flighs", "no flight"),
+    ("no drivng for us", "no self-driving"), ("we can't dirving", "no self-driving"), ("never flyng again", "no flight"),
+    ("no filghts", "no flight"), ("we won't drvie", "no self-driving"), ("no flyin", "no flight"), ("we will not fliying", "no flight"),
+])
+def test_a_slip_in_a_refused_mode_is_read_and_asked(text, want):
+    w = transportation(Text(text))
+    assert w.value == want and (w.uncertain or text == "no flyin"), w
+
+
+# ---- the room's words further from "for us alone"; a little party
+@pytest.mark.parametrize("text", ["The room must be only for us.", "the room has to be just for us",
+                                  "room should be for us alone"])
+def test_a_room_said_to_be_for_us_alone(text):
+    assert room(text) == "not shared room"
+
+
+def test_a_lil_party():
+    assert "parties" in rules("wanna have a lil party")
+
+
+def test_a_slip_beside_the_same_refusal_in_full_is_trusted():
+    w = transportation(Text("NO FLIGHTS i hate flyng"))
+    assert w.value == "no flight" and not w.uncertain
