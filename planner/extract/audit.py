@@ -264,9 +264,9 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
 _CUES = table("contrary")["cues"]
 #: the second cues (tables/contrary.toml): the writer out of the trip, alone, "we're 19", the writer and someone,
 #: a child brought along, the writer in a count's words, per-day and per-person words, a wish for a mode
-_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB = (
+_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB, _LEG = (
     re.compile(_CUES[k]) for k in ("writer_out", "alone", "we_are_n", "writer_and", "child_along", "first_person",
-                                   "per_day", "per_head", "wish_verb"))
+                                   "per_day", "per_head", "wish_verb", "leg"))
 
 
 def _mode(t: Text, sp: Span) -> str:
@@ -296,7 +296,9 @@ def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, li
         if question and not other and not refused:
             _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
             return
-        if other and not negated and not refused and _WISH_VERB.search(t.before(sp.start, 4)):
+        # flights only beside driving said for a leg ("fly there, drive back"), or someone's wish for the other mode
+        if other and not negated and not refused and ((f.value == "flight" and _LEG.match(t.norm[sp.end:sp.end + 30]))
+                                                      or _WISH_VERB.search(t.before(sp.start, 4))):
             _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {_shown(f)}: which is the wish?")
             return
 

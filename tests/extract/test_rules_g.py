@@ -459,3 +459,21 @@ def test_a_lil_party():
 def test_a_slip_beside_the_same_refusal_in_full_is_trusted():
     w = transportation(Text("NO FLIGHTS i hate flyng"))
     assert w.value == "no flight" and not w.uncertain
+
+
+# ---- flying wished beside driving said for a leg: flights only, or both?
+@pytest.mark.parametrize("text", [
+    "fly there drive back", "we'll fly there and drive back", "flights there, we drive home",
+    "fly down, then drive back up", "we fly in and rent a car to drive back", "fly one way, drive the other",
+    "i want to fly there but we'll drive home", "by plane there, by car back", "fly out, road trip back",
+    "flight there, driving home",
+])
+def test_flying_beside_driving_a_leg_is_asked(tp, text):
+    f = fields(tp, f"Chicago to Denver, March 10-12, 2 people, $1500. {text}")["transportation"]
+    assert f.value != "flight" or f.uncertain, f
+
+
+def test_a_reason_against_driving_beside_flights_only_is_trusted(tp):
+    f = fields(tp, "Tampa to Los Angeles, March 9-13, 2 people, $4000. We will only fly, please, as we are far too old "
+                   "for a long drive.")["transportation"]
+    assert f.value == "flight" and not f.uncertain, f
