@@ -16,8 +16,8 @@ The readers say which stretches of the request they used (their evidence spans).
 * a **relation word** no traveller reading counted flags the count (``people``).
 
 Then **contrary evidence** (``contrary``): a reading is confident only when no second cue in the request
-speaks against it. A wish for one mode of transport beside someone's wish for the other, or only asked ("Do I
-want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
+speaks against it. A wish for one mode of transport beside someone's wish for the other, flights only beside
+driving for one leg ("fly there, drive back"), or a wish only asked ("Do I want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
 of more; "we're 19"; a companion beside "me" read as one; a child brought along and not counted; a group word
 after the travellers it may restate ("me and my wife, honeymoon"); an amount per day that is also per person;
 a per-person budget whose count is asked; a place read from words a correction takes back with another place
