@@ -37,7 +37,8 @@ _RESTRICTIVE = re.compile(alternation(_T["restrictive"]))
 NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
 PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
-_AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
+_AFTER_NEGATION = re.compile(r"^(?:'s\s+(?:out|a no-go|not an option|off the table|out of the question)\b|"  # "driving's out"
+                             r"[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
                              r"not possible|banned|out of the question)|(?:isn't|aren't|is not|are not|won't be|will not be)\s+"
                              r"(?:an option|possible|allowed|happening|for us|for me|ok|okay|fine|acceptable|wanted))\b|"
                              r"[\s-]?free\b)")
@@ -125,10 +126,13 @@ _NOT_PLACES = frozenset(_ROOMS["not_places"])
 _FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
 _NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
 _NATIONALITY_BEFORE = re.compile(_T["cuisines"]["nationality_before"])
+_NOT_BETWEEN = alternation(["private", "shared"] + _ROOMS["not_between"])
 _ROOM_ALONE, _SHARE_REFUSED = "room alone", "share refused"  # trigger kinds read as "not shared room"
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
-    ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
+    # (not "the whole way home", "the whole trip home", "our own rental car": a journey, a time, a car)
+    ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!{_NOT_BETWEEN})[a-z0-9-]+\s+){{0,2}}(?:{_PLACES})\b"
+                    r"(?![\s-]+(?:car|cars|truck|van|suv)\b)|"
                     r"\bentire\s+rooms?\b"),
     # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "a place to themselves"
     ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),

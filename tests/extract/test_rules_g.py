@@ -477,3 +477,27 @@ def test_a_reason_against_driving_beside_flights_only_is_trusted(tp):
     f = fields(tp, "Tampa to Los Angeles, March 9-13, 2 people, $4000. We will only fly, please, as we are far too old "
                    "for a long drive.")["transportation"]
     assert f.value == "flight" and not f.uncertain, f
+
+
+@pytest.mark.parametrize("text, want", [
+    ("an entire 2br apartment", "entire room"), ("whole 3 bedroom house", "entire room"),
+    ("the whole 2-bedroom condo", "entire room"), ("our own 1 br flat", "entire room"),
+])
+def test_a_place_rented_whole_with_its_size_between(text, want):
+    assert room(text) == want
+
+
+@pytest.mark.parametrize("text, want", [
+    ("driving's off the table", "no self-driving"), ("flying's out", "no flight"), ("driving's not an option", "no self-driving"),
+    ("we're driving out to the lake", None),
+])
+def test_a_mode_refused_after_its_word_with_s(text, want):
+    assert mode(text) == want
+
+
+@pytest.mark.parametrize("text", ["we will drive the whole way home", "the whole trip home", "our own rental car",
+                                  "whole week at home", "the entire drive home", "the whole flight home",
+                                  "the whole day at the house", "our own car rental", "the whole weekend at home",
+                                  "the entire ride home"])
+def test_a_journey_or_time_before_a_place_word_is_no_room_type(text):
+    assert room(text) is None
