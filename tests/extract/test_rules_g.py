@@ -501,3 +501,14 @@ def test_a_mode_refused_after_its_word_with_s(text, want):
                                   "the entire ride home"])
 def test_a_journey_or_time_before_a_place_word_is_no_room_type(text):
     assert room(text) is None
+
+
+@pytest.mark.parametrize("text", ["I hate long drives but whatever", "no flying ideally but it's fine",
+                                  "hate flying but whatever works", "i don't love driving, though it's ok"])
+def test_a_refusal_waved_off_is_asked(text):
+    w = transportation(Text(text))
+    assert w.value is None or w.uncertain, w
+
+
+def test_indian_summer_is_no_cuisine():
+    assert cuisines(Text("we like Indian summer weather")).value is None
