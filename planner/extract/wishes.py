@@ -152,6 +152,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
 )
 #: a private room as the least they accept ("at least", "or better"): anything but a shared room
 _FLOOR_BEFORE, _FLOOR_AFTER = re.compile(_ROOMS["floor_before"]), re.compile(_ROOMS["floor_after"])
+_HOSTEL_WISH = re.compile(_ROOMS["hostel_wish"])
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
 NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
@@ -159,6 +160,7 @@ NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["
 CONCESSIONS = re.compile(_T["transport"]["concessions"])
 RETRACTIONS = re.compile(_T["transport"]["retractions"])
 WILLING = re.compile(_T["transport"]["willing"])
+_NO_NEED = re.compile(_T["transport"]["no_need"])
 _SLIP_WORDS: dict[str, str] = dict(_T["transport"]["slip_words"])
 _NOT_SLIPS = frozenset(_T["transport"]["not_slips"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
@@ -265,8 +267,8 @@ def _with_negator(text: Text, start: int, end: int) -> Span:
 
 def _neutral(text: Text, start: int, end: int) -> bool:
     before = " " + text.before(start, 6) + " "
-    if any(f" {p} " in before for p in NEUTRAL):
-        return True
+    if any(f" {p} " in before for p in NEUTRAL) or _NO_NEED.search(text.norm, max(0, start - 30), start):
+        return True  # "we don't mind flying", "no need to fly"
     if ROUTE.match(text.norm, start) and not _negated(text, start, end):
         return True  # "we'll fly out of Los Angeles": the route, no wish
     clause_end = max(text.clause_of(start)[1], end)
@@ -457,6 +459,7 @@ def room_type(text: Text) -> Wish:
     not_shared: list[Span] = []
     topic = bool(re.search(r"\b(?:rooms?|accommodations?|lodging|stay)\b", s))
     hedged = False
+    wished = False  # a shared room said, or a hostel or dorm with a word that they want one
     for value, pat in ROOM_TRIGGERS:
         for m in re.finditer(pat, s):
             span = Span(m.start(), m.end())
@@ -479,6 +482,8 @@ def room_type(text: Text) -> Wish:
                     continue
             if value == "shared room":
                 (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))
+                if not neg and ("shar" in m.group(0) or _HOSTEL_WISH.search(s, *text.clause_of(m.start()))):
+                    wished = True
             elif not neg:
                 positive.append((value, span))
     notes: list[str] = []
@@ -507,6 +512,8 @@ def room_type(text: Text) -> Wish:
         elif not _negated(text, m.start(), m.end(), 5):
             positive.append((value, span))
     kinds = list(dict.fromkeys(v for v, _ in positive))
+    if "shared room" in kinds and not wished:
+        hedged = True  # "we met in a hostel years ago": named, not wished
     for v, sp in positive:
         a, b = text.clause_of(sp.start)
         if v == "shared room" and PERMISSIVE.search(s[a:b]):

@@ -512,3 +512,30 @@ def test_a_refusal_waved_off_is_asked(text):
 
 def test_indian_summer_is_no_cuisine():
     assert cuisines(Text("we like Indian summer weather")).value is None
+
+
+# ---- a hostel or dorm named with no word that they want one: asked
+@pytest.mark.parametrize("text", ["a hostel is too loud for us", "we met in a hostel years ago",
+                                  "hostels are gross", "my son lives in a dorm", "last time the hostel was awful"])
+def test_a_hostel_named_with_no_wish_is_asked(text):
+    w = room_type(Text(text))
+    assert w.value != "shared room" or w.uncertain, w
+
+
+@pytest.mark.parametrize("text", ["a hostel is fine", "book us a hostel", "we want a dorm", "cheap hostel pls",
+                                  "we'd stay in a hostel", "looking for a hostel"])
+def test_a_hostel_wished_is_a_shared_room(text):
+    w = room_type(Text(text))
+    assert w.value == "shared room", w
+
+
+# ---- "no need to fly": no requirement, no refusal
+@pytest.mark.parametrize("text", ["no need to fly", "no need for a car", "we don't need to drive", "don't have to fly"])
+def test_no_need_is_no_refusal(text):
+    w = transportation(Text(text))
+    assert w.value is None, w
+
+
+def test_a_hostel_beside_a_shared_room_said_is_trusted():
+    w = room_type(Text("book me a bed in a shared room (hostel style)"))
+    assert w.value == "shared room" and not w.uncertain
