@@ -139,7 +139,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "a room only for us", "rooms to ourselves": a room no stranger shares (not a whole place)
     (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+){{0,3}}\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
-    ("private room", r"\bprivate\s+rooms?\b"), ("private room", _ROOMS["private_after"]),
+    ("private room", r"\bprivate\s+(?:bed)?rooms?\b"), ("private room", _ROOMS["private_after"]),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b|\brooms?\s+(?:of|to)\s+(?:our|my)\s*(?:own|selves|self)\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
@@ -354,7 +354,8 @@ def _children(text: Text) -> Wish:
     for m in AGE_NOUN.finditer(s):
         age = 0 if m.group("mo") else _age(m.group("n"))
         if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
-                not re.search(ANIMALS + r"\W+(?:\w+\W+){0,2}$", s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old"
+                not re.search(ANIMALS + r"(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W+)(?:(?:about|around|now|just|only)\s+)?$",
+                              s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old" (not "2 dogs and our 4 year old")
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     # a brother, a sister, a cousin named with an age under 10 right after ("my little brother (hes 7)")
     for m in _AGED_ONLY.finditer(s):

@@ -539,3 +539,19 @@ def test_no_need_is_no_refusal(text):
 def test_a_hostel_beside_a_shared_room_said_is_trusted():
     w = room_type(Text("book me a bed in a shared room (hostel style)"))
     assert w.value == "shared room" and not w.uncertain
+
+
+@pytest.mark.parametrize("text", ["We're bringing our 2 dogs and our 4 year old.", "the cat and our 3 year old come",
+                                  "dog + our 6 year old"])
+def test_a_child_by_age_after_an_animal_is_still_a_child(text):
+    assert rules(text) == {"pets", "children under 10"}
+
+
+@pytest.mark.parametrize("text", ["our dog is 3 years old", "my dog (5 years old) comes", "our cat, 2 years old, comes"])
+def test_an_animals_age_is_no_child(text):
+    assert "children under 10" not in rules(text)
+
+
+def test_a_private_bedroom_and_no_road_trips():
+    assert room("a private bedroom") == "private room"
+    assert mode("no road trips") == "no self-driving"
