@@ -16,14 +16,15 @@ The readers say which stretches of the request they used (their evidence spans).
 * a **relation word** no traveller reading counted flags the count (``people``).
 
 Then **contrary evidence** (``contrary``): a reading is confident only when no second cue in the request
-speaks against it. A wish for one mode of transport beside someone's wish for the other, or only asked ("Do I
-want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
+speaks against it. A wish for one mode of transport beside someone's wish for the other, flights only beside
+driving for one leg ("fly there, drive back"), or a wish only asked ("Do I want to fly?"); a count whose own words hold the writer beside "I won't be going"; "just me" beside a count
 of more; "we're 19"; a companion beside "me" read as one; a child brought along and not counted; a group word
 after the travellers it may restate ("me and my wife, honeymoon"); an amount per day that is also per person;
 a per-person budget whose count is asked; a place read from words a correction takes back with another place
 after it, or places changed more than once among three or more; an animal read as the pets rule with no word
-that it travels or is owned; a shared room said only to be acceptable ("np", "is fine"); a destination read
-from "in X" alone beside an origin that is only the other city left.
+that it travels or is owned; a shared room said only to be acceptable ("np", "is fine") or shared by the
+travellers among themselves ("they'll share one room"); a destination read from "in X" alone beside an origin
+that is only the other city left.
 
 The word lists are the readers' own tables, and the contrary cues are ``tables/contrary.toml``; this module
 adds only how a stray word or a second cue maps to a field.
@@ -214,7 +215,8 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                 tail = re.split(r"[,;.!?]|\b(?:and|but|or|so)\b", t.norm[sp.end:min(b, sp.end + 30)])[0]
                 tail = " ".join(tail.split()[:3])
                 odd = NEGATOR_RX.search(tail) and not re.search(r"\b(?:no problem|not a problem|not an issue|no issue|"
-                                                                 r"don't mind|not mind|no exceptions?)\b", tail)
+                                                                 r"don't mind|not mind|no exceptions?)\b", tail) \
+                    and not (name == "room_type" and _CONTRAST_AFTER.match(t.norm[sp.end:b]))
             else:
                 head = t.norm[max(a, sp.start - 40):sp.start]
                 odd = RESTRICTIVE.search(head) and NEGATOR_RX.search(head)
@@ -225,10 +227,14 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                 # restriction turned round ("not subject to visitor restrictions") and no idiom ("can't wait")
                 lo = max(a, sp.start - 60, *(m.end() for m in re.finditer(r",|\b(?:and|but|or|so|because|since|bc)\b",
                                                                           t.norm[:sp.start])))
-                head = re.sub(r"\b(?:can't|cannot|cant) wait\b|\bnot only\b|\bno doubt\b|\bno matter\b", " ",
-                              t.norm[lo:sp.start])
+                head = _IDIOMS.sub(" ", t.norm[lo:sp.start])
                 odd = (len(NEGATOR_RX.findall(head)) == 1 and not RESTRICTIVE.search(t.norm[lo:sp.end + 20])
                        and not re.search(r"\b(?:don't mind|do not mind|no problem|fine with|ok with|okay with)\b", head))
+                at = [n.start() for n in NEGATOR_RX.finditer(t.norm, lo, sp.start)]
+                if odd and at and (not _free(Span(at[-1], at[-1] + 1), used) or any(
+                        at[-1] < w.start and w.end <= sp.start for w in spans)):
+                    odd = False  # the negation is another reading's ("won't fly with the cat", "not a dorm"), or
+                    # another wish word's of this field ("don't need a whole place, just private rooms")
             if odd:
                 _flag(out, name, f"{t.quote(max(a, sp.start - 30), min(b, sp.end + 30))!r}: is this a wish or not?")
                 break
@@ -266,9 +272,9 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
 _CUES = table("contrary")["cues"]
 #: the second cues (tables/contrary.toml): the writer out of the trip, alone, "we're 19", the writer and someone,
 #: a child brought along, the writer in a count's words, per-day and per-person words, a wish for a mode
-_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB = (
+_WRITER_OUT, _ALONE, _WE_ARE_N, _WRITER_AND, _CHILD_ALONG, _FIRST_PERSON, _PER_DAY, _PER_HEAD, _WISH_VERB, _LEG = (
     re.compile(_CUES[k]) for k in ("writer_out", "alone", "we_are_n", "writer_and", "child_along", "first_person",
-                                   "per_day", "per_head", "wish_verb"))
+                                   "per_day", "per_head", "wish_verb", "leg"))
 
 
 def _mode(t: Text, sp: Span) -> str:
@@ -298,7 +304,9 @@ def _contrary_transport(t: Text, out: dict[str, Field], wish_words: dict[str, li
         if question and not other and not refused:
             _flag(out, "transportation", f"{t.quote_span(sp)!r} is asked as a question, not said as a wish")
             return
-        if other and not negated and not refused and _WISH_VERB.search(t.before(sp.start, 4)):
+        # flights only beside driving said for a leg ("fly there, drive back"), or someone's wish for the other mode
+        if other and not negated and not refused and ((f.value == "flight" and _LEG.match(t.norm[sp.end:sp.end + 30]))
+                                                      or _WISH_VERB.search(t.before(sp.start, 4))):
             _flag(out, "transportation", f"{t.quote_span(sp)!r} speaks against {_shown(f)}: which is the wish?")
             return
 
@@ -377,14 +385,16 @@ def _contrary_budget(t: Text, out: dict[str, Field]) -> None:
         _flag(out, "budget", f"{t.quote(at, at + len(b.evidence))!r} is also {other.group(0)!r}: what is the total?")
 
 
-_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE = (
-    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before"))
+_ANIMAL_RULE, _OWN, _LEFT_HOME, _ACCEPTABLE, _ACCEPTABLE_BEFORE, _SHARE_AMONG, _IDIOMS, _CONTRAST_AFTER = (
+    re.compile(_CUES[k]) for k in ("animal_rule", "own", "left_home", "acceptable", "acceptable_before", "share_among",
+                                   "idioms", "contrast_after"))
 
 
 def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_words: dict[str, list[Span]]) -> None:
     """An animal read as the pets rule with no word that it travels or that the place must allow it
-    ("burgers and dogs"); a room type said only to be acceptable ("shared room np")."""
-    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, ANIMALS
+    ("burgers and dogs"); a room type said only to be acceptable ("shared room np"); one room the travellers
+    share among themselves ("they'll share one room")."""
+    from tripsmt.planner.extract.wishes import _ANIMAL_TRAVELS, _NEGATION_ELSEWHERE, ANIMALS
 
     s = t.norm
     h = out["house_rule"]
@@ -395,7 +405,8 @@ def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_word
         def travels(sp: Span) -> bool:
             a, b = t.clause_of(sp.start)
             return not _LEFT_HOME.search(s, a, b) and bool(
-                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start]))
+                _ANIMAL_TRAVELS.search(s, a, b) or _ANIMAL_RULE.search(s, a, b) or _OWN.search(s[a:sp.start])
+                or _NEGATION_ELSEWHERE.search(s, max(a, sp.start - 40), sp.start))  # "we can't leave the cat"
 
         if animals and not words and not any(travels(sp) for sp in animals):
             sp = animals[0]
@@ -408,6 +419,9 @@ def _contrary_wishes(t: Text, out: dict[str, Field], used: list[Span], wish_word
                 _flag(out, "room_type", f"{t.quote(sp.start, min(len(s), sp.end + 12))!r}: a room that would do, "
                                         "or the only kind you want?")
                 break
+    r = out["room_type"]
+    if r.value == "shared room" and not r.uncertain and (m := _SHARE_AMONG.search(s)):  # "they'll share one room"
+        _flag(out, "room_type", f"{t.quote(m.start(), m.end())!r}: with strangers (a shared room), or only with each other?")
 
 
 def _contrary_roles(t: Text, out: dict[str, Field]) -> None:

@@ -9,8 +9,10 @@ flight"), and so does tripsmt; a comparison ("we'd rather take the train than th
 mode without refusing the other: no rule, asked. Saying how they go ("we'll fly out of Los Angeles")
 is no wish; "flights only", "wanna fly", "flight pls" are. A refusal made soft in its sentence ("no
 flying if possible", "I'd rather not fly but will if I have to") is kept and asked; one taken back
-("we won't drive. jk") is none. A wish tripsmt's spec cannot hold
-("non-smoking", "seafood") is noted, never stored as something else.
+("we won't drive. jk") is none, and so is one they would do all the same ("rather not fly but will if
+it's cheaper"). A room (not a place) for them alone, sharing refused with no room word ("nothing shared", "no
+roommates") and a private room "at least" are "not shared room". A nationality ("I am Italian") is no cuisine.
+A wish tripsmt's spec cannot hold ("non-smoking", "seafood") is noted, never stored as something else.
 
 Children: a traveller under 10 named by age ("our 3 yr old", "a 9 month old") or by a word for a
 young child is the rule "children under 10"; a child who does not travel (left at home, the one the
@@ -35,7 +37,8 @@ _RESTRICTIVE = re.compile(alternation(_T["restrictive"]))
 NEUTRAL_AFTER = re.compile(r"^[\s,]*(?:(?:is|are|would be|will be)\s+)?(?:\w+\s+){0,3}?(?:fine|ok|okay|alright|no problem|welcome|good|great)\b")
 PERMISSIVE = re.compile(r"\b(?:may|can|could) be\b|\b(?:is|are|would be) (?:fine|ok|okay|alright)\b|\bdon't mind\b")
 HEDGES = re.compile(r"\b(?:maybe|perhaps|might|not sure|possibly|unsure|undecided)\b")
-_AFTER_NEGATION = re.compile(r"^(?:[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
+_AFTER_NEGATION = re.compile(r"^(?:'s\s+(?:out|a no-go|not an option|off the table|out of the question)\b|"  # "driving's out"
+                             r"[\s,]*(?:(?:is|are)\s+(?:out|a no-go)|(?:(?:is|are)\s+)?(?:not an option|not allowed|off the table|"
                              r"not possible|banned|out of the question)|(?:isn't|aren't|is not|are not|won't be|will not be)\s+"
                              r"(?:an option|possible|allowed|happening|for us|for me|ok|okay|fine|acceptable|wanted))\b|"
                              r"[\s-]?free\b)")
@@ -50,11 +53,14 @@ _VISIT = re.compile(HOUSE_RULE_TRIGGERS["visitors"][-1])
 CHILD_WORDS = re.compile(r"\b(?:kids?|kiddos?|children|child|toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young ones|"
                          r"little (?:guy|man|girl|boy|lady)s?|twins|grandkids?|grandchildren|grandchild|sons?|daughters?|"
                          r"grandsons?|granddaughters?|girls|boys|lads?|lass(?:es)?|nieces?|nephews?|"
-                         r"(?:(?<=our )|(?<=my ))(?:girl|boy)(?![\s-]*friend))\b")  # "our girl of 4 years"
+                         r"(?:(?<=our )|(?<=my ))(?:girl|boy)(?![\s-]*friend)|"  # "our girl of 4 years"
+                         + alternation(_T["children"]["words"], boundary=False) + r")\b")
 #: family words that say nothing of age ("my son", "our nieces"): the rule needs their ages
 _FAMILY = re.compile(r"sons?|daughters?|girls?|boys?|grandsons?|granddaughters?|lads?|lass(?:es)?|nieces?|nephews?")
 _CHILDREN = _T["children"]
 _NOT_TRAVELLING_BEFORE = [re.compile(p) for p in _CHILDREN["not_before"]]
+_BORN = [re.compile(p) for p in _CHILDREN["born"]]
+_BORN_AFTER = [re.compile(p) for p in _CHILDREN["born_after"]]
 _NOT_TRAVELLING_AFTER = [re.compile(p) for p in _CHILDREN["not_after"]]
 _GROWN = [re.compile(p) for p in _CHILDREN["grown"]]
 _GROWN_AFTER = [re.compile(p) for p in _CHILDREN["grown_after"]]
@@ -65,6 +71,9 @@ _ATTACHED_AGE = re.compile(_CHILDREN["attached_age"])
 _AMBIGUOUS_ANIMALS = frozenset(_T["animals"]["ambiguous"])
 _ANIMAL_TRAVELS = re.compile(_T["animals"]["travels"])
 _ANIMAL_COMPOUND = re.compile(_T["animals"]["compound"])
+_REFUSED_AFTER = re.compile(_T["house_rule_refused_after"])
+_NEGATION_ELSEWHERE = re.compile(_T["animals"]["negation_elsewhere"])
+_NOT_ANIMAL_BEFORE = re.compile(_T["animals"]["not_animal_before"])
 _AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
 #: "10 months", "a 9-month": an age under a year, read as 0
 _MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
@@ -72,7 +81,7 @@ _MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
 AGE_NOUN = re.compile(rf"\b(?P<n>{_AGE_WORD})[\s-]*(?:(?P<y>years?|yrs?|yr|y)[\s-]*olds?|(?P<mo>months?|mos?|mo)[\s-]*olds?|"
                       r"(?P<yo>yo|y/o|y\.o\.?))\b")
 _YOUNG = re.compile(r"\b(?:toddlers?|infants?|bab(?:y|ies)|newborns?|little ones?|young (?:children|kids|ones)|little kids|"
-                    r"small children)\b")
+                    r"small children|" + alternation(_CHILDREN["young"], boundary=False) + r")\b")
 CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child)\s+(?:are\s+|must be\s+|need to be\s+|should be\s+|to be\s+)?(?:allowed|welcome|permitted)\b|"
     r"\b(?:kid|child|children|family)[- ]friendly\b|\bsuitable for (?:young )?(?:children|kids)\b|"
@@ -82,18 +91,28 @@ CHILD_RULE = re.compile(
 _AGES_LIST = rf"({_AGE_WORD}(?:\s*(?:,|and|&)\s*{_AGE_WORD})*)"
 _AGES = (
     re.compile(rf"\b(?:ages?|aged)\s+{_AGES_LIST}"),
-    re.compile(r"\b(?:is|are|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
+    re.compile(r"\b(?:is|are|r|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|in total|altogether))"),
     # in words only after the child ("the twins are four"; "we are one family" is no age)
-    re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:is|are)\s+{_AGES_LIST}\b"
+    re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:who\s+)?(?:is|are)\s+{_AGES_LIST}\b"
                r"(?!\s*(?:people|of us|days|adults|nights|cities|persons))"),
-    re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
+    re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|they're|theyre|they\s+are|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
     re.compile(rf"\b(?:of|have|has)\s+{_AGES_LIST}\s+years\b"),
     # "my two kids, 12 and 15", "(kids 11 and 13)", "kids 5 and 7"
+    # in words after he's/she's ("our daughter shes six"; "she's one of the bridesmaids" is no age)
+    re.compile(rf"\b(?:he's|hes|she's|shes|they're|theyre)\s+{_AGES_LIST}\b(?!\s*(?:people|of\b|days|adults|nights|cities|persons))"),
+    # a bound under 10 for all of them: "all under 8", "both under 6"
+    re.compile(r"\b(?:all|both|each|are)\s+(?:under|below|younger\s+than)\s+([2-9])\b"),
+    # ages set off by dashes (read as " - "): "the kids — 6 and 9 —", "the kids — three of them, 5, 7, 10 —"
+    re.compile(rf"(?<![\d\s])\s+-\s+(?:\w+\s+of\s+them,?\s*)?{_AGES_LIST}\s+-(?=\s)"),
     re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)[,:]?\s+{_AGES_LIST}\b"
-               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|[/.]\d))"),
+               r"(?!\s*(?:people|of\b|days?|adults|nights?|weeks?|rooms?|tickets?|cities|persons|[/.]\d))"),
+    # one child too, with nothing after the age but years or the end of the phrase: "our son, 5 years", "my daughter
+    # 4 yrs", "my boy 8 and me" (not "my son 2 weeks", "my daughter 1 night")
+    re.compile(rf"\b(?:kid|child|son|daughter|girl|boy|niece|nephew)[,:]?\s+{_AGES_LIST}\b"
+               r"(?=\s*(?:years?\b|yrs?\b|y/?o\b|[,.;:!?)]|$|and\b|&|\+|-\s|me\b|us\b|with\b|plus\b))"),
 )
 
 
@@ -106,14 +125,21 @@ _PLACE_WORDS = tuple(w for w in _ROOMS["places"] if w.isalpha())
 _NOT_PLACES = frozenset(_ROOMS["not_places"])
 _FOOD_WORDS = alternation(_T["cuisines"]["food_words"])
 _NOT_CUISINES = frozenset(_T["cuisines"]["not_words"])
+_NATIONALITY_BEFORE = re.compile(_T["cuisines"]["nationality_before"])
+_NOT_BETWEEN = alternation(["private", "shared"] + _ROOMS["not_between"])
+_ROOM_ALONE, _SHARE_REFUSED = "room alone", "share refused"  # trigger kinds read as "not shared room"
 ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
     # "an entire home", "a whole cabin", "our own place", "a complete apartment" (one word may stand between)
-    ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!private|shared)[a-z-]+\s+)?(?:{_PLACES})\b|"
+    # (not "the whole way home", "the whole trip home", "our own rental car": a journey, a time, a car)
+    ("entire room", rf"\b(?:{alternation(_ROOMS['whole'], boundary=False)})\s+(?:(?!{_NOT_BETWEEN})[a-z0-9-]+\s+){{0,2}}(?:{_PLACES})\b"
+                    r"(?![\s-]+(?:car|cars|truck|van|suv)\b)|"
                     r"\bentire\s+rooms?\b"),
-    # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "rooms to ourselves"
-    ("entire room", rf"\b(?:{_PLACES}|rooms?)\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
+    # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "a place to themselves"
+    ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),
+    # "a room only for us", "rooms to ourselves": a room no stranger shares (not a whole place)
+    (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+){{0,3}}\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
-    ("private room", r"\bprivate\s+rooms?\b"),
+    ("private room", r"\bprivate\s+(?:bed)?rooms?\b"), ("private room", _ROOMS["private_after"]),
     ("private room", r"\b(?:our|my)\s+own\s+rooms?\b|\brooms?\s+(?:of|to)\s+(?:our|my)\s*(?:own|selves|self)\b"),
     ("shared room", (r"\bshar(?:ed|ing)\b(?=[^.;!?]{0,40}\b(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?|stuff)\b)|"
                     r"\b(?:rooms?|accommodations?)\b[^.;!?]{0,25}?\bshar(?:ed|ing)\b|\bshare\s+(?:(?:a|an|the|our|one)\s+)?(?:rooms?|accommodations?|lodging|places?|spaces?|dorms?)\b|"
@@ -121,13 +147,22 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"\bshar(?:e|ing)\s+with\s+(?:anyone|anybody|strangers|others|other\s+(?:people|guests|travell?ers))\b|"
                     r"\bto\s+share\b(?=\s*(?:[.,;!?]|$))|"
                     r"\bhostels?\b|\bdorms?\b|\bdormitor(?:y|ies)\b")),
+    # "nothing shared", "we don't want to share anything": a refusal only ("costs shared" says nothing of rooms)
+    (_SHARE_REFUSED, _ROOMS["share_bare"]), (_SHARE_REFUSED, _ROOMS["no_one_else"]),
 )
+#: a private room as the least they accept ("at least", "or better"): anything but a shared room
+_FLOOR_BEFORE, _FLOOR_AFTER = re.compile(_ROOMS["floor_before"]), re.compile(_ROOMS["floor_after"])
+_HOSTEL_WISH = re.compile(_ROOMS["hostel_wish"])
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
 NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
 #: a refusal made soft ("if possible", "but will if I have to") is kept and asked; one taken back ("jk") is dropped
 CONCESSIONS = re.compile(_T["transport"]["concessions"])
 RETRACTIONS = re.compile(_T["transport"]["retractions"])
+WILLING = re.compile(_T["transport"]["willing"])
+_NO_NEED = re.compile(_T["transport"]["no_need"])
+_SLIP_WORDS: dict[str, str] = dict(_T["transport"]["slip_words"])
+_NOT_SLIPS = frozenset(_T["transport"]["not_slips"])
 #: modes a request may name that a spec cannot require or rule out (only flights and self-driving)
 OTHER_MODES = re.compile(r"\b(?:taxis?|cabs?|ubers?|lyfts?|bus|buses|coach|trains?|rail|railways?|amtrak|ferry|ferries|boats?)\b")
 FLIGHT_WISH = re.compile(_T["transport"]["flight_wish"])
@@ -141,7 +176,8 @@ UNSUPPORTED_FOOD = re.compile(
 _NOT_FOOD_AFTER = re.compile(r"^[\s-]*(?:friends?|tourists?|people|family|citizens?|airlines?|express|couple|"
                              r"travell?ers?|passports?|dollars|football|style\s+(?:house|home)|quarter|market|ocean|sea|"
                              r"border|lick|history|historical|museum|heritage|culture|cultural|art|music|league|revolution|"
-                             r"civil|consulate|embassy|village|district|neighbou?rhood|girl|boy|guy|man|woman|wife|husband)\b")
+                             r"civil|consulate|embassy|village|district|neighbou?rhood|girl|boy|guy|man|woman|wife|husband|"
+                             + alternation(_T["cuisines"]["not_food_after"], boundary=False) + r")\b")
 #: "Native American", "Latin American": no cuisine
 _NOT_FOOD_BEFORE = re.compile(r"\b(?:native|latin|african|north|south|central|pan|asian|indo|anglo)[\s-]+$")
 
@@ -169,10 +205,11 @@ def _within(head: str, rx: re.Pattern, words: int) -> re.Match | None:
     return found[-1] if found else None
 
 
-def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
+def _negated(text: Text, start: int, end: int, window: int = 6, concord: bool = True) -> bool:
     """Whether the wish at ``start`` is turned round: a negation within ``window`` words before it
     (in its clause, not past a comma), or a word that forbids it ("prohibits dogs"); a second negation
-    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places")."""
+    before the first cancels it ("doesn't prohibit dogs", "won't ban a party", "no 'no pets' places"), except a "no"
+    that repeats it (``concord``: "we ain't doing no driving"; a house rule's "don't want a place with no pets" cancels)."""
     before = " " + text.before(start, window, comma=True) + " "
     for phrase in NEUTRAL:
         if f" {phrase} " in before or before.endswith(f" {phrase} "):
@@ -188,6 +225,8 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
         after = re.sub(r"^\s*(?:rooms?|accommodations?|dorms?|spaces?|places?|lodging)\b", "", after)
         return _AFTER_NEGATION.match(after) is not None
     again = _within(head[:first.start()], _NEGATOR_RX, 8)
+    if concord and again is not None and first.group(0) == "no" and again.group(0) in _CONCORD:
+        return True  # "we ain't doing no driving": the "no" repeats the negation
     if again is not None and (re.search(r"\b(?:and|or|but)\b|[,&]", head[again.end():first.start()])
                               or (first.group(0) == "nor" and again.group(0) == "neither")):
         again = None  # "no flights and no self-driving", "neither shared nor …": one negation each
@@ -195,6 +234,7 @@ def _negated(text: Text, start: int, end: int, window: int = 6) -> bool:
 
 
 _NEGATOR_RX = re.compile(r"\b(?:" + "|".join(re.escape(n) for n in sorted(NEGATORS, key=len, reverse=True)) + r")\b")
+_CONCORD = frozenset(_T["concord"])
 NEGATOR_RX, RESTRICTIVE = _NEGATOR_RX, _RESTRICTIVE  # for the audit of words no reading used
 
 
@@ -227,8 +267,8 @@ def _with_negator(text: Text, start: int, end: int) -> Span:
 
 def _neutral(text: Text, start: int, end: int) -> bool:
     before = " " + text.before(start, 6) + " "
-    if any(f" {p} " in before for p in NEUTRAL):
-        return True
+    if any(f" {p} " in before for p in NEUTRAL) or _NO_NEED.search(text.norm, max(0, start - 30), start):
+        return True  # "we don't mind flying", "no need to fly"
     if ROUTE.match(text.norm, start) and not _negated(text, start, end):
         return True  # "we'll fly out of Los Angeles": the route, no wish
     clause_end = max(text.clause_of(start)[1], end)
@@ -281,13 +321,16 @@ def _child_ages(text: Text, pos: int, spans: list[Span] | None = None) -> list[i
     return ages
 
 
-def _travels(text: Text, m: re.Match) -> bool:
+def _travels(text: Text, m: re.Match, child: bool = True) -> bool:
     """Whether a child word names a traveller: not one left at home ("we'll leave the kids with my mother"),
     a time ("since we were kids"), the one the trip is to see ("to meet our grandson"), or a visitor's
     ("they'll come round to us with the baby")."""
     s = text.norm
     head, tail = s[max(0, m.start() - 40):m.start()], s[m.end():m.end() + 40]
-    if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER):
+    if not child and _NEGATION_ELSEWHERE.search(head):
+        return True  # "we can't leave the cat"
+    if any(rx.search(head) for rx in _NOT_TRAVELLING_BEFORE) or any(rx.search(tail) for rx in _NOT_TRAVELLING_AFTER) or (
+            child and (any(rx.search(head) for rx in _BORN) or any(rx.search(tail) for rx in _BORN_AFTER))):
         return False
     a, b = text.clause_of(m.start())
     visit = _VISIT.search(s, a, b)
@@ -311,7 +354,8 @@ def _children(text: Text) -> Wish:
     for m in AGE_NOUN.finditer(s):
         age = 0 if m.group("mo") else _age(m.group("n"))
         if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
-                not re.search(ANIMALS + r"\W+(?:\w+\W+){0,2}$", s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old"
+                not re.search(ANIMALS + r"(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W+)(?:(?:about|around|now|just|only)\s+)?$",
+                              s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old" (not "2 dogs and our 4 year old")
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     # a brother, a sister, a cousin named with an age under 10 right after ("my little brother (hes 7)")
     for m in _AGED_ONLY.finditer(s):
@@ -368,12 +412,15 @@ def house_rules(text: Text) -> Wish:
                 if rule == "parties" and re.match(r"\s+of\b", s[m.end():]):
                     continue  # "a party of five" is a count
                 w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
-                if rule == "pets" and not _travels(text, m):
-                    continue  # "we'll leave the dog with a sitter"
+                if rule == "pets" and (not _travels(text, m, child=False)
+                                       or _NOT_ANIMAL_BEFORE.search(s, max(0, m.start() - 12), m.start())):
+                    continue  # "we'll leave the dog with a sitter", "hot dogs"
                 if rule == "pets" and m.group(0) in _AMBIGUOUS_ANIMALS and (
                         _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):
                     continue  # "my advisor's old lab", "a lab coat", "an early bird flight": no animal
-                neg = _negated(text, w0, m.end(), 4)
+                neg = _negated(text, w0, m.end(), 4, concord=False) or _REFUSED_AFTER.match(s[m.end():]) is not None
+                if neg and rule == "pets" and _NEGATION_ELSEWHERE.search(s, max(0, m.start() - 40), m.start()):
+                    neg = False  # "we can't leave the cat", "we won't fly with the dog"
                 restriction = re.match(r"\s*(?:restrictions?|rules? against|bans?|limits?)\b", s[m.end():])
                 if restriction:
                     neg = not neg  # "not subject to visitor restrictions": visitors welcome
@@ -413,6 +460,7 @@ def room_type(text: Text) -> Wish:
     not_shared: list[Span] = []
     topic = bool(re.search(r"\b(?:rooms?|accommodations?|lodging|stay)\b", s))
     hedged = False
+    wished = False  # a shared room said, or a hostel or dorm with a word that they want one
     for value, pat in ROOM_TRIGGERS:
         for m in re.finditer(pat, s):
             span = Span(m.start(), m.end())
@@ -420,12 +468,23 @@ def room_type(text: Text) -> Wish:
                 continue
             hedged = hedged or _hedged(text, m.start())
             at = m.start()
-            if value == "shared room" and "shar" in m.group(0):
+            if value in ("shared room", _SHARE_REFUSED) and "shar" in m.group(0):
                 # "rooms that aren't shared", "non-shared rooms": read the negation where "shared" is
                 at = m.start() + m.group(0).rfind("shar")
             neg = _negated(text, at, m.end(), 5)
+            if value in (_ROOM_ALONE, _SHARE_REFUSED):
+                if neg == (value == _SHARE_REFUSED):
+                    not_shared.append(_with_negator(text, at, m.end()) if neg else span)
+                continue
+            if value == "private room" and not neg:
+                floor = _FLOOR_BEFORE.search(s, max(0, m.start() - 25), m.start()) or _FLOOR_AFTER.match(s[m.end():])
+                if floor:
+                    not_shared.append(span)
+                    continue
             if value == "shared room":
                 (not_shared.append(_with_negator(text, at, m.end())) if neg else positive.append((value, span)))
+                if not neg and ("shar" in m.group(0) or _HOSTEL_WISH.search(s, *text.clause_of(m.start()))):
+                    wished = True
             elif not neg:
                 positive.append((value, span))
     notes: list[str] = []
@@ -443,7 +502,8 @@ def room_type(text: Text) -> Wish:
     for m in re.finditer(r"\b([a-z]{5,9})\s+(?:rooms?|dorms?|accommodations?)\b", s):
         kind = near_word(m.group(1), _ROOM_KINDS, not_words=frozenset({"shaped", "sharer", "entree", "priced"}))
         span = Span(m.start(), m.end())
-        if kind is None or m.group(1) in _ROOM_KINDS or any(span.overlaps(p[1]) for p in positive):
+        if kind is None or m.group(1) in _ROOM_KINDS or any(span.overlaps(p[1]) for p in positive) or \
+                any(span.overlaps(x) for x in not_shared):
             continue
         value = f"{kind} room"
         hedged = True
@@ -453,6 +513,8 @@ def room_type(text: Text) -> Wish:
         elif not _negated(text, m.start(), m.end(), 5):
             positive.append((value, span))
     kinds = list(dict.fromkeys(v for v, _ in positive))
+    if "shared room" in kinds and not wished:
+        hedged = True  # "we met in a hostel years ago": named, not wished
     for v, sp in positive:
         a, b = text.clause_of(sp.start)
         if v == "shared room" and PERMISSIVE.search(s[a:b]):
@@ -492,6 +554,12 @@ def transportation(text: Text) -> Wish:
     return wish
 
 
+def _new_subject(s: str, start: int, other: str) -> bool:
+    """ "no flights we're driving": the negation is the other mode's, and a new subject says how they go."""
+    return re.search(other + r"[\s,.!-]*\b(?:we|i)(?:'re|'ll|'m|\s+are|\s+will|\s+am)?\s+(?:\w+\s+){0,2}$",
+                     s[max(0, start - 50):start]) is not None
+
+
 def _transportation(text: Text) -> Wish:
     s = text.norm
     banned: dict[str, list[Span]] = {"no flight": [], "no self-driving": []}
@@ -505,14 +573,29 @@ def _transportation(text: Text) -> Wish:
                 continue
             if (turned_down := _disfavoured(text, m.start())) is not None:
                 preferred.append((value, Span(turned_down, m.end())))
-            elif _negated(text, m.start(), m.end()) or re.search(r"non-self", m.group(0)):
+            elif (_negated(text, m.start(), m.end()) and not _new_subject(s, m.start(), DRIVE if pat == FLIGHT else FLIGHT)) \
+                    or re.search(r"non-self", m.group(0)):
                 banned[value].append(_with_negator(text, m.start(), m.end()))
                 hedged = hedged or _hedged(text, m.start())
     for m in NO_FLIGHT_PHRASES.finditer(s):
         topic = True
         banned["no flight"].append(Span(m.start(), m.end()))
-    taken_back, soft = [], []
+    slips = []
+    # "no fyling pls", "we can't dirving": a slip in the mode refused, read and confirmed
+    for m in re.finditer(rf"(?:{_NEGATOR_RX.pattern})\s+(?:(?:want|wanna|like|do|to|any|more|go|going|for)\s+)?([a-z]{{5,10}})\b", s):
+        word = m.group(1)
+        if re.fullmatch(FLIGHT, word) or re.fullmatch(DRIVE, word) or (near := near_word(word, list(_SLIP_WORDS), not_words=_NOT_SLIPS)) is None:
+            continue
+        topic = True
+        if not banned[_SLIP_WORDS[near]]:  # "NO FLIGHTS, i hate flyng": said already in so many words
+            banned[_SLIP_WORDS[near]].append(Span(m.start(), m.end()))
+            slips.append(f"read {text.quote(m.start(1), m.end(1))!r} as {near!r}")
+            hedged = True
+    taken_back, soft, willing = [], [], []
     for value, spans in banned.items():
+        # "we'd rather not fly but will if it's way cheaper": a preference, no refusal
+        willing += [sp for sp in spans if WILLING.search(s, sp.end, max(text.sentence_of(sp.start)[1], sp.end))]
+        spans = [sp for sp in spans if sp not in willing]
         kept = [sp for sp in spans if not RETRACTIONS.match(s, sp.end)]
         taken_back += [sp for sp in spans if sp not in kept]
         banned[value] = kept
@@ -520,6 +603,8 @@ def _transportation(text: Text) -> Wish:
             a, b = text.sentence_of(sp.start)
             if (c := CONCESSIONS.search(s, a, max(b, sp.end))) is not None:
                 soft.append(f"{text.quote(c.start(), c.end())!r} makes {text.quote_span(sp)!r} soft: a rule or a wish?")
+    if willing and not any(banned.values()) and not taken_back:
+        return Wish(None, None, False, [f"{text.quote_span(willing[0])!r} is a preference, not a refusal"], True, willing)
     if taken_back and not any(banned.values()):
         return Wish(None, None, False, [f"{text.quote_span(taken_back[0])!r} is taken back"], True, taken_back)
     hedged = hedged or bool(soft)
@@ -548,7 +633,7 @@ def _transportation(text: Text) -> Wish:
                     ["the request rules out both flights and self-driving; tripsmt's spec holds one: kept 'no flight'"],
                     True, spans)
     spans = banned[hits[0]]
-    return Wish(hits[0], _cover(spans), hedged, soft[:1], True, spans)
+    return Wish(hits[0], _cover(spans), hedged, slips + soft[:1], True, spans)
 
 
 # ------------------------------------------------------------------ cuisines
@@ -561,6 +646,10 @@ def cuisines(text: Text, known: tuple[str, ...] = CUISINES_ALLOWED) -> Wish:
         name = next(c for c in known if c.lower() == m.group(1))
         if _NOT_FOOD_AFTER.match(s[m.end():]) or _NOT_FOOD_BEFORE.search(s[max(0, m.start() - 10):m.start()]):
             continue
+        if _NATIONALITY_BEFORE.search(s[max(0, m.start() - 30):m.start()]) and not re.match(
+                rf"\s+(?:[a-z]+\s+)?{_FOOD_WORDS}", s[m.end():]):
+            notes.append(f"{text.quote(m.start(), m.end())!r} says who someone is, not a cuisine to eat")
+            continue  # "I am Italian": who the writer is
         if _negated(text, m.start(), m.end(), 4):
             notes.append(f"not {name}: tripsmt can require cuisines, not rule them out")
             continue
