@@ -36,6 +36,7 @@ class Context:
     date_blocked: str | None = None  # the dates the request gives cannot be used (a year the database lacks)
     budget_per: tuple[str, float] | None = None  # ("person", 600.0) for "$600 each"
     budget_evidence: str | None = None
+    budget_doubt: str | None = None  # why the per-unit amount itself is asked ("flights are $129 each": the budget?)
     dest_kind: str | None = None  # "city" | "state": how the extractor read a name that is both
     topics: dict[str, bool] = field(default_factory=dict)  # the request talks about a wish (for model questions)
     places: list[str] = field(default_factory=list)  # every place the request names (options for model questions)
@@ -147,6 +148,8 @@ def _per_budget(f: dict[str, Field], ctx: Context) -> Field:
         uncertain = uncertain or f[name].uncertain or unit == "night"
         parts.append(f"{count} {'night' if unit == 'night' else unit}{'s' if count != 1 else ''}")
     note = f"${amount:,.0f} per {per.replace('-', ' per ')} × " + " × ".join(parts)
+    if ctx.budget_doubt:
+        uncertain, note = True, f"{ctx.budget_doubt}; {note}"
     if "night" in per:
         note += " (a nightly amount: for the room alone, or for everything?)"
     return Field("budget", total, "extractor", ctx.budget_evidence, uncertain, note, derived=True)

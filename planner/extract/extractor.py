@@ -276,6 +276,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     if budget.per is not None and budget.amount is not None:
         ctx.budget_per = (budget.per, budget.amount)
         ctx.budget_evidence = t.quote_span(budget.span)
+        ctx.budget_doubt = budget.note if budget.uncertain else None
     else:
         fields["budget"] = Field("budget", budget.value, "extractor" if budget.value else None,
                                  t.quote_span(budget.span) if budget.span else None, budget.uncertain, budget.note)

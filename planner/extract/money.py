@@ -33,8 +33,9 @@ _N = rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)"
 _AMOUNT = rf"{_N}(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_BEFORE = re.compile(r"(?P<cur>" + "|".join(re.escape(c) if not c.isalpha() else rf"\b{c}" for c in
                                                 _T["currency"]["before"]) + rf")\s?{_AMOUNT}")
-#: "1 200 USD": thousands set off by a space, before a currency word
-_AMOUNT_SPACED = rf"(?P<n>\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
+#: "1 200 USD": thousands set off by a space, before a currency word; never a date's last digits ("3/11-3/13 300
+#: bucks" is 300)
+_AMOUNT_SPACED = rf"(?P<n>(?<![\d/.:-])\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_AFTER = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + "|".join(
     re.escape(c) + (r"\b" if c.isalpha() else "") for c in _T["currency"]["after"]) + ")")
 #: "3k", "2.5k", "three grand", "six thousand": a thousands word marks money by itself
@@ -53,10 +54,12 @@ def _after(words) -> str:
     return r"(?:" + alternation(words, boundary=False) + r")(?![a-z])"
 
 
-#: thousands and a half: "two and a half grand", "2-and-a-half k", "a grand and a half", "half a grand"
-_HALF = re.compile(rf"(?:(?P<n>\d+|\b{WORDNUM})[\s-]+and[\s-]+a[\s-]+half[\s-]*{_THOUSANDS}"
+#: thousands and a half: "two and a half grand", "two n a half grand", "2-and-a-half k", "a grand and a half", "half a grand"
+_HALF = re.compile(rf"(?:(?P<n>\d+|\b{WORDNUM})[\s-]+(?:and|n|'n'|&)[\s-]+a[\s-]+half[\s-]*{_THOUSANDS}"
                    rf"|\b(?P<one>a|one)\s+{_THOUSANDS}\s+and\s+a\s+half\b|\bhalf\s+a\s+{_THOUSANDS})"
                    r"(?:\s*(?:dollars|bucks|usd))?")
+#: thousands, then the hundreds in digits: "2 thousand 500 dollars", "3 thousand and 200"
+_K_AND = re.compile(rf"(?P<n>\b\d{{1,3}}|\b{WORDNUM})\s+thousands?\s+(?:and\s+)?(?P<r>\d{{1,3}})(?![\d,.]\d)(?![a-z])")
 #: after a slash ("$1200/per person", "150 / night")
 _SLASH = {"person": r"(?:person|pp|ppl|head|pax|adult|traveler|traveller|guest)", "day": r"(?:day|diem)",
           "night": r"(?:night|nite)"}
@@ -215,6 +218,10 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
             return
         out.append(Amount(v, span, True, per or _per(text, m.start(), m.end()), foreign))
 
+    for m in _K_AND.finditer(s):  # "2 thousand 500 dollars": one amount
+        n, r = parse_amount(m.group("n")), int(m.group("r"))
+        if n is not None and 0 < n * 1000 + r <= 10**6:
+            out.append(Amount(n * 1000 + r, Span(m.start(), m.end()), True, _per(text, m.start(), m.end())))
     for m in _HALF.finditer(s):  # "two and a half grand", "a grand and a half", "half a grand"
         n = parse_amount(m.group("n")) if m.group("n") else 1.0 if m.group("one") else 0.0
         if n is not None:
@@ -302,8 +309,9 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
     r = _find_budget(text, taken)
     if r.value is None or r.span is None or r.uncertain:
         return r
-    part = _PART.match(text.norm, r.span.end) or (None if r.per else _PER_OTHER.match(text.norm, r.span.end))
-    if part:  # "$600 per couple", "$1,500 for the hotel": the price of a part of the trip
+    part = _PART.match(text.norm, r.span.end) or (None if r.per else _PER_OTHER.match(text.norm, r.span.end)) or \
+        _PART_BEFORE.search(text.norm, max(text.sentence_of(r.span.start)[0], r.span.start - 50), r.span.start)
+    if part:  # "$600 per couple", "$1,500 for the hotel", "flights are $129 each": the price of a part of the trip
         what = text.quote(part.start(), part.end())
         r.uncertain = True
         r.note = "; ".join(x for x in (r.note, f"{text.quote_span(r.span)!r} {what}: the whole trip's budget?") if x)
@@ -312,14 +320,42 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
 
 #: words after an amount that make it the price of a part of the trip ("per couple", "for the hotel", "a week")
 _PART = re.compile(r"\s*(?:" + alternation(_T["part"]["after"], boundary=False) + r")(?![a-z])")
+#: the price of a part of the trip said before the amount ("Saw flights for $129 each", "the hotel quoted us $600")
+_PART_BEFORE = re.compile(alternation(_T["part"]["before_things"])
+                          + r"(?:\s+(?!(?:budget|total|and|or|but|our|my|we|i|is)\b)[a-z']+){0,3}?\s+"
+                          + alternation(_T["part"]["before_links"]) + r"\s*(?:about|around|like|only|just|~)?\s*\$?\s*$")
 #: "per <word>" after an amount that is for no traveller, day or night ("$400 per booking"): a part, whatever the word
 _PER_OTHER = re.compile(r"\s*(?:per\s+|/\s*)[a-z]+")
+
+
+#: "Last yr we blew 4 grand", "last time was ~$1,300": what an earlier trip cost, said before the amount in its clause
+_PAST = re.compile(alternation(_T["past"]["before"]))
+_PAST_BREAK = re.compile(r"[,;.!?]|" + alternation(_T["past"]["breaks"]))
+
+
+def _past(text: Text, a: Amount) -> bool:
+    """The amount ``a`` is what an earlier trip cost: a past word before it in its clause, no break between."""
+    s = text.norm
+    head = s[max(text.sentence_of(a.span.start)[0], a.span.start - 60):a.span.start]
+    cut = [m.end() for m in _PAST_BREAK.finditer(head)]
+    return _PAST.search(head[cut[-1] if cut else 0:]) is not None
 
 
 def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
     refused: list[tuple[Span, str]] = []
     found = find_amounts(text, refused)
     amounts = [a for a in found if not _taken_back(text, a, found)]
+    past = [a for a in amounts if _past(text, a)]
+    if past:
+        amounts = [a for a in amounts if a not in past]
+        if not amounts:  # "no budget set yet but last time was ~$1,300": what it cost then, not a budget
+            bare = _bare(text, taken + [a.span for a in past]) if taken is not None else BudgetReading(None, None)
+            if bare.value is not None:
+                bare.uncertain = True
+                return bare
+            span = past[-1].span
+            return BudgetReading(None, span, True, f"{text.quote_span(span)!r} is what an earlier trip cost: "
+                                 "what is this trip's budget?")
     if refused and not amounts:
         span, why = refused[0]
         return BudgetReading(None, span, note=why, refused=f"{why}: it cannot be a budget")
