@@ -1,0 +1,126 @@
+"""Author G's misses on the traveller count, read as classes (round 6).
+
+Each class was named from one miss of `voices_g.jsonl` (silent ones first) and written out as ten or more
+other phrasings (other words, orders, typos, registers) *before* the fix; the fix is one table entry or one
+small rule. ``ASK`` = the field must be flagged; ``Right_or_ask(v)`` = ``v`` or flagged; any other value
+must be read exactly (see tests/extract/test_classes.py).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.extract.test_classes import ASK, _cases, check
+
+pytestmark = pytest.mark.shared
+
+# ---------------------------------------------------------------- people: a total after the list it restates
+#: "I want trip to Boston with my friend, 2 persons", "me and my wife and my sister, 3 people": the total after a
+#: comma restates the list, it is not more people
+TOTAL_AFTER_LIST = [
+    ("Me, my husband and our son, 3 people, Denver to Austin, March 3-5", {"people_number": 3}),
+    ("I travel with my colleague, 2 persons, from Boston to Chicago, 10-12 March", {"people_number": 2}),
+    ("me + my bf, 2 pax, miami to tampa 3/4-3/6", {"people_number": 2}),
+    ("My sister and her husband and me, three people, Seattle to Portland, March 8-10", {"people_number": 3}),
+    ("with my mom, 2 travelers, Dallas to Houston, March 11-13", {"people_number": 2}),
+    ("my parents and I, 3 guests, Chicago to Nashville, March 14-16", {"people_number": 3}),
+    ("Me and my two brothers, 3 ppl, Phoenix to San Diego, 3/18-3/20", {"people_number": 3}),
+    ("I go with my wife and our daughter, 3 persons. Atlanta to Savannah, March 20-22", {"people_number": 3}),
+    ("me and my friends, 5 people, Tampa to Orlando, March 2-4", {"people_number": 5}),
+    ("My wife, my mother-in-law and I, 3 people in all, Austin to El Paso, March 5-7", {"people_number": 3}),
+    ("me and my wife, 3 people, Reno to Sacramento, March 9-11", {"people_number": ASK}),
+]
+
+
+@_cases(TOTAL_AFTER_LIST)
+def test_a_total_after_the_list_restates_it(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: companion words the tables lacked
+#: "Me, my tita and my lola", "my two young'uns", "our grandbaby", "my 2 stepkids", "me + 3 bros", "me + hon",
+#: "me and my old lady", "me + 2 classics profs", "our two foster kids": words for companions (Filipino family
+#: words, dialect, step- and foster families, nicknames) and a describing word between a number and the companions
+COMPANION_WORDS = [
+    ("Me, my tito and my lola, Honolulu from Los Angeles, March 9-13", {"people_number": 3}),
+    ("me and my titas (2 of them) from Seattle to Las Vegas 3/4-3/6", {"people_number": 3}),
+    ("taking my two young'uns and my husband from Tulsa to Dallas, March 4-6", {"people_number": 4}),
+    ("Me and our grandbaby, Jackson to New Orleans, March 7-9", {"people_number": 2}),
+    ("me, my wife and my 3 stepkids, Houston to Austin, March 10-13", {"people_number": 5}),
+    ("me + 2 bros, denver to vegas 3/11-3/13", {"people_number": 3}),
+    ("me + hun, Phoenix to Flagstaff, March 4-6", {"people_number": 2}),
+    ("me and my old man, Gainesville to Orlando, March 7-10", {"people_number": 2}),
+    ("me + 3 college profs, Philadelphia to Boston, March 15-17", {"people_number": 4}),
+    ("me and my husband + our three foster kids (4, 6, 9), Columbus to Cleveland, March 21-23",
+     {"people_number": 5}),
+    ("me + 4 frat bros, waco to austin 3/18-3/19", {"people_number": 5}),
+    ("me and my lolo, SF to Honolulu, March 2-6", {"people_number": 2}),
+]
+
+
+@_cases(COMPANION_WORDS)
+def test_companion_words(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: "plus one"
+#: "me plus one 300 max": the writer and one more, whatever follows the number
+PLUS_ONE = [
+    ("rochester to albany march 26-27 me plus one 400 max", {"people_number": 2}),
+    ("me +1, boston to nyc 3/4-3/6", {"people_number": 2}),
+    ("Me plus one, Dallas to Austin, March 9-11", {"people_number": 2}),
+    ("me and a plus one, chicago to detroit march 3-5", {"people_number": 2}),
+    ("myself plus one 500 bucks tampa to miami 3/8-3/10", {"people_number": 2}),
+    ("me plus 2 600 total denver to boulder 3/12-3/14", {"people_number": 3}),
+    ("me + 1 3/14-3/16 seattle to portland", {"people_number": 2}),
+    ("Just me plus one. Miami to Orlando, March 5-7", {"people_number": 2}),
+    ("me and my plus-one, Austin to Houston, March 20-22", {"people_number": 2}),
+    ("me + one 800 dollars phoenix to tucson 3/2-3/4", {"people_number": 2}),
+]
+
+
+@_cases(PLUS_ONE)
+def test_plus_one(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a companion said again
+#: "me + the twins + hubby, twins are 3": a relation said again after a comma (to give an age) is the same people
+SAID_AGAIN = [
+    ("me + the twins + my husband, twins are 4, Des Moines to Omaha 3/4-3/5", {"people_number": 4}),
+    ("me, my son and my wife, my son is 7, Denver to Austin March 3-5", {"people_number": 3}),
+    ("me and the twins, the twins are 8, Tampa to Orlando, March 2-4", {"people_number": 3}),
+    ("my wife, my daughter and I - daughter is 12 - Boston to Chicago, March 8-10", {"people_number": 3}),
+    ("me + my mom + my grandma, grandma is 80, Dallas to Houston, March 11-13", {"people_number": 3}),
+    ("me, hubby and the kids (2), the kids are 5 and 7, Seattle to Portland, March 14-16", {"people_number": 4}),
+    ("Me and my 2 sons, sons are 13 and 15, Phoenix to San Diego, March 18-20", {"people_number": 3}),
+    ("me + the triplets + my wife, triplets are 6, Miami to Atlanta, March 20-22", {"people_number": 5}),
+    ("me and my dad, dad is 70, Reno to Sacramento March 9-11", {"people_number": 2}),
+    ("me, my sister and my niece, niece is 11, Austin to El Paso, March 5-7", {"people_number": 3}),
+]
+
+
+@_cases(SAID_AGAIN)
+def test_a_companion_said_again_is_the_same(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: "<group> is N"
+#: "the whole crew of us is 6", "Our barkada is 6": a group word, then "is" and a number, is the total
+GROUP_IS_N = [
+    ("the whole gang of us is 5, Columbus to Nashville, March 25-27", {"people_number": 5}),
+    ("Our group is 4, Denver to Austin, March 3-5", {"people_number": 4}),
+    ("our barkada is 7 po, LA to San Francisco, March 18-21", {"people_number": 7}),
+    ("the crew is 6 people, Tampa to Miami 3/4-3/6", {"people_number": 6}),
+    ("My family is 3, Boston to Chicago, March 8-10", {"people_number": 3}),
+    ("our party is five, Seattle to Portland, March 11-13", {"people_number": 5}),
+    ("the squad is 4 this time, dallas to houston 3/14-3/16", {"people_number": 4}),
+    ("Need 3 days in San Diego from Phoenix starting March 14, the whole crew of us is 8", {"people_number": 8}),
+    ("our team is 9, Atlanta to Savannah, March 20-22", {"people_number": 9}),
+    ("the fam is 4 of us, Miami to Orlando, March 2-4", {"people_number": 4}),
+]
+
+
+@_cases(GROUP_IS_N)
+def test_a_group_is_n(tp, q, want):
+    check(tp, q, **want)
