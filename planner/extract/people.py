@@ -702,6 +702,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 break
             if _everyone(toks, items[-1]) and all(t.w == "," for t in toks[j:j + n]):
                 break  # "we are 2 persons, my sister and me": the list says who the total are
+            if _everyone(toks, nxt) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me and my wife and my sister, 3 people": the total after the list restates it
             items.append(_apposition(toks, nxt, names))
             j = items[-1].end
         stop = j
@@ -1084,6 +1086,11 @@ def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, in
     if over and not uncertain:
         uncertain = True
         note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
+    # "me and my wife, 3 people": a total right after a list of fewer people; who is the third?
+    under = [p for p in counted if p.total is not None and p.total < n and p.end == a - 1 and toks[p.end].w == ","]
+    if under and not uncertain:
+        uncertain = True
+        note = f"{_quote(text, toks, under[0].start, under[0].end)!r} names fewer people than {n}: who else travels?"
     # "2 ppl … w/ a baby": many people leave a baby out of a head count
     baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS
                  and not (p.start and toks[p.start - 1].w in ("including", "incl", "inc", "incl."))), None)
