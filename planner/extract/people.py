@@ -410,6 +410,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             j += 2  # "two 5-year-olds"
             aged = filler = True
             continue
+        if num is not None and j == i + 1 and w[:1].isdigit() and after_join:
+            return _bare(num, i, j, after_join)  # "me plus one 400 max", "me + 1 3/14-3/16": the next field's number
         nxt = toks[j + 1].w if j + 1 < len(toks) else ""
         if w == "+" and nxt == "1" and filler:
             return _Item(1, i, j + 2, "relation", "plus one")  # "me and my +1"
