@@ -691,6 +691,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             nxt = at(j + n, n > 0)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
+            if _said_again(toks, items, nxt) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me + the twins + hubby, twins are 3": the twins again, with their age
             if nxt.kind == "relation" and _visits_after(toks, nxt.end):
                 break  # "just me, my mom is coming to visit me": a visitor, not one of the list
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
@@ -739,6 +741,7 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                               unknown=ph.unknown or prev.unknown)
         else:
             ph.restates = bool(prev is not None and ph.start >= 1 and toks[ph.start - 1].w == "(" and prev.end == ph.start - 1)
+            ph.restates = ph.restates or bool(prev is not None and len(ph.items) == 1 and _said_again(toks, prev.items, ph.items[0]))
             last = prev.items[-1] if prev is not None else None
             if ph.restates and last is not None and last.n is None and last.relation in POSSESSED | UNKNOWN_SIZE and \
                     ph.total is not None:
@@ -749,6 +752,19 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 out.append(ph)
         i = j
     return out
+
+
+_BE = frozenset({"is", "are", "was", "were"})
+
+
+def _said_again(toks: list[_Tok], items: list[_Item], item: _Item) -> bool:
+    """ "me + the twins + hubby, twins are 3", "my son and my wife, my son is 7": a relation of the list named again
+    to say something of it ("is", "are" after the word), the same people, not more."""
+    if item.kind != "relation" or item.numbered or not any(x.kind == "relation" and x.relation == item.relation
+                                                           for x in items):
+        return False
+    k = next((k for k in range(item.start, min(item.end, len(toks))) if _relation(toks[k].w, True) == item.relation), None)
+    return k is not None and k + 1 < len(toks) and toks[k + 1].w in _BE
 
 
 _WE_SUBJECT = frozenset({"we", "we'll", "we're", "we've", "we'd"})

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.extract.test_classes import ASK, _cases, check
+from tests.extract.test_classes import ASK, Right_or_ask, _cases, check
 
 pytestmark = pytest.mark.shared
 
@@ -92,7 +92,8 @@ SAID_AGAIN = [
     ("me and the twins, the twins are 8, Tampa to Orlando, March 2-4", {"people_number": 3}),
     ("my wife, my daughter and I - daughter is 12 - Boston to Chicago, March 8-10", {"people_number": 3}),
     ("me + my mom + my grandma, grandma is 80, Dallas to Houston, March 11-13", {"people_number": 3}),
-    ("me, hubby and the kids (2), the kids are 5 and 7, Seattle to Portland, March 14-16", {"people_number": 4}),
+    ("me, hubby and the kids (2), the kids are 5 and 7, Seattle to Portland, March 14-16",
+     {"people_number": Right_or_ask(4)}),  # "the kids (2)" is asked by the round-3 rule
     ("Me and my 2 sons, sons are 13 and 15, Phoenix to San Diego, March 18-20", {"people_number": 3}),
     ("me + the triplets + my wife, triplets are 6, Miami to Atlanta, March 20-22", {"people_number": 5}),
     ("me and my dad, dad is 70, Reno to Sacramento March 9-11", {"people_number": 2}),
