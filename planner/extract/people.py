@@ -888,6 +888,13 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                         x.kind in ("relation", "name", "pet", "pronoun") for x in more.items):
                     n, end = n + more.total, more.end  # "a family of 4 plus grandma"
                 out.append((n, i, end, "group of"))
+        # "the whole crew of us is 6", "Our barkada is 6", "our group is 4": a group word, "is", then how many
+        if _group_of(w) or w in POSSESSED:
+            k = i + 1 + 2 * (words[i + 1:i + 3] == ["of", "us"])
+            if k < len(words) and words[k] in ("is", "="):
+                n, used = number_at(k + 1)
+                if used:
+                    out.append((n, i, k + 1 + used, "group of"))
         # "for 2", "so 4", "total of 5"
         if w in ("for", "so", "of") and (w != "of" or (i and words[i - 1] == "total")):
             n, used = number_at(i + 1)
