@@ -854,7 +854,7 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
             out.append((n, i, i + used + len(with_writer), "with me"))  # "(six with me)", "7 including me"
             continue
         if stays and (used or w == "both") and words[i + (used or 1):i + (used or 1) + 2] == ["of", "them"] and i and \
-                words[i - 1] in ("the", "all", "both") + (("for", ",", ".", ";", ":") if w == "both" else ()):
+                words[i - 1] in ("the", "all", "both", ",") + (("for", ".", ";", ":") if w == "both" else ()):
             out.append((n if used else 2, i - 1, i + (used or 1) + 2, "of them"))  # "for the three of them"
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
@@ -979,7 +979,8 @@ def _subset(words: list[str], end: int) -> bool:
 _SUBSET_VERBS = frozenset({
     "are", "is", "have", "eat", "don't", "dont", "can't", "cant", "will", "would", "need", "prefer", "like", "love",
     "hate", "want", "wanna", "smoke", "smokes", "drink", "drive", "fly", "work", "use", "do", "can", "might", "may",
-    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r"})
+    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r",
+    "has", "had", "uses", "brings", "owns", "gets", "requires", "wants", "needs", "was", "were"})
 
 
 def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
@@ -1045,6 +1046,20 @@ def _hosts(toks: list[_Tok]) -> set[int]:
                     break
         if t.w == "here" and k and _relation(toks[k - 1].w, True) and RELATIONS.get(_relation(toks[k - 1].w, True)) == 1:
             out.add(k - 1)  # "Drama teacher here": the writer
+    return out
+
+
+GREETINGS = frozenset(_T["greetings"]["words"])
+
+
+def _greeted(toks: list[_Tok]) -> set[int]:
+    """Token indexes of whom a greeting at the start of a clause addresses ("Hey folks,", "Hi friends!", "Good
+    morning folks"): no one travelling."""
+    out = set()
+    for k in range(1, len(toks)):
+        if toks[k - 1].w in GREETINGS and (k == 1 or toks[k - 2].w in _CLAUSE_END or toks[k - 2].w in ("good", ",")) \
+                and (k + 1 >= len(toks) or toks[k + 1].w in _CLAUSE_END or toks[k + 1].w == ","):
+            out.add(k)
     return out
 
 
@@ -1373,7 +1388,7 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     s = text.norm
     if not toks:
         return _nobody(text)
-    hosts = _hosts(toks)
+    hosts = _hosts(toks) | _greeted(toks)
     phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])

@@ -125,3 +125,98 @@ GROUP_IS_N = [
 @_cases(GROUP_IS_N)
 def test_a_group_is_n(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a part of the group said with "of us"
+#: "4 of us … one of us has a cat coming": "one of us" with a verb is some of the group, not its size
+PART_OF_US = [
+    ("5 of us Denver to Austin 3/9-3/11, one of us has a dog", {"people_number": 5}),
+    ("there are 3 of us, two of us need a ground floor, Boston to Chicago, March 8-10", {"people_number": 3}),
+    ("the four of us, Tampa to Miami, March 2-4. One of us uses a wheelchair", {"people_number": 4}),
+    ("6 of us going Dallas to Houston 3/14-3/16; one of us brings a baby monitor lol", {"people_number": 6}),
+    ("we're 4, Seattle to Portland March 11-13, one of us has a peanut allergy", {"people_number": 4}),
+    ("3 of us, Phoenix to San Diego, March 18-20. One of us owns a cat who comes along", {"people_number": 3}),
+    ("all 5 of us, Atlanta to Savannah, March 20-22; two of us had covid so nothing crazy", {"people_number": 5}),
+    ("Miami to Orlando, 3/4-3/6, the 2 of us, one of us wants a pool", {"people_number": 2}),
+    ("7 of us Austin to El Paso, March 5-7, one of us gets carsick", {"people_number": 7}),
+    ("Chicago to Nashville, March 14-16, four of us, one of us requires a ground floor room", {"people_number": 4}),
+]
+
+
+@_cases(PART_OF_US)
+def test_a_part_of_the_group_is_not_its_size(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a booking for others, "N of them"
+#: "booking for my parents and my tita, 3 of them, i will not go": the count of those the writer books for
+FOR_THEM = [
+    ("booking for my mom, my dad and my aunt, 3 of them, i will not go. Seattle to Los Angeles, March 10-14",
+     {"people_number": 3}),
+    ("I'm booking for my two sons and their friend, 3 of them, I won't go. Denver to Austin, March 3-5",
+     {"people_number": 3}),
+    ("this is for my grandparents and my uncle, 3 of them; I will not go. Boston to Chicago, March 8-10",
+     {"people_number": 3}),
+    ("for my sister and her kids, 4 of them, i won't go myself. Tampa to Miami 3/4-3/6", {"people_number": Right_or_ask(4)}),
+    ("Planning for my in-laws, the 2 of them, I will not be going. Dallas to Houston March 11-13",
+     {"people_number": 2}),
+    ("arranging for my parents and my cousin, 3 of them, I'm not going. Phoenix to San Diego, March 18-20",
+     {"people_number": 3}),
+    ("booking for my daughter and her friends, 5 of them, I won't go. Atlanta to Savannah, March 20-22",
+     {"people_number": Right_or_ask(5)}),  # her friends are 5, or all of them?
+    ("trip for my mom and her sisters, 4 of them, not me. Miami to Orlando, March 2-4",
+     {"people_number": Right_or_ask(4)}),
+    ("for my boss and his team, 6 of them, i will not go. Austin to El Paso, March 5-7",
+     {"people_number": Right_or_ask(6)}),
+    ("booking for my brother and his wife and kid, 3 of them, I won't go. Reno to Sacramento, March 9-11",
+     {"people_number": 3}),
+]
+
+
+@_cases(FOR_THEM)
+def test_a_booking_for_others_counts_them(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a greeting is no companion
+#: "Hey folks, me and my girlfriend …": whom the request greets does not travel
+GREETING = [
+    ("Hey folks, me and my girlfriend are from Boise. Looking at Seattle for 3 days from March 21", {"people_number": 2}),
+    ("Hi friends! Me and my husband, Denver to Austin, March 3-5", {"people_number": 2}),
+    ("Hello folks, my wife and I want Boston to Chicago, March 8-10", {"people_number": 2}),
+    ("hey fam, me + my bf, miami to tampa 3/4-3/6", {"people_number": 2}),
+    ("Hi team! me and my sister, Dallas to Houston, March 11-13", {"people_number": 2}),
+    ("Howdy folks. Me, my wife and our son, Phoenix to San Diego, 3/18-3/20", {"people_number": 3}),
+    ("Hey friends, just me and my mom, Atlanta to Savannah, March 20-22", {"people_number": 2}),
+    ("Hiya folks! Me and my 2 kids (5 and 8), Tampa to Orlando, March 2-4", {"people_number": 3}),
+    ("Good morning folks, me and my dad, Austin to El Paso, March 5-7", {"people_number": 2}),
+    ("hello friends, me n my bro, reno to sacramento 3/9-3/11", {"people_number": 2}),
+]
+
+
+@_cases(GREETING)
+def test_a_greeting_is_no_companion(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a terse count between full stops
+#: "k. boise to missoula. 3/18 3/19 3/20. 2. 700.": a small number standing alone between full stops is the count,
+#: to confirm
+TERSE_COUNT = [
+    ("k. denver to boise. 3/4 3/5 3/6. 3. 900.", {"people_number": Right_or_ask(3)}),
+    ("ok. austin to dallas. march 8-10. 2. 600.", {"people_number": Right_or_ask(2)}),
+    ("tampa to miami. 3/11-3/13. 4. 1200.", {"people_number": Right_or_ask(4)}),
+    ("Boston to Chicago. March 14-16. 2. $800.", {"people_number": Right_or_ask(2)}),
+    ("seattle to portland. 3/2 3/3 3/4. 5. 2000.", {"people_number": Right_or_ask(5)}),
+    ("k. phoenix to tucson. mar 18-20. 1. 400.", {"people_number": Right_or_ask(1)}),
+    ("reno to sacramento. 3/9-3/11. 3. 750 total.", {"people_number": Right_or_ask(3)}),
+    ("Miami to Orlando. March 20-22. 6. 3000.", {"people_number": Right_or_ask(6)}),
+    ("dallas to houston. 3/5-3/7. 2. idk 500.", {"people_number": Right_or_ask(2)}),
+    ("atlanta to savannah. march 25-27. 4. 1600 max.", {"people_number": Right_or_ask(4)}),
+]
+
+
+@_cases(TERSE_COUNT)
+def test_a_terse_count_between_full_stops(tp, q, want):
+    check(tp, q, people_number=ASK)  # a count read this way is always confirmed
+    check(tp, q, **want)
