@@ -1356,7 +1356,8 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
         head, tail = s[:t.start].rstrip(), s[t.end:].lstrip()
         head = head[:-1].rstrip() if re.search(r"(?:^|[" + re.escape("".join(_SEPARATORS)) + r"]\s*)x$", head) else head
         tail = tail[1:].lstrip() if re.match(r"x(?![a-z])", tail) else tail  # "x2", "2x": that many
-        if (not head or head[-1] in _SEPARATORS) and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
+        # "… 3/20. 2. 700.": between full stops too (a decimal is one token, never split here)
+        if (not head or head[-1] in _SEPARATORS or head[-1] == ".") and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
                 not head.endswith("$"):
             found.append((n, Span(t.start, t.end)))
     if len(found) != 1:

@@ -201,18 +201,18 @@ def test_a_greeting_is_no_companion(tp, q, want):
 
 # ---------------------------------------------------------------- people: a terse count between full stops
 #: "k. boise to missoula. 3/18 3/19 3/20. 2. 700.": a small number standing alone between full stops is the count,
-#: to confirm
+#: always to confirm
 TERSE_COUNT = [
-    ("k. denver to boise. 3/4 3/5 3/6. 3. 900.", {"people_number": Right_or_ask(3)}),
-    ("ok. austin to dallas. march 8-10. 2. 600.", {"people_number": Right_or_ask(2)}),
-    ("tampa to miami. 3/11-3/13. 4. 1200.", {"people_number": Right_or_ask(4)}),
-    ("Boston to Chicago. March 14-16. 2. $800.", {"people_number": Right_or_ask(2)}),
-    ("seattle to portland. 3/2 3/3 3/4. 5. 2000.", {"people_number": Right_or_ask(5)}),
-    ("k. phoenix to tucson. mar 18-20. 1. 400.", {"people_number": Right_or_ask(1)}),
-    ("reno to sacramento. 3/9-3/11. 3. 750 total.", {"people_number": Right_or_ask(3)}),
-    ("Miami to Orlando. March 20-22. 6. 3000.", {"people_number": Right_or_ask(6)}),
-    ("dallas to houston. 3/5-3/7. 2. idk 500.", {"people_number": Right_or_ask(2)}),
-    ("atlanta to savannah. march 25-27. 4. 1600 max.", {"people_number": Right_or_ask(4)}),
+    ("k. denver to boise. 3/4 3/5 3/6. 3. 900.", {"people_number": 3}),
+    ("ok. austin to dallas. march 8-10. 2. 600.", {"people_number": 2}),
+    ("tampa to miami. 3/11-3/13. 4. 1200.", {"people_number": 4}),
+    ("Boston to Chicago. March 14-16. 2. $800.", {"people_number": 2}),
+    ("seattle to portland. 3/2 3/3 3/4. 5. 2000.", {"people_number": 5}),
+    ("k. phoenix to tucson. mar 18-20. 1. 400.", {"people_number": 1}),
+    ("reno to sacramento. 3/9-3/11. 3. 750 total.", {"people_number": 3}),
+    ("Miami to Orlando. March 20-22. 6. 3000.", {"people_number": 6}),
+    ("dallas to houston. 3/5-3/7. 2. idk 500.", {"people_number": 2}),
+    ("atlanta to savannah. march 25-27. 4. 1600 max.", {"people_number": 4}),
 ]
 
 
