@@ -129,7 +129,8 @@ def derive(fields: dict[str, Field], ctx: Context) -> dict[str, Field]:
 
 
 #: what a per-unit amount is multiplied by: the field, how to count from it, and the name of what is missing
-_PER = {"person": ("people_number", 0, "traveller count"), "day": ("days", 0, "length"), "night": ("days", -1, "length")}
+_PER = {"person": ("people_number", 0, "traveller count"), "day": ("days", 0, "length"), "night": ("days", -1, "length"),
+        "couple": ("people_number", 0, "traveller count")}
 
 
 def _per_budget(f: dict[str, Field], ctx: Context) -> Field:
@@ -144,8 +145,13 @@ def _per_budget(f: dict[str, Field], ctx: Context) -> Field:
             return Field("budget", None, None, ctx.budget_evidence, False,
                          f"${amount:,.0f} per {per.replace('-', ' per ')}; the {what} is missing")
         count = int(n) + shift
+        if unit == "couple":  # "$700 per couple": times half the travellers, confirmed
+            if count % 2:
+                return Field("budget", None, None, ctx.budget_evidence, False,
+                             f"${amount:,.0f} per couple, and {count} travellers are no whole number of couples")
+            count //= 2
         total *= count
-        uncertain = uncertain or f[name].uncertain or unit == "night"
+        uncertain = uncertain or f[name].uncertain or unit in ("night", "couple")
         parts.append(f"{count} {'night' if unit == 'night' else unit}{'s' if count != 1 else ''}")
     note = f"${amount:,.0f} per {per.replace('-', ' per ')} × " + " × ".join(parts)
     if ctx.budget_doubt:

@@ -38,6 +38,9 @@ _CUR_BEFORE = re.compile(r"(?P<cur>" + "|".join(re.escape(c) if not c.isalpha() 
 _AMOUNT_SPACED = rf"(?P<n>(?<![\d/.:-])\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_AFTER = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + "|".join(
     re.escape(c) + (r"\b" if c.isalpha() else "") for c in _T["currency"]["after"]) + ")")
+#: "3 grand Canadian", "2300 US": words that mark a big amount only
+_CUR_AFTER_BIG = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + alternation(_T["currency"]["after_big"], boundary=False)
+                            + r")(?![a-z])")
 #: "3k", "2.5k", "three grand", "six thousand": a thousands word marks money by itself
 _MORE_WORDS = r"(?![\s-]+(?:and[\s-]+)?(?:" + "|".join([*UNITS, *TENS, "hundred"]) + r")\b)"
 _K = re.compile(rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)\s?(?P<k>{_THOUSANDS}){_MORE_WORDS}")
@@ -70,11 +73,12 @@ _PER_ONE = r"(?:(?:per|a|an)\s+|/\s*)" + alternation(_ONE_TRAVELLER, boundary=Fa
 #: what an amount is for, by the words right after it: each traveller, each day, each night
 _PER_AFTER = {"person": rf"(?:{_after(_T['per_person']['after'])}|{_PER_ONE})", "day": _after(_T["per_day"]["after"]),
               "night": _after(_T["per_night"]["after"])}
+_PER_COUPLE = re.compile(r"\s*" + _after(_T["per_couple"]["after"]))
 _PER_PERSON_BEFORE = re.compile(alternation(_T["per_person"]["before"]))
 _PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
                       "night": re.compile(alternation(_T["per_night"]["before"]))}
 #: "600 each", "200 a day", "150/night": a per-person or per-day word marks a number as money by itself
-_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
+_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|{_after(_T['per_couple']['after'])}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
 #: the smallest number read as money from a per-day or per-night word alone ("3 meals a day" is none)
 MIN_PER_DAY = 20
 _CEILING = re.compile(alternation(_T["cues"]["ceiling"]) + r"\W*$")
@@ -154,6 +158,8 @@ def _per(text: Text, start: int, end: int) -> str | None:
     day", "$150 a night") or before it in its sentence ("each of us has $350", "a daily budget of $200"):
     "person", "day", "night", "person-day", "person-night" or None (the whole trip)."""
     s = text.norm
+    if _PER_COUPLE.match(s, end):
+        return "couple"  # "$700 per couple": times the couples
     found: list[str] = []
     pos = end
     for _ in range(2):  # "pp per day", "a day each": two words, in either order
@@ -230,6 +236,9 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
         add(m, FOREIGN.get(m.group("cur").strip()))
     for m in _CUR_AFTER.finditer(s):
         add(m, FOREIGN.get(m.group("cur")))
+    for m in _CUR_AFTER_BIG.finditer(s):
+        if (_value(m) or 0) >= MIN_UNMARKED:
+            add(m, FOREIGN.get(m.group("cur")))
     for m in _K.finditer(s):
         add(m)
     for m in _A_GRAND.finditer(s):  # "a grand", "a couple grand" (2000, rough), "a few grand" (no amount)

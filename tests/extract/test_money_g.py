@@ -110,3 +110,47 @@ THOUSANDS_IN_WORDS = [
 @_cases(THOUSANDS_IN_WORDS)
 def test_thousands_in_mixed_words(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- money: an amount per couple
+#: "2 couples … $700 per couple": the amount times the couples (half the travellers), to confirm; an odd count asks
+PER_COUPLE = [
+    ("2 couples, Denver to Austin, March 3-5, $800 per couple", {"budget": 1600}),
+    ("we're two couples, $1,000 each couple, Boston to Chicago, March 8-10", {"budget": 2000}),
+    ("3 couples from Tampa to Miami 3/4-3/6, 600 per couple", {"budget": 1800}),
+    ("4 of us (2 couples), $750/couple, Seattle to Portland, March 11-13", {"budget": 1500}),
+    ("my wife and I plus my sister and her husband, $1,200 per couple, Phoenix to San Diego, March 18-20",
+     {"budget": 2400}),
+    ("two couples, budget 500 per couple, Atlanta to Savannah March 20-22", {"budget": 1000}),
+    ("a couple, $900 per couple, Miami to Orlando, March 2-4", {"budget": 900}),
+    ("me and my husband, $1,000 per couple, Austin to El Paso, March 5-7", {"budget": 1000}),
+    ("3 of us, $800 per couple, Reno to Sacramento, March 9-11", {"budget": ASK}),
+    ("6 of us, 3 couples, $700 per couple, Chicago to Nashville, March 14-16", {"budget": 2100}),
+]
+
+
+@_cases(PER_COUPLE)
+def test_an_amount_per_couple(tp, q, want):
+    check(tp, q, budget=ASK)  # always confirmed
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- money: a foreign amount and its US dollars
+#: "3 grand Canadian, so call it 2300 US": the dollars given beside a foreign amount are the budget
+FOREIGN_WITH_US = [
+    ("Budget 2,000 Canadian, about 1500 US. Buffalo to Orlando, March 14-18, 2 of us", {"budget": 1500}),
+    ("we have 4k CAD, call it 3000 US, Seattle to Las Vegas, March 3-6, 3 people", {"budget": 3000}),
+    ("1,800 Canadian, roughly 1,350 US, me and my wife, Detroit to Chicago, March 8-10", {"budget": 1350}),
+    ("2 grand Canadian so maybe 1500 USD. Boston to New York, March 11-13, solo", {"budget": 1500}),
+    ("budget 2500 cdn (about 1850 US), Seattle to Portland, March 5-7, two of us", {"budget": 1850}),
+    ("5k Canadian, that's like 3700 US, family of 4, Detroit to Orlando, March 14-18", {"budget": 3700}),
+    ("€2,000, about 2,200 US, 2 persons, Boston to Chicago, 10.03-12.03", {"budget": 2200}),
+    ("£1,500, call it 1900 US, me and my husband, New York to Boston, March 4-6", {"budget": 1900}),
+    ("1500 Canadian, Buffalo to Chicago, March 9-11, solo", {"budget": ASK}),
+    ("me and 3 canadian friends, Seattle to Portland, March 2-4, $900", {"budget": 900, "people_number": 4}),
+]
+
+
+@_cases(FOREIGN_WITH_US)
+def test_a_foreign_amount_with_its_us_dollars(tp, q, want):
+    check(tp, q, **want)
