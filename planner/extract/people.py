@@ -1057,7 +1057,8 @@ def _greeted(toks: list[_Tok]) -> set[int]:
     morning folks"): no one travelling."""
     out = set()
     for k in range(1, len(toks)):
-        if toks[k - 1].w in GREETINGS and (k == 1 or toks[k - 2].w in _CLAUSE_END or toks[k - 2].w in ("good", ",")) \
+        g = k - 1 - (k >= 2 and toks[k - 1].w in POSSESSIVES)  # "Hello my friend,"
+        if toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ",")) \
                 and (k + 1 >= len(toks) or toks[k + 1].w in _CLAUSE_END or toks[k + 1].w == ","):
             out.add(k)
     return out
@@ -1547,8 +1548,11 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     "our friends' house"), the past ("since we were kids"), people left behind ("we'll leave the kids with …")."""
     before = [t.w for t in toks[max(0, k - 3):k]]
     after = " ".join(t.w for t in toks[k + 1:k + 6])
-    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was"):
-        return True
+    near = before[:-1] if before[-1:] and (before[-1] in POSSESSIVES or before[-1] in ("a", "an")) else before
+    if near[-1:] and near[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was", "am", "i'm", "im"):
+        return True  # "Not my parents this time", "Hello my friend,", "I am a student"
+    if _has(after, FELL_THROUGH):
+        return True  # "Carol's sister was gonna come but she's out"
     if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):
         return True
     if any(w in LEAVE for w in before):
@@ -1560,13 +1564,24 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
         r"\b(?:with us|coming(?!\s+(?:to\s+)?(?:visit|see|by)\b)|too|as well|along)\b", later)
 
 
+FELL_THROUGH = tuple(_T["fell_through"]["phrases"])
+_SAME = {w: g[0] for g in _T["same_person"]["groups"] for w in g}
+_MEMBERS = _T["same_person"]["members"]
+
+
+def _person(rel: str) -> set[str]:
+    """The people a relation word names, one word each ("mom" -> {"mother"}, "parents" -> {"mother", "father"})."""
+    stem = _stem(rel)
+    return set(_MEMBERS.get(rel, ())) | {_SAME.get(rel, _SAME.get(stem, stem))}
+
+
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],
                  used: list[tuple[int, int]], hosts: set[int]) -> PeopleReading:
     """A companion the reading did not count ("kids under 10 with us" beside "my wife and I") makes it uncertain."""
     if reading.uncertain or reading.value is None:
         return reading
     mine = [i for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)]
-    counted = {_stem(i.relation) for i in mine if i.relation}
+    counted = {w for i in mine if i.relation for w in _person(i.relation)}
     child = any(i.relation and _stem(i.relation) in CHILD_WORDS for i in mine)
     pronoun = any(i.kind == "pronoun" for i in mine)  # "So he and I will go": he is the son named before
     # "my director … She's travelling with one colleague": the one who takes the companions along is named before
@@ -1579,7 +1594,7 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
             continue
         prev = toks[k - 1].w if k else ""
         rel = _relation(t.w, prev in FILLERS)
-        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
+        if rel is None or _person(rel) <= counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
             continue  # "me + 2 friends … my friend hates it": one of those counted
         if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:
             single += 1

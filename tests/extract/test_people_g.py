@@ -220,3 +220,71 @@ TERSE_COUNT = [
 def test_a_terse_count_between_full_stops(tp, q, want):
     check(tp, q, people_number=ASK)  # a count read this way is always confirmed
     check(tp, q, **want)
+
+
+def _sure(n):
+    """The count, read with no question."""
+    return {"people_number": n, "_sure": True}
+
+
+def check_sure(tp, q, want):
+    want = dict(want)
+    sure = want.pop("_sure", False)
+    check(tp, q, **want)
+    if sure:
+        from tests.extract.test_classes import parse_request
+
+        f = parse_request(q, tp).fields["people_number"]
+        assert not (f.uncertain or f.missing), f.note
+
+
+# ---------------------------------------------------------------- people: no question where nothing speaks against
+#: "Not my parents this time, just me and my sis", "Hello my friend, I want … with my brother and his wife": a
+#: companion word after a greeting or a negation, past a possessive, names no one travelling
+NOT_MY = [
+    ("Not my parents this time, just me and my sister. LA to Sacramento, March 10-13", _sure(2)),
+    ("Hello my friend, I want to go with my wife from Houston to Miami, March 8-11", _sure(2)),
+    ("not my kids this time lol, me and hubby, Tampa to Orlando, March 2-4", _sure(2)),
+    ("Hi my friends! Me and my mom, Dallas to Houston, March 11-13", _sure(2)),
+    ("No my husband is not coming. Me and my sister, Boston to Chicago, March 8-10", _sure(2)),
+    ("without my wife this time: me and my two sons, Denver to Austin, March 3-5", _sure(3)),
+    ("Dear my friend, I travel with my cousin from Seattle to Portland, March 11-13", _sure(2)),
+    ("hey my dude, me + my gf, miami to tampa 3/4-3/6", _sure(2)),
+    ("I am a student. I go with my 2 friends from Boston to New York, March 14-16", _sure(3)),
+    ("I'm a teacher, going with my husband, Phoenix to San Diego, March 18-20", _sure(2)),
+]
+
+#: "me, my wife, and her mother … Her mom can't do stairs", "me + hubby + my parents … mom can't do planes": a
+#: companion named again by another word for the same person is counted already
+SAME_PERSON = [
+    ("me, my wife, and her mother, Knoxville to Chattanooga 3/12-3/13. Her mom can't do stairs", _sure(3)),
+    ("me + hubby + my parents, san antonio to corpus 3/25-3/27, mom can't do planes", _sure(4)),
+    ("Me and my father, Boston to Chicago, March 8-10. Dad uses a cane", _sure(2)),
+    ("my husband and I, Denver to Austin, March 3-5; hubby snores so 2 beds", _sure(2)),
+    ("me and my mom, Dallas to Houston, March 11-13, my mother is vegetarian", _sure(2)),
+    ("me and my grandparents, Tampa to Miami 3/4-3/6, grandma needs a ground floor", _sure(3)),
+    ("me, my wife and my mother-in-law, Seattle to Portland, March 11-13; my MIL walks slowly", _sure(3)),
+    ("me and my dad, Phoenix to Tucson 3/2-3/4, my father wants a golf course", _sure(2)),
+    ("the 3 of us (me, hubby, my MIL), Richmond to Norfolk, March 26-27", _sure(3)),
+    ("Me and my parents, Atlanta to Savannah, March 20-22. My dad can't drive at night", _sure(3)),
+]
+
+#: "Carol's sister was gonna come but she's out": a companion who was to come and is not is no traveller
+NOT_COMING_NOW = [
+    ("Me & Carol, Tulsa to OKC, March 23-25. Carol's sister was gonna come but she's out", _sure(2)),
+    ("the 3 of us, Richmond to Norfolk 3/26-3/27. Hubby's brother was gonna join but he's out", _sure(3)),
+    ("me and my wife, Denver to Austin, March 3-5. My sister was going to come but can't make it", _sure(2)),
+    ("just me and my son. my daughter was supposed to come but she has exams. Boston to Chicago, March 8-10",
+     _sure(2)),
+    ("me and my bf, miami to tampa 3/4-3/6, my cousin was gonna tag along but bailed", _sure(2)),
+    ("2 of us, Dallas to Houston, March 11-13. My friend dropped out", _sure(2)),
+    ("me + my mom, Seattle to Portland, March 11-13. my aunt was gonna come too but she's sick", _sure(2)),
+    ("Me and my husband. Our son was going to join us but he can't. Phoenix to San Diego, March 18-20", _sure(2)),
+    ("me and 2 friends, Atlanta to Savannah, March 20-22 (my brother was supposed to come, not anymore)", _sure(3)),
+    ("me and my sister, Tampa to Orlando, March 2-4; my mom was gonna come but she's out", _sure(2)),
+]
+
+
+@_cases(NOT_MY + SAME_PERSON + NOT_COMING_NOW)
+def test_no_question_where_nothing_speaks_against(tp, q, want):
+    check_sure(tp, q, want)
