@@ -350,6 +350,17 @@ def _past(text: Text, a: Amount) -> bool:
     return _PAST.search(head[cut[-1] if cut else 0:]) is not None
 
 
+_SEEN = re.compile(alternation(_T["part"]["seen"]))
+
+
+def _seen_price(text: Text, a: Amount) -> bool:
+    """The price of a part of the trip, said before the amount, in a sentence that says it was only seen."""
+    s = text.norm
+    a0, a1 = text.sentence_of(a.span.start)
+    return _PART_BEFORE.search(s, max(a0, a.span.start - 50), a.span.start) is not None and \
+        _SEEN.search(s, a0, a1) is not None
+
+
 def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
     refused: list[tuple[Span, str]] = []
     found = find_amounts(text, refused)
@@ -375,6 +386,11 @@ def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
         if taken is not None:
             return _bare(text, taken)
         return BudgetReading(None, None)
+    seen = [a for a in amounts if _seen_price(text, a)]
+    if seen and len(seen) == len(amounts):  # "Saw flights for $129 each, is that decent?": a price, no budget
+        span = seen[-1].span
+        return BudgetReading(None, span, True, f"{text.quote_span(span)!r} is a price seen for a part of the trip, "
+                             "not a budget: what is the budget?")
     dollars = [a for a in amounts if not a.foreign]
     if len(dollars) < len(amounts) and dollars and len({a.value for a in dollars}) == 1:
         # "about £1,500, which at today's rate is roughly $2,000": the dollar amount beside the foreign one

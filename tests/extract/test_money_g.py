@@ -154,3 +154,26 @@ FOREIGN_WITH_US = [
 @_cases(FOREIGN_WITH_US)
 def test_a_foreign_amount_with_its_us_dollars(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- money: a price only seen, and no budget
+#: "Saw flights for $129 each, is that decent?": with no other amount the request sets no budget (asked, missing); a
+#: budget beside it is the budget
+SEEN_PRICE = [
+    ("Boise to Portland, March 8-10, me + my 2 girls. Saw flights for $129 each, is that decent?", {"budget": None}),
+    ("denver to phoenix 3/4-3/6 just me, found a hotel for $95 a night, good deal?", {"budget": None}),
+    ("Chicago to Nashville March 11-13, 2 of us. Tickets were $210 each last I checked", {"budget": None}),
+    ("Austin to El Paso, March 3-5, solo. I saw an airbnb for $300, is that ok?", {"budget": None}),
+    ("Seattle to Spokane 3/14-3/16, me and my wife. Flights are like $89, cheap!", {"budget": None}),
+    ("Miami to Orlando, March 20-22, 3 of us. Saw rooms at $150, are those decent?", {"budget": None}),
+    ("Tampa to Atlanta March 7-9, me + 1. Found flights for $99 each. Budget $600", {"budget": 600}),
+    ("Dallas to Houston 3/18-3/20, just me, $500 total. Saw a hotel for $120, is that good?", {"budget": 500}),
+    ("Boston to Philadelphia, March 9-11, two of us; the hotel quoted us $400, is that decent?", {"budget": None}),
+    ("Phoenix to San Diego March 12-14, family of 4. Looking at flights for $180 each", {"budget": None}),
+]
+
+
+@_cases(SEEN_PRICE)
+def test_a_price_only_seen_is_no_budget(tp, q, want):
+    check(tp, q, budget=ASK if want["budget"] is None else want["budget"])
+    check(tp, q, **want)
