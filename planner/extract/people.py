@@ -321,7 +321,21 @@ def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
     if used and [t.w for t in toks[k + used:k + used + 2]] == ["of", "them"]:
         end = k + used + 2
         return n, end + (end < len(toks) and toks[end].w == ")")
+    # "his kids (he's got 3, all under 8)", "(we have 2)", "(there are 3)": how many, said in a sentence
+    words = tuple(t.w for t in toks[k:k + 2])
+    if j < len(toks) and toks[j].w == "(" and words in _HAVE:
+        k += 2
+        n, used = _number(toks, k) if k < len(toks) else (None, 0)
+        close = next((x for x in range(k + used, min(len(toks), k + used + 10)) if toks[x].w == ")"), None)
+        if used and close is not None and toks[k + used].w in (",", ")"):
+            return n, close + 1
     return None, j
+
+
+#: the words before how many there are, in parentheses after a plural companion
+_HAVE = frozenset({("he's", "got"), ("she's", "got"), ("hes", "got"), ("shes", "got"), ("he", "has"), ("she", "has"),
+                   ("we", "have"), ("we've", "got"), ("weve", "got"), ("there", "are"), ("they", "have"),
+                   ("i", "have"), ("i've", "got")})
 
 
 def _name_at(toks: list[_Tok], i: int, names: frozenset[int]) -> tuple[int, int] | None:
@@ -1406,6 +1420,8 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     # "me and my 2 besties (we're 19)": a "we are" beyond a list of fewer people is their age, not their number
     totals = [t for t in totals if not (t[3] == "we are" and t[0] >= MIN_AGE_TOTAL and any(
         p.total is not None and p.total < t[0] for p in counted))]
+    # "her kids (there are 3)": how many the kids are, read inside the companion phrase, not everyone
+    totals = [t for t in totals if not (t[3] == "we are" and any(p.start < t[1] and t[2] <= p.end for p in counted))]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)

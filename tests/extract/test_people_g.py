@@ -288,3 +288,26 @@ NOT_COMING_NOW = [
 @_cases(NOT_MY + SAME_PERSON + NOT_COMING_NOW)
 def test_no_question_where_nothing_speaks_against(tp, q, want):
     check_sure(tp, q, want)
+
+
+# ---------------------------------------------------------------- people: how many, in parentheses, in a sentence
+#: "his kids (he's got 3, all under 8)": the number in the parentheses after a plural companion is how many they are
+HOW_MANY_IN_PARENS = [
+    ("me, my sister and her kids (she's got 2), Denver to Austin, March 3-5", {"people_number": 4}),
+    ("Me and my brother and his kids (he has 3), Boston to Chicago, March 8-10", {"people_number": 5}),
+    ("my husband, me and our kids (we have 4, ages 3-12), Tampa to Orlando, March 2-4", {"people_number": 6}),
+    ("me and my cousin and her boys (she's got two), Dallas to Houston, March 11-13", {"people_number": 4}),
+    ("me, my friend and his children (he has 2, both under 10), Seattle to Portland, March 11-13",
+     {"people_number": 4}),
+    ("my wife and I and our grandkids (we've got 3), Phoenix to San Diego, March 18-20", {"people_number": 5}),
+    ("Me, my sister, and her kids (there are 3), Atlanta to Savannah, March 20-22", {"people_number": 5}),
+    ("me + my bro + his kids (he's got 2, 4 and 6 years old), Miami to Tampa 3/4-3/6", {"people_number": 4}),
+    ("me and my aunt and her kids (she has three), Austin to El Paso, March 5-7", {"people_number": 5}),
+    ("Me, hubby and the kids (we have 2), Reno to Sacramento, March 9-11", {"people_number": 4}),
+    ("me and my brother (he has 2 dogs), Chicago to Nashville, March 14-16", {"people_number": 2}),
+]
+
+
+@_cases(HOW_MANY_IN_PARENS)
+def test_how_many_in_parentheses(tp, q, want):
+    check(tp, q, **want)
