@@ -1242,7 +1242,7 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
         if listed is not None:
             return listed
     if reading.value is None and not _unknown_count(text.norm):
-        guessed = _guessed_count(text, toks) or _one_other(text)
+        guessed = _guessed_count(text, toks, places or []) or _one_other(text)
         if guessed is not None:
             return guessed
     if reading.value is None and taken is not None and not _unknown_count(text.norm):
@@ -1333,7 +1333,7 @@ def _listed_names(text: Text, toks: list[_Tok], places: list[Span]) -> PeopleRea
     return None
 
 
-def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
+def _guessed_count(text: Text, toks: list[_Tok], places: list[Span] = ()) -> PeopleReading | None:
     """A number before words for people no table knows, where the travellers are named ("Three dudes, one car",
     "…, two food lovers, $1,100", "for 2 birders"): that many, to confirm; only when nothing else says how many."""
     found = []
@@ -1346,8 +1346,9 @@ def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
             continue
         end = _people_noun(toks, k + used)
         nxt = toks[end].w if end is not None and end < len(toks) else ""
-        if end is not None and (not nxt or nxt in _CLAUSE_END or nxt in (",", ")", "from", "on", "in", "to", "going",
-                                                                         "heading", "who", "with", "and", "want", "need")):
+        place_next = end is not None and end < len(toks) and any(p.start == toks[end].start for p in places)
+        if end is not None and (not nxt or place_next or nxt in _CLAUSE_END or nxt in (
+                ",", ")", "from", "on", "in", "to", "going", "heading", "who", "with", "and", "want", "need")):
             found.append((n, Span(toks[k].start, toks[end - 1].end)))
     if len(found) != 1:
         return None
@@ -1631,6 +1632,10 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
     other people of no stated number ("w my fam", "for Mr. and Mrs. Lee", "my sister") reads as one, to confirm."""
     s = text.norm
     sing, plur = _SINGULAR.search(s), _PLURAL.search(s)
+    stays = _has(s, WRITER_STAYS)
+    if sing and not plur and stays:  # "Team offsite (I'm organizing, not going): 5 engineers": not the writer
+        return PeopleReading(None, None, True, f"the writer does not travel ({text.quote(stays.start(), stays.end())!r}): "
+                             "how many do?")
     if sing and not plur:
         said = text.quote(sing.start(), sing.end())
         others = _has(s, UNNUMBERED)

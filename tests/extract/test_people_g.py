@@ -311,3 +311,25 @@ HOW_MANY_IN_PARENS = [
 @_cases(HOW_MANY_IN_PARENS)
 def test_how_many_in_parentheses(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: the writer organizes and stays
+#: "Team offsite (I'm organizing, not going): 5 engineers San Jose to Portland": the writer is not one; the number
+#: before the words for the people is how many, to confirm
+ORGANIZER_STAYS = [
+    ("Team offsite (I'm organizing, not going): 4 designers Boston to Chicago, March 8-10", {"people_number": 4}),
+    ("I'm just booking, not going: 3 nurses from Denver to Austin, March 3-5", {"people_number": 3}),
+    ("Sales trip (I won't go): 6 analysts, Dallas to Houston, March 11-13", {"people_number": 6}),
+    ("I'm only organizing this one. 5 engineers, Tampa to Miami, 3/4-3/6", {"people_number": 5}),
+    ("Not going myself - 2 interns, Seattle to Portland, March 11-13", {"people_number": Right_or_ask(2)}),
+    ("I'm organizing, not going. 8 engineers, Phoenix to San Diego, March 18-20", {"people_number": 8}),
+    ("retreat for 7 researchers (I'm planning, not going), Atlanta to Savannah, March 20-22", {"people_number": 7}),
+    ("I'm just organizing: 3 photographers, Miami to Orlando, March 2-4", {"people_number": 3}),
+    ("Offsite, I will not go: 4 developers from Austin to El Paso, March 5-7", {"people_number": 4}),
+    ("I'm only booking it, 2 auditors, Reno to Sacramento, March 9-11", {"people_number": 2}),
+]
+
+
+@_cases(ORGANIZER_STAYS)
+def test_the_organizer_stays(tp, q, want):
+    check(tp, q, **want)
