@@ -80,6 +80,8 @@ RULE_VERBS = frozenset(_T["others"]["rule_verbs"])
 MODIFIED = frozenset(_T["others"]["modified"])
 #: verbs that leave companions behind ("we'll leave the kids with my mother")
 LEAVE = frozenset(_T["others"]["leave"])
+#: words before companions who stay with the writer at home ("I'm staying home w the kids"): they do not travel
+STAY_HOME = tuple(_T["others"]["stay_home"])
 #: words for children: one counted ("our baby daughter") covers another ("the place must accept babies")
 CHILD_WORDS = frozenset(_T["others"]["child_words"])
 #: companions a head count may leave out ("2 ppl … w/ a baby")
@@ -1410,7 +1412,8 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
-    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3))]
+    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3)) or _has(
+        " ".join(t.w for t in _clause_before(toks, p.start, 4)), STAY_HOME)]  # "I'm staying home w the kids"
     hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"

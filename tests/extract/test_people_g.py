@@ -333,3 +333,25 @@ ORGANIZER_STAYS = [
 @_cases(ORGANIZER_STAYS)
 def test_the_organizer_stays(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: someone else goes alone
+#: "Booking for hubby's work trip, he's going alone (I'm staying home w the kids)": one traveller, not the writer
+GOES_ALONE = [
+    ("Booking for my wife's work trip, she's going alone. Boston to Chicago, March 8-10", {"people_number": 1}),
+    ("Trip for my dad, he's travelling by himself (I'm not going). Tampa to Miami 3/4-3/6", {"people_number": 1}),
+    ("Booking for hubby's conference, he'll be going alone. Seattle to Portland, March 11-13", {"people_number": 1}),
+    ("for my mom's trip, she is going solo. Dallas to Houston, March 11-13", {"people_number": 1}),
+    ("it's my husband's trip, he's going on his own. Phoenix to San Diego, March 18-20", {"people_number": 1}),
+    ("Booking for my daughter: she's going alone, Atlanta to Savannah, March 20-22", {"people_number": 1}),
+    ("wife's girls trip is off, so she's going solo, Miami to Orlando, March 2-4", {"people_number": 1}),
+    ("my brother's business trip - he is traveling alone - Austin to El Paso, March 5-7", {"people_number": 1}),
+    ("Booking for the boss, she's flying alone, Reno to Sacramento, March 9-11", {"people_number": 1}),
+    ("hubby's golf trip, he's going alone (I'm staying home w the kids). Chicago to Nashville, March 14-16",
+     {"people_number": 1}),
+]
+
+
+@_cases(GOES_ALONE)
+def test_someone_else_goes_alone(tp, q, want):
+    check(tp, q, **want)
