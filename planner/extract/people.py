@@ -461,8 +461,15 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             n = num if some_of else None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families"?
             many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
             if many is not None:
+                ages, k = _ages(toks, end, plural=True)  # "the kids — three of them, 5, 7, 10 — and their dad"
+                if len(ages) == many:
+                    end = k + (k < len(toks) and toks[k].w == ")")
                 return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
             ages, k = _ages(toks, j + 1, plural=per is None or per > 1)
+            close = next((x for x in range(j + 2, min(len(toks), j + 12)) if toks[x].w == ")"), None) \
+                if not ages and per is None and j + 1 < len(toks) and toks[j + 1].w == "(" else None
+            if close is not None:  # "my sister's kids (she's not coming) — 6 and 9 —": their ages after an aside
+                ages, k = _ages(toks, close + 1, plural=True)
             if n is None and ages and not (len(ages) == 1 and toks[j + 1].w == "(" and k == j + 4):
                 n = len(ages)  # "our kids who are 2 and 7"; "the kids (3)": three kids, or one of 3? (asked)
             return _Item(n, i, k if ages else j + 1, "relation", rel, numbered=num is not None)

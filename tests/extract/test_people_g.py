@@ -355,3 +355,45 @@ GOES_ALONE = [
 @_cases(GOES_ALONE)
 def test_someone_else_goes_alone(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: a count and its ages, then more companions
+#: "Me and the kids — three of them, 5, 7, 10 — and their dad": the ages after "three of them" belong to the kids, and
+#: the list goes on
+OF_THEM_AGES_AND_MORE = [
+    ("me and the boys, 2 of them, 6 and 9, and my husband, Denver to Austin, March 3-5", {"people_number": 4}),
+    ("Me and my kids — three of them, 4, 8, 12 — and my mom. Tampa to Orlando, March 2-4", {"people_number": 5}),
+    ("my grandkids, 2 of them, 5 and 7, and me and my wife, Dallas to Houston, March 11-13", {"people_number": 4}),
+    ("me, the girls (3 of them, 6, 9, 11) and my sister, Seattle to Portland, March 11-13", {"people_number": 5}),
+    ("me and the kids, all 3 of them, 2, 4 and 6, plus my husband, Phoenix to San Diego, March 18-20",
+     {"people_number": 5}),
+    ("the kids — 4 of them, 3, 5, 8, 10 — and me, Austin to El Paso, March 5-7", {"people_number": 5}),
+    ("me and my nieces, 2 of them, 8 and 12, and my brother, Boston to Chicago, March 8-10", {"people_number": 4}),
+    ("Me and the grandkids - three of them, 6, 8, 9 - and their grandpa, Reno to Sacramento, March 9-11",
+     {"people_number": 5}),
+    ("me, my kids (2 of them, 7 and 9) and my partner, Atlanta to Savannah, March 20-22", {"people_number": 4}),
+    ("Me and the kids - 3 of them, 5, 7, 10 - and their dad, San Antonio to Houston, 3/14-3/18", {"people_number": 5}),
+]
+
+#: "plus my sister's kids (she's not coming) — 6 and 9 —": the ages after an aside in parentheses count the kids
+AGES_AFTER_AN_ASIDE = [
+    ("Me and my wife, plus my brother's kids (he's not coming) - 5 and 8 - Denver to Austin, March 3-5",
+     {"people_number": 4}),
+    ("me + hubby + my cousin's boys (she stays home) 7 and 10, Tampa to Miami, 3/4-3/6", {"people_number": 4}),
+    ("My husband and I and our grandkids (their parents can't come) — 4 and 6 — Dallas to Houston, March 11-13",
+     {"people_number": 4}),
+    ("me and my friend's kids (she's working) - 9 and 11 - Seattle to Portland, March 11-13", {"people_number": 3}),
+    ("me, my mom and my sister's girls (my sister has to work) 3 and 5, Phoenix to Tucson, 3/2-3/4",
+     {"people_number": 4}),
+    ("Me and my husband plus the kids (all ours) - 2 and 4 - Boston to Chicago, March 8-10", {"people_number": 4}),
+    ("me + my sister's kids (she's away) 6 & 8, Miami to Orlando, March 2-4", {"people_number": 3}),
+    ("me and wife, plus my brother's sons (he's deployed) - 10 and 12 - Reno to Sacramento, March 9-11",
+     {"people_number": 4}),
+    ("me and my daughter's kids (she's not coming) - 3 and 7 - Atlanta to Savannah, March 20-22", {"people_number": 3}),
+    ("my wife, me, and my son's boys (he's busy) 4 and 9, Chicago to Nashville, March 14-16", {"people_number": 4}),
+]
+
+
+@_cases(OF_THEM_AGES_AND_MORE + AGES_AFTER_AN_ASIDE)
+def test_ages_after_a_count_or_an_aside(tp, q, want):
+    check(tp, q, **want)
