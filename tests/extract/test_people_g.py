@@ -9,6 +9,7 @@ must be read exactly (see tests/extract/test_classes.py).
 from __future__ import annotations
 
 import pytest
+from tripsmt.planner.extract import parse_request
 
 from tests.extract.test_classes import ASK, Right_or_ask, _cases, check
 
@@ -232,8 +233,6 @@ def check_sure(tp, q, want):
     sure = want.pop("_sure", False)
     check(tp, q, **want)
     if sure:
-        from tests.extract.test_classes import parse_request
-
         f = parse_request(q, tp).fields["people_number"]
         assert not (f.uncertain or f.missing), f.note
 
