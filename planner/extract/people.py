@@ -1047,7 +1047,9 @@ def _hosts(toks: list[_Tok]) -> set[int]:
     for k, t in enumerate(toks):
         role = (t.w in _SELF or (k and toks[k - 1].w == "i" and t.w in ("am", "was"))) and k + 1 < len(toks) and \
             toks[k + 1].w in ("a", "an", "the", "his", "her", "their")  # "I'm the coach", "I am his assistant"
-        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
+        # "our two visiting scholars": "visiting" after a number or a possessive describes the travellers
+        describes = t.w == "visiting" and k and (toks[k - 1].w in POSSESSIVES or _number(toks, k - 1)[1])
+        if (t.w in HOSTS and not describes) or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
             j = k + 1
             # "visiting my sister"; "I am a Spanish teacher": the writer's own role, up to two words before it
             while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w) or (

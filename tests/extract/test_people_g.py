@@ -396,3 +396,28 @@ AGES_AFTER_AN_ASIDE = [
 @_cases(OF_THEM_AGES_AND_MORE + AGES_AFTER_AN_ASIDE)
 def test_ages_after_a_count_or_an_aside(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- people: "visiting" before the travellers
+#: "a trip for our two visiting scholars (not me)": "visiting" after a number or a possessive describes the
+#: travellers; "visiting my sister" still names a host
+VISITING_TRAVELLERS = [
+    ("I'm arranging a trip for our two visiting professors (not me), Boston to Chicago, March 8-10",
+     {"people_number": 2}),
+    ("booking for our 3 visiting students, Denver to Austin, March 3-5, I'm not going", {"people_number": 3}),
+    ("for my two visiting cousins (I won't go), Tampa to Miami 3/4-3/6", {"people_number": 2}),
+    ("Trip for our visiting scholar (not me), Seattle to Portland, March 11-13", {"people_number": 1}),
+    ("our 4 visiting researchers need Dallas to Houston, March 11-13; I'm not going",
+     {"people_number": Right_or_ask(4)}),
+    ("the department's 2 visiting scholars, Phoenix to San Diego, March 18-20 (I stay behind)", {"people_number": 2}),
+    ("for our two visiting friends from abroad, Atlanta to Savannah, March 20-22, not me", {"people_number": 2}),
+    ("arranging travel for my visiting parents (I'm not going), Miami to Orlando, March 2-4", {"people_number": 2}),
+    ("booking for our 5 visiting engineers (not me), Austin to El Paso, March 5-7", {"people_number": Right_or_ask(5)}),
+    ("for the two visiting speakers, I won't go, Reno to Sacramento, March 9-11", {"people_number": Right_or_ask(2)}),
+    ("we're visiting my sister in Denver, me and my wife, from Austin, March 3-5", {"people_number": 2}),
+]
+
+
+@_cases(VISITING_TRAVELLERS)
+def test_visiting_before_the_travellers(tp, q, want):
+    check(tp, q, **want)
