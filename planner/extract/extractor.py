@@ -293,7 +293,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     fields = derive(fields, ctx)
 
     # ---------------------------------------------------------------- what no reading used
-    used = taken + [a.span for a in amounts] + ([budget.span] if budget.span else [])
+    used = taken + [a.span for a in amounts] + ([budget.span] if budget.span else []) + budget.past
     used += [sp for w in wishes.values() for sp in (w.spans or ([w.span] if w.span else []))]
     if length is not None:
         used += length.spans or [length.span]

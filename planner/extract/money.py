@@ -17,7 +17,7 @@ couple grand") and a tiny one are asked. "No budget limit" leaves the budget mis
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from tripsmt.planner.extract.lexicon import alternation, near_word, table
 from tripsmt.planner.extract.numbers import AMOUNT_DIGITS, TENS, UNITS, WORDNUM, parse_amount
@@ -121,6 +121,7 @@ class BudgetReading:
     per: str | None = None  # the amount is per person / per day: the caller multiplies
     amount: float | None = None  # the amount as written
     refused: str | None = None  # an amount that no budget can be ("-$500", "$1e308"): the caller asks
+    past: list[Span] = field(default_factory=list)  # bare numbers an earlier trip cost ("we spent 2800 last spring")
 
 
 def refused_amount(s: str, m: re.Match, value: float) -> str | None:
@@ -342,10 +343,10 @@ _PAST = re.compile(alternation(_T["past"]["before"]))
 _PAST_BREAK = re.compile(r"[,;.!?]|" + alternation(_T["past"]["breaks"]))
 
 
-def _past(text: Text, a: Amount) -> bool:
-    """The amount ``a`` is what an earlier trip cost: a past word before it in its clause, no break between."""
+def _past(text: Text, span: Span) -> bool:
+    """The amount at ``span`` is what an earlier trip cost: a past word before it in its clause, no break between."""
     s = text.norm
-    head = s[max(text.sentence_of(a.span.start)[0], a.span.start - 60):a.span.start]
+    head = s[max(text.sentence_of(span.start)[0], span.start - 60):span.start]
     cut = [m.end() for m in _PAST_BREAK.finditer(head)]
     return _PAST.search(head[cut[-1] if cut else 0:]) is not None
 
@@ -365,7 +366,7 @@ def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
     refused: list[tuple[Span, str]] = []
     found = find_amounts(text, refused)
     amounts = [a for a in found if not _taken_back(text, a, found)]
-    past = [a for a in amounts if _past(text, a)]
+    past = [a for a in amounts if _past(text, a.span)]
     if past:
         amounts = [a for a in amounts if a not in past]
         if not amounts:  # "no budget set yet but last time was ~$1,300": what it cost then, not a budget
@@ -391,6 +392,7 @@ def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
         span = seen[-1].span
         return BudgetReading(None, span, True, f"{text.quote_span(span)!r} is a price seen for a part of the trip, "
                              "not a budget: what is the budget?")
+    amounts = [a for a in amounts if a not in seen]  # "$700. Saw a hotel for $139/nt, is that good?": the $700
     dollars = [a for a in amounts if not a.foreign]
     if len(dollars) < len(amounts) and dollars and len({a.value for a in dollars}) == 1:
         # "about £1,500, which at today's rate is roughly $2,000": the dollar amount beside the foreign one
@@ -451,6 +453,7 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     a month or a day ("march 7-10, 2 ppl, 2000") and round; "(2023)" is only ever read to confirm."""
     s = text.norm
     found: list[tuple[float, Span, bool]] = []
+    past: list[Span] = []
     years: list[tuple[float, Span, bool]] = []  # "(2019)": a year, unless nothing else could be the budget
     for m in _BARE.finditer(s):
         span = Span(m.start(), m.end())
@@ -459,6 +462,9 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
             continue
         if _SMALL_COUNT_AFTER.match(s[m.end():]) and (parse_amount(m.group("n") or m.group("w")) or 0) <= 50:
             continue  # "2 dogs"; "800 dogs r coming" is 800, then the dogs
+        if _past(text, span):
+            past.append(span)
+            continue  # "we spent like 2800 in Orlando last spring": what an earlier trip cost
         raw = m.group("n") or m.group("w")
         v = parse_amount(raw)
         hi = parse_amount(m.group("hi")) if m.group("hi") else None
@@ -482,15 +488,15 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     if not found:
         found = years  # "(2023)" and nothing else: read to confirm
     if not found:
-        return BudgetReading(None, None)
+        return BudgetReading(None, None, past=past)
     v, span, alone = found[-1]
     if len(found) == 1 and alone:
         return BudgetReading(v, span, False, f"the number {text.quote_span(span)!r}, set off by itself: the budget",
-                             None, v)
+                             None, v, past=past)
     note = f"read the bare number {text.quote_span(span)!r} as the budget"
     if len(found) > 1:
         note += " (the request has other numbers: " + ", ".join(repr(text.quote_span(x[1])) for x in found[:-1]) + ")"
-    return BudgetReading(v, span, True, note, None, v)
+    return BudgetReading(v, span, True, note, None, v, past=past)
 
 
 def _set_off(text: Text, span: Span, taken: list[Span]) -> bool:

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import pytest
 
+from tripsmt.planner.extract import parse_request
+
 from tests.extract.test_classes import ASK, Right_or_ask, _cases, check
 
 pytestmark = pytest.mark.shared
@@ -177,3 +179,53 @@ SEEN_PRICE = [
 def test_a_price_only_seen_is_no_budget(tp, q, want):
     check(tp, q, budget=ASK if want["budget"] is None else want["budget"])
     check(tp, q, **want)
+
+
+def _sure_budget(tp, q, amount):
+    check(tp, q, budget=amount)
+    f = parse_request(q, tp).fields["budget"]
+    assert not (f.uncertain or f.missing), f.note
+
+
+# ---------------------------------------------------------------- money: no question where nothing speaks against
+#: "$700. Saw a hotel for $139/nt, is that good?", "I saw flights for $89, crazy! Total budget around $600": a price
+#: only seen is no second candidate for the budget
+SEEN_BESIDE_BUDGET = [
+    ("Denver to Salt Lake City, March 1-3, just myself, $700. Saw a hotel for $139/nt, is that good?", 700),
+    ("solo, Pittsburgh to Philadelphia March 15-17. I saw flights for $89, crazy! Total budget around $600", 600),
+    ("6 of us, Cedar Rapids to Chicago, March 18-20. Saw a 2BR for $250/nt. Total budget $1,800.", 1800),
+    ("Boston to Chicago March 8-10, 2 of us, budget $1,200; found flights at $150 each, decent?", 1200),
+    ("me and my wife, Dallas to Houston March 11-13, $900 max. The hotel quoted us $140 a night, ok?", 900),
+    ("Seattle to Portland, 3/11-3/13, solo, $500. Saw an airbnb for $95 a night, is that cheap?", 500),
+    ("Tampa to Miami 3/4-3/6, 3 of us, 1500 total. I saw rooms at $120, good deal?", 1500),
+    ("Phoenix to San Diego, March 18-20, two of us, we have $1,000. Looking at flights for $79, cheap!", 1000),
+    ("Atlanta to Savannah, March 20-22, me + 1, budget 800. Found a motel for $60 a night lol", 800),
+    ("Austin to El Paso, March 5-7, just me, up to $650. Tickets were $110 last I checked", 650),
+]
+
+
+@pytest.mark.parametrize("q, amount", SEEN_BESIDE_BUDGET, ids=[r[0][:48] for r in SEEN_BESIDE_BUDGET])
+def test_a_price_seen_beside_the_budget_asks_nothing(tp, q, amount):
+    _sure_budget(tp, q, amount)
+
+
+#: "we spent like 2800 in Orlando last spring, this time cheaper: …, 1500": an earlier trip's bare number is no
+#: second candidate either
+PAST_BARE_BESIDE_BUDGET = [
+    ("we spent like 2800 in Orlando last spring, this time cheaper: Jacksonville to Savannah, 3/11-3/13, 2 adults, 1500",
+     1500),
+    ("last trip cost us 3200. now Boston to Chicago, March 8-10, 2 of us, 1800", 1800),
+    ("Last year we blew 2500 in Vegas. Denver to Austin March 3-5, me and my wife, 1200", 1200),
+    ("we spent 1900 last time. Tampa to Miami 3/4-3/6, 3 of us, 1400", 1400),
+    ("Last time it cost 1100. seattle to portland 3/11-3/13, solo, 700", 700),
+    ("we dropped 4000 on hawaii last year lol. dallas to houston 3/11-3/13, 4 of us, 2000", 2000),
+    ("Previous trip ran us 2600. Phoenix to San Diego, 3/18-3/20, two of us, 1600", 1600),
+    ("i spent 1300 last spring. atlanta to savannah 3/20-3/22, me + 1, 900", 900),
+    ("we paid 2200 for the last trip. miami to orlando 3/2-3/4, family of 4, 1700", 1700),
+    ("Last time we spent 1500. Austin to El Paso, March 5-7, just me, 600", 600),
+]
+
+
+@pytest.mark.parametrize("q, amount", PAST_BARE_BESIDE_BUDGET, ids=[r[0][:48] for r in PAST_BARE_BESIDE_BUDGET])
+def test_an_earlier_trips_bare_number_asks_nothing(tp, q, amount):
+    _sure_budget(tp, q, amount)
