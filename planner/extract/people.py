@@ -1248,6 +1248,10 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    if reading.value is not None and reading.spans:
+        # "me, my roommate, and her bf. 3.": the count said again by itself is part of the reading
+        reading.spans += [sp for n, sp in _set_off_numbers(text, toks) if n == reading.value and not any(
+            t.taken for t in toks if t.start == sp.start) and not any(sp.overlaps(x) for x in reading.spans)]
     if reading.value in (None, 1):
         listed = _listed_names(text, toks, places or [])
         if listed is not None:
@@ -1374,6 +1378,16 @@ _SEPARATORS = frozenset(",|;-:/")
 def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
     """A small number standing by itself between separators, that no other reader used ("San Fran from San Diego,
     3/21-3/23, two, 1400"): the travellers, to confirm (the only number left in a list of the trip's fields)."""
+    found = _set_off_numbers(text, toks)
+    if len(found) != 1:
+        return None
+    n, span = found[0]
+    return PeopleReading(n, span, True, f"read the number {text.quote_span(span)!r}, set off by itself, as how many "
+                         "travel (confirm)", spans=[span])
+
+
+def _set_off_numbers(text: Text, toks: list[_Tok]) -> list[tuple[int, Span]]:
+    """The small numbers that stand by themselves between separators (see :func:`_set_off_count`)."""
     s = text.norm
     found = []
     for k, t in enumerate(toks):
@@ -1387,11 +1401,7 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
         if (not head or head[-1] in _SEPARATORS or head[-1] == ".") and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
                 not head.endswith("$"):
             found.append((n, Span(t.start, t.end)))
-    if len(found) != 1:
-        return None
-    n, span = found[0]
-    return PeopleReading(n, span, True, f"read the number {text.quote_span(span)!r}, set off by itself, as how many "
-                         "travel (confirm)", spans=[span])
+    return found
 
 
 _INCLUDING = frozenset({"including", "incl", "inc", "counting"})

@@ -421,3 +421,25 @@ VISITING_TRAVELLERS = [
 @_cases(VISITING_TRAVELLERS)
 def test_visiting_before_the_travellers(tp, q, want):
     check(tp, q, **want)
+
+
+#: "me, my roommate, and her bf. 3.": the count said again by itself, equal to the list, asks nothing; a different one
+#: is asked
+RESTATED_COUNT = [
+    ("Ok so: me, my roommate, and her bf. 3. Denver to Colorado Springs, Mar 11-13. $600", _sure(3)),
+    ("me, my wife and our son. 3. Boston to Chicago, March 8-10, $900", _sure(3)),
+    ("me + my bro, 2, Tampa to Miami, 3/4-3/6, 500", _sure(2)),
+    ("Me and my parents. 3. Seattle to Portland, March 11-13. $1,200", _sure(3)),
+    ("my husband and I - 2 - Dallas to Houston, March 11-13, $700", _sure(2)),
+    ("me, my sister, her husband: 3. Phoenix to San Diego, 3/18-3/20, 1000", _sure(3)),
+    ("me and 3 friends. 4. Atlanta to Savannah, March 20-22, $1,600", _sure(4)),
+    ("me + gf. 2. austin to el paso, march 5-7, 600", _sure(2)),
+    ("Me, mom, dad. 3. Reno to Sacramento, March 9-11, $900", _sure(3)),
+    ("me and my two kids (5, 8). 3. Miami to Orlando, March 2-4, $1,000", _sure(3)),
+    ("me and my wife. 3. Boston to Chicago, March 8-10, $900", {"people_number": ASK}),
+]
+
+
+@_cases(RESTATED_COUNT)
+def test_a_count_said_again_by_itself(tp, q, want):
+    check_sure(tp, q, want)
