@@ -406,8 +406,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 filler = True
                 continue
             num, j = n, j + used
-            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and toks[j + 2].w in POSSESSED:
-                j += 1  # "3 of the squad"
+            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and (
+                    toks[j + 2].w in POSSESSED or toks[j + 2].w in UNITS or _relation(toks[j + 2].w, True)):
+                j += 1  # "3 of the squad", "5 of the guys"
             elif after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
                 j += 1  # "3 of my sorority sisters"
                 guess = _people_noun(toks, j + 1) if n > 1 else None  # "one of our requirements" is no one
@@ -505,8 +506,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if w in PETS and (filler or num is not None):
             k = j + 1 + (j + 1 < len(toks) and _relation(toks[j + 1].w, True) is not None)  # "our 3 fur babies"
             return _Item(0, i, k, "pet")
-        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
-            return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
+        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$", "=")):
+            return _bare(num, i, j, after_join)  # "me + 1", "me and 2", "me plus 5 = 6"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
                 j + 1 < len(toks) and (toks[j + 1].w in UNITS or toks[j + 1].w in PETS or _relation(toks[j + 1].w, False)):
             j += 1  # "4 college friends", "two Aussie grandparents": one free word before the unit
@@ -1152,8 +1153,9 @@ def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, in
     if over and not uncertain:
         uncertain = True
         note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
-    # "me and my wife, 3 people": a total right after a list of fewer people; who is the third?
-    under = [p for p in counted if p.total is not None and p.total < n and p.end == a - 1 and toks[p.end].w == ","]
+    # "me and my wife, 3 people", "me plus 5 = 7": a total right after a list of fewer people; who else?
+    under = [p for p in counted if p.total is not None and p.total < n and (
+        (p.end == a - 1 and toks[p.end].w == ",") or (p.end == a and toks[a].w == "="))]  # "me plus 5 = 7"
     if under and not uncertain:
         uncertain = True
         note = f"{_quote(text, toks, under[0].start, under[0].end)!r} names fewer people than {n}: who else travels?"

@@ -443,3 +443,24 @@ RESTATED_COUNT = [
 @_cases(RESTATED_COUNT)
 def test_a_count_said_again_by_itself(tp, q, want):
     check_sure(tp, q, want)
+
+
+#: "Me & 5 of the guys = 6", "me plus 5 = 6": the sum written out; the parts and the total agree, nothing to ask
+SUM_WRITTEN_OUT = [
+    ("me plus 4 = 5, chicago to miami, march 10-14", _sure(5)),
+    ("Me & 3 of the guys = 4. Cleveland to Chicago, March 16-18", _sure(4)),
+    ("me + 3 = 4, Denver to Austin, March 3-5", _sure(4)),
+    ("me and 2 of the girls = 3, Tampa to Miami 3/4-3/6", _sure(3)),
+    ("me + my wife + 2 kids = 4, Boston to Chicago, March 8-10", _sure(4)),
+    ("me plus 2 = 3 people, Seattle to Portland, March 11-13", _sure(3)),
+    ("Me & 4 of the boys = 5, Dallas to Houston, March 11-13", _sure(5)),
+    ("me + 1 = 2. Phoenix to Tucson, 3/2-3/4", _sure(2)),
+    ("me and 3 of the guys = 4 ppl, Atlanta to Savannah, March 20-22", _sure(4)),
+    ("me + 5 of my coworkers = 6, Austin to El Paso, March 5-7", _sure(6)),
+    ("me plus 5 = 7, Reno to Sacramento, March 9-11", {"people_number": ASK}),
+]
+
+
+@_cases(SUM_WRITTEN_OUT)
+def test_a_sum_written_out(tp, q, want):
+    check_sure(tp, q, want)
