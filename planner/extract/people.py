@@ -371,6 +371,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             nxt0 in FILLERS or _relation(nxt0, True) or _number(toks, j + 1)[1])):
         if _pet_before(toks, i):
             return _Item(0, i, i + 1, "pet")  # "my cat … I'm going with her": the cat
+        if w == "her" and (nxt0 in PETS or (j + 2 < len(toks) and toks[j + 2].w in PETS)):
+            return _Item(0, i, i + 2 + (nxt0 not in PETS), "pet")  # "my sister and her tiny chihuahua"
         return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
     named = _name_at(toks, i, names)
     if named is not None:
@@ -628,6 +630,8 @@ def _unknown_after(toks: list[_Tok], j: int) -> str | None:
     k = j + n
     if not n or k + 1 >= len(toks) or toks[k].w not in POSSESSIVES:
         return None
+    if k + 2 < len(toks) and toks[k + 2].w in PETS:
+        return None  # "and our black lab": a word that describes the pet
     w = toks[k + 1].w
     if not w.isalpha() or w in NOT_COMPANIONS or w in FILLERS or w in PETS or w in NOT_PEOPLE or w in NOT_RELATIONS or \
             w in POSSESSED or w in GROUPS or _relation(w, True) or w in UNITS:
@@ -1596,8 +1600,8 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
         return True  # "Carol's sister was gonna come but she's out"
     if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):
         return True
-    if any(w in LEAVE for w in before):
-        return True
+    if any(w in LEAVE for w in before) or _has(" ".join(before), STAY_HOME):
+        return True  # "leave the kids with", "escape the kids", "away from the kids"
     if any(w in RULE_WORDS for w in before):
         return True  # "a place that accepts children"
     later = " ".join(t.w for t in toks[k + 1:k + 8])

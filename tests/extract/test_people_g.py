@@ -464,3 +464,79 @@ SUM_WRITTEN_OUT = [
 @_cases(SUM_WRITTEN_OUT)
 def test_a_sum_written_out(tp, q, want):
     check_sure(tp, q, want)
+
+
+#: "we are in 4 (me, my husband and 2 friends)": "we are in N" is a count, as learners of English write it
+WE_ARE_IN_N = [
+    ("Hi, we are in 4 (me, my husband and 2 friends), New York to Washington, March 15-17", _sure(4)),
+    ("We are in 3, me and my two sons, Boston to Chicago, March 8-10", _sure(3)),
+    ("we are in 2, from Denver to Austin, March 3-5", _sure(2)),
+    ("We're in 5 persons, Tampa to Miami, 3/4-3/6", _sure(5)),
+    ("we are in 6 (three couples), Dallas to Houston, March 11-13", _sure(6)),
+    ("Hello, we are in 2 (me and my wife). Seattle to Portland, March 11-13", _sure(2)),
+    ("We are in 4 people, Phoenix to San Diego, March 18-20", _sure(4)),
+    ("we are in three, Atlanta to Savannah, March 20-22", _sure(3)),
+    ("We are in 2, my mother and me, Miami to Orlando, March 2-4", _sure(2)),
+    ("We are in 4 adults, Austin to El Paso, March 5-7", _sure(4)),
+]
+
+#: "We are 2 peoples": the plural learners write is a word for everyone
+PEOPLES = [
+    ("Hi. We are 2 peoples, me and my friend. Seattle to San Francisco 3/22-3/24", _sure(2)),
+    ("3 peoples from Boston to Chicago, March 8-10", _sure(3)),
+    ("we are 4 peoples, Denver to Austin, March 3-5", _sure(4)),
+    ("Trip for 2 peoples, Tampa to Miami, 3/4-3/6", _sure(2)),
+    ("5 peoples going Dallas to Houston, March 11-13", _sure(5)),
+    ("We are 3 peoples (me, my wife, my son), Seattle to Portland, March 11-13", _sure(3)),
+    ("Two peoples, Phoenix to San Diego, March 18-20", _sure(2)),
+    ("we are six peoples, Atlanta to Savannah, March 20-22", _sure(6)),
+    ("For 2 peoples from Miami to Orlando, March 2-4", _sure(2)),
+    ("4 peoples total, Austin to El Paso, March 5-7", _sure(4)),
+]
+
+#: "Booking for my Mom and Dad only, I will not join": the writer stays
+WILL_NOT_JOIN = [
+    ("Booking for my Mom and Dad only, I will not join. From San Diego to San Francisco, March 20-22", _sure(2)),
+    ("for my two sons, I won't join them, Denver to Austin, March 3-5", _sure(2)),
+    ("trip for my wife and her sister, i will not join, Boston to Chicago, March 8-10", _sure(2)),
+    ("Booking for my parents, I'm not joining, Tampa to Miami 3/4-3/6", _sure(2)),
+    ("for my grandparents only, I won't join. Dallas to Houston, March 11-13", _sure(2)),
+    ("this is for my daughter and her husband, I will not join them, Seattle to Portland, March 11-13", _sure(2)),
+    ("booking for my 3 kids (15, 17, 19), I won't join, Phoenix to San Diego, March 18-20", _sure(3)),
+    ("for my mom and my aunt, I will not join them. Atlanta to Savannah, March 20-22", _sure(2)),
+    ("Booking for my in-laws, I won't be joining. Miami to Orlando, March 2-4", _sure(2)),
+    ("for my boss and his wife, i will not join, Austin to El Paso, March 5-7", _sure(2)),
+]
+
+#: "Me and Jim and our black lab": a word describing a pet is no one
+PET_DESCRIBED = [
+    ("Me and Jim and our black lab, Duluth to Minneapolis 3/7-3/9", _sure(2)),
+    ("me and my wife and our old beagle, Denver to Austin, March 3-5", _sure(2)),
+    ("me + my bf + our fluffy cat, miami to tampa 3/4-3/6", _sure(2)),
+    ("Me and my son and our golden retriever, Boston to Chicago, March 8-10", _sure(2)),
+    ("me and my husband and our rescue dog, Dallas to Houston, March 11-13", _sure(2)),
+    ("me, my sister and her tiny chihuahua, Seattle to Portland, March 11-13", _sure(2)),
+    ("Me and Tom and our senior pup, Phoenix to San Diego, March 18-20", _sure(2)),
+    ("me and my mom and her grumpy cat, Atlanta to Savannah, March 20-22", _sure(2)),
+    ("me and my gf and our big poodle, Austin to El Paso, March 5-7", _sure(2)),
+    ("me and my dad and our yellow lab, Reno to Sacramento, March 9-11", _sure(2)),
+]
+
+#: "hubby and I want to escape the kids for a few nights": the kids stay
+ESCAPE = [
+    ("hubby and I want to escape the kids for a few nights, Orlando to Savannah, 3/18-3/20, 900", _sure(2)),
+    ("me and my wife escaping the kids, Denver to Austin, March 3-5", _sure(2)),
+    ("my husband and I need to get away from the kids, Boston to Chicago, March 8-10", _sure(2)),
+    ("me and my bf, escape from the roommates lol, miami to tampa 3/4-3/6", _sure(2)),
+    ("me and my sister want to escape our husbands for a weekend, Dallas to Houston, March 11-13", _sure(2)),
+    ("my wife and I, away from the kids at last, Seattle to Portland, March 11-13", _sure(2)),
+    ("Me and hubby escaping the kiddos, Phoenix to San Diego, March 18-20", _sure(2)),
+    ("me and my friend getting away from our families, Atlanta to Savannah, March 20-22", _sure(2)),
+    ("hubby and I, finally escaping the kids, Miami to Orlando, March 2-4", _sure(2)),
+    ("me and my mom need to escape my dad for a bit lol, Austin to El Paso, March 5-7", _sure(2)),
+]
+
+
+@_cases(WE_ARE_IN_N + PEOPLES + WILL_NOT_JOIN + PET_DESCRIBED + ESCAPE)
+def test_no_question_on_these_counts(tp, q, want):
+    check_sure(tp, q, want)
