@@ -1638,7 +1638,8 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
         if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
-        rel = _relation(t.w, prev in FILLERS)
+        multi = _phrase_at(toks, k, _MULTI_REL)  # "my mother in law" named again: the words together
+        rel = " ".join(multi[0]) if multi else _relation(t.w, prev in FILLERS)
         if rel is None or _person(rel) <= counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
             continue  # "me + 2 friends … my friend hates it": one of those counted
         if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:

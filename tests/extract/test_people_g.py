@@ -540,3 +540,25 @@ ESCAPE = [
 @_cases(WE_ARE_IN_N + PEOPLES + WILL_NOT_JOIN + PET_DESCRIBED + ESCAPE)
 def test_no_question_on_these_counts(tp, q, want):
     check_sure(tp, q, want)
+
+
+#: "for me and my husband and my mother in law … my mother in law has a service dog": a companion of several words
+#: named again is the same person
+IN_LAW_AGAIN = [
+    ("for me and my husband and my mother in law, Nashville to Memphis, March 11-13. my mother in law has a dog",
+     _sure(3)),
+    ("me and my father in law, Denver to Austin, March 3-5, my father in law uses a cane", _sure(2)),
+    ("me, my wife and my sister in law. Boston to Chicago, March 8-10. my sister in law is vegan", _sure(3)),
+    ("my brother in law and I, Tampa to Miami 3/4-3/6; my brother in law snores", _sure(2)),
+    ("me and my mother in law, Dallas to Houston, March 11-13; mother in law needs a ground floor", _sure(2)),
+    ("Me + my son in law, Seattle to Portland, March 11-13. My son in law drives", _sure(2)),
+    ("my daughter in law and me, Phoenix to San Diego, March 18-20, my daughter in law likes Mexican food", _sure(2)),
+    ("me, hubby, my mother in law. Atlanta to Savannah, March 20-22. My mother in law can't walk far", _sure(3)),
+    ("me and my father in law, Miami to Orlando, March 2-4 - father in law is 80", _sure(2)),
+    ("me and my sister in law, Austin to El Paso, March 5-7; my sister in law has a cat", _sure(2)),
+]
+
+
+@_cases(IN_LAW_AGAIN)
+def test_a_companion_of_several_words_named_again(tp, q, want):
+    check_sure(tp, q, want)
