@@ -896,6 +896,8 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                 n, used = number_at(j)
                 after = words[j + used] if j + used < len(words) else ""
                 weak = key in _WEAK_TOTALS  # "it's 2 blocks away", "us 3 days": only a count when nothing else follows
+                if key[-1] == "in":  # "we are in 4 (me, …)", not "we're in 2 groups"
+                    weak = after not in ("(",)
                 if used and after not in UNITS and (not weak or not after or after in _AFTER_WEAK_TOTAL):
                     out.append((n, i, j + used, "we are"))
                 break

@@ -478,6 +478,8 @@ WE_ARE_IN_N = [
     ("we are in three, Atlanta to Savannah, March 20-22", _sure(3)),
     ("We are in 2, my mother and me, Miami to Orlando, March 2-4", _sure(2)),
     ("We are in 4 adults, Austin to El Paso, March 5-7", _sure(4)),
+    ("we're in 2 groups, Reno to Sacramento, March 9-11", {"people_number": ASK}),
+    ("we are in 2 cars, me and 5 friends, Boise to Seattle, March 9-11", {"people_number": Right_or_ask(6)}),
 ]
 
 #: "We are 2 peoples": the plural learners write is a word for everyone
