@@ -17,7 +17,7 @@ couple grand") and a tiny one are asked. "No budget limit" leaves the budget mis
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from tripsmt.planner.extract.lexicon import alternation, near_word, table
 from tripsmt.planner.extract.numbers import AMOUNT_DIGITS, TENS, UNITS, WORDNUM, parse_amount
@@ -33,10 +33,14 @@ _N = rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)"
 _AMOUNT = rf"{_N}(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_BEFORE = re.compile(r"(?P<cur>" + "|".join(re.escape(c) if not c.isalpha() else rf"\b{c}" for c in
                                                 _T["currency"]["before"]) + rf")\s?{_AMOUNT}")
-#: "1 200 USD": thousands set off by a space, before a currency word
-_AMOUNT_SPACED = rf"(?P<n>\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
+#: "1 200 USD": thousands set off by a space, before a currency word; never a date's last digits ("3/11-3/13 300
+#: bucks" is 300)
+_AMOUNT_SPACED = rf"(?P<n>(?<![\d/.:-])\d{{1,3}}(?: \d{{3}})+(?!\d)|{AMOUNT_DIGITS}|\b{WORDNUM}\b)(?:\s?(?P<k>{_THOUSANDS}))?"
 _CUR_AFTER = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + "|".join(
     re.escape(c) + (r"\b" if c.isalpha() else "") for c in _T["currency"]["after"]) + ")")
+#: "3 grand Canadian", "2300 US": words that mark a big amount only
+_CUR_AFTER_BIG = re.compile(rf"{_AMOUNT_SPACED}\s?(?P<cur>" + alternation(_T["currency"]["after_big"], boundary=False)
+                            + r")(?![a-z])")
 #: "3k", "2.5k", "three grand", "six thousand": a thousands word marks money by itself
 _MORE_WORDS = r"(?![\s-]+(?:and[\s-]+)?(?:" + "|".join([*UNITS, *TENS, "hundred"]) + r")\b)"
 _K = re.compile(rf"(?P<n>{AMOUNT_DIGITS}|\b{WORDNUM}\b)\s?(?P<k>{_THOUSANDS}){_MORE_WORDS}")
@@ -53,10 +57,12 @@ def _after(words) -> str:
     return r"(?:" + alternation(words, boundary=False) + r")(?![a-z])"
 
 
-#: thousands and a half: "two and a half grand", "2-and-a-half k", "a grand and a half", "half a grand"
-_HALF = re.compile(rf"(?:(?P<n>\d+|\b{WORDNUM})[\s-]+and[\s-]+a[\s-]+half[\s-]*{_THOUSANDS}"
+#: thousands and a half: "two and a half grand", "two n a half grand", "2-and-a-half k", "a grand and a half", "half a grand"
+_HALF = re.compile(rf"(?:(?P<n>\d+|\b{WORDNUM})[\s-]+(?:and|n|'n'|&)[\s-]+a[\s-]+half[\s-]*{_THOUSANDS}"
                    rf"|\b(?P<one>a|one)\s+{_THOUSANDS}\s+and\s+a\s+half\b|\bhalf\s+a\s+{_THOUSANDS})"
                    r"(?:\s*(?:dollars|bucks|usd))?")
+#: thousands, then the hundreds in digits: "2 thousand 500 dollars", "3 thousand and 200"
+_K_AND = re.compile(rf"(?P<n>\b\d{{1,3}}|\b{WORDNUM})\s+thousands?\s+(?:and\s+)?(?P<r>\d{{1,3}})(?![\d,.]\d)(?![a-z])")
 #: after a slash ("$1200/per person", "150 / night")
 _SLASH = {"person": r"(?:person|pp|ppl|head|pax|adult|traveler|traveller|guest)", "day": r"(?:day|diem)",
           "night": r"(?:night|nite)"}
@@ -67,11 +73,12 @@ _PER_ONE = r"(?:(?:per|a|an)\s+|/\s*)" + alternation(_ONE_TRAVELLER, boundary=Fa
 #: what an amount is for, by the words right after it: each traveller, each day, each night
 _PER_AFTER = {"person": rf"(?:{_after(_T['per_person']['after'])}|{_PER_ONE})", "day": _after(_T["per_day"]["after"]),
               "night": _after(_T["per_night"]["after"])}
+_PER_COUPLE = re.compile(r"\s*" + _after(_T["per_couple"]["after"]))
 _PER_PERSON_BEFORE = re.compile(alternation(_T["per_person"]["before"]))
 _PER_LENGTH_BEFORE = {"day": re.compile(alternation(_T["per_day"]["before"])),
                       "night": re.compile(alternation(_T["per_night"]["before"]))}
 #: "600 each", "200 a day", "150/night": a per-person or per-day word marks a number as money by itself
-_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
+_PER_AMOUNT = re.compile(rf"{_AMOUNT}\s*(?:{'|'.join(_PER_AFTER.values())}|{_after(_T['per_couple']['after'])}|/\s*(?:per\s+)?(?:{'|'.join(_SLASH.values())})(?![a-z]))")
 #: the smallest number read as money from a per-day or per-night word alone ("3 meals a day" is none)
 MIN_PER_DAY = 20
 _CEILING = re.compile(alternation(_T["cues"]["ceiling"]) + r"\W*$")
@@ -114,6 +121,7 @@ class BudgetReading:
     per: str | None = None  # the amount is per person / per day: the caller multiplies
     amount: float | None = None  # the amount as written
     refused: str | None = None  # an amount that no budget can be ("-$500", "$1e308"): the caller asks
+    past: list[Span] = field(default_factory=list)  # bare numbers an earlier trip cost ("we spent 2800 last spring")
 
 
 def refused_amount(s: str, m: re.Match, value: float) -> str | None:
@@ -151,6 +159,8 @@ def _per(text: Text, start: int, end: int) -> str | None:
     day", "$150 a night") or before it in its sentence ("each of us has $350", "a daily budget of $200"):
     "person", "day", "night", "person-day", "person-night" or None (the whole trip)."""
     s = text.norm
+    if _PER_COUPLE.match(s, end):
+        return "couple"  # "$700 per couple": times the couples
     found: list[str] = []
     pos = end
     for _ in range(2):  # "pp per day", "a day each": two words, in either order
@@ -215,6 +225,10 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
             return
         out.append(Amount(v, span, True, per or _per(text, m.start(), m.end()), foreign))
 
+    for m in _K_AND.finditer(s):  # "2 thousand 500 dollars": one amount
+        n, r = parse_amount(m.group("n")), int(m.group("r"))
+        if n is not None and 0 < n * 1000 + r <= 10**6:
+            out.append(Amount(n * 1000 + r, Span(m.start(), m.end()), True, _per(text, m.start(), m.end())))
     for m in _HALF.finditer(s):  # "two and a half grand", "a grand and a half", "half a grand"
         n = parse_amount(m.group("n")) if m.group("n") else 1.0 if m.group("one") else 0.0
         if n is not None:
@@ -223,6 +237,9 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
         add(m, FOREIGN.get(m.group("cur").strip()))
     for m in _CUR_AFTER.finditer(s):
         add(m, FOREIGN.get(m.group("cur")))
+    for m in _CUR_AFTER_BIG.finditer(s):
+        if (_value(m) or 0) >= MIN_UNMARKED:
+            add(m, FOREIGN.get(m.group("cur")))
     for m in _K.finditer(s):
         add(m)
     for m in _A_GRAND.finditer(s):  # "a grand", "a couple grand" (2000, rough), "a few grand" (no amount)
@@ -302,8 +319,9 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
     r = _find_budget(text, taken)
     if r.value is None or r.span is None or r.uncertain:
         return r
-    part = _PART.match(text.norm, r.span.end) or (None if r.per else _PER_OTHER.match(text.norm, r.span.end))
-    if part:  # "$600 per couple", "$1,500 for the hotel": the price of a part of the trip
+    part = _PART.match(text.norm, r.span.end) or (None if r.per else _PER_OTHER.match(text.norm, r.span.end)) or \
+        _PART_BEFORE.search(text.norm, max(text.sentence_of(r.span.start)[0], r.span.start - 50), r.span.start)
+    if part:  # "$600 per couple", "$1,500 for the hotel", "flights are $129 each": the price of a part of the trip
         what = text.quote(part.start(), part.end())
         r.uncertain = True
         r.note = "; ".join(x for x in (r.note, f"{text.quote_span(r.span)!r} {what}: the whole trip's budget?") if x)
@@ -312,14 +330,53 @@ def find_budget(text: Text, taken: list[Span] | None = None) -> BudgetReading:
 
 #: words after an amount that make it the price of a part of the trip ("per couple", "for the hotel", "a week")
 _PART = re.compile(r"\s*(?:" + alternation(_T["part"]["after"], boundary=False) + r")(?![a-z])")
+#: the price of a part of the trip said before the amount ("Saw flights for $129 each", "the hotel quoted us $600")
+_PART_BEFORE = re.compile(alternation(_T["part"]["before_things"])
+                          + r"(?:\s+(?!(?:budget|total|and|or|but|our|my|we|i|is)\b)[a-z']+){0,3}?\s+"
+                          + alternation(_T["part"]["before_links"]) + r"\s*(?:about|around|like|only|just|~)?\s*\$?\s*$")
 #: "per <word>" after an amount that is for no traveller, day or night ("$400 per booking"): a part, whatever the word
 _PER_OTHER = re.compile(r"\s*(?:per\s+|/\s*)[a-z]+")
+
+
+#: "Last yr we blew 4 grand", "last time was ~$1,300": what an earlier trip cost, said before the amount in its clause
+_PAST = re.compile(alternation(_T["past"]["before"]))
+_PAST_BREAK = re.compile(r"[,;.!?]|" + alternation(_T["past"]["breaks"]))
+
+
+def _past(text: Text, span: Span) -> bool:
+    """The amount at ``span`` is what an earlier trip cost: a past word before it in its clause, no break between."""
+    s = text.norm
+    head = s[max(text.sentence_of(span.start)[0], span.start - 60):span.start]
+    cut = [m.end() for m in _PAST_BREAK.finditer(head)]
+    return _PAST.search(head[cut[-1] if cut else 0:]) is not None
+
+
+_SEEN = re.compile(alternation(_T["part"]["seen"]))
+
+
+def _seen_price(text: Text, a: Amount) -> bool:
+    """The price of a part of the trip, said before the amount, in a sentence that says it was only seen."""
+    s = text.norm
+    a0, a1 = text.sentence_of(a.span.start)
+    return _PART_BEFORE.search(s, max(a0, a.span.start - 50), a.span.start) is not None and \
+        _SEEN.search(s, a0, a1) is not None
 
 
 def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
     refused: list[tuple[Span, str]] = []
     found = find_amounts(text, refused)
     amounts = [a for a in found if not _taken_back(text, a, found)]
+    past = [a for a in amounts if _past(text, a.span)]
+    if past:
+        amounts = [a for a in amounts if a not in past]
+        if not amounts:  # "no budget set yet but last time was ~$1,300": what it cost then, not a budget
+            bare = _bare(text, taken + [a.span for a in past]) if taken is not None else BudgetReading(None, None)
+            if bare.value is not None:
+                bare.uncertain = True
+                return bare
+            span = past[-1].span
+            return BudgetReading(None, span, True, f"{text.quote_span(span)!r} is what an earlier trip cost: "
+                                 "what is this trip's budget?")
     if refused and not amounts:
         span, why = refused[0]
         return BudgetReading(None, span, note=why, refused=f"{why}: it cannot be a budget")
@@ -330,6 +387,12 @@ def _find_budget(text: Text, taken: list[Span] | None) -> BudgetReading:
         if taken is not None:
             return _bare(text, taken)
         return BudgetReading(None, None)
+    seen = [a for a in amounts if _seen_price(text, a)]
+    if seen and len(seen) == len(amounts):  # "Saw flights for $129 each, is that decent?": a price, no budget
+        span = seen[-1].span
+        return BudgetReading(None, span, True, f"{text.quote_span(span)!r} is a price seen for a part of the trip, "
+                             "not a budget: what is the budget?")
+    amounts = [a for a in amounts if a not in seen]  # "$700. Saw a hotel for $139/nt, is that good?": the $700
     dollars = [a for a in amounts if not a.foreign]
     if len(dollars) < len(amounts) and dollars and len({a.value for a in dollars}) == 1:
         # "about £1,500, which at today's rate is roughly $2,000": the dollar amount beside the foreign one
@@ -390,6 +453,7 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     a month or a day ("march 7-10, 2 ppl, 2000") and round; "(2023)" is only ever read to confirm."""
     s = text.norm
     found: list[tuple[float, Span, bool]] = []
+    past: list[Span] = []
     years: list[tuple[float, Span, bool]] = []  # "(2019)": a year, unless nothing else could be the budget
     for m in _BARE.finditer(s):
         span = Span(m.start(), m.end())
@@ -398,6 +462,9 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
             continue
         if _SMALL_COUNT_AFTER.match(s[m.end():]) and (parse_amount(m.group("n") or m.group("w")) or 0) <= 50:
             continue  # "2 dogs"; "800 dogs r coming" is 800, then the dogs
+        if _past(text, span):
+            past.append(span)
+            continue  # "we spent like 2800 in Orlando last spring": what an earlier trip cost
         raw = m.group("n") or m.group("w")
         v = parse_amount(raw)
         hi = parse_amount(m.group("hi")) if m.group("hi") else None
@@ -421,15 +488,15 @@ def _bare(text: Text, taken: list[Span]) -> BudgetReading:
     if not found:
         found = years  # "(2023)" and nothing else: read to confirm
     if not found:
-        return BudgetReading(None, None)
+        return BudgetReading(None, None, past=past)
     v, span, alone = found[-1]
     if len(found) == 1 and alone:
         return BudgetReading(v, span, False, f"the number {text.quote_span(span)!r}, set off by itself: the budget",
-                             None, v)
+                             None, v, past=past)
     note = f"read the bare number {text.quote_span(span)!r} as the budget"
     if len(found) > 1:
         note += " (the request has other numbers: " + ", ".join(repr(text.quote_span(x[1])) for x in found[:-1]) + ")"
-    return BudgetReading(v, span, True, note, None, v)
+    return BudgetReading(v, span, True, note, None, v, past=past)
 
 
 def _set_off(text: Text, span: Span, taken: list[Span]) -> bool:

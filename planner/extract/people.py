@@ -80,6 +80,8 @@ RULE_VERBS = frozenset(_T["others"]["rule_verbs"])
 MODIFIED = frozenset(_T["others"]["modified"])
 #: verbs that leave companions behind ("we'll leave the kids with my mother")
 LEAVE = frozenset(_T["others"]["leave"])
+#: words before companions who stay with the writer at home ("I'm staying home w the kids"): they do not travel
+STAY_HOME = tuple(_T["others"]["stay_home"])
 #: words for children: one counted ("our baby daughter") covers another ("the place must accept babies")
 CHILD_WORDS = frozenset(_T["others"]["child_words"])
 #: companions a head count may leave out ("2 ppl … w/ a baby")
@@ -321,7 +323,21 @@ def _of_them(toks: list[_Tok], j: int) -> tuple[int | None, int]:
     if used and [t.w for t in toks[k + used:k + used + 2]] == ["of", "them"]:
         end = k + used + 2
         return n, end + (end < len(toks) and toks[end].w == ")")
+    # "his kids (he's got 3, all under 8)", "(we have 2)", "(there are 3)": how many, said in a sentence
+    words = tuple(t.w for t in toks[k:k + 2])
+    if j < len(toks) and toks[j].w == "(" and words in _HAVE:
+        k += 2
+        n, used = _number(toks, k) if k < len(toks) else (None, 0)
+        close = next((x for x in range(k + used, min(len(toks), k + used + 10)) if toks[x].w == ")"), None)
+        if used and close is not None and toks[k + used].w in (",", ")"):
+            return n, close + 1
     return None, j
+
+
+#: the words before how many there are, in parentheses after a plural companion
+_HAVE = frozenset({("he's", "got"), ("she's", "got"), ("hes", "got"), ("shes", "got"), ("he", "has"), ("she", "has"),
+                   ("we", "have"), ("we've", "got"), ("weve", "got"), ("there", "are"), ("they", "have"),
+                   ("i", "have"), ("i've", "got")})
 
 
 def _name_at(toks: list[_Tok], i: int, names: frozenset[int]) -> tuple[int, int] | None:
@@ -355,6 +371,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             nxt0 in FILLERS or _relation(nxt0, True) or _number(toks, j + 1)[1])):
         if _pet_before(toks, i):
             return _Item(0, i, i + 1, "pet")  # "my cat … I'm going with her": the cat
+        if w == "her" and (nxt0 in PETS or (j + 2 < len(toks) and toks[j + 2].w in PETS)):
+            return _Item(0, i, i + 2 + (nxt0 not in PETS), "pet")  # "my sister and her tiny chihuahua"
         return _Item(1, i, i + 1, "pronoun")  # "with her", "him, my mother and me", "he and I"
     named = _name_at(toks, i, names)
     if named is not None:
@@ -390,8 +408,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
                 filler = True
                 continue
             num, j = n, j + used
-            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and toks[j + 2].w in POSSESSED:
-                j += 1  # "3 of the squad"
+            if after == "of" and j + 2 < len(toks) and toks[j + 1].w == "the" and (
+                    toks[j + 2].w in POSSESSED or toks[j + 2].w in UNITS or _relation(toks[j + 2].w, True)):
+                j += 1  # "3 of the squad", "5 of the guys"
             elif after == "of" and j + 1 < len(toks) and toks[j + 1].w in POSSESSIVES:
                 j += 1  # "3 of my sorority sisters"
                 guess = _people_noun(toks, j + 1) if n > 1 else None  # "one of our requirements" is no one
@@ -410,6 +429,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             j += 2  # "two 5-year-olds"
             aged = filler = True
             continue
+        if num is not None and j == i + 1 and w[:1].isdigit() and after_join:
+            return _bare(num, i, j, after_join)  # "me plus one 400 max", "me + 1 3/14-3/16": the next field's number
         nxt = toks[j + 1].w if j + 1 < len(toks) else ""
         if w == "+" and nxt == "1" and filler:
             return _Item(1, i, j + 2, "relation", "plus one")  # "me and my +1"
@@ -443,8 +464,15 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
             n = num if some_of else None if rel in UNKNOWN_SIZE else num if num is not None else per  # "two families"?
             many, end = _of_them(toks, j + 1)  # "me and the boys (4 of them)"
             if many is not None:
+                ages, k = _ages(toks, end, plural=True)  # "the kids — three of them, 5, 7, 10 — and their dad"
+                if len(ages) == many:
+                    end = k + (k < len(toks) and toks[k].w == ")")
                 return _Item(many if n is None else n, i, end, "relation", rel, numbered=True)
             ages, k = _ages(toks, j + 1, plural=per is None or per > 1)
+            close = next((x for x in range(j + 2, min(len(toks), j + 12)) if toks[x].w == ")"), None) \
+                if not ages and per is None and j + 1 < len(toks) and toks[j + 1].w == "(" else None
+            if close is not None:  # "my sister's kids (she's not coming) — 6 and 9 —": their ages after an aside
+                ages, k = _ages(toks, close + 1, plural=True)
             if n is None and ages and not (len(ages) == 1 and toks[j + 1].w == "(" and k == j + 4):
                 n = len(ages)  # "our kids who are 2 and 7"; "the kids (3)": three kids, or one of 3? (asked)
             return _Item(n, i, k if ages else j + 1, "relation", rel, numbered=num is not None)
@@ -480,8 +508,8 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         if w in PETS and (filler or num is not None):
             k = j + 1 + (j + 1 < len(toks) and _relation(toks[j + 1].w, True) is not None)  # "our 3 fur babies"
             return _Item(0, i, k, "pet")
-        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$")):
-            return _bare(num, i, j, after_join)  # "me + 1", "me and 2"
+        if num is not None and j == i + 1 and (w in JOINS or w in _CLAUSE_END or w in (")", "$", "=")):
+            return _bare(num, i, j, after_join)  # "me + 1", "me and 2", "me plus 5 = 6"
         if num is not None and w not in FILLERS and j == i + 1 and filler is False and w.isalpha() and \
                 j + 1 < len(toks) and (toks[j + 1].w in UNITS or toks[j + 1].w in PETS or _relation(toks[j + 1].w, False)):
             j += 1  # "4 college friends", "two Aussie grandparents": one free word before the unit
@@ -602,6 +630,8 @@ def _unknown_after(toks: list[_Tok], j: int) -> str | None:
     k = j + n
     if not n or k + 1 >= len(toks) or toks[k].w not in POSSESSIVES:
         return None
+    if k + 2 < len(toks) and toks[k + 2].w in PETS:
+        return None  # "and our black lab": a word that describes the pet
     w = toks[k + 1].w
     if not w.isalpha() or w in NOT_COMPANIONS or w in FILLERS or w in PETS or w in NOT_PEOPLE or w in NOT_RELATIONS or \
             w in POSSESSED or w in GROUPS or _relation(w, True) or w in UNITS:
@@ -689,6 +719,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
             nxt = at(j + n, n > 0)
             if nxt is None or (not n and not _side_by_side(toks, nxt)):
                 break
+            if _said_again(toks, items, nxt) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me + the twins + hubby, twins are 3": the twins again, with their age
             if nxt.kind == "relation" and _visits_after(toks, nxt.end):
                 break  # "just me, my mom is coming to visit me": a visitor, not one of the list
             if nxt.kind == "bare" and all(t.w == "," for t in toks[j:j + n]):
@@ -702,6 +734,8 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 break
             if _everyone(toks, items[-1]) and all(t.w == "," for t in toks[j:j + n]):
                 break  # "we are 2 persons, my sister and me": the list says who the total are
+            if _everyone(toks, nxt) and all(t.w == "," for t in toks[j:j + n]):
+                break  # "me and my wife and my sister, 3 people": the total after the list restates it
             items.append(_apposition(toks, nxt, names))
             j = items[-1].end
         stop = j
@@ -735,6 +769,7 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                               unknown=ph.unknown or prev.unknown)
         else:
             ph.restates = bool(prev is not None and ph.start >= 1 and toks[ph.start - 1].w == "(" and prev.end == ph.start - 1)
+            ph.restates = ph.restates or bool(prev is not None and len(ph.items) == 1 and _said_again(toks, prev.items, ph.items[0]))
             last = prev.items[-1] if prev is not None else None
             if ph.restates and last is not None and last.n is None and last.relation in POSSESSED | UNKNOWN_SIZE and \
                     ph.total is not None:
@@ -745,6 +780,19 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
                 out.append(ph)
         i = j
     return out
+
+
+_BE = frozenset({"is", "are", "was", "were"})
+
+
+def _said_again(toks: list[_Tok], items: list[_Item], item: _Item) -> bool:
+    """ "me + the twins + hubby, twins are 3", "my son and my wife, my son is 7": a relation of the list named again
+    to say something of it ("is", "are" after the word), the same people, not more."""
+    if item.kind != "relation" or item.numbered or not any(x.kind == "relation" and x.relation == item.relation
+                                                           for x in items):
+        return False
+    k = next((k for k in range(item.start, min(item.end, len(toks))) if _relation(toks[k].w, True) == item.relation), None)
+    return k is not None and k + 1 < len(toks) and toks[k + 1].w in _BE
 
 
 _WE_SUBJECT = frozenset({"we", "we'll", "we're", "we've", "we'd"})
@@ -834,7 +882,7 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
             out.append((n, i, i + used + len(with_writer), "with me"))  # "(six with me)", "7 including me"
             continue
         if stays and (used or w == "both") and words[i + (used or 1):i + (used or 1) + 2] == ["of", "them"] and i and \
-                words[i - 1] in ("the", "all", "both") + (("for", ",", ".", ";", ":") if w == "both" else ()):
+                words[i - 1] in ("the", "all", "both", ",") + (("for", ".", ";", ":") if w == "both" else ()):
             out.append((n if used else 2, i - 1, i + (used or 1) + 2, "of them"))  # "for the three of them"
             continue
         # "we're 4", "there are five of us", "we're two adults and a toddler"
@@ -848,6 +896,8 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                 n, used = number_at(j)
                 after = words[j + used] if j + used < len(words) else ""
                 weak = key in _WEAK_TOTALS  # "it's 2 blocks away", "us 3 days": only a count when nothing else follows
+                if key[-1] == "in":  # "we are in 4 (me, …)", not "we're in 2 groups"
+                    weak = after not in ("(",)
                 if used and after not in UNITS and (not weak or not after or after in _AFTER_WEAK_TOTAL):
                     out.append((n, i, j + used, "we are"))
                 break
@@ -868,6 +918,13 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                         x.kind in ("relation", "name", "pet", "pronoun") for x in more.items):
                     n, end = n + more.total, more.end  # "a family of 4 plus grandma"
                 out.append((n, i, end, "group of"))
+        # "the whole crew of us is 6", "Our barkada is 6", "our group is 4": a group word, "is", then how many
+        if _group_of(w) or w in POSSESSED:
+            k = i + 1 + 2 * (words[i + 1:i + 3] == ["of", "us"])
+            if k < len(words) and words[k] in ("is", "="):
+                n, used = number_at(k + 1)
+                if used:
+                    out.append((n, i, k + 1 + used, "group of"))
         # "for 2", "so 4", "total of 5"
         if w in ("for", "so", "of") and (w != "of" or (i and words[i - 1] == "total")):
             n, used = number_at(i + 1)
@@ -952,7 +1009,8 @@ def _subset(words: list[str], end: int) -> bool:
 _SUBSET_VERBS = frozenset({
     "are", "is", "have", "eat", "don't", "dont", "can't", "cant", "will", "would", "need", "prefer", "like", "love",
     "hate", "want", "wanna", "smoke", "smokes", "drink", "drive", "fly", "work", "use", "do", "can", "might", "may",
-    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r"})
+    "get", "got", "share", "sleep", "snore", "play", "golf", "ski", "hike", "already", "also", "only", "r",
+    "has", "had", "uses", "brings", "owns", "gets", "requires", "wants", "needs", "was", "were"})
 
 
 def _quote(text: Text, toks: list[_Tok], a: int, b: int) -> str:
@@ -996,7 +1054,9 @@ def _hosts(toks: list[_Tok]) -> set[int]:
     for k, t in enumerate(toks):
         role = (t.w in _SELF or (k and toks[k - 1].w == "i" and t.w in ("am", "was"))) and k + 1 < len(toks) and \
             toks[k + 1].w in ("a", "an", "the", "his", "her", "their")  # "I'm the coach", "I am his assistant"
-        if t.w in HOSTS or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
+        # "our two visiting scholars": "visiting" after a number or a possessive describes the travellers
+        describes = t.w == "visiting" and k and (toks[k - 1].w in POSSESSIVES or _number(toks, k - 1)[1])
+        if (t.w in HOSTS and not describes) or (k and f"{toks[k - 1].w} {t.w}" in HOSTS) or role:
             j = k + 1
             # "visiting my sister"; "I am a Spanish teacher": the writer's own role, up to two words before it
             while j < len(toks) and j - k <= 3 and (toks[j].w in FILLERS or re.fullmatch(r"\d+", toks[j].w) or (
@@ -1018,6 +1078,21 @@ def _hosts(toks: list[_Tok]) -> set[int]:
                     break
         if t.w == "here" and k and _relation(toks[k - 1].w, True) and RELATIONS.get(_relation(toks[k - 1].w, True)) == 1:
             out.add(k - 1)  # "Drama teacher here": the writer
+    return out
+
+
+GREETINGS = frozenset(_T["greetings"]["words"])
+
+
+def _greeted(toks: list[_Tok]) -> set[int]:
+    """Token indexes of whom a greeting at the start of a clause addresses ("Hey folks,", "Hi friends!", "Good
+    morning folks"): no one travelling."""
+    out = set()
+    for k in range(1, len(toks)):
+        g = k - 1 - (k >= 2 and toks[k - 1].w in POSSESSIVES)  # "Hello my friend,"
+        if toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ",")) \
+                and (k + 1 >= len(toks) or toks[k + 1].w in _CLAUSE_END or toks[k + 1].w == ","):
+            out.add(k)
     return out
 
 
@@ -1084,6 +1159,12 @@ def _total_reading(text: Text, toks: list[_Tok], totals: list[tuple[int, int, in
     if over and not uncertain:
         uncertain = True
         note = f"{_quote(text, toks, over[0].start, over[0].end)!r} names more people than {n}"
+    # "me and my wife, 3 people", "me plus 5 = 7": a total right after a list of fewer people; who else?
+    under = [p for p in counted if p.total is not None and p.total < n and (
+        (p.end == a - 1 and toks[p.end].w == ",") or (p.end == a and toks[a].w == "="))]  # "me plus 5 = 7"
+    if under and not uncertain:
+        uncertain = True
+        note = f"{_quote(text, toks, under[0].start, under[0].end)!r} names fewer people than {n}: who else travels?"
     # "2 ppl … w/ a baby": many people leave a baby out of a head count
     baby = next((i for p in counted if not (p.start >= a and p.end <= b) for i in p.items if i.relation in INFANTS
                  and not (p.start and toks[p.start - 1].w in ("including", "incl", "inc", "incl."))), None)
@@ -1175,12 +1256,16 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    if reading.value is not None and reading.spans:
+        # "me, my roommate, and her bf. 3.": the count said again by itself is part of the reading
+        reading.spans += [sp for n, sp in _set_off_numbers(text, toks) if n == reading.value and not any(
+            t.taken for t in toks if t.start == sp.start) and not any(sp.overlaps(x) for x in reading.spans)]
     if reading.value in (None, 1):
         listed = _listed_names(text, toks, places or [])
         if listed is not None:
             return listed
     if reading.value is None and not _unknown_count(text.norm):
-        guessed = _guessed_count(text, toks) or _one_other(text)
+        guessed = _guessed_count(text, toks, places or []) or _one_other(text)
         if guessed is not None:
             return guessed
     if reading.value is None and taken is not None and not _unknown_count(text.norm):
@@ -1271,7 +1356,7 @@ def _listed_names(text: Text, toks: list[_Tok], places: list[Span]) -> PeopleRea
     return None
 
 
-def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
+def _guessed_count(text: Text, toks: list[_Tok], places: list[Span] = ()) -> PeopleReading | None:
     """A number before words for people no table knows, where the travellers are named ("Three dudes, one car",
     "…, two food lovers, $1,100", "for 2 birders"): that many, to confirm; only when nothing else says how many."""
     found = []
@@ -1284,8 +1369,9 @@ def _guessed_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
             continue
         end = _people_noun(toks, k + used)
         nxt = toks[end].w if end is not None and end < len(toks) else ""
-        if end is not None and (not nxt or nxt in _CLAUSE_END or nxt in (",", ")", "from", "on", "in", "to", "going",
-                                                                         "heading", "who", "with", "and", "want", "need")):
+        place_next = end is not None and end < len(toks) and any(p.start == toks[end].start for p in places)
+        if end is not None and (not nxt or place_next or nxt in _CLAUSE_END or nxt in (
+                ",", ")", "from", "on", "in", "to", "going", "heading", "who", "with", "and", "want", "need")):
             found.append((n, Span(toks[k].start, toks[end - 1].end)))
     if len(found) != 1:
         return None
@@ -1300,6 +1386,16 @@ _SEPARATORS = frozenset(",|;-:/")
 def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
     """A small number standing by itself between separators, that no other reader used ("San Fran from San Diego,
     3/21-3/23, two, 1400"): the travellers, to confirm (the only number left in a list of the trip's fields)."""
+    found = _set_off_numbers(text, toks)
+    if len(found) != 1:
+        return None
+    n, span = found[0]
+    return PeopleReading(n, span, True, f"read the number {text.quote_span(span)!r}, set off by itself, as how many "
+                         "travel (confirm)", spans=[span])
+
+
+def _set_off_numbers(text: Text, toks: list[_Tok]) -> list[tuple[int, Span]]:
+    """The small numbers that stand by themselves between separators (see :func:`_set_off_count`)."""
     s = text.norm
     found = []
     for k, t in enumerate(toks):
@@ -1309,14 +1405,11 @@ def _set_off_count(text: Text, toks: list[_Tok]) -> PeopleReading | None:
         head, tail = s[:t.start].rstrip(), s[t.end:].lstrip()
         head = head[:-1].rstrip() if re.search(r"(?:^|[" + re.escape("".join(_SEPARATORS)) + r"]\s*)x$", head) else head
         tail = tail[1:].lstrip() if re.match(r"x(?![a-z])", tail) else tail  # "x2", "2x": that many
-        if (not head or head[-1] in _SEPARATORS) and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
+        # "… 3/20. 2. 700.": between full stops too (a decimal is one token, never split here)
+        if (not head or head[-1] in _SEPARATORS or head[-1] == ".") and (not tail or tail[0] in _SEPARATORS or tail[0] in ".!") and \
                 not head.endswith("$"):
             found.append((n, Span(t.start, t.end)))
-    if len(found) != 1:
-        return None
-    n, span = found[0]
-    return PeopleReading(n, span, True, f"read the number {text.quote_span(span)!r}, set off by itself, as how many "
-                         "travel (confirm)", spans=[span])
+    return found
 
 
 _INCLUDING = frozenset({"including", "incl", "inc", "counting"})
@@ -1341,12 +1434,13 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     s = text.norm
     if not toks:
         return _nobody(text)
-    hosts = _hosts(toks)
+    hosts = _hosts(toks) | _greeted(toks)
     phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
-    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3))]
+    left = [p for p in phrases if any(t.w in LEAVE for t in _clause_before(toks, p.start, 3)) or _has(
+        " ".join(t.w for t in _clause_before(toks, p.start, 4)), STAY_HOME)]  # "I'm staying home w the kids"
     hosts |= {k for p in left for k in range(p.start, p.end)}  # "leave the kids with my mother": they stay
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
@@ -1357,6 +1451,8 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     # "me and my 2 besties (we're 19)": a "we are" beyond a list of fewer people is their age, not their number
     totals = [t for t in totals if not (t[3] == "we are" and t[0] >= MIN_AGE_TOTAL and any(
         p.total is not None and p.total < t[0] for p in counted))]
+    # "her kids (there are 3)": how many the kids are, read inside the companion phrase, not everyone
+    totals = [t for t in totals if not (t[3] == "we are" and any(p.start < t[1] and t[2] <= p.end for p in counted))]
 
     def span(a: int, b: int) -> Span:
         return Span(toks[a].start, toks[b - 1].end)
@@ -1499,17 +1595,31 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
     "our friends' house"), the past ("since we were kids"), people left behind ("we'll leave the kids with …")."""
     before = [t.w for t in toks[max(0, k - 3):k]]
     after = " ".join(t.w for t in toks[k + 1:k + 6])
-    if before[-1:] and before[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was"):
-        return True
+    near = before[:-1] if before[-1:] and (before[-1] in POSSESSIVES or before[-1] in ("a", "an")) else before
+    if near[-1:] and near[-1] in ("dear", "hi", "hello", "hey", "no", "without", "not", "were", "as", "was", "am", "i'm", "im"):
+        return True  # "Not my parents this time", "Hello my friend,", "I am a student"
+    if _has(after, FELL_THROUGH):
+        return True  # "Carol's sister was gonna come but she's out"
     if s[toks[k].end:toks[k].end + 1] == "'" or (k + 1 < len(toks) and toks[k + 1].w in MODIFIED):
         return True
-    if any(w in LEAVE for w in before):
-        return True
+    if any(w in LEAVE for w in before) or _has(" ".join(before), STAY_HOME):
+        return True  # "leave the kids with", "escape the kids", "away from the kids"
     if any(w in RULE_WORDS for w in before):
         return True  # "a place that accepts children"
     later = " ".join(t.w for t in toks[k + 1:k + 8])
     return _has(after, NOT_TRAVELLING) is not None and not re.search(
         r"\b(?:with us|coming(?!\s+(?:to\s+)?(?:visit|see|by)\b)|too|as well|along)\b", later)
+
+
+FELL_THROUGH = tuple(_T["fell_through"]["phrases"])
+_SAME = {w: g[0] for g in _T["same_person"]["groups"] for w in g}
+_MEMBERS = _T["same_person"]["members"]
+
+
+def _person(rel: str) -> set[str]:
+    """The people a relation word names, one word each ("mom" -> {"mother"}, "parents" -> {"mother", "father"})."""
+    stem = _stem(rel)
+    return set(_MEMBERS.get(rel, ())) | {_SAME.get(rel, _SAME.get(stem, stem))}
 
 
 def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: list[_Phrase],
@@ -1518,7 +1628,7 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
     if reading.uncertain or reading.value is None:
         return reading
     mine = [i for p in phrases for i in p.items if any(a <= p.start and p.end <= b for a, b in used)]
-    counted = {_stem(i.relation) for i in mine if i.relation}
+    counted = {w for i in mine if i.relation for w in _person(i.relation)}
     child = any(i.relation and _stem(i.relation) in CHILD_WORDS for i in mine)
     pronoun = any(i.kind == "pronoun" for i in mine)  # "So he and I will go": he is the son named before
     # "my director … She's travelling with one colleague": the one who takes the companions along is named before
@@ -1530,8 +1640,9 @@ def _unaccounted(text: Text, toks: list[_Tok], reading: PeopleReading, phrases: 
         if any(a <= k < b for a, b in used) or k in hosts:
             continue
         prev = toks[k - 1].w if k else ""
-        rel = _relation(t.w, prev in FILLERS)
-        if rel is None or _stem(rel) in counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
+        multi = _phrase_at(toks, k, _MULTI_REL)  # "my mother in law" named again: the words together
+        rel = " ".join(multi[0]) if multi else _relation(t.w, prev in FILLERS)
+        if rel is None or _person(rel) <= counted or (child and _stem(rel) in CHILD_WORDS) or _no_traveller(toks, k, text.norm):
             continue  # "me + 2 friends … my friend hates it": one of those counted
         if (pronoun or taker) and RELATIONS.get(rel) == 1 and single == 0:
             single += 1
@@ -1552,6 +1663,10 @@ def _pronouns(text: Text, toks: list[_Tok], hosts: set[int]) -> PeopleReading:
     other people of no stated number ("w my fam", "for Mr. and Mrs. Lee", "my sister") reads as one, to confirm."""
     s = text.norm
     sing, plur = _SINGULAR.search(s), _PLURAL.search(s)
+    stays = _has(s, WRITER_STAYS)
+    if sing and not plur and stays:  # "Team offsite (I'm organizing, not going): 5 engineers": not the writer
+        return PeopleReading(None, None, True, f"the writer does not travel ({text.quote(stays.start(), stays.end())!r}): "
+                             "how many do?")
     if sing and not plur:
         said = text.quote(sing.start(), sing.end())
         others = _has(s, UNNUMBERED)
