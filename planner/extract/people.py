@@ -394,9 +394,9 @@ def _item_at(toks: list[_Tok], i: int, after_join: bool, names: frozenset[int] =
         n, used = _number(toks, j) if num is None else (None, 0)
         if used:
             after = toks[j + used].w if j + used < len(toks) else ""
-            if _AGE_AFTER.match(after) or (after == "years" and toks[j + used + 1:j + used + 2]
-                                           and toks[j + used + 1].w == "old"):
-                j += used + 1 + (after == "years")  # "my 5-year-old grandson": an age
+            old = after in ("years", "yrs", "months") and j + used + 1 < len(toks) and toks[j + used + 1].w == "old"
+            if _AGE_AFTER.match(after) or old:
+                j += used + 1 + old  # "my 5-year-old grandson", "my son, 5 years old": an age
                 aged = filler = True
                 continue
             if after == "." and after_join and j == i and n <= MAX_BARE:

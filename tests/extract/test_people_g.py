@@ -564,3 +564,25 @@ IN_LAW_AGAIN = [
 @_cases(IN_LAW_AGAIN)
 def test_a_companion_of_several_words_named_again(tp, q, want):
     check_sure(tp, q, want)
+
+
+# ---------------------------------------------------------------- people: an age word as the request's last word
+#: "2 people, for 20 years" ended in IndexError (exit 70): "years" with no "old" after it was skipped as two words,
+#: past the end of the request; an age word is one word unless "old" follows
+AGE_WORD_AT_THE_END = [
+    ("2 people, for 20 years", {"people_number": 2}),
+    ("Boston to Miami March 3-5, 2 people, married 10 years", {"people_number": 2}),
+    ("me and my son, 5 years", {"people_number": 2}),
+    ("me and my son, 5 yrs", {"people_number": 2}),
+    ("me and my daughter, 9 months", {"people_number": 2}),
+    ("me and my son, 5 years old", {"people_number": 2}),
+    ("3 of us, friends for 30 years", {"people_number": 3}),
+    ("Denver to Austin March 3-5, 4 people, together 12 yrs", {"people_number": 4}),
+    ("we are 2, me and my wife of 40 years", {"people_number": 2}),
+    ("2 adults and our baby of 6 months", {"people_number": Right_or_ask(3)}),
+]
+
+
+@_cases(AGE_WORD_AT_THE_END)
+def test_an_age_word_at_the_end_reads_no_word_past_it(tp, q, want):
+    check(tp, q, **want)
