@@ -59,6 +59,8 @@ CORPORA = (
     Corpus("voices_e.jsonl", "ve-", 250),
     Corpus("voices_f.jsonl", "vf-", 250, min_cities=100),
     Corpus("voices_g.jsonl", "vg-", 250, min_cities=100),
+    Corpus("voices_h.jsonl", "vh-", 250, min_per_main_class=25, min_cities=100),
+    Corpus("voices_i.jsonl", "vi-", 250, min_cities=100),
     Corpus("people_heldout.jsonl", "vb-", 160),
 )
 #: the database covers one year; a request in another year has date null (the agent must ask)
