@@ -201,6 +201,9 @@ class Suggestions:
 
 #: the time limit of a suggestion's proof when it is solved from scratch
 VERIFY_SECONDS = 60.0
+#: the wishes whose change takes several checks to work out (the least budget by bisection, the
+#: fewest airlines to add): a timed menu proves the others first
+DEAR = frozenset({G.BUDGET, G.AIRLINES})
 
 
 def _default_verify(db_path: Path, rules: str = TIMELINE) -> Callable[[TripSpec], Any]:
@@ -295,6 +298,7 @@ class FixSearch:
         self._stream: Iterator | None = None
         self._witnesses: dict[str, tuple[Any, Any]] = {}  # set key -> (encoding, model) proving its airlines
         self.proofs: dict[str, tuple[Suggestion | None, Any]] = {}  # set key -> (change, its proof), once each
+        self.refused: dict[str, Suggestion] = {}  # set key -> change whose search plan the verifier refused
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
 
@@ -573,9 +577,12 @@ def suggest(
     suggestions touching those groups down the menu.
 
     With ``menu_seconds`` the search stops once that long has passed and something was found, and
-    the sets found are worked out into changes for at most half as long again once one is proven
-    (``complete`` is then False and ``resumable`` True): pass the same ``search`` again to go on
-    from where it stopped ("more"). ``cache`` carries what an earlier search of the same spec
+    the sets found are worked out into changes for at most half as long again once one is proven,
+    those the search's own plan proves first; a dear proof (a least budget, airlines to add, a
+    whole solve after the verifier refused the search's plan) is made only while the menu has no
+    change to show, or once a call (a 'more') has nothing else to work out (``complete`` is then
+    False and ``resumable`` True): pass the same ``search`` again to go on from where it stopped
+    ("more"). ``cache`` carries what an earlier search of the same spec
     learnt. Each suggestion is proven before it is offered: ``verify(spec)`` when given, else a
     plan from the search's own encoding that the independent verifier passes (re-solved with
     :func:`~tripsmt.planner.solve.solve_and_verify` when that gives none).
@@ -609,46 +616,78 @@ def suggest(
 
     fallback = _default_verify(Path(db_path), search.rules)
 
-    def proven(S, dest) -> tuple[Suggestion | None, Any]:
-        """The set as a change and its proof, each worked out once per search."""
+    def proven(S, dest, quick: bool = False) -> tuple[Suggestion | None, Any] | None:
+        """The set as a change and its proof, each worked out once per search. ``quick``: only when
+        the search's own plan proves it (one check); None, leaving it for later, when the proof
+        takes more (:data:`DEAR` wishes, or a whole solve after the verifier refused that plan)."""
         key = set_key(S, dest)
-        if key not in search.proofs:
+        if key in search.proofs:
+            return search.proofs[key]
+        if quick and verify is None and S & DEAR:
+            return None
+        result = None
+        if key in search.refused:  # the search's plan was refused: only a whole solve can prove it
+            if quick:
+                return None
+            s = search.refused.pop(key)
+        else:
             s = search.concrete(S, dest)
-            result = None
             if s is not None and s.key not in rejected:
                 if verify is not None:
                     result = verify(s.spec)
                 else:
                     result = search.witness(s, lambda changed, plan, **kw: verify_plan(changed, plan, db_path, **kw))
-                    if result is None:
-                        result = fallback(s.spec)
-                raise_if_cancelled(result, VERIFY_SECONDS)  # Ctrl-C during the proof: not an unverified suggestion
-            search.proofs[key] = (s, result)
+                    if result is None and quick:
+                        search.refused[key] = s
+                        return None
+        if s is not None and s.key not in rejected and result is None and verify is None:
+            result = fallback(s.spec)
+        raise_if_cancelled(result, VERIFY_SECONDS)  # Ctrl-C during the proof: not an unverified suggestion
+        search.proofs[key] = (s, result)
         return search.proofs[key]
 
+    def offered(entry) -> bool:
+        s, result = search.proofs.get(set_key(*entry), (None, None))
+        return s is not None and s.key not in rejected and bool(getattr(result, "verified", False))
+
+    # The sets found are proven in rank order. A timed menu first takes those the search's own plan
+    # proves, one check each; the dearer proofs (a least budget, airlines to add, a whole solve)
+    # wait until the menu has nothing else to show, so one slow proof never holds up the others.
+    # Each call (each 'more') works one set out at least; what is left makes the menu resumable.
+    ranked = sorted(sets, key=rank)
+    timed = stop_at is not None
+    worked = 0  # sets worked out by this call
+    for quick in ((True, False) if timed else (False,)):
+        for entry in ranked:
+            if sum(map(offered, ranked)) >= max_options:
+                break
+            if set_key(*entry) in search.proofs:
+                continue
+            if timed and worked and any(map(offered, ranked)) and \
+                    (not quick or time.perf_counter() >= stop_at + menu_seconds / 2):
+                break
+            worked += proven(*entry, quick=quick) is not None
     options: list[Suggestion] = []
     unverified: list[str] = []
-    cut = False  # the menu's time ran out before every set found was worked out
-    worked = 0  # sets worked out by this call: each call (each 'more') works out one at least
-    for S, dest in sorted(sets, key=rank):
+    last = -1  # where the last option shown stands in the ranking
+    for i, entry in enumerate(ranked):
         if len(options) >= max_options:
             break
-        fresh = set_key(S, dest) not in search.proofs
-        if stop_at is not None and options and worked and fresh and time.perf_counter() >= stop_at + menu_seconds / 2:
-            cut = True
-            break
-        worked += fresh
-        s, result = proven(S, dest)
+        s, result = search.proofs.get(set_key(*entry), (None, None))
         if s is None or s.key in rejected:
             continue
         if getattr(result, "verified", False):
             s.result = result
             options.append(s)
+            last = i
         else:
             why = getattr(result, "status", "?")
             if why == "sat" and getattr(result, "verdict", None) is not None:
                 why = "; ".join(f"{k}: {v}" for k, v in result.verdict.reasons().items()) or "failed verification"
             unverified.append(f"{s.text}: {why}")
+    pending = [i for i, entry in enumerate(ranked) if set_key(*entry) not in search.proofs]
+    # the menu's time ran out before every set that could be shown was worked out
+    cut = any(i < last for i in pending) or (len(options) < max_options and bool(pending))
     resumable = not search.exhausted or cut
     complete = search.exhausted and search.complete and not cut
     note = ""

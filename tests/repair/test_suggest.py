@@ -275,3 +275,44 @@ def test_a_quick_menu_never_comes_back_with_only_refused_changes(repair_db):
     assert refused and len(refused) < len(whole.options)
     quick = suggest(spec, repair_db, db=db, rejected=refused, menu_seconds=0.0)
     assert quick.options and all(o.key not in refused for o in quick.options)
+
+
+def _menus_until_complete(spec, path, db, search) -> list:
+    """A timed menu, then 'more' until the search and its proofs are done (each 'more' at once)."""
+    menus = [suggest(spec, path, db=db, search=search, menu_seconds=0.0)]
+    while menus[-1].resumable and len(menus) < 20:
+        menus.append(suggest(spec, path, db=db, search=search, menu_seconds=0.0))
+    return menus
+
+
+def test_a_timed_menu_does_not_wait_for_a_least_budget_when_another_change_is_proven(xmas_db):
+    """A least budget takes a bisection and a solve of its own: a timed menu shows first the changes
+    the search's own plan proves (one check each); 'more' brings the budget's, in its rank."""
+    spec = TripSpec.from_dict(xmas_spec(dest=("Dubai",), flight_rule="non-stop", budget=600))
+    db = TravelDB(xmas_db)
+    whole = suggest(spec, xmas_db, db=db)
+    assert G.BUDGET in whole.options[0].groups and any(G.BUDGET not in o.groups for o in whole.options)
+    search = FixSearch(spec, db)
+    search.minimal_sets()  # every set is found before the menu
+    menus = _menus_until_complete(spec, xmas_db, db, search)
+    assert menus[0].options and all(G.BUDGET not in o.groups for o in menus[0].options)
+    assert menus[0].resumable and not menus[0].complete
+    assert [o.text for o in menus[-1].options] == [o.text for o in whole.options] and menus[-1].complete
+
+
+def test_a_change_whose_search_plan_is_refused_waits_for_its_solve_but_is_offered(repair_db, monkeypatch):
+    """When the verifier refuses the search's plan for a change, only a whole solve can prove it:
+    a timed menu shows the next change proven at once, and 'more' brings the refused one, solved."""
+    spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
+    db = TravelDB(repair_db)
+    whole = suggest(spec, repair_db, db=db)
+    top = whole.options[0].items
+    witness = FixSearch.witness
+    monkeypatch.setattr(FixSearch, "witness", lambda self, s, v: None if s.items == top else witness(self, s, v))
+    search = FixSearch(spec, db)
+    search.minimal_sets()
+    menus = _menus_until_complete(spec, repair_db, db, search)
+    assert menus[0].options and all(o.items != top for o in menus[0].options) and menus[0].resumable
+    final = menus[-1].options
+    assert [o.text for o in final] == [o.text for o in whole.options]
+    assert final[0].result.verified and not final[0].result.stats.get("witness")  # proven by the solve
