@@ -67,6 +67,7 @@ class Relaxable:
         self._not_guard_names = {str(x) for x in self._not_guards}
         self._cost_term = None
         self._caps: dict[int, z3.BoolRef] = {}
+        self._others = 0
         self.checks = 0
 
     # --------------------------------------------------------------------------- items
@@ -86,12 +87,12 @@ class Relaxable:
 
     # --------------------------------------------------------------------------- checks
     def check(self, drop: Iterable[str] = (), *, cap_dollars: int | None = None, timeout: float | None = None,
-              want_model: bool = False, fallbacks: bool | None = None) -> Check:
+              want_model: bool = False, fallbacks: bool | None = None, also: Iterable[z3.BoolRef] = ()) -> Check:
         """Is there a plan with the items in ``drop`` given up (and, with ``cap_dollars``, a cost
-        of at most that)? Fallbacks are used only when no plan exists without them
-        (``fallbacks=False``: never; ``True``: allowed from the start)."""
+        of at most that; ``also``: literals of :meth:`other_flights`)? Fallbacks are used only when
+        no plan exists without them (``fallbacks=False``: never; ``True``: allowed from the start)."""
         drop = frozenset(drop)
-        assumptions = self.kept_literals(drop)
+        assumptions = self.kept_literals(drop) + list(also)
         if cap_dollars is not None:
             assumptions.append(self._cap(cap_dollars))
         if fallbacks:
@@ -129,6 +130,16 @@ class Relaxable:
         if answer == z3.unknown and was_interrupted(self.solver.reason_unknown(), time.perf_counter() - start, t):
             raise Interrupted()
         return answer
+
+    def other_flights(self, model: z3.ModelRef) -> z3.BoolRef:
+        """A literal that, assumed, rules out every flight the plan of ``model`` takes."""
+        from tripsmt.planner.itinerary import chosen_options
+
+        flights = [o.var for o in chosen_options(self.problem, model) if o.flight is not None]
+        self._others += 1
+        lit = z3.Bool(f"repair_other_flights[{self._others}]")
+        self.solver.add(z3.Implies(lit, z3.And([z3.Not(v) for v in flights])))
+        return lit
 
     def _cap(self, dollars: int) -> z3.BoolRef:
         """A literal that, assumed, caps the trip's cost at ``dollars``."""

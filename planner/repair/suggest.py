@@ -531,23 +531,29 @@ class FixSearch:
         if G.BUDGET in S:
             return None
         start = time.perf_counter()
+
+        def verified(problem, model) -> Any:
+            plan = extract_plan(problem, model)
+            result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=problem.cost_in(model) / 100,
+                                 travel_minutes=problem.travel_minutes_in(model), rules=self.rules, objective="any",
+                                 timeline=extract_timeline(problem, model, plan), stats={"witness": True},
+                                 seconds=time.perf_counter() - start)
+            result.verdict = verify_plan(s.spec, plan, rules=self.rules, times=result.timeline)
+            return result if result.verified else None
+
         if G.AIRLINES in S:  # the plan that chose the airlines to add
             if set_key(S, s.dest) not in self._witnesses:
                 return None
-            problem, model = self._witnesses[set_key(S, s.dest)]
-        else:
-            rel = self.cache.encoding(s.dest)
-            r = rel.check(S, want_model=True)
-            if r.status != SAT:
-                return None
-            problem, model = rel.problem, r.model
-        plan = extract_plan(problem, model)
-        result = SolveResult(status=SOLVED, spec=s.spec, plan=plan, cost=problem.cost_in(model) / 100,
-                             travel_minutes=problem.travel_minutes_in(model), rules=self.rules, objective="any",
-                             timeline=extract_timeline(problem, model, plan), stats={"witness": True},
-                             seconds=time.perf_counter() - start)
-        result.verdict = verify_plan(s.spec, plan, rules=self.rules, times=result.timeline)
-        return result if result.verified else None
+            return verified(*self._witnesses[set_key(S, s.dest)])
+        rel = self.cache.encoding(s.dest)
+        r = rel.check(S, want_model=True)
+        if r.status != SAT:
+            return None
+        found = verified(rel.problem, r.model)
+        if found is None:  # refused (UnsatChristmas times some flights two ways): once more, with other flights
+            r = rel.check(S, want_model=True, also=[rel.other_flights(r.model)])
+            found = verified(rel.problem, r.model) if r.status == SAT else None
+        return found
 
 
 def suggest(
@@ -577,12 +583,11 @@ def suggest(
     suggestions touching those groups down the menu.
 
     With ``menu_seconds`` the search stops once that long has passed and something was found, and
-    the sets found are worked out into changes for at most half as long again once one is proven,
-    those the search's own plan proves first; a dear proof (a least budget, airlines to add, a
-    whole solve after the verifier refused the search's plan) is made only while the menu has no
-    change to show, or once a call (a 'more') has nothing else to work out (``complete`` is then
-    False and ``resumable`` True): pass the same ``search`` again to go on from where it stopped
-    ("more"). ``cache`` carries what an earlier search of the same spec
+    the sets found are worked out into changes, in rank order, for at most half as long again once
+    one is proven; after the first, only while the search's own plan proves them, up to the first
+    that takes a dear proof (a least budget, airlines to add, a whole solve after the verifier
+    refused the search's plan); ``complete`` is then False and ``resumable`` True: pass the same
+    ``search`` again to go on from where it stopped ("more"). ``cache`` carries what an earlier search of the same spec
     learnt. Each suggestion is proven before it is offered: ``verify(spec)`` when given, else a
     plan from the search's own encoding that the independent verifier passes (re-solved with
     :func:`~tripsmt.planner.solve.solve_and_verify` when that gives none).
@@ -650,23 +655,25 @@ def suggest(
         s, result = search.proofs.get(set_key(*entry), (None, None))
         return s is not None and s.key not in rejected and bool(getattr(result, "verified", False))
 
-    # The sets found are proven in rank order. A timed menu first takes those the search's own plan
-    # proves, one check each; the dearer proofs (a least budget, airlines to add, a whole solve)
-    # wait until the menu has nothing else to show, so one slow proof never holds up the others.
-    # Each call (each 'more') works one set out at least; what is left makes the menu resumable.
+    # The sets found are proven in rank order, so that a menu is always the ranking's head. Until
+    # the menu has a change to show, and for the first set each call (each 'more') works out, any
+    # proof; after that, a timed menu goes on only with those the search's own plan proves (one
+    # check each) and stops at the first dearer one (a least budget, airlines to add, a whole
+    # solve), so one slow proof never holds up a menu that has something to show.
     ranked = sorted(sets, key=rank)
     timed = stop_at is not None
     worked = 0  # sets worked out by this call
-    for quick in ((True, False) if timed else (False,)):
-        for entry in ranked:
-            if sum(map(offered, ranked)) >= max_options:
-                break
-            if set_key(*entry) in search.proofs:
-                continue
-            if timed and worked and any(map(offered, ranked)) and \
-                    (not quick or time.perf_counter() >= stop_at + menu_seconds / 2):
-                break
-            worked += proven(*entry, quick=quick) is not None
+    for entry in ranked:
+        if sum(map(offered, ranked)) >= max_options:
+            break
+        if set_key(*entry) in search.proofs:
+            continue
+        shown = any(map(offered, ranked))
+        if timed and shown and worked and time.perf_counter() >= stop_at + menu_seconds / 2:
+            break
+        if proven(*entry, quick=timed and shown and worked > 0) is None:
+            break
+        worked += 1
     options: list[Suggestion] = []
     unverified: list[str] = []
     last = -1  # where the last option shown stands in the ranking

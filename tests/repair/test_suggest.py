@@ -277,42 +277,88 @@ def test_a_quick_menu_never_comes_back_with_only_refused_changes(repair_db):
     assert quick.options and all(o.key not in refused for o in quick.options)
 
 
+
 def _menus_until_complete(spec, path, db, search) -> list:
-    """A timed menu, then 'more' until the search and its proofs are done (each 'more' at once)."""
-    menus = [suggest(spec, path, db=db, search=search, menu_seconds=0.0)]
+    """A timed menu, then 'more' until the search and its proofs are done. The search has found
+    every set before (and its menu time is long): what a menu holds is then decided by the proofs."""
+    search.minimal_sets()
+    menus = [suggest(spec, path, db=db, search=search, menu_seconds=60.0)]
     while menus[-1].resumable and len(menus) < 20:
-        menus.append(suggest(spec, path, db=db, search=search, menu_seconds=0.0))
+        menus.append(suggest(spec, path, db=db, search=search, menu_seconds=60.0))
     return menus
 
 
-def test_a_timed_menu_does_not_wait_for_a_least_budget_when_another_change_is_proven(xmas_db):
-    """A least budget takes a bisection and a solve of its own: a timed menu shows first the changes
-    the search's own plan proves (one check each); 'more' brings the budget's, in its rank."""
+def test_a_timed_menu_stops_at_a_least_budget_once_it_has_a_change_to_show(xmas_db):
+    """A least budget takes a bisection and a solve of its own: once a timed menu has a change to
+    show, it does not wait for one; the menu stays the ranking's head and 'more' goes on from it."""
     spec = TripSpec.from_dict(xmas_spec(dest=("Dubai",), flight_rule="non-stop", budget=600))
     db = TravelDB(xmas_db)
-    whole = suggest(spec, xmas_db, db=db)
-    assert G.BUDGET in whole.options[0].groups and any(G.BUDGET not in o.groups for o in whole.options)
-    search = FixSearch(spec, db)
-    search.minimal_sets()  # every set is found before the menu
-    menus = _menus_until_complete(spec, xmas_db, db, search)
-    assert menus[0].options and all(G.BUDGET not in o.groups for o in menus[0].options)
+    whole = [o.text for o in suggest(spec, xmas_db, db=db).options]
+    menus = _menus_until_complete(spec, xmas_db, db, FixSearch(spec, db))
+    first = menus[0].options
+    assert 0 < len(first) < len(whole) and [o.text for o in first] == whole[: len(first)]
+    assert G.BUDGET in first[0].groups  # the first change to show is worked out, dear or not
     assert menus[0].resumable and not menus[0].complete
-    assert [o.text for o in menus[-1].options] == [o.text for o in whole.options] and menus[-1].complete
+    assert [o.text for o in menus[-1].options] == whole and menus[-1].complete
 
 
 def test_a_change_whose_search_plan_is_refused_waits_for_its_solve_but_is_offered(repair_db, monkeypatch):
     """When the verifier refuses the search's plan for a change, only a whole solve can prove it:
-    a timed menu shows the next change proven at once, and 'more' brings the refused one, solved."""
+    a timed menu with a change to show stops there, and 'more' brings it, solved."""
     spec = TripSpec.from_dict(_spec(dest="Beta", room_type="entire room", house_rule="pets"))
     db = TravelDB(repair_db)
-    whole = suggest(spec, repair_db, db=db)
-    top = whole.options[0].items
+    whole = [o.text for o in suggest(spec, repair_db, db=db).options]
     witness = FixSearch.witness
-    monkeypatch.setattr(FixSearch, "witness", lambda self, s, v: None if s.items == top else witness(self, s, v))
-    search = FixSearch(spec, db)
-    search.minimal_sets()
-    menus = _menus_until_complete(spec, repair_db, db, search)
-    assert menus[0].options and all(o.items != top for o in menus[0].options) and menus[0].resumable
+    monkeypatch.setattr(FixSearch, "witness", lambda self, s, v: None if s.text == whole[1] else witness(self, s, v))
+    menus = _menus_until_complete(spec, repair_db, db, FixSearch(spec, db))
+    assert [o.text for o in menus[0].options] == whole[:1] and menus[0].resumable
     final = menus[-1].options
-    assert [o.text for o in final] == [o.text for o in whole.options]
-    assert final[0].result.verified and not final[0].result.stats.get("witness")  # proven by the solve
+    assert [o.text for o in final] == whole
+    assert final[1].result.verified and not final[1].result.stats.get("witness")  # proven by the solve
+
+
+
+def _flights(plan) -> set[str]:
+    import re
+
+    return {m for day in plan for m in re.findall(r"Flight Number: (\S+?),", str(day.get("transportation")))}
+
+
+def test_a_refused_search_plan_is_followed_by_one_with_none_of_its_flights(xmas_db, monkeypatch):
+    """The verifier refusing the search's plan (UnsatChristmas times some flights two ways) makes
+    the search ask once more, for a plan with none of that plan's flights; the verifier passing
+    that one proves the change without a whole solve."""
+    from types import SimpleNamespace
+
+    import z3
+    from tripsmt.planner.repair.relax import Relaxable
+    from tripsmt.planner.verify import verify
+
+    spec = TripSpec.from_dict(xmas_spec(dest=("Dubai",), flight_rule="non-stop", budget=600))
+    db = TravelDB(xmas_db)
+    search = FixSearch(spec, db)
+    S, dest = next((S, d) for S, d in search.minimal_sets() if G.BUDGET not in S)
+    asked = []
+    monkeypatch.setattr(Relaxable, "other_flights", lambda self, model: asked.append(model) or z3.BoolVal(True))
+    plans = []
+
+    def refuse_the_first(changed, plan, **kw):
+        plans.append(plan)
+        return SimpleNamespace(passed=False) if len(plans) == 1 else verify(changed, plan, xmas_db, **kw)
+
+    proof = search.witness(search.concrete(S, dest), refuse_the_first)
+    assert len(asked) == 1 and len(plans) == 2 and proof is not None and proof.verified
+
+
+def test_other_flights_rules_out_every_flight_of_a_plan(repair_db):
+    from tripsmt.planner.solve import extract_plan
+
+    spec = TripSpec.from_dict(_spec(dest="Gamma", transportation="flight", cuisine=["French"]))
+    rel = FixSearch(spec, TravelDB(repair_db)).cache.encoding("Beta")
+
+    first = rel.check(want_model=True)
+    assert first.status == "sat" and _flights(extract_plan(rel.problem, first.model))
+    again = rel.check(want_model=True, also=[rel.other_flights(first.model)])
+    assert again.status == "unsat" or not (_flights(extract_plan(rel.problem, again.model))
+                                           & _flights(extract_plan(rel.problem, first.model)))
+    assert rel.check(want_model=True).status == "sat"  # the literal binds only when assumed
