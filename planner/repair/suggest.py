@@ -299,6 +299,7 @@ class FixSearch:
         self._witnesses: dict[str, tuple[Any, Any]] = {}  # set key -> (encoding, model) proving its airlines
         self.proofs: dict[str, tuple[Suggestion | None, Any]] = {}  # set key -> (change, its proof), once each
         self.refused: dict[str, Suggestion] = {}  # set key -> change whose search plan the verifier refused
+        self.held = False  # the last timed menu stopped before a proof it could show ('more' starts there)
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
 
@@ -607,7 +608,8 @@ def suggest(
 
     stop_at = None if menu_seconds is None else start + menu_seconds
     before = len(search.found)  # on 'more', something new must be found before the menu comes back
-    for _ in search.sets(skip=skip, per_set=per_set):
+    # ... unless the last menu stopped before a change it could show: 'more' works that one out first
+    for _ in () if search.held else search.sets(skip=skip, per_set=per_set):
         if stop_at is not None and time.perf_counter() >= stop_at and \
                 any(not skip(S, d) for S, d in search.found[before:]):  # a set refused before is no find
             break
@@ -695,6 +697,7 @@ def suggest(
     pending = [i for i, entry in enumerate(ranked) if set_key(*entry) not in search.proofs]
     # the menu's time ran out before every set that could be shown was worked out
     cut = any(i < last for i in pending) or (len(options) < max_options and bool(pending))
+    search.held = cut and timed
     resumable = not search.exhausted or cut
     complete = search.exhausted and search.complete and not cut
     note = ""
