@@ -299,7 +299,6 @@ class FixSearch:
         self._witnesses: dict[str, tuple[Any, Any]] = {}  # set key -> (encoding, model) proving its airlines
         self.proofs: dict[str, tuple[Suggestion | None, Any]] = {}  # set key -> (change, its proof), once each
         self.refused: dict[str, Suggestion] = {}  # set key -> change whose search plan the verifier refused
-        self.held = False  # the last timed menu stopped before a proof it could show ('more' starts there)
         self._spent = 0.0  # seconds searched so far, over every resumption
         self._deadline = float("inf")
 
@@ -608,8 +607,7 @@ def suggest(
 
     stop_at = None if menu_seconds is None else start + menu_seconds
     before = len(search.found)  # on 'more', something new must be found before the menu comes back
-    # ... unless the last menu stopped before a change it could show: 'more' works that one out first
-    for _ in () if search.held else search.sets(skip=skip, per_set=per_set):
+    for _ in search.sets(skip=skip, per_set=per_set):
         if stop_at is not None and time.perf_counter() >= stop_at and \
                 any(not skip(S, d) for S, d in search.found[before:]):  # a set refused before is no find
             break
@@ -653,8 +651,8 @@ def suggest(
         search.proofs[key] = (s, result)
         return search.proofs[key]
 
-    def offered(entry) -> bool:
-        s, result = search.proofs.get(set_key(*entry), (None, None))
+    def offered(key: str) -> bool:
+        s, result = search.proofs.get(key, (None, None))
         return s is not None and s.key not in rejected and bool(getattr(result, "verified", False))
 
     # The sets found are proven in rank order, so that a menu is always the ranking's head. Until
@@ -663,26 +661,28 @@ def suggest(
     # check each) and stops at the first dearer one (a least budget, airlines to add, a whole
     # solve), so one slow proof never holds up a menu that has something to show.
     ranked = sorted(sets, key=rank)
+    keys = [set_key(*entry) for entry in ranked]
     timed = stop_at is not None
+    shown = sum(map(offered, keys))
     worked = 0  # sets worked out by this call
-    for entry in ranked:
-        if sum(map(offered, ranked)) >= max_options:
+    for entry, key in zip(ranked, keys):
+        if shown >= max_options:
             break
-        if set_key(*entry) in search.proofs:
+        if key in search.proofs:
             continue
-        shown = any(map(offered, ranked))
         if timed and shown and worked and time.perf_counter() >= stop_at + menu_seconds / 2:
             break
-        if proven(*entry, quick=timed and shown and worked > 0) is None:
+        if proven(*entry, quick=timed and shown > 0 and worked > 0) is None:
             break
         worked += 1
+        shown += offered(key)
     options: list[Suggestion] = []
     unverified: list[str] = []
     last = -1  # where the last option shown stands in the ranking
-    for i, entry in enumerate(ranked):
+    for i, key in enumerate(keys):
         if len(options) >= max_options:
             break
-        s, result = search.proofs.get(set_key(*entry), (None, None))
+        s, result = search.proofs.get(key, (None, None))
         if s is None or s.key in rejected:
             continue
         if getattr(result, "verified", False):
@@ -694,10 +694,9 @@ def suggest(
             if why == "sat" and getattr(result, "verdict", None) is not None:
                 why = "; ".join(f"{k}: {v}" for k, v in result.verdict.reasons().items()) or "failed verification"
             unverified.append(f"{s.text}: {why}")
-    pending = [i for i, entry in enumerate(ranked) if set_key(*entry) not in search.proofs]
+    pending = [i for i, key in enumerate(keys) if key not in search.proofs]
     # the menu's time ran out before every set that could be shown was worked out
     cut = any(i < last for i in pending) or (len(options) < max_options and bool(pending))
-    search.held = cut and timed
     resumable = not search.exhausted or cut
     complete = search.exhausted and search.complete and not cut
     note = ""

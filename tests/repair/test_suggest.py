@@ -362,19 +362,3 @@ def test_other_flights_rules_out_every_flight_of_a_plan(repair_db):
     assert again.status == "unsat" or not (_flights(extract_plan(rel.problem, again.model))
                                            & _flights(extract_plan(rel.problem, first.model)))
     assert rel.check(want_model=True).status == "sat"  # the literal binds only when assumed
-
-
-def test_more_after_a_menu_stopped_at_a_dear_proof_works_it_out_before_searching_on(xmas_db, monkeypatch):
-    """The change a timed menu stopped at is the next in the ranking: 'more' proves it before the
-    search goes on, so a user does not pay for more searching to see it (nor see later finds first)."""
-    spec = TripSpec.from_dict(xmas_spec(dest=("Dubai",), flight_rule="non-stop", budget=600))
-    db = TravelDB(xmas_db)
-    search = FixSearch(spec, db)
-    search.minimal_sets()
-    first = suggest(spec, xmas_db, db=db, search=search, menu_seconds=60.0)
-    assert first.resumable and search.held
-    pulled = []
-    sets = FixSearch.sets
-    monkeypatch.setattr(FixSearch, "sets", lambda self, **kw: pulled.append(1) or sets(self, **kw))
-    more = suggest(spec, xmas_db, db=db, search=search, menu_seconds=60.0)
-    assert not pulled and len(more.options) > len(first.options)
