@@ -67,6 +67,8 @@ _GROWN_AFTER = [re.compile(p) for p in _CHILDREN["grown_after"]]
 #: relation words that name a child only with an age under 10 right after them ("my little brother (hes 7)")
 _AGED_ONLY = re.compile(alternation(_CHILDREN["aged_only"]))
 _ATTACHED_AGE = re.compile(_CHILDREN["attached_age"])
+_PAX = re.compile(_CHILDREN["pax_codes"])
+_AGE_TAG = re.compile(_CHILDREN["age_tag"])
 #: animal words that more often name something else ("the lab", "an early bird flight"): see tables/wishes.toml
 _AMBIGUOUS_ANIMALS = frozenset(_T["animals"]["ambiguous"])
 _ANIMAL_TRAVELS = re.compile(_T["animals"]["travels"])
@@ -88,14 +90,17 @@ CHILD_RULE = re.compile(
     r"\b(?:children|kids?|child) under (?:the age of )?(?:10|ten)\b|\bunder (?:the age of )?(?:10|ten)\b|"
     r"\b(?:allows?|allowing|permits?|accept(?:s)?|accommodates?|welcomes?) (?:young )?(?:children|kids)\b"
 )
+#: a count of the travellers after "we are" ("we are 2 Dutch girls", "they are 2 boys from Utrecht"): no age
+_GROUP_AFTER = (r"\s*(?:[a-z]+\s+)?(?:girls|boys|guys|lads|ladies|women|men|friends|students|sisters|brothers|couples|"
+                r"families|mates|colleagues|pals|buddies)\b")
 _AGES_LIST = rf"({_AGE_WORD}(?:\s*(?:,|and|&)\s*{_AGE_WORD})*)"
 _AGES = (
     re.compile(rf"\b(?:ages?|aged)\s+{_AGES_LIST}"),
     re.compile(r"\b(?:is|are|r|who's|whos|he's|hes|she's|shes|they're|theyre|turned|turning)\s+(\d{1,2}(?:\s*(?:,|and|&)\s*\d{1,2})*)\b"
-               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|in total|altogether))"),
+               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons|in total|altogether)|" + _GROUP_AFTER + ")"),
     # in words only after the child ("the twins are four"; "we are one family" is no age)
     re.compile(rf"\b(?:kids|children|twins|girls|boys|sons|daughters|son|daughter|he|she|they)\s+(?:who\s+)?(?:is|are)\s+{_AGES_LIST}\b"
-               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons))"),
+               r"(?!\s*(?:people|of us|days|adults|nights|cities|persons)|" + _GROUP_AFTER + ")"),
     re.compile(rf"\(\s*(?:ages?\s+|aged\s+|(?:he's|hes|she's|shes|they're|theyre|they\s+are|is|are)\s+)?{_AGES_LIST}\s*(?:years?|yrs?|yo|y/o)?(?:\s+old)?\s*\)"),
     re.compile(r"\b(\d{1,2})[\s-]*(?:years?[\s-]*old|yo\b|y/o)"),
     # "one child of 11 years", "my two sons of 5 and 9 years", "they have 5 and 9 years"
@@ -107,11 +112,15 @@ _AGES = (
     re.compile(r"\b(?:all|both|each|are)\s+(?:under|below|younger\s+than)\s+([2-9])\b"),
     # ages set off by dashes (read as " - "): "the kids — 6 and 9 —", "the kids — three of them, 5, 7, 10 —"
     re.compile(rf"(?<![\d\s])\s+-\s+(?:\w+\s+of\s+them,?\s*)?{_AGES_LIST}\s+-(?=\s)"),
-    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)[,:]?\s+{_AGES_LIST}\b"
-               r"(?!\s*(?:people|of\b|days?|adults|nights?|weeks?|rooms?|tickets?|cities|persons|[/.]\d))"),
+    # (a form's count is no age: "Children: 2 (ages 11 and 13)", "Kids: 2" on a line of its own)
+    re.compile(rf"\b(?:kids|children|sons|daughters|girls|boys|nieces|nephews|twins)(?:,?\s+|:\s*(?={_AGE_WORD}\s*(?:,|and|&)))"
+               rf"{_AGES_LIST}\b"
+               r"(?!\s*(?:people|of\b|days?|adults|nights?|weeks?|rooms?|tickets?|cities|persons|[/.]\d|\())"),
     # one child too, with nothing after the age but years or the end of the phrase: "our son, 5 years", "my daughter
     # 4 yrs", "my boy 8 and me" (not "my son 2 weeks", "my daughter 1 night")
-    re.compile(rf"\b(?:kid|child|son|daughter|girl|boy|niece|nephew)[,:]?\s+{_AGES_LIST}\b"
+    # (after a colon only with years: "my son: 4 years"; "Child: 1, age 12" is a form's count)
+    re.compile(rf"\b(?:kid|child|son|daughter|girl|boy|niece|nephew)(?:,?\s+|:\s*(?={_AGE_WORD}\s*(?:years?|yrs?|y/?o)\b))"
+               rf"{_AGES_LIST}\b"
                r"(?=\s*(?:years?\b|yrs?\b|y/?o\b|[,.;:!?)]|$|and\b|&|\+|-\s|me\b|us\b|with\b|plus\b))"),
 )
 
@@ -135,7 +144,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
                     r"(?![\s-]+(?:car|cars|truck|van|suv)\b)|"
                     r"\bentire\s+rooms?\b"),
     # "an apartment for us alone", "a flat entirely for us", "a house w no roommates", "a place to themselves"
-    ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),
+    ("entire room", rf"\b(?:{_PLACES})\b(?:\s+[a-z-]+)?,?\s+(?:{'|'.join(_ROOMS['alone'] + _ROOMS['for_group'])})\b"),
     # "a room only for us", "rooms to ourselves": a room no stranger shares (not a whole place)
     (_ROOM_ALONE, rf"\brooms?\b(?:\s+[a-z-]+){{0,3}}\s+(?:{'|'.join(_ROOMS['alone'])})\b"),
     ("entire room", r"\bself[- ]catering\b"),
@@ -214,7 +223,8 @@ def _negated(text: Text, start: int, end: int, window: int = 6, concord: bool = 
     for phrase in NEUTRAL:
         if f" {phrase} " in before or before.endswith(f" {phrase} "):
             return False
-    lo = max(text.clause_of(start)[0], text.norm.rfind(",", 0, start) + 1)
+    # (a dash ends its phrase: "no shared stuff - a whole place")
+    lo = max(text.clause_of(start)[0], text.norm.rfind(",", 0, start) + 1, text.norm.rfind(" - ", 0, start) + 1)
     head = text.norm[lo:start]
     first = _within(head, _RESTRICTIVE, 3) or _within(head, _NEGATOR_RX, window)
     if first is None:
@@ -350,11 +360,16 @@ def _children(text: Text) -> Wish:
     for m in CHILD_RULE.finditer(s):
         if not _negated(text, m.start(), m.end(), 4):
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
-    # a traveller named by an age under 10 ("our 3 yr old", "a 9 month old"), unless it is a pet's age
-    for m in AGE_NOUN.finditer(s):
-        age = 0 if m.group("mo") else _age(m.group("n"))
+    # an infant by airline code ("2 ADT + 1 INF"): under 2
+    for m in _PAX.finditer(s):
+        if m.group("code") == "inf" and not _negated(text, m.start(), m.end(), 3):
+            return Wish("children under 10", Span(m.start(), m.end()), topic=True)
+    # a traveller named by an age under 10 ("our 3 yr old", "a 9 month old", "Mia Reyes (age 3)"), unless a pet's
+    for m in [*AGE_NOUN.finditer(s), *_AGE_TAG.finditer(s)]:
+        n = next(v for k, v in m.groupdict().items() if k in ("n", "n2", "n3") and v)
+        age = 0 if m.groupdict().get("mo") else _age(n)
         if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
-                not re.search(ANIMALS + r"(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W+)(?:(?:about|around|now|just|only)\s+)?$",
+                not re.search(ANIMALS + r"(?:\s+[a-z]+)??(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W+)(?:(?:about|around|now|just|only)\s+)?$",
                               s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old" (not "2 dogs and our 4 year old")
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     # a brother, a sister, a cousin named with an age under 10 right after ("my little brother (hes 7)")
@@ -363,7 +378,7 @@ def _children(text: Text) -> Wish:
         n = _age(age.group(1)) if age else None
         if n is not None and n < 10 and _travels(text, m) and not _negated(text, m.start(), m.end(), 3):
             return Wish("children under 10", Span(m.start(), age.end()), topic=True)
-    named = [m for m in CHILD_WORDS.finditer(s) if not _negated(text, m.start(), m.end(), 3)]
+    named = [m for m in (*CHILD_WORDS.finditer(s), *_PAX.finditer(s)) if not _negated(text, m.start(), m.end(), 3)]
     hits = [m for m in named if _travels(text, m)]
     grown = [m for m in hits if _grown(text, m)]
     hits = [m for m in hits if m not in grown]
@@ -619,7 +634,10 @@ def _transportation(text: Text) -> Wish:
     if wish is not None and hits in ([], ["no self-driving"]):
         # "flights only, she will not drive": flying only already leaves the car out
         spans = [Span(wish.start(), wish.end())] + banned["no self-driving"]
-        return Wish("flight", _cover(spans), _hedged(text, wish.start()), [], True, spans)
+        # "I'd like to fly out of Denver": a wish to fly, or only the route? asked
+        route = [f"{text.quote(wish.start(), wish.end())!r} says the route: is flying required?"] \
+            if any(ROUTE.match(s, f.start()) for f in re.finditer(FLIGHT, s[:wish.end()]) if f.start() >= wish.start()) else []
+        return Wish("flight", _cover(spans), _hedged(text, wish.start()) or bool(route), route, True, spans)
     if not hits:
         if preferred:
             value, span = preferred[0]
