@@ -192,3 +192,35 @@ def test_a_wish_to_fly_is_still_sure(text):
 def test_a_slip_in_a_cuisine_before_a_dish_is_read_and_asked(text, name):
     w = cuisines(Text(text))
     assert w.value == [name] and w.uncertain
+
+
+def asked(text):
+    return house_rules(Text(text)).uncertain
+
+
+# ---- a relative with an adult age in brackets or after a comma is grown: no question about children
+@pytest.mark.parametrize("text", [
+    "I'm booking for my nephew (19) and his girlfriend", "my son (22) and me", "me and my daughter (25)",
+    "our niece (18) comes with us", "my grandson, 20, and I", "my boy (31) and his wife",
+    "I travel with my daughter, aged 19", "me + my son (18 yrs)", "my two nephews (19 and 21)", "our girls (20, 23)",
+    "my granddaughter (24 y/o) and me",
+])
+def test_a_relative_with_an_adult_age_is_no_child(text):
+    assert "children under 10" not in rules(text) and not asked(text)
+
+
+# ---- "we are 3 girls": the writer's own group, no children
+@pytest.mark.parametrize("text", [
+    "We are 2 Dutch girls and we study in Madison.", "we are 3 girls from Tampa", "we're four lads from Cork",
+    "We're 2 boys from Utrecht", "we are a group of 5 girls", "we're two girls on a budget", "We are 6 girls on a hen do",
+    "we r 3 girls", "We are four girls", "we're 3 irish boys", "we are two girls from Leeds",
+])
+def test_we_are_n_girls_is_the_writers_group(text):
+    assert "children under 10" not in rules(text) and not asked(text)
+
+
+@pytest.mark.parametrize("text", ["we are two moms and three girls", "we are 2 parents and our girls",
+                                  "we are a mom and 2 little girls"])
+def test_girls_beside_parents_stay_asked_or_read(text):
+    w = house_rules(Text(text))
+    assert w.uncertain or w.value
