@@ -162,6 +162,7 @@ ROOM_TRIGGERS: tuple[tuple[str, str], ...] = (
 #: a private room as the least they accept ("at least", "or better"): anything but a shared room
 _FLOOR_BEFORE, _FLOOR_AFTER = re.compile(_ROOMS["floor_before"]), re.compile(_ROOMS["floor_after"])
 _HOSTEL_WISH = re.compile(_ROOMS["hostel_wish"])
+_SET_OFF = re.compile(_ROOMS["set_off"])
 FLIGHT = _T["transport"]["flight"]
 DRIVE = _T["transport"]["drive"]
 NO_FLIGHT_PHRASES = re.compile(_T["transport"]["no_flight_phrases"] + "|" + _T["transport"]["no_flight_idioms"])
@@ -536,7 +537,7 @@ def room_type(text: Text) -> Wish:
             hedged = True  # "rooms may be shared", "a dorm is fine": allowed, perhaps not required
     if not_shared and kinds and "shared room" not in kinds and len(kinds) == 1 and all(
             _COMPARISON.search(s[max(0, sp.start - 30):sp.start + 12]) or sp.start > positive[0][1].start
-            for sp in not_shared):
+            or _SET_OFF.fullmatch(s, sp.end, positive[0][1].start) for sp in not_shared):
         # "a private room rather than a shared dorm", "whole apartment, not share with others": the kind asked
         # for, then the refusal that explains it, is the wish (a refusal stated first, "neither shared ... and
         # should be private rooms", is wider and kept, to confirm)

@@ -224,3 +224,22 @@ def test_we_are_n_girls_is_the_writers_group(text):
 def test_girls_beside_parents_stay_asked_or_read(text):
     w = house_rules(Text(text))
     assert w.uncertain or w.value
+
+
+# ---- the kind said right after a refusal, set off by a dash or a colon, is the wish ("No shared stuff — a whole place")
+@pytest.mark.parametrize("text,kind", [
+    ("No shared stuff — a whole place.", "entire room"), ("no sharing - a whole apartment", "entire room"),
+    ("No shared rooms – an entire house please", "entire room"), ("no dorms — a whole flat", "entire room"),
+    ("nothing shared — whole place", "entire room"), ("no roommates - an entire home", "entire room"),
+    ("no shared spaces — a whole cottage", "entire room"), ("No shared bathrooms - an entire condo", "entire room"),
+    ("no sharing: our own apartment", "entire room"), ("no shared rooms - private room please", "private room"),
+    ("nothing shared: a private room", "private room"),
+])
+def test_the_kind_set_off_after_a_refusal_is_the_wish(text, kind):
+    w = room_type(Text(text))
+    assert w.value == kind and not w.uncertain
+
+
+def test_a_refusal_then_a_kind_in_another_clause_stays_asked():
+    w = room_type(Text("No shared rooms. Maybe a whole apartment if there is one."))
+    assert w.uncertain
