@@ -76,6 +76,7 @@ _ANIMAL_COMPOUND = re.compile(_T["animals"]["compound"])
 _REFUSED_AFTER = re.compile(_T["house_rule_refused_after"])
 _NEGATION_ELSEWHERE = re.compile(_T["animals"]["negation_elsewhere"])
 _NOT_ANIMAL_BEFORE = re.compile(_T["animals"]["not_animal_before"])
+_NOT_ANIMAL_AFTER = re.compile(_T["animals"]["not_animal_after"])
 _AGE_WORD = r"(?:\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen)"
 #: "10 months", "a 9-month": an age under a year, read as 0
 _MONTHS = re.compile(rf"\b{_AGE_WORD}[\s-]*(?:months?|mos?)\b")
@@ -429,7 +430,8 @@ def house_rules(text: Text) -> Wish:
                     continue  # "a party of five" is a count
                 w0 = m.start("w") if "w" in m.groupdict() else m.start()  # the wish word itself
                 if rule == "pets" and (not _travels(text, m, child=False)
-                                       or _NOT_ANIMAL_BEFORE.search(s, max(0, m.start() - 12), m.start())):
+                                       or _NOT_ANIMAL_BEFORE.search(s, max(0, m.start() - 12), m.start())
+                                       or _NOT_ANIMAL_AFTER.match(s[m.end():m.end() + 20])):
                     continue  # "we'll leave the dog with a sitter", "hot dogs"
                 if rule == "pets" and m.group(0) in _AMBIGUOUS_ANIMALS and (
                         _ANIMAL_COMPOUND.match(s, m.end()) or not _ANIMAL_TRAVELS.search(s, *text.clause_of(m.start()))):

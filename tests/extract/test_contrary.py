@@ -293,3 +293,21 @@ def test_a_group_word_after_the_travellers_is_not_more_travellers_in_silence(tp,
 def test_a_group_word_before_its_additions_still_adds(tp):
     p = read(tp, "A couple + their son, Chicago to Denver, March 3-5, $1,500.")["people_number"]
     assert p.value == 3 and not p.uncertain, p
+
+
+# an animal that stays with someone ("we had planned to bring the dog but he stays with my mum now"): asked
+@pytest.mark.parametrize("text", [
+    "Leeds to Boston? no: Boston to Chicago, March 4-6, 2 people, $900. We had planned to bring the dog but he stays with my mum now.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our dog is staying with the neighbours.",
+    "Boston to Chicago, March 4-6, 2 people, $900. The cat stays with a friend.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our dogs will stay with my sister.",
+    "Boston to Chicago, March 4-6, 2 people, $900. The pup is staying with our son.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our cats stay with the neighbour.",
+    "Boston to Chicago, March 4-6, 2 people, $900. The dog will be staying with my parents.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our kitten stays with a friend of ours.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our rabbit stays with my brother.",
+    "Boston to Chicago, March 4-6, 2 people, $900. Our dog stays with his dog walker.",
+])
+def test_an_animal_that_stays_with_someone_is_asked(tp, text):
+    f = read(tp, text)["house_rule"]
+    assert "pets" not in (f.value or []) or f.uncertain, f

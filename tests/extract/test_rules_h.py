@@ -244,3 +244,25 @@ def test_the_kind_set_off_after_a_refusal_is_the_wish(text, kind):
 def test_a_refusal_then_a_kind_in_another_clause_stays_asked():
     w = room_type(Text("No shared rooms. Maybe a whole apartment if there is one."))
     assert w.uncertain
+
+
+# ---- "shan't", "shall not": a refusal in British English
+@pytest.mark.parametrize("text,mode", [
+    ("We shan't be driving.", "no self-driving"), ("we shall not fly", "no flight"), ("I shan't drive", "no self-driving"),
+    ("we shant be flying", "no flight"), ("My wife and I shall not be taking any flights.", "no flight"),
+    ("we shall not need a car, we don't drive", "no self-driving"), ("I shan't get on a plane", "no flight"),
+    ("we shall not be hiring a car", "no self-driving"), ("We shan't fly this time.", "no flight"),
+    ("we shan't be doing any driving", "no self-driving"),
+])
+def test_shall_not_refuses(text, mode):
+    assert transportation(Text(text)).value == mode
+
+
+# ---- words for young children in other Englishes ("our two bairns (4 and 6)")
+@pytest.mark.parametrize("text", [
+    "travelling with our two bairns (4 and 6)", "me, the wife and the bairn (2)", "our wee bairn is 3",
+    "with our two nippers, 5 and 7", "the nipper is 4", "my husband, me and our sprog (3)", "our two sprogs, 6 and 8",
+    "plus the bairns, aged 5 and 9", "me and my bairn, 6", "two adults and a nipper of 4 years",
+])
+def test_a_young_child_in_other_words_is_the_children_rule(text):
+    assert "children under 10" in rules(text)
