@@ -371,7 +371,7 @@ def _children(text: Text) -> Wish:
         n = next(v for k, v in m.groupdict().items() if k in ("n", "n2", "n3") and v)
         age = 0 if m.groupdict().get("mo") else _age(n)
         if age is not None and age < 10 and _travels(text, m) and not re.match(r"\s+" + ANIMALS, s[m.end():]) and \
-                not re.search(ANIMALS + r"(?:\s+[a-z]+)??(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W*)(?:(?:about|around|now|just|only)\s+)?$",
+                not re.search(r"(?:" + ANIMALS + r"|\bpets?\b:?)(?:\s+[a-z]+)??(?:\s+(?:is|who's|who\s+is|that's|aged?)\s+|\W*)(?:(?:about|around|now|just|only)\s+)?$",
                               s[max(0, m.start() - 30):m.start()]):  # "our dog is 3 years old" (not "2 dogs and our 4 year old")
             return Wish("children under 10", Span(m.start(), m.end()), topic=True)
     # a brother, a sister, a cousin named with an age under 10 right after ("my little brother (hes 7)")

@@ -69,7 +69,8 @@ def test_a_traveller_tagged_with_an_age_under_ten_is_the_children_rule(text):
 
 
 @pytest.mark.parametrize("text", ["Mark (age 44)", "our dog Rex (age 3)", "Ben (age 12)", "Ann, aged 70",
-                                  "our dog, aged 3, comes with us", "Rex (dog, age 3)", "INF 0, ADT 2"])
+                                  "our dog, aged 3, comes with us", "Rex (dog, age 3)", "INF 0, ADT 2",
+                                  "Pets: Rex (age 3)", "our pet Milo (age 2)"])
 def test_an_age_tag_of_ten_or_more_or_a_pets_is_no_children_rule(text):
     assert "children under 10" not in rules(text)
 
