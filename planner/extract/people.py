@@ -116,7 +116,7 @@ NOT_PEOPLE = frozenset({
 })
 _AGE_AFTER = re.compile(r"^(?:year-old|year-olds|yr-old|yo|y/o|years?(?:\s+old)?|yrs?(?:\s+old)?|months?(?:\s+old)?|"
                         r"month-old|mo)$")
-_TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]")
+_TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]|\n")
 _NUMBER_WORD = re.compile(r"^(?:zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|"
                           r"fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|fifty)(?:-\w+)?$")
 _CLAUSE_END = frozenset({".", ";", "!", "?", ":"})
@@ -186,7 +186,15 @@ class _Phrase:
 
 
 def _tokens(s: str) -> list[_Tok]:
-    return [_Tok(m.group(0), m.start(), m.end()) for m in _TOKEN.finditer(s)]
+    """The words of ``s``; a line break ends a clause ("Dates: 3/9-3/11\nPax: 2" is no "11 pax")."""
+    out: list[_Tok] = []
+    for m in _TOKEN.finditer(s):
+        if m.group(0) == "\n":
+            if out and out[-1].w not in _CLAUSE_END:
+                out.append(_Tok(".", m.start(), m.end()))
+            continue
+        out.append(_Tok(m.group(0), m.start(), m.end()))
+    return out
 
 
 def _number(toks: list[_Tok], i: int) -> tuple[int | None, int]:

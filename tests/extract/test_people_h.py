@@ -1,0 +1,66 @@
+"""Author H's misses on the traveller count and the budget, read as classes (round 7).
+
+Each class was named from one miss of `voices_h.jsonl` (silent ones first) and written out as ten or more
+other phrasings (other words, orders, typos, registers) *before* the fix; the fix is a general mechanism, one
+table entry or one small rule. ``ASK`` = the field must be flagged; ``Right_or_ask(v)`` = ``v`` or flagged; any
+other value must be read exactly (see tests/extract/test_classes.py).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.extract.test_classes import ASK, Right_or_ask, _cases, check
+
+pytestmark = pytest.mark.shared
+
+# ---------------------------------------------------------------- a line break ends a form's line
+#: "Dates: 3/9-3/11\nPax: 2": the last number of one line and the label that opens the next are not "11 pax"
+LINE_ENDS = [
+    ("Origin: Orlando\nDestination: Atlanta\nDates: 3/9-3/11\nPax: 2\nBudget: $400 per person",
+     {"people_number": 2, "budget": 800}),
+    ("From: Boston\nTo: Miami\nWhen: 3/8-3/11\nPAX: 1\nBudget: $1.2k", {"people_number": 1, "budget": 1200}),
+    ("Origin: Charlotte\nDates: March 25-27\nPax: 3\nBudget (per person): $450",
+     {"people_number": 3, "budget": 1350}),
+    ("Route: Denver - Austin\nDates: March 10-13\nTravellers: 4\nBudget: $3,000",
+     {"people_number": 4, "budget": 3000}),
+    ("route: chicago to detroit\ndates: 3/4-3/6\nguests: 2\nbudget: 900", {"people_number": 2, "budget": 900}),
+    ("Trip: Seattle > Portland\nMarch 14 - 16\nPeople: 3\nMoney: $1,500 total", {"people_number": 3}),
+    ("Dallas to Houston\nMar 20-22\nPersons: 2\nBudget: USD 1,000", {"people_number": 2, "budget": 1000}),
+    ("FROM: ATL\nTO: SAV\nDATES: 3/5-3/7\nTRAVELERS: 5\nBUDGET: $2,500", {"people_number": 5, "budget": 2500}),
+    ("Origin: Phoenix\nDest: Tucson\nDates: 3/2 - 3/4\nPax: 2 \nBudget: 300 each", {"people_number": 2, "budget": 600}),
+    ("Leaving: Tampa\nGoing: Orlando\nDates: March 11-13\nPassengers: 3\nBudget: $1,800",
+     {"people_number": 3, "budget": 1800}),
+    ("Start: Reno\nEnd: Sacramento\n3/16-3/18\nNumber of travellers: 2\nBudget: 700",
+     {"people_number": 2, "budget": 700}),
+]
+
+
+@_cases(LINE_ENDS)
+def test_a_line_break_ends_a_forms_line(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- passenger codes
+#: "Pax: 2A 1C", "2 ADT + 1 INF", "PAX 2ADT 1CHD(8) 1INF", "Pax: 3A": a booking agent's codes for adults,
+#: children and infants, summed
+PASSENGER_CODES = [
+    ("Origin: Denver\nDestination: Austin\nDates: 15-18 Mar 2022\nPax: 2A 1C\nBudget: USD 3,100", {"people_number": 3}),
+    ("Pax: 1A 2C (kids 10 and 12)\nFrom: Little Rock\nTo: Memphis\nDates: 18-20 Mar", {"people_number": 3}),
+    ("Pax: 2 ADT + 1 INF\nRoute: ATL-MIA-ATL\nDates: 07MAR-10MAR\nBudget: 2500 USD", {"people_number": 3}),
+    ("PAX 2ADT 1CHD(8) 1INF\nDAL-HOU 14MAR-17MAR\nBUDGET USD2800", {"people_number": 4}),
+    ("Pax: 3A\nOrigin: Dallas\nDestination: Austin\nDates: 3/4 - 3/6", {"people_number": 3}),
+    ("Pax: 2A 2C (infant + 7yo)\nOrigin: Minneapolis\nDest: Chicago\nDates: 3/12-3/16", {"people_number": 4}),
+    ("pax 2a1c, boston to new york, march 4-6, $1,500", {"people_number": 3}),
+    ("Pax: 4 ADT\nRoute: Seattle - Portland\nDates: 3/8-3/10", {"people_number": 4}),
+    ("Passengers: 1 ADT, 1 CHD\nChicago to Detroit, March 3-5", {"people_number": 2}),
+    ("Travellers: 2 adults 1 child\nPhoenix to San Diego, 3/18-3/20", {"people_number": 3}),
+    ("Pax: 2A + 2C\nMiami to Orlando, March 9-11", {"people_number": 4}),
+    ("PAX: 1 ADT 1 INF\nNEW ORLEANS - HOUSTON 12MAR-14MAR", {"people_number": 2}),
+    ("Pax: 2A 1C (13)\nFrom: Little Rock\nTo: Dallas\nDates: 3/11-3/13\nBudget: 1,300", {"people_number": 3}),
+]
+
+
+@_cases(PASSENGER_CODES)
+def test_passenger_codes(tp, q, want):
+    check(tp, q, **want)
