@@ -104,6 +104,8 @@ UNKNOWN_SIZE = frozenset(_T["unknown_size"]["words"])
 #: labels of a form's counts ("Travelers: 2", "Adults: 2, Children: 1")
 FORM_LABELS = frozenset(_T["form"]["labels"]) | frozenset(_T["form"]["children"])
 FORM_CHILDREN = frozenset(_T["form"]["children"])
+#: a booking agent's passenger codes after a form's label ("Pax: 2A 1C", "2 ADT + 1 INF")
+PASSENGER_CODES = frozenset(_T["form"]["codes"])
 #: everyday words that may follow "me and …" without naming anyone ("me and then …", "me and i")
 FUNCTION_WORDS = frozenset(_T["function_words"]["words"])
 
@@ -945,7 +947,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
         # "Travelers: 2", "party size 3", "pax: 4", "Party: 4"; "Adults: 2, Children: 1" (a form: the sum)
         if w in FORM_LABELS and i + 1 < len(words) and w not in FORM_CHILDREN:
             j = i + 1 + (words[i + 1] in (":", "="))
-            if j > i + 1 or w in ("size", "headcount"):
+            coded = _passenger_codes(toks, j)
+            if coded is not None:
+                out.append((coded[0], i, coded[1], "travellers:"))  # "Pax: 2A 1C", "PAX 2ADT 1CHD(8) 1INF"
+            elif j > i + 1 or w in ("size", "headcount"):
                 n, used = number_at(j)
                 whole = starts.get(j)
                 if whole is not None and whole.total is not None and whole.counts:
@@ -1001,12 +1006,33 @@ def _form(toks: list[_Tok], number_at) -> tuple[int, int, int, str] | None:
     for i, t in enumerate(toks):
         if t.w in FORM_LABELS and i + 1 < len(toks):
             j = i + 1 + (toks[i + 1].w in (":", "="))
+            if _passenger_codes(toks, j) is not None:
+                return None  # "Pax: 1A 2C (kids 10 and 12)": the codes are the count, the ages no second one
             n, used = number_at(j)
             if used:
                 found.append((t.w in FORM_CHILDREN, n, i, j + used))
     if not any(c for c, *_ in found) or all(c for c, *_ in found):
         return None
     return sum(n for _, n, _, _ in found), min(a for *_, a, _ in found), max(b for *_, b in found), "form"
+
+
+def _passenger_codes(toks: list[_Tok], j: int) -> tuple[int, int] | None:
+    """A booking agent's passenger codes after a form's label ("2A 1C", "2 ADT + 1 INF", "2ADT 1CHD(8) 1INF"):
+    how many they sum to and the token after them; None unless every number has its code."""
+    total, k, found = 0, j, 0
+    while k < len(toks):
+        n, used = _number(toks, k)
+        if not used or k + used >= len(toks) or toks[k + used].w not in PASSENGER_CODES:
+            break
+        total, k, found = total + n, k + used + 1, found + 1
+        if k < len(toks) and toks[k].w == "(":  # "1CHD(8)": the child's age
+            close = next((m for m in range(k + 1, min(k + 8, len(toks))) if toks[m].w == ")"), None)
+            if close is None:
+                break
+            k = close + 1
+        if k + 1 < len(toks) and toks[k].w in ("+", ",", "&", "and") and _number(toks, k + 1)[1]:
+            k += 1
+    return (total, k) if found else None
 
 
 def _subset(words: list[str], end: int) -> bool:
