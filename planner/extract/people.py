@@ -764,6 +764,12 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
         elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
                 toks[items[-1].start - 1].w == "(":
             includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
+        elif len(items) > 1 and items[-1].kind == "speaker" and toks[items[-1].start].w in ("me", "myself") and \
+                toks[items[-1].start - 1].w in ("(", ",") and items[-2].numbered and (
+                    tail[:1] == ["included"] or tail[:2] in (["among", "them"], ["amongst", "them"])):
+            # "12 members, myself included", "Ten of our members, myself among them": one of the number
+            includes, j = True, j + (1 if tail[0] == "included" else 2)
+            j += j < len(toks) and toks[j].w == ")"
         if j < len(toks) and toks[j].w == "here" and not any(x.kind == "speaker" for x in items):
             includes, j = True, j + 1  # "two Aussie grandparents here": the writers themselves
         ph = _Phrase(items, items[0].start, j, includes_speaker=includes, unknown=_unknown_after(toks, stop))

@@ -64,3 +64,29 @@ PASSENGER_CODES = [
 @_cases(PASSENGER_CODES)
 def test_passenger_codes(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the writer counted inside a number
+#: "12 members, myself included", "Ten of our members, myself among them": the writer is one of the number, not
+#: one more
+WRITER_AMONG = [
+    ("The Hillside Garden Club (12 members, myself included) plans a 5-day tour of Virginia from Baltimore",
+     {"people_number": 12}),
+    ("Ten of our members, myself among them, would like a tour from Philadelphia to Boston, March 21-23",
+     {"people_number": 10}),
+    ("We are 6 colleagues, me included, Denver to Austin, March 3-5", {"people_number": 6}),
+    ("a group of 8 friends, myself included, chicago to nashville 3/4-3/6", {"people_number": 8}),
+    ("5 teachers (me among them) from Boston to New York, March 10-12", {"people_number": 5}),
+    ("Twelve members, myself amongst them, Seattle to Portland, March 8-10", {"people_number": 12}),
+    ("seven of our staff, myself included, are going from Dallas to Houston 3/20-3/22", {"people_number": 7}),
+    ("3 coworkers incl. me, Miami to Orlando, March 9-11", {"people_number": 3}),
+    ("our choir, 9 singers counting myself, Atlanta to Savannah, March 5-7", {"people_number": 9}),
+    ("Four of us, including myself, Phoenix to Tucson, March 2-4", {"people_number": 4}),
+    ("Our book club - 6 ladies, me included - from Omaha to Denver, March 19-22", {"people_number": 6}),
+    ("11 retirees, myself included, from Tulsa to Dallas on March 14-16", {"people_number": 11}),
+]
+
+
+@_cases(WRITER_AMONG)
+def test_the_writer_counted_inside_a_number(tp, q, want):
+    check(tp, q, **want)
