@@ -267,7 +267,7 @@ def find_amounts(text: Text, refused: list[tuple[Span, str]] | None = None) -> l
     out.sort(key=lambda a: a.span.start)
     out += _replacements(text, out)
     out.sort(key=lambda a: a.span.start)
-    return _ranges(text, out)
+    return _times(text, _ranges(text, out))
 
 
 def _replacements(text: Text, amounts: list[Amount]) -> list[Amount]:
@@ -284,6 +284,24 @@ def _replacements(text: Text, amounts: list[Amount]) -> list[Amount]:
         if v is not None and v >= MIN_UNMARKED and not _NOT_MONEY_AFTER.match(text.norm[m.end():]):
             out.append(Amount(v, Span(m.start(), m.end()), True, a.per or _per(text, m.start(), m.end()), a.foreign))
     return out
+
+
+_TIMES_BEFORE = re.compile(r"(?<![\d.,/-])(\d{1,4})\s*[x\u00d7*]\s*\$?\s*$")
+_TIMES_AFTER = re.compile(r"^\s*[x\u00d7*]\s*(\d{1,4})(?![\d.,/-])(?!\s*(?:nights?|nites?|nts|days?|weeks?|rooms?|beds?)\b)")
+
+
+def _times(text: Text, amounts: list[Amount]) -> list[Amount]:
+    """ "Budget 2x 300 dollar", "$350 x 3", "300x2 dollars": the writer multiplies an amount out; the budget is
+    the product ("$150 x 2 nights" is a night's price, left as it is)."""
+    s = text.norm
+    for a in amounts:
+        before = _TIMES_BEFORE.search(s, 0, a.span.start)
+        after = _TIMES_AFTER.match(s[a.span.end:])
+        if before and not after and a.per is None:
+            a.value, a.span = a.value * int(before.group(1)), Span(before.start(), a.span.end)
+        elif after and not before and a.per is None:
+            a.value, a.span = a.value * int(after.group(1)), Span(a.span.start, a.span.end + after.end())
+    return amounts
 
 
 _RANGE_END = re.compile(rf"^\s*(?:-|to|and|\u2013)\s*\$?\s*{_AMOUNT}")

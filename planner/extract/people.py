@@ -1521,6 +1521,10 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
                 note = (f"{_quote(text, toks, unknown[0].start, unknown[0].end)!r} does not say how many, beside "
                         f"{text.quote_span(sp)!r}")
             reading = PeopleReading(best.total, sp, bool(others) or bool(unknown), note)
+            stays = _has(s, WRITER_STAYS)
+            if stays and any(i.kind == "speaker" and stays.start() <= toks[i.start].start < stays.end() for i in best.items):
+                reading.uncertain = True  # "Not going myself - 2 interns": the writer named is the one who stays
+                reading.note = f"{text.quote(stays.start(), stays.end())!r} beside {text.quote_span(sp)!r}: how many travel?"
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
             plural = _we_beside(text, best, toks)
             if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):

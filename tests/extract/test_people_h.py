@@ -90,3 +90,26 @@ WRITER_AMONG = [
 @_cases(WRITER_AMONG)
 def test_the_writer_counted_inside_a_number(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- money: an amount times a number
+#: "Budget 2x 300 dollar", "300 x 2", "2 × $450": the writer multiplies it out; the budget is the product
+TIMES = [
+    ("Hi! We are 2 Dutch girls. From 25 till 27 March Madison to Milwaukee. Budget 2x 300 dollar.",
+     {"budget": 600}),
+    ("Boston to Chicago March 3-5, two of us, budget 2 x $400", {"budget": 800}),
+    ("me and my wife, denver to austin 3/10-3/12, 300x2 dollars", {"budget": 600}),
+    ("Seattle to Portland, March 8-10, 3 people, budget: 3 × $500", {"budget": 1500}),
+    ("Dallas to Houston, 3/20-3/22, 4 of us, money 4x250 usd", {"budget": 1000}),
+    ("We are three, Miami to Orlando, March 9-11, budget $350 x 3", {"budget": 1050}),
+    ("2 persons, Chicago to Detroit 10-12 March, budget 2 * 450 dollars", {"budget": 900}),
+    ("Phoenix to Tucson 3/2-3/4, me and my sister, we have 2x 500 euro", {"budget": Right_or_ask(1000)}),
+    ("Atlanta to Savannah, March 5-7, 2 adults, our budget is 2 x 700 USD", {"budget": 1400}),
+    ("Tampa to Miami 3/11-3/13 for 3, budget 3x $200", {"budget": 600}),
+    ("Austin to El Paso, March 5-7, 2 people, $150 x 2 nights for the hotel, total budget $900", {"budget": 900}),
+]
+
+
+@_cases(TIMES)
+def test_an_amount_times_a_number(tp, q, want):
+    check(tp, q, **want)
