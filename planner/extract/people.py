@@ -1130,9 +1130,13 @@ def _greeted(toks: list[_Tok]) -> set[int]:
     out = set()
     for k in range(1, len(toks)):
         g = k - 1 - (k >= 2 and toks[k - 1].w in POSSESSIVES)  # "Hello my friend,"
-        if toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ",")) \
-                and (k + 1 >= len(toks) or toks[k + 1].w in _CLAUSE_END or toks[k + 1].w == ","):
-            out.add(k)
+        if not (toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ","))):
+            continue
+        e = k
+        if toks[k].w in HONORIFICS:  # "Hello Mr. Park,"
+            e = k + 1 + (k + 1 < len(toks) and toks[k + 1].w == ".")
+        if e < len(toks) and (e + 1 >= len(toks) or toks[e + 1].w in _CLAUSE_END or toks[e + 1].w == ","):
+            out.update(range(k, e + 1))
     return out
 
 
@@ -1282,9 +1286,35 @@ def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
     return False
 
 
+#: the header of a quoted message: "On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:", "Mon, 14 Mar 2022, Ana wrote:",
+#: "-----Original Message-----", and in a quoted block "From: Ray" / "Sent: Thursday"
+_QUOTE_HEADER = re.compile(r"(?im)^[ \t>]*(?:[^\n]{0,80}\bwrote:[ \t]*|-+[ \t]*original message[ \t]*-+[ \t]*|"
+                           r"(?:sent|subject|cc):[^\n]*)$")
+_QUOTE_FROM = re.compile(r"(?im)^[ \t>]*from:[^\n]*(?=\n[ \t>]*sent:)")
+
+
+def _quote_headers(text: Text) -> list[Span]:
+    """The header lines of a quoted message (its writer's name, when it was sent): no one travelling."""
+    return [Span(m.start(), m.end()) for rx in (_QUOTE_HEADER, _QUOTE_FROM) for m in rx.finditer(text.norm)]
+
+
+_QUOTED_LINE = re.compile(r"(?m)^[ \t]*>")
+_REPLY_CHANGES = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in _T["reply"]["changes"]) + r")\b")
+
+
+def _reply_change(text: Text) -> re.Match | None:
+    """A reply above a quoted plan that changes who goes without a new count ("One of us dropped out", "add one
+    person"): the words, else None."""
+    m = _QUOTED_LINE.search(text.norm) or _QUOTE_HEADER.search(text.norm)
+    return _REPLY_CHANGES.search(text.norm, 0, m.start()) if m else None
+
+
 def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] | None = None) -> PeopleReading:
     """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
     name); ``taken``: what other readers used (a number there is a day, a length or an amount, never a count)."""
+    headers = _quote_headers(text)
+    if headers:  # "> On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:": who wrote the old message travels not for it
+        text = text.masked(headers)
     toks = _tokens(text.norm)
     for t in toks:
         t.taken = t.w[:1].isdigit() and any(Span(t.start, t.end).overlaps(x) for x in taken or ())
@@ -1296,6 +1326,10 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    reply = _reply_change(text)
+    if reply is not None and reading.value is not None and not reading.uncertain:
+        reading.uncertain = True  # "One of us dropped out, sorry!" above the quoted plan's "Four of us"
+        reading.note = f"the reply says {text.quote(reply.start(), reply.end())!r} above the quoted plan: how many travel?"
     if reading.value is not None and reading.spans:
         # "me, my roommate, and her bf. 3.": the count said again by itself is part of the reading
         reading.spans += [sp for n, sp in _set_off_numbers(text, toks) if n == reading.value and not any(
@@ -1474,8 +1508,10 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     s = text.norm
     if not toks:
         return _nobody(text)
-    hosts = _hosts(toks) | _greeted(toks)
-    phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
+    greeted = _greeted(toks)
+    hosts = _hosts(toks) | greeted
+    # "Hi Karen, my wife and I …": the name greeted is whom the request is written to
+    phrases = _phrases(toks, _names(text, toks, places or []) - greeted, frozenset(hosts))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions

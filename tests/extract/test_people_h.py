@@ -113,3 +113,64 @@ TIMES = [
 @_cases(TIMES)
 def test_an_amount_times_a_number(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- quoted old plans
+#: a reply above a quoted message ("> …", "On … wrote:", "Original message"): the quoted text is the old plan; the
+#: reply's count replaces it, a reply that names no one keeps it, and a reply that changes who goes is asked
+QUOTED = [
+    ("Hi Karen,\n\nSmall change: we're now going Mar 24-26 instead, everything else the same.\n\nThanks, Bill\n\n"
+     "> On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:\n> Hi Karen, my wife and I would like to go from Seattle to "
+     "San Diego March 10-12. Budget is $2,400 all in.", {"people_number": 2}),
+    ("Dates move to March 20-22, rest the same.\n\n> On Tue, Mar 1, 2022, Ann Price wrote:\n> Me and my two sisters, "
+     "Boston to Chicago, March 3-5, $1,800", {"people_number": 3}),
+    ("Same trip but Austin instead of Dallas please.\n\n-----Original Message-----\nFrom: Joe Ruiz\nSent: Friday\n"
+     "Houston to Dallas for me and my son, March 8-10, $900", {"people_number": 2}),
+    ("Can we make it 3/14-3/16?\n\n> Mon, 7 Mar 2022, Lee wrote:\n> the three of us, seattle to portland, 3/8-3/10",
+     {"people_number": 3}),
+    ("Adding Grandma to the trip - she's coming too.\n\n> Hi, me, my husband and our 3 kids (11, 13, 15) from Omaha "
+     "to Denver, March 19-22, $2,000.", {"people_number": Right_or_ask(6)}),
+    ("Hi again - my brother is in, so add one person. Everything else per below.\n\n> Mon, 14 Mar 2022, Ana wrote:\n"
+     "> Me and my husband, San Antonio to Corpus Christi, 25-27 March, $1,000 total.", {"people_number": ASK}),
+    ("Update: I can't come any more, but Sarah and Tim still want to go. Same plan otherwise.\n\n> On Sat, Mar 5, "
+     "2022, Kim wrote:\n> Sarah, Tim and I from Boise to Seattle, Mar 25-28, $1,800 total.",
+     {"people_number": Right_or_ask(2)}),
+    ("OK final numbers: 5 going, not 6. Still $350 each.\n\n> From: Ray\n> Sent: Thursday, March 3, 2022\n> Let's "
+     "book Indianapolis to Louisville for 6 of us, March 18-20, $350 each.", {"people_number": Right_or_ask(5)}),
+    ("We're bringing the grandkids after all (ages 6 and 8) - so 4 of us. All else unchanged.\n\n> Dear agent, my "
+     "husband and I would like to travel from Albuquerque to Santa Fe, March 8-10, budget $1,000.",
+     {"people_number": Right_or_ask(4)}),
+    ("Hi Jess, let's stay with Denver. Rest as in my last mail.\n\n> On Fri, Mar 4, 2022, Sam Lee wrote:\n> Hi Jess, "
+     "Albuquerque to Denver for me and two colleagues, 16-18 March, $2,100.", {"people_number": Right_or_ask(3)}),
+    ("Please change the budget to $1,500, nothing else.\n\n> On Sun, Mar 6, 2022 at 10:02 PM Dana Kerr wrote:\n"
+     "> Phoenix to Tucson for me and my partner, March 2-4, $1,200", {"people_number": 2}),
+    ("One of us dropped out, sorry!\n\n> On Wed, Mar 9, 2022, Jo wrote:\n> Four of us from Tampa to Miami, 3/11-3/13",
+     {"people_number": ASK}),
+]
+
+
+@_cases(QUOTED)
+def test_a_quoted_old_plan(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- the name a message greets
+#: "Hi Karen, my wife and I …": the name after a greeting is whom the request is written to, no traveller
+GREETED_NAME = [
+    ("Hi Karen, my wife and I would like to go from Seattle to San Diego March 10-12.", {"people_number": 2}),
+    ("Hello Tom, me and my son want Houston to Dallas, March 8-10", {"people_number": 2}),
+    ("Dear Margaret, my husband and I hope to travel from Boston to New York, 4-6 March", {"people_number": 2}),
+    ("Hey Jess, me, my sister and our mom, Denver to Austin 3/10-3/12", {"people_number": 3}),
+    ("Hiya Siobhan, myself and my two lads fancy Chicago from Detroit, 14-16 March", {"people_number": 3}),
+    ("Morning Raj, I and my colleague need Dallas to Austin on March 3-5", {"people_number": 2}),
+    ("Hi Deb! My partner and I want Phoenix to Tucson, March 2-4", {"people_number": 2}),
+    ("Good morning Linda, my wife, our daughter and I would like Miami to Orlando, March 9-11", {"people_number": 3}),
+    ("Hello Mr. Park, my mother and I, Atlanta to Savannah, March 5-7", {"people_number": 2}),
+    ("Hi Ron,\nplease book Phoenix to Flagstaff for Pat and Sue, March 21-23", {"people_number": Right_or_ask(2)}),
+    ("Hi Karen, Bill and I want Reno to Sacramento, 3/16-3/18", {"people_number": 2}),
+]
+
+
+@_cases(GREETED_NAME)
+def test_the_name_a_message_greets(tp, q, want):
+    check(tp, q, **want)
