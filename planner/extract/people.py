@@ -974,6 +974,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                 i == 0 or words[i - 1] != "$"):
             if not (i + used + 1 < len(words) and words[i + used + 1] in ("budget", "dollars", "usd")):
                 out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
+        # "the Peoria Senior Singers, fourteen in number", "my book club, 9 strong": a group's size
+        if used and i and (words[i + used:i + used + 2] == ["in", "number"] or (
+                words[i + used:i + used + 1] == ["strong"] and (words[i - 1] in (",", "(") or _group_of(words[i - 1])))):
+            out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
     for p in phrases:
         people = [x for x in p.items if x.kind != "pet"]
         if len(people) == 1 and people[0].kind == "total":

@@ -174,3 +174,49 @@ GREETED_NAME = [
 @_cases(GREETED_NAME)
 def test_the_name_a_message_greets(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a form's count label in Dutch, German, French, Spanish
+#: "Personen: 2" beside "Vertrek / Departure": a form's label for how many travel, in the writer's language
+FOREIGN_LABELS = [
+    ("Vertrek / Departure: Seattle\nBestemming / Destination: Anchorage\nDatum: 14-03-2022 t/m 17-03-2022\n"
+     "Personen: 2\nBudget: 3.000 USD", {"people_number": 2}),
+    ("Abflug: Boston\nZiel: New York\nDatum: 4.-6.3.2022\nPersonen: 3", {"people_number": 3}),
+    ("Reizigers: 4\nVan: Chicago\nNaar: Detroit\n10-12 maart", {"people_number": 4}),
+    ("Reisende: 2, Denver nach Austin, 10.-12.03.2022", {"people_number": 2}),
+    ("Personnes : 2\nDépart : Miami\nArrivée : Orlando\n9-11 mars", {"people_number": 2}),
+    ("Personas: 5\nOrigen: Dallas\nDestino: Houston\n20-22 marzo", {"people_number": 5}),
+    ("Anzahl Personen: 4\nvon Seattle nach Portland, 8.-10.3.", {"people_number": 4}),
+    ("Aantal personen: 3 - Tampa naar Miami, 11-13 maart", {"people_number": 3}),
+    ("Erwachsene: 2, Kinder: 1\nPhoenix - Tucson, 2.-4.3.2022", {"people_number": 3}),
+    ("Volwassenen: 2\nKinderen: 2\nAtlanta naar Savannah 5-7 maart", {"people_number": 4}),
+    ("Personen: 2 (mijn vrouw en ik)\nReno naar Sacramento, 16-18 maart", {"people_number": 2}),
+]
+
+
+@_cases(FOREIGN_LABELS)
+def test_a_forms_count_label_in_other_languages(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "N in number"
+#: "The Peoria Senior Singers, fourteen in number": a group's size said with "in number" / "strong"
+IN_NUMBER = [
+    ("The Peoria Senior Singers, fourteen in number (I shall not be travelling), wish to go from Peoria to Chicago, "
+     "March 26-27", {"people_number": 14}),
+    ("Our walking club, twelve in number, would like Boston to New York, March 4-6", {"people_number": 12}),
+    ("We are a party eight in number travelling Denver to Austin, March 10-12", {"people_number": 8}),
+    ("The choir, 20 in number, hopes to travel from Atlanta to Savannah, 5-7 March", {"people_number": 20}),
+    ("The team, six in number, from Dallas to Houston, 3/20-3/22", {"people_number": 6}),
+    ("Our family, five in number, Seattle to Portland March 8-10", {"people_number": 5}),
+    ("The delegation (seven in number) travels from Chicago to Detroit on 10-12 March", {"people_number": 7}),
+    ("my book club, 9 strong, wants Miami to Orlando, March 9-11", {"people_number": 9}),
+    ("The committee, ten strong, Phoenix to Tucson, March 2-4", {"people_number": 10}),
+    ("Our gang - 4 strong - tampa to miami 3/11-3/13", {"people_number": 4}),
+    ("The Elm Street quilters, three in number, Reno to Sacramento, 16-18 March", {"people_number": 3}),
+]
+
+
+@_cases(IN_NUMBER)
+def test_n_in_number(tp, q, want):
+    check(tp, q, **want)
