@@ -1525,6 +1525,19 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
                and p not in left]
+    drop = _drops_out(text, toks, counted)
+    if drop is not None:
+        # "My husband and I … Update: my husband can't come after all, so it's just me": the count after it is the count
+        later = [p for p in counted if toks[p.start].start >= drop.end()]
+        totals = [t for t in totals if toks[t[1]].start >= drop.end()]
+        solo = _SOLO_RX.search(s, drop.end())
+        if not later and not totals and solo is None:
+            first = counted[0]
+            sp = Span(toks[first.start].start, toks[first.end - 1].end)
+            return PeopleReading(first.total, sp, True, f"{text.quote(drop.start(), drop.end())!r} after "
+                                 f"{text.quote_span(sp)!r}: how many travel?", spans=[sp])
+        phrases = [p for p in phrases if toks[p.start].start >= drop.end()]
+        counted = later
     # "7 girls total incl. me and the bride": a list after "including" names some of a count before it
     counted = [p for p in counted if not (_after_including(toks, p.start) and any(
         q.end <= p.start and q.total is not None and p.total is not None and q.total >= p.total for q in counted))]
@@ -1696,6 +1709,23 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
 
 
 FELL_THROUGH = tuple(_T["fell_through"]["phrases"])
+_DROPS_OUT = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in FELL_THROUGH + tuple(_T["fell_through"]["now"]))
+                        + r")\b")
+
+
+def _drops_out(text: Text, toks: list[_Tok], counted: list[_Phrase]) -> re.Match | None:
+    """A companion of a phrase counted before it who now does not come ("my husband can't come after all", "she
+    cant make it now"): the words, else None."""
+    if not counted:
+        return None
+    first = counted[0]
+    named = {t.w for t in toks[first.start:first.end] if t.w.isalpha() and t.w not in POSSESSIVES and t.w not in SPEAKER
+             and t.w not in JOINS and t.w not in FUNCTION_WORDS} | {"he", "she", "they"}
+    for m in _DROPS_OUT.finditer(text.norm, toks[first.end - 1].end):
+        subject = [t.w for t in toks if text.clause_of(m.start())[0] <= t.start < m.start()][-3:]
+        if named & set(subject):
+            return m
+    return None
 _SAME = {w: g[0] for g in _T["same_person"]["groups"] for w in g}
 _MEMBERS = _T["same_person"]["members"]
 

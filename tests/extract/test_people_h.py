@@ -220,3 +220,32 @@ IN_NUMBER = [
 @_cases(IN_NUMBER)
 def test_n_in_number(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a companion drops out, then the new count
+#: "My husband and I … Update: my husband can't come after all, so it's just me": the count said after the
+#: companion drops out replaces the first
+DROPS_OUT = [
+    ("Hello! My husband and I were planning Dallas to Houston, March 28-30, $1,000 budget. Update: my husband can't "
+     "come after all, so it's just me.", {"people_number": 1}),
+    ("Hi, booking me, my husband and our baby from Dayton to Columbus, 21-23 March, $900. Update: my husband can't "
+     "come after all - it'll be just me and the baby.", {"people_number": 2}),
+    ("me and my sister, boston to nyc 3/4-3/6. she cant make it now so just me", {"people_number": 1}),
+    ("My wife and I, Seattle to Portland, March 8-10. Sadly my wife can't come, so solo.", {"people_number": 1}),
+    ("Me, my brother and my dad from Chicago to Detroit, 10-12 March. My dad dropped out, so just me and my brother.",
+     {"people_number": 2}),
+    ("Denver to Austin 3/10-3/12 for me and my gf. update: gf bailed, it's only me now", {"people_number": 1}),
+    ("Three of us, Phoenix to Tucson, March 2-4. Actually my friend cancelled, so it's me and my cousin.",
+     {"people_number": 2}),
+    ("me + bf, tampa to miami 3/11-3/13. nvm he can't make it, solo trip", {"people_number": 1}),
+    ("Hi, my mum and I want Atlanta to Savannah, March 5-7. Mum can't come any more so it'll be myself alone.",
+     {"people_number": 1}),
+    ("My partner and I from Reno to Sacramento, 3/16-3/18. My partner can't come after all.",
+     {"people_number": ASK}),
+    ("Me and my two kids (5 and 8), Miami to Orlando, March 9-11. Their dad can't come.", {"people_number": 3}),
+]
+
+
+@_cases(DROPS_OUT)
+def test_a_companion_drops_out_then_the_new_count(tp, q, want):
+    check(tp, q, **want)
