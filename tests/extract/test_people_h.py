@@ -249,3 +249,28 @@ DROPS_OUT = [
 @_cases(DROPS_OUT)
 def test_a_companion_drops_out_then_the_new_count(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- British and Irish words for a partner
+#: "myself and herself", "Me and herself", "my fella and I", "me and the better half": a partner in British and
+#: Irish English; "herself" after a verb or beside a named person is no one more ("herself" for a partner stays
+#: asked: read as a person, it misread "going … by herself")
+PARTNER_WORDS = [
+    ("Hi, myself and herself are looking to go from Boston to New York, Friday 4th to Monday 7th March",
+     {"people_number": Right_or_ask(2)}),
+    ("Me and herself want to see the Big Easy, flying from Memphis, 17th to 20th March", {"people_number": Right_or_ask(2)}),
+    ("Hiya, my fella and I fancy a little holiday from Houston to New Orleans, 24-26 March", {"people_number": 2}),
+    ("me and my fella, Boston to Chicago, March 3-5", {"people_number": 2}),
+    ("Myself and himself would like Dallas to Austin, 10-12 March", {"people_number": Right_or_ask(2)}),
+    ("me and my bloke, Denver to Austin, 3/10-3/12", {"people_number": 2}),
+    ("Me, herself and the two young lads, Seattle to Portland, 8-10 March", {"people_number": Right_or_ask(4)}),
+    ("Me and the better half, Atlanta to Savannah, March 5-7", {"people_number": 2}),
+    ("My wife and I, Phoenix to Tucson, March 2-4. She'll drive herself there.", {"people_number": 2}),
+    ("Just me, Miami to Orlando, March 9-11. I'll enjoy myself.", {"people_number": 1}),
+    ("My mum and I, Tampa to Miami 11-13 March; mum herself doesn't fly", {"people_number": 2}),
+]
+
+
+@_cases(PARTNER_WORDS)
+def test_british_and_irish_words_for_a_partner(tp, q, want):
+    check(tp, q, **want)
