@@ -1723,7 +1723,7 @@ def _drops_out(text: Text, toks: list[_Tok], counted: list[_Phrase]) -> re.Match
              and t.w not in JOINS and t.w not in FUNCTION_WORDS} | {"he", "she", "they"}
     for m in _DROPS_OUT.finditer(text.norm, toks[first.end - 1].end):
         subject = [t.w for t in toks if text.clause_of(m.start())[0] <= t.start < m.start()][-3:]
-        if named & set(subject):
+        if named & set(subject) and not {"other", "another"} & set(subject):  # "the other brother isn't coming"
             return m
     return None
 _SAME = {w: g[0] for g in _T["same_person"]["groups"] for w in g}

@@ -243,6 +243,10 @@ DROPS_OUT = [
     ("My partner and I from Reno to Sacramento, 3/16-3/18. My partner can't come after all.",
      {"people_number": ASK}),
     ("Me and my two kids (5 and 8), Miami to Orlando, March 9-11. Their dad can't come.", {"people_number": 3}),
+    ("Me + boyfriend + his brother (the other brother isn't coming). Chicago to Milwaukee, 3/19-3/20",
+     {"people_number": 3}),
+    ("Me and my husband and my mother, San Jose to Los Angeles, March 17-20. My mother cannot go on planes.",
+     {"people_number": 3}),
 ]
 
 
