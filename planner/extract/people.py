@@ -104,6 +104,8 @@ UNKNOWN_SIZE = frozenset(_T["unknown_size"]["words"])
 #: labels of a form's counts ("Travelers: 2", "Adults: 2, Children: 1")
 FORM_LABELS = frozenset(_T["form"]["labels"]) | frozenset(_T["form"]["children"])
 FORM_CHILDREN = frozenset(_T["form"]["children"])
+#: a booking agent's passenger codes after a form's label ("Pax: 2A 1C", "2 ADT + 1 INF")
+PASSENGER_CODES = frozenset(_T["form"]["codes"])
 #: everyday words that may follow "me and …" without naming anyone ("me and then …", "me and i")
 FUNCTION_WORDS = frozenset(_T["function_words"]["words"])
 
@@ -116,7 +118,7 @@ NOT_PEOPLE = frozenset({
 })
 _AGE_AFTER = re.compile(r"^(?:year-old|year-olds|yr-old|yo|y/o|years?(?:\s+old)?|yrs?(?:\s+old)?|months?(?:\s+old)?|"
                         r"month-old|mo)$")
-_TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]")
+_TOKEN = re.compile(r"w/|\d+(?:[.,]\d+)*|[a-z]+(?:['-][a-z]+)*|[+&,()$:=?]|[.;!]|\n")
 _NUMBER_WORD = re.compile(r"^(?:zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|"
                           r"fifteen|sixteen|seventeen|eighteen|nineteen|twenty|thirty|forty|fifty)(?:-\w+)?$")
 _CLAUSE_END = frozenset({".", ";", "!", "?", ":"})
@@ -186,7 +188,15 @@ class _Phrase:
 
 
 def _tokens(s: str) -> list[_Tok]:
-    return [_Tok(m.group(0), m.start(), m.end()) for m in _TOKEN.finditer(s)]
+    """The words of ``s``; a line break ends a clause ("Dates: 3/9-3/11\nPax: 2" is no "11 pax")."""
+    out: list[_Tok] = []
+    for m in _TOKEN.finditer(s):
+        if m.group(0) == "\n":
+            if out and out[-1].w not in _CLAUSE_END:
+                out.append(_Tok(".", m.start(), m.end()))
+            continue
+        out.append(_Tok(m.group(0), m.start(), m.end()))
+    return out
 
 
 def _number(toks: list[_Tok], i: int) -> tuple[int | None, int]:
@@ -754,6 +764,12 @@ def _phrases(toks: list[_Tok], names: frozenset[int] = frozenset(), skip: frozen
         elif len(items) > 1 and items[-1].kind == "speaker" and tail[:1] in (["included"], ["incl"], ["too"]) and \
                 toks[items[-1].start - 1].w == "(":
             includes, j = True, j + 1 + (j + 1 < len(toks) and toks[j + 1].w == ")")  # "six coworkers (me included)"
+        elif len(items) > 1 and items[-1].kind == "speaker" and toks[items[-1].start].w in ("me", "myself") and \
+                toks[items[-1].start - 1].w in ("(", ",") and items[-2].numbered and (
+                    tail[:1] == ["included"] or tail[:2] in (["among", "them"], ["amongst", "them"])):
+            # "12 members, myself included", "Ten of our members, myself among them": one of the number
+            includes, j = True, j + (1 if tail[0] == "included" else 2)
+            j += j < len(toks) and toks[j].w == ")"
         if j < len(toks) and toks[j].w == "here" and not any(x.kind == "speaker" for x in items):
             includes, j = True, j + 1  # "two Aussie grandparents here": the writers themselves
         ph = _Phrase(items, items[0].start, j, includes_speaker=includes, unknown=_unknown_after(toks, stop))
@@ -937,7 +953,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
         # "Travelers: 2", "party size 3", "pax: 4", "Party: 4"; "Adults: 2, Children: 1" (a form: the sum)
         if w in FORM_LABELS and i + 1 < len(words) and w not in FORM_CHILDREN:
             j = i + 1 + (words[i + 1] in (":", "="))
-            if j > i + 1 or w in ("size", "headcount"):
+            coded = _passenger_codes(toks, j)
+            if coded is not None:
+                out.append((coded[0], i, coded[1], "travellers:"))  # "Pax: 2A 1C", "PAX 2ADT 1CHD(8) 1INF"
+            elif j > i + 1 or w in ("size", "headcount"):
                 n, used = number_at(j)
                 whole = starts.get(j)
                 if whole is not None and whole.total is not None and whole.counts:
@@ -955,6 +974,10 @@ def _totals(toks: list[_Tok], phrases: list[_Phrase], stays: bool = False) -> li
                 i == 0 or words[i - 1] != "$"):
             if not (i + used + 1 < len(words) and words[i + used + 1] in ("budget", "dollars", "usd")):
                 out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
+        # "the Peoria Senior Singers, fourteen in number", "my book club, 9 strong": a group's size
+        if used and i and (words[i + used:i + used + 2] == ["in", "number"] or (
+                words[i + used:i + used + 1] == ["strong"] and (words[i - 1] in (",", "(") or _group_of(words[i - 1])))):
+            out.append((n, i, i + used + (2 if words[i + used] == "in" else 1), "in total"))
     for p in phrases:
         people = [x for x in p.items if x.kind != "pet"]
         if len(people) == 1 and people[0].kind == "total":
@@ -993,12 +1016,33 @@ def _form(toks: list[_Tok], number_at) -> tuple[int, int, int, str] | None:
     for i, t in enumerate(toks):
         if t.w in FORM_LABELS and i + 1 < len(toks):
             j = i + 1 + (toks[i + 1].w in (":", "="))
+            if _passenger_codes(toks, j) is not None:
+                return None  # "Pax: 1A 2C (kids 10 and 12)": the codes are the count, the ages no second one
             n, used = number_at(j)
             if used:
                 found.append((t.w in FORM_CHILDREN, n, i, j + used))
     if not any(c for c, *_ in found) or all(c for c, *_ in found):
         return None
     return sum(n for _, n, _, _ in found), min(a for *_, a, _ in found), max(b for *_, b in found), "form"
+
+
+def _passenger_codes(toks: list[_Tok], j: int) -> tuple[int, int] | None:
+    """A booking agent's passenger codes after a form's label ("2A 1C", "2 ADT + 1 INF", "2ADT 1CHD(8) 1INF"):
+    how many they sum to and the token after them; None unless every number has its code."""
+    total, k, found = 0, j, 0
+    while k < len(toks):
+        n, used = _number(toks, k)
+        if not used or k + used >= len(toks) or toks[k + used].w not in PASSENGER_CODES:
+            break
+        total, k, found = total + n, k + used + 1, found + 1
+        if k < len(toks) and toks[k].w == "(":  # "1CHD(8)": the child's age
+            close = next((m for m in range(k + 1, min(k + 8, len(toks))) if toks[m].w == ")"), None)
+            if close is None:
+                break
+            k = close + 1
+        if k + 1 < len(toks) and toks[k].w in ("+", ",", "&", "and") and _number(toks, k + 1)[1]:
+            k += 1
+    return (total, k) if found else None
 
 
 def _subset(words: list[str], end: int) -> bool:
@@ -1090,9 +1134,13 @@ def _greeted(toks: list[_Tok]) -> set[int]:
     out = set()
     for k in range(1, len(toks)):
         g = k - 1 - (k >= 2 and toks[k - 1].w in POSSESSIVES)  # "Hello my friend,"
-        if toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ",")) \
-                and (k + 1 >= len(toks) or toks[k + 1].w in _CLAUSE_END or toks[k + 1].w == ","):
-            out.add(k)
+        if not (toks[g].w in GREETINGS and (g == 0 or toks[g - 1].w in _CLAUSE_END or toks[g - 1].w in ("good", ","))):
+            continue
+        e = k
+        if toks[k].w in HONORIFICS:  # "Hello Mr. Park,"
+            e = k + 1 + (k + 1 < len(toks) and toks[k + 1].w == ".")
+        if e < len(toks) and (e + 1 >= len(toks) or toks[e + 1].w in _CLAUSE_END or toks[e + 1].w == ","):
+            out.update(range(k, e + 1))
     return out
 
 
@@ -1242,9 +1290,35 @@ def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
     return False
 
 
+#: the header of a quoted message: "On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:", "Mon, 14 Mar 2022, Ana wrote:",
+#: "-----Original Message-----", and in a quoted block "From: Ray" / "Sent: Thursday"
+_QUOTE_HEADER = re.compile(r"(?im)^[ \t>]*(?:[^\n]{0,80}\bwrote:[ \t]*|-+[ \t]*original message[ \t]*-+[ \t]*|"
+                           r"(?:sent|subject|cc):[^\n]*)$")
+_QUOTE_FROM = re.compile(r"(?im)^[ \t>]*from:[^\n]*(?=\n[ \t>]*sent:)")
+
+
+def _quote_headers(text: Text) -> list[Span]:
+    """The header lines of a quoted message (its writer's name, when it was sent): no one travelling."""
+    return [Span(m.start(), m.end()) for rx in (_QUOTE_HEADER, _QUOTE_FROM) for m in rx.finditer(text.norm)]
+
+
+_QUOTED_LINE = re.compile(r"(?m)^[ \t]*>")
+_REPLY_CHANGES = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in _T["reply"]["changes"]) + r")\b")
+
+
+def _reply_change(text: Text) -> re.Match | None:
+    """A reply above a quoted plan that changes who goes without a new count ("One of us dropped out", "add one
+    person"): the words, else None."""
+    m = _QUOTED_LINE.search(text.norm) or _QUOTE_HEADER.search(text.norm)
+    return _REPLY_CHANGES.search(text.norm, 0, m.start()) if m else None
+
+
 def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] | None = None) -> PeopleReading:
     """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
     name); ``taken``: what other readers used (a number there is a day, a length or an amount, never a count)."""
+    headers = _quote_headers(text)
+    if headers:  # "> On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:": who wrote the old message travels not for it
+        text = text.masked(headers)
     toks = _tokens(text.norm)
     for t in toks:
         t.taken = t.w[:1].isdigit() and any(Span(t.start, t.end).overlaps(x) for x in taken or ())
@@ -1256,6 +1330,10 @@ def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] 
             reading.uncertain = True
             reading.note = (f"{text.quote_span(reading.span)!r} is taken back "
                             f"({text.quote(c.after[0] - 1, c.after[1])!r}): how many travel?")
+    reply = _reply_change(text)
+    if reply is not None and reading.value is not None and not reading.uncertain:
+        reading.uncertain = True  # "One of us dropped out, sorry!" above the quoted plan's "Four of us"
+        reading.note = f"the reply says {text.quote(reply.start(), reply.end())!r} above the quoted plan: how many travel?"
     if reading.value is not None and reading.spans:
         # "me, my roommate, and her bf. 3.": the count said again by itself is part of the reading
         reading.spans += [sp for n, sp in _set_off_numbers(text, toks) if n == reading.value and not any(
@@ -1434,8 +1512,10 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     s = text.norm
     if not toks:
         return _nobody(text)
-    hosts = _hosts(toks) | _greeted(toks)
-    phrases = _phrases(toks, _names(text, toks, places or []), frozenset(hosts))
+    greeted = _greeted(toks)
+    hosts = _hosts(toks) | greeted
+    # "Hi Karen, my wife and I …": the name greeted is whom the request is written to
+    phrases = _phrases(toks, _names(text, toks, places or []) - greeted, frozenset(hosts))
     totals = sorted(_taken_back_total(text, toks, _totals(toks, phrases, _has(s, WRITER_STAYS) is not None)),
                     key=lambda t: t[1])
     # "ok with small kids", "doesn't turn away young children": a rule about children, not companions
@@ -1445,6 +1525,19 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
     counted = [p for p in phrases if p.counts and not (p.total is None and _rule_before(toks, p.start))
                and not all(i.relation == "name" or i.kind == "pet" for i in p.items)  # "Creole, Cajun and French food"
                and p not in left]
+    drop = _drops_out(text, toks, counted)
+    if drop is not None:
+        # "My husband and I … Update: my husband can't come after all, so it's just me": the count after it is the count
+        later = [p for p in counted if toks[p.start].start >= drop.end()]
+        totals = [t for t in totals if toks[t[1]].start >= drop.end()]
+        solo = _SOLO_RX.search(s, drop.end())
+        if not later and not totals and solo is None:
+            first = counted[0]
+            sp = Span(toks[first.start].start, toks[first.end - 1].end)
+            return PeopleReading(first.total, sp, True, f"{text.quote(drop.start(), drop.end())!r} after "
+                                 f"{text.quote_span(sp)!r}: how many travel?", spans=[sp])
+        phrases = [p for p in phrases if toks[p.start].start >= drop.end()]
+        counted = later
     # "7 girls total incl. me and the bride": a list after "including" names some of a count before it
     counted = [p for p in counted if not (_after_including(toks, p.start) and any(
         q.end <= p.start and q.total is not None and p.total is not None and q.total >= p.total for q in counted))]
@@ -1481,6 +1574,10 @@ def _find_people(text: Text, toks: list[_Tok], places: list[Span] | None) -> Peo
                 note = (f"{_quote(text, toks, unknown[0].start, unknown[0].end)!r} does not say how many, beside "
                         f"{text.quote_span(sp)!r}")
             reading = PeopleReading(best.total, sp, bool(others) or bool(unknown), note)
+            stays = _has(s, WRITER_STAYS)
+            if stays and any(i.kind == "speaker" and stays.start() <= toks[i.start].start < stays.end() for i in best.items):
+                reading.uncertain = True  # "Not going myself - 2 interns": the writer named is the one who stays
+                reading.note = f"{text.quote(stays.start(), stays.end())!r} beside {text.quote_span(sp)!r}: how many travel?"
             speaker = best.implied_speaker or best.includes_speaker or any(i.kind == "speaker" for i in best.items)
             plural = _we_beside(text, best, toks)
             if best.implied_speaker and plural and not others and not any(i.kind in ("total", "group") for i in best.items):
@@ -1612,6 +1709,23 @@ def _no_traveller(toks: list[_Tok], k: int, s: str = "") -> bool:
 
 
 FELL_THROUGH = tuple(_T["fell_through"]["phrases"])
+_DROPS_OUT = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in FELL_THROUGH + tuple(_T["fell_through"]["now"]))
+                        + r")\b")
+
+
+def _drops_out(text: Text, toks: list[_Tok], counted: list[_Phrase]) -> re.Match | None:
+    """A companion of a phrase counted before it who now does not come ("my husband can't come after all", "she
+    cant make it now"): the words, else None."""
+    if not counted:
+        return None
+    first = counted[0]
+    named = {t.w for t in toks[first.start:first.end] if t.w.isalpha() and t.w not in POSSESSIVES and t.w not in SPEAKER
+             and t.w not in JOINS and t.w not in FUNCTION_WORDS} | {"he", "she", "they"}
+    for m in _DROPS_OUT.finditer(text.norm, toks[first.end - 1].end):
+        subject = [t.w for t in toks if text.clause_of(m.start())[0] <= t.start < m.start()][-3:]
+        if named & set(subject) and not {"other", "another"} & set(subject):  # "the other brother isn't coming"
+            return m
+    return None
 _SAME = {w: g[0] for g in _T["same_person"]["groups"] for w in g}
 _MEMBERS = _T["same_person"]["members"]
 
