@@ -51,7 +51,8 @@ _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 _WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
 _CONN_WD = rf"{_CONN}{_WD}"
 #: words after a number that make it something other than a day of the month
-_NOT_DAY_AFTER = re.compile(r"\s*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
+#: (not across a line break: a form's "Dates: March 25-27" then "Pax: 3")
+_NOT_DAY_AFTER = re.compile(r"[^\S\n]*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
                             r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:\d|stars?\b|%|year)")
 #: words before "may" that make it a verb ("we may 2 people"), not the month
 _MAY_VERB_BEFORE = re.compile(r"\b(?:i|we|you|they|he|she|it|that|this|which|who|there|one|budget|price|cost|plans?|"
@@ -859,10 +860,14 @@ def _day_after(start: _dt.date, day: int) -> _dt.date | None:
 
 
 # ---------------------------------------------------------------- lengths
-_LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*(?:days?|d)\b(?![\s-]*(?:ago|before|later|earlier))")
+#: a number and its unit on one line ("Check-in: March 15" then "Nights: 2" is no "15 nights")
+_SP = r"(?:[^\S\n]|-)*"
+_LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER}){_SP}(?:days?|d)\b(?![\s-]*(?:ago|before|later|earlier))")
 #: "a week from Friday" dates a day; "a week from Boston" is a length
 _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tuesday|wednesday|thursday|friday|"
-                    r"saturday|sunday|the\s+\d|\d))")
+                    r"saturday|sunday|the\s+\d|\d)"
+                    # British "a week on Saturday": a day a week after the coming Saturday, not a week's trip
+                    rf"|[\s,]+on\s+(?:{_WDN})\b)")
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
                        + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b"
@@ -878,7 +883,10 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 _L = _T["lengths"]
 #: "4 nights", "3 nites", "2 nts" ("a" needs a space: "ants" is no night)
-_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER})[\s-]*|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
+_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER}){_SP}|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
+#: a form's line read by its label: "Nights: 2", "No. of nights: 3", "Hotel nights: 2"
+_NIGHTS_LABEL = re.compile(rf"(?:^|(?<=[\n.;,]))[^\S\n]*(?:(?:hotel|no\.?\s+of|number\s+of)\s+)?"
+                           rf"(?:{'|'.join(_L['nights'])})[^\S\n]*:[^\S\n]*(?P<n>{NUMBER})\b", re.M)
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
 _WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
@@ -970,6 +978,11 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
             continue
         if n and 0 < n <= 60:
             found.append(LengthReading(n + 1, Span(m.start(), m.end()), False,
+                                       f"{text.quote(m.start(), m.end())!r}: {n + 1} days"))
+    for m in _NIGHTS_LABEL.finditer(text.norm):
+        n = parse_int(m.group("n"))
+        if n and 0 < n <= 60:
+            found.append(LengthReading(n + 1, Span(m.start("n"), m.end()), False,
                                        f"{text.quote(m.start(), m.end())!r}: {n + 1} days"))
     month_named = _MONTH_ANYWHERE.search(text.norm) is not None or _REL_MONTH.search(text.norm) is not None
     for m in _DAY_SPAN.finditer(text.norm):

@@ -9,6 +9,7 @@ not state.
 from __future__ import annotations
 
 import datetime as _dt
+import re
 import time
 
 from tripsmt.planner.errors import SpecError
@@ -21,6 +22,7 @@ from tripsmt.planner.extract.places import (
     CityCount,
     assign_roles,
     drop_qualifiers,
+    drop_quoted,
     drop_taken_back,
     find_city_count,
     force_kinds,
@@ -110,14 +112,19 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     t0 = time.perf_counter()
     if not isinstance(text, str) or not text.strip():
         raise SpecError("the request is empty", hint=EXAMPLE)
-    t = Text(text)
+    # "On Wed, Mar 9, 2022, Tom wrote:", "Re: Moab" above quoted mail, the ">" of its lines: no part of the request
+    t = Text(text).without_mail_marks()
     gaz = Gazetteer.from_db(db)
     ctx = Context(gazetteer=gaz, dates=_date_context(db, today))
     fields: dict[str, Field] = {n: Field(n) for n in FIELDS}
     problems: list[RequestIssue] = []
 
     # ---------------------------------------------------------------- length, dates
-    length, length_notes, length_refused = find_length(t)
+    # a reply above quoted old mail: the new message's length and dates overrule the old plan's
+    fresh = t.masked(t.quoted) if t.quoted else t
+    length, length_notes, length_refused = find_length(fresh)
+    if length is None and fresh is not t:
+        length, length_notes, length_refused = find_length(t)
     if length_refused:  # "-3 days": asked, never read as 3 days
         problems.append(RequestIssue("days", length_refused, "say how many days, e.g. '3 days'"))
     if length is not None:
@@ -126,7 +133,9 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         fields["days"] = Field("days", None, None, None, False, "; ".join(length_notes))
     amounts = find_amounts(t)
     notes: list[str] = []
-    dates = find_dates(t.masked([a.span for a in amounts]), ctx.dates)  # a number beside a money word is no date
+    dates = find_dates(fresh.masked([a.span for a in amounts]), ctx.dates)  # a number beside a money word is no date
+    if dates is None and fresh is not t:
+        dates = find_dates(t.masked([a.span for a in amounts]), ctx.dates)
     if dates is not None:
         ctx.start, ctx.end = dates.start, dates.end
         ctx.date_source = "default" if dates.year_default else "extractor"
@@ -146,7 +155,7 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
     mentions = drop_qualifiers(t, mentions)
     force_kinds(t, mentions)
     assign_roles(t, mentions)
-    mentions = drop_taken_back(t, mentions)
+    mentions = drop_quoted(t, drop_taken_back(t, mentions))
     ctx.places = list(dict.fromkeys(m.name for m in mentions))
     count = find_city_count(t, gaz)
     days = fields["days"].value or (dates.days if dates is not None else None)
@@ -301,6 +310,13 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         used += length.spans or [length.span]
     name_spans += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
     fields = audit(t, fields, used, names=name_spans, wish_words=trigger_spans(t))
+    f = fields["days"]
+    if f.derived and f.value is not None and not f.uncertain and fields["date"].uncertain and re.search(
+            r"also says '(?:[12]?\d|3[01])(?:st|nd|rd|th)?'", fields["date"].note or ""):
+        # a length counted from dates asked for a stray day beside them is asked with them ("Tues 15th, Weds 16th and
+        # Thurs 17th" read as 16-17: the 15th may be a day of the trip)
+        fields["days"] = Field(f.name, f.value, f.source, f.evidence, True,
+                               "; ".join(x for x in (f.note, "counted from the dates, which are asked") if x), derived=True)
     if count is not None and count.value is None:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,

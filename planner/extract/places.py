@@ -23,6 +23,7 @@ ORG_CUES = tuple(_T["roles"]["org"])
 DEST_CUES = tuple(_T["roles"]["dest"])
 #: words before a place that give it no part in the trip ("I grew up in Fresno")
 NO_ROLE_CUES = tuple(_T["roles"]["none"])
+_STRUCK = frozenset(_T["roles"]["replaced"])
 _CUES = sorted([(c.split(), "org") for c in ORG_CUES] + [(c.split(), "dest") for c in DEST_CUES]
                + [(c.split(), "none") for c in NO_ROLE_CUES], key=lambda c: -len(c[0]))
 #: the words after a place that put it in a past trip ("Dallas last month", "Miami in 2019", "Phoenix once, ...")
@@ -220,6 +221,17 @@ def drop_taken_back(text: Text, mentions: list[Mention]) -> list[Mention]:
     return out
 
 
+def drop_quoted(text: Text, mentions: list[Mention]) -> list[Mention]:
+    """ "Go to Tampa instead of Fort Lauderdale" above the quoted "> Charlotte to Fort Lauderdale": a place in quoted old
+    mail gives way to the new message, when that gives its part to another place or refuses it."""
+    fresh = [m for m in mentions if not text.in_quote(m.start)]
+    if len(fresh) == len(mentions):
+        return mentions
+    roles = {m.role for m in fresh if m.role in ("org", "dest") and not m.undecided}
+    refused = {m.name for m in fresh if m.role == "none"}
+    return [m for m in mentions if not text.in_quote(m.start) or (m.role not in roles and m.name not in refused)]
+
+
 def force_kinds(text: Text, mentions: list[Mention]) -> None:
     """ "Washington state", "the state of New York", "New York City" fix the kind of a name."""
     for m in mentions:
@@ -249,6 +261,23 @@ def _seen_from_where_they_sleep(text: Text, mentions: list[Mention]) -> None:
                 o.role, o.cue = "none", "seen from where they sleep"
 
 
+def _struck_and_replaced(text: Text, mentions: list[Mention]) -> None:
+    """ "Plan: Michigan, from Chicago. Scratch Michigan, do Wisconsin": the place named next in the sentence that strikes
+    one takes the part the struck place had where it was first given; the rest of the route stays."""
+    for k, m in enumerate(mentions):
+        if m.role != "none" or m.cue not in _STRUCK:
+            continue
+        said = next((e for e in mentions[:k] if e.name == m.name and e.role in ("org", "dest")), None)
+        s1 = text.sentence_of(m.start)[1]
+        new = next((n for n in mentions[k + 1:] if n.start < s1 and n.name != m.name), None)
+        if said is None or new is None or new.role not in (None, said.role):
+            continue
+        new.role, new.cue = said.role, "instead of a struck place"
+        for e in mentions[:k]:
+            if e.name == m.name:
+                e.role, e.cue = "none", "taken back"
+
+
 def assign_roles(text: Text, mentions: list[Mention]) -> None:
     """Set ``role`` and ``cue`` on each mention."""
     for m in mentions:
@@ -263,10 +292,12 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
         if m.role is None and re.match(r"\s*(?:cities|city)\b", text.norm[m.end:m.end + 8]) and "state" in m.kinds:
             m.role, m.cue = "dest", "… cities"
     _seen_from_where_they_sleep(text, mentions)
+    _struck_and_replaced(text, mentions)
     # "denver to austin no wait dallas": the place a correction gives takes the role of the one it takes back
     for c in text.corrections:
         said = [m for m in mentions if c.before[0] <= m.start < c.before[1] and m.role in ("org", "dest", None)]
-        later = [m for m in mentions if c.after[0] <= m.start < c.after[1]]
+        # a place the correction itself refuses ("actually, scratch Denver, do Austin") gives no new route
+        later = [m for m in mentions if c.after[0] <= m.start < c.after[1] and not (m.role == "none" and m.cue in _STRUCK)]
         if _REVERSAL.search(text.norm[c.before[1]:c.after[0]]):
             # "Denver to Austin, wait, other way around": the route turned round, or given again after the words
             if not later and len(said) == 2 and {said[0].role, said[1].role} in ({None, "dest"}, {None, "org"}):
@@ -350,6 +381,7 @@ def assign_roles(text: Text, mentions: list[Mention]) -> None:
             m.role, m.cue, has_dest = "dest", "place named", True
         elif not has_org and "city" in m.kinds:
             m.role, m.cue, has_org = "org", "first place named", True
+    _struck_and_replaced(text, mentions)  # again, for a place struck that had its part only by position
 
 
 #: where the travellers sleep (places.toml [sleep])

@@ -48,6 +48,17 @@ _PAST_TURN = re.compile(alternation([w for w in _PAST["turns"] if w[:1].isalpha(
                         + "|".join(re.escape(w) for w in _PAST["turns"] if not w[:1].isalpha()))
 
 
+_MAIL = table("text")["old_mail"]
+#: the lines that head quoted mail or name a reply's thread (text.toml [old_mail])
+_MAIL_HEADER = re.compile(
+    r"^[ \t>]*(?:.{0,120}?" + alternation(_MAIL["header_ends"], boundary=False) + r"[ \t]*"
+    r"|[-_ \t]*" + alternation(_MAIL["header_lines"]) + r"[-_ \t:]*)$", re.M)
+#: a reply's subject line, no part of the request when the old mail is quoted below it
+_SUBJECT = re.compile(r"^[ \t]*(?:subject[ \t]*:[ \t]*)?(?:" + alternation(_MAIL["subject_marks"]) + r"[ \t]*:[ \t]*)+.*$", re.M)
+#: a quoted line of old mail ("> Please book Charlotte to Fort Lauderdale ...")
+_QUOTED_LINE = re.compile(r"^[ \t]*>.*$", re.M)
+
+
 @dataclass(frozen=True)
 class Correction:
     """What a self-correction takes back (``before``: from its sentence's start to the marker) and
@@ -86,6 +97,32 @@ class Text:
         #: written in capitals throughout ("PLAN A TRIP FROM ATL"): capitals say nothing about names
         self.shouting = len(letters) >= 12 and sum(c.isupper() for c in letters) > 0.8 * len(letters)
 
+    @cached_property
+    def mail_headers(self) -> list[Span]:
+        """The lines that head quoted mail or name a reply's thread: no part of the request."""
+        heads = [Span(m.start(), m.end()) for m in _MAIL_HEADER.finditer(self.norm) if m.end() > m.start()]
+        mail = bool(heads or _QUOTED_LINE.search(self.norm))
+        # a subject line heads a mail when old mail is quoted below, or a blank line sets it off from the message
+        heads += [Span(m.start(), m.end()) for m in _SUBJECT.finditer(self.norm)
+                  if mail or re.match(r"\n[ \t]*\n\s*\S", self.norm[m.end():])]
+        return heads
+
+    @cached_property
+    def quoted(self) -> list[Span]:
+        """The quoted lines of old mail (the old plan): a field the new message states overrules theirs."""
+        heads = self.mail_headers
+        return [Span(m.start(), m.end()) for m in _QUOTED_LINE.finditer(self.norm)
+                if not any(h.start <= m.start() < h.end for h in heads)]
+
+    def without_mail_marks(self) -> Text:
+        """A copy without the lines that head old mail and without the quote marks of its lines ("> Houston to
+        Austin" is no arrow to Houston); the same text when there are none."""
+        marks = self.mail_headers + [Span(m.start(1), m.end(1)) for m in re.finditer(r"^[ \t]*(>+)", self.norm, re.M)]
+        return self.masked(marks) if marks else self
+
+    def in_quote(self, pos: int) -> bool:
+        return any(s.start <= pos < s.end for s in self.quoted)
+
     def masked(self, spans) -> Text:
         """A copy in which ``spans`` are blank (same length): what one reader explains, another does not
         read again ("$2000" is no year for the dates)."""
@@ -94,6 +131,7 @@ class Text:
         for sp in spans:
             chars[sp.start:sp.end] = " " * (sp.end - sp.start)
         out.norm = "".join(chars)
+        out.__dict__["quoted"] = self.quoted  # the old mail stays where it was, its marks masked or not
         return out
 
     def quote(self, start: int, end: int) -> str:

@@ -1,0 +1,215 @@
+"""Author H's misses on dates, lengths and places, read as classes (round 7).
+
+Each class was named from one miss of `voices_h.jsonl` (e-mail and chat to an agent: forms, quoted old plans,
+self-corrections, British and German dates) and written out as ten or more other phrasings *before* the fix; the fix
+is one table entry or one small rule. ``ASK`` = the field must be flagged; ``Right_or_ask(v)`` = ``v`` or flagged.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.extract.test_classes import ASK, Right_or_ask, _cases, _days, check
+
+pytestmark = pytest.mark.shared
+
+# ---------------------------------------------------------------- a line break ends a number's phrase
+#: a form's lines: "Dates: March 25-27" then "Pax: 3" is no "27 pax"; "Check-in: March 15" then "Nights: 2" is no
+#: "15 nights"
+LINE_ENDS_A_NUMBER = [
+    ("Origin: Charlotte\nDestination: Raleigh\nDates: March 25-27\nPax: 3", {"date": _days("2022-03-25", "2022-03-27"),
+                                                                          "days": 3}),
+    ("From: Eugene\nTo: Portland\nDates: 3/31 - 4/2\nPax: 2A", {"date": _days("2022-03-31", "2022-04-02"), "days": 3}),
+    ("Origin: Lexington\nDestination: Nashville\nDates: March 4-6\nTravellers: 3",
+     {"date": _days("2022-03-04", "2022-03-06"), "days": 3}),
+    ("Route: Dallas to Austin\nWhen: March 10-12\nPeople: 2", {"date": _days("2022-03-10", "2022-03-12"), "days": 3}),
+    ("Boston to Miami\nMarch 8-11\nAdults: 2", {"date": _days("2022-03-08", "2022-03-11"), "days": 4}),
+    ("Dates: 3/9-3/11\nGuests: 4\nFrom: Orlando\nTo: Atlanta", {"date": _days("2022-03-09", "2022-03-11"), "days": 3}),
+    ("Trip: Denver -> Phoenix\nDates: Mar 14 - Mar 16\nNo. of people: 2",
+     {"date": _days("2022-03-14", "2022-03-16"), "days": 3}),
+    ("Seattle to Spokane\ndates march 20-22\ntravelers 2", {"date": _days("2022-03-20", "2022-03-22"), "days": 3}),
+    ("From Tampa to Orlando\nMarch 5 to March 7\nKids: 2 (ages 3 and 5)", {"date": _days("2022-03-05", "2022-03-07")}),
+    ("Houston > San Antonio\n11-13 March\nPersons: 2", {"date": _days("2022-03-11", "2022-03-13"), "days": 3}),
+    ("Name: R. Okafor\nFrom: Chicago\nTo: St. Louis\nCheck-in: March 15\nNights: 2\nGuests: 2 adults",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-15", "2022-03-17"))}),
+    ("Arrive: March 20\nNights: 3\nFrom: Reno\nTo: Las Vegas", {"days": Right_or_ask(4)}),
+    ("Atlanta to Savannah, March 12-14\n3 people", {"date": _days("2022-03-12", "2022-03-14"), "days": 3}),
+]
+
+
+@_cases(LINE_ENDS_A_NUMBER)
+def test_a_line_break_ends_a_numbers_phrase(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a form's "Nights: N"
+#: "Nights: 2" on a form's line is the length, read by its label
+NIGHTS_LABEL = [
+    ("From: Chicago\nTo: St. Louis\nCheck-in: March 15\nNights: 2\nGuests: 2", {"days": 3,
+                                                                             "date": _days("2022-03-15", "2022-03-17")}),
+    ("Origin: Boston\nDestination: New York\nArrival: March 10\nNights: 3", {"days": 4}),
+    ("Reno to Las Vegas\nStart: March 20\nNights: 4\nPax: 2", {"days": 5}),
+    ("From: Miami\nTo: Orlando\nNights: 2\nCheck-in: March 12", {"days": 3}),
+    ("Denver to Aspen\nNo. of nights: 3\nFrom March 7", {"days": 4}),
+    ("Seattle -> Portland\nnights: 2\narriving march 4", {"days": 3}),
+    ("Number of nights: 5\nFrom: Atlanta\nTo: Savannah\nCheck-in: 3/9", {"days": 6}),
+    ("Houston to Austin. Check in March 15. Nights: 2. Two adults.", {"days": 3}),
+    ("Nights: three\nFrom: Tampa\nTo: Miami\nFirst night: March 3", {"days": 4}),
+    ("Hotel nights: 2\nRoute: Dallas to Houston\nDate in: March 18", {"days": 3}),
+    ("Nights: 2 (maybe 3)\nFrom: Dallas\nTo: Austin\nMarch 4", {"days": ASK}),
+]
+
+
+@_cases(NIGHTS_LABEL)
+def test_a_forms_nights_line_is_the_length(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "a week on Saturday", "Tuesday week"
+#: British: "a week on Saturday" / "Saturday week" is a day a week after the coming Saturday, not a week's trip
+WEEK_ON_A_DAY = [
+    ("Miami to Orlando, a week on Saturday (that's the 19th) until the Monday, 2 of us", {"days": Right_or_ask(3)}),
+    ("Boston to Hartford, leaving a week on Tuesday, back on the Thursday", {"days": ASK}),
+    ("a week on Friday we'd like to go from Leeds, sorry, from Boston to New York, back Sunday", {"days": ASK}),
+    ("Could we go a week on Monday, Chicago to Detroit, returning the Wednesday?", {"days": ASK}),
+    ("from Denver to Phoenix a week on sunday till the tuesday", {"days": ASK}),
+    ("Tampa to Miami, going a week on Thursday and coming home Saturday", {"days": ASK}),
+    ("Dallas to Austin a week on Wednesday, home on the Friday, me and my mum", {"days": ASK}),
+    ("Seattle to Portland, from a week on Saturday to the Monday after", {"days": ASK}),
+    ("we fancy Nashville from Memphis, off a week on Friday, back the Sunday", {"days": ASK}),
+    ("Atlanta to Savannah a week on sat, back mon", {"days": ASK}),
+    ("Reno to Las Vegas for a week on March 3", {"days": 7}),
+    ("Houston to Austin, a week, on March 10", {"days": 7}),
+]
+
+
+@_cases(WEEK_ON_A_DAY)
+def test_a_week_on_a_weekday_is_a_date_not_a_length(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a length from asked dates is asked
+#: "Tues 15th, Weds 16th and Thurs 17th March" read as 16-17 and asked: the length counted from those dates is asked too
+DAYS_FROM_ASKED_DATES = [
+    ("Could you see what's possible for Tues 15th, Weds 16th and Thurs 17th March? New York to Washington, 3 of us",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-15", "2022-03-17"))}),
+    ("Mon 7th, Tue 8th and Wed 9th March please: Boston to New York, 2 people",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-07", "2022-03-09"))}),
+    ("Fri 11th, Sat 12th & Sun 13th March, Dallas to Austin, just me",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-11", "2022-03-13"))}),
+    ("Weds 23rd, Thurs 24th and Fri 25th March - Chicago to Detroit - two of us",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-23", "2022-03-25"))}),
+    ("Seattle to Portland on Sat 19th, Sun 20th and Mon 21st March, me and my wife",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-19", "2022-03-21"))}),
+    ("Tampa to Miami Thurs 3rd, Fri 4th, Sat 5th and Sun 6th March, 4 people",
+     {"days": Right_or_ask(4), "date": Right_or_ask(_days("2022-03-03", "2022-03-06"))}),
+    ("Denver to Phoenix: Tues 22nd, Weds 23rd, Thurs 24th March. 2 adults.",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-22", "2022-03-24"))}),
+    ("Houston to Dallas, Sun 27th, Mon 28th and Tues 29th March, solo",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-27", "2022-03-29"))}),
+    ("Atlanta to Savannah Weds 9th and Thurs 10th March, 2 of us",
+     {"days": Right_or_ask(2), "date": Right_or_ask(_days("2022-03-09", "2022-03-10"))}),
+    ("Reno to Las Vegas Fri 25th, Sat 26th, Sun 27th of March, 3 mates",
+     {"days": Right_or_ask(3), "date": Right_or_ask(_days("2022-03-25", "2022-03-27"))}),
+]
+
+
+@_cases(DAYS_FROM_ASKED_DATES)
+def test_a_length_from_asked_dates_is_asked(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "scratch X, do Y"
+#: a place scratched and another given in its stead takes only that place's part; the rest of the route stays
+SCRATCH_A_PLACE = [
+    ("Plan: 5 days, Michigan, 2 cities, from Chicago, March 21-25. Scratch Michigan, do Wisconsin. 3 adults.",
+     {"dest": "Wisconsin", "org": "Chicago"}),
+    ("Hello, a trip from Chicago to Denver, March 14 to 16, for 2. Actually, scratch Denver, do Austin instead.",
+     {"org": "Chicago", "dest": "Austin"}),
+    ("From New York City for my wife and me, March 18-20, to Ithaca - actually scratch Ithaca, do Rochester.",
+     {"org": "New York", "dest": "Rochester"}),
+    ("Boston to Miami March 3-5 for two. Forget Miami, make it Orlando.", {"org": "Boston", "dest": Right_or_ask("Orlando")}),
+    ("Seattle to Portland, March 8-10, solo. Scratch Portland, let's do Spokane.", {"org": "Seattle",
+                                                                                    "dest": Right_or_ask("Spokane")}),
+    ("Dallas to Houston 3/10-3/12, 2 ppl. scratch houston, do austin", {"org": "Dallas", "dest": Right_or_ask("Austin")}),
+    ("A week in Florida, 3 cities, from Atlanta, March 1-7. Scrap Florida, do Georgia... no, do Texas.",
+     {"org": "Atlanta", "dest": Right_or_ask("Texas")}),
+    ("Denver to Phoenix March 20-22, just me. Actually scratch Phoenix, Tucson instead.",
+     {"org": "Denver", "dest": "Tucson"}),
+    ("Memphis to Nashville for 3 days from March 4. Scratch Nashville - Knoxville please.",
+     {"org": "Memphis", "dest": Right_or_ask("Knoxville")}),
+    ("Chicago to Detroit, March 11-13, 4 of us. Actually, forget Detroit, do Milwaukee instead.",
+     {"org": "Chicago", "dest": "Milwaukee"}),
+    ("Tampa to Key West March 2-4. Scratch Key West, do Miami. 2 adults.", {"org": "Tampa", "dest": Right_or_ask("Miami")}),
+]
+
+
+@_cases(SCRATCH_A_PLACE)
+def test_a_scratched_place_is_replaced_and_the_route_stays(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a reply's subject line
+#: "Re: Moab" / "RE: Tulsa trip Mar 4-6" heads a reply: it names the thread, not where the trip starts
+REPLY_SUBJECT = [
+    ("Re: Moab\n\nSalt Lake City to Moab, 3 of us, March 18-21, $2,000.", {"org": "Salt Lake City", "dest": "Moab"}),
+    ("RE: Denver\n\nChicago to Denver please, March 3-5, 2 people.", {"org": "Chicago", "dest": "Denver"}),
+    ("Subject: Re: Tulsa\n\nDallas to Tulsa, March 11-13, 3 people.", {"org": "Dallas", "dest": "Tulsa"}),
+    ("Re: Austin trip\nHouston to Austin, March 4-6, two of us", {"org": "Houston", "dest": "Austin"}),
+    ("Fwd: Orlando\n\nMiami to Orlando, March 10-12, me and my wife", {"org": "Miami", "dest": "Orlando"}),
+    ("RE: RE: Savannah\n\nAtlanta to Savannah, March 20-22, solo", {"org": "Atlanta", "dest": "Savannah"}),
+    ("Re: Key West\nTampa to Key West, March 2-4, 2 adults", {"org": "Tampa", "dest": "Key West"}),
+    ("re: nashville\n\nmemphis to nashville march 8-10, 2 ppl", {"org": "Memphis", "dest": "Nashville"}),
+    ("Re: Portland\n\nSeattle to Portland March 14-16, 4 of us", {"org": "Seattle", "dest": "Portland"}),
+    ("Re: Phoenix plans\n\nDenver to Phoenix, March 25-27, me", {"org": "Denver", "dest": "Phoenix"}),
+    ("AW: Boston\n\nNew York to Boston, 15.-17.03.2022, 2 persons", {"org": "New York", "dest": "Boston"}),
+]
+
+
+@_cases(REPLY_SUBJECT)
+def test_a_replys_subject_line_names_no_role(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- quoted old mail
+#: a reply above quoted old mail ("> ..."): the lines heading the quote ("On Wed, Mar 9, 2022, Tom wrote:", "Re: Moab")
+#: are no part of the request, a quote mark is no arrow, and what the new message states overrules the old plan
+#: field by field (what it leaves out stays as quoted)
+QUOTED_OLD_MAIL = [
+    ("Re: Moab\n\nForget the per-person thing - total budget is $2,000.\n\n> On Wed, Mar 9, 2022, Tom wrote:\n"
+     "> Salt Lake City to Moab, me and my wife, March 18-21, $500 per person.",
+     {"org": "Salt Lake City", "dest": "Moab", "date": _days("2022-03-18", "2022-03-21")}),
+    ("Tiny change: 2 nights instead of 3.\n\n> On Sun, Mar 6, 2022, Omar wrote:\n"
+     "> Houston to Austin for me and my wife, arriving March 15, 3 nights, $1,200.",
+     {"org": "Houston", "dest": "Austin", "days": 3, "date": _days("2022-03-15", "2022-03-17")}),
+    ("See below - go to Tampa instead of Fort Lauderdale; all else as before.\n\n> On Wed, Mar 2, 2022, Greg wrote:\n"
+     "> Please book Charlotte to Fort Lauderdale for 2 adults, 12-15 March, budget $2,200.",
+     {"org": "Charlotte", "dest": "Tampa", "visiting_city_number": 1, "date": _days("2022-03-12", "2022-03-15")}),
+    ("Subject: RE: Tulsa trip\n\nWe moved it a week later: Mar 11-13. Same 3 people.\n\n> Original: Dallas to Tulsa, "
+     "Mar 4-6, 3 people, $1,200.", {"date": _days("2022-03-11", "2022-03-13"), "org": "Dallas", "dest": "Tulsa"}),
+    ("We'll do 5 nights, not 3. Same start.\n\n> On Fri, Mar 11, 2022, Pat wrote:\n"
+     "> Please book Phoenix to Flagstaff for 2, leaving March 21, 3 nights, $1,500.",
+     {"days": 6, "date": _days("2022-03-21", "2022-03-26")}),
+    ("Change of plan: we're flying out of Miami now, not Fort Lauderdale. Everything else the same.\n\n"
+     "> Sun, Mar 6 2022, Tina wrote:\n> FLL to Key West, March 17-19, the 3 of us, $1,500.",
+     {"org": "Miami", "dest": "Key West", "visiting_city_number": 1}),
+    ("Please disregard the dates below. We'll now go on Thursday 24 March for four nights.\n\n"
+     "> On Tue, Mar 8, 2022, Walt wrote:\n> Knoxville to Chattanooga, March 10 to 12, 2 of us, budget $1,300.",
+     {"date": _days("2022-03-24", "2022-03-28"), "org": "Knoxville", "dest": "Chattanooga"}),
+    ("Make it Savannah instead of Charleston, thanks!\n\n> Atlanta to Charleston, March 3-5, me and my husband",
+     {"org": "Atlanta", "dest": "Savannah", "date": _days("2022-03-03", "2022-03-05")}),
+    ("Dates are now March 20-22, rest unchanged.\n\nOn Mon, Mar 7, 2022 at 9:14 AM, Lee wrote:\n"
+     "> Seattle to Portland, March 10-12, 2 people", {"date": _days("2022-03-20", "2022-03-22"), "org": "Seattle",
+                                                      "dest": "Portland"}),
+    ("Sorry, 4 nights not 3.\n\n-----Original Message-----\n> Boston to New York, arriving March 9, 3 nights, solo",
+     {"days": 5, "date": _days("2022-03-09", "2022-03-13"), "org": "Boston"}),
+    ("RE: Denver\n\nWe'd rather go to Phoenix than Denver. Same dates.\n\n> Chicago to Denver, March 14-16, 2 adults",
+     {"org": "Chicago", "dest": Right_or_ask("Phoenix"), "date": _days("2022-03-14", "2022-03-16")}),
+    ("all good, book it!\n\n> On Thu, Mar 3, 2022, Ana wrote:\n> Reno to Las Vegas, March 25-27, just me, $700",
+     {"org": "Reno", "dest": "Las Vegas", "date": _days("2022-03-25", "2022-03-27")}),
+]
+
+
+@_cases(QUOTED_OLD_MAIL)
+def test_the_new_message_overrules_quoted_old_mail(tp, q, want):
+    check(tp, q, **want)
