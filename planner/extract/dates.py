@@ -45,7 +45,7 @@ _NOT_MONTHS = frozenset({"augusta", "marche", "marcy", "mayor", "junior", "julie
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
 _WDN = "|".join(sorted(WEEKDAYS, key=len, reverse=True))
 #: the words and marks between the two ends of a range ("-", "to", "~", "→" folded to ">", "->", "=>")
-_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&)\s*"
+_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&|t/m)\s*"
 _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 #: a weekday before a date ("Friday, April 10", "thurs 3/3", "Sat. March 26")
 _WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
@@ -111,6 +111,8 @@ _DMY = re.compile(rf"\b(?:the\s+)?(?P<d>{ORDINAL})\s+(?:of\s+)?(?P<m>{_M})\b\.?{
 _ISO = re.compile(r"\b(?P<y>\d{4})(?P<sep>[-./])(?P<a>\d{1,2})(?P=sep)(?P<b>\d{1,2})\b(?![./]\d)")
 _SLASH = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})(?:/(?P<y>\d{4}|\d{2}))?\b")
 _DOT = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?P<y>\d{4}|\d{2})\b")
+#: day, month and a full year joined by dashes, as Dutch and German write them ("25-03-2022"; "05-03-2022" reads both ways)
+_DASH_DMY = re.compile(r"(?<![\d-])\b(?P<a>\d{1,2})-(?P<b>\d{1,2})-(?P<y>(?:19|20)\d{2})\b(?!-)")
 #: "14.03." (day first, no year), and "3.14" (only in a span of two: "3.14-3.16")
 _DOT_DAY = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?![\d])")
 _DOT_BARE = re.compile(r"(?<![\d.$])\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\b(?![.\d]|\s*(?:k\b|%|stars?|hours?|hrs?|miles?))")
@@ -273,6 +275,14 @@ _DAY_WORD = re.compile(rf"\b(?P<the>the\s+)?day\s+(?=\d{{1,2}}(?:st|nd|rd|th)?\b
                        r"(?!\s*(?:days?|nights?|of\s+(?:the|our|my|this)\b|[/.:]\d))))")
 #: a weekday in brackets beside a day ("March 5 (Sat) & 6 (Sun)", "3/11 (Fri) to 3/13 (Sun)")
 _WD_IN_BRACKETS = re.compile(rf"(?<=[\dhtd])\s*\(\s*(?:{_WDN})\.?\s*\)")
+#: an ordinal written with a dot, as in German ("from 18. till 20. March", "on 9. March"): the dot is no sentence's end
+#: (not "we are 2. March 3-5", where a day follows the month)
+_DOTTED_ORDINAL = re.compile(rf"(?<![\d.,])\b\d{{1,2}}\.(?=\s*(?:-|till\b|until\b|to\b|bis\b|t/m|"
+                             rf"(?:\d{{1,2}}\.\s*)?(?:{_M})\b(?!\s*\d{{1,2}}\b)))")
+#: a list of days each after its weekday ("Fri 18th, Sat 19th, Sun 20th March"): the weekdays only name the days listed
+_WD_D = rf"(?:{_WDN})\.?\s+\d{{1,2}}(?:st|nd|rd|th)?\b"
+_WD_DAY_LIST = re.compile(rf"\b{_WD_D}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*&\s*|\s+){_WD_D})+")
+_WD_BEFORE_DAY = re.compile(rf"\b(?:{_WDN})\.?(?=\s+\d)")
 _DASHED_MONTH = re.compile(rf"\b(?:\d{{1,2}}[-/](?={_M}\b)|(?:{_M})-(?=\d{{1,2}}\b(?![-/.]\d)))")
 
 
@@ -282,9 +292,14 @@ def _respell(text: Text) -> Text:
     "the day 17 of march" as "the 17 of march", "arriving day 8 march" as "arriving 8 march", "17-mar" and
     "mar-17" as "17 mar" and "mar 17"."""
     s = text.norm
-    if "day" not in s and "-" not in s and "/" not in s and "(" not in s:
+    if "day" not in s and "-" not in s and "/" not in s and "(" not in s and "." not in s and "," not in s:
         return text
     chars = list(s)
+    for m in _DOTTED_ORDINAL.finditer(s):  # "18. till 20. March" reads as "18  till 20  March"
+        chars[m.end() - 1] = " "
+    for m in _WD_DAY_LIST.finditer(s):  # "Fri 18th, Sat 19th, Sun 20th March" reads as "18th, 19th, 20th March"
+        for w in _WD_BEFORE_DAY.finditer(s, m.start(), m.end()):
+            chars[w.start():w.end()] = [" "] * (w.end() - w.start())
     for m in _WD_IN_BRACKETS.finditer(s):  # "March 5 (Sat) & 6 (Sun)" reads as "March 5 & 6"
         chars[m.start():m.end()] = [" "] * (m.end() - m.start())
     for m in _DAY_WORD.finditer(s):
@@ -400,7 +415,7 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     for m in _ISO.finditer(s):
         if free(m.start(), m.end()):
             nums.append((m.start(), m.end(), [_Part(int(m.group("a")), int(m.group("b")), int(m.group("y")))], False))
-    for rx, day_first, weak in ((_SLASH, False, False), (_DOT, True, False), (_DOT_DAY, True, False),
+    for rx, day_first, weak in ((_SLASH, False, False), (_DOT, True, False), (_DASH_DMY, True, False), (_DOT_DAY, True, False),
                                 (_DOT_BARE, False, True)):
         for m in rx.finditer(s):
             if not free(m.start(), m.end()) or any(a <= m.start() < b for a, b, _, _ in nums) or m.group(0) == "24/7":

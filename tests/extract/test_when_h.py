@@ -213,3 +213,66 @@ QUOTED_OLD_MAIL = [
 @_cases(QUOTED_OLD_MAIL)
 def test_the_new_message_overrules_quoted_old_mail(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- German and Dutch day numbers
+#: an ordinal written with a dot ("18." = the 18th) before a range word or a month: "from 18. till 20. March",
+#: "on 9. March"; Dutch "t/m" joins a range (not yet "from 7 up to and including 10 April": read, it
+#: uncovers a traveller count the people reader gets wrong in silence, another engineer's round)
+DOTTED_ORDINALS = [
+    ("I travel alone from Columbus to Cincinnati, from 18. till 20. March. Budget 600 dollar.",
+     {"date": _days("2022-03-18", "2022-03-20"), "days": 3}),
+    ("My wife and I want a round trip through Florida, 3 cities, from 20. to 26. March 2022, starting in Atlanta.",
+     {"date": _days("2022-03-20", "2022-03-26"), "days": 7}),
+    ("We go from Minneapolis to Duluth, from 1. till 3. April. 2 persons.", {"date": _days("2022-04-01", "2022-04-03")}),
+    ("We want to go to Seattle from San Jose from 21. to 24. March.", {"date": _days("2022-03-21", "2022-03-24"), "days": 4}),
+    ("We arrive on 9. March and stay 3 nights, Detroit to Chicago.", {"date": _days("2022-03-09", "2022-03-12"), "days": 4}),
+    ("from 25. till 28. March, I and my girlfriend want to go from Atlanta to Miami.",
+     {"date": _days("2022-03-25", "2022-03-28"), "days": 4}),
+    ("Boston to New York, 14. - 16. March, 2 persons", {"date": _days("2022-03-14", "2022-03-16")}),
+    ("Reise von Denver nach Phoenix, 3. bis 5. März, 2 Personen", {"date": Right_or_ask(_days("2022-03-03", "2022-03-05"))}),
+    ("Seattle to Portland, 10. until 12. march, alone", {"date": _days("2022-03-10", "2022-03-12")}),
+    ("We fly on 15. March from Dallas to Austin and stay 2 nights.", {"date": _days("2022-03-15", "2022-03-17")}),
+    ("Datum: 14-03-2022 t/m 17-03-2022, Seattle to Anchorage", {"date": _days("2022-03-14", "2022-03-17"), "days": 4}),
+    ("We want to go to New Orleans from Houston 25-03-2022 until 27-03-2022.",
+     {"date": _days("2022-03-25", "2022-03-27"), "days": 3}),
+    ("Houston to Austin, 5 t/m 7 maart, 2 personen", {"date": Right_or_ask(_days("2022-03-05", "2022-03-07"))}),
+    ("We are 2. March 3-5, Boston to Chicago", {"date": _days("2022-03-03", "2022-03-05")}),
+]
+
+
+@_cases(DOTTED_ORDINALS)
+def test_a_dotted_ordinal_is_a_day(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a list of days each with its weekday
+#: "Fri 18th, Sat 19th, Sun 20th March": the weekdays name the days listed, the list is the trip
+WEEKDAY_DAY_LIST = [
+    ("Chicago to Nashville, 3 of us. Days: Fri 18th, Sat 19th, Sun 20th March. Max 2k.",
+     {"date": _days("2022-03-18", "2022-03-20"), "days": 3}),
+    ("Can we do: Wed 23rd, Thu 24th, Fri 25th, Sat 26th March. From Milwaukee to Minneapolis. 2 people.",
+     {"date": _days("2022-03-23", "2022-03-26"), "days": 4}),
+    ("Sat 2nd, Sun 3rd, Mon 4th April - Tampa to Pensacola, 1 adult + 1 baby, $900",
+     {"date": _days("2022-04-02", "2022-04-04"), "days": 3}),
+    ("Sun 6th, Mon 7th, Tue 8th of March - Eugene to Portland, 1 person", {"date": _days("2022-03-06", "2022-03-08"),
+                                                                         "days": 3}),
+    ("Thu 3rd, Fri 4th, Sat 5th March in Santa Fe from Denver for me and my husband.",
+     {"date": _days("2022-03-03", "2022-03-05"), "days": 3}),
+    ("Tues 15th, Weds 16th and Thurs 17th March, me and two mates from New York going to Washington",
+     {"date": _days("2022-03-15", "2022-03-17"), "days": 3}),
+    ("For our trip: Thu 10th, Fri 11th, Sat 12th, Sun 13th March. Cleveland to Columbus, 3 of us.",
+     {"date": _days("2022-03-10", "2022-03-13"), "days": 4}),
+    ("boston to new york fri 11th sat 12th sun 13th march, 2 ppl", {"date": Right_or_ask(_days("2022-03-11", "2022-03-13"))}),
+    ("Mon 21st & Tue 22nd March, Dallas to Houston, solo", {"date": _days("2022-03-21", "2022-03-22"), "days": 2}),
+    ("Seattle to Portland - Friday 25th, Saturday 26th and Sunday 27th March - 2 adults",
+     {"date": _days("2022-03-25", "2022-03-27"), "days": 3}),
+    ("Fri 17th, Sat 18th, Sun 19th March 2023 - Dallas to Austin for 2", {"date": ASK, "days": Right_or_ask(3)}),
+    ("Reno to Vegas on Wed 9th, Thu 10th, Fri 11th of March, me and my wife",
+     {"date": _days("2022-03-09", "2022-03-11"), "days": 3}),
+]
+
+
+@_cases(WEEKDAY_DAY_LIST)
+def test_a_list_of_days_with_their_weekdays(tp, q, want):
+    check(tp, q, **want)
