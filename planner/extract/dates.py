@@ -81,6 +81,11 @@ _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
     rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL}|{ORDINAL}\s+{ORDINAL})\b{_Y.format('y')}?"
 )
+#: a list of days (ordinals, each perhaps after its weekday) whose month is said apart, or not at all: "For our March
+#: trip: Thu 10th, Fri 11th, Sat 12th", "the 7th, 8th and 9th"
+_LIST_DAY = rf"(?:(?:the\s+)?(?:(?:{_WDN})\.?\s+)?\d{{1,2}}(?:st|nd|rd|th)\b)"
+_DAY_LIST = re.compile(rf"\b(?P<days>{_LIST_DAY}(?:{_LIST_SEP}{_LIST_DAY})+)(?!\s*(?:-|to\b|through\b|thru\b|till\b|until\b)"
+                       rf"\s*(?:the\s+)?\d|\s+(?:of\s+)?(?:{_M})\b)")
 #: the first or last days of a month: "the first 3 days of March", "the last two days of March"
 _EDGE_DAYS = re.compile(rf"\b(?P<edge>first|1st|last|final)\s+(?P<n>{NUMBER})\s+days\s+(?:of|in)\s+(?P<m>{_M})\b{_Y.format('y')}?")
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
@@ -362,6 +367,12 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             month, y = MONTHS[m.group("m")], year(m, "y")
             add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, days[0], y), _Part(month, days[-1], y)]],
                            notes=notes))
+    for m in _DAY_LIST.finditer(s):  # "For our March trip: Thu 10th, Fri 11th, Sat 12th", "Wed 23rd, Thu 24th (March)"
+        days = _list_days(m.group("days"))
+        month = _month_near(text, m.start(), today)
+        if month is None or not free(m.start(), m.end()) or len(days) < 2 or days != list(range(days[0], days[-1] + 1)):
+            continue
+        add(_Candidate("span", m.start(), m.end(), [[_Part(month, days[0], None), _Part(month, days[-1], None)]]))
     for m in _SLASH_LIST.finditer(s):
         pairs = [tuple(int(x) for x in p.split("/")) for p in re.findall(r"\d{1,2}/\d{1,2}", m.group("days"))]
         if not free(m.start(), m.end()) or len({a for a, _ in pairs}) != 1:
@@ -1007,6 +1018,14 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
             if d1 and d2 and 0 < d2 - d1 < 30:
                 found.append(LengthReading(d2 - d1 + 1, Span(m.start(), m.end()), False,
                                            f"from {text.quote(m.start(), m.end())!r} ({d2 - d1 + 1} days; no month given)"))
+    for m in _DAY_LIST.finditer(text.norm):
+        # "Mon 21st, Tue 22nd, Wed 23rd" with no month anywhere: the dates are missing, the length is the days listed
+        days = _list_days(m.group("days"))
+        if not month_named and len(days) >= 2:
+            found.append(LengthReading(days[-1] - days[0] + 1, Span(m.start(), m.end()),
+                                       days != list(range(days[0], days[-1] + 1)),
+                                       f"from {text.quote(m.start(), m.end())!r} ({days[-1] - days[0] + 1} days; "
+                                       "no month given)"))
     if not found and not month_named:
         # "leaving on the 2nd, back on the 4th" with no month: the length, not the dates
         first = _START_DAY.search(text.norm)

@@ -276,3 +276,28 @@ WEEKDAY_DAY_LIST = [
 @_cases(WEEKDAY_DAY_LIST)
 def test_a_list_of_days_with_their_weekdays(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a list of days, the month said apart
+#: "For our March trip: Thu 10th, Fri 11th, Sat 12th, Sun 13th": the list takes the month its sentence names; with no
+#: month anywhere ("Mon 21st, Tue 22nd, Wed 23rd") the dates are asked but the length is the days listed
+DAY_LIST_MONTH_APART = [
+    ("For our March trip: Thu 10th, Fri 11th, Sat 12th, Sun 13th. Cleveland to Columbus, 3 of us.",
+     {"date": _days("2022-03-10", "2022-03-13"), "days": 4}),
+    ("Can we do: Wed 23rd, Thu 24th, Fri 25th, Sat 26th (March). From Milwaukee to Minneapolis. 2 people.",
+     {"date": _days("2022-03-23", "2022-03-26"), "days": 4}),
+    ("Please check these days for us: Mon 21st, Tue 22nd, Wed 23rd. Tulsa to Dallas, 2 of us.", {"date": ASK, "days": 3}),
+    ("In March, the 7th, 8th and 9th, Boston to New York, solo", {"date": _days("2022-03-07", "2022-03-09"), "days": 3}),
+    ("march trip from austin to dallas: 4th, 5th, 6th. two of us", {"date": _days("2022-03-04", "2022-03-06"), "days": 3}),
+    ("Days: 18th, 19th, 20th. Seattle to Portland, 2 adults", {"date": ASK, "days": 3}),
+    ("Denver to Phoenix. Any chance of the 11th, 12th, 13th and 14th? 2 people", {"date": ASK, "days": 4}),
+    ("April, Fri 1st, Sat 2nd, Sun 3rd - Tampa to Miami, 2 people", {"date": _days("2022-04-01", "2022-04-03"), "days": 3}),
+    ("We'd like Tue 15th, Wed 16th & Thu 17th please, Chicago to Detroit", {"date": ASK, "days": 3}),
+    ("Houston to Austin in March on the 2nd, 3rd and 4th, 3 of us", {"date": _days("2022-03-02", "2022-03-04"), "days": 3}),
+    ("Reno to Las Vegas, the 5th, 8th and 9th of ... sorry, just me", {"days": Right_or_ask(5)}),
+]
+
+
+@_cases(DAY_LIST_MONTH_APART)
+def test_a_list_of_days_takes_the_month_said_apart(tp, q, want):
+    check(tp, q, **want)
