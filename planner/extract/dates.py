@@ -86,6 +86,9 @@ _MDY_LIST = re.compile(
 _LIST_DAY = rf"(?:(?:the\s+)?(?:(?:{_WDN})\.?\s+)?\d{{1,2}}(?:st|nd|rd|th)\b)"
 _DAY_LIST = re.compile(rf"\b(?P<days>{_LIST_DAY}(?:{_LIST_SEP}{_LIST_DAY})+)(?!\s*(?:-|to\b|through\b|thru\b|till\b|until\b)"
                        rf"\s*(?:the\s+)?\d|\s+(?:of\s+)?(?:{_M})\b)")
+#: a booking system's dates, the day glued to a three-letter month: "07MAR-10MAR", "25-27MAR", "30MAR-01APR"
+_M3 = "|".join(m for m in MONTHS if len(m) == 3)
+_GLUED_SPAN = re.compile(rf"\b(?P<d1>\d{{1,2}})(?P<m1>{_M3})?\s*-\s*(?P<d2>\d{{1,2}})(?P<m2>{_M3})\b")
 #: the first or last days of a month: "the first 3 days of March", "the last two days of March"
 _EDGE_DAYS = re.compile(rf"\b(?P<edge>first|1st|last|final)\s+(?P<n>{NUMBER})\s+days\s+(?:of|in)\s+(?P<m>{_M})\b{_Y.format('y')}?")
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
@@ -367,6 +370,11 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             month, y = MONTHS[m.group("m")], year(m, "y")
             add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, days[0], y), _Part(month, days[-1], y)]],
                            notes=notes))
+    for m in _GLUED_SPAN.finditer(s):  # "07MAR-10MAR", "25-27MAR"
+        d1, d2, m2 = int(m.group("d1")), int(m.group("d2")), MONTHS[m.group("m2")]
+        m1 = MONTHS[m.group("m1")] if m.group("m1") else m2
+        if free(m.start(), m.end()) and 1 <= d1 <= 31 and 1 <= d2 <= 31 and (m1, d1) <= (m2, d2):
+            add(_Candidate("span", m.start(), m.end(), [[_Part(m1, d1, None), _Part(m2, d2, None)]]))
     for m in _DAY_LIST.finditer(s):  # "For our March trip: Thu 10th, Fri 11th, Sat 12th", "Wed 23rd, Thu 24th (March)"
         days = _list_days(m.group("days"))
         month = _month_near(text, m.start(), today)

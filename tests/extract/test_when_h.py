@@ -301,3 +301,48 @@ DAY_LIST_MONTH_APART = [
 @_cases(DAY_LIST_MONTH_APART)
 def test_a_list_of_days_takes_the_month_said_apart(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- an airline's dates
+#: "07MAR-10MAR", "25-27MAR", "14MAR-17MAR": a day glued to a three-letter month, as booking systems write it
+AIRLINE_DATES = [
+    ("Pax: 2 ADT + 1 INF\nRoute: ATL-MIA-ATL\nDates: 07MAR-10MAR\nBudget: 2500 USD",
+     {"date": _days("2022-03-07", "2022-03-10"), "days": 4}),
+    ("Pax: 3A\nRte: ELP-ABQ\nDates: 25-27MAR\nBudget: USD 1,000", {"date": _days("2022-03-25", "2022-03-27"), "days": 3}),
+    ("PAX 2ADT\nDAL-HOU 14MAR-17MAR\nBUDGET USD2800", {"date": _days("2022-03-14", "2022-03-17"), "days": 4}),
+    ("BOS-JFK 03MAR-05MAR 1ADT", {"date": _days("2022-03-03", "2022-03-05")}),
+    ("SEA-PDX 30MAR-01APR, 2 pax", {"date": _days("2022-03-30", "2022-04-01"), "days": 3}),
+    ("Chicago to Denver 11-13mar, 2 people", {"date": _days("2022-03-11", "2022-03-13")}),
+    ("dates 20mar - 22mar, Miami to Orlando, me", {"date": _days("2022-03-20", "2022-03-22")}),
+    ("Rte: PHX-LAS, 8MAR-10MAR, 1 adult", {"date": _days("2022-03-08", "2022-03-10")}),
+    ("Houston to Austin 2APR-4APR two of us", {"date": _days("2022-04-02", "2022-04-04")}),
+    ("MSP-DLH 1-3APR, 2 ADT", {"date": _days("2022-04-01", "2022-04-03"), "days": 3}),
+    ("ATL-SAV 15MAR-15MAR", {"date": Right_or_ask(["2022-03-15"])}),
+]
+
+
+@_cases(AIRLINE_DATES)
+def test_an_airlines_dates(tp, q, want):
+    check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- overnights
+#: "3 overnights", "two overnight stays": nights
+OVERNIGHTS = [
+    ("We make a trip from Columbus to Toledo with 3 overnights, from 18.03.2022. 4 persons.",
+     {"days": 4, "date": _days("2022-03-18", "2022-03-21")}),
+    ("Boston to New York, 2 overnights from March 10", {"days": 3}),
+    ("two overnights in Savannah from Atlanta, arriving March 4", {"days": 3}),
+    ("Denver to Aspen: 4 overnight stays starting March 7", {"days": 5}),
+    ("Reno from Sacramento, 1 overnight stay on March 9", {"days": 2}),
+    ("Seattle to Spokane, 3 overnight stays, from 14.03.", {"days": 4}),
+    ("We want 5 overnights in Miami, from Tampa, starting 3/2", {"days": 6}),
+    ("Dallas to Houston, three overnights from the 10th of March", {"days": 4}),
+    ("Chicago to Detroit 2 overnight, March 20", {"days": 3}),
+    ("Phoenix to Tucson with 2 overnights, 11.03.2022", {"days": 3, "date": _days("2022-03-11", "2022-03-13")}),
+]
+
+
+@_cases(OVERNIGHTS)
+def test_overnights_are_nights(tp, q, want):
+    check(tp, q, **want)
