@@ -55,6 +55,8 @@ _MAIL_HEADER = re.compile(
     r"|[-_ \t]*" + alternation(_MAIL["header_lines"]) + r"[-_ \t:]*)$", re.M)
 #: a reply's subject line, no part of the request when the old mail is quoted below it
 _SUBJECT = re.compile(r"^[ \t]*(?:subject[ \t]*:[ \t]*)?(?:" + alternation(_MAIL["subject_marks"]) + r"[ \t]*:[ \t]*)+.*$", re.M)
+#: a label opening a line ("Me:", "Jo:", "Tom Lee:")
+_CHAT_LABEL = re.compile(r"^[ \t]*([a-z][a-z'.]{0,11}(?: [a-z][a-z'.]{0,11})?)[ \t]*:", re.M)
 #: a quoted line of old mail ("> Please book Charlotte to Fort Lauderdale ...")
 _QUOTED_LINE = re.compile(r"^[ \t]*>.*$", re.M)
 
@@ -118,7 +120,23 @@ class Text:
         """A copy without the lines that head old mail and without the quote marks of its lines ("> Houston to
         Austin" is no arrow to Houston); the same text when there are none."""
         marks = self.mail_headers + [Span(m.start(1), m.end(1)) for m in re.finditer(r"^[ \t]*(>+)", self.norm, re.M)]
-        return self.masked(marks) if marks else self
+        # a chat's speaker label, the same at the start of several lines ("Me: ...\nMe: wait no, ..."): who speaks, each
+        # line a sentence of its own (a form's labels differ line by line)
+        labels = list(_CHAT_LABEL.finditer(self.norm))
+        said = [m.group(1).strip() for m in labels]
+        chat = [m for m in labels if said.count(m.group(1).strip()) >= 2]
+        if not marks and not chat:
+            return self
+        out = self.masked(marks + [Span(m.start(), m.end()) for m in chat])
+        chars = list(out.norm)
+        for m in chat:  # the line break before a speaker's line ends a sentence ("march 8-10. actually march 9-11")
+            k = m.start() - 1
+            while k >= 0 and chars[k] in " \t":
+                k -= 1
+            if k > 0 and chars[k] == "\n" and chars[k - 1] not in ".!?":
+                chars[k] = "."
+        out.norm = "".join(chars)
+        return out
 
     def in_quote(self, pos: int) -> bool:
         return any(s.start <= pos < s.end for s in self.quoted)

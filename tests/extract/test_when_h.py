@@ -346,3 +346,31 @@ OVERNIGHTS = [
 @_cases(OVERNIGHTS)
 def test_overnights_are_nights(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a chat's speaker labels
+#: "Me: ... march 3-5?\nMe: wait no, march 4-6": a label that opens several lines is who speaks, not part of what is said,
+#: so a correction at the start of a line takes back the line before
+CHAT_LABELS = [
+    ("Me: can we do denver to phoenix march 3-5?\nMe: wait no, march 4-6\nMe: 2 people, $1300",
+     {"date": _days("2022-03-04", "2022-03-06")}),
+    ("me: boston to nyc march 10-12?\nme: sorry, march 11-13\nme: solo", {"date": _days("2022-03-11", "2022-03-13")}),
+    ("Jo: Chicago to Detroit, March 3-5?\nJo: no wait, March 4-6\nJo: two of us", {"date": _days("2022-03-04", "2022-03-06")}),
+    ("Me: seattle to portland\nMe: march 8-10\nMe: actually march 9-11", {"date": _days("2022-03-09", "2022-03-11")}),
+    ("Ana: Miami to Orlando?\nAna: wait no, Miami to Tampa\nAna: March 2-4", {"org": "Miami", "dest": "Tampa"}),
+    ("Me: dallas to austin march 5-7?\nMe: 2 people\nMe: budget 900", {"date": _days("2022-03-05", "2022-03-07"),
+                                                                      "org": "Dallas", "dest": "Austin"}),
+    ("Me: Reno to Las Vegas?\nMe: oops, Reno to Sacramento\nMe: march 20-22", {"dest": "Sacramento"}),
+    ("Tom: Denver to Phoenix, March 14-16?\nTom: correction: March 15-17\nTom: 3 of us",
+     {"date": _days("2022-03-15", "2022-03-17")}),
+    ("Me: nashville from memphis march 1-3?\nMe: make that march 2-4", {"date": _days("2022-03-02", "2022-03-04")}),
+    ("Me: houston to san antonio?\nMe: no wait, houston to austin\nMe: march 18-20, 2 ppl",
+     {"org": "Houston", "dest": "Austin"}),
+    ("From: Chicago\nTo: Denver\nDates: March 3-5", {"org": "Chicago", "dest": "Denver",
+                                                     "date": _days("2022-03-03", "2022-03-05")}),
+]
+
+
+@_cases(CHAT_LABELS)
+def test_a_chats_speaker_labels(tp, q, want):
+    check(tp, q, **want)
