@@ -423,7 +423,9 @@ def mark_undecided(text: Text, mentions: list[Mention]) -> None:
 
 _NAME_WORD = r"(?:[A-Z][a-zA-Z'.-]+|St\.?|Ft\.?|Mt\.?)"
 _STOP = NOT_PLACES | frozenset(
-    ["the", "a", "an", "my", "our", "me", "us", "you", "your", "here", "there", "home", "it", "this", "that", "them", "him", "her", "his", "their", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "next", "mid", "early", "late", "around", "about", "approx", "budget"]
+    ["the", "a", "an", "my", "our", "me", "us", "you", "your", "here", "there", "home", "it", "this", "that", "them", "him", "her", "his", "their", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "next", "mid", "early", "late", "around", "about", "approx", "budget",
+     # a short weekday in a place's slot is the day ("leaving Sat 5 March")
+     "mon", "tue", "tues", "wed", "weds", "thu", "thur", "thurs", "fri", "sat", "sun"]
 )
 
 

@@ -374,3 +374,25 @@ CHAT_LABELS = [
 @_cases(CHAT_LABELS)
 def test_a_chats_speaker_labels(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a short weekday after a start word
+#: "leaving Sat 5 March": "Sat" is the day, no place the database lacks, so the start said before stays the start
+SHORT_WEEKDAY_IN_A_SLOT = [
+    ("Hi, from Tallahassee to Jacksonville, leaving Sat 5 March, two nights. Me and my two kids (7 and 9).",
+     {"org": "Tallahassee"}),
+    ("Hello, from Boston to New York, leaving Fri 11 March for 3 days, 2 people", {"org": "Boston"}),
+    ("Hi, from Denver to Phoenix, departing Mon 14 March, 3 nights, solo", {"org": "Denver"}),
+    ("hi, from Tampa to Miami, leaving Thu 3 March, back Sun, me and my wife", {"org": "Tampa"}),
+    ("Hey, from Dallas to Austin, leaving Wed 9 March, 2 nights, two of us", {"org": "Dallas"}),
+    ("Hi, from Seattle to Portland, leaving Tue 22 March for 4 days, 3 people", {"org": "Seattle"}),
+    ("Good morning, from Chicago to Detroit, leaving Sun 20 March, 2 nights, just me", {"org": "Chicago"}),
+    ("Hi, from Atlanta to Savannah, departing Tues 15 March, 2 nights", {"org": "Atlanta"}),
+    ("Hi, from Memphis to Nashville, leaving Thurs 24 March for 3 days, 2 adults", {"org": "Memphis"}),
+    ("Hi, from Reno to Las Vegas, leaving Weds 16 March, 3 nights, me", {"org": "Reno"}),
+]
+
+
+@_cases(SHORT_WEEKDAY_IN_A_SLOT)
+def test_a_short_weekday_after_a_start_word_is_no_place(tp, q, want):
+    check(tp, q, **want)
