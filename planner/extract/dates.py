@@ -958,8 +958,11 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
         if _HEDGE_BEFORE.search(head):
             a = f.span.start - len(head) + _HEDGE_BEFORE.search(head).start()
             return [], f"{text.quote(a, f.span.end)!r} leaves the length open: how many days?"
-        if _CHOICE_BEFORE.search(head) or _CHOICE_AFTER.match(tail):
-            a = f.span.start - len(head) + (_CHOICE_BEFORE.search(head).start() if _CHOICE_BEFORE.search(head) else len(head))
+        choice = _CHOICE_BEFORE.search(head)
+        if choice and re.search(rf"\b(?:{_M})\.?\s+$", head[:choice.start()]):
+            choice = None  # "arriving March 10 - 3 nights": the day of a date, then the length, is no choice
+        if choice or _CHOICE_AFTER.match(tail):
+            a = f.span.start - len(head) + (choice.start() if choice else len(head))
             b = f.span.end + (_CHOICE_AFTER.match(tail).end() if _CHOICE_AFTER.match(tail) else 0)
             return [], f"{text.quote(a, b)!r} leaves the length open: how many days?"
     out = []

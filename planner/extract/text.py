@@ -37,6 +37,9 @@ CORRECTION = re.compile(
     # strong words need no punctuation ("austin no wait dallas"); a sentence may open with one ("... actually, ...")
     r"|\s+" + alternation(_STRONG_CORRECTIONS) + r"[\s,!.:]*"
     r"|[.!?]+\s+(?:(?:oh|ok|okay|hmm|um|uh)\s*,?\s*)?" + alternation(_OPENING_CORRECTIONS) + r"\b[\s,!.:]*"
+    # a filler and a bare "no" opening a sentence, before a number ("3 nights. Hmm, no, 2 nights"; not "Hmm, no pets
+    # though"; a place given again this way stays a change of mind, asked)
+    r"|[.!?]+\s+(?:oh|hmm+|um+|uh|er|erm)\s*,?\s*no\s*[,.]\s*(?=\d|make\b)"
     # a bare "no" or "er" between commas ("from Tampa, no, Sarasota", "Phoenix to Tucson, er, Phoenix to Flagstaff")
     r"|,\s*(?:no|er|erm|um|uh)\s*,\s*")
 

@@ -396,3 +396,26 @@ SHORT_WEEKDAY_IN_A_SLOT = [
 @_cases(SHORT_WEEKDAY_IN_A_SLOT)
 def test_a_short_weekday_after_a_start_word_is_no_place(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- "Hmm, no, ..." opening a sentence
+#: "3 nights. Hmm, no, 2 nights is enough": a filler and a bare "no" opening a sentence take back the one before
+FILLER_NO = [
+    ("Nashville from Memphis arriving March 10 - 3 nights. Hmm, no, 2 nights is enough. Budget $600.",
+     {"days": 3, "date": _days("2022-03-10", "2022-03-12")}),
+    ("Boston to New York, 4 nights from March 3. Um, no, 3 nights.", {"days": 4}),
+    ("Denver to Phoenix for 5 days from March 7. Hmm no, 4 days.", {"days": 4}),
+    ("Dallas to Austin, 3 nights. Uh, no, make it 2 nights. From March 12.", {"days": 3}),
+    ("Seattle to Portland from March 20, 2 nights. Oh, no, 3 nights please.", {"days": 4}),
+    ("Tampa to Miami, 6 days from March 1. Hmm, no, 5 days.", {"days": 5}),
+    ("Chicago to Detroit, arriving March 8, 4 nights. Er, no, 3 nights.", {"days": 4}),
+    ("Reno to Las Vegas, 3 days from the 4th of March. Hmm, no. 2 days.", {"days": Right_or_ask(2)}),
+    ("Atlanta to Savannah 2 nights from March 15. erm, no, 1 night stay.", {"days": 2}),
+    ("Houston to San Antonio from March 5 for 4 days. Um no, 3 days is plenty.", {"days": 3}),
+    ("Miami to Orlando, 3 nights from March 2. Hmm, no pets though.", {"days": 4}),
+]
+
+
+@_cases(FILLER_NO)
+def test_a_filler_and_no_take_back_the_sentence_before(tp, q, want):
+    check(tp, q, **want)
