@@ -45,13 +45,14 @@ _NOT_MONTHS = frozenset({"augusta", "marche", "marcy", "mayor", "junior", "julie
 _M = "|".join(sorted(MONTHS, key=len, reverse=True))
 _WDN = "|".join(sorted(WEEKDAYS, key=len, reverse=True))
 #: the words and marks between the two ends of a range ("-", "to", "~", "→" folded to ">", "->", "=>")
-_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&)\s*"
+_CONN = r"\s*(?:-+>|=>|>|~|-|to|through|thru|till|until|and|&|t/m)\s*"
 _Y = r"(?:,?\s*(?P<{0}>(?:19|20)\d{{2}}|'\d{{2}})(?!\d))"
 #: a weekday before a date ("Friday, April 10", "thurs 3/3", "Sat. March 26")
 _WD = rf"(?:(?:{_WDN})\.?,?\s+)?"
 _CONN_WD = rf"{_CONN}{_WD}"
 #: words after a number that make it something other than a day of the month
-_NOT_DAY_AFTER = re.compile(r"\s*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
+#: (not across a line break: a form's "Dates: March 25-27" then "Pax: 3")
+_NOT_DAY_AFTER = re.compile(r"[^\S\n]*(?:days?|nights?|people|persons?|person|adults?|travel+ers?|cities|city|ppl|pax|weeks?|"
                             r"hours?|kids?|children|of us|k\b|grand|dollars|usd|am\b|pm\b|:\d|stars?\b|%|year)")
 #: words before "may" that make it a verb ("we may 2 people"), not the month
 _MAY_VERB_BEFORE = re.compile(r"\b(?:i|we|you|they|he|she|it|that|this|which|who|there|one|budget|price|cost|plans?|"
@@ -80,6 +81,14 @@ _MDY_LIST = re.compile(
     rf"\b(?P<m>{_M})\.?\s+(?:the\s+)?(?P<days>{ORDINAL}(?:{_LIST_SEP}(?:the\s+)?{ORDINAL}){{2,}}|"
     rf"{ORDINAL}\s*(?:,\s*)?(?:and|&|\+)\s*(?:the\s+)?{ORDINAL}|{ORDINAL}\s+{ORDINAL})\b{_Y.format('y')}?"
 )
+#: a list of days (ordinals, each perhaps after its weekday) whose month is said apart, or not at all: "For our March
+#: trip: Thu 10th, Fri 11th, Sat 12th", "the 7th, 8th and 9th"
+_LIST_DAY = rf"(?:(?:the\s+)?(?:(?:{_WDN})\.?\s+)?\d{{1,2}}(?:st|nd|rd|th)\b)"
+_DAY_LIST = re.compile(rf"\b(?P<days>{_LIST_DAY}(?:{_LIST_SEP}{_LIST_DAY})+)(?!\s*(?:-|to\b|through\b|thru\b|till\b|until\b)"
+                       rf"\s*(?:the\s+)?\d|\s+(?:of\s+)?(?:{_M})\b)")
+#: a booking system's dates, the day glued to a three-letter month: "07MAR-10MAR", "25-27MAR", "30MAR-01APR"
+_M3 = "|".join(m for m in MONTHS if len(m) == 3)
+_GLUED_SPAN = re.compile(rf"\b(?P<d1>\d{{1,2}})(?P<m1>{_M3})?\s*-\s*(?P<d2>\d{{1,2}})(?P<m2>{_M3})\b")
 #: the first or last days of a month: "the first 3 days of March", "the last two days of March"
 _EDGE_DAYS = re.compile(rf"\b(?P<edge>first|1st|last|final)\s+(?P<n>{NUMBER})\s+days\s+(?:of|in)\s+(?P<m>{_M})\b{_Y.format('y')}?")
 #: numeric dates one after another: "3/7 3/8", "3/15, 3/16, 3/17"
@@ -110,6 +119,8 @@ _DMY = re.compile(rf"\b(?:the\s+)?(?P<d>{ORDINAL})\s+(?:of\s+)?(?P<m>{_M})\b\.?{
 _ISO = re.compile(r"\b(?P<y>\d{4})(?P<sep>[-./])(?P<a>\d{1,2})(?P=sep)(?P<b>\d{1,2})\b(?![./]\d)")
 _SLASH = re.compile(r"\b(?P<a>\d{1,2})/(?P<b>\d{1,2})(?:/(?P<y>\d{4}|\d{2}))?\b")
 _DOT = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?P<y>\d{4}|\d{2})\b")
+#: day, month and a full year joined by dashes, as Dutch and German write them ("25-03-2022"; "05-03-2022" reads both ways)
+_DASH_DMY = re.compile(r"(?<![\d-])\b(?P<a>\d{1,2})-(?P<b>\d{1,2})-(?P<y>(?:19|20)\d{2})\b(?!-)")
 #: "14.03." (day first, no year), and "3.14" (only in a span of two: "3.14-3.16")
 _DOT_DAY = re.compile(r"\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\.(?![\d])")
 _DOT_BARE = re.compile(r"(?<![\d.$])\b(?P<a>\d{1,2})\.(?P<b>\d{1,2})\b(?![.\d]|\s*(?:k\b|%|stars?|hours?|hrs?|miles?))")
@@ -272,6 +283,14 @@ _DAY_WORD = re.compile(rf"\b(?P<the>the\s+)?day\s+(?=\d{{1,2}}(?:st|nd|rd|th)?\b
                        r"(?!\s*(?:days?|nights?|of\s+(?:the|our|my|this)\b|[/.:]\d))))")
 #: a weekday in brackets beside a day ("March 5 (Sat) & 6 (Sun)", "3/11 (Fri) to 3/13 (Sun)")
 _WD_IN_BRACKETS = re.compile(rf"(?<=[\dhtd])\s*\(\s*(?:{_WDN})\.?\s*\)")
+#: an ordinal written with a dot, as in German ("from 18. till 20. March", "on 9. March"): the dot is no sentence's end
+#: (not "we are 2. March 3-5", where a day follows the month)
+_DOTTED_ORDINAL = re.compile(rf"(?<![\d.,])\b\d{{1,2}}\.(?=\s*(?:-|till\b|until\b|to\b|bis\b|t/m|"
+                             rf"(?:\d{{1,2}}\.\s*)?(?:{_M})\b(?!\s*\d{{1,2}}\b)))")
+#: a list of days each after its weekday ("Fri 18th, Sat 19th, Sun 20th March"): the weekdays only name the days listed
+_WD_D = rf"(?:{_WDN})\.?\s+\d{{1,2}}(?:st|nd|rd|th)?\b"
+_WD_DAY_LIST = re.compile(rf"\b{_WD_D}(?:(?:\s*,\s*(?:and\s+)?|\s+and\s+|\s*&\s*|\s+){_WD_D})+")
+_WD_BEFORE_DAY = re.compile(rf"\b(?:{_WDN})\.?(?=\s+\d)")
 _DASHED_MONTH = re.compile(rf"\b(?:\d{{1,2}}[-/](?={_M}\b)|(?:{_M})-(?=\d{{1,2}}\b(?![-/.]\d)))")
 
 
@@ -281,9 +300,14 @@ def _respell(text: Text) -> Text:
     "the day 17 of march" as "the 17 of march", "arriving day 8 march" as "arriving 8 march", "17-mar" and
     "mar-17" as "17 mar" and "mar 17"."""
     s = text.norm
-    if "day" not in s and "-" not in s and "/" not in s and "(" not in s:
+    if "day" not in s and "-" not in s and "/" not in s and "(" not in s and "." not in s and "," not in s:
         return text
     chars = list(s)
+    for m in _DOTTED_ORDINAL.finditer(s):  # "18. till 20. March" reads as "18  till 20  March"
+        chars[m.end() - 1] = " "
+    for m in _WD_DAY_LIST.finditer(s):  # "Fri 18th, Sat 19th, Sun 20th March" reads as "18th, 19th, 20th March"
+        for w in _WD_BEFORE_DAY.finditer(s, m.start(), m.end()):
+            chars[w.start():w.end()] = [" "] * (w.end() - w.start())
     for m in _WD_IN_BRACKETS.finditer(s):  # "March 5 (Sat) & 6 (Sun)" reads as "March 5 & 6"
         chars[m.start():m.end()] = [" "] * (m.end() - m.start())
     for m in _DAY_WORD.finditer(s):
@@ -346,6 +370,17 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
             month, y = MONTHS[m.group("m")], year(m, "y")
             add(_Candidate("span", m.start(), end_of(m, "y"), [[_Part(month, days[0], y), _Part(month, days[-1], y)]],
                            notes=notes))
+    for m in _GLUED_SPAN.finditer(s):  # "07MAR-10MAR", "25-27MAR"
+        d1, d2, m2 = int(m.group("d1")), int(m.group("d2")), MONTHS[m.group("m2")]
+        m1 = MONTHS[m.group("m1")] if m.group("m1") else m2
+        if free(m.start(), m.end()) and 1 <= d1 <= 31 and 1 <= d2 <= 31 and (m1, d1) <= (m2, d2):
+            add(_Candidate("span", m.start(), m.end(), [[_Part(m1, d1, None), _Part(m2, d2, None)]]))
+    for m in _DAY_LIST.finditer(s):  # "For our March trip: Thu 10th, Fri 11th, Sat 12th", "Wed 23rd, Thu 24th (March)"
+        days = _list_days(m.group("days"))
+        month = _month_near(text, m.start(), today)
+        if month is None or not free(m.start(), m.end()) or len(days) < 2 or days != list(range(days[0], days[-1] + 1)):
+            continue
+        add(_Candidate("span", m.start(), m.end(), [[_Part(month, days[0], None), _Part(month, days[-1], None)]]))
     for m in _SLASH_LIST.finditer(s):
         pairs = [tuple(int(x) for x in p.split("/")) for p in re.findall(r"\d{1,2}/\d{1,2}", m.group("days"))]
         if not free(m.start(), m.end()) or len({a for a, _ in pairs}) != 1:
@@ -399,7 +434,7 @@ def _candidates(text: Text, ctx: DateContext) -> list[_Candidate]:
     for m in _ISO.finditer(s):
         if free(m.start(), m.end()):
             nums.append((m.start(), m.end(), [_Part(int(m.group("a")), int(m.group("b")), int(m.group("y")))], False))
-    for rx, day_first, weak in ((_SLASH, False, False), (_DOT, True, False), (_DOT_DAY, True, False),
+    for rx, day_first, weak in ((_SLASH, False, False), (_DOT, True, False), (_DASH_DMY, True, False), (_DOT_DAY, True, False),
                                 (_DOT_BARE, False, True)):
         for m in rx.finditer(s):
             if not free(m.start(), m.end()) or any(a <= m.start() < b for a, b, _, _ in nums) or m.group(0) == "24/7":
@@ -859,10 +894,14 @@ def _day_after(start: _dt.date, day: int) -> _dt.date | None:
 
 
 # ---------------------------------------------------------------- lengths
-_LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER})[\s-]*(?:days?|d)\b(?![\s-]*(?:ago|before|later|earlier))")
+#: a number and its unit on one line ("Check-in: March 15" then "Nights: 2" is no "15 nights")
+_SP = r"(?:[^\S\n]|-)*"
+_LEN_DAYS = re.compile(rf"\b(?P<n>{NUMBER}){_SP}(?:days?|d)\b(?![\s-]*(?:ago|before|later|earlier))")
 #: "a week from Friday" dates a day; "a week from Boston" is a length
 _WEEK_FROM_A_DAY = (r"(?![\s,]+from\s+(?:now|today|tomorrow|next|this|monday|tuesday|wednesday|thursday|friday|"
-                    r"saturday|sunday|the\s+\d|\d))")
+                    r"saturday|sunday|the\s+\d|\d)"
+                    # British "a week on Saturday": a day a week after the coming Saturday, not a week's trip
+                    rf"|[\s,]+on\s+(?:{_WDN})\b)")
 _LEN_WEEK = re.compile(r"\b(?:for|spend|stay|away)\s+(?P<n>a|one|1|two|2)[\s-]*weeks?\b|"
                        r"\b(?<!next )(?<!this )(?<!last )(?<!per )(?<!for )(?P<n2>a|one|1|two|2)[\s-]*weeks?(?:[\s-]*long)?\b"
                        + _WEEK_FROM_A_DAY + r"|\bweek[\s-]*long\b|\bweeklong\b"
@@ -878,7 +917,10 @@ _MONTH_ANYWHERE = re.compile(rf"\b(?:{'|'.join(m for m in MONTHS if m != 'may')}
 
 _L = _T["lengths"]
 #: "4 nights", "3 nites", "2 nts" ("a" needs a space: "ants" is no night)
-_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER})[\s-]*|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
+_LEN_NIGHTS = re.compile(rf"\b(?:(?P<n>{NUMBER}){_SP}|(?P<a>a)[\s-]+)" + alternation(_L["nights"], boundary=False) + r"\b")
+#: a form's line read by its label: "Nights: 2", "No. of nights: 3", "Hotel nights: 2"
+_NIGHTS_LABEL = re.compile(rf"(?:^|(?<=[\n.;,]))[^\S\n]*(?:(?:hotel|no\.?\s+of|number\s+of)\s+)?"
+                           rf"(?:{'|'.join(_L['nights'])})[^\S\n]*:[^\S\n]*(?P<n>{NUMBER})\b", re.M)
 _NOT_LENGTH_AFTER = re.compile(r"^\s*" + alternation(_L["not_after"], boundary=False) + r"(?![a-z])")
 _WORK_BEFORE = re.compile(alternation(_L["work_before"]) + r"\s+(?:for\s+)?$")
 _TIME_BEFORE = re.compile(alternation(_L["time_before"]) + r"\s+(?:in|within)\s+(?:just\s+|only\s+|about\s+)?$|\bwithin\s+$")
@@ -916,8 +958,11 @@ def _judge_lengths(text: Text, found: list[LengthReading]) -> tuple[list[LengthR
         if _HEDGE_BEFORE.search(head):
             a = f.span.start - len(head) + _HEDGE_BEFORE.search(head).start()
             return [], f"{text.quote(a, f.span.end)!r} leaves the length open: how many days?"
-        if _CHOICE_BEFORE.search(head) or _CHOICE_AFTER.match(tail):
-            a = f.span.start - len(head) + (_CHOICE_BEFORE.search(head).start() if _CHOICE_BEFORE.search(head) else len(head))
+        choice = _CHOICE_BEFORE.search(head)
+        if choice and re.search(rf"\b(?:{_M})\.?\s+$", head[:choice.start()]):
+            choice = None  # "arriving March 10 - 3 nights": the day of a date, then the length, is no choice
+        if choice or _CHOICE_AFTER.match(tail):
+            a = f.span.start - len(head) + (choice.start() if choice else len(head))
             b = f.span.end + (_CHOICE_AFTER.match(tail).end() if _CHOICE_AFTER.match(tail) else 0)
             return [], f"{text.quote(a, b)!r} leaves the length open: how many days?"
     out = []
@@ -971,6 +1016,11 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
         if n and 0 < n <= 60:
             found.append(LengthReading(n + 1, Span(m.start(), m.end()), False,
                                        f"{text.quote(m.start(), m.end())!r}: {n + 1} days"))
+    for m in _NIGHTS_LABEL.finditer(text.norm):
+        n = parse_int(m.group("n"))
+        if n and 0 < n <= 60:
+            found.append(LengthReading(n + 1, Span(m.start("n"), m.end()), False,
+                                       f"{text.quote(m.start(), m.end())!r}: {n + 1} days"))
     month_named = _MONTH_ANYWHERE.search(text.norm) is not None or _REL_MONTH.search(text.norm) is not None
     for m in _DAY_SPAN.finditer(text.norm):
         # "the 5th-7th" with no month in its sentence: the dates are missing, the length is not
@@ -979,6 +1029,14 @@ def find_length(text: Text) -> tuple[LengthReading | None, list[str], str | None
             if d1 and d2 and 0 < d2 - d1 < 30:
                 found.append(LengthReading(d2 - d1 + 1, Span(m.start(), m.end()), False,
                                            f"from {text.quote(m.start(), m.end())!r} ({d2 - d1 + 1} days; no month given)"))
+    for m in _DAY_LIST.finditer(text.norm):
+        # "Mon 21st, Tue 22nd, Wed 23rd" with no month anywhere: the dates are missing, the length is the days listed
+        days = _list_days(m.group("days"))
+        if not month_named and len(days) >= 2:
+            found.append(LengthReading(days[-1] - days[0] + 1, Span(m.start(), m.end()),
+                                       days != list(range(days[0], days[-1] + 1)),
+                                       f"from {text.quote(m.start(), m.end())!r} ({days[-1] - days[0] + 1} days; "
+                                       "no month given)"))
     if not found and not month_named:
         # "leaving on the 2nd, back on the 4th" with no month: the length, not the dates
         first = _START_DAY.search(text.norm)
