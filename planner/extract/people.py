@@ -1290,33 +1290,20 @@ def _before_writer(text: Text, toks: list[_Tok], k: int) -> bool:
     return False
 
 
-#: the header of a quoted message: "On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:", "Mon, 14 Mar 2022, Ana wrote:",
-#: "-----Original Message-----", and in a quoted block "From: Ray" / "Sent: Thursday"
-_QUOTE_HEADER = re.compile(r"(?im)^[ \t>]*(?:[^\n]{0,80}\bwrote:[ \t]*|-+[ \t]*original message[ \t]*-+[ \t]*|"
-                           r"(?:sent|subject|cc):[^\n]*)$")
-_QUOTE_FROM = re.compile(r"(?im)^[ \t>]*from:[^\n]*(?=\n[ \t>]*sent:)")
-
-
-def _quote_headers(text: Text) -> list[Span]:
-    """The header lines of a quoted message (its writer's name, when it was sent): no one travelling."""
-    return [Span(m.start(), m.end()) for rx in (_QUOTE_HEADER, _QUOTE_FROM) for m in rx.finditer(text.norm)]
-
-
-_QUOTED_LINE = re.compile(r"(?m)^[ \t]*>")
 _REPLY_CHANGES = re.compile(r"\b(?:" + "|".join(re.escape(x) for x in _T["reply"]["changes"]) + r")\b")
 
 
 def _reply_change(text: Text) -> re.Match | None:
     """A reply above a quoted plan that changes who goes without a new count ("One of us dropped out", "add one
     person"): the words, else None."""
-    m = _QUOTED_LINE.search(text.norm) or _QUOTE_HEADER.search(text.norm)
-    return _REPLY_CHANGES.search(text.norm, 0, m.start()) if m else None
+    start = text.old_mail_start
+    return _REPLY_CHANGES.search(text.norm, 0, start) if start is not None else None
 
 
 def find_people(text: Text, places: list[Span] | None = None, taken: list[Span] | None = None) -> PeopleReading:
     """The traveller count (see the module docstring). ``places``: the place names the request holds (no one's
     name); ``taken``: what other readers used (a number there is a day, a length or an amount, never a count)."""
-    headers = _quote_headers(text)
+    headers = text.mail_headers
     if headers:  # "> On Mon, Mar 7, 2022 at 9:14 AM Bill Ortiz wrote:": who wrote the old message travels not for it
         text = text.masked(headers)
     toks = _tokens(text.norm)

@@ -56,6 +56,9 @@ _MAIL = table("text")["old_mail"]
 _MAIL_HEADER = re.compile(
     r"^[ \t>]*(?:.{0,120}?" + alternation(_MAIL["header_ends"], boundary=False) + r"[ \t]*"
     r"|[-_ \t]*" + alternation(_MAIL["header_lines"]) + r"[-_ \t:]*)$", re.M)
+#: a quoted message's header fields ("Sent: Thursday"; "From: Ray" above a "Sent:" line): who sent it and when
+_MAIL_FIELD = re.compile(r"^[ \t>]*(?:" + alternation(_MAIL["header_fields"], boundary=False) + r")[ \t]*:[^\n]*$"
+                         r"|^[ \t>]*from[ \t]*:[^\n]*(?=\n[ \t>]*sent[ \t]*:)", re.M | re.I)
 #: a reply's subject line, no part of the request when the old mail is quoted below it
 _SUBJECT = re.compile(r"^[ \t]*(?:subject[ \t]*:[ \t]*)?(?:" + alternation(_MAIL["subject_marks"]) + r"[ \t]*:[ \t]*)+.*$", re.M)
 #: a label opening a line ("Me:", "Jo:", "Tom Lee:")
@@ -105,7 +108,8 @@ class Text:
     @cached_property
     def mail_headers(self) -> list[Span]:
         """The lines that head quoted mail or name a reply's thread: no part of the request."""
-        heads = [Span(m.start(), m.end()) for m in _MAIL_HEADER.finditer(self.norm) if m.end() > m.start()]
+        heads = [Span(m.start(), m.end()) for rx in (_MAIL_HEADER, _MAIL_FIELD) for m in rx.finditer(self.norm)
+                 if m.end() > m.start()]
         mail = bool(heads or _QUOTED_LINE.search(self.norm))
         # a subject line heads a mail when old mail is quoted below, or a blank line sets it off from the message
         heads += [Span(m.start(), m.end()) for m in _SUBJECT.finditer(self.norm)
@@ -141,6 +145,12 @@ class Text:
         out.norm = "".join(chars)
         return out
 
+    @cached_property
+    def old_mail_start(self) -> int | None:
+        """Where the old mail begins (its first header or quoted line), or None: what a reply says above it is new."""
+        starts = [s.start for s in self.mail_headers] + [s.start for s in self.quoted]
+        return min(starts) if starts else None
+
     def in_quote(self, pos: int) -> bool:
         return any(s.start <= pos < s.end for s in self.quoted)
 
@@ -153,6 +163,7 @@ class Text:
             chars[sp.start:sp.end] = " " * (sp.end - sp.start)
         out.norm = "".join(chars)
         out.__dict__["quoted"] = self.quoted  # the old mail stays where it was, its marks masked or not
+        out.__dict__["old_mail_start"] = self.old_mail_start
         return out
 
     def quote(self, start: int, end: int) -> str:
