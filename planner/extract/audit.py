@@ -159,7 +159,8 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
         if name == "date" and first is not None:
             word = m.group(0)
             n = int(re.match(r"\d+", word).group(0)) if word[:1].isdigit() else None
-            if n is not None and (n == first.year or (m.group("ord") and first <= first.replace(day=min(n, 28)) <= last)
+            # (no month has a day 0: "the 0th" is a stray number)
+            if n is not None and (n == first.year or (m.group("ord") and 0 < n and first <= first.replace(day=min(n, 28)) <= last)
                                   or (m.group("ord") and first.day <= n <= last.day)):
                 continue  # "in March 2022, the 14th to the 16th", "back by the 16th": the dates read say so
         if name is not None:
