@@ -803,7 +803,10 @@ def _find_dates(text: Text, ctx: DateContext) -> DateReading | None:
 
 
 def _qualified(text: Text, c: _Candidate) -> bool:
-    """Whether a weekday span is dated from today by its own words ("this fri-sun", "mon-fri next week")."""
+    """Whether a weekday span is dated from today by its own words ("this fri-sun", "mon-fri next week",
+    "tomorrow through Saturday": a span with no first weekday)."""
+    if "d1" not in c.match.re.groupindex:
+        return True
     return bool(_QUALIFIER_BEFORE.search(text.norm[max(0, c.start - 24):c.start]) or _NEXT_WEEK_AFTER.match(text.norm[c.end:]))
 
 

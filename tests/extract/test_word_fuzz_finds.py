@@ -33,3 +33,26 @@ ORDINAL_DAY_ZERO = [
 @_cases(ORDINAL_DAY_ZERO)
 def test_an_ordinal_day_of_zero_is_a_stray_number(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- dates: "tomorrow through <weekday>" beside a date
+#: 'first december. ... tmrrw through saturday' ended in IndexError ("no such group", exit 70): a weekday span beside
+#: a date is read around that date, from its first weekday; "tomorrow through Saturday" has no first weekday, it
+#: counts from today by its own words; the date named besides it makes the dates a question
+TOMORROW_SPAN_BESIDE_A_DATE = [
+    ("Chicago to Denver, the week of March 14, tomorrow through Saturday, 2 people", {"date": ASK}),
+    ("Boston to Miami on March 3rd 2022, tmrw thru sunday", {"date": ASK}),
+    ("Seattle to Portland March 8 2022, tmrw through sat, me and my wife", {"date": ASK}),
+    ("me and my son, 3/10/2022, tmr - sat, Dallas to Houston", {"date": ASK}),
+    ("Reno to Sacramento, 2moro till monday, back by march 20th", {"date": ASK}),
+    ("from Atlanta to Savannah tomorrow thru tuesday, the party is March 12", {"date": ASK}),
+    ("Tampa to Orlando, 12/1/2022; tomorrow until Thursday, budget $900", {"date": ASK}),
+    ("Phoenix to San Diego tomorrow-sunday, we fly March 18, 3 ppl", {"date": ASK}),
+    ("Denver to Austin: tmrw to fri, 2022-03-04, 2 adults", {"date": ASK}),
+    ("Tulsa to Dallas tomorrow through saturday (March 5), 4 of us", {"date": ASK}),
+]
+
+
+@_cases(TOMORROW_SPAN_BESIDE_A_DATE)
+def test_tomorrow_through_a_weekday_beside_a_date(tp, q, want):
+    check(tp, q, **want)
