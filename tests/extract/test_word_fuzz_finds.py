@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.extract.test_classes import ASK, _cases, _days, check
+from tests.extract.test_classes import ASK, _cases, check
 
 pytestmark = pytest.mark.shared
 
