@@ -102,7 +102,22 @@ def module_patterns() -> list[re.Pattern]:
 
 
 def _phrase_of(pattern) -> st.SearchStrategy[str]:
-    return st.from_regex(pattern, fullmatch=True, alphabet=ALPHABET).filter(lambda s: len(s) <= 80)
+    # cut, not filtered: a filter that rejects long phrases makes some patterns retry for minutes
+    return st.from_regex(pattern, fullmatch=True, alphabet=ALPHABET).map(lambda s: s[:80])
+
+
+def _easy(pattern: str) -> bool:
+    """Whether hypothesis writes phrases of ``pattern`` quickly: a lookaround is checked by filtering what it
+    writes, which for some of the extractor's patterns retries for minutes"""
+    return not re.search(r"\(\?<?[=!]", pattern)
+
+
+@cache
+def phrases() -> st.SearchStrategy[str]:
+    """Phrases the regular expressions of the tables and the modules match."""
+    _, patterns = table_entries()
+    easy = [p for p in patterns + [p.pattern for p in module_patterns()] if _easy(p)]
+    return st.one_of([_phrase_of(p) for p in easy])
 
 
 @cache
@@ -147,20 +162,17 @@ PUNCTUATION = st.sampled_from(list(",.!?-—–()/~&+:;'\"") + ["...", "…", "-
 @cache
 def tokens() -> st.SearchStrategy[str]:
     """One word or phrase of a request (the table words most often)."""
-    words, patterns = table_entries()
+    words, _ = table_entries()
     table_word = st.sampled_from(words)
     place = st.sampled_from(place_names())
     place = st.one_of(place, place.map(str.lower))
-    phrase = st.one_of([_phrase_of(p) for p in patterns + module_patterns()])
-    return st.one_of(table_word, table_word, table_word, place, NUMBER, DATE, MONEY, PUNCTUATION, phrase)
+    return st.one_of(table_word, table_word, table_word, place, NUMBER, DATE, MONEY, PUNCTUATION, phrases())
 
 
 @cache
 def rare_tokens() -> st.SearchStrategy[str]:
     """What stands at a request's very start or end: a pattern's phrase, a number, a date, money, an age word."""
-    _, patterns = table_entries()
-    phrase = st.one_of([_phrase_of(p) for p in patterns + module_patterns()])
-    return st.one_of(phrase, NUMBER, DATE, MONEY, st.sampled_from(["years", "yrs", "old", "year-old", "months", "of",
+    return st.one_of(phrases(), NUMBER, DATE, MONEY, st.sampled_from(["years", "yrs", "old", "year-old", "months", "of",
                                                                    "and", "&", "+", "-", "k", "$", "'s"]))
 
 
@@ -232,4 +244,5 @@ def test_the_vocabulary_is_read_from_the_tables_and_the_patterns():
     words, patterns = table_entries()
     assert {"wife", "dollars", "tomorrow"} <= set(words)
     assert len(patterns) > 20 and len(module_patterns()) > 100
+    assert sum(map(_easy, patterns + [p.pattern for p in module_patterns()])) > 150
     assert "Chicago" in place_names() or "Alpha" in place_names() or len(place_names()) > 10
