@@ -112,6 +112,19 @@ def _easy(pattern: str) -> bool:
     return not re.search(r"\(\?<?[=!]", pattern)
 
 
+def _literal_words(pattern: str) -> list[str]:
+    """The words spelt out in a pattern (``\\b(?:smok(?:e|ing))`` gives "smok", "ing"): fragments too, as typos."""
+    return re.findall(r"[a-z][a-z'-]+", re.sub(r"\[[^\]]*\]|\\[a-zA-Z]|\(\?P?<\w+>|\{[\d,]*\}", " ", pattern))
+
+
+@cache
+def hard_pattern_words() -> list[str]:
+    """The words of the patterns :func:`phrases` leaves out (those with lookarounds)."""
+    _, patterns = table_entries()
+    return sorted({w for p in patterns + [p.pattern for p in module_patterns()] if not _easy(p)
+                   for w in _literal_words(p)})
+
+
 @cache
 def phrases() -> st.SearchStrategy[str]:
     """Phrases the regular expressions of the tables and the modules match."""
@@ -166,7 +179,8 @@ def tokens() -> st.SearchStrategy[str]:
     table_word = st.sampled_from(words)
     place = st.sampled_from(place_names())
     place = st.one_of(place, place.map(str.lower))
-    return st.one_of(table_word, table_word, table_word, place, NUMBER, DATE, MONEY, PUNCTUATION, phrases())
+    return st.one_of(table_word, table_word, table_word, place, NUMBER, DATE, MONEY, PUNCTUATION, phrases(),
+                     st.sampled_from(hard_pattern_words()))
 
 
 @cache
@@ -245,4 +259,5 @@ def test_the_vocabulary_is_read_from_the_tables_and_the_patterns():
     assert {"wife", "dollars", "tomorrow"} <= set(words)
     assert len(patterns) > 20 and len(module_patterns()) > 100
     assert sum(map(_easy, patterns + [p.pattern for p in module_patterns()])) > 150
+    assert {"day", "the"} <= set(hard_pattern_words())
     assert "Chicago" in place_names() or "Alpha" in place_names() or len(place_names()) > 10
