@@ -223,8 +223,9 @@ def check_reads(text: str, db: TravelDB) -> None:
     assert seconds < SECONDS, f"{seconds:.1f} s to read {text!r}"
     whole = _squeezed(text)
     for name, f in req.fields.items():
-        if f.evidence is not None:
-            assert _squeezed(f.evidence) in whole, f"{name}'s evidence {f.evidence!r} is not in {text!r}"
+        # the words for several places ("not decided yet between …") are joined by "; ", each the request's own
+        for part in [] if f.evidence is None else _squeezed(f.evidence).split("; "):
+            assert part in whole, f"{name}'s evidence {f.evidence!r} is not in {text!r}"
     req.to_dict()  # what `parse --json` prints
     try:
         req.to_spec()  # what `plan` makes of it: a spec, or one clear error
