@@ -48,8 +48,9 @@ BUDGETS = {"quick": int(os.environ.get("TRIPSMT_FUZZ_QUICK_WORDS", "100")),
 BUDGET_PARAMS = [pytest.param("quick", id="quick"), pytest.param("long", id="long", marks=pytest.mark.slow)]
 #: a request read slower than this has hung (the extractor reads one in milliseconds; the machine is shared)
 SECONDS = float(os.environ.get("TRIPSMT_FUZZ_WORD_SECONDS", "10"))
-#: the TravelPlanner database, where it has been imported (the shared one is read too, by the fixture below)
-TP_DB = Path("/tmp/tp.sqlite")
+#: the databases whose places the requests name: the bundled demo, and the TravelPlanner database imported from
+#: ../shared (added by the ``dbs`` fixture, which needs the shared folder: a failure under CI=true, not a skip)
+DB_PATHS: list[Path] = [demo_db()]
 TODAY = dt.date(2026, 1, 10)
 #: what a pattern's phrase may be made of: what a person types (no control characters, no other whitespace)
 ALPHABET = string.ascii_letters + string.digits + string.punctuation + " "
@@ -133,14 +134,17 @@ def phrases() -> st.SearchStrategy[str]:
     return st.one_of([_phrase_of(p) for p in easy])
 
 
-@cache
 def place_names() -> list[str]:
+    return _place_names(tuple(DB_PATHS))
+
+
+@cache
+def _place_names(paths: tuple[Path, ...]) -> list[str]:
     names = set()
-    for path in [demo_db(), TP_DB]:
-        if path.is_file():
-            db = TravelDB(path)
-            names.update(db.city_names())
-            names.update(db.state_names())
+    for path in paths:
+        db = TravelDB(path)
+        names.update(db.city_names())
+        names.update(db.state_names())
     return sorted(names)
 
 
@@ -234,11 +238,10 @@ def check_reads(text: str, db: TravelDB) -> None:
 
 
 @pytest.fixture(scope="module")
-def dbs() -> list[TravelDB]:
-    out = [TravelDB(demo_db())]
-    if TP_DB.is_file():
-        out.append(TravelDB(TP_DB))
-    return out
+def dbs(shared_tp_db) -> list[TravelDB]:
+    if shared_tp_db not in DB_PATHS:
+        DB_PATHS.append(shared_tp_db)
+    return [TravelDB(path) for path in DB_PATHS]
 
 
 @pytest.mark.parametrize("budget", BUDGET_PARAMS)
