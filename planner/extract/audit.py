@@ -98,6 +98,10 @@ def _free(span: Span, used: list[Span]) -> bool:
     return not any(span.overlaps(u) for u in used)
 
 
+#: a day of a month as a stray number says it ("15", "15th")
+_DAY_NUMBER = re.compile(r"(?:[12]?\d|3[01])(?:st|nd|rd|th)?")
+
+
 def _flag(fields: dict[str, Field], name: str, note: str) -> None:
     f = fields[name]
     if f.value is None and not f.uncertain and name in ("org", "dest", "days", "visiting_city_number", "date",
@@ -164,7 +168,14 @@ def audit(t: Text, fields: dict[str, Field], used: list[Span], *, names: list[Sp
                                   or (m.group("ord") and first.day <= n <= last.day)):
                 continue  # "in March 2022, the 14th to the 16th", "back by the 16th": the dates read say so
         if name is not None:
-            _flag(out, name, f"the request also says {t.quote(m.start(), m.end())!r}")
+            said = t.quote(m.start(), m.end())
+            _flag(out, name, f"the request also says {said!r}")
+            days = out["days"]
+            if name == "date" and out["date"].uncertain and days.derived and days.value is not None \
+                    and not days.uncertain and _DAY_NUMBER.fullmatch(said):
+                # a length counted from dates asked for a stray day beside them is asked with them ("Tues 15th,
+                # Weds 16th and Thurs 17th" read as 16-17: the 15th may be a day of the trip)
+                _flag(out, "days", "counted from the dates, which are asked")
     # ---- months and weekdays
     months = {first.month, last.month} if first else set()
     for m in _MONTH.finditer(t.norm):

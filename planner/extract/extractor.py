@@ -9,7 +9,6 @@ not state.
 from __future__ import annotations
 
 import datetime as _dt
-import re
 import time
 
 from tripsmt.planner.errors import SpecError
@@ -310,13 +309,6 @@ def extract(text: str, db, *, today: _dt.date | None = None) -> ParsedRequest:
         used += length.spans or [length.span]
     name_spans += [Span(u.start, u.end) for u in unknown_places(t, mentions, gaz, {"org", "dest"})]
     fields = audit(t, fields, used, names=name_spans, wish_words=trigger_spans(t))
-    f = fields["days"]
-    if f.derived and f.value is not None and not f.uncertain and fields["date"].uncertain and re.search(
-            r"also says '(?:[12]?\d|3[01])(?:st|nd|rd|th)?'", fields["date"].note or ""):
-        # a length counted from dates asked for a stray day beside them is asked with them ("Tues 15th, Weds 16th and
-        # Thurs 17th" read as 16-17: the 15th may be a day of the trip)
-        fields["days"] = Field(f.name, f.value, f.source, f.evidence, True,
-                               "; ".join(x for x in (f.note, "counted from the dates, which are asked") if x), derived=True)
     if count is not None and count.value is None:
         f = fields["visiting_city_number"]
         fields["visiting_city_number"] = Field(f.name, f.value, f.source, t.quote(count.start, count.end), True,

@@ -419,3 +419,25 @@ FILLER_NO = [
 @_cases(FILLER_NO)
 def test_a_filler_and_no_take_back_the_sentence_before(tp, q, want):
     check(tp, q, **want)
+
+
+# ---------------------------------------------------------------- a stray day beside the dates read
+#: "March 16-17, maybe from the 15th": the dates are asked for the stray day, and so is the length counted from them
+#: (the audit flags both; before, the extractor read the audit's note text to find this case)
+STRAY_DAY_BESIDE_DATES = [
+    ("Boston to New York March 16-17, maybe from the 15th, 2 people, $900", {"days": ASK, "date": ASK}),
+    ("Boston to New York March 16 to 17 (the 15th if possible), 2 people, $900", {"days": ASK, "date": ASK}),
+    ("Chicago to Detroit, March 9 to 10, 12th works too, 2 people, $800", {"days": ASK, "date": ASK}),
+    ("Chicago to Detroit, march 9-10 or 11th, 2 people, $800", {"days": ASK, "date": ASK}),
+    ("Denver to Phoenix March 22-23, or the 24th, just me, $700", {"days": ASK, "date": ASK}),
+    ("Seattle to Portland, March 5 to 6, perhaps the 4th as well, 2 adults, $600", {"days": ASK, "date": ASK}),
+    ("Tampa to Miami 3/10-3/11, the 12th could work too, me and my wife, $1,000", {"days": ASK, "date": ASK}),
+    ("Dallas to Austin, March 18 to 19, unless the 20th is cheaper, 3 of us, $1,200", {"days": ASK, "date": ASK}),
+    ("Atlanta to Savannah March 7-8, maybe the 9th, 2 people, budget 900", {"days": ASK, "date": ASK}),
+    ("Houston to San Antonio, March 14 to 15 or the 16th, solo, $500", {"days": ASK, "date": ASK}),
+]
+
+
+@_cases(STRAY_DAY_BESIDE_DATES)
+def test_a_length_counted_from_dates_asked_for_a_stray_day_is_asked(tp, q, want):
+    check(tp, q, **want)
